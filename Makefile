@@ -1,0 +1,172 @@
+# strahl - one non-recursive GNU Makefile.
+#
+#   make render      render examples/*.scene into build/examples/*.png
+#   make check       every test (unit, diagnostics, hostile input, conformance)
+#   make bench       benchmarks (figures, not pass/fail)
+#   make install     PREFIX=/usr/local DESTDIR=
+#
+# Knobs: V=1 (show commands), WERROR=1 (warnings are errors, CI),
+# SANITIZE=address,undefined, CFLAGS (yours; the project's own flags are added).
+
+.DEFAULT_GOAL := all
+.DELETE_ON_ERROR:
+.SUFFIXES:
+
+PREFIX     ?= /usr/local
+DESTDIR    ?=
+BINDIR      = $(PREFIX)/bin
+MANDIR      = $(PREFIX)/share/man
+SHAREDIR    = $(PREFIX)/share/strahl
+
+CC         ?= cc
+CFLAGS     ?= -O2 -g
+LDFLAGS    ?=
+BISON      ?= bison
+FLEX       ?= flex
+PKG_CONFIG ?= pkg-config
+B          := build
+
+ifeq ($(V),1)
+Q :=
+say :=
+else
+Q := @
+say = @printf '  %-7s %s\n' $(1) $(2);
+endif
+
+# ---- bootstrap: installs missing Debian packages (as root) -----------------
+# build/config.mk is an included makefile: GNU make remakes it first, which
+# runs the bootstrap, and then re-reads it with pkg-config's answers.
+NO_CONFIG_GOALS := clean uninstall help
+ifeq ($(filter-out $(NO_CONFIG_GOALS),$(or $(MAKECMDGOALS),all)),)
+else
+-include $(B)/config.mk
+endif
+$(B)/config.mk: tools/bootstrap.sh
+	$(Q)mkdir -p $(B)
+	$(Q)sh tools/bootstrap.sh
+	$(Q){ echo "PKG_CFLAGS := $$($(PKG_CONFIG) --cflags libpng OpenEXR cmocka)"; \
+	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng) -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
+	      echo "CMOCKA_LIBS := $$($(PKG_CONFIG) --libs cmocka)"; } > $@.tmp && mv $@.tmp $@
+
+# ---- flags ------------------------------------------------------------------
+WARN := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
+	-Wwrite-strings -Wundef -Wformat=2 -Wpointer-arith -Wold-style-definition \
+	-Wmissing-declarations -Wvla
+ifeq ($(WERROR),1)
+WARN += -Werror
+endif
+SAN :=
+ifneq ($(SANITIZE),)
+SAN := -fsanitize=$(SANITIZE) -fno-omit-frame-pointer -fno-sanitize-recover=all
+endif
+ALL_CFLAGS  = -std=c99 -D_XOPEN_SOURCE=700 -fopenmp -Iinclude -Isrc -I$(B)/gen \
+	      $(PKG_CFLAGS) $(WARN) $(SAN) -MMD -MP $(CFLAGS)
+ALL_LDFLAGS = -fopenmp $(SAN) $(LDFLAGS)
+LIBS        = $(PKG_LIBS) -lm
+# Generated scanner/parser: the project's warnings minus what the generators
+# cannot avoid.
+GEN_CFLAGS  = $(ALL_CFLAGS) -Wno-unused-function -Wno-sign-compare -Wno-missing-prototypes \
+	      -Wno-missing-declarations -Wno-unused-parameter
+
+# ---- sources ----------------------------------------------------------------
+LIB_SRC   := $(sort $(wildcard src/*/*.c))
+GRAMMAR_Y := $(wildcard grammar/*.y)
+GRAMMAR_L := $(wildcard grammar/*.l)
+GEN_C     := $(patsubst grammar/%.y,$(B)/gen/%.tab.c,$(GRAMMAR_Y)) \
+	     $(patsubst grammar/%.l,$(B)/gen/%.lex.c,$(GRAMMAR_L))
+GEN_H     := $(patsubst grammar/%.y,$(B)/gen/%.tab.h,$(GRAMMAR_Y)) \
+	     $(patsubst grammar/%.l,$(B)/gen/%.lex.h,$(GRAMMAR_L))
+LIB_OBJ   := $(patsubst src/%.c,$(B)/obj/%.o,$(LIB_SRC)) \
+	     $(patsubst $(B)/gen/%.c,$(B)/obj/gen/%.o,$(GEN_C))
+MAIN_OBJ  := $(B)/obj/main.o
+LIB       := $(B)/libstrahl.a
+BIN       := $(B)/strahl
+TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
+TEST_BIN  := $(patsubst tests/unit/%.c,$(B)/tests/%,$(TEST_SRC))
+
+all: $(BIN)
+
+$(B)/gen/%.tab.c $(B)/gen/%.tab.h: grammar/%.y
+	$(call say,BISON,$<)
+	@mkdir -p $(@D)
+	$(Q)$(BISON) -Wall -Werror --defines=$(B)/gen/$*.tab.h -o $(B)/gen/$*.tab.c $<
+
+$(B)/gen/%.lex.c $(B)/gen/%.lex.h: grammar/%.l
+	$(call say,FLEX,$<)
+	@mkdir -p $(@D)
+	$(Q)$(FLEX) --header-file=$(B)/gen/$*.lex.h -o $(B)/gen/$*.lex.c $<
+
+$(B)/obj/gen/%.o: $(B)/gen/%.c | $(GEN_H)
+	$(call say,CC,$<)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(GEN_CFLAGS) -c -o $@ $<
+
+$(B)/obj/%.o: src/%.c $(B)/config.mk | $(GEN_H)
+	$(call say,CC,$<)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(LIB): $(LIB_OBJ)
+	$(call say,AR,$@)
+	$(Q)rm -f $@ && ar rcs $@ $^
+
+$(BIN): $(MAIN_OBJ) $(LIB)
+	$(call say,LINK,$@)
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $(MAIN_OBJ) $(LIB) $(LIBS)
+
+$(B)/tests/%: tests/unit/%.c $(LIB) $(B)/config.mk
+	$(call say,CC,$<)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) -Wno-missing-prototypes -Wno-missing-declarations \
+		-MF $(B)/tests/$*.d -o $@ $< $(ALL_LDFLAGS) $(LIB) $(LIBS) $(CMOCKA_LIBS)
+
+-include $(wildcard $(B)/obj/*.d $(B)/obj/*/*.d $(B)/obj/gen/*.d $(B)/tests/*.d)
+
+# ---- the main job: render the examples through the installed make fragment --
+EXAMPLES := $(sort $(wildcard examples/*.scene))
+EXAMPLE_PNG := $(patsubst examples/%.scene,$(B)/examples/%.png,$(EXAMPLES))
+STRAHL := $(BIN)
+STRAHL_DEP := $(BIN)
+STRAHL_FLAGS := --quiet
+include share/strahl.mk
+$(eval $(call strahl_rule,$(B)/examples,examples))
+
+render: $(BIN) $(EXAMPLE_PNG)
+ifeq ($(EXAMPLES),)
+	$(STRAHL) render -o $(B)/examples/demo.png
+endif
+
+# ---- tests -------------------------------------------------------------------
+check: $(BIN) $(TEST_BIN)
+	$(Q)sh tests/check.sh $(B)
+
+conformance: $(BIN)
+	$(Q)sh tests/conformance.sh $(B)
+
+references: $(BIN)
+	$(Q)sh tests/references.sh $(B)
+
+bench: $(BIN)
+	$(Q)sh tools/bench.sh $(B)
+
+# ---- install -----------------------------------------------------------------
+install: $(BIN)
+	install -d '$(DESTDIR)$(BINDIR)' '$(DESTDIR)$(MANDIR)/man1' '$(DESTDIR)$(MANDIR)/man5' '$(DESTDIR)$(SHAREDIR)'
+	install -m 755 $(BIN) '$(DESTDIR)$(BINDIR)/strahl'
+	install -m 644 man/strahl.1 '$(DESTDIR)$(MANDIR)/man1/strahl.1'
+	install -m 644 man/strahl-scene.5 '$(DESTDIR)$(MANDIR)/man5/strahl-scene.5'
+	install -m 644 share/strahl.mk '$(DESTDIR)$(SHAREDIR)/strahl.mk'
+
+uninstall:
+	rm -f '$(DESTDIR)$(BINDIR)/strahl' '$(DESTDIR)$(MANDIR)/man1/strahl.1' \
+	      '$(DESTDIR)$(MANDIR)/man5/strahl-scene.5' '$(DESTDIR)$(SHAREDIR)/strahl.mk'
+	-rmdir '$(DESTDIR)$(SHAREDIR)' 2>/dev/null
+
+clean:
+	rm -rf $(B)
+
+help:
+	@sed -n '2,12p' Makefile
+
+.PHONY: all render check conformance references bench install uninstall clean help

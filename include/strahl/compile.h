@@ -1,0 +1,61 @@
+/* compile.h - scene file to scene graph (the front end). */
+#ifndef STRAHL_COMPILE_H
+#define STRAHL_COMPILE_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdio.h>
+
+#include "strahl/scene.h"
+
+struct compile_define {
+	const char *name;
+	const char *value; /* a float literal or a string ("-D" from the command line) */
+};
+
+struct compile_limits {
+	long max_loop_iterations;  /* per #while/#for loop; default 10,000,000 */
+	int max_include_depth;     /* default 64 */
+	int max_macro_depth;       /* default 1000 */
+	int max_nesting;           /* braces / nested blocks; default 10,000 */
+	size_t max_string_length;  /* default 1 MiB (literals: 255 as POV-Ray) */
+	size_t max_objects;        /* default 100,000,000 */
+	int max_errors;            /* stop after this many errors; default 20 */
+};
+
+struct compile_opts {
+	const char *path;        /* the scene file; "-" = stdin */
+	const char *text;        /* if non-NULL: compile this text, named path */
+	size_t text_len;
+	const char *const *include_dirs; /* -I, in order */
+	size_t ninclude_dirs;
+	const struct compile_define *defines;
+	size_t ndefines;
+	int image_width, image_height; /* the values of image_width/image_height */
+	double clock;
+	struct compile_limits limits;
+	FILE *diag;              /* where diagnostics go (stderr) */
+	bool diag_colour;        /* colour the output (a terminal) */
+	bool quiet;              /* suppress #debug and warnings? no: only #debug */
+};
+
+struct compile_result {
+	struct scene *scene;     /* NULL when errors */
+	int nerrors, nwarnings;
+	bool oom;                /* ran out of memory (exit status 3) */
+	bool io_error;           /* the main file could not be read (exit status 3) */
+	size_t ndeps;            /* every file read, main file first (for -MD) */
+	char **deps;
+};
+
+void compile_opts_default(struct compile_opts *o);
+/* Returns true when the scene compiled without errors. */
+bool strahl_compile(const struct compile_opts *o, struct compile_result *r);
+void compile_result_release(struct compile_result *r);
+
+/* Inspection: the evaluated scene graph as indented text with source
+ * locations, and as flat POV-Ray SDL that POV-Ray renders the same. */
+void scene_dump(FILE *out, const struct scene *s);
+bool scene_export_sdl(FILE *out, const struct scene *s);
+
+#endif

@@ -1,0 +1,60 @@
+/* render.h - lowering a scene into its render form and tracing it. */
+#ifndef STRAHL_RENDER_H
+#define STRAHL_RENDER_H
+
+#include <signal.h>
+#include <stdbool.h>
+#include <stdint.h>
+
+#include "strahl/image.h"
+#include "strahl/scene.h"
+
+struct render_opts {
+	int width, height;    /* default 800x600 */
+	int threads;          /* 0 = OpenMP default */
+	int quality;          /* POV-Ray +Q, 0..9, default 9 */
+	/* anti-aliasing: method 0 = off (one ray through each pixel centre) */
+	int aa_method;        /* 0, 1 or 2 */
+	double aa_threshold;  /* 0.3 */
+	int aa_depth;         /* 3 (POV-Ray +R) */
+	bool jitter;          /* on by default when AA is on */
+	double jitter_amount; /* 1.0 */
+	int block_size;       /* 32 (POV-Ray +BS); AA method 1 depends on it */
+	int spp;              /* > 0: strahl's stratified supersampling, n*n grid with n = ceil(sqrt(spp)) */
+	bool alpha;           /* POV-Ray +UA */
+	volatile sig_atomic_t *cancel; /* set non-zero to stop early (SIGINT) */
+	/* progress: called from one thread now and then; frac in 0..1 */
+	void (*progress)(void *ud, double frac, uint64_t rays);
+	void *progress_ud;
+};
+
+struct render_stats {
+	double seconds_lower, seconds_render;
+	uint64_t rays_camera, rays_shadow, rays_reflected, rays_refracted;
+	uint64_t tests_bvh_node, tests_primitive;
+	size_t bytes_render_form;
+	unsigned features; /* what the lowered scene uses (enum render_feature) */
+};
+
+enum render_feature {
+	FEAT_TRANSFORMS = 1u << 0,
+	FEAT_SHADOWS = 1u << 1,
+	FEAT_REFLECTION = 1u << 2,
+	FEAT_TRANSPARENCY = 1u << 3,
+	FEAT_REFRACTION = 1u << 4,
+	FEAT_CSG = 1u << 5,
+	FEAT_AREA_LIGHTS = 1u << 6,
+	FEAT_SPOTLIGHTS = 1u << 7,
+	FEAT_PATTERNS = 1u << 8,
+	FEAT_HIGHLIGHTS = 1u << 9,
+	FEAT_FADE = 1u << 10,
+};
+
+void render_opts_default(struct render_opts *o);
+
+/* Render sc into out (allocated by the caller at o->width x o->height).
+ * Returns false only when cancelled or out of memory (err set). */
+bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
+		  struct render_stats *stats, char *err, size_t errlen);
+
+#endif

@@ -1,0 +1,137 @@
+/* scene.c - scene graph allocation, POV-Ray's defaults, camera finishing. */
+#include "strahl/scene.h"
+
+#include <float.h>
+#include <string.h>
+
+#include "util/arena.h"
+
+struct finish finish_default(void)
+{
+	struct finish f;
+	memset(&f, 0, sizeof f);
+	f.ambient.r = f.ambient.g = f.ambient.b = 0.1;
+	f.diffuse = 0.6;
+	f.brilliance = 1.0;
+	f.phong_size = 40.0;
+	f.roughness_inv = 1.0 / 0.05;
+	f.reflect_falloff = 1.0;
+	f.reflect_exponent_inv = 1.0;
+	f.legacy_refraction = 1.0;
+	return f;
+}
+
+struct interior interior_default(void)
+{
+	struct interior in;
+	memset(&in, 0, sizeof in);
+	in.ior = 1.0;
+	in.dispersion = 1.0;
+	return in;
+}
+
+static void camera_default(struct camera *c)
+{
+	memset(c, 0, sizeof *c);
+	c->kind = CAM_PERSPECTIVE;
+	c->location = v3(0, 0, 0);
+	c->direction = v3(0, 0, 1);
+	c->up = v3(0, 1, 0);
+	c->right = v3(1.33, 0, 0);
+	c->sky = v3(0, 1, 0);
+	c->look_at = v3(0, 0, 1);
+	c->angle = 90.0;
+	xform_identity(&c->trans);
+}
+
+struct scene *scene_new(void)
+{
+	struct arena *a = arena_new();
+	struct scene *s = arena_alloc(a, sizeof *s);
+	s->arena = a;
+	s->version = 362;
+	s->gamma_mode = GAMMA_NONE;
+	s->assumed_gamma = 1.0;
+	camera_default(&s->camera);
+	s->background = (struct colour){ 0, 0, 0, 0, 1 };
+	s->ambient_light = (struct colour){ 1, 1, 1, 0, 0 };
+	s->max_trace_level = 5;
+	s->adc_bailout = 1.0 / 255.0;
+	s->irid_wavelength = v3(0.70, 0.52, 0.48);
+	return s;
+}
+
+void scene_free(struct scene *s)
+{
+	if (s)
+		arena_free(s->arena);
+}
+
+void *scene_alloc(struct scene *s, size_t size)
+{
+	return arena_alloc(s->arena, size);
+}
+
+/* Relative degeneracy: |v| is negligible against the scale m it came from. */
+static bool negligible(double len, double scale)
+{
+	return !(len > 64.0 * DBL_EPSILON * scale) || !isfinite(len);
+}
+
+bool scene_camera_finish(struct camera *c, const char **why)
+{
+	*why = NULL;
+	/* (2) angle */
+	if (c->has_angle && (c->kind == CAM_PERSPECTIVE || c->kind == CAM_ORTHOGRAPHIC)) {
+		if (!(c->angle < 180.0)) {
+			*why = "camera angle must be less than 180 degrees";
+			return false;
+		}
+		if (c->angle > 0.0) {
+			double t = tan(c->angle * (M_PI / 360.0));
+			c->direction = v3_scale(v3_norm(c->direction), 0.5 * v3_len(c->right) / t);
+		}
+	}
+	/* (3) look_at */
+	if (c->has_look_at) {
+		double ld = v3_len(c->direction), lu = v3_len(c->up), lr = v3_len(c->right);
+		double h = v3_dot(v3_cross(c->up, c->direction), c->right);
+		vec3 d = v3_sub(c->look_at, c->location);
+		double scale = fmax(v3_maxabs(c->look_at), v3_maxabs(c->location));
+		if (negligible(v3_len(d), scale)) {
+			*why = "camera look_at equals its location";
+			return false;
+		}
+		d = v3_norm(d);
+		vec3 r = v3_cross(c->sky, d);
+		if (negligible(v3_len(r), v3_len(c->sky))) {
+			/* POV-Ray warns and keeps the old right vector */
+			r = v3_norm(c->right);
+		} else {
+			r = v3_norm(r);
+		}
+		vec3 u = v3_cross(d, r);
+		c->direction = v3_scale(d, ld);
+		c->right = v3_scale(r, h > 0 ? lr : -lr);
+		c->up = v3_scale(u, lu);
+	}
+	/* (4) orthographic rescale */
+	if (c->kind == CAM_ORTHOGRAPHIC && ((!c->has_up && !c->has_right) || c->has_angle)) {
+		vec3 la = c->has_look_at ? c->look_at : v3(0, 0, 1);
+		double k1 = v3_len(v3_sub(la, c->location)), k2 = v3_len(c->direction);
+		if (k1 > 0 && k2 > 0) {
+			c->right = v3_scale(c->right, k1 / k2);
+			c->up = v3_scale(c->up, k1 / k2);
+		}
+	}
+	/* (6) the camera transform */
+	c->location = xform_point(&c->trans, c->location);
+	c->direction = xform_dir(&c->trans, c->direction);
+	c->up = xform_dir(&c->trans, c->up);
+	c->right = xform_dir(&c->trans, c->right);
+	if (negligible(v3_len(c->direction), 1.0) && c->kind == CAM_PERSPECTIVE) {
+		*why = "camera direction has zero length";
+		return false;
+	}
+	return true;
+}

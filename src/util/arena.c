@@ -1,0 +1,122 @@
+/* arena.c - chunked bump allocator and the out-of-memory path. */
+#include "util/arena.h"
+
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#define ARENA_CHUNK (1u << 20)
+#define ARENA_ALIGN 16u
+
+struct chunk {
+	struct chunk *next;
+	size_t size, used;
+	/* data follows, aligned */
+};
+
+struct arena {
+	struct chunk *head;
+	size_t total;
+};
+
+static void (*oom_cleanup)(void);
+
+void oom_set_cleanup(void (*fn)(void)) { oom_cleanup = fn; }
+
+void oom_fail(void)
+{
+	if (oom_cleanup)
+		oom_cleanup();
+	fputs("strahl: error: out of memory\n", stderr);
+	exit(3);
+}
+
+void *xmalloc(size_t n)
+{
+	void *p = malloc(n ? n : 1);
+	if (!p)
+		oom_fail();
+	return p;
+}
+
+void *xcalloc(size_t n, size_t size)
+{
+	void *p = calloc(n ? n : 1, size ? size : 1);
+	if (!p)
+		oom_fail();
+	return p;
+}
+
+void *xrealloc(void *p, size_t n)
+{
+	void *q = realloc(p, n ? n : 1);
+	if (!q)
+		oom_fail();
+	return q;
+}
+
+char *xstrdup(const char *s)
+{
+	size_t n = strlen(s) + 1;
+	return memcpy(xmalloc(n), s, n);
+}
+
+static size_t hdr_size(void)
+{
+	return (sizeof(struct chunk) + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
+}
+
+struct arena *arena_new(void)
+{
+	return xcalloc(1, sizeof(struct arena));
+}
+
+void arena_free(struct arena *a)
+{
+	if (!a)
+		return;
+	for (struct chunk *c = a->head, *n; c; c = n) {
+		n = c->next;
+		free(c);
+	}
+	free(a);
+}
+
+void *arena_alloc(struct arena *a, size_t size)
+{
+	size = (size + ARENA_ALIGN - 1) & ~(size_t)(ARENA_ALIGN - 1);
+	if (size == 0)
+		size = ARENA_ALIGN;
+	struct chunk *c = a->head;
+	if (!c || c->size - c->used < size) {
+		size_t cap = size > ARENA_CHUNK / 4 ? size : ARENA_CHUNK;
+		if (cap > SIZE_MAX - hdr_size())
+			oom_fail();
+		c = malloc(hdr_size() + cap);
+		if (!c)
+			oom_fail();
+		c->size = cap;
+		c->used = 0;
+		if (size > ARENA_CHUNK / 4 && a->head) {
+			/* big block: keep the current chunk on top for small ones */
+			c->next = a->head->next;
+			a->head->next = c;
+		} else {
+			c->next = a->head;
+			a->head = c;
+		}
+		a->total += cap;
+	}
+	void *p = (char *)c + hdr_size() + c->used;
+	c->used += size;
+	return memset(p, 0, size);
+}
+
+char *arena_strdup(struct arena *a, const char *s)
+{
+	size_t n = strlen(s) + 1;
+	return memcpy(arena_alloc(a, n), s, n);
+}
+
+size_t arena_bytes(const struct arena *a) { return a->total; }
