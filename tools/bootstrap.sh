@@ -3,7 +3,7 @@
 # As root: installs whatever is missing (apt-get).  Otherwise: prints the
 # exact command and fails.  Nothing to do: silent.
 set -u
-PKGS="gcc make pkg-config flex bison libpng-dev libopenexr-dev libcmocka-dev povray povray-includes imagemagick"
+PKGS="gcc make pkg-config flex bison libpng-dev libopenexr-dev libcmocka-dev povray povray-includes imagemagick time"
 missing=""
 for p in $PKGS; do
 	st=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)
