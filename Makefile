@@ -138,8 +138,15 @@ ifeq ($(EXAMPLES),)
 endif
 
 # ---- tests -------------------------------------------------------------------
-check: $(BIN) $(TEST_BIN)
+check: $(BIN) $(TEST_BIN) $(B)/tests/fuzz_replay
 	$(Q)sh tests/check.sh $(B)
+
+# the fuzz entry point as a replay program for tests/fuzz/regressions
+$(B)/tests/fuzz_replay: tests/fuzz/fuzz_scene.c $(LIB) $(B)/config.mk
+	$(call say,CC,$<)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) -DSTRAHL_FUZZ_REPLAY -MF $(B)/tests/fuzz_replay.d -o $@ $< \
+		$(ALL_LDFLAGS) $(LIB) $(LIBS)
 
 conformance: $(BIN)
 	$(Q)sh tests/conformance.sh $(B)
@@ -149,6 +156,37 @@ references: $(BIN)
 
 bench: $(BIN)
 	$(Q)sh tools/bench.sh $(B)
+
+# ---- fuzzing: libFuzzer (make fuzz) and AFL++ (make fuzz-afl) ---------------
+FUZZ_SECONDS ?= 60
+FUZZ_SEEDS = $(wildcard tests/scenes/*.scene examples/*.scene tests/diag/*.scene \
+	tests/hostile/*.scene tests/fuzz/regressions/*)
+FUZZ_FLAGS = -std=c99 -D_XOPEN_SOURCE=700 -fopenmp -Iinclude -Isrc -I$(B)/gen $(PKG_CFLAGS) \
+	-O1 -g -fno-omit-frame-pointer -w
+$(B)/fuzz/.deps: tools/bootstrap.sh
+	@mkdir -p $(@D)
+	$(Q)sh tools/bootstrap.sh clang libclang-rt-14-dev afl++
+	@touch $@
+$(B)/fuzz/fuzz_scene: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
+	$(call say,CLANG,$@)
+	$(Q)clang $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -o $@ \
+		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
+$(B)/fuzz/fuzz_scene_afl: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
+	$(call say,AFL-CC,$@)
+	$(Q)AFL_USE_ASAN=1 afl-clang-fast $(FUZZ_FLAGS) -DSTRAHL_FUZZ_AFL -o $@ \
+		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
+fuzz: $(B)/fuzz/fuzz_scene
+	@mkdir -p $(B)/fuzz/corpus $(B)/fuzz/artifacts
+	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/corpus/seed-$$(basename "$$f"); done
+	$(B)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+		-max_len=65536 -artifact_prefix=$(B)/fuzz/artifacts/ -print_final_stats=1 \
+		$(B)/fuzz/corpus
+fuzz-afl: $(B)/fuzz/fuzz_scene_afl
+	@mkdir -p $(B)/fuzz/afl-seeds
+	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/afl-seeds/; done
+	AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1 \
+		afl-fuzz -i $(B)/fuzz/afl-seeds -o $(B)/fuzz/afl-out -V $(FUZZ_SECONDS) -t 10000 \
+		-- $(B)/fuzz/fuzz_scene_afl
 
 # ---- install -----------------------------------------------------------------
 install: $(BIN)
@@ -169,4 +207,4 @@ clean:
 help:
 	@sed -n '2,12p' Makefile
 
-.PHONY: all render check conformance references bench install uninstall clean help
+.PHONY: all render check conformance references bench fuzz fuzz-afl install uninstall clean help

@@ -12,6 +12,7 @@
 #include <getopt.h>
 #include <limits.h>
 #include <signal.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -61,10 +62,16 @@ static const char demo_scene[] =
 
 /* ---- small helpers ---------------------------------------------------- */
 
-static void usage_error(const char *cmd, const char *fmt, const char *arg)
+#if defined(__GNUC__)
+__attribute__((format(printf, 2, 3)))
+#endif
+static void usage_error(const char *cmd, const char *fmt, ...)
 {
+	va_list ap;
 	fprintf(stderr, "%s: ", progname);
-	fprintf(stderr, fmt, arg);
+	va_start(ap, fmt);
+	vfprintf(stderr, fmt, ap);
+	va_end(ap);
 	fprintf(stderr, "\nTry '%s %s--help' for more information.\n", progname, cmd ? cmd : "");
 }
 
@@ -290,9 +297,9 @@ static bool write_deps(const char *depfile, const char *target, const struct com
 		       char *err, size_t errlen)
 {
 	struct atomic_file af;
-	FILE *f = atomic_open(&af, depfile, err, errlen);
-	if (!f)
+	if (!atomic_open(&af, depfile, err, errlen))
 		return false;
+	FILE *f = af.fp;
 	fprintf(f, "%s:", target);
 	for (size_t i = 0; i < r->ndeps; i++)
 		fprintf(f, " \\\n  %s", r->deps[i]);
@@ -389,7 +396,7 @@ static int cmd_render(int argc, char **argv)
 		}
 		if (strcmp(a, "-MD") == 0) { c.write_deps = true; continue; }
 		if (strcmp(a, "-MF") == 0) {
-			if (i + 1 >= argc) { usage_error("render ", "option '-MF' needs a file name", NULL); return EXIT_USAGE; }
+			if (i + 1 >= argc) { usage_error("render ", "option '-MF' needs a file name"); return EXIT_USAGE; }
 			c.depfile = argv[++i];
 			continue;
 		}
@@ -681,7 +688,10 @@ static int cmd_check(int argc, char **argv)
 		}
 	}
 	if (optind + 1 != argc) {
-		usage_error("check ", optind >= argc ? "missing scene file%s" : "more than one scene file%s", "");
+		if (optind >= argc)
+			usage_error("check ", "missing scene file");
+		else
+			usage_error("check ", "more than one scene file");
 		return EXIT_USAGE;
 	}
 	c.co.path = argv[optind];
@@ -733,7 +743,7 @@ static int cmd_export(int argc, char **argv)
 		}
 	}
 	if (optind + 1 != argc) {
-		usage_error("export ", "expected one scene file%s", "");
+		usage_error("export ", "expected one scene file");
 		return EXIT_USAGE;
 	}
 	c.co.path = argv[optind];
@@ -752,11 +762,15 @@ static int cmd_export(int argc, char **argv)
 	int rc = 0;
 	if (out) {
 		struct atomic_file af;
-		FILE *f = atomic_open(&af, out, err, sizeof err);
-		if (!f || !scene_export_sdl(f, cr.scene) || !atomic_commit(&af, err, sizeof err)) {
-			if (f)
-				atomic_abort(&af);
+		if (!atomic_open(&af, out, err, sizeof err)) {
+			fprintf(stderr, "%s: error: %s\n", progname, err);
+			rc = EXIT_IO;
+		} else if (!scene_export_sdl(af.fp, cr.scene)) {
+			atomic_abort(&af);
 			fprintf(stderr, "%s: error: cannot write '%s'\n", progname, out);
+			rc = EXIT_IO;
+		} else if (!atomic_commit(&af, err, sizeof err)) {
+			fprintf(stderr, "%s: error: %s\n", progname, err);
 			rc = EXIT_IO;
 		}
 	} else if (!scene_export_sdl(stdout, cr.scene) || fflush(stdout) != 0) {
@@ -781,21 +795,9 @@ static void main_help(void)
 	       "2 usage errors, 3 I/O or system errors.\n", progname, progname);
 }
 
-static void on_signal(int sig)
-{
-	(void)sig;
-	interrupted = 1;
-}
-
 int main(int argc, char **argv)
 {
-	struct sigaction sa;
-	memset(&sa, 0, sizeof sa);
-	sa.sa_handler = on_signal;
-	sigemptyset(&sa.sa_mask);
-	sigaction(SIGINT, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
-	atomic_set_interrupt_flag(&interrupted);
+	atomic_install_signal_cleanup(&interrupted);
 
 	if (argc < 2) {
 		main_help();

@@ -63,6 +63,13 @@ for s in tests/hostile/*.scene; do
 	fi
 done
 
+echo "== fuzz regressions (tests/fuzz/regressions)"
+for f in tests/fuzz/regressions/*; do
+	[ -f "$f" ] || continue
+	if timeout 30 "$B/tests/fuzz_replay" "$f" >/dev/null 2>&1; then ok; else
+		bad "fuzz/$(basename "$f") (exit $?)"; fi
+done
+
 echo "== shell tests (tests/sh)"
 for t in tests/sh/*.sh; do
 	[ -f "$t" ] || continue

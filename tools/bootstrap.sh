@@ -1,9 +1,11 @@
 #!/bin/sh
 # bootstrap.sh - install the Debian packages strahl's build and tests need.
 # As root: installs whatever is missing (apt-get).  Otherwise: prints the
-# exact command and fails.  Nothing to do: silent.
+# exact command and fails.  Nothing to do: silent.  Extra package names may
+# be given as arguments (make fuzz adds clang, its libFuzzer runtime and afl++).
 set -u
 PKGS="gcc make pkg-config flex bison libpng-dev libopenexr-dev libcmocka-dev povray povray-includes imagemagick time"
+PKGS="$PKGS $*"
 missing=""
 for p in $PKGS; do
 	st=$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)
