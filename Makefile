@@ -157,6 +157,11 @@ references: $(BIN)
 bench: $(BIN)
 	$(Q)sh tools/bench.sh $(B)
 
+# POV-Ray's own sample scenes rendered by both (POV-Ray's pictures cached)
+samples: $(BIN)
+	$(Q)sh tools/bootstrap.sh povray-examples
+	$(Q)sh tools/samples.sh $(B)
+
 # ---- fuzzing: libFuzzer (make fuzz) and AFL++ (make fuzz-afl) ---------------
 FUZZ_SECONDS ?= 60
 FUZZ_SEEDS = $(wildcard tests/scenes/*.scene examples/*.scene tests/diag/*.scene \
@@ -207,4 +212,4 @@ clean:
 help:
 	@sed -n '2,12p' Makefile
 
-.PHONY: all render check conformance references bench fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance references bench samples fuzz fuzz-afl install uninstall clean help
