@@ -157,6 +157,11 @@ references: $(BIN)
 bench: $(BIN)
 	$(Q)sh tools/bench.sh $(B)
 
+# the speed/accuracy curve of both renderers
+tradeoff: $(BIN)
+	$(Q)sh tools/bootstrap.sh gnuplot-nox
+	$(Q)sh tools/tradeoff.sh $(B)
+
 # POV-Ray's own sample scenes rendered by both (POV-Ray's pictures cached)
 samples: $(BIN)
 	$(Q)sh tools/bootstrap.sh povray-examples
@@ -212,4 +217,4 @@ clean:
 help:
 	@sed -n '2,12p' Makefile
 
-.PHONY: all render check conformance references bench samples fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance references bench tradeoff samples fuzz fuzz-afl install uninstall clean help

@@ -1,0 +1,77 @@
+#!/bin/sh
+# tradeoff.sh - the speed/accuracy curve of strahl and POV-Ray.
+#   sh tools/tradeoff.sh BUILD
+# For each scene in tools/tradeoff/: a ground truth per renderer (strahl
+# --spp 256; POV-Ray at 4x4 the size with AA off, box-filtered down in linear
+# light), then each renderer over its quality knobs: median wall time of
+# RUNS runs and the error (RMSE, PSNR) against its own ground truth.
+# Writes BUILD/tradeoff/tradeoff.csv and BUILD/tradeoff/tradeoff.png.
+set -u
+B=${1:-build}
+RUNS=${RUNS:-3}
+W=${W:-320}; H=${H:-240}
+STRAHL=$B/strahl
+D=$B/tradeoff
+mkdir -p "$D"
+CSV=$D/tradeoff.csv
+echo "scene,renderer,setting,seconds,rmse,psnr" > "$CSV"
+
+median() { sort -n | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
+secs() { /usr/bin/time -f %e -o "$D/t" "$@" >/dev/null 2>"$D/err" || { echo "failed: $*" >&2; tail -n 3 "$D/err" >&2; echo nan; return; }; cat "$D/t"; }
+metric() { # truth test -> "rmse psnr"
+	"$STRAHL" compare --json "$1" "$2" 2>/dev/null | awk '{
+		r = $0; sub(/.*"rmse": */, "", r); sub(/[,}].*/, "", r);
+		p = $0; sub(/.*"psnr": */, "", p); sub(/[,}].*/, "", p); gsub(/"/, "", p);
+		print r, p }'
+}
+timed() { # renderer-command... -> median seconds (output kept from the last run)
+	i=0; : > "$D/times"
+	while [ $i -lt "$RUNS" ]; do secs "$@" >> "$D/times"; i=$((i + 1)); done
+	median < "$D/times"
+}
+
+for sc in tools/tradeoff/*.scene; do
+	n=$(basename "$sc" .scene)
+	echo "== $n"
+	# ground truths
+	"$STRAHL" render --quiet -W $W -H $H --spp 256 -o "$D/$n-truth-strahl.png" "$sc"
+	povray +I"$sc" +O"$D/$n-big.png" +W$((W * 4)) +H$((H * 4)) -D -GA +FN16 File_Gamma=1.0 -A >/dev/null 2>&1
+	convert "$D/$n-big.png" -set colorspace RGB -filter box -resize ${W}x${H}! -colorspace sRGB -depth 8 "$D/$n-truth-pov.png"
+	run_s() { # setting args...
+		set_name=$1; shift
+		t=$(timed "$STRAHL" render --quiet -W $W -H $H -o "$D/$n-s.png" "$@" "$sc")
+		m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
+		echo "$n,strahl,$set_name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+	}
+	run_p() {
+		set_name=$1; shift
+		t=$(timed povray +I"$sc" +O"$D/$n-p.png" +W$W +H$H -D -GA +FN8 "$@")
+		m=$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")
+		echo "$n,povray,$set_name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+	}
+	run_s "aa-off"
+	for th in 0.3 0.1 0.03; do for r in 2 3 4; do run_s "m1-a$th-r$r" -A $th --aa-depth $r; done; done
+	run_s "m2-a0.1-r3" -A 0.1 --aa-method 2 --aa-depth 3
+	for spp in 4 16 64; do run_s "spp$spp" --spp $spp; done
+	for mtl in 2 5 10; do run_s "spp16-mtl$mtl" --spp 16 -D MTL=$mtl; done
+	run_s "spp16-adc0.02" --spp 16 -D ADC=0.02
+	run_p "aa-off" -A
+	for th in 0.3 0.1 0.03; do for r in 2 3 4; do run_p "m1-a$th-r$r" +A$th +R$r; done; done
+	run_p "m2-a0.1-r3" +A0.1 +AM2 +R3
+done
+
+if command -v gnuplot >/dev/null 2>&1; then
+	for r in strahl povray; do awk -F, -v r=$r 'NR > 1 && $2 == r && $5 != "" { print $4, $5 }' "$CSV" > "$D/$r.dat"; done
+	gnuplot <<GP
+set terminal pngcairo size 900,600
+set output "$D/tradeoff.png"
+set title "speed against accuracy (all scenes, ${W}x${H}; each against its own ground truth)"
+set xlabel "wall time (s, median of $RUNS)"
+set ylabel "RMSE"
+set logscale xy
+set grid
+plot "$D/strahl.dat" using 1:2 with points pt 7 title "strahl", "$D/povray.dat" using 1:2 with points pt 5 title "POV-Ray 3.7"
+GP
+	echo "wrote $D/tradeoff.png"
+fi
+echo "wrote $CSV"
