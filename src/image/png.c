@@ -1,0 +1,260 @@
+/* png.c - PNG output with the chunks POV-Ray writes (POVRAY_FACTS 8.5), and
+ * PNG input of any colour type for comparison. */
+#include <errno.h>
+#include <png.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "image/img_io.h"
+
+/* I/O state shared with libpng's callbacks: the stream and the first
+ * errno seen, and libpng's own message. */
+struct png_io {
+	FILE *fp;
+	int sys_errno;
+	char msg[128];
+};
+
+static void on_png_error(png_structp png, png_const_charp msg)
+{
+	struct png_io *io = png_get_error_ptr(png);
+	if (io && !io->msg[0])
+		snprintf(io->msg, sizeof io->msg, "%s", msg);
+	png_longjmp(png, 1);
+}
+
+static void on_png_warning(png_structp png, png_const_charp msg)
+{
+	(void)png;
+	(void)msg;
+}
+
+static void on_png_write(png_structp png, png_bytep data, size_t n)
+{
+	struct png_io *io = png_get_io_ptr(png);
+	if (fwrite(data, 1, n, io->fp) != n) {
+		if (!io->sys_errno)
+			io->sys_errno = errno ? errno : EIO;
+		png_error(png, "write error");
+	}
+}
+
+static void on_png_flush(png_structp png)
+{
+	(void)png; /* atomic_commit flushes */
+}
+
+static void on_png_read(png_structp png, png_bytep data, size_t n)
+{
+	struct png_io *io = png_get_io_ptr(png);
+	if (fread(data, 1, n, io->fp) != n) {
+		if (!io->sys_errno && ferror(io->fp))
+			io->sys_errno = errno ? errno : EIO;
+		png_error(png, "file is truncated");
+	}
+}
+
+static void fill_rows(const struct image *im, const struct img_write_opts *o, unsigned char *buf,
+		      png_bytep *rows)
+{
+	int ch = o->alpha ? 4 : 3;
+	unsigned max = o->bits == 16 ? 65535u : 255u;
+	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
+	for (int y = 0; y < im->height; y++) {
+		unsigned char *row = buf + (size_t)y * stride;
+		rows[y] = row;
+		for (int x = 0; x < im->width; x++) {
+			const float *p = im->px + ((size_t)y * (size_t)im->width + (size_t)x) * 4;
+			double v[4];
+			img_png_pixel(o, p, v);
+			for (int c = 0; c < ch; c++) {
+				unsigned q = img_quantise(v[c], max);
+				if (o->bits == 16) {
+					*row++ = (unsigned char)(q >> 8);
+					*row++ = (unsigned char)(q & 0xff);
+				} else {
+					*row++ = (unsigned char)q;
+				}
+			}
+		}
+	}
+}
+
+/* The libpng part of a write; rows are ready.  Kept apart from the
+ * allocations so nothing live across setjmp changes. */
+static bool png_encode(struct png_io *io, png_bytep *rows, const struct image *im,
+		       const struct img_write_opts *o)
+{
+	png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, io, on_png_error,
+						  on_png_warning);
+	png_infop info = png ? png_create_info_struct(png) : NULL;
+	if (!png || !info) {
+		png_destroy_write_struct(&png, NULL);
+		snprintf(io->msg, sizeof io->msg, "out of memory");
+		return false;
+	}
+	if (setjmp(png_jmpbuf(png))) {
+		png_destroy_write_struct(&png, &info);
+		return false;
+	}
+	png_set_write_fn(png, io, on_png_write, on_png_flush);
+	png_set_IHDR(png, info, (png_uint_32)im->width, (png_uint_32)im->height, o->bits,
+		     o->alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
+		     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+	png_set_gAMA_fixed(png, info, 45455);
+	png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
+	png_color_8 sbit;
+	sbit.red = sbit.green = sbit.blue = (png_byte)o->bits;
+	sbit.alpha = o->alpha ? (png_byte)o->bits : 0;
+	sbit.gray = 0;
+	png_set_sBIT(png, info, &sbit);
+	png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL);
+	png_text text;
+	memset(&text, 0, sizeof text);
+	text.compression = PNG_TEXT_COMPRESSION_NONE;
+	text.key = (png_charp) "Software";
+	text.text = (png_charp) "strahl";
+	png_set_text(png, info, &text, 1);
+	png_set_rows(png, info, rows);
+	png_write_png(png, info, PNG_TRANSFORM_IDENTITY, NULL);
+	png_destroy_write_struct(&png, &info);
+	return true;
+}
+
+bool img_png_write(FILE *fp, const char *path, const struct image *im,
+		   const struct img_write_opts *o, char *err, size_t errlen)
+{
+	int ch = o->alpha ? 4 : 3;
+	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
+	unsigned char *buf = malloc(stride * (size_t)im->height);
+	png_bytep *rows = malloc(sizeof *rows * (size_t)im->height);
+	struct png_io io = {fp, 0, {0}};
+	if (!buf || !rows) {
+		free(buf);
+		free(rows);
+		snprintf(err, errlen, "cannot write '%s': out of memory", path);
+		return false;
+	}
+	fill_rows(im, o, buf, rows);
+	bool ok = png_encode(&io, rows, im, o);
+	free(buf);
+	free(rows);
+	if (ok)
+		return true;
+	if (io.sys_errno)
+		snprintf(err, errlen, "cannot write '%s': %s", path, strerror(io.sys_errno));
+	else
+		snprintf(err, errlen, "cannot write '%s': PNG encoder: %s", path, io.msg);
+	return false;
+}
+
+/* Everything a read needs after a longjmp lives here, not in locals. */
+struct png_read_state {
+	struct png_io io;
+	png_structp png;
+	png_infop info;
+	unsigned char *buf;
+	png_bytep *rows;
+};
+
+static bool read_fail(struct png_read_state *s, const char *path, char *err, size_t errlen)
+{
+	png_destroy_read_struct(&s->png, &s->info, NULL);
+	free(s->buf);
+	free(s->rows);
+	if (s->io.sys_errno)
+		snprintf(err, errlen, "cannot read '%s': %s", path, strerror(s->io.sys_errno));
+	else
+		snprintf(err, errlen, "cannot read '%s': bad PNG: %s", path,
+			 s->io.msg[0] ? s->io.msg : "unknown error");
+	return false;
+}
+
+bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, size_t errlen)
+{
+	struct png_read_state *s = calloc(1, sizeof *s);
+	if (!s) {
+		snprintf(err, errlen, "cannot read '%s': out of memory", path);
+		return false;
+	}
+	s->io.fp = fp;
+	s->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &s->io, on_png_error, on_png_warning);
+	if (s->png)
+		s->info = png_create_info_struct(s->png);
+	if (!s->png || !s->info) {
+		snprintf(s->io.msg, sizeof s->io.msg, "out of memory");
+		read_fail(s, path, err, errlen);
+		free(s);
+		return false;
+	}
+	if (setjmp(png_jmpbuf(s->png))) {
+		free(out->px);
+		out->px = NULL;
+		read_fail(s, path, err, errlen);
+		free(s);
+		return false;
+	}
+	png_set_read_fn(s->png, &s->io, on_png_read);
+	png_set_sig_bytes(s->png, 8);
+	png_set_user_limits(s->png, 1u << 16, 1u << 16);
+	png_read_info(s->png, s->info);
+	png_uint_32 w = png_get_image_width(s->png, s->info);
+	png_uint_32 h = png_get_image_height(s->png, s->info);
+	int depth = png_get_bit_depth(s->png, s->info);
+	int ctype = png_get_color_type(s->png, s->info);
+	bool has_alpha = (ctype & PNG_COLOR_MASK_ALPHA) || png_get_valid(s->png, s->info, PNG_INFO_tRNS);
+	if (ctype == PNG_COLOR_TYPE_PALETTE)
+		png_set_palette_to_rgb(s->png);
+	if (ctype == PNG_COLOR_TYPE_GRAY || ctype == PNG_COLOR_TYPE_GRAY_ALPHA)
+		png_set_gray_to_rgb(s->png);
+	if (depth < 8)
+		png_set_expand_gray_1_2_4_to_8(s->png);
+	if (png_get_valid(s->png, s->info, PNG_INFO_tRNS))
+		png_set_tRNS_to_alpha(s->png);
+	if (!(ctype & PNG_COLOR_MASK_ALPHA) && !png_get_valid(s->png, s->info, PNG_INFO_tRNS))
+		png_set_add_alpha(s->png, depth == 16 ? 0xffff : 0xff, PNG_FILLER_AFTER);
+	png_set_interlace_handling(s->png);
+	png_read_update_info(s->png, s->info);
+	size_t rowbytes = png_get_rowbytes(s->png, s->info);
+	int bytes = depth == 16 ? 2 : 1;
+	if (rowbytes != (size_t)w * 4 * (size_t)bytes) {
+		snprintf(s->io.msg, sizeof s->io.msg, "unexpected row layout");
+		png_error(s->png, s->io.msg);
+	}
+	s->buf = malloc(rowbytes * h);
+	s->rows = malloc(sizeof *s->rows * h);
+	float *px = malloc(sizeof(float) * 4 * (size_t)w * h);
+	if (!s->buf || !s->rows || !px) {
+		free(px);
+		snprintf(s->io.msg, sizeof s->io.msg, "out of memory");
+		png_error(s->png, s->io.msg);
+	}
+	for (png_uint_32 y = 0; y < h; y++)
+		s->rows[y] = s->buf + (size_t)y * rowbytes;
+	/* px is owned by out from here, so a longjmp below cannot leak it */
+	out->px = px;
+	out->width = (int)w;
+	out->height = (int)h;
+	out->channels = has_alpha ? 4 : 3;
+	out->bits = depth == 16 ? 16 : 8;
+	out->linear = false;
+	png_read_image(s->png, s->rows);
+	png_read_end(s->png, NULL);
+	size_t n = (size_t)w * h * 4;
+	if (depth == 16) {
+		for (size_t i = 0; i < n; i++) {
+			unsigned v = (unsigned)s->buf[2 * i] << 8 | s->buf[2 * i + 1]; /* big-endian */
+			px[i] = (float)(v / 65535.0);
+		}
+	} else {
+		for (size_t i = 0; i < n; i++)
+			px[i] = (float)(s->buf[i] / 255.0);
+	}
+	png_destroy_read_struct(&s->png, &s->info, NULL);
+	free(s->buf);
+	free(s->rows);
+	free(s);
+	return true;
+}
