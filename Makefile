@@ -87,6 +87,8 @@ TEST_BIN  := $(patsubst tests/unit/%.c,$(B)/tests/%,$(TEST_SRC))
 
 all: $(BIN)
 
+.SECONDARY: $(GEN_C) $(GEN_H)
+
 $(B)/gen/%.tab.c $(B)/gen/%.tab.h: grammar/%.y
 	$(call say,BISON,$<)
 	@mkdir -p $(@D)
