@@ -1,0 +1,30 @@
+/* bvh.h - a flattened bounding volume hierarchy over boxes. */
+#ifndef STRAHL_LOWER_BVH_H
+#define STRAHL_LOWER_BVH_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "math/vec.h"
+
+/* Flattened BVH node: 32 bytes.  count > 0: leaf with items[off..off+count);
+ * count <= 0: inner node, left child is the next node, right child is off,
+ * split axis is -count. */
+struct bvh_node {
+	float lo[3], hi[3];
+	int32_t off;
+	int32_t count;
+};
+
+struct bvh {
+	size_t nnodes;
+	struct bvh_node *nodes;
+	uint32_t *items;
+	size_t nitems;
+};
+
+/* Build a BVH over n boxes (binned SAH) in arena memory; items are
+ * indices 0..n-1 into the boxes, reordered for the leaves. */
+void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi);
+
+#endif

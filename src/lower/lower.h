@@ -1,0 +1,118 @@
+/* lower.h - the render form: a scene flattened for tracing.
+ *
+ * Lowering (lower.c) turns the scene graph into this form:
+ *  - the world is re-centred on the camera: every position is stored
+ *    relative to the camera location, so precision does not depend on how
+ *    far the scene is from the origin;
+ *  - transforms are composed with that shift and folded into the shape
+ *    parameters where this is exact (spheres, boxes, planes, discs,
+ *    cylinders, cones, triangles, polygons); other objects keep a
+ *    translation (xk 1) or a full matrix with its inverse (xk 2);
+ *  - textures are resolved per leaf, pigments carry their centred-world to
+ *    pattern-space matrix;
+ *  - finite top-level objects go into a BVH, unbounded ones into a list.
+ */
+#ifndef STRAHL_LOWER_LOWER_H
+#define STRAHL_LOWER_LOWER_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lower/bvh.h"
+#include "strahl/scene.h"
+
+struct rpig;
+
+struct rmap_entry {
+	double value;
+	struct colour colour;
+	struct rpig *pig; /* NULL: use colour */
+};
+
+struct rpig {
+	enum pattern_kind kind;
+	struct colour colour;
+	bool has_xf;
+	double inv[4][3]; /* centred world -> pattern space */
+	vec3 vector;
+	double frequency, phase, exponent;
+	enum wave_kind wave;
+	size_t nmap;
+	struct rmap_entry *map;
+};
+
+struct rlayer {
+	struct rpig *pig;
+	const struct finish *fin;
+};
+
+struct rtex {
+	size_t n;
+	struct rlayer *layers;
+	bool opaque; /* every layer is a solid colour with f = t = 0 */
+};
+
+/* How an object's own coordinates relate to the centred world. */
+enum xf_kind { XK_NONE, XK_TRANSLATE, XK_MATRIX };
+
+struct robj {
+	enum shape_kind kind;
+	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
+	enum xf_kind xk;
+	vec3 off;             /* XK_TRANSLATE: P_obj = P - off */
+	struct xform xf;      /* XK_MATRIX: object -> centred world */
+	const struct rtex *tex, *itex;
+	const struct interior *interior;
+	const void *ikey;     /* identity of the interior for the IOR stack */
+	bool bounded;
+	vec3 lo, hi;          /* centred-world bounds */
+	double mag;           /* magnitude of the coordinates, for error bounds */
+	union {
+		struct { vec3 c; double r; } sphere;
+		struct { vec3 lo, hi; } box;
+		struct { vec3 n; double d; } plane;
+		struct { vec3 base, axis; double len, r0, r1; } cyl; /* cylinder and cone; axis unit */
+		struct { vec3 c, n; double r2, h2; } disc;
+		struct { double R, r; } torus;
+		struct { vec3 p[3]; vec3 n[3]; vec3 ng; } tri;
+		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
+		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
+		struct { size_t n; struct robj **child; } csg;
+	} g;
+};
+
+struct rlight {
+	const struct light *src;
+	vec3 pos;            /* centred */
+	vec3 dir;            /* spot/cylinder/parallel axis: unit, from light to point_at */
+	struct colour colour;
+	double cos_radius, cos_falloff;
+	bool area;
+	vec3 axis1, axis2;
+};
+
+struct rform {
+	const struct scene *sc;
+	vec3 origin;                 /* world position of the centred origin (camera) */
+	size_t nobj;
+	struct robj **obj;           /* top-level objects */
+	size_t nunbounded;
+	uint32_t *unbounded;         /* indices into obj */
+	struct bvh bvh;              /* over the bounded top-level objects */
+	size_t nlights;
+	struct rlight *lights;
+	unsigned features;           /* enum render_feature */
+	size_t bytes;
+	/* camera, centred */
+	vec3 cam_dir, cam_up, cam_right;
+	enum camera_kind cam_kind;
+	struct interior default_interior;
+	void *arena;
+};
+
+/* Lower sc into a new render form (never NULL; aborts when out of memory). */
+struct rform *lower_scene(const struct scene *sc);
+void lower_free(struct rform *rf);
+
+#endif

@@ -1,0 +1,452 @@
+/* render.c - render_scene(): camera rays, sampling (POVRAY_FACTS 1.4, 9.x)
+ * and the OpenMP tile loop. */
+#include "strahl/render.h"
+
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lower/lower.h"
+#include "render/render_internal.h"
+#include "render/trace.h"
+#include "util/arena.h"
+
+void render_opts_default(struct render_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->width = 800;
+	o->height = 600;
+	o->threads = 0;
+	o->quality = 9;
+	o->aa_method = 0;
+	o->aa_threshold = 0.3;
+	o->aa_depth = 3;
+	o->jitter = true;
+	o->jitter_amount = 1.0;
+	o->block_size = 32;
+	o->spp = 0;
+	o->alpha = false;
+}
+
+/* ---- deterministic jitter (POVRAY_FACTS 6.7, 9.4) ---------------------- */
+
+static unsigned short hash_tab[4096];
+static double jitter_tab[256];
+static int tables_ready;
+
+static void tables_build(void)
+{
+	uint32_t s = 0;
+	for (int i = 0; i < 4096; i++)
+		hash_tab[i] = (unsigned short)i;
+	for (int i = 4095; i >= 0; i--) {
+		s = s * 1812433253u + 12345u;
+		int j = (int)(((s >> 16) & 0x7FFF) % 4096);
+		unsigned short t = hash_tab[i];
+		hash_tab[i] = hash_tab[j];
+		hash_tab[j] = t;
+	}
+	/* jitter values (k - 128) / 256, in an order drawn from the same LCG */
+	int perm[256];
+	for (int i = 0; i < 256; i++)
+		perm[i] = i;
+	for (int i = 255; i > 0; i--) {
+		s = s * 1812433253u + 12345u;
+		int j = (int)(((s >> 16) & 0x7FFF) % (uint32_t)(i + 1));
+		int t = perm[i];
+		perm[i] = perm[j];
+		perm[j] = t;
+	}
+	for (int i = 0; i < 256; i++)
+		jitter_tab[i] = (perm[i] - 128) / 256.0;
+}
+
+void render_tables_init(void)
+{
+#pragma omp critical(strahl_render_tables)
+	{
+		if (!tables_ready) {
+			tables_build();
+			tables_ready = 1;
+		}
+	}
+}
+
+unsigned render_hash(int i) { return hash_tab[i & 0xFFF]; }
+
+void render_jitter2d(double x, double y, double *jx, double *jy)
+{
+	int ix = (int)(1021 * x), iy = (int)(1019 * y);
+	int ix2 = (int)(1019 * x), iy2 = (int)(1021 * y);
+	*jx = jitter_tab[hash_tab[(hash_tab[ix & 0xFFF] ^ iy) & 0xFFF] & 0xFF];
+	*jy = jitter_tab[hash_tab[(hash_tab[ix2 & 0xFFF] ^ iy2) & 0xFFF] & 0xFF];
+}
+
+/* ---- camera ----------------------------------------------------------------- */
+
+struct rctx {
+	const struct rform *rf;
+	const struct render_opts *o;
+	int W, H;
+	struct containers cam_cont;
+	double aa_gamma; /* exponent applied before the threshold test */
+};
+
+void render_camera_ray(const struct rform *rf, int W, int H, double px, double py, vec3 *ro,
+		       vec3 *rd)
+{
+	double x0 = px / W - 0.5, y0 = 0.5 - py / H;
+	if (rf->cam_kind == CAM_ORTHOGRAPHIC) {
+		*ro = v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0));
+		*rd = v3_norm(rf->cam_dir);
+	} else {
+		*ro = v3(0, 0, 0);
+		*rd = v3_norm(v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0),
+							  v3_scale(rf->cam_up, y0))));
+	}
+}
+
+/* one camera sample at continuous pixel coordinates (centre = col + 0.5) */
+static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
+{
+	vec3 ro, rd;
+	render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd);
+	c->rays_camera++;
+	if (R->rf->cam_kind == CAM_ORTHOGRAPHIC) {
+		struct containers ct;
+		trace_containers_at(R->rf, ro, &ct);
+		return trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &ct, NULL);
+	}
+	return trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &R->cam_cont, NULL);
+}
+
+/* AA threshold test on gamma-encoded colours (POVRAY_FACTS 9.2): x^0.4,
+ * transcoded from the working gamma G as (x^G)^0.4.  Checked against
+ * POV-Ray renders: with no gamma handling at all (mode None) it is plain
+ * x^0.4, with assumed_gamma 2.2 it is x^(2.2/2.5). */
+static double enc(const struct rctx *R, double x)
+{
+	if (!(x > 0))
+		return 0;
+	return pow(x, R->aa_gamma);
+}
+
+static bool col_differ(const struct rctx *R, const struct col5 *a, const struct col5 *b)
+{
+	double d = fabs(enc(R, a->r) - enc(R, b->r)) + fabs(enc(R, a->g) - enc(R, b->g)) +
+		   fabs(enc(R, a->b) - enc(R, b->b)) + fabs(a->t - b->t);
+	return d >= R->o->aa_threshold;
+}
+
+static void put(struct image *im, int col, int row, const struct col5 *c)
+{
+	float *p = &im->px[((size_t)row * (size_t)im->width + (size_t)col) * 4];
+	p[0] = (float)c->r;
+	p[1] = (float)c->g;
+	p[2] = (float)c->b;
+	p[3] = (float)(1.0 - c->t);
+}
+
+static void cadd(struct col5 *a, const struct col5 *b, double s)
+{
+	a->r += b->r * s;
+	a->g += b->g * s;
+	a->b += b->b * s;
+	a->f += b->f * s;
+	a->t += b->t * s;
+}
+
+static bool cancelled(const struct render_opts *o) { return o->cancel && *o->cancel; }
+
+/* ---- method 0 and spp ------------------------------------------------------- */
+
+static uint32_t mix32(uint32_t x)
+{
+	x ^= x >> 16;
+	x *= 0x7feb352dU;
+	x ^= x >> 15;
+	x *= 0x846ca68bU;
+	x ^= x >> 16;
+	return x;
+}
+
+static void block_plain(struct rctx *R, struct tctx *c, struct image *im, int x0, int y0, int w,
+			int h)
+{
+	int spp = R->o->spp;
+	int n = 0;
+	if (spp > 0) {
+		n = 1;
+		while (n * n < spp)
+			n++;
+	}
+	for (int y = y0; y < y0 + h; y++) {
+		if (cancelled(R->o))
+			return;
+		for (int x = x0; x < x0 + w; x++) {
+			struct col5 s;
+			if (n > 0 && cancelled(R->o))
+				return;
+			if (n == 0) {
+				s = sample(R, c, x + 0.5, y + 0.5);
+			} else {
+				struct col5 acc = { 0, 0, 0, 0, 0 };
+				for (int j = 0; j < n; j++)
+					for (int i = 0; i < n; i++) {
+						double jx = 0.5, jy = 0.5;
+						if (R->o->jitter) {
+							uint32_t hh = mix32((uint32_t)(y * 40503 + x) * 2654435761u ^
+									    (uint32_t)(j * n + i));
+							jx = (hh & 0xFFFF) / 65536.0;
+							jy = (hh >> 16) / 65536.0;
+						}
+						struct col5 t = sample(R, c, x + (i + jx) / n, y + (j + jy) / n);
+						cadd(&acc, &t, 1.0);
+					}
+				s = acc;
+				double k = 1.0 / (n * n);
+				s.r *= k;
+				s.g *= k;
+				s.b *= k;
+				s.f *= k;
+				s.t *= k;
+			}
+			put(im, x, y, &s);
+		}
+	}
+}
+
+/* ---- method 1: non-adaptive supersampling of differing pixels -------------- */
+
+static void supersample(struct rctx *R, struct tctx *c, int x, int y, struct col5 *col)
+{
+	int n = R->o->aa_depth;
+	struct col5 acc = *col;
+	double amt = R->o->jitter ? R->o->jitter_amount / n : 0;
+	for (int j = 0; j < n; j++)
+		for (int i = 0; i < n; i++) {
+			double ox = (i - (n - 1) * 0.5) / n, oy = (j - (n - 1) * 0.5) / n;
+			double px = x + 0.5 + ox, py = y + 0.5 + oy;
+			if (amt != 0) {
+				double jx, jy;
+				render_jitter2d(px, py, &jx, &jy);
+				px += jx * amt;
+				py += jy * amt;
+			}
+			struct col5 s = sample(R, c, px, py);
+			cadd(&acc, &s, 1.0);
+		}
+	double k = 1.0 / (n * n + 1);
+	acc.r *= k;
+	acc.g *= k;
+	acc.b *= k;
+	acc.f *= k;
+	acc.t *= k;
+	*col = acc;
+}
+
+static void block_m1(struct rctx *R, struct tctx *c, struct image *im, int x0, int y0, int w,
+		     int h, struct col5 *buf, unsigned char *done)
+{
+	/* buffer (w+1) x (h+1): index 0 row/column is the frame */
+	int bw = w + 1;
+	for (int j = 0; j <= h; j++) {
+		if (cancelled(R->o))
+			return;
+		for (int i = 0; i <= w; i++) {
+			int x = x0 + i - 1, y = y0 + j - 1;
+			size_t k = (size_t)j * bw + i;
+			done[k] = (i == 0 || j == 0) ? 1 : 0;
+			/* the frame is traced even outside the image, as POV-Ray does */
+			if (i == 0 && j == 0)
+				continue;
+			buf[k] = sample(R, c, x + 0.5, y + 0.5);
+		}
+	}
+	for (int j = 1; j <= h; j++)
+		for (int i = 1; i <= w; i++) {
+			int x = x0 + i - 1, y = y0 + j - 1;
+			size_t k = (size_t)j * bw + i, kl = k - 1, kt = k - bw;
+			bool dl = col_differ(R, &buf[k], &buf[kl]);
+			bool dt = col_differ(R, &buf[k], &buf[kt]);
+			if (!dl && !dt)
+				continue;
+			if (!done[k]) {
+				supersample(R, c, x, y, &buf[k]);
+				done[k] = 1;
+			}
+			if (dl && !done[kl]) {
+				supersample(R, c, x - 1, y, &buf[kl]);
+				done[kl] = 1;
+			}
+			if (dt && !done[kt]) {
+				supersample(R, c, x, y - 1, &buf[kt]);
+				done[kt] = 1;
+			}
+		}
+	for (int j = 1; j <= h; j++)
+		for (int i = 1; i <= w; i++)
+			put(im, x0 + i - 1, y0 + j - 1, &buf[(size_t)j * bw + i]);
+}
+
+/* ---- method 2: adaptive recursive subdivision ------------------------------ */
+
+static struct col5 subdivide(struct rctx *R, struct tctx *c, double x, double y, double s,
+			     int level, struct col5 c00, struct col5 c10, struct col5 c01,
+			     struct col5 c11)
+{
+	bool d = col_differ(R, &c00, &c10) || col_differ(R, &c00, &c01) ||
+		 col_differ(R, &c00, &c11) || col_differ(R, &c10, &c01) ||
+		 col_differ(R, &c10, &c11) || col_differ(R, &c01, &c11);
+	struct col5 r = { 0, 0, 0, 0, 0 };
+	if (!d || level <= 0) {
+		cadd(&r, &c00, 0.25);
+		cadd(&r, &c10, 0.25);
+		cadd(&r, &c01, 0.25);
+		cadd(&r, &c11, 0.25);
+		return r;
+	}
+	double h = s * 0.5;
+	double amt = R->o->jitter ? R->o->jitter_amount / ((1 << R->o->aa_depth) + 1) : 0;
+	double pts[5][2] = { { x + h, y }, { x, y + h }, { x + h, y + h }, { x + s, y + h }, { x + h, y + s } };
+	struct col5 m[5];
+	for (int i = 0; i < 5; i++) {
+		double px = pts[i][0], py = pts[i][1];
+		if (amt != 0) {
+			double jx, jy;
+			render_jitter2d(px, py, &jx, &jy);
+			px += jx * amt;
+			py += jy * amt;
+		}
+		m[i] = sample(R, c, px, py);
+	}
+	struct col5 q0 = subdivide(R, c, x, y, h, level - 1, c00, m[0], m[1], m[2]);
+	struct col5 q1 = subdivide(R, c, x + h, y, h, level - 1, m[0], c10, m[2], m[3]);
+	struct col5 q2 = subdivide(R, c, x, y + h, h, level - 1, m[1], m[2], c01, m[4]);
+	struct col5 q3 = subdivide(R, c, x + h, y + h, h, level - 1, m[2], m[3], m[4], c11);
+	cadd(&r, &q0, 0.25);
+	cadd(&r, &q1, 0.25);
+	cadd(&r, &q2, 0.25);
+	cadd(&r, &q3, 0.25);
+	return r;
+}
+
+static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, int y0, int w,
+		     int h, struct col5 *buf)
+{
+	int bw = w + 1;
+	for (int j = 0; j <= h; j++) {
+		if (cancelled(R->o))
+			return;
+		for (int i = 0; i <= w; i++)
+			buf[(size_t)j * bw + i] = sample(R, c, x0 + i, y0 + j);
+	}
+	for (int j = 0; j < h; j++)
+		for (int i = 0; i < w; i++) {
+			size_t k = (size_t)j * bw + i;
+			struct col5 r = subdivide(R, c, x0 + i, y0 + j, 1.0, R->o->aa_depth - 1, buf[k],
+						  buf[k + 1], buf[k + bw], buf[k + bw + 1]);
+			put(im, x0 + i, y0 + j, &r);
+		}
+}
+
+/* ---- the tile loop ------------------------------------------------------------ */
+
+bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
+		  struct render_stats *stats, char *err, size_t errlen)
+{
+	double t0 = omp_get_wtime();
+	render_tables_init();
+	struct render_stats st;
+	memset(&st, 0, sizeof st);
+	struct rform *rf = lower_scene(sc);
+	double t1 = omp_get_wtime();
+	st.seconds_lower = t1 - t0;
+	st.features = rf->features;
+	st.bytes_render_form = rf->bytes;
+
+	struct render_opts oo = *o;
+	if (oo.block_size < 4)
+		oo.block_size = oo.block_size <= 0 ? 32 : 4;
+	if (oo.aa_depth < 1)
+		oo.aa_depth = 1;
+	if (oo.aa_depth > 9)
+		oo.aa_depth = 9;
+	if (oo.quality < 0)
+		oo.quality = 0;
+	if (oo.quality > 9)
+		oo.quality = 9;
+	struct rctx R;
+	memset(&R, 0, sizeof R);
+	R.rf = rf;
+	R.o = &oo;
+	R.W = out->width;
+	R.H = out->height;
+	R.aa_gamma = 1.0 / 2.5;
+	if (sc->gamma_mode == GAMMA_ASSUMED)
+		R.aa_gamma = sc->assumed_gamma / 2.5;
+	trace_containers_at(rf, v3(0, 0, 0), &R.cam_cont);
+
+	/* a block larger than the image renders exactly like the whole image */
+	int maxdim = R.W > R.H ? R.W : R.H;
+	if (oo.block_size > maxdim)
+		oo.block_size = maxdim < 4 ? 4 : maxdim;
+	int bs = oo.block_size;
+	int nbx = (R.W + bs - 1) / bs, nby = (R.H + bs - 1) / bs;
+	long nblocks = (long)nbx * nby;
+	int threads = oo.threads > 0 ? oo.threads : omp_get_max_threads();
+	long done_blocks = 0;
+	bool stop = false;
+	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
+
+#pragma omp parallel num_threads(threads)
+	{
+		struct tctx tc;
+		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
+		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
+		unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
+#pragma omp for schedule(dynamic, 1)
+		for (long b = 0; b < nblocks; b++) {
+			if (cancelled(&oo))
+				continue;
+			int x0 = (int)(b % nbx) * bs, y0 = (int)(b / nbx) * bs;
+			int w = R.W - x0 < bs ? R.W - x0 : bs, h = R.H - y0 < bs ? R.H - y0 : bs;
+			if (oo.spp > 0 || oo.aa_method == 0)
+				block_plain(&R, &tc, out, x0, y0, w, h);
+			else if (oo.aa_method == 1)
+				block_m1(&R, &tc, out, x0, y0, w, h, buf, dn);
+			else
+				block_m2(&R, &tc, out, x0, y0, w, h, buf);
+			long d;
+#pragma omp atomic capture
+			d = ++done_blocks;
+			if (oo.progress && omp_get_thread_num() == 0)
+				oo.progress(oo.progress_ud, (double)d / (double)nblocks, tc.rays_camera);
+		}
+		free(buf);
+		free(dn);
+		trace_ctx_release(&tc);
+#pragma omp critical(strahl_stats)
+		{
+			st.rays_camera += tc.rays_camera;
+			st.rays_shadow += tc.rays_shadow;
+			st.rays_reflected += tc.rays_reflected;
+			st.rays_refracted += tc.rays_refracted;
+			st.tests_bvh_node += tc.tests_node;
+			st.tests_primitive += tc.tests_prim;
+		}
+	}
+	if (cancelled(&oo))
+		stop = true;
+	st.seconds_render = omp_get_wtime() - t1;
+	lower_free(rf);
+	if (stats)
+		*stats = st;
+	if (stop) {
+		if (err && errlen)
+			snprintf(err, errlen, "render cancelled");
+		return false;
+	}
+	return true;
+}

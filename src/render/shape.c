@@ -1,0 +1,750 @@
+/* shape.c - intersections, normals and inside tests (POVRAY_FACTS 3.x).
+ *
+ * No absolute tolerances: roots are accepted strictly inside (tmin, tmax);
+ * secondary rays get their origin offset by an error bound (trace.c), so
+ * tmin is 0 for them.  Quadratics use the perpendicular-distance
+ * discriminant and the cancellation-free root pair (NUMERICS.md 1).
+ */
+#include "render/shape.h"
+
+#include <string.h>
+
+#define MAXH 64
+
+static vec3 obj_point(const struct robj *o, vec3 p)
+{
+	if (o->xk == XK_TRANSLATE)
+		return v3_sub(p, o->off);
+	if (o->xk == XK_MATRIX)
+		return xf_point(o->xf.inv, p);
+	return p;
+}
+
+static vec3 obj_dir(const struct robj *o, vec3 d)
+{
+	if (o->xk == XK_MATRIX)
+		return xf_dir(o->xf.inv, d);
+	return d;
+}
+
+static vec3 world_normal(const struct robj *o, vec3 n)
+{
+	if (o->xk == XK_MATRIX)
+		return v3_norm(xf_normal(o->xf.inv, n));
+	return n;
+}
+
+/* Push a hit when tmin < t < tmax. */
+static int push(struct hit *buf, int n, int cap, const struct robj *o, double t, double tmin,
+		double tmax, int part, double u, double v)
+{
+	if (!(t > tmin && t < tmax) || n >= cap)
+		return n;
+	buf[n].t = t;
+	buf[n].obj = o;
+	buf[n].part = part;
+	buf[n].u = u;
+	buf[n].v = v;
+	buf[n].flip = false;
+	return n + 1;
+}
+
+/* Roots of a t^2 - 2 b t + c = 0 given the perpendicular-distance
+ * discriminant disc = a*(r^2 - l^2) >= 0 (so b^2 - a c = disc up to
+ * rounding).  t0 <= t1. */
+static void qroots(double a, double b, double c, double disc, double *t0, double *t1)
+{
+	double q = b + copysign(sqrt(disc), b);
+	double r0, r1;
+	if (q == 0) {
+		r0 = -sqrt(fmax(0, -c / a));
+		r1 = -r0;
+	} else {
+		r0 = c / q;
+		r1 = q / a;
+	}
+	*t0 = fmin(r0, r1);
+	*t1 = fmax(r0, r1);
+}
+
+/* ---- leaves ------------------------------------------------------------ */
+
+static int hits_sphere(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		       struct hit *buf, int cap)
+{
+	vec3 f = v3_sub(ro, o->g.sphere.c);
+	double r = o->g.sphere.r;
+	double a = v3_dot(rd, rd);
+	double b = -v3_dot(f, rd);
+	vec3 fp = v3_madd(f, rd, b / a);
+	double l2 = v3_dot(fp, fp);
+	double disc = (r - sqrt(l2)) * (r + sqrt(l2));
+	if (!(disc >= 0))
+		return 0;
+	double c = v3_dot(f, f) - r * r;
+	double t0, t1;
+	qroots(a, b, c, a * disc, &t0, &t1);
+	int n = push(buf, 0, cap, o, t0, tmin, tmax, 0, 0, 0);
+	return push(buf, n, cap, o, t1, tmin, tmax, 0, 0, 0);
+}
+
+static int hits_box(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		    struct hit *buf, int cap)
+{
+	double tn = -INFINITY, tf = INFINITY;
+	int pn = 0, pf = 0;
+	for (int i = 0; i < 3; i++) {
+		double oi = v3_comp(ro, i), di = v3_comp(rd, i);
+		double lo = v3_comp(o->g.box.lo, i), hi = v3_comp(o->g.box.hi, i);
+		if (di == 0) {
+			if (oi < lo || oi > hi)
+				return 0;
+			continue;
+		}
+		double t0 = (lo - oi) / di, t1 = (hi - oi) / di;
+		int p0 = 2 * i, p1 = 2 * i + 1;
+		if (t0 > t1) {
+			double tt = t0;
+			t0 = t1;
+			t1 = tt;
+			p0 = 2 * i + 1;
+			p1 = 2 * i;
+		}
+		if (t0 > tn) {
+			tn = t0;
+			pn = p0;
+		}
+		if (t1 < tf) {
+			tf = t1;
+			pf = p1;
+		}
+	}
+	if (!(tn <= tf))
+		return 0;
+	int n = push(buf, 0, cap, o, tn, tmin, tmax, pn, 0, 0);
+	return push(buf, n, cap, o, tf, tmin, tmax, pf, 0, 0);
+}
+
+static int hits_plane(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	double den = v3_dot(o->g.plane.n, rd);
+	if (den == 0)
+		return 0;
+	double t = (o->g.plane.d - v3_dot(o->g.plane.n, ro)) / den;
+	return push(buf, 0, cap, o, t, tmin, tmax, 0, 0, 0);
+}
+
+/* cylinder and cone: parts 0 side, 1 base cap, 2 top cap */
+static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		    struct hit *buf, int cap)
+{
+	vec3 ax = o->g.cyl.axis;
+	double h = o->g.cyl.len, r0 = o->g.cyl.r0, r1 = o->g.cyl.r1;
+	vec3 w = v3_sub(ro, o->g.cyl.base);
+	double wa = v3_dot(w, ax), da = v3_dot(rd, ax);
+	vec3 wp = v3_madd(w, ax, -wa), dp = v3_madd(rd, ax, -da);
+	int n = 0;
+	double A = v3_dot(dp, dp);
+	if (o->kind == SHAPE_CYLINDER) {
+		if (A > 0) {
+			double b = -v3_dot(wp, dp);
+			vec3 fp = v3_madd(wp, dp, b / A);
+			double l = sqrt(v3_dot(fp, fp));
+			double disc = (r0 - l) * (r0 + l);
+			if (disc >= 0) {
+				double t0, t1;
+				qroots(A, b, v3_dot(wp, wp) - r0 * r0, A * disc, &t0, &t1);
+				double s0 = wa + t0 * da, s1 = wa + t1 * da;
+				if (s0 >= 0 && s0 <= h)
+					n = push(buf, n, cap, o, t0, tmin, tmax, 0, 0, 0);
+				if (s1 >= 0 && s1 <= h)
+					n = push(buf, n, cap, o, t1, tmin, tmax, 0, 0, 0);
+			}
+		}
+	} else {
+		double k = (r1 - r0) / h;
+		double rw = r0 + k * wa;
+		double qa = A - k * k * da * da;
+		double qb = v3_dot(wp, dp) - k * da * rw;
+		double qc = v3_dot(wp, wp) - rw * rw;
+		double ts[2];
+		int nt = 0;
+		if (qa == 0) {
+			if (qb != 0)
+				ts[nt++] = -qc / (2 * qb);
+		} else {
+			double disc = qb * qb - qa * qc;
+			if (disc >= 0) {
+				double q = -(qb + copysign(sqrt(disc), qb));
+				if (q != 0) {
+					ts[nt++] = q / qa;
+					ts[nt++] = qc / q;
+				} else {
+					ts[nt++] = 0;
+				}
+			}
+		}
+		for (int i = 0; i < nt; i++) {
+			double s = wa + ts[i] * da;
+			if (s >= 0 && s <= h && r0 + k * s >= 0)
+				n = push(buf, n, cap, o, ts[i], tmin, tmax, 0, 0, 0);
+		}
+	}
+	if (!(o->flags & OBJ_OPEN) && da != 0) {
+		double tb = -wa / da, tt = (h - wa) / da;
+		vec3 qb = v3_madd(wp, dp, tb), qt = v3_madd(wp, dp, tt);
+		if (v3_dot(qb, qb) <= r0 * r0)
+			n = push(buf, n, cap, o, tb, tmin, tmax, 1, 0, 0);
+		if (v3_dot(qt, qt) <= r1 * r1)
+			n = push(buf, n, cap, o, tt, tmin, tmax, 2, 0, 0);
+	}
+	return n;
+}
+
+static int hits_disc(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap)
+{
+	double den = v3_dot(o->g.disc.n, rd);
+	if (den == 0)
+		return 0;
+	vec3 w = v3_sub(o->g.disc.c, ro);
+	double t = v3_dot(o->g.disc.n, w) / den;
+	vec3 q = v3_madd(v3_neg(w), rd, t);
+	double r2 = v3_dot(q, q);
+	if (r2 < o->g.disc.h2 || r2 > o->g.disc.r2)
+		return 0;
+	return push(buf, 0, cap, o, t, tmin, tmax, 0, 0, 0);
+}
+
+/* Watertight ray/triangle (Woop, Benthin, Wald 2013). Returns t or NAN. */
+static double tri_isect(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, double *b1, double *b2)
+{
+	double d[3] = { rd.x, rd.y, rd.z };
+	int kz = 0;
+	if (fabs(d[1]) > fabs(d[kz]))
+		kz = 1;
+	if (fabs(d[2]) > fabs(d[kz]))
+		kz = 2;
+	int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
+	if (d[kz] < 0) {
+		int tmp = kx;
+		kx = ky;
+		ky = tmp;
+	}
+	double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
+	vec3 A = v3_sub(p0, ro), B = v3_sub(p1, ro), C = v3_sub(p2, ro);
+	double Akz = v3_comp(A, kz), Bkz = v3_comp(B, kz), Ckz = v3_comp(C, kz);
+	double Ax = v3_comp(A, kx) - sx * Akz, Ay = v3_comp(A, ky) - sy * Akz;
+	double Bx = v3_comp(B, kx) - sx * Bkz, By = v3_comp(B, ky) - sy * Bkz;
+	double Cx = v3_comp(C, kx) - sx * Ckz, Cy = v3_comp(C, ky) - sy * Ckz;
+	double U = Cx * By - Cy * Bx, V = Ax * Cy - Ay * Cx, W = Bx * Ay - By * Ax;
+	if (U == 0 || V == 0 || W == 0) {
+		long double lU = (long double)Cx * By - (long double)Cy * Bx;
+		long double lV = (long double)Ax * Cy - (long double)Ay * Cx;
+		long double lW = (long double)Bx * Ay - (long double)By * Ax;
+		U = (double)lU;
+		V = (double)lV;
+		W = (double)lW;
+	}
+	if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0))
+		return NAN;
+	double det = U + V + W;
+	if (det == 0)
+		return NAN;
+	double T = (U * Akz + V * Bkz + W * Ckz) * sz;
+	*b1 = V / det;
+	*b2 = W / det;
+	return T / det;
+}
+
+static int hits_tri(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		    struct hit *buf, int cap)
+{
+	double b1, b2;
+	double t = tri_isect(o->g.tri.p[0], o->g.tri.p[1], o->g.tri.p[2], ro, rd, &b1, &b2);
+	return push(buf, 0, cap, o, t, tmin, tmax, 0, b1, b2);
+}
+
+static int hits_poly(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap)
+{
+	double den = v3_dot(o->g.poly.n, rd);
+	if (den == 0)
+		return 0;
+	double t = (o->g.poly.d - v3_dot(o->g.poly.n, ro)) / den;
+	if (!(t > tmin && t < tmax))
+		return 0;
+	vec3 p = v3_madd(ro, rd, t);
+	double px = v3_comp(p, o->g.poly.ax0), py = v3_comp(p, o->g.poly.ax1);
+	bool in = false;
+	const double *e = o->g.poly.xy;
+	for (size_t i = 0; i < o->g.poly.np; i++, e += 4) {
+		double x0 = e[0], y0 = e[1], x1 = e[2], y1 = e[3];
+		if ((y0 > py) != (y1 > py)) {
+			double xc = x0 + (py - y0) * (x1 - x0) / (y1 - y0);
+			if (px < xc)
+				in = !in;
+		}
+	}
+	if (!in)
+		return 0;
+	return push(buf, 0, cap, o, t, tmin, tmax, 0, 0, 0);
+}
+
+/* torus in the XZ plane around Y, solved in a frame with major radius 1,
+ * starting at the bounding sphere's entry point. */
+static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	double R = o->g.torus.R, r = o->g.torus.r / R;
+	vec3 p = v3_scale(ro, 1.0 / R), d = v3_scale(rd, 1.0 / R);
+	double dl = v3_len(d);
+	if (!(dl > 0))
+		return 0;
+	vec3 u = v3_scale(d, 1.0 / dl);
+	/* bounding sphere radius 1 + r (in units of tau = t*dl) */
+	double br = 1 + r;
+	double b = -v3_dot(p, u);
+	vec3 fp = v3_madd(p, u, b);
+	double l = v3_len(fp);
+	double disc = (br - l) * (br + l);
+	if (!(disc >= 0))
+		return 0;
+	double s0, s1;
+	qroots(1.0, b, v3_dot(p, p) - br * br, disc, &s0, &s1);
+	double lo = fmax(s0, tmin * dl), hi = fmin(s1, tmax * dl);
+	if (!(lo <= hi))
+		return 0;
+	vec3 q = v3_madd(p, u, s0);
+	double e = v3_dot(q, q) + 1 - r * r, f = v3_dot(q, u);
+	double a2 = u.x * u.x + u.z * u.z, a1 = q.x * u.x + q.z * u.z, a0 = q.x * q.x + q.z * q.z;
+	double c[5];
+	c[4] = 1;
+	c[3] = 4 * f;
+	c[2] = 4 * f * f + 2 * e - 4 * a2;
+	c[1] = 4 * e * f - 8 * a1;
+	c[0] = e * e - 4 * a0;
+	double roots[4];
+	int nr = shape_poly_roots(c, 4, lo - s0, hi - s0, roots);
+	int n = 0;
+	for (int i = 0; i < nr; i++)
+		n = push(buf, n, cap, o, (roots[i] + s0) / dl, tmin, tmax, 0, 0, 0);
+	return n;
+}
+
+/* ---- mesh: its own BVH over triangles --------------------------------- */
+
+static vec3 mesh_vertex(const struct mesh_data *m, int32_t i) { return m->vertices[i]; }
+
+static int hits_mesh(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap, bool nearest_only)
+{
+	const struct bvh *b = &o->g.mesh.bvh;
+	const struct mesh_data *m = o->g.mesh.m;
+	if (b->nnodes == 0)
+		return 0;
+	vec3 id = shape_inv_dir(rd);
+	uint32_t stack[128];
+	int sp = 0, n = 0;
+	stack[sp++] = 0;
+	double best = tmax;
+	while (sp > 0) {
+		const struct bvh_node *nd = &b->nodes[stack[--sp]];
+		double te;
+		if (!shape_slab(nd->lo, nd->hi, ro, id, tmin, nearest_only ? best : tmax, &te))
+			continue;
+		if (nd->count > 0) {
+			for (int32_t k = 0; k < nd->count; k++) {
+				uint32_t ti = b->items[nd->off + k];
+				const struct mesh_tri *tr = &m->tris[ti];
+				double b1, b2;
+				double t = tri_isect(mesh_vertex(m, tr->v[0]), mesh_vertex(m, tr->v[1]),
+						     mesh_vertex(m, tr->v[2]), ro, rd, &b1, &b2);
+				if (!(t > tmin && t < (nearest_only ? best : tmax)))
+					continue;
+				if (nearest_only) {
+					n = push(buf, 0, 1, o, t, tmin, best, (int)ti, b1, b2);
+					best = t;
+				} else {
+					n = push(buf, n, cap, o, t, tmin, tmax, (int)ti, b1, b2);
+				}
+			}
+		} else if (sp + 2 <= 128) {
+			uint32_t self = (uint32_t)(nd - b->nodes);
+			int axis = -nd->count;
+			double da = v3_comp(rd, axis);
+			uint32_t l = self + 1, r = (uint32_t)nd->off;
+			if (da < 0) {
+				stack[sp++] = l;
+				stack[sp++] = r;
+			} else {
+				stack[sp++] = r;
+				stack[sp++] = l;
+			}
+		}
+	}
+	return n;
+}
+
+/* ---- dispatch ---------------------------------------------------------- */
+
+static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double tmax,
+		      struct hit *buf, int cap, bool nearest)
+{
+	switch (o->kind) {
+	case SHAPE_SPHERE: return hits_sphere(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_BOX: return hits_box(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_PLANE: return hits_plane(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_CYLINDER:
+	case SHAPE_CONE: return hits_cyl(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_DISC: return hits_disc(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_TORUS: return hits_torus(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_TRIANGLE:
+	case SHAPE_SMOOTH_TRIANGLE: return hits_tri(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_POLYGON: return hits_poly(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
+	default: return 0;
+	}
+}
+
+static int leaf_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap, bool nearest)
+{
+	int n = leaf_hits2(o, obj_point(o, ro), obj_dir(o, rd), tmin, tmax, buf, cap, nearest);
+	if (o->flags & OBJ_INVERSE)
+		for (int i = 0; i < n; i++)
+			buf[i].flip = true;
+	return n;
+}
+
+static bool child_maybe(const struct robj *c, vec3 ro, vec3 id, double tmin, double tmax)
+{
+	if (!c->bounded)
+		return true;
+	float lo[3] = { (float)c->lo.x, (float)c->lo.y, (float)c->lo.z };
+	float hi[3] = { (float)c->hi.x, (float)c->hi.y, (float)c->hi.z };
+	/* float rounding is to nearest: widen by one float step */
+	for (int i = 0; i < 3; i++) {
+		lo[i] = nextafterf(lo[i], -INFINITY);
+		hi[i] = nextafterf(hi[i], INFINITY);
+	}
+	double te;
+	return shape_slab(lo, hi, ro, id, tmin, tmax, &te);
+}
+
+int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+	       struct hit *buf, int cap)
+{
+	if (o->kind < SHAPE_UNION)
+		return leaf_hits(o, ro, rd, tmin, tmax, buf, cap, false);
+	size_t nc = o->g.csg.n;
+	struct robj *const *ch = o->g.csg.child;
+	vec3 id = shape_inv_dir(rd);
+	int n = 0;
+	for (size_t i = 0; i < nc; i++) {
+		if (!child_maybe(ch[i], ro, id, tmin, tmax))
+			continue;
+		int start = n;
+		n += shape_hits(ch[i], ro, rd, tmin, tmax, buf + n, cap - n);
+		bool inv = ch[i]->kind >= SHAPE_UNION && (ch[i]->flags & OBJ_INVERSE) != 0;
+		if (o->kind == SHAPE_UNION) {
+			if (inv)
+				for (int k = start; k < n; k++)
+					buf[k].flip = !buf[k].flip;
+			continue;
+		}
+		int w = start;
+		for (int k = start; k < n; k++) {
+			vec3 P = v3_madd(ro, rd, buf[k].t);
+			bool keep = true;
+			for (size_t j = 0; j < nc && keep; j++) {
+				if (j == i)
+					continue;
+				bool in = shape_inside(ch[j], P);
+				if (o->kind == SHAPE_MERGE)
+					keep = !in;
+				else
+					keep = in;
+			}
+			if (keep) {
+				buf[w] = buf[k];
+				if (inv)
+					buf[w].flip = !buf[w].flip;
+				w++;
+			}
+		}
+		n = w;
+	}
+	return n;
+}
+
+bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		   struct hit *h)
+{
+	struct hit buf[MAXH];
+	int n;
+	if (o->kind < SHAPE_UNION)
+		n = leaf_hits(o, ro, rd, tmin, tmax, buf, MAXH, true);
+	else
+		n = shape_hits(o, ro, rd, tmin, tmax, buf, MAXH);
+	if (n == 0)
+		return false;
+	int best = 0;
+	for (int i = 1; i < n; i++)
+		if (buf[i].t < buf[best].t)
+			best = i;
+	*h = buf[best];
+	return true;
+}
+
+void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
+{
+	const struct robj *o = h->obj;
+	vec3 p = obj_point(o, P), n = v3(0, 1, 0), s;
+	switch (o->kind) {
+	case SHAPE_SPHERE:
+		n = v3_norm(v3_sub(p, o->g.sphere.c));
+		break;
+	case SHAPE_BOX: {
+		int ax = h->part / 2;
+		double sg = (h->part & 1) ? 1.0 : -1.0;
+		n = v3(ax == 0 ? sg : 0, ax == 1 ? sg : 0, ax == 2 ? sg : 0);
+		break;
+	}
+	case SHAPE_PLANE:
+		n = o->g.plane.n;
+		break;
+	case SHAPE_CYLINDER:
+	case SHAPE_CONE: {
+		vec3 ax = o->g.cyl.axis;
+		if (h->part == 1) {
+			n = v3_neg(ax);
+		} else if (h->part == 2) {
+			n = ax;
+		} else {
+			vec3 w = v3_sub(p, o->g.cyl.base);
+			double s_ = v3_dot(w, ax);
+			vec3 rad = v3_norm(v3_madd(w, ax, -s_));
+			if (o->kind == SHAPE_CONE) {
+				double k = (o->g.cyl.r1 - o->g.cyl.r0) / o->g.cyl.len;
+				n = v3_norm(v3_madd(rad, ax, -k));
+			} else {
+				n = rad;
+			}
+		}
+		break;
+	}
+	case SHAPE_DISC:
+		n = o->g.disc.n;
+		break;
+	case SHAPE_TORUS: {
+		double R = o->g.torus.R;
+		vec3 c = v3_norm(v3(p.x, 0, p.z));
+		n = v3_norm(v3_sub(p, v3_scale(c, R)));
+		break;
+	}
+	case SHAPE_TRIANGLE:
+		n = o->g.tri.ng;
+		break;
+	case SHAPE_SMOOTH_TRIANGLE: {
+		double b1 = h->u, b2 = h->v, b0 = 1 - b1 - b2;
+		s = v3_add(v3_add(v3_scale(o->g.tri.n[0], b0), v3_scale(o->g.tri.n[1], b1)),
+			   v3_scale(o->g.tri.n[2], b2));
+		*ng = world_normal(o, o->g.tri.ng);
+		*ns = world_normal(o, v3_norm(s));
+		if (h->flip) {
+			*ng = v3_neg(*ng);
+			*ns = v3_neg(*ns);
+		}
+		return;
+	}
+	case SHAPE_POLYGON:
+		n = o->g.poly.n;
+		break;
+	case SHAPE_MESH: {
+		const struct mesh_data *m = o->g.mesh.m;
+		const struct mesh_tri *t = &m->tris[h->part];
+		vec3 a = m->vertices[t->v[0]], b = m->vertices[t->v[1]], c = m->vertices[t->v[2]];
+		n = v3_norm(v3_cross(v3_sub(a, b), v3_sub(c, b)));
+		*ng = world_normal(o, n);
+		*ns = *ng;
+		if (m->normals && t->n[0] >= 0 && t->n[1] >= 0 && t->n[2] >= 0) {
+			double b1 = h->u, b2 = h->v, b0 = 1 - b1 - b2;
+			s = v3_add(v3_add(v3_scale(v3_norm(m->normals[t->n[0]]), b0),
+					  v3_scale(v3_norm(m->normals[t->n[1]]), b1)),
+				   v3_scale(v3_norm(m->normals[t->n[2]]), b2));
+			*ns = world_normal(o, v3_norm(s));
+		}
+		if (h->flip) {
+			*ng = v3_neg(*ng);
+			*ns = v3_neg(*ns);
+		}
+		return;
+	}
+	default:
+		break;
+	}
+	n = world_normal(o, n);
+	if (h->flip)
+		n = v3_neg(n);
+	*ns = n;
+	*ng = n;
+}
+
+static bool mesh_inside(const struct robj *o, vec3 p)
+{
+	const struct mesh_data *m = o->g.mesh.m;
+	if (!m->has_inside_vector)
+		return false;
+	struct hit buf[MAXH];
+	/* p is already in object space here */
+	struct robj tmp = *o;
+	tmp.xk = XK_NONE;
+	int n = hits_mesh(&tmp, p, m->inside_vector, 0, INFINITY, buf, MAXH, false);
+	return (n & 1) != 0;
+}
+
+bool shape_inside(const struct robj *o, vec3 P)
+{
+	bool in = false;
+	if (o->kind >= SHAPE_UNION) {
+		size_t nc = o->g.csg.n;
+		if (o->kind == SHAPE_INTERSECTION) {
+			in = true;
+			for (size_t i = 0; i < nc && in; i++)
+				in = shape_inside(o->g.csg.child[i], P);
+		} else {
+			for (size_t i = 0; i < nc && !in; i++)
+				in = shape_inside(o->g.csg.child[i], P);
+		}
+	} else {
+		vec3 p = obj_point(o, P);
+		switch (o->kind) {
+		case SHAPE_SPHERE: {
+			vec3 f = v3_sub(p, o->g.sphere.c);
+			in = v3_dot(f, f) < o->g.sphere.r * o->g.sphere.r;
+			break;
+		}
+		case SHAPE_BOX:
+			in = p.x >= o->g.box.lo.x && p.x <= o->g.box.hi.x && p.y >= o->g.box.lo.y &&
+			     p.y <= o->g.box.hi.y && p.z >= o->g.box.lo.z && p.z <= o->g.box.hi.z;
+			break;
+		case SHAPE_PLANE:
+			in = v3_dot(o->g.plane.n, p) <= o->g.plane.d;
+			break;
+		case SHAPE_CYLINDER:
+		case SHAPE_CONE: {
+			vec3 w = v3_sub(p, o->g.cyl.base);
+			double s = v3_dot(w, o->g.cyl.axis);
+			if (s >= 0 && s <= o->g.cyl.len) {
+				vec3 rad = v3_madd(w, o->g.cyl.axis, -s);
+				double rr = o->g.cyl.r0 + (o->g.cyl.r1 - o->g.cyl.r0) * (s / o->g.cyl.len);
+				in = v3_dot(rad, rad) <= rr * rr;
+			}
+			break;
+		}
+		case SHAPE_DISC:
+			in = v3_dot(o->g.disc.n, v3_sub(p, o->g.disc.c)) < 0;
+			break;
+		case SHAPE_TORUS: {
+			double R = o->g.torus.R, r = o->g.torus.r;
+			double q = sqrt(p.x * p.x + p.z * p.z) - R;
+			in = q * q + p.y * p.y < r * r;
+			break;
+		}
+		case SHAPE_MESH:
+			in = mesh_inside(o, p);
+			break;
+		default:
+			in = false;
+			break;
+		}
+	}
+	if (o->flags & OBJ_INVERSE)
+		in = !in;
+	return in;
+}
+
+/* ---- polynomial roots -------------------------------------------------- */
+
+static double peval(const double *c, int deg, double x)
+{
+	double s = c[deg];
+	for (int i = deg - 1; i >= 0; i--)
+		s = s * x + c[i];
+	return s;
+}
+
+/* Root of a monotonic polynomial in [a, b] with f(a), f(b) of opposite
+ * signs: Newton steps guarded by bisection. */
+static double bracket_root(const double *c, const double *dc, int deg, double a, double b,
+			   double fa)
+{
+	double x = 0.5 * (a + b);
+	for (int it = 0; it < 200; it++) {
+		double fx = peval(c, deg, x);
+		if (fx == 0)
+			return x;
+		if ((fx < 0) == (fa < 0)) {
+			a = x;
+			fa = fx;
+		} else {
+			b = x;
+		}
+		double dfx = peval(dc, deg - 1, x);
+		double nx = dfx != 0 ? x - fx / dfx : 0.5 * (a + b);
+		if (!(nx > a && nx < b))
+			nx = 0.5 * (a + b);
+		if (nx == x || b - a <= 4 * DBL_EPSILON * fmax(fabs(a), fabs(b)))
+			return nx;
+		x = nx;
+	}
+	return x;
+}
+
+int shape_poly_roots(const double *c, int deg, double lo, double hi, double *out)
+{
+	while (deg > 0 && c[deg] == 0)
+		deg--;
+	if (deg <= 0 || !(lo <= hi))
+		return 0;
+	if (deg == 1) {
+		double x = -c[0] / c[1];
+		if (x >= lo && x <= hi) {
+			out[0] = x;
+			return 1;
+		}
+		return 0;
+	}
+	double dc[4];
+	for (int i = 1; i <= deg; i++)
+		dc[i - 1] = c[i] * i;
+	double crit[4];
+	int ncrit = shape_poly_roots(dc, deg - 1, lo, hi, crit);
+	double pts[6];
+	int np = 0;
+	pts[np++] = lo;
+	for (int i = 0; i < ncrit; i++)
+		if (crit[i] > pts[np - 1] && crit[i] < hi)
+			pts[np++] = crit[i];
+	pts[np++] = hi;
+	int n = 0;
+	for (int i = 0; i + 1 < np; i++) {
+		double a = pts[i], b = pts[i + 1];
+		double fa = peval(c, deg, a), fb = peval(c, deg, b);
+		if (fa == 0) {
+			if (n == 0 || out[n - 1] != a)
+				out[n++] = a;
+			continue;
+		}
+		if (fb == 0) {
+			if (i + 2 == np)
+				out[n++] = b;
+			continue;
+		}
+		if ((fa < 0) != (fb < 0))
+			out[n++] = bracket_root(c, dc, deg, a, b, fa);
+	}
+	return n;
+}

@@ -1,0 +1,69 @@
+/* shape.h - ray/shape intersection, normals and inside tests on the render
+ * form (src/lower/lower.h).  Rays are in the centred world; t is the ray
+ * parameter (the direction need not be unit length). */
+#ifndef STRAHL_RENDER_SHAPE_H
+#define STRAHL_RENDER_SHAPE_H
+
+#include <float.h>
+#include <stdbool.h>
+
+#include "lower/lower.h"
+
+struct hit {
+	double t;
+	const struct robj *obj; /* the leaf that was hit */
+	int part;               /* face, cap, triangle index ... */
+	double u, v;            /* barycentrics for triangles */
+	bool flip;              /* odd number of inverse flags on the CSG path */
+};
+
+/* All hits with tmin < t < tmax, in no particular order; at most cap are
+ * written.  Returns how many were written. */
+int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+	       struct hit *buf, int cap);
+/* The nearest hit with tmin < t < tmax. */
+bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		   struct hit *h);
+/* Raw (unflipped, inverse not applied) unit normals at the centred-world
+ * point P of hit h: the shading normal ns and the geometric normal ng. */
+void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng);
+/* Is the centred-world point P inside o (OBJ_INVERSE applied)? */
+bool shape_inside(const struct robj *o, vec3 P);
+
+/* Real roots of sum c[i] x^i (deg 1..4, c[deg] != 0) in [lo, hi], sorted;
+ * returns the count.  Isolates monotonic intervals through the roots of
+ * the derivative, so no simple root is missed. */
+int shape_poly_roots(const double *c, int deg, double lo, double hi, double *out);
+
+/* Unit roundoff bound gamma(n) = n*eps/(1 - n*eps) (eps = DBL_EPSILON/2). */
+static inline double shape_gamma(int n)
+{
+	double e = DBL_EPSILON * 0.5;
+	return (n * e) / (1.0 - n * e);
+}
+
+/* Reciprocal direction for slab tests: a zero component becomes a huge
+ * finite value so that 0 * 1/d never makes a NaN. */
+static inline vec3 shape_inv_dir(vec3 d)
+{
+	return v3(1.0 / (d.x != 0 ? d.x : DBL_MIN), 1.0 / (d.y != 0 ? d.y : DBL_MIN),
+		  1.0 / (d.z != 0 ? d.z : DBL_MIN));
+}
+
+/* Slab test against float bounds; conservative (tfar enlarged). */
+static inline bool shape_slab(const float lo[3], const float hi[3], vec3 o, vec3 id,
+			      double tmin, double tmax, double *tenter)
+{
+	double a0 = ((double)lo[0] - o.x) * id.x, b0 = ((double)hi[0] - o.x) * id.x;
+	double a1 = ((double)lo[1] - o.y) * id.y, b1 = ((double)hi[1] - o.y) * id.y;
+	double a2 = ((double)lo[2] - o.z) * id.z, b2 = ((double)hi[2] - o.z) * id.z;
+	double n0 = fmin(a0, b0), f0 = fmax(a0, b0);
+	double n1 = fmin(a1, b1), f1 = fmax(a1, b1);
+	double n2 = fmin(a2, b2), f2 = fmax(a2, b2);
+	double tn = fmax(tmin, fmax(n0, fmax(n1, n2)));
+	double tf = fmin(tmax, fmin(f0, fmin(f1, f2)) * (1.0 + 2.0 * shape_gamma(3)));
+	*tenter = tn;
+	return tn <= tf;
+}
+
+#endif
