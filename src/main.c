@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <sys/time.h>
 #include <time.h>
 #include <unistd.h>
@@ -544,7 +545,10 @@ static int cmd_render(int argc, char **argv)
 		owned_output = c.input ? default_output(c.input, ".png") : xstrdup("demo.png");
 		c.output = owned_output;
 	}
-	if (!has_ext(c.output, ".png") && !has_ext(c.output, ".exr")) {
+	struct stat ost;
+	bool special = strcmp(c.output, "-") == 0 ||
+		       (stat(c.output, &ost) == 0 && !S_ISREG(ost.st_mode) && !S_ISDIR(ost.st_mode));
+	if (!special && !has_ext(c.output, ".png") && !has_ext(c.output, ".exr")) {
 		usage_error("render ", "output '%s' must end in .png or .exr", c.output);
 		return EXIT_USAGE;
 	}

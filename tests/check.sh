@@ -55,7 +55,7 @@ for s in tests/hostile/*.scene; do
 	exp=$(sed -n '1s|^// expect: ||p' "$s")
 	want_rc=${exp%% *}; want_msg=${exp#* }
 	got=$(cd tests/hostile && timeout 20 "$STRAHL" render --quiet -W 16 -H 12 -o "$ROOT/$B/hostile-$n.png" "$n.scene" 2>&1 >/dev/null); rc=$?
-	if [ "$rc" = "$want_rc" ] && printf '%s' "$got" | grep -qF -- "$want_msg"; then
+	if [ "$rc" = "$want_rc" ] && { [ -z "$want_msg" ] || printf '%s' "$got" | grep -qF -- "$want_msg"; }; then
 		ok
 	else
 		bad "hostile/$n"; echo "  exit $rc (want $want_rc, message '$want_msg'); got:"
