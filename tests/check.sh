@@ -77,6 +77,13 @@ for t in tests/sh/*.sh; do
 		bad "sh/$(basename "$t")"; printf '%s\n' "$out" | tail -n 15 | sed 's/^/  | /'; fi
 done
 
+echo "== numerics (tests/numerics)"
+for t in tests/numerics/*.sh; do
+	[ -f "$t" ] || continue
+	if out=$(sh "$t" 2>&1); then ok; echo "ok: numerics/$(basename "$t")"; else
+		bad "numerics/$(basename "$t")"; printf '%s\n' "$out" | grep -v '^ok' | tail -n 15 | sed 's/^/  | /'; fi
+done
+
 if [ -f tests/conformance.sh ]; then
 	echo "== conformance against POV-Ray"
 	out=$(sh tests/conformance.sh "$B" 2>&1); rc=$?
