@@ -50,8 +50,12 @@ for s in tests/scenes/*.scene; do
 	if [ "$px" -gt 76800 ]; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: $sw is larger than 320x240"; continue
 	fi
-	if printf '%s\n' "$sw" | grep -q -e '+A' && ! printf '%s\n' "$sw" | grep -q -e '-J'; then
-		nbad=$((nbad + 1)); echo "NOT OK: $name: anti-aliasing without -J"; continue
+	# POV-Ray's jitter comes from a data table strahl does not copy, so a
+	# jittered AA scene may only ask for the 35 dB.
+	mp=$(sed -n '1s/.*min-psnr=\([0-9.]*\).*/\1/p' "$s")
+	if printf '%s\n' "$sw" | grep -q -e '+A' && ! printf '%s\n' "$sw" | grep -q -e '-J' &&
+		! awk -v m="${mp:-40}" 'BEGIN { exit !(m <= 35) }'; then
+		nbad=$((nbad + 1)); echo "NOT OK: $name: jittered anti-aliasing needs min-psnr=35 or less"; continue
 	fi
 	if sed '1,2d; s|//.*||' "$s" | grep -q -w -E 'jitter|crand|photons|radiosity|media|text'; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: uses a feature POV-Ray does not reproduce"; continue
