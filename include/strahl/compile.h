@@ -2,6 +2,7 @@
 #ifndef STRAHL_COMPILE_H
 #define STRAHL_COMPILE_H
 
+#include <signal.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdio.h>
@@ -37,6 +38,9 @@ struct compile_opts {
 	FILE *diag;              /* where diagnostics go (stderr) */
 	bool diag_colour;        /* colour the output (a terminal) */
 	bool quiet;              /* suppress #debug and warnings? no: only #debug */
+	/* Polled while compiling (the SIGINT/SIGTERM flag of atomic.h): when it
+	 * becomes nonzero the compile stops with an error.  NULL: never. */
+	volatile sig_atomic_t *cancel;
 };
 
 struct compile_result {

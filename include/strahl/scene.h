@@ -14,6 +14,19 @@
  *    inverse(pigment->trans)(P_world).
  *  - Colours are five channels r g b filter transmit in the working space
  *    (linear when assumed_gamma is 1), never decoded or clipped here.
+ *
+ * Contract of strahl_compile() for the renderer (POVRAY_FACTS 2.9, 3.12):
+ *  - Every leaf object (not a CSG node) has a non-NULL texture: its own,
+ *    else the nearest CSG ancestor's (the same texture object), else the
+ *    #default texture current when its top-level object was placed.
+ *  - Interiors are inherited the same way from CSG ancestors, or NULL
+ *    (= interior_default()).
+ *  - CSG nodes have trans == NULL: their transforms are already pushed into
+ *    every child; their own texture field only records what was inherited.
+ *  - no_shadow, no_image and no_reflection of a CSG node are copied into its
+ *    children's flags.
+ *  - A light's looks_like object is also in scene->objects (with
+ *    OBJ_NO_SHADOW), already moved to the light: render it from there only.
  */
 #ifndef STRAHL_SCENE_H
 #define STRAHL_SCENE_H

@@ -1,0 +1,272 @@
+/* scene.l - the scanner for strahl scene files (SDL_SUBSET 1).
+ * Reentrant; every token is appended to an array (lex_text in lex.h). */
+%option reentrant noyywrap nounput noinput never-interactive
+%option nodefault warn 8bit
+%option prefix="slx"
+%option extra-type="struct lexer *"
+
+%top{
+#include <stddef.h>
+#include <stdint.h>
+}
+
+%{
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "front/keywords.h"
+#include "front/lex.h"
+#include "util/arena.h"
+
+struct lexer {
+	const char *text;
+	size_t len, pos, rd;  /* pos: offset of the next unlexed byte; rd: of the next unread */
+	unsigned file;
+	uint32_t line, col;
+	int prev;             /* last newline byte seen, for CRLF / LFCR pairs */
+	int depth;            /* block comment nesting */
+	uint32_t cline, ccol; /* where the open comment started */
+	struct arena *arena;
+	struct names *names;
+	lex_error_fn err;
+	void *user;
+	int nerr;
+	int abort;            /* the error callback asked to stop */
+	struct token *tok;
+	size_t n, cap;
+	uint32_t tline, tcol; /* start of the current token */
+};
+
+static void lx_advance(struct lexer *L, const char *s, size_t n)
+{
+	size_t i;
+	for (i = 0; i < n; i++) {
+		int c = (unsigned char)s[i];
+		if (c == '\n' || c == '\r') {
+			if (L->prev && L->prev != c) {
+				L->prev = 0; /* second half of CRLF or LFCR */
+				continue;
+			}
+			L->line++;
+			L->col = 1;
+			L->prev = c;
+		} else {
+			L->col++;
+			L->prev = 0;
+		}
+	}
+	L->pos += n;
+}
+
+static struct token *lx_push(struct lexer *L, int kind)
+{
+	struct token *t;
+	if (L->n == L->cap) {
+		L->cap = L->cap ? L->cap * 2 : 1024;
+		L->tok = xrealloc(L->tok, L->cap * sizeof *L->tok);
+	}
+	t = &L->tok[L->n++];
+	memset(t, 0, sizeof *t);
+	t->kind = (uint8_t)kind;
+	t->file = (uint16_t)L->file;
+	t->line = L->tline;
+	t->col = L->tcol;
+	return t;
+}
+
+static void lx_error(struct lexer *L, uint32_t line, uint32_t col, const char *msg)
+{
+	L->nerr++;
+	if (L->err && L->err(L->user, L->file, line, col, msg))
+		L->abort = 1;
+	lx_push(L, TK_ERROR);
+}
+
+static void lx_string(struct lexer *L, const char *s, size_t n)
+{
+	/* s excludes the quotes; reduce \" to " and keep other escapes */
+	struct lstr *ls = arena_alloc(L->arena, sizeof *ls + n + 1);
+	size_t i, j = 0;
+	for (i = 0; i < n; i++) {
+		if (s[i] == '\\' && i + 1 < n && s[i + 1] == '"') {
+			ls->s[j++] = '"';
+			i++;
+		} else {
+			ls->s[j++] = s[i];
+		}
+	}
+	ls->s[j] = 0;
+	ls->len = (uint32_t)j;
+	if (j > 255) {
+		lx_error(L, L->tline, L->tcol, "string literal too long (more than 255 bytes)");
+		return;
+	}
+	lx_push(L, TK_STR)->u.str = ls;
+}
+
+#define YY_USER_ACTION { if (yyextra->abort) yyterminate(); \
+	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; \
+	lx_advance(yyextra, yytext, (size_t)yyleng); }
+#define YY_INPUT(buf, result, max) { \
+	struct lexer *L_ = yyextra; size_t k_ = L_->len - L_->rd; \
+	if (k_ > (size_t)(max)) k_ = (size_t)(max); \
+	memcpy(buf, L_->text + L_->rd, k_); L_->rd += k_; result = (int)k_; }
+%}
+
+DIG   [0-9]
+EXP   [eE][+-]?{DIG}*
+NUM   {DIG}+(\.{DIG}*)?{EXP}?|\.{DIG}+{EXP}?
+WORD  [A-Za-z_][A-Za-z0-9_]*
+
+%x COMMENT
+
+%%
+
+[ \t\r\n\f\v\x1a\0]+     { }
+"//"[^\r\n]*            { }
+"/*"                    { yyextra->depth = 1; yyextra->cline = yyextra->tline;
+			  yyextra->ccol = yyextra->tcol; BEGIN(COMMENT); }
+<COMMENT>"/*"           { yyextra->depth++; }
+<COMMENT>"*/"           { if (--yyextra->depth == 0) BEGIN(INITIAL); }
+<COMMENT>[^/*]+         { }
+<COMMENT>[/*]           { }
+<COMMENT><<EOF>>        { lx_error(yyextra, yyextra->cline, yyextra->ccol,
+				   "unterminated comment: no '*/' closing this '/*'");
+			  BEGIN(INITIAL); yyterminate(); }
+
+{DIG}+\.{DIG}*{EXP}?\.  |
+\.{DIG}+{EXP}?\.        |
+{DIG}+[eE][+-]?{DIG}*\. { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+				   "unexpected additional '.' in number"); }
+{NUM}                   { double v;
+			  errno = 0;
+			  v = strtod(yytext, NULL);
+			  if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
+				lx_error(yyextra, yyextra->tline, yyextra->tcol,
+					 "number literal out of range");
+			  else
+				lx_push(yyextra, TK_NUM)->u.num = v; }
+{WORD}                  { if (yyleng > 255)
+				lx_error(yyextra, yyextra->tline, yyextra->tcol,
+					 "identifier too long (more than 255 characters)");
+			  else
+				lx_push(yyextra, TK_WORD)->u.name =
+					names_intern(yyextra->names, yytext, (size_t)yyleng); }
+\"([^"\\]|\\[^\r\n])*\"  { lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
+\"([^"\\]|\\[^\r\n])*\\[\r\n] { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+				   "unterminated string literal (backslash before the end of the line)"); }
+\"([^"\\]|\\[^\r\n])*\\?  { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+				   "unterminated string literal: no closing '\"'"); }
+"<="                    { lx_push(yyextra, TK_LE); }
+">="                    { lx_push(yyextra, TK_GE); }
+"!="                    { lx_push(yyextra, TK_NE); }
+"#"                     { lx_push(yyextra, TK_HASH); }
+[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`] { lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
+.                       { char m[64];
+			  snprintf(m, sizeof m, "illegal character in input (byte 0x%02x)",
+				   (unsigned)(unsigned char)yytext[0]);
+			  lx_error(yyextra, yyextra->tline, yyextra->tcol, m); }
+
+%%
+
+/* ---- interning ---------------------------------------------------------- */
+
+struct names {
+	struct arena *arena;
+	struct name **tab;
+	size_t cap, n;
+};
+
+static unsigned nm_hash(const char *s, size_t n)
+{
+	unsigned h = 2166136261u;
+	size_t i;
+	for (i = 0; i < n; i++)
+		h = (h ^ (unsigned char)s[i]) * 16777619u;
+	return h;
+}
+
+struct names *names_new(struct arena *a)
+{
+	struct names *t = arena_alloc(a, sizeof *t);
+	t->arena = a;
+	t->cap = 4096;
+	t->tab = arena_alloc(a, t->cap * sizeof *t->tab);
+	return t;
+}
+
+struct name *names_intern(struct names *t, const char *s, size_t n)
+{
+	unsigned h = nm_hash(s, n);
+	struct name *e;
+	char *c;
+	for (e = t->tab[h & (t->cap - 1)]; e; e = e->next)
+		if (e->len == n && memcmp(e->s, s, n) == 0)
+			return e;
+	if (t->n * 2 > t->cap) {
+		size_t nc = t->cap * 2, i;
+		struct name **nt = arena_alloc(t->arena, nc * sizeof *nt);
+		for (i = 0; i < t->cap; i++) {
+			struct name *x = t->tab[i], *nx;
+			for (; x; x = nx) {
+				unsigned hh = nm_hash(x->s, x->len) & (nc - 1);
+				nx = x->next;
+				x->next = nt[hh];
+				nt[hh] = x;
+			}
+		}
+		t->tab = nt;
+		t->cap = nc;
+	}
+	e = arena_alloc(t->arena, sizeof *e);
+	c = arena_alloc(t->arena, n + 1);
+	memcpy(c, s, n);
+	e->s = c;
+	e->len = (uint32_t)n;
+	e->kw = kw_lookup(s, n);
+	e->next = t->tab[h & (t->cap - 1)];
+	t->tab[h & (t->cap - 1)] = e;
+	t->n++;
+	return e;
+}
+
+/* ---- driver ------------------------------------------------------------- */
+
+int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
+	     struct arena *a, struct names *names, lex_error_fn err, void *user,
+	     struct lex_out *out)
+{
+	struct lexer L;
+	yyscan_t sc;
+	size_t start = 0;
+	memset(&L, 0, sizeof L);
+	if (skip_bom)
+		while (start < len && (unsigned char)text[start] > 127)
+			start++;
+	L.text = text;
+	L.len = len;
+	L.rd = start;
+	L.pos = start;
+	L.file = file;
+	L.line = 1;
+	L.col = 1;
+	L.arena = a;
+	L.names = names;
+	L.err = err;
+	L.user = user;
+	L.cap = len / 6 + 64; /* about one token per 6 bytes: avoids most regrowth */
+	L.tok = xmalloc(L.cap * sizeof *L.tok);
+	if (slxlex_init_extra(&L, &sc) != 0)
+		oom_fail();
+	slxlex(sc);
+	slxlex_destroy(sc);
+	L.tline = L.line;
+	L.tcol = L.col;
+	lx_push(&L, TK_EOF);
+	out->tok = L.tok;
+	out->n = L.n;
+	return L.nerr;
+}

@@ -1,0 +1,42 @@
+/* diag.h - diagnostics in gcc's form: "file:line:col: error: message", the
+ * source line and a caret under the column, then notes. */
+#ifndef STRAHL_DIAG_DIAG_H
+#define STRAHL_DIAG_DIAG_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdarg.h>
+#include <stdio.h>
+
+#include "strahl/scene.h"
+
+enum diag_level { DIAG_ERROR, DIAG_WARNING, DIAG_NOTE };
+
+struct diag_file {
+	const char *name; /* as printed */
+	const char *text; /* may be NULL (no source line shown) */
+	size_t len;
+};
+
+struct diag {
+	FILE *out;
+	bool colour;
+	int nerrors, nwarnings;
+	/* file table, indexed by src_loc.file */
+	const struct diag_file *(*file)(void *user, unsigned idx);
+	void *user;
+	unsigned last_file, last_line, last_col; /* of the last error or warning */
+};
+
+/* Print one diagnostic.  loc.line == 0 means "no location" (no prefix
+ * beyond "strahl:"). */
+void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const char *fmt, va_list ap);
+#if defined(__GNUC__)
+__attribute__((format(printf, 4, 5)))
+#endif
+void diag_msg(struct diag *d, enum diag_level lv, struct src_loc loc, const char *fmt, ...);
+
+/* Levenshtein distance, capped: returns cap+1 when it is larger. */
+int diag_edit_distance(const char *a, const char *b, int cap);
+
+#endif

@@ -1,0 +1,187 @@
+/* front.h - internal state of one compilation: files, token readers, scopes,
+ * values.  Shared by src/front/ (stream, parser) and src/eval/ (values). */
+#ifndef STRAHL_FRONT_FRONT_H
+#define STRAHL_FRONT_FRONT_H
+
+#include <setjmp.h>
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "diag/diag.h"
+#include "front/lex.h"
+#include "strahl/compile.h"
+#include "strahl/scene.h"
+
+struct arena;
+
+/* ---- values ------------------------------------------------------------- */
+
+enum vkind {
+	V_NUM,    /* float (n == 1), vector (2..4) or colour (5) */
+	V_STR,
+	V_OBJ,
+	V_TEX,
+	V_PIG,
+	V_FIN,
+	V_INT,
+	V_CAM,
+	V_XF,
+	V_CMAP,
+	V_MACRO,
+	V_ARRAY,  /* p: struct array */
+	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
+};
+
+/* A feature that is not modelled, carried by values that contain it, so that
+ * it only costs an error where it is really used. */
+struct unsup {
+	const char *what;
+	struct src_loc loc;
+};
+
+struct macro {
+	struct name *name;
+	unsigned file;
+	size_t body, end;  /* token range: body start .. the '#' of its #end */
+	size_t nparams;
+	struct name **params;
+	struct src_loc loc;
+};
+
+/* array[d1][d2]...: elements in row-major order, NULL = not yet assigned */
+struct array {
+	int ndims;
+	size_t dims[5];
+	size_t n;
+	struct value **e;
+};
+
+/* An object value: the scene object plus lights nested in it. */
+struct objv {
+	struct scene_object *o; /* NULL for a bare light */
+	struct light *l;        /* the light, when this is a light_source */
+	size_t nlights;
+	struct light **lights;  /* lights inside a CSG */
+	const struct unsup *unsup;
+};
+
+struct value {
+	enum vkind k;
+	int n;              /* V_NUM terms */
+	double v[5];
+	struct lstr *s;     /* V_STR */
+	void *p;            /* objv, texture, pigment, finish, interior, camera, xform, blend_map, macro */
+	const struct unsup *unsup;
+	struct src_loc loc; /* where it was made */
+};
+
+struct binding {
+	struct value *val;
+	struct binding *down;   /* the next older binding of the same name */
+	struct name *name;
+	struct binding *snext;  /* next binding of the same scope */
+	struct binding *ref;    /* by-reference macro parameter: the caller's */
+	int scope;
+};
+
+/* ---- files and readers ------------------------------------------------- */
+
+struct srcfile {
+	char *path;      /* as opened */
+	char *text;
+	size_t len;
+	struct token *tok;
+	size_t ntok;
+};
+
+enum reader_kind { RD_FILE, RD_MACRO };
+
+struct reader {
+	enum reader_kind kind;
+	unsigned file;
+	size_t pos, end;
+	int scope;              /* the scope it opened */
+	int cond_base;          /* cond stack height when it started */
+	struct src_loc from;    /* include / call site */
+	struct macro *macro;
+};
+
+enum cond_kind { C_IF, C_ELSE, C_WHILE, C_FOR, C_SWITCH, C_MACRO };
+
+struct cond {
+	enum cond_kind k;
+	int reader;             /* index of the reader it belongs to */
+	struct src_loc loc;
+	size_t pos;             /* while: condition; for: body start */
+	long iterations;
+	struct name *var;       /* for */
+	double end, step;
+	double sval;            /* switch value */
+	bool matched;           /* switch: a clause has matched */
+};
+
+/* A delivered token: the raw token plus the snapshot of its binding. */
+struct tv {
+	const struct token *t;
+	struct value *val;
+};
+
+struct scope {
+	struct binding *list;
+};
+
+struct front {
+	struct arena *arena;     /* the compiler's own memory */
+	struct scene *scene;
+	const struct compile_opts *opts;
+	struct compile_result *res;
+	struct diag diag;
+	struct names *names;
+
+	struct srcfile *files;
+	struct diag_file *dfiles;
+	size_t nfiles, capfiles;
+
+	struct reader *rd;
+	int nrd, caprd;
+	struct cond *cond;
+	int ncond, capcond;
+	struct scope *scopes;
+	int nscopes, capscopes;
+
+	struct tv *push;
+	int npush, cappush;
+
+	jmp_buf *recover;
+	int depth;               /* nesting, against limits.max_nesting */
+	int macro_depth;
+	int include_depth;
+	bool stop;               /* too many errors */
+
+	int version;             /* *100 */
+	bool version_given;
+	bool gamma_given;
+	struct texture *def_tex; /* current #default texture (one layer) */
+	struct finish *def_fin;
+	struct pigment *def_pig;
+	struct texture *def_cache; /* the last default texture handed out */
+	struct pigment *last_pig;  /* the last pigment made (shared when equal) */
+	struct texture *last_plain; /* the last texture made for an object's pigment */
+
+	/* rand() streams */
+	unsigned *rng;
+	size_t nrng, caprng;
+	size_t nobjects;
+	bool camera_seen;
+	struct camera cam_default;
+	int nodir;               /* >0: a '#' is delivered as a token */
+	bool recovered;          /* the last statement failed */
+	struct src_loc *brace;   /* open '{' (for "to match this '{'") */
+	size_t nbrace, capbrace;
+	unsigned long ticks;     /* tokens read, for polling opts->cancel */
+	struct value rv_scratch; /* a number declared in place (dir_declare) */
+	bool rv_scratch_ok;
+	long bal;                /* '{' minus '}' read from the readers */
+};
+
+#endif

@@ -1,0 +1,77 @@
+/* lex.h - the scanner: one source text becomes one array of raw tokens.
+ *
+ * Every file is lexed exactly once (grammar/scene.l, flex, reentrant); macros
+ * and loops replay ranges of the stored array.  Identifiers are interned so
+ * that the token stream can find their bindings in O(1).
+ */
+#ifndef STRAHL_FRONT_LEX_H
+#define STRAHL_FRONT_LEX_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+struct arena;
+struct binding;
+
+enum tok_kind {
+	TK_EOF,
+	TK_NUM,    /* u.num */
+	TK_STR,    /* u.str: raw text, \" already reduced, other escapes kept */
+	TK_WORD,   /* u.name; keyword when u.name->kw >= 0 */
+	TK_PUNCT,  /* ch: one of { } ( ) [ ] < > , ; : ? = + - * / ! & | . and junk */
+	TK_LE, TK_GE, TK_NE,
+	TK_HASH,
+	TK_ERROR   /* the lexer has reported it */
+};
+
+/* An interned identifier or keyword.  bind is the innermost visible binding
+ * (shallow binding: scopes push and pop entries here). */
+struct name {
+	const char *s;
+	uint32_t len;
+	int kw;               /* enum keyword or KW_NONE */
+	struct binding *bind; /* newest visible binding, NULL when unbound */
+	struct name *next;    /* hash chain */
+};
+
+struct lstr {
+	uint32_t len;
+	char s[];             /* NUL-terminated */
+};
+
+struct token {
+	uint8_t kind;
+	uint8_t ch;
+	uint16_t file;
+	uint32_t line;
+	uint32_t col;
+	uint32_t aux;
+	union {
+		double num;
+		struct name *name;
+		struct lstr *str;
+	} u;
+};
+
+/* Interning table shared by every file of one compilation. */
+struct names;
+struct names *names_new(struct arena *a);
+struct name *names_intern(struct names *t, const char *s, size_t n);
+
+/* Lexical errors go through this callback (located at file/line/col); a
+ * nonzero return stops the scan there (too many errors). */
+typedef int (*lex_error_fn)(void *user, unsigned file, unsigned line, unsigned col,
+			    const char *msg);
+
+struct lex_out {
+	struct token *tok; /* ends with one TK_EOF; xmalloc'd, owner frees */
+	size_t n;
+};
+
+/* Lex text[0..len) of file number file.  skip_bom: skip leading bytes > 127
+ * (main file only).  Returns the number of lexical errors. */
+int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
+	     struct arena *a, struct names *names, lex_error_fn err, void *user,
+	     struct lex_out *out);
+
+#endif

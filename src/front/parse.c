@@ -1,0 +1,5121 @@
+/* parse.c - token stream, directives and the recursive-descent parser that
+ * evaluates scene text straight into the scene graph.
+ *
+ * The stream sits between the token arrays (one per file, lexed once by
+ * grammar/scene.l) and the parser: it runs directives between any two
+ * tokens, replays macro bodies and loops from the stored arrays (no
+ * re-lexing), and hands identifiers out with a snapshot of their current
+ * binding, as POV-Ray's tokenizer does (SDL_SUBSET 0, 4).  Names are
+ * interned and shallow-bound (name->bind is the innermost visible binding),
+ * so a lookup is one pointer load.
+ *
+ * The parser is hand-written recursive descent rather than bison: POV-Ray's
+ * grammar is "the first token decides" with one token of push-back, items
+ * in any order and directives anywhere, and evaluating while parsing gives
+ * POV-Ray's snapshot semantics (sphere { R, 1 #declare R=2; scale R }) for
+ * free.  Nested parses (#if conditions, #declare values, macro arguments)
+ * are plain recursive calls.  Errors longjmp to the statement loop, which
+ * skips the rest of the statement by brace balance (no cascades); the
+ * compile runs on a thread with a 1 GiB stack so that limits.max_nesting,
+ * not the C stack, bounds nesting.
+ */
+#include <errno.h>
+#include <float.h>
+#include <limits.h>
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+
+#include "front/front.h"
+#include "front/keywords.h"
+#include <pthread.h>
+#include "util/arena.h"
+
+#define EPS 1e-10
+
+static void *fa(struct front *F, size_t n) { return arena_alloc(F->arena, n); }
+static void *sa(struct front *F, size_t n) { return scene_alloc(F->scene, n); }
+
+static struct src_loc tloc(const struct token *t)
+{
+	struct src_loc l;
+	l.file = t->file;
+	l.line = t->line;
+	l.col = t->col;
+	return l;
+}
+
+/* ---- diagnostics ------------------------------------------------------- */
+
+static const struct diag_file *dfile(void *user, unsigned idx)
+{
+	struct front *F = user;
+	return idx < F->nfiles ? &F->dfiles[idx] : NULL;
+}
+
+static void context_notes(struct front *F)
+{
+	int i;
+	for (i = F->nrd - 1; i > 0; i--) {
+		struct reader *r = &F->rd[i];
+		if (F->nrd > 12 && i == F->nrd - 6) {
+			struct src_loc none = { 0, 0, 0 };
+			diag_msg(&F->diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", F->nrd - 11);
+			i = 6;
+			continue;
+		}
+		if (r->kind == RD_MACRO)
+			diag_msg(&F->diag, DIAG_NOTE, r->from, "in macro '%s' called here", r->macro->name->s);
+		else
+			diag_msg(&F->diag, DIAG_NOTE, r->from, "in file included from here");
+	}
+}
+
+static void check_error_limit(struct front *F)
+{
+	if (F->diag.nerrors >= F->opts->limits.max_errors && !F->stop) {
+		struct src_loc none = { 0, 0, 0 };
+		F->stop = true;
+		diag_msg(&F->diag, DIAG_NOTE, none, "too many errors (%d), stopping", F->diag.nerrors);
+		F->diag.nerrors--; /* the note is not an error */
+		F->diag.nerrors++;
+	}
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void warn_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
+	va_end(ap);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void note_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_NOTE, l, fmt, ap);
+	va_end(ap);
+}
+
+/* An error that abandons the current statement. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4))) __attribute__((noreturn))
+#endif
+static void fail_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	va_end(ap);
+	context_notes(F);
+	check_error_limit(F);
+	longjmp(*F->recover, 1);
+}
+
+/* An error after which parsing goes on. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+static void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	va_end(ap);
+	context_notes(F);
+	check_error_limit(F);
+	if (F->stop)
+		longjmp(*F->recover, 1);
+}
+
+static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, const char *msg)
+{
+	struct front *F = user;
+	struct src_loc l;
+	if (F->stop)
+		return 1;
+	l.file = file;
+	l.line = line;
+	l.col = col;
+	diag_msg(&F->diag, DIAG_ERROR, l, "%s", msg);
+	check_error_limit(F);
+	return F->stop;
+}
+
+/* ---- files --------------------------------------------------------------- */
+
+static bool read_all(const char *path, char **text, size_t *len)
+{
+	FILE *f;
+	char *buf = NULL;
+	size_t n = 0, cap = 0;
+	if (strcmp(path, "-") == 0)
+		f = stdin;
+	else
+		f = fopen(path, "rb");
+	if (!f)
+		return false;
+	for (;;) {
+		size_t k;
+		if (cap - n < 65536) {
+			cap = cap ? cap * 2 : 65536 * 2;
+			buf = xrealloc(buf, cap + 1);
+		}
+		k = fread(buf + n, 1, cap - n, f);
+		n += k;
+		if (k == 0)
+			break;
+	}
+	if (ferror(f)) {
+		if (f != stdin)
+			fclose(f);
+		free(buf);
+		return false;
+	}
+	if (f != stdin)
+		fclose(f);
+	buf[n] = 0;
+	*text = buf;
+	*len = n;
+	return true;
+}
+
+static unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool main_file)
+{
+	unsigned idx;
+	struct lex_out lo;
+	if (F->nfiles == F->capfiles) {
+		F->capfiles = F->capfiles ? F->capfiles * 2 : 16;
+		F->files = xrealloc(F->files, F->capfiles * sizeof *F->files);
+		F->dfiles = xrealloc(F->dfiles, F->capfiles * sizeof *F->dfiles);
+	}
+	idx = (unsigned)F->nfiles++;
+	F->files[idx].path = arena_strdup(F->arena, path);
+	F->files[idx].text = text;
+	F->files[idx].len = len;
+	F->dfiles[idx].name = F->files[idx].path;
+	F->dfiles[idx].text = text;
+	F->dfiles[idx].len = len;
+	lex_text(text, len, idx, main_file, F->arena, F->names, lex_err_cb, F, &lo);
+	F->files[idx].tok = lo.tok;
+	F->files[idx].ntok = lo.n;
+	return idx;
+}
+
+/* ---- scopes and bindings ------------------------------------------------- */
+
+static void scope_push(struct front *F)
+{
+	if (F->nscopes == F->capscopes) {
+		F->capscopes = F->capscopes ? F->capscopes * 2 : 16;
+		F->scopes = xrealloc(F->scopes, (size_t)F->capscopes * sizeof *F->scopes);
+	}
+	F->scopes[F->nscopes++].list = NULL;
+}
+
+static void scope_pop(struct front *F)
+{
+	struct scope *s = &F->scopes[--F->nscopes];
+	struct binding *b;
+	for (b = s->list; b; b = b->snext) {
+		/* unlink b from its name's chain (it is normally the top) */
+		struct binding **pp = &b->name->bind;
+		while (*pp && *pp != b)
+			pp = &(*pp)->down;
+		if (*pp)
+			*pp = b->down;
+	}
+}
+
+static struct binding *bind_new(struct front *F, struct name *nm, int scope, struct value *v)
+{
+	struct binding *b = fa(F, sizeof *b);
+	b->val = v;
+	b->name = nm;
+	b->scope = scope;
+	b->snext = F->scopes[scope].list;
+	F->scopes[scope].list = b;
+	if (scope == F->nscopes - 1 || !nm->bind) {
+		b->down = nm->bind;
+		nm->bind = b;
+	} else {
+		/* insert below every binding of a newer scope */
+		struct binding **pp = &nm->bind;
+		while (*pp && (*pp)->scope > scope)
+			pp = &(*pp)->down;
+		b->down = *pp;
+		*pp = b;
+	}
+	return b;
+}
+
+/* #declare: update the visible binding, else create a global one. */
+static struct binding *bref(struct binding *b)
+{
+	while (b && b->ref)
+		b = b->ref;
+	return b;
+}
+
+static void declare_global(struct front *F, struct name *nm, struct value *v)
+{
+	if (nm->bind)
+		bref(nm->bind)->val = v;
+	else
+		bind_new(F, nm, 0, v);
+}
+
+/* #local: the newest scope. */
+static void declare_local(struct front *F, struct name *nm, struct value *v)
+{
+	int top = F->nscopes - 1;
+	if (nm->bind && nm->bind->scope == top)
+		bref(nm->bind)->val = v;
+	else
+		bind_new(F, nm, top, v);
+}
+
+static struct value *val_new(struct front *F, enum vkind k, struct src_loc l)
+{
+	struct value *v = fa(F, sizeof *v);
+	v->k = k;
+	v->loc = l;
+	return v;
+}
+
+static struct value *val_float(struct front *F, double x, struct src_loc l)
+{
+	struct value *v = val_new(F, V_NUM, l);
+	v->n = 1;
+	v->v[0] = x;
+	return v;
+}
+
+/* ---- readers ------------------------------------------------------------- */
+
+static struct reader *rd_top(struct front *F) { return &F->rd[F->nrd - 1]; }
+
+static void rd_push(struct front *F, enum reader_kind k, unsigned file, size_t pos, size_t end,
+		    struct src_loc from)
+{
+	struct reader *r;
+	if (F->nrd == F->caprd) {
+		F->caprd = F->caprd ? F->caprd * 2 : 16;
+		F->rd = xrealloc(F->rd, (size_t)F->caprd * sizeof *F->rd);
+	}
+	r = &F->rd[F->nrd++];
+	memset(r, 0, sizeof *r);
+	r->kind = k;
+	r->file = file;
+	r->pos = pos;
+	r->end = end;
+	r->from = from;
+	r->cond_base = F->ncond;
+	scope_push(F);
+	r->scope = F->nscopes - 1;
+}
+
+static struct cond *cond_push(struct front *F, enum cond_kind k, struct src_loc l)
+{
+	struct cond *c;
+	if (F->ncond == F->capcond) {
+		F->capcond = F->capcond ? F->capcond * 2 : 16;
+		F->cond = xrealloc(F->cond, (size_t)F->capcond * sizeof *F->cond);
+	}
+	if (F->ncond >= 200 + F->opts->limits.max_macro_depth)
+		fail_at(F, l, "too many nested conditionals and macros");
+	c = &F->cond[F->ncond++];
+	memset(c, 0, sizeof *c);
+	c->k = k;
+	c->reader = F->nrd - 1;
+	c->loc = l;
+	return c;
+}
+
+static const char *cond_word(enum cond_kind k)
+{
+	switch (k) {
+	case C_IF: case C_ELSE: return "#if";
+	case C_WHILE: return "#while";
+	case C_FOR: return "#for";
+	case C_SWITCH: return "#switch";
+	case C_MACRO: return "#macro";
+	}
+	return "#if";
+}
+
+/* Leave the top reader (end of an include file or a macro body). */
+static void rd_pop(struct front *F)
+{
+	struct reader *r = rd_top(F);
+	while (F->ncond > r->cond_base) {
+		struct cond *c = &F->cond[F->ncond - 1];
+		if (r->kind == RD_FILE) {
+			struct src_loc l = c->loc;
+			F->ncond--;
+			error_at(F, l, "end of file reached but #end expected for this '%s'", cond_word(c->k));
+		} else {
+			struct src_loc l = c->loc;
+			enum cond_kind k = c->k;
+			F->ncond--;
+			error_at(F, l, "this '%s' is not closed before the end of macro '%s'", cond_word(k),
+				 r->macro->name->s);
+		}
+	}
+	scope_pop(F);
+	if (r->kind == RD_MACRO)
+		F->macro_depth--;
+	else
+		F->include_depth--;
+	F->nrd--;
+}
+
+static const struct token *rd_tokens(struct front *F, const struct reader *r)
+{
+	return F->files[r->file].tok;
+}
+
+/* The next raw token of the current reader, leaving readers that ended. */
+static const struct token *raw_get(struct front *F)
+{
+	for (;;) {
+		struct reader *r = rd_top(F);
+		const struct token *t = &rd_tokens(F, r)[r->pos];
+		if (r->kind == RD_MACRO && r->pos >= r->end) {
+			rd_pop(F);
+			continue;
+		}
+		if (t->kind == TK_EOF) {
+			if (F->nrd == 1) {
+				return t;
+			}
+			rd_pop(F);
+			continue;
+		}
+		r->pos++;
+		return t;
+	}
+}
+
+/* Raw token of the current reader only (directive words, skipping). */
+static const struct token *raw_here(struct front *F)
+{
+	struct reader *r = rd_top(F);
+	const struct token *t = &rd_tokens(F, r)[r->pos];
+	if (t->kind != TK_EOF && !(r->kind == RD_MACRO && r->pos >= r->end))
+		r->pos++;
+	return t;
+}
+
+static const struct token *raw_peek_here(struct front *F)
+{
+	struct reader *r = rd_top(F);
+	return &rd_tokens(F, r)[r->pos];
+}
+
+static bool is_word(const struct token *t, int kw)
+{
+	return t->kind == TK_WORD && t->u.name->kw == kw;
+}
+
+static bool is_punct(const struct token *t, int ch)
+{
+	return t->kind == TK_PUNCT && t->ch == ch;
+}
+
+/* Skip raw tokens to the directive that ends the current block.  want_else:
+ * also stop at #else / #elseif; want_case: at #case / #range / #else.
+ * Returns the keyword of the directive found (its word consumed). */
+static int skip_block(struct front *F, struct src_loc open, const char *what, bool want_else, bool want_case,
+		      int depth)
+{
+	struct reader *r = rd_top(F);
+	const struct token *tok = rd_tokens(F, r);
+	for (;;) {
+		const struct token *t = &tok[r->pos];
+		if (t->kind == TK_EOF || (r->kind == RD_MACRO && r->pos >= r->end))
+			fail_at(F, open, "end of file reached but #end expected for this '%s'", what);
+		r->pos++;
+		if (t->kind != TK_HASH)
+			continue;
+		t = &tok[r->pos];
+		if (t->kind != TK_WORD)
+			continue;
+		switch (t->u.name->kw) {
+		case KW_if: case KW_ifdef: case KW_ifndef: case KW_switch:
+		case KW_while: case KW_for: case KW_macro:
+			depth++;
+			break;
+		case KW_end:
+			if (depth == 0) {
+				r->pos++;
+				return KW_end;
+			}
+			depth--;
+			break;
+		case KW_else:
+			if (depth == 0 && (want_else || want_case)) {
+				r->pos++;
+				return KW_else;
+			}
+			break;
+		case KW_elseif:
+			if (depth == 0 && want_else) {
+				r->pos++;
+				return KW_elseif;
+			}
+			break;
+		case KW_case: case KW_range:
+			if (depth == 0 && want_case) {
+				r->pos++;
+				return t->u.name->kw;
+			}
+			break;
+		default:
+			break;
+		}
+	}
+}
+
+/* ---- the token stream ---------------------------------------------------- */
+
+struct num {
+	int n;
+	double v[5];
+};
+
+static struct tv next(struct front *F);
+static void unget(struct front *F, struct tv t);
+static double parse_cond(struct front *F);
+static double parse_float(struct front *F);
+static struct value *parse_rvalue(struct front *F, struct src_loc at);
+static struct lstr *parse_string(struct front *F);
+static void parse_default(struct front *F);
+static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct src_loc l);
+static struct value **array_slot(struct front *F, struct array *a, struct src_loc l);
+
+/* Lexer errors were reported already: abandon the statement silently. */
+STRAHL_NORETURN static void fail_silent(struct front *F)
+{
+	if (F->stop)
+		longjmp(*F->recover, 1);
+	longjmp(*F->recover, 2);
+}
+
+static void unget(struct front *F, struct tv t)
+{
+	if (F->npush == F->cappush) {
+		F->cappush = F->cappush ? F->cappush * 2 : 16;
+		F->push = xrealloc(F->push, (size_t)F->cappush * sizeof *F->push);
+	}
+	F->push[F->npush++] = t;
+}
+
+static struct tv peek(struct front *F)
+{
+	struct tv t = next(F);
+	unget(F, t);
+	return t;
+}
+
+/* Pushed-back tokens of a name that was just (re)bound see the new value. */
+static void refresh_push(struct front *F, struct name *nm)
+{
+	int i;
+	for (i = 0; i < F->npush; i++) {
+		if (F->push[i].t->kind == TK_WORD && F->push[i].t->u.name == nm) {
+			struct binding *b = bref(nm->bind);
+			F->push[i].val = b ? b->val : NULL;
+		}
+	}
+}
+
+static struct name *raw_name(struct front *F, const char *after)
+{
+	const struct token *t = raw_here(F);
+	if (t->kind != TK_WORD)
+		fail_at(F, tloc(t), "expected an identifier after '%s'", after);
+	if (t->u.name->kw >= 0)
+		fail_at(F, tloc(t), "expected an identifier after '%s', found keyword '%s'", after,
+			t->u.name->s);
+	return t->u.name;
+}
+
+static void raw_expect(struct front *F, int ch, const char *after)
+{
+	const struct token *t = raw_here(F);
+	if (!is_punct(t, ch))
+		fail_at(F, tloc(t), "expected '%c' after '%s'", ch, after);
+}
+
+static struct cond *cond_top(struct front *F)
+{
+	if (F->ncond > rd_top(F)->cond_base)
+		return &F->cond[F->ncond - 1];
+	return NULL;
+}
+
+static void loop_limit(struct front *F, struct cond *c)
+{
+	if (++c->iterations > F->opts->limits.max_loop_iterations) {
+		struct src_loc l = c->loc;
+		enum cond_kind k = c->k;
+		F->ncond = (int)(c - F->cond);
+		fail_at(F, l, "%s loop exceeded %ld iterations (raise it with --max-iterations)",
+			cond_word(k), F->opts->limits.max_loop_iterations);
+	}
+}
+
+/* Run a block directive's header; when it fails, skip the block to its
+ * #end so that the #end does not count as a second error. */
+#define GUARDED_HEADER(F, at, what, code)                                    \
+	do {                                                                  \
+		jmp_buf jb_, *outer_ = (F)->recover;                          \
+		int rc_;                                                      \
+		(F)->recover = &jb_;                                          \
+		if ((rc_ = setjmp(jb_)) == 0) {                               \
+			code;                                                 \
+			(F)->recover = outer_;                                \
+		} else {                                                      \
+			(F)->recover = outer_;                                \
+			if (!(F)->stop) {                                     \
+				(F)->npush = 0;                               \
+				skip_block((F), (at), (what), false, false, 0); \
+			}                                                     \
+			longjmp(*outer_, (F)->stop ? 1 : 2);                  \
+		}                                                             \
+	} while (0)
+
+static void dir_if(struct front *F, struct src_loc at)
+{
+	double v = 0;
+	GUARDED_HEADER(F, at, "#if", v = parse_cond(F));
+	for (;;) {
+		int kw;
+		if (fabs(v) > EPS) {
+			cond_push(F, C_IF, at);
+			return;
+		}
+		kw = skip_block(F, at, "#if", true, false, 0);
+		if (kw == KW_end)
+			return;
+		if (kw == KW_else) {
+			cond_push(F, C_ELSE, at);
+			return;
+		}
+		v = parse_cond(F); /* #elseif */
+	}
+}
+
+static void dir_ifdef(struct front *F, struct src_loc at, bool want)
+{
+	struct name *nm;
+	const struct token *t;
+	bool def;
+	raw_expect(F, '(', want ? "#ifdef" : "#ifndef");
+	t = raw_here(F);
+	if (t->kind != TK_WORD)
+		fail_at(F, tloc(t), "expected an identifier in '%s'", want ? "#ifdef" : "#ifndef");
+	nm = t->u.name;
+	raw_expect(F, ')', nm->s);
+	def = nm->bind != NULL;
+	if (def == want) {
+		cond_push(F, C_IF, at);
+		return;
+	}
+	if (skip_block(F, at, want ? "#ifdef" : "#ifndef", false, true, 0) == KW_else)
+		cond_push(F, C_ELSE, at);
+}
+
+/* Look for the next matching clause of the switch on top. */
+static void switch_clauses(struct front *F, struct cond *c, int kw)
+{
+	for (;;) {
+		bool match = false;
+		if (kw == KW_end) {
+			F->ncond--;
+			return;
+		}
+		if (kw == KW_case) {
+			double v = parse_cond(F);
+			match = fabs(v - c->sval) < EPS;
+		} else if (kw == KW_range) {
+			double lo, hi;
+			struct tv t = next(F);
+			if (!is_punct(t.t, '('))
+				fail_at(F, tloc(t.t), "expected '(' after '#range'");
+			lo = parse_float(F);
+			t = next(F);
+			if (!is_punct(t.t, ','))
+				unget(F, t);
+			hi = parse_float(F);
+			t = next(F);
+			if (!is_punct(t.t, ')'))
+				fail_at(F, tloc(t.t), "expected ')' to close '#range'");
+			match = lo <= c->sval && c->sval <= hi;
+		} else {
+			match = true; /* #else */
+		}
+		if (match) {
+			c->matched = true;
+			return;
+		}
+		kw = skip_block(F, c->loc, "#switch", false, true, 0);
+	}
+}
+
+static void dir_switch(struct front *F, struct src_loc at)
+{
+	double v = 0;
+	GUARDED_HEADER(F, at, "#switch", v = parse_cond(F));
+	struct cond *c = cond_push(F, C_SWITCH, at);
+	int kw;
+	c->sval = v;
+	kw = skip_block(F, at, "#switch", false, true, 0);
+	if (kw == KW_else)
+		fail_at(F, at, "'#else' before the first '#case' or '#range' of this '#switch'");
+	switch_clauses(F, &F->cond[F->ncond - 1], kw);
+}
+
+/* Skip a balanced ( ... ) of raw tokens. */
+static void skip_parens(struct front *F)
+{
+	int depth = 0;
+	for (;;) {
+		const struct token *t = raw_here(F);
+		if (t->kind == TK_EOF)
+			return;
+		if (is_punct(t, '('))
+			depth++;
+		else if (is_punct(t, ')') && --depth <= 0)
+			return;
+	}
+}
+
+static void dir_while(struct front *F, struct src_loc at)
+{
+	size_t pos = rd_top(F)->pos;
+	double v = 0;
+	GUARDED_HEADER(F, at, "#while", v = parse_cond(F));
+	if (fabs(v) > EPS) {
+		struct cond *c = cond_push(F, C_WHILE, at);
+		c->pos = pos;
+	} else {
+		skip_block(F, at, "#while", false, false, 0);
+	}
+}
+
+static bool for_continues(double i, double end, double step)
+{
+	return step > 0 ? i <= end + EPS : i >= end - EPS;
+}
+
+static void for_header(struct front *F, struct src_loc at, struct name **nmp, double *ap, double *bp,
+		       double *sp)
+{
+	struct name *nm;
+	double a, b, step = 1;
+	struct tv t;
+	raw_expect(F, '(', "#for");
+	nm = raw_name(F, "#for (");
+	t = next(F);
+	if (!is_punct(t.t, ','))
+		unget(F, t);
+	a = parse_float(F);
+	t = next(F);
+	if (!is_punct(t.t, ','))
+		unget(F, t);
+	b = parse_float(F);
+	t = next(F);
+	if (is_punct(t.t, ','))
+		t = next(F);
+	if (!is_punct(t.t, ')')) {
+		unget(F, t);
+		step = parse_float(F);
+		t = next(F);
+		if (!is_punct(t.t, ')'))
+			fail_at(F, tloc(t.t), "expected ')' to close '#for ('");
+	}
+	if (step == 0)
+		fail_at(F, at, "#for loop increment must be non-zero");
+	*nmp = nm;
+	*ap = a;
+	*bp = b;
+	*sp = step;
+}
+
+static void dir_for(struct front *F, struct src_loc at)
+{
+	struct name *nm = NULL;
+	double a = 0, b = 0, step = 1;
+	GUARDED_HEADER(F, at, "#for", for_header(F, at, &nm, &a, &b, &step));
+	declare_local(F, nm, val_float(F, a, at));
+	if (for_continues(a, b, step)) {
+		struct cond *c = cond_push(F, C_FOR, at);
+		c->var = nm;
+		c->end = b;
+		c->step = step;
+		c->pos = rd_top(F)->pos;
+	} else {
+		skip_block(F, at, "#for", false, false, 0);
+	}
+}
+
+static void dir_end(struct front *F, struct src_loc at)
+{
+	struct cond *c = cond_top(F);
+	struct reader *r = rd_top(F);
+	if (!c) {
+		if (r->kind == RD_MACRO) {
+			rd_pop(F);
+			return;
+		}
+		fail_at(F, at, "'#end' without an open '#if', '#while', '#for', '#switch' or '#macro'");
+	}
+	switch (c->k) {
+	case C_IF: case C_ELSE: case C_SWITCH:
+		F->ncond--;
+		return;
+	case C_WHILE: {
+		size_t after = r->pos;
+		double v;
+		loop_limit(F, c);
+		r->pos = c->pos;
+		v = parse_cond(F);
+		if (!(fabs(v) > EPS)) {
+			r->pos = after;
+			F->ncond--;
+		}
+		return;
+	}
+	case C_FOR: {
+		struct binding *b = bref(c->var->bind);
+		double i;
+		if (!b || b->val->k != V_NUM || b->val->n != 1)
+			fail_at(F, c->loc, "#for loop variable '%s' must remain defined and a float during the loop",
+				c->var->s);
+		i = b->val->v[0] + c->step;
+		b->val->v[0] = i; /* numeric values held by bindings are never shared */
+		if (for_continues(i, c->end, c->step)) {
+			loop_limit(F, c);
+			r->pos = c->pos;
+		} else {
+			F->ncond--;
+		}
+		return;
+	}
+	case C_MACRO:
+		F->ncond--;
+		return;
+	}
+}
+
+static void dir_break(struct front *F, struct src_loc at)
+{
+	int i, ifs = 0;
+	for (i = F->ncond - 1; i >= rd_top(F)->cond_base; i--) {
+		struct cond *c = &F->cond[i];
+		if (c->k == C_WHILE || c->k == C_FOR || c->k == C_SWITCH) {
+			skip_block(F, at, "#break", false, false, ifs);
+			F->ncond = i;
+			return;
+		}
+		ifs++;
+	}
+	if (rd_top(F)->kind == RD_MACRO) {
+		F->ncond = rd_top(F)->cond_base;
+		rd_pop(F);
+		return;
+	}
+	fail_at(F, at, "'#break' outside of a loop, '#switch' or macro");
+}
+
+static void dir_macro(struct front *F, struct src_loc at)
+{
+	struct macro *m = fa(F, sizeof *m);
+	struct name *nm = raw_name(F, "#macro");
+	struct name *params[256];
+	size_t np = 0;
+	struct value *v;
+	struct binding *b;
+	raw_expect(F, '(', nm->s);
+	for (;;) {
+		const struct token *t = raw_here(F);
+		if (is_punct(t, ')'))
+			break;
+		if (is_punct(t, ','))
+			continue;
+		if (t->kind != TK_WORD || t->u.name->kw >= 0)
+			fail_at(F, tloc(t), "expected a parameter name or ')' in '#macro %s'", nm->s);
+		if (np == 256)
+			fail_at(F, tloc(t), "too many macro parameters");
+		params[np++] = t->u.name;
+	}
+	m->name = nm;
+	m->file = rd_top(F)->file;
+	m->body = rd_top(F)->pos;
+	m->loc = at;
+	skip_block(F, at, "#macro", false, false, 0);
+	m->end = rd_top(F)->pos - 2;
+	m->nparams = np;
+	m->params = fa(F, (np + 1) * sizeof *m->params);
+	memcpy(m->params, params, np * sizeof *params);
+	v = val_new(F, V_MACRO, at);
+	v->p = m;
+	for (b = nm->bind; b && b->scope != 0; b = b->down)
+		;
+	if (b)
+		b->val = v;
+	else
+		bind_new(F, nm, 0, v);
+}
+
+static void invoke_macro(struct front *F, const struct token *call, struct macro *m)
+{
+	struct value *vals[256];
+	struct binding *refs[256];
+	size_t na = 0, i;
+	struct tv t = next(F);
+	if (!is_punct(t.t, '('))
+		fail_at(F, tloc(t.t), "expected '(' after macro name '%s'", m->name->s);
+	for (;;) {
+		const struct token *a;
+		t = next(F);
+		if (is_punct(t.t, ')'))
+			break;
+		if (is_punct(t.t, ',') && na > 0)
+			continue;
+		unget(F, t);
+		if (na == 256 || na >= m->nparams)
+			fail_at(F, tloc(t.t), "too many arguments to macro '%s' (it takes %zu)", m->name->s,
+				m->nparams);
+		/* exactly one identifier: by reference */
+		a = t.t;
+		if (F->npush == 1 && a->kind == TK_WORD && a->u.name->kw < 0) {
+			const struct token *nx = raw_peek_here(F);
+			if (is_punct(nx, ',') || is_punct(nx, ')')) {
+				struct binding *b = bref(a->u.name->bind);
+				F->npush--;
+				if (!b)
+					fail_at(F, tloc(a), "cannot pass uninitialized identifier '%s' as a macro argument",
+						a->u.name->s);
+				refs[na] = b;
+				vals[na++] = NULL;
+				continue;
+			}
+		}
+		refs[na] = NULL;
+		vals[na++] = parse_rvalue(F, tloc(a));
+	}
+	if (na < m->nparams)
+		fail_at(F, tloc(call), "macro '%s' expects %zu arguments but %zu were given", m->name->s,
+			m->nparams, na);
+	if (F->macro_depth >= F->opts->limits.max_macro_depth)
+		fail_at(F, tloc(call), "macro calls nested more than %d deep (raise it with --max-macro-depth)",
+			F->opts->limits.max_macro_depth);
+	F->macro_depth++;
+	rd_push(F, RD_MACRO, m->file, m->body, m->end, tloc(call));
+	rd_top(F)->macro = m;
+	for (i = 0; i < na; i++) {
+		struct binding *b = bind_new(F, m->params[i], F->nscopes - 1, NULL);
+		if (refs[i]) {
+			b->ref = refs[i];
+			b->val = refs[i]->val;
+		} else {
+			b->val = vals[i];
+		}
+	}
+}
+
+static bool file_exists(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+static char *path_join(const char *dir, const char *name)
+{
+	size_t a = strlen(dir), b = strlen(name);
+	char *p = xmalloc(a + b + 2);
+	memcpy(p, dir, a);
+	if (a && dir[a - 1] != '/')
+		p[a++] = '/';
+	memcpy(p + a, name, b + 1);
+	return p;
+}
+
+static char *try_dir(const char *dir, const char *name)
+{
+	size_t n = strlen(name);
+	char *p = dir ? path_join(dir, name) : xstrdup(name);
+	char *q;
+	if (file_exists(p))
+		return p;
+	if (n >= 4 && strcmp(name + n - 4, ".inc") == 0) {
+		free(p);
+		return NULL;
+	}
+	q = xmalloc(strlen(p) + 5);
+	sprintf(q, "%s.inc", p);
+	free(p);
+	if (file_exists(q))
+		return q;
+	free(q);
+	return NULL;
+}
+
+/* SDL include search (compile.h): the including file's folder, -I, $STRAHL_PATH,
+ * then POV-Ray's include folder. */
+static char *find_include(struct front *F, const char *name, unsigned from)
+{
+	char *p;
+	size_t i;
+	const char *env;
+	if (name[0] == '/')
+		return try_dir(NULL, name);
+	{
+		const char *fp = F->files[from].path;
+		const char *sl = strrchr(fp, '/');
+		if (sl) {
+			char *dir = xmalloc((size_t)(sl - fp) + 1);
+			memcpy(dir, fp, (size_t)(sl - fp));
+			dir[sl - fp] = 0;
+			p = try_dir(dir, name);
+			free(dir);
+		} else {
+			p = try_dir(NULL, name);
+		}
+		if (p)
+			return p;
+	}
+	for (i = 0; i < F->opts->ninclude_dirs; i++)
+		if ((p = try_dir(F->opts->include_dirs[i], name)))
+			return p;
+	env = getenv("STRAHL_PATH");
+	while (env && *env) {
+		const char *c = strchr(env, ':');
+		size_t n = c ? (size_t)(c - env) : strlen(env);
+		if (n) {
+			char *dir = xmalloc(n + 1);
+			memcpy(dir, env, n);
+			dir[n] = 0;
+			p = try_dir(dir, name);
+			free(dir);
+			if (p)
+				return p;
+		}
+		env = c ? c + 1 : NULL;
+	}
+	return try_dir("/usr/share/povray-3.7/include", name);
+}
+
+static void add_dep(struct front *F, const char *path)
+{
+	struct compile_result *r = F->res;
+	size_t i;
+	for (i = 0; i < r->ndeps; i++)
+		if (strcmp(r->deps[i], path) == 0)
+			return;
+	r->deps = xrealloc(r->deps, (r->ndeps + 1) * sizeof *r->deps);
+	r->deps[r->ndeps++] = xstrdup(path);
+}
+
+static void dir_include(struct front *F, struct src_loc at)
+{
+	struct lstr *s = parse_string(F);
+	char *path;
+	size_t i;
+	unsigned idx = (unsigned)F->nfiles;
+	int k;
+	path = find_include(F, s->s, rd_top(F)->file);
+	if (!path)
+		fail_at(F, at, "cannot find include file '%s'", s->s);
+	for (k = 0; k < F->nrd; k++) {
+		if (F->rd[k].kind == RD_FILE && strcmp(F->files[F->rd[k].file].path, path) == 0) {
+			diag_msg(&F->diag, DIAG_ERROR, at, "'%s' includes itself", path);
+			for (k = F->nrd - 1; k > 0; k--)
+				if (F->rd[k].kind == RD_FILE)
+					note_at(F, F->rd[k].from, "'%s' included from here",
+						F->files[F->rd[k].file].path);
+			free(path);
+			check_error_limit(F);
+			longjmp(*F->recover, 2);
+		}
+	}
+	if (F->include_depth >= F->opts->limits.max_include_depth) {
+		free(path);
+		fail_at(F, at, "include files nested more than %d deep (raise it with --max-include-depth)",
+			F->opts->limits.max_include_depth);
+	}
+	for (i = 0; i < F->nfiles; i++) {
+		if (strcmp(F->files[i].path, path) == 0) {
+			idx = (unsigned)i;
+			break;
+		}
+	}
+	if (idx == F->nfiles) {
+		char *text;
+		size_t len;
+		int before = F->diag.nerrors;
+		if (!read_all(path, &text, &len)) {
+			int e = errno;
+			free(path);
+			fail_at(F, at, "cannot open include file '%s': %s", s->s, strerror(e));
+		}
+		add_dep(F, path);
+		idx = add_file(F, path, text, len, false);
+		if (F->diag.nerrors > before) {
+			free(path);
+			fail_silent(F);
+		}
+	}
+	free(path);
+	F->include_depth++;
+	rd_push(F, RD_FILE, idx, 0, F->files[idx].ntok, at);
+}
+
+static void dir_version(struct front *F, struct src_loc at)
+{
+	double v;
+	struct tv t = next(F);
+	if (t.t->kind != TK_WORD || strcmp(t.t->u.name->s, "unofficial") != 0)
+		unget(F, t);
+	v = parse_float(F);
+	if ((int)(v * 100 + 0.5) > 371)
+		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
+	F->version = (int)(v * 100 + 0.5);
+	if (F->nrd == 1 && !F->version_given) {
+		F->version_given = true;
+		F->scene->version_given = true;
+	}
+	if (F->nrd == 1)
+		F->scene->version = F->version;
+	t = next(F);
+	if (!is_punct(t.t, ';'))
+		unget(F, t);
+}
+
+static void dir_declare(struct front *F, struct src_loc at, bool local)
+{
+	struct name *nm;
+	const struct token *t = raw_peek_here(F);
+	struct value *v;
+	struct tv tv;
+	(void)at;
+	if (is_word(t, KW_deprecated)) {
+		raw_here(F);
+		if (is_word(raw_peek_here(F), KW_once))
+			raw_here(F);
+		(void)parse_string(F);
+	}
+	t = raw_peek_here(F);
+	if (t->kind == TK_WORD && t->u.name->kw < 0) {
+		struct binding *b = bref(t->u.name->bind);
+		if (b && b->val && b->val->k == V_MACRO)
+			fail_at(F, tloc(t), "cannot redeclare macro '%s' as a value", t->u.name->s);
+	}
+	nm = raw_name(F, local ? "#local" : "#declare");
+	t = raw_peek_here(F);
+	if (is_punct(t, '[')) {
+		struct binding *b = bref(nm->bind);
+		struct value **slot;
+		if (!b || !b->val || b->val->k != V_ARRAY)
+			fail_at(F, tloc(t), "'%s' is not an array", nm->s);
+		slot = array_slot(F, b->val->p, tloc(t));
+		t = raw_here(F);
+		if (!is_punct(t, '='))
+			fail_at(F, tloc(t), "expected '=' after the array element");
+		v = parse_rvalue(F, tloc(t));
+		*slot = v;
+		tv = next(F);
+		if (!is_punct(tv.t, ';')) {
+			if (v->k == V_NUM && F->version >= 350)
+				fail_at(F, tloc(tv.t), "expected ';' after the value of '%s[...]'", nm->s);
+			unget(F, tv);
+		}
+		return;
+	}
+	t = raw_here(F);
+	if (!is_punct(t, '='))
+		fail_at(F, tloc(t), "expected '=' after '%s %s'", local ? "#local" : "#declare", nm->s);
+	F->rv_scratch_ok = true;
+	v = parse_rvalue(F, tloc(t));
+	F->rv_scratch_ok = false;
+	if (v == &F->rv_scratch) {
+		/* a number: update the binding's own value in place when it has one
+		 * (numeric values held by bindings are never shared), so a loop
+		 * counter costs no memory per iteration */
+		struct binding *b = bref(nm->bind);
+		bool here = b && (!local || nm->bind->scope == F->nscopes - 1);
+		if (here && b->val && b->val->k == V_NUM) {
+			struct src_loc keep = b->val->loc;
+			*b->val = F->rv_scratch;
+			b->val->loc = keep;
+			v = b->val;
+		} else {
+			v = val_new(F, V_NUM, F->rv_scratch.loc);
+			*v = F->rv_scratch;
+			if (local)
+				declare_local(F, nm, v);
+			else
+				declare_global(F, nm, v);
+		}
+	} else if (local) {
+		declare_local(F, nm, v);
+	} else {
+		declare_global(F, nm, v);
+	}
+	refresh_push(F, nm);
+	tv = next(F);
+	if (!is_punct(tv.t, ';')) {
+		if (v->k == V_NUM && F->version >= 350)
+			fail_at(F, tloc(tv.t), "expected ';' after the value of '%s' (required for floats, vectors and colours)",
+				nm->s);
+		unget(F, tv);
+	}
+}
+
+static void dir_undef(struct front *F, struct src_loc at)
+{
+	struct name *nm = raw_name(F, "#undef");
+	(void)at;
+	if (!nm->bind) {
+		warn_at(F, at, "'#undef %s': no such identifier", nm->s);
+		return;
+	}
+	nm->bind = nm->bind->down;
+	refresh_push(F, nm);
+}
+
+static void dir_message(struct front *F, struct src_loc at, int kw)
+{
+	struct lstr *raw = parse_string(F);
+	FILE *o = F->opts->diag ? F->opts->diag : stderr;
+	if (kw == KW_debug) {
+		if (!F->opts->quiet)
+			fputs(raw->s, o);
+	} else if (kw == KW_warning) {
+		warn_at(F, at, "#warning: %s", raw->s);
+	} else {
+		diag_msg(&F->diag, DIAG_ERROR, at, "#error: %s", raw->s);
+		context_notes(F);
+		F->stop = true;
+		longjmp(*F->recover, 1);
+	}
+}
+
+static void directive(struct front *F, const struct token *hash)
+{
+	const struct token *t = raw_peek_here(F);
+	struct src_loc at = tloc(hash);
+	struct cond *c;
+	if (t->kind != TK_WORD)
+		return; /* '#' before another token is dropped, as in POV-Ray */
+	if (t->u.name->kw < 0) {
+		struct binding *b = bref(t->u.name->bind);
+		if (b && b->val && b->val->k == V_MACRO) {
+			raw_here(F);
+			invoke_macro(F, t, b->val->p);
+		}
+		return;
+	}
+	switch (t->u.name->kw) {
+	case KW_declare: raw_here(F); dir_declare(F, at, false); return;
+	case KW_local: raw_here(F); dir_declare(F, at, true); return;
+	case KW_undef: raw_here(F); dir_undef(F, at); return;
+	case KW_if: raw_here(F); dir_if(F, at); return;
+	case KW_ifdef: raw_here(F); dir_ifdef(F, at, true); return;
+	case KW_ifndef: raw_here(F); dir_ifdef(F, at, false); return;
+	case KW_while: raw_here(F); dir_while(F, at); return;
+	case KW_for: raw_here(F); dir_for(F, at); return;
+	case KW_switch: raw_here(F); dir_switch(F, at); return;
+	case KW_macro: raw_here(F); dir_macro(F, at); return;
+	case KW_include: raw_here(F); dir_include(F, at); return;
+	case KW_version: raw_here(F); dir_version(F, at); return;
+	case KW_default: raw_here(F); parse_default(F); return;
+	case KW_debug: case KW_warning: case KW_error: {
+		int kw = t->u.name->kw;
+		raw_here(F);
+		dir_message(F, at, kw);
+		return;
+	}
+	case KW_render: case KW_statistics:
+		raw_here(F);
+		dir_message(F, at, KW_debug);
+		return;
+	case KW_end: raw_here(F); dir_end(F, at); return;
+	case KW_break: raw_here(F); dir_break(F, at); return;
+	case KW_else: case KW_elseif:
+		raw_here(F);
+		c = cond_top(F);
+		if (c && c->k == C_IF) {
+			skip_block(F, at, "#if", false, false, 0);
+			F->ncond--;
+			return;
+		}
+		if (c && c->k == C_SWITCH && t->u.name->kw == KW_else)
+			return; /* falls through into the #else body */
+		fail_at(F, at, "'#%s' without a matching '#if'", t->u.name->s);
+	case KW_case: case KW_range:
+		raw_here(F);
+		c = cond_top(F);
+		if (!c || c->k != C_SWITCH)
+			fail_at(F, at, "'#%s' outside of a '#switch'", t->u.name->s);
+		skip_parens(F); /* fall-through: the header is ignored */
+		return;
+	case KW_fopen: case KW_fclose: case KW_read: case KW_write:
+		fail_at(F, at, "'#%s' is not supported by strahl", t->u.name->s);
+	default:
+		return;
+	}
+}
+
+static struct tv next(struct front *F)
+{
+	for (;;) {
+		const struct token *t;
+		struct tv r;
+		if (F->npush) {
+			r = F->push[--F->npush];
+			if (r.t->kind == TK_HASH && !F->nodir) {
+				directive(F, r.t);
+				continue;
+			}
+			return r;
+		}
+		t = raw_get(F);
+		if ((++F->ticks & 4095) == 0 && F->opts->cancel && *F->opts->cancel) {
+			struct src_loc none = { 0, 0, 0 };
+			diag_msg(&F->diag, DIAG_ERROR, none, "interrupted");
+			F->stop = true;
+			longjmp(*F->recover, 1);
+		}
+		if (t->kind == TK_PUNCT) {
+			if (t->ch == '{') {
+				F->bal++;
+				if (F->nbrace == F->capbrace) {
+					F->capbrace = F->capbrace ? F->capbrace * 2 : 64;
+					F->brace = xrealloc(F->brace, F->capbrace * sizeof *F->brace);
+				}
+				F->brace[F->nbrace++] = tloc(t);
+			} else if (t->ch == '}') {
+				F->bal--;
+				if (F->nbrace)
+					F->nbrace--;
+			}
+		}
+		r.t = t;
+		r.val = NULL;
+		if (t->kind == TK_HASH) {
+			if (F->nodir)
+				return r;
+			directive(F, t);
+			continue;
+		}
+		if (t->kind == TK_ERROR)
+			fail_silent(F);
+		if (t->kind == TK_WORD && t->u.name->kw < 0) {
+			struct binding *b = bref(t->u.name->bind);
+			if (b && b->val && b->val->k == V_MACRO) {
+				invoke_macro(F, t, b->val->p);
+				continue;
+			}
+			r.val = b ? b->val : NULL;
+			if (r.val && r.val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
+				/* A[i][j] is one token carrying the element (SDL_SUBSET 0) */
+				struct value **slot = array_slot(F, r.val->p, tloc(t));
+				if (!*slot)
+					fail_at(F, tloc(t), "array element of '%s' used before it was assigned",
+						t->u.name->s);
+				r.val = *slot;
+			}
+		}
+		return r;
+	}
+}
+
+/* A look at the next token that leaves a directive for later: the
+ * lookahead after a complete declaration value must not run the next
+ * #declare before this one is bound (POV-Ray's Ok_To_Declare). */
+static struct tv peek_nodir(struct front *F)
+{
+	struct tv t;
+	F->nodir++;
+	t = next(F);
+	F->nodir--;
+	unget(F, t);
+	return t;
+}
+
+/* ---- token descriptions -------------------------------------------------- */
+
+static int tkw(struct tv t)
+{
+	return t.t->kind == TK_WORD ? t.t->u.name->kw : KW_NONE;
+}
+
+static bool tpunct(struct tv t, int ch)
+{
+	return t.t->kind == TK_PUNCT && t.t->ch == ch;
+}
+
+static const char *kind_name(enum vkind k, int n)
+{
+	switch (k) {
+	case V_NUM:
+		return n == 1 ? "float" : n == 5 ? "colour" : "vector";
+	case V_STR: return "string";
+	case V_OBJ: return "object";
+	case V_TEX: return "texture";
+	case V_PIG: return "pigment";
+	case V_FIN: return "finish";
+	case V_INT: return "interior";
+	case V_CAM: return "camera";
+	case V_XF: return "transform";
+	case V_CMAP: return "color_map";
+	case V_MACRO: return "macro";
+	case V_ARRAY: return "array";
+	case V_UNSUP: return "unsupported";
+	}
+	return "value";
+}
+
+static const char *describe(struct front *F, struct tv t)
+{
+	char *b = fa(F, 300);
+	switch (t.t->kind) {
+	case TK_EOF: return "end of file";
+	case TK_NUM: return "a number";
+	case TK_STR: return "a string";
+	case TK_LE: return "'<='";
+	case TK_GE: return "'>='";
+	case TK_NE: return "'!='";
+	case TK_HASH: return "'#'";
+	case TK_ERROR: return "an invalid token";
+	case TK_PUNCT:
+		snprintf(b, 300, "'%c'", t.t->ch);
+		return b;
+	case TK_WORD:
+		if (t.t->u.name->kw >= 0)
+			snprintf(b, 300, "keyword '%s'", t.t->u.name->s);
+		else if (!t.val)
+			snprintf(b, 300, "undeclared identifier '%s'", t.t->u.name->s);
+		else
+			snprintf(b, 300, "%s identifier '%s'", kind_name(t.val->k, t.val->n), t.t->u.name->s);
+		return b;
+	}
+	return "?";
+}
+
+/* "did you mean" for a misspelt keyword or identifier */
+static void suggest(struct front *F, struct tv t)
+{
+	const char *s, *best = NULL;
+	int bd, k, i;
+	if (t.t->kind != TK_WORD || t.t->u.name->kw >= 0 || t.val)
+		return;
+	s = t.t->u.name->s;
+	if (strlen(s) < 3)
+		return;
+	bd = strlen(s) <= 4 ? 1 : 2;
+	for (k = 0; k < KW_COUNT; k++) {
+		int d = diag_edit_distance(s, kw_name(k), bd);
+		if (d <= bd && (d < bd || !best)) {
+			bd = d;
+			best = kw_name(k);
+		}
+	}
+	for (i = 0; i < F->nscopes; i++) {
+		struct binding *b;
+		for (b = F->scopes[i].list; b; b = b->snext) {
+			int d = diag_edit_distance(s, b->name->s, bd);
+			if (d <= bd && (d < bd || !best) && strcmp(s, b->name->s) != 0) {
+				bd = d;
+				best = b->name->s;
+			}
+		}
+	}
+	if (best)
+		note_at(F, tloc(t.t), "did you mean '%s'?", best);
+}
+
+static bool is_stmt_start(struct tv t);
+
+#if defined(__GNUC__)
+__attribute__((noreturn))
+#endif
+static void fail_expected(struct front *F, struct tv t, const char *what)
+{
+	struct src_loc l = tloc(t.t);
+	if (t.t->kind == TK_ERROR)
+		fail_silent(F);
+	if (t.val && t.val->k == V_UNSUP && t.val->unsup) {
+		diag_msg(&F->diag, DIAG_ERROR, l, "'%s' is not supported by strahl", t.val->unsup->what);
+		note_at(F, t.val->unsup->loc, "'%s' was declared here", t.t->u.name->s);
+		context_notes(F);
+		check_error_limit(F);
+		longjmp(*F->recover, 2);
+	}
+	if (t.t->kind == TK_WORD && t.t->u.name->kw < 0 && !t.val)
+		diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s' (expected %s)", t.t->u.name->s, what);
+	else
+		diag_msg(&F->diag, DIAG_ERROR, l, "expected %s, found %s", what, describe(F, t));
+	suggest(F, t);
+	if ((t.t->kind == TK_EOF || is_stmt_start(t)) && F->nbrace)
+		note_at(F, F->brace[F->nbrace - 1], "to match this '{'");
+	context_notes(F);
+	check_error_limit(F);
+	longjmp(*F->recover, 2);
+}
+
+static void expect(struct front *F, int ch, const char *ctx)
+{
+	struct tv t = next(F);
+	if (!tpunct(t, ch)) {
+		char w[128];
+		if (ctx)
+			snprintf(w, sizeof w, "'%c' %s", ch, ctx);
+		else
+			snprintf(w, sizeof w, "'%c'", ch);
+		fail_expected(F, t, w);
+	}
+}
+
+static bool accept(struct front *F, int ch)
+{
+	struct tv t = next(F);
+	if (tpunct(t, ch))
+		return true;
+	unget(F, t);
+	return false;
+}
+
+static bool accept_kw(struct front *F, int kw)
+{
+	struct tv t = next(F);
+	if (tkw(t) == kw)
+		return true;
+	unget(F, t);
+	return false;
+}
+
+static void optional_comma(struct front *F)
+{
+	(void)accept(F, ',');
+}
+
+/* ---- expressions (SDL_SUBSET 2) ----------------------------------------- */
+
+static struct num parse_full(struct front *F, int *terms);
+static struct num parse_sum(struct front *F, int *terms);
+
+static struct num num_fill(double x, int terms)
+{
+	struct num r;
+	int i;
+	r.n = terms < 1 ? 1 : terms;
+	for (i = 0; i < 5; i++)
+		r.v[i] = i < r.n ? x : 0;
+	return r;
+}
+
+static struct num promote(struct num a, int n)
+{
+	int i;
+	if (a.n >= n)
+		return a;
+	if (a.n == 1)
+		for (i = 1; i < n; i++)
+			a.v[i] = a.v[0];
+	else
+		for (i = a.n; i < n; i++)
+			a.v[i] = 0;
+	a.n = n;
+	return a;
+}
+
+static void balance(struct num *a, struct num *b)
+{
+	if (a->n < b->n)
+		*a = promote(*a, b->n);
+	else
+		*b = promote(*b, a->n);
+}
+
+static void check_finite(struct front *F, const struct num *r, struct src_loc l)
+{
+	int i;
+	for (i = 0; i < r->n; i++)
+		if (!isfinite(r->v[i]))
+			fail_at(F, l, "the result is not a finite number");
+}
+
+static double want_float(struct front *F, struct num r, struct src_loc l)
+{
+	if (r.n != 1)
+		fail_at(F, l, "expected a float, found a %s with %d components", r.n == 5 ? "colour" : "vector", r.n);
+	return r.v[0];
+}
+
+/* FULL inside "(" ")" for one-argument functions */
+static double p1(struct front *F, struct tv fn)
+{
+	int terms = 1;
+	struct num r;
+	struct src_loc l;
+	expect(F, '(', fn.t->kind == TK_WORD ? "after the function name" : NULL);
+	l = tloc(peek(F).t);
+	r = parse_full(F, &terms);
+	expect(F, ')', "to close the argument list");
+	return want_float(F, r, l);
+}
+
+static double sum_float(struct front *F)
+{
+	int terms = 1;
+	struct src_loc l = tloc(peek(F).t);
+	return want_float(F, parse_sum(F, &terms), l);
+}
+
+static void p2(struct front *F, double *a, double *b)
+{
+	expect(F, '(', "after the function name");
+	*a = sum_float(F);
+	optional_comma(F);
+	*b = sum_float(F);
+	expect(F, ')', "to close the argument list");
+}
+
+static vec3 sum_vector(struct front *F)
+{
+	int terms = 3;
+	struct src_loc l = tloc(peek(F).t);
+	struct num r = parse_sum(F, &terms);
+	if (r.n > 3)
+		fail_at(F, l, "expected a vector, found a colour");
+	r = promote(r, 3);
+	return v3(r.v[0], r.v[1], r.v[2]);
+}
+
+static double rng_next(struct front *F, double idx, struct src_loc l)
+{
+	long i = (long)idx;
+	if (i < 0 || (size_t)i >= F->nrng)
+		fail_at(F, l, "rand(%g): no random stream with that number (use seed())", idx);
+	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
+	return F->rng[i] / 4294967295.0;
+}
+
+static double rng_seed(struct front *F, double s)
+{
+	if (F->nrng == F->caprng) {
+		F->caprng = F->caprng ? F->caprng * 2 : 8;
+		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
+	}
+	F->rng[F->nrng] = (unsigned)(int)s;
+	return (double)F->nrng++;
+}
+
+static bool is_string_start(struct tv t)
+{
+	switch (tkw(t)) {
+	case KW_str: case KW_concat: case KW_chr: case KW_substr: case KW_strupr: case KW_strlwr:
+	case KW_vstr: case KW_datetime:
+		return true;
+	default:
+		break;
+	}
+	return t.t->kind == TK_STR || (t.val && t.val->k == V_STR);
+}
+
+static bool is_colour_kw(int kw)
+{
+	switch (kw) {
+	case KW_rgb: case KW_rgbf: case KW_rgbt: case KW_rgbft: case KW_srgb: case KW_srgbf:
+	case KW_srgbt: case KW_srgbft: case KW_red: case KW_green: case KW_blue: case KW_filter:
+	case KW_transmit: case KW_alpha: case KW_color: case KW_colour:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static bool is_num_start(struct tv t)
+{
+	switch (t.t->kind) {
+	case TK_NUM: return true;
+	case TK_PUNCT: return t.t->ch == '<' || t.t->ch == '(' || t.t->ch == '+' || t.t->ch == '-' || t.t->ch == '!';
+	case TK_WORD: break;
+	default: return false;
+	}
+	if (t.val)
+		return t.val->k == V_NUM;
+	switch (tkw(t)) {
+	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
+	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:
+	case KW_ceil: case KW_clock: case KW_clock_on: case KW_cos: case KW_cosh: case KW_defined:
+	case KW_degrees: case KW_div: case KW_exp: case KW_false: case KW_floor: case KW_int: case KW_ln:
+	case KW_log: case KW_max: case KW_min: case KW_mod: case KW_no: case KW_off: case KW_on: case KW_pi:
+	case KW_pow: case KW_radians: case KW_rand: case KW_seed: case KW_select: case KW_sin: case KW_sinh:
+	case KW_sqrt: case KW_strcmp: case KW_strlen: case KW_tan: case KW_tanh: case KW_true: case KW_val:
+	case KW_vdot: case KW_version: case KW_vlength: case KW_yes: case KW_vaxis_rotate: case KW_vcross:
+	case KW_vnormalize: case KW_vrotate: case KW_x: case KW_y: case KW_z: case KW_t: case KW_u: case KW_v:
+	case KW_dimension_size: case KW_dimensions: case KW_file_exists: case KW_inside: case KW_now:
+	case KW_vturbulence: case KW_trace: case KW_min_extent: case KW_max_extent: case KW_sqr:
+	case KW_sum: case KW_prod:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static struct num vec_result(vec3 v, int *terms)
+{
+	struct num r;
+	memset(&r, 0, sizeof r);
+	r.n = 3;
+	r.v[0] = v.x;
+	r.v[1] = v.y;
+	r.v[2] = v.z;
+	if (*terms < 3)
+		*terms = 3;
+	return r;
+}
+
+static struct num parse_function(struct front *F, struct tv t, int *terms)
+{
+	struct src_loc l = tloc(t.t);
+	double a, b, c;
+	int kw = tkw(t);
+	switch (kw) {
+	case KW_abs: return num_fill(fabs(p1(F, t)), *terms);
+	case KW_ceil: return num_fill(ceil(p1(F, t)), *terms);
+	case KW_floor: return num_fill(floor(p1(F, t)), *terms);
+	case KW_cos: return num_fill(cos(p1(F, t)), *terms);
+	case KW_sin: return num_fill(sin(p1(F, t)), *terms);
+	case KW_tan: return num_fill(tan(p1(F, t)), *terms);
+	case KW_atan: return num_fill(atan(p1(F, t)), *terms);
+	case KW_cosh: return num_fill(cosh(p1(F, t)), *terms);
+	case KW_sinh: return num_fill(sinh(p1(F, t)), *terms);
+	case KW_tanh: return num_fill(tanh(p1(F, t)), *terms);
+	case KW_asinh: return num_fill(asinh(p1(F, t)), *terms);
+	case KW_acosh: return num_fill(acosh(p1(F, t)), *terms);
+	case KW_atanh: return num_fill(atanh(p1(F, t)), *terms);
+	case KW_exp: {
+		struct num r = num_fill(exp(p1(F, t)), *terms);
+		check_finite(F, &r, l);
+		return r;
+	}
+	case KW_acos: case KW_asin:
+		a = p1(F, t);
+		if (a < -1 || a > 1) {
+			warn_at(F, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == KW_acos ? "acos" : "asin", a);
+			a = dclamp(a, -1, 1);
+		}
+		return num_fill(kw == KW_acos ? acos(a) : asin(a), *terms);
+	case KW_degrees: return num_fill(p1(F, t) * (180.0 / M_PI), *terms);
+	case KW_radians: return num_fill(p1(F, t) * (M_PI / 180.0), *terms);
+	case KW_int: a = p1(F, t); return num_fill(fabs(a) < 2147483648.0 ? (double)(int)a : -2147483648.0, *terms);
+	case KW_sqrt:
+		a = p1(F, t);
+		if (a < 0)
+			fail_at(F, l, "sqrt of negative number %g", a);
+		return num_fill(sqrt(a), *terms);
+	case KW_ln: case KW_log:
+		a = p1(F, t);
+		if (a <= 0)
+			fail_at(F, l, "%s of non-positive number %g", kw == KW_ln ? "ln" : "log", a);
+		return num_fill(kw == KW_ln ? log(a) : log10(a), *terms);
+	case KW_atan2:
+		p2(F, &a, &b);
+		if (fabs(a) <= EPS && fabs(b) <= EPS)
+			fail_at(F, l, "domain error in atan2(0, 0)");
+		return num_fill(atan2(a, b), *terms);
+	case KW_div:
+		p2(F, &a, &b);
+		if (b == 0)
+			fail_at(F, l, "division by zero in div()");
+		c = a / b;
+		return num_fill(fabs(c) < 2147483648.0 ? (double)(int)c : -2147483648.0, *terms);
+	case KW_mod:
+		p2(F, &a, &b);
+		if (b == 0)
+			fail_at(F, l, "division by zero in mod()");
+		return num_fill(fmod(a, b), *terms);
+	case KW_pow: {
+		struct num r;
+		p2(F, &a, &b);
+		if (a == 0 && b == 0)
+			fail_at(F, l, "domain error in pow(0, 0)");
+		r = num_fill(pow(a, b), *terms);
+		check_finite(F, &r, l);
+		return r;
+	}
+	case KW_max: case KW_min: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: {
+		double acc;
+		int ia;
+		expect(F, '(', "after the function name");
+		acc = sum_float(F);
+		ia = (int)acc;
+		while (accept(F, ',')) {
+			b = sum_float(F);
+			if (kw == KW_max) acc = fmax(acc, b);
+			else if (kw == KW_min) acc = fmin(acc, b);
+			else if (kw == KW_bitwise_and) ia &= (int)b;
+			else if (kw == KW_bitwise_or) ia |= (int)b;
+			else ia ^= (int)b;
+		}
+		expect(F, ')', "to close the argument list");
+		if (kw != KW_max && kw != KW_min)
+			acc = ia;
+		return num_fill(acc, *terms);
+	}
+	case KW_select: {
+		double d = 0;
+		bool four = false;
+		int tt = *terms;
+		struct num rb, rc, rd;
+		expect(F, '(', "after 'select'");
+		a = sum_float(F);
+		optional_comma(F);
+		rb = parse_sum(F, &tt);
+		optional_comma(F);
+		rc = parse_sum(F, &tt);
+		if (accept(F, ',')) {
+			rd = parse_sum(F, &tt);
+			four = true;
+		} else {
+			rd = rc;
+		}
+		expect(F, ')', "to close 'select'");
+		(void)d;
+		if (a < 0)
+			return rb;
+		if (!four || a > 0)
+			return four ? rd : rc;
+		return rc;
+	}
+	case KW_vlength: {
+		vec3 v;
+		expect(F, '(', "after 'vlength'");
+		v = sum_vector(F);
+		expect(F, ')', "to close 'vlength'");
+		return num_fill(v3_len(v), *terms);
+	}
+	case KW_vdot: {
+		vec3 v, w;
+		expect(F, '(', "after 'vdot'");
+		v = sum_vector(F);
+		optional_comma(F);
+		w = sum_vector(F);
+		expect(F, ')', "to close 'vdot'");
+		return num_fill(v3_dot(v, w), *terms);
+	}
+	case KW_vcross: {
+		vec3 v, w;
+		expect(F, '(', "after 'vcross'");
+		v = sum_vector(F);
+		optional_comma(F);
+		w = sum_vector(F);
+		expect(F, ')', "to close 'vcross'");
+		return vec_result(v3_cross(v, w), terms);
+	}
+	case KW_vnormalize: {
+		vec3 v;
+		expect(F, '(', "after 'vnormalize'");
+		v = sum_vector(F);
+		expect(F, ')', "to close 'vnormalize'");
+		if (v3_len(v) == 0)
+			warn_at(F, l, "normalizing a zero-length vector");
+		return vec_result(v3_norm(v), terms);
+	}
+	case KW_vrotate: {
+		vec3 v, w;
+		struct xform x;
+		expect(F, '(', "after 'vrotate'");
+		v = sum_vector(F);
+		optional_comma(F);
+		w = sum_vector(F);
+		expect(F, ')', "to close 'vrotate'");
+		xform_rotate(&x, w);
+		return vec_result(xform_point(&x, v), terms);
+	}
+	case KW_vaxis_rotate: {
+		vec3 v, w;
+		struct xform x;
+		expect(F, '(', "after 'vaxis_rotate'");
+		v = sum_vector(F);
+		optional_comma(F);
+		w = sum_vector(F);
+		optional_comma(F);
+		a = sum_float(F);
+		expect(F, ')', "to close 'vaxis_rotate'");
+		if (v3_len(w) == 0)
+			fail_at(F, l, "vaxis_rotate: zero-length axis");
+		xform_axis_rotate(&x, w, a);
+		return vec_result(xform_point(&x, v), terms);
+	}
+	case KW_seed: return num_fill(rng_seed(F, p1(F, t)), *terms);
+	case KW_rand: return num_fill(rng_next(F, p1(F, t), l), *terms);
+	case KW_strlen: case KW_asc: case KW_val: {
+		struct lstr *s;
+		expect(F, '(', "after the function name");
+		s = parse_string(F);
+		expect(F, ')', "to close the argument list");
+		if (kw == KW_strlen) return num_fill((double)s->len, *terms);
+		if (kw == KW_asc) return num_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
+		return num_fill(atof(s->s), *terms);
+	}
+	case KW_strcmp: {
+		struct lstr *s1, *s2;
+		expect(F, '(', "after 'strcmp'");
+		s1 = parse_string(F);
+		optional_comma(F);
+		s2 = parse_string(F);
+		expect(F, ')', "to close 'strcmp'");
+		return num_fill((double)strcmp(s1->s, s2->s), *terms);
+	}
+	case KW_dimensions: case KW_dimension_size: {
+		struct tv at2;
+		struct array *ar;
+		double d = 0;
+		expect(F, '(', "after the function name");
+		at2 = next(F);
+		if (!at2.val || at2.val->k != V_ARRAY)
+			fail_expected(F, at2, "an array identifier");
+		ar = at2.val->p;
+		if (kw == KW_dimension_size) {
+			optional_comma(F);
+			d = sum_float(F);
+		}
+		expect(F, ')', "to close the argument list");
+		if (kw == KW_dimensions)
+			return num_fill(ar->ndims, *terms);
+		if ((int)d < 1 || (int)d > ar->ndims)
+			return num_fill(0, *terms);
+		return num_fill((double)ar->dims[(int)d - 1], *terms);
+	}
+	case KW_defined: {
+		const struct token *n;
+		expect(F, '(', "after 'defined'");
+		n = raw_here(F);
+		if (n->kind != TK_WORD)
+			fail_at(F, tloc(n), "expected an identifier in 'defined()'");
+		if (n->u.name->bind && is_punct(raw_peek_here(F), '[')) {
+			struct binding *bb = bref(n->u.name->bind);
+			if (bb->val && bb->val->k == V_ARRAY) {
+				struct value **slot = array_slot(F, bb->val->p, tloc(n));
+				expect(F, ')', "to close 'defined('");
+				return num_fill(*slot ? 1.0 : 0.0, *terms);
+			}
+		}
+		expect(F, ')', "to close 'defined('");
+		return num_fill(n->u.name->bind ? 1.0 : 0.0, *terms);
+	}
+	default:
+		fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
+	}
+}
+
+/* "<" EXPR [","] EXPR ... ">" : 2 to 5 components */
+static struct num parse_vector_literal(struct front *F, struct src_loc open)
+{
+	struct num r;
+	memset(&r, 0, sizeof r);
+	for (;;) {
+		struct tv t = peek(F);
+		int one = 1;
+		struct num c;
+		struct src_loc l = tloc(t.t);
+		if (tpunct(t, '>') && r.n >= 2) {
+			next(F);
+			break;
+		}
+		c = parse_sum(F, &one);
+		if (c.n != 1)
+			fail_at(F, l, "vector components must be floats");
+		if (r.n == 5)
+			r.v[4] = c.v[0];
+		else
+			r.v[r.n++] = c.v[0];
+		t = next(F);
+		if (tpunct(t, '>')) {
+			if (r.n < 2)
+				fail_at(F, tloc(t.t), "a vector needs at least two components");
+			break;
+		}
+		if (tpunct(t, ',')) {
+			if (r.n == 5)
+				fail_expected(F, t, "'>' after the fifth vector component");
+			continue;
+		}
+		unget(F, t);
+	}
+	(void)open;
+	return r;
+}
+
+static int component_index(int kw)
+{
+	switch (kw) {
+	case KW_x: case KW_u: case KW_red: return 0;
+	case KW_y: case KW_v: case KW_green: return 1;
+	case KW_z: case KW_blue: return 2;
+	case KW_t: case KW_filter: return 3;
+	case KW_transmit: return 4;
+	case KW_gray: return 5;
+	default: return -1;
+	}
+}
+
+static struct num parse_primary(struct front *F, int *terms)
+{
+	struct tv t = next(F);
+	struct src_loc l = tloc(t.t);
+	struct num r;
+	int kw;
+	memset(&r, 0, sizeof r);
+	if (t.t->kind == TK_NUM)
+		return num_fill(t.t->u.num, *terms);
+	if (tpunct(t, '(')) {
+		r = parse_full(F, terms);
+		expect(F, ')', "to close this '('");
+		return r;
+	}
+	if (tpunct(t, '<')) {
+		r = parse_vector_literal(F, l);
+		*terms = r.n;
+		return r;
+	}
+	if (t.t->kind == TK_WORD && t.t->u.name->kw < 0) {
+		if (t.val && t.val->k == V_NUM) {
+			if (t.val->n == 1)
+				return num_fill(t.val->v[0], *terms);
+			r.n = t.val->n;
+			memcpy(r.v, t.val->v, sizeof r.v);
+			if (*terms < r.n)
+				*terms = r.n;
+			return r;
+		}
+		fail_expected(F, t, "a numeric expression");
+	}
+	kw = tkw(t);
+	switch (kw) {
+	case KW_x: return vec_result(v3(1, 0, 0), terms);
+	case KW_y: return vec_result(v3(0, 1, 0), terms);
+	case KW_z: return vec_result(v3(0, 0, 1), terms);
+	case KW_t:
+		r.n = 4;
+		r.v[3] = 1;
+		if (*terms < 4)
+			*terms = 4;
+		return r;
+	case KW_u: case KW_v:
+		r.n = 2;
+		r.v[kw == KW_u ? 0 : 1] = 1;
+		if (*terms < 2)
+			*terms = 2;
+		return r;
+	case KW_pi: return num_fill(M_PI, *terms);
+	case KW_true: case KW_yes: case KW_on: return num_fill(1, *terms);
+	case KW_false: case KW_no: case KW_off: return num_fill(0, *terms);
+	case KW_clock: return num_fill(F->opts->clock, *terms);
+	case KW_clock_on: return num_fill(0, *terms);
+	case KW_version: return num_fill(F->version / 100.0, *terms);
+	default:
+		break;
+	}
+	if (is_num_start(t))
+		return parse_function(F, t, terms);
+	fail_expected(F, t, "a numeric expression");
+}
+
+static struct num parse_factor(struct front *F, int *terms)
+{
+	struct tv t = next(F);
+	struct num r;
+	int i, saved;
+	if (tpunct(t, '-') || tpunct(t, '+') || tpunct(t, '!')) {
+		r = parse_factor(F, terms);
+		for (i = 0; i < r.n; i++) {
+			if (t.t->ch == '-')
+				r.v[i] = -r.v[i];
+			else if (t.t->ch == '!')
+				r.v[i] = fabs(r.v[i]) > EPS ? 0.0 : 1.0;
+		}
+		return r;
+	}
+	unget(F, t);
+	if (++F->depth > F->opts->limits.max_nesting)
+		fail_at(F, tloc(t.t), "expression nested too deeply (limit %d, each '(' counting 5; raise it with --max-nesting)",
+			F->opts->limits.max_nesting);
+	saved = *terms;
+	r = parse_primary(F, terms);
+	F->depth--;
+	for (;;) {
+		struct tv d = next(F), c;
+		int ci;
+		if (!tpunct(d, '.')) {
+			unget(F, d);
+			break;
+		}
+		c = next(F);
+		ci = component_index(tkw(c));
+		if (ci < 0)
+			fail_expected(F, c, "a component (x, y, z, t, u, v, red, green, blue, filter, transmit or gray)");
+		if (ci == 5) {
+			if (r.n < 3)
+				fail_at(F, tloc(d.t), "'.gray' needs at least three components");
+			*terms = saved;
+			r = num_fill(0.297 * r.v[0] + 0.589 * r.v[1] + 0.114 * r.v[2], *terms);
+		} else {
+			if (ci >= r.n)
+				fail_at(F, tloc(d.t), "'.%s' needs a value with at least %d components, found %d",
+					c.t->u.name->s, ci + 1, r.n);
+			*terms = saved;
+			r = num_fill(r.v[ci], *terms);
+		}
+	}
+	return r;
+}
+
+static struct num parse_term(struct front *F, int *terms)
+{
+	struct num a = parse_factor(F, terms);
+	for (;;) {
+		struct tv t = next(F);
+		struct num b;
+		int i;
+		if (!tpunct(t, '*') && !tpunct(t, '/')) {
+			unget(F, t);
+			return a;
+		}
+		b = parse_factor(F, terms);
+		balance(&a, &b);
+		for (i = 0; i < a.n; i++) {
+			if (t.t->ch == '*') {
+				a.v[i] *= b.v[i];
+			} else {
+				if (b.v[i] == 0)
+					fail_at(F, tloc(t.t), "division by zero");
+				a.v[i] /= b.v[i];
+			}
+		}
+		check_finite(F, &a, tloc(t.t));
+	}
+}
+
+static struct num parse_sum(struct front *F, int *terms)
+{
+	struct num a = parse_term(F, terms);
+	for (;;) {
+		struct tv t = next(F);
+		struct num b;
+		int i;
+		if (!tpunct(t, '+') && !tpunct(t, '-')) {
+			unget(F, t);
+			return a;
+		}
+		b = parse_term(F, terms);
+		balance(&a, &b);
+		for (i = 0; i < a.n; i++)
+			a.v[i] = t.t->ch == '+' ? a.v[i] + b.v[i] : a.v[i] - b.v[i];
+		check_finite(F, &a, tloc(t.t));
+	}
+}
+
+static int relop(struct tv t)
+{
+	if (t.t->kind == TK_LE) return 'l';
+	if (t.t->kind == TK_GE) return 'g';
+	if (t.t->kind == TK_NE) return 'n';
+	if (tpunct(t, '<') || tpunct(t, '>') || tpunct(t, '='))
+		return t.t->ch;
+	return 0;
+}
+
+static double cmp(int op, double a, double b)
+{
+	switch (op) {
+	case '<': return a < b;
+	case '>': return a > b;
+	case '=': return fabs(a - b) <= EPS;
+	case 'n': return !(fabs(a - b) <= EPS);
+	case 'l': return a < b || fabs(a - b) <= EPS;
+	case 'g': return a > b || fabs(a - b) <= EPS;
+	}
+	return 0;
+}
+
+static struct num parse_rel(struct front *F, int *terms)
+{
+	struct tv t = peek(F);
+	struct num a;
+	if (is_string_start(t)) {
+		struct lstr *s1 = parse_string(F), *s2;
+		struct tv o = next(F);
+		int op = relop(o);
+		if (!op)
+			fail_expected(F, o, "a comparison operator after a string");
+		s2 = parse_string(F);
+		return num_fill(cmp(op, (double)strcmp(s1->s, s2->s), 0), *terms);
+	}
+	a = parse_sum(F, terms);
+	for (;;) {
+		struct tv o = next(F);
+		int op = relop(o), i;
+		struct num b;
+		if (!op) {
+			unget(F, o);
+			return a;
+		}
+		b = parse_sum(F, terms);
+		balance(&a, &b);
+		for (i = 0; i < a.n; i++)
+			a.v[i] = cmp(op, a.v[i], b.v[i]);
+	}
+}
+
+static struct num parse_logical(struct front *F, int *terms)
+{
+	struct num a = parse_rel(F, terms);
+	for (;;) {
+		struct tv o = next(F);
+		struct num b;
+		int i;
+		if (!tpunct(o, '&') && !tpunct(o, '|')) {
+			unget(F, o);
+			return a;
+		}
+		b = parse_rel(F, terms);
+		balance(&a, &b);
+		for (i = 0; i < a.n; i++) {
+			bool x = fabs(a.v[i]) > EPS, y = fabs(b.v[i]) > EPS;
+			a.v[i] = o.t->ch == '&' ? (x && y) : (x || y);
+		}
+	}
+}
+
+static struct num parse_full(struct front *F, int *terms)
+{
+	struct src_loc l = tloc(peek(F).t);
+	struct num c, a, b;
+	struct tv q;
+	/* a parenthesis level costs seven C frames: with its factor it counts 5
+	 * against limits.max_nesting (checked in parse_factor) */
+	F->depth += 4;
+	c = parse_logical(F, terms);
+	q = next(F);
+	if (!tpunct(q, '?')) {
+		unget(F, q);
+		F->depth -= 4;
+		return c;
+	}
+	if (c.n != 1)
+		fail_at(F, l, "the condition of '?:' must be a float");
+	a = parse_full(F, terms);
+	expect(F, ':', "in '?:'");
+	b = parse_full(F, terms);
+	F->depth -= 4;
+	return fabs(c.v[0]) > EPS ? a : b;
+}
+
+/* "(" FULL ")" of #if, #while, #case ... */
+static double parse_cond(struct front *F)
+{
+	int terms = 1;
+	struct num r;
+	struct src_loc l;
+	expect(F, '(', "before the condition");
+	l = tloc(peek(F).t);
+	r = parse_full(F, &terms);
+	expect(F, ')', "after the condition");
+	if (r.n != 1)
+		fail_at(F, l, "the condition must be a float, found a %s", r.n == 5 ? "colour" : "vector");
+	return r.v[0];
+}
+
+static double parse_float(struct front *F)
+{
+	return sum_float(F);
+}
+
+static vec3 parse_vector(struct front *F)
+{
+	return sum_vector(F);
+}
+
+/* ---- strings ------------------------------------------------------------- */
+
+static struct lstr *lstr_make(struct front *F, const char *s, size_t n)
+{
+	struct lstr *r = fa(F, sizeof *r + n + 1);
+	memcpy(r->s, s, n);
+	r->s[n] = 0;
+	r->len = (uint32_t)n;
+	return r;
+}
+
+static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct src_loc l)
+{
+	char *b = fa(F, raw->len * 2 + 1);
+	size_t i, j = 0;
+	for (i = 0; i < raw->len; i++) {
+		char c = raw->s[i];
+		if (c != '\\') {
+			b[j++] = c;
+			continue;
+		}
+		c = raw->s[++i];
+		switch (c) {
+		case 'a': b[j++] = '\a'; break;
+		case 'b': b[j++] = '\b'; break;
+		case 'f': b[j++] = '\f'; break;
+		case 'n': b[j++] = '\n'; break;
+		case 'r': b[j++] = '\r'; break;
+		case 't': b[j++] = '\t'; break;
+		case 'v': b[j++] = '\v'; break;
+		case '\\': b[j++] = '\\'; break;
+		case '\'': b[j++] = '\''; break;
+		case '"': b[j++] = '"'; break;
+		case 'u': {
+			char hex[5];
+			unsigned long u;
+			if (i + 4 >= raw->len + 1 || raw->len - i - 1 < 4)
+				fail_at(F, l, "'\\u' needs four hexadecimal digits");
+			memcpy(hex, raw->s + i + 1, 4);
+			hex[4] = 0;
+			u = strtoul(hex, NULL, 16);
+			i += 4;
+			if (u < 0x80) {
+				b[j++] = (char)u;
+			} else if (u < 0x800) {
+				b[j++] = (char)(0xc0 | (u >> 6));
+				b[j++] = (char)(0x80 | (u & 0x3f));
+			} else {
+				b[j++] = (char)(0xe0 | (u >> 12));
+				b[j++] = (char)(0x80 | ((u >> 6) & 0x3f));
+				b[j++] = (char)(0x80 | (u & 0x3f));
+			}
+			break;
+		}
+		default:
+			fail_at(F, l, "illegal escape sequence '\\%c' in string", c);
+		}
+	}
+	return lstr_make(F, b, j);
+}
+
+static struct lstr *check_len(struct front *F, struct lstr *s, struct src_loc l)
+{
+	if (s->len > F->opts->limits.max_string_length)
+		fail_at(F, l, "string longer than %zu bytes", F->opts->limits.max_string_length);
+	return s;
+}
+
+static int fmt_one(char *out, size_t n, double v, int li, int pi, bool g)
+{
+	int w = li < 0 ? -li : li;
+	if (li < 0) {
+		if (pi >= 0)
+			return g ? snprintf(out, n, "%0*.*g", w, pi, v) : snprintf(out, n, "%0*.*f", w, pi, v);
+		return g ? snprintf(out, n, "%0*g", w, v) : snprintf(out, n, "%0*f", w, v);
+	}
+	if (pi >= 0)
+		return g ? snprintf(out, n, "%*.*g", w, pi, v) : snprintf(out, n, "%*.*f", w, pi, v);
+	return g ? snprintf(out, n, "%*g", w, v) : snprintf(out, n, "%*f", w, v);
+}
+
+static struct lstr *fmt_num(struct front *F, double v, double L, double P)
+{
+	char out[512];
+	int li = (int)dclamp(L, -200, 200), pi = (int)dclamp(P, -1, 200);
+	if (fmt_one(out, sizeof out, v, li, pi, false) >= 255)
+		fmt_one(out, sizeof out, v, li, pi, true);
+	return lstr_make(F, out, strlen(out));
+}
+
+static struct lstr *parse_string(struct front *F)
+{
+	struct tv t = next(F);
+	struct src_loc l = tloc(t.t);
+	int kw = tkw(t);
+	if (t.t->kind == TK_STR)
+		return str_unescape(F, t.t->u.str, l);
+	if (t.t->kind == TK_WORD && kw < 0) {
+		if (t.val && t.val->k == V_STR)
+			return t.val->s;
+		fail_expected(F, t, "a string expression");
+	}
+	switch (kw) {
+	case KW_str: {
+		double v, L, P;
+		expect(F, '(', "after 'str'");
+		v = sum_float(F);
+		optional_comma(F);
+		L = sum_float(F);
+		optional_comma(F);
+		P = sum_float(F);
+		expect(F, ')', "to close 'str'");
+		return fmt_num(F, v, L, P);
+	}
+	case KW_vstr: {
+		int n, i, terms;
+		struct num v;
+		struct lstr *sep, *acc = lstr_make(F, "", 0);
+		double L, P;
+		expect(F, '(', "after 'vstr'");
+		n = (int)sum_float(F);
+		optional_comma(F);
+		terms = 1;
+		v = parse_sum(F, &terms);
+		optional_comma(F);
+		sep = parse_string(F);
+		optional_comma(F);
+		L = sum_float(F);
+		optional_comma(F);
+		P = sum_float(F);
+		expect(F, ')', "to close 'vstr'");
+		n = n < 2 ? 2 : n > 5 ? 5 : n;
+		if (v.n == 1)
+			v = promote(v, 1), v.v[1] = v.v[2] = v.v[3] = v.v[4] = 0;
+		for (i = 0; i < n; i++) {
+			struct lstr *c = fmt_num(F, i < v.n ? v.v[i] : 0.0, L, P);
+			size_t m = acc->len + c->len + (i ? sep->len : 0);
+			char *b = fa(F, m + 1);
+			size_t k = 0;
+			memcpy(b, acc->s, acc->len);
+			k = acc->len;
+			if (i) {
+				memcpy(b + k, sep->s, sep->len);
+				k += sep->len;
+			}
+			memcpy(b + k, c->s, c->len);
+			acc = lstr_make(F, b, m);
+		}
+		return acc;
+	}
+	case KW_concat: {
+		struct lstr *acc;
+		expect(F, '(', "after 'concat'");
+		acc = parse_string(F);
+		for (;;) {
+			struct lstr *b;
+			struct tv x = next(F);
+			char *buf;
+			if (tpunct(x, ')'))
+				break;
+			if (!tpunct(x, ','))
+				unget(F, x);
+			b = parse_string(F);
+			buf = fa(F, (size_t)acc->len + b->len + 1);
+			memcpy(buf, acc->s, acc->len);
+			memcpy(buf + acc->len, b->s, b->len);
+			acc = check_len(F, lstr_make(F, buf, (size_t)acc->len + b->len), l);
+		}
+		return acc;
+	}
+	case KW_chr: {
+		double v = p1(F, t);
+		char c[4];
+		if (v < 0 || v > 255 || (int)v == 0)
+			fail_at(F, l, "chr(%g): the value must be in 1..255", v);
+		c[0] = (char)(int)v;
+		return lstr_make(F, c, 1);
+	}
+	case KW_substr: {
+		struct lstr *s;
+		double p, n;
+		expect(F, '(', "after 'substr'");
+		s = parse_string(F);
+		optional_comma(F);
+		p = sum_float(F);
+		optional_comma(F);
+		n = sum_float(F);
+		expect(F, ')', "to close 'substr'");
+		if (p < 1 || n < 0 || (long)p + (long)n - 1 > (long)s->len)
+			fail_at(F, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, n);
+		return lstr_make(F, s->s + (long)p - 1, (size_t)(long)n);
+	}
+	case KW_strupr: case KW_strlwr: {
+		struct lstr *s, *r;
+		uint32_t i;
+		expect(F, '(', "after the function name");
+		s = parse_string(F);
+		expect(F, ')', "to close the argument list");
+		r = lstr_make(F, s->s, s->len);
+		for (i = 0; i < r->len; i++) {
+			unsigned char c = (unsigned char)r->s[i];
+			if (kw == KW_strupr && c >= 'a' && c <= 'z')
+				r->s[i] = (char)(c - 32);
+			else if (kw == KW_strlwr && c >= 'A' && c <= 'Z')
+				r->s[i] = (char)(c + 32);
+		}
+		return r;
+	}
+	case KW_datetime:
+		fail_at(F, l, "'datetime' is not supported by strahl");
+	default:
+		fail_expected(F, t, "a string expression");
+	}
+}
+
+/* ---- unsupported features -------------------------------------------------- */
+
+static void mark_unsup(struct front *F, const struct unsup **u, const char *what, struct src_loc l)
+{
+	if (u && !*u) {
+		struct unsup *x = fa(F, sizeof *x);
+		x->what = what;
+		x->loc = l;
+		*u = x;
+	}
+}
+
+static void inherit_unsup(const struct unsup **u, const struct unsup *from)
+{
+	if (u && !*u && from)
+		*u = from;
+}
+
+/* Skip the rest of the current block, through its closing '}'. */
+static void skip_rest(struct front *F)
+{
+	int depth = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (t.t->kind == TK_EOF)
+			fail_expected(F, t, "'}'");
+		if (tpunct(t, '{'))
+			depth++;
+		else if (tpunct(t, '}') && depth-- == 0)
+			return;
+	}
+}
+
+/* Skip one balanced "{ ... }" if it comes next. */
+static void skip_braces(struct front *F)
+{
+	if (accept(F, '{'))
+		skip_rest(F);
+}
+
+static void error_unsup(struct front *F, const struct unsup *u, struct src_loc use)
+{
+	if (use.line && (use.line != u->loc.line || use.col != u->loc.col || use.file != u->loc.file)) {
+		diag_msg(&F->diag, DIAG_ERROR, use, "'%s' is not supported by strahl", u->what);
+		note_at(F, u->loc, "'%s' appears here", u->what);
+	} else {
+		diag_msg(&F->diag, DIAG_ERROR, u->loc, "'%s' is not supported by strahl", u->what);
+	}
+	context_notes(F);
+	check_error_limit(F);
+}
+
+/* ---- transforms ------------------------------------------------------------ */
+
+/* a then x, as a fresh transform (never changes a shared one) */
+static struct xform *xf_then(struct front *F, const struct xform *a, const struct xform *x)
+{
+	struct xform *r = sa(F, sizeof *r);
+	if (a)
+		xform_compose(r, a, x);
+	else
+		*r = *x;
+	return r;
+}
+
+static vec3 scale_vector(struct front *F, struct src_loc l)
+{
+	vec3 v = parse_vector(F);
+	if (v.x == 0 || v.y == 0 || v.z == 0) {
+		warn_at(F, l, "scale by 0 (in%s%s%s) changed to 1", v.x == 0 ? " x" : "", v.y == 0 ? " y" : "",
+			v.z == 0 ? " z" : "");
+		if (v.x == 0) v.x = 1;
+		if (v.y == 0) v.y = 1;
+		if (v.z == 0) v.z = 1;
+	}
+	return v;
+}
+
+static void parse_matrix(struct front *F, struct xform *x, struct src_loc l)
+{
+	double m[12];
+	int i;
+	expect(F, '<', "to start the 12 matrix values");
+	for (i = 0; i < 12; i++) {
+		m[i] = parse_float(F);
+		if (i < 11)
+			optional_comma(F);
+	}
+	expect(F, '>', "after the 12th matrix value");
+	for (i = 0; i < 3; i++) {
+		if (fabs(m[i]) < EPS && fabs(m[3 + i]) < EPS && fabs(m[6 + i]) < EPS) {
+			warn_at(F, l, "matrix column %d is zero: scale by 0 changed to 1", i);
+			m[i * 4] = 1;
+		}
+	}
+	if (!xform_matrix(x, m))
+		fail_at(F, l, "singular matrix");
+}
+
+static bool parse_transform_item(struct front *F, struct tv t, struct xform *out);
+
+/* transform { ... } or transform Id, t is 'transform' */
+static void parse_transform_block(struct front *F, struct xform *out)
+{
+	struct tv t = next(F);
+	bool inv = false;
+	xform_identity(out);
+	if (t.val && t.val->k == V_XF) {
+		*out = *(struct xform *)t.val->p;
+		return;
+	}
+	if (!tpunct(t, '{'))
+		fail_expected(F, t, "'{' or a transform identifier after 'transform'");
+	for (;;) {
+		struct xform x;
+		t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (tkw(t) == KW_inverse) {
+			inv = true;
+			continue;
+		}
+		if (t.val && t.val->k == V_XF) {
+			xform_compose(out, out, t.val->p);
+			continue;
+		}
+		if (!parse_transform_item(F, t, &x))
+			fail_expected(F, t, "a transformation or '}' in 'transform'");
+		xform_compose(out, out, &x);
+	}
+	if (inv)
+		xform_invert(out);
+}
+
+static bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
+{
+	struct src_loc l = tloc(t.t);
+	switch (tkw(t)) {
+	case KW_translate: xform_translate(out, parse_vector(F)); return true;
+	case KW_rotate: xform_rotate(out, parse_vector(F)); return true;
+	case KW_scale: xform_scale(out, scale_vector(F, l)); return true;
+	case KW_matrix: parse_matrix(F, out, l); return true;
+	case KW_transform: parse_transform_block(F, out); return true;
+	default: return false;
+	}
+}
+
+/* ---- colours ------------------------------------------------------------- */
+
+static double srgb_decode(double c)
+{
+	return c <= 0.04045 ? c / 12.92 : pow((c + 0.055) / 1.055, 2.4);
+}
+
+static bool is_colour_start(struct tv t)
+{
+	if (is_colour_kw(tkw(t)))
+		return true;
+	return t.val && t.val->k == V_NUM && t.val->n == 5;
+}
+
+/* SDL_SUBSET 2.5.  rgb_only: light, finish and ambient colours (3 terms). */
+static struct colour parse_colour(struct front *F, bool rgb_only)
+{
+	struct colour c = { 0, 0, 0, 0, 0 };
+	double *ch[5];
+	struct tv t = next(F);
+	struct src_loc l = tloc(t.t);
+	int kw;
+	ch[0] = &c.r; ch[1] = &c.g; ch[2] = &c.b; ch[3] = &c.f; ch[4] = &c.t;
+	if (tkw(t) == KW_color || tkw(t) == KW_colour) {
+		t = next(F);
+		if (t.t->kind == TK_WORD && t.t->u.name->kw < 0 && !t.val)
+			fail_expected(F, t, "a colour after 'color'");
+	}
+	kw = tkw(t);
+	switch (kw) {
+	case KW_rgb: case KW_rgbf: case KW_rgbt: case KW_rgbft:
+	case KW_srgb: case KW_srgbf: case KW_srgbt: case KW_srgbft: {
+		int n = (kw == KW_rgb || kw == KW_srgb) ? 3 : (kw == KW_rgbft || kw == KW_srgbft) ? 5 : 4;
+		int terms = n, i;
+		struct num r;
+		struct src_loc el = tloc(peek(F).t);
+		if ((kw == KW_srgb || kw == KW_srgbf || kw == KW_srgbt || kw == KW_srgbft) && !F->gamma_given)
+			fail_at(F, l, "'%s' colours need assumed_gamma to be set first", t.t->u.name->s);
+		r = parse_full(F, &terms);
+		if (r.n > n)
+			warn_at(F, el, "suspicious expression after '%s': %d components for %d", t.t->u.name->s, r.n, n);
+		r = promote(r, n);
+		for (i = 0; i < r.n && i < 5; i++)
+			*ch[i] = r.v[i];
+		if ((kw == KW_rgbt || kw == KW_srgbt) && r.n == 4) {
+			c.t = c.f;
+			c.f = 0;
+		}
+		if (kw >= KW_srgb && kw <= KW_srgbt) {
+			c.r = srgb_decode(c.r);
+			c.g = srgb_decode(c.g);
+			c.b = srgb_decode(c.b);
+		}
+		break;
+	}
+	case KW_red: case KW_green: case KW_blue: case KW_filter: case KW_transmit: case KW_alpha:
+		unget(F, t);
+		break;
+	default:
+		if (is_num_start(t)) {
+			int n = rgb_only ? 3 : 5, terms = n, i;
+			struct num r;
+			unget(F, t);
+			r = parse_full(F, &terms);
+			if (r.n > 5)
+				r.n = 5;
+			r = promote(r, n);
+			for (i = 0; i < r.n; i++)
+				*ch[i] = r.v[i];
+		} else {
+			unget(F, t);
+			return c;
+		}
+	}
+	for (;;) {
+		t = next(F);
+		switch (tkw(t)) {
+		case KW_red: c.r = parse_float(F); continue;
+		case KW_green: c.g = parse_float(F); continue;
+		case KW_blue: c.b = parse_float(F); continue;
+		case KW_filter: case KW_alpha: c.f = parse_float(F); continue;
+		case KW_transmit: c.t = parse_float(F); continue;
+		default: break;
+		}
+		unget(F, t);
+		break;
+	}
+	if (rgb_only && (c.f != 0 || c.t != 0)) {
+		warn_at(F, l, "expected a pure RGB colour: filter and transmit have no effect here");
+		c.f = c.t = 0;
+	}
+	return c;
+}
+
+/* ---- pigments, finishes, interiors, textures ------------------------------ */
+
+static struct pigment *pig_copy(struct front *F, const struct pigment *p)
+{
+	struct pigment *r = sa(F, sizeof *r);
+	*r = *p;
+	return r;
+}
+
+static struct pigment *pig_xform(struct front *F, const struct pigment *p, const struct xform *x)
+{
+	struct pigment *r = pig_copy(F, p);
+	r->trans = xf_then(F, p->trans, x);
+	if (p->map) {
+		size_t i;
+		bool any = false;
+		for (i = 0; i < p->map->n; i++)
+			any |= p->map->e[i].pigment != NULL;
+		if (any) {
+			struct blend_map *m = sa(F, sizeof *m);
+			m->n = p->map->n;
+			m->e = sa(F, m->n * sizeof *m->e);
+			for (i = 0; i < m->n; i++) {
+				m->e[i] = p->map->e[i];
+				if (m->e[i].pigment)
+					m->e[i].pigment = pig_xform(F, m->e[i].pigment, x);
+			}
+			r->map = m;
+		}
+	}
+	return r;
+}
+
+static struct texture *tex_new(struct front *F, size_t nlayers, struct src_loc l)
+{
+	struct texture *t = sa(F, sizeof *t);
+	t->loc = l;
+	t->nlayers = nlayers;
+	t->layers = sa(F, (nlayers ? nlayers : 1) * sizeof *t->layers);
+	return t;
+}
+
+static struct texture *tex_copy(struct front *F, const struct texture *s)
+{
+	struct texture *t = tex_new(F, s->nlayers, s->loc);
+	memcpy(t->layers, s->layers, s->nlayers * sizeof *t->layers);
+	return t;
+}
+
+static struct texture *tex_xform(struct front *F, const struct texture *s, const struct xform *x)
+{
+	struct texture *t;
+	size_t i;
+	if (!s)
+		return NULL;
+	t = tex_copy(F, s);
+	for (i = 0; i < t->nlayers; i++)
+		if (t->layers[i].pigment)
+			t->layers[i].pigment = pig_xform(F, t->layers[i].pigment, x);
+	return t;
+}
+
+/* top on top of bottom: layers[0] is the top */
+static struct texture *tex_stack(struct front *F, const struct texture *top, const struct texture *bottom)
+{
+	struct texture *t = tex_new(F, top->nlayers + bottom->nlayers, top->loc);
+	memcpy(t->layers, top->layers, top->nlayers * sizeof *t->layers);
+	memcpy(t->layers + top->nlayers, bottom->layers, bottom->nlayers * sizeof *t->layers);
+	return t;
+}
+
+static struct texture *tex_default(struct front *F, struct src_loc l)
+{
+	struct texture *t = tex_new(F, 1, l);
+	t->layers[0].pigment = F->def_pig;
+	t->layers[0].finish = F->def_fin;
+	return t;
+}
+
+static struct blend_map *parse_colour_map_body(struct front *F, struct src_loc l)
+{
+	struct blend_entry e[256];
+	size_t n = 0;
+	struct blend_map *m;
+	struct tv t = next(F);
+	if (t.val && t.val->k == V_CMAP) {
+		expect(F, '}', "to close 'color_map'");
+		return t.val->p;
+	}
+	unget(F, t);
+	for (;;) {
+		double v;
+		t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'color_map'");
+		v = parse_float(F);
+		optional_comma(F);
+		t = peek(F);
+		if (!is_colour_start(t) && is_num_start(t)) {
+			/* old form: [v1, v2 colour c1 colour c2] */
+			double v2 = parse_float(F);
+			struct colour c1, c2;
+			c1 = parse_colour(F, false);
+			t = next(F);
+			if (tkw(t) != KW_color && tkw(t) != KW_colour)
+				fail_expected(F, t, "'color' before the second colour of an old-style map entry");
+			unget(F, t);
+			c2 = parse_colour(F, false);
+			if (n + 2 > 256)
+				fail_at(F, l, "more than 256 entries in color_map");
+			e[n].value = v; e[n].colour = c1; e[n].pigment = NULL; n++;
+			e[n].value = v2; e[n].colour = c2; e[n].pigment = NULL; n++;
+		} else {
+			if (!is_colour_start(t))
+				fail_expected(F, t, "a colour in the 'color_map' entry");
+			if (n == 256)
+				fail_at(F, l, "more than 256 entries in color_map");
+			e[n].value = v;
+			e[n].colour = parse_colour(F, false);
+			e[n].pigment = NULL;
+			n++;
+		}
+		expect(F, ']', "to close the 'color_map' entry");
+	}
+	if (n == 0)
+		fail_at(F, l, "a color_map needs at least one entry");
+	{
+		size_t i, k = 0;
+		m = sa(F, sizeof *m);
+		m->e = sa(F, n * sizeof *m->e);
+		for (i = 0; i < n; i++) {
+			if (k && memcmp(&m->e[k - 1], &e[i], sizeof e[i]) == 0)
+				continue;
+			m->e[k++] = e[i];
+		}
+		m->n = k;
+	}
+	return m;
+}
+
+static bool is_wave(int kw)
+{
+	return kw == KW_ramp_wave || kw == KW_sine_wave || kw == KW_triangle_wave ||
+	       kw == KW_scallop_wave || kw == KW_cubic_wave || kw == KW_poly_wave;
+}
+
+static bool is_unsup_pattern(int kw)
+{
+	switch (kw) {
+	case KW_agate: case KW_bozo: case KW_granite: case KW_leopard: case KW_marble: case KW_onion:
+	case KW_spotted: case KW_wood: case KW_radial: case KW_bumps: case KW_dents: case KW_ripples:
+	case KW_waves: case KW_wrinkles: case KW_crackle: case KW_boxed: case KW_planar: case KW_spherical:
+	case KW_cylindrical: case KW_cells: case KW_quilted: case KW_facets: case KW_brick: case KW_hexagon:
+	case KW_spiral1: case KW_spiral2: case KW_mandel: case KW_julia: case KW_function:
+	case KW_pigment_pattern: case KW_image_map: case KW_tiling: case KW_pavement: case KW_average:
+	case KW_object: case KW_slope: case KW_aoi: case KW_cubic: case KW_magnet: case KW_square:
+	case KW_triangular: case KW_density_file: case KW_image_pattern:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l);
+
+static void set_wave(struct front *F, struct pigment *p, int kw)
+{
+	switch (kw) {
+	case KW_ramp_wave: p->wave = WAVE_RAMP; break;
+	case KW_sine_wave: p->wave = WAVE_SINE; break;
+	case KW_triangle_wave: p->wave = WAVE_TRIANGLE; break;
+	case KW_scallop_wave: p->wave = WAVE_SCALLOP; break;
+	case KW_cubic_wave: p->wave = WAVE_CUBIC; break;
+	default: {
+		struct tv t = peek(F);
+		p->wave = WAVE_POLY;
+		p->wave_exponent = 1;
+		if (is_num_start(t))
+			p->wave_exponent = parse_float(F);
+	}
+	}
+}
+
+/* pigment { [PIGMENT_ID] [PATTERN] { PATTERN_MOD } } after the '{' */
+/* The pigment parsed into *p, shared with the previous one when they are
+ * equal (a loop placing a million spheres makes one pigment, not a million). */
+static struct pigment *pig_keep(struct front *F, const struct pigment *p)
+{
+	const struct pigment *q = F->last_pig;
+	if (q && q->kind == p->kind && q->loc.file == p->loc.file && q->loc.line == p->loc.line &&
+	    q->loc.col == p->loc.col && memcmp(&q->colour, &p->colour, sizeof p->colour) == 0 &&
+	    q->map == p->map && q->vector.x == p->vector.x && q->vector.y == p->vector.y &&
+	    q->vector.z == p->vector.z && q->frequency == p->frequency && q->phase == p->phase &&
+	    q->wave == p->wave && q->wave_exponent == p->wave_exponent && q->trans == p->trans)
+		return F->last_pig;
+	F->last_pig = pig_copy(F, p);
+	return F->last_pig;
+}
+
+static struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l)
+{
+	struct pigment tmp, *p = &tmp;
+	struct tv t = next(F);
+	int kw;
+	tmp = *base;
+	p->loc = l;
+	if (t.val && t.val->k == V_PIG) {
+		tmp = *(const struct pigment *)t.val->p;
+		p->loc = l;
+		if (t.val->unsup) {
+			inherit_unsup(u, t.val->unsup);
+			skip_rest(F);
+			return pig_keep(F, p);
+		}
+		t = next(F);
+	}
+	kw = tkw(t);
+	if (is_colour_start(t)) {
+		unget(F, t);
+		p->kind = PAT_SOLID;
+		p->colour = parse_colour(F, false);
+		p->map = NULL;
+	} else if (kw == KW_checker) {
+		struct blend_map *m = sa(F, sizeof *m);
+		m->n = 2;
+		m->e = sa(F, 2 * sizeof *m->e);
+		m->e[0].value = 0;
+		m->e[0].colour = (struct colour){ 0, 0, 1, 0, 0 };
+		m->e[1].value = 1;
+		m->e[1].colour = (struct colour){ 0, 1, 0, 0, 0 };
+		p->kind = PAT_CHECKER;
+		p->frequency = 0;
+		{
+			int i;
+			for (i = 0; i < 2; i++) {
+				struct tv c = peek(F);
+				if (is_colour_start(c)) {
+					m->e[i].colour = parse_colour(F, false);
+				} else if (tkw(c) == KW_pigment) {
+					next(F);
+					expect(F, '{', "after 'pigment'");
+					m->e[i].pigment = parse_pigment_body(F, F->def_pig, u, tloc(c.t));
+				} else {
+					break;
+				}
+				optional_comma(F);
+			}
+		}
+		p->map = m;
+	} else if (kw == KW_gradient) {
+		vec3 v = parse_vector(F);
+		if (v3_len(v) == 0)
+			fail_at(F, tloc(t.t), "gradient direction has zero length");
+		p->kind = PAT_GRADIENT;
+		p->vector = v3_norm(v);
+		p->frequency = 1;
+		p->map = NULL;
+	} else if (is_unsup_pattern(kw)) {
+		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+		skip_rest(F);
+		return pig_keep(F, p);
+	} else {
+		unget(F, t);
+	}
+	for (;;) {
+		struct xform x;
+		t = next(F);
+		kw = tkw(t);
+		if (tpunct(t, '}'))
+			break;
+		if (kw == KW_color_map || kw == KW_colour_map) {
+			if (p->kind != PAT_GRADIENT)
+				fail_at(F, tloc(t.t), "cannot use color_map with this pattern type");
+			expect(F, '{', "after 'color_map'");
+			p->map = parse_colour_map_body(F, tloc(t.t));
+		} else if (kw == KW_frequency) {
+			p->frequency = parse_float(F);
+		} else if (kw == KW_phase) {
+			p->phase = parse_float(F);
+		} else if (is_wave(kw)) {
+			set_wave(F, p, kw);
+		} else if (kw == KW_quick_color || kw == KW_quick_colour) {
+			(void)parse_colour(F, false);
+		} else if (kw == KW_noise_generator) {
+			(void)parse_float(F);
+		} else if (parse_transform_item(F, t, &x)) {
+			p->trans = xf_then(F, p->trans, &x);
+		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda ||
+			   kw == KW_warp || kw == KW_pigment_map || is_unsup_pattern(kw)) {
+			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+			skip_rest(F);
+			return pig_keep(F, p);
+		} else {
+			fail_expected(F, t, "a pigment modifier or '}'");
+		}
+	}
+	return pig_keep(F, p);
+}
+
+static struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u)
+{
+	struct finish *f = sa(F, sizeof *f);
+	struct tv t = next(F);
+	*f = *base;
+	if (t.val && t.val->k == V_FIN) {
+		*f = *(struct finish *)t.val->p;
+		t = next(F);
+	}
+	for (;; t = next(F)) {
+		struct colour c;
+		switch (tkw(t)) {
+		case KW_ambient:
+			c = parse_colour(F, true);
+			f->ambient = c;
+			continue;
+		case KW_emission:
+			f->emission = parse_colour(F, true);
+			continue;
+		case KW_diffuse:
+			(void)accept_kw(F, KW_albedo);
+			f->diffuse = parse_float(F);
+			optional_comma(F);
+			if (is_num_start(peek(F)))
+				f->diffuse_back = parse_float(F);
+			continue;
+		case KW_brilliance: f->brilliance = parse_float(F); continue;
+		case KW_phong: (void)accept_kw(F, KW_albedo); f->phong = parse_float(F); continue;
+		case KW_phong_size: f->phong_size = parse_float(F); continue;
+		case KW_specular: (void)accept_kw(F, KW_albedo); f->specular = parse_float(F); continue;
+		case KW_roughness: {
+			double r = parse_float(F);
+			if (r == 0)
+				warn_at(F, tloc(t.t), "zero roughness ignored");
+			else
+				f->roughness_inv = 1.0 / r;
+			continue;
+		}
+		case KW_metallic:
+			f->metallic = 1;
+			if (is_num_start(peek(F)))
+				f->metallic = parse_float(F);
+			continue;
+		case KW_crand: f->crand = parse_float(F); continue;
+		case KW_conserve_energy: f->conserve_energy = true; continue;
+		case KW_reflection_exponent: {
+			double e = parse_float(F);
+			if (e == 0)
+				fail_at(F, tloc(t.t), "reflection_exponent must not be 0");
+			f->reflect_exponent_inv = 1.0 / e;
+			continue;
+		}
+		case KW_reflection:
+			if (accept(F, '{')) {
+				struct tv x;
+				f->reflect_min = f->reflect_max = parse_colour(F, true);
+				optional_comma(F);
+				x = peek(F);
+				if (is_colour_start(x) || is_num_start(x))
+					f->reflect_max = parse_colour(F, true);
+				for (;;) {
+					x = next(F);
+					if (tpunct(x, '}'))
+						break;
+					switch (tkw(x)) {
+					case KW_fresnel:
+						f->reflect_fresnel = true;
+						if (is_num_start(peek(F)))
+							f->reflect_fresnel = fabs(parse_float(F)) > EPS;
+						break;
+					case KW_falloff: f->reflect_falloff = parse_float(F); break;
+					case KW_exponent: {
+						double e = parse_float(F);
+						if (e == 0)
+							fail_at(F, tloc(x.t), "reflection exponent must not be 0");
+						f->reflect_exponent_inv = 1.0 / e;
+						break;
+					}
+					case KW_metallic:
+						f->reflect_metallic = 1;
+						if (is_num_start(peek(F)))
+							f->reflect_metallic = parse_float(F);
+						break;
+					default:
+						fail_expected(F, x, "a reflection item or '}'");
+					}
+				}
+			} else {
+				f->reflect_min = f->reflect_max = parse_colour(F, true);
+			}
+			continue;
+		case KW_irid:
+			expect(F, '{', "after 'irid'");
+			f->irid = parse_float(F);
+			for (;;) {
+				struct tv x = next(F);
+				if (tpunct(x, '}'))
+					break;
+				if (tkw(x) == KW_thickness)
+					f->irid_thickness = parse_float(F);
+				else if (tkw(x) == KW_turbulence)
+					f->irid_turbulence = parse_vector(F).x;
+				else
+					fail_expected(F, x, "'thickness', 'turbulence' or '}' in 'irid'");
+			}
+			continue;
+		case KW_ior: f->legacy_ior = parse_float(F); continue;
+		case KW_refraction: f->legacy_refraction = parse_float(F); continue;
+		case KW_caustics: (void)parse_float(F); continue;
+		case KW_subsurface:
+			mark_unsup(F, u, "subsurface", tloc(t.t));
+			skip_braces(F);
+			continue;
+		default:
+			break;
+		}
+		if (tpunct(t, '}'))
+			return f;
+		fail_expected(F, t, "a finish item or '}'");
+	}
+}
+
+static struct interior *parse_interior_body(struct front *F, const struct interior *base, const struct unsup **u)
+{
+	struct interior *in = sa(F, sizeof *in);
+	struct tv t = next(F);
+	*in = base ? *base : interior_default();
+	if (t.val && t.val->k == V_INT) {
+		*in = *(struct interior *)t.val->p;
+		t = next(F);
+	}
+	for (;; t = next(F)) {
+		switch (tkw(t)) {
+		case KW_ior: in->ior = parse_float(F); continue;
+		case KW_dispersion: in->dispersion = parse_float(F); continue;
+		case KW_dispersion_samples: (void)parse_float(F); continue;
+		case KW_caustics: in->caustics = parse_float(F); continue;
+		case KW_fade_color: case KW_fade_colour: in->fade_colour = parse_colour(F, true); continue;
+		case KW_fade_distance: in->fade_distance = parse_float(F); continue;
+		case KW_fade_power: in->fade_power = parse_float(F); continue;
+		case KW_refraction: (void)parse_float(F); continue;
+		case KW_media:
+			mark_unsup(F, u, "media", tloc(t.t));
+			skip_braces(F);
+			continue;
+		default:
+			break;
+		}
+		if (tpunct(t, '}'))
+			return in;
+		fail_expected(F, t, "an interior item or '}'");
+	}
+}
+
+/* texture { ... } after the '{' */
+static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	struct texture *tx = tex_default(F, l);
+	struct tv t = next(F);
+	if (t.val && t.val->k == V_TEX) {
+		tx = tex_copy(F, t.val->p);
+		inherit_unsup(u, t.val->unsup);
+		t = next(F);
+	}
+	for (;;) {
+		if (t.val && t.val->k == V_PIG) {
+			tx->layers[0].pigment = t.val->p;
+			inherit_unsup(u, t.val->unsup);
+		} else if (t.val && t.val->k == V_FIN) {
+			tx->layers[0].finish = t.val->p;
+			inherit_unsup(u, t.val->unsup);
+		} else if (t.val && t.val->k == V_UNSUP) {
+			inherit_unsup(u, t.val->unsup);
+		} else {
+			break;
+		}
+		t = next(F);
+	}
+	if (is_unsup_pattern(tkw(t)) || tkw(t) == KW_checker || tkw(t) == KW_gradient ||
+	    tkw(t) == KW_material_map) {
+		mark_unsup(F, u, "patterned texture", tloc(t.t));
+		skip_rest(F);
+		return tx;
+	}
+	for (;; t = next(F)) {
+		struct xform x;
+		int kw = tkw(t);
+		if (tpunct(t, '}'))
+			return tx;
+		if (kw == KW_pigment) {
+			expect(F, '{', "after 'pigment'");
+			tx->layers[0].pigment = parse_pigment_body(F, tx->layers[0].pigment, u, tloc(t.t));
+		} else if (kw == KW_finish) {
+			expect(F, '{', "after 'finish'");
+			tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, u);
+		} else if (kw == KW_normal) {
+			mark_unsup(F, u, "normal", tloc(t.t));
+			skip_braces(F);
+		} else if (kw == KW_no_bump_scale) {
+			continue;
+		} else if (parse_transform_item(F, t, &x)) {
+			tx = tex_xform(F, tx, &x);
+		} else {
+			fail_expected(F, t, "a texture item or '}'");
+		}
+	}
+}
+
+/* ---- objects ------------------------------------------------------------- */
+
+static struct objv *objv_new(struct front *F)
+{
+	return fa(F, sizeof(struct objv));
+}
+
+static struct scene_object *obj_new(struct front *F, enum shape_kind k, struct src_loc l)
+{
+	struct scene_object *o = sa(F, sizeof *o);
+	if (++F->nobjects > F->opts->limits.max_objects)
+		fail_at(F, l, "more than %zu objects (raise it with --max-objects)", F->opts->limits.max_objects);
+	o->kind = k;
+	o->loc = l;
+	return o;
+}
+
+static bool is_csg(enum shape_kind k)
+{
+	return k == SHAPE_UNION || k == SHAPE_MERGE || k == SHAPE_INTERSECTION || k == SHAPE_DIFFERENCE;
+}
+
+static struct scene_object *obj_copy(struct front *F, const struct scene_object *s)
+{
+	struct scene_object *o = sa(F, sizeof *o);
+	*o = *s;
+	if (is_csg(s->kind)) {
+		size_t i;
+		o->u.csg.children = sa(F, (s->u.csg.n + 1) * sizeof *o->u.csg.children);
+		for (i = 0; i < s->u.csg.n; i++)
+			o->u.csg.children[i] = obj_copy(F, s->u.csg.children[i]);
+	}
+	return o;
+}
+
+static struct light *light_copy(struct front *F, const struct light *s)
+{
+	struct light *l = sa(F, sizeof *l);
+	*l = *s;
+	if (s->looks_like)
+		l->looks_like = obj_copy(F, s->looks_like);
+	return l;
+}
+
+static struct objv *objv_copy(struct front *F, const struct objv *s)
+{
+	struct objv *v = objv_new(F);
+	size_t i;
+	*v = *s;
+	if (s->o)
+		v->o = obj_copy(F, s->o);
+	if (s->l)
+		v->l = light_copy(F, s->l);
+	if (s->nlights) {
+		v->lights = fa(F, s->nlights * sizeof *v->lights);
+		for (i = 0; i < s->nlights; i++)
+			v->lights[i] = light_copy(F, s->lights[i]);
+	}
+	return v;
+}
+
+static void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
+{
+	if (is_csg(o->kind)) {
+		size_t i;
+		for (i = 0; i < o->u.csg.n; i++)
+			obj_xform(F, o->u.csg.children[i], x);
+	} else {
+		o->trans = xf_then(F, o->trans, x);
+	}
+	o->texture = tex_xform(F, o->texture, x);
+	o->interior_texture = tex_xform(F, o->interior_texture, x);
+	if (o->kind == SHAPE_MESH && o->u.mesh->ntextures) {
+		struct mesh_data *m = sa(F, sizeof *m);
+		size_t i;
+		*m = *o->u.mesh;
+		m->textures = sa(F, m->ntextures * sizeof *m->textures);
+		for (i = 0; i < m->ntextures; i++)
+			m->textures[i] = tex_xform(F, o->u.mesh->textures[i], x);
+		o->u.mesh = m;
+	}
+}
+
+static void light_xform(struct front *F, struct light *l, const struct xform *x)
+{
+	l->location = xform_point(x, l->location);
+	l->point_at = xform_point(x, l->point_at);
+	l->axis1 = xform_dir(x, l->axis1);
+	l->axis2 = xform_dir(x, l->axis2);
+	if (l->looks_like)
+		obj_xform(F, l->looks_like, x);
+}
+
+static void objv_xform(struct front *F, struct objv *v, const struct xform *x)
+{
+	size_t i;
+	if (v->o)
+		obj_xform(F, v->o, x);
+	if (v->l)
+		light_xform(F, v->l, x);
+	for (i = 0; i < v->nlights; i++)
+		light_xform(F, v->lights[i], x);
+}
+
+static struct objv *parse_object(struct front *F, struct tv first);
+
+static bool opt_bool(struct front *F)
+{
+	if (is_num_start(peek(F)))
+		return fabs(parse_float(F)) > EPS;
+	return true;
+}
+
+static void set_flag(struct scene_object *o, unsigned f, bool on)
+{
+	if (!o)
+		return;
+	if (on)
+		o->flags |= f;
+	else
+		o->flags &= ~f;
+}
+
+/* The plain texture of o for pigment/finish written straight in the object. */
+static struct texture *obj_plain_texture(struct front *F, struct scene_object *o, struct src_loc l)
+{
+	if (!o->texture)
+		o->texture = tex_default(F, l);
+	else
+		o->texture = tex_copy(F, o->texture);
+	return o->texture;
+}
+
+/* OBJ_MODS up to and including the closing '}' */
+static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
+{
+	struct scene_object *o = v->o;
+	for (;;) {
+		struct tv t = next(F);
+		struct xform x;
+		int kw = tkw(t);
+		struct src_loc l = tloc(t.t);
+		if (tpunct(t, '}'))
+			return;
+		if (parse_transform_item(F, t, &x)) {
+			objv_xform(F, v, &x);
+			continue;
+		}
+		switch (kw) {
+		case KW_texture: {
+			struct texture *tx;
+			expect(F, '{', "after 'texture'");
+			tx = parse_texture_body(F, &v->unsup, l);
+			if (o)
+				o->texture = o->texture ? tex_stack(F, tx, o->texture) : tx;
+			continue;
+		}
+		case KW_pigment: {
+			expect(F, '{', "after 'pigment'");
+			if (o) {
+				struct pigment *pg = parse_pigment_body(F, o->texture ? o->texture->layers[0].pigment
+									: F->def_pig, &v->unsup, l);
+				if (!o->texture && F->last_plain && F->last_plain->layers[0].pigment == pg &&
+				    F->last_plain->layers[0].finish == F->def_fin) {
+					o->texture = F->last_plain; /* equal plain textures are shared */
+				} else {
+					struct texture *tx = obj_plain_texture(F, o, l);
+					tx->layers[0].pigment = pg;
+					if (tx->nlayers == 1)
+						F->last_plain = tx;
+				}
+			} else {
+				(void)parse_pigment_body(F, F->def_pig, &v->unsup, l);
+			}
+			continue;
+		}
+		case KW_finish: {
+			expect(F, '{', "after 'finish'");
+			if (o) {
+				struct texture *tx = obj_plain_texture(F, o, l);
+				tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, &v->unsup);
+			} else {
+				(void)parse_finish_body(F, F->def_fin, &v->unsup);
+			}
+			continue;
+		}
+		case KW_interior: {
+			struct interior *in;
+			expect(F, '{', "after 'interior'");
+			in = parse_interior_body(F, o ? o->interior : NULL, &v->unsup);
+			if (o)
+				o->interior = in;
+			continue;
+		}
+		case KW_interior_texture: {
+			struct texture *tx;
+			expect(F, '{', "after 'interior_texture'");
+			tx = parse_texture_body(F, &v->unsup, l);
+			if (o)
+				o->interior_texture = tx;
+			continue;
+		}
+		case KW_material: {
+			struct tv m;
+			expect(F, '{', "after 'material'");
+			for (;;) {
+				m = next(F);
+				if (tpunct(m, '}'))
+					break;
+				if (tkw(m) == KW_texture) {
+					struct texture *tx;
+					expect(F, '{', "after 'texture'");
+					tx = parse_texture_body(F, &v->unsup, tloc(m.t));
+					if (o)
+						o->texture = o->texture ? tex_stack(F, tx, o->texture) : tx;
+				} else if (tkw(m) == KW_interior) {
+					struct interior *in;
+					expect(F, '{', "after 'interior'");
+					in = parse_interior_body(F, o ? o->interior : NULL, &v->unsup);
+					if (o)
+						o->interior = in;
+				} else {
+					mark_unsup(F, &v->unsup, "material", l);
+					unget(F, m);
+					skip_rest(F);
+					break;
+				}
+			}
+			continue;
+		}
+		case KW_normal:
+			mark_unsup(F, &v->unsup, "normal", l);
+			skip_braces(F);
+			continue;
+		case KW_no_shadow: set_flag(o, OBJ_NO_SHADOW, true); continue;
+		case KW_hollow: set_flag(o, OBJ_HOLLOW, opt_bool(F)); continue;
+		case KW_inverse: if (o) o->flags ^= OBJ_INVERSE; continue;
+		case KW_no_image: set_flag(o, OBJ_NO_IMAGE, opt_bool(F)); continue;
+		case KW_no_reflection: set_flag(o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
+		case KW_double_illuminate: set_flag(o, OBJ_DOUBLE_ILLUMINATE, opt_bool(F)); continue;
+		case KW_no_radiosity: case KW_sturm: case KW_hierarchy: (void)opt_bool(F); continue;
+		case KW_uv_mapping: case KW_cutaway_textures: continue;
+		case KW_split_union: (void)parse_float(F); continue;
+		case KW_bounded_by: case KW_photons: case KW_radiosity:
+			skip_braces(F);
+			continue;
+		case KW_clipped_by:
+			mark_unsup(F, &v->unsup, "clipped_by", l);
+			skip_braces(F);
+			continue;
+		default:
+			break;
+		}
+		if (is_colour_start(t)) {
+			unget(F, t);
+			(void)parse_colour(F, false);
+			warn_at(F, l, "a colour directly in an object is ignored (put it in a pigment)");
+			continue;
+		}
+		if (kw == KW_open) {
+			diag_msg(&F->diag, DIAG_ERROR, l, "'open' must follow the last radius of a cylinder or cone");
+			context_notes(F);
+			check_error_limit(F);
+			longjmp(*F->recover, 2);
+		}
+		{
+			char w[96];
+			snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what);
+			fail_expected(F, t, w);
+		}
+	}
+}
+
+static void positive(struct front *F, double r, struct src_loc l, const char *what)
+{
+	if (!(r > 0))
+		fail_at(F, l, "%s must be positive, found %g", what, r);
+}
+
+static vec3 unit_or_fail(struct front *F, vec3 v, struct src_loc l, const char *what)
+{
+	if (!(v3_len(v) > EPS))
+		fail_at(F, l, "%s has zero length", what);
+	return v3_norm(v);
+}
+
+static bool degenerate_triangle(vec3 a, vec3 b, vec3 c)
+{
+	vec3 n = v3_cross(v3_sub(b, a), v3_sub(c, a));
+	double s = fmax(v3_len2(v3_sub(b, a)), v3_len2(v3_sub(c, a)));
+	return !(v3_len2(n) > 64 * DBL_EPSILON * s * s) || s == 0;
+}
+
+static bool accept_open(struct front *F)
+{
+	return accept_kw(F, KW_open);
+}
+
+static vec3 *sa_realloc_guard(struct front *F, vec3 *old, size_t n, size_t cap)
+{
+	vec3 *r = sa(F, cap * sizeof *r);
+	if (n)
+		memcpy(r, old, n * sizeof *r);
+	return r;
+}
+
+/* mesh { triangle {...} smooth_triangle {...} inside_vector V mods } */
+static void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
+{
+	struct mesh_data *m = sa(F, sizeof *m);
+	size_t capv = 0, capt = 0, capn = 0;
+	struct texture **texs = NULL;
+	size_t ntex = 0, captex = 0;
+	o->u.mesh = m;
+	for (;;) {
+		struct tv t = next(F);
+		int kw = tkw(t);
+		vec3 p[3], n[3];
+		int i, tex = -1;
+		bool smooth = kw == KW_smooth_triangle;
+		if (kw == KW_inside_vector) {
+			m->has_inside_vector = true;
+			m->inside_vector = parse_vector(F);
+			continue;
+		}
+		if (kw != KW_triangle && kw != KW_smooth_triangle) {
+			unget(F, t);
+			break;
+		}
+		expect(F, '{', "after 'triangle'");
+		for (i = 0; i < 3; i++) {
+			p[i] = parse_vector(F);
+			optional_comma(F);
+			if (smooth) {
+				n[i] = v3_norm(parse_vector(F));
+				optional_comma(F);
+			}
+		}
+		for (;;) {
+			struct tv x = next(F);
+			if (tkw(x) == KW_uv_vectors) {
+				(void)parse_vector(F); optional_comma(F);
+				(void)parse_vector(F); optional_comma(F);
+				(void)parse_vector(F);
+				continue;
+			}
+			if (tkw(x) == KW_texture) {
+				struct tv id;
+				expect(F, '{', "after 'texture'");
+				id = next(F);
+				if (!id.val || id.val->k != V_TEX)
+					fail_expected(F, id, "a texture identifier in a mesh triangle");
+				expect(F, '}', "after the texture identifier");
+				if (ntex == captex) {
+					struct texture **nt;
+					captex = captex ? captex * 2 : 8;
+					nt = fa(F, captex * sizeof *nt); /* arena: no leak on an error */
+					if (ntex)
+						memcpy(nt, texs, ntex * sizeof *nt);
+					texs = nt;
+				}
+				texs[ntex] = id.val->p;
+				tex = (int)ntex++;
+				continue;
+			}
+			if (tkw(x) == KW_texture_list) {
+				mark_unsup(F, NULL, "texture_list", tloc(x.t));
+				fail_at(F, tloc(x.t), "'texture_list' in a mesh triangle is not supported by strahl");
+			}
+			if (!tpunct(x, '}'))
+				fail_expected(F, x, "'}' to close the mesh triangle");
+			break;
+		}
+		if (degenerate_triangle(p[0], p[1], p[2]))
+			continue;
+		if (m->nvertices + 3 > capv) {
+			capv = capv ? capv * 2 : 64;
+			m->vertices = sa_realloc_guard(F, m->vertices, m->nvertices, capv);
+		}
+		for (i = 0; i < 3; i++)
+			m->vertices[m->nvertices + (size_t)i] = p[i];
+		if (m->ntriangles == capt) {
+			struct mesh_tri *nt;
+			capt = capt ? capt * 2 : 32;
+			nt = sa(F, capt * sizeof *nt);
+			if (m->ntriangles)
+				memcpy(nt, m->tris, m->ntriangles * sizeof *nt);
+			m->tris = nt;
+		}
+		{
+			struct mesh_tri *tr = &m->tris[m->ntriangles++];
+			for (i = 0; i < 3; i++) {
+				tr->v[i] = (int32_t)(m->nvertices + (size_t)i);
+				tr->n[i] = -1;
+			}
+			tr->tex = tex;
+			if (smooth) {
+				if (m->nnormals + 3 > capn) {
+					capn = capn ? capn * 2 : 64;
+					m->normals = sa_realloc_guard(F, m->normals, m->nnormals, capn);
+				}
+				for (i = 0; i < 3; i++) {
+					m->normals[m->nnormals] = n[i];
+					tr->n[i] = (int32_t)m->nnormals++;
+				}
+				o->flags |= OBJ_SMOOTH;
+			}
+		}
+		m->nvertices += 3;
+	}
+	if (m->ntriangles == 0)
+		fail_at(F, l, "no triangles in mesh");
+	if (ntex) {
+		m->ntextures = ntex;
+		m->textures = sa(F, ntex * sizeof *m->textures);
+		memcpy(m->textures, texs, ntex * sizeof *texs);
+	}
+}
+
+static size_t parse_count(struct front *F, const char *what)
+{
+	struct src_loc l = tloc(peek(F).t);
+	double n = parse_float(F);
+	if (n < 0 || n > 1e9)
+		fail_at(F, l, "bad count %g in '%s'", n, what);
+	optional_comma(F);
+	return (size_t)n;
+}
+
+/* vertex_vectors { N, v1, v2 ... } after the keyword */
+static vec3 *parse_vec_list(struct front *F, size_t *n, const char *what)
+{
+	size_t i, cnt;
+	vec3 *v;
+	expect(F, '{', what);
+	cnt = parse_count(F, what);
+	v = sa(F, (cnt + 1) * sizeof *v);
+	for (i = 0; i < cnt; i++) {
+		v[i] = parse_vector(F);
+		optional_comma(F);
+	}
+	expect(F, '}', what);
+	*n = cnt;
+	return v;
+}
+
+static void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
+{
+	struct mesh_data *m = sa(F, sizeof *m);
+	vec3 *nidx = NULL;
+	size_t nn = 0, i;
+	o->u.mesh = m;
+	for (;;) {
+		struct tv t = next(F);
+		int kw = tkw(t);
+		if (kw == KW_vertex_vectors) {
+			m->vertices = parse_vec_list(F, &m->nvertices, "vertex_vectors");
+		} else if (kw == KW_normal_vectors) {
+			m->normals = parse_vec_list(F, &m->nnormals, "normal_vectors");
+			for (i = 0; i < m->nnormals; i++)
+				m->normals[i] = v3_norm(m->normals[i]);
+		} else if (kw == KW_uv_vectors || kw == KW_uv_indices) {
+			size_t k;
+			(void)parse_vec_list(F, &k, "uv_vectors");
+		} else if (kw == KW_texture_list) {
+			size_t cnt;
+			expect(F, '{', "after 'texture_list'");
+			cnt = parse_count(F, "texture_list");
+			m->ntextures = cnt;
+			m->textures = sa(F, (cnt + 1) * sizeof *m->textures);
+			for (i = 0; i < cnt; i++) {
+				struct tv x = next(F);
+				if (tkw(x) != KW_texture)
+					fail_expected(F, x, "'texture' in 'texture_list'");
+				expect(F, '{', "after 'texture'");
+				m->textures[i] = parse_texture_body(F, NULL, tloc(x.t));
+				optional_comma(F);
+			}
+			expect(F, '}', "to close 'texture_list'");
+		} else if (kw == KW_face_indices) {
+			size_t cnt;
+			if (!m->vertices)
+				fail_at(F, tloc(t.t), "mesh2: vertex_vectors must come before face_indices");
+			expect(F, '{', "after 'face_indices'");
+			cnt = parse_count(F, "face_indices");
+			m->ntriangles = cnt;
+			m->tris = sa(F, (cnt + 1) * sizeof *m->tris);
+			for (i = 0; i < cnt; i++) {
+				struct src_loc fl = tloc(peek(F).t);
+				vec3 v = parse_vector(F);
+				struct mesh_tri *tr = &m->tris[i];
+				int k;
+				tr->v[0] = (int32_t)v.x; tr->v[1] = (int32_t)v.y; tr->v[2] = (int32_t)v.z;
+				tr->n[0] = tr->n[1] = tr->n[2] = -1;
+				tr->tex = -1;
+				for (k = 0; k < 3; k++)
+					if (tr->v[k] < 0 || (size_t)tr->v[k] >= m->nvertices)
+						fail_at(F, fl, "mesh2 face index %d out of range (0..%zu)", tr->v[k],
+							m->nvertices - 1);
+				optional_comma(F);
+				if (m->ntextures && peek(F).t->kind == TK_NUM) {
+					double a = parse_float(F);
+					tr->tex = (int32_t)a;
+					optional_comma(F);
+					if (peek(F).t->kind == TK_NUM) {
+						(void)parse_float(F);
+						optional_comma(F);
+						(void)parse_float(F);
+						optional_comma(F);
+					}
+					if (tr->tex < 0 || (size_t)tr->tex >= m->ntextures)
+						fail_at(F, fl, "mesh2 texture index %d out of range", tr->tex);
+				}
+			}
+			expect(F, '}', "to close 'face_indices'");
+		} else if (kw == KW_normal_indices) {
+			nidx = parse_vec_list(F, &nn, "normal_indices");
+		} else if (kw == KW_inside_vector) {
+			m->has_inside_vector = true;
+			m->inside_vector = parse_vector(F);
+		} else {
+			unget(F, t);
+			break;
+		}
+	}
+	if (!m->vertices)
+		fail_at(F, l, "mesh2 without vertex_vectors");
+	if (!m->ntriangles)
+		fail_at(F, l, "no triangles in mesh2");
+	if (m->nnormals) {
+		if (nidx) {
+			if (nn != m->ntriangles)
+				fail_at(F, l, "mesh2: normal_indices has %zu entries for %zu faces", nn, m->ntriangles);
+			for (i = 0; i < nn; i++) {
+				int k;
+				int32_t ix[3];
+				ix[0] = (int32_t)nidx[i].x; ix[1] = (int32_t)nidx[i].y; ix[2] = (int32_t)nidx[i].z;
+				for (k = 0; k < 3; k++) {
+					if (ix[k] < 0 || (size_t)ix[k] >= m->nnormals)
+						fail_at(F, l, "mesh2 normal index %d out of range", ix[k]);
+					m->tris[i].n[k] = ix[k];
+				}
+			}
+		} else if (m->nnormals == m->nvertices) {
+			for (i = 0; i < m->ntriangles; i++) {
+				int k;
+				for (k = 0; k < 3; k++)
+					m->tris[i].n[k] = m->tris[i].v[k];
+			}
+		} else {
+			fail_at(F, l, "mesh2: normal_indices missing (and not one normal per vertex)");
+		}
+		o->flags |= OBJ_SMOOTH;
+	}
+}
+
+static bool is_unsup_shape(int kw)
+{
+	switch (kw) {
+	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism:
+	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch: case KW_quadric: case KW_poly:
+	case KW_cubic: case KW_quartic: case KW_ovus: case KW_polynomial: case KW_fog:
+	case KW_sky_sphere: case KW_rainbow: case KW_media:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static struct light *parse_light_body(struct front *F, struct objv *v, struct src_loc l);
+
+/* An object starting at token first, or NULL (first is pushed back). */
+static struct objv *parse_object(struct front *F, struct tv first)
+{
+	int kw = tkw(first);
+	struct src_loc l = tloc(first.t);
+	struct objv *v;
+	struct scene_object *o = NULL;
+	enum shape_kind k;
+	const char *what = first.t->kind == TK_WORD ? first.t->u.name->s : "object";
+	if (first.val && first.val->k == V_OBJ) {
+		v = objv_copy(F, first.val->p);
+		return v;
+	}
+	if (first.val && first.val->k == V_UNSUP) {
+		v = objv_new(F);
+		v->unsup = first.val->unsup;
+		return v;
+	}
+	if (is_unsup_shape(kw)) {
+		v = objv_new(F);
+		mark_unsup(F, &v->unsup, first.t->u.name->s, l);
+		skip_braces(F);
+		return v;
+	}
+	switch (kw) {
+	case KW_sphere: k = SHAPE_SPHERE; break;
+	case KW_box: k = SHAPE_BOX; break;
+	case KW_plane: k = SHAPE_PLANE; break;
+	case KW_cylinder: k = SHAPE_CYLINDER; break;
+	case KW_cone: k = SHAPE_CONE; break;
+	case KW_disc: k = SHAPE_DISC; break;
+	case KW_torus: k = SHAPE_TORUS; break;
+	case KW_triangle: k = SHAPE_TRIANGLE; break;
+	case KW_smooth_triangle: k = SHAPE_SMOOTH_TRIANGLE; break;
+	case KW_mesh: case KW_mesh2: k = SHAPE_MESH; break;
+	case KW_polygon: k = SHAPE_POLYGON; break;
+	case KW_union: case KW_composite: k = SHAPE_UNION; break;
+	case KW_merge: k = SHAPE_MERGE; break;
+	case KW_intersection: k = SHAPE_INTERSECTION; break;
+	case KW_difference: k = SHAPE_DIFFERENCE; break;
+	case KW_object: {
+		struct tv t;
+		expect(F, '{', "after 'object'");
+		t = next(F);
+		v = parse_object(F, t);
+		if (!v)
+			fail_expected(F, t, "an object in 'object { }'");
+		parse_obj_mods(F, v, "object");
+		return v;
+	}
+	case KW_light_source:
+		v = objv_new(F);
+		expect(F, '{', "after 'light_source'");
+		v->l = parse_light_body(F, v, l);
+		return v;
+	default:
+		return NULL;
+	}
+	expect(F, '{', kw == KW_mesh ? "after 'mesh'" : NULL);
+	if (++F->depth > F->opts->limits.max_nesting)
+		fail_at(F, l, "objects nested more than %d deep (raise it with --max-nesting)",
+			F->opts->limits.max_nesting);
+	{
+		struct tv t = peek(F);
+		if (t.val && t.val->k == V_OBJ && !is_csg(k)) {
+			next(F);
+			v = objv_copy(F, t.val->p);
+			parse_obj_mods(F, v, what);
+			F->depth--;
+			return v;
+		}
+	}
+	v = objv_new(F);
+	o = obj_new(F, k, l);
+	v->o = o;
+	switch (k) {
+	case SHAPE_SPHERE: {
+		struct src_loc rl;
+		o->u.sphere.centre = parse_vector(F);
+		optional_comma(F);
+		rl = tloc(peek(F).t);
+		o->u.sphere.radius = parse_float(F);
+		positive(F, o->u.sphere.radius, rl, "sphere radius");
+		break;
+	}
+	case SHAPE_BOX: {
+		vec3 a = parse_vector(F), b;
+		optional_comma(F);
+		b = parse_vector(F);
+		o->u.box.lo = v3_min(a, b);
+		o->u.box.hi = v3_max(a, b);
+		break;
+	}
+	case SHAPE_PLANE: {
+		struct src_loc nl = tloc(peek(F).t);
+		vec3 n = parse_vector(F);
+		optional_comma(F);
+		o->u.plane.normal = unit_or_fail(F, n, nl, "plane normal");
+		o->u.plane.d = parse_float(F);
+		break;
+	}
+	case SHAPE_CYLINDER: {
+		struct src_loc rl;
+		o->u.cylinder.base = parse_vector(F);
+		optional_comma(F);
+		o->u.cylinder.cap = parse_vector(F);
+		optional_comma(F);
+		rl = tloc(peek(F).t);
+		o->u.cylinder.radius = parse_float(F);
+		positive(F, o->u.cylinder.radius, rl, "cylinder radius");
+		if (!(v3_len(v3_sub(o->u.cylinder.cap, o->u.cylinder.base)) > 0))
+			fail_at(F, l, "cylinder base and cap are the same point");
+		if (accept_open(F))
+			o->flags |= OBJ_OPEN;
+		break;
+	}
+	case SHAPE_CONE: {
+		struct src_loc rl = tloc(peek(F).t);
+		o->u.cone.base = parse_vector(F);
+		optional_comma(F);
+		o->u.cone.base_radius = parse_float(F);
+		optional_comma(F);
+		o->u.cone.cap = parse_vector(F);
+		optional_comma(F);
+		o->u.cone.cap_radius = parse_float(F);
+		if (o->u.cone.base_radius < 0 || o->u.cone.cap_radius < 0 ||
+		    (o->u.cone.base_radius == 0 && o->u.cone.cap_radius == 0))
+			fail_at(F, rl, "cone radii must not be negative, and not both zero");
+		if (!(v3_len(v3_sub(o->u.cone.cap, o->u.cone.base)) > 0))
+			fail_at(F, l, "cone base and cap are the same point");
+		if (accept_open(F))
+			o->flags |= OBJ_OPEN;
+		break;
+	}
+	case SHAPE_DISC: {
+		struct src_loc nl;
+		o->u.disc.centre = parse_vector(F);
+		optional_comma(F);
+		nl = tloc(peek(F).t);
+		o->u.disc.normal = unit_or_fail(F, parse_vector(F), nl, "disc normal");
+		optional_comma(F);
+		nl = tloc(peek(F).t);
+		o->u.disc.radius = parse_float(F);
+		positive(F, o->u.disc.radius, nl, "disc radius");
+		for (;;) {
+			struct tv t = next(F);
+			if (tpunct(t, ',')) {
+				t = next(F);
+			}
+			if (is_num_start(t) && !(t.t->kind == TK_WORD && t.t->u.name->kw >= 0 &&
+						 (tkw(t) == KW_x || tkw(t) == KW_y || tkw(t) == KW_z))) {
+				unget(F, t);
+				o->u.disc.hole = parse_float(F);
+				continue;
+			}
+			unget(F, t);
+			break;
+		}
+		break;
+	}
+	case SHAPE_TORUS: {
+		struct src_loc rl = tloc(peek(F).t);
+		o->u.torus.major = parse_float(F);
+		optional_comma(F);
+		o->u.torus.minor = parse_float(F);
+		positive(F, o->u.torus.major, rl, "torus major radius");
+		positive(F, o->u.torus.minor, rl, "torus minor radius");
+		break;
+	}
+	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: {
+		int i;
+		for (i = 0; i < 3; i++) {
+			o->u.triangle.p[i] = parse_vector(F);
+			optional_comma(F);
+			if (k == SHAPE_SMOOTH_TRIANGLE) {
+				struct src_loc nl = tloc(peek(F).t);
+				o->u.triangle.n[i] = unit_or_fail(F, parse_vector(F), nl, "smooth_triangle normal");
+				optional_comma(F);
+			}
+		}
+		if (degenerate_triangle(o->u.triangle.p[0], o->u.triangle.p[1], o->u.triangle.p[2]))
+			warn_at(F, l, "degenerate triangle");
+		break;
+	}
+	case SHAPE_MESH:
+		if (kw == KW_mesh)
+			parse_mesh(F, o, l);
+		else
+			parse_mesh2(F, o, l);
+		break;
+	case SHAPE_POLYGON: {
+		struct src_loc cl = tloc(peek(F).t);
+		double n = parse_float(F);
+		size_t i, cnt;
+		if (n < 3)
+			fail_at(F, cl, "a polygon needs at least three points");
+		if (n > 1e8)
+			fail_at(F, cl, "too many polygon points");
+		cnt = (size_t)n;
+		o->u.polygon.npoints = cnt;
+		o->u.polygon.points = sa(F, cnt * sizeof(vec3));
+		for (i = 0; i < cnt; i++) {
+			optional_comma(F);
+			o->u.polygon.points[i] = parse_vector(F);
+		}
+		{
+			vec3 a = o->u.polygon.points[0], b = o->u.polygon.points[cnt - 1];
+			if (a.x != b.x || a.y != b.y || a.z != b.z)
+				warn_at(F, l, "polygon not closed (the first point does not recur); POV-Ray closes it");
+		}
+		break;
+	}
+	default: {
+		/* CSG */
+		struct scene_object *kids[8], **kp = kids;
+		size_t nk = 0, capk = 8;
+		for (;;) {
+			struct tv t = next(F);
+			struct objv *c = parse_object(F, t);
+			if (!c) {
+				unget(F, t);
+				break;
+			}
+			inherit_unsup(&v->unsup, c->unsup);
+			if (c->o) {
+				if (nk == capk) {
+					struct scene_object **nkp = fa(F, capk * 2 * sizeof *nkp);
+					memcpy(nkp, kp, nk * sizeof *nkp);
+					kp = nkp;
+					capk *= 2;
+				}
+				kp[nk++] = c->o;
+			}
+			if (c->l || c->nlights) {
+				size_t add = (c->l ? 1 : 0) + c->nlights, j;
+				struct light **nl = fa(F, (v->nlights + add) * sizeof *nl);
+				if (v->nlights)
+					memcpy(nl, v->lights, v->nlights * sizeof *nl);
+				if (c->l)
+					nl[v->nlights++] = c->l;
+				for (j = 0; j < c->nlights; j++)
+					nl[v->nlights++] = c->lights[j];
+				v->lights = nl;
+			}
+		}
+		if (nk < 2)
+			warn_at(F, l, "'%s' should have at least two objects", what);
+		o->u.csg.n = nk;
+		o->u.csg.children = sa(F, (nk + 1) * sizeof *o->u.csg.children);
+		memcpy(o->u.csg.children, kp, nk * sizeof *kp);
+		break;
+	}
+	}
+	parse_obj_mods(F, v, what);
+	F->depth--;
+	return v;
+}
+
+/* ---- light_source ---------------------------------------------------------- */
+
+static struct light *parse_light_body(struct front *F, struct objv *v, struct src_loc l)
+{
+	struct light *L = sa(F, sizeof *L);
+	struct tv t = peek(F);
+	bool spot_like = false;
+	if (t.val && t.val->k == V_OBJ && ((struct objv *)t.val->p)->l) {
+		struct objv *c;
+		next(F);
+		c = objv_copy(F, t.val->p);
+		*v = *c;
+		parse_obj_mods(F, v, "light_source");
+		return v->l;
+	}
+	L->loc = l;
+	L->kind = LIGHT_POINT;
+	L->point_at = v3(0, 0, 1);
+	L->radius_deg = 30;
+	L->falloff_deg = 45;
+	L->adaptive = 100;
+	L->media_interaction = true;
+	L->location = parse_vector(F);
+	optional_comma(F);
+	L->colour = parse_colour(F, true);
+	v->l = L;
+	for (;;) {
+		struct xform x;
+		int kw;
+		struct src_loc il;
+		t = next(F);
+		kw = tkw(t);
+		il = tloc(t.t);
+		if (tpunct(t, '}'))
+			break;
+		if (parse_transform_item(F, t, &x)) {
+			light_xform(F, L, &x);
+			continue;
+		}
+		switch (kw) {
+		case KW_spotlight:
+			L->kind = LIGHT_SPOT;
+			L->radius_deg = 30;
+			L->falloff_deg = 45;
+			L->tightness = 0;
+			spot_like = true;
+			continue;
+		case KW_cylinder:
+			L->kind = LIGHT_CYLINDER;
+			L->radius_deg = 0.75;
+			L->falloff_deg = 1;
+			L->tightness = 0;
+			L->parallel = true;
+			spot_like = true;
+			continue;
+		case KW_parallel: L->parallel = true; continue;
+		case KW_shadowless: L->shadowless = true; continue;
+		case KW_point_at:
+			if (!spot_like && !L->parallel)
+				fail_at(F, il, "'point_at' needs 'spotlight', 'cylinder' or 'parallel' first");
+			L->point_at = parse_vector(F);
+			continue;
+		case KW_radius: case KW_falloff: case KW_tightness: {
+			double d;
+			if (!spot_like)
+				fail_at(F, il, "'%s' cannot be used with a point light (write 'spotlight' or 'cylinder' first)",
+					t.t->u.name->s);
+			d = parse_float(F);
+			if (kw == KW_radius) L->radius_deg = d;
+			else if (kw == KW_falloff) L->falloff_deg = d;
+			else L->tightness = d;
+			continue;
+		}
+		case KW_fade_distance: L->fade_distance = parse_float(F); continue;
+		case KW_fade_power: L->fade_power = parse_float(F); continue;
+		case KW_area_light: {
+			double a, b;
+			struct src_loc sl;
+			L->area = true;
+			L->axis1 = parse_vector(F);
+			optional_comma(F);
+			L->axis2 = parse_vector(F);
+			optional_comma(F);
+			sl = tloc(peek(F).t);
+			a = parse_float(F);
+			optional_comma(F);
+			b = parse_float(F);
+			if ((int)a <= 0 || (int)b <= 0)
+				fail_at(F, sl, "area_light sizes must be at least 1");
+			L->size1 = (int)a;
+			L->size2 = (int)b;
+			continue;
+		}
+		case KW_adaptive: L->adaptive = (int)parse_float(F); continue;
+		case KW_jitter: L->jitter = true; continue;
+		case KW_circular: L->circular = true; continue;
+		case KW_orient: L->orient = true; continue;
+		case KW_area_illumination: L->area_illumination = opt_bool(F); continue;
+		case KW_media_interaction: L->media_interaction = opt_bool(F); continue;
+		case KW_media_attenuation: L->media_attenuation = opt_bool(F); continue;
+		case KW_photons: skip_braces(F); continue;
+		case KW_looks_like: {
+			struct tv ot;
+			struct objv *c;
+			struct xform x2;
+			expect(F, '{', "after 'looks_like'");
+			ot = next(F);
+			c = parse_object(F, ot);
+			if (!c)
+				fail_expected(F, ot, "an object in 'looks_like'");
+			parse_obj_mods(F, c, "looks_like");
+			inherit_unsup(&v->unsup, c->unsup);
+			if (c->o) {
+				xform_translate(&x2, L->location);
+				obj_xform(F, c->o, &x2);
+				c->o->flags |= OBJ_NO_SHADOW;
+				L->looks_like = c->o;
+			}
+			continue;
+		}
+		case KW_projected_through:
+			mark_unsup(F, &v->unsup, "projected_through", il);
+			skip_braces(F);
+			continue;
+		default:
+			fail_expected(F, t, "a light_source item or '}'");
+		}
+	}
+	if (L->circular && !L->area)
+		warn_at(F, l, "'circular' only affects area lights");
+	if (L->orient && !L->area)
+		warn_at(F, l, "'orient' only affects area lights");
+	if (L->circular && L->area && (L->size1 < 2 || L->size2 < 2))
+		fail_at(F, l, "'circular' needs both area_light sizes above 1");
+	if (L->kind == LIGHT_POINT && L->parallel)
+		L->kind = LIGHT_PARALLEL_POINT;
+	return L;
+}
+
+/* ---- camera ------------------------------------------------------------------ */
+
+static struct camera *parse_camera_body(struct front *F, struct src_loc l)
+{
+	struct camera *c = sa(F, sizeof *c);
+	struct tv t = next(F);
+	const char *why;
+	*c = F->cam_default;
+	c->loc = l;
+	if (t.val && t.val->k == V_CAM) {
+		*c = *(struct camera *)t.val->p;
+		for (;;) {
+			struct xform x;
+			t = next(F);
+			if (tpunct(t, '}'))
+				return c;
+			if (!parse_transform_item(F, t, &x))
+				fail_expected(F, t, "a transformation or '}' (only transformations may follow a camera identifier)");
+			c->location = xform_point(&x, c->location);
+			c->direction = xform_dir(&x, c->direction);
+			c->up = xform_dir(&x, c->up);
+			c->right = xform_dir(&x, c->right);
+		}
+	}
+	switch (tkw(t)) {
+	case KW_perspective: c->kind = CAM_PERSPECTIVE; t = next(F); break;
+	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; t = next(F); break;
+	case KW_fisheye: case KW_ultra_wide_angle: case KW_omnimax: case KW_panoramic:
+	case KW_spherical: case KW_mesh_camera:
+		fail_at(F, tloc(t.t), "'%s' camera is not supported by strahl", t.t->u.name->s);
+	case KW_cylinder:
+		fail_at(F, tloc(t.t), "'cylinder' camera is not supported by strahl");
+	default: break;
+	}
+	for (;; t = next(F)) {
+		struct xform x;
+		int kw = tkw(t);
+		if (tpunct(t, '}'))
+			break;
+		if (parse_transform_item(F, t, &x)) {
+			xform_compose(&c->trans, &c->trans, &x);
+			continue;
+		}
+		switch (kw) {
+		case KW_location: c->location = parse_vector(F); continue;
+		case KW_look_at: c->look_at = parse_vector(F); c->has_look_at = true; continue;
+		case KW_right: c->right = parse_vector(F); c->has_right = true; continue;
+		case KW_up: c->up = parse_vector(F); c->has_up = true; continue;
+		case KW_direction: c->direction = parse_vector(F); continue;
+		case KW_sky: c->sky = parse_vector(F); continue;
+		case KW_angle: {
+			struct src_loc al = tloc(t.t);
+			if (c->kind == CAM_ORTHOGRAPHIC && !is_num_start(peek(F))) {
+				c->has_angle = true;
+				c->angle = 0;
+				continue;
+			}
+			c->angle = parse_float(F);
+			if (c->angle < 0)
+				fail_at(F, al, "negative camera angle");
+			c->has_angle = true;
+			continue;
+		}
+		case KW_focal_point: (void)parse_vector(F); continue;
+		case KW_blur_samples:
+			(void)parse_float(F);
+			optional_comma(F);
+			if (is_num_start(peek(F)))
+				(void)parse_float(F);
+			continue;
+		case KW_confidence: case KW_variance: (void)parse_float(F); continue;
+		case KW_aperture: {
+			struct src_loc al = tloc(t.t);
+			if (parse_float(F) > 0)
+				fail_at(F, al, "focal blur ('aperture') is not supported by strahl");
+			continue;
+		}
+		case KW_perspective: case KW_orthographic:
+			fail_at(F, tloc(t.t), "the camera type must be the first item in 'camera'");
+		case KW_normal:
+			fail_at(F, tloc(t.t), "'normal' in a camera is not supported by strahl");
+		default:
+			fail_expected(F, t, "a camera item or '}'");
+		}
+	}
+	if (!scene_camera_finish(c, &why))
+		fail_at(F, l, "%s", why);
+	return c;
+}
+
+/* ---- global_settings, background, #default ---------------------------------- */
+
+static void parse_global_settings(struct front *F)
+{
+	struct scene *s = F->scene;
+	expect(F, '{', "after 'global_settings'");
+	for (;;) {
+		struct tv t = next(F);
+		struct src_loc l = tloc(t.t);
+		if (tpunct(t, '}'))
+			return;
+		switch (tkw(t)) {
+		case KW_assumed_gamma: {
+			double g;
+			if (accept_kw(F, KW_srgb)) {
+				g = 2.2;
+			} else {
+				g = parse_float(F);
+			}
+			if (F->gamma_given) {
+				warn_at(F, l, "a second assumed_gamma is ignored");
+				continue;
+			}
+			if (!(g > 0))
+				fail_at(F, l, "assumed_gamma must be positive");
+			F->gamma_given = true;
+			s->gamma_mode = GAMMA_ASSUMED;
+			s->assumed_gamma = g;
+			continue;
+		}
+		case KW_max_trace_level: {
+			double m = parse_float(F);
+			int i = (int)m;
+			if (i < 1)
+				i = 1;
+			if (m > 256) {
+				warn_at(F, l, "max_trace_level %g is above the maximum 256; using 256", m);
+				i = 256;
+			}
+			s->max_trace_level = i;
+			continue;
+		}
+		case KW_adc_bailout: s->adc_bailout = parse_float(F); continue;
+		case KW_ambient_light: s->ambient_light = parse_colour(F, true); continue;
+		case KW_irid_wavelength: {
+			struct colour c = parse_colour(F, true);
+			s->irid_wavelength = v3(c.r, c.g, c.b);
+			continue;
+		}
+		case KW_charset: next(F); continue;
+		case KW_number_of_waves: case KW_noise_generator: case KW_max_intersections:
+			(void)parse_float(F);
+			continue;
+		case KW_hf_gray_16: (void)opt_bool(F); continue;
+		case KW_photons:
+			warn_at(F, l, "photons are not modelled by strahl; settings ignored");
+			skip_braces(F);
+			continue;
+		case KW_radiosity:
+			fail_at(F, l, "'radiosity' is not supported by strahl");
+		case KW_subsurface: case KW_mm_per_unit:
+			fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
+		default:
+			fail_expected(F, t, "a global_settings item or '}'");
+		}
+	}
+}
+
+static void parse_default(struct front *F)
+{
+	struct tv t = next(F);
+	if (!tpunct(t, '{'))
+		fail_expected(F, t, "'{' after '#default'");
+	for (;;) {
+		struct src_loc l;
+		t = next(F);
+		l = tloc(t.t);
+		if (tpunct(t, '}'))
+			return;
+		switch (tkw(t)) {
+		case KW_texture: {
+			const struct unsup *u = NULL;
+			struct texture *tx;
+			expect(F, '{', "after 'texture'");
+			tx = parse_texture_body(F, &u, l);
+			if (u)
+				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+			F->def_pig = tx->layers[0].pigment;
+			F->def_fin = tx->layers[0].finish;
+			continue;
+		}
+		case KW_pigment: {
+			const struct unsup *u = NULL;
+			expect(F, '{', "after 'pigment'");
+			F->def_pig = parse_pigment_body(F, F->def_pig, &u, l);
+			if (u)
+				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+			continue;
+		}
+		case KW_finish: {
+			const struct unsup *u = NULL;
+			expect(F, '{', "after 'finish'");
+			F->def_fin = parse_finish_body(F, F->def_fin, &u);
+			continue;
+		}
+		case KW_normal:
+			fail_at(F, l, "'normal' is not supported by strahl");
+		case KW_camera: case KW_radiosity:
+			skip_braces(F);
+			continue;
+		default:
+			fail_expected(F, t, "'texture', 'pigment' or 'finish' in '#default'");
+		}
+	}
+}
+
+/* ---- right-hand sides ---------------------------------------------------------- */
+
+static struct array *parse_array(struct front *F, struct src_loc l);
+
+static bool is_unsup_rvalue(int kw)
+{
+	switch (kw) {
+	case KW_normal: case KW_material: case KW_function: case KW_spline:
+	case KW_fog: case KW_rainbow: case KW_sky_sphere: case KW_media: case KW_density:
+	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
+	case KW_density_map: case KW_material_map: case KW_interior_texture:
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* [i][j]... after an array name: the element's slot */
+static struct value **array_slot(struct front *F, struct array *a, struct src_loc l)
+{
+	size_t idx = 0;
+	int d;
+	for (d = 0; d < a->ndims; d++) {
+		double i;
+		struct src_loc il;
+		const struct token *t = raw_here(F);
+		if (!is_punct(t, '['))
+			fail_at(F, tloc(t), "expected '[' : the array has %d dimensions", a->ndims);
+		il = tloc(peek(F).t);
+		i = parse_float(F);
+		expect(F, ']', "after the subscript");
+		if (i < 0 || (size_t)i >= a->dims[d])
+			fail_at(F, il, "array subscript %g out of range (0..%zu)", i, a->dims[d] - 1);
+		idx = idx * a->dims[d] + (size_t)i;
+	}
+	(void)l;
+	return &a->e[idx];
+}
+
+static void array_init(struct front *F, struct array *a, int d, size_t base, size_t stride)
+{
+	size_t i;
+	expect(F, '{', "to start the array elements");
+	for (i = 0; i < a->dims[d]; i++) {
+		if (d + 1 == a->ndims)
+			a->e[base + i] = parse_rvalue(F, tloc(peek(F).t));
+		else
+			array_init(F, a, d + 1, base + i * (stride / a->dims[d]) * 1, stride / a->dims[d]);
+		if (i + 1 < a->dims[d])
+			expect(F, ',', "between array elements");
+		else
+			optional_comma(F);
+	}
+	expect(F, '}', "after the last array element");
+}
+
+/* array [N] {[M]} [ { elements } ] after the keyword */
+static struct array *parse_array(struct front *F, struct src_loc l)
+{
+	struct array *a = fa(F, sizeof *a);
+	size_t n = 1;
+	for (;;) {
+		struct tv t = next(F);
+		struct src_loc dl;
+		double d;
+		if (!tpunct(t, '[')) {
+			unget(F, t);
+			break;
+		}
+		if (a->ndims == 5)
+			fail_at(F, tloc(t.t), "arrays have at most 5 dimensions");
+		dl = tloc(peek(F).t);
+		d = parse_float(F);
+		expect(F, ']', "after the array size");
+		if (!(d >= 1) || d > 1e8 || n * (size_t)d > 100000000)
+			fail_at(F, dl, "bad array size %g", d);
+		a->dims[a->ndims++] = (size_t)d;
+		n *= (size_t)d;
+	}
+	if (!a->ndims)
+		fail_at(F, l, "expected '[' and a size after 'array'");
+	a->n = n;
+	a->e = fa(F, n * sizeof *a->e);
+	if (tpunct(peek(F), '{'))
+		array_init(F, a, 0, 0, n);
+	return a;
+}
+
+static struct value *parse_rvalue(struct front *F, struct src_loc at)
+{
+	struct tv t = next(F);
+	if (!is_num_start(t) || is_colour_kw(tkw(t)))
+		F->rv_scratch_ok = false;
+	struct src_loc l = tloc(t.t);
+	int kw = tkw(t);
+	struct value *v;
+	(void)at;
+	if (is_colour_kw(kw)) {
+		struct colour c;
+		unget(F, t);
+		c = parse_colour(F, false);
+		v = val_new(F, V_NUM, l);
+		v->n = 5;
+		v->v[0] = c.r; v->v[1] = c.g; v->v[2] = c.b; v->v[3] = c.f; v->v[4] = c.t;
+		return v;
+	}
+	if (is_num_start(t)) {
+		int terms = 1;
+		struct num r;
+		bool scratch = F->rv_scratch_ok;
+		F->rv_scratch_ok = false;
+		unget(F, t);
+		r = parse_sum(F, &terms);
+		if (scratch) {
+			v = &F->rv_scratch;
+			memset(v, 0, sizeof *v);
+			v->k = V_NUM;
+			v->loc = l;
+		} else {
+			v = val_new(F, V_NUM, l);
+		}
+		v->n = r.n;
+		memcpy(v->v, r.v, sizeof r.v);
+		return v;
+	}
+	if (is_string_start(t)) {
+		unget(F, t);
+		v = val_new(F, V_STR, l);
+		v->s = parse_string(F);
+		return v;
+	}
+	if (t.t->kind == TK_WORD && kw < 0) {
+		if (!t.val) {
+			diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
+			suggest(F, t);
+			context_notes(F);
+			check_error_limit(F);
+			longjmp(*F->recover, 2);
+		}
+		if (t.val->k == V_OBJ) {
+			v = val_new(F, V_OBJ, l);
+			v->p = objv_copy(F, t.val->p);
+			v->unsup = t.val->unsup;
+			return v;
+		}
+		if (t.val->k == V_ARRAY) {
+			/* arrays are copied: elements of the copy are assigned apart */
+			const struct array *src = t.val->p;
+			struct array *a = fa(F, sizeof *a);
+			*a = *src;
+			a->e = fa(F, (a->n + 1) * sizeof *a->e);
+			memcpy(a->e, src->e, a->n * sizeof *a->e);
+			v = val_new(F, V_ARRAY, l);
+			v->p = a;
+			return v;
+		}
+		return t.val;
+	}
+	switch (kw) {
+	case KW_texture: {
+		const struct unsup *u = NULL;
+		struct texture *tx;
+		expect(F, '{', "after 'texture'");
+		tx = parse_texture_body(F, &u, l);
+		for (;;) {
+			struct tv n2 = peek_nodir(F);
+			struct texture *t2;
+			if (tkw(n2) != KW_texture)
+				break;
+			next(F);
+			expect(F, '{', "after 'texture'");
+			t2 = parse_texture_body(F, &u, tloc(n2.t));
+			tx = tex_stack(F, t2, tx);
+		}
+		v = val_new(F, V_TEX, l);
+		v->p = tx;
+		v->unsup = u;
+		return v;
+	}
+	case KW_pigment: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'pigment'");
+		v = val_new(F, V_PIG, l);
+		v->p = parse_pigment_body(F, F->def_pig, &u, l);
+		v->unsup = u;
+		return v;
+	}
+	case KW_finish: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'finish'");
+		v = val_new(F, V_FIN, l);
+		v->p = parse_finish_body(F, F->def_fin, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_interior: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'interior'");
+		v = val_new(F, V_INT, l);
+		v->p = parse_interior_body(F, NULL, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_camera:
+		expect(F, '{', "after 'camera'");
+		v = val_new(F, V_CAM, l);
+		v->p = parse_camera_body(F, l);
+		return v;
+	case KW_color_map: case KW_colour_map:
+		expect(F, '{', "after 'color_map'");
+		v = val_new(F, V_CMAP, l);
+		v->p = parse_colour_map_body(F, l);
+		return v;
+	case KW_transform: {
+		struct xform *x = fa(F, sizeof *x);
+		parse_transform_block(F, x);
+		v = val_new(F, V_XF, l);
+		v->p = x;
+		return v;
+	}
+	case KW_array:
+		v = val_new(F, V_ARRAY, l);
+		v->p = parse_array(F, l);
+		return v;
+	default:
+		break;
+	}
+	if (is_unsup_rvalue(kw)) {
+		struct unsup *u = fa(F, sizeof *u);
+		struct tv n2;
+		u->what = t.t->u.name->s;
+		u->loc = l;
+		n2 = next(F);
+		if (tpunct(n2, '(')) {
+			int d = 1;
+			while (d) {
+				struct tv x = next(F);
+				if (x.t->kind == TK_EOF)
+					fail_expected(F, x, "')'");
+				if (tpunct(x, '(')) d++;
+				else if (tpunct(x, ')')) d--;
+			}
+			n2 = next(F);
+		}
+		while (tpunct(n2, '[')) {
+			int d = 1;
+			while (d) {
+				struct tv x = next(F);
+				if (x.t->kind == TK_EOF)
+					fail_expected(F, x, "']'");
+				if (tpunct(x, '[')) d++;
+				else if (tpunct(x, ']')) d--;
+			}
+			n2 = next(F);
+		}
+		if (tpunct(n2, '{'))
+			skip_rest(F);
+		else
+			unget(F, n2);
+		v = val_new(F, V_UNSUP, l);
+		v->unsup = u;
+		return v;
+	}
+	{
+		struct objv *o = parse_object(F, t);
+		if (o) {
+			v = val_new(F, V_OBJ, l);
+			v->p = o;
+			v->unsup = o->unsup;
+			return v;
+		}
+	}
+	fail_expected(F, t, "a value to declare");
+}
+
+/* ---- the scene ------------------------------------------------------------- */
+
+static void add_light(struct front *F, struct light *l)
+{
+	struct scene *s = F->scene;
+	struct light **n = sa(F, (s->nlights + 1) * sizeof *n);
+	if (s->nlights)
+		memcpy(n, s->lights, s->nlights * sizeof *n);
+	n[s->nlights++] = l;
+	s->lights = n;
+}
+
+struct objlist {
+	struct scene_object **v;
+	size_t n, cap;
+};
+
+/* POV-Ray's Post_Process: CSG children without a texture share their
+ * parent's, leaves left without one get the current #default. */
+static void post_process(struct front *F, struct scene_object *o, struct texture *tex,
+			 struct interior *in, unsigned flags, struct texture **deflt)
+{
+	const unsigned inherit = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
+	if (!o->texture)
+		o->texture = tex;
+	if (!o->interior)
+		o->interior = in;
+	o->flags |= flags;
+	if (is_csg(o->kind)) {
+		size_t i;
+		for (i = 0; i < o->u.csg.n; i++)
+			post_process(F, o->u.csg.children[i], o->texture, o->interior, o->flags & inherit, deflt);
+	} else if (!o->texture) {
+		if (!*deflt) {
+			/* one copy per #default state, shared by the objects placed with it */
+			if (!F->def_cache || F->def_cache->layers[0].pigment != F->def_pig ||
+			    F->def_cache->layers[0].finish != F->def_fin)
+				F->def_cache = tex_default(F, o->loc);
+			*deflt = F->def_cache;
+		}
+		o->texture = *deflt;
+	}
+}
+
+static bool loc_in(struct src_loc x, struct src_loc a, struct src_loc b)
+{
+	if (x.file != a.file || x.file != b.file)
+		return false;
+	if (x.line < a.line || (x.line == a.line && x.col < a.col))
+		return false;
+	if (x.line > b.line || (x.line == b.line && x.col > b.col))
+		return false;
+	return true;
+}
+
+static void place_object(struct front *F, struct scene_object *o, struct texture **deflt, struct objlist *out)
+{
+	post_process(F, o, NULL, NULL, 0, deflt);
+	if (out->n == out->cap) {
+		out->cap = out->cap ? out->cap * 2 : 64;
+		out->v = xrealloc(out->v, out->cap * sizeof *out->v);
+	}
+	out->v[out->n++] = o;
+}
+
+static void place(struct front *F, struct objv *v, struct src_loc start, struct objlist *out)
+{
+	size_t i;
+	struct texture *deflt = NULL;
+	if (v->unsup) {
+		struct tv last = peek(F);
+		struct src_loc end = tloc(last.t);
+		if (loc_in(v->unsup->loc, start, end)) {
+			struct src_loc none = { 0, 0, 0 };
+			error_unsup(F, v->unsup, none);
+		} else {
+			error_unsup(F, v->unsup, start);
+		}
+		return;
+	}
+	if (v->l)
+		add_light(F, v->l);
+	for (i = 0; i < v->nlights; i++)
+		add_light(F, v->lights[i]);
+	/* looks_like objects are placed as ordinary no_shadow objects too */
+	if (v->l && v->l->looks_like)
+		place_object(F, v->l->looks_like, &deflt, out);
+	for (i = 0; i < v->nlights; i++)
+		if (v->lights[i]->looks_like)
+			place_object(F, v->lights[i]->looks_like, &deflt, out);
+	if (v->o)
+		place_object(F, v->o, &deflt, out);
+}
+
+static void statement(struct front *F, struct tv t, struct objlist *out)
+{
+	struct src_loc l = tloc(t.t);
+	struct objv *v;
+	switch (tkw(t)) {
+	case KW_camera: {
+		struct camera *c;
+		expect(F, '{', "after 'camera'");
+		c = parse_camera_body(F, l);
+		if (F->camera_seen)
+			warn_at(F, l, "more than one camera in the scene: the last one is used");
+		F->camera_seen = true;
+		F->scene->camera = *c;
+		F->scene->has_camera = true;
+		return;
+	}
+	case KW_background:
+		expect(F, '{', "after 'background'");
+		F->scene->background = parse_colour(F, false);
+		F->scene->has_background = true;
+		expect(F, '}', "to close 'background'");
+		return;
+	case KW_global_settings:
+		parse_global_settings(F);
+		return;
+	case KW_default:
+		warn_at(F, l, "'default' should be written '#default'");
+		parse_default(F);
+		return;
+	case KW_declare: case KW_local: case KW_include:
+		fail_at(F, l, "'%s' needs a '#' in front", t.t->u.name->s);
+	case KW_version:
+		fail_at(F, l, "'version' needs a '#' in front (POV-Ray would silently stop reading here)");
+	case KW_max_trace_level:
+		warn_at(F, l, "'max_trace_level' belongs in global_settings");
+		F->scene->max_trace_level = (int)dclamp(parse_float(F), 1, 256);
+		return;
+	case KW_fog: case KW_sky_sphere: case KW_rainbow: case KW_media: case KW_radiosity:
+	case KW_photons:
+		fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
+	default:
+		break;
+	}
+	v = parse_object(F, t);
+	if (!v)
+		fail_expected(F, t, "an object, a directive or a scene item");
+	place(F, v, l, out);
+}
+
+static bool is_stmt_start(struct tv t)
+{
+	switch (tkw(t)) {
+	case KW_sphere: case KW_box: case KW_plane: case KW_cylinder: case KW_cone: case KW_disc:
+	case KW_torus: case KW_triangle: case KW_smooth_triangle: case KW_mesh: case KW_mesh2:
+	case KW_polygon: case KW_union: case KW_merge: case KW_intersection: case KW_difference:
+	case KW_object: case KW_light_source: case KW_camera: case KW_background:
+	case KW_global_settings: case KW_fog: case KW_sky_sphere: case KW_rainbow: case KW_media:
+	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism: case KW_text:
+	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+		return true;
+	default:
+		return t.val && (t.val->k == V_OBJ || t.val->k == V_UNSUP);
+	}
+}
+
+static void parse_scene(struct front *F, struct objlist *out)
+{
+	jmp_buf jb;
+	F->recover = &jb;
+	if (setjmp(jb)) {
+		if (F->stop)
+			return;
+		/* recover: drop what was read of the statement, through its braces */
+		long eb = F->bal;
+		int i;
+		F->depth = 0;
+		F->nodir = 0;
+		for (i = 0; i < F->npush; i++) {
+			if (tpunct(F->push[i], '{'))
+				eb--;
+			else if (tpunct(F->push[i], '}'))
+				eb++;
+		}
+		while (eb > 0) {
+			struct tv t = next(F);
+			if (t.t->kind == TK_EOF) {
+				unget(F, t);
+				break;
+			}
+			if (tpunct(t, '{'))
+				eb++;
+			else if (tpunct(t, '}'))
+				eb--;
+		}
+		F->bal = 0;
+		F->recovered = true;
+	}
+	for (;;) {
+		struct tv t = next(F);
+		if (t.t->kind == TK_EOF)
+			break;
+		F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
+		if (F->recovered && !is_stmt_start(t))
+			continue; /* the rest of a failed statement or directive */
+		F->recovered = false;
+		if (tpunct(t, '}'))
+			fail_expected(F, t, "an object, a directive or a scene item (unbalanced '}')");
+		statement(F, t, out);
+	}
+	{
+		struct reader *r = rd_top(F);
+		while (F->ncond > r->cond_base) {
+			struct cond *c = &F->cond[--F->ncond];
+			error_at(F, c->loc, "end of file reached but #end expected for this '%s'", cond_word(c->k));
+		}
+	}
+}
+
+/* ---- entry points ------------------------------------------------------------ */
+
+void compile_opts_default(struct compile_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->image_width = 800;
+	o->image_height = 600;
+	o->limits.max_loop_iterations = 10000000;
+	o->limits.max_include_depth = 64;
+	o->limits.max_macro_depth = 1000;
+	o->limits.max_nesting = 10000;
+	o->limits.max_string_length = 1u << 20;
+	o->limits.max_objects = 100000000;
+	o->limits.max_errors = 20;
+	o->diag = stderr;
+}
+
+static void camera_defaults(struct camera *c)
+{
+	memset(c, 0, sizeof *c);
+	c->kind = CAM_PERSPECTIVE;
+	c->direction = v3(0, 0, 1);
+	c->up = v3(0, 1, 0);
+	c->right = v3(1.33, 0, 0);
+	c->sky = v3(0, 1, 0);
+	c->look_at = v3(0, 0, 1);
+	c->angle = 90.0;
+	xform_identity(&c->trans);
+}
+
+static void predeclare(struct front *F, const char *name, double v)
+{
+	struct name *nm = names_intern(F->names, name, strlen(name));
+	struct src_loc none = { 0, 0, 0 };
+	declare_global(F, nm, val_float(F, v, none));
+}
+
+static void apply_defines(struct front *F)
+{
+	size_t i;
+	for (i = 0; i < F->opts->ndefines; i++) {
+		const struct compile_define *d = &F->opts->defines[i];
+		const char *nmtext = d->name, *val = d->value ? d->value : "1";
+		size_t nlen = strlen(nmtext);
+		struct name *nm;
+		struct src_loc none = { 0, 0, 0 };
+		char *end;
+		double x;
+		/* POV-Ray's INI form Declare=NAME=VALUE */
+		if (strcmp(nmtext, "Declare") == 0 && strchr(val, '=')) {
+			nmtext = val;
+			nlen = (size_t)(strchr(val, '=') - val);
+			val = strchr(val, '=') + 1;
+		}
+		nm = names_intern(F->names, nmtext, nlen);
+		errno = 0;
+		x = strtod(val, &end);
+		if (*val && *end == 0 && errno == 0 && isfinite(x)) {
+			declare_global(F, nm, val_float(F, x, none));
+		} else {
+			struct value *v = val_new(F, V_STR, none);
+			v->s = lstr_make(F, val, strlen(val));
+			declare_global(F, nm, v);
+		}
+	}
+}
+
+struct job {
+	const struct compile_opts *o;
+	struct compile_result *r;
+	bool ok;
+};
+
+static void compile_run(struct job *job)
+{
+	const struct compile_opts *o = job->o;
+	struct compile_result *r = job->r;
+	struct front FF, *F = &FF;
+	struct objlist out = { NULL, 0, 0 };
+	char *text;
+	size_t len, i;
+	unsigned mainf;
+	memset(F, 0, sizeof *F);
+	F->arena = arena_new();
+	F->scene = scene_new();
+	F->opts = o;
+	F->res = r;
+	F->names = names_new(F->arena);
+	F->diag.out = o->diag ? o->diag : stderr;
+	F->diag.colour = o->diag_colour;
+	F->diag.file = dfile;
+	F->diag.user = F;
+	F->version = 370;
+	camera_defaults(&F->cam_default);
+	{
+		struct pigment *p = sa(F, sizeof *p);
+		struct finish *f = sa(F, sizeof *f);
+		p->kind = PAT_SOLID;
+		p->frequency = 1;
+		*f = finish_default();
+		F->def_pig = p;
+		F->def_fin = f;
+	}
+	if (o->text) {
+		len = o->text_len ? o->text_len : strlen(o->text);
+		text = xmalloc(len + 1);
+		memcpy(text, o->text, len);
+		text[len] = 0;
+	} else if (!read_all(o->path ? o->path : "-", &text, &len)) {
+		struct src_loc none = { 0, 0, 0 };
+		diag_msg(&F->diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
+			 strerror(errno));
+		r->io_error = true;
+		r->nerrors = 1;
+		scene_free(F->scene);
+		arena_free(F->arena);
+		job->ok = false;
+		return;
+	}
+	add_dep(F, o->path ? o->path : "-");
+	mainf = add_file(F, o->path ? o->path : "-", text, len, true);
+	scope_push(F); /* the global table */
+	F->nrd = 0;
+	F->caprd = 16;
+	F->rd = xmalloc(16 * sizeof *F->rd);
+	F->rd[0].kind = RD_FILE;
+	F->rd[0].file = mainf;
+	F->rd[0].pos = 0;
+	F->rd[0].end = F->files[mainf].ntok;
+	F->rd[0].scope = 0;
+	F->rd[0].cond_base = 0;
+	F->nrd = 1;
+	predeclare(F, "image_width", o->image_width);
+	predeclare(F, "image_height", o->image_height);
+	predeclare(F, "clock_delta", 0);
+	predeclare(F, "final_clock", 0);
+	predeclare(F, "final_frame", 0);
+	predeclare(F, "frame_number", 0);
+	predeclare(F, "initial_clock", 0);
+	predeclare(F, "initial_frame", 0);
+	apply_defines(F);
+	if (F->diag.nerrors == 0 || !F->stop)
+		parse_scene(F, &out);
+	{
+		struct scene *s = F->scene;
+		s->nobjects = out.n;
+		s->objects = sa(F, (out.n + 1) * sizeof *s->objects);
+		if (out.n)
+			memcpy(s->objects, out.v, out.n * sizeof *out.v);
+		s->default_texture = tex_default(F, F->cam_default.loc);
+		if (!F->gamma_given) {
+			if (s->version >= 370 && s->version_given) {
+				s->gamma_mode = GAMMA_IMPLIED;
+				s->assumed_gamma = 1.0;
+			} else {
+				s->gamma_mode = GAMMA_NONE;
+			}
+		}
+		s->nfiles = F->nfiles;
+		s->files = sa(F, (F->nfiles + 1) * sizeof *s->files);
+		for (i = 0; i < F->nfiles; i++)
+			s->files[i] = arena_strdup(s->arena, F->files[i].path);
+		if (F->diag.nerrors == 0 && s->nobjects == 0 && s->nlights == 0) {
+			struct src_loc none = { 0, 0, 0 };
+			diag_msg(&F->diag, DIAG_WARNING, none, "no objects in the scene");
+		}
+	}
+	free(out.v);
+	r->nerrors = F->diag.nerrors;
+	r->nwarnings = F->diag.nwarnings;
+	if (F->diag.nerrors) {
+		scene_free(F->scene);
+		r->scene = NULL;
+	} else {
+		r->scene = F->scene;
+	}
+	for (i = 0; i < F->nfiles; i++) {
+		free(F->files[i].text);
+		free(F->files[i].tok);
+	}
+	free(F->files);
+	free(F->dfiles);
+	free(F->rd);
+	free(F->cond);
+	free(F->scopes);
+	free(F->push);
+	free(F->rng);
+	free(F->brace);
+	arena_free(F->arena);
+	job->ok = r->nerrors == 0;
+}
+
+static void *compile_thread(void *arg)
+{
+	compile_run(arg);
+	return NULL;
+}
+
+bool strahl_compile(const struct compile_opts *o, struct compile_result *r)
+{
+	struct job job;
+	pthread_attr_t at;
+	pthread_t th;
+	memset(r, 0, sizeof *r);
+	job.o = o;
+	job.r = r;
+	job.ok = false;
+	/* the recursive-descent parser gets a deep stack of its own, so that
+	 * limits.max_nesting, not the C stack, bounds nesting */
+	if (pthread_attr_init(&at) == 0) {
+		bool done = false;
+		if (pthread_attr_setstacksize(&at, (size_t)1 << 30) == 0 &&
+		    pthread_create(&th, &at, compile_thread, &job) == 0) {
+			pthread_join(th, NULL);
+			done = true;
+		}
+		pthread_attr_destroy(&at);
+		if (done)
+			return job.ok;
+	}
+	compile_run(&job);
+	return job.ok;
+}
+
+void compile_result_release(struct compile_result *r)
+{
+	size_t i;
+	if (!r)
+		return;
+	scene_free(r->scene);
+	for (i = 0; i < r->ndeps; i++)
+		free(r->deps[i]);
+	free(r->deps);
+	memset(r, 0, sizeof *r);
+}

@@ -1,0 +1,164 @@
+/* dump.c - the evaluated scene graph as indented text (strahl check --dump). */
+#include <stdio.h>
+
+#include "strahl/compile.h"
+
+static const char *file_of(const struct scene *s, struct src_loc l)
+{
+	return l.file < s->nfiles ? s->files[l.file] : "?";
+}
+
+static void ind(FILE *o, int d)
+{
+	while (d-- > 0)
+		fputs("  ", o);
+}
+
+static void pv(FILE *o, vec3 v)
+{
+	fprintf(o, "<%.9g, %.9g, %.9g>", v.x, v.y, v.z);
+}
+
+static void pc(FILE *o, struct colour c)
+{
+	fprintf(o, "rgbft <%.9g, %.9g, %.9g, %.9g, %.9g>", c.r, c.g, c.b, c.f, c.t);
+}
+
+static void pxf(FILE *o, int d, const char *what, const struct xform *x)
+{
+	int i;
+	if (!x)
+		return;
+	ind(o, d);
+	fprintf(o, "%s matrix <", what);
+	for (i = 0; i < 4; i++)
+		fprintf(o, "%s%.9g, %.9g, %.9g", i ? ", " : "", x->m[i][0], x->m[i][1], x->m[i][2]);
+	fputs(">\n", o);
+}
+
+static void ppig(FILE *o, int d, const struct pigment *p)
+{
+	static const char *const kinds[] = { "solid", "checker", "gradient" };
+	size_t i;
+	ind(o, d);
+	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");
+	if (p->kind == PAT_SOLID) {
+		fputc(' ', o);
+		pc(o, p->colour);
+	} else if (p->kind == PAT_GRADIENT) {
+		fputc(' ', o);
+		pv(o, p->vector);
+	}
+	fprintf(o, " frequency %.9g phase %.9g wave %d\n", p->frequency, p->phase, (int)p->wave);
+	pxf(o, d + 1, "trans", p->trans);
+	if (p->map) {
+		for (i = 0; i < p->map->n; i++) {
+			ind(o, d + 1);
+			fprintf(o, "[%.9g ", p->map->e[i].value);
+			if (p->map->e[i].pigment) {
+				fputs("pigment]\n", o);
+				ppig(o, d + 2, p->map->e[i].pigment);
+			} else {
+				pc(o, p->map->e[i].colour);
+				fputs("]\n", o);
+			}
+		}
+	}
+}
+
+static void ptex(FILE *o, int d, const char *what, const struct texture *t)
+{
+	size_t i;
+	if (!t)
+		return;
+	ind(o, d);
+	fprintf(o, "%s (%zu layers)\n", what, t->nlayers);
+	for (i = 0; i < t->nlayers; i++) {
+		const struct finish *f = t->layers[i].finish;
+		if (t->layers[i].pigment)
+			ppig(o, d + 1, t->layers[i].pigment);
+		if (f) {
+			ind(o, d + 1);
+			fprintf(o, "finish ambient %.9g diffuse %.9g phong %.9g specular %.9g reflection %.9g\n",
+				f->ambient.r, f->diffuse, f->phong, f->specular, f->reflect_max.r);
+		}
+	}
+}
+
+static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
+{
+	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "union", "merge",
+		"intersection", "difference" };
+	size_t i;
+	ind(o, d);
+	fprintf(o, "%s (%s:%u:%u)", ob->kind < SHAPE_COUNT ? names[ob->kind] : "?", file_of(s, ob->loc),
+		ob->loc.line, ob->loc.col);
+	switch (ob->kind) {
+	case SHAPE_SPHERE: fputc(' ', o); pv(o, ob->u.sphere.centre); fprintf(o, " %.9g", ob->u.sphere.radius); break;
+	case SHAPE_BOX: fputc(' ', o); pv(o, ob->u.box.lo); fputc(' ', o); pv(o, ob->u.box.hi); break;
+	case SHAPE_PLANE: fputc(' ', o); pv(o, ob->u.plane.normal); fprintf(o, " %.9g", ob->u.plane.d); break;
+	case SHAPE_CYLINDER: fputc(' ', o); pv(o, ob->u.cylinder.base); fputc(' ', o); pv(o, ob->u.cylinder.cap);
+		fprintf(o, " %.9g", ob->u.cylinder.radius); break;
+	case SHAPE_CONE: fputc(' ', o); pv(o, ob->u.cone.base); fprintf(o, " %.9g ", ob->u.cone.base_radius);
+		pv(o, ob->u.cone.cap); fprintf(o, " %.9g", ob->u.cone.cap_radius); break;
+	case SHAPE_DISC: fputc(' ', o); pv(o, ob->u.disc.centre); fputc(' ', o); pv(o, ob->u.disc.normal);
+		fprintf(o, " %.9g %.9g", ob->u.disc.radius, ob->u.disc.hole); break;
+	case SHAPE_TORUS: fprintf(o, " %.9g %.9g", ob->u.torus.major, ob->u.torus.minor); break;
+	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE:
+		for (i = 0; i < 3; i++) { fputc(' ', o); pv(o, ob->u.triangle.p[i]); }
+		break;
+	case SHAPE_POLYGON: fprintf(o, " %zu points", ob->u.polygon.npoints); break;
+	case SHAPE_MESH: fprintf(o, " %zu vertices %zu triangles", ob->u.mesh->nvertices, ob->u.mesh->ntriangles); break;
+	default: fprintf(o, " %zu children", ob->u.csg.n); break;
+	}
+	if (ob->flags)
+		fprintf(o, " flags 0x%x", ob->flags);
+	fputc('\n', o);
+	pxf(o, d + 1, "trans", ob->trans);
+	if (ob->kind < SHAPE_UNION) {
+		/* a CSG node's texture is shown in its children */
+		ptex(o, d + 1, "texture", ob->texture);
+		ptex(o, d + 1, "interior_texture", ob->interior_texture);
+	}
+	if (ob->interior) {
+		ind(o, d + 1);
+		fprintf(o, "interior ior %.9g\n", ob->interior->ior);
+	}
+	if (ob->kind >= SHAPE_UNION)
+		for (i = 0; i < ob->u.csg.n; i++)
+			pobj(o, s, d + 1, ob->u.csg.children[i]);
+}
+
+void scene_dump(FILE *o, const struct scene *s)
+{
+	size_t i;
+	const struct camera *c = &s->camera;
+	fprintf(o, "scene version %d%s gamma_mode %d assumed_gamma %.9g\n", s->version,
+		s->version_given ? "" : " (default)", (int)s->gamma_mode, s->assumed_gamma);
+	fprintf(o, "camera%s %s location ", s->has_camera ? "" : " (default)",
+		c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	pv(o, c->location);
+	fputs(" direction ", o);
+	pv(o, c->direction);
+	fputs(" up ", o);
+	pv(o, c->up);
+	fputs(" right ", o);
+	pv(o, c->right);
+	fputs("\nbackground ", o);
+	pc(o, s->background);
+	fprintf(o, "\nmax_trace_level %d adc_bailout %.9g\n", s->max_trace_level, s->adc_bailout);
+	for (i = 0; i < s->nlights; i++) {
+		const struct light *l = s->lights[i];
+		fprintf(o, "light_source (%s:%u:%u) kind %d ", file_of(s, l->loc), l->loc.line, l->loc.col,
+			(int)l->kind);
+		pv(o, l->location);
+		fputc(' ', o);
+		pc(o, l->colour);
+		if (l->area)
+			fprintf(o, " area %dx%d", l->size1, l->size2);
+		fputc('\n', o);
+	}
+	for (i = 0; i < s->nobjects; i++)
+		pobj(o, s, 0, s->objects[i]);
+}

@@ -1,0 +1,439 @@
+/* export.c - the scene graph as flat POV-Ray SDL (strahl export).
+ *
+ * Flat means: no declarations, every leaf object written with its complete
+ * object-to-world transform as one matrix, and every texture written after
+ * that matrix with its own complete pattern-to-world matrix, so POV-Ray
+ * applies nothing twice.  CSG nodes carry no transform of their own. */
+#include <stdio.h>
+
+#include "strahl/compile.h"
+
+#define G "%.17g"
+
+static void ind(FILE *o, int d)
+{
+	while (d-- > 0)
+		fputs("  ", o);
+}
+
+static void wv(FILE *o, vec3 v)
+{
+	fprintf(o, "<" G ", " G ", " G ">", v.x, v.y, v.z);
+}
+
+static void wc(FILE *o, struct colour c)
+{
+	fprintf(o, "rgbft <" G ", " G ", " G ", " G ", " G ">", c.r, c.g, c.b, c.f, c.t);
+}
+
+static void wrgb(FILE *o, struct colour c)
+{
+	fprintf(o, "rgb <" G ", " G ", " G ">", c.r, c.g, c.b);
+}
+
+static void wmatrix(FILE *o, const struct xform *x)
+{
+	int i;
+	fputs(" matrix <", o);
+	for (i = 0; i < 4; i++)
+		fprintf(o, "%s" G ", " G ", " G, i ? ", " : "", x->m[i][0], x->m[i][1], x->m[i][2]);
+	fputs(">", o);
+}
+
+static void wxf(FILE *o, const struct xform *x)
+{
+	if (x && !xform_is_identity(x))
+		wmatrix(o, x);
+}
+
+/* pattern transform relative to an object transform written after it */
+static void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
+{
+	struct xform inv, rel;
+	if (!obj) {
+		wxf(o, p);
+		return;
+	}
+	inv = *obj;
+	xform_invert(&inv);
+	if (p)
+		xform_compose(&rel, p, &inv);
+	else
+		rel = inv;
+	wxf(o, &rel);
+}
+
+static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj);
+
+static void wpattern_body(FILE *o, const struct pigment *p)
+{
+	static const char *const waves[] = { "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
+		"cubic_wave", "poly_wave" };
+	size_t i;
+	if (p->kind == PAT_GRADIENT && p->map) {
+		fputs(" color_map {", o);
+		for (i = 0; i < p->map->n; i++) {
+			fprintf(o, " [" G " ", p->map->e[i].value);
+			wc(o, p->map->e[i].colour);
+			fputs("]", o);
+		}
+		fputs(" }", o);
+	}
+	if (p->kind == PAT_GRADIENT) {
+		fprintf(o, " frequency " G " phase " G, p->frequency, p->phase);
+		if (p->wave != WAVE_RAMP)
+			fprintf(o, " %s", waves[p->wave]);
+		if (p->wave == WAVE_POLY)
+			fprintf(o, " " G, p->wave_exponent);
+	}
+}
+
+static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
+{
+	fputs("pigment { ", o);
+	switch (p->kind) {
+	case PAT_SOLID:
+		wc(o, p->colour);
+		break;
+	case PAT_CHECKER: {
+		int i;
+		fputs("checker", o);
+		for (i = 0; i < 2 && p->map && (size_t)i < p->map->n; i++) {
+			fputs(i ? ", " : " ", o);
+			if (p->map->e[i].pigment)
+				wpigment(o, p->map->e[i].pigment, NULL);
+			else
+				wc(o, p->map->e[i].colour);
+		}
+		break;
+	}
+	case PAT_GRADIENT:
+		fputs("gradient ", o);
+		wv(o, p->vector);
+		break;
+	default:
+		break;
+	}
+	wpattern_body(o, p);
+	if (obj)
+		wxf_rel(o, p->trans, obj);
+	else
+		wxf(o, p->trans);
+	fputs(" }", o);
+}
+
+static void wfinish(FILE *o, const struct finish *f)
+{
+	fputs("finish { ambient ", o);
+	wrgb(o, f->ambient);
+	fputs(" emission ", o);
+	wrgb(o, f->emission);
+	fprintf(o, " diffuse " G ", " G " brilliance " G " phong " G " phong_size " G " specular " G,
+		f->diffuse, f->diffuse_back, f->brilliance, f->phong, f->phong_size, f->specular);
+	if (f->roughness_inv > 0)
+		fprintf(o, " roughness " G, 1.0 / f->roughness_inv);
+	fprintf(o, " metallic " G " crand " G, f->metallic, f->crand);
+	fputs(" reflection { ", o);
+	wrgb(o, f->reflect_min);
+	fputs(", ", o);
+	wrgb(o, f->reflect_max);
+	fprintf(o, " fresnel %d falloff " G, f->reflect_fresnel ? 1 : 0, f->reflect_falloff);
+	if (f->reflect_exponent_inv > 0)
+		fprintf(o, " exponent " G, 1.0 / f->reflect_exponent_inv);
+	fprintf(o, " metallic " G " }", f->reflect_metallic);
+	if (f->conserve_energy)
+		fputs(" conserve_energy", o);
+	if (f->irid != 0)
+		fprintf(o, " irid { " G " thickness " G " turbulence " G " }", f->irid, f->irid_thickness,
+			f->irid_turbulence);
+	if (f->legacy_refraction != 1)
+		fprintf(o, " refraction " G, f->legacy_refraction);
+	if (f->legacy_ior != 0)
+		fprintf(o, " ior " G, f->legacy_ior);
+	fputs(" }", o);
+}
+
+static void wtexture(FILE *o, int d, const char *kw, const struct texture *t, const struct xform *obj)
+{
+	size_t i;
+	/* layers[0] is the top: POV-Ray wants the bottom first */
+	for (i = t->nlayers; i-- > 0;) {
+		ind(o, d);
+		fprintf(o, "%s { ", kw);
+		if (t->layers[i].pigment)
+			wpigment(o, t->layers[i].pigment, obj);
+		fputs(" ", o);
+		if (t->layers[i].finish)
+			wfinish(o, t->layers[i].finish);
+		fputs(" }\n", o);
+	}
+}
+
+static void wobject(FILE *o, int d, const struct scene_object *ob);
+
+static void wmods(FILE *o, int d, const struct scene_object *ob)
+{
+	if (ob->trans && !xform_is_identity(ob->trans)) {
+		ind(o, d);
+		wmatrix(o, ob->trans);
+		fputs("\n", o);
+	}
+	if (ob->kind != SHAPE_MESH || !ob->u.mesh->ntextures) {
+		if (ob->texture && ob->kind < SHAPE_UNION)
+			wtexture(o, d, "texture", ob->texture, NULL);
+	} else if (ob->texture) {
+		wtexture(o, d, "texture", ob->texture, NULL);
+	}
+	if (ob->interior_texture && ob->kind < SHAPE_UNION)
+		wtexture(o, d, "interior_texture", ob->interior_texture, NULL);
+	if (ob->interior) {
+		const struct interior *in = ob->interior;
+		ind(o, d);
+		fprintf(o, "interior { ior " G " fade_distance " G " fade_power " G " fade_colour ", in->ior,
+			in->fade_distance, in->fade_power);
+		wrgb(o, in->fade_colour);
+		fprintf(o, " caustics " G " dispersion " G " }\n", in->caustics, in->dispersion);
+	}
+	ind(o, d);
+	if (ob->flags & OBJ_INVERSE) fputs(" inverse", o);
+	if (ob->flags & OBJ_HOLLOW) fputs(" hollow", o);
+	if (ob->flags & OBJ_NO_SHADOW) fputs(" no_shadow", o);
+	if (ob->flags & OBJ_NO_IMAGE) fputs(" no_image", o);
+	if (ob->flags & OBJ_NO_REFLECTION) fputs(" no_reflection", o);
+	if (ob->flags & OBJ_DOUBLE_ILLUMINATE) fputs(" double_illuminate", o);
+	fputs("\n", o);
+}
+
+static void wmesh(FILE *o, int d, const struct scene_object *ob)
+{
+	const struct mesh_data *m = ob->u.mesh;
+	size_t i;
+	ind(o, d);
+	fprintf(o, "mesh2 {\n");
+	ind(o, d + 1);
+	fprintf(o, "vertex_vectors { %zu", m->nvertices);
+	for (i = 0; i < m->nvertices; i++) {
+		fputs(", ", o);
+		wv(o, m->vertices[i]);
+	}
+	fputs(" }\n", o);
+	if (m->nnormals) {
+		ind(o, d + 1);
+		fprintf(o, "normal_vectors { %zu", m->nnormals);
+		for (i = 0; i < m->nnormals; i++) {
+			fputs(", ", o);
+			wv(o, m->normals[i]);
+		}
+		fputs(" }\n", o);
+	}
+	if (m->ntextures) {
+		ind(o, d + 1);
+		fprintf(o, "texture_list { %zu\n", m->ntextures);
+		for (i = 0; i < m->ntextures; i++) {
+			const struct texture *t = m->textures[i];
+			size_t k;
+			ind(o, d + 2);
+			for (k = t->nlayers; k-- > 0;) {
+				fputs("texture { ", o);
+				if (t->layers[k].pigment)
+					wpigment(o, t->layers[k].pigment, ob->trans);
+				fputs(" ", o);
+				if (t->layers[k].finish)
+					wfinish(o, t->layers[k].finish);
+				fputs(" }", o);
+				break; /* texture_list entries are single textures */
+			}
+			fputs("\n", o);
+		}
+		ind(o, d + 1);
+		fputs("}\n", o);
+	}
+	ind(o, d + 1);
+	fprintf(o, "face_indices { %zu", m->ntriangles);
+	for (i = 0; i < m->ntriangles; i++) {
+		fprintf(o, ", <%d, %d, %d>", (int)m->tris[i].v[0], (int)m->tris[i].v[1], (int)m->tris[i].v[2]);
+		if (m->ntextures && m->tris[i].tex >= 0)
+			fprintf(o, ", %d", (int)m->tris[i].tex); /* none: the mesh's own texture */
+	}
+	fputs(" }\n", o);
+	if (m->nnormals) {
+		ind(o, d + 1);
+		fprintf(o, "normal_indices { %zu", m->ntriangles);
+		for (i = 0; i < m->ntriangles; i++)
+			fprintf(o, ", <%d, %d, %d>", (int)m->tris[i].n[0], (int)m->tris[i].n[1], (int)m->tris[i].n[2]);
+		fputs(" }\n", o);
+	}
+	if (m->has_inside_vector) {
+		ind(o, d + 1);
+		fputs("inside_vector ", o);
+		wv(o, m->inside_vector);
+		fputs("\n", o);
+	}
+	wmods(o, d + 1, ob);
+	ind(o, d);
+	fputs("}\n", o);
+}
+
+static void wobject(FILE *o, int d, const struct scene_object *ob)
+{
+	static const char *const csg[] = { "union", "merge", "intersection", "difference" };
+	size_t i;
+	if (ob->kind == SHAPE_MESH) {
+		wmesh(o, d, ob);
+		return;
+	}
+	ind(o, d);
+	switch (ob->kind) {
+	case SHAPE_SPHERE:
+		fputs("sphere { ", o);
+		wv(o, ob->u.sphere.centre);
+		fprintf(o, ", " G "\n", ob->u.sphere.radius);
+		break;
+	case SHAPE_BOX:
+		fputs("box { ", o);
+		wv(o, ob->u.box.lo);
+		fputs(", ", o);
+		wv(o, ob->u.box.hi);
+		fputs("\n", o);
+		break;
+	case SHAPE_PLANE:
+		fputs("plane { ", o);
+		wv(o, ob->u.plane.normal);
+		fprintf(o, ", " G "\n", ob->u.plane.d);
+		break;
+	case SHAPE_CYLINDER:
+		fputs("cylinder { ", o);
+		wv(o, ob->u.cylinder.base);
+		fputs(", ", o);
+		wv(o, ob->u.cylinder.cap);
+		fprintf(o, ", " G "%s\n", ob->u.cylinder.radius, ob->flags & OBJ_OPEN ? " open" : "");
+		break;
+	case SHAPE_CONE:
+		fputs("cone { ", o);
+		wv(o, ob->u.cone.base);
+		fprintf(o, ", " G ", ", ob->u.cone.base_radius);
+		wv(o, ob->u.cone.cap);
+		fprintf(o, ", " G "%s\n", ob->u.cone.cap_radius, ob->flags & OBJ_OPEN ? " open" : "");
+		break;
+	case SHAPE_DISC:
+		fputs("disc { ", o);
+		wv(o, ob->u.disc.centre);
+		fputs(", ", o);
+		wv(o, ob->u.disc.normal);
+		fprintf(o, ", " G ", " G "\n", ob->u.disc.radius, ob->u.disc.hole);
+		break;
+	case SHAPE_TORUS:
+		fprintf(o, "torus { " G ", " G "\n", ob->u.torus.major, ob->u.torus.minor);
+		break;
+	case SHAPE_TRIANGLE:
+		fputs("triangle { ", o);
+		for (i = 0; i < 3; i++) {
+			if (i)
+				fputs(", ", o);
+			wv(o, ob->u.triangle.p[i]);
+		}
+		fputs("\n", o);
+		break;
+	case SHAPE_SMOOTH_TRIANGLE:
+		fputs("smooth_triangle { ", o);
+		for (i = 0; i < 3; i++) {
+			if (i)
+				fputs(", ", o);
+			wv(o, ob->u.triangle.p[i]);
+			fputs(", ", o);
+			wv(o, ob->u.triangle.n[i]);
+		}
+		fputs("\n", o);
+		break;
+	case SHAPE_POLYGON:
+		fprintf(o, "polygon { %zu", ob->u.polygon.npoints);
+		for (i = 0; i < ob->u.polygon.npoints; i++) {
+			fputs(", ", o);
+			wv(o, ob->u.polygon.points[i]);
+		}
+		fputs("\n", o);
+		break;
+	default:
+		fprintf(o, "%s {\n", csg[ob->kind - SHAPE_UNION]);
+		for (i = 0; i < ob->u.csg.n; i++)
+			wobject(o, d + 1, ob->u.csg.children[i]);
+		break;
+	}
+	wmods(o, d + 1, ob);
+	ind(o, d);
+	fputs("}\n", o);
+}
+
+static void wlight(FILE *o, const struct light *l)
+{
+	fputs("light_source { ", o);
+	wv(o, l->location);
+	fputs(", ", o);
+	wrgb(o, l->colour);
+	if (l->kind == LIGHT_SPOT || l->kind == LIGHT_CYLINDER)
+		fprintf(o, " %s radius " G " falloff " G " tightness " G, l->kind == LIGHT_SPOT ? "spotlight" : "cylinder",
+			l->radius_deg, l->falloff_deg, l->tightness);
+	if (l->parallel)
+		fputs(" parallel", o);
+	if (l->kind != LIGHT_POINT) {
+		fputs(" point_at ", o);
+		wv(o, l->point_at);
+	}
+	if (l->shadowless)
+		fputs(" shadowless", o);
+	if (l->fade_distance != 0 || l->fade_power != 0)
+		fprintf(o, " fade_distance " G " fade_power " G, l->fade_distance, l->fade_power);
+	if (l->area) {
+		fputs(" area_light ", o);
+		wv(o, l->axis1);
+		fputs(", ", o);
+		wv(o, l->axis2);
+		fprintf(o, ", %d, %d adaptive %d", l->size1, l->size2, l->adaptive);
+		if (l->jitter) fputs(" jitter", o);
+		if (l->circular) fputs(" circular", o);
+		if (l->orient) fputs(" orient", o);
+		if (l->area_illumination) fputs(" area_illumination on", o);
+	}
+	fprintf(o, " media_interaction %s media_attenuation %s", l->media_interaction ? "on" : "off",
+		l->media_attenuation ? "on" : "off");
+	/* a looks_like object is in scene->objects too (no_shadow): written there */
+	fputs("\n}\n", o);
+}
+
+bool scene_export_sdl(FILE *o, const struct scene *s)
+{
+	const struct camera *c = &s->camera;
+	size_t i;
+	fputs("// flat SDL written by strahl export\n", o);
+	if (s->version_given)
+		fprintf(o, "#version %d.%02d;\n", s->version / 100, s->version % 100);
+	fputs("global_settings {", o);
+	if (s->gamma_mode == GAMMA_ASSUMED)
+		fprintf(o, " assumed_gamma " G, s->assumed_gamma);
+	fprintf(o, " max_trace_level %d adc_bailout " G " ambient_light ", s->max_trace_level, s->adc_bailout);
+	wrgb(o, s->ambient_light);
+	fputs(" irid_wavelength ", o);
+	wrgb(o, (struct colour){ s->irid_wavelength.x, s->irid_wavelength.y, s->irid_wavelength.z, 0, 0 });
+	fputs(" }\n", o);
+	if (s->has_background) {
+		fputs("background { ", o);
+		wc(o, s->background);
+		fputs(" }\n", o);
+	}
+	if (s->has_camera) {
+		fprintf(o, "camera { %s location ", c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+		wv(o, c->location);
+		fputs(" direction ", o);
+		wv(o, c->direction);
+		fputs(" up ", o);
+		wv(o, c->up);
+		fputs(" right ", o);
+		wv(o, c->right);
+		fputs(" }\n", o);
+	}
+	for (i = 0; i < s->nlights; i++)
+		wlight(o, s->lights[i]);
+	for (i = 0; i < s->nobjects; i++)
+		wobject(o, 0, s->objects[i]);
+	return !ferror(o);
+}

@@ -1,0 +1,4 @@
+#macro Helper(R)
+  sphere { 0, R }
+#end
+Helper(0)
