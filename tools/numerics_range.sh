@@ -13,19 +13,19 @@ S=tests/numerics/invariance.scene
 W=160; H=120
 sr() { "$STRAHL" render --quiet -W $W -H $H -o "$D/s_$1.png" ${2:+-D "$2"} "$S" >/dev/null 2>&1; }
 pr() { povray +I"$S" +O"$D/p_$1.png" +W$W +H$H -D -GA +FN8 ${2:+"Declare=$2"} >/dev/null 2>&1; }
-psnr() { # a b -> dB or "fail"
-	[ -f "$2" ] || { echo fail; return; }
+psnr() { # a b -> dB, or "no picture" when the renderer stopped with an error
+	[ -f "$2" ] || { echo "no picture"; return; }
 	"$STRAHL" compare --json "$1" "$2" 2>/dev/null | sed -n 's/.*"psnr": *"\{0,1\}\([0-9.inf]*\)"\{0,1\}.*/\1/p'
 }
 sr unit; pr unit
 echo "| transform | strahl PSNR (dB) | POV-Ray PSNR (dB) |"
 echo "|---|---|---|"
-for k in -100 -50 -20 -12 -8 -6 -5 -4 -3 -2 2 3 6 7 8 12 20 50 100; do
+for k in -155 -152 -150 -100 -50 -20 -12 -8 -6 -5 -4 -3 -2 2 3 6 7 8 12 20 50 100 150 152 155; do
 	rm -f "$D/s_x.png" "$D/p_x.png"
 	sr x "S=1e$k"; pr x "S=1e$k"
 	echo "| scale 1e$k | $(psnr "$D/s_unit.png" "$D/s_x.png") | $(psnr "$D/p_unit.png" "$D/p_x.png") |"
 done
-for k in 3 5 6 7 8 9 10 12; do
+for k in 3 5 6 7 8 9 10 11 12 13 14 15; do
 	rm -f "$D/s_x.png" "$D/p_x.png"
 	sr x "T=1e$k"; pr x "T=1e$k"
 	echo "| offset 1e$k | $(psnr "$D/s_unit.png" "$D/s_x.png") | $(psnr "$D/p_unit.png" "$D/p_x.png") |"

@@ -39,10 +39,13 @@ struct bbuild {
 	size_t nnodes;
 };
 
+/* Float bounds strictly outside the double ones: a ray parallel to a face
+ * of an object, on that face, is then strictly inside the node's slab and
+ * never meets the 0 * (huge reciprocal) = 0 far bound of shape_slab. */
 static float f_down(double x)
 {
 	float f = (float)x;
-	if ((double)f > x)
+	if (!((double)f < x))
 		f = nextafterf(f, -INFINITY);
 	return f;
 }
@@ -50,7 +53,7 @@ static float f_down(double x)
 static float f_up(double x)
 {
 	float f = (float)x;
-	if ((double)f < x)
+	if (!((double)f > x))
 		f = nextafterf(f, INFINITY);
 	return f;
 }

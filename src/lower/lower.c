@@ -124,6 +124,35 @@ static bool lin_similarity(double m[4][3], double *s)
 	return true;
 }
 
+/* affine_inverse on the linear part scaled by a power of two near its
+ * largest entry (exact), so that the determinant neither overflows nor
+ * underflows for scenes scaled by 1e+-100 and beyond (det ~ scale^3). */
+static bool lower_inverse(double out[4][3], double m[4][3])
+{
+	double mx = 0;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			mx = fmax(mx, fabs(m[i][j]));
+	if (!(mx > 0) || !isfinite(mx))
+		return affine_inverse(out, m);
+	int e;
+	frexp(mx, &e);
+	double a[4][3], r[4][3];
+	memset(a, 0, sizeof a);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			a[i][j] = ldexp(m[i][j], -e);
+	if (!affine_inverse(r, a))
+		return false;
+	/* (2^e A)^-1 = 2^-e A^-1 */
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			out[i][j] = ldexp(r[i][j], -e);
+	for (int j = 0; j < 3; j++)
+		out[3][j] = -(m[3][0] * out[0][j] + m[3][1] * out[1][j] + m[3][2] * out[2][j]);
+	return true;
+}
+
 /* Set the matrix and inverse of o (XK_MATRIX): fast inverse when rigid. */
 static void set_matrix(struct robj *o, double m[4][3])
 {
@@ -136,7 +165,7 @@ static void set_matrix(struct robj *o, double m[4][3])
 				o->xf.inv[i][j] = m[j][i];
 		for (int j = 0; j < 3; j++)
 			o->xf.inv[3][j] = -(m[3][0] * m[j][0] + m[3][1] * m[j][1] + m[3][2] * m[j][2]);
-	} else if (!affine_inverse(o->xf.inv, m)) {
+	} else if (!lower_inverse(o->xf.inv, m)) {
 		memset(o->xf.inv, 0, sizeof o->xf.inv);
 		o->xf.inv[0][0] = o->xf.inv[1][1] = o->xf.inv[2][2] = 1;
 	}
@@ -172,7 +201,7 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 		/* pattern -> centred world, inverted */
 		centred(p->trans, org, m);
 		r->has_xf = true;
-		if (!affine_inverse(r->inv, m)) {
+		if (!lower_inverse(r->inv, m)) {
 			memset(r->inv, 0, sizeof r->inv);
 			r->inv[0][0] = r->inv[1][1] = r->inv[2][2] = 1;
 		}

@@ -163,11 +163,24 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			}
 		}
 	} else {
+		/* Solved from the point of the ray nearest the cone's centre, so
+		 * that the coefficients carry the cone's own magnitude, not the
+		 * ray origin's: from a far origin qb^2 and qa qc are huge and
+		 * nearly equal, and their difference was noise (a thin cone seen
+		 * from 7 units lost 1e-12 of t, ten times the secondary-ray
+		 * offset, and shadowed itself).  With the coefficients at the
+		 * cone's size the plain discriminant's own rounding is no larger
+		 * than theirs (NUMERICS.md 1). */
 		double k = (r1 - r0) / h;
-		double rw = r0 + k * wa;
+		vec3 cw = v3_madd(w, ax, -0.5 * h);
+		double dd = v3_dot(rd, rd);
+		double tc = dd > 0 ? -v3_dot(cw, rd) / dd : 0;
+		double wa2 = wa + tc * da;
+		vec3 wp2 = v3_madd(v3_madd(w, rd, tc), ax, -wa2);
+		double rw = r0 + k * wa2;
 		double qa = A - k * k * da * da;
-		double qb = v3_dot(wp, dp) - k * da * rw;
-		double qc = v3_dot(wp, wp) - rw * rw;
+		double qb = v3_dot(wp2, dp) - k * da * rw;
+		double qc = v3_dot(wp2, wp2) - rw * rw;
 		double ts[2];
 		int nt = 0;
 		if (qa == 0) {
@@ -186,9 +199,9 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			}
 		}
 		for (int i = 0; i < nt; i++) {
-			double s = wa + ts[i] * da;
+			double s = wa2 + ts[i] * da;
 			if (s >= 0 && s <= h && r0 + k * s >= 0)
-				n = push(buf, n, cap, o, ts[i], tmin, tmax, 0, 0, 0);
+				n = push(buf, n, cap, o, ts[i] + tc, tmin, tmax, 0, 0, 0);
 		}
 	}
 	if (!(o->flags & OBJ_OPEN) && da != 0) {
@@ -252,10 +265,12 @@ static double tri_isect(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, double *b1,
 	double det = U + V + W;
 	if (det == 0)
 		return NAN;
-	double T = (U * Akz + V * Bkz + W * Ckz) * sz;
+	/* barycentrics first: U Akz would be length^3 and overflow (or
+	 * underflow) for scenes scaled beyond 1e+-100 */
+	double b0 = U / det;
 	*b1 = V / det;
 	*b2 = W / det;
-	return T / det;
+	return (b0 * Akz + *b1 * Bkz + *b2 * Ckz) * sz;
 }
 
 static int hits_tri(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
@@ -442,13 +457,21 @@ int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 	struct robj *const *ch = o->g.csg.child;
 	vec3 id = shape_inv_dir(rd);
 	int n = 0;
+	/* An inverted CSG is its De Morgan dual over inverted children, as in
+	 * POV-Ray: inverse(union or merge) = intersection of the inverses,
+	 * inverse(intersection) = merge of the inverses.  So a subtracted
+	 * union loses the walls that lie inside its other members. */
+	bool oinv = (o->flags & OBJ_INVERSE) != 0;
+	enum shape_kind kind = o->kind;
+	if (oinv)
+		kind = kind == SHAPE_INTERSECTION ? SHAPE_MERGE : SHAPE_INTERSECTION;
 	for (size_t i = 0; i < nc; i++) {
 		if (!child_maybe(ch[i], ro, id, tmin, tmax))
 			continue;
 		int start = n;
 		n += shape_hits(ch[i], ro, rd, tmin, tmax, buf + n, cap - n);
 		bool inv = ch[i]->kind >= SHAPE_UNION && (ch[i]->flags & OBJ_INVERSE) != 0;
-		if (o->kind == SHAPE_UNION) {
+		if (kind == SHAPE_UNION) {
 			if (inv)
 				for (int k = start; k < n; k++)
 					buf[k].flip = !buf[k].flip;
@@ -461,8 +484,8 @@ int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 			for (size_t j = 0; j < nc && keep; j++) {
 				if (j == i)
 					continue;
-				bool in = shape_inside(ch[j], P);
-				if (o->kind == SHAPE_MERGE)
+				bool in = shape_inside(ch[j], P) != oinv;
+				if (kind == SHAPE_MERGE)
 					keep = !in;
 				else
 					keep = in;
@@ -676,6 +699,16 @@ static double peval(const double *c, int deg, double x)
 	return s;
 }
 
+/* Bound on the rounding error of peval at x: gamma(2 deg + 1) sum |c_i| |x|^i
+ * (Horner; the coefficients are taken as exact). */
+static double peval_err(const double *c, int deg, double x)
+{
+	double ax = fabs(x), s = fabs(c[deg]);
+	for (int i = deg - 1; i >= 0; i--)
+		s = s * ax + fabs(c[i]);
+	return shape_gamma(2 * deg + 1) * s;
+}
+
 /* Root of a monotonic polynomial in [a, b] with f(a), f(b) of opposite
  * signs: Newton steps guarded by bisection. */
 static double bracket_root(const double *c, const double *dc, int deg, double a, double b,
@@ -733,6 +766,13 @@ int shape_poly_roots(const double *c, int deg, double lo, double hi, double *out
 	for (int i = 0; i + 1 < np; i++) {
 		double a = pts[i], b = pts[i + 1];
 		double fa = peval(c, deg, a), fb = peval(c, deg, b);
+		/* At an extremum a value within its rounding error of zero is a
+		 * (double) root: a tangent ray touches the surface there, and the
+		 * sign of fa is noise, so no bracket would ever find it. */
+		if (i > 0 && fabs(fa) <= peval_err(c, deg, a))
+			fa = 0;
+		if (i + 2 < np && fabs(fb) <= peval_err(c, deg, b))
+			fb = 0;
 		if (fa == 0) {
 			if (n == 0 || out[n - 1] != a)
 				out[n++] = a;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # The same picture at every scale and offset (issue #6 part 5): the scene
-# rendered at scale 10^k, k = -100..100 step 10 (PSNR >= 50 dB against the
-# unit picture) and moved by 10^k, k = 3..12 (PSNR >= 46 dB).
+# rendered at scale 10^k, k = -100..100 step 10 and at the ends of the
+# documented range, 1e-150 and 1e150 (PSNR >= 50 dB against the unit
+# picture), and moved by 10^k, k = 3..12 (PSNR >= 46 dB).
 set -u
 : "${STRAHL:?}" "${ROOT:?}" "${B:=build}"
 D=$ROOT/$B/numerics
@@ -24,6 +25,8 @@ while [ $k -le 100 ]; do
 	[ $k -ne 0 ] && check "scale_1e$k" 50 -D "S=1e$k"
 	k=$((k + 10))
 done
+check scale_1e-150 50 -D "S=1e-150"
+check scale_1e150 50 -D "S=1e150"
 k=3
 while [ $k -le 12 ]; do
 	check "offset_1e$k" 46 -D "T=1e$k"
