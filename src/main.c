@@ -329,7 +329,8 @@ static void render_help(void)
 	       "      --jitter[=AMOUNT]  jitter anti-aliasing samples (default on with AA)\n"
 	       "      --no-jitter        no jitter\n"
 	       "      --spp=N            stratified supersampling, N samples per pixel\n"
-	       "      --quality=Q        POV-Ray quality 0..9 (default 9)\n"
+	       "      --quality=Q        POV-Ray quality 0..9 (default 9), or a preset:\n"
+	       "                         draft, preview, final, reference\n"
 	       "      --bits=8|16        PNG bit depth (default 8)\n"
 	       "      --exr-float        write 32-bit float OpenEXR instead of half\n"
 	       "      --alpha            write an alpha channel (POV-Ray +UA)\n"
@@ -364,6 +365,32 @@ static bool has_ext(const char *path, const char *ext)
 {
 	size_t n = strlen(path), e = strlen(ext);
 	return n > e && strcasecmp(path + n - e, ext) == 0;
+}
+
+/* Named presets, chosen from the measured speed/accuracy curve (make
+ * tradeoff; the figures are in strahl(1)). */
+static bool apply_preset(struct render_opts *ro, const char *name)
+{
+	if (strcmp(name, "draft") == 0) {
+		ro->aa_method = 0;
+		ro->spp = 0;
+	} else if (strcmp(name, "preview") == 0) {
+		ro->aa_method = 1;
+		ro->aa_threshold = 0.3;
+		ro->aa_depth = 2;
+		ro->spp = 0;
+	} else if (strcmp(name, "final") == 0) {
+		ro->aa_method = 1;
+		ro->aa_threshold = 0.1;
+		ro->aa_depth = 3;
+		ro->spp = 0;
+	} else if (strcmp(name, "reference") == 0) {
+		ro->aa_method = 0;
+		ro->spp = 64;
+	} else {
+		return false;
+	}
+	return true;
 }
 
 static volatile sig_atomic_t interrupted;
@@ -478,8 +505,12 @@ static int cmd_render(int argc, char **argv)
 			if (!parse_int(optarg, 1, 65536, &n)) goto bad_value;
 			c.ro.spp = (int)n; break;
 		case OPT_QUALITY:
-			if (!parse_int(optarg, 0, 11, &n)) goto bad_value;
-			c.ro.quality = n > 9 ? 9 : (int)n; break;
+			if (parse_int(optarg, 0, 11, &n)) {
+				c.ro.quality = n > 9 ? 9 : (int)n;
+			} else if (!apply_preset(&c.ro, optarg)) {
+				goto bad_value;
+			}
+			break;
 		case OPT_BITS:
 			if (!parse_int(optarg, 8, 16, &n) || (n != 8 && n != 16)) goto bad_value;
 			c.bits = (int)n; break;
@@ -572,11 +603,17 @@ static int cmd_render(int argc, char **argv)
 	c.co.diag = stderr;
 	c.co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
 	c.co.quiet = c.quiet;
+	c.co.cancel = &interrupted;
 
 	double t0 = now_seconds();
 	struct compile_result cr;
 	bool ok = strahl_compile(&c.co, &cr);
 	double t_parse = now_seconds() - t0;
+	if (interrupted) {
+		compile_result_release(&cr);
+		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, c.output);
+		return EXIT_INTERRUPTED;
+	}
 	if (!ok) {
 		int rc = cr.oom || cr.io_error ? EXIT_IO : EXIT_SCENE;
 		compile_result_release(&cr);
@@ -705,8 +742,13 @@ static int cmd_check(int argc, char **argv)
 	c.co.ndefines = c.ndefs;
 	c.co.diag = stderr;
 	c.co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
+	c.co.cancel = &interrupted;
 	struct compile_result cr;
 	bool ok = strahl_compile(&c.co, &cr);
+	if (interrupted) {
+		compile_result_release(&cr);
+		return EXIT_INTERRUPTED;
+	}
 	if (ok && dump)
 		scene_dump(stdout, cr.scene);
 	int rc = ok ? 0 : (cr.oom || cr.io_error) ? EXIT_IO : EXIT_SCENE;
@@ -756,6 +798,7 @@ static int cmd_export(int argc, char **argv)
 	c.co.defines = c.defs;
 	c.co.ndefines = c.ndefs;
 	c.co.diag = stderr;
+	c.co.cancel = &interrupted;
 	struct compile_result cr;
 	if (!strahl_compile(&c.co, &cr)) {
 		int rc = (cr.oom || cr.io_error) ? EXIT_IO : EXIT_SCENE;

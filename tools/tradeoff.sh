@@ -18,11 +18,10 @@ echo "scene,renderer,setting,seconds,rmse,psnr" > "$CSV"
 
 median() { sort -n | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
 secs() { /usr/bin/time -f %e -o "$D/t" "$@" >/dev/null 2>"$D/err" || { echo "failed: $*" >&2; tail -n 3 "$D/err" >&2; echo nan; return; }; cat "$D/t"; }
-metric() { # truth test -> "rmse psnr"
+metric() { # truth test -> "rmse psnr" (RMSE over R, G, B in 0-255 units)
 	"$STRAHL" compare --json "$1" "$2" 2>/dev/null | awk '{
-		r = $0; sub(/.*"rmse": */, "", r); sub(/[,}].*/, "", r);
 		p = $0; sub(/.*"psnr": */, "", p); sub(/[,}].*/, "", p); gsub(/"/, "", p);
-		print r, p }'
+		if (p == "inf") print 0, "inf"; else printf "%.6g %s\n", 255 * exp(-p / 20 * log(10)), p }'
 }
 timed() { # renderer-command... -> median seconds (output kept from the last run)
 	i=0; : > "$D/times"
@@ -60,18 +59,5 @@ for sc in tools/tradeoff/*.scene; do
 	run_p "m2-a0.1-r3" +A0.1 +AM2 +R3
 done
 
-if command -v gnuplot >/dev/null 2>&1; then
-	for r in strahl povray; do awk -F, -v r=$r 'NR > 1 && $2 == r && $5 != "" { print $4, $5 }' "$CSV" > "$D/$r.dat"; done
-	gnuplot <<GP
-set terminal pngcairo size 900,600
-set output "$D/tradeoff.png"
-set title "speed against accuracy (all scenes, ${W}x${H}; each against its own ground truth)"
-set xlabel "wall time (s, median of $RUNS)"
-set ylabel "RMSE"
-set logscale xy
-set grid
-plot "$D/strahl.dat" using 1:2 with points pt 7 title "strahl", "$D/povray.dat" using 1:2 with points pt 5 title "POV-Ray 3.7"
-GP
-	echo "wrote $D/tradeoff.png"
-fi
+sh tools/tradeoff_plot.sh "$D"
 echo "wrote $CSV"
