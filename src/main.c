@@ -125,9 +125,40 @@ struct render_cli {
 	size_t ndefs;
 };
 
+/* Memory the option parsers allocate lives until exit; it is tracked here
+ * and released by an atexit handler, so every return path stays simple. */
+static void **owned;
+static size_t nowned;
+
+static void owned_release(void)
+{
+	for (size_t i = 0; i < nowned; i++)
+		free(owned[i]);
+	free(owned);
+	owned = NULL;
+	nowned = 0;
+}
+
+/* Remember p (a fresh allocation) or, for a grown block, replace old. */
+static void *own(void *old, void *p)
+{
+	for (size_t i = 0; i < nowned && old; i++)
+		if (owned[i] == old) {
+			owned[i] = p;
+			return p;
+		}
+	if (nowned == 0)
+		atexit(owned_release);
+	owned = realloc(owned, (nowned + 1) * sizeof *owned);
+	if (!owned)
+		oom_fail();
+	owned[nowned++] = p;
+	return p;
+}
+
 static void add_include(struct render_cli *c, const char *dir)
 {
-	c->incs = xrealloc(c->incs, (c->nincs + 1) * sizeof *c->incs);
+	c->incs = own(c->incs, xrealloc(c->incs, (c->nincs + 1) * sizeof *c->incs));
 	c->incs[c->nincs++] = dir;
 }
 
@@ -137,10 +168,10 @@ static bool add_define(struct render_cli *c, const char *arg)
 	const char *eq = strchr(arg, '=');
 	if (!eq || eq == arg)
 		return false;
-	char *name = xmalloc((size_t)(eq - arg) + 1);
+	char *name = own(NULL, xmalloc((size_t)(eq - arg) + 1));
 	memcpy(name, arg, (size_t)(eq - arg));
 	name[eq - arg] = 0;
-	c->defs = xrealloc(c->defs, (c->ndefs + 1) * sizeof *c->defs);
+	c->defs = own(c->defs, xrealloc(c->defs, (c->ndefs + 1) * sizeof *c->defs));
 	c->defs[c->ndefs].name = name;
 	c->defs[c->ndefs].value = eq + 1;
 	c->ndefs++;
@@ -412,7 +443,7 @@ static int cmd_render(int argc, char **argv)
 	c.max_pixels = 200000000L;
 
 	/* First pass: POV-Ray switches and -MD/-MF, which getopt cannot read. */
-	char **rest = xcalloc((size_t)argc + 1, sizeof *rest);
+	char **rest = own(NULL, xcalloc((size_t)argc + 1, sizeof *rest));
 	int nrest = 0;
 	rest[nrest++] = argv[0];
 	for (int i = 1; i < argc; i++) {
@@ -573,7 +604,7 @@ static int cmd_render(int argc, char **argv)
 
 	char *owned_output = NULL;
 	if (!c.output) {
-		owned_output = c.input ? default_output(c.input, ".png") : xstrdup("demo.png");
+		owned_output = own(NULL, c.input ? default_output(c.input, ".png") : xstrdup("demo.png"));
 		c.output = owned_output;
 	}
 	struct stat ost;
@@ -622,9 +653,11 @@ static int cmd_render(int argc, char **argv)
 
 	/* render */
 	struct image *im = img_new(c.ro.width, c.ro.height);
+	int rc = 0;
 	if (!im) {
 		fprintf(stderr, "%s: error: out of memory for a %dx%d image\n", progname, c.ro.width, c.ro.height);
-		return EXIT_IO;
+		rc = EXIT_IO;
+		goto done;
 	}
 	struct progress pr = { now_seconds(), 0, false };
 	if (!c.quiet && isatty(2)) {
@@ -642,11 +675,13 @@ static int cmd_render(int argc, char **argv)
 		fputs("\n", stderr);
 	if (interrupted) {
 		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, c.output);
-		return EXIT_INTERRUPTED;
+		rc = EXIT_INTERRUPTED;
+		goto done;
 	}
 	if (!rendered) {
 		fprintf(stderr, "%s: error: %s\n", progname, err);
-		return EXIT_IO;
+		rc = EXIT_IO;
+		goto done;
 	}
 
 	struct img_write_opts wo;
@@ -658,15 +693,18 @@ static int cmd_render(int argc, char **argv)
 	wo.enc.working_gamma = cr.scene->gamma_mode == GAMMA_ASSUMED ? cr.scene->assumed_gamma : 1.0;
 	if (!img_write(c.output, im, &wo, err, sizeof err)) {
 		fprintf(stderr, "%s: error: %s\n", progname, err);
-		return EXIT_IO;
+		rc = EXIT_IO;
+		goto done;
 	}
 	if (c.write_deps) {
 		char *dep = c.depfile ? NULL : default_output(c.output, has_ext(c.output, ".exr") ? ".exr.d" : ".png.d");
-		if (!write_deps(c.depfile ? c.depfile : dep, c.output, &cr, err, sizeof err)) {
-			fprintf(stderr, "%s: error: %s\n", progname, err);
-			return EXIT_IO;
-		}
+		bool dok = write_deps(c.depfile ? c.depfile : dep, c.output, &cr, err, sizeof err);
 		free(dep);
+		if (!dok) {
+			fprintf(stderr, "%s: error: %s\n", progname, err);
+			rc = EXIT_IO;
+			goto done;
+		}
 	}
 	if (c.stats) {
 		uint64_t total = st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted;
@@ -689,11 +727,10 @@ static int cmd_render(int argc, char **argv)
 			(unsigned long long)total, t_render > 0 ? (double)total / t_render / 1e6 : 0.0,
 			(unsigned long long)st.tests_bvh_node, (unsigned long long)st.tests_primitive);
 	}
+done:
 	img_free(im);
 	compile_result_release(&cr);
-	free(owned_output);
-	free(rest);
-	return 0;
+	return rc;
 }
 
 static int cmd_check(int argc, char **argv)
