@@ -3,6 +3,8 @@
 #include "lower/bvh.h"
 
 #include <math.h>
+#include <stdbool.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "util/arena.h"
@@ -25,16 +27,18 @@ static struct bb bb_empty(void)
 	return b;
 }
 
-static struct bb bb_grow(struct bb a, vec3 lo, vec3 hi)
-{
-	a.lo = v3_min(a.lo, lo);
-	a.hi = v3_max(a.hi, hi);
-	return a;
-}
+/* One item in list order: the partitions move whole records, so the
+ * passes over a node's items read memory in sequence. */
+struct bitem {
+	vec3 lo, hi;
+	uint32_t id;
+};
+
+/* the centroid, as the binning has always computed it */
+static inline vec3 cen_of(const struct bitem *t) { return v3_scale(v3_add(t->lo, t->hi), 0.5); }
 
 struct bbuild {
-	const vec3 *lo, *hi;
-	uint32_t *idx;
+	struct bitem *it;
 	struct bvh_node *nodes;
 	size_t nnodes;
 };
@@ -64,15 +68,47 @@ static float f_up(double x)
  * the list is halved by count, which keeps the tree balanced */
 #define MAX_DEPTH 40
 
+/* In-place growth of the accumulated box [lo, hi] by [a, b] (3 doubles
+ * each).  The accumulator is never NaN, so x < acc ? x : acc (one minsd)
+ * gives what v3_fmin(acc, x) gives: acc for a NaN x, and for equal values
+ * the same number up to the sign of a zero, which no bound below sees. */
+static inline void grow3(vec3 *lo, vec3 *hi, const vec3 *a, const vec3 *b)
+{
+	lo->x = a->x < lo->x ? a->x : lo->x;
+	lo->y = a->y < lo->y ? a->y : lo->y;
+	lo->z = a->z < lo->z ? a->z : lo->z;
+	hi->x = b->x > hi->x ? b->x : hi->x;
+	hi->y = b->y > hi->y ? b->y : hi->y;
+	hi->z = b->z > hi->z ? b->z : hi->z;
+}
+
+static inline int bin_of(double c, double cmin, double sc)
+{
+	int b = (int)((c - cmin) * sc);
+	if (b >= NBINS)
+		b = NBINS - 1;
+	if (b < 0)
+		b = 0;
+	return b;
+}
+
+/* as v3_min/v3_max, for boxes that are never NaN (see grow3) */
+static inline struct bb bb_grow(struct bb a, vec3 lo, vec3 hi)
+{
+	grow3(&a.lo, &a.hi, &lo, &hi);
+	return a;
+}
+
+
 static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth)
 {
 	uint32_t me = (uint32_t)B->nnodes++;
 	struct bb box = bb_empty(), cb = bb_empty();
 	for (size_t i = first; i < first + count; i++) {
-		uint32_t k = B->idx[i];
-		box = bb_grow(box, B->lo[k], B->hi[k]);
-		vec3 c = v3_scale(v3_add(B->lo[k], B->hi[k]), 0.5);
-		cb = bb_grow(cb, c, c);
+		const struct bitem *t = &B->it[i];
+		grow3(&box.lo, &box.hi, &t->lo, &t->hi);
+		vec3 c = cen_of(t);
+		grow3(&cb.lo, &cb.hi, &c, &c);
 	}
 	struct bvh_node *nd = &B->nodes[me];
 	nd->lo[0] = f_down(box.lo.x);
@@ -86,29 +122,43 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 		nd->count = (int32_t)count;
 		return me;
 	}
+	/* bin all candidate axes in one pass over the items */
+	bool active[3];
+	double cmin3[3], sc3[3];
+	struct bb bin3[3][NBINS];
+	size_t cnt3[3][NBINS];
+	for (int ax = 0; ax < 3; ax++) {
+		double cmin = v3_comp(cb.lo, ax), cmax = v3_comp(cb.hi, ax);
+		active[ax] = depth < MAX_DEPTH && cmax > cmin;
+		cmin3[ax] = cmin;
+		sc3[ax] = active[ax] ? NBINS / (cmax - cmin) : 0;
+		for (int b = 0; b < NBINS; b++) {
+			cnt3[ax][b] = 0;
+			bin3[ax][b] = bb_empty();
+		}
+	}
+	if (active[0] || active[1] || active[2]) {
+		for (size_t i = first; i < first + count; i++) {
+			const struct bitem *t = &B->it[i];
+			vec3 cv = cen_of(t);
+			const vec3 *c = &cv;
+			for (int ax = 0; ax < 3; ax++) {
+				if (!active[ax])
+					continue;
+				int b = bin_of(v3_comp(*c, ax), cmin3[ax], sc3[ax]);
+				cnt3[ax][b]++;
+				grow3(&bin3[ax][b].lo, &bin3[ax][b].hi, &t->lo, &t->hi);
+			}
+		}
+	}
 	int best_axis = -1;
 	int best_bin = 0;
 	double best_cost = (double)count * bb_area(box);
-	for (int ax = 0; ax < 3 && depth < MAX_DEPTH; ax++) {
-		double cmin = v3_comp(cb.lo, ax), cmax = v3_comp(cb.hi, ax);
-		if (!(cmax > cmin))
+	for (int ax = 0; ax < 3; ax++) {
+		if (!active[ax])
 			continue;
-		struct bb bins[NBINS];
-		size_t cnt[NBINS] = { 0 };
-		for (int b = 0; b < NBINS; b++)
-			bins[b] = bb_empty();
-		double sc = NBINS / (cmax - cmin);
-		for (size_t i = first; i < first + count; i++) {
-			uint32_t k = B->idx[i];
-			double c = 0.5 * (v3_comp(B->lo[k], ax) + v3_comp(B->hi[k], ax));
-			int b = (int)((c - cmin) * sc);
-			if (b >= NBINS)
-				b = NBINS - 1;
-			if (b < 0)
-				b = 0;
-			cnt[b]++;
-			bins[b] = bb_grow(bins[b], B->lo[k], B->hi[k]);
-		}
+		const struct bb *bins = bin3[ax];
+		size_t *cnt = cnt3[ax];
 		double rarea[NBINS];
 		size_t rcnt[NBINS];
 		struct bb acc = bb_empty();
@@ -152,8 +202,7 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 		double sc = NBINS / (cmax - cmin);
 		size_t i = first, j = first + count;
 		while (i < j) {
-			uint32_t k = B->idx[i];
-			double c = 0.5 * (v3_comp(B->lo[k], best_axis) + v3_comp(B->hi[k], best_axis));
+			double c = v3_comp(cen_of(&B->it[i]), best_axis);
 			int b = (int)((c - cmin) * sc);
 			if (b >= NBINS)
 				b = NBINS - 1;
@@ -161,8 +210,9 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 				i++;
 			} else {
 				j--;
-				B->idx[i] = B->idx[j];
-				B->idx[j] = k;
+				struct bitem t = B->it[i];
+				B->it[i] = B->it[j];
+				B->it[j] = t;
 			}
 		}
 		mid = i - first;
@@ -185,17 +235,22 @@ void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 
 	if (n == 0)
 		return;
 	struct bbuild B;
-	B.lo = lo;
-	B.hi = hi;
-	B.idx = arena_alloc(arena, n * sizeof *B.idx);
-	for (size_t i = 0; i < n; i++)
-		B.idx[i] = (uint32_t)i;
+	B.it = xmalloc(n * sizeof *B.it);
+	for (size_t i = 0; i < n; i++) {
+		B.it[i].lo = lo[i];
+		B.it[i].hi = hi[i];
+		B.it[i].id = (uint32_t)i;
+	}
 	B.nodes = arena_alloc(arena, 2 * n * sizeof *B.nodes);
 	B.nnodes = 0;
 	build_rec(&B, 0, n, 0);
+	uint32_t *idx = arena_alloc(arena, n * sizeof *idx);
+	for (size_t i = 0; i < n; i++)
+		idx[i] = B.it[i].id;
+	free(B.it);
 	b->nodes = B.nodes;
 	b->nnodes = B.nnodes;
-	b->items = B.idx;
+	b->items = idx;
 	b->nitems = n;
 }
 

@@ -11,13 +11,18 @@
 /* const view of a matrix (C99 does not convert double[4][3] implicitly) */
 #define CM(m) ((const double(*)[3])(m))
 
+struct lslot {
+	const void *key;
+	void *val;
+};
+
 struct lctx {
 	struct rform *rf;
 	struct arena *a;
-	/* pointer -> lowered texture, open addressing */
+	/* pointer -> lowered texture, open addressing; key and value side by
+	 * side, one cache line per probe */
 	size_t cap, used;
-	const void **keys;
-	void **vals;
+	struct lslot *slots;
 	struct rtex *black; /* for objects with no texture at all */
 };
 
@@ -26,9 +31,10 @@ static void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }
 static size_t hptr(const void *p, size_t cap)
 {
 	uintptr_t x = (uintptr_t)p;
-	x ^= x >> 17;
-	x *= 0x9E3779B97F4A7C15ull;
-	return (size_t)(x >> 7) & (cap - 1);
+	/* the high half of the product: every key bit reaches it (the low
+	 * bits, used before, clustered arena pointers) */
+	x = (x >> 4) * 0x9E3779B97F4A7C15ull;
+	return (size_t)(x >> 32 ^ x >> 48) & (cap - 1);
 }
 
 static void *map_get(struct lctx *L, const void *k)
@@ -36,10 +42,10 @@ static void *map_get(struct lctx *L, const void *k)
 	if (L->cap == 0)
 		return NULL;
 	for (size_t i = hptr(k, L->cap);; i = (i + 1) & (L->cap - 1)) {
-		if (L->keys[i] == NULL)
+		if (L->slots[i].key == NULL)
 			return NULL;
-		if (L->keys[i] == k)
-			return L->vals[i];
+		if (L->slots[i].key == k)
+			return L->slots[i].val;
 	}
 }
 
@@ -47,25 +53,22 @@ static void map_put(struct lctx *L, const void *k, void *v)
 {
 	if (2 * (L->used + 1) > L->cap) {
 		size_t oc = L->cap, nc = oc ? oc * 2 : 64;
-		const void **ok = L->keys;
-		void **ov = L->vals;
-		L->keys = xcalloc(nc, sizeof *L->keys);
-		L->vals = xcalloc(nc, sizeof *L->vals);
+		struct lslot *os = L->slots;
+		L->slots = xcalloc(nc, sizeof *L->slots);
 		L->cap = nc;
 		L->used = 0;
 		for (size_t i = 0; i < oc; i++)
-			if (ok[i])
-				map_put(L, ok[i], ov[i]);
-		free(ok);
-		free(ov);
+			if (os[i].key)
+				map_put(L, os[i].key, os[i].val);
+		free(os);
 	}
 	size_t i = hptr(k, L->cap);
-	while (L->keys[i] != NULL && L->keys[i] != k)
+	while (L->slots[i].key != NULL && L->slots[i].key != k)
 		i = (i + 1) & (L->cap - 1);
-	if (L->keys[i] == NULL)
+	if (L->slots[i].key == NULL)
 		L->used++;
-	L->keys[i] = k;
-	L->vals[i] = v;
+	L->slots[i].key = k;
+	L->slots[i].val = v;
 }
 
 /* ---- transforms -------------------------------------------------------- */
@@ -182,12 +185,16 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 
 static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 {
-	struct rpig *r = lalloc(L, sizeof *r);
-	if (!p) {
+	if (!p || p->kind == PAT_SOLID) {
+		/* kind and colour are all pig_eval reads of a solid pigment */
+		struct rpig *r = lalloc(L, RPIG_SIZE_SOLID);
 		r->kind = PAT_SOLID;
-		r->colour = C_BLACK;
+		r->colour = p ? p->colour : C_BLACK;
+		if (p && !colour_opaque(p->colour))
+			*opaque = false;
 		return r;
 	}
+	struct rpig *r = lalloc(L, sizeof *r);
 	r->kind = p->kind;
 	r->colour = p->colour;
 	r->vector = p->vector;
@@ -245,12 +252,12 @@ static const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 		struct finish *f = lalloc(L, sizeof *f);
 		*f = finish_default();
 		r->n = 1;
-		r->layers = lalloc(L, sizeof *r->layers);
+		r->layers = &r->one;
 		r->layers[0].pig = lower_pig(L, NULL, &r->opaque);
 		r->layers[0].fin = f;
 	} else {
 		r->n = t->nlayers;
-		r->layers = lalloc(L, r->n * sizeof *r->layers);
+		r->layers = r->n == 1 ? &r->one : lalloc(L, r->n * sizeof *r->layers);
 		for (size_t i = 0; i < r->n; i++) {
 			r->layers[i].pig = lower_pig(L, t->layers[i].pigment, &r->opaque);
 			if (t->layers[i].finish) {
@@ -417,10 +424,11 @@ static double bounds_mag(const struct robj *o)
 
 static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in);
 
-static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
+/* Lower so into *o (zeroed by the caller); false: the object is dropped. */
+static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct inherit in,
+			   struct robj *o)
 {
 	struct rform *rf = L->rf;
-	struct robj *o = lalloc(L, sizeof *o);
 	const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
 	o->kind = so->kind;
 	o->flags = so->flags | (in.flags & pass);
@@ -454,7 +462,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 		}
 		o->g.csg.n = k;
 		if (k == 0)
-			return NULL;
+			return false;
 		/* bounds: region holding every hit */
 		bool all = true;
 		vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
@@ -491,7 +499,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 			o->lo = lo;
 			o->hi = hi;
 		}
-		return o;
+		return true;
 	}
 	o->tex = lower_tex(L, in.tex ? in.tex : L->rf->sc->default_texture);
 	o->itex = so->interior_texture ? lower_tex(L, so->interior_texture) : NULL;
@@ -552,7 +560,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 			ok = cyl_params(o, b, c, r0, r1);
 		}
 		if (!ok)
-			return NULL;
+			return false;
 		if (so->kind == SHAPE_CONE && o->g.cyl.r0 == o->g.cyl.r1)
 			o->kind = SHAPE_CYLINDER;
 		cyl_bounds(o);
@@ -589,7 +597,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 		}
 		double R = fabs(so->u.torus.major), r = fabs(so->u.torus.minor);
 		if (!(R > 0))
-			return NULL;
+			return false;
 		o->g.torus.R = R;
 		o->g.torus.r = r;
 		bounds_from_obj_box(o, v3(-R - r, -r, -R - r), v3(R + r, r, R + r));
@@ -600,14 +608,20 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 		struct robj tmp;
 		memset(&tmp, 0, sizeof tmp);
 		set_matrix(&tmp, m);
+		vec3 *tn = NULL;
+		if (so->kind == SHAPE_SMOOTH_TRIANGLE) {
+			tn = lalloc(L, 3 * sizeof *tn);
+			o->g.tri.n = tn;
+		}
 		for (int k = 0; k < 3; k++) {
 			o->g.tri.p[k] = xf_point(CM(m), so->u.triangle.p[k]);
-			o->g.tri.n[k] = v3_norm(xf_normal(CM(tmp.xf.inv), v3_norm(so->u.triangle.n[k])));
+			if (tn)
+				tn[k] = v3_norm(xf_normal(CM(tmp.xf.inv), v3_norm(so->u.triangle.n[k])));
 		}
 		vec3 ng = v3_cross(v3_sub(o->g.tri.p[0], o->g.tri.p[1]),
 				   v3_sub(o->g.tri.p[2], o->g.tri.p[1]));
 		if (!(v3_maxabs(ng) > 0))
-			return NULL;
+			return false;
 		o->g.tri.ng = v3_norm(ng);
 		vec3 lo, hi;
 		pts_bounds(o->g.tri.p, 3, &lo, &hi);
@@ -617,7 +631,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 	case SHAPE_POLYGON: {
 		size_t n = so->u.polygon.npoints;
 		if (n < 3)
-			return NULL;
+			return false;
 		vec3 *p = xmalloc(n * sizeof *p);
 		for (size_t i = 0; i < n; i++)
 			p[i] = xf_point(CM(m), so->u.polygon.points[i]);
@@ -631,7 +645,7 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 	case SHAPE_MESH: {
 		const struct mesh_data *md = so->u.mesh;
 		if (!md || md->ntriangles == 0)
-			return NULL;
+			return false;
 		if (ident) {
 			o->xk = XK_TRANSLATE;
 			o->off = v3(m[3][0], m[3][1], m[3][2]);
@@ -650,10 +664,23 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 		break;
 	}
 	default:
-		return NULL;
+		return false;
 	}
 	if (o->bounded)
 		o->mag = fmax(o->mag, bounds_mag(o));
+	return true;
+}
+
+static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
+{
+	struct robj tmp;
+	memset(&tmp, 0, sizeof tmp);
+	if (!lower_obj_into(L, so, in, &tmp))
+		return NULL;
+	/* the matrix only where it is used: 496 -> 304 bytes for most objects */
+	size_t n = tmp.xk == XK_MATRIX ? sizeof tmp : ROBJ_SIZE_NO_XF;
+	struct robj *o = lalloc(L, n);
+	memcpy(o, &tmp, n);
 	return o;
 }
 
@@ -735,8 +762,7 @@ struct rform *lower_scene(const struct scene *sc)
 		if (l->fade_power > 0 && l->fade_distance != 0)
 			rf->features |= FEAT_FADE;
 	}
-	free(L.keys);
-	free(L.vals);
+	free(L.slots);
 	rf->bytes = arena_bytes(a);
 	return rf;
 }

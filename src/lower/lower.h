@@ -30,6 +30,8 @@ struct rmap_entry {
 	struct rpig *pig; /* NULL: use colour */
 };
 
+/* A PAT_SOLID pigment is allocated RPIG_SIZE_SOLID bytes: kind and colour
+ * only. */
 struct rpig {
 	enum pattern_kind kind;
 	struct colour colour;
@@ -42,6 +44,8 @@ struct rpig {
 	struct rmap_entry *map;
 };
 
+#define RPIG_SIZE_SOLID offsetof(struct rpig, has_xf)
+
 struct rlayer {
 	struct rpig *pig;
 	const struct finish *fin;
@@ -49,7 +53,8 @@ struct rlayer {
 
 struct rtex {
 	size_t n;
-	struct rlayer *layers;
+	struct rlayer *layers; /* &one when n == 1 */
+	struct rlayer one;
 	bool opaque; /* every layer is a solid colour with f = t = 0 */
 };
 
@@ -61,7 +66,6 @@ struct robj {
 	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
 	enum xf_kind xk;
 	vec3 off;             /* XK_TRANSLATE: P_obj = P - off */
-	struct xform xf;      /* XK_MATRIX: object -> centred world */
 	const struct rtex *tex, *itex;
 	const struct interior *interior;
 	const void *ikey;     /* identity of the interior for the IOR stack */
@@ -75,12 +79,18 @@ struct robj {
 		struct { vec3 base, axis; double len, r0, r1; } cyl; /* cylinder and cone; axis unit */
 		struct { vec3 c, n; double r2, h2; } disc;
 		struct { double R, r; } torus;
-		struct { vec3 p[3]; vec3 n[3]; vec3 ng; } tri;
+		struct { vec3 p[3]; vec3 ng; const vec3 *n; } tri; /* n: 3 vertex normals, smooth only */
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;
+	/* XK_MATRIX: object -> centred world.  Last, and present only for
+	 * XK_MATRIX objects: the others are allocated ROBJ_SIZE_NO_XF bytes,
+	 * so never copy a struct robj by value. */
+	struct xform xf;
 };
+
+#define ROBJ_SIZE_NO_XF offsetof(struct robj, xf)
 
 struct rlight {
 	const struct light *src;

@@ -27,11 +27,17 @@ static inline vec3 v3_cross(vec3 a, vec3 b)
 {
 	return v3(a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x);
 }
+/* fmax/fmin with glibc's exact results (a NaN operand yields the other one;
+ * equal operands yield b), inline: without -ffinite-math-only the compiler
+ * calls the library for fmax/fmin, which dominated the BVH build and the
+ * per-hit error bounds. */
+static inline double v3_fmax(double a, double b) { return (a > b || b != b) ? a : b; }
+static inline double v3_fmin(double a, double b) { return (a < b || b != b) ? a : b; }
 static inline double v3_len2(vec3 a) { return v3_dot(a, a); }
 /* Length without overflow or underflow for any finite components. */
 static inline double v3_len(vec3 a)
 {
-	double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+	double m = v3_fmax(fabs(a.x), v3_fmax(fabs(a.y), fabs(a.z)));
 	if (m == 0.0 || !isfinite(m))
 		return m;
 	{
@@ -42,7 +48,7 @@ static inline double v3_len(vec3 a)
 /* Unit vector; the zero vector stays zero. */
 static inline vec3 v3_norm(vec3 a)
 {
-	double m = fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+	double m = v3_fmax(fabs(a.x), v3_fmax(fabs(a.y), fabs(a.z)));
 	if (m == 0.0)
 		return a;
 	a = v3_scale(a, 1.0 / m);
@@ -55,11 +61,11 @@ static inline vec3 v3_madd(vec3 a, vec3 b, double s)
 }
 static inline double v3_maxabs(vec3 a)
 {
-	return fmax(fabs(a.x), fmax(fabs(a.y), fabs(a.z)));
+	return v3_fmax(fabs(a.x), v3_fmax(fabs(a.y), fabs(a.z)));
 }
 static inline double v3_comp(vec3 a, int i) { return i == 0 ? a.x : i == 1 ? a.y : a.z; }
-static inline vec3 v3_min(vec3 a, vec3 b) { return v3(fmin(a.x, b.x), fmin(a.y, b.y), fmin(a.z, b.z)); }
-static inline vec3 v3_max(vec3 a, vec3 b) { return v3(fmax(a.x, b.x), fmax(a.y, b.y), fmax(a.z, b.z)); }
+static inline vec3 v3_min(vec3 a, vec3 b) { return v3(v3_fmin(a.x, b.x), v3_fmin(a.y, b.y), v3_fmin(a.z, b.z)); }
+static inline vec3 v3_max(vec3 a, vec3 b) { return v3(v3_fmax(a.x, b.x), v3_fmax(a.y, b.y), v3_fmax(a.z, b.z)); }
 
 static inline double dmin(double a, double b) { return a < b ? a : b; }
 static inline double dmax(double a, double b) { return a > b ? a : b; }

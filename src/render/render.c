@@ -396,6 +396,16 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	int nbx = (R.W + bs - 1) / bs, nby = (R.H + bs - 1) / bs;
 	long nblocks = (long)nbx * nby;
 	int threads = oo.threads > 0 ? oo.threads : omp_get_max_threads();
+	/* the picture is the same for any thread count, so use no more threads
+	 * than pay: starting a team costs about a millisecond, and up to a
+	 * scheduler tick when the cores are busy; a picture under 128 x 128
+	 * renders faster than that on one core */
+	if ((long)R.W * R.H < 128L * 128)
+		threads = 1;
+	if (threads > nblocks)
+		threads = (int)nblocks;
+	if (threads < 1)
+		threads = 1;
 	long done_blocks = 0;
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));

@@ -63,8 +63,10 @@ static void qroots(double a, double b, double c, double disc, double *t0, double
 		r0 = c / q;
 		r1 = q / a;
 	}
-	*t0 = fmin(r0, r1);
-	*t1 = fmax(r0, r1);
+	/* comparisons rather than fmin/fmax (library calls); no NaN here */
+	bool lt = r0 < r1;
+	*t0 = lt ? r0 : r1;
+	*t1 = lt ? r1 : r0;
 }
 
 /* ---- leaves ------------------------------------------------------------ */
@@ -505,6 +507,19 @@ int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		   struct hit *h)
 {
+	if (o->kind == SHAPE_SPHERE && o->xk != XK_MATRIX) {
+		/* the common case without the hit buffer: exactly what
+		 * hits_sphere and the pick below give (t0 <= t1, first wins) */
+		struct hit b2[2];
+		int n2 = hits_sphere(o, obj_point(o, ro), rd, tmin, tmax, b2, 2);
+		if (n2 == 0)
+			return false;
+		*h = b2[0];
+		if (n2 == 2 && b2[1].t < b2[0].t)
+			*h = b2[1];
+		h->flip = (o->flags & OBJ_INVERSE) != 0;
+		return true;
+	}
 	struct hit buf[MAXH];
 	int n;
 	if (o->kind < SHAPE_UNION)
@@ -622,7 +637,8 @@ static bool mesh_inside(const struct robj *o, vec3 p)
 		return false;
 	struct hit buf[MAXH];
 	/* p is already in object space here */
-	struct robj tmp = *o;
+	struct robj tmp; /* o may lack its matrix (ROBJ_SIZE_NO_XF) */
+	memcpy(&tmp, o, ROBJ_SIZE_NO_XF);
 	tmp.xk = XK_NONE;
 	int n = hits_mesh(&tmp, p, m->inside_vector, 0, INFINITY, buf, MAXH, false);
 	return (n & 1) != 0;

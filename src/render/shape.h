@@ -57,11 +57,17 @@ static inline bool shape_slab(const float lo[3], const float hi[3], vec3 o, vec3
 	double a0 = ((double)lo[0] - o.x) * id.x, b0 = ((double)hi[0] - o.x) * id.x;
 	double a1 = ((double)lo[1] - o.y) * id.y, b1 = ((double)hi[1] - o.y) * id.y;
 	double a2 = ((double)lo[2] - o.z) * id.z, b2 = ((double)hi[2] - o.z) * id.z;
-	double n0 = fmin(a0, b0), f0 = fmax(a0, b0);
-	double n1 = fmin(a1, b1), f1 = fmax(a1, b1);
-	double n2 = fmin(a2, b2), f2 = fmax(a2, b2);
-	double tn = fmax(tmin, fmax(n0, fmax(n1, n2)));
-	double tf = fmin(tmax, fmin(f0, fmin(f1, f2)) * (1.0 + 2.0 * shape_gamma(3)));
+	/* plain comparisons, not fmin/fmax: those are library calls without
+	 * -ffinite-math-only, and no operand here is a NaN (id is finite) */
+#define SLAB_MIN(a, b) ((a) < (b) ? (a) : (b))
+#define SLAB_MAX(a, b) ((a) > (b) ? (a) : (b))
+	double n0 = SLAB_MIN(a0, b0), f0 = SLAB_MAX(a0, b0);
+	double n1 = SLAB_MIN(a1, b1), f1 = SLAB_MAX(a1, b1);
+	double n2 = SLAB_MIN(a2, b2), f2 = SLAB_MAX(a2, b2);
+	double tn = SLAB_MAX(tmin, SLAB_MAX(n0, SLAB_MAX(n1, n2)));
+	double tf = SLAB_MIN(tmax, SLAB_MIN(f0, SLAB_MIN(f1, f2)) * (1.0 + 2.0 * shape_gamma(3)));
+#undef SLAB_MIN
+#undef SLAB_MAX
 	*tenter = tn;
 	return tn <= tf;
 }

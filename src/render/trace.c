@@ -11,7 +11,7 @@
 #define MAX_SHADOW_CROSSINGS 64
 
 static double grey(double r, double g, double b) { return 0.297 * r + 0.589 * g + 0.114 * b; }
-static double max3(double a, double b, double c) { return fmax(a, fmax(b, c)); }
+static double max3(double a, double b, double c) { return v3_fmax(a, v3_fmax(b, c)); }
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha)
 {
@@ -94,10 +94,11 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	uint32_t stack[128];
 	int sp = 0;
 	stack[sp++] = 0;
+	uint64_t ntests = 0; /* in a register, not through c */
 	while (sp > 0) {
 		const struct bvh_node *nd = &b->nodes[stack[--sp]];
 		double te;
-		c->tests_node++;
+		ntests++;
 		if (!shape_slab(nd->lo, nd->hi, ro, id, tmin, tmax, &te))
 			continue;
 		if (nd->count > 0) {
@@ -105,8 +106,10 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 				const struct robj *o = rf->obj[b->items[nd->off + k]];
 				if (test_obj(c, o, ro, rd, tmin, &tmax, type, h)) {
 					found = true;
-					if (any)
+					if (any) {
+						c->tests_node += ntests;
 						return true;
+					}
 				}
 			}
 		} else if (sp + 2 <= 128) {
@@ -122,6 +125,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 			}
 		}
 	}
+	c->tests_node += ntests;
 	return found;
 }
 
@@ -133,7 +137,7 @@ bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 
 vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3 rd)
 {
-	double m = fmax(v3_maxabs(P), fmax(v3_maxabs(ro) + fabs(t) * v3_maxabs(rd), mag));
+	double m = v3_fmax(v3_maxabs(P), v3_fmax(v3_maxabs(ro) + fabs(t) * v3_maxabs(rd), mag));
 	double delta = 64.0 * DBL_EPSILON * m;
 	if (v3_dot(dir, ng) < 0)
 		delta = -delta;

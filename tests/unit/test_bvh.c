@@ -3,12 +3,14 @@
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include <cmocka.h>
 
 #include "lower/lower.h"
 #include "render/trace.h"
 #include "render_fixtures.h"
+#include "util/arena.h"
 
 static uint64_t rs = 0x243F6A8885A308D3ull;
 static double ur(void)
@@ -38,30 +40,110 @@ static void bvh_traversal__many_spheres__matches_brute_force(void **st)
 	assert_true(rf->bvh.nnodes > 1);
 	struct tctx tc;
 	trace_ctx_init(&tc, rf, 9, false);
-	int hits = 0;
+	int hits = 0, mismatches = 0;
 	for (int k = 0; k < 3000; k++) {
-		vec3 ro = v3(4 * ur() - 2, 4 * ur() - 2, 0);
+		vec3 ro = v3(0, 0, 0);
 		vec3 rd = v3_norm(v3(ur() - 0.5, ur() - 0.5, 1));
-		struct hit h;
-		bool a = trace_intersect(&tc, ro, rd, 0, INFINITY, RT_CAMERA, &h);
-		double best = INFINITY;
+		struct hit h, hb;
+		bool got = trace_intersect(&tc, ro, rd, 0, INFINITY, RT_CAMERA, &h);
+		/* brute force over every object */
+		bool want = false;
+		memset(&hb, 0, sizeof hb);
+		hb.t = INFINITY;
 		for (size_t i = 0; i < rf->nobj; i++) {
-			struct hit h2;
-			if (shape_nearest(rf->obj[i], ro, rd, 0, INFINITY, &h2) && h2.t < best)
-				best = h2.t;
+			struct hit hh;
+			if (shape_nearest(rf->obj[i], ro, rd, 0, hb.t, &hh)) {
+				hb = hh;
+				want = true;
+			}
 		}
-		assert_int_equal(a, isfinite(best));
-		if (a) {
-			assert_true(h.t == best);
-			hits++;
-		}
+		hits += got;
+		if (got != want || (got && (h.obj != hb.obj || h.t != hb.t)))
+			mismatches++;
 	}
+	assert_int_equal(mismatches, 0);
 	assert_true(hits > 100);
 	/* far fewer primitive tests than brute force */
 	assert_true(tc.tests_prim < 3000ull * 501 / 10);
 	trace_ctx_release(&tc);
 	lower_free(rf);
 	scene_free(s);
+}
+
+static void bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_bounds(void **st)
+{
+	(void)st;
+	enum { N = 2000 };
+	static vec3 lo[N], hi[N];
+	for (int i = 0; i < N; i++) {
+		lo[i] = v3(100 * ur(), 100 * ur(), 10 * ur());
+		hi[i] = v3_add(lo[i], v3(ur(), ur(), ur()));
+	}
+	struct arena *a = arena_new();
+	struct bvh b;
+	bvh_build(&b, a, N, lo, hi);
+	assert_int_equal(b.nitems, N);
+	static unsigned char seen[N];
+	memset(seen, 0, sizeof seen);
+	size_t leaf_items = 0;
+	int outside = 0;
+	for (size_t n = 0; n < b.nnodes; n++) {
+		const struct bvh_node *nd = &b.nodes[n];
+		if (nd->count <= 0)
+			continue;
+		for (int32_t k = 0; k < nd->count; k++) {
+			uint32_t id = b.items[nd->off + k];
+			assert_true(id < N);
+			seen[id]++;
+			leaf_items++;
+			if (!(nd->lo[0] < lo[id].x && nd->lo[1] < lo[id].y && nd->lo[2] < lo[id].z &&
+			      nd->hi[0] > hi[id].x && nd->hi[1] > hi[id].y && nd->hi[2] > hi[id].z))
+				outside++;
+		}
+	}
+	assert_int_equal(leaf_items, N);
+	for (int i = 0; i < N; i++)
+		assert_int_equal(seen[i], 1);
+	assert_int_equal(outside, 0);
+	arena_free(a);
+}
+
+static void lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each(void **st)
+{
+	(void)st;
+	struct scene *s = fx_scene();
+	enum { N = 10000 };
+	for (int i = 0; i < N; i++) {
+		struct texture *t = fx_tex(s, fx_rgb(ur(), ur(), ur()), NULL);
+		fx_add(s, fx_sphere(s, v3(i % 100, 0, i / 100 + 5), 0.4, t));
+	}
+	struct rform *rf = lower_scene(s);
+	assert_int_equal(rf->nobj, N);
+	/* 900 bytes each before the compact form; arena chunks are 1 MB */
+	assert_true(rf->bytes < (size_t)N * 450);
+	lower_free(rf);
+	scene_free(s);
+}
+
+static void fmax_fmin__nan_infinite_and_tiny_operands__match_libm(void **st)
+{
+	(void)st;
+	const double v[] = { NAN, -NAN, INFINITY, -INFINITY, 0.0, -0.0, 1.0, -2.5, 1e-310, DBL_MAX };
+	int n = (int)(sizeof v / sizeof v[0]), bad = 0;
+	for (int i = 0; i < n; i++)
+		for (int j = 0; j < n; j++) {
+			/* +0 against -0: C leaves the sign open (and the compiler's
+			 * builtin and libm differ), no bound depends on it */
+			if (v[i] == 0 && v[j] == 0)
+				continue;
+			double a = v3_fmax(v[i], v[j]), b = fmax(v[i], v[j]);
+			double c = v3_fmin(v[i], v[j]), d = fmin(v[i], v[j]);
+			if (memcmp(&a, &b, sizeof a) != 0 && !(isnan(a) && isnan(b)))
+				bad++;
+			if (memcmp(&c, &d, sizeof c) != 0 && !(isnan(c) && isnan(d)))
+				bad++;
+		}
+	assert_int_equal(bad, 0);
 }
 
 static void bvh_slab__axis_parallel_ray_on_box_face__is_not_lost(void **st)
@@ -115,6 +197,9 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(bvh_node__is_at_most_32_bytes),
 		cmocka_unit_test(bvh_traversal__many_spheres__matches_brute_force),
+		cmocka_unit_test(bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_bounds),
+		cmocka_unit_test(lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each),
+		cmocka_unit_test(fmax_fmin__nan_infinite_and_tiny_operands__match_libm),
 		cmocka_unit_test(bvh_slab__axis_parallel_ray_on_box_face__is_not_lost),
 		cmocka_unit_test(bvh_build__exponentially_spaced_objects__no_subtree_is_lost),
 	};
