@@ -21,6 +21,11 @@
 #include "front/lex.h"
 #include "util/arena.h"
 
+/* flex's fatal errors are its allocations failing (or an internal fault):
+ * either way the program's one out-of-memory path, never flex's exit(2) */
+STRAHL_NORETURN static void lex_fatal(const char *msg);
+#define YY_FATAL_ERROR(msg) lex_fatal(msg)
+
 struct lexer {
 	const char *text;
 	size_t len, pos, rd;  /* pos: offset of the next unlexed byte; rd: of the next unread */
@@ -269,4 +274,11 @@ int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
 	out->tok = L.tok;
 	out->n = L.n;
 	return L.nerr;
+}
+
+static void lex_fatal(const char *msg)
+{
+	if (!strstr(msg, "memory"))
+		fprintf(stderr, "strahl: error: scanner failure: %s\n", msg);
+	oom_fail();
 }

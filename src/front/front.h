@@ -157,6 +157,8 @@ struct front {
 	int macro_depth;
 	int include_depth;
 	bool stop;               /* too many errors */
+	int nsilent;
+	struct src_loc xf_loc;   /* where the last transformation item began */             /* statements abandoned on already-reported lexer errors */
 
 	int version;             /* *100 */
 	bool version_given;

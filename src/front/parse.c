@@ -333,7 +333,8 @@ static struct cond *cond_push(struct front *F, enum cond_kind k, struct src_loc 
 		F->cond = xrealloc(F->cond, (size_t)F->capcond * sizeof *F->cond);
 	}
 	if (F->ncond >= 200 + F->opts->limits.max_macro_depth)
-		fail_at(F, l, "too many nested conditionals and macros");
+		fail_at(F, l, "conditionals and macro calls nested more than %d deep (raise it with --max-macro-depth)",
+			200 + F->opts->limits.max_macro_depth);
 	c = &F->cond[F->ncond++];
 	memset(c, 0, sizeof *c);
 	c->k = k;
@@ -504,11 +505,32 @@ static void parse_default(struct front *F);
 static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct src_loc l);
 static struct value **array_slot(struct front *F, struct array *a, struct src_loc l);
 
+/* double to int without undefined behaviour: saturates, NaN gives 0 */
+static int dtoi(double d)
+{
+	if (!(d > (double)INT_MIN))
+		return d != d ? 0 : INT_MIN;
+	if (!(d < (double)INT_MAX))
+		return INT_MAX;
+	return (int)d;
+}
+
 /* Lexer errors were reported already: abandon the statement silently. */
 STRAHL_NORETURN static void fail_silent(struct front *F)
 {
 	if (F->stop)
 		longjmp(*F->recover, 1);
+	/* a loop or macro body replays its bad token on every pass: abandoning
+	 * the same statement without a new message would let the loop run to
+	 * its iteration limit, so these count against max_errors too */
+	if (++F->nsilent >= F->opts->limits.max_errors) {
+		struct src_loc none = { 0, 0, 0 };
+		F->stop = true;
+		diag_msg(&F->diag, DIAG_ERROR, none,
+			 "stopping: input already reported as erroneous was read %d times "
+			 "(a loop or macro over it; raise the limit with --max-errors)", F->nsilent);
+		longjmp(*F->recover, 1);
+	}
 	longjmp(*F->recover, 2);
 }
 
@@ -1091,9 +1113,9 @@ static void dir_version(struct front *F, struct src_loc at)
 	if (t.t->kind != TK_WORD || strcmp(t.t->u.name->s, "unofficial") != 0)
 		unget(F, t);
 	v = parse_float(F);
-	if ((int)(v * 100 + 0.5) > 371)
+	if (dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
-	F->version = (int)(v * 100 + 0.5);
+	F->version = dtoi(v * 100 + 0.5);
 	if (F->nrd == 1 && !F->version_given) {
 		F->version_given = true;
 		F->scene->version_given = true;
@@ -1609,7 +1631,7 @@ static vec3 sum_vector(struct front *F)
 
 static double rng_next(struct front *F, double idx, struct src_loc l)
 {
-	long i = (long)idx;
+	long i = dtoi(idx);
 	if (i < 0 || (size_t)i >= F->nrng)
 		fail_at(F, l, "rand(%g): no random stream with that number (use seed())", idx);
 	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
@@ -1622,7 +1644,7 @@ static double rng_seed(struct front *F, double s)
 		F->caprng = F->caprng ? F->caprng * 2 : 8;
 		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
 	}
-	F->rng[F->nrng] = (unsigned)(int)s;
+	F->rng[F->nrng] = (unsigned)dtoi(s);
 	return (double)F->nrng++;
 }
 
@@ -1766,14 +1788,14 @@ static struct num parse_function(struct front *F, struct tv t, int *terms)
 		int ia;
 		expect(F, '(', "after the function name");
 		acc = sum_float(F);
-		ia = (int)acc;
+		ia = dtoi(acc);
 		while (accept(F, ',')) {
 			b = sum_float(F);
 			if (kw == KW_max) acc = fmax(acc, b);
 			else if (kw == KW_min) acc = fmin(acc, b);
-			else if (kw == KW_bitwise_and) ia &= (int)b;
-			else if (kw == KW_bitwise_or) ia |= (int)b;
-			else ia ^= (int)b;
+			else if (kw == KW_bitwise_and) ia &= dtoi(b);
+			else if (kw == KW_bitwise_or) ia |= dtoi(b);
+			else ia ^= dtoi(b);
 		}
 		expect(F, ')', "to close the argument list");
 		if (kw != KW_max && kw != KW_min)
@@ -1901,9 +1923,9 @@ static struct num parse_function(struct front *F, struct tv t, int *terms)
 		expect(F, ')', "to close the argument list");
 		if (kw == KW_dimensions)
 			return num_fill(ar->ndims, *terms);
-		if ((int)d < 1 || (int)d > ar->ndims)
+		if (dtoi(d) < 1 || dtoi(d) > ar->ndims)
 			return num_fill(0, *terms);
-		return num_fill((double)ar->dims[(int)d - 1], *terms);
+		return num_fill((double)ar->dims[dtoi(d) - 1], *terms);
 	}
 	case KW_defined: {
 		const struct token *n;
@@ -2319,7 +2341,8 @@ static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct
 static struct lstr *check_len(struct front *F, struct lstr *s, struct src_loc l)
 {
 	if (s->len > F->opts->limits.max_string_length)
-		fail_at(F, l, "string longer than %zu bytes", F->opts->limits.max_string_length);
+		fail_at(F, l, "string longer than %zu bytes (raise it with --max-string-length)",
+			F->opts->limits.max_string_length);
 	return s;
 }
 
@@ -2375,7 +2398,7 @@ static struct lstr *parse_string(struct front *F)
 		struct lstr *sep, *acc = lstr_make(F, "", 0);
 		double L, P;
 		expect(F, '(', "after 'vstr'");
-		n = (int)sum_float(F);
+		n = dtoi(sum_float(F));
 		optional_comma(F);
 		terms = 1;
 		v = parse_sum(F, &terms);
@@ -2443,7 +2466,7 @@ static struct lstr *parse_string(struct front *F)
 		optional_comma(F);
 		n = sum_float(F);
 		expect(F, ')', "to close 'substr'");
-		if (p < 1 || n < 0 || (long)p + (long)n - 1 > (long)s->len)
+		if (!(p >= 1 && n >= 0 && p + n - 1 <= (double)s->len))
 			fail_at(F, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, n);
 		return lstr_make(F, s->s + (long)p - 1, (size_t)(long)n);
 	}
@@ -2525,6 +2548,16 @@ static void error_unsup(struct front *F, const struct unsup *u, struct src_loc u
 /* ---- transforms ------------------------------------------------------------ */
 
 /* a then x, as a fresh transform (never changes a shared one) */
+static bool xf_finite(const struct xform *x)
+{
+	int i, j;
+	for (i = 0; i < 4; i++)
+		for (j = 0; j < 3; j++)
+			if (!isfinite(x->m[i][j]) || !isfinite(x->inv[i][j]))
+				return false;
+	return true;
+}
+
 static struct xform *xf_then(struct front *F, const struct xform *a, const struct xform *x)
 {
 	struct xform *r = sa(F, sizeof *r);
@@ -2532,6 +2565,8 @@ static struct xform *xf_then(struct front *F, const struct xform *a, const struc
 		xform_compose(r, a, x);
 	else
 		*r = *x;
+	if (!xf_finite(r))
+		fail_at(F, F->xf_loc, "the transformations together overflow: the result is not a finite number");
 	return r;
 }
 
@@ -2608,13 +2643,18 @@ static bool parse_transform_item(struct front *F, struct tv t, struct xform *out
 {
 	struct src_loc l = tloc(t.t);
 	switch (tkw(t)) {
-	case KW_translate: xform_translate(out, parse_vector(F)); return true;
-	case KW_rotate: xform_rotate(out, parse_vector(F)); return true;
-	case KW_scale: xform_scale(out, scale_vector(F, l)); return true;
-	case KW_matrix: parse_matrix(F, out, l); return true;
-	case KW_transform: parse_transform_block(F, out); return true;
+	case KW_translate: xform_translate(out, parse_vector(F)); break;
+	case KW_rotate: xform_rotate(out, parse_vector(F)); break;
+	case KW_scale: xform_scale(out, scale_vector(F, l)); break;
+	case KW_matrix: parse_matrix(F, out, l); break;
+	case KW_transform: parse_transform_block(F, out); break;
 	default: return false;
 	}
+	F->xf_loc = l;
+	/* e.g. scale 1e-310: finite, but its inverse is not */
+	if (!xf_finite(out))
+		fail_at(F, l, "the transformation or its inverse is not a finite number");
+	return true;
 }
 
 /* ---- colours ------------------------------------------------------------- */
@@ -3714,7 +3754,7 @@ static void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc 
 				vec3 v = parse_vector(F);
 				struct mesh_tri *tr = &m->tris[i];
 				int k;
-				tr->v[0] = (int32_t)v.x; tr->v[1] = (int32_t)v.y; tr->v[2] = (int32_t)v.z;
+				tr->v[0] = dtoi(v.x); tr->v[1] = dtoi(v.y); tr->v[2] = dtoi(v.z);
 				tr->n[0] = tr->n[1] = tr->n[2] = -1;
 				tr->tex = -1;
 				for (k = 0; k < 3; k++)
@@ -3724,7 +3764,7 @@ static void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc 
 				optional_comma(F);
 				if (m->ntextures && peek(F).t->kind == TK_NUM) {
 					double a = parse_float(F);
-					tr->tex = (int32_t)a;
+					tr->tex = dtoi(a);
 					optional_comma(F);
 					if (peek(F).t->kind == TK_NUM) {
 						(void)parse_float(F);
@@ -3758,7 +3798,7 @@ static void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc 
 			for (i = 0; i < nn; i++) {
 				int k;
 				int32_t ix[3];
-				ix[0] = (int32_t)nidx[i].x; ix[1] = (int32_t)nidx[i].y; ix[2] = (int32_t)nidx[i].z;
+				ix[0] = dtoi(nidx[i].x); ix[1] = dtoi(nidx[i].y); ix[2] = dtoi(nidx[i].z);
 				for (k = 0; k < 3; k++) {
 					if (ix[k] < 0 || (size_t)ix[k] >= m->nnormals)
 						fail_at(F, l, "mesh2 normal index %d out of range", ix[k]);
@@ -4139,13 +4179,13 @@ static struct light *parse_light_body(struct front *F, struct objv *v, struct sr
 			a = parse_float(F);
 			optional_comma(F);
 			b = parse_float(F);
-			if ((int)a <= 0 || (int)b <= 0)
+			if (dtoi(a) <= 0 || dtoi(b) <= 0)
 				fail_at(F, sl, "area_light sizes must be at least 1");
-			L->size1 = (int)a;
-			L->size2 = (int)b;
+			L->size1 = dtoi(a);
+			L->size2 = dtoi(b);
 			continue;
 		}
-		case KW_adaptive: L->adaptive = (int)parse_float(F); continue;
+		case KW_adaptive: L->adaptive = dtoi(parse_float(F)); continue;
 		case KW_jitter: L->jitter = true; continue;
 		case KW_circular: L->circular = true; continue;
 		case KW_orient: L->orient = true; continue;
@@ -4188,6 +4228,26 @@ static struct light *parse_light_body(struct front *F, struct objv *v, struct sr
 		fail_at(F, l, "'circular' needs both area_light sizes above 1");
 	if (L->kind == LIGHT_POINT && L->parallel)
 		L->kind = LIGHT_PARALLEL_POINT;
+	if (!isfinite(v3_maxabs(L->location)) || !isfinite(v3_maxabs(L->point_at)))
+		fail_at(F, l, "the light's location or point_at is not a finite number");
+	if (spot_like || L->parallel) {
+		/* the light's direction is point_at - location: it must exist,
+		 * judged against the size of the coordinates it came from */
+		double sc = fmax(v3_maxabs(L->point_at), v3_maxabs(L->location));
+		double d = v3_len(v3_sub(L->point_at, L->location));
+		if (!(d > 64.0 * DBL_EPSILON * sc) || !isfinite(d))
+			fail_at(F, l, "light_source point_at equals its location: the %s light has no direction",
+				L->kind == LIGHT_SPOT ? "spot" : L->kind == LIGHT_CYLINDER ? "cylinder" : "parallel");
+	}
+	if (L->area) {
+		double l1 = v3_len(L->axis1), l2 = v3_len(L->axis2);
+		double sc = fmax(l1, l2);
+		if (!(l1 > 0) || !(l2 > 0))
+			warn_at(F, l, "area_light axis %d has zero length: the lights of that axis coincide",
+				!(l1 > 0) ? 1 : 2);
+		else if (!(v3_len(v3_cross(L->axis1, L->axis2)) > 64.0 * DBL_EPSILON * sc * sc))
+			warn_at(F, l, "area_light axes are parallel: the area light is a line of lights");
+	}
 	return L;
 }
 
@@ -4313,7 +4373,7 @@ static void parse_global_settings(struct front *F)
 		}
 		case KW_max_trace_level: {
 			double m = parse_float(F);
-			int i = (int)m;
+			int i = dtoi(m);
 			if (i < 1)
 				i = 1;
 			if (m > 256) {
@@ -4428,7 +4488,7 @@ static struct value **array_slot(struct front *F, struct array *a, struct src_lo
 		il = tloc(peek(F).t);
 		i = parse_float(F);
 		expect(F, ']', "after the subscript");
-		if (i < 0 || (size_t)i >= a->dims[d])
+		if (!(i >= 0 && i < (double)a->dims[d]))
 			fail_at(F, il, "array subscript %g out of range (0..%zu)", i, a->dims[d] - 1);
 		idx = idx * a->dims[d] + (size_t)i;
 	}

@@ -87,7 +87,11 @@ bool scene_camera_finish(struct camera *c, const char **why)
 			*why = "camera angle must be less than 180 degrees";
 			return false;
 		}
-		if (c->angle > 0.0) {
+		if (!(c->angle > 0.0)) {
+			*why = "camera angle must be greater than 0 degrees";
+			return false;
+		}
+		{
 			double t = tan(c->angle * (M_PI / 360.0));
 			c->direction = v3_scale(v3_norm(c->direction), 0.5 * v3_len(c->right) / t);
 		}
@@ -129,9 +133,37 @@ bool scene_camera_finish(struct camera *c, const char **why)
 	c->direction = xform_dir(&c->trans, c->direction);
 	c->up = xform_dir(&c->trans, c->up);
 	c->right = xform_dir(&c->trans, c->right);
+	if (!isfinite(v3_maxabs(c->location)) || !isfinite(v3_maxabs(c->direction)) ||
+	    !isfinite(v3_maxabs(c->up)) || !isfinite(v3_maxabs(c->right))) {
+		*why = "the camera is not finite (a transformation overflowed)";
+		return false;
+	}
 	if (negligible(v3_len(c->direction), 1.0) && c->kind == CAM_PERSPECTIVE) {
 		*why = "camera direction has zero length";
 		return false;
+	}
+	{
+		/* the picture plane: up and right span it, and a perspective
+		 * direction must leave it; each judged against its own size */
+		double lu = v3_len(c->up), lr = v3_len(c->right), ld = v3_len(c->direction);
+		if (!(lu > 0) || negligible(lu, lr)) {
+			*why = "camera up has zero length";
+			return false;
+		}
+		if (!(lr > 0) || negligible(lr, lu)) {
+			*why = "camera right has zero length";
+			return false;
+		}
+		vec3 nu = v3_scale(c->up, 1.0 / lu), nr = v3_scale(c->right, 1.0 / lr);
+		if (negligible(v3_len(v3_cross(nu, nr)), 1.0)) {
+			*why = "camera up and right are parallel: the picture has no area";
+			return false;
+		}
+		if (c->kind == CAM_PERSPECTIVE &&
+		    negligible(fabs(v3_dot(v3_cross(nu, v3_scale(c->direction, 1.0 / ld)), nr)), 1.0)) {
+			*why = "camera direction lies in the plane of up and right";
+			return false;
+		}
 	}
 	return true;
 }

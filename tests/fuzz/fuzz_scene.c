@@ -27,18 +27,23 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	struct compile_opts co;
 	compile_opts_default(&co);
 	co.path = "fuzz.scene";
-	co.text = (const char *)data;
+	/* text_len 0 means "NUL-terminated": an empty input is the empty text,
+	 * never a strlen() past libFuzzer's unterminated buffer */
+	co.text = size ? (const char *)data : "";
 	co.text_len = size;
 	co.diag = devnull;
 	co.quiet = true;
 	co.image_width = 8;
 	co.image_height = 6;
-	/* small limits keep each input fast; the limits themselves are tested */
-	co.limits.max_loop_iterations = 20000;
+	/* small limits keep each input fast; the limits themselves are tested.
+	 * The loop limit is per loop and nested loops multiply (a mutated
+	 * grid.scene whose outer counter never advances ran 20000 x 12 passes,
+	 * 10 s under ASan), so it is small here. */
+	co.limits.max_loop_iterations = 2000;
 	co.limits.max_macro_depth = 64;
 	co.limits.max_include_depth = 8;
 	co.limits.max_nesting = 2000;
-	co.limits.max_objects = 20000;
+	co.limits.max_objects = 5000;
 	struct compile_result r;
 	if (strahl_compile(&co, &r)) {
 		struct render_opts ro;

@@ -28,5 +28,19 @@ printf 'camera { location -3*z look_at 0 }\nsphere { 0, 1 }\n' > "$T/ok.scene"
 out=$("$STRAHL" render --quiet -W 100000 -H 100000 -o "$T/huge.png" "$T/ok.scene" 2>&1); rc=$?
 [ "$rc" = 2 ] || fail "huge picture: exit $rc"
 printf '%s' "$out" | grep -qF -- '--max-pixels' || fail "huge picture: message '$out'"
+# the object count and the loop limit, lowered, name the options that raise them
+cat > "$T/many.scene" <<'EOF2'
+#declare I = 0;
+#while (I < 5000) sphere { <I, 0, 0>, 0.5 } #declare I = I + 1; #end
+EOF2
+out=$(cd "$T" && timeout 30 "$STRAHL" render --quiet --max-objects=1000 -W 8 -H 8 -o "$T/m.png" many.scene 2>&1); rc=$?
+[ "$rc" = 1 ] || fail "--max-objects=1000: exit $rc"
+printf '%s' "$out" | grep -qF -- "many.scene:2:" || fail "--max-objects=1000: not located: $out"
+printf '%s' "$out" | grep -qF -- "more than 1000 objects (raise it with --max-objects)" || fail "--max-objects: message '$out'"
+out=$(cd "$T" && timeout 30 "$STRAHL" render --quiet --max-iterations=100 -W 8 -H 8 -o "$T/m.png" many.scene 2>&1); rc=$?
+[ "$rc" = 1 ] || fail "--max-iterations=100: exit $rc"
+printf '%s' "$out" | grep -qF -- "exceeded 100 iterations (raise it with --max-iterations)" || fail "--max-iterations: message '$out'"
+out=$(cd "$T" && timeout 30 "$STRAHL" render --quiet --max-objects=6000 -W 8 -H 8 -o "$T/m.png" many.scene 2>&1); rc=$?
+[ "$rc" = 0 ] || fail "--max-objects=6000: exit $rc: $out"
 [ $fails -eq 0 ] && echo "hostile big inputs: ok"
 [ $fails -eq 0 ]

@@ -59,5 +59,29 @@ for sig in INT TERM; do
 	[ "$(cat "$T/slow.png")" = keep ] || fail "SIG$sig: existing picture changed"
 	notemp "$T"
 done
+
+# strahl export -o: an error in the scene or a full disk leaves the old file
+printf 'sphere { 0, -1 }\n' > "$T/bad.scene"
+echo old > "$T/e.pov"
+out=$("$STRAHL" export -o "$T/e.pov" "$T/bad.scene" 2>&1); rc=$?
+[ "$rc" = 1 ] || fail "export of a bad scene: exit $rc ($out)"
+[ "$(cat "$T/e.pov")" = old ] || fail "export of a bad scene: old file changed"
+out=$("$STRAHL" export -o /dev/full "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 3 ] || fail "export to /dev/full: exit $rc ($out)"
+printf '%s' "$out" | grep -q 'No space left on device' || fail "export to /dev/full: message '$out'"
+notemp "$T"
+
+# -MD/-MF: a dependency file that cannot be written is exit status 3 with
+# its name; a failed compile leaves an old dependency file as it was
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o "$T/m.png" -MD -MF /dev/full "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 3 ] || fail "-MF /dev/full: exit $rc ($out)"
+printf '%s' "$out" | grep -q "/dev/full" || fail "-MF /dev/full: message '$out'"
+echo old > "$T/d.d"
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o "$T/m2.png" -MD -MF "$T/d.d" "$T/bad.scene" 2>&1); rc=$?
+[ "$rc" = 1 ] || fail "-MD with a bad scene: exit $rc ($out)"
+[ "$(cat "$T/d.d")" = old ] || fail "-MD with a bad scene: old dependency file changed"
+[ ! -e "$T/m2.png" ] || fail "-MD with a bad scene: wrote a picture"
+notemp "$T"
+
 [ $fails -eq 0 ] && echo "hostile output: ok"
 [ $fails -eq 0 ]
