@@ -181,23 +181,23 @@ $(B)/fuzz/.deps: tools/bootstrap.sh
 	@touch $@
 $(B)/fuzz/fuzz_scene: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
 	$(call say,CLANG,$@)
-	$(Q)clang $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -o $@ \
+	$(Q)clang $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ \
 		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
 $(B)/fuzz/fuzz_scene_afl: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
 	$(call say,AFL-CC,$@)
-	$(Q)AFL_USE_ASAN=1 afl-clang-fast $(FUZZ_FLAGS) -DSTRAHL_FUZZ_AFL -o $@ \
+	$(Q)AFL_USE_ASAN=1 afl-clang-fast $(FUZZ_FLAGS) -fno-sanitize-recover=all -DSTRAHL_FUZZ_AFL -o $@ \
 		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
 fuzz: $(B)/fuzz/fuzz_scene
 	@mkdir -p $(B)/fuzz/corpus $(B)/fuzz/artifacts
 	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/corpus/seed-$$(basename "$$f"); done
 	$(B)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-		-max_len=65536 -artifact_prefix=$(B)/fuzz/artifacts/ -print_final_stats=1 \
+		-max_len=65536 -dict=tests/fuzz/sdl.dict -artifact_prefix=$(B)/fuzz/artifacts/ -print_final_stats=1 \
 		$(B)/fuzz/corpus
 fuzz-afl: $(B)/fuzz/fuzz_scene_afl
 	@mkdir -p $(B)/fuzz/afl-seeds
 	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/afl-seeds/; done
 	AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1 \
-		afl-fuzz -i $(B)/fuzz/afl-seeds -o $(B)/fuzz/afl-out -V $(FUZZ_SECONDS) -t 10000 \
+		afl-fuzz -i $(B)/fuzz/afl-seeds -o $(B)/fuzz/afl-out -x tests/fuzz/sdl.dict -V $(FUZZ_SECONDS) -t 10000 \
 		-- $(B)/fuzz/fuzz_scene_afl
 
 # ---- install -----------------------------------------------------------------

@@ -368,7 +368,8 @@ static void render_help(void)
 	       "      --block-size=N     render block size (default 32)\n"
 	       "      --max-iterations=N loop iteration limit (default 10000000)\n"
 	       "      --max-include-depth=N, --max-macro-depth=N, --max-nesting=N,\n"
-	       "      --max-objects=N, --max-errors=N, --max-pixels=N   other limits\n"
+	       "      --max-objects=N, --max-errors=N, --max-pixels=N,\n"
+	       "      --max-string-length=N  other limits\n"
 	       "  -MD                    also write a make dependency file (OUT.d)\n"
 	       "  -MF FILE               name of the dependency file\n"
 	       "      --stats            print phase times and ray counts\n"
@@ -429,7 +430,7 @@ static volatile sig_atomic_t interrupted;
 enum {
 	OPT_THREADS = 256, OPT_AA_METHOD, OPT_AA_DEPTH, OPT_JITTER, OPT_NO_JITTER, OPT_SPP,
 	OPT_QUALITY, OPT_BITS, OPT_EXR_FLOAT, OPT_ALPHA, OPT_BLOCK, OPT_STATS, OPT_MAX_ITER,
-	OPT_MAX_INC, OPT_MAX_MACRO, OPT_MAX_NEST, OPT_MAX_OBJ, OPT_MAX_ERR, OPT_MAX_PIX,
+	OPT_MAX_INC, OPT_MAX_MACRO, OPT_MAX_NEST, OPT_MAX_OBJ, OPT_MAX_ERR, OPT_MAX_PIX, OPT_MAX_STR,
 	OPT_MD, OPT_MF, OPT_DUMP
 };
 
@@ -491,6 +492,7 @@ static int cmd_render(int argc, char **argv)
 		{ "max-objects", required_argument, NULL, OPT_MAX_OBJ },
 		{ "max-errors", required_argument, NULL, OPT_MAX_ERR },
 		{ "max-pixels", required_argument, NULL, OPT_MAX_PIX },
+		{ "max-string-length", required_argument, NULL, OPT_MAX_STR },
 		{ "quiet", no_argument, NULL, 'q' },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 },
@@ -569,6 +571,9 @@ static int cmd_render(int argc, char **argv)
 		case OPT_MAX_ERR:
 			if (!parse_int(optarg, 1, 1000000, &n)) goto bad_value;
 			c.co.limits.max_errors = (int)n; break;
+		case OPT_MAX_STR:
+			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
+			c.co.limits.max_string_length = (size_t)n; break;
 		case OPT_MAX_PIX:
 			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
 			c.max_pixels = n; break;
@@ -691,11 +696,6 @@ static int cmd_render(int argc, char **argv)
 	wo.exr_float = c.exr_float;
 	wo.enc.linear = cr.scene->gamma_mode == GAMMA_NONE;
 	wo.enc.working_gamma = cr.scene->gamma_mode == GAMMA_ASSUMED ? cr.scene->assumed_gamma : 1.0;
-	if (!img_write(c.output, im, &wo, err, sizeof err)) {
-		fprintf(stderr, "%s: error: %s\n", progname, err);
-		rc = EXIT_IO;
-		goto done;
-	}
 	if (c.write_deps) {
 		char *dep = c.depfile ? NULL : default_output(c.output, has_ext(c.output, ".exr") ? ".exr.d" : ".png.d");
 		bool dok = write_deps(c.depfile ? c.depfile : dep, c.output, &cr, err, sizeof err);
@@ -705,6 +705,11 @@ static int cmd_render(int argc, char **argv)
 			rc = EXIT_IO;
 			goto done;
 		}
+	}
+	if (!img_write(c.output, im, &wo, err, sizeof err)) {
+		fprintf(stderr, "%s: error: %s\n", progname, err);
+		rc = EXIT_IO;
+		goto done;
 	}
 	if (c.stats) {
 		uint64_t total = st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted;
