@@ -125,6 +125,8 @@ struct render_cli {
 	size_t ndefs;
 };
 
+static volatile sig_atomic_t interrupted;
+
 /* Memory the option parsers allocate lives until exit; it is tracked here
  * and released by an atexit handler, so every return path stays simple. */
 static void **owned;
@@ -425,7 +427,6 @@ static bool apply_preset(struct render_opts *ro, const char *name)
 	return true;
 }
 
-static volatile sig_atomic_t interrupted;
 
 enum {
 	OPT_THREADS = 256, OPT_AA_METHOD, OPT_AA_DEPTH, OPT_JITTER, OPT_NO_JITTER, OPT_SPP,
@@ -433,6 +434,20 @@ enum {
 	OPT_MAX_INC, OPT_MAX_MACRO, OPT_MAX_NEST, OPT_MAX_OBJ, OPT_MAX_ERR, OPT_MAX_PIX, OPT_MAX_STR,
 	OPT_MD, OPT_MF, OPT_DUMP
 };
+
+/* Wire the command line's include folders and declarations into the
+ * compile options (path already set) and compile. */
+static bool compile_cli(struct render_cli *c, struct compile_result *cr)
+{
+	c->co.include_dirs = c->incs;
+	c->co.ninclude_dirs = c->nincs;
+	c->co.defines = c->defs;
+	c->co.ndefines = c->ndefs;
+	c->co.diag = stderr;
+	c->co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
+	c->co.cancel = &interrupted;
+	return strahl_compile(&c->co, cr);
+}
 
 static int cmd_render(int argc, char **argv)
 {
@@ -630,20 +645,13 @@ static int cmd_render(int argc, char **argv)
 		c.co.text = demo_scene;
 		c.co.text_len = sizeof demo_scene - 1;
 	}
-	c.co.include_dirs = c.incs;
-	c.co.ninclude_dirs = c.nincs;
-	c.co.defines = c.defs;
-	c.co.ndefines = c.ndefs;
 	c.co.image_width = c.ro.width;
 	c.co.image_height = c.ro.height;
-	c.co.diag = stderr;
-	c.co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
 	c.co.quiet = c.quiet;
-	c.co.cancel = &interrupted;
 
 	double t0 = now_seconds();
 	struct compile_result cr;
-	bool ok = strahl_compile(&c.co, &cr);
+	bool ok = compile_cli(&c, &cr);
 	double t_parse = now_seconds() - t0;
 	if (interrupted) {
 		compile_result_release(&cr);
@@ -778,15 +786,8 @@ static int cmd_check(int argc, char **argv)
 		return EXIT_USAGE;
 	}
 	c.co.path = argv[optind];
-	c.co.include_dirs = c.incs;
-	c.co.ninclude_dirs = c.nincs;
-	c.co.defines = c.defs;
-	c.co.ndefines = c.ndefs;
-	c.co.diag = stderr;
-	c.co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
-	c.co.cancel = &interrupted;
 	struct compile_result cr;
-	bool ok = strahl_compile(&c.co, &cr);
+	bool ok = compile_cli(&c, &cr);
 	if (interrupted) {
 		compile_result_release(&cr);
 		return EXIT_INTERRUPTED;
@@ -835,14 +836,8 @@ static int cmd_export(int argc, char **argv)
 		return EXIT_USAGE;
 	}
 	c.co.path = argv[optind];
-	c.co.include_dirs = c.incs;
-	c.co.ninclude_dirs = c.nincs;
-	c.co.defines = c.defs;
-	c.co.ndefines = c.ndefs;
-	c.co.diag = stderr;
-	c.co.cancel = &interrupted;
 	struct compile_result cr;
-	if (!strahl_compile(&c.co, &cr)) {
+	if (!compile_cli(&c, &cr)) {
 		int rc = (cr.oom || cr.io_error) ? EXIT_IO : EXIT_SCENE;
 		compile_result_release(&cr);
 		return rc;
