@@ -289,6 +289,9 @@ void scene_free(struct scene *s);
 /* Arena allocation, zero-filled; aborts through the out-of-memory path. */
 void *scene_alloc(struct scene *s, size_t size);
 
+/* POV-Ray's default camera (POVRAY_FACTS 1.1). */
+void scene_camera_default(struct camera *cam);
+
 /* Apply POV-Ray's fixed camera-modifier order (POVRAY_FACTS 1.2) to the raw
  * values the parser stored in cam.  Returns false (with *why set) when the
  * camera is degenerate relative to the scene's scale. */

@@ -4961,18 +4961,6 @@ void compile_opts_default(struct compile_opts *o)
 	o->diag = stderr;
 }
 
-static void camera_defaults(struct camera *c)
-{
-	memset(c, 0, sizeof *c);
-	c->kind = CAM_PERSPECTIVE;
-	c->direction = v3(0, 0, 1);
-	c->up = v3(0, 1, 0);
-	c->right = v3(1.33, 0, 0);
-	c->sky = v3(0, 1, 0);
-	c->look_at = v3(0, 0, 1);
-	c->angle = 90.0;
-	xform_identity(&c->trans);
-}
 
 static void predeclare(struct front *F, const char *name, double v)
 {
@@ -5037,7 +5025,7 @@ static void compile_run(struct job *job)
 	F->diag.file = dfile;
 	F->diag.user = F;
 	F->version = 370;
-	camera_defaults(&F->cam_default);
+	scene_camera_default(&F->cam_default);
 	{
 		struct pigment *p = sa(F, sizeof *p);
 		struct finish *f = sa(F, sizeof *f);

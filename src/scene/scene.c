@@ -30,7 +30,7 @@ struct interior interior_default(void)
 	return in;
 }
 
-static void camera_default(struct camera *c)
+void scene_camera_default(struct camera *c)
 {
 	memset(c, 0, sizeof *c);
 	c->kind = CAM_PERSPECTIVE;
@@ -52,7 +52,7 @@ struct scene *scene_new(void)
 	s->version = 362;
 	s->gamma_mode = GAMMA_NONE;
 	s->assumed_gamma = 1.0;
-	camera_default(&s->camera);
+	scene_camera_default(&s->camera);
 	s->background = (struct colour){ 0, 0, 0, 0, 1 };
 	s->ambient_light = (struct colour){ 1, 1, 1, 0, 0 };
 	s->max_trace_level = 5;
