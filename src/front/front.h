@@ -13,6 +13,7 @@
 #include "strahl/scene.h"
 
 struct arena;
+struct ast;
 
 /* ---- values ------------------------------------------------------------- */
 
@@ -82,6 +83,12 @@ struct binding {
 	struct binding *snext;  /* next binding of the same scope */
 	struct binding *ref;    /* by-reference macro parameter: the caller's */
 	int scope;
+};
+
+/* a number of 1 to 5 terms (SDL_SUBSET 2.3) */
+struct num {
+	int n;
+	double v[5];
 };
 
 /* ---- files and readers ------------------------------------------------- */
@@ -184,6 +191,42 @@ struct front {
 	struct value rv_scratch; /* a number declared in place (dir_declare) */
 	bool rv_scratch_ok;
 	long bal;                /* '{' minus '}' read from the readers */
+
+	/* the expression parser (grammar/scene.y) and its trees */
+	struct ast **ast_chunk;
+	size_t ast_nchunk, ast_used;
+	struct ast *ast_out;     /* the tree of the last parse */
+	bool ast_stop;           /* it ended on a token that goes back */
+	int yy_start;            /* the start token to hand out first */
+	int yy_paren;            /* open '(' of the current parse */
+	struct tv yy_last;       /* the last token handed to the parser */
+	int yy_active;           /* parses in progress */
+	struct reader *yy_ctx;   /* the readers when a parse left a macro or */
+	int yy_nctx, yy_capctx;  /* file (-1: it did not), for the notes of */
+	bool yy_use_ctx;         /* an error found while evaluating its tree */
 };
+
+/* ---- services of parse.c for the parser and the evaluator --------------- */
+
+#if defined(__GNUC__)
+#define FRONT_NORETURN __attribute__((noreturn))
+#define FRONT_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define FRONT_NORETURN
+#define FRONT_PRINTF(a, b)
+#endif
+
+/* a located error that abandons the statement (longjmp) */
+FRONT_NORETURN FRONT_PRINTF(3, 4) void front_fail(struct front *F, struct src_loc l, const char *fmt, ...);
+FRONT_PRINTF(3, 4) void front_warn(struct front *F, struct src_loc l, const char *fmt, ...);
+/* "expected WHAT, found <the token>" (with did-you-mean) */
+FRONT_NORETURN void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what);
+/* a syntax error of the expression parser: the expected tokens as
+ * characters ('N' an expression, 0 end) */
+FRONT_NORETURN void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n);
+struct src_loc front_tloc(const struct token *t);
+int front_kw(const struct token *t);
+int front_dtoi(double d);
+void *front_alloc(struct front *F, size_t n);
 
 #endif

@@ -29,9 +29,13 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include <pthread.h>
+
+#include "eval/eval.h"
+#include "front/ast.h"
 #include "front/front.h"
 #include "front/keywords.h"
-#include <pthread.h>
+#include "scene.tab.h"
 #include "util/arena.h"
 
 #define EPS 1e-10
@@ -59,11 +63,19 @@ static const struct diag_file *dfile(void *user, unsigned idx)
 static void context_notes(struct front *F)
 {
 	int i;
-	for (i = F->nrd - 1; i > 0; i--) {
-		struct reader *r = &F->rd[i];
-		if (F->nrd > 12 && i == F->nrd - 6) {
+	const struct reader *rd = F->rd;
+	int nrd = F->nrd;
+	if (F->yy_use_ctx) {
+		/* an expression evaluated after its parse read past the end of
+		 * the macro or file it came from: the readers of that moment */
+		rd = F->yy_ctx;
+		nrd = F->yy_nctx;
+	}
+	for (i = nrd - 1; i > 0; i--) {
+		const struct reader *r = &rd[i];
+		if (nrd > 12 && i == nrd - 6) {
 			struct src_loc none = { 0, 0, 0 };
-			diag_msg(&F->diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", F->nrd - 11);
+			diag_msg(&F->diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", nrd - 11);
 			i = 6;
 			continue;
 		}
@@ -72,6 +84,7 @@ static void context_notes(struct front *F)
 		else
 			diag_msg(&F->diag, DIAG_NOTE, r->from, "in file included from here");
 	}
+	F->yy_use_ctx = false;
 }
 
 static void check_error_limit(struct front *F)
@@ -359,6 +372,14 @@ static const char *cond_word(enum cond_kind k)
 static void rd_pop(struct front *F)
 {
 	struct reader *r = rd_top(F);
+	if (F->yy_active && F->yy_nctx < 0) {
+		if (F->nrd > F->yy_capctx) {
+			F->yy_capctx = F->nrd * 2;
+			F->yy_ctx = xrealloc(F->yy_ctx, (size_t)F->yy_capctx * sizeof *F->yy_ctx);
+		}
+		memcpy(F->yy_ctx, F->rd, (size_t)F->nrd * sizeof *F->rd);
+		F->yy_nctx = F->nrd;
+	}
 	while (F->ncond > r->cond_base) {
 		struct cond *c = &F->cond[F->ncond - 1];
 		if (r->kind == RD_FILE) {
@@ -490,11 +511,6 @@ static int skip_block(struct front *F, struct src_loc open, const char *what, bo
 
 /* ---- the token stream ---------------------------------------------------- */
 
-struct num {
-	int n;
-	double v[5];
-};
-
 static struct tv next(struct front *F);
 static void unget(struct front *F, struct tv t);
 static double parse_cond(struct front *F);
@@ -502,7 +518,6 @@ static double parse_float(struct front *F);
 static struct value *parse_rvalue(struct front *F, struct src_loc at);
 static struct lstr *parse_string(struct front *F);
 static void parse_default(struct front *F);
-static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct src_loc l);
 static struct value **array_slot(struct front *F, struct array *a, struct src_loc l);
 
 /* double to int without undefined behaviour: saturates, NaN gives 0 */
@@ -1536,50 +1551,265 @@ static void optional_comma(struct front *F)
 	(void)accept(F, ',');
 }
 
-/* ---- expressions (SDL_SUBSET 2) ----------------------------------------- */
+/* ---- expressions (SDL_SUBSET 2): grammar/scene.y + src/eval ------------ */
 
-static struct num parse_full(struct front *F, int *terms);
-static struct num parse_sum(struct front *F, int *terms);
-
-static struct num num_fill(double x, int terms)
+/* defined(Name) and defined(A[i]) look at the name without its value */
+static double lex_defined(struct front *F)
 {
-	struct num r;
-	int i;
-	r.n = terms < 1 ? 1 : terms;
-	for (i = 0; i < 5; i++)
-		r.v[i] = i < r.n ? x : 0;
-	return r;
+	const struct token *n;
+	expect(F, '(', "after 'defined'");
+	n = raw_here(F);
+	if (n->kind != TK_WORD)
+		fail_at(F, tloc(n), "expected an identifier in 'defined()'");
+	if (n->u.name->bind && is_punct(raw_peek_here(F), '[')) {
+		struct binding *bb = bref(n->u.name->bind);
+		if (bb->val && bb->val->k == V_ARRAY) {
+			struct value **slot = array_slot(F, bb->val->p, tloc(n));
+			expect(F, ')', "to close 'defined('");
+			return *slot ? 1.0 : 0.0;
+		}
+	}
+	expect(F, ')', "to close 'defined('");
+	return n->u.name->bind ? 1.0 : 0.0;
 }
 
-static struct num promote(struct num a, int n)
+void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
 {
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	va_end(ap);
+	context_notes(F);
+	check_error_limit(F);
+	longjmp(*F->recover, 1);
+}
+
+void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
+	va_end(ap);
+}
+
+void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what)
+{
+	struct tv tv;
+	tv.t = t;
+	tv.val = val;
+	fail_expected(F, tv, what);
+}
+
+/* The parser's own message: what the grammar expected at the token it
+ * could not take (F->yy_last), in the words of the hand-written items. */
+void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n)
+{
+	char what[160];
 	int i;
-	if (a.n >= n)
-		return a;
-	if (a.n == 1)
-		for (i = 1; i < n; i++)
-			a.v[i] = a.v[0];
-	else
-		for (i = a.n; i < n; i++)
-			a.v[i] = 0;
-	a.n = n;
+	bool expr = false, str = false;
+	size_t k = 0;
+	if (msg) /* bison's own: its stack is exhausted */
+		fail_at(F, l, "expression nested too deeply for the parser (%s)", msg);
+	what[0] = 0;
+	for (i = 0; i < n; i++)
+		if (kinds[i] == 'N')
+			expr = true;
+		else if (kinds[i] == 'S')
+			str = true;
+	if (expr || str) {
+		snprintf(what, sizeof what, expr ? "a numeric expression" : "a string expression");
+	} else {
+		for (i = 0; i < n && k + 16 < sizeof what; i++) {
+			if (kinds[i] <= 0)
+				continue;
+			k += (size_t)snprintf(what + k, sizeof what - k, "%s'%c'", k ? " or " : "", kinds[i]);
+		}
+		if (!k)
+			snprintf(what, sizeof what, "a numeric expression");
+	}
+	fail_expected(F, F->yy_last, what);
+}
+
+struct src_loc front_tloc(const struct token *t)
+{
+	return tloc(t);
+}
+
+int front_kw(const struct token *t)
+{
+	return t && t->kind == TK_WORD ? t->u.name->kw : KW_NONE;
+}
+
+int front_dtoi(double d)
+{
+	return dtoi(d);
+}
+
+void *front_alloc(struct front *F, size_t n)
+{
+	return fa(F, n);
+}
+
+static bool is_string_start(struct tv t);
+
+/* The lexer of the expression grammar: a token of the stream with its
+ * type, as POV-Ray's tokenizer types identifiers.  The start token of the
+ * parse comes first. */
+int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
+{
+	struct tv t;
+	struct ast *n;
+	int kw;
+	if (F->yy_start) {
+		int s = F->yy_start;
+		F->yy_start = 0;
+		lval->n = NULL;
+		memset(lloc, 0, sizeof *lloc);
+		return s;
+	}
+	t = next(F);
+	F->yy_last = t;
+	*lloc = tloc(t.t);
+	switch (t.t->kind) {
+	case TK_EOF: return EOI;
+	case TK_NUM:
+		n = lval->n = ast_leaf(F, AST_NUM, t.t, NULL);
+		n->n = 1;
+		n->v[0] = t.t->u.num;
+		return NUMBER;
+	case TK_STR:
+		lval->n = ast_leaf(F, AST_STR, t.t, NULL);
+		return STRING;
+	case TK_LE: return LE;
+	case TK_GE: return GE;
+	case TK_NE: return NE;
+	case TK_HASH: return HASH;
+	case TK_PUNCT:
+		switch (t.t->ch) {
+		case '(':
+			if (F->depth + 5 * ++F->yy_paren > F->opts->limits.max_nesting)
+				fail_at(F, tloc(t.t),
+					"expression nested too deeply (limit %d, each '(' counting 5; raise it with --max-nesting)",
+					F->opts->limits.max_nesting);
+			return '(';
+		case ')':
+			F->yy_paren--;
+			return ')';
+		case '+': case '-': case '*': case '/': case '!': case '.': case '<': case '>':
+		case '=': case '&': case '|': case '?': case ':': case ',': case '{': case '}':
+		case '[': case ']': case ';':
+			return t.t->ch;
+		default:
+			return JUNK;
+		}
+	case TK_WORD:
+		break;
+	default:
+		return JUNK;
+	}
+	kw = t.t->u.name->kw;
+	if (kw < 0) {
+		if (!t.val)
+			return UNDECL;
+		if (t.val->k == V_NUM) {
+			/* the number now: a later #declare may change the binding
+			 * in place before the tree is evaluated */
+			n = lval->n = ast_leaf(F, AST_NUM, t.t, t.val);
+			n->n = t.val->n;
+			memcpy(n->v, t.val->v, sizeof n->v);
+			return ID_NUM;
+		}
+		if (t.val->k == V_STR) {
+			lval->n = ast_leaf(F, AST_SVAL, t.t, t.val);
+			return ID_STR;
+		}
+		lval->n = ast_leaf(F, AST_OTHER, t.t, t.val);
+		return ID_OTHER;
+	}
+	if (kw == KW_defined) {
+		double d = lex_defined(F);
+		n = lval->n = ast_leaf(F, AST_NUM, t.t, NULL);
+		n->n = 1;
+		n->v[0] = d;
+		return NUMBER;
+	}
+	switch (eval_kw_class(kw)) {
+	case KC_CONST:
+		lval->n = ast_leaf(F, AST_CONST, t.t, NULL);
+		return CONST;
+	case KC_UNSUP:
+		lval->n = ast_leaf(F, AST_UNSUP, t.t, NULL);
+		return UNSUPFN;
+	case KC_FN1:
+		lval->kw = kw;
+		return FN1;
+	case KC_FN:
+		lval->kw = kw;
+		return FN;
+	default:
+		lval->kw = kw;
+		return KWORD;
+	}
+}
+
+/* One parse of the expression grammar from the stream; the token that
+ * ended it goes back to the stream. */
+static struct ast *expr_parse(struct front *F, int start, struct src_loc *first)
+{
+	int saved_paren = F->yy_paren, saved_start = F->yy_start;
+	struct ast *a;
+	*first = tloc(peek(F).t);
+	F->yy_start = start;
+	F->yy_paren = 0;
+	F->yy_nctx = -1;
+	F->yy_active++;
+	if (sdl_parse(F) != 0 || !F->ast_out)
+		fail_at(F, *first, "the expression parser ran out of stack (nesting too deep)");
+	F->yy_active--;
+	a = F->ast_out;
+	F->ast_out = NULL;
+	if (F->ast_stop)
+		unget(F, F->yy_last);
+	F->yy_paren = saved_paren;
+	F->yy_start = saved_start;
 	return a;
 }
 
-static void balance(struct num *a, struct num *b)
+/* evaluation of the tree just parsed, with the notes of its context */
+static void eval_begin(struct front *F)
 {
-	if (a->n < b->n)
-		*a = promote(*a, b->n);
-	else
-		*b = promote(*b, a->n);
+	F->yy_use_ctx = F->yy_nctx >= 0;
 }
 
-static void check_finite(struct front *F, const struct num *r, struct src_loc l)
+static void eval_end(struct front *F)
 {
-	int i;
-	for (i = 0; i < r->n; i++)
-		if (!isfinite(r->v[i]))
-			fail_at(F, l, "the result is not a finite number");
+	F->yy_use_ctx = false;
+	F->yy_nctx = -1;
+}
+
+/* SUM or FULL with the caller's term count */
+static struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first)
+{
+	size_t mark = ast_mark(F);
+	struct ast *a = expr_parse(F, start, first);
+	struct num r;
+	eval_begin(F);
+	r = eval_num(F, a, terms);
+	eval_end(F);
+	ast_release(F, mark);
+	return r;
+}
+
+static struct num parse_full(struct front *F, int *terms)
+{
+	struct src_loc l;
+	return expr_num(F, START_FULL, terms, &l);
+}
+
+static struct num parse_sum(struct front *F, int *terms)
+{
+	struct src_loc l;
+	return expr_num(F, START_SUM, terms, &l);
 }
 
 static double want_float(struct front *F, struct num r, struct src_loc l)
@@ -1589,64 +1819,66 @@ static double want_float(struct front *F, struct num r, struct src_loc l)
 	return r.v[0];
 }
 
-/* FULL inside "(" ")" for one-argument functions */
-static double p1(struct front *F, struct tv fn)
+/* "(" FULL ")" of #if, #while, #case ... */
+static double parse_cond(struct front *F)
 {
 	int terms = 1;
-	struct num r;
 	struct src_loc l;
-	expect(F, '(', fn.t->kind == TK_WORD ? "after the function name" : NULL);
-	l = tloc(peek(F).t);
-	r = parse_full(F, &terms);
-	expect(F, ')', "to close the argument list");
+	size_t mark = ast_mark(F);
+	struct ast *a = expr_parse(F, START_COND, &l);
+	struct num r;
+	eval_begin(F);
+	r = eval_num(F, a, &terms);
+	eval_end(F);
+	ast_release(F, mark);
+	l = a->loc;
+	if (r.n != 1)
+		fail_at(F, l, "the condition must be a float, found a %s", r.n == 5 ? "colour" : "vector");
+	return r.v[0];
+}
+
+static double parse_float(struct front *F)
+{
+	int terms = 1;
+	struct src_loc l;
+	struct num r = expr_num(F, START_SUM, &terms, &l);
 	return want_float(F, r, l);
 }
 
-static double sum_float(struct front *F)
-{
-	int terms = 1;
-	struct src_loc l = tloc(peek(F).t);
-	return want_float(F, parse_sum(F, &terms), l);
-}
-
-static void p2(struct front *F, double *a, double *b)
-{
-	expect(F, '(', "after the function name");
-	*a = sum_float(F);
-	optional_comma(F);
-	*b = sum_float(F);
-	expect(F, ')', "to close the argument list");
-}
-
-static vec3 sum_vector(struct front *F)
+static vec3 parse_vector(struct front *F)
 {
 	int terms = 3;
-	struct src_loc l = tloc(peek(F).t);
-	struct num r = parse_sum(F, &terms);
+	struct src_loc l;
+	struct num r = expr_num(F, START_SUM, &terms, &l);
 	if (r.n > 3)
 		fail_at(F, l, "expected a vector, found a colour");
-	r = promote(r, 3);
+	r = eval_promote(r, 3);
 	return v3(r.v[0], r.v[1], r.v[2]);
 }
 
-static double rng_next(struct front *F, double idx, struct src_loc l)
+static struct lstr *parse_string(struct front *F)
 {
-	long i = dtoi(idx);
-	if (i < 0 || (size_t)i >= F->nrng)
-		fail_at(F, l, "rand(%g): no random stream with that number (use seed())", idx);
-	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
-	return F->rng[i] / 4294967295.0;
+	size_t mark = ast_mark(F);
+	struct src_loc l;
+	struct ast *a = expr_parse(F, START_STR, &l);
+	struct lstr *s;
+	eval_begin(F);
+	s = eval_str(F, a);
+	eval_end(F);
+	ast_release(F, mark);
+	return s;
 }
 
-static double rng_seed(struct front *F, double s)
+static struct num promote(struct num a, int n)
 {
-	if (F->nrng == F->caprng) {
-		F->caprng = F->caprng ? F->caprng * 2 : 8;
-		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
-	}
-	F->rng[F->nrng] = (unsigned)dtoi(s);
-	return (double)F->nrng++;
+	return eval_promote(a, n);
 }
+
+static struct lstr *lstr_make(struct front *F, const char *s, size_t n)
+{
+	return eval_lstr(F, s, n);
+}
+
 
 static bool is_string_start(struct tv t)
 {
@@ -1701,797 +1933,6 @@ static bool is_num_start(struct tv t)
 	}
 }
 
-static struct num vec_result(vec3 v, int *terms)
-{
-	struct num r;
-	memset(&r, 0, sizeof r);
-	r.n = 3;
-	r.v[0] = v.x;
-	r.v[1] = v.y;
-	r.v[2] = v.z;
-	if (*terms < 3)
-		*terms = 3;
-	return r;
-}
-
-static struct num parse_function(struct front *F, struct tv t, int *terms)
-{
-	struct src_loc l = tloc(t.t);
-	double a, b, c;
-	int kw = tkw(t);
-	switch (kw) {
-	case KW_abs: return num_fill(fabs(p1(F, t)), *terms);
-	case KW_ceil: return num_fill(ceil(p1(F, t)), *terms);
-	case KW_floor: return num_fill(floor(p1(F, t)), *terms);
-	case KW_cos: return num_fill(cos(p1(F, t)), *terms);
-	case KW_sin: return num_fill(sin(p1(F, t)), *terms);
-	case KW_tan: return num_fill(tan(p1(F, t)), *terms);
-	case KW_atan: return num_fill(atan(p1(F, t)), *terms);
-	case KW_cosh: return num_fill(cosh(p1(F, t)), *terms);
-	case KW_sinh: return num_fill(sinh(p1(F, t)), *terms);
-	case KW_tanh: return num_fill(tanh(p1(F, t)), *terms);
-	case KW_asinh: return num_fill(asinh(p1(F, t)), *terms);
-	case KW_acosh: return num_fill(acosh(p1(F, t)), *terms);
-	case KW_atanh: return num_fill(atanh(p1(F, t)), *terms);
-	case KW_exp: {
-		struct num r = num_fill(exp(p1(F, t)), *terms);
-		check_finite(F, &r, l);
-		return r;
-	}
-	case KW_acos: case KW_asin:
-		a = p1(F, t);
-		if (a < -1 || a > 1) {
-			warn_at(F, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == KW_acos ? "acos" : "asin", a);
-			a = dclamp(a, -1, 1);
-		}
-		return num_fill(kw == KW_acos ? acos(a) : asin(a), *terms);
-	case KW_degrees: return num_fill(p1(F, t) * (180.0 / M_PI), *terms);
-	case KW_radians: return num_fill(p1(F, t) * (M_PI / 180.0), *terms);
-	case KW_int: a = p1(F, t); return num_fill(fabs(a) < 2147483648.0 ? (double)(int)a : -2147483648.0, *terms);
-	case KW_sqrt:
-		a = p1(F, t);
-		if (a < 0)
-			fail_at(F, l, "sqrt of negative number %g", a);
-		return num_fill(sqrt(a), *terms);
-	case KW_ln: case KW_log:
-		a = p1(F, t);
-		if (a <= 0)
-			fail_at(F, l, "%s of non-positive number %g", kw == KW_ln ? "ln" : "log", a);
-		return num_fill(kw == KW_ln ? log(a) : log10(a), *terms);
-	case KW_atan2:
-		p2(F, &a, &b);
-		if (fabs(a) <= EPS && fabs(b) <= EPS)
-			fail_at(F, l, "domain error in atan2(0, 0)");
-		return num_fill(atan2(a, b), *terms);
-	case KW_div:
-		p2(F, &a, &b);
-		if (b == 0)
-			fail_at(F, l, "division by zero in div()");
-		c = a / b;
-		return num_fill(fabs(c) < 2147483648.0 ? (double)(int)c : -2147483648.0, *terms);
-	case KW_mod:
-		p2(F, &a, &b);
-		if (b == 0)
-			fail_at(F, l, "division by zero in mod()");
-		return num_fill(fmod(a, b), *terms);
-	case KW_pow: {
-		struct num r;
-		p2(F, &a, &b);
-		if (a == 0 && b == 0)
-			fail_at(F, l, "domain error in pow(0, 0)");
-		r = num_fill(pow(a, b), *terms);
-		check_finite(F, &r, l);
-		return r;
-	}
-	case KW_max: case KW_min: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: {
-		double acc;
-		int ia;
-		expect(F, '(', "after the function name");
-		acc = sum_float(F);
-		ia = dtoi(acc);
-		while (accept(F, ',')) {
-			b = sum_float(F);
-			if (kw == KW_max) acc = fmax(acc, b);
-			else if (kw == KW_min) acc = fmin(acc, b);
-			else if (kw == KW_bitwise_and) ia &= dtoi(b);
-			else if (kw == KW_bitwise_or) ia |= dtoi(b);
-			else ia ^= dtoi(b);
-		}
-		expect(F, ')', "to close the argument list");
-		if (kw != KW_max && kw != KW_min)
-			acc = ia;
-		return num_fill(acc, *terms);
-	}
-	case KW_select: {
-		double d = 0;
-		bool four = false;
-		int tt = *terms;
-		struct num rb, rc, rd;
-		expect(F, '(', "after 'select'");
-		a = sum_float(F);
-		optional_comma(F);
-		rb = parse_sum(F, &tt);
-		optional_comma(F);
-		rc = parse_sum(F, &tt);
-		if (accept(F, ',')) {
-			rd = parse_sum(F, &tt);
-			four = true;
-		} else {
-			rd = rc;
-		}
-		expect(F, ')', "to close 'select'");
-		(void)d;
-		if (a < 0)
-			return rb;
-		if (!four || a > 0)
-			return four ? rd : rc;
-		return rc;
-	}
-	case KW_vlength: {
-		vec3 v;
-		expect(F, '(', "after 'vlength'");
-		v = sum_vector(F);
-		expect(F, ')', "to close 'vlength'");
-		return num_fill(v3_len(v), *terms);
-	}
-	case KW_vdot: {
-		vec3 v, w;
-		expect(F, '(', "after 'vdot'");
-		v = sum_vector(F);
-		optional_comma(F);
-		w = sum_vector(F);
-		expect(F, ')', "to close 'vdot'");
-		return num_fill(v3_dot(v, w), *terms);
-	}
-	case KW_vcross: {
-		vec3 v, w;
-		expect(F, '(', "after 'vcross'");
-		v = sum_vector(F);
-		optional_comma(F);
-		w = sum_vector(F);
-		expect(F, ')', "to close 'vcross'");
-		return vec_result(v3_cross(v, w), terms);
-	}
-	case KW_vnormalize: {
-		vec3 v;
-		expect(F, '(', "after 'vnormalize'");
-		v = sum_vector(F);
-		expect(F, ')', "to close 'vnormalize'");
-		if (v3_len(v) == 0)
-			warn_at(F, l, "normalizing a zero-length vector");
-		return vec_result(v3_norm(v), terms);
-	}
-	case KW_vrotate: {
-		vec3 v, w;
-		struct xform x;
-		expect(F, '(', "after 'vrotate'");
-		v = sum_vector(F);
-		optional_comma(F);
-		w = sum_vector(F);
-		expect(F, ')', "to close 'vrotate'");
-		xform_rotate(&x, w);
-		return vec_result(xform_point(&x, v), terms);
-	}
-	case KW_vaxis_rotate: {
-		vec3 v, w;
-		struct xform x;
-		expect(F, '(', "after 'vaxis_rotate'");
-		v = sum_vector(F);
-		optional_comma(F);
-		w = sum_vector(F);
-		optional_comma(F);
-		a = sum_float(F);
-		expect(F, ')', "to close 'vaxis_rotate'");
-		if (v3_len(w) == 0)
-			fail_at(F, l, "vaxis_rotate: zero-length axis");
-		xform_axis_rotate(&x, w, a);
-		return vec_result(xform_point(&x, v), terms);
-	}
-	case KW_seed: return num_fill(rng_seed(F, p1(F, t)), *terms);
-	case KW_rand: return num_fill(rng_next(F, p1(F, t), l), *terms);
-	case KW_strlen: case KW_asc: case KW_val: {
-		struct lstr *s;
-		expect(F, '(', "after the function name");
-		s = parse_string(F);
-		expect(F, ')', "to close the argument list");
-		if (kw == KW_strlen) return num_fill((double)s->len, *terms);
-		if (kw == KW_asc) return num_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
-		return num_fill(atof(s->s), *terms);
-	}
-	case KW_strcmp: {
-		struct lstr *s1, *s2;
-		expect(F, '(', "after 'strcmp'");
-		s1 = parse_string(F);
-		optional_comma(F);
-		s2 = parse_string(F);
-		expect(F, ')', "to close 'strcmp'");
-		return num_fill((double)strcmp(s1->s, s2->s), *terms);
-	}
-	case KW_dimensions: case KW_dimension_size: {
-		struct tv at2;
-		struct array *ar;
-		double d = 0;
-		expect(F, '(', "after the function name");
-		at2 = next(F);
-		if (!at2.val || at2.val->k != V_ARRAY)
-			fail_expected(F, at2, "an array identifier");
-		ar = at2.val->p;
-		if (kw == KW_dimension_size) {
-			optional_comma(F);
-			d = sum_float(F);
-		}
-		expect(F, ')', "to close the argument list");
-		if (kw == KW_dimensions)
-			return num_fill(ar->ndims, *terms);
-		if (dtoi(d) < 1 || dtoi(d) > ar->ndims)
-			return num_fill(0, *terms);
-		return num_fill((double)ar->dims[dtoi(d) - 1], *terms);
-	}
-	case KW_defined: {
-		const struct token *n;
-		expect(F, '(', "after 'defined'");
-		n = raw_here(F);
-		if (n->kind != TK_WORD)
-			fail_at(F, tloc(n), "expected an identifier in 'defined()'");
-		if (n->u.name->bind && is_punct(raw_peek_here(F), '[')) {
-			struct binding *bb = bref(n->u.name->bind);
-			if (bb->val && bb->val->k == V_ARRAY) {
-				struct value **slot = array_slot(F, bb->val->p, tloc(n));
-				expect(F, ')', "to close 'defined('");
-				return num_fill(*slot ? 1.0 : 0.0, *terms);
-			}
-		}
-		expect(F, ')', "to close 'defined('");
-		return num_fill(n->u.name->bind ? 1.0 : 0.0, *terms);
-	}
-	default:
-		fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
-	}
-}
-
-/* "<" EXPR [","] EXPR ... ">" : 2 to 5 components */
-static struct num parse_vector_literal(struct front *F, struct src_loc open)
-{
-	struct num r;
-	memset(&r, 0, sizeof r);
-	for (;;) {
-		struct tv t = peek(F);
-		int one = 1;
-		struct num c;
-		struct src_loc l = tloc(t.t);
-		if (tpunct(t, '>') && r.n >= 2) {
-			next(F);
-			break;
-		}
-		c = parse_sum(F, &one);
-		if (c.n != 1)
-			fail_at(F, l, "vector components must be floats");
-		if (r.n == 5)
-			r.v[4] = c.v[0];
-		else
-			r.v[r.n++] = c.v[0];
-		t = next(F);
-		if (tpunct(t, '>')) {
-			if (r.n < 2)
-				fail_at(F, tloc(t.t), "a vector needs at least two components");
-			break;
-		}
-		if (tpunct(t, ',')) {
-			if (r.n == 5)
-				fail_expected(F, t, "'>' after the fifth vector component");
-			continue;
-		}
-		unget(F, t);
-	}
-	(void)open;
-	return r;
-}
-
-static int component_index(int kw)
-{
-	switch (kw) {
-	case KW_x: case KW_u: case KW_red: return 0;
-	case KW_y: case KW_v: case KW_green: return 1;
-	case KW_z: case KW_blue: return 2;
-	case KW_t: case KW_filter: return 3;
-	case KW_transmit: return 4;
-	case KW_gray: return 5;
-	default: return -1;
-	}
-}
-
-static struct num parse_primary(struct front *F, int *terms)
-{
-	struct tv t = next(F);
-	struct src_loc l = tloc(t.t);
-	struct num r;
-	int kw;
-	memset(&r, 0, sizeof r);
-	if (t.t->kind == TK_NUM)
-		return num_fill(t.t->u.num, *terms);
-	if (tpunct(t, '(')) {
-		r = parse_full(F, terms);
-		expect(F, ')', "to close this '('");
-		return r;
-	}
-	if (tpunct(t, '<')) {
-		r = parse_vector_literal(F, l);
-		*terms = r.n;
-		return r;
-	}
-	if (t.t->kind == TK_WORD && t.t->u.name->kw < 0) {
-		if (t.val && t.val->k == V_NUM) {
-			if (t.val->n == 1)
-				return num_fill(t.val->v[0], *terms);
-			r.n = t.val->n;
-			memcpy(r.v, t.val->v, sizeof r.v);
-			if (*terms < r.n)
-				*terms = r.n;
-			return r;
-		}
-		fail_expected(F, t, "a numeric expression");
-	}
-	kw = tkw(t);
-	switch (kw) {
-	case KW_x: return vec_result(v3(1, 0, 0), terms);
-	case KW_y: return vec_result(v3(0, 1, 0), terms);
-	case KW_z: return vec_result(v3(0, 0, 1), terms);
-	case KW_t:
-		r.n = 4;
-		r.v[3] = 1;
-		if (*terms < 4)
-			*terms = 4;
-		return r;
-	case KW_u: case KW_v:
-		r.n = 2;
-		r.v[kw == KW_u ? 0 : 1] = 1;
-		if (*terms < 2)
-			*terms = 2;
-		return r;
-	case KW_pi: return num_fill(M_PI, *terms);
-	case KW_true: case KW_yes: case KW_on: return num_fill(1, *terms);
-	case KW_false: case KW_no: case KW_off: return num_fill(0, *terms);
-	case KW_clock: return num_fill(F->opts->clock, *terms);
-	case KW_clock_on: return num_fill(0, *terms);
-	case KW_version: return num_fill(F->version / 100.0, *terms);
-	default:
-		break;
-	}
-	if (is_num_start(t))
-		return parse_function(F, t, terms);
-	fail_expected(F, t, "a numeric expression");
-}
-
-static struct num parse_factor(struct front *F, int *terms)
-{
-	struct tv t = next(F);
-	struct num r;
-	int i, saved;
-	if (tpunct(t, '-') || tpunct(t, '+') || tpunct(t, '!')) {
-		r = parse_factor(F, terms);
-		for (i = 0; i < r.n; i++) {
-			if (t.t->ch == '-')
-				r.v[i] = -r.v[i];
-			else if (t.t->ch == '!')
-				r.v[i] = fabs(r.v[i]) > EPS ? 0.0 : 1.0;
-		}
-		return r;
-	}
-	unget(F, t);
-	if (++F->depth > F->opts->limits.max_nesting)
-		fail_at(F, tloc(t.t), "expression nested too deeply (limit %d, each '(' counting 5; raise it with --max-nesting)",
-			F->opts->limits.max_nesting);
-	saved = *terms;
-	r = parse_primary(F, terms);
-	F->depth--;
-	for (;;) {
-		struct tv d = next(F), c;
-		int ci;
-		if (!tpunct(d, '.')) {
-			unget(F, d);
-			break;
-		}
-		c = next(F);
-		ci = component_index(tkw(c));
-		if (ci < 0)
-			fail_expected(F, c, "a component (x, y, z, t, u, v, red, green, blue, filter, transmit or gray)");
-		if (ci == 5) {
-			if (r.n < 3)
-				fail_at(F, tloc(d.t), "'.gray' needs at least three components");
-			*terms = saved;
-			r = num_fill(0.297 * r.v[0] + 0.589 * r.v[1] + 0.114 * r.v[2], *terms);
-		} else {
-			if (ci >= r.n)
-				fail_at(F, tloc(d.t), "'.%s' needs a value with at least %d components, found %d",
-					c.t->u.name->s, ci + 1, r.n);
-			*terms = saved;
-			r = num_fill(r.v[ci], *terms);
-		}
-	}
-	return r;
-}
-
-static struct num parse_term(struct front *F, int *terms)
-{
-	struct num a = parse_factor(F, terms);
-	for (;;) {
-		struct tv t = next(F);
-		struct num b;
-		int i;
-		if (!tpunct(t, '*') && !tpunct(t, '/')) {
-			unget(F, t);
-			return a;
-		}
-		b = parse_factor(F, terms);
-		balance(&a, &b);
-		for (i = 0; i < a.n; i++) {
-			if (t.t->ch == '*') {
-				a.v[i] *= b.v[i];
-			} else {
-				if (b.v[i] == 0)
-					fail_at(F, tloc(t.t), "division by zero");
-				a.v[i] /= b.v[i];
-			}
-		}
-		check_finite(F, &a, tloc(t.t));
-	}
-}
-
-static struct num parse_sum(struct front *F, int *terms)
-{
-	struct num a = parse_term(F, terms);
-	for (;;) {
-		struct tv t = next(F);
-		struct num b;
-		int i;
-		if (!tpunct(t, '+') && !tpunct(t, '-')) {
-			unget(F, t);
-			return a;
-		}
-		b = parse_term(F, terms);
-		balance(&a, &b);
-		for (i = 0; i < a.n; i++)
-			a.v[i] = t.t->ch == '+' ? a.v[i] + b.v[i] : a.v[i] - b.v[i];
-		check_finite(F, &a, tloc(t.t));
-	}
-}
-
-static int relop(struct tv t)
-{
-	if (t.t->kind == TK_LE) return 'l';
-	if (t.t->kind == TK_GE) return 'g';
-	if (t.t->kind == TK_NE) return 'n';
-	if (tpunct(t, '<') || tpunct(t, '>') || tpunct(t, '='))
-		return t.t->ch;
-	return 0;
-}
-
-static double cmp(int op, double a, double b)
-{
-	switch (op) {
-	case '<': return a < b;
-	case '>': return a > b;
-	case '=': return fabs(a - b) <= EPS;
-	case 'n': return !(fabs(a - b) <= EPS);
-	case 'l': return a < b || fabs(a - b) <= EPS;
-	case 'g': return a > b || fabs(a - b) <= EPS;
-	}
-	return 0;
-}
-
-static struct num parse_rel(struct front *F, int *terms)
-{
-	struct tv t = peek(F);
-	struct num a;
-	if (is_string_start(t)) {
-		struct lstr *s1 = parse_string(F), *s2;
-		struct tv o = next(F);
-		int op = relop(o);
-		if (!op)
-			fail_expected(F, o, "a comparison operator after a string");
-		s2 = parse_string(F);
-		return num_fill(cmp(op, (double)strcmp(s1->s, s2->s), 0), *terms);
-	}
-	a = parse_sum(F, terms);
-	for (;;) {
-		struct tv o = next(F);
-		int op = relop(o), i;
-		struct num b;
-		if (!op) {
-			unget(F, o);
-			return a;
-		}
-		b = parse_sum(F, terms);
-		balance(&a, &b);
-		for (i = 0; i < a.n; i++)
-			a.v[i] = cmp(op, a.v[i], b.v[i]);
-	}
-}
-
-static struct num parse_logical(struct front *F, int *terms)
-{
-	struct num a = parse_rel(F, terms);
-	for (;;) {
-		struct tv o = next(F);
-		struct num b;
-		int i;
-		if (!tpunct(o, '&') && !tpunct(o, '|')) {
-			unget(F, o);
-			return a;
-		}
-		b = parse_rel(F, terms);
-		balance(&a, &b);
-		for (i = 0; i < a.n; i++) {
-			bool x = fabs(a.v[i]) > EPS, y = fabs(b.v[i]) > EPS;
-			a.v[i] = o.t->ch == '&' ? (x && y) : (x || y);
-		}
-	}
-}
-
-static struct num parse_full(struct front *F, int *terms)
-{
-	struct src_loc l = tloc(peek(F).t);
-	struct num c, a, b;
-	struct tv q;
-	/* a parenthesis level costs seven C frames: with its factor it counts 5
-	 * against limits.max_nesting (checked in parse_factor) */
-	F->depth += 4;
-	c = parse_logical(F, terms);
-	q = next(F);
-	if (!tpunct(q, '?')) {
-		unget(F, q);
-		F->depth -= 4;
-		return c;
-	}
-	if (c.n != 1)
-		fail_at(F, l, "the condition of '?:' must be a float");
-	a = parse_full(F, terms);
-	expect(F, ':', "in '?:'");
-	b = parse_full(F, terms);
-	F->depth -= 4;
-	return fabs(c.v[0]) > EPS ? a : b;
-}
-
-/* "(" FULL ")" of #if, #while, #case ... */
-static double parse_cond(struct front *F)
-{
-	int terms = 1;
-	struct num r;
-	struct src_loc l;
-	expect(F, '(', "before the condition");
-	l = tloc(peek(F).t);
-	r = parse_full(F, &terms);
-	expect(F, ')', "after the condition");
-	if (r.n != 1)
-		fail_at(F, l, "the condition must be a float, found a %s", r.n == 5 ? "colour" : "vector");
-	return r.v[0];
-}
-
-static double parse_float(struct front *F)
-{
-	return sum_float(F);
-}
-
-static vec3 parse_vector(struct front *F)
-{
-	return sum_vector(F);
-}
-
-/* ---- strings ------------------------------------------------------------- */
-
-static struct lstr *lstr_make(struct front *F, const char *s, size_t n)
-{
-	struct lstr *r = fa(F, sizeof *r + n + 1);
-	memcpy(r->s, s, n);
-	r->s[n] = 0;
-	r->len = (uint32_t)n;
-	return r;
-}
-
-static struct lstr *str_unescape(struct front *F, const struct lstr *raw, struct src_loc l)
-{
-	char *b = fa(F, raw->len * 2 + 1);
-	size_t i, j = 0;
-	for (i = 0; i < raw->len; i++) {
-		char c = raw->s[i];
-		if (c != '\\') {
-			b[j++] = c;
-			continue;
-		}
-		c = raw->s[++i];
-		switch (c) {
-		case 'a': b[j++] = '\a'; break;
-		case 'b': b[j++] = '\b'; break;
-		case 'f': b[j++] = '\f'; break;
-		case 'n': b[j++] = '\n'; break;
-		case 'r': b[j++] = '\r'; break;
-		case 't': b[j++] = '\t'; break;
-		case 'v': b[j++] = '\v'; break;
-		case '\\': b[j++] = '\\'; break;
-		case '\'': b[j++] = '\''; break;
-		case '"': b[j++] = '"'; break;
-		case 'u': {
-			char hex[5];
-			unsigned long u;
-			if (i + 4 >= raw->len + 1 || raw->len - i - 1 < 4)
-				fail_at(F, l, "'\\u' needs four hexadecimal digits");
-			memcpy(hex, raw->s + i + 1, 4);
-			hex[4] = 0;
-			u = strtoul(hex, NULL, 16);
-			i += 4;
-			if (u < 0x80) {
-				b[j++] = (char)u;
-			} else if (u < 0x800) {
-				b[j++] = (char)(0xc0 | (u >> 6));
-				b[j++] = (char)(0x80 | (u & 0x3f));
-			} else {
-				b[j++] = (char)(0xe0 | (u >> 12));
-				b[j++] = (char)(0x80 | ((u >> 6) & 0x3f));
-				b[j++] = (char)(0x80 | (u & 0x3f));
-			}
-			break;
-		}
-		default:
-			fail_at(F, l, "illegal escape sequence '\\%c' in string", c);
-		}
-	}
-	return lstr_make(F, b, j);
-}
-
-static struct lstr *check_len(struct front *F, struct lstr *s, struct src_loc l)
-{
-	if (s->len > F->opts->limits.max_string_length)
-		fail_at(F, l, "string longer than %zu bytes (raise it with --max-string-length)",
-			F->opts->limits.max_string_length);
-	return s;
-}
-
-static int fmt_one(char *out, size_t n, double v, int li, int pi, bool g)
-{
-	int w = li < 0 ? -li : li;
-	if (li < 0) {
-		if (pi >= 0)
-			return g ? snprintf(out, n, "%0*.*g", w, pi, v) : snprintf(out, n, "%0*.*f", w, pi, v);
-		return g ? snprintf(out, n, "%0*g", w, v) : snprintf(out, n, "%0*f", w, v);
-	}
-	if (pi >= 0)
-		return g ? snprintf(out, n, "%*.*g", w, pi, v) : snprintf(out, n, "%*.*f", w, pi, v);
-	return g ? snprintf(out, n, "%*g", w, v) : snprintf(out, n, "%*f", w, v);
-}
-
-static struct lstr *fmt_num(struct front *F, double v, double L, double P)
-{
-	char out[512];
-	int li = (int)dclamp(L, -200, 200), pi = (int)dclamp(P, -1, 200);
-	if (fmt_one(out, sizeof out, v, li, pi, false) >= 255)
-		fmt_one(out, sizeof out, v, li, pi, true);
-	return lstr_make(F, out, strlen(out));
-}
-
-static struct lstr *parse_string(struct front *F)
-{
-	struct tv t = next(F);
-	struct src_loc l = tloc(t.t);
-	int kw = tkw(t);
-	if (t.t->kind == TK_STR)
-		return str_unescape(F, t.t->u.str, l);
-	if (t.t->kind == TK_WORD && kw < 0) {
-		if (t.val && t.val->k == V_STR)
-			return t.val->s;
-		fail_expected(F, t, "a string expression");
-	}
-	switch (kw) {
-	case KW_str: {
-		double v, L, P;
-		expect(F, '(', "after 'str'");
-		v = sum_float(F);
-		optional_comma(F);
-		L = sum_float(F);
-		optional_comma(F);
-		P = sum_float(F);
-		expect(F, ')', "to close 'str'");
-		return fmt_num(F, v, L, P);
-	}
-	case KW_vstr: {
-		int n, i, terms;
-		struct num v;
-		struct lstr *sep, *acc = lstr_make(F, "", 0);
-		double L, P;
-		expect(F, '(', "after 'vstr'");
-		n = dtoi(sum_float(F));
-		optional_comma(F);
-		terms = 1;
-		v = parse_sum(F, &terms);
-		optional_comma(F);
-		sep = parse_string(F);
-		optional_comma(F);
-		L = sum_float(F);
-		optional_comma(F);
-		P = sum_float(F);
-		expect(F, ')', "to close 'vstr'");
-		n = n < 2 ? 2 : n > 5 ? 5 : n;
-		if (v.n == 1)
-			v = promote(v, 1), v.v[1] = v.v[2] = v.v[3] = v.v[4] = 0;
-		for (i = 0; i < n; i++) {
-			struct lstr *c = fmt_num(F, i < v.n ? v.v[i] : 0.0, L, P);
-			size_t m = acc->len + c->len + (i ? sep->len : 0);
-			char *b = fa(F, m + 1);
-			size_t k = 0;
-			memcpy(b, acc->s, acc->len);
-			k = acc->len;
-			if (i) {
-				memcpy(b + k, sep->s, sep->len);
-				k += sep->len;
-			}
-			memcpy(b + k, c->s, c->len);
-			acc = lstr_make(F, b, m);
-		}
-		return acc;
-	}
-	case KW_concat: {
-		struct lstr *acc;
-		expect(F, '(', "after 'concat'");
-		acc = parse_string(F);
-		for (;;) {
-			struct lstr *b;
-			struct tv x = next(F);
-			char *buf;
-			if (tpunct(x, ')'))
-				break;
-			if (!tpunct(x, ','))
-				unget(F, x);
-			b = parse_string(F);
-			buf = fa(F, (size_t)acc->len + b->len + 1);
-			memcpy(buf, acc->s, acc->len);
-			memcpy(buf + acc->len, b->s, b->len);
-			acc = check_len(F, lstr_make(F, buf, (size_t)acc->len + b->len), l);
-		}
-		return acc;
-	}
-	case KW_chr: {
-		double v = p1(F, t);
-		char c[4];
-		if (v < 0 || v > 255 || (int)v == 0)
-			fail_at(F, l, "chr(%g): the value must be in 1..255", v);
-		c[0] = (char)(int)v;
-		return lstr_make(F, c, 1);
-	}
-	case KW_substr: {
-		struct lstr *s;
-		double p, n;
-		expect(F, '(', "after 'substr'");
-		s = parse_string(F);
-		optional_comma(F);
-		p = sum_float(F);
-		optional_comma(F);
-		n = sum_float(F);
-		expect(F, ')', "to close 'substr'");
-		if (!(p >= 1 && n >= 0 && p + n - 1 <= (double)s->len))
-			fail_at(F, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, n);
-		return lstr_make(F, s->s + (long)p - 1, (size_t)(long)n);
-	}
-	case KW_strupr: case KW_strlwr: {
-		struct lstr *s, *r;
-		uint32_t i;
-		expect(F, '(', "after the function name");
-		s = parse_string(F);
-		expect(F, ')', "to close the argument list");
-		r = lstr_make(F, s->s, s->len);
-		for (i = 0; i < r->len; i++) {
-			unsigned char c = (unsigned char)r->s[i];
-			if (kw == KW_strupr && c >= 'a' && c <= 'z')
-				r->s[i] = (char)(c - 32);
-			else if (kw == KW_strlwr && c >= 'A' && c <= 'Z')
-				r->s[i] = (char)(c + 32);
-		}
-		return r;
-	}
-	case KW_datetime:
-		fail_at(F, l, "'datetime' is not supported by strahl");
-	default:
-		fail_expected(F, t, "a string expression");
-	}
-}
 
 /* ---- unsupported features -------------------------------------------------- */
 
@@ -4903,6 +4344,10 @@ static void parse_scene(struct front *F, struct objlist *out)
 		int i;
 		F->depth = 0;
 		F->nodir = 0;
+		F->yy_active = 0;
+		F->yy_paren = 0;
+		F->yy_start = 0;
+		ast_release(F, 0);
 		for (i = 0; i < F->npush; i++) {
 			if (tpunct(F->push[i], '{'))
 				eb--;
@@ -5118,6 +4563,8 @@ static void compile_run(struct job *job)
 	free(F->cond);
 	free(F->scopes);
 	free(F->push);
+	ast_pool_free(F);
+	free(F->yy_ctx);
 	free(F->rng);
 	free(F->brace);
 	arena_free(F->arena);

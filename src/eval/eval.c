@@ -1,0 +1,808 @@
+/* eval.c - the evaluator of the expression language (see eval.h).
+ *
+ * The tree comes from grammar/scene.y; this file gives it POV-Ray 3.7's
+ * meaning: term counts and promotion, 1e-10 comparisons, the built-in
+ * functions, rand() with POV-Ray's exact generator, string functions.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "eval/eval.h"
+#include "front/keywords.h"
+#include "front/lex.h"
+#include "math/vec.h"
+#include "math/xform.h"
+#include "util/arena.h"
+
+#define EPS 1e-10
+
+struct num eval_fill(double x, int terms)
+{
+	struct num r;
+	int i;
+	r.n = terms < 1 ? 1 : terms;
+	for (i = 0; i < 5; i++)
+		r.v[i] = i < r.n ? x : 0;
+	return r;
+}
+
+struct num eval_promote(struct num a, int n)
+{
+	int i;
+	if (a.n >= n)
+		return a;
+	if (a.n == 1)
+		for (i = 1; i < n; i++)
+			a.v[i] = a.v[0];
+	else
+		for (i = a.n; i < n; i++)
+			a.v[i] = 0;
+	a.n = n;
+	return a;
+}
+
+static void balance(struct num *a, struct num *b)
+{
+	if (a->n < b->n)
+		*a = eval_promote(*a, b->n);
+	else
+		*b = eval_promote(*b, a->n);
+}
+
+static void check_finite(struct front *F, const struct num *r, struct src_loc l)
+{
+	int i;
+	for (i = 0; i < r->n; i++)
+		if (!isfinite(r->v[i]))
+			front_fail(F, l, "the result is not a finite number");
+}
+
+static double want_float(struct front *F, struct num r, struct src_loc l)
+{
+	if (r.n != 1)
+		front_fail(F, l, "expected a float, found a %s with %d components", r.n == 5 ? "colour" : "vector", r.n);
+	return r.v[0];
+}
+
+static struct num vec_result(vec3 v, int *terms)
+{
+	struct num r;
+	memset(&r, 0, sizeof r);
+	r.n = 3;
+	r.v[0] = v.x;
+	r.v[1] = v.y;
+	r.v[2] = v.z;
+	if (*terms < 3)
+		*terms = 3;
+	return r;
+}
+
+/* ---- strings --------------------------------------------------------------- */
+
+struct lstr *eval_lstr(struct front *F, const char *s, size_t n)
+{
+	struct lstr *r = front_alloc(F, sizeof *r + n + 1);
+	memcpy(r->s, s, n);
+	r->s[n] = 0;
+	r->len = (uint32_t)n;
+	return r;
+}
+
+struct lstr *eval_unescape(struct front *F, const struct lstr *raw, struct src_loc l)
+{
+	char *b = front_alloc(F, (size_t)raw->len * 2 + 1);
+	size_t i, j = 0;
+	for (i = 0; i < raw->len; i++) {
+		char c = raw->s[i];
+		if (c != '\\') {
+			b[j++] = c;
+			continue;
+		}
+		c = raw->s[++i];
+		switch (c) {
+		case 'a': b[j++] = '\a'; break;
+		case 'b': b[j++] = '\b'; break;
+		case 'f': b[j++] = '\f'; break;
+		case 'n': b[j++] = '\n'; break;
+		case 'r': b[j++] = '\r'; break;
+		case 't': b[j++] = '\t'; break;
+		case 'v': b[j++] = '\v'; break;
+		case '\\': b[j++] = '\\'; break;
+		case '\'': b[j++] = '\''; break;
+		case '"': b[j++] = '"'; break;
+		case 'u': {
+			char hex[5];
+			unsigned long u;
+			if (raw->len - i - 1 < 4)
+				front_fail(F, l, "'\\u' needs four hexadecimal digits");
+			memcpy(hex, raw->s + i + 1, 4);
+			hex[4] = 0;
+			u = strtoul(hex, NULL, 16);
+			i += 4;
+			if (u < 0x80) {
+				b[j++] = (char)u;
+			} else if (u < 0x800) {
+				b[j++] = (char)(0xc0 | (u >> 6));
+				b[j++] = (char)(0x80 | (u & 0x3f));
+			} else {
+				b[j++] = (char)(0xe0 | (u >> 12));
+				b[j++] = (char)(0x80 | ((u >> 6) & 0x3f));
+				b[j++] = (char)(0x80 | (u & 0x3f));
+			}
+			break;
+		}
+		default:
+			front_fail(F, l, "illegal escape sequence '\\%c' in string", c);
+		}
+	}
+	return eval_lstr(F, b, j);
+}
+
+static struct lstr *check_len(struct front *F, struct lstr *s, struct src_loc l)
+{
+	if (s->len > F->opts->limits.max_string_length)
+		front_fail(F, l, "string longer than %zu bytes (raise it with --max-string-length)",
+			F->opts->limits.max_string_length);
+	return s;
+}
+
+static double dclampd(double x, double lo, double hi)
+{
+	return x < lo ? lo : x > hi ? hi : x;
+}
+
+static int fmt_one(char *out, size_t n, double v, int li, int pi, bool g)
+{
+	int w = li < 0 ? -li : li;
+	if (li < 0) {
+		if (pi >= 0)
+			return g ? snprintf(out, n, "%0*.*g", w, pi, v) : snprintf(out, n, "%0*.*f", w, pi, v);
+		return g ? snprintf(out, n, "%0*g", w, v) : snprintf(out, n, "%0*f", w, v);
+	}
+	if (pi >= 0)
+		return g ? snprintf(out, n, "%*.*g", w, pi, v) : snprintf(out, n, "%*.*f", w, pi, v);
+	return g ? snprintf(out, n, "%*g", w, v) : snprintf(out, n, "%*f", w, v);
+}
+
+static struct lstr *fmt_num(struct front *F, double v, double L, double P)
+{
+	char out[512];
+	int li = (int)dclampd(L, -200, 200), pi = (int)dclampd(P, -1, 200);
+	if (fmt_one(out, sizeof out, v, li, pi, false) >= 255)
+		fmt_one(out, sizeof out, v, li, pi, true);
+	return eval_lstr(F, out, strlen(out));
+}
+
+static bool is_str_kw(int kw)
+{
+	switch (kw) {
+	case KW_str: case KW_concat: case KW_chr: case KW_substr: case KW_strupr: case KW_strlwr:
+	case KW_vstr: case KW_datetime:
+		return true;
+	default:
+		return false;
+	}
+}
+
+bool eval_is_str(const struct ast *n)
+{
+	switch (n->kind) {
+	case AST_STR: case AST_SVAL:
+		return true;
+	case AST_CALL:
+		return is_str_kw(n->op);
+	default:
+		return false;
+	}
+}
+
+/* ---- built-in functions ---------------------------------------------------- */
+
+int eval_kw_class(int kw)
+{
+	switch (kw) {
+	case KW_x: case KW_y: case KW_z: case KW_t: case KW_u: case KW_v: case KW_pi:
+	case KW_true: case KW_yes: case KW_on: case KW_false: case KW_no: case KW_off:
+	case KW_clock: case KW_clock_on: case KW_version:
+		return KC_CONST;
+	case KW_abs: case KW_ceil: case KW_floor: case KW_cos: case KW_sin: case KW_tan: case KW_atan:
+	case KW_cosh: case KW_sinh: case KW_tanh: case KW_asinh: case KW_acosh: case KW_atanh:
+	case KW_exp: case KW_acos: case KW_asin: case KW_degrees: case KW_radians: case KW_int:
+	case KW_sqrt: case KW_ln: case KW_log: case KW_seed: case KW_rand: case KW_chr:
+		return KC_FN1;
+	case KW_atan2: case KW_div: case KW_mod: case KW_pow: case KW_max: case KW_min:
+	case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_select:
+	case KW_vlength: case KW_vdot: case KW_vcross: case KW_vnormalize: case KW_vrotate:
+	case KW_vaxis_rotate: case KW_strlen: case KW_asc: case KW_val: case KW_strcmp:
+	case KW_dimensions: case KW_dimension_size: case KW_str: case KW_vstr: case KW_concat:
+	case KW_substr: case KW_strupr: case KW_strlwr:
+		return KC_FN;
+	case KW_file_exists: case KW_inside: case KW_now: case KW_vturbulence: case KW_trace:
+	case KW_min_extent: case KW_max_extent: case KW_sqr: case KW_sum: case KW_prod:
+	case KW_datetime:
+		return KC_UNSUP;
+	default:
+		return KC_OTHER;
+	}
+}
+
+struct args {
+	const struct ast *call;
+	const struct ast *e[8];
+	int n;
+};
+
+static const char *fn_name(const struct ast *call)
+{
+	return kw_name(call->op);
+}
+
+/* the arguments of a call; lo..hi of them, commas optional unless
+ * comma_from >= 0: then every argument from that index on needs one */
+static void get_args(struct front *F, const struct ast *call, struct args *a, int lo, int hi, int comma_from)
+{
+	const struct ast *e;
+	a->call = call;
+	a->n = 0;
+	for (e = call->a->list; e; e = e->next) {
+		if (a->n >= hi) {
+			front_fail(F, e->sep == ',' ? e->cloc : e->loc, "too many arguments to '%s' (it takes %s%d)",
+				fn_name(call), lo == hi ? "" : "at most ", hi);
+		}
+		if (comma_from >= 0 && a->n >= comma_from && e->sep != ',')
+			front_fail(F, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(call));
+		a->e[a->n++] = e;
+	}
+	if (a->n < lo)
+		front_fail(F, call->loc, "'%s' needs %s%d argument%s, found %d", fn_name(call),
+			lo == hi ? "" : "at least ", lo, lo == 1 ? "" : "s", a->n);
+}
+
+static double arg_float(struct front *F, const struct ast *e)
+{
+	int terms = 1;
+	return want_float(F, eval_num(F, e, &terms), e->loc);
+}
+
+static vec3 arg_vector(struct front *F, const struct ast *e)
+{
+	int terms = 3;
+	struct num r = eval_num(F, e, &terms);
+	if (r.n > 3)
+		front_fail(F, e->loc, "expected a vector, found a colour");
+	r = eval_promote(r, 3);
+	return v3(r.v[0], r.v[1], r.v[2]);
+}
+
+static double rng_next(struct front *F, double idx, struct src_loc l)
+{
+	long i = front_dtoi(idx);
+	if (i < 0 || (size_t)i >= F->nrng)
+		front_fail(F, l, "rand(%g): no random stream with that number (use seed())", idx);
+	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
+	return F->rng[i] / 4294967295.0;
+}
+
+static double rng_seed(struct front *F, double s)
+{
+	if (F->nrng == F->caprng) {
+		F->caprng = F->caprng ? F->caprng * 2 : 8;
+		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
+	}
+	F->rng[F->nrng] = (unsigned)front_dtoi(s);
+	return (double)F->nrng++;
+}
+
+static double trunc_int(double c)
+{
+	return fabs(c) < 2147483648.0 ? (double)(int)c : -2147483648.0;
+}
+
+/* one-argument float functions: the argument is a full expression */
+static struct num call1(struct front *F, const struct ast *n, int *terms)
+{
+	const struct ast *arg = n->a->list;
+	struct src_loc l = n->loc;
+	int kw = n->op;
+	double a = arg_float(F, arg), r;
+	struct num res;
+	switch (kw) {
+	case KW_abs: r = fabs(a); break;
+	case KW_ceil: r = ceil(a); break;
+	case KW_floor: r = floor(a); break;
+	case KW_cos: r = cos(a); break;
+	case KW_sin: r = sin(a); break;
+	case KW_tan: r = tan(a); break;
+	case KW_atan: r = atan(a); break;
+	case KW_cosh: r = cosh(a); break;
+	case KW_sinh: r = sinh(a); break;
+	case KW_tanh: r = tanh(a); break;
+	case KW_asinh: r = asinh(a); break;
+	case KW_acosh: r = acosh(a); break;
+	case KW_atanh: r = atanh(a); break;
+	case KW_exp:
+		res = eval_fill(exp(a), *terms);
+		check_finite(F, &res, l);
+		return res;
+	case KW_acos: case KW_asin:
+		if (a < -1 || a > 1) {
+			front_warn(F, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == KW_acos ? "acos" : "asin", a);
+			a = dclampd(a, -1, 1);
+		}
+		r = kw == KW_acos ? acos(a) : asin(a);
+		break;
+	case KW_degrees: r = a * (180.0 / M_PI); break;
+	case KW_radians: r = a * (M_PI / 180.0); break;
+	case KW_int: r = trunc_int(a); break;
+	case KW_sqrt:
+		if (a < 0)
+			front_fail(F, l, "sqrt of negative number %g", a);
+		r = sqrt(a);
+		break;
+	case KW_ln: case KW_log:
+		if (a <= 0)
+			front_fail(F, l, "%s of non-positive number %g", kw == KW_ln ? "ln" : "log", a);
+		r = kw == KW_ln ? log(a) : log10(a);
+		break;
+	case KW_seed: r = rng_seed(F, a); break;
+	case KW_rand: r = rng_next(F, a, l); break;
+	default:
+		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+	}
+	return eval_fill(r, *terms);
+}
+
+static struct num calln(struct front *F, const struct ast *n, int *terms)
+{
+	struct src_loc l = n->loc;
+	struct args A;
+	double a, b;
+	int kw = n->op;
+	switch (kw) {
+	case KW_atan2: case KW_div: case KW_mod: case KW_pow:
+		get_args(F, n, &A, 2, 2, -1);
+		a = arg_float(F, A.e[0]);
+		b = arg_float(F, A.e[1]);
+		if (kw == KW_atan2) {
+			if (fabs(a) <= EPS && fabs(b) <= EPS)
+				front_fail(F, l, "domain error in atan2(0, 0)");
+			return eval_fill(atan2(a, b), *terms);
+		}
+		if (kw == KW_div) {
+			if (b == 0)
+				front_fail(F, l, "division by zero in div()");
+			return eval_fill(trunc_int(a / b), *terms);
+		}
+		if (kw == KW_mod) {
+			if (b == 0)
+				front_fail(F, l, "division by zero in mod()");
+			return eval_fill(fmod(a, b), *terms);
+		}
+		{
+			struct num r;
+			if (a == 0 && b == 0)
+				front_fail(F, l, "domain error in pow(0, 0)");
+			r = eval_fill(pow(a, b), *terms);
+			check_finite(F, &r, l);
+			return r;
+		}
+	case KW_max: case KW_min: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: {
+		const struct ast *e = n->a->list;
+		double acc = arg_float(F, e);
+		int ia = front_dtoi(acc);
+		for (e = e->next; e; e = e->next) {
+			if (e->sep != ',')
+				front_fail(F, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(n));
+			b = arg_float(F, e);
+			if (kw == KW_max) acc = fmax(acc, b);
+			else if (kw == KW_min) acc = fmin(acc, b);
+			else if (kw == KW_bitwise_and) ia &= front_dtoi(b);
+			else if (kw == KW_bitwise_or) ia |= front_dtoi(b);
+			else ia ^= front_dtoi(b);
+		}
+		if (kw != KW_max && kw != KW_min)
+			acc = ia;
+		return eval_fill(acc, *terms);
+	}
+	case KW_select: {
+		int tt = *terms;
+		struct num rb, rc, rd;
+		get_args(F, n, &A, 3, 4, -1);
+		if (A.n == 4 && A.e[3]->sep != ',')
+			front_fail(F, A.e[3]->loc, "expected ',' before the fourth argument of 'select'");
+		a = arg_float(F, A.e[0]);
+		rb = eval_num(F, A.e[1], &tt);
+		rc = eval_num(F, A.e[2], &tt);
+		rd = A.n == 4 ? eval_num(F, A.e[3], &tt) : rc;
+		if (a < 0)
+			return rb;
+		if (A.n == 4 && a > 0)
+			return rd;
+		return rc;
+	}
+	case KW_vlength: case KW_vnormalize: {
+		vec3 v;
+		get_args(F, n, &A, 1, 1, -1);
+		v = arg_vector(F, A.e[0]);
+		if (kw == KW_vlength)
+			return eval_fill(v3_len(v), *terms);
+		if (v3_len(v) == 0)
+			front_warn(F, l, "normalizing a zero-length vector");
+		return vec_result(v3_norm(v), terms);
+	}
+	case KW_vdot: case KW_vcross: case KW_vrotate: {
+		vec3 v, w;
+		get_args(F, n, &A, 2, 2, -1);
+		v = arg_vector(F, A.e[0]);
+		w = arg_vector(F, A.e[1]);
+		if (kw == KW_vdot)
+			return eval_fill(v3_dot(v, w), *terms);
+		if (kw == KW_vcross)
+			return vec_result(v3_cross(v, w), terms);
+		{
+			struct xform x;
+			xform_rotate(&x, w);
+			return vec_result(xform_point(&x, v), terms);
+		}
+	}
+	case KW_vaxis_rotate: {
+		vec3 v, w;
+		struct xform x;
+		get_args(F, n, &A, 3, 3, -1);
+		v = arg_vector(F, A.e[0]);
+		w = arg_vector(F, A.e[1]);
+		a = arg_float(F, A.e[2]);
+		if (v3_len(w) == 0)
+			front_fail(F, l, "vaxis_rotate: zero-length axis");
+		xform_axis_rotate(&x, w, a);
+		return vec_result(xform_point(&x, v), terms);
+	}
+	case KW_strlen: case KW_asc: case KW_val: {
+		struct lstr *s;
+		get_args(F, n, &A, 1, 1, -1);
+		s = eval_str(F, A.e[0]);
+		if (kw == KW_strlen) return eval_fill((double)s->len, *terms);
+		if (kw == KW_asc) return eval_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
+		return eval_fill(atof(s->s), *terms);
+	}
+	case KW_strcmp: {
+		struct lstr *s1, *s2;
+		get_args(F, n, &A, 2, 2, -1);
+		s1 = eval_str(F, A.e[0]);
+		s2 = eval_str(F, A.e[1]);
+		return eval_fill((double)strcmp(s1->s, s2->s), *terms);
+	}
+	case KW_dimensions: case KW_dimension_size: {
+		const struct array *ar;
+		double d = 0;
+		if (kw == KW_dimensions)
+			get_args(F, n, &A, 1, 1, -1);
+		else
+			get_args(F, n, &A, 2, 2, -1);
+		if (A.e[0]->kind != AST_OTHER || !A.e[0]->val || A.e[0]->val->k != V_ARRAY)
+			front_fail(F, A.e[0]->loc, "expected an array identifier in '%s'", fn_name(n));
+		ar = A.e[0]->val->p;
+		if (kw == KW_dimensions)
+			return eval_fill(ar->ndims, *terms);
+		d = arg_float(F, A.e[1]);
+		if (front_dtoi(d) < 1 || front_dtoi(d) > ar->ndims)
+			return eval_fill(0, *terms);
+		return eval_fill((double)ar->dims[front_dtoi(d) - 1], *terms);
+	}
+	default:
+		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+	}
+}
+
+/* ---- numbers ------------------------------------------------------------------ */
+
+static int component_index(int kw)
+{
+	switch (kw) {
+	case KW_x: case KW_u: case KW_red: return 0;
+	case KW_y: case KW_v: case KW_green: return 1;
+	case KW_z: case KW_blue: return 2;
+	case KW_t: case KW_filter: return 3;
+	case KW_transmit: return 4;
+	case KW_gray: return 5;
+	default: return -1;
+	}
+}
+
+static struct num eval_const(struct front *F, const struct ast *n, int *terms)
+{
+	struct num r;
+	memset(&r, 0, sizeof r);
+	switch (n->op) {
+	case KW_x: return vec_result(v3(1, 0, 0), terms);
+	case KW_y: return vec_result(v3(0, 1, 0), terms);
+	case KW_z: return vec_result(v3(0, 0, 1), terms);
+	case KW_t:
+		r.n = 4;
+		r.v[3] = 1;
+		if (*terms < 4)
+			*terms = 4;
+		return r;
+	case KW_u: case KW_v:
+		r.n = 2;
+		r.v[n->op == KW_u ? 0 : 1] = 1;
+		if (*terms < 2)
+			*terms = 2;
+		return r;
+	case KW_pi: return eval_fill(M_PI, *terms);
+	case KW_true: case KW_yes: case KW_on: return eval_fill(1, *terms);
+	case KW_false: case KW_no: case KW_off: return eval_fill(0, *terms);
+	case KW_clock: return eval_fill(F->opts->clock, *terms);
+	case KW_clock_on: return eval_fill(0, *terms);
+	case KW_version: return eval_fill(F->version / 100.0, *terms);
+	default:
+		front_fail(F, n->loc, "'%s' is not supported by strahl", kw_name(n->op));
+	}
+}
+
+static struct num eval_vector(struct front *F, const struct ast *n)
+{
+	struct num r;
+	const struct ast *e;
+	memset(&r, 0, sizeof r);
+	for (e = n->a->list; e; e = e->next) {
+		int one = 1;
+		struct num c;
+		if (e->sep == ',' && r.n == 5)
+			front_fail(F, e->cloc, "expected '>' after the fifth vector component, found ','");
+		c = eval_num(F, e, &one);
+		if (c.n != 1)
+			front_fail(F, e->loc, "vector components must be floats");
+		if (r.n == 5)
+			r.v[4] = c.v[0];
+		else
+			r.v[r.n++] = c.v[0];
+	}
+	if (n->op == ',' && r.n == 5)
+		front_fail(F, n->cloc, "expected '>' after the fifth vector component, found ','");
+	if (r.n < 2)
+		front_fail(F, n->loc, "a vector needs at least two components");
+	return r;
+}
+
+static struct num eval_dot(struct front *F, const struct ast *n, int *terms)
+{
+	const struct ast *chain[64], *p = n;
+	int k = 0, saved;
+	struct num r;
+	while (p->kind == AST_DOT && k < 64) {
+		chain[k++] = p;
+		p = p->a;
+	}
+	saved = *terms;
+	r = eval_num(F, p, terms);
+	while (k > 0) {
+		const struct ast *d = chain[--k];
+		int ci = component_index(d->op);
+		if (ci < 0)
+			front_fail(F, d->loc, "expected a component (x, y, z, t, u, v, red, green, blue, filter, transmit or gray) after '.'");
+		if (ci == 5) {
+			if (r.n < 3)
+				front_fail(F, d->loc, "'.gray' needs at least three components");
+			*terms = saved;
+			r = eval_fill(0.297 * r.v[0] + 0.589 * r.v[1] + 0.114 * r.v[2], *terms);
+		} else {
+			if (ci >= r.n)
+				front_fail(F, d->loc, "'.%s' needs a value with at least %d components, found %d",
+					kw_name(d->op), ci + 1, r.n);
+			*terms = saved;
+			r = eval_fill(r.v[ci], *terms);
+		}
+	}
+	return r;
+}
+
+static double cmp(int op, double a, double b)
+{
+	switch (op) {
+	case '<': return a < b;
+	case '>': return a > b;
+	case '=': return fabs(a - b) <= EPS;
+	case 'n': return !(fabs(a - b) <= EPS);
+	case 'l': return a < b || fabs(a - b) <= EPS;
+	case 'g': return a > b || fabs(a - b) <= EPS;
+	default: return 0;
+	}
+}
+
+static struct num eval_chain(struct front *F, const struct ast *n, int *terms)
+{
+	const struct ast *e = n->list;
+	struct num a;
+	if (n->op == 'r' && eval_is_str(e)) {
+		/* "a" < "b": one comparison of two strings */
+		struct lstr *s1 = eval_str(F, e), *s2;
+		e = e->next;
+		s2 = eval_str(F, e);
+		a = eval_fill(cmp(e->sep, (double)strcmp(s1->s, s2->s), 0), *terms);
+		e = e->next;
+	} else {
+		a = eval_num(F, e, terms);
+		e = e->next;
+	}
+	for (; e; e = e->next) {
+		struct num b = eval_num(F, e, terms);
+		int i;
+		balance(&a, &b);
+		for (i = 0; i < a.n; i++) {
+			double x = a.v[i], y = b.v[i];
+			switch (e->sep) {
+			case '+': a.v[i] = x + y; break;
+			case '-': a.v[i] = x - y; break;
+			case '*': a.v[i] = x * y; break;
+			case '/':
+				if (y == 0)
+					front_fail(F, e->cloc, "division by zero");
+				a.v[i] = x / y;
+				break;
+			case '&': a.v[i] = fabs(x) > EPS && fabs(y) > EPS; break;
+			case '|': a.v[i] = fabs(x) > EPS || fabs(y) > EPS; break;
+			default: a.v[i] = cmp(e->sep, x, y); break;
+			}
+		}
+		if (n->op == 's' || n->op == 't')
+			check_finite(F, &a, e->cloc);
+	}
+	return a;
+}
+
+struct num eval_num(struct front *F, const struct ast *n, int *terms)
+{
+	struct num r;
+	int i;
+	switch ((enum ast_kind)n->kind) {
+	case AST_NUM:
+		if (n->n == 1)
+			return eval_fill(n->v[0], *terms);
+		r.n = n->n;
+		memcpy(r.v, n->v, sizeof r.v);
+		if (*terms < r.n)
+			*terms = r.n;
+		return r;
+	case AST_CONST:
+		return eval_const(F, n, terms);
+	case AST_UNARY:
+		r = eval_num(F, n->a, terms);
+		for (i = 0; i < r.n; i++) {
+			if (n->op == '-')
+				r.v[i] = -r.v[i];
+			else if (n->op == '!')
+				r.v[i] = fabs(r.v[i]) > EPS ? 0.0 : 1.0;
+		}
+		return r;
+	case AST_CHAIN:
+		return eval_chain(F, n, terms);
+	case AST_COND: {
+		struct num c = eval_num(F, n->a, terms), a, b;
+		if (c.n != 1)
+			front_fail(F, n->loc, "the condition of '?:' must be a float");
+		a = eval_num(F, n->b, terms);
+		b = eval_num(F, n->c, terms);
+		return fabs(c.v[0]) > EPS ? a : b;
+	}
+	case AST_VEC:
+		r = eval_vector(F, n);
+		*terms = r.n;
+		return r;
+	case AST_DOT:
+		return eval_dot(F, n, terms);
+	case AST_CALL:
+		if (is_str_kw(n->op))
+			front_fail(F, n->loc, "expected a numeric expression, found the string function '%s'", fn_name(n));
+		if (eval_kw_class(n->op) == KC_FN1)
+			return call1(F, n, terms);
+		return calln(F, n, terms);
+	case AST_UNSUP:
+		front_fail(F, n->loc, "'%s' is not supported by strahl", kw_name(n->op));
+	case AST_STR: case AST_SVAL: case AST_OTHER:
+		front_fail_tok(F, n->tok, n->val, "a numeric expression");
+	case AST_LIST:
+		break;
+	}
+	front_fail(F, n->loc, "expected a numeric expression");
+}
+
+/* ---- strings ------------------------------------------------------------------- */
+
+static struct lstr *concat2(struct front *F, const struct lstr *a, const struct lstr *b, struct src_loc l)
+{
+	char *buf = front_alloc(F, (size_t)a->len + b->len + 1);
+	memcpy(buf, a->s, a->len);
+	memcpy(buf + a->len, b->s, b->len);
+	return check_len(F, eval_lstr(F, buf, (size_t)a->len + b->len), l);
+}
+
+struct lstr *eval_str(struct front *F, const struct ast *n)
+{
+	struct src_loc l = n->loc;
+	struct args A;
+	if (n->kind == AST_STR)
+		return eval_unescape(F, n->tok->u.str, l);
+	if (n->kind == AST_SVAL)
+		return n->val->s;
+	if (n->kind != AST_CALL || !is_str_kw(n->op)) {
+		if (n->kind == AST_NUM && n->tok && n->tok->kind == TK_NUM)
+			front_fail(F, l, "expected a string expression, found a number");
+		if (n->kind == AST_NUM || n->kind == AST_OTHER)
+			front_fail_tok(F, n->tok, n->val, "a string expression");
+		front_fail(F, l, "expected a string expression, found a numeric expression");
+	}
+	switch (n->op) {
+	case KW_str:
+		get_args(F, n, &A, 3, 3, -1);
+		return fmt_num(F, arg_float(F, A.e[0]), arg_float(F, A.e[1]), arg_float(F, A.e[2]));
+	case KW_vstr: {
+		int k, i, terms = 1;
+		struct num v;
+		struct lstr *sep, *acc = eval_lstr(F, "", 0);
+		double L, P;
+		get_args(F, n, &A, 5, 5, -1);
+		k = front_dtoi(arg_float(F, A.e[0]));
+		v = eval_num(F, A.e[1], &terms);
+		sep = eval_str(F, A.e[2]);
+		L = arg_float(F, A.e[3]);
+		P = arg_float(F, A.e[4]);
+		k = k < 2 ? 2 : k > 5 ? 5 : k;
+		if (v.n == 1)
+			v.v[1] = v.v[2] = v.v[3] = v.v[4] = 0;
+		for (i = 0; i < k; i++) {
+			if (i)
+				acc = concat2(F, acc, sep, l);
+			acc = concat2(F, acc, fmt_num(F, i < v.n ? v.v[i] : 0.0, L, P), l);
+		}
+		return acc;
+	}
+	case KW_concat: {
+		const struct ast *e = n->a->list;
+		struct lstr *acc = eval_str(F, e);
+		for (e = e->next; e; e = e->next)
+			acc = concat2(F, acc, eval_str(F, e), l);
+		return acc;
+	}
+	case KW_chr: {
+		double v;
+		char c[4];
+		get_args(F, n, &A, 1, 1, -1);
+		v = arg_float(F, A.e[0]);
+		if (v < 0 || v > 255 || (int)v == 0)
+			front_fail(F, l, "chr(%g): the value must be in 1..255", v);
+		c[0] = (char)(int)v;
+		return eval_lstr(F, c, 1);
+	}
+	case KW_substr: {
+		struct lstr *s;
+		double p, k;
+		get_args(F, n, &A, 3, 3, -1);
+		s = eval_str(F, A.e[0]);
+		p = arg_float(F, A.e[1]);
+		k = arg_float(F, A.e[2]);
+		if (!(p >= 1 && k >= 0 && p + k - 1 <= (double)s->len))
+			front_fail(F, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, k);
+		return eval_lstr(F, s->s + (long)p - 1, (size_t)(long)k);
+	}
+	case KW_strupr: case KW_strlwr: {
+		struct lstr *s, *r;
+		uint32_t i;
+		get_args(F, n, &A, 1, 1, -1);
+		s = eval_str(F, A.e[0]);
+		r = eval_lstr(F, s->s, s->len);
+		for (i = 0; i < r->len; i++) {
+			unsigned char c = (unsigned char)r->s[i];
+			if (n->op == KW_strupr && c >= 'a' && c <= 'z')
+				r->s[i] = (char)(c - 32);
+			else if (n->op == KW_strlwr && c >= 'A' && c <= 'Z')
+				r->s[i] = (char)(c + 32);
+		}
+		return r;
+	}
+	default:
+		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+	}
+}
