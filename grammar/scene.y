@@ -179,9 +179,9 @@ static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg)
 
 static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 {
-	yysymbol_kind_t exp[16];
-	int n = yypcontext_expected_tokens(ctx, exp, 16), i;
-	int kinds[16];
+	yysymbol_kind_t exp[64];
+	int n = yypcontext_expected_tokens(ctx, exp, 64), i;
+	int kinds[64];
 	if (n < 0)
 		n = 0;
 	for (i = 0; i < n; i++) {

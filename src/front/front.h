@@ -14,6 +14,7 @@
 
 struct arena;
 struct ast;
+struct xcache;
 
 /* ---- values ------------------------------------------------------------- */
 
@@ -204,6 +205,9 @@ struct front {
 	struct reader *yy_ctx;   /* the readers when a parse left a macro or */
 	int yy_nctx, yy_capctx;  /* file (-1: it did not), for the notes of */
 	bool yy_use_ctx;         /* an error found while evaluating its tree */
+	unsigned long events;    /* directives, macro calls, reader changes */
+	struct xcache *xc;       /* trees of expressions in loops and macros */
+	size_t nxc, nxc_cap;
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -326,6 +326,7 @@ static void rd_push(struct front *F, enum reader_kind k, unsigned file, size_t p
 		F->caprd = F->caprd ? F->caprd * 2 : 16;
 		F->rd = xrealloc(F->rd, (size_t)F->caprd * sizeof *F->rd);
 	}
+	F->events++;
 	r = &F->rd[F->nrd++];
 	memset(r, 0, sizeof *r);
 	r->kind = k;
@@ -372,6 +373,7 @@ static const char *cond_word(enum cond_kind k)
 static void rd_pop(struct front *F)
 {
 	struct reader *r = rd_top(F);
+	F->events++;
 	if (F->yy_active && F->yy_nctx < 0) {
 		if (F->nrd > F->yy_capctx) {
 			F->yy_capctx = F->nrd * 2;
@@ -921,6 +923,7 @@ static void invoke_macro(struct front *F, const struct token *call, struct macro
 {
 	struct value *vals[256];
 	struct binding *refs[256];
+	F->events++;
 	size_t na = 0, i;
 	struct tv t = next(F);
 	if (!is_punct(t.t, '('))
@@ -1254,6 +1257,7 @@ static void dir_message(struct front *F, struct src_loc at, int kw)
 static void directive(struct front *F, const struct token *hash)
 {
 	const struct token *t = raw_peek_here(F);
+	F->events++;
 	struct src_loc at = tloc(hash);
 	struct cond *c;
 	if (t->kind != TK_WORD)
@@ -1370,7 +1374,9 @@ static struct tv next(struct front *F)
 			r.val = b ? b->val : NULL;
 			if (r.val && r.val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
 				/* A[i][j] is one token carrying the element (SDL_SUBSET 0) */
-				struct value **slot = array_slot(F, r.val->p, tloc(t));
+				struct value **slot;
+				F->events++;
+				slot = array_slot(F, r.val->p, tloc(t));
 				if (!*slot)
 					fail_at(F, tloc(t), "array element of '%s' used before it was assigned",
 						t->u.name->s);
@@ -1557,6 +1563,7 @@ static void optional_comma(struct front *F)
 static double lex_defined(struct front *F)
 {
 	const struct token *n;
+	F->events++;
 	expect(F, '(', "after 'defined'");
 	n = raw_here(F);
 	if (n->kind != TK_WORD)
@@ -1616,17 +1623,17 @@ void front_syntax_error(struct front *F, struct src_loc l, const char *msg, cons
 			expr = true;
 		else if (kinds[i] == 'S')
 			str = true;
-	if (expr || str) {
-		snprintf(what, sizeof what, expr ? "a numeric expression" : "a string expression");
-	} else {
-		for (i = 0; i < n && k + 16 < sizeof what; i++) {
-			if (kinds[i] <= 0)
-				continue;
-			k += (size_t)snprintf(what + k, sizeof what - k, "%s'%c'", k ? " or " : "", kinds[i]);
-		}
-		if (!k)
-			snprintf(what, sizeof what, "a numeric expression");
+	/* closers first ("')' or a numeric expression"); a ',' where a value
+	 * may follow anyway is optional and not worth naming */
+	for (i = 0; i < n && k + 24 < sizeof what; i++) {
+		int c = kinds[i];
+		if (c <= 0 || !strchr(")>]:,", c) || ((expr || str) && c == ','))
+			continue;
+		k += (size_t)snprintf(what + k, sizeof what - k, "%s'%c'", k ? " or " : "", c);
 	}
+	if (expr || str || !k)
+		snprintf(what + k, sizeof what - k, "%s%s", k ? " or " : "",
+			 str && !expr ? "a string expression" : "a numeric expression");
 	fail_expected(F, F->yy_last, what);
 }
 
@@ -1752,13 +1759,196 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 	}
 }
 
+/* ---- the expression cache ----------------------------------------------
+ * A loop or macro body replays the same tokens, so the same expression is
+ * parsed again on every pass.  An expression that was read straight from
+ * one reader's token array, with no directive, macro call, subscript or
+ * reader change inside it, parses to the same tree whenever its
+ * identifiers still have the same kinds: its tree is kept (keyed by its
+ * first token) and reused, with the identifier leaves refreshed from their
+ * bindings, which is what reading them again would give. */
+
+struct xcache {
+	const struct token *tok;  /* first token; NULL: empty slot */
+	int start;
+	uint32_t len;             /* tokens it covers */
+	bool stop;
+	struct ast *tree;         /* in the compiler's arena */
+	struct ast **ids;         /* identifier leaves of tree */
+	int nid;
+};
+
+static int leaf_class(const struct value *v)
+{
+	if (!v || v->k == V_MACRO)
+		return -1;
+	return v->k == V_NUM ? AST_NUM : v->k == V_STR ? AST_SVAL : AST_OTHER;
+}
+
+static struct ast *tree_copy(struct front *F, const struct ast *n, struct ast ***ids, int *nid, int *cap)
+{
+	struct ast *c;
+	const struct ast *e;
+	struct ast **link;
+	if (!n)
+		return NULL;
+	c = fa(F, sizeof *c);
+	*c = *n;
+	c->next = NULL;
+	c->a = tree_copy(F, n->a, ids, nid, cap);
+	c->b = tree_copy(F, n->b, ids, nid, cap);
+	c->c = tree_copy(F, n->c, ids, nid, cap);
+	c->list = c->tail = NULL;
+	link = &c->list;
+	for (e = n->list; e; e = e->next) {
+		struct ast *x = tree_copy(F, e, ids, nid, cap);
+		*link = x;
+		link = &x->next;
+		c->tail = x;
+	}
+	if (n->val && n->tok && n->tok->kind == TK_WORD && n->tok->u.name->kw < 0 &&
+	    (n->kind == AST_NUM || n->kind == AST_SVAL || n->kind == AST_OTHER)) {
+		if (*nid == *cap) {
+			*cap = *cap ? *cap * 2 : 8;
+			*ids = xrealloc(*ids, (size_t)*cap * sizeof **ids);
+		}
+		(*ids)[(*nid)++] = c;
+	}
+	return c;
+}
+
+static size_t xc_slot(const struct front *F, const struct token *t, int start)
+{
+	uintptr_t h = ((uintptr_t)t >> 3) * 2654435761u + (uintptr_t)start;
+	return (size_t)(h ^ (h >> 17)) & (F->nxc_cap - 1);
+}
+
+static struct xcache *xc_find(struct front *F, const struct token *t, int start)
+{
+	size_t i;
+	if (!F->nxc_cap)
+		return NULL;
+	for (i = xc_slot(F, t, start);; i = (i + 1) & (F->nxc_cap - 1)) {
+		struct xcache *x = &F->xc[i];
+		if (!x->tok)
+			return NULL;
+		if (x->tok == t && x->start == start)
+			return x;
+	}
+}
+
+static void xc_store(struct front *F, const struct token *t, int start, uint32_t len, bool stop, const struct ast *tree)
+{
+	struct xcache *x = xc_find(F, t, start);
+	struct ast **ids = NULL;
+	int nid = 0, cap = 0;
+	if (!x) {
+		size_t i;
+		if ((F->nxc + 1) * 2 > F->nxc_cap) {
+			size_t oc = F->nxc_cap, k;
+			struct xcache *old = F->xc;
+			F->nxc_cap = oc ? oc * 2 : 64;
+			F->xc = xmalloc(F->nxc_cap * sizeof *F->xc);
+			memset(F->xc, 0, F->nxc_cap * sizeof *F->xc);
+			for (k = 0; k < oc; k++)
+				if (old[k].tok) {
+					for (i = xc_slot(F, old[k].tok, old[k].start); F->xc[i].tok; i = (i + 1) & (F->nxc_cap - 1))
+						;
+					F->xc[i] = old[k];
+				}
+			free(old);
+		}
+		for (i = xc_slot(F, t, start); F->xc[i].tok; i = (i + 1) & (F->nxc_cap - 1))
+			;
+		x = &F->xc[i];
+		F->nxc++;
+	} else {
+		free(x->ids);
+	}
+	x->tok = t;
+	x->start = start;
+	x->len = len;
+	x->stop = stop;
+	x->tree = tree_copy(F, tree, &ids, &nid, &cap);
+	x->ids = ids;
+	x->nid = nid;
+}
+
+static void xc_free(struct front *F)
+{
+	size_t i;
+	for (i = 0; i < F->nxc_cap; i++)
+		if (F->xc[i].tok)
+			free(F->xc[i].ids);
+	free(F->xc);
+	F->xc = NULL;
+	F->nxc = F->nxc_cap = 0;
+}
+
+/* whether the stream is replaying: a loop or a macro body */
+static bool replaying(const struct front *F, const struct reader *r)
+{
+	int i;
+	if (r->kind == RD_MACRO)
+		return true;
+	for (i = F->ncond - 1; i >= r->cond_base; i--)
+		if (F->cond[i].k == C_WHILE || F->cond[i].k == C_FOR)
+			return true;
+	return false;
+}
+
+/* the cached tree for the expression starting at the peeked token, with its
+ * leaves refreshed, and the stream moved past it; NULL when there is none */
+static struct ast *xc_reuse(struct front *F, struct xcache *x, struct reader *r)
+{
+	int i;
+	for (i = 0; i < x->nid; i++) {
+		struct ast *l = x->ids[i];
+		struct binding *b = bref(l->tok->u.name->bind);
+		struct value *v = b ? b->val : NULL;
+		if (leaf_class(v) != l->kind)
+			return NULL;
+		if (v->k == V_ARRAY && is_punct(l->tok + 1, '['))
+			return NULL;
+	}
+	for (i = 0; i < x->nid; i++) {
+		struct ast *l = x->ids[i];
+		struct value *v = bref(l->tok->u.name->bind)->val;
+		l->val = v;
+		if (l->kind == AST_NUM) {
+			l->n = v->n;
+			memcpy(l->v, v->v, sizeof l->v);
+		}
+	}
+	F->npush = 0;
+	r->pos += x->len - 1;
+	F->ticks += x->len;
+	return x->tree;
+}
+
 /* One parse of the expression grammar from the stream; the token that
  * ended it goes back to the stream. */
 static struct ast *expr_parse(struct front *F, int start, struct src_loc *first)
 {
 	int saved_paren = F->yy_paren, saved_start = F->yy_start;
 	struct ast *a;
-	*first = tloc(peek(F).t);
+	struct tv p = peek(F);
+	struct reader *r = rd_top(F);
+	const struct token *base = rd_tokens(F, r);
+	unsigned long ev0;
+	int nrd0 = F->nrd;
+	size_t pos0 = r->pos;
+	bool cacheable = F->npush == 1 && r->pos > 0 && p.t == &base[r->pos - 1] && replaying(F, r);
+	*first = tloc(p.t);
+	if (cacheable) {
+		struct xcache *x = xc_find(F, p.t, start);
+		if (x && (a = xc_reuse(F, x, r)) != NULL) {
+			F->yy_nctx = -1;
+			return a;
+		}
+	}
+	F->events++;
+	ev0 = F->events;
 	F->yy_start = start;
 	F->yy_paren = 0;
 	F->yy_nctx = -1;
@@ -1768,6 +1958,12 @@ static struct ast *expr_parse(struct front *F, int start, struct src_loc *first)
 	F->yy_active--;
 	a = F->ast_out;
 	F->ast_out = NULL;
+	if (cacheable && F->events == ev0 && F->nrd == nrd0 && rd_top(F)->file == r->file) {
+		/* r is still valid: no reader was pushed or popped */
+		size_t end = r->pos - (F->ast_stop ? 1u : 0u);
+		if (end >= pos0 && (!F->ast_stop || F->yy_last.t == &base[end]))
+			xc_store(F, p.t, start, (uint32_t)(end - pos0 + 1), F->ast_stop, a);
+	}
 	if (F->ast_stop)
 		unget(F, F->yy_last);
 	F->yy_paren = saved_paren;
@@ -4564,6 +4760,7 @@ static void compile_run(struct job *job)
 	free(F->scopes);
 	free(F->push);
 	ast_pool_free(F);
+	xc_free(F);
 	free(F->yy_ctx);
 	free(F->rng);
 	free(F->brace);
