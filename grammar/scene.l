@@ -1,7 +1,7 @@
 /* scene.l - the scanner for strahl scene files (SDL_SUBSET 1).
  * Reentrant; every token is appended to an array (lex_text in lex.h). */
 %option reentrant noyywrap nounput noinput never-interactive
-%option nodefault warn 8bit
+%option nodefault warn 8bit full
 %option prefix="slx"
 %option extra-type="struct lexer *"
 
@@ -13,6 +13,7 @@
 %{
 #include <errno.h>
 #include <math.h>
+#include <stdbool.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -82,6 +83,49 @@ static struct token *lx_push(struct lexer *L, int kind)
 	return t;
 }
 
+/* A decimal literal with at most 15 significant digits and a power of ten
+ * within 1e22 is exactly m * 10^e or m / 10^-e with m and 10^|e| exact
+ * doubles, and one IEEE multiplication or division rounds correctly
+ * (Clinger's fast path): the same double as strtod, without its cost.
+ * Anything else goes to strtod. */
+static bool lx_fast_number(const char *s, size_t n, double *out)
+{
+	static const double p10[] = { 1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+				      1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22 };
+	uint64_t m = 0;
+	int digits = 0, e = 0;
+	size_t i = 0;
+	for (; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
+		if (m == 0 && s[i] == '0')
+			continue;
+		if (++digits > 15)
+			return false;
+		m = m * 10 + (uint64_t)(s[i] - '0');
+	}
+	if (i < n && s[i] == '.') {
+		for (i++; i < n && s[i] >= '0' && s[i] <= '9'; i++) {
+			if (m == 0 && s[i] == '0') {
+				e--;
+				continue;
+			}
+			if (++digits > 15)
+				return false;
+			m = m * 10 + (uint64_t)(s[i] - '0');
+			e--;
+		}
+	}
+	if (i != n)
+		return false; /* an exponent: strtod */
+	if (m == 0) {
+		*out = 0.0;
+		return true;
+	}
+	if (e < -22)
+		return false;
+	*out = e < 0 ? (double)m / p10[-e] : (double)m;
+	return true;
+}
+
 static void lx_error(struct lexer *L, uint32_t line, uint32_t col, const char *msg)
 {
 	L->nerr++;
@@ -146,9 +190,10 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 \.{DIG}+{EXP}?\.        |
 {DIG}+[eE][+-]?{DIG}*\. { lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unexpected additional '.' in number"); }
-{NUM}                   { double v;
+{NUM}                   { double v = 0;
 			  errno = 0;
-			  v = strtod(yytext, NULL);
+			  if (!lx_fast_number(yytext, (size_t)yyleng, &v))
+				v = strtod(yytext, NULL);
 			  if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "number literal out of range");

@@ -33,17 +33,24 @@ struct ast *sdl_result(struct front *F);
 }
 
 %code {
+#include <stddef.h>
+#include <string.h>
+
 #include "front/front.h"
 
-/* Fixed stacks on the compile thread's large C stack: a diagnostic may
- * longjmp out of the parser, and then nothing must be left to free.
- * Expressions deeper than this are refused with the nesting message. */
-#define YYINITDEPTH 16384
-#define YYMAXDEPTH 16384
+/* The parser's stacks grow in the compiler's arena (yyoverflow): a
+ * diagnostic may longjmp out of the parser, and then nothing is left to
+ * free.  The nesting limit (limits.max_nesting) bounds their size; LAC's
+ * own stack never grows past its first 20 entries, as the grammar has no
+ * empty rule. */
+#define yyoverflow(msg, ss, sss, vs, vss, ls, lss, size) \
+	front_parser_stack(F, (msg), (void **)(ss), (sss), (void **)(vs), (vss), (void **)(ls), (lss), (size))
 #define YYLLOC_DEFAULT(Cur, Rhs, N) \
 	((Cur) = (N) ? YYRHSLOC(Rhs, 1) : YYRHSLOC(Rhs, 0))
 
 static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg);
+static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			       void **ls, size_t lss, ptrdiff_t *size);
 }
 
 %define api.prefix {sdl_}
@@ -170,6 +177,27 @@ arg
 struct ast *sdl_result(struct front *F)
 {
 	return F->ast_out;
+}
+
+static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			       void **ls, size_t lss, ptrdiff_t *size)
+{
+	ptrdiff_t n = *size * 2;
+	void *a, *b, *c;
+	if (n > (ptrdiff_t)1 << 26) {
+		struct src_loc none = { 0, 0, 0 };
+		front_fail(F, none, "expression nested too deeply for the parser (%s)", msg);
+	}
+	a = front_alloc(F, (size_t)n * sizeof(yy_state_t));
+	b = front_alloc(F, (size_t)n * sizeof(YYSTYPE));
+	c = front_alloc(F, (size_t)n * sizeof(YYLTYPE));
+	memcpy(a, *ss, sss);
+	memcpy(b, *vs, vss);
+	memcpy(c, *ls, lss);
+	*ss = a;
+	*vs = b;
+	*ls = c;
+	*size = n;
 }
 
 static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg)

@@ -1983,12 +1983,102 @@ static void eval_end(struct front *F)
 	F->yy_nctx = -1;
 }
 
+/* Whether raw token t, after a complete value, ends it for certain: it
+ * cannot continue the value, and it is no macro call or directive that
+ * could expand into something that does. */
+static bool ends_value(const struct token *t, int start)
+{
+	switch (t->kind) {
+	case TK_NUM: case TK_STR:
+		return true;
+	case TK_WORD:
+		return t->u.name->kw >= 0;
+	case TK_LE: case TK_GE: case TK_NE:
+		return start == START_SUM;
+	case TK_PUNCT:
+		if (strchr(",{}()[];:", t->ch))
+			return true;
+		return start == START_SUM && strchr("<>=&|?", t->ch);
+	default:
+		return false;
+	}
+}
+
+/* The value when it is a plain literal: a number, or < > around 2 to 5
+ * numbers (each with an optional leading '-' after '<' or ','), read
+ * straight from the current reader and ended for certain (ends_value).
+ * The same number the grammar and the evaluator would give, without
+ * them: literal files (mesh data) are mostly this. */
+static bool expr_literal(struct front *F, int start, int *terms, struct num *out, struct src_loc *first)
+{
+	struct reader *r = rd_top(F);
+	const struct token *base, *t, *p;
+	size_t pos = r->pos, end = r->kind == RD_MACRO ? r->end : SIZE_MAX;
+	struct num v;
+	if (F->npush != 1 || pos == 0)
+		return false;
+	base = rd_tokens(F, r);
+	p = F->push[0].t;
+	if (p != &base[pos - 1])
+		return false;
+	if (p->kind == TK_NUM) {
+		if (pos >= end || !ends_value(&base[pos], start))
+			return false;
+		*out = eval_fill(p->u.num, *terms);
+	} else if (p->kind == TK_PUNCT && p->ch == '<') {
+		bool after_sep = true;
+		memset(&v, 0, sizeof v);
+		for (;;) {
+			double sign = 1;
+			if (pos >= end)
+				return false;
+			t = &base[pos];
+			if (t->kind == TK_PUNCT && t->ch == '>' && !after_sep && v.n >= 2) {
+				pos++;
+				break;
+			}
+			if (t->kind == TK_PUNCT && t->ch == '-' && after_sep) {
+				sign = -1;
+				t = &base[++pos];
+				if (pos >= end)
+					return false;
+			}
+			if (t->kind != TK_NUM || v.n == 5)
+				return false;
+			v.v[v.n++] = sign * t->u.num;
+			t = &base[++pos];
+			if (pos >= end)
+				return false;
+			after_sep = t->kind == TK_PUNCT && t->ch == ',';
+			if (after_sep && ++pos >= end)
+				return false;
+			if (after_sep && base[pos].kind == TK_PUNCT && base[pos].ch == '>')
+				return false; /* a trailing comma: the grammar's rules */
+		}
+		if (pos >= end || !ends_value(&base[pos], start))
+			return false;
+		*out = v;
+		*terms = v.n;
+	} else {
+		return false;
+	}
+	*first = tloc(p);
+	F->ticks += pos - r->pos + 1;
+	r->pos = pos;
+	F->npush = 0;
+	return true;
+}
+
 /* SUM or FULL with the caller's term count */
 static struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first)
 {
 	size_t mark = ast_mark(F);
-	struct ast *a = expr_parse(F, start, first);
+	struct ast *a;
 	struct num r;
+	(void)peek(F);
+	if (expr_literal(F, start, terms, &r, first))
+		return r;
+	a = expr_parse(F, start, first);
 	eval_begin(F);
 	r = eval_num(F, a, terms);
 	eval_end(F);
