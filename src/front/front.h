@@ -176,6 +176,7 @@ struct front {
 	struct pigment *def_pig;
 	struct texture *def_cache; /* the last default texture handed out */
 	struct pigment *last_pig;  /* the last pigment made (shared when equal) */
+	struct finish *last_fin;   /* the last finish made (shared when equal) */
 	struct texture *last_plain; /* the last texture made for an object's pigment */
 
 	/* rand() streams */

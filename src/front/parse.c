@@ -1,23 +1,24 @@
-/* parse.c - token stream, directives and the recursive-descent parser that
- * evaluates scene text straight into the scene graph.
+/* parse.c - token stream, directives, and the scene items of the language.
  *
  * The stream sits between the token arrays (one per file, lexed once by
- * grammar/scene.l) and the parser: it runs directives between any two
+ * grammar/scene.l) and the parsers: it runs directives between any two
  * tokens, replays macro bodies and loops from the stored arrays (no
  * re-lexing), and hands identifiers out with a snapshot of their current
- * binding, as POV-Ray's tokenizer does (SDL_SUBSET 0, 4).  Names are
- * interned and shallow-bound (name->bind is the innermost visible binding),
- * so a lookup is one pointer load.
+ * binding and their type, as POV-Ray's tokenizer does (SDL_SUBSET 0, 4).
+ * Names are interned and shallow-bound (name->bind is the innermost visible
+ * binding), so a lookup is one pointer load.
  *
- * The parser is hand-written recursive descent rather than bison: POV-Ray's
- * grammar is "the first token decides" with one token of push-back, items
- * in any order and directives anywhere, and evaluating while parsing gives
- * POV-Ray's snapshot semantics (sphere { R, 1 #declare R=2; scale R }) for
- * free.  Nested parses (#if conditions, #declare values, macro arguments)
- * are plain recursive calls.  Errors longjmp to the statement loop, which
- * skips the rest of the statement by brace balance (no cascades); the
- * compile runs on a thread with a 1 GiB stack so that limits.max_nesting,
- * not the C stack, bounds nesting.
+ * Values -- every float, vector, colour and string -- are read by the bison
+ * grammar (grammar/scene.y, through sdl_lex below) into trees that
+ * src/eval evaluates.  The scene items (objects, textures, lights, camera,
+ * settings) are read here by keyword-driven item tables, the way POV-Ray's
+ * own parser reads them: "the first token decides", items in any order,
+ * the last one wins; each item builds its part of the scene graph from the
+ * values the evaluator hands back.  Nested parses (#if conditions, #declare
+ * values, macro arguments) are plain recursive calls.  Errors longjmp to
+ * the statement loop, which skips the rest of the statement by brace
+ * balance (no cascades); the compile runs on a thread with a 1 GiB stack
+ * so that limits.max_nesting, not the C stack, bounds nesting.
  */
 #include <errno.h>
 #include <float.h>
@@ -2781,13 +2782,27 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 	return pig_keep(F, p);
 }
 
+/* A finish equal to the last one made is that one: a loop of objects with
+ * the same finish block holds one copy (memcmp is exact here: every
+ * finish is a memcpy of another one with fields assigned) */
+static struct finish *fin_keep(struct front *F, const struct finish *f)
+{
+	struct finish *k;
+	if (F->last_fin && memcmp(F->last_fin, f, sizeof *f) == 0)
+		return F->last_fin;
+	k = sa(F, sizeof *k);
+	memcpy(k, f, sizeof *k);
+	F->last_fin = k;
+	return k;
+}
+
 static struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u)
 {
-	struct finish *f = sa(F, sizeof *f);
+	struct finish fb, *f = &fb;
 	struct tv t = next(F);
-	*f = *base;
+	memcpy(f, base, sizeof *f);
 	if (t.val && t.val->k == V_FIN) {
-		*f = *(struct finish *)t.val->p;
+		memcpy(f, t.val->p, sizeof *f);
 		t = next(F);
 	}
 	for (;; t = next(F)) {
@@ -2898,7 +2913,7 @@ static struct finish *parse_finish_body(struct front *F, const struct finish *ba
 			break;
 		}
 		if (tpunct(t, '}'))
-			return f;
+			return fin_keep(F, f);
 		fail_expected(F, t, "a finish item or '}'");
 	}
 }
@@ -4246,13 +4261,14 @@ static struct array *parse_array(struct front *F, struct src_loc l)
 	struct array *a = fa(F, sizeof *a);
 	size_t n = 1;
 	for (;;) {
-		struct tv t = next(F);
+		/* the look past "]" leaves a directive for later: it may use
+		 * the array, which is bound only when this is done */
+		struct tv t = a->ndims ? peek_nodir(F) : peek(F);
 		struct src_loc dl;
 		double d;
-		if (!tpunct(t, '[')) {
-			unget(F, t);
+		if (!tpunct(t, '['))
 			break;
-		}
+		next(F);
 		if (a->ndims == 5)
 			fail_at(F, tloc(t.t), "arrays have at most 5 dimensions");
 		dl = tloc(peek(F).t);
@@ -4267,7 +4283,7 @@ static struct array *parse_array(struct front *F, struct src_loc l)
 		fail_at(F, l, "expected '[' and a size after 'array'");
 	a->n = n;
 	a->e = fa(F, n * sizeof *a->e);
-	if (tpunct(peek(F), '{'))
+	if (tpunct(peek_nodir(F), '{'))
 		array_init(F, a, 0, 0, n);
 	return a;
 }

@@ -90,7 +90,13 @@ void *arena_alloc(struct arena *a, size_t size)
 		size = ARENA_ALIGN;
 	struct chunk *c = a->head;
 	if (!c || c->size - c->used < size) {
-		size_t cap = size > ARENA_CHUNK / 4 ? size : ARENA_CHUNK;
+		/* chunks grow with the arena (a quarter of it, up to 64 MiB), so
+		 * a big scene is a few big blocks, not thousands of small ones */
+		size_t grow = a->total / 4 > ARENA_CHUNK ? a->total / 4 : ARENA_CHUNK;
+		size_t cap;
+		if (grow > ((size_t)64 << 20))
+			grow = (size_t)64 << 20;
+		cap = size > grow / 4 ? size : grow;
 		if (cap > SIZE_MAX - hdr_size())
 			oom_fail();
 		c = malloc(hdr_size() + cap);
@@ -98,7 +104,7 @@ void *arena_alloc(struct arena *a, size_t size)
 			oom_fail();
 		c->size = cap;
 		c->used = 0;
-		if (size > ARENA_CHUNK / 4 && a->head) {
+		if (size > grow / 4 && a->head) {
 			/* big block: keep the current chunk on top for small ones */
 			c->next = a->head->next;
 			a->head->next = c;

@@ -101,6 +101,13 @@ static void cache__directive_inside_an_expression__is_not_cached(void **state)
 				"10 15 10 "));
 }
 
+static void array_without_initialiser__is_bound_before_the_next_directive(void **state)
+{
+	(void)state;
+	/* no ';' after array[2]: the #declare that follows uses it */
+	assert_true(fx_debug_is("#declare A = array[2]\n#declare A[0] = 5;\n#debug str(A[0], 0, 0)" OBJ, "5"));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -111,6 +118,7 @@ int main(void)
 		cmocka_unit_test(cache__identifier_changing_type_in_a_loop__is_parsed_again),
 		cmocka_unit_test(cache__values_are_read_on_every_pass),
 		cmocka_unit_test(cache__directive_inside_an_expression__is_not_cached),
+		cmocka_unit_test(array_without_initialiser__is_bound_before_the_next_directive),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
