@@ -148,6 +148,7 @@ enum shape_kind {
 	SHAPE_SMOOTH_TRIANGLE,
 	SHAPE_MESH,     /* mesh and mesh2 */
 	SHAPE_POLYGON,
+	SHAPE_POLY,     /* quadric, cubic, quartic, poly: p(x,y,z) = 0, order 2..4 */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -201,6 +202,7 @@ struct scene_object {
 		struct { double major, minor; } torus;
 		struct { vec3 p[3]; vec3 n[3]; } triangle; /* n only for smooth, unit */
 		struct { size_t npoints; vec3 *points; } polygon; /* as written */
+		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

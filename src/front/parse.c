@@ -3560,13 +3560,64 @@ static void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc 
 	}
 }
 
+/* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }, cubic { <20> }, quartic { <35> },
+ * poly { N, <(N+1)(N+2)(N+3)/6> } with N up to 4, and sturm, which only
+ * chooses POV-Ray's root finder (strahl's is always the robust one) */
+static void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc l, const struct unsup **u)
+{
+	int order = kw == KW_quadric ? 2 : kw == KW_cubic ? 3 : 4, n, i;
+	double *c;
+	if (kw == KW_poly) {
+		struct src_loc ol = tloc(peek(F).t);
+		double d = parse_float(F);
+		if (d != floor(d) || d < 2 || d > 7)
+			fail_at(F, ol, "poly order must be an integer from 2 to 7, found %g", d);
+		order = (int)d;
+		if (order > 4) /* an error only where the object is used */
+			mark_unsup(F, u, order == 5 ? "poly of order 5" : order == 6 ? "poly of order 6"
+						    : "poly of order 7", ol);
+		expect(F, ',', "after the order of 'poly'");
+	}
+	n = (order + 1) * (order + 2) * (order + 3) / 6;
+	c = sa(F, (size_t)n * sizeof *c);
+	if (kw == KW_quadric) {
+		/* A x2 + B y2 + C z2 + D xy + E xz + F yz + G x + H y + I z + J
+		 * into the order x2 xy xz x y2 yz y z2 z 1 */
+		vec3 a = parse_vector(F), b, g;
+		optional_comma(F);
+		b = parse_vector(F);
+		optional_comma(F);
+		g = parse_vector(F);
+		optional_comma(F);
+		c[9] = parse_float(F);
+		c[0] = a.x; c[4] = a.y; c[7] = a.z;
+		c[1] = b.x; c[2] = b.y; c[5] = b.z;
+		c[3] = g.x; c[6] = g.y; c[8] = g.z;
+	} else {
+		expect(F, '<', "before the coefficients");
+		for (i = 0; i < n; i++) {
+			if (i)
+				optional_comma(F);
+			c[i] = parse_float(F);
+		}
+		expect(F, '>', kw == KW_poly ? "after the coefficients of 'poly'" : "after the coefficients");
+	}
+	for (i = 0; i < n && c[i] == 0; i++)
+		;
+	if (i == n)
+		fail_at(F, l, "every coefficient of this %s is zero", kw_name(kw));
+	o->u.poly.order = order;
+	o->u.poly.coef = c;
+	o->u.poly.sturm = accept_kw(F, KW_sturm);
+}
+
 static bool is_unsup_shape(int kw)
 {
 	switch (kw) {
 	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism:
 	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
-	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch: case KW_quadric: case KW_poly:
-	case KW_cubic: case KW_quartic: case KW_ovus: case KW_polynomial: case KW_fog:
+	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch:
+	case KW_ovus: case KW_polynomial: case KW_fog:
 	case KW_sky_sphere: case KW_rainbow: case KW_media:
 		return true;
 	default:
@@ -3612,6 +3663,7 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case KW_smooth_triangle: k = SHAPE_SMOOTH_TRIANGLE; break;
 	case KW_mesh: case KW_mesh2: k = SHAPE_MESH; break;
 	case KW_polygon: k = SHAPE_POLYGON; break;
+	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
 	case KW_union: case KW_composite: k = SHAPE_UNION; break;
 	case KW_merge: k = SHAPE_MERGE; break;
 	case KW_intersection: k = SHAPE_INTERSECTION; break;
@@ -3736,6 +3788,9 @@ static struct objv *parse_object(struct front *F, struct tv first)
 		}
 		break;
 	}
+	case SHAPE_POLY:
+		parse_poly(F, o, kw, l, &v->unsup);
+		break;
 	case SHAPE_TORUS: {
 		struct src_loc rl = tloc(peek(F).t);
 		o->u.torus.major = parse_float(F);

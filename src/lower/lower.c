@@ -603,6 +603,17 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		bounds_from_obj_box(o, v3(-R - r, -r, -R - r), v3(R + r, r, R + r));
 		break;
 	}
+	case SHAPE_POLY:
+		/* unbounded, like a plane: tested by every ray */
+		if (ident) {
+			o->xk = XK_TRANSLATE;
+			o->off = v3(m[3][0], m[3][1], m[3][2]);
+		} else {
+			set_matrix(o, m);
+		}
+		o->g.psurf.order = so->u.poly.order;
+		o->g.psurf.coef = so->u.poly.coef;
+		break;
 	case SHAPE_TRIANGLE:
 	case SHAPE_SMOOTH_TRIANGLE: {
 		struct robj tmp;

@@ -81,6 +81,7 @@ struct robj {
 		struct { double R, r; } torus;
 		struct { vec3 p[3]; vec3 ng; const vec3 *n; } tri; /* n: 3 vertex normals, smooth only */
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
+		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;

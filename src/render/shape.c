@@ -6,6 +6,7 @@
  * discriminant and the cancellation-free root pair (NUMERICS.md 1).
  */
 #include "render/shape.h"
+#include "render/poly.h"
 
 #include <string.h>
 
@@ -350,6 +351,52 @@ static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 	return n;
 }
 
+/* polynomial surface: the roots of p(ro + t rd) within the Cauchy bound
+ * 1 + max |c_i / c_deg| of its roots, so that the search interval is
+ * finite however far the ray runs.  A hit point on such a surface is only
+ * as exact as p's rounding allows, far coarser than the offset secondary
+ * rays get; so when the origin is on the surface within that error, the
+ * root within the same error of t = 0 is the surface the ray leaves. */
+static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	double c[POLY_MAX_ORDER + 1], roots[POLY_MAX_ORDER], bound = 0, near = -1;
+	int deg = poly_along_ray(o->g.psurf.coef, o->g.psurf.order, ro, rd, c), nr, n = 0;
+	if (deg <= 0)
+		return 0;
+	for (int i = 0; i < deg; i++)
+		bound = fmax(bound, fabs(c[i] / c[deg]));
+	bound += 1;
+	double err0 = 64 * DBL_EPSILON * poly_abs_terms(o->g.psurf.coef, o->g.psurf.order, ro);
+	if (fabs(c[0]) <= err0) {
+		/* |t| below which p(ro + t rd) stays within err0 of p(ro) */
+		near = c[1] != 0 ? 4 * err0 / fabs(c[1]) : deg >= 2 && c[2] != 0 ? sqrt(4 * err0 / fabs(c[2])) : 0;
+	}
+	nr = shape_poly_roots(c, deg, fmax(tmin, -bound), fmin(tmax, bound), roots);
+	for (int i = 0; i < nr; i++) {
+		double t = roots[i], c2[POLY_MAX_ORDER + 1];
+		if (fabs(t) <= near)
+			continue;
+		/* polish: p expanded again around the root itself is well
+		 * conditioned there (no cancellation against the far origin);
+		 * two Newton steps on it move t onto the surface to rounding */
+		for (int it = 0; it < 2; it++) {
+			vec3 q = v3_madd(ro, rd, t);
+			int d2 = poly_along_ray(o->g.psurf.coef, o->g.psurf.order, q, rd, c2);
+			if (d2 <= 0 || c2[1] == 0)
+				break;
+			double dt = -c2[0] / c2[1];
+			if (!(fabs(dt) <= 1e-3 * (fabs(t) + 1)))
+				break; /* not a simple root nearby: keep the bracketed one */
+			t += dt;
+		}
+		if (fabs(t) <= near)
+			continue;
+		n = push(buf, n, cap, o, t, tmin, tmax, 0, 0, 0);
+	}
+	return n;
+}
+
 /* ---- mesh: its own BVH over triangles --------------------------------- */
 
 static vec3 mesh_vertex(const struct mesh_data *m, int32_t i) { return m->vertices[i]; }
@@ -420,6 +467,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_TRIANGLE:
 	case SHAPE_SMOOTH_TRIANGLE: return hits_tri(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_POLYGON: return hits_poly(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_POLY: return hits_psurf(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	default: return 0;
 	}
@@ -582,6 +630,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 		n = v3_norm(v3_sub(p, v3_scale(c, R)));
 		break;
 	}
+	case SHAPE_POLY:
+		n = v3_norm(poly_gradient(o->g.psurf.coef, o->g.psurf.order, p));
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -694,6 +745,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 		}
 		case SHAPE_MESH:
 			in = mesh_inside(o, p);
+			break;
+		case SHAPE_POLY:
+			in = poly_value(o->g.psurf.coef, o->g.psurf.order, p) < 0;
 			break;
 		default:
 			in = false;

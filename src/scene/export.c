@@ -353,6 +353,14 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		}
 		fputs("\n", o);
 		break;
+	case SHAPE_POLY: {
+		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
+		fprintf(o, "poly { %d, <", ob->u.poly.order);
+		for (i = 0; i < (size_t)n; i++)
+			fprintf(o, "%s%.17g", i ? ", " : "", ob->u.poly.coef[i]);
+		fputs(ob->u.poly.sturm ? "> sturm\n" : ">\n", o);
+		break;
+	}
 	default:
 		fprintf(o, "%s {\n", csg[ob->kind - SHAPE_UNION]);
 		for (i = 0; i < ob->u.csg.n; i++)
