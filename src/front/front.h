@@ -31,6 +31,7 @@ enum vkind {
 	V_CMAP,
 	V_MACRO,
 	V_ARRAY,  /* p: struct array */
+	V_MAT,    /* p: struct material */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
 };
 
@@ -56,6 +57,12 @@ struct array {
 	size_t dims[5];
 	size_t n;
 	struct value **e;
+};
+
+/* material { texture { } interior { } }: either may be NULL */
+struct material {
+	struct texture *tex;
+	struct interior *in;
 };
 
 /* An object value: the scene object plus lights nested in it. */

@@ -1429,6 +1429,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_CMAP: return "color_map";
 	case V_MACRO: return "macro";
 	case V_ARRAY: return "array";
+	case V_MAT: return "material";
 	case V_UNSUP: return "unsupported";
 	}
 	return "value";
@@ -3138,6 +3139,39 @@ static struct texture *obj_plain_texture(struct front *F, struct scene_object *o
 }
 
 /* OBJ_MODS up to and including the closing '}' */
+/* material { [Name] texture { } ... interior { } }: the textures layer as
+ * an object's do; the last interior wins */
+static void parse_material_body(struct front *F, struct material *m, const struct interior *base,
+				const struct unsup **u)
+{
+	struct tv t = next(F);
+	m->tex = NULL;
+	m->in = NULL;
+	if (t.val && t.val->k == V_MAT) {
+		*m = *(const struct material *)t.val->p;
+		inherit_unsup(u, t.val->unsup);
+		t = next(F);
+	}
+	for (;; t = next(F)) {
+		if (tpunct(t, '}'))
+			return;
+		if (tkw(t) == KW_texture) {
+			struct texture *tx;
+			expect(F, '{', "after 'texture'");
+			tx = parse_texture_body(F, u, tloc(t.t));
+			m->tex = m->tex ? tex_stack(F, tx, m->tex) : tx;
+		} else if (tkw(t) == KW_interior) {
+			expect(F, '{', "after 'interior'");
+			m->in = parse_interior_body(F, m->in ? m->in : base, u);
+		} else if (tkw(t) == KW_interior_texture) {
+			mark_unsup(F, u, "interior_texture", tloc(t.t));
+			skip_braces(F);
+		} else {
+			fail_expected(F, t, "'texture', 'interior' or '}' in 'material'");
+		}
+	}
+}
+
 static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 {
 	struct scene_object *o = v->o;
@@ -3207,31 +3241,13 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 			continue;
 		}
 		case KW_material: {
-			struct tv m;
+			struct material m;
 			expect(F, '{', "after 'material'");
-			for (;;) {
-				m = next(F);
-				if (tpunct(m, '}'))
-					break;
-				if (tkw(m) == KW_texture) {
-					struct texture *tx;
-					expect(F, '{', "after 'texture'");
-					tx = parse_texture_body(F, &v->unsup, tloc(m.t));
-					if (o)
-						o->texture = o->texture ? tex_stack(F, tx, o->texture) : tx;
-				} else if (tkw(m) == KW_interior) {
-					struct interior *in;
-					expect(F, '{', "after 'interior'");
-					in = parse_interior_body(F, o ? o->interior : NULL, &v->unsup);
-					if (o)
-						o->interior = in;
-				} else {
-					mark_unsup(F, &v->unsup, "material", l);
-					unget(F, m);
-					skip_rest(F);
-					break;
-				}
-			}
+			parse_material_body(F, &m, o ? o->interior : NULL, &v->unsup);
+			if (o && m.tex)
+				o->texture = o->texture ? tex_stack(F, m.tex, o->texture) : m.tex;
+			if (o && m.in)
+				o->interior = m.in;
 			continue;
 		}
 		case KW_normal:
@@ -4479,6 +4495,16 @@ static struct value *parse_rvalue(struct front *F, struct src_loc at)
 		v = val_new(F, V_ARRAY, l);
 		v->p = parse_array(F, l);
 		return v;
+	case KW_material: {
+		const struct unsup *u = NULL;
+		struct material *m = fa(F, sizeof *m);
+		expect(F, '{', "after 'material'");
+		parse_material_body(F, m, NULL, &u);
+		v = val_new(F, V_MAT, l);
+		v->p = m;
+		v->unsup = u;
+		return v;
+	}
 	default:
 		break;
 	}
