@@ -166,6 +166,8 @@ enum object_flag {
 	OBJ_NO_REFLECTION = 1u << 5,
 	OBJ_DOUBLE_ILLUMINATE = 1u << 6,
 	OBJ_SMOOTH = 1u << 7,        /* mesh: interpolate vertex normals */
+	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
+	                              * that only limits, never shows (clipped_by) */
 };
 
 struct mesh_data {

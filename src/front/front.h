@@ -72,6 +72,8 @@ struct objv {
 	size_t nlights;
 	struct light **lights;  /* lights inside a CSG */
 	const struct unsup *unsup;
+	size_t nbound;
+	struct scene_object **bound; /* bounded_by, for clipped_by { bounded_by } */
 };
 
 struct value {

@@ -3172,6 +3172,35 @@ static void parse_material_body(struct front *F, struct material *m, const struc
 	}
 }
 
+/* Objects up to the next token that starts none: CSG members, clipping or
+ * bounding objects.  Lights among them go to v (CSG) or are dropped. */
+static struct scene_object **parse_object_list(struct front *F, struct objv *v, size_t *np);
+
+/* A clipped_by B: intersection { A, B } with B a member that only limits
+ * (OBJ_NO_SURFACE): hits of A outside B are dropped, B never shows, and a
+ * point is inside only when it is inside both (POV-Ray's Point_In_Clip) */
+static void clip_object(struct front *F, struct objv *v, struct scene_object **c, size_t nc, struct src_loc l)
+{
+	struct scene_object *w;
+	size_t i;
+	if (!v->o)
+		return;
+	if (!nc) {
+		warn_at(F, l, "'clipped_by' without objects has no effect");
+		return;
+	}
+	w = obj_new(F, SHAPE_INTERSECTION, l);
+	w->u.csg.n = nc + 1;
+	w->u.csg.children = sa(F, (nc + 2) * sizeof *w->u.csg.children);
+	w->u.csg.children[0] = v->o;
+	for (i = 0; i < nc; i++) {
+		struct scene_object *k = obj_copy(F, c[i]);
+		k->flags |= OBJ_NO_SURFACE;
+		w->u.csg.children[i + 1] = k;
+	}
+	v->o = w;
+}
+
 static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 {
 	struct scene_object *o = v->o;
@@ -3263,12 +3292,31 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 		case KW_no_radiosity: case KW_sturm: case KW_hierarchy: (void)opt_bool(F); continue;
 		case KW_uv_mapping: case KW_cutaway_textures: continue;
 		case KW_split_union: (void)parse_float(F); continue;
-		case KW_bounded_by: case KW_photons: case KW_radiosity:
+		case KW_bounded_by:
+			/* a speed hint in POV-Ray with no effect on the picture here:
+			 * its objects are kept for clipped_by { bounded_by } */
+			expect(F, '{', "after 'bounded_by'");
+			if (accept_kw(F, KW_clipped_by)) {
+				expect(F, '}', "after 'clipped_by' in 'bounded_by'");
+			} else {
+				v->bound = parse_object_list(F, v, &v->nbound);
+				expect(F, '}', "to close 'bounded_by'");
+			}
+			continue;
+		case KW_photons: case KW_radiosity:
 			skip_braces(F);
 			continue;
 		case KW_clipped_by:
-			mark_unsup(F, &v->unsup, "clipped_by", l);
-			skip_braces(F);
+			expect(F, '{', "after 'clipped_by'");
+			if (accept_kw(F, KW_bounded_by)) {
+				clip_object(F, v, v->bound, v->nbound, l);
+				expect(F, '}', "after 'bounded_by' in 'clipped_by'");
+			} else {
+				size_t nc;
+				struct scene_object **c = parse_object_list(F, v, &nc);
+				expect(F, '}', "to close 'clipped_by'");
+				clip_object(F, v, c, nc, l);
+			}
 			continue;
 		default:
 			break;
@@ -3861,48 +3909,57 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	}
 	default: {
 		/* CSG */
-		struct scene_object *kids[8], **kp = kids;
-		size_t nk = 0, capk = 8;
-		for (;;) {
-			struct tv t = next(F);
-			struct objv *c = parse_object(F, t);
-			if (!c) {
-				unget(F, t);
-				break;
-			}
-			inherit_unsup(&v->unsup, c->unsup);
-			if (c->o) {
-				if (nk == capk) {
-					struct scene_object **nkp = fa(F, capk * 2 * sizeof *nkp);
-					memcpy(nkp, kp, nk * sizeof *nkp);
-					kp = nkp;
-					capk *= 2;
-				}
-				kp[nk++] = c->o;
-			}
-			if (c->l || c->nlights) {
-				size_t add = (c->l ? 1 : 0) + c->nlights, j;
-				struct light **nl = fa(F, (v->nlights + add) * sizeof *nl);
-				if (v->nlights)
-					memcpy(nl, v->lights, v->nlights * sizeof *nl);
-				if (c->l)
-					nl[v->nlights++] = c->l;
-				for (j = 0; j < c->nlights; j++)
-					nl[v->nlights++] = c->lights[j];
-				v->lights = nl;
-			}
-		}
+		size_t nk;
+		struct scene_object **kp = parse_object_list(F, v, &nk);
 		if (nk < 2)
 			warn_at(F, l, "'%s' should have at least two objects", what);
 		o->u.csg.n = nk;
-		o->u.csg.children = sa(F, (nk + 1) * sizeof *o->u.csg.children);
-		memcpy(o->u.csg.children, kp, nk * sizeof *kp);
+		o->u.csg.children = kp;
 		break;
 	}
 	}
 	parse_obj_mods(F, v, what);
 	F->depth--;
 	return v;
+}
+
+static struct scene_object **parse_object_list(struct front *F, struct objv *v, size_t *np)
+{
+	struct scene_object *kids[8], **kp = kids, **out;
+	size_t nk = 0, capk = 8;
+	for (;;) {
+		struct tv t = next(F);
+		struct objv *c = parse_object(F, t);
+		if (!c) {
+			unget(F, t);
+			break;
+		}
+		inherit_unsup(&v->unsup, c->unsup);
+		if (c->o) {
+			if (nk == capk) {
+				struct scene_object **nkp = fa(F, capk * 2 * sizeof *nkp);
+				memcpy(nkp, kp, nk * sizeof *nkp);
+				kp = nkp;
+				capk *= 2;
+			}
+			kp[nk++] = c->o;
+		}
+		if (c->l || c->nlights) {
+			size_t add = (c->l ? 1 : 0) + c->nlights, j;
+			struct light **nl = fa(F, (v->nlights + add) * sizeof *nl);
+			if (v->nlights)
+				memcpy(nl, v->lights, v->nlights * sizeof *nl);
+			if (c->l)
+				nl[v->nlights++] = c->l;
+			for (j = 0; j < c->nlights; j++)
+				nl[v->nlights++] = c->lights[j];
+			v->lights = nl;
+		}
+	}
+	out = sa(F, (nk + 1) * sizeof *out);
+	memcpy(out, kp, nk * sizeof *kp);
+	*np = nk;
+	return out;
 }
 
 /* ---- light_source ---------------------------------------------------------- */

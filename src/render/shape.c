@@ -516,6 +516,8 @@ int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 	if (oinv)
 		kind = kind == SHAPE_INTERSECTION ? SHAPE_MERGE : SHAPE_INTERSECTION;
 	for (size_t i = 0; i < nc; i++) {
+		if (ch[i]->flags & OBJ_NO_SURFACE)
+			continue; /* a clipping object: it only limits the others */
 		if (!child_maybe(ch[i], ro, id, tmin, tmax))
 			continue;
 		int start = n;

@@ -178,6 +178,13 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 		wmatrix(o, ob->trans);
 		fputs("\n", o);
 	}
+	if (ob->flags & OBJ_NO_SURFACE) {
+		/* a clipping object shows no surface: POV-Ray refuses a texture
+		 * there (3.7 stops with no message) */
+		if (ob->flags & OBJ_INVERSE)
+			fputs(" inverse\n", o);
+		return;
+	}
 	if (ob->kind != SHAPE_MESH || !ob->u.mesh->ntextures) {
 		if (ob->texture && ob->kind < SHAPE_UNION)
 			wtexture(o, d, "texture", ob->texture, NULL);
@@ -362,6 +369,19 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		break;
 	}
 	default:
+		if (ob->kind == SHAPE_INTERSECTION && ob->u.csg.n >= 2 &&
+		    (ob->u.csg.children[1]->flags & OBJ_NO_SURFACE)) {
+			/* A clipped_by { B ... }, as it was written */
+			fputs("object {\n", o);
+			wobject(o, d + 1, ob->u.csg.children[0]);
+			ind(o, d + 1);
+			fputs("clipped_by {\n", o);
+			for (i = 1; i < ob->u.csg.n; i++)
+				wobject(o, d + 2, ob->u.csg.children[i]);
+			ind(o, d + 1);
+			fputs("}\n", o);
+			break;
+		}
 		fprintf(o, "%s {\n", csg[ob->kind - SHAPE_UNION]);
 		for (i = 0; i < ob->u.csg.n; i++)
 			wobject(o, d + 1, ob->u.csg.children[i]);
