@@ -234,7 +234,14 @@ struct light {
 	struct scene_object *looks_like; /* may be NULL */
 };
 
-enum camera_kind { CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC };
+enum camera_kind {
+	CAM_PERSPECTIVE, CAM_ORTHOGRAPHIC,
+	/* POV-Ray's other projections (POVRAY_FACTS: tracepixel.cpp
+	 * CreateCameraRay); angle is theirs as written, never folded into
+	 * the direction */
+	CAM_FISHEYE, CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC, CAM_SPHERICAL,
+	CAM_CYLINDER1, CAM_CYLINDER2, CAM_CYLINDER3, CAM_CYLINDER4
+};
 
 /* The camera after POV-Ray's fixed modifier order (scene_camera_finish()):
  * the renderer only needs location, direction, up, right and the type. */
@@ -242,7 +249,8 @@ struct camera {
 	struct src_loc loc;
 	enum camera_kind kind;
 	vec3 location, direction, up, right, sky, look_at;
-	double angle;       /* degrees, if has_angle */
+	double angle;       /* degrees, if has_angle; spherical: horizontal */
+	double v_angle;     /* spherical: vertical angle, degrees */
 	bool has_angle, has_look_at, has_up, has_right;
 	struct xform trans; /* accumulated camera transform */
 };

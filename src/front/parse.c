@@ -4148,11 +4148,28 @@ static struct camera *parse_camera_body(struct front *F, struct src_loc l)
 	switch (tkw(t)) {
 	case KW_perspective: c->kind = CAM_PERSPECTIVE; t = next(F); break;
 	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; t = next(F); break;
-	case KW_fisheye: case KW_ultra_wide_angle: case KW_omnimax: case KW_panoramic:
-	case KW_spherical: case KW_mesh_camera:
+	case KW_fisheye: c->kind = CAM_FISHEYE; t = next(F); break;
+	case KW_ultra_wide_angle: c->kind = CAM_ULTRA_WIDE_ANGLE; t = next(F); break;
+	case KW_omnimax: c->kind = CAM_OMNIMAX; t = next(F); break;
+	case KW_panoramic: c->kind = CAM_PANORAMIC; t = next(F); break;
+	case KW_spherical:
+		c->kind = CAM_SPHERICAL;
+		c->angle = 360; /* POV-Ray's defaults: all around, half up and down */
+		c->v_angle = 180;
+		t = next(F);
+		break;
+	case KW_mesh_camera:
 		fail_at(F, tloc(t.t), "'%s' camera is not supported by strahl", t.t->u.name->s);
-	case KW_cylinder:
-		fail_at(F, tloc(t.t), "'cylinder' camera is not supported by strahl");
+	case KW_cylinder: {
+		struct src_loc kl = tloc(peek(F).t);
+		double d = parse_float(F);
+		int i = (int)d;
+		if (!(d >= 1 && d < 5))
+			fail_at(F, kl, "cylinder camera type must be 1, 2, 3 or 4, found %g", d);
+		c->kind = (enum camera_kind)(CAM_CYLINDER1 + (i - 1));
+		t = next(F);
+		break;
+	}
 	default: break;
 	}
 	for (;; t = next(F)) {
@@ -4182,6 +4199,13 @@ static struct camera *parse_camera_body(struct front *F, struct src_loc l)
 			if (c->angle < 0)
 				fail_at(F, al, "negative camera angle");
 			c->has_angle = true;
+			if (c->kind == CAM_SPHERICAL) {
+				/* angle H [, V]: V is half of H unless given */
+				optional_comma(F);
+				c->v_angle = is_num_start(peek(F)) ? parse_float(F) : c->angle * 0.5;
+				if (c->v_angle < 0)
+					fail_at(F, al, "negative vertical camera angle");
+			}
 			continue;
 		}
 		case KW_focal_point: (void)parse_vector(F); continue;

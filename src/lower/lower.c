@@ -713,6 +713,8 @@ struct rform *lower_scene(const struct scene *sc)
 	rf->cam_up = sc->camera.up;
 	rf->cam_right = sc->camera.right;
 	rf->cam_kind = sc->camera.kind;
+	rf->cam_angle = sc->camera.angle;
+	rf->cam_vangle = sc->camera.v_angle;
 	rf->obj = arena_alloc(a, (sc->nobjects ? sc->nobjects : 1) * sizeof *rf->obj);
 	for (size_t i = 0; i < sc->nobjects; i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0 };

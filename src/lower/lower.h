@@ -118,6 +118,7 @@ struct rform {
 	/* camera, centred */
 	vec3 cam_dir, cam_up, cam_right;
 	enum camera_kind cam_kind;
+	double cam_angle, cam_vangle; /* degrees, as written (the other projections) */
 	struct interior default_interior;
 	void *arena;
 };

@@ -93,27 +93,135 @@ struct rctx {
 	double aa_gamma; /* exponent applied before the threshold test */
 };
 
-void render_camera_ray(const struct rform *rf, int W, int H, double px, double py, vec3 *ro,
+/* a d + b u + c r, normalised */
+static vec3 comb3(double a, vec3 d, double b, vec3 u, double c, vec3 r)
+{
+	return v3_norm(v3_add(v3_scale(d, a), v3_add(v3_scale(u, b), v3_scale(r, c))));
+}
+
+/* POV-Ray's other projections (tracepixel.cpp CreateCameraRay): right, up
+ * and direction are unit vectors for the cylinder, ultra wide angle,
+ * fisheye and omnimax cameras, as given for panoramic and spherical */
+static bool other_camera_ray(const struct rform *rf, double px, double py, int W, int H, vec3 *ro, vec3 *rd)
+{
+	vec3 R = rf->cam_right, U = rf->cam_up, D = rf->cam_dir;
+	double lr = v3_len(R), lu = v3_len(U), deg = M_PI / 180.0, A = rf->cam_angle;
+	double x0 = px / W - 0.5, y0 = 0.5 - py / H;
+	enum camera_kind k = rf->cam_kind;
+	*ro = v3(0, 0, 0);
+	if (k != CAM_PANORAMIC && k != CAM_SPHERICAL) {
+		R = v3_norm(R);
+		U = v3_norm(U);
+		D = v3_norm(D);
+	}
+	switch (k) {
+	case CAM_FISHEYE: case CAM_OMNIMAX: {
+		double rad, phi, th;
+		x0 *= 2;
+		y0 *= 2;
+		if (k == CAM_FISHEYE) {
+			x0 *= lr;
+			y0 *= lu;
+		} else {
+			double ar = lr / lu;
+			if (ar > 1.0) {
+				if (ar > 1.283458) {
+					x0 *= ar / 1.283458;
+					y0 = (y0 - 1.0) / 1.283458 + 1.0;
+				} else {
+					y0 = (y0 - 1.0) / ar + 1.0;
+				}
+			} else {
+				y0 /= ar;
+			}
+		}
+		rad = sqrt(x0 * x0 + y0 * y0);
+		if (rad > 1.0)
+			return false;
+		phi = rad == 0 ? 0 : x0 < 0 ? M_PI - asin(y0 / rad) : asin(y0 / rad);
+		th = k == CAM_FISHEYE ? rad * A * (M_PI / 360.0)
+				      : 1.411269 * rad - 0.09439 * rad * rad * rad + 0.25674 * pow(rad, 5);
+		if (k == CAM_OMNIMAX && sin(phi) * sin(th) < tan(135.0 * deg) * cos(th))
+			return false;
+		*rd = comb3(cos(th), D, sin(phi) * sin(th), U, cos(phi) * sin(th), R);
+		return true;
+	}
+	case CAM_PANORAMIC: {
+		double a = (1.0 - px / W) * M_PI, b = M_PI_2 * 2 * y0, ty;
+		ty = fabs(M_PI_2 - fabs(b)) < 1e-10 ? (b > 0 ? 2e10 : -2e10) : tan(b);
+		*rd = comb3(sin(a), D, ty, U, cos(a), R);
+		return true;
+	}
+	case CAM_ULTRA_WIDE_ANGLE: {
+		double a = x0 * A * deg, b = y0 * A * (lu / lr) * deg;
+		*rd = comb3(cos(a) * cos(b), D, sin(b), U, sin(a), R);
+		return true;
+	}
+	case CAM_CYLINDER1: case CAM_CYLINDER3: {
+		double a = x0 * A * deg, h = y0 * lu;
+		if (k == CAM_CYLINDER1) {
+			*rd = comb3(cos(a), D, h, U, sin(a), R);
+		} else {
+			*rd = comb3(cos(a), D, 0, U, sin(a), R);
+			*ro = v3_scale(U, h);
+		}
+		return true;
+	}
+	case CAM_CYLINDER2: case CAM_CYLINDER4: {
+		double b = y0 * A * deg, w = x0 * lr;
+		if (k == CAM_CYLINDER2) {
+			*rd = comb3(cos(b), D, sin(b), U, w, R);
+		} else {
+			*rd = comb3(cos(b), D, sin(b), U, 0, R);
+			*ro = v3_scale(R, w);
+		}
+		return true;
+	}
+	case CAM_SPHERICAL: {
+		/* latitude: direction turned about right by -y; longitude:
+		 * that turned about up by x (left-handed rotations, as
+		 * POV-Ray's Compute_Axis_Rotation_Transform) */
+		struct xform t1, t2;
+		vec3 v;
+		xform_axis_rotate(&t1, R, -(y0 * rf->cam_vangle));
+		v = xform_dir(&t1, D);
+		xform_axis_rotate(&t2, U, x0 * rf->cam_angle);
+		*rd = v3_norm(xform_dir(&t2, v));
+		return true;
+	}
+	default:
+		return false;
+	}
+}
+
+bool render_camera_ray(const struct rform *rf, int W, int H, double px, double py, vec3 *ro,
 		       vec3 *rd)
 {
 	double x0 = px / W - 0.5, y0 = 0.5 - py / H;
 	if (rf->cam_kind == CAM_ORTHOGRAPHIC) {
 		*ro = v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0));
 		*rd = v3_norm(rf->cam_dir);
-	} else {
+	} else if (rf->cam_kind == CAM_PERSPECTIVE) {
 		*ro = v3(0, 0, 0);
 		*rd = v3_norm(v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0),
 							  v3_scale(rf->cam_up, y0))));
+	} else {
+		return other_camera_ray(rf, px, py, W, H, ro, rd);
 	}
+	return true;
 }
 
 /* one camera sample at continuous pixel coordinates (centre = col + 0.5) */
 static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
 {
 	vec3 ro, rd;
-	render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd);
+	if (!render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd)) {
+		struct col5 none = { 0, 0, 0, 0, 1 };
+		return none;
+	}
 	c->rays_camera++;
-	if (R->rf->cam_kind == CAM_ORTHOGRAPHIC) {
+	if (R->rf->cam_kind == CAM_ORTHOGRAPHIC || R->rf->cam_kind == CAM_CYLINDER3 ||
+	    R->rf->cam_kind == CAM_CYLINDER4) {
 		struct containers ct;
 		trace_containers_at(R->rf, ro, &ct);
 		return trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &ct, NULL);

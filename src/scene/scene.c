@@ -41,6 +41,7 @@ void scene_camera_default(struct camera *c)
 	c->sky = v3(0, 1, 0);
 	c->look_at = v3(0, 0, 1);
 	c->angle = 90.0;
+	c->v_angle = 180.0;
 	xform_identity(&c->trans);
 }
 
