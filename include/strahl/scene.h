@@ -149,6 +149,7 @@ enum shape_kind {
 	SHAPE_MESH,     /* mesh and mesh2 */
 	SHAPE_POLYGON,
 	SHAPE_POLY,     /* quadric, cubic, quartic, poly: p(x,y,z) = 0, order 2..4 */
+	SHAPE_BLOB,     /* summed component fields reaching a threshold */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -205,9 +206,26 @@ struct scene_object {
 		struct { vec3 p[3]; vec3 n[3]; } triangle; /* n only for smooth, unit */
 		struct { size_t npoints; vec3 *points; } polygon; /* as written */
 		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
+		struct scene_blob *blob;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;
+};
+
+/* blob { threshold T  sphere { a, r, s }  cylinder { a, b, r, s } ... }: each
+ * component adds s (1 - d^2/r^2)^2 within r of its centre or segment,
+ * measured in its own frame (xf: component -> blob, NULL = none) */
+struct scene_blob_comp {
+	bool cylinder;
+	vec3 a, b;
+	double radius, strength;
+	struct xform *xf;
+};
+
+struct scene_blob {
+	double threshold;
+	size_t n;
+	struct scene_blob_comp *c;
 };
 
 /* ---- lights and camera ------------------------------------------------- */

@@ -3675,10 +3675,99 @@ static void parse_poly(struct front *F, struct scene_object *o, int kw, struct s
 	o->u.poly.sturm = accept_kw(F, KW_sturm);
 }
 
+/* the modifiers of a blob component: transforms (its own frame), and
+ * textures, which POV-Ray blends by field weight and strahl does not */
+static void blob_comp_mods(struct front *F, struct scene_blob_comp *c, const struct unsup **u)
+{
+	for (;;) {
+		struct tv t = next(F);
+		struct xform x;
+		if (tpunct(t, '}'))
+			return;
+		if (parse_transform_item(F, t, &x)) {
+			if (!c->xf) {
+				c->xf = sa(F, sizeof *c->xf);
+				xform_identity(c->xf);
+			}
+			xform_compose(c->xf, c->xf, &x);
+			continue;
+		}
+		switch (tkw(t)) {
+		case KW_texture: case KW_pigment: case KW_finish: case KW_normal:
+			mark_unsup(F, u, "a texture on a blob component", tloc(t.t));
+			skip_braces(F);
+			continue;
+		default:
+			fail_expected(F, t, "a transformation, a texture or '}' in a blob component");
+		}
+	}
+}
+
+static void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u)
+{
+	struct scene_blob *b = sa(F, sizeof *b);
+	size_t cap = 8;
+	b->threshold = 1.0;
+	b->c = sa(F, cap * sizeof *b->c);
+	for (;;) {
+		struct tv t = next(F);
+		struct scene_blob_comp *c;
+		int kw = tkw(t);
+		if (kw == KW_threshold) {
+			b->threshold = parse_float(F);
+			continue;
+		}
+		if (kw == KW_sturm || kw == KW_hierarchy) {
+			(void)opt_bool(F);
+			continue;
+		}
+		if (kw != KW_sphere && kw != KW_cylinder && kw != KW_component) {
+			unget(F, t);
+			break;
+		}
+		if (b->n == cap) {
+			struct scene_blob_comp *nc = sa(F, cap * 2 * sizeof *nc);
+			memcpy(nc, b->c, cap * sizeof *nc);
+			b->c = nc;
+			cap *= 2;
+		}
+		c = &b->c[b->n++];
+		memset(c, 0, sizeof *c);
+		if (kw == KW_component) {
+			/* component strength, radius, centre */
+			c->strength = parse_float(F);
+			optional_comma(F);
+			c->radius = parse_float(F);
+			optional_comma(F);
+			c->a = parse_vector(F);
+		} else {
+			struct src_loc rl;
+			expect(F, '{', kw == KW_sphere ? "after 'sphere' in a blob" : "after 'cylinder' in a blob");
+			c->cylinder = kw == KW_cylinder;
+			c->a = parse_vector(F);
+			optional_comma(F);
+			if (c->cylinder) {
+				c->b = parse_vector(F);
+				optional_comma(F);
+			}
+			rl = tloc(peek(F).t);
+			c->radius = parse_float(F);
+			positive(F, c->radius, rl, "blob component radius");
+			optional_comma(F);
+			(void)accept_kw(F, KW_strength);
+			c->strength = parse_float(F);
+			blob_comp_mods(F, c, u);
+		}
+	}
+	if (!b->n)
+		fail_at(F, o->loc, "a blob needs at least one component");
+	o->u.blob = b;
+}
+
 static bool is_unsup_shape(int kw)
 {
 	switch (kw) {
-	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism:
+	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism:
 	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
 	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch:
 	case KW_ovus: case KW_polynomial: case KW_fog:
@@ -3728,6 +3817,7 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case KW_mesh: case KW_mesh2: k = SHAPE_MESH; break;
 	case KW_polygon: k = SHAPE_POLYGON; break;
 	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
+	case KW_blob: k = SHAPE_BLOB; break;
 	case KW_union: case KW_composite: k = SHAPE_UNION; break;
 	case KW_merge: k = SHAPE_MERGE; break;
 	case KW_intersection: k = SHAPE_INTERSECTION; break;
@@ -3854,6 +3944,9 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	}
 	case SHAPE_POLY:
 		parse_poly(F, o, kw, l, &v->unsup);
+		break;
+	case SHAPE_BLOB:
+		parse_blob(F, o, &v->unsup);
 		break;
 	case SHAPE_TORUS: {
 		struct src_loc rl = tloc(peek(F).t);

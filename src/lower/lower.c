@@ -1,5 +1,6 @@
 /* lower.c - scene graph -> render form (see lower.h). */
 #include "lower/lower.h"
+#include "render/blob.h"
 
 #include <float.h>
 #include <stdlib.h>
@@ -601,6 +602,34 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		o->g.torus.R = R;
 		o->g.torus.r = r;
 		bounds_from_obj_box(o, v3(-R - r, -r, -R - r), v3(R + r, r, R + r));
+		break;
+	}
+	case SHAPE_BLOB: {
+		const struct scene_blob *sb = so->u.blob;
+		struct blob_data *bd = lalloc(L, sizeof *bd);
+		struct blob_comp *bc = lalloc(L, (sb->n ? sb->n : 1) * sizeof *bc);
+		vec3 lo, hi;
+		for (size_t i = 0; i < sb->n; i++) {
+			bc[i].cylinder = sb->c[i].cylinder;
+			bc[i].a = sb->c[i].a;
+			bc[i].b = sb->c[i].b;
+			bc[i].r = sb->c[i].radius;
+			bc[i].s = sb->c[i].strength;
+			bc[i].xf = sb->c[i].xf;
+		}
+		bd->threshold = sb->threshold;
+		bd->n = sb->n;
+		bd->c = bc;
+		if (ident) {
+			o->xk = XK_TRANSLATE;
+			o->off = v3(m[3][0], m[3][1], m[3][2]);
+		} else {
+			set_matrix(o, m);
+		}
+		o->g.blob = bd;
+		if (!blob_bounds(bd, &lo, &hi))
+			return false; /* no positive component: nothing to see */
+		bounds_from_obj_box(o, lo, hi);
 		break;
 	}
 	case SHAPE_POLY:

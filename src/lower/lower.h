@@ -61,6 +61,8 @@ struct rtex {
 /* How an object's own coordinates relate to the centred world. */
 enum xf_kind { XK_NONE, XK_TRANSLATE, XK_MATRIX };
 
+struct blob_data;
+
 struct robj {
 	enum shape_kind kind;
 	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
@@ -82,6 +84,7 @@ struct robj {
 		struct { vec3 p[3]; vec3 ng; const vec3 *n; } tri; /* n: 3 vertex normals, smooth only */
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
+		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;

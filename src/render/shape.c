@@ -6,6 +6,7 @@
  * discriminant and the cancellation-free root pair (NUMERICS.md 1).
  */
 #include "render/shape.h"
+#include "render/blob.h"
 #include "render/poly.h"
 
 #include <string.h>
@@ -397,6 +398,16 @@ static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 	return n;
 }
 
+static int hits_blob(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap)
+{
+	double t[16];
+	int nt = blob_hits(o->g.blob, ro, rd, tmin, tmax, t, 16), n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, t[i], tmin, tmax, 0, 0, 0);
+	return n;
+}
+
 /* ---- mesh: its own BVH over triangles --------------------------------- */
 
 static vec3 mesh_vertex(const struct mesh_data *m, int32_t i) { return m->vertices[i]; }
@@ -468,6 +479,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_SMOOTH_TRIANGLE: return hits_tri(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_POLYGON: return hits_poly(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_POLY: return hits_psurf(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_BLOB: return hits_blob(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	default: return 0;
 	}
@@ -635,6 +647,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_POLY:
 		n = v3_norm(poly_gradient(o->g.psurf.coef, o->g.psurf.order, p));
 		break;
+	case SHAPE_BLOB:
+		n = v3_norm(v3_neg(blob_gradient(o->g.blob, p)));
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -750,6 +765,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_POLY:
 			in = poly_value(o->g.psurf.coef, o->g.psurf.order, p) < 0;
+			break;
+		case SHAPE_BLOB:
+			in = blob_field(o->g.blob, p) > o->g.blob->threshold;
 			break;
 		default:
 			in = false;

@@ -360,6 +360,27 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		}
 		fputs("\n", o);
 		break;
+	case SHAPE_BLOB: {
+		const struct scene_blob *bl = ob->u.blob;
+		fprintf(o, "blob { threshold " G "\n", bl->threshold);
+		for (i = 0; i < bl->n; i++) {
+			const struct scene_blob_comp *c = &bl->c[i];
+			ind(o, d + 1);
+			fputs(c->cylinder ? "cylinder { " : "sphere { ", o);
+			wv(o, c->a);
+			if (c->cylinder) {
+				fputs(", ", o);
+				wv(o, c->b);
+			}
+			fprintf(o, ", " G ", strength " G, c->radius, c->strength);
+			if (c->xf) {
+				fputs(" ", o);
+				wmatrix(o, c->xf);
+			}
+			fputs(" }\n", o);
+		}
+		break;
+	}
 	case SHAPE_POLY: {
 		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
 		fprintf(o, "poly { %d, <", ob->u.poly.order);
