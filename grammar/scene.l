@@ -67,6 +67,12 @@ static void lx_advance(struct lexer *L, const char *s, size_t n)
 	L->pos += n;
 }
 
+static int lx_may_break(char c)
+{
+	return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a' ||
+	       c == '\0' || c == '/' || c == '"';
+}
+
 static struct token *lx_push(struct lexer *L, int kind)
 {
 	struct token *t;
@@ -156,9 +162,17 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
 	lx_push(L, TK_STR)->u.str = ls;
 }
 
+/* Only blanks, comments and strings can hold a line end: every other
+ * token just moves the column (most of a scene file's tokens). */
 #define YY_USER_ACTION { if (yyextra->abort) yyterminate(); \
 	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; \
-	lx_advance(yyextra, yytext, (size_t)yyleng); }
+	if (YY_START == COMMENT || lx_may_break(yytext[0])) \
+		lx_advance(yyextra, yytext, (size_t)yyleng); \
+	else { \
+		yyextra->col += (uint32_t)yyleng; \
+		yyextra->prev = 0; \
+		yyextra->pos += (size_t)yyleng; \
+	} }
 #define YY_INPUT(buf, result, max) { \
 	struct lexer *L_ = yyextra; size_t k_ = L_->len - L_->rd; \
 	if (k_ > (size_t)(max)) k_ = (size_t)(max); \
