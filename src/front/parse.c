@@ -99,16 +99,15 @@ static void check_error_limit(struct front *F)
 	}
 }
 
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4)))
-#endif
-static void warn_at(struct front *F, struct src_loc l, const char *fmt, ...)
+/* A warning: parsing goes on. */
+void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
 	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
 	va_end(ap);
 }
+#define warn_at front_warn
 
 #if defined(__GNUC__)
 __attribute__((format(printf, 3, 4)))
@@ -122,10 +121,7 @@ static void note_at(struct front *F, struct src_loc l, const char *fmt, ...)
 }
 
 /* An error that abandons the current statement. */
-#if defined(__GNUC__)
-__attribute__((format(printf, 3, 4))) __attribute__((noreturn))
-#endif
-static void fail_at(struct front *F, struct src_loc l, const char *fmt, ...)
+void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
@@ -135,6 +131,7 @@ static void fail_at(struct front *F, struct src_loc l, const char *fmt, ...)
 	check_error_limit(F);
 	longjmp(*F->recover, 1);
 }
+#define fail_at front_fail
 
 /* An error after which parsing goes on. */
 #if defined(__GNUC__)
@@ -1580,25 +1577,6 @@ static double lex_defined(struct front *F)
 	}
 	expect(F, ')', "to close 'defined('");
 	return n->u.name->bind ? 1.0 : 0.0;
-}
-
-void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
-	va_end(ap);
-	context_notes(F);
-	check_error_limit(F);
-	longjmp(*F->recover, 1);
-}
-
-void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
-	va_end(ap);
 }
 
 void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what)

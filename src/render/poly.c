@@ -1,5 +1,6 @@
 /* poly.c - polynomial surfaces of order 2 to 4 (see poly.h). */
 #include <math.h>
+#include <stdbool.h>
 #include <string.h>
 
 #include "render/poly.h"
@@ -17,26 +18,28 @@ static double ipow(double x, int n)
 	return r;
 }
 
-double poly_value(const double *coef, int order, vec3 P)
+/* the sum of the terms at P, or of their magnitudes */
+static double sum_terms(const double *coef, int order, vec3 P, bool magnitudes)
 {
 	double s = 0;
 	int i, j, k, m = 0;
 	for (i = order; i >= 0; i--)
 		for (j = order - i; j >= 0; j--)
-			for (k = order - i - j; k >= 0; k--)
-				s += coef[m++] * ipow(P.x, i) * ipow(P.y, j) * ipow(P.z, k);
+			for (k = order - i - j; k >= 0; k--) {
+				double t = coef[m++] * ipow(P.x, i) * ipow(P.y, j) * ipow(P.z, k);
+				s += magnitudes ? fabs(t) : t;
+			}
 	return s;
+}
+
+double poly_value(const double *coef, int order, vec3 P)
+{
+	return sum_terms(coef, order, P, false);
 }
 
 double poly_abs_terms(const double *coef, int order, vec3 P)
 {
-	double s = 0;
-	int i, j, k, m = 0;
-	for (i = order; i >= 0; i--)
-		for (j = order - i; j >= 0; j--)
-			for (k = order - i - j; k >= 0; k--)
-				s += fabs(coef[m++] * ipow(P.x, i) * ipow(P.y, j) * ipow(P.z, k));
-	return s;
+	return sum_terms(coef, order, P, true);
 }
 
 vec3 poly_gradient(const double *coef, int order, vec3 P)
