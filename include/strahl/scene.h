@@ -195,6 +195,10 @@ struct scene_object {
 	struct texture *texture;  /* NULL: inherited from the CSG parent, else default */
 	struct texture *interior_texture; /* NULL unless given */
 	struct interior *interior; /* NULL = default interior */
+	/* bounded_by, as written: no effect on strahl's picture; export
+	 * writes it back */
+	struct scene_object **bound;
+	size_t nbound;
 	union {
 		struct { vec3 centre; double radius; } sphere;
 		struct { vec3 lo, hi; } box;               /* lo <= hi per axis */

@@ -3008,9 +3008,14 @@ static bool is_csg(enum shape_kind k)
 static struct scene_object *obj_copy(struct front *F, const struct scene_object *s)
 {
 	struct scene_object *o = sa(F, sizeof *o);
+	size_t i;
 	*o = *s;
+	if (s->nbound) {
+		o->bound = sa(F, s->nbound * sizeof *o->bound);
+		for (i = 0; i < s->nbound; i++)
+			o->bound[i] = obj_copy(F, s->bound[i]);
+	}
 	if (is_csg(s->kind)) {
-		size_t i;
 		o->u.csg.children = sa(F, (s->u.csg.n + 1) * sizeof *o->u.csg.children);
 		for (i = 0; i < s->u.csg.n; i++)
 			o->u.csg.children[i] = obj_copy(F, s->u.csg.children[i]);
@@ -3046,6 +3051,9 @@ static struct objv *objv_copy(struct front *F, const struct objv *s)
 
 static void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 {
+	size_t b;
+	for (b = 0; b < o->nbound; b++)
+		obj_xform(F, o->bound[b], x);
 	if (is_csg(o->kind)) {
 		size_t i;
 		for (i = 0; i < o->u.csg.n; i++)
@@ -3271,14 +3279,24 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 		case KW_uv_mapping: case KW_cutaway_textures: continue;
 		case KW_split_union: (void)parse_float(F); continue;
 		case KW_bounded_by:
-			/* a speed hint in POV-Ray with no effect on the picture here:
-			 * its objects are kept for clipped_by { bounded_by } */
+			/* POV-Ray tests the object only for rays that meet these and
+			 * may replace its bounding box by theirs (which can cut what a
+			 * shape shows); strahl ignores them (man strahl-scene) */
 			expect(F, '{', "after 'bounded_by'");
 			if (accept_kw(F, KW_clipped_by)) {
 				expect(F, '}', "after 'clipped_by' in 'bounded_by'");
 			} else {
+				size_t b;
 				v->bound = parse_object_list(F, v, &v->nbound);
 				expect(F, '}', "to close 'bounded_by'");
+				/* kept on the object for export, which writes them back
+				 * so that POV-Ray renders the export as the original */
+				if (o && v->nbound) {
+					o->nbound = v->nbound;
+					o->bound = sa(F, v->nbound * sizeof *o->bound);
+					for (b = 0; b < v->nbound; b++)
+						o->bound[b] = obj_copy(F, v->bound[b]);
+				}
 			}
 			continue;
 		case KW_photons: case KW_radiosity:

@@ -201,6 +201,15 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 		wrgb(o, in->fade_colour);
 		fprintf(o, " caustics " G " dispersion " G " }\n", in->caustics, in->dispersion);
 	}
+	if (ob->nbound) {
+		size_t b;
+		ind(o, d);
+		fputs("bounded_by {\n", o);
+		for (b = 0; b < ob->nbound; b++)
+			wobject(o, d + 1, ob->bound[b]);
+		ind(o, d);
+		fputs("}\n", o);
+	}
 	ind(o, d);
 	if (ob->flags & OBJ_INVERSE) fputs(" inverse", o);
 	if (ob->flags & OBJ_HOLLOW) fputs(" hollow", o);
