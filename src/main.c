@@ -22,6 +22,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "front/features.h"
 #include "strahl/cli.h"
 #include "strahl/compile.h"
 #include "strahl/image.h"
@@ -116,6 +117,7 @@ struct render_cli {
 	int bits;
 	bool exr_float;
 	long max_pixels;
+	bool max_errors_given;
 	struct render_opts ro;
 	struct compile_opts co;
 	/* growable arrays */
@@ -369,6 +371,7 @@ static void render_help(void)
 	       "      --alpha            write an alpha channel (POV-Ray +UA)\n"
 	       "      --block-size=N     render block size (default 32)\n"
 	       "      --max-iterations=N loop iteration limit (default 10000000)\n"
+	       "      --max-total-iterations=N  all loops together (default 10 x the above)\n"
 	       "      --max-include-depth=N, --max-macro-depth=N, --max-nesting=N,\n"
 	       "      --max-objects=N, --max-errors=N, --max-pixels=N,\n"
 	       "      --max-string-length=N  other limits\n"
@@ -432,19 +435,72 @@ enum {
 	OPT_THREADS = 256, OPT_AA_METHOD, OPT_AA_DEPTH, OPT_JITTER, OPT_NO_JITTER, OPT_SPP,
 	OPT_QUALITY, OPT_BITS, OPT_EXR_FLOAT, OPT_ALPHA, OPT_BLOCK, OPT_STATS, OPT_MAX_ITER,
 	OPT_MAX_INC, OPT_MAX_MACRO, OPT_MAX_NEST, OPT_MAX_OBJ, OPT_MAX_ERR, OPT_MAX_PIX, OPT_MAX_STR,
-	OPT_MD, OPT_MF, OPT_DUMP
+	OPT_MD, OPT_MF, OPT_DUMP, OPT_MAX_TOTAL, OPT_FEATURES
 };
 
+/* The limits options, the same for render, check and export. */
+#define LIMIT_LONGOPTS                                                          \
+	{ "max-iterations", required_argument, NULL, OPT_MAX_ITER },            \
+	{ "max-total-iterations", required_argument, NULL, OPT_MAX_TOTAL },     \
+	{ "max-include-depth", required_argument, NULL, OPT_MAX_INC },          \
+	{ "max-macro-depth", required_argument, NULL, OPT_MAX_MACRO },          \
+	{ "max-nesting", required_argument, NULL, OPT_MAX_NEST },               \
+	{ "max-objects", required_argument, NULL, OPT_MAX_OBJ },                \
+	{ "max-errors", required_argument, NULL, OPT_MAX_ERR },                 \
+	{ "max-pixels", required_argument, NULL, OPT_MAX_PIX },                 \
+	{ "max-string-length", required_argument, NULL, OPT_MAX_STR }
+
+/* One limits option: 1 = taken, 0 = a bad value, -1 = not a limits option. */
+static int limit_option(struct render_cli *c, int ch, const char *arg)
+{
+	struct compile_limits *l = &c->co.limits;
+	long n;
+	switch (ch) {
+	case OPT_MAX_ITER:
+		if (!parse_int(arg, 1, LONG_MAX, &n)) return 0;
+		l->max_loop_iterations = n; return 1;
+	case OPT_MAX_TOTAL:
+		if (!parse_int(arg, 1, LONG_MAX, &n)) return 0;
+		l->max_total_iterations = n; return 1;
+	case OPT_MAX_INC:
+		if (!parse_int(arg, 1, 100000, &n)) return 0;
+		l->max_include_depth = (int)n; return 1;
+	case OPT_MAX_MACRO:
+		if (!parse_int(arg, 1, 1000000, &n)) return 0;
+		l->max_macro_depth = (int)n; return 1;
+	case OPT_MAX_NEST:
+		if (!parse_int(arg, 1, 100000000, &n)) return 0;
+		l->max_nesting = (int)n; return 1;
+	case OPT_MAX_OBJ:
+		if (!parse_int(arg, 1, LONG_MAX, &n)) return 0;
+		l->max_objects = (size_t)n; return 1;
+	case OPT_MAX_ERR:
+		if (!parse_int(arg, 1, 1000000, &n)) return 0;
+		l->max_errors = (int)n;
+		c->max_errors_given = true;
+		return 1;
+	case OPT_MAX_STR:
+		if (!parse_int(arg, 1, LONG_MAX, &n)) return 0;
+		l->max_string_length = (size_t)n; return 1;
+	case OPT_MAX_PIX: /* render's; check and export make no picture */
+		if (!parse_int(arg, 1, LONG_MAX, &n)) return 0;
+		c->max_pixels = n; return 1;
+	default:
+		return -1;
+	}
+}
+
 /* Wire the command line's include folders and declarations into the
- * compile options (path already set) and compile. */
-static bool compile_cli(struct render_cli *c, struct compile_result *cr)
+ * compile options (path already set) and compile; diagnostics go to diag
+ * (NULL: standard error, coloured on a terminal). */
+static bool compile_cli(struct render_cli *c, struct compile_result *cr, FILE *diag)
 {
 	c->co.include_dirs = c->incs;
 	c->co.ninclude_dirs = c->nincs;
 	c->co.defines = c->defs;
 	c->co.ndefines = c->ndefs;
-	c->co.diag = stderr;
-	c->co.diag_colour = isatty(2) && getenv("NO_COLOR") == NULL;
+	c->co.diag = diag ? diag : stderr;
+	c->co.diag_colour = !diag && isatty(2) && getenv("NO_COLOR") == NULL;
 	c->co.cancel = &interrupted;
 	return strahl_compile(&c->co, cr);
 }
@@ -500,14 +556,7 @@ static int cmd_render(int argc, char **argv)
 		{ "alpha", no_argument, NULL, OPT_ALPHA },
 		{ "block-size", required_argument, NULL, OPT_BLOCK },
 		{ "stats", no_argument, NULL, OPT_STATS },
-		{ "max-iterations", required_argument, NULL, OPT_MAX_ITER },
-		{ "max-include-depth", required_argument, NULL, OPT_MAX_INC },
-		{ "max-macro-depth", required_argument, NULL, OPT_MAX_MACRO },
-		{ "max-nesting", required_argument, NULL, OPT_MAX_NEST },
-		{ "max-objects", required_argument, NULL, OPT_MAX_OBJ },
-		{ "max-errors", required_argument, NULL, OPT_MAX_ERR },
-		{ "max-pixels", required_argument, NULL, OPT_MAX_PIX },
-		{ "max-string-length", required_argument, NULL, OPT_MAX_STR },
+		LIMIT_LONGOPTS,
 		{ "quiet", no_argument, NULL, 'q' },
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 },
@@ -568,30 +617,10 @@ static int cmd_render(int argc, char **argv)
 			if (!parse_int(optarg, 4, 4096, &n)) goto bad_value;
 			c.ro.block_size = (int)n; break;
 		case OPT_STATS: c.stats = true; break;
-		case OPT_MAX_ITER:
-			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
-			c.co.limits.max_loop_iterations = n; break;
-		case OPT_MAX_INC:
-			if (!parse_int(optarg, 1, 100000, &n)) goto bad_value;
-			c.co.limits.max_include_depth = (int)n; break;
-		case OPT_MAX_MACRO:
-			if (!parse_int(optarg, 1, 1000000, &n)) goto bad_value;
-			c.co.limits.max_macro_depth = (int)n; break;
-		case OPT_MAX_NEST:
-			if (!parse_int(optarg, 1, 100000000, &n)) goto bad_value;
-			c.co.limits.max_nesting = (int)n; break;
-		case OPT_MAX_OBJ:
-			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
-			c.co.limits.max_objects = (size_t)n; break;
-		case OPT_MAX_ERR:
-			if (!parse_int(optarg, 1, 1000000, &n)) goto bad_value;
-			c.co.limits.max_errors = (int)n; break;
-		case OPT_MAX_STR:
-			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
-			c.co.limits.max_string_length = (size_t)n; break;
-		case OPT_MAX_PIX:
-			if (!parse_int(optarg, 1, LONG_MAX, &n)) goto bad_value;
-			c.max_pixels = n; break;
+		case OPT_MAX_ITER: case OPT_MAX_TOTAL: case OPT_MAX_INC: case OPT_MAX_MACRO:
+		case OPT_MAX_NEST: case OPT_MAX_OBJ: case OPT_MAX_ERR: case OPT_MAX_STR: case OPT_MAX_PIX:
+			if (limit_option(&c, ch, optarg) == 0) goto bad_value;
+			break;
 		case 'q': c.quiet = true; break;
 		case 'h': render_help(); return 0;
 		case ':':
@@ -651,7 +680,7 @@ static int cmd_render(int argc, char **argv)
 
 	double t0 = now_seconds();
 	struct compile_result cr;
-	bool ok = compile_cli(&c, &cr);
+	bool ok = compile_cli(&c, &cr, NULL);
 	double t_parse = now_seconds() - t0;
 	if (interrupted) {
 		compile_result_release(&cr);
@@ -746,33 +775,121 @@ done:
 	return rc;
 }
 
+/* Errors among diagnostics in text (as diag.c prints them) other than a
+ * feature strahl does not model.  A message line is "FILE:L:C: error: ..."
+ * or "strahl: error: ..."; quoted source lines are "  NNN | ..." and the
+ * caret lines "      | ...", which a scene's own text could make look
+ * like a message. */
+static int other_errors(const char *text, size_t len)
+{
+	int n = 0;
+	const char *p = text, *end = text + len;
+	while (p < end) {
+		const char *nl = memchr(p, '\n', (size_t)(end - p));
+		size_t ll = nl ? (size_t)(nl - p) : (size_t)(end - p);
+		char line[1024];
+		const char *q = p;
+		snprintf(line, sizeof line, "%.*s", (int)(ll < sizeof line ? ll : sizeof line - 1), p);
+		while (*q == ' ')
+			q++;
+		while (*q >= '0' && *q <= '9')
+			q++;
+		bool quoted = strncmp(q, " | ", 3) == 0 || strncmp(q, "| ", 2) == 0 || (*q == '|' && q + 1 == p + ll);
+		if (!quoted && strstr(line, ": error: ") &&
+		    !strstr(line, " is not supported by strahl") && !strstr(line, " not modelled by strahl"))
+			n++;
+		p += ll + 1;
+	}
+	return n;
+}
+
+/* check --features: the feature list on standard output, the diagnostics
+ * on standard error; exit 0 unless there are errors other than features
+ * strahl does not model. */
+static int check_features(struct render_cli *c)
+{
+	char *text = NULL;
+	size_t len = 0;
+	FILE *mem = open_memstream(&text, &len);
+	struct compile_result cr;
+	if (!mem) {
+		fprintf(stderr, "%s: error: out of memory\n", progname);
+		return EXIT_IO;
+	}
+	c->co.features = true;
+	/* every use of an unmodelled feature is an error: let far more than
+	 * the usual 20 pass, but not so many that their text fills memory */
+	if (!c->max_errors_given)
+		c->co.limits.max_errors = 10000;
+	bool ok = compile_cli(c, &cr, mem);
+	if (fclose(mem) != 0 || !text) {
+		compile_features_release(&cr);
+		compile_result_release(&cr);
+		free(text);
+		fprintf(stderr, "%s: error: out of memory\n", progname);
+		return EXIT_IO;
+	}
+	fwrite(text, 1, len, stderr);
+	int others = ok ? 0 : other_errors(text, len);
+	free(text);
+	int rc = 0;
+	if (interrupted) {
+		rc = EXIT_INTERRUPTED;
+	} else if (cr.oom || cr.io_error) {
+		rc = EXIT_IO;
+	} else {
+		feature_print(stdout, &cr);
+		if (fflush(stdout) != 0) {
+			fprintf(stderr, "%s: error: cannot write the feature list: %s\n", progname, strerror(errno));
+			rc = EXIT_IO;
+		} else if (!ok && others > 0) {
+			rc = EXIT_SCENE;
+		}
+	}
+	compile_features_release(&cr);
+	compile_result_release(&cr);
+	return rc;
+}
+
 static int cmd_check(int argc, char **argv)
 {
 	static const struct option longopts[] = {
 		{ "dump", no_argument, NULL, OPT_DUMP },
+		{ "features", no_argument, NULL, OPT_FEATURES },
 		{ "include", required_argument, NULL, 'I' },
+		LIMIT_LONGOPTS,
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 },
 	};
 	struct render_cli c;
 	memset(&c, 0, sizeof c);
 	compile_opts_default(&c.co);
-	bool dump = false;
+	bool dump = false, features = false;
 	optind = 1;
 	opterr = 0;
-	int ch;
+	int ch, lr;
 	while ((ch = getopt_long(argc, argv, ":I:D:h", longopts, NULL)) != -1) {
+		if ((lr = limit_option(&c, ch, optarg)) >= 0) {
+			if (lr == 0) { usage_error("check ", "invalid value '%s'", optarg); return EXIT_USAGE; }
+			continue;
+		}
 		switch (ch) {
 		case OPT_DUMP: dump = true; break;
+		case OPT_FEATURES: features = true; break;
 		case 'I': add_include(&c, optarg); break;
 		case 'D':
 			if (!add_define(&c, optarg)) { usage_error("check ", "invalid declaration '%s'", optarg); return EXIT_USAGE; }
 			break;
 		case 'h':
-			printf("Usage: %s check [--dump] [-I DIR] [-D NAME=VALUE] FILE\n"
+			printf("Usage: %s check [--dump] [--features] [-I DIR] [-D NAME=VALUE] [--max-...=N] FILE\n"
 			       "Compile FILE without rendering: print its diagnostics; with --dump,\n"
-			       "print the evaluated scene graph with source locations.\n", progname);
+			       "print the evaluated scene graph with source locations; with\n"
+			       "--features, list the POV-Ray features it uses and whether strahl\n"
+			       "models them.  The --max-* limits are those of 'render'.\n", progname);
 			return 0;
+		case ':':
+			usage_error("check ", "option '%s' needs a value", argv[optind - 1]);
+			return EXIT_USAGE;
 		default:
 			usage_error("check ", "unknown option '%s'", argv[optind - 1]);
 			return EXIT_USAGE;
@@ -786,8 +903,10 @@ static int cmd_check(int argc, char **argv)
 		return EXIT_USAGE;
 	}
 	c.co.path = argv[optind];
+	if (features)
+		return check_features(&c);
 	struct compile_result cr;
-	bool ok = compile_cli(&c, &cr);
+	bool ok = compile_cli(&c, &cr, NULL);
 	if (interrupted) {
 		compile_result_release(&cr);
 		return EXIT_INTERRUPTED;
@@ -811,10 +930,16 @@ static int cmd_export(int argc, char **argv)
 	static const struct option longopts[] = {
 		{ "output", required_argument, NULL, 'o' },
 		{ "include", required_argument, NULL, 'I' },
+		LIMIT_LONGOPTS,
 		{ "help", no_argument, NULL, 'h' },
 		{ NULL, 0, NULL, 0 },
 	};
+	int lr;
 	while ((ch = getopt_long(argc, argv, ":o:I:D:h", longopts, NULL)) != -1) {
+		if ((lr = limit_option(&c, ch, optarg)) >= 0) {
+			if (lr == 0) { usage_error("export ", "invalid value '%s'", optarg); return EXIT_USAGE; }
+			continue;
+		}
 		switch (ch) {
 		case 'o': out = optarg; break;
 		case 'I': add_include(&c, optarg); break;
@@ -822,10 +947,14 @@ static int cmd_export(int argc, char **argv)
 			if (!add_define(&c, optarg)) { usage_error("export ", "invalid declaration '%s'", optarg); return EXIT_USAGE; }
 			break;
 		case 'h':
-			printf("Usage: %s export [-o OUT.pov] [-I DIR] [-D NAME=VALUE] FILE\n"
+			printf("Usage: %s export [-o OUT.pov] [-I DIR] [-D NAME=VALUE] [--max-...=N] FILE\n"
 			       "Write the evaluated scene as flat POV-Ray SDL (loops, macros and\n"
-			       "declarations resolved, transforms as matrix).\n", progname);
+			       "declarations resolved, transforms as matrix).  The --max-* limits\n"
+			       "are those of 'render'.\n", progname);
 			return 0;
+		case ':':
+			usage_error("export ", "option '%s' needs a value", argv[optind - 1]);
+			return EXIT_USAGE;
 		default:
 			usage_error("export ", "unknown option '%s'", argv[optind - 1]);
 			return EXIT_USAGE;
@@ -837,7 +966,7 @@ static int cmd_export(int argc, char **argv)
 	}
 	c.co.path = argv[optind];
 	struct compile_result cr;
-	if (!compile_cli(&c, &cr)) {
+	if (!compile_cli(&c, &cr, NULL)) {
 		int rc = (cr.oom || cr.io_error) ? EXIT_IO : EXIT_SCENE;
 		compile_result_release(&cr);
 		return rc;

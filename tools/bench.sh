@@ -174,20 +174,33 @@ fi
 
 # ---- 4. start-up: one sphere at 64x48, whole process (target < 10 ms)
 if want startup; then
-echo "== start-up, one sphere 64x48 (medians of 21 runs, ms)"
+echo "== start-up, one sphere 64x48 (ms per run, medians of 21 runs; perf stat where present)"
 cat > "$D/one.scene" <<'SC'
 camera { location <0, 0, -3> look_at 0 }
 light_source { <2, 4, -3> color rgb 1 }
 sphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }
 SC
-# ms CMD...: median wall milliseconds of 21 runs
+# ms CMD...: wall milliseconds of one run, the median of 21.  perf stat
+# times the fork, exec and exit of each run itself, not its own start nor the
+# two `date` processes a reading by hand needs (each about as dear as a whole
+# strahl run); without perf, one clock reading brackets all 21 runs (mean).
+HAVE_PERF=0
+perf stat -r 1 /bin/true >/dev/null 2>&1 && HAVE_PERF=1
 ms() {
-	: > "$D/ms.times"; k=0
-	while [ $k -lt 21 ]; do
-		t0=$(date +%s%N); "$@" >/dev/null 2>&1 || true; t1=$(date +%s%N)
-		echo $(( (t1 - t0) / 1000 )) >> "$D/ms.times"; k=$((k + 1))
-	done
-	median < "$D/ms.times" | awk '{ printf "%.2f", $1 / 1000 }'
+	if [ $HAVE_PERF = 1 ]; then
+		: > "$D/ms.times"; k=0
+		while [ $k -lt 21 ]; do
+			perf stat -r 1 "$@" 2>&1 >/dev/null |
+				awk '/seconds time elapsed/ { print $1 * 1000 }' >> "$D/ms.times"
+			k=$((k + 1))
+		done
+		median < "$D/ms.times" | awk '{ printf "%.2f", $1 }'
+		return
+	fi
+	k=0; t0=$(date +%s%N)
+	while [ $k -lt 21 ]; do "$@" >/dev/null 2>&1 || true; k=$((k + 1)); done
+	t1=$(date +%s%N)
+	awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.2f", (b - a) / 21 / 1e6 }'
 }
 t_true=$(ms /bin/true)
 t_help=$(ms "$STRAHL" --help)

@@ -14,7 +14,9 @@
 # unmodelled features.  Environment: SAMPLES_DIR (the sample folder),
 # SAMPLES_JOBS (2), SAMPLES_W/SAMPLES_H (160x120), SAMPLES_POV_TIMEOUT and
 # SAMPLES_TIMEOUT (60 s for POV-Ray and for strahl),
-# SAMPLES_MATCH_DB (30), STRAHL (the binary; default BUILD/strahl).
+# SAMPLES_MATCH_DB (30), STRAHL (the binary; default BUILD/strahl),
+# SAMPLES_LIST (a file of scene paths below the sample folder, one a line:
+# only those scenes, like a FILTER; tests/samples/README.md is untouched).
 set -u
 case ${1:-} in -h|--help) sed -n '2,/^set -u/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;; esac
 if [ $# -lt 1 ] || [ $# -gt 2 ] || [ -z "$1" ]; then
@@ -54,7 +56,11 @@ list=$out/scenes.txt
 (cd "$root" && find . -name '*.pov' -type f) | sed 's|^\./||' | LC_ALL=C sort |
 while IFS= read -r rel; do
 	# shellcheck disable=SC2254
-	case $rel in *$filter*) printf '%s\n' "$rel" ;; esac
+	case $rel in *$filter*) ;; *) continue ;; esac
+	if [ -n "${SAMPLES_LIST:-}" ]; then
+		grep -qxF "$rel" "$SAMPLES_LIST" || continue
+	fi
+	printf '%s\n' "$rel"
 done >"$list"
 total=$(wc -l <"$list" | tr -d ' ')
 if [ "$total" -eq 0 ]; then
@@ -117,6 +123,7 @@ while IFS= read -r rel; do
 done <"$list" >"$tsv"
 
 cmd="make samples"
+[ -n "${SAMPLES_LIST:-}" ] && filter="${filter:-list $SAMPLES_LIST}"
 [ -z "$filter" ] && [ "$1" = build ] || cmd="sh tools/samples.sh $*"
 povver=$(povray --version 2>&1 | awk '/^POV-Ray/ { print $1, $2; exit }')
 [ -n "$povver" ] || povver="POV-Ray 3.7"

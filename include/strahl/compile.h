@@ -16,6 +16,8 @@ struct compile_define {
 
 struct compile_limits {
 	long max_loop_iterations;  /* per #while/#for loop; default 10,000,000 */
+	long max_total_iterations; /* all loops of one compilation together;
+	                            * 0 (default): 10 x max_loop_iterations */
 	int max_include_depth;     /* default 64 */
 	int max_macro_depth;       /* default 1000 */
 	int max_nesting;           /* braces / nested blocks; default 10,000 */
@@ -41,6 +43,19 @@ struct compile_opts {
 	/* Polled while compiling (the SIGINT/SIGTERM flag of atomic.h): when it
 	 * becomes nonzero the compile stops with an error.  NULL: never. */
 	volatile sig_atomic_t *cancel;
+	/* Record the POV-Ray features the scene uses into the result's
+	 * features (strahl check --features; src/front/features.c). */
+	bool features;
+};
+
+/* One feature used: an item keyword, where it is first read, and whether
+ * strahl models it (false: refused with an error, or read and ignored). */
+struct compile_feature {
+	const char *name;        /* the keyword */
+	const char *kind;        /* "shape", "pattern", "finish", ... */
+	bool modelled;
+	char *file;              /* as diagnostics name it */
+	unsigned line, col;
 };
 
 struct compile_result {
@@ -50,12 +65,16 @@ struct compile_result {
 	bool io_error;           /* the main file could not be read (exit status 3) */
 	size_t ndeps;            /* every file read, main file first (for -MD) */
 	char **deps;
+	struct compile_feature *features; /* opts.features: in order of first use */
+	size_t nfeatures;
 };
 
 void compile_opts_default(struct compile_opts *o);
 /* Returns true when the scene compiled without errors. */
 bool strahl_compile(const struct compile_opts *o, struct compile_result *r);
 void compile_result_release(struct compile_result *r);
+/* Frees r->features (compile_result_release does not); idempotent. */
+void compile_features_release(struct compile_result *r);
 
 /* Inspection: the evaluated scene graph as indented text with source
  * locations, and as flat POV-Ray SDL that POV-Ray renders the same. */

@@ -56,6 +56,25 @@ enum pattern_kind {
 	PAT_SOLID,    /* plain colour: pigment->colour */
 	PAT_CHECKER,  /* map has exactly 2 entries, values 0 and 1 */
 	PAT_GRADIENT, /* pigment->vector is the normalized gradient axis */
+	/* POV-Ray's noise-based and other solid patterns (POVRAY_FACTS 6.6) */
+	PAT_BOZO,
+	PAT_SPOTTED,
+	PAT_GRANITE,
+	PAT_MARBLE,
+	PAT_WOOD,
+	PAT_AGATE,
+	PAT_LEOPARD,
+	PAT_ONION,
+	PAT_WRINKLES,
+	PAT_RADIAL,
+	PAT_PLANAR,
+	PAT_SPHERICAL,
+	PAT_CYLINDRICAL,
+	PAT_BOXED,
+	PAT_SPIRAL1,  /* arms in pigment->arms */
+	PAT_SPIRAL2,
+	PAT_HEXAGON,  /* map has exactly 3 entries, values 0, 1, 2 */
+	PAT_CRACKLE,  /* crackle_* fields */
 	PAT_COUNT
 };
 
@@ -85,6 +104,20 @@ struct pigment {
 	enum wave_kind wave;
 	double wave_exponent;  /* poly_wave */
 	struct xform *trans;   /* pattern space -> world; NULL = identity */
+	/* turbulence (a classic turbulence warp, applied in pattern space after
+	 * trans); has_turb is set by turbulence, octaves, omega, lambda and by
+	 * agate */
+	bool has_turb;
+	vec3 turbulence;       /* 0 */
+	int octaves;           /* 6, clamped to 1..10 */
+	double omega, lambda;  /* 0.5, 2 */
+	double agate_turb;     /* agate_turb, 1 */
+	int noise_generator;   /* 1..3; 0 = the scene's default */
+	double arms;           /* spiral1, spiral2: the number of arms */
+	/* crackle: form <-1,1,0>, metric 2, offset 0, solid */
+	vec3 crackle_form;
+	double crackle_metric, crackle_offset;
+	bool crackle_solid;
 };
 
 /* ---- finish, interior, texture ---------------------------------------- */
@@ -121,10 +154,39 @@ struct interior {
 	double dispersion;    /* 1 */
 };
 
+/* normal { ... }: a perturbation of the shading normal (POV-Ray's
+ * Perturb_Normal).  bumps, dents, wrinkles, ripples and waves have their own
+ * formulas; any other pattern (NRM_PATTERN) bends the normal along the
+ * numerical gradient of its value. */
+enum normal_kind { NRM_BUMPS, NRM_DENTS, NRM_WRINKLES, NRM_RIPPLES, NRM_WAVES, NRM_PATTERN,
+		   NRM_AVERAGE, /* the weighted mean of its normal_map's entries */
+		   NRM_QUILTED };
+
+struct normal {
+	enum normal_kind kind;
+	struct src_loc loc;
+	/* the pattern: kind (NRM_PATTERN only), trans (normal space -> world),
+	 * turbulence, frequency and phase (also ripples and waves), wave ... */
+	struct pigment pat;
+	double amount;      /* bump_size or the number after the pattern; 0.5 */
+	double accuracy;    /* NRM_PATTERN: the gradient's step; 0.02 */
+	double control0, control1; /* NRM_QUILTED: 1, 1 */
+	bool no_bump_scale;
+	/* NRM_PATTERN: slope_map { [value <height, slope>] ... }, in written
+	 * order; nslope == 0: the pattern value is the height */
+	size_t nslope;
+	struct slope_entry { double value, height, slope; } *slope;
+	/* NRM_PATTERN and NRM_AVERAGE: normal_map { [value NORMAL] ... }, in
+	 * written order (for average the values are weights); each entry's
+	 * transform is relative to this normal's space */
+	size_t nmap;
+	struct normal_map_entry { double value; struct normal *normal; } *map;
+};
+
 struct texture_layer {
 	struct pigment *pigment;
 	struct finish *finish;
-	/* normal perturbation: not modelled yet */
+	struct normal *normal; /* NULL: the surface's own normal */
 };
 
 /* A texture: layers[0] is the TOP layer (the last one written). */
@@ -150,6 +212,7 @@ enum shape_kind {
 	SHAPE_POLYGON,
 	SHAPE_POLY,     /* quadric, cubic, quartic, poly: p(x,y,z) = 0, order 2..4 */
 	SHAPE_BLOB,     /* summed component fields reaching a threshold */
+	SHAPE_TEXT,     /* text { ttf ... }: extruded glyphs (render/text.h) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -170,6 +233,8 @@ enum object_flag {
 	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
 	                              * that only limits, never shows (clipped_by) */
 };
+
+struct text_data;
 
 struct mesh_data {
 	size_t nvertices, nnormals, ntriangles, ntextures;
@@ -211,6 +276,7 @@ struct scene_object {
 		struct { size_t npoints; vec3 *points; } polygon; /* as written */
 		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
 		struct scene_blob *blob;
+		struct text_data *text;  /* render/text.h */
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;
@@ -277,6 +343,34 @@ struct camera {
 	struct xform trans; /* accumulated camera transform */
 };
 
+/* ---- sky_sphere and fog ------------------------------------------------ */
+
+/* sky_sphere { pigment {..} ... emission C transforms } */
+struct sky_sphere {
+	struct src_loc loc;
+	size_t npigments;
+	struct pigment **pigments; /* in written order; the last is evaluated first */
+	struct colour emission;    /* rgb used; default 1 */
+	struct xform *trans;       /* sky -> world; NULL = identity; applied to the
+				    * ray direction as a point (POV-Ray) */
+};
+
+enum fog_type { FOG_CONSTANT = 1, FOG_GROUND = 2 };
+
+struct fog {
+	struct src_loc loc;
+	int type;              /* enum fog_type; 1 by default */
+	double distance;       /* 0: the fog has no effect */
+	struct colour colour;  /* rgbft, default black */
+	double offset, alt;    /* ground fog: fog_offset 0, fog_alt 0 */
+	vec3 up;               /* unit, after the fog's transforms; default y */
+	bool has_turb;         /* turbulence, octaves, omega or lambda given */
+	vec3 turbulence;
+	int octaves;
+	double omega, lambda;
+	double turb_depth;     /* 0.5 */
+};
+
 /* ---- the scene --------------------------------------------------------- */
 
 enum gamma_mode {
@@ -307,6 +401,14 @@ struct scene {
 	struct light **lights;
 
 	struct texture *default_texture; /* for objects without any texture */
+
+	int number_of_waves;           /* global_settings number_of_waves (the wave
+					* sources of ripples and waves); 0: 10 */
+	int noise_generator;           /* global_settings noise_generator 1..3;
+					* 0: POV-Ray's default (2; 1 before 3.5) */
+	struct sky_sphere *sky_sphere; /* NULL when none (the last one written wins) */
+	size_t nfogs;
+	struct fog *fogs;              /* in written order */
 
 	/* file table for src_loc.file */
 	size_t nfiles;

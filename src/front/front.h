@@ -13,6 +13,7 @@
 #include "strahl/scene.h"
 
 struct arena;
+struct feature_state;
 struct ast;
 struct xcache;
 
@@ -31,7 +32,10 @@ enum vkind {
 	V_CMAP,
 	V_MACRO,
 	V_ARRAY,  /* p: struct array */
+	V_SKY,    /* p: struct sky_sphere */
+	V_FOG,    /* p: struct fog */
 	V_MAT,    /* p: struct material */
+	V_NRM,    /* p: struct normal */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
 };
 
@@ -183,6 +187,8 @@ struct front {
 	struct texture *def_tex; /* current #default texture (one layer) */
 	struct finish *def_fin;
 	struct pigment *def_pig;
+	struct normal *def_nrm;  /* #default normal; NULL: none */
+	bool def_nrm_typed;      /* it names a pattern (else only modifiers) */
 	struct texture *def_cache; /* the last default texture handed out */
 	struct pigment *last_pig;  /* the last pigment made (shared when equal) */
 	struct finish *last_fin;   /* the last finish made (shared when equal) */
@@ -202,6 +208,8 @@ struct front {
 	struct value rv_scratch; /* a number declared in place (dir_declare) */
 	bool rv_scratch_ok;
 	long bal;                /* '{' minus '}' read from the readers */
+	long long loop_total;    /* loop iterations of all loops, against the total budget */
+	struct feature_state *features; /* opts->features: what was seen (features.c) */
 
 	/* the expression parser (grammar/scene.y) and its trees */
 	struct ast **ast_chunk;

@@ -30,12 +30,14 @@
 #include <string.h>
 #include <sys/stat.h>
 
+#include "front/features.h"
 #include <pthread.h>
 
 #include "eval/eval.h"
 #include "front/ast.h"
 #include "front/front.h"
 #include "front/keywords.h"
+#include "render/text.h"
 #include "scene.tab.h"
 #include "util/arena.h"
 
@@ -602,14 +604,39 @@ static struct cond *cond_top(struct front *F)
 	return NULL;
 }
 
+/* The budget for all loops of one compilation together: nested loops each
+ * under the per-loop limit would otherwise multiply (1e5 x 1e5).  Zero means
+ * ten times the per-loop limit, saturating. */
+static long long loop_total_limit(const struct compile_limits *lim)
+{
+	long long per = lim->max_loop_iterations;
+	if (lim->max_total_iterations > 0)
+		return lim->max_total_iterations;
+	if (per <= 0)
+		return 0;
+	return per > LLONG_MAX / 10 ? LLONG_MAX : per * 10;
+}
+
 static void loop_limit(struct front *F, struct cond *c)
 {
+	long long total = loop_total_limit(&F->opts->limits);
 	if (++c->iterations > F->opts->limits.max_loop_iterations) {
 		struct src_loc l = c->loc;
 		enum cond_kind k = c->k;
 		F->ncond = (int)(c - F->cond);
 		fail_at(F, l, "%s loop exceeded %ld iterations (raise it with --max-iterations)",
 			cond_word(k), F->opts->limits.max_loop_iterations);
+	}
+	if (++F->loop_total > total) {
+		/* the budget is spent for every loop still to run: stop here
+		 * rather than report each remaining loop */
+		diag_msg(&F->diag, DIAG_ERROR, c->loc,
+			 "%s loop: the loops of this scene exceeded %lld iterations in total "
+			 "(raise it with --max-total-iterations)", cond_word(c->k), total);
+		context_notes(F);
+		F->ncond = (int)(c - F->cond);
+		F->stop = true;
+		longjmp(*F->recover, 1);
 	}
 }
 
@@ -843,8 +870,8 @@ static void dir_end(struct front *F, struct src_loc at)
 				c->var->s);
 		i = b->val->v[0] + c->step;
 		b->val->v[0] = i; /* numeric values held by bindings are never shared */
+		loop_limit(F, c); /* every pass, as #while counts them */
 		if (for_continues(i, c->end, c->step)) {
-			loop_limit(F, c);
 			r->pos = c->pos;
 		} else {
 			F->ncond--;
@@ -1363,6 +1390,8 @@ static struct tv next(struct front *F)
 		}
 		if (t->kind == TK_ERROR)
 			fail_silent(F);
+		if (F->opts->features)
+			feature_seen(F, t);
 		if (t->kind == TK_WORD && t->u.name->kw < 0) {
 			struct binding *b = bref(t->u.name->bind);
 			if (b && b->val && b->val->k == V_MACRO) {
@@ -1426,7 +1455,10 @@ static const char *kind_name(enum vkind k, int n)
 	case V_CMAP: return "color_map";
 	case V_MACRO: return "macro";
 	case V_ARRAY: return "array";
+	case V_SKY: return "sky_sphere";
+	case V_FOG: return "fog";
 	case V_MAT: return "material";
+	case V_NRM: return "normal";
 	case V_UNSUP: return "unsupported";
 	}
 	return "value";
@@ -2301,10 +2333,27 @@ static void parse_matrix(struct front *F, struct xform *x, struct src_loc l)
 			optional_comma(F);
 	}
 	expect(F, '>', "after the 12th matrix value");
-	for (i = 0; i < 3; i++) {
-		if (fabs(m[i]) < EPS && fabs(m[3 + i]) < EPS && fabs(m[6 + i]) < EPS) {
-			warn_at(F, l, "matrix column %d is zero: scale by 0 changed to 1", i);
-			m[i * 4] = 1;
+	/* POV-Ray replaces a zero column of the linear part by a unit scale,
+	 * testing against an absolute 1e-10, which also hits every column of
+	 * a matrix that is simply small (scale 1e-12).  Zero here is relative
+	 * to the matrix's largest linear entry: below the rounding of the
+	 * other columns, it cannot be told from 0.  The translation row plays
+	 * no part in singularity. */
+	{
+		double big = 0, col[3];
+		for (i = 0; i < 3; i++) {
+			col[i] = fmax(fabs(m[i]), fmax(fabs(m[3 + i]), fabs(m[6 + i])));
+			big = fmax(big, col[i]);
+		}
+		for (i = 0; i < 3; i++) {
+			if (col[i] == 0) {
+				warn_at(F, l, "matrix column %d is zero: scale by 0 changed to 1", i);
+				m[i * 4] = 1;
+			} else if (col[i] <= 8 * DBL_EPSILON * big) {
+				warn_at(F, l, "matrix column %d is %.3g times the matrix's largest entry, "
+					"zero to rounding: scale changed to 1", i, col[i] / big);
+				m[i * 4] = 1;
+			}
 		}
 	}
 	if (!xform_matrix(x, m))
@@ -2514,9 +2563,16 @@ static struct texture *tex_xform(struct front *F, const struct texture *s, const
 	if (!s)
 		return NULL;
 	t = tex_copy(F, s);
-	for (i = 0; i < t->nlayers; i++)
+	for (i = 0; i < t->nlayers; i++) {
 		if (t->layers[i].pigment)
 			t->layers[i].pigment = pig_xform(F, t->layers[i].pigment, x);
+		if (t->layers[i].normal) {
+			struct normal *nm = sa(F, sizeof *nm);
+			*nm = *t->layers[i].normal;
+			nm->pat.trans = xf_then(F, nm->pat.trans, x);
+			t->layers[i].normal = nm;
+		}
+	}
 	return t;
 }
 
@@ -2534,6 +2590,7 @@ static struct texture *tex_default(struct front *F, struct src_loc l)
 	struct texture *t = tex_new(F, 1, l);
 	t->layers[0].pigment = F->def_pig;
 	t->layers[0].finish = F->def_fin;
+	t->layers[0].normal = F->def_nrm_typed ? F->def_nrm : NULL;
 	return t;
 }
 
@@ -2609,11 +2666,10 @@ static bool is_wave(int kw)
 static bool is_unsup_pattern(int kw)
 {
 	switch (kw) {
-	case KW_agate: case KW_bozo: case KW_granite: case KW_leopard: case KW_marble: case KW_onion:
-	case KW_spotted: case KW_wood: case KW_radial: case KW_bumps: case KW_dents: case KW_ripples:
-	case KW_waves: case KW_wrinkles: case KW_crackle: case KW_boxed: case KW_planar: case KW_spherical:
-	case KW_cylindrical: case KW_cells: case KW_quilted: case KW_facets: case KW_brick: case KW_hexagon:
-	case KW_spiral1: case KW_spiral2: case KW_mandel: case KW_julia: case KW_function:
+	case KW_bumps: case KW_dents: case KW_ripples:
+	case KW_waves:
+	case KW_cells: case KW_quilted: case KW_facets: case KW_brick:
+	case KW_mandel: case KW_julia: case KW_function:
 	case KW_pigment_pattern: case KW_image_map: case KW_tiling: case KW_pavement: case KW_average:
 	case KW_object: case KW_slope: case KW_aoi: case KW_cubic: case KW_magnet: case KW_square:
 	case KW_triangular: case KW_density_file: case KW_image_pattern:
@@ -2644,6 +2700,13 @@ static void set_wave(struct front *F, struct pigment *p, int kw)
 	}
 }
 
+static bool is_noise_pattern(int kw);
+static void pig_turb(struct pigment *p);
+static void set_noise_pattern(struct pigment *p, int kw);
+static void skip_to(struct front *F, int close);
+static bool map_has_pigments(const struct blend_map *m);
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l);
+
 /* pigment { [PIGMENT_ID] [PATTERN] { PATTERN_MOD } } after the '{' */
 /* The pigment parsed into *p, shared with the previous one when they are
  * equal (a loop placing a million spheres makes one pigment, not a million). */
@@ -2654,14 +2717,20 @@ static struct pigment *pig_keep(struct front *F, const struct pigment *p)
 	    q->loc.col == p->loc.col && memcmp(&q->colour, &p->colour, sizeof p->colour) == 0 &&
 	    q->map == p->map && q->vector.x == p->vector.x && q->vector.y == p->vector.y &&
 	    q->vector.z == p->vector.z && q->frequency == p->frequency && q->phase == p->phase &&
-	    q->wave == p->wave && q->wave_exponent == p->wave_exponent && q->trans == p->trans)
+	    q->wave == p->wave && q->wave_exponent == p->wave_exponent && q->trans == p->trans &&
+	    q->has_turb == p->has_turb && q->turbulence.x == p->turbulence.x &&
+	    q->turbulence.y == p->turbulence.y && q->turbulence.z == p->turbulence.z &&
+	    q->octaves == p->octaves && q->omega == p->omega && q->lambda == p->lambda &&
+	    q->agate_turb == p->agate_turb && q->noise_generator == p->noise_generator)
 		return F->last_pig;
 	F->last_pig = pig_copy(F, p);
 	return F->last_pig;
 }
 
-static struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
-					  const struct unsup **u, struct src_loc l)
+/* The body of a pigment up to and including `close` ('}' for pigment {},
+ * ']' for a pigment_map entry). */
+static struct pigment *parse_pigment_upto(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l, int close)
 {
 	struct pigment tmp, *p = &tmp;
 	struct tv t = next(F);
@@ -2673,7 +2742,7 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 		p->loc = l;
 		if (t.val->unsup) {
 			inherit_unsup(u, t.val->unsup);
-			skip_rest(F);
+			skip_to(F, close);
 			return pig_keep(F, p);
 		}
 		t = next(F);
@@ -2684,19 +2753,25 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 		p->kind = PAT_SOLID;
 		p->colour = parse_colour(F, false);
 		p->map = NULL;
-	} else if (kw == KW_checker) {
+	} else if (kw == KW_checker || kw == KW_hexagon) {
+		/* list patterns: checker (blue, green), hexagon (blue, green, red) */
+		int nl = kw == KW_checker ? 2 : 3;
 		struct blend_map *m = sa(F, sizeof *m);
-		m->n = 2;
-		m->e = sa(F, 2 * sizeof *m->e);
+		m->n = (size_t)nl;
+		m->e = sa(F, (size_t)nl * sizeof *m->e);
 		m->e[0].value = 0;
 		m->e[0].colour = (struct colour){ 0, 0, 1, 0, 0 };
 		m->e[1].value = 1;
 		m->e[1].colour = (struct colour){ 0, 1, 0, 0, 0 };
-		p->kind = PAT_CHECKER;
+		if (nl == 3) {
+			m->e[2].value = 2;
+			m->e[2].colour = (struct colour){ 1, 0, 0, 0, 0 };
+		}
+		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
 		p->frequency = 0;
 		{
 			int i;
-			for (i = 0; i < 2; i++) {
+			for (i = 0; i < nl; i++) {
 				struct tv c = peek(F);
 				if (is_colour_start(c)) {
 					m->e[i].colour = parse_colour(F, false);
@@ -2719,9 +2794,13 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 		p->vector = v3_norm(v);
 		p->frequency = 1;
 		p->map = NULL;
+	} else if (is_noise_pattern(kw)) {
+		set_noise_pattern(p, kw);
+		if (kw == KW_spiral1 || kw == KW_spiral2)
+			p->arms = (double)(short)parse_float(F);
 	} else if (is_unsup_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
-		skip_rest(F);
+		skip_to(F, close);
 		return pig_keep(F, p);
 	} else {
 		unget(F, t);
@@ -2730,10 +2809,10 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 		struct xform x;
 		t = next(F);
 		kw = tkw(t);
-		if (tpunct(t, '}'))
+		if (tpunct(t, close))
 			break;
 		if (kw == KW_color_map || kw == KW_colour_map) {
-			if (p->kind != PAT_GRADIENT)
+			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON)
 				fail_at(F, tloc(t.t), "cannot use color_map with this pattern type");
 			expect(F, '{', "after 'color_map'");
 			p->map = parse_colour_map_body(F, tloc(t.t));
@@ -2746,19 +2825,59 @@ static struct pigment *parse_pigment_body(struct front *F, const struct pigment 
 		} else if (kw == KW_quick_color || kw == KW_quick_colour) {
 			(void)parse_colour(F, false);
 		} else if (kw == KW_noise_generator) {
-			(void)parse_float(F);
+			double g = parse_float(F);
+			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
 		} else if (parse_transform_item(F, t, &x)) {
-			p->trans = xf_then(F, p->trans, &x);
-		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda ||
-			   kw == KW_warp || kw == KW_pigment_map || is_unsup_pattern(kw)) {
+			if (map_has_pigments(p->map))
+				tmp = *pig_xform(F, p, &x); /* the entries move with it */
+			else
+				p->trans = xf_then(F, p->trans, &x);
+		} else if (kw == KW_pigment_map) {
+			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON)
+				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");
+			expect(F, '{', "after 'pigment_map'");
+			p->map = parse_pigment_map_body(F, u, tloc(t.t));
+		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
+			pig_turb(p);
+			if (kw == KW_turbulence) {
+				p->turbulence = parse_vector(F);
+			} else if (kw == KW_octaves) {
+				double o = parse_float(F);
+				p->octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
+			} else if (kw == KW_omega) {
+				p->omega = parse_float(F);
+			} else {
+				p->lambda = parse_float(F);
+			}
+		} else if (kw == KW_agate_turb) {
+			if (p->kind != PAT_AGATE)
+				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
+			p->agate_turb = parse_float(F);
+		} else if (p->kind == PAT_CRACKLE &&
+			   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
+			if (kw == KW_form)
+				p->crackle_form = parse_vector(F);
+			else if (kw == KW_metric)
+				p->crackle_metric = parse_vector(F).x; /* a vector for old scenes: x is used */
+			else if (kw == KW_offset)
+				p->crackle_offset = parse_float(F);
+			else
+				p->crackle_solid = true;
+		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
 			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
-			skip_rest(F);
+			skip_to(F, close);
 			return pig_keep(F, p);
 		} else {
 			fail_expected(F, t, "a pigment modifier or '}'");
 		}
 	}
 	return pig_keep(F, p);
+}
+
+static struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l)
+{
+	return parse_pigment_upto(F, base, u, l, '}');
 }
 
 /* A finish equal to the last one made is that one: a loop of objects with
@@ -2929,6 +3048,289 @@ static struct interior *parse_interior_body(struct front *F, const struct interi
 	}
 }
 
+/* slope_map { [value <height, slope>] ... } after the '{' */
+static void parse_slope_map_body(struct front *F, struct normal *n, struct src_loc l)
+{
+	size_t cap = 0;
+	struct slope_entry *e = NULL;
+	n->nslope = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'slope_map'");
+		if (n->nslope == cap) {
+			struct slope_entry *ne;
+			cap = cap ? cap * 2 : 8;
+			ne = sa(F, cap * sizeof *ne);
+			if (n->nslope)
+				memcpy(ne, e, n->nslope * sizeof *ne);
+			e = ne;
+		}
+		struct slope_entry *x = &e[n->nslope++];
+		x->value = parse_float(F);
+		optional_comma(F);
+		vec3 hs = parse_vector(F);
+		x->height = hs.x;
+		x->slope = hs.y;
+		expect(F, ']', "to close a 'slope_map' entry");
+	}
+	if (n->nslope == 0)
+		fail_at(F, l, "slope_map has no entries");
+	n->slope = e;
+}
+
+/* normal { [NORMAL_ID] [PATTERN [amount]] { modifiers } } after the '{'
+ * (POV-Ray's Parse_Tnormal): base is the normal being modified, or NULL for
+ * a new one (a copy of the #default normal when there is one).  *typed:
+ * whether it names a pattern; NULL: it must. */
+static void parse_normal_map_body(struct front *F, struct normal *n, const struct unsup **u,
+				  struct src_loc l);
+static struct normal *parse_normal_body(struct front *F, const struct normal *base,
+					const struct unsup **u, struct src_loc l);
+
+static struct normal *parse_normal_typed(struct front *F, const struct normal *base,
+					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+{
+	struct normal *n = sa(F, sizeof *n);
+	struct pigment *p = &n->pat;
+	bool have = base != NULL;
+	struct tv t;
+	int kw;
+	if (!base && F->def_nrm) {
+		base = F->def_nrm;
+		have = F->def_nrm_typed;
+	}
+	t = next(F);
+	if (base) {
+		*n = *base;
+	} else {
+		n->kind = NRM_BUMPS;
+		n->amount = 0.5;
+		n->accuracy = 0.02;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+	}
+	n->loc = l;
+	if (t.val && t.val->k == V_NRM) {
+		*n = *(const struct normal *)t.val->p;
+		n->loc = l;
+		have = true;
+		if (t.val->unsup) {
+			inherit_unsup(u, t.val->unsup);
+			skip_to(F, close);
+			return n;
+		}
+		t = next(F);
+	}
+	kw = tkw(t);
+	if (kw == KW_bumps || kw == KW_dents || kw == KW_wrinkles || kw == KW_ripples || kw == KW_waves) {
+		n->kind = kw == KW_bumps ? NRM_BUMPS : kw == KW_dents ? NRM_DENTS
+			: kw == KW_wrinkles ? NRM_WRINKLES : kw == KW_ripples ? NRM_RIPPLES : NRM_WAVES;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->phase = 0;
+		p->wave = WAVE_RAMP;
+		have = true;
+	} else if (kw == KW_gradient) {
+		vec3 v = parse_vector(F);
+		if (v3_len(v) == 0)
+			fail_at(F, tloc(t.t), "gradient direction has zero length");
+		n->kind = NRM_PATTERN;
+		p->kind = PAT_GRADIENT;
+		p->vector = v3_norm(v);
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		have = true;
+	} else if (is_noise_pattern(kw)) {
+		n->kind = NRM_PATTERN;
+		p->wave = WAVE_RAMP;
+		set_noise_pattern(p, kw);
+		if (kw == KW_spiral1 || kw == KW_spiral2)
+			p->arms = (double)(short)parse_float(F);
+		have = true;
+	} else if (kw == KW_quilted) {
+		n->kind = NRM_QUILTED;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->control0 = n->control1 = 1;
+		have = true;
+	} else if (kw == KW_average) {
+		n->kind = NRM_AVERAGE;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->nmap = 0;
+		have = true;
+	} else if (kw == KW_checker || kw == KW_hexagon) {
+		/* list patterns: checker normal { } normal { } is a normal_map
+		 * with entries at 0 and 1 (hexagon: 0, 1, 2) */
+		int nl = kw == KW_checker ? 2 : 3, got = 0;
+		struct normal *ent[3] = { NULL, NULL, NULL };
+		n->kind = NRM_PATTERN;
+		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
+		p->frequency = 0;
+		p->wave = WAVE_RAMP;
+		p->map = NULL;
+		n->nmap = 0;
+		n->map = NULL;
+		while (got < nl && tkw(peek(F)) == KW_normal) {
+			struct tv c = next(F);
+			expect(F, '{', "after 'normal'");
+			ent[got++] = parse_normal_body(F, NULL, u, tloc(c.t));
+			optional_comma(F);
+		}
+		if (got > 0) {
+			n->nmap = (size_t)nl;
+			n->map = sa(F, (size_t)nl * sizeof *n->map);
+			for (int i = 0; i < nl; i++) {
+				n->map[i].value = i;
+				n->map[i].normal = ent[i];
+				if (!ent[i]) {
+					/* not given: a flat entry */
+					struct normal *z = sa(F, sizeof *z);
+					z->kind = NRM_BUMPS;
+					z->accuracy = 0.02;
+					z->pat.kind = PAT_BOZO;
+					z->pat.frequency = 1;
+					n->map[i].normal = z;
+				}
+			}
+		}
+		have = true;
+	} else if (is_unsup_pattern(kw) || kw == KW_facets || kw == KW_bump_map) {
+		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+		skip_to(F, close);
+		return n;
+	} else {
+		unget(F, t);
+	}
+	if (typed)
+		*typed = have;
+	else if (!have)
+		fail_at(F, l, "no normal type given");
+	/* the amount may follow the pattern, after an optional comma */
+	optional_comma(F);
+	if (is_num_start(peek(F)))
+		n->amount = parse_float(F);
+	for (;;) {
+		struct xform x;
+		t = next(F);
+		kw = tkw(t);
+		if (tpunct(t, close))
+			break;
+		if (kw == KW_bump_size) {
+			n->amount = parse_float(F);
+		} else if (kw == KW_accuracy) {
+			n->accuracy = parse_float(F);
+			if (!(n->accuracy != 0))
+				fail_at(F, tloc(t.t), "accuracy must not be 0");
+		} else if (kw == KW_no_bump_scale) {
+			n->no_bump_scale = true;
+		} else if (n->kind == NRM_QUILTED && (kw == KW_control0 || kw == KW_control1)) {
+			if (kw == KW_control0)
+				n->control0 = parse_float(F);
+			else
+				n->control1 = parse_float(F);
+		} else if (kw == KW_frequency) {
+			p->frequency = parse_float(F);
+		} else if (kw == KW_phase) {
+			p->phase = parse_float(F);
+		} else if (is_wave(kw)) {
+			set_wave(F, p, kw);
+		} else if (kw == KW_noise_generator) {
+			double g = parse_float(F);
+			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+		} else if (parse_transform_item(F, t, &x)) {
+			p->trans = xf_then(F, p->trans, &x);
+		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
+			pig_turb(p);
+			if (kw == KW_turbulence) {
+				p->turbulence = parse_vector(F);
+			} else if (kw == KW_octaves) {
+				double o = parse_float(F);
+				p->octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
+			} else if (kw == KW_omega) {
+				p->omega = parse_float(F);
+			} else {
+				p->lambda = parse_float(F);
+			}
+		} else if (kw == KW_agate_turb) {
+			if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
+				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
+			p->agate_turb = parse_float(F);
+		} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE &&
+			   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
+			if (kw == KW_form)
+				p->crackle_form = parse_vector(F);
+			else if (kw == KW_metric)
+				p->crackle_metric = parse_vector(F).x;
+			else if (kw == KW_offset)
+				p->crackle_offset = parse_float(F);
+			else
+				p->crackle_solid = true;
+		} else if (kw == KW_slope_map) {
+			if (n->kind != NRM_PATTERN)
+				fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");
+			expect(F, '{', "after 'slope_map'");
+			parse_slope_map_body(F, n, tloc(t.t));
+		} else if (kw == KW_normal_map) {
+			if (n->kind != NRM_PATTERN && n->kind != NRM_AVERAGE)
+				fail_at(F, tloc(t.t), "cannot use normal_map with this normal type");
+			expect(F, '{', "after 'normal_map'");
+			parse_normal_map_body(F, n, u, tloc(t.t));
+		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
+			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+			skip_to(F, close);
+			return n;
+		} else {
+			fail_expected(F, t, "a normal modifier or '}'");
+		}
+	}
+	return n;
+}
+
+static struct normal *parse_normal_body(struct front *F, const struct normal *base,
+					const struct unsup **u, struct src_loc l)
+{
+	return parse_normal_typed(F, base, u, l, NULL, '}');
+}
+
+/* normal_map { [value NORMAL_BODY] ... } after the '{': each entry starts
+ * from the #default normal, as POV-Ray's do */
+static void parse_normal_map_body(struct front *F, struct normal *n, const struct unsup **u,
+				  struct src_loc l)
+{
+	size_t cap = 0;
+	struct normal_map_entry *e = NULL;
+	n->nmap = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'normal_map'");
+		if (n->nmap == cap) {
+			struct normal_map_entry *ne;
+			cap = cap ? cap * 2 : 8;
+			ne = sa(F, cap * sizeof *ne);
+			if (n->nmap)
+				memcpy(ne, e, n->nmap * sizeof *ne);
+			e = ne;
+		}
+		struct normal_map_entry *x = &e[n->nmap++];
+		/* average's weights may be left out: 1 */
+		x->value = n->kind == NRM_AVERAGE && !is_num_start(peek(F)) ? 1 : parse_float(F);
+		optional_comma(F);
+		x->normal = parse_normal_typed(F, NULL, u, tloc(t.t), NULL, ']');
+	}
+	if (n->nmap == 0)
+		fail_at(F, l, "normal_map has no entries");
+	n->map = e;
+}
+
 /* texture { ... } after the '{' */
 static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l)
 {
@@ -2945,6 +3347,9 @@ static struct texture *parse_texture_body(struct front *F, const struct unsup **
 			inherit_unsup(u, t.val->unsup);
 		} else if (t.val && t.val->k == V_FIN) {
 			tx->layers[0].finish = t.val->p;
+			inherit_unsup(u, t.val->unsup);
+		} else if (t.val && t.val->k == V_NRM) {
+			tx->layers[0].normal = t.val->p;
 			inherit_unsup(u, t.val->unsup);
 		} else if (t.val && t.val->k == V_UNSUP) {
 			inherit_unsup(u, t.val->unsup);
@@ -2971,8 +3376,8 @@ static struct texture *parse_texture_body(struct front *F, const struct unsup **
 			expect(F, '{', "after 'finish'");
 			tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, u);
 		} else if (kw == KW_normal) {
-			mark_unsup(F, u, "normal", tloc(t.t));
-			skip_braces(F);
+			expect(F, '{', "after 'normal'");
+			tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, u, tloc(t.t));
 		} else if (kw == KW_no_bump_scale) {
 			continue;
 		} else if (parse_transform_item(F, t, &x)) {
@@ -3265,10 +3670,16 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 				o->interior = m.in;
 			continue;
 		}
-		case KW_normal:
-			mark_unsup(F, &v->unsup, "normal", l);
-			skip_braces(F);
+		case KW_normal: {
+			expect(F, '{', "after 'normal'");
+			if (o) {
+				struct texture *tx = obj_plain_texture(F, o, l);
+				tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, &v->unsup, l);
+			} else {
+				(void)parse_normal_body(F, NULL, &v->unsup, l);
+			}
 			continue;
+		}
 		case KW_no_shadow: set_flag(o, OBJ_NO_SHADOW, true); continue;
 		case KW_hollow: set_flag(o, OBJ_HOLLOW, opt_bool(F)); continue;
 		case KW_inverse: if (o) o->flags ^= OBJ_INVERSE; continue;
@@ -3760,12 +4171,70 @@ static void parse_blob(struct front *F, struct scene_object *o, const struct uns
 	o->u.blob = b;
 }
 
+/* text { ttf FILE [,] STRING [,] THICKNESS [,] OFFSET }: the font is found
+ * like an include file and read here (render/text.h); POV-Ray's tiny
+ * rotation <0.001, 0.001, 0.001> (against cracks along the axes) becomes
+ * the object's first transform. */
+static void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
+{
+	struct tv t = next(F);
+	struct src_loc fl = tloc(t.t);
+	struct lstr *font = NULL, *str;
+	double thick;
+	vec3 off;
+	if (tkw(t) == KW_internal) {
+		parse_float(F);
+		mark_unsup(F, u, "internal", fl); /* built-in fonts */
+	} else if (tkw(t) == KW_ttf) {
+		fl = tloc(peek(F).t);
+		font = parse_string(F);
+	} else {
+		fail_expected(F, t, "'ttf' or 'internal' in 'text'");
+	}
+	optional_comma(F);
+	str = parse_string(F);
+	optional_comma(F);
+	thick = parse_float(F);
+	optional_comma(F);
+	off = parse_vector(F);
+	if (font) {
+		/* as POV-Ray's file search: the name with ".ttf" added first,
+		 * then as written */
+		char *path = NULL;
+		const char *err = NULL;
+		char *p2;
+		{
+			char *wx = xmalloc(font->len + 5);
+			memcpy(wx, font->s, font->len);
+			memcpy(wx + font->len, ".ttf", 5);
+			path = find_include(F, wx, rd_top(F)->file);
+			free(wx);
+		}
+		if (!path)
+			path = find_include(F, font->s, rd_top(F)->file);
+		if (!path)
+			fail_at(F, fl, "cannot find font file '%s'", font->s);
+		p2 = sa(F, strlen(path) + 1);
+		memcpy(p2, path, strlen(path) + 1);
+		free(path);
+		add_dep(F, p2);
+		o->u.text = text_build(F->scene, font->s, p2, str->s, str->len, thick, off, &err);
+		if (!o->u.text)
+			fail_at(F, fl, "font file '%s': %s", font->s, err ? err : "cannot be read");
+	}
+	{
+		struct xform x;
+		xform_rotate(&x, v3(0.001, 0.001, 0.001));
+		o->trans = xf_then(F, o->trans, &x);
+	}
+}
+
 static bool is_unsup_shape(int kw)
 {
 	switch (kw) {
 	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism:
 	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
-	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch:
+	case KW_sphere_sweep: case KW_bicubic_patch:
 	case KW_ovus: case KW_polynomial: case KW_fog:
 	case KW_sky_sphere: case KW_rainbow: case KW_media:
 		return true;
@@ -3814,6 +4283,7 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case KW_polygon: k = SHAPE_POLYGON; break;
 	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
 	case KW_blob: k = SHAPE_BLOB; break;
+	case KW_text: k = SHAPE_TEXT; break;
 	case KW_union: case KW_composite: k = SHAPE_UNION; break;
 	case KW_merge: k = SHAPE_MERGE; break;
 	case KW_intersection: k = SHAPE_INTERSECTION; break;
@@ -3943,6 +4413,9 @@ static struct objv *parse_object(struct front *F, struct tv first)
 		break;
 	case SHAPE_BLOB:
 		parse_blob(F, o, &v->unsup);
+		break;
+	case SHAPE_TEXT:
+		parse_text(F, o, &v->unsup);
 		break;
 	case SHAPE_TORUS: {
 		struct src_loc rl = tloc(peek(F).t);
@@ -4324,6 +4797,269 @@ static struct camera *parse_camera_body(struct front *F, struct src_loc l)
 	return c;
 }
 
+/* ---- noise patterns, sky_sphere, fog ------------------------------------------ */
+
+static bool is_noise_pattern(int kw)
+{
+	switch (kw) {
+	case KW_agate: case KW_bozo: case KW_granite: case KW_leopard: case KW_marble: case KW_onion:
+	case KW_spotted: case KW_wood: case KW_wrinkles: case KW_radial: case KW_planar:
+	case KW_spherical: case KW_cylindrical: case KW_boxed: case KW_spiral1: case KW_spiral2:
+	case KW_crackle:
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* The pigment's classic turbulence warp, created with POV-Ray's defaults
+ * the first time a turbulence item (or agate) asks for it. */
+static void pig_turb(struct pigment *p)
+{
+	if (p->has_turb)
+		return;
+	p->has_turb = true;
+	p->turbulence = v3(0, 0, 0);
+	p->octaves = 6;
+	p->omega = 0.5;
+	p->lambda = 2.0;
+}
+
+static void set_noise_pattern(struct pigment *p, int kw)
+{
+	p->frequency = 1;
+	p->map = NULL;
+	switch (kw) {
+	case KW_agate:
+		p->kind = PAT_AGATE;
+		p->agate_turb = 1;
+		pig_turb(p);
+		break;
+	case KW_bozo: p->kind = PAT_BOZO; break;
+	case KW_granite: p->kind = PAT_GRANITE; break;
+	case KW_leopard: p->kind = PAT_LEOPARD; break;
+	case KW_marble: p->kind = PAT_MARBLE; p->wave = WAVE_TRIANGLE; break;
+	case KW_onion: p->kind = PAT_ONION; break;
+	case KW_spotted: p->kind = PAT_SPOTTED; break;
+	case KW_wrinkles: p->kind = PAT_WRINKLES; break;
+	case KW_radial: p->kind = PAT_RADIAL; break;
+	case KW_planar: p->kind = PAT_PLANAR; break;
+	case KW_spherical: p->kind = PAT_SPHERICAL; break;
+	case KW_cylindrical: p->kind = PAT_CYLINDRICAL; break;
+	case KW_boxed: p->kind = PAT_BOXED; break;
+	case KW_spiral1: p->kind = PAT_SPIRAL1; p->wave = WAVE_TRIANGLE; break;
+	case KW_spiral2: p->kind = PAT_SPIRAL2; p->wave = WAVE_TRIANGLE; break;
+	case KW_crackle:
+		p->kind = PAT_CRACKLE;
+		p->crackle_form = v3(-1, 1, 0);
+		p->crackle_metric = 2;
+		p->crackle_offset = 0;
+		p->crackle_solid = false;
+		break;
+	default: p->kind = PAT_WOOD; p->wave = WAVE_TRIANGLE; break;
+	}
+}
+
+/* Skip through the `close` that ends the current block or map entry. */
+static void skip_to(struct front *F, int close)
+{
+	int depth = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (t.t->kind == TK_EOF)
+			fail_expected(F, t, close == ']' ? "']'" : "'}'");
+		if (tpunct(t, '{') || tpunct(t, '['))
+			depth++;
+		else if (depth == 0 && tpunct(t, close))
+			return;
+		else if (tpunct(t, '}') || tpunct(t, ']'))
+			depth--;
+	}
+}
+
+static bool map_has_pigments(const struct blend_map *m)
+{
+	size_t i;
+	for (i = 0; m && i < m->n; i++)
+		if (m->e[i].pigment)
+			return true;
+	return false;
+}
+
+/* pigment_map { [v PIGMENT_BODY] ... } after the '{' */
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	struct blend_entry e[256];
+	struct pigment base;
+	size_t n = 0;
+	struct blend_map *m;
+	memset(&base, 0, sizeof base);
+	base.kind = PAT_SOLID;
+	base.frequency = 1;
+	for (;;) {
+		struct tv t = next(F);
+		struct src_loc el;
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'pigment_map'");
+		if (n == 256)
+			fail_at(F, l, "more than 256 entries in pigment_map");
+		el = tloc(t.t);
+		e[n].value = parse_float(F);
+		optional_comma(F);
+		memset(&e[n].colour, 0, sizeof e[n].colour);
+		e[n].pigment = parse_pigment_upto(F, &base, u, el, ']');
+		n++;
+	}
+	if (n == 0)
+		fail_at(F, l, "a pigment_map needs at least one entry");
+	m = sa(F, sizeof *m);
+	m->n = n;
+	m->e = sa(F, n * sizeof *m->e);
+	memcpy(m->e, e, n * sizeof *e);
+	return m;
+}
+
+/* sky_sphere { [SKY_SPHERE_ID] pigment {..}.. emission C transforms }
+ * after the '{' */
+static struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l,
+						const struct unsup **u)
+{
+	struct sky_sphere *sk = sa(F, sizeof *sk);
+	struct pigment base;
+	struct pigment *pigs[256];
+	size_t n = 0;
+	struct tv t = next(F);
+	memset(&base, 0, sizeof base);
+	base.kind = PAT_SOLID;
+	base.frequency = 1;
+	sk->emission = (struct colour){ 1, 1, 1, 0, 0 };
+	if (t.val && t.val->k == V_SKY) {
+		const struct sky_sphere *from = t.val->p;
+		inherit_unsup(u, t.val->unsup);
+		*sk = *from;
+		n = from->npigments;
+		memcpy(pigs, from->pigments, n * sizeof *pigs);
+	} else {
+		unget(F, t);
+	}
+	sk->loc = l;
+	for (;;) {
+		struct xform x;
+		t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (tkw(t) == KW_pigment) {
+			struct src_loc pl = tloc(t.t);
+			expect(F, '{', "after 'pigment'");
+			if (n == 256)
+				fail_at(F, pl, "more than 256 pigments in sky_sphere");
+			pigs[n++] = parse_pigment_body(F, &base, u, pl);
+		} else if (tkw(t) == KW_emission) {
+			sk->emission = parse_colour(F, true);
+		} else if (parse_transform_item(F, t, &x)) {
+			sk->trans = xf_then(F, sk->trans, &x);
+		} else {
+			fail_expected(F, t, "a sky_sphere item or '}'");
+		}
+	}
+	if (n == 0)
+		fail_at(F, l, "empty sky_sphere: it needs a pigment");
+	sk->npigments = n;
+	sk->pigments = sa(F, n * sizeof *sk->pigments);
+	memcpy(sk->pigments, pigs, n * sizeof *pigs);
+	return sk;
+}
+
+/* fog { [FOG_ID] ... } after the '{' */
+static struct fog *parse_fog_body(struct front *F, struct src_loc l)
+{
+	struct fog f, *r;
+	struct tv t = next(F);
+	memset(&f, 0, sizeof f);
+	f.type = FOG_CONSTANT;
+	f.up = v3(0, 1, 0);
+	f.turb_depth = 0.5;
+	if (t.val && t.val->k == V_FOG)
+		f = *(const struct fog *)t.val->p;
+	else
+		unget(F, t);
+	f.loc = l;
+	for (;;) {
+		struct xform x;
+		int kw;
+		t = next(F);
+		kw = tkw(t);
+		if (tpunct(t, '}'))
+			break;
+		if (is_colour_start(t)) {
+			unget(F, t);
+			f.colour = parse_colour(F, false);
+		} else if (kw == KW_distance) {
+			f.distance = parse_float(F);
+		} else if (is_num_start(t)) {
+			unget(F, t);
+			warn_at(F, tloc(t.t), "the fog distance should follow the 'distance' keyword");
+			f.distance = parse_float(F);
+		} else if (kw == KW_fog_type) {
+			double v = parse_float(F);
+			f.type = (int)v;
+			if (f.type != FOG_CONSTANT && f.type != FOG_GROUND)
+				warn_at(F, tloc(t.t), "unknown fog_type %g: treated as constant fog", v);
+		} else if (kw == KW_fog_alt) {
+			f.alt = parse_float(F);
+		} else if (kw == KW_fog_offset) {
+			f.offset = parse_float(F);
+		} else if (kw == KW_turb_depth) {
+			f.turb_depth = parse_float(F);
+		} else if (kw == KW_up) {
+			f.up = parse_vector(F);
+		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
+			if (!f.has_turb) {
+				f.has_turb = true;
+				f.octaves = 6;
+				f.omega = 0.5;
+				f.lambda = 2.0;
+			}
+			if (kw == KW_turbulence) {
+				f.turbulence = parse_vector(F);
+			} else if (kw == KW_octaves) {
+				double o = parse_float(F);
+				f.octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
+			} else if (kw == KW_omega) {
+				f.omega = parse_float(F);
+			} else {
+				f.lambda = parse_float(F);
+			}
+		} else if (parse_transform_item(F, t, &x)) {
+			/* transformations turn the fog's up vector only */
+			if (kw == KW_translate)
+				warn_at(F, tloc(t.t), "a fog's up vector cannot be translated");
+			f.up = xform_dir(&x, f.up);
+		} else {
+			fail_expected(F, t, "a fog item or '}'");
+		}
+	}
+	if (f.type == FOG_GROUND && f.alt == 0)
+		warn_at(F, l, "ground fog with fog_alt 0 has no height");
+	f.up = v3_norm(f.up);
+	r = sa(F, sizeof *r);
+	*r = f;
+	return r;
+}
+
+static void scene_add_fog(struct front *F, const struct fog *f)
+{
+	struct scene *sc = F->scene;
+	struct fog *nf = sa(F, (sc->nfogs + 1) * sizeof *nf);
+	if (sc->nfogs)
+		memcpy(nf, sc->fogs, sc->nfogs * sizeof *nf);
+	nf[sc->nfogs] = *f;
+	sc->fogs = nf;
+	sc->nfogs++;
+}
+
 /* ---- global_settings, background, #default ---------------------------------- */
 
 static void parse_global_settings(struct front *F)
@@ -4374,7 +5110,17 @@ static void parse_global_settings(struct front *F)
 			continue;
 		}
 		case KW_charset: next(F); continue;
-		case KW_number_of_waves: case KW_noise_generator: case KW_max_intersections:
+		case KW_noise_generator: {
+			double g = parse_float(F);
+			s->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+			continue;
+		}
+		case KW_number_of_waves: {
+			double w = parse_float(F);
+			s->number_of_waves = w < 1 ? 1 : w > 1000 ? 1000 : (int)w;
+			continue;
+		}
+		case KW_max_intersections:
 			(void)parse_float(F);
 			continue;
 		case KW_hf_gray_16: (void)opt_bool(F); continue;
@@ -4413,6 +5159,8 @@ static void parse_default(struct front *F)
 				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
 			F->def_pig = tx->layers[0].pigment;
 			F->def_fin = tx->layers[0].finish;
+			F->def_nrm = tx->layers[0].normal;
+			F->def_nrm_typed = F->def_nrm != NULL;
 			continue;
 		}
 		case KW_pigment: {
@@ -4429,8 +5177,16 @@ static void parse_default(struct front *F)
 			F->def_fin = parse_finish_body(F, F->def_fin, &u);
 			continue;
 		}
-		case KW_normal:
-			fail_at(F, l, "'normal' is not supported by strahl");
+		case KW_normal: {
+			const struct unsup *u = NULL;
+			bool typed;
+			expect(F, '{', "after 'normal'");
+			F->def_nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
+			F->def_nrm_typed = typed;
+			if (u)
+				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+			continue;
+		}
 		case KW_camera: case KW_radiosity:
 			skip_braces(F);
 			continue;
@@ -4447,8 +5203,8 @@ static struct array *parse_array(struct front *F, struct src_loc l);
 static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
-	case KW_normal: case KW_material: case KW_function: case KW_spline:
-	case KW_fog: case KW_rainbow: case KW_sky_sphere: case KW_media: case KW_density:
+	case KW_material: case KW_function: case KW_spline:
+	case KW_rainbow: case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
 		return true;
@@ -4636,6 +5392,14 @@ static struct value *parse_rvalue(struct front *F, struct src_loc at)
 		v->unsup = u;
 		return v;
 	}
+	case KW_normal: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'normal'");
+		v = val_new(F, V_NRM, l);
+		v->p = parse_normal_body(F, NULL, &u, l);
+		v->unsup = u;
+		return v;
+	}
 	case KW_interior: {
 		const struct unsup *u = NULL;
 		expect(F, '{', "after 'interior'");
@@ -4648,6 +5412,19 @@ static struct value *parse_rvalue(struct front *F, struct src_loc at)
 		expect(F, '{', "after 'camera'");
 		v = val_new(F, V_CAM, l);
 		v->p = parse_camera_body(F, l);
+		return v;
+	case KW_sky_sphere: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'sky_sphere'");
+		v = val_new(F, V_SKY, l);
+		v->p = parse_sky_sphere_body(F, l, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_fog:
+		expect(F, '{', "after 'fog'");
+		v = val_new(F, V_FOG, l);
+		v->p = parse_fog_body(F, l);
 		return v;
 	case KW_color_map: case KW_colour_map:
 		expect(F, '{', "after 'color_map'");
@@ -4762,7 +5539,8 @@ static void post_process(struct front *F, struct scene_object *o, struct texture
 		if (!*deflt) {
 			/* one copy per #default state, shared by the objects placed with it */
 			if (!F->def_cache || F->def_cache->layers[0].pigment != F->def_pig ||
-			    F->def_cache->layers[0].finish != F->def_fin)
+			    F->def_cache->layers[0].finish != F->def_fin ||
+			    F->def_cache->layers[0].normal != (F->def_nrm_typed ? F->def_nrm : NULL))
 				F->def_cache = tex_default(F, o->loc);
 			*deflt = F->def_cache;
 		}
@@ -4857,7 +5635,25 @@ static void statement(struct front *F, struct tv t, struct objlist *out)
 		warn_at(F, l, "'max_trace_level' belongs in global_settings");
 		F->scene->max_trace_level = (int)dclamp(parse_float(F), 1, 256);
 		return;
-	case KW_fog: case KW_sky_sphere: case KW_rainbow: case KW_media: case KW_radiosity:
+	case KW_sky_sphere: {
+		const struct unsup *u = NULL;
+		struct sky_sphere *sk;
+		expect(F, '{', "after 'sky_sphere'");
+		sk = parse_sky_sphere_body(F, l, &u);
+		if (u) {
+			error_unsup(F, u, l);
+			return;
+		}
+		if (F->scene->sky_sphere)
+			warn_at(F, l, "only one sky_sphere is used: the last one");
+		F->scene->sky_sphere = sk;
+		return;
+	}
+	case KW_fog:
+		expect(F, '{', "after 'fog'");
+		scene_add_fog(F, parse_fog_body(F, l));
+		return;
+	case KW_rainbow: case KW_media: case KW_radiosity:
 	case KW_photons:
 		fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
 	default:
@@ -5166,5 +5962,6 @@ void compile_result_release(struct compile_result *r)
 	for (i = 0; i < r->ndeps; i++)
 		free(r->deps[i]);
 	free(r->deps);
+	compile_features_release(r);
 	memset(r, 0, sizeof *r);
 }

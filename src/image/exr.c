@@ -27,14 +27,14 @@ struct exr_io {
 	char msg[160];
 };
 
+/* OpenEXR's own report is left out: the handler may run while the
+ * context's lock is held (exr_add_part failing to allocate), so asking it
+ * for the user data deadlocks.  The result code says enough. */
 static void on_exr_error(exr_const_context_t ctxt, exr_result_t code, const char *msg)
 {
-	void *ud = NULL;
-	if (exr_get_user_data(ctxt, &ud) == EXR_ERR_SUCCESS && ud) {
-		struct exr_io *io = ud;
-		if (!io->msg[0])
-			snprintf(io->msg, sizeof io->msg, "%s", msg ? msg : exr_get_error_code_as_string(code));
-	}
+	(void)ctxt;
+	(void)code;
+	(void)msg;
 }
 
 static int64_t on_exr_write(exr_const_context_t ctxt, void *ud, const void *buf, uint64_t sz,
@@ -64,6 +64,8 @@ static bool exr_fail(struct exr_io *io, exr_result_t rv, const char *verb, const
 {
 	if (io->sys_errno)
 		snprintf(err, errlen, "cannot %s '%s': %s", verb, path, strerror(io->sys_errno));
+	else if (rv == EXR_ERR_OUT_OF_MEMORY)
+		snprintf(err, errlen, "cannot %s '%s': out of memory", verb, path);
 	else
 		snprintf(err, errlen, "cannot %s '%s': OpenEXR: %s", verb, path,
 			 io->msg[0] ? io->msg : exr_get_default_error_message(rv));

@@ -10,12 +10,45 @@
 #include "image/img_io.h"
 
 /* I/O state shared with libpng's callbacks: the stream and the first
- * errno seen, and libpng's own message. */
+ * errno seen, whether an allocation failed, and libpng's own message.
+ * libpng words an allocation failure in many ways ("Out of memory",
+ * "Insufficient memory to store text", even "too many text chunks"), so
+ * its allocations go through on_png_alloc below, which records the failure
+ * itself; that record, not libpng's wording, makes the message. */
 struct png_io {
 	FILE *fp;
 	int sys_errno;
+	bool oom;
 	char msg[128];
 };
+
+static png_voidp on_png_alloc(png_structp png, png_alloc_size_t n)
+{
+	void *p = malloc(n ? n : 1);
+	if (!p) {
+		struct png_io *io = png_get_mem_ptr(png);
+		if (io)
+			io->oom = true;
+	}
+	return p;
+}
+
+static void on_png_free(png_structp png, png_voidp p)
+{
+	(void)png;
+	free(p);
+}
+
+/* The reason of a failed libpng call, for "cannot read/write 'PATH': ..." */
+static void failure_reason(const struct png_io *io, const char *what, char *buf, size_t len)
+{
+	if (io->sys_errno && io->sys_errno != ENOMEM)
+		snprintf(buf, len, "%s", strerror(io->sys_errno));
+	else if (io->oom || io->sys_errno == ENOMEM) /* stdio's buffer, libpng, zlib */
+		snprintf(buf, len, "out of memory");
+	else
+		snprintf(buf, len, "%s: %s", what, io->msg[0] ? io->msg : "unknown error");
+}
 
 static void on_png_error(png_structp png, png_const_charp msg)
 {
@@ -87,12 +120,12 @@ static void fill_rows(const struct image *im, const struct img_write_opts *o, un
 static bool png_encode(struct png_io *io, png_bytep *rows, const struct image *im,
 		       const struct img_write_opts *o)
 {
-	png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, io, on_png_error,
-						  on_png_warning);
+	png_structp png = png_create_write_struct_2(PNG_LIBPNG_VER_STRING, io, on_png_error,
+						    on_png_warning, io, on_png_alloc, on_png_free);
 	png_infop info = png ? png_create_info_struct(png) : NULL;
 	if (!png || !info) {
 		png_destroy_write_struct(&png, NULL);
-		snprintf(io->msg, sizeof io->msg, "out of memory");
+		io->oom = true;
 		return false;
 	}
 	if (setjmp(png_jmpbuf(png))) {
@@ -130,7 +163,7 @@ bool img_png_write(FILE *fp, const char *path, const struct image *im,
 	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
 	unsigned char *buf = malloc(stride * (size_t)im->height);
 	png_bytep *rows = malloc(sizeof *rows * (size_t)im->height);
-	struct png_io io = {fp, 0, {0}};
+	struct png_io io = {fp, 0, false, {0}};
 	if (!buf || !rows) {
 		free(buf);
 		free(rows);
@@ -143,10 +176,9 @@ bool img_png_write(FILE *fp, const char *path, const struct image *im,
 	free(rows);
 	if (ok)
 		return true;
-	if (io.sys_errno)
-		snprintf(err, errlen, "cannot write '%s': %s", path, strerror(io.sys_errno));
-	else
-		snprintf(err, errlen, "cannot write '%s': PNG encoder: %s", path, io.msg);
+	char why[160];
+	failure_reason(&io, "PNG encoder", why, sizeof why);
+	snprintf(err, errlen, "cannot write '%s': %s", path, why);
 	return false;
 }
 
@@ -161,14 +193,12 @@ struct png_read_state {
 
 static bool read_fail(struct png_read_state *s, const char *path, char *err, size_t errlen)
 {
+	char why[160];
 	png_destroy_read_struct(&s->png, &s->info, NULL);
 	free(s->buf);
 	free(s->rows);
-	if (s->io.sys_errno)
-		snprintf(err, errlen, "cannot read '%s': %s", path, strerror(s->io.sys_errno));
-	else
-		snprintf(err, errlen, "cannot read '%s': bad PNG: %s", path,
-			 s->io.msg[0] ? s->io.msg : "unknown error");
+	failure_reason(&s->io, "bad PNG", why, sizeof why);
+	snprintf(err, errlen, "cannot read '%s': %s", path, why);
 	return false;
 }
 
@@ -180,11 +210,12 @@ bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, s
 		return false;
 	}
 	s->io.fp = fp;
-	s->png = png_create_read_struct(PNG_LIBPNG_VER_STRING, &s->io, on_png_error, on_png_warning);
+	s->png = png_create_read_struct_2(PNG_LIBPNG_VER_STRING, &s->io, on_png_error, on_png_warning,
+					  &s->io, on_png_alloc, on_png_free);
 	if (s->png)
 		s->info = png_create_info_struct(s->png);
 	if (!s->png || !s->info) {
-		snprintf(s->io.msg, sizeof s->io.msg, "out of memory");
+		s->io.oom = true;
 		read_fail(s, path, err, errlen);
 		free(s);
 		return false;
@@ -228,8 +259,8 @@ bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, s
 	float *px = malloc(sizeof(float) * 4 * (size_t)w * h);
 	if (!s->buf || !s->rows || !px) {
 		free(px);
-		snprintf(s->io.msg, sizeof s->io.msg, "out of memory");
-		png_error(s->png, s->io.msg);
+		s->io.oom = true;
+		png_error(s->png, "out of memory");
 	}
 	for (png_uint_32 y = 0; y < h; y++)
 		s->rows[y] = s->buf + (size_t)y * rowbytes;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/render_internal.h"
 #include "util/arena.h"
 
 struct bb {
@@ -41,7 +42,11 @@ struct bbuild {
 	struct bitem *it;
 	struct bvh_node *nodes;
 	size_t nnodes;
+	int par_depth; /* nodes above this depth build their halves as tasks */
 };
+
+/* the fewest items whose halves are worth two tasks */
+#define BVH_PAR_MIN 8192
 
 /* Float bounds strictly outside the double ones: a ray parallel to a face
  * of an object, on that face, is then strictly inside the node's slab and
@@ -63,6 +68,13 @@ static float f_up(double x)
 }
 
 #define NBINS 16
+
+/* The cost of visiting a node relative to testing one item, for the SAH:
+ * a node's slab test costs about what a sphere test costs (both about 40
+ * instructions), so splits must pay for the node they add. */
+#ifndef BVH_TRAVERSE_COST
+#define BVH_TRAVERSE_COST 1.0
+#endif
 
 /* depth bounds the traversal stacks (64 and 128 entries): past MAX_DEPTH
  * the list is halved by count, which keeps the tree balanced */
@@ -176,7 +188,7 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 			n += cnt[b];
 			if (n == 0 || rcnt[b + 1] == 0)
 				continue;
-			double cost = 0.125 * bb_area(box) + (double)n * bb_area(acc) +
+			double cost = BVH_TRAVERSE_COST * bb_area(box) + (double)n * bb_area(acc) +
 				      (double)rcnt[b + 1] * rarea[b + 1];
 			if (cost < best_cost) {
 				best_cost = cost;
@@ -221,8 +233,42 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 	} else {
 		mid = count / 2;
 	}
-	build_rec(B, first, mid, depth + 1);
-	uint32_t right = build_rec(B, first + mid, count - mid, depth + 1);
+	uint32_t right;
+	if (B->par_depth > depth && count >= BVH_PAR_MIN) {
+		/* the two halves as tasks, each into its own nodes, then
+		 * appended in the serial order: the same tree, node for node */
+		struct bbuild S[2];
+		size_t f2[2] = { first, first + mid }, c2[2] = { mid, count - mid };
+		for (int k = 0; k < 2; k++) {
+			S[k].it = B->it;
+			S[k].nodes = xmalloc(2 * c2[k] * sizeof *S[k].nodes);
+			S[k].nnodes = 0;
+			S[k].par_depth = B->par_depth;
+		}
+		for (int k = 0; k < 2; k++) {
+			struct bbuild *Sk = &S[k];
+			size_t fk = f2[k], ck = c2[k];
+#pragma omp task firstprivate(Sk, fk, ck, depth)
+			build_rec(Sk, fk, ck, depth + 1);
+		}
+#pragma omp taskwait
+		right = 0;
+		for (int k = 0; k < 2; k++) {
+			uint32_t base = (uint32_t)B->nnodes;
+			if (k == 1)
+				right = base;
+			for (size_t i = 0; i < S[k].nnodes; i++) {
+				struct bvh_node n2 = S[k].nodes[i];
+				if (n2.count <= 0)
+					n2.off += (int32_t)base; /* an inner node's right child */
+				B->nodes[B->nnodes++] = n2;
+			}
+			free(S[k].nodes);
+		}
+	} else {
+		build_rec(B, first, mid, depth + 1);
+		right = build_rec(B, first + mid, count - mid, depth + 1);
+	}
 	nd = &B->nodes[me];
 	nd->off = (int32_t)right;
 	nd->count = -best_axis;
@@ -230,6 +276,12 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 }
 
 void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi)
+{
+	bvh_build_mt(b, arena, n, lo, hi, 1);
+}
+
+void bvh_build_mt(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi,
+		  int threads)
 {
 	memset(b, 0, sizeof *b);
 	if (n == 0)
@@ -241,14 +293,32 @@ void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 
 		B.it[i].hi = hi[i];
 		B.it[i].id = (uint32_t)i;
 	}
-	B.nodes = arena_alloc(arena, 2 * n * sizeof *B.nodes);
+	/* at most 2n - 1 nodes while building; the arena keeps only those used */
+	B.nodes = xmalloc(2 * n * sizeof *B.nodes);
 	B.nnodes = 0;
-	build_rec(&B, 0, n, 0);
+	B.par_depth = 0;
+	if (threads > 1 && n >= 2 * BVH_PAR_MIN) {
+		/* a few levels of tasks: enough halves to keep the threads busy */
+		B.par_depth = 1;
+		while ((1 << B.par_depth) < 4 * threads && B.par_depth < 8)
+			B.par_depth++;
+		render_team_starting(true);
+#pragma omp parallel num_threads(threads)
+		{
+			render_team_starting(false);
+#pragma omp single
+			build_rec(&B, 0, n, 0);
+		}
+	} else {
+		build_rec(&B, 0, n, 0);
+	}
 	uint32_t *idx = arena_alloc(arena, n * sizeof *idx);
 	for (size_t i = 0; i < n; i++)
 		idx[i] = B.it[i].id;
 	free(B.it);
-	b->nodes = B.nodes;
+	b->nodes = arena_alloc(arena, B.nnodes * sizeof *b->nodes);
+	memcpy(b->nodes, B.nodes, B.nnodes * sizeof *b->nodes);
+	free(B.nodes);
 	b->nnodes = B.nnodes;
 	b->items = idx;
 	b->nitems = n;

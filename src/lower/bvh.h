@@ -26,5 +26,8 @@ struct bvh {
 /* Build a BVH over n boxes (binned SAH) in arena memory; items are
  * indices 0..n-1 into the boxes, reordered for the leaves. */
 void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi);
+/* The same tree, node for node, built by up to `threads` OpenMP threads. */
+void bvh_build_mt(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi,
+		  int threads);
 
 #endif

@@ -6,6 +6,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/noise.h"
+#include "render/normal.h"
+#include "render/pigment.h"
+#include "render/text.h"
 #include "strahl/render.h"
 #include "util/arena.h"
 
@@ -25,6 +29,7 @@ struct lctx {
 	size_t cap, used;
 	struct lslot *slots;
 	struct rtex *black; /* for objects with no texture at all */
+	int threads;        /* for the BVH builds */
 };
 
 static void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }
@@ -177,8 +182,7 @@ static void set_matrix(struct robj *o, double m[4][3])
 
 /* ---- pigments and textures ---------------------------------------------- */
 
-static const struct colour C_BLUE = { 0, 0, 1, 0, 0 }, C_GREEN = { 0, 1, 0, 0, 0 },
-			   C_BLACK = { 0, 0, 0, 0, 0 }, C_WHITE = { 1, 1, 1, 0, 0 };
+static const struct colour C_BLACK = { 0, 0, 0, 0, 0 };
 
 static bool colour_opaque(struct colour c) { return c.f == 0 && c.t == 0; }
 
@@ -203,6 +207,18 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 	r->phase = p->phase;
 	r->wave = p->wave;
 	r->exponent = p->wave_exponent;
+	r->has_turb = p->has_turb;
+	r->turbulence = p->turbulence;
+	r->octaves = p->octaves;
+	r->omega = p->omega;
+	r->lambda = p->lambda;
+	r->agate_turb = p->agate_turb;
+	r->arms = p->arms;
+	r->crackle_form = p->crackle_form;
+	r->crackle_metric = p->crackle_metric;
+	r->crackle_offset = p->crackle_offset;
+	r->crackle_solid = p->crackle_solid;
+	r->noise_gen = p->noise_generator ? p->noise_generator : noise_scene_generator(L->rf->sc);
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {
 		double m[4][3];
@@ -231,14 +247,63 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 				*opaque = false;
 		}
 	} else {
-		r->nmap = 2;
-		r->map = lalloc(L, 2 * sizeof *r->map);
-		r->map[0].value = 0;
-		r->map[1].value = 1;
-		r->map[0].colour = p->kind == PAT_CHECKER ? C_BLUE : C_BLACK;
-		r->map[1].colour = p->kind == PAT_CHECKER ? C_GREEN : C_WHITE;
+		/* POV-Ray's default map for the pattern (static entries) */
+		r->map = (struct rmap_entry *)pig_default_map(p->kind, &r->nmap);
 	}
 	L->rf->features |= FEAT_PATTERNS;
+	return r;
+}
+
+static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n);
+
+static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n)
+{
+	struct rnormal *r = lalloc(L, sizeof *r);
+	bool dummy = true;
+	r->kind = n->kind;
+	r->amount = n->amount;
+	r->delta = n->accuracy;
+	r->no_bump_scale = n->no_bump_scale;
+	r->nslope = n->nslope;
+	r->control0 = n->control0;
+	r->control1 = n->control1;
+	r->nwaves = L->rf->sc->number_of_waves > 0 ? L->rf->sc->number_of_waves : NORMAL_NWAVES;
+	if (r->nwaves > NORMAL_MAX_WAVES)
+		r->nwaves = NORMAL_MAX_WAVES;
+	r->slope = n->slope;
+	struct rpig *pat = lower_pig(L, &n->pat, &dummy);
+	r->pat = pat;
+	if (n->kind == NRM_PATTERN) {
+		struct rpig *raw = lalloc(L, sizeof *raw);
+		*raw = *pat;
+		raw->has_xf = false;
+		/* the warp happens once, at the centre point; marble and wood
+		 * keep turbulence inside their own formula */
+		if (raw->kind != PAT_MARBLE && raw->kind != PAT_WOOD)
+			raw->turbulence = v3(0, 0, 0);
+		r->raw = raw;
+	}
+	if (n->pat.trans) {
+		r->has_lin = true;
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++)
+				r->lin[i][j] = n->pat.trans->m[i][j];
+	}
+	if (n->kind == NRM_RIPPLES || n->kind == NRM_WAVES)
+		normal_init();
+	if (n->nmap) {
+		/* the entries live in this normal's space, not the centred
+		 * world: lower them without the camera shift */
+		vec3 org = L->rf->origin;
+		L->rf->origin = v3(0, 0, 0);
+		r->nmap = n->nmap;
+		r->map = lalloc(L, n->nmap * sizeof *r->map);
+		for (size_t i = 0; i < n->nmap; i++) {
+			r->map[i].value = n->map[i].value;
+			r->map[i].n = lower_normal(L, n->map[i].normal);
+		}
+		L->rf->origin = org;
+	}
 	return r;
 }
 
@@ -261,6 +326,10 @@ static const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 		r->layers = r->n == 1 ? &r->one : lalloc(L, r->n * sizeof *r->layers);
 		for (size_t i = 0; i < r->n; i++) {
 			r->layers[i].pig = lower_pig(L, t->layers[i].pigment, &r->opaque);
+			if (t->layers[i].normal) {
+				r->layers[i].nrm = lower_normal(L, t->layers[i].normal);
+				r->has_normal = true;
+			}
 			if (t->layers[i].finish) {
 				r->layers[i].fin = t->layers[i].finish;
 			} else {
@@ -404,7 +473,7 @@ static void mesh_bvh(struct lctx *L, struct robj *o)
 		mlo = v3_min(mlo, lo[i]);
 		mhi = v3_max(mhi, hi[i]);
 	}
-	bvh_build(&o->g.mesh.bvh, L->a, n, lo, hi);
+	bvh_build_mt(&o->g.mesh.bvh, L->a, n, lo, hi, L->threads);
 	free(lo);
 	free(hi);
 	if (n)
@@ -632,6 +701,20 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		bounds_from_obj_box(o, lo, hi);
 		break;
 	}
+	case SHAPE_TEXT: {
+		vec3 lo, hi;
+		if (!so->u.text || !text_bounds(so->u.text, &lo, &hi))
+			return false; /* no outline: nothing to see */
+		if (ident) {
+			o->xk = XK_TRANSLATE;
+			o->off = v3(m[3][0], m[3][1], m[3][2]);
+		} else {
+			set_matrix(o, m);
+		}
+		o->g.text = so->u.text;
+		bounds_from_obj_box(o, lo, hi);
+		break;
+	}
 	case SHAPE_POLY:
 		/* unbounded, like a plane: tested by every ray */
 		if (ident) {
@@ -711,14 +794,30 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 	return true;
 }
 
+/* The bytes o needs: the matrix only where it is used (XK_MATRIX), and of
+ * the geometry only its own kind's member for the common shapes, so a
+ * sphere takes 176 bytes rather than 432 (lower.h: never copy a robj by
+ * value). */
+static size_t robj_size(const struct robj *o)
+{
+	if (o->xk == XK_MATRIX)
+		return sizeof *o;
+	size_t g = offsetof(struct robj, g);
+	switch (o->kind) {
+	case SHAPE_SPHERE: return g + sizeof o->g.sphere;
+	case SHAPE_BOX: return g + sizeof o->g.box;
+	case SHAPE_PLANE: return g + sizeof o->g.plane;
+	default: return ROBJ_SIZE_NO_XF;
+	}
+}
+
 static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
 {
 	struct robj tmp;
 	memset(&tmp, 0, sizeof tmp);
 	if (!lower_obj_into(L, so, in, &tmp))
 		return NULL;
-	/* the matrix only where it is used: 496 -> 304 bytes for most objects */
-	size_t n = tmp.xk == XK_MATRIX ? sizeof tmp : ROBJ_SIZE_NO_XF;
+	size_t n = robj_size(&tmp);
 	struct robj *o = lalloc(L, n);
 	memcpy(o, &tmp, n);
 	return o;
@@ -726,13 +825,56 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 
 /* ---- the scene ------------------------------------------------------------ */
 
-struct rform *lower_scene(const struct scene *sc)
+static void prim_of(struct rprim *p, const struct robj *o)
+{
+	memset(p, 0, sizeof *p);
+	p->o = o;
+	p->flags = o->flags;
+	p->kind = RPRIM_OBJ;
+	if (o->kind == SHAPE_SPHERE && o->xk == XK_NONE) {
+		p->kind = RPRIM_SPHERE;
+		p->c = o->g.sphere.c;
+		p->r = o->g.sphere.r;
+	} else if (o->kind == SHAPE_PLANE && o->xk == XK_NONE) {
+		p->kind = RPRIM_PLANE;
+		p->c = o->g.plane.n;
+		p->r = o->g.plane.d;
+	}
+}
+
+/* The sky_sphere's pigments act on directions, not centred positions:
+ * they are lowered with the origin shift switched off. */
+static void lower_sky(struct lctx *L, const struct scene *sc)
+{
+	const struct sky_sphere *sk = sc->sky_sphere;
+	struct rform *rf = L->rf;
+	if (!sk || sk->npigments == 0)
+		return;
+	vec3 org = rf->origin;
+	bool opaque = true;
+	rf->origin = v3(0, 0, 0);
+	rf->nsky = sk->npigments;
+	rf->sky = lalloc(L, sk->npigments * sizeof *rf->sky);
+	for (size_t i = 0; i < sk->npigments; i++)
+		rf->sky[i] = lower_pig(L, sk->pigments[i], &opaque);
+	rf->origin = org;
+	rf->sky_emission = sk->emission;
+	if (sk->trans && !xform_is_identity(sk->trans)) {
+		rf->sky_has_xf = true;
+		memcpy(rf->sky_inv, sk->trans->inv, sizeof rf->sky_inv);
+	}
+}
+
+struct rform *lower_scene(const struct scene *sc) { return lower_scene_mt(sc, 1); }
+
+struct rform *lower_scene_mt(const struct scene *sc, int threads)
 {
 	struct arena *a = arena_new();
 	struct rform *rf = arena_alloc(a, sizeof *rf);
 	struct lctx L;
 	memset(&L, 0, sizeof L);
 	L.rf = rf;
+	L.threads = threads;
 	L.a = a;
 	rf->arena = a;
 	rf->sc = sc;
@@ -770,12 +912,18 @@ struct rform *lower_scene(const struct scene *sc)
 			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
 		}
 	}
-	bvh_build(&rf->bvh, a, nb, lo, hi);
+	bvh_build_mt(&rf->bvh, a, nb, lo, hi, threads);
 	for (size_t i = 0; i < rf->bvh.nitems; i++)
 		rf->bvh.items[i] = map[rf->bvh.items[i]];
 	free(map);
 	free(lo);
 	free(hi);
+	rf->prim = arena_alloc(a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
+	for (size_t i = 0; i < rf->bvh.nitems; i++)
+		prim_of(&rf->prim[i], rf->obj[rf->bvh.items[i]]);
+	rf->uprim = arena_alloc(a, (rf->nunbounded + 1) * sizeof *rf->uprim);
+	for (size_t i = 0; i < rf->nunbounded; i++)
+		prim_of(&rf->uprim[i], rf->obj[rf->unbounded[i]]);
 	/* lights */
 	rf->lights = arena_alloc(a, (sc->nlights ? sc->nlights : 1) * sizeof *rf->lights);
 	for (size_t i = 0; i < sc->nlights; i++) {
@@ -804,6 +952,11 @@ struct rform *lower_scene(const struct scene *sc)
 		if (l->fade_power > 0 && l->fade_distance != 0)
 			rf->features |= FEAT_FADE;
 	}
+	lower_sky(&L, sc);
+	/* POV-Ray's noise tables only for the scenes that use them (patterns,
+	 * fog turbulence; normals set them up themselves) */
+	if ((rf->features & FEAT_PATTERNS) || sc->nfogs)
+		noise_init();
 	free(L.slots);
 	rf->bytes = arena_bytes(a);
 	return rf;

@@ -42,13 +42,45 @@ struct rpig {
 	enum wave_kind wave;
 	size_t nmap;
 	struct rmap_entry *map;
+	/* turbulence (scene.h struct pigment) and the noise generator (1..3,
+	 * the scene's default already resolved) */
+	bool has_turb;
+	vec3 turbulence;
+	int octaves;
+	double omega, lambda, agate_turb;
+	int noise_gen;
+	double arms; /* spirals */
+	vec3 crackle_form;
+	double crackle_metric, crackle_offset;
+	bool crackle_solid;
 };
 
 #define RPIG_SIZE_SOLID offsetof(struct rpig, has_xf)
 
+/* A layer's normal perturbation (scene.h struct normal), see render/normal.h.
+ * pat carries the normal's transform and turbulence (and, for NRM_PATTERN,
+ * the pattern); raw is the same pattern without them, for the gradient's
+ * samples around the warped point. */
+struct rnormal {
+	enum normal_kind kind;
+	const struct rpig *pat;
+	const struct rpig *raw;   /* NRM_PATTERN only */
+	size_t nslope;            /* slope_map (scene.h struct normal) */
+	const struct slope_entry *slope;
+	size_t nmap;              /* normal_map: entries in this normal's space */
+	struct rnmap { double value; const struct rnormal *n; } *map;
+	double amount, delta;
+	int nwaves;               /* ripples, waves: the scene's number_of_waves */
+	double control0, control1; /* quilted */
+	bool no_bump_scale;
+	bool has_lin;
+	double lin[3][3];         /* linear part of normal space -> world */
+};
+
 struct rlayer {
 	struct rpig *pig;
 	const struct finish *fin;
+	const struct rnormal *nrm; /* NULL: no perturbation */
 };
 
 struct rtex {
@@ -56,12 +88,14 @@ struct rtex {
 	struct rlayer *layers; /* &one when n == 1 */
 	struct rlayer one;
 	bool opaque; /* every layer is a solid colour with f = t = 0 */
+	bool has_normal; /* some layer has a normal perturbation */
 };
 
 /* How an object's own coordinates relate to the centred world. */
 enum xf_kind { XK_NONE, XK_TRANSLATE, XK_MATRIX };
 
 struct blob_data;
+struct text_data;
 
 struct robj {
 	enum shape_kind kind;
@@ -85,16 +119,32 @@ struct robj {
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
+		const struct text_data *text;                    /* SHAPE_TEXT (render/text.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;
 	/* XK_MATRIX: object -> centred world.  Last, and present only for
 	 * XK_MATRIX objects: the others are allocated ROBJ_SIZE_NO_XF bytes,
-	 * so never copy a struct robj by value. */
+	 * and spheres, boxes and planes only the bytes up to their own member
+	 * of g, so never copy a struct robj by value. */
 	struct xform xf;
 };
 
 #define ROBJ_SIZE_NO_XF offsetof(struct robj, xf)
+
+/* One primitive as the traversal reads it: the BVH's items in leaf order
+ * (and the unbounded objects in list order), each with its geometry inline
+ * when it is a plain sphere or plane, so that a leaf test reads one
+ * contiguous record and no struct robj. */
+enum rprim_kind { RPRIM_OBJ, RPRIM_SPHERE, RPRIM_PLANE };
+
+struct rprim {
+	vec3 c;               /* sphere centre; plane normal */
+	double r;             /* sphere radius; plane d (n.P = d) */
+	const struct robj *o; /* the object (its texture, interior ...) */
+	uint32_t flags;       /* o->flags */
+	uint32_t kind;        /* enum rprim_kind */
+};
 
 struct rlight {
 	const struct light *src;
@@ -114,6 +164,8 @@ struct rform {
 	size_t nunbounded;
 	uint32_t *unbounded;         /* indices into obj */
 	struct bvh bvh;              /* over the bounded top-level objects */
+	struct rprim *prim;          /* bvh.nitems records, in leaf order */
+	struct rprim *uprim;         /* nunbounded records */
 	size_t nlights;
 	struct rlight *lights;
 	unsigned features;           /* enum render_feature */
@@ -124,10 +176,20 @@ struct rform {
 	double cam_angle, cam_vangle; /* degrees, as written (the other projections) */
 	struct interior default_interior;
 	void *arena;
+	/* sky_sphere: its pigments (nsky == 0 when none), evaluated at
+	 * sky_inv(direction) when sky_has_xf */
+	size_t nsky;
+	struct rpig **sky;
+	bool sky_has_xf;
+	double sky_inv[4][3];
+	struct colour sky_emission;
 };
 
 /* Lower sc into a new render form (never NULL; aborts when out of memory). */
 struct rform *lower_scene(const struct scene *sc);
+/* The same, with the BVH over the top-level objects built by up to
+ * `threads` threads (the same tree for any count). */
+struct rform *lower_scene_mt(const struct scene *sc, int threads);
 void lower_free(struct rform *rf);
 
 #endif

@@ -1,12 +1,32 @@
-/* pigment.c - solid, checker and gradient pigments with colour maps. */
+/* pigment.c - patterns (checker, gradient and POV-Ray's noise-based
+ * solid patterns) with turbulence, waves and colour maps
+ * (POVRAY_FACTS 6.1-6.7). */
 #include "render/pigment.h"
+
+#include <stdlib.h>
+
+#include "render/noise.h"
+
+/* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
+static double cycloidal(double v)
+{
+	if (v >= 0.0)
+		return sin((v - floor(v)) * 50000.0 / 50000.0 * (2 * M_PI));
+	return -sin((-(v + floor(-v))) * 50000.0 / 50000.0 * (2 * M_PI));
+}
+
+static double triangle_wave(double v)
+{
+	double off = v >= 0.0 ? v - floor(v) : v + 1.0 + floor(fabs(v));
+	return off >= 0.5 ? 2.0 * (1.0 - off) : 2.0 * off;
+}
 
 static double wave(const struct rpig *p, double v)
 {
 	switch (p->wave) {
-	case WAVE_SINE: return 0.5 * (1 + sin(2 * M_PI * v));
-	case WAVE_TRIANGLE: return v < 0.5 ? 2 * v : 2 * (1 - v);
-	case WAVE_SCALLOP: return fabs(sin(M_PI * v));
+	case WAVE_SINE: return 0.5 * (1 + cycloidal(v));
+	case WAVE_TRIANGLE: return triangle_wave(v);
+	case WAVE_SCALLOP: return fabs(cycloidal(v * 0.5));
 	case WAVE_CUBIC: return v * v * (3 - 2 * v);
 	case WAVE_POLY: return pow(v, p->exponent);
 	case WAVE_RAMP:
@@ -14,33 +34,333 @@ static double wave(const struct rpig *p, double v)
 	}
 }
 
-double pig_value(const struct rpig *p, vec3 P)
+static struct noise_turb turb_of(const struct rpig *p)
 {
-	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
-	double v = 0;
+	struct noise_turb t;
+	t.octaves = p->octaves;
+	t.omega = p->omega;
+	t.lambda = p->lambda;
+	return t;
+}
+
+static double granite(vec3 q, int gen)
+{
+	double sum = 0.0, freq = 1.0;
+	vec3 base = v3_scale(q, 4.0);
+	for (int i = 0; i < 6; freq *= 2.0, i++) {
+		double n = noise_value(v3_scale(base, freq), gen), t;
+		if (gen == 1) {
+			t = fabs(0.5 - n);
+		} else {
+			t = fabs(1.0 - 2.0 * n);
+			if (t > 0.5)
+				t = 0.5;
+		}
+		sum += t / freq;
+	}
+	return sum;
+}
+
+static double wood(const struct rpig *p, vec3 q)
+{
+	double px = 0, py = 0;
+	if (p->has_turb) {
+		struct noise_turb t = turb_of(p);
+		vec3 w = noise_dturbulence(q, &t);
+		px = cycloidal((q.x + w.x) * p->turbulence.x);
+		py = cycloidal((q.y + w.y) * p->turbulence.y);
+	}
+	px += q.x;
+	py += q.y;
+	return sqrt(px * px + py * py);
+}
+
+static double agate(const struct rpig *p, vec3 q)
+{
+	struct noise_turb t = turb_of(p);
+	double tv = p->agate_turb * noise_turbulence(q, &t, p->noise_gen);
+	double v = 0.5 * (cycloidal(1.3 * tv + 1.1 * q.z) + 1.0);
+	if (v < 0.0)
+		return 0.0;
+	if (v > 1.0)
+		v = 1.0;
+	return pow(v, 0.77);
+}
+
+/* ten octaves of (clipped) noise, halved */
+static double wrinkles(vec3 q, int gen)
+{
+	double lambda = 2.0, omega = 0.5, v, n;
+	if (gen > 1) {
+		n = noise_value(q, gen) * 2.0 - 0.5;
+		v = n < 0 ? 0 : n > 1 ? 1 : n;
+	} else {
+		v = noise_value(q, gen);
+	}
+	for (int i = 1; i < 10; i++) {
+		vec3 t = v3_scale(q, lambda);
+		if (gen > 1) {
+			n = noise_value(t, gen) * 2.0 - 0.5;
+			v += omega * (n < 0 ? 0 : n > 1 ? 1 : n);
+		} else {
+			v += omega * noise_value(t, gen);
+		}
+		lambda *= 2.0;
+		omega *= 0.5;
+	}
+	return v / 2.0;
+}
+
+/* 1 at the centre falling to 0 at distance 1, 0 beyond */
+static double clip_density(double r)
+{
+	return r < 0.0 ? 1.0 : r > 1.0 ? 0.0 : 1.0 - r;
+}
+
+static double spiral(const struct rpig *p, vec3 q)
+{
+	double t = 0, phi = 0;
+	if (p->has_turb) {
+		struct noise_turb nt = turb_of(p);
+		t = p->turbulence.x * noise_turbulence(q, &nt, p->noise_gen);
+	}
+	double rad = sqrt(q.x * q.x + q.y * q.y);
+	if (rad != 0.0)
+		phi = q.x < 0.0 ? 3.0 * M_PI_2 - asin(q.y / rad) : M_PI_2 + asin(q.y / rad);
+	double v = q.z + rad + p->arms * phi / (2 * M_PI) + t;
+	if (p->kind == PAT_SPIRAL1)
+		return v;
+	return triangle_wave(rad) + triangle_wave(v);
+}
+
+/* POV-Ray's hexagon tiling: 0, 1 or 2 */
+static double hexagon(vec3 q)
+{
+	static const signed char plain[2][6] = {
+		/* xm 0 and 5 */ { 0, 1, 1, 2, 2, 0 },
+		/* xm 2 and 3 */ { 2, 2, 0, 0, 1, 1 },
+	};
+	static const signed char below[6] = { 0, 2, 1, 0, 2, 1 }, above[6] = { 2, 1, 0, 2, 1, 0 };
+	double x = fabs(q.x), z = q.z < 0.0 ? 5.196152424 - fabs(q.z) : q.z;
+	double xs = x / 0.5, zs = z / 0.866025404;
+	xs -= floor(xs / 6.0) * 6.0;
+	zs -= floor(zs / 6.0) * 6.0;
+	int xm = (int)floor(xs) % 6, zm = (int)floor(zs) % 6;
+	if (xm < 0 || zm < 0)
+		return 0;
+	switch (xm) {
+	case 0: case 5: return plain[0][zm];
+	case 2: case 3: return plain[1][zm];
+	default: {
+		/* blocks split diagonally by the hexagons' slanted edges */
+		double xl = xs - xm, zl = zs - zm;
+		if ((xm + zm) % 2 == 1)
+			xl = 1.0 - xl;
+		if (xl == 0.0)
+			xl = 0.0001;
+		return zl / xl < 1.0 ? below[zm] : above[zm];
+	}
+	}
+}
+
+/* the distance measure of crackle's metric: squared for 2 */
+static double crackle_dist(vec3 d, double metric)
+{
+	if (metric == 2)
+		return d.x * d.x + d.y * d.y + d.z * d.z;
+	if (metric == 1)
+		return fabs(d.x) + fabs(d.y) + fabs(d.z);
+	return pow(fabs(d.x), metric) + pow(fabs(d.y), metric) + pow(fabs(d.z), metric);
+}
+
+/* POV-Ray's crackle: one random point per unit cell; the form weights the
+ * distances to the nearest three points among the cell's 81 neighbours
+ * (the 5x5x5 block less the cells two away on more than one axis). */
+static double crackle(const struct rpig *p, vec3 q)
+{
+	double metric = p->crackle_metric, d[3], best = 0;
+	int fx = (int)floor(q.x - 1e-10), fy = (int)floor(q.y - 1e-10), fz = (int)floor(q.z - 1e-10);
+	vec3 near = v3(0, 0, 0);
+	int n = 0;
+	for (int ax = -2; ax <= 2; ax++)
+		for (int ay = -2; ay <= 2; ay++)
+			for (int az = -2; az <= 2; az++) {
+				if ((abs(ax) == 2) + (abs(ay) == 2) + (abs(az) == 2) > 1)
+					continue;
+				int cx = fx + ax, cy = fy + ay, cz = fz + az;
+				size_t seed = (size_t)noise_hash3(cx & 0xFFF, cy & 0xFFF, cz & 0xFFF);
+				vec3 c = v3(cx + noise_pattern_rand(seed), cy + noise_pattern_rand(seed + 1),
+					    cz + noise_pattern_rand(seed + 2));
+				double s = crackle_dist(v3_sub(c, q), metric);
+				if (n < 3) {
+					/* the first three, kept sorted */
+					d[n] = s;
+					if (n == 0 || s < best) {
+						best = s;
+						near = c;
+					}
+					for (int k = n; k > 0 && d[k] < d[k - 1]; k--) {
+						double t = d[k];
+						d[k] = d[k - 1];
+						d[k - 1] = t;
+					}
+					n++;
+				} else if (s < d[0]) {
+					d[2] = d[1];
+					d[1] = d[0];
+					d[0] = s;
+					near = c;
+				} else if (s < d[1]) {
+					d[2] = d[1];
+					d[1] = s;
+				} else if (s < d[2]) {
+					d[2] = s;
+				}
+			}
+	double off = p->crackle_offset;
+	if (off != 0) {
+		double a = metric == 2 ? off * off : metric == 1 ? off : pow(off, metric);
+		d[0] += a;
+		d[1] += a;
+		d[2] += a;
+	}
+	double tf;
+	vec3 f = p->crackle_form;
+	if (p->crackle_solid)
+		tf = noise_value(near, p->noise_gen);
+	else if (metric == 2)
+		tf = f.x * sqrt(d[0]) + f.y * sqrt(d[1]) + f.z * sqrt(d[2]);
+	else if (metric == 1)
+		tf = f.x * d[0] + f.y * d[1] + f.z * d[2];
+	else
+		tf = f.x * pow(d[0], 1 / metric) + f.y * pow(d[1], 1 / metric) + f.z * pow(d[2], 1 / metric);
+	return tf < 0 ? 0 : tf > 1 ? 1 : tf;
+}
+
+/* the raw pattern value before frequency, phase and wave */
+static double raw_value(const struct rpig *p, vec3 q)
+{
 	switch (p->kind) {
 	case PAT_CHECKER: {
 		/* the pattern-space offset POV-Ray uses so that integer planes fall
 		 * into the cell above them */
 		const double eps = 1e-10;
 		double s = floor(q.x + eps) + floor(q.y + eps) + floor(q.z + eps);
-		v = fabs(fmod(s, 2.0));
-		break;
+		return fabs(fmod(s, 2.0));
 	}
-	case PAT_GRADIENT:
-		v = v3_dot(q, p->vector);
-		if (v > 1)
-			v = fmod(v, 1.0);
-		break;
+	case PAT_GRADIENT: {
+		double v = v3_dot(q, p->vector);
+		return v > 1 ? fmod(v, 1.0) : v;
+	}
+	case PAT_BOZO:
+	case PAT_SPOTTED:
+		return noise_value(q, p->noise_gen);
+	case PAT_GRANITE:
+		return granite(q, p->noise_gen);
+	case PAT_MARBLE: {
+		double t = 0;
+		if (p->has_turb) {
+			struct noise_turb nt = turb_of(p);
+			t = p->turbulence.x * noise_turbulence(q, &nt, p->noise_gen);
+		}
+		return q.x + t;
+	}
+	case PAT_WOOD:
+		return wood(p, q);
+	case PAT_AGATE:
+		return agate(p, q);
+	case PAT_LEOPARD: {
+		double s = (sin(q.x) + sin(q.y) + sin(q.z)) / 3.0;
+		return s * s;
+	}
+	case PAT_ONION:
+		return fmod(sqrt(q.x * q.x + q.y * q.y + q.z * q.z), 1.0);
+	case PAT_WRINKLES:
+		return wrinkles(q, p->noise_gen);
+	case PAT_RADIAL:
+		if (fabs(q.x) < 0.001 && fabs(q.z) < 0.001)
+			return 0.25;
+		return 0.25 + (atan2(q.x, q.z) + M_PI) / (2 * M_PI);
+	case PAT_PLANAR:
+		return clip_density(fabs(q.y));
+	case PAT_SPHERICAL:
+		return clip_density(sqrt(q.x * q.x + q.y * q.y + q.z * q.z));
+	case PAT_CYLINDRICAL:
+		return clip_density(sqrt(q.x * q.x + q.z * q.z));
+	case PAT_BOXED:
+		return clip_density(fmax(fabs(q.x), fmax(fabs(q.y), fabs(q.z))));
+	case PAT_SPIRAL1:
+	case PAT_SPIRAL2:
+		return spiral(p, q);
+	case PAT_HEXAGON:
+		return hexagon(q);
+	case PAT_CRACKLE:
+		return crackle(p, q);
 	default:
 		return 0;
 	}
+}
+
+double pig_value(const struct rpig *p, vec3 P)
+{
+	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
+	/* the classic turbulence warp displaces the point, except for marble
+	 * and wood, which use turbulence in their own formula (POV-Ray's
+	 * Warp_EPoint; the spirals and agate use it both ways) */
+	if (p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+	    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0)) {
+		struct noise_turb t = turb_of(p);
+		vec3 d = noise_dturbulence(q, &t);
+		q.x += d.x * p->turbulence.x;
+		q.y += d.y * p->turbulence.y;
+		q.z += d.z * p->turbulence.z;
+	}
+	double v = raw_value(p, q);
 	if (p->frequency != 0) {
 		v = fmod(v * p->frequency + p->phase, 1.00001);
 	}
 	if (v < 0)
 		v -= floor(v);
 	return wave(p, v);
+}
+
+/* ---- default colour maps (POV-Ray's pigment.cpp defaults) ------------------ */
+
+#define E(v, r, g, b) { v, { r, g, b, 0, 0 }, NULL }
+static const struct rmap_entry MAP_GREY[] = { E(0, 0, 0, 0), E(1, 1, 1, 1) };
+static const struct rmap_entry MAP_CHECKER[] = { E(0, 0, 0, 1), E(1, 0, 1, 0) };
+static const struct rmap_entry MAP_HEXAGON[] = { E(0, 0, 0, 1), E(1, 0, 1, 0), E(2, 1, 0, 0) };
+static const struct rmap_entry MAP_RADIAL[] = {
+	E(0.0, 0, 1, 1), E(0.333, 1, 1, 0), E(0.666, 1, 0, 1), E(1.0, 0, 1, 1),
+};
+static const struct rmap_entry MAP_BOZO[] = {
+	E(0.4, 1, 1, 1), E(0.4, 0, 1, 0), E(0.6, 0, 1, 0),
+	E(0.6, 0, 0, 1), E(0.8, 0, 0, 1), E(0.8, 1, 0, 0),
+};
+static const struct rmap_entry MAP_WOOD[] = { E(0.6, 0.666, 0.312, 0.2), E(0.6, 0.4, 0.1333, 0.066) };
+static const struct rmap_entry MAP_MARBLE[] = {
+	E(0.0, 0.9, 0.8, 0.8), E(0.9, 0.9, 0.08, 0.08), E(0.9, 0, 0, 0),
+};
+static const struct rmap_entry MAP_AGATE[] = {
+	E(0.0, 1.0, 1.0, 1.0), E(0.5, 0.95, 0.75, 0.5), E(0.5, 0.9, 0.7, 0.5),
+	E(0.6, 0.9, 0.7, 0.4), E(0.6, 1.0, 0.7, 0.4), E(1.0, 0.6, 0.3, 0.0),
+};
+#undef E
+
+const struct rmap_entry *pig_default_map(enum pattern_kind kind, size_t *n)
+{
+#define RET(m) do { *n = sizeof m / sizeof m[0]; return m; } while (0)
+	switch (kind) {
+	case PAT_CHECKER: RET(MAP_CHECKER);
+	case PAT_HEXAGON: RET(MAP_HEXAGON);
+	case PAT_RADIAL: RET(MAP_RADIAL);
+	case PAT_BOZO: RET(MAP_BOZO);
+	case PAT_WOOD: RET(MAP_WOOD);
+	case PAT_MARBLE: RET(MAP_MARBLE);
+	case PAT_AGATE: RET(MAP_AGATE);
+	default: RET(MAP_GREY);
+	}
+#undef RET
 }
 
 static struct colour entry_colour(const struct rmap_entry *e, vec3 P)

@@ -3,9 +3,11 @@
 #include "strahl/render.h"
 
 #include <omp.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "lower/lower.h"
 #include "render/render_internal.h"
@@ -461,6 +463,44 @@ static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, i
 
 /* ---- the tile loop ------------------------------------------------------------ */
 
+/* libgomp reports a team it cannot start (no memory for a thread's stack or
+ * its own records) with its own message and exit(1), from inside the
+ * parallel construct.  The flag is set just before the construct and cleared
+ * by the first thing every thread does in it, so while it is still set at
+ * exit the threads never started: say so and exit 3, strahl's status for
+ * running out of memory. */
+static volatile sig_atomic_t team_starting;
+static int team_guard_installed;
+
+static void team_guard(void)
+{
+	if (team_starting) {
+		static const char msg[] =
+			"strahl: error: cannot start the render threads (out of memory); try --threads 1\n";
+		ssize_t w = write(2, msg, sizeof msg - 1);
+		(void)w;
+		_exit(3);
+	}
+}
+
+void render_team_starting(bool on)
+{
+	if (!on) {
+#pragma omp atomic write
+		team_starting = 0;
+		return;
+	}
+#pragma omp critical(strahl_render_tables)
+	{
+		if (!team_guard_installed) {
+			team_guard_installed = 1;
+			if (atexit(team_guard) != 0)
+				team_guard_installed = 0;
+		}
+	}
+	team_starting = 1;
+}
+
 bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen)
 {
@@ -468,7 +508,8 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	render_tables_init();
 	struct render_stats st;
 	memset(&st, 0, sizeof st);
-	struct rform *rf = lower_scene(sc);
+	int threads = o->threads > 0 ? o->threads : omp_get_max_threads();
+	struct rform *rf = lower_scene_mt(sc, threads);
 	double t1 = omp_get_wtime();
 	st.seconds_lower = t1 - t0;
 	st.features = rf->features;
@@ -503,7 +544,6 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	int bs = oo.block_size;
 	int nbx = (R.W + bs - 1) / bs, nby = (R.H + bs - 1) / bs;
 	long nblocks = (long)nbx * nby;
-	int threads = oo.threads > 0 ? oo.threads : omp_get_max_threads();
 	/* the picture is the same for any thread count, so use no more threads
 	 * than pay: starting a team costs about a millisecond, and up to a
 	 * scheduler tick when the cores are busy; a picture under 128 x 128
@@ -518,8 +558,10 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
+	render_team_starting(true);
 #pragma omp parallel num_threads(threads)
 	{
+		render_team_starting(false);
 		struct tctx tc;
 		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
 		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
@@ -555,6 +597,7 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 			st.tests_primitive += tc.tests_prim;
 		}
 	}
+	team_starting = 0;
 	if (cancelled(&oo))
 		stop = true;
 	st.seconds_render = omp_get_wtime() - t1;

@@ -2,6 +2,8 @@
 #ifndef STRAHL_RENDER_RENDER_INTERNAL_H
 #define STRAHL_RENDER_RENDER_INTERNAL_H
 
+#include <stdbool.h>
+
 #include "lower/lower.h"
 
 /* Build the noise hash table (POVRAY_FACTS 6.7 LCG) and the jitter table. */
@@ -16,5 +18,11 @@ void render_jitter2d(double x, double y, double *jx, double *jy);
  * sample is then transparent black, as in POV-Ray. */
 bool render_camera_ray(const struct rform *rf, int W, int H, double px, double py, vec3 *ro,
 		       vec3 *rd);
+
+/* Around every OpenMP parallel construct: true just before it, false as the
+ * first thing each thread does in it.  While it is true at exit, libgomp
+ * could not start the team (it exits 1 with its own message): strahl then
+ * says so and exits 3 (out of memory). */
+void render_team_starting(bool on);
 
 #endif

@@ -8,6 +8,7 @@
 #include "render/shape.h"
 #include "render/blob.h"
 #include "render/poly.h"
+#include "render/text.h"
 
 #include <string.h>
 
@@ -51,43 +52,14 @@ static int push(struct hit *buf, int n, int cap, const struct robj *o, double t,
 	return n + 1;
 }
 
-/* Roots of a t^2 - 2 b t + c = 0 given the perpendicular-distance
- * discriminant disc = a*(r^2 - l^2) >= 0 (so b^2 - a c = disc up to
- * rounding).  t0 <= t1. */
-static void qroots(double a, double b, double c, double disc, double *t0, double *t1)
-{
-	double q = b + copysign(sqrt(disc), b);
-	double r0, r1;
-	if (q == 0) {
-		r0 = -sqrt(fmax(0, -c / a));
-		r1 = -r0;
-	} else {
-		r0 = c / q;
-		r1 = q / a;
-	}
-	/* comparisons rather than fmin/fmax (library calls); no NaN here */
-	bool lt = r0 < r1;
-	*t0 = lt ? r0 : r1;
-	*t1 = lt ? r1 : r0;
-}
-
 /* ---- leaves ------------------------------------------------------------ */
 
 static int hits_sphere(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
 {
-	vec3 f = v3_sub(ro, o->g.sphere.c);
-	double r = o->g.sphere.r;
-	double a = v3_dot(rd, rd);
-	double b = -v3_dot(f, rd);
-	vec3 fp = v3_madd(f, rd, b / a);
-	double l2 = v3_dot(fp, fp);
-	double disc = (r - sqrt(l2)) * (r + sqrt(l2));
-	if (!(disc >= 0))
-		return 0;
-	double c = v3_dot(f, f) - r * r;
 	double t0, t1;
-	qroots(a, b, c, a * disc, &t0, &t1);
+	if (!shape_sphere_roots(o->g.sphere.c, o->g.sphere.r, ro, rd, &t0, &t1))
+		return 0;
 	int n = push(buf, 0, cap, o, t0, tmin, tmax, 0, 0, 0);
 	return push(buf, n, cap, o, t1, tmin, tmax, 0, 0, 0);
 }
@@ -132,10 +104,9 @@ static int hits_box(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 static int hits_plane(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		      struct hit *buf, int cap)
 {
-	double den = v3_dot(o->g.plane.n, rd);
-	if (den == 0)
+	double t;
+	if (!shape_plane_hit(o->g.plane.n, o->g.plane.d, ro, rd, tmin, tmax, &t))
 		return 0;
-	double t = (o->g.plane.d - v3_dot(o->g.plane.n, ro)) / den;
 	return push(buf, 0, cap, o, t, tmin, tmax, 0, 0, 0);
 }
 
@@ -158,7 +129,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			double disc = (r0 - l) * (r0 + l);
 			if (disc >= 0) {
 				double t0, t1;
-				qroots(A, b, v3_dot(wp, wp) - r0 * r0, A * disc, &t0, &t1);
+				shape_qroots(A, b, v3_dot(wp, wp) - r0 * r0, A * disc, &t0, &t1);
 				double s0 = wa + t0 * da, s1 = wa + t1 * da;
 				if (s0 >= 0 && s0 <= h)
 					n = push(buf, n, cap, o, t0, tmin, tmax, 0, 0, 0);
@@ -331,7 +302,7 @@ static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 	if (!(disc >= 0))
 		return 0;
 	double s0, s1;
-	qroots(1.0, b, v3_dot(p, p) - br * br, disc, &s0, &s1);
+	shape_qroots(1.0, b, v3_dot(p, p) - br * br, disc, &s0, &s1);
 	double lo = fmax(s0, tmin * dl), hi = fmin(s1, tmax * dl);
 	if (!(lo <= hi))
 		return 0;
@@ -462,6 +433,21 @@ static int hits_mesh(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+/* text (render/text.h): part 0 a side wall with the object-space normal
+ * (u, v, 0), part 1 the z = 0 cap, part 2 the z = thickness cap */
+static int hits_text(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap)
+{
+	struct text_hit th[MAXH];
+	int nt = text_hits(o->g.text, ro, rd, tmin, tmax, th, cap < MAXH ? cap : MAXH);
+	int n = 0;
+	for (int i = 0; i < nt; i++) {
+		int part = th[i].n.z < 0 ? 1 : (th[i].n.z > 0 ? 2 : 0);
+		n = push(buf, n, cap, o, th[i].t, tmin, tmax, part, th[i].n.x, th[i].n.y);
+	}
+	return n;
+}
+
 /* ---- dispatch ---------------------------------------------------------- */
 
 static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double tmax,
@@ -480,6 +466,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_POLYGON: return hits_poly(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_POLY: return hits_psurf(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_BLOB: return hits_blob(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_TEXT: return hits_text(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	default: return 0;
 	}
@@ -650,6 +637,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_BLOB:
 		n = v3_norm(v3_neg(blob_gradient(o->g.blob, p)));
 		break;
+	case SHAPE_TEXT:
+		n = h->part == 1 ? v3(0, 0, -1) : (h->part == 2 ? v3(0, 0, 1) : v3(h->u, h->v, 0));
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -768,6 +758,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_BLOB:
 			in = blob_field(o->g.blob, p) > o->g.blob->threshold;
+			break;
+		case SHAPE_TEXT:
+			in = text_inside(o->g.text, p);
 			break;
 		default:
 			in = false;

@@ -42,6 +42,79 @@ static inline double shape_gamma(int n)
 	return (n * e) / (1.0 - n * e);
 }
 
+/* Roots of a t^2 - 2 b t + c = 0 given the perpendicular-distance
+ * discriminant disc = a*(r^2 - l^2) >= 0 (so b^2 - a c = disc up to
+ * rounding).  t0 <= t1. */
+static inline void shape_qroots(double a, double b, double c, double disc, double *t0,
+				double *t1)
+{
+	double q = b + copysign(sqrt(disc), b);
+	double r0, r1;
+	if (q == 0) {
+		r0 = -sqrt(fmax(0, -c / a));
+		r1 = -r0;
+	} else {
+		r0 = c / q;
+		r1 = q / a;
+	}
+	/* comparisons rather than fmin/fmax (library calls); no NaN here */
+	bool lt = r0 < r1;
+	*t0 = lt ? r0 : r1;
+	*t1 = lt ? r1 : r0;
+}
+
+/* Both roots (t0 <= t1) of the ray ro + t rd on the sphere (centre, r):
+ * false when the ray misses.  The one sphere test of the renderer: the
+ * leaf test in shape.c and the traversal's inline record (trace.c) both
+ * call it, so the two give the same bits. */
+static inline bool shape_sphere_roots(vec3 centre, double r, vec3 ro, vec3 rd, double *t0,
+				      double *t1)
+{
+	vec3 f = v3_sub(ro, centre);
+	double a = v3_dot(rd, rd);
+	double b = -v3_dot(f, rd);
+	vec3 fp = v3_madd(f, rd, b / a);
+	double l2 = v3_dot(fp, fp);
+	double disc = (r - sqrt(l2)) * (r + sqrt(l2));
+	if (!(disc >= 0))
+		return false;
+	double c = v3_dot(f, f) - r * r;
+	shape_qroots(a, b, c, a * disc, t0, t1);
+	return true;
+}
+
+/* The nearest sphere root in (tmin, tmax), as the leaf test picks it. */
+static inline bool shape_sphere_nearest(vec3 centre, double r, vec3 ro, vec3 rd, double tmin,
+					double tmax, double *t)
+{
+	double t0, t1;
+	if (!shape_sphere_roots(centre, r, ro, rd, &t0, &t1))
+		return false;
+	if (t0 > tmin && t0 < tmax) {
+		*t = t0;
+		return true;
+	}
+	if (t1 > tmin && t1 < tmax) {
+		*t = t1;
+		return true;
+	}
+	return false;
+}
+
+/* The plane n.P = d: its root in (tmin, tmax), as the leaf test gives it. */
+static inline bool shape_plane_hit(vec3 n, double d, vec3 ro, vec3 rd, double tmin, double tmax,
+				   double *t)
+{
+	double den = v3_dot(n, rd);
+	if (den == 0)
+		return false;
+	double tt = (d - v3_dot(n, ro)) / den;
+	if (!(tt > tmin && tt < tmax))
+		return false;
+	*t = tt;
+	return true;
+}
+
 /* Reciprocal direction for slab tests: a zero component becomes a huge
  * finite value so that 0 * 1/d never makes a NaN. */
 static inline vec3 shape_inv_dir(vec3 d)

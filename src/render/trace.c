@@ -3,7 +3,12 @@
 
 #include <stdlib.h>
 #include <string.h>
+#ifdef __SSE2__
+#include <emmintrin.h>
+#endif
 
+#include "render/noise.h"
+#include "render/normal.h"
 #include "render/pigment.h"
 #include "strahl/render.h"
 #include "util/arena.h"
@@ -33,6 +38,8 @@ void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool al
 	c->area_col = xmalloc(cap * 3 * sizeof(double));
 	c->area_done = xmalloc(cap);
 	c->lights = xmalloc((rf->nlights ? rf->nlights : 1) * sizeof *c->lights);
+	c->occ = xcalloc(rf->nlights ? rf->nlights : 1, sizeof *c->occ);
+	c->occ_slot = NULL;
 }
 
 void trace_ctx_release(struct tctx *c)
@@ -40,6 +47,8 @@ void trace_ctx_release(struct tctx *c)
 	free(c->area_col);
 	free(c->area_done);
 	free(c->lights);
+	free(c->occ);
+	c->occ = NULL;
 	c->lights = NULL;
 	c->area_col = NULL;
 	c->area_done = NULL;
@@ -47,12 +56,12 @@ void trace_ctx_release(struct tctx *c)
 
 /* ---- intersection -------------------------------------------------------- */
 
-static bool skip_obj(const struct robj *o, enum ray_type type)
+static bool skip_flags(unsigned flags, enum ray_type type)
 {
 	switch (type) {
-	case RT_CAMERA: return (o->flags & OBJ_NO_IMAGE) != 0;
-	case RT_REFLECT: return (o->flags & OBJ_NO_REFLECTION) != 0;
-	case RT_SHADOW: return (o->flags & OBJ_NO_SHADOW) != 0;
+	case RT_CAMERA: return (flags & OBJ_NO_IMAGE) != 0;
+	case RT_REFLECT: return (flags & OBJ_NO_REFLECTION) != 0;
+	case RT_SHADOW: return (flags & OBJ_NO_SHADOW) != 0;
 	default: return false;
 	}
 }
@@ -60,7 +69,7 @@ static bool skip_obj(const struct robj *o, enum ray_type type)
 static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, double tmin,
 		     double *tmax, enum ray_type type, struct hit *h)
 {
-	if (skip_obj(o, type))
+	if (skip_flags(o->flags, type))
 		return false;
 	c->tests_prim++;
 	struct hit hh;
@@ -74,58 +83,200 @@ static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, dou
 	return false;
 }
 
-/* any: stop at the first hit found (shadow rays through opaque scenes) */
+/* The hit an inline record test found: what shape_nearest reports. */
+static inline void prim_hit(struct hit *h, const struct rprim *p, double t)
+{
+	h->t = t;
+	h->obj = p->o;
+	h->part = 0;
+	h->u = h->v = 0;
+	h->flip = (p->flags & OBJ_INVERSE) != 0;
+}
+
+/* One primitive record: plain spheres and planes are tested inline from
+ * the record (shape.h's tests, the same bits shape_nearest gives), the
+ * rest through their object. */
+static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec3 rd,
+			     double tmin, double *tmax, enum ray_type type, struct hit *h)
+{
+	double t;
+	if (p->kind == RPRIM_OBJ)
+		return test_obj(c, p->o, ro, rd, tmin, tmax, type, h);
+	if (skip_flags(p->flags, type))
+		return false;
+	c->tests_prim++;
+	if (p->kind == RPRIM_SPHERE) {
+		if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, *tmax, &t))
+			return false;
+	} else if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, *tmax, &t)) {
+		return false;
+	}
+	prim_hit(h, p, t);
+	*tmax = t;
+	return true;
+}
+
+/* The ray as the node loop reads it. */
+struct node_ray {
+#ifdef __SSE2__
+	__m128d oxy, idxy; /* x and y in one register each */
+#endif
+	vec3 o, id;
+	unsigned char neg[3]; /* direction component < 0: far child first */
+};
+
+/* shape_slab(nd->lo, nd->hi, ...) for one node: with SSE2, x and y in the
+ * two lanes of one register.  Lane by lane the same conversions, products
+ * and min/max (minpd and maxpd are minsd and maxsd per lane), so the same
+ * answer. */
+static inline bool node_slab(const struct node_ray *r, const struct bvh_node *nd, double tmin,
+			     double tmax, double *tenter)
+{
+#ifdef __SSE2__
+	/* the x and y floats of each corner as one 8-byte load (movq: the
+	 * vector types may alias anything) */
+	__m128d lo = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)nd->lo)));
+	__m128d hi = _mm_cvtps_pd(_mm_castsi128_ps(_mm_loadl_epi64((const __m128i *)(const void *)nd->hi)));
+	__m128d a = _mm_mul_pd(_mm_sub_pd(lo, r->oxy), r->idxy);
+	__m128d b = _mm_mul_pd(_mm_sub_pd(hi, r->oxy), r->idxy);
+	__m128d n = _mm_min_pd(a, b), f = _mm_max_pd(a, b);
+	double a2 = ((double)nd->lo[2] - r->o.z) * r->id.z, b2 = ((double)nd->hi[2] - r->o.z) * r->id.z;
+	double n2 = dmin(a2, b2), f2 = dmax(a2, b2);
+	double n0 = _mm_cvtsd_f64(n), n1 = _mm_cvtsd_f64(_mm_unpackhi_pd(n, n));
+	double f0 = _mm_cvtsd_f64(f), f1 = _mm_cvtsd_f64(_mm_unpackhi_pd(f, f));
+	double tn = dmax(tmin, dmax(n0, dmax(n1, n2)));
+	double tf = dmin(tmax, dmin(f0, dmin(f1, f2)) * (1.0 + 2.0 * shape_gamma(3)));
+	*tenter = tn;
+	return tn <= tf;
+#else
+	return shape_slab(nd->lo, nd->hi, r->o, r->id, tmin, tmax, tenter);
+#endif
+}
+
+/* any: stop at the first hit found (shadow rays through opaque scenes);
+ * c->hit_prim is then the record that was hit. */
 static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 		      enum ray_type type, struct hit *h, bool any)
 {
 	const struct rform *rf = c->rf;
 	bool found = false;
 	for (size_t i = 0; i < rf->nunbounded; i++) {
-		if (test_obj(c, rf->obj[rf->unbounded[i]], ro, rd, tmin, &tmax, type, h)) {
+		const struct rprim *p = &rf->uprim[i];
+		if (p->kind == RPRIM_PLANE) {
+			/* the common unbounded object, here rather than in a call */
+			double t;
+			if (skip_flags(p->flags, type))
+				continue;
+			c->tests_prim++;
+			if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, tmax, &t))
+				continue;
+			prim_hit(h, p, t);
+			tmax = t;
 			found = true;
-			if (any)
+			if (any) {
+				c->hit_prim = p;
 				return true;
+			}
+		} else if (test_prim(c, p, ro, rd, tmin, &tmax, type, h)) {
+			found = true;
+			if (any) {
+				c->hit_prim = &rf->uprim[i];
+				return true;
+			}
 		}
 	}
 	const struct bvh *b = &rf->bvh;
 	if (b->nnodes == 0)
 		return found;
-	vec3 id = shape_inv_dir(rd);
+	struct node_ray nr;
+	nr.o = ro;
+	nr.id = shape_inv_dir(rd);
+#ifdef __SSE2__
+	nr.oxy = _mm_set_pd(ro.y, ro.x);
+	nr.idxy = _mm_set_pd(nr.id.y, nr.id.x);
+#endif
+	nr.neg[0] = rd.x < 0;
+	nr.neg[1] = rd.y < 0;
+	nr.neg[2] = rd.z < 0;
+	/* Both children of an inner node are tested there; the traversal goes
+	 * on into the first (the far one first when the ray runs down the
+	 * split axis) and stacks the second with its entry distance, skipped
+	 * when popped if a hit found meanwhile is nearer.  The nodes visited,
+	 * and their order, are those of testing each node when it is popped:
+	 * a node's entry and exit distances do not depend on tmax, which only
+	 * falls. */
 	uint32_t stack[128];
+	double stn[128];
 	int sp = 0;
-	stack[sp++] = 0;
-	uint64_t ntests = 0; /* in a register, not through c */
-	while (sp > 0) {
-		const struct bvh_node *nd = &b->nodes[stack[--sp]];
-		double te;
-		ntests++;
-		if (!shape_slab(nd->lo, nd->hi, ro, id, tmin, tmax, &te))
-			continue;
+	uint64_t ntests = 1, nprim = 0; /* in registers, not through c */
+	const struct bvh_node *nodes = b->nodes;
+	const struct rprim *prim = rf->prim;
+	double tn0;
+	uint32_t cur = 0;
+	if (!node_slab(&nr, &nodes[0], tmin, tmax, &tn0))
+		sp = -1;
+	while (sp >= 0) {
+		const struct bvh_node *nd = &nodes[cur];
 		if (nd->count > 0) {
-			for (int32_t k = 0; k < nd->count; k++) {
-				const struct robj *o = rf->obj[b->items[nd->off + k]];
-				if (test_obj(c, o, ro, rd, tmin, &tmax, type, h)) {
-					found = true;
-					if (any) {
-						c->tests_node += ntests;
-						return true;
-					}
+			const struct rprim *p = &prim[nd->off], *pe = p + nd->count;
+			for (; p < pe; p++) {
+				if (p->kind == RPRIM_SPHERE) {
+					/* the common leaf, here rather than in a call */
+					double t;
+					if (skip_flags(p->flags, type))
+						continue;
+					nprim++;
+					if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, tmax, &t))
+						continue;
+					prim_hit(h, p, t);
+					tmax = t;
+				} else if (!test_prim(c, p, ro, rd, tmin, &tmax, type, h)) {
+					continue;
+				}
+				found = true;
+				if (any) {
+					c->hit_prim = p;
+					c->tests_node += ntests;
+					c->tests_prim += nprim;
+					return true;
 				}
 			}
-		} else if (sp + 2 <= 128) {
-			uint32_t self = (uint32_t)(nd - b->nodes);
-			int axis = -nd->count;
-			uint32_t l = self + 1, r = (uint32_t)nd->off;
-			if (v3_comp(rd, axis) < 0) {
-				stack[sp++] = l;
-				stack[sp++] = r;
-			} else {
-				stack[sp++] = r;
-				stack[sp++] = l;
+		} else {
+			uint32_t l = cur + 1, r = (uint32_t)nd->off;
+			uint32_t n1 = nr.neg[-nd->count] ? r : l, n2 = n1 == l ? r : l;
+			double t1, t2;
+			bool h1 = node_slab(&nr, &nodes[n1], tmin, tmax, &t1);
+			bool h2 = node_slab(&nr, &nodes[n2], tmin, tmax, &t2);
+			ntests += 2;
+			if (h1) {
+				if (h2 && sp < 128) {
+					stack[sp] = n2;
+					stn[sp] = t2;
+					sp++;
+				}
+				cur = n1;
+				continue;
+			}
+			if (h2) {
+				cur = n2;
+				continue;
+			}
+		}
+		/* the next stacked node still in front of the nearest hit */
+		for (;;) {
+			if (sp == 0) {
+				sp = -1;
+				break;
+			}
+			sp--;
+			if (stn[sp] <= tmax) {
+				cur = stack[sp];
+				break;
 			}
 		}
 	}
 	c->tests_node += ntests;
+	c->tests_prim += nprim;
 	return found;
 }
 
@@ -135,13 +286,24 @@ bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 	return intersect(c, ro, rd, tmin, tmax, type, h, false);
 }
 
-vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3 rd)
+/* trace_offset in two halves: the offset's size depends on the hit only,
+ * so shade() works it out once for all its lights and secondary rays. */
+static inline double offset_size(vec3 P, double mag, vec3 ro, double t, vec3 rd)
 {
 	double m = v3_fmax(v3_maxabs(P), v3_fmax(v3_maxabs(ro) + fabs(t) * v3_maxabs(rd), mag));
-	double delta = 64.0 * DBL_EPSILON * m;
+	return 64.0 * DBL_EPSILON * m;
+}
+
+static inline vec3 offset_by(vec3 P, vec3 ng, vec3 dir, double delta)
+{
 	if (v3_dot(dir, ng) < 0)
 		delta = -delta;
 	return v3_madd(P, ng, delta);
+}
+
+vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3 rd)
+{
+	return offset_by(P, ng, dir, offset_size(P, mag, ro, t, rd));
 }
 
 /* ---- containers ------------------------------------------------------------ */
@@ -161,6 +323,7 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 				l = l->g.csg.child[0];
 			out->key[out->n] = l->ikey;
 			out->ior[out->n] = l->interior->ior;
+			out->hollow[out->n] = ((o->flags | l->flags) & OBJ_HOLLOW) != 0;
 			out->n++;
 		}
 	}
@@ -176,37 +339,235 @@ static int cont_find(const struct containers *c, const void *key)
 
 /* ---- background ------------------------------------------------------------ */
 
-static struct col5 sky(const struct tctx *c, enum ray_type type)
+/* The sky_sphere's layers at direction rd (POVRAY_FACTS 7.1), the last
+ * pigment first: col accumulates emitted light, fil the filter that the
+ * layers above leave for what lies behind them. */
+static void sky_layers(const struct tctx *c, vec3 rd, double col[3], double fil[3])
+{
+	const struct rform *rf = c->rf;
+	vec3 p = rf->sky_has_xf ? xf_point(rf->sky_inv, rd) : rd;
+	const struct colour em = rf->sky_emission;
+	for (size_t i = rf->nsky; i-- > 0;) {
+		struct colour k = pig_eval(rf->sky[i], p);
+		double op = 1 - k.f - k.t;
+		col[0] += k.r * op * fil[0] * em.r;
+		col[1] += k.g * op * fil[1] * em.g;
+		col[2] += k.b * op * fil[2] * em.b;
+		fil[0] *= k.r * k.f + k.t;
+		fil[1] *= k.g * k.f + k.t;
+		fil[2] *= k.b * k.f + k.t;
+	}
+}
+
+/* The colour of a ray that hits nothing: sky_sphere, then background. */
+static struct col5 sky(const struct tctx *c, vec3 rd, enum ray_type type)
 {
 	const struct scene *sc = c->sc;
+	const struct rform *rf = c->rf;
 	struct colour bg = sc->background;
 	struct col5 r = { 0, 0, 0, 0, 0 };
 	if (sc->version >= 370) {
+		double col[3] = { 0, 0, 0 }, fil[3] = { 1, 1, 1 };
+		if (rf->nsky)
+			sky_layers(c, rd, col, fil);
 		if (!c->alpha) {
-			r.r = bg.r * (1 - bg.t);
-			r.g = bg.g * (1 - bg.t);
-			r.b = bg.b * (1 - bg.t);
-		} else if (type == RT_REFLECT) {
+			/* the parser premultiplied nothing: the background's rgb is
+			 * scaled by (1 - t) and it is opaque */
+			r.r = col[0] + bg.r * (1 - bg.t) * fil[0];
+			r.g = col[1] + bg.g * (1 - bg.t) * fil[1];
+			r.b = col[2] + bg.b * (1 - bg.t) * fil[2];
+		} else if (type == RT_REFLECT && !rf->nsky) {
 			r.r = bg.r;
 			r.g = bg.g;
 			r.b = bg.b;
 		} else {
 			double op = 1 - bg.f - bg.t;
-			r.r = bg.r * op;
-			r.g = bg.g * op;
-			r.b = bg.b * op;
-			r.t = fmin(1.0, fabs(grey(bg.r * bg.f + bg.t, bg.g * bg.f + bg.t, bg.b * bg.f + bg.t)));
+			r.r = col[0] + bg.r * op * fil[0];
+			r.g = col[1] + bg.g * op * fil[1];
+			r.b = col[2] + bg.b * op * fil[2];
+			fil[0] *= bg.r * bg.f + bg.t;
+			fil[1] *= bg.g * bg.f + bg.t;
+			fil[2] *= bg.b * bg.f + bg.t;
+			r.t = fmin(1.0, fabs(grey(fil[0], fil[1], fil[2])));
 		}
 	} else {
 		if (c->alpha && type != RT_REFLECT) {
 			r.t = 1;
-		} else {
-			r.r = bg.r;
-			r.g = bg.g;
-			r.b = bg.b;
+			return r;
+		}
+		r.r = bg.r;
+		r.g = bg.g;
+		r.b = bg.b;
+		if (rf->nsky) {
+			/* POV-Ray 3.6's compositing */
+			const struct colour em = rf->sky_emission;
+			vec3 p = rf->sky_has_xf ? xf_point(rf->sky_inv, rd) : rd;
+			double col[3] = { 0, 0, 0 }, fc[5] = { 1, 1, 1, 1, 1 }, trans = 1;
+			for (size_t i = rf->nsky; i-- > 0;) {
+				struct colour k = pig_eval(rf->sky[i], p);
+				double att = trans * (1 - k.f - k.t);
+				col[0] += k.r * att;
+				col[1] += k.g * att;
+				col[2] += k.b * att;
+				fc[0] *= k.r;
+				fc[1] *= k.g;
+				fc[2] *= k.b;
+				fc[3] *= k.f;
+				fc[4] *= k.t;
+				trans = fabs(fc[3]) + fabs(fc[4]);
+			}
+			r.r = col[0] * em.r + r.r * (fc[0] * fc[3] + fc[4]);
+			r.g = col[1] * em.g + r.g * (fc[1] * fc[3] + fc[4]);
+			r.b = col[2] * em.b + r.b * (fc[2] * fc[3] + fc[4]);
 		}
 	}
 	return r;
+}
+
+/* ---- fog --------------------------------------------------------------------- */
+
+/* POV-Ray's depth of a ray that hits nothing (BOUND_HUGE) */
+#define FOG_MISS_DEPTH 2.0e10
+
+/* POV-Ray's fog turbulence: the fog's width shrinks by the turbulence
+ * at the segment's middle pm (world), less so the longer the segment. */
+static double fog_turb_width(const struct tctx *c, const struct fog *f, vec3 pm, double width)
+{
+	struct noise_turb nt;
+	nt.octaves = f->octaves;
+	nt.omega = f->omega;
+	nt.lambda = f->lambda;
+	vec3 p = v3_mul(pm, f->turbulence);
+	double k = exp(-width / f->distance);
+	double tv = noise_turbulence(p, &nt, noise_scene_generator(c->sc)) * f->turb_depth;
+	return width * (1.0 - k * fmin(1.0, tv));
+}
+
+/* Transmittance of one fog along the segment (origin ro centred, unit
+ * rd, length width) (POV-Ray 3.7 constant and ground fog). */
+static double fog_att(const struct tctx *c, const struct fog *f, vec3 ro, vec3 rd, double width)
+{
+	vec3 p1 = v3_add(ro, c->rf->origin);
+	if (f->type == FOG_GROUND) {
+		vec3 p2 = v3_madd(p1, rd, width);
+		double y1 = v3_dot(p1, f->up), y2 = v3_dot(p2, f->up);
+		double s = (y1 - f->offset) / f->alt, e = (y2 - f->offset) / f->alt, dens;
+		/* the density 1/(1+h^2) above the offset, 1 below, averaged over
+		 * the segment through its integral atan(h) */
+		if (s <= 0) {
+			dens = e <= 0 ? 1.0 : (atan(e) - s) / (e - s);
+		} else if (e <= 0) {
+			dens = (atan(s) - e) / (s - e);
+		} else {
+			double d = s - e;
+			/* relative: the difference quotient loses all digits when the
+			 * heights agree to the last few bits */
+			if (fabs(d) > 1e-8 * fmax(1.0, fmax(fabs(s), fabs(e))))
+				dens = (atan(s) - atan(e)) / d;
+			else
+				dens = 1.0 / (s * s + 1.0);
+		}
+		if (f->has_turb)
+			width = fog_turb_width(c, f, v3_scale(v3_add(p1, p2), 0.5), width);
+		return exp(-width * dens / f->distance);
+	}
+	if (f->has_turb)
+		width = fog_turb_width(c, f, v3_madd(p1, rd, width / 2), width);
+	return exp(-width / f->distance);
+}
+
+/* The fogs' transmittance (rgb) between the ray's origin and depth. */
+static void fog_transmit(const struct tctx *c, vec3 ro, vec3 rd, double depth, double sa[3])
+{
+	const struct scene *sc = c->sc;
+	sa[0] = sa[1] = sa[2] = 1;
+	for (size_t i = 0; i < sc->nfogs; i++) {
+		const struct fog *f = &sc->fogs[i];
+		if (!(fabs(f->distance) > 1e-10))
+			continue;
+		double att = fog_att(c, f, ro, rd, depth);
+		const struct colour k = f->colour;
+		if (att < k.t)
+			att = k.t;
+		sa[0] *= att * ((1 - k.f) + k.f * k.r);
+		sa[1] *= att * ((1 - k.f) + k.f * k.g);
+		sa[2] *= att * ((1 - k.f) + k.f * k.b);
+	}
+}
+
+/* The fogs' transmittance on the way from P to a light at distance dist
+ * along L: only the stretches outside non-hollow objects count (POV-Ray
+ * applies fog to hollow light rays only).  The crossings are walked with
+ * shadow-ray intersections; an opaque crossing has already blacked the
+ * light out, so only transparent objects are walked through. */
+static void fog_light_path(struct tctx *c, vec3 P, vec3 L, double dist, double a[3])
+{
+	struct containers ct;
+	vec3 o = P;
+	double left = dist;
+	trace_containers_at(c->rf, P, &ct);
+	a[0] = a[1] = a[2] = 1;
+	for (int k = 0; k < MAX_SHADOW_CROSSINGS && left > 0; k++) {
+		struct hit h;
+		bool hit = trace_intersect(c, o, L, 0, left, RT_SHADOW, &h);
+		double seg = hit ? h.t : left, s[3];
+		bool hollow = true;
+		for (int i = 0; i < ct.n; i++)
+			hollow = hollow && ct.hollow[i];
+		if (hollow) {
+			fog_transmit(c, o, L, seg, s);
+			a[0] *= s[0];
+			a[1] *= s[1];
+			a[2] *= s[2];
+		}
+		if (!hit)
+			return;
+		int idx = cont_find(&ct, h.obj->ikey);
+		if (idx >= 0) {
+			for (int i = idx; i + 1 < ct.n; i++) {
+				ct.key[i] = ct.key[i + 1];
+				ct.ior[i] = ct.ior[i + 1];
+				ct.hollow[i] = ct.hollow[i + 1];
+			}
+			ct.n--;
+		} else if (ct.n < TRACE_MAX_CONT) {
+			ct.key[ct.n] = h.obj->ikey;
+			ct.ior[ct.n] = h.obj->interior->ior;
+			ct.hollow[ct.n] = (h.obj->flags & OBJ_HOLLOW) != 0;
+			ct.n++;
+		}
+		vec3 Q = v3_madd(o, L, h.t), ns, ng;
+		shape_normals(&h, Q, &ns, &ng);
+		vec3 target = v3_madd(P, L, dist);
+		o = trace_offset(Q, ng, L, h.obj->mag, o, h.t, L);
+		left = v3_dot(v3_sub(target, o), L);
+	}
+}
+
+/* Fog between the ray's origin and depth (POV-Ray's ComputeFog). */
+static void apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col)
+{
+	const struct scene *sc = c->sc;
+	double sa[3] = { 1, 1, 1 }, sc_[3] = { 0, 0, 0 };
+	for (size_t i = 0; i < sc->nfogs; i++) {
+		const struct fog *f = &sc->fogs[i];
+		if (!(fabs(f->distance) > 1e-10))
+			continue;
+		double att = fog_att(c, f, ro, rd, depth);
+		const struct colour k = f->colour;
+		if (att < k.t)
+			att = k.t;
+		sa[0] *= att * ((1 - k.f) + k.f * k.r);
+		sa[1] *= att * ((1 - k.f) + k.f * k.g);
+		sa[2] *= att * ((1 - k.f) + k.f * k.b);
+		sc_[0] += (1 - att) * k.r;
+		sc_[1] += (1 - att) * k.g;
+		sc_[2] += (1 - att) * k.b;
+	}
+	col->r = sc_[0] + sa[0] * col->r;
+	col->g = sc_[1] + sa[1] * col->g;
+	col->b = sc_[2] + sa[2] * col->b;
+	col->t *= grey(sa[0], sa[1], sa[2]);
 }
 
 /* ---- shadows ---------------------------------------------------------------- */
@@ -254,12 +615,26 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 	double travelled = 0;
 	for (int k = 0; k < MAX_SHADOW_CROSSINGS; k++) {
 		struct hit h;
-		if (!intersect(c, o, L, 0, tmax, RT_SHADOW, &h, any))
-			return S;
 		if (any) {
+			/* opaque scene: any hit shadows, so first try the record
+			 * that shadowed this light's last ray (the answer is the
+			 * same, only found sooner) */
+			const struct rprim **slot = c->occ_slot;
+			double tm = tmax;
+			if (slot && *slot && test_prim(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
+				S.r = S.g = S.b = 0;
+				return S;
+			}
+			if (!intersect(c, o, L, 0, tmax, RT_SHADOW, &h, true)) {
+				return S;
+			}
+			if (slot)
+				*slot = c->hit_prim;
 			S.r = S.g = S.b = 0;
 			return S;
 		}
+		if (!intersect(c, o, L, 0, tmax, RT_SHADOW, &h, false))
+			return S;
 		vec3 Q = v3_madd(o, L, h.t);
 		vec3 ns, ng;
 		shape_normals(&h, Q, &ns, &ng);
@@ -269,14 +644,27 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			S.r = S.g = S.b = 0;
 			return S;
 		}
+		const struct interior *in = h.obj->interior;
 		for (size_t i = 0; i < tx->n; i++) {
 			struct colour pc = pig_eval(tx->layers[i].pig, Q);
 			S.r *= pc.r * pc.f + pc.t;
 			S.g *= pc.g * pc.f + pc.t;
 			S.b *= pc.b * pc.f + pc.t;
+			if (in->caustics != 0) {
+				/* POV-Ray's fake caustics: the light through the
+				 * surface grows with the (perturbed) normal's
+				 * alignment with the shadow ray; POV-Ray stores
+				 * interior caustics times 45 */
+				vec3 Nc = back ? v3_neg(ns) : ns;
+				if (tx->layers[i].nrm && c->quality >= 8)
+					Nc = normal_perturb(tx->layers[i].nrm, Nc, Q);
+				double kc = 1 + pow(fabs(v3_dot(Nc, L)), 45 * in->caustics);
+				S.r *= kc;
+				S.g *= kc;
+				S.b *= kc;
+			}
 		}
 		travelled += h.t;
-		const struct interior *in = h.obj->interior;
 		if (in->fade_power > 0 && in->fade_distance != 0) {
 			if (back) {
 				/* leaving: fade over the distance travelled inside */
@@ -447,11 +835,11 @@ static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, v
 }
 
 
-/* The light l as seen from the hit point P (facing normals Nl, Ng; the hit
- * came from ro + t rd).  allow_back: keep lights behind the surface
- * (diffuse_back, double_illuminate). */
-static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, vec3 Ng, double mag,
-		     vec3 ro, double t, vec3 rd, bool allow_back, struct light_at *out)
+/* The light l as seen from the hit point P (facing normals Nl, Ng; ofs:
+ * the hit's offset_size for the shadow ray's origin).  allow_back: keep
+ * lights behind the surface (diffuse_back, double_illuminate). */
+static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, vec3 Ng,
+		     double ofs, bool allow_back, struct light_at *out)
 {
 	const struct light *sl = l->src;
 	out->on = false;
@@ -503,21 +891,31 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 	out->back = v3_dot(Nl, L) < 1e-10;
 	if (out->back && !allow_back)
 		return;
-	vec3 Pofs = trace_offset(P, Ng, L, mag, ro, t, rd);
+	vec3 Pofs = offset_by(P, Ng, L, ofs);
 	if (!sl->shadowless && c->quality >= 4 && (c->rf->features & FEAT_SHADOWS)) {
 		struct col5 S;
 		double cl[3] = { r, g, b };
+		c->occ_slot = &c->occ[l - c->rf->lights];
 		if (l->area && c->quality >= 5)
 			S = area_shadow(c, l, Pofs, L, cl);
 		else if (dist > 0)
 			S = trace_shadow(c, Pofs, L, dist);
 		else
 			S = (struct col5){ 1, 1, 1, 0, 0 };
+		c->occ_slot = NULL;
 		if (fabs(S.r) < 1e-10 && fabs(S.g) < 1e-10 && fabs(S.b) < 1e-10)
 			return;
 		r *= S.r;
 		g *= S.g;
 		b *= S.b;
+		if (c->sc->nfogs && sl->media_interaction && sl->media_attenuation && dist > 0) {
+			/* fog on the way to the light (POV-Ray's ComputeShadowMedia) */
+			double a[3];
+			fog_light_path(c, Pofs, L, dist, a);
+			r *= a[0];
+			g *= a[1];
+			b *= a[2];
+		}
 	}
 	out->on = true;
 	out->L = L;
@@ -562,6 +960,22 @@ static double fresnel(double n, double ci)
 	return dclamp(0.5 * a * a * (1 + b * b), 0, 1);
 }
 
+/* The mirror direction of D about the shading normal N, kept on the side of
+ * the raw facing normal Nr (POV-Ray's ComputeReflection fix for perturbed
+ * normals). */
+static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
+{
+	vec3 R = v3_madd(D, N, -2 * v3_dot(D, N));
+	double n = v3_dot(R, Nr);
+	if (n < 0) {
+		if (v3_dot(R, N) < 0)
+			R = v3_madd(D, Nr, -2 * v3_dot(D, Nr));
+		else
+			R = v3_madd(R, Nr, -2 * n);
+	}
+	return v3_norm(R);
+}
+
 static struct col5 shade(struct tctx *c, const struct shade_in *si)
 {
 	const struct rform *rf = c->rf;
@@ -593,6 +1007,8 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 		}
 		return res;
 	}
+	/* the size of every secondary ray's origin offset from P */
+	double ofs = offset_size(P, o->mag, si->ro, si->t, si->rd);
 	/* lights (shared by the layers) */
 	/* per-thread scratch: dead before this function recurses */
 	struct light_at *la = c->lights;
@@ -602,8 +1018,14 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 	for (size_t i = 0; i < tx->n; i++)
 		if (tx->layers[i].fin->diffuse_back != 0)
 			allow_back = true;
+	/* a perturbed normal may face a light the surface turns away from:
+	 * each layer decides with its own normal (POV-Ray; normals are on
+	 * from quality 8) */
+	bool bump = tx->has_normal && c->quality >= 8;
+	if (bump)
+		allow_back = true;
 	for (size_t i = 0; i < nl; i++)
-		light_at(c, &rf->lights[i], P, Nl, Ng, o->mag, si->ro, si->t, si->rd, allow_back, &la[i]);
+		light_at(c, &rf->lights[i], P, Nl, Ng, ofs, allow_back, &la[i]);
 
 	double fil[3] = { 1, 1, 1 }, trans = 1;
 	double refl[MAX_LAYERS][3];
@@ -612,7 +1034,6 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 	bool has_refl[MAX_LAYERS];
 	size_t nlay = tx->n < MAX_LAYERS ? tx->n : MAX_LAYERS;
 	double adc = sc->adc_bailout;
-	double cos_i = -v3_dot(D, Nl);
 	/* relative IOR for fresnel: entering n_obj / n_outside */
 	double nrel = 1;
 	{
@@ -627,10 +1048,16 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			nrel = inner / o->interior->ior;
 		}
 	}
+	/* each layer's shading normal (normal { }), the top one for refraction */
+	vec3 Nref[MAX_LAYERS];
+	vec3 Ntop = bump && tx->layers[0].nrm ? normal_perturb(tx->layers[0].nrm, Nl, P) : Nl;
 	size_t l;
 	for (l = 0; l < nlay && trans > adc; l++) {
 		const struct finish *fin = tx->layers[l].fin;
 		struct colour pc = pig_eval(tx->layers[l].pig, P);
+		vec3 Nb = l == 0 ? Ntop : bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, Nl, P) : Nl;
+		double cos_b = -v3_dot(D, Nb);
+		Nref[l] = Nb;
 		double att = sc->version >= 370 ? 1 - pc.f - pc.t
 						: 1 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t);
 		double E[3];
@@ -643,10 +1070,10 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 				continue;
 			vec3 L = la[i].L;
 			double Cl[3] = { la[i].r, la[i].g, la[i].b };
-			double nd = v3_dot(Nl, L);
+			double nd = v3_dot(Nb, L);
 			double acc[3] = { 0, 0, 0 };
 			/* behind the surface: diffuse_back only, unless double_illuminate */
-			bool backside = la[i].back && !dbl;
+			bool backside = (bump ? nd < 1e-10 : la[i].back) && !dbl;
 			if (backside && fin->diffuse_back == 0)
 				continue;
 			double dif = backside ? fin->diffuse_back : fin->diffuse;
@@ -670,7 +1097,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 					hc[k] = fin->metallic != 0 ? Cl[k] * (1 + fin->metallic * (1 - mf) * (pcol[k] - 1))
 								   : Cl[k];
 				if (fin->phong > 0) {
-					vec3 R = v3_madd(D, Nl, -2 * v3_dot(D, Nl));
+					vec3 R = v3_madd(D, Nb, -2 * v3_dot(D, Nb));
 					double cp = v3_dot(R, L);
 					if (cp > 0 && !(fin->phong_size >= 60 && cp <= 0.0008)) {
 						double I = fin->phong * pow(cp, fin->phong_size);
@@ -681,7 +1108,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 				if (fin->specular > 0) {
 					vec3 H = v3_scale(v3_sub(L, D), 0.5);
 					double hl = v3_len(H);
-					double ct = hl > 0 ? v3_dot(H, Nl) / hl : 0;
+					double ct = hl > 0 ? v3_dot(H, Nb) / hl : 0;
 					if (ct > 0) {
 						double I = fin->specular * pow(ct, fin->roughness_inv);
 						for (int k = 0; k < 3; k++)
@@ -692,7 +1119,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			if (fin->irid != 0) {
 				double lam[3] = { sc->irid_wavelength.x, sc->irid_wavelength.y,
 						  sc->irid_wavelength.z };
-				double path = fabs(nd) + fabs(v3_dot(Nl, D));
+				double path = fabs(nd) + fabs(v3_dot(Nb, D));
 				for (int k = 0; k < 3; k++)
 					acc[k] *= 1 + fin->irid * cos(2 * M_PI * fin->irid_thickness * path / lam[k]);
 			}
@@ -713,14 +1140,14 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 		rwt[l] = 0;
 		if (has_refl[l]) {
 			if (fin->reflect_fresnel) {
-				double F = fresnel(nrel, cos_i);
+				double F = fresnel(nrel, cos_b);
 				rv[0] = F * mx->r + (1 - F) * mn->r;
 				rv[1] = F * mx->g + (1 - F) * mn->g;
 				rv[2] = F * mx->b + (1 - F) * mn->b;
 				rwt[l] = max3(rv[0], rv[1], rv[2]);
 			} else {
-				double fr = fin->reflect_falloff == 1 ? 1 - cos_i
-								       : pow(1 - cos_i, fin->reflect_falloff);
+				double fr = fin->reflect_falloff == 1 ? 1 - cos_b
+								       : pow(1 - cos_b, fin->reflect_falloff);
 				if (fabs(fr) < 1e-10) {
 					rv[0] = mn->r;
 					rv[1] = mn->g;
@@ -737,7 +1164,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 				rwt[l] = fmax(max3(mx->r, mx->g, mx->b), max3(mn->r, mn->g, mn->b));
 			}
 			if (fin->reflect_metallic != 0) {
-				double F = metal_f(cos_i);
+				double F = metal_f(cos_b);
 				for (int k = 0; k < 3; k++)
 					rv[k] *= 1 + fin->reflect_metallic * (1 - F) * (pcol[k] - 1);
 			}
@@ -766,6 +1193,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			if (nc.n < TRACE_MAX_CONT) {
 				nc.key[nc.n] = o->ikey;
 				nc.ior[nc.n] = o->interior->ior;
+				nc.hollow[nc.n] = (o->flags & OBJ_HOLLOW) != 0;
 				nc.n++;
 			}
 		} else {
@@ -778,6 +1206,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			for (int i = idx; i + 1 < nc.n; i++) {
 				nc.key[i] = nc.key[i + 1];
 				nc.ior[i] = nc.ior[i + 1];
+				nc.hollow[i] = nc.hollow[i + 1];
 			}
 			nc.n--;
 		}
@@ -796,15 +1225,18 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 		double depth = INFINITY;
 		bool traced = false;
 		if (fabs(eta - 1) < 1e-10) {
-			vec3 org = trace_offset(P, Ng, D, o->mag, si->ro, si->t, si->rd);
+			vec3 org = offset_by(P, Ng, D, ofs);
 			T = trace_level(c, org, D, si->level, tw, si->type, &nc, &depth);
 			traced = true;
 		} else {
-			double n = cos_i;
+			/* a perturbed top normal may face away from the ray (POV-Ray) */
+			double n = -v3_dot(D, Ntop);
+			vec3 Nloc = n >= 0 ? Ntop : v3_neg(Ntop);
+			n = fabs(n);
 			double tau = 1 + eta * eta * (n * n - 1);
 			if (tau < 0) {
-				vec3 R = v3_norm(v3_madd(D, Nl, 2 * n));
-				vec3 org = trace_offset(P, Ng, R, o->mag, si->ro, si->t, si->rd);
+				vec3 R = reflect_dir(D, Ntop, Nl);
+				vec3 org = offset_by(P, Ng, R, ofs);
 				c->rays_reflected++;
 				struct col5 Rc = trace_level(c, org, R, si->level + 1, tw, RT_REFLECT,
 							     si->cont, &depth);
@@ -813,8 +1245,8 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 				res.b += ac[2] * Rc.b;
 				tir = true;
 			} else {
-				vec3 Tdir = v3_norm(v3_add(v3_scale(D, eta), v3_scale(Nl, eta * n - sqrt(tau))));
-				vec3 org = trace_offset(P, Ng, Tdir, o->mag, si->ro, si->t, si->rd);
+				vec3 Tdir = v3_norm(v3_add(v3_scale(D, eta), v3_scale(Nloc, eta * n - sqrt(tau))));
+				vec3 org = offset_by(P, Ng, Tdir, ofs);
 				c->rays_refracted++;
 				T = trace_level(c, org, Tdir, si->level + 1, tw, RT_REFRACT, &nc, &depth);
 				traced = true;
@@ -834,8 +1266,8 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			if (!has_refl[i])
 				continue;
 			double w = si->weight * rwt[i];
-			vec3 R = v3_norm(v3_madd(D, Nl, 2 * cos_i));
-			vec3 org = trace_offset(P, Ng, R, o->mag, si->ro, si->t, si->rd);
+			vec3 R = reflect_dir(D, Nref[i], Nl);
+			vec3 org = offset_by(P, Ng, R, ofs);
 			double depth;
 			c->rays_reflected++;
 			struct col5 Rc = trace_level(c, org, R, si->level + 1, w, RT_REFLECT, si->cont, &depth);
@@ -859,8 +1291,17 @@ static struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, doub
 	if (level > c->sc->max_trace_level || weight < c->sc->adc_bailout)
 		return black;
 	struct hit h;
-	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false))
-		return sky(c, type);
+	/* fog acts on rays travelling through the atmosphere: inside hollow
+	 * objects only (POV-Ray's hollow ray) */
+	bool fog = c->sc->nfogs > 0;
+	for (int i = 0; fog && cont && i < cont->n; i++)
+		fog = cont->hollow[i];
+	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {
+		struct col5 r = sky(c, rd, type);
+		if (fog)
+			apply_fog(c, ro, rd, FOG_MISS_DEPTH, &r);
+		return r;
+	}
 	*depth = h.t;
 	struct shade_in si;
 	si.P = v3_madd(ro, rd, h.t);
@@ -872,7 +1313,10 @@ static struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, doub
 	si.weight = weight;
 	si.type = type;
 	si.cont = cont;
-	return shade(c, &si);
+	struct col5 r = shade(c, &si);
+	if (fog)
+		apply_fog(c, ro, rd, h.t, &r);
+	return r;
 }
 
 struct col5 trace_ray(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,

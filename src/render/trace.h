@@ -22,6 +22,7 @@ struct containers {
 	int n;
 	const void *key[TRACE_MAX_CONT];
 	double ior[TRACE_MAX_CONT];
+	bool hollow[TRACE_MAX_CONT]; /* the object is hollow: fog still acts */
 };
 
 /* One light as seen from a shading point. */
@@ -46,6 +47,12 @@ struct tctx {
 	double *area_col;  /* 3 per sample */
 	unsigned char *area_done;
 	struct light_at *lights; /* one per light, for shade() */
+	/* shadow rays: per light, the record that shadowed its last ray
+	 * (tested first); occ_slot is the light's entry while its shadow
+	 * rays are traced, else NULL */
+	const struct rprim **occ;
+	const struct rprim **occ_slot;
+	const struct rprim *hit_prim; /* set by an any-hit intersection */
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);

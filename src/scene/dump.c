@@ -2,6 +2,7 @@
 #include <stdio.h>
 
 #include "strahl/compile.h"
+#include "render/text.h"
 
 static const char *file_of(const struct scene *s, struct src_loc l)
 {
@@ -38,7 +39,9 @@ static void pxf(FILE *o, int d, const char *what, const struct xform *x)
 
 static void ppig(FILE *o, int d, const struct pigment *p)
 {
-	static const char *const kinds[] = { "solid", "checker", "gradient" };
+	static const char *const kinds[] = { "solid", "checker", "gradient", "bozo", "spotted",
+		"granite", "marble", "wood", "agate", "leopard", "onion", "wrinkles", "radial", "planar",
+		"spherical", "cylindrical", "boxed", "spiral1", "spiral2", "hexagon", "crackle" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");
@@ -49,7 +52,19 @@ static void ppig(FILE *o, int d, const struct pigment *p)
 		fputc(' ', o);
 		pv(o, p->vector);
 	}
-	fprintf(o, " frequency %.9g phase %.9g wave %d\n", p->frequency, p->phase, (int)p->wave);
+	fprintf(o, " frequency %.9g phase %.9g wave %d", p->frequency, p->phase, (int)p->wave);
+	if (p->kind == PAT_AGATE)
+		fprintf(o, " agate_turb %.9g", p->agate_turb);
+	if (p->kind == PAT_SPIRAL1 || p->kind == PAT_SPIRAL2)
+		fprintf(o, " arms %.9g", p->arms);
+	if (p->has_turb) {
+		fputs(" turbulence ", o);
+		pv(o, p->turbulence);
+		fprintf(o, " octaves %d omega %.9g lambda %.9g", p->octaves, p->omega, p->lambda);
+	}
+	if (p->noise_generator)
+		fprintf(o, " noise_generator %d", p->noise_generator);
+	fputc('\n', o);
 	pxf(o, d + 1, "trans", p->trans);
 	if (p->map) {
 		for (i = 0; i < p->map->n; i++) {
@@ -77,6 +92,16 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 		const struct finish *f = t->layers[i].finish;
 		if (t->layers[i].pigment)
 			ppig(o, d + 1, t->layers[i].pigment);
+		if (t->layers[i].normal) {
+			static const char *const nk[] = { "bumps", "dents", "wrinkles", "ripples", "waves",
+				"pattern", "average", "quilted" };
+			const struct normal *n = t->layers[i].normal;
+			ind(o, d + 1);
+			fprintf(o, "normal %s amount %.9g accuracy %.9g%s slope_map %zu normal_map %zu\n",
+				nk[n->kind], n->amount, n->accuracy, n->no_bump_scale ? " no_bump_scale" : "",
+				n->nslope, n->nmap);
+			ppig(o, d + 2, &n->pat);
+		}
 		if (f) {
 			ind(o, d + 1);
 			fprintf(o, "finish ambient %.9g diffuse %.9g phong %.9g specular %.9g reflection %.9g\n",
@@ -88,7 +113,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "poly", "blob", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "poly", "blob", "text", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -111,6 +136,12 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 	case SHAPE_POLYGON: fprintf(o, " %zu points", ob->u.polygon.npoints); break;
 	case SHAPE_POLY: fprintf(o, " order %d", ob->u.poly.order); break;
 	case SHAPE_BLOB: fprintf(o, " threshold %.9g, %zu components", ob->u.blob->threshold, ob->u.blob->n); break;
+	case SHAPE_TEXT:
+		if (ob->u.text)
+			fprintf(o, " ttf \"%s\" %zu glyphs thickness %.9g offset <%.9g, %.9g, %.9g>",
+				ob->u.text->font, ob->u.text->nglyphs, ob->u.text->thickness,
+				ob->u.text->offset.x, ob->u.text->offset.y, ob->u.text->offset.z);
+		break;
 	case SHAPE_MESH: fprintf(o, " %zu vertices %zu triangles", ob->u.mesh->nvertices, ob->u.mesh->ntriangles); break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}
@@ -150,6 +181,30 @@ void scene_dump(FILE *o, const struct scene *s)
 	fputs("\nbackground ", o);
 	pc(o, s->background);
 	fprintf(o, "\nmax_trace_level %d adc_bailout %.9g\n", s->max_trace_level, s->adc_bailout);
+	if (s->sky_sphere) {
+		const struct sky_sphere *sk = s->sky_sphere;
+		fprintf(o, "sky_sphere (%s:%u:%u) emission ", file_of(s, sk->loc), sk->loc.line, sk->loc.col);
+		pc(o, sk->emission);
+		fputc('\n', o);
+		pxf(o, 1, "trans", sk->trans);
+		for (i = 0; i < sk->npigments; i++)
+			ppig(o, 1, sk->pigments[i]);
+	}
+	for (i = 0; i < s->nfogs; i++) {
+		const struct fog *f = &s->fogs[i];
+		fprintf(o, "fog (%s:%u:%u) type %d distance %.9g ", file_of(s, f->loc), f->loc.line,
+			f->loc.col, f->type, f->distance);
+		pc(o, f->colour);
+		fprintf(o, " offset %.9g alt %.9g up ", f->offset, f->alt);
+		pv(o, f->up);
+		if (f->has_turb) {
+			fputs(" turbulence ", o);
+			pv(o, f->turbulence);
+			fprintf(o, " octaves %d omega %.9g lambda %.9g turb_depth %.9g", f->octaves, f->omega,
+				f->lambda, f->turb_depth);
+		}
+		fputc('\n', o);
+	}
 	for (i = 0; i < s->nlights; i++) {
 		const struct light *l = s->lights[i];
 		fprintf(o, "light_source (%s:%u:%u) kind %d ", file_of(s, l->loc), l->loc.line, l->loc.col,

@@ -5,8 +5,10 @@
  * that matrix with its own complete pattern-to-world matrix, so POV-Ray
  * applies nothing twice.  CSG nodes carry no transform of their own. */
 #include <stdio.h>
+#include <string.h>
 
 #include "strahl/compile.h"
+#include "render/text.h"
 
 #define G "%.17g"
 
@@ -29,6 +31,27 @@ static void wc(FILE *o, struct colour c)
 static void wrgb(FILE *o, struct colour c)
 {
 	fprintf(o, "rgb <" G ", " G ", " G ">", c.r, c.g, c.b);
+}
+
+/* an SDL string literal: quote, backslash and the control characters that
+ * have an escape written as escapes */
+static void wqstr(FILE *o, const char *s, size_t n)
+{
+	static const char ctl[] = "abtnvfr"; /* escape letters for 7..13 */
+	size_t i;
+	fputc('"', o);
+	for (i = 0; i < n; i++) {
+		if (s[i] == '"' || s[i] == '\\') {
+			fputc('\\', o);
+			fputc(s[i], o);
+		} else if (s[i] >= 7 && s[i] <= 13) {
+			fputc('\\', o);
+			fputc(ctl[s[i] - 7], o);
+		} else {
+			fputc(s[i], o);
+		}
+	}
+	fputc('"', o);
 }
 
 static void wmatrix(FILE *o, const struct xform *x)
@@ -64,13 +87,33 @@ static void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
 }
 
 static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj);
+static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform *outer);
 
 static void wpattern_body(FILE *o, const struct pigment *p)
 {
 	static const char *const waves[] = { "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
 		"cubic_wave", "poly_wave" };
 	size_t i;
-	if (p->kind == PAT_GRADIENT && p->map) {
+	bool mapped = p->kind != PAT_SOLID && p->kind != PAT_CHECKER && p->kind != PAT_HEXAGON;
+	if (p->kind == PAT_AGATE)
+		fprintf(o, " agate_turb " G, p->agate_turb);
+	bool pigs = false;
+	for (i = 0; p->map && i < p->map->n; i++)
+		pigs = pigs || p->map->e[i].pigment != NULL;
+	if (mapped && p->map && pigs) {
+		/* entries carry their complete transforms: written relative to
+		 * this pigment's, which POV-Ray applies to them as well */
+		fputs(" pigment_map {", o);
+		for (i = 0; i < p->map->n; i++) {
+			fprintf(o, " [" G " ", p->map->e[i].value);
+			if (p->map->e[i].pigment)
+				wpigment_entry(o, p->map->e[i].pigment, p->trans);
+			else
+				wc(o, p->map->e[i].colour);
+			fputs("]", o);
+		}
+		fputs(" }", o);
+	} else if (mapped && p->map) {
 		fputs(" color_map {", o);
 		for (i = 0; i < p->map->n; i++) {
 			fprintf(o, " [" G " ", p->map->e[i].value);
@@ -79,29 +122,37 @@ static void wpattern_body(FILE *o, const struct pigment *p)
 		}
 		fputs(" }", o);
 	}
-	if (p->kind == PAT_GRADIENT) {
+	if (mapped) {
 		fprintf(o, " frequency " G " phase " G, p->frequency, p->phase);
-		if (p->wave != WAVE_RAMP)
-			fprintf(o, " %s", waves[p->wave]);
+		/* always written: marble and wood default to triangle_wave */
+		fprintf(o, " %s", waves[p->wave]);
 		if (p->wave == WAVE_POLY)
 			fprintf(o, " " G, p->wave_exponent);
 	}
+	if (p->has_turb && p->kind != PAT_SOLID) {
+		fputs(" turbulence ", o);
+		wv(o, p->turbulence);
+		fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
+	}
+	if (p->noise_generator)
+		fprintf(o, " noise_generator %d", p->noise_generator);
 }
 
-static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
+/* the pattern's name and its own arguments */
+static void wpattern_head(FILE *o, const struct pigment *p)
 {
-	fputs("pigment { ", o);
 	switch (p->kind) {
 	case PAT_SOLID:
 		wc(o, p->colour);
 		break;
-	case PAT_CHECKER: {
-		int i;
-		fputs("checker", o);
-		for (i = 0; i < 2 && p->map && (size_t)i < p->map->n; i++) {
+	case PAT_CHECKER:
+	case PAT_HEXAGON: {
+		int i, nl = p->kind == PAT_CHECKER ? 2 : 3;
+		fputs(p->kind == PAT_CHECKER ? "checker" : "hexagon", o);
+		for (i = 0; i < nl && p->map && (size_t)i < p->map->n; i++) {
 			fputs(i ? ", " : " ", o);
 			if (p->map->e[i].pigment)
-				wpigment(o, p->map->e[i].pigment, NULL);
+				wpigment(o, p->map->e[i].pigment, p->trans);
 			else
 				wc(o, p->map->e[i].colour);
 		}
@@ -111,14 +162,134 @@ static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
 		fputs("gradient ", o);
 		wv(o, p->vector);
 		break;
+	case PAT_BOZO: fputs("bozo", o); break;
+	case PAT_SPOTTED: fputs("spotted", o); break;
+	case PAT_GRANITE: fputs("granite", o); break;
+	case PAT_MARBLE: fputs("marble", o); break;
+	case PAT_WOOD: fputs("wood", o); break;
+	case PAT_AGATE: fputs("agate", o); break;
+	case PAT_LEOPARD: fputs("leopard", o); break;
+	case PAT_ONION: fputs("onion", o); break;
+	case PAT_WRINKLES: fputs("wrinkles", o); break;
+	case PAT_RADIAL: fputs("radial", o); break;
+	case PAT_PLANAR: fputs("planar", o); break;
+	case PAT_SPHERICAL: fputs("spherical", o); break;
+	case PAT_CYLINDRICAL: fputs("cylindrical", o); break;
+	case PAT_BOXED: fputs("boxed", o); break;
+	case PAT_SPIRAL1: fprintf(o, "spiral1 " G, p->arms); break;
+	case PAT_SPIRAL2: fprintf(o, "spiral2 " G, p->arms); break;
+	case PAT_CRACKLE:
+		fputs("crackle form ", o);
+		wv(o, p->crackle_form);
+		fprintf(o, " metric " G " offset " G "%s", p->crackle_metric, p->crackle_offset,
+			p->crackle_solid ? " solid" : "");
+		break;
 	default:
 		break;
 	}
+}
+
+/* a pigment_map entry: the pigment's body without 'pigment { }' (POV-Ray
+ * reads none there), its transform relative to the map's pigment */
+static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform *outer)
+{
+	wpattern_head(o, p);
+	wpattern_body(o, p);
+	if (outer)
+		wxf_rel(o, p->trans, outer);
+	else
+		wxf(o, p->trans);
+}
+
+static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
+{
+	fputs("pigment { ", o);
+	wpattern_head(o, p);
 	wpattern_body(o, p);
 	if (obj)
 		wxf_rel(o, p->trans, obj);
 	else
 		wxf(o, p->trans);
+	fputs(" }", o);
+}
+
+static void wnormal(FILE *o, const struct normal *n, const struct xform *obj);
+
+static void wnormal_body(FILE *o, const struct normal *n, const struct xform *obj);
+
+static void wnormal_map(FILE *o, const struct normal *n)
+{
+	fputs(" normal_map {", o);
+	for (size_t i = 0; i < n->nmap; i++) {
+		fprintf(o, " [" G " ", n->map[i].value);
+		wnormal_body(o, n->map[i].normal, NULL);
+		fputs("]", o);
+	}
+	fputs(" }", o);
+}
+
+/* the inside of normal { }, or of a normal_map entry (obj NULL: its
+ * transform is written as it is) */
+static void wnormal_body(FILE *o, const struct normal *n, const struct xform *obj)
+{
+	static const char *const kinds[] = { "bumps", "dents", "wrinkles", "ripples", "waves" };
+	const struct pigment *p = &n->pat;
+	if (n->kind == NRM_PATTERN) {
+		bool list = p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON;
+		wpattern_head(o, p);
+		if (list) {
+			for (size_t i = 0; i < n->nmap; i++) {
+				fputs(i ? ", " : " ", o);
+				wnormal(o, n->map[i].normal, NULL);
+			}
+		} else {
+			wpattern_body(o, p);
+		}
+		if (n->nmap && !list)
+			wnormal_map(o, n);
+		if (n->nslope) {
+			fputs(" slope_map {", o);
+			for (size_t i = 0; i < n->nslope; i++)
+				fprintf(o, " [" G " <" G ", " G ">]", n->slope[i].value, n->slope[i].height,
+					n->slope[i].slope);
+			fputs(" }", o);
+		}
+	} else if (n->kind == NRM_QUILTED) {
+		fprintf(o, "quilted control0 " G " control1 " G, n->control0, n->control1);
+		if (p->has_turb) {
+			fputs(" turbulence ", o);
+			wv(o, p->turbulence);
+			fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
+		}
+	} else if (n->kind == NRM_AVERAGE) {
+		fputs("average", o);
+		if (n->nmap)
+			wnormal_map(o, n);
+	} else {
+		fputs(kinds[n->kind], o);
+		if (n->kind == NRM_RIPPLES || n->kind == NRM_WAVES)
+			fprintf(o, " frequency " G " phase " G, p->frequency, p->phase);
+		if (p->has_turb) {
+			fputs(" turbulence ", o);
+			wv(o, p->turbulence);
+			fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
+		}
+		if (p->noise_generator)
+			fprintf(o, " noise_generator %d", p->noise_generator);
+	}
+	fprintf(o, " bump_size " G " accuracy " G, n->amount, n->accuracy);
+	if (n->no_bump_scale)
+		fputs(" no_bump_scale", o);
+	if (obj)
+		wxf_rel(o, p->trans, obj);
+	else
+		wxf(o, p->trans);
+}
+
+static void wnormal(FILE *o, const struct normal *n, const struct xform *obj)
+{
+	fputs("normal { ", o);
+	wnormal_body(o, n, obj);
 	fputs(" }", o);
 }
 
@@ -163,6 +334,10 @@ static void wtexture(FILE *o, int d, const char *kw, const struct texture *t, co
 		if (t->layers[i].pigment)
 			wpigment(o, t->layers[i].pigment, obj);
 		fputs(" ", o);
+		if (t->layers[i].normal) {
+			wnormal(o, t->layers[i].normal, obj);
+			fputs(" ", o);
+		}
 		if (t->layers[i].finish)
 			wfinish(o, t->layers[i].finish);
 		fputs(" }\n", o);
@@ -254,6 +429,10 @@ static void wmesh(FILE *o, int d, const struct scene_object *ob)
 				if (t->layers[k].pigment)
 					wpigment(o, t->layers[k].pigment, ob->trans);
 				fputs(" ", o);
+				if (t->layers[k].normal) {
+					wnormal(o, t->layers[k].normal, ob->trans);
+					fputs(" ", o);
+				}
 				if (t->layers[k].finish)
 					wfinish(o, t->layers[k].finish);
 				fputs(" }", o);
@@ -390,6 +569,19 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		}
 		break;
 	}
+	case SHAPE_TEXT: {
+		/* the parser adds POV-Ray's rotate <0.001, 0.001, 0.001> again:
+		 * undo it before the complete matrix */
+		const struct text_data *tx = ob->u.text;
+		fputs("text { ttf ", o);
+		wqstr(o, tx ? tx->font : "", tx ? strlen(tx->font) : 0);
+		fputs(" ", o);
+		wqstr(o, tx ? tx->string : "", tx ? tx->len : 0);
+		fprintf(o, " " G ", ", tx ? tx->thickness : 0.0);
+		wv(o, tx ? tx->offset : v3(0, 0, 0));
+		fputs(" rotate <0, 0, -0.001> rotate <0, -0.001, 0> rotate <-0.001, 0, 0>\n", o);
+		break;
+	}
 	case SHAPE_POLY: {
 		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
 		fprintf(o, "poly { %d, <", ob->u.poly.order);
@@ -470,12 +662,43 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 		fprintf(o, " assumed_gamma " G, s->assumed_gamma);
 	fprintf(o, " max_trace_level %d adc_bailout " G " ambient_light ", s->max_trace_level, s->adc_bailout);
 	wrgb(o, s->ambient_light);
+	if (s->noise_generator)
+		fprintf(o, " noise_generator %d", s->noise_generator);
+	if (s->number_of_waves)
+		fprintf(o, " number_of_waves %d", s->number_of_waves);
 	fputs(" irid_wavelength ", o);
 	wrgb(o, (struct colour){ s->irid_wavelength.x, s->irid_wavelength.y, s->irid_wavelength.z, 0, 0 });
 	fputs(" }\n", o);
 	if (s->has_background) {
 		fputs("background { ", o);
 		wc(o, s->background);
+		fputs(" }\n", o);
+	}
+	if (s->sky_sphere) {
+		const struct sky_sphere *sk = s->sky_sphere;
+		fputs("sky_sphere {", o);
+		for (i = 0; i < sk->npigments; i++) {
+			fputs("\n\t", o);
+			wpigment(o, sk->pigments[i], NULL);
+		}
+		fputs("\n\temission ", o);
+		wrgb(o, sk->emission);
+		fputs("\n\t", o);
+		wxf(o, sk->trans);
+		fputs("\n}\n", o);
+	}
+	for (i = 0; i < s->nfogs; i++) {
+		const struct fog *f = &s->fogs[i];
+		fprintf(o, "fog { fog_type %d distance " G " ", f->type, f->distance);
+		wc(o, f->colour);
+		fprintf(o, " fog_offset " G " fog_alt " G " turb_depth " G " up ", f->offset, f->alt,
+			f->turb_depth);
+		wv(o, f->up);
+		if (f->has_turb) {
+			fputs(" turbulence ", o);
+			wv(o, f->turbulence);
+			fprintf(o, " octaves %d omega " G " lambda " G, f->octaves, f->omega, f->lambda);
+		}
 		fputs(" }\n", o);
 	}
 	if (s->has_camera) {

@@ -42,6 +42,66 @@ ls -a "$T" | grep -q '\.tmp' && { echo "FAIL: temporary file left behind"; fails
 # check: no picture
 expect 0 "check" "$STRAHL" check -D Rad=1 "$T/a.scene"
 expect 1 "check with an error" "$STRAHL" check "$T/a.scene"
+# check and export take render's --max-* limits
+cat > "$T/loops.scene" <<'SC'
+#declare S = "";
+#for (I, 1, 5)
+	#for (J, 1, 5) #declare S = concat(S, "ab"); #end
+#end
+sphere { 0, 1 }
+sphere { x, 1 }
+SC
+grep_err() { # grep_err DESCRIPTION TEXT: the last command's stderr has TEXT
+	grep -qF -- "$2" "$T/err" || { echo "FAIL: $1: no '$2' in:"; sed 's/^/  | /' "$T/err" | head -n 5; fails=$((fails + 1)); }
+}
+for cmd in check export; do
+	expect 0 "$cmd under the default limits" "$STRAHL" $cmd "$T/loops.scene"
+	expect 1 "$cmd --max-iterations" "$STRAHL" $cmd --max-iterations=3 "$T/loops.scene"
+	grep_err "$cmd --max-iterations" "loop exceeded 3 iterations (raise it with --max-iterations)"
+	expect 1 "$cmd --max-total-iterations" "$STRAHL" $cmd --max-total-iterations=20 "$T/loops.scene"
+	grep_err "$cmd --max-total-iterations" "exceeded 20 iterations in total (raise it with --max-total-iterations)"
+	expect 0 "$cmd --max-total-iterations above the loops" "$STRAHL" $cmd --max-total-iterations=30 "$T/loops.scene"
+	expect 1 "$cmd --max-string-length" "$STRAHL" $cmd --max-string-length=10 "$T/loops.scene"
+	grep_err "$cmd --max-string-length" "--max-string-length"
+	expect 1 "$cmd --max-nesting" "$STRAHL" $cmd --max-nesting=1 "$T/loops.scene"
+	grep_err "$cmd --max-nesting" "--max-nesting"
+	expect 0 "$cmd --max-include-depth --max-macro-depth --max-objects --max-errors --max-pixels" \
+		"$STRAHL" $cmd --max-include-depth=3 --max-macro-depth=3 --max-objects=2 --max-errors=2 \
+		--max-pixels=10 "$T/loops.scene"
+	expect 1 "$cmd --max-objects" "$STRAHL" $cmd --max-objects=1 "$T/loops.scene"
+	grep_err "$cmd --max-objects" "--max-objects"
+	expect 2 "$cmd --max-iterations=abc" "$STRAHL" $cmd --max-iterations=abc "$T/loops.scene"
+	expect 2 "$cmd --max-iterations without a value" "$STRAHL" $cmd "$T/loops.scene" --max-iterations
+done
+# the per-loop limit alone also bounds render; --max-total-iterations too
+expect 1 "render --max-total-iterations" "$STRAHL" render --quiet -W 8 -H 8 -o "$T/l.png" \
+	--max-total-iterations=20 "$T/loops.scene"
+grep_err "render --max-total-iterations" "exceeded 20 iterations in total"
+[ ! -e "$T/l.png" ] || { echo "FAIL: render over the loop budget wrote a picture"; fails=$((fails + 1)); }
+# check --features: the features used, one a line, exit 0 when the only
+# errors are features strahl does not model
+cat > "$T/feat.scene" <<'SC'
+camera { location -3*z look_at 0 }
+#if (0) lathe { } #end
+sphere { 0, 1 pigment { checker } finish { subsurface { translucency 0.5 } } }
+  julia_fractal { }
+SC
+expect 0 "check --features" "$STRAHL" check --features "$T/feat.scene"
+f=$T/feat.scene
+printf 'camera\tcamera\tmodelled\t%s:1:1\nsphere\tshape\tmodelled\t%s:3:1\npigment\ttexture\tmodelled\t%s:3:15\nchecker\tpattern\tmodelled\t%s:3:25\nfinish\ttexture\tmodelled\t%s:3:35\nsubsurface\tfinish\tnot modelled\t%s:3:44\njulia_fractal\tshape\tnot modelled\t%s:4:3\n' \
+	"$f" "$f" "$f" "$f" "$f" "$f" "$f" > "$T/feat.want"
+cmp -s "$T/out" "$T/feat.want" || { echo "FAIL: check --features output:"; diff "$T/feat.want" "$T/out" | sed 's/^/  | /'; fails=$((fails + 1)); }
+grep_err "check --features keeps the diagnostics" "error: 'julia_fractal' is not supported by strahl"
+expect 1 "check without --features, same scene" "$STRAHL" check "$T/feat.scene"
+# an error of another kind still fails, and the list is still written
+printf 'sphere { 0, 1 }\nbox { -1, 1 pigment { rgb Undefined } }\n' > "$T/feat_bad.scene"
+expect 1 "check --features with a real error" "$STRAHL" check --features "$T/feat_bad.scene"
+grep -q '^sphere	shape	modelled	' "$T/out" || { echo "FAIL: check --features with an error: no list"; fails=$((fails + 1)); }
+expect 3 "check --features, missing file" "$STRAHL" check --features "$T/none.scene"
+# more unmodelled features than --max-errors allows by default: all listed
+{ for i in $(seq 1 30); do echo "julia_fractal { } julia_fractal { }"; done; echo "sphere { 0, 1 }"; } > "$T/feat_many.scene"
+expect 0 "check --features, many unmodelled uses" "$STRAHL" check --features "$T/feat_many.scene"
+grep -q '^sphere	' "$T/out" || { echo "FAIL: check --features stopped before the end"; fails=$((fails + 1)); }
 # the built-in demo
 expect 0 "demo scene" "$STRAHL" render --quiet -W 40 -H 30 -o "$T/demo.png"
 [ -s "$T/demo.png" ] || { echo "FAIL: demo picture missing"; fails=$((fails + 1)); }

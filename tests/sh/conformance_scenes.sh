@@ -5,7 +5,7 @@
 # tests/scenes/*.scene has a "// strahl:" first line and a "// features:"
 # second line, stays cheap (at most 320x240), avoids what POV-Ray does not
 # reproduce (jittered area lights or anti-aliasing, crand, photons,
-# radiosity, media, text), and that there are at least 40 of them.
+# radiosity, media), and that there are at least 40 of them.
 set -u
 ROOT=${ROOT:-$(pwd)}
 cd "$ROOT" || exit 2
@@ -57,7 +57,7 @@ for s in tests/scenes/*.scene; do
 		! awk -v m="${mp:-40}" 'BEGIN { exit !(m <= 35) }'; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: jittered anti-aliasing needs min-psnr=35 or less"; continue
 	fi
-	if sed '1,2d; s|//.*||' "$s" | grep -q -w -E 'jitter|crand|photons|radiosity|media|text'; then
+	if sed '1,2d; s|//.*||' "$s" | grep -q -w -E 'jitter|crand|photons|radiosity|media'; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: uses a feature POV-Ray does not reproduce"; continue
 	fi
 	nok=$((nok + 1))

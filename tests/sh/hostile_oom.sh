@@ -5,7 +5,10 @@
 #      set, and an image buffer too big for the address space;
 #   2. fault injection: a preloaded malloc/calloc/realloc that fails every
 #      allocation after the first N, for every N through a whole render
-#      (compile, lowering, BVH, render, PNG) and a whole `strahl check`.
+#      (compile, lowering, BVH, render, PNG 8 and 16 bit), a whole `strahl
+#      check` and a `strahl compare` (PNG reading).  The only failure is
+#      memory, so every message must say so: "out of memory" (or the
+#      system's words for ENOMEM), never libpng's "too many text chunks".
 set -u
 STRAHL=${STRAHL:-build/strahl}
 ROOT=${ROOT:-$(pwd)}
@@ -87,6 +90,9 @@ if ! $CC -shared -fPIC -O1 -o "$T/failalloc.so" "$T/failalloc.c" 2>"$T/cc.err"; 
 	fail "cannot build the allocation fault injector: $(cat "$T/cc.err")"
 else
 	cp "$ROOT/examples/grid.scene" "$ROOT/tests/scenes/sdl_macro_while.scene" "$T/"
+	# strerror(ENOMEM), as messages built from errno word it
+	ENOMEM_TEXT=$(perl -e '$! = 12; print "$!"' 2>/dev/null)
+	[ -n "$ENOMEM_TEXT" ] || ENOMEM_TEXT="Cannot allocate memory"
 	inject() { # count what strahl-arguments...
 		count=$1; shift
 		n=1
@@ -95,7 +101,9 @@ else
 			case $rc in
 			0) ;;
 			3) printf '%s' "$out" | grep -q '^strahl: error: ' ||
-				fail "allocation $n of strahl $*: exit 3 without a message: $(printf '%s' "$out" | tail -n 1)" ;;
+				fail "allocation $n of strahl $*: exit 3 without a message: $(printf '%s' "$out" | tail -n 1)"
+			   printf '%s' "$out" | grep -q -e 'out of memory' -e "$ENOMEM_TEXT" ||
+				fail "allocation $n of strahl $*: not an out-of-memory message: $(printf '%s' "$out" | tail -n 1)" ;;
 			*)
 				# OpenMP's runtime exits with status 1 when its own
 				# allocations fail (a finding for the renderer)
@@ -110,6 +118,11 @@ else
 		done
 	}
 	inject 160 render --quiet --threads=1 -W 16 -H 12 -o o.png grid.scene
+	inject 120 render --quiet --threads=1 --bits=16 --alpha -W 16 -H 12 -o o.png grid.scene
+	(cd "$T" && "$STRAHL" render --quiet --threads=1 -W 16 -H 12 -o a.png grid.scene &&
+		"$STRAHL" render --quiet --threads=1 --bits=16 -W 16 -H 12 -o b.png grid.scene) ||
+		fail "cannot render the pictures to compare"
+	inject 40 compare --quiet a.png b.png
 	inject 140 check sdl_macro_while.scene
 	inject 60 check --dump grid.scene
 fi

@@ -108,6 +108,39 @@ static void bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_boun
 	arena_free(a);
 }
 
+static void bvh_build_mt__two_and_three_threads__same_tree_node_for_node(void **st)
+{
+	(void)st;
+	/* large enough for several levels of tasks (halves of 2048 items and more) */
+	enum { N = 70000 };
+	vec3 *lo = malloc(N * sizeof *lo), *hi = malloc(N * sizeof *hi);
+	assert_non_null(lo);
+	assert_non_null(hi);
+	for (int i = 0; i < N; i++) {
+		lo[i] = v3(300 * ur(), 5 * ur(), 300 * ur());
+		hi[i] = v3_add(lo[i], v3(ur(), ur(), ur()));
+	}
+	struct arena *a = arena_new();
+	struct bvh one, two, three;
+	bvh_build(&one, a, N, lo, hi);
+	bvh_build_mt(&two, a, N, lo, hi, 2);
+	bvh_build_mt(&three, a, N, lo, hi, 3);
+	assert_true(one.nnodes > N / 2);
+	assert_int_equal(two.nnodes, one.nnodes);
+	assert_int_equal(three.nnodes, one.nnodes);
+	assert_memory_equal(two.nodes, one.nodes, one.nnodes * sizeof *one.nodes);
+	assert_memory_equal(three.nodes, one.nodes, one.nnodes * sizeof *one.nodes);
+	assert_memory_equal(two.items, one.items, N * sizeof *one.items);
+	assert_memory_equal(three.items, one.items, N * sizeof *one.items);
+	/* every inner node's right child lies after its left subtree */
+	for (size_t n = 0; n < one.nnodes; n++)
+		if (one.nodes[n].count <= 0)
+			assert_true((size_t)one.nodes[n].off > n + 1 && (size_t)one.nodes[n].off < one.nnodes);
+	arena_free(a);
+	free(lo);
+	free(hi);
+}
+
 static void lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each(void **st)
 {
 	(void)st;
@@ -198,6 +231,7 @@ int main(void)
 		cmocka_unit_test(bvh_node__is_at_most_32_bytes),
 		cmocka_unit_test(bvh_traversal__many_spheres__matches_brute_force),
 		cmocka_unit_test(bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_bounds),
+		cmocka_unit_test(bvh_build_mt__two_and_three_threads__same_tree_node_for_node),
 		cmocka_unit_test(lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each),
 		cmocka_unit_test(fmax_fmin__nan_infinite_and_tiny_operands__match_libm),
 		cmocka_unit_test(bvh_slab__axis_parallel_ray_on_box_face__is_not_lost),

@@ -108,6 +108,22 @@ static void array_without_initialiser__is_bound_before_the_next_directive(void *
 	assert_true(fx_debug_is("#declare A = array[2]\n#declare A[0] = 5;\n#debug str(A[0], 0, 0)" OBJ, "5"));
 }
 
+static void for_loop__limit__counts_every_pass(void **state)
+{
+	struct compile_opts o;
+	struct fx_run x;
+	(void)state;
+	compile_opts_default(&o);
+	o.limits.max_loop_iterations = 5;
+	fx_compile_opts(&x, &o, "#for (I, 1, 5) #end" OBJ);
+	assert_true(x.ok);
+	fx_release(&x);
+	fx_compile_opts(&x, &o, "#for (I, 1, 6) #end" OBJ);
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "#for loop exceeded 5 iterations"));
+	fx_release(&x);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -119,6 +135,7 @@ int main(void)
 		cmocka_unit_test(cache__values_are_read_on_every_pass),
 		cmocka_unit_test(cache__directive_inside_an_expression__is_not_cached),
 		cmocka_unit_test(array_without_initialiser__is_bound_before_the_next_directive),
+		cmocka_unit_test(for_loop__limit__counts_every_pass),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

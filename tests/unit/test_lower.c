@@ -96,6 +96,63 @@ static void lights__spot_cosines_and_centred_positions(void **st)
 	scene_free(s);
 }
 
+static void prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_by_object(void **st)
+{
+	(void)st;
+	struct scene *s = fx_scene();
+	struct texture *t = fx_tex(s, fx_rgb(1, 1, 1), NULL);
+	fx_add(s, fx_plane(s, v3(0, 1, 0), -1, t));
+	for (int i = 0; i < 9; i++) {
+		struct scene_object *o = fx_sphere(s, v3(i * 3.0, 0, 5 + (i % 3)), 0.5 + 0.1 * i, t);
+		if (i == 4)
+			o->flags |= OBJ_NO_SHADOW | OBJ_INVERSE;
+		fx_add(s, o);
+	}
+	/* a non-uniformly scaled sphere keeps its matrix: tested by object */
+	struct scene_object *e = fx_sphere(s, v3(0, 4, 5), 1, t);
+	struct xform sc;
+	xform_scale(&sc, v3(2, 1, 1));
+	fx_transform(s, e, &sc);
+	fx_add(s, e);
+	fx_add(s, fx_box(s, v3(-1, 6, 4), v3(1, 7, 6), t));
+	struct rform *rf = lower_scene(s);
+	assert_int_equal(rf->nunbounded, 1);
+	assert_int_equal(rf->uprim[0].kind, RPRIM_PLANE);
+	assert_ptr_equal(rf->uprim[0].o, rf->obj[rf->unbounded[0]]);
+	assert_near(rf->uprim[0].c.y, rf->obj[rf->unbounded[0]]->g.plane.n.y, 0);
+	assert_near(rf->uprim[0].r, rf->obj[rf->unbounded[0]]->g.plane.d, 0);
+	assert_int_equal(rf->bvh.nitems, 11);
+	int nsph = 0, nobj = 0;
+	for (size_t i = 0; i < rf->bvh.nitems; i++) {
+		const struct rprim *p = &rf->prim[i];
+		const struct robj *o = rf->obj[rf->bvh.items[i]];
+		/* the records follow the leaves' item order */
+		assert_ptr_equal(p->o, o);
+		assert_int_equal(p->flags, o->flags);
+		if (p->kind == RPRIM_SPHERE) {
+			nsph++;
+			assert_int_equal(o->kind, SHAPE_SPHERE);
+			assert_int_equal(o->xk, XK_NONE);
+			assert_near(p->c.x, o->g.sphere.c.x, 0);
+			assert_near(p->c.z, o->g.sphere.c.z, 0);
+			assert_near(p->r, o->g.sphere.r, 0);
+		} else {
+			assert_int_equal(p->kind, RPRIM_OBJ);
+			nobj++;
+		}
+	}
+	assert_int_equal(nsph, 9);
+	assert_int_equal(nobj, 2);
+	/* every leaf's items are records [off, off + count) */
+	for (size_t i = 0; i < rf->bvh.nnodes; i++) {
+		const struct bvh_node *nd = &rf->bvh.nodes[i];
+		if (nd->count > 0)
+			assert_true((size_t)nd->off + (size_t)nd->count <= rf->bvh.nitems);
+	}
+	lower_free(rf);
+	scene_free(s);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -103,6 +160,7 @@ int main(void)
 		cmocka_unit_test(textures__shared_scene_texture__lowered_once_and_opacity_known),
 		cmocka_unit_test(plane__any_affine_transform__is_folded_exactly),
 		cmocka_unit_test(lights__spot_cosines_and_centred_positions),
+		cmocka_unit_test(prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_by_object),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

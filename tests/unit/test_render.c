@@ -442,6 +442,129 @@ static void progress__is_reported_with_fractions(void **st)
 	scene_free(s);
 }
 
+static uint32_t lcg(uint32_t *s)
+{
+	*s = *s * 1664525u + 1013904223u;
+	return *s >> 8;
+}
+
+static double u01(uint32_t *s) { return lcg(s) / 16777216.0; }
+
+/* 400 spheres (a few transformed, a few no_shadow), a box and a plane */
+static struct scene *crowd_scene(void)
+{
+	struct scene *s = fx_scene();
+	fx_camera(s, v3(0, 8, -30), v3(0, 0, 0));
+	fx_light(s, v3(20, 40, -20), fx_rgb(1, 1, 1));
+	fx_light(s, v3(-20, 10, -5), fx_rgb(0.5, 0.5, 0.5));
+	struct texture *t = fx_tex(s, fx_rgb(0.8, 0.6, 0.4), NULL);
+	fx_add(s, fx_plane(s, v3(0, 1, 0), -1, t));
+	uint32_t seed = 99;
+	for (int i = 0; i < 400; i++) {
+		vec3 c = v3(20 * u01(&seed) - 10, 3 * u01(&seed) - 0.5, 20 * u01(&seed) - 10);
+		struct scene_object *o = fx_sphere(s, c, 0.2 + 0.5 * u01(&seed), t);
+		if (i % 37 == 0) {
+			struct xform x;
+			xform_scale(&x, v3(1.5, 0.5, 1));
+			fx_transform(s, o, &x);
+		}
+		if (i % 53 == 0)
+			o->flags |= OBJ_NO_SHADOW;
+		fx_add(s, o);
+	}
+	fx_add(s, fx_box(s, v3(-2, 0, -2), v3(2, 1, 2), t));
+	return s;
+}
+
+static void trace_intersect__crowd__same_hit_as_testing_every_object(void **st)
+{
+	(void)st;
+	struct scene *s = crowd_scene();
+	struct rform *rf = lower_scene(s);
+	struct tctx c;
+	trace_ctx_init(&c, rf, 9, false);
+	uint32_t seed = 7;
+	int nhit = 0;
+	for (int i = 0; i < 5000; i++) {
+		vec3 ro = v3(30 * u01(&seed) - 15, 10 * u01(&seed) - 1, 30 * u01(&seed) - 15);
+		vec3 rd = v3_norm(v3(u01(&seed) - 0.5, u01(&seed) - 0.5, u01(&seed) - 0.5));
+		enum ray_type ty = i % 2 ? RT_CAMERA : RT_SHADOW;
+		double tmax = i % 3 ? INFINITY : 10 * u01(&seed);
+		struct hit h;
+		bool got = trace_intersect(&c, ro, rd, 0, tmax, ty, &h);
+		/* brute force: the first nearest of all objects, shadow flags honoured */
+		double best = tmax;
+		const struct robj *bo = NULL;
+		for (size_t k = 0; k < rf->nobj; k++) {
+			struct hit hk;
+			const struct robj *o = rf->obj[k];
+			if (ty == RT_SHADOW && (o->flags & OBJ_NO_SHADOW))
+				continue;
+			if (shape_nearest(o, ro, rd, 0, best, &hk)) {
+				best = hk.t;
+				bo = o;
+			}
+		}
+		assert_int_equal(got, bo != NULL);
+		if (got) {
+			nhit++;
+			assert_memory_equal(&h.t, &best, sizeof best);
+			assert_ptr_equal(h.obj, bo);
+		}
+	}
+	assert_true(nhit > 1000);
+	trace_ctx_release(&c);
+	lower_free(rf);
+	scene_free(s);
+}
+
+static void shadow_cache__any_cached_record__same_answer_as_no_cache(void **st)
+{
+	(void)st;
+	struct scene *s = crowd_scene();
+	struct rform *rf = lower_scene(s);
+	struct tctx c;
+	trace_ctx_init(&c, rf, 9, false);
+	assert_false(rf->features & FEAT_TRANSPARENCY); /* the any-hit path */
+	uint32_t seed = 3;
+	int nshadow = 0, nlit = 0;
+	for (int i = 0; i < 3000; i++) {
+		/* a world point, centred as the render form is */
+		vec3 P = v3_sub(v3(24 * u01(&seed) - 12, 4 * u01(&seed) - 0.9, 24 * u01(&seed) - 12),
+				rf->origin);
+		vec3 to = rf->lights[i % 2].pos;
+		vec3 d = v3_sub(to, P);
+		double dist = v3_len(d);
+		vec3 L = v3_scale(d, 1 / dist);
+		c.occ_slot = NULL;
+		struct col5 want = trace_shadow(&c, P, L, dist);
+		/* the slot holding: nothing, a random record, the plane, the
+		 * record of the last shadowing ray */
+		const struct rprim *cands[3] = { NULL, &rf->prim[lcg(&seed) % rf->bvh.nitems], &rf->uprim[0] };
+		for (int k = 0; k < 4; k++) {
+			const struct rprim *slot = k < 3 ? cands[k] : c.occ[0];
+			c.occ[1] = slot;
+			c.occ_slot = &c.occ[1];
+			struct col5 got = trace_shadow(&c, P, L, dist);
+			assert_memory_equal(&got.r, &want.r, sizeof got.r);
+			assert_memory_equal(&got.g, &want.g, sizeof got.g);
+			assert_memory_equal(&got.b, &want.b, sizeof got.b);
+			if (k == 3 && want.r == 0)
+				c.occ[0] = c.occ[1]; /* what the last shadowing ray left */
+		}
+		if (want.r == 0)
+			nshadow++;
+		else
+			nlit++;
+	}
+	c.occ_slot = NULL;
+	assert_true(nshadow > 200);
+	assert_true(nlit > 200);
+	trace_ctx_release(&c);
+	lower_free(rf);
+	scene_free(s);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -459,6 +582,8 @@ int main(void)
 		cmocka_unit_test(features__plain_scene__pays_only_for_what_it_uses),
 		cmocka_unit_test(cancel__flag_set__render_returns_false),
 		cmocka_unit_test(progress__is_reported_with_fractions),
+		cmocka_unit_test(trace_intersect__crowd__same_hit_as_testing_every_object),
+		cmocka_unit_test(shadow_cache__any_cached_record__same_answer_as_no_cache),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -589,6 +589,81 @@ static void convex_polyhedron__intersection_of_planes__is_a_cube(void **st)
 	scene_free(s);
 }
 
+/* a small deterministic generator for the agreement tests */
+static double urand(uint32_t *s)
+{
+	*s = *s * 1664525u + 1013904223u;
+	return (*s >> 8) / 16777216.0;
+}
+
+static void sphere_and_plane_records__random_rays__same_bits_as_shape_nearest(void **st)
+{
+	(void)st;
+	struct scene *s = fx_scene();
+	struct texture *tx = fx_tex(s, fx_rgb(1, 1, 1), NULL);
+	fx_add(s, fx_sphere(s, v3(0.3, -0.2, 5), 1.25, tx));
+	fx_add(s, fx_plane(s, v3(0.2, 1, -0.1), -0.75, tx));
+	struct rform *rf = lower_scene(s);
+	const struct robj *sp = rf->obj[0], *pl = rf->obj[1];
+	assert_int_equal(sp->kind, SHAPE_SPHERE);
+	assert_int_equal(pl->kind, SHAPE_PLANE);
+	uint32_t seed = 12345;
+	int nhit_s = 0, nhit_p = 0, ninside = 0;
+	for (int i = 0; i < 20000; i++) {
+		/* origins around, on and inside the sphere; all directions */
+		vec3 ro = v3(4 * urand(&seed) - 2 + 0.3, 4 * urand(&seed) - 2.2, 4 * urand(&seed) + 3);
+		if (i % 7 == 0) /* exactly on the surface's own rounding */
+			ro = v3_madd(sp->g.sphere.c, v3_norm(v3(urand(&seed) - 0.5, urand(&seed) - 0.5, 0.3)),
+				     sp->g.sphere.r);
+		vec3 rd = v3(urand(&seed) - 0.5, urand(&seed) - 0.5, urand(&seed) - 0.5);
+		if (i % 3 == 0)
+			rd = v3_norm(rd);
+		double tmin = (i % 5 == 0) ? 0.5 * urand(&seed) : 0;
+		double tmax = (i % 4 == 0) ? 1 + 5 * urand(&seed) : INFINITY;
+		struct hit h;
+		double t = -1;
+		bool a = shape_nearest(sp, ro, rd, tmin, tmax, &h);
+		bool b = shape_sphere_nearest(sp->g.sphere.c, sp->g.sphere.r, ro, rd, tmin, tmax, &t);
+		assert_int_equal(a, b);
+		if (a) {
+			nhit_s++;
+			assert_memory_equal(&h.t, &t, sizeof t);
+			if (v3_len(v3_sub(ro, sp->g.sphere.c)) < sp->g.sphere.r)
+				ninside++;
+		}
+		a = shape_nearest(pl, ro, rd, tmin, tmax, &h);
+		b = shape_plane_hit(pl->g.plane.n, pl->g.plane.d, ro, rd, tmin, tmax, &t);
+		assert_int_equal(a, b);
+		if (a) {
+			nhit_p++;
+			assert_memory_equal(&h.t, &t, sizeof t);
+		}
+	}
+	/* the cases were all exercised */
+	assert_true(nhit_s > 2000);
+	assert_true(nhit_p > 2000);
+	assert_true(ninside > 100);
+	lower_free(rf);
+	scene_free(s);
+}
+
+static void sphere_roots__ray_from_inside__returns_far_root_as_nearest(void **st)
+{
+	(void)st;
+	double t0, t1, t;
+	assert_true(shape_sphere_roots(v3(0, 0, 5), 2, v3(0, 0, 5), v3(0, 0, 1), &t0, &t1));
+	assert_near(t0, -2, 1e-15);
+	assert_near(t1, 2, 1e-15);
+	assert_true(shape_sphere_nearest(v3(0, 0, 5), 2, v3(0, 0, 5), v3(0, 0, 1), 0, INFINITY, &t));
+	assert_near(t, 2, 1e-15);
+	/* the far root beyond tmax: no hit */
+	assert_false(shape_sphere_nearest(v3(0, 0, 5), 2, v3(0, 0, 5), v3(0, 0, 1), 0, 1.5, &t));
+	/* a miss by 1e-9 of the radius */
+	assert_false(shape_sphere_roots(v3(0, 0, 5), 1, v3(1 + 1e-9, 0, 0), v3(0, 0, 1), &t0, &t1));
+	/* a plane seen edge-on is never hit */
+	assert_false(shape_plane_hit(v3(0, 1, 0), 0, v3(0, 0, 0), v3(1, 0, 0), 0, INFINITY, &t));
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -617,6 +692,8 @@ int main(void)
 		cmocka_unit_test(csg_difference__subtracts_later_children_with_flipped_normals),
 		cmocka_unit_test(csg_inverse__flips_the_inside_test),
 		cmocka_unit_test(convex_polyhedron__intersection_of_planes__is_a_cube),
+		cmocka_unit_test(sphere_and_plane_records__random_rays__same_bits_as_shape_nearest),
+		cmocka_unit_test(sphere_roots__ray_from_inside__returns_far_root_as_nearest),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
