@@ -148,6 +148,7 @@ enum shape_kind {
 	SHAPE_SMOOTH_TRIANGLE,
 	SHAPE_MESH,     /* mesh and mesh2 */
 	SHAPE_POLYGON,
+	SHAPE_SUPERELLIPSOID, /* <e, n> in the cube [-1,1]^3 */
 	SHAPE_POLY,     /* quadric, cubic, quartic, poly: p(x,y,z) = 0, order 2..4 */
 	SHAPE_BLOB,     /* summed component fields reaching a threshold */
 	/* CSG: children[] */
@@ -211,6 +212,7 @@ struct scene_object {
 		struct { size_t npoints; vec3 *points; } polygon; /* as written */
 		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
 		struct scene_blob *blob;
+		struct { double e, n; } superell;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

@@ -3763,8 +3763,7 @@ static void parse_blob(struct front *F, struct scene_object *o, const struct uns
 static bool is_unsup_shape(int kw)
 {
 	switch (kw) {
-	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism:
-	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism: case KW_height_field: case KW_julia_fractal: case KW_parametric:
 	case KW_text: case KW_sphere_sweep: case KW_bicubic_patch:
 	case KW_ovus: case KW_polynomial: case KW_fog:
 	case KW_sky_sphere: case KW_rainbow: case KW_media:
@@ -3814,6 +3813,7 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case KW_polygon: k = SHAPE_POLYGON; break;
 	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
 	case KW_blob: k = SHAPE_BLOB; break;
+	case KW_superellipsoid: k = SHAPE_SUPERELLIPSOID; break;
 	case KW_union: case KW_composite: k = SHAPE_UNION; break;
 	case KW_merge: k = SHAPE_MERGE; break;
 	case KW_intersection: k = SHAPE_INTERSECTION; break;
@@ -3944,6 +3944,15 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case SHAPE_BLOB:
 		parse_blob(F, o, &v->unsup);
 		break;
+	case SHAPE_SUPERELLIPSOID: {
+		struct src_loc el = tloc(peek(F).t);
+		vec3 en = parse_vector(F);
+		if (!(en.x > 0 && en.y > 0))
+			fail_at(F, el, "superellipsoid exponents must be positive, found <%g, %g>", en.x, en.y);
+		o->u.superell.e = en.x;
+		o->u.superell.n = en.y;
+		break;
+	}
 	case SHAPE_TORUS: {
 		struct src_loc rl = tloc(peek(F).t);
 		o->u.torus.major = parse_float(F);

@@ -604,6 +604,17 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		bounds_from_obj_box(o, v3(-R - r, -r, -R - r), v3(R + r, r, R + r));
 		break;
 	}
+	case SHAPE_SUPERELLIPSOID:
+		if (ident) {
+			o->xk = XK_TRANSLATE;
+			o->off = v3(m[3][0], m[3][1], m[3][2]);
+		} else {
+			set_matrix(o, m);
+		}
+		o->g.superell.e = so->u.superell.e;
+		o->g.superell.n = so->u.superell.n;
+		bounds_from_obj_box(o, v3(-1, -1, -1), v3(1, 1, 1));
+		break;
 	case SHAPE_BLOB: {
 		const struct scene_blob *sb = so->u.blob;
 		struct blob_data *bd = lalloc(L, sizeof *bd);

@@ -85,6 +85,7 @@ struct robj {
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
+		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;

@@ -8,6 +8,7 @@
 #include "render/shape.h"
 #include "render/blob.h"
 #include "render/poly.h"
+#include "render/superell.h"
 
 #include <string.h>
 
@@ -398,6 +399,16 @@ static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 	return n;
 }
 
+static int hits_superell(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+			 struct hit *buf, int cap)
+{
+	double t[16];
+	int nt = superell_hits(o->g.superell.e, o->g.superell.n, ro, rd, tmin, tmax, t, 16), n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, t[i], tmin, tmax, 0, 0, 0);
+	return n;
+}
+
 static int hits_blob(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		     struct hit *buf, int cap)
 {
@@ -480,6 +491,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_POLYGON: return hits_poly(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_POLY: return hits_psurf(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_BLOB: return hits_blob(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_SUPERELLIPSOID: return hits_superell(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	default: return 0;
 	}
@@ -650,6 +662,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_BLOB:
 		n = v3_norm(v3_neg(blob_gradient(o->g.blob, p)));
 		break;
+	case SHAPE_SUPERELLIPSOID:
+		n = v3_norm(superell_gradient(o->g.superell.e, o->g.superell.n, p));
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -768,6 +783,10 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_BLOB:
 			in = blob_field(o->g.blob, p) > o->g.blob->threshold;
+			break;
+		case SHAPE_SUPERELLIPSOID:
+			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&
+			     superell_value(o->g.superell.e, o->g.superell.n, p) < 0;
 			break;
 		default:
 			in = false;

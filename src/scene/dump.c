@@ -88,7 +88,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "poly", "blob", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -110,6 +110,7 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		break;
 	case SHAPE_POLYGON: fprintf(o, " %zu points", ob->u.polygon.npoints); break;
 	case SHAPE_POLY: fprintf(o, " order %d", ob->u.poly.order); break;
+	case SHAPE_SUPERELLIPSOID: fprintf(o, " <%.9g, %.9g>", ob->u.superell.e, ob->u.superell.n); break;
 	case SHAPE_BLOB: fprintf(o, " threshold %.9g, %zu components", ob->u.blob->threshold, ob->u.blob->n); break;
 	case SHAPE_MESH: fprintf(o, " %zu vertices %zu triangles", ob->u.mesh->nvertices, ob->u.mesh->ntriangles); break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;

@@ -369,6 +369,9 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		}
 		fputs("\n", o);
 		break;
+	case SHAPE_SUPERELLIPSOID:
+		fprintf(o, "superellipsoid { <" G ", " G ">\n", ob->u.superell.e, ob->u.superell.n);
+		break;
 	case SHAPE_BLOB: {
 		const struct scene_blob *bl = ob->u.blob;
 		fprintf(o, "blob { threshold " G "\n", bl->threshold);
