@@ -737,6 +737,49 @@ static struct robj *lower_obj(struct lctx *L, const struct scene_object *so, str
 
 /* ---- the scene ------------------------------------------------------------ */
 
+/* POV-Ray links the members of a top-level union (not a merge, not an
+ * inverted one) to the scene one by one (LinkToFrame), so each keeps its
+ * own no_shadow, interior and bounds; so does strahl (and the union costs
+ * no CSG code) */
+static bool splits(const struct scene_object *so)
+{
+	return so->kind == SHAPE_UNION && !(so->flags & OBJ_INVERSE);
+}
+
+static size_t count_top(const struct scene_object *so)
+{
+	size_t n = 0;
+	if (!splits(so))
+		return 1;
+	for (size_t i = 0; i < so->u.csg.n; i++)
+		n += count_top(so->u.csg.children[i]);
+	return n;
+}
+
+static void lower_top(struct lctx *L, const struct scene_object *so, struct inherit in)
+{
+	struct rform *rf = L->rf;
+	if (splits(so)) {
+		/* what lower_obj_into hands a CSG's members */
+		const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
+		struct inherit ci = in;
+		if (so->texture)
+			ci.tex = so->texture;
+		if (so->interior)
+			ci.interior = so->interior;
+		ci.flags = so->flags | (in.flags & pass);
+		for (size_t i = 0; i < so->u.csg.n; i++) {
+			struct inherit cc = ci;
+			cc.ikey = so->u.csg.children[i]; /* each its own object */
+			lower_top(L, so->u.csg.children[i], cc);
+		}
+		return;
+	}
+	struct robj *o = lower_obj(L, so, in);
+	if (o)
+		rf->obj[rf->nobj++] = o;
+}
+
 struct rform *lower_scene(const struct scene *sc)
 {
 	struct arena *a = arena_new();
@@ -755,12 +798,13 @@ struct rform *lower_scene(const struct scene *sc)
 	rf->cam_kind = sc->camera.kind;
 	rf->cam_angle = sc->camera.angle;
 	rf->cam_vangle = sc->camera.v_angle;
-	rf->obj = arena_alloc(a, (sc->nobjects ? sc->nobjects : 1) * sizeof *rf->obj);
+	size_t ntop = 0;
+	for (size_t i = 0; i < sc->nobjects; i++)
+		ntop += count_top(sc->objects[i]);
+	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
 	for (size_t i = 0; i < sc->nobjects; i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0 };
-		struct robj *o = lower_obj(&L, sc->objects[i], in);
-		if (o)
-			rf->obj[rf->nobj++] = o;
+		lower_top(&L, sc->objects[i], in);
 	}
 	/* BVH over bounded objects */
 	size_t nb = 0;

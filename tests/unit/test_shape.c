@@ -501,6 +501,24 @@ static void csg_union__returns_nearest_of_all_children(void **st)
 	struct scene *s = fx_scene();
 	struct rform *rf = two_sphere_csg(s, SHAPE_UNION);
 	double tt[8];
+	/* a top-level union is split into its members, as POV-Ray links them */
+	assert_int_equal((int)rf->nobj, 2);
+	assert_int_equal(sorted_hits(rf->obj[0], v3(0, 0, 0), v3(0, 0, 1), tt, 8), 2);
+	assert_near(tt[0], 4, 1e-15);
+	assert_int_equal(sorted_hits(rf->obj[1], v3(0, 0, 0), v3(0, 0, 1), tt, 8), 2);
+	assert_near(tt[1], 7, 1e-15);
+	lower_free(rf);
+	scene_free(s);
+	/* inside another CSG it stays one: all hits of both members */
+	s = fx_scene();
+	{
+		struct texture *t = fx_tex(s, fx_rgb(1, 1, 1), NULL);
+		struct scene_object *ch[2] = { fx_sphere(s, v3(0, 0, 5), 1, t), fx_sphere(s, v3(0, 0, 6), 1, t) };
+		struct scene_object *u = fx_csg(s, SHAPE_UNION, 2, ch);
+		struct scene_object *big = fx_sphere(s, v3(0, 0, 5.5), 10, t);
+		struct scene_object *both[2] = { u, big };
+		rf = one(s, fx_csg(s, SHAPE_INTERSECTION, 2, both));
+	}
 	assert_int_equal(sorted_hits(rf->obj[0], v3(0, 0, 0), v3(0, 0, 1), tt, 8), 4);
 	assert_near(tt[0], 4, 1e-15);
 	assert_near(tt[3], 7, 1e-15);
