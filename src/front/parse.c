@@ -3269,11 +3269,13 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 			mark_unsup(F, &v->unsup, "normal", l);
 			skip_braces(F);
 			continue;
-		case KW_no_shadow: set_flag(o, OBJ_NO_SHADOW, true); continue;
+		/* these belong to the whole, clipped_by included (v->o is the clip
+		 * wrapper then); textures and interiors stay with the object */
+		case KW_no_shadow: set_flag(v->o, OBJ_NO_SHADOW, true); continue;
 		case KW_hollow: set_flag(o, OBJ_HOLLOW, opt_bool(F)); continue;
 		case KW_inverse: if (o) o->flags ^= OBJ_INVERSE; continue;
-		case KW_no_image: set_flag(o, OBJ_NO_IMAGE, opt_bool(F)); continue;
-		case KW_no_reflection: set_flag(o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
+		case KW_no_image: set_flag(v->o, OBJ_NO_IMAGE, opt_bool(F)); continue;
+		case KW_no_reflection: set_flag(v->o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
 		case KW_double_illuminate: set_flag(o, OBJ_DOUBLE_ILLUMINATE, opt_bool(F)); continue;
 		case KW_no_radiosity: case KW_sturm: case KW_hierarchy: (void)opt_bool(F); continue;
 		case KW_uv_mapping: case KW_cutaway_textures: continue;
