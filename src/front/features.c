@@ -50,7 +50,7 @@ static const struct feature_def table[] = {
 	{ KW_lathe, "shape", false },
 	{ KW_sor, "shape", false },
 	{ KW_prism, "shape", false },
-	{ KW_superellipsoid, "shape", false },
+	{ KW_superellipsoid, "shape", true },
 	{ KW_height_field, "shape", false },
 	{ KW_julia_fractal, "shape", false },
 	{ KW_parametric, "shape", false },

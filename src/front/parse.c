@@ -3680,11 +3680,13 @@ static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
 			}
 			continue;
 		}
-		case KW_no_shadow: set_flag(o, OBJ_NO_SHADOW, true); continue;
+		/* these belong to the whole, clipped_by included (v->o is the clip
+		 * wrapper then); textures and interiors stay with the object */
+		case KW_no_shadow: set_flag(v->o, OBJ_NO_SHADOW, true); continue;
 		case KW_hollow: set_flag(o, OBJ_HOLLOW, opt_bool(F)); continue;
 		case KW_inverse: if (o) o->flags ^= OBJ_INVERSE; continue;
-		case KW_no_image: set_flag(o, OBJ_NO_IMAGE, opt_bool(F)); continue;
-		case KW_no_reflection: set_flag(o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
+		case KW_no_image: set_flag(v->o, OBJ_NO_IMAGE, opt_bool(F)); continue;
+		case KW_no_reflection: set_flag(v->o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
 		case KW_double_illuminate: set_flag(o, OBJ_DOUBLE_ILLUMINATE, opt_bool(F)); continue;
 		case KW_no_radiosity: case KW_sturm: case KW_hierarchy: (void)opt_bool(F); continue;
 		case KW_uv_mapping: case KW_cutaway_textures: continue;
@@ -4233,7 +4235,7 @@ static bool is_unsup_shape(int kw)
 {
 	switch (kw) {
 	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism:
-	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+	case KW_height_field: case KW_julia_fractal: case KW_parametric:
 	case KW_sphere_sweep: case KW_bicubic_patch:
 	case KW_ovus: case KW_polynomial: case KW_fog:
 	case KW_sky_sphere: case KW_rainbow: case KW_media:
@@ -4284,6 +4286,7 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
 	case KW_blob: k = SHAPE_BLOB; break;
 	case KW_text: k = SHAPE_TEXT; break;
+	case KW_superellipsoid: k = SHAPE_SUPERELLIPSOID; break;
 	case KW_union: case KW_composite: k = SHAPE_UNION; break;
 	case KW_merge: k = SHAPE_MERGE; break;
 	case KW_intersection: k = SHAPE_INTERSECTION; break;
@@ -4417,6 +4420,15 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	case SHAPE_TEXT:
 		parse_text(F, o, &v->unsup);
 		break;
+	case SHAPE_SUPERELLIPSOID: {
+		struct src_loc el = tloc(peek(F).t);
+		vec3 en = parse_vector(F);
+		if (!(en.x > 0 && en.y > 0))
+			fail_at(F, el, "superellipsoid exponents must be positive, found <%g, %g>", en.x, en.y);
+		o->u.superell.e = en.x;
+		o->u.superell.n = en.y;
+		break;
+	}
 	case SHAPE_TORUS: {
 		struct src_loc rl = tloc(peek(F).t);
 		o->u.torus.major = parse_float(F);

@@ -120,6 +120,7 @@ struct robj {
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
 		const struct text_data *text;                    /* SHAPE_TEXT (render/text.h) */
+		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;
