@@ -248,7 +248,7 @@ static const struct use uses[] = {
 	{ "lathe", "lathe { }", false },
 	{ "sor", "sor { }", false },
 	{ "prism", "prism { }", false },
-	{ "superellipsoid", "superellipsoid { }", false },
+	{ "superellipsoid", "superellipsoid { <0.5, 0.5> }", false },
 	{ "height_field", "height_field { }", false },
 	{ "julia_fractal", "julia_fractal { }", false },
 	{ "parametric", "parametric { }", false },
