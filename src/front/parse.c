@@ -3048,6 +3048,21 @@ static struct interior *parse_interior_body(struct front *F, const struct interi
 	}
 }
 
+/* Room for one more element in an arena array of n (capacity *cap,
+ * doubled when full): the old elements are copied, the old block stays in
+ * the arena. */
+static void *sa_grow(struct front *F, void *old, size_t n, size_t *cap, size_t size)
+{
+	void *b;
+	if (n < *cap)
+		return old;
+	*cap = *cap ? *cap * 2 : 8;
+	b = sa(F, *cap * size);
+	if (n)
+		memcpy(b, old, n * size);
+	return b;
+}
+
 /* slope_map { [value <height, slope>] ... } after the '{' */
 static void parse_slope_map_body(struct front *F, struct normal *n, struct src_loc l)
 {
@@ -3060,14 +3075,7 @@ static void parse_slope_map_body(struct front *F, struct normal *n, struct src_l
 			break;
 		if (!tpunct(t, '['))
 			fail_expected(F, t, "'[' or '}' in 'slope_map'");
-		if (n->nslope == cap) {
-			struct slope_entry *ne;
-			cap = cap ? cap * 2 : 8;
-			ne = sa(F, cap * sizeof *ne);
-			if (n->nslope)
-				memcpy(ne, e, n->nslope * sizeof *ne);
-			e = ne;
-		}
+		e = sa_grow(F, e, n->nslope, &cap, sizeof *e);
 		struct slope_entry *x = &e[n->nslope++];
 		x->value = parse_float(F);
 		optional_comma(F);
@@ -3312,14 +3320,7 @@ static void parse_normal_map_body(struct front *F, struct normal *n, const struc
 			break;
 		if (!tpunct(t, '['))
 			fail_expected(F, t, "'[' or '}' in 'normal_map'");
-		if (n->nmap == cap) {
-			struct normal_map_entry *ne;
-			cap = cap ? cap * 2 : 8;
-			ne = sa(F, cap * sizeof *ne);
-			if (n->nmap)
-				memcpy(ne, e, n->nmap * sizeof *ne);
-			e = ne;
-		}
+		e = sa_grow(F, e, n->nmap, &cap, sizeof *e);
 		struct normal_map_entry *x = &e[n->nmap++];
 		/* average's weights may be left out: 1 */
 		x->value = n->kind == NRM_AVERAGE && !is_num_start(peek(F)) ? 1 : parse_float(F);
