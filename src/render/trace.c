@@ -476,11 +476,15 @@ static double fog_att(const struct tctx *c, const struct fog *f, vec3 ro, vec3 r
 	return exp(-width / f->distance);
 }
 
-/* The fogs' transmittance (rgb) between the ray's origin and depth. */
-static void fog_transmit(const struct tctx *c, vec3 ro, vec3 rd, double depth, double sa[3])
+/* The fogs between the ray's origin and depth: their transmittance sa
+ * (rgb) and, when sc_ is given, the colour they add (POV-Ray's
+ * ComputeFog). */
+static void fog_sum(const struct tctx *c, vec3 ro, vec3 rd, double depth, double sa[3], double *sc_)
 {
 	const struct scene *sc = c->sc;
 	sa[0] = sa[1] = sa[2] = 1;
+	if (sc_)
+		sc_[0] = sc_[1] = sc_[2] = 0;
 	for (size_t i = 0; i < sc->nfogs; i++) {
 		const struct fog *f = &sc->fogs[i];
 		if (!(fabs(f->distance) > 1e-10))
@@ -492,7 +496,18 @@ static void fog_transmit(const struct tctx *c, vec3 ro, vec3 rd, double depth, d
 		sa[0] *= att * ((1 - k.f) + k.f * k.r);
 		sa[1] *= att * ((1 - k.f) + k.f * k.g);
 		sa[2] *= att * ((1 - k.f) + k.f * k.b);
+		if (sc_) {
+			sc_[0] += (1 - att) * k.r;
+			sc_[1] += (1 - att) * k.g;
+			sc_[2] += (1 - att) * k.b;
+		}
 	}
+}
+
+/* The fogs' transmittance (rgb) between the ray's origin and depth. */
+static void fog_transmit(const struct tctx *c, vec3 ro, vec3 rd, double depth, double sa[3])
+{
+	fog_sum(c, ro, rd, depth, sa, NULL);
 }
 
 /* The fogs' transmittance on the way from P to a light at distance dist
@@ -547,23 +562,8 @@ static void fog_light_path(struct tctx *c, vec3 P, vec3 L, double dist, double a
 /* Fog between the ray's origin and depth (POV-Ray's ComputeFog). */
 static void apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col)
 {
-	const struct scene *sc = c->sc;
-	double sa[3] = { 1, 1, 1 }, sc_[3] = { 0, 0, 0 };
-	for (size_t i = 0; i < sc->nfogs; i++) {
-		const struct fog *f = &sc->fogs[i];
-		if (!(fabs(f->distance) > 1e-10))
-			continue;
-		double att = fog_att(c, f, ro, rd, depth);
-		const struct colour k = f->colour;
-		if (att < k.t)
-			att = k.t;
-		sa[0] *= att * ((1 - k.f) + k.f * k.r);
-		sa[1] *= att * ((1 - k.f) + k.f * k.g);
-		sa[2] *= att * ((1 - k.f) + k.f * k.b);
-		sc_[0] += (1 - att) * k.r;
-		sc_[1] += (1 - att) * k.g;
-		sc_[2] += (1 - att) * k.b;
-	}
+	double sa[3], sc_[3];
+	fog_sum(c, ro, rd, depth, sa, sc_);
 	col->r = sc_[0] + sa[0] * col->r;
 	col->g = sc_[1] + sa[1] * col->g;
 	col->b = sc_[2] + sa[2] * col->b;
