@@ -1,59 +1,55 @@
-/* scene.y - the expression language of POV-Ray 3.7's SDL (SDL_SUBSET 2).
+/* scene.y - the statement level of POV-Ray 3.7's SDL: scene items, objects,
+ * CSG, object modifiers and transformations (SDL_SUBSET 3, 4).
  *
- * A pure, reentrant parser with locations, LAC and custom error messages.
- * It does not read files: its tokens come from the directive and macro
- * layer of src/front/parse.c (sdl_lex), which runs directives between any
- * two tokens, replays macros, resolves A[i] subscripts and gives every
- * identifier a type (the "lexer hack" SDL_SUBSET 0 asks for).  The scene
- * items call the parser whenever they need a value, once per value, with a
- * start token that picks the level:
+ * A pure, reentrant parser with locations, LAC and custom error messages,
+ * like the expression grammar (grammar/expr.y), over the same token stream
+ * (scn_lex in src/front/parse.c: directives already run, macros replayed,
+ * identifiers typed).  Values are not parsed here: a token that can only
+ * begin a value comes as VAL, and the rule that takes it (vec, flt) hands
+ * it back to the stream and calls the expression parser, which reads the
+ * whole value with POV-Ray's rules (its term count, the end of a value).
+ * That happens in a state whose only action is that reduction, so the
+ * parser never holds a lookahead token while another parser reads.  The
+ * same holds for the bodies still read by the item functions of parse.c
+ * (textures, pigments, finishes, normals, interiors, lights, cameras,
+ * meshes ...): each runs from the action of the rule that ends at its
+ * '{', and reads through its '}'.
  *
- *   START_SUM   a restricted expression (Parse_Float, Parse_Vector: no
- *               comparisons, no ?:), ended by any token that cannot
- *               continue it, which is handed back to the stream;
- *   START_FULL  a full expression (comparisons, & |, ?:), same ending;
- *   START_COND  "(" full ")" of #if, #while, #switch ...;
- *   START_STR   a string (literal, identifier or string function);
- *
- * The ending token is part of the start rule (stop_sum, stop_full), so no
- * state has to reduce on a token it cannot shift, and LAC stays exact.
- * Juxtaposed values inside < > and argument lists need no comma; a '+' or
- * '-' after a complete value always continues it (POV-Ray's "minus
- * gotcha": <1 -1 0> has two components), which the precedence of JUXT
- * states without any unresolved conflict.
+ * Start tokens select what one call reads:
+ *   START_STMT  one scene statement (the statement loop of parse.c runs
+ *               the scene, recovering at statement boundaries);
+ *   START_OBJ   one object (#declare's right-hand side, looks_like);
+ *   START_MODS  object modifiers through the closing '}' for an object
+ *               the caller began (a light identifier in light_source);
+ *   START_XF    one transformation item (pigments, cameras, lights).
+ * No rule ends on a lookahead token: every call ends on a token it has
+ * shifted, so the stream is left exactly after what the call read.
  */
 %code requires {
-#include "front/ast.h"
-struct front;
+#include "front/items.h"
 }
 
 %code provides {
-int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F);
-struct ast *sdl_result(struct front *F);
+int scn_lex(SCN_STYPE *lval, SCN_LTYPE *lloc, struct front *F);
 }
 
 %code {
 #include <stddef.h>
 #include <string.h>
 
-#include "front/front.h"
-
-/* The parser's stacks grow in the compiler's arena (yyoverflow): a
- * diagnostic may longjmp out of the parser, and then nothing is left to
- * free.  The nesting limit (limits.max_nesting) bounds their size; LAC's
- * own stack never grows past its first 20 entries, as the grammar has no
- * empty rule. */
+/* the stacks grow in the compiler's arena, as the expression parser's */
 #define yyoverflow(msg, ss, sss, vs, vss, ls, lss, size) \
-	front_parser_stack(F, (msg), (void **)(ss), (sss), (void **)(vs), (vss), (void **)(ls), (lss), (size))
+	item_parser_stack(F, (msg), (void **)(ss), (sss), (void **)(vs), (vss), (void **)(ls), (lss), (size))
 #define YYLLOC_DEFAULT(Cur, Rhs, N) \
 	((Cur) = (N) ? YYRHSLOC(Rhs, 1) : YYRHSLOC(Rhs, 0))
 
-static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg);
-static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			       void **ls, size_t lss, ptrdiff_t *size);
+static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
+static void item_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			      void **ls, size_t lss, ptrdiff_t *size);
 }
 
-%define api.prefix {sdl_}
+%define api.prefix {scn_}
+%define api.token.prefix {SC_}
 %define api.pure full
 %define api.location.type {struct src_loc}
 %define parse.error custom
@@ -63,130 +59,249 @@ static void front_parser_stack(struct front *F, const char *msg, void **ss, size
 %expect 0
 
 %union {
-	struct ast *n;  /* a value token's leaf (made by sdl_lex), or a tree */
-	int kw;         /* a keyword token */
+	struct tv t;            /* a token as the stream delivered it */
+	struct objv *v;         /* an object or light */
+	struct olist *ol;       /* objects of a CSG, clipped_by, bounded_by */
+	vec3 p;
+	double d;
+	bool b;
+	struct xform xf;
+	struct xfl xl;          /* transform { } so far */
 }
 
-%token START_SUM START_FULL START_COND START_STR
-%token <n> NUMBER STRING ID_NUM ID_STR ID_OTHER CONST UNSUPFN
-%token <kw> FN1 FN KWORD
-%token UNDECL HASH EOI JUNK LE GE NE
+%token START_STMT START_OBJ START_MODS START_XF
+/* value starts (handed to the expression parser) and the other tokens
+ * the stream can deliver */
+%token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
+/* objects: the shapes whose head this grammar reads, those whose head an
+ * item function reads (HSHAPE: mesh mesh2 polygon quadric cubic quartic
+ * poly blob text), CSG, object, light_source, unsupported shapes */
+%token <t> SPHERE BOX PLANE CYLINDER CONE DISC TORUS TRIANGLE SMOOTH_TRIANGLE SUPERELLIPSOID
+%token <t> HSHAPE CSG OBJECT LIGHT_SOURCE UNSUP_SHAPE
+/* modifiers: BODY is texture pigment finish normal interior
+ * interior_texture material; FLAG takes no value, FLAG_BOOL an optional
+ * one */
+%token <t> TRANSLATE ROTATE SCALE MATRIX TRANSFORM INVERSE
+%token <t> BODY FLAG FLAG_BOOL SPLIT_UNION BOUNDED_BY CLIPPED_BY OPEN PHOTONS_RAD
+/* scene items */
+%token <t> CAMERA BACKGROUND GLOBAL_SETTINGS DEFAULT NEEDS_HASH MAX_TRACE_LEVEL SKY_SPHERE FOG UNSUP_ITEM
 
-%type <n> full sum vlist args arg string
+/* A value right after a FLAG_BOOL is its value, after a disc's radius its
+ * hole radius; anywhere else among the modifiers it is a stray value
+ * (obj_mod: VAL).  Shifting it is what POV-Ray does: these two rules
+ * reduce only when no value follows. */
+%precedence LOW
+%precedence VAL
 
-/* One nonterminal per level and precedence for the operators keeps a
- * number one reduction away from its operator (the evaluator does the
- * rest): sum is POV-Ray's restricted level, full adds comparisons, & |
- * and ?:.  JUXT is the lowest: a value ends only where no operator
- * can continue it. */
-%precedence JUXT
-%right '?' ':'
-%left '&' '|'
-%left '<' '>' '=' LE GE NE
-%left '+' '-'
-%left '*' '/'
-%precedence UNARY
-%precedence '.'
+%type <v> object member
+%type <ol> children
+%type <p> vec svec
+%type <d> flt
+%type <b> opt_bool opt_open
+%type <xf> xf_item
+%type <xl> xf_list
 
 %%
 
 unit
-	: START_SUM sum stop_sum    { F->ast_out = $2; F->ast_stop = true; YYACCEPT; }
-	| START_FULL full stop_full { F->ast_out = $2; F->ast_stop = true; YYACCEPT; }
-	| START_COND '(' full ')'   { F->ast_out = $3; F->ast_stop = false; YYACCEPT; }
-	| START_STR string          { F->ast_out = $2; F->ast_stop = false; YYACCEPT; }
+	: START_STMT stmt                { YYACCEPT; }
+	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
+	| START_MODS obj_mods '}'        { YYACCEPT; }
+	| START_XF xf_item               { F->it_xf = $2; YYACCEPT; }
 	;
 
-/* what may follow a complete value: everything that cannot continue it */
-stop_sum
-	: NUMBER | STRING | ID_NUM | ID_STR | ID_OTHER | UNDECL | CONST | FN1 | FN
-	| UNSUPFN | KWORD | HASH | EOI | JUNK
-	| '!' | '(' | ')' | ':' | ',' | '{' | '}' | '[' | ']' | ';'
-	| '<' | '>' | '=' | '&' | '|' | '?' | LE | GE | NE
-	;
-stop_full
-	: NUMBER | STRING | ID_NUM | ID_STR | ID_OTHER | UNDECL | CONST | FN1 | FN
-	| UNSUPFN | KWORD | HASH | EOI | JUNK
-	| '!' | '(' | ')' | ':' | ',' | '{' | '}' | '[' | ']' | ';'
+/* ---- scene items ---------------------------------------------------------- */
+
+stmt
+	: object                         { item_place(F, $1); }
+	| CAMERA '{'                     { item_camera(F, $1); }
+	| BACKGROUND '{'                 { item_background(F); } '}'
+	| GLOBAL_SETTINGS                { item_global_settings(F); }
+	| DEFAULT                        { item_default(F, $1); }
+	| NEEDS_HASH                     { item_needs_hash(F, $1); }
+	| MAX_TRACE_LEVEL flt            { item_max_trace_level(F, $1, $2); }
+	| SKY_SPHERE '{'                 { item_sky_sphere(F, $1); }
+	| FOG '{'                        { item_fog(F, $1); }
+	| UNSUP_ITEM                     { item_unsupported(F, $1); }
+	| PHOTONS_RAD                    { item_unsupported(F, $1); }
 	;
 
-/* a string value: strings have no operators, so it ends without a look
- * at the next token (#include "f.inc" must not read into the next line
- * before the file is opened) */
-string
-	: STRING
-	| ID_STR
-	| FN1 '(' full ')' { $$ = ast_node(F, AST_CALL, $1, @1, ast_list1(F, $3), NULL, NULL); }
-	| FN '(' args ')'  { $$ = ast_node(F, AST_CALL, $1, @1, $3, NULL, NULL); }
+/* ---- objects -------------------------------------------------------------- */
+
+object
+	: ID_OBJ                         { $$ = item_copy(F, $1); }
+	| ID_UNSUP                       { $$ = item_unsup_value(F, $1); }
+	| UNSUP_SHAPE                    { $$ = item_unsup_shape(F, $1); }
+	| OBJECT '{' member              { item_push(F, $3, "object"); } obj_mods '}' { $$ = item_pop(F); }
+	| LIGHT_SOURCE '{'               { $$ = item_light(F, $1); }
+	| SPHERE open sphere obj_mods '}'               { $$ = item_end(F); }
+	| BOX open box obj_mods '}'                     { $$ = item_end(F); }
+	| PLANE open plane obj_mods '}'                 { $$ = item_end(F); }
+	| CYLINDER open cylinder obj_mods '}'           { $$ = item_end(F); }
+	| CONE open cone obj_mods '}'                   { $$ = item_end(F); }
+	| DISC open disc obj_mods '}'                   { $$ = item_end(F); }
+	| TORUS open torus obj_mods '}'                 { $$ = item_end(F); }
+	| TRIANGLE open triangle obj_mods '}'           { $$ = item_end(F); }
+	| SMOOTH_TRIANGLE open smooth_triangle obj_mods '}' { $$ = item_end(F); }
+	| SUPERELLIPSOID open superellipsoid obj_mods '}'   { $$ = item_end(F); }
+	| HSHAPE open hshape obj_mods '}'               { $$ = item_end(F); }
+	| CSG open children                { item_csg(F, $3); } obj_mods '}' { $$ = item_end(F); }
 	;
 
-full
-	: sum %prec JUXT
-	| full '?' full ':' full { $$ = ast_node(F, AST_COND, '?', @1, $1, $3, $5); }
-	| full '&' full { $$ = ast_chain(F, 'b', $1, '&', @2, $3); }
-	| full '|' full { $$ = ast_chain(F, 'b', $1, '|', @2, $3); }
-	| full '<' full { $$ = ast_chain(F, 'r', $1, '<', @2, $3); }
-	| full '>' full { $$ = ast_chain(F, 'r', $1, '>', @2, $3); }
-	| full '=' full { $$ = ast_chain(F, 'r', $1, '=', @2, $3); }
-	| full LE full  { $$ = ast_chain(F, 'r', $1, 'l', @2, $3); }
-	| full GE full  { $$ = ast_chain(F, 'r', $1, 'g', @2, $3); }
-	| full NE full  { $$ = ast_chain(F, 'r', $1, 'n', @2, $3); }
+/* where an object is expected but no scene item can come: scene items
+ * that are no objects are unsupported there (POV-Ray reads them as
+ * objects of kinds strahl does not model) */
+member
+	: object
+	| FOG                            { $$ = item_unsup_shape(F, $1); }
+	| SKY_SPHERE                     { $$ = item_unsup_shape(F, $1); }
+	| UNSUP_ITEM                     { $$ = item_unsup_shape(F, $1); }
 	;
 
-sum
-	: NUMBER | ID_NUM | STRING | ID_STR | CONST | UNSUPFN
-	| sum '+' sum { $$ = ast_chain(F, 's', $1, '+', @2, $3); }
-	| sum '-' sum { $$ = ast_chain(F, 's', $1, '-', @2, $3); }
-	| sum '*' sum { $$ = ast_chain(F, 't', $1, '*', @2, $3); }
-	| sum '/' sum { $$ = ast_chain(F, 't', $1, '/', @2, $3); }
-	| '-' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '-', @1, $2, NULL, NULL); }
-	| '+' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '+', @1, $2, NULL, NULL); }
-	| '!' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '!', @1, $2, NULL, NULL); }
-	| sum '.' CONST  { $$ = ast_node(F, AST_DOT, $3->op, @2, $1, NULL, NULL); }
-	| sum '.' KWORD  { $$ = ast_node(F, AST_DOT, $3, @2, $1, NULL, NULL); }
-	| '(' full ')'       { $$ = ast_paren(F, $2); }
-	| '<' vlist '>'      { $$ = ast_node(F, AST_VEC, 0, @1, $2, NULL, NULL); }
-	| '<' vlist ',' '>'  { $$ = ast_node(F, AST_VEC, ',', @1, $2, NULL, NULL); $$->cloc = @3; }
-	| FN1 '(' full ')'   { $$ = ast_node(F, AST_CALL, $1, @1, ast_list1(F, $3), NULL, NULL); }
-	| FN '(' args ')'    { $$ = ast_node(F, AST_CALL, $1, @1, $3, NULL, NULL); }
+/* '{' after a shape keyword: the object begins ($0 is the keyword) */
+open
+	: '{'                            { item_begin(F, $<t>0); }
 	;
 
-/* vector components: restricted expressions, commas optional */
-vlist
-	: sum %prec JUXT           { $$ = ast_list1(F, $1); }
-	| vlist sum %prec JUXT     { $$ = ast_append(F, $1, $2, 0, @2); }
-	| vlist ',' sum %prec JUXT { $$ = ast_append(F, $1, $3, ',', @2); }
+/* a shape may start from an identifier of an object ("sphere { S ... }") */
+like
+	: ID_OBJ                         { item_like(F, $1); }
 	;
 
-/* arguments of the built-ins: restricted expressions or identifiers of
- * other types (arrays for dimensions()); the evaluator checks the count,
- * the types and where a comma is required */
-args
-	: arg %prec JUXT           { $$ = ast_list1(F, $1); }
-	| args arg %prec JUXT      { $$ = ast_append(F, $1, $2, 0, @2); }
-	| args ',' arg %prec JUXT  { $$ = ast_append(F, $1, $3, ',', @2); }
+sphere
+	: vec opt_comma flt              { item_sphere(F, $1, $3, @3); }
+	| like
+	;
+box
+	: vec opt_comma vec              { item_box(F, $1, $3); }
+	| like
+	;
+plane
+	: vec opt_comma flt              { item_plane(F, $1, @1, $3); }
+	| like
+	;
+cylinder
+	: vec opt_comma vec opt_comma flt opt_open { item_cylinder(F, $1, $3, $5, @5, $6); }
+	| like
+	;
+cone
+	: vec opt_comma flt opt_comma vec opt_comma flt opt_open { item_cone(F, $1, $3, @1, $5, $7, $8); }
+	| like
+	;
+disc
+	: vec opt_comma vec opt_comma flt { item_disc(F, $1, $3, @3, $5, @5); } holes %prec LOW
+	| like
+	;
+holes
+	: %empty
+	| holes flt                      { item_disc_hole(F, $2); }
+	| holes ','
+	;
+torus
+	: flt opt_comma flt              { item_torus(F, $1, $3, @1); }
+	| like
+	;
+triangle
+	: vec opt_comma vec opt_comma vec opt_comma { item_triangle(F, $1, $3, $5); }
+	| like
+	;
+smooth_triangle
+	: vec opt_comma vec opt_comma vec opt_comma vec opt_comma vec opt_comma vec opt_comma
+	                                 { item_smooth_triangle(F, $1, @3, $3, $5, @7, $7, $9, @11, $11); }
+	| like
+	;
+superellipsoid
+	: vec                            { item_superellipsoid(F, $1, @1); }
+	| like
+	;
+/* read by the item functions (counts, index lists, coefficient vectors) */
+hshape
+	: %empty                         { item_hshape(F); }
 	;
 
-arg
-	: sum %prec JUXT
-	| ID_OTHER
+opt_comma
+	: %empty
+	| ','
+	;
+opt_open
+	: %empty                         { $$ = false; }
+	| OPEN                           { $$ = true; }
+	;
+
+/* CSG members: objects up to the first token that starts none */
+children
+	: %empty                         { $$ = item_list(F); }
+	| children member                { $$ = $1; item_list_add(F, $1, $2); }
+	;
+
+/* ---- object modifiers ----------------------------------------------------- */
+
+obj_mods
+	: %empty
+	| obj_mods obj_mod
+	;
+
+obj_mod
+	: xf_item                        { item_xform(F, &$1); }
+	| BODY '{'                       { item_body(F, $1); }
+	| FLAG                           { item_flag(F, $1, true); }
+	| INVERSE                        { item_inverse(F); }
+	| FLAG_BOOL opt_bool             { item_flag(F, $1, $2); }
+	| SPLIT_UNION flt
+	| BOUNDED_BY '{' CLIPPED_BY '}'
+	| BOUNDED_BY '{' children '}'    { item_bounded_by(F, $3); }
+	| CLIPPED_BY '{' BOUNDED_BY '}'  { item_clipped_by_bound(F, $1); }
+	| CLIPPED_BY '{' children '}'    { item_clipped_by(F, $1, $3); }
+	| PHOTONS_RAD '{'                { item_skip_block(F); }
+	| CKW                            { item_stray_colour(F, $1); }
+	| VAL                            { item_stray_colour(F, $1); }
+	;
+
+opt_bool
+	: %empty %prec LOW               { $$ = true; }
+	| flt                            { $$ = item_bool($1); }
+	;
+
+/* ---- transformations ------------------------------------------------------ */
+
+xf_item
+	: TRANSLATE vec                  { item_translate(F, &$$, $2, @1); }
+	| ROTATE vec                     { item_rotate(F, &$$, $2, @1); }
+	| SCALE svec                     { item_scale(F, &$$, $2, @1); }
+	| MATRIX                         { item_matrix(F, &$$, @1); }
+	| TRANSFORM ID_XF                { item_xf_id(F, &$$, $2, @1); }
+	| TRANSFORM '{' xf_list '}'      { item_xf_block(F, &$$, &$3, @1); }
+	;
+
+xf_list
+	: %empty                         { item_xfl_begin(&$$); }
+	| xf_list xf_item                { $$ = $1; item_xfl_add(&$$, &$2); }
+	| xf_list ID_XF                  { $$ = $1; item_xfl_add(&$$, (const struct xform *)$2.val->p); }
+	| xf_list INVERSE                { $$ = $1; $$.inverse = true; }
+	;
+
+/* ---- values: the expression parser reads them ------------------------------ */
+
+vec
+	: VAL                            { $$ = item_vector(F, $1); }
+	;
+svec
+	: VAL                            { $$ = item_scale_vector(F, $1, $<t>0); }
+	;
+flt
+	: VAL                            { $$ = item_float(F, $1); }
 	;
 
 %%
 
-struct ast *sdl_result(struct front *F)
-{
-	return F->ast_out;
-}
-
-static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			       void **ls, size_t lss, ptrdiff_t *size)
+static void item_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			      void **ls, size_t lss, ptrdiff_t *size)
 {
 	ptrdiff_t n = *size * 2;
 	void *a, *b, *c;
 	if (n > (ptrdiff_t)1 << 26) {
 		struct src_loc none = { 0, 0, 0 };
-		front_fail(F, none, "expression nested too deeply for the parser (%s)", msg);
+		front_fail(F, none, "scene nested too deeply for the parser (%s)", msg);
 	}
 	a = front_alloc(F, (size_t)n * sizeof(yy_state_t));
 	b = front_alloc(F, (size_t)n * sizeof(YYSTYPE));
@@ -200,30 +315,44 @@ static void front_parser_stack(struct front *F, const char *msg, void **ss, size
 	*size = n;
 }
 
-static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg)
+static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg)
 {
-	front_syntax_error(F, *l, msg, NULL, 0);
+	front_fail(F, *l, "%s", msg);
 }
 
+/* What the parser expected, in the words of the items: the classes of the
+ * expected tokens go to item_syntax_error, which names the innermost open
+ * item and the token found (with did-you-mean). */
 static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 {
-	yysymbol_kind_t exp[64];
-	int n = yypcontext_expected_tokens(ctx, exp, 64), i;
-	int kinds[64];
+	yysymbol_kind_t exp[128];
+	int n = yypcontext_expected_tokens(ctx, exp, 128), i;
+	unsigned want = 0;
 	if (n < 0)
 		n = 0;
 	for (i = 0; i < n; i++) {
 		switch (exp[i]) {
-		case YYSYMBOL_NUMBER: kinds[i] = 'N'; break;
-		case YYSYMBOL_STRING: kinds[i] = 'S'; break;
-		case YYSYMBOL_YYEOF: kinds[i] = 0; break;
+		case YYSYMBOL_VAL: want |= IW_VALUE; break;
+		case YYSYMBOL_TRANSLATE: want |= IW_MODIFIER; break;
+		case YYSYMBOL_CAMERA: want |= IW_ITEM; break;
+		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
+		case YYSYMBOL_OPEN: want |= IW_OPEN; break;
+		case YYSYMBOL_CLIPPED_BY: want |= IW_CLIPPED_BY; break;
+		case YYSYMBOL_BOUNDED_BY: want |= IW_BOUNDED_BY; break;
+		case YYSYMBOL_ID_XF: want |= IW_XF_ID; break;
+		case YYSYMBOL_INVERSE: want |= IW_XF_BLOCK; break;
 		default: {
 			const char *s = yysymbol_name(exp[i]);
-			kinds[i] = s[0] == '\'' ? s[1] : -1;
+			if (s[0] == '\'' && s[1] == '{')
+				want |= IW_LBRACE;
+			else if (s[0] == '\'' && s[1] == '}')
+				want |= IW_RBRACE;
+			else if (s[0] == '\'' && s[1] == ',')
+				want |= IW_COMMA;
 			break;
 		}
 		}
 	}
-	front_syntax_error(F, *yypcontext_location(ctx), NULL, kinds, n);
+	item_syntax_error(F, want);
 	return 0;
 }

@@ -1,6 +1,6 @@
 /* eval.c - the evaluator of the expression language (see eval.h).
  *
- * The tree comes from grammar/scene.y; this file gives it POV-Ray 3.7's
+ * The tree comes from grammar/expr.y; this file gives it POV-Ray 3.7's
  * meaning: term counts and promotion, 1e-10 comparisons, the built-in
  * functions, rand() with POV-Ray's exact generator, string functions.
  */

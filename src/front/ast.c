@@ -1,4 +1,4 @@
-/* ast.c - building expression trees for grammar/scene.y (see ast.h). */
+/* ast.c - building expression trees for grammar/expr.y (see ast.h). */
 #include <stdlib.h>
 #include <string.h>
 

@@ -1,4 +1,4 @@
-/* ast.h - the expression tree that grammar/scene.y builds and src/eval
+/* ast.h - the expression tree that grammar/expr.y builds and src/eval
  * evaluates.
  *
  * The bison parser reads one expression at a time from the token stream

@@ -151,6 +151,15 @@ struct scope {
 	struct binding *list;
 };
 
+/* an object the statement grammar is reading (items.h) */
+struct item_cur {
+	struct objv *v;
+	struct scene_object *o; /* the object its textures go to (v->o before clipped_by) */
+	const char *what;       /* its keyword, for messages */
+	int kw;
+	struct src_loc loc;
+};
+
 struct front {
 	struct arena *arena;     /* the compiler's own memory */
 	struct scene *scene;
@@ -211,7 +220,7 @@ struct front {
 	long long loop_total;    /* loop iterations of all loops, against the total budget */
 	struct feature_state *features; /* opts->features: what was seen (features.c) */
 
-	/* the expression parser (grammar/scene.y) and its trees */
+	/* the expression parser (grammar/expr.y) and its trees */
 	struct ast **ast_chunk;
 	size_t ast_nchunk, ast_used;
 	struct ast *ast_out;     /* the tree of the last parse */
@@ -226,6 +235,16 @@ struct front {
 	unsigned long events;    /* directives, macro calls, reader changes */
 	struct xcache *xc;       /* trees of expressions in loops and macros */
 	size_t nxc, nxc_cap;
+
+	/* the statement parser (grammar/scene.y) */
+	int it_start;            /* the start token to hand out first */
+	struct tv it_last, it_prev; /* the last two tokens handed to it */
+	struct item_cur *it_cur; /* the objects being read, innermost last */
+	int it_ncur, it_capcur;
+	struct objv *it_obj;     /* START_OBJ's object */
+	struct xform it_xf;      /* START_XF's transformation */
+	struct src_loc it_stmt;  /* where the statement began */
+	struct objlist *it_out;  /* where its objects go */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -36,8 +36,10 @@
 #include "eval/eval.h"
 #include "front/ast.h"
 #include "front/front.h"
+#include "front/items.h"
 #include "front/keywords.h"
 #include "render/text.h"
+#include "expr.tab.h"
 #include "scene.tab.h"
 #include "util/arena.h"
 
@@ -2362,57 +2364,6 @@ static void parse_matrix(struct front *F, struct xform *x, struct src_loc l)
 
 static bool parse_transform_item(struct front *F, struct tv t, struct xform *out);
 
-/* transform { ... } or transform Id, t is 'transform' */
-static void parse_transform_block(struct front *F, struct xform *out)
-{
-	struct tv t = next(F);
-	bool inv = false;
-	xform_identity(out);
-	if (t.val && t.val->k == V_XF) {
-		*out = *(struct xform *)t.val->p;
-		return;
-	}
-	if (!tpunct(t, '{'))
-		fail_expected(F, t, "'{' or a transform identifier after 'transform'");
-	for (;;) {
-		struct xform x;
-		t = next(F);
-		if (tpunct(t, '}'))
-			break;
-		if (tkw(t) == KW_inverse) {
-			inv = true;
-			continue;
-		}
-		if (t.val && t.val->k == V_XF) {
-			xform_compose(out, out, t.val->p);
-			continue;
-		}
-		if (!parse_transform_item(F, t, &x))
-			fail_expected(F, t, "a transformation or '}' in 'transform'");
-		xform_compose(out, out, &x);
-	}
-	if (inv)
-		xform_invert(out);
-}
-
-static bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
-{
-	struct src_loc l = tloc(t.t);
-	switch (tkw(t)) {
-	case KW_translate: xform_translate(out, parse_vector(F)); break;
-	case KW_rotate: xform_rotate(out, parse_vector(F)); break;
-	case KW_scale: xform_scale(out, scale_vector(F, l)); break;
-	case KW_matrix: parse_matrix(F, out, l); break;
-	case KW_transform: parse_transform_block(F, out); break;
-	default: return false;
-	}
-	F->xf_loc = l;
-	/* e.g. scale 1e-310: finite, but its inverse is not */
-	if (!xf_finite(out))
-		fail_at(F, l, "the transformation or its inverse is not a finite number");
-	return true;
-}
-
 /* ---- colours ------------------------------------------------------------- */
 
 static double srgb_decode(double c)
@@ -3564,10 +3515,6 @@ static void parse_material_body(struct front *F, struct material *m, const struc
 	}
 }
 
-/* Objects up to the next token that starts none: CSG members, clipping or
- * bounding objects.  Lights among them go to v (CSG) or are dropped. */
-static struct scene_object **parse_object_list(struct front *F, struct objv *v, size_t *np);
-
 /* A clipped_by B: intersection { A, B } with B a member that only limits
  * (OBJ_NO_SURFACE): hits of A outside B are dropped, B never shows, and a
  * point is inside only when it is inside both (POV-Ray's Point_In_Clip) */
@@ -3593,163 +3540,7 @@ static void clip_object(struct front *F, struct objv *v, struct scene_object **c
 	v->o = w;
 }
 
-static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
-{
-	struct scene_object *o = v->o;
-	for (;;) {
-		struct tv t = next(F);
-		struct xform x;
-		int kw = tkw(t);
-		struct src_loc l = tloc(t.t);
-		if (tpunct(t, '}'))
-			return;
-		if (parse_transform_item(F, t, &x)) {
-			objv_xform(F, v, &x);
-			continue;
-		}
-		switch (kw) {
-		case KW_texture: {
-			struct texture *tx;
-			expect(F, '{', "after 'texture'");
-			tx = parse_texture_body(F, &v->unsup, l);
-			if (o)
-				o->texture = o->texture ? tex_stack(F, tx, o->texture) : tx;
-			continue;
-		}
-		case KW_pigment: {
-			expect(F, '{', "after 'pigment'");
-			if (o) {
-				struct pigment *pg = parse_pigment_body(F, o->texture ? o->texture->layers[0].pigment
-									: F->def_pig, &v->unsup, l);
-				if (!o->texture && F->last_plain && F->last_plain->layers[0].pigment == pg &&
-				    F->last_plain->layers[0].finish == F->def_fin) {
-					o->texture = F->last_plain; /* equal plain textures are shared */
-				} else {
-					struct texture *tx = obj_plain_texture(F, o, l);
-					tx->layers[0].pigment = pg;
-					if (tx->nlayers == 1)
-						F->last_plain = tx;
-				}
-			} else {
-				(void)parse_pigment_body(F, F->def_pig, &v->unsup, l);
-			}
-			continue;
-		}
-		case KW_finish: {
-			expect(F, '{', "after 'finish'");
-			if (o) {
-				struct texture *tx = obj_plain_texture(F, o, l);
-				tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, &v->unsup);
-			} else {
-				(void)parse_finish_body(F, F->def_fin, &v->unsup);
-			}
-			continue;
-		}
-		case KW_interior: {
-			struct interior *in;
-			expect(F, '{', "after 'interior'");
-			in = parse_interior_body(F, o ? o->interior : NULL, &v->unsup);
-			if (o)
-				o->interior = in;
-			continue;
-		}
-		case KW_interior_texture: {
-			struct texture *tx;
-			expect(F, '{', "after 'interior_texture'");
-			tx = parse_texture_body(F, &v->unsup, l);
-			if (o)
-				o->interior_texture = tx;
-			continue;
-		}
-		case KW_material: {
-			struct material m;
-			expect(F, '{', "after 'material'");
-			parse_material_body(F, &m, o ? o->interior : NULL, &v->unsup);
-			if (o && m.tex)
-				o->texture = o->texture ? tex_stack(F, m.tex, o->texture) : m.tex;
-			if (o && m.in)
-				o->interior = m.in;
-			continue;
-		}
-		case KW_normal: {
-			expect(F, '{', "after 'normal'");
-			if (o) {
-				struct texture *tx = obj_plain_texture(F, o, l);
-				tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, &v->unsup, l);
-			} else {
-				(void)parse_normal_body(F, NULL, &v->unsup, l);
-			}
-			continue;
-		}
-		/* these belong to the whole, clipped_by included (v->o is the clip
-		 * wrapper then); textures and interiors stay with the object */
-		case KW_no_shadow: set_flag(v->o, OBJ_NO_SHADOW, true); continue;
-		case KW_hollow: set_flag(o, OBJ_HOLLOW, opt_bool(F)); continue;
-		case KW_inverse: if (o) o->flags ^= OBJ_INVERSE; continue;
-		case KW_no_image: set_flag(v->o, OBJ_NO_IMAGE, opt_bool(F)); continue;
-		case KW_no_reflection: set_flag(v->o, OBJ_NO_REFLECTION, opt_bool(F)); continue;
-		case KW_double_illuminate: set_flag(o, OBJ_DOUBLE_ILLUMINATE, opt_bool(F)); continue;
-		case KW_no_radiosity: case KW_sturm: case KW_hierarchy: (void)opt_bool(F); continue;
-		case KW_uv_mapping: case KW_cutaway_textures: continue;
-		case KW_split_union: (void)parse_float(F); continue;
-		case KW_bounded_by:
-			/* POV-Ray tests the object only for rays that meet these and
-			 * may replace its bounding box by theirs (which can cut what a
-			 * shape shows); strahl ignores them (man strahl-scene) */
-			expect(F, '{', "after 'bounded_by'");
-			if (accept_kw(F, KW_clipped_by)) {
-				expect(F, '}', "after 'clipped_by' in 'bounded_by'");
-			} else {
-				size_t b;
-				v->bound = parse_object_list(F, v, &v->nbound);
-				expect(F, '}', "to close 'bounded_by'");
-				/* kept on the object for export, which writes them back
-				 * so that POV-Ray renders the export as the original */
-				if (o && v->nbound) {
-					o->nbound = v->nbound;
-					o->bound = sa(F, v->nbound * sizeof *o->bound);
-					for (b = 0; b < v->nbound; b++)
-						o->bound[b] = obj_copy(F, v->bound[b]);
-				}
-			}
-			continue;
-		case KW_photons: case KW_radiosity:
-			skip_braces(F);
-			continue;
-		case KW_clipped_by:
-			expect(F, '{', "after 'clipped_by'");
-			if (accept_kw(F, KW_bounded_by)) {
-				clip_object(F, v, v->bound, v->nbound, l);
-				expect(F, '}', "after 'bounded_by' in 'clipped_by'");
-			} else {
-				size_t nc;
-				struct scene_object **c = parse_object_list(F, v, &nc);
-				expect(F, '}', "to close 'clipped_by'");
-				clip_object(F, v, c, nc, l);
-			}
-			continue;
-		default:
-			break;
-		}
-		if (is_colour_start(t)) {
-			unget(F, t);
-			(void)parse_colour(F, false);
-			warn_at(F, l, "a colour directly in an object is ignored (put it in a pigment)");
-			continue;
-		}
-		if (kw == KW_open) {
-			diag_msg(&F->diag, DIAG_ERROR, l, "'open' must follow the last radius of a cylinder or cone");
-			context_notes(F);
-			check_error_limit(F);
-			longjmp(*F->recover, 2);
-		}
-		{
-			char w[96];
-			snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what);
-			fail_expected(F, t, w);
-		}
-	}
-}
+static void parse_obj_mods(struct front *F, struct objv *v, const char *what);
 
 static void positive(struct front *F, double r, struct src_loc l, const char *what)
 {
@@ -3769,11 +3560,6 @@ static bool degenerate_triangle(vec3 a, vec3 b, vec3 c)
 	vec3 n = v3_cross(v3_sub(b, a), v3_sub(c, a));
 	double s = fmax(v3_len2(v3_sub(b, a)), v3_len2(v3_sub(c, a)));
 	return !(v3_len2(n) > 64 * DBL_EPSILON * s * s) || s == 0;
-}
-
-static bool accept_open(struct front *F)
-{
-	return accept_kw(F, KW_open);
 }
 
 static vec3 *sa_realloc_guard(struct front *F, vec3 *old, size_t n, size_t cap)
@@ -4248,293 +4034,28 @@ static bool is_unsup_shape(int kw)
 
 static struct light *parse_light_body(struct front *F, struct objv *v, struct src_loc l);
 
-/* An object starting at token first, or NULL (first is pushed back). */
-static struct objv *parse_object(struct front *F, struct tv first)
+/* polygon { N, p1, p2 ... } after its '{' */
+static void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l)
 {
-	int kw = tkw(first);
-	struct src_loc l = tloc(first.t);
-	struct objv *v;
-	struct scene_object *o = NULL;
-	enum shape_kind k;
-	const char *what = first.t->kind == TK_WORD ? first.t->u.name->s : "object";
-	if (first.val && first.val->k == V_OBJ) {
-		v = objv_copy(F, first.val->p);
-		return v;
+	struct src_loc cl = tloc(peek(F).t);
+	double n = parse_float(F);
+	size_t i, cnt;
+	if (n < 3)
+		fail_at(F, cl, "a polygon needs at least three points");
+	if (n > 1e8)
+		fail_at(F, cl, "too many polygon points");
+	cnt = (size_t)n;
+	o->u.polygon.npoints = cnt;
+	o->u.polygon.points = sa(F, cnt * sizeof(vec3));
+	for (i = 0; i < cnt; i++) {
+		optional_comma(F);
+		o->u.polygon.points[i] = parse_vector(F);
 	}
-	if (first.val && first.val->k == V_UNSUP) {
-		v = objv_new(F);
-		v->unsup = first.val->unsup;
-		return v;
-	}
-	if (is_unsup_shape(kw)) {
-		v = objv_new(F);
-		mark_unsup(F, &v->unsup, first.t->u.name->s, l);
-		skip_braces(F);
-		return v;
-	}
-	switch (kw) {
-	case KW_sphere: k = SHAPE_SPHERE; break;
-	case KW_box: k = SHAPE_BOX; break;
-	case KW_plane: k = SHAPE_PLANE; break;
-	case KW_cylinder: k = SHAPE_CYLINDER; break;
-	case KW_cone: k = SHAPE_CONE; break;
-	case KW_disc: k = SHAPE_DISC; break;
-	case KW_torus: k = SHAPE_TORUS; break;
-	case KW_triangle: k = SHAPE_TRIANGLE; break;
-	case KW_smooth_triangle: k = SHAPE_SMOOTH_TRIANGLE; break;
-	case KW_mesh: case KW_mesh2: k = SHAPE_MESH; break;
-	case KW_polygon: k = SHAPE_POLYGON; break;
-	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: k = SHAPE_POLY; break;
-	case KW_blob: k = SHAPE_BLOB; break;
-	case KW_text: k = SHAPE_TEXT; break;
-	case KW_superellipsoid: k = SHAPE_SUPERELLIPSOID; break;
-	case KW_union: case KW_composite: k = SHAPE_UNION; break;
-	case KW_merge: k = SHAPE_MERGE; break;
-	case KW_intersection: k = SHAPE_INTERSECTION; break;
-	case KW_difference: k = SHAPE_DIFFERENCE; break;
-	case KW_object: {
-		struct tv t;
-		expect(F, '{', "after 'object'");
-		t = next(F);
-		v = parse_object(F, t);
-		if (!v)
-			fail_expected(F, t, "an object in 'object { }'");
-		parse_obj_mods(F, v, "object");
-		return v;
-	}
-	case KW_light_source:
-		v = objv_new(F);
-		expect(F, '{', "after 'light_source'");
-		v->l = parse_light_body(F, v, l);
-		return v;
-	default:
-		return NULL;
-	}
-	expect(F, '{', kw == KW_mesh ? "after 'mesh'" : NULL);
-	if (++F->depth > F->opts->limits.max_nesting)
-		fail_at(F, l, "objects nested more than %d deep (raise it with --max-nesting)",
-			F->opts->limits.max_nesting);
 	{
-		struct tv t = peek(F);
-		if (t.val && t.val->k == V_OBJ && !is_csg(k)) {
-			next(F);
-			v = objv_copy(F, t.val->p);
-			parse_obj_mods(F, v, what);
-			F->depth--;
-			return v;
-		}
+		vec3 a = o->u.polygon.points[0], b = o->u.polygon.points[cnt - 1];
+		if (a.x != b.x || a.y != b.y || a.z != b.z)
+			warn_at(F, l, "polygon not closed (the first point does not recur); POV-Ray closes it");
 	}
-	v = objv_new(F);
-	o = obj_new(F, k, l);
-	v->o = o;
-	switch (k) {
-	case SHAPE_SPHERE: {
-		struct src_loc rl;
-		o->u.sphere.centre = parse_vector(F);
-		optional_comma(F);
-		rl = tloc(peek(F).t);
-		o->u.sphere.radius = parse_float(F);
-		positive(F, o->u.sphere.radius, rl, "sphere radius");
-		break;
-	}
-	case SHAPE_BOX: {
-		vec3 a = parse_vector(F), b;
-		optional_comma(F);
-		b = parse_vector(F);
-		o->u.box.lo = v3_min(a, b);
-		o->u.box.hi = v3_max(a, b);
-		break;
-	}
-	case SHAPE_PLANE: {
-		struct src_loc nl = tloc(peek(F).t);
-		vec3 n = parse_vector(F);
-		optional_comma(F);
-		o->u.plane.normal = unit_or_fail(F, n, nl, "plane normal");
-		o->u.plane.d = parse_float(F);
-		break;
-	}
-	case SHAPE_CYLINDER: {
-		struct src_loc rl;
-		o->u.cylinder.base = parse_vector(F);
-		optional_comma(F);
-		o->u.cylinder.cap = parse_vector(F);
-		optional_comma(F);
-		rl = tloc(peek(F).t);
-		o->u.cylinder.radius = parse_float(F);
-		positive(F, o->u.cylinder.radius, rl, "cylinder radius");
-		if (!(v3_len(v3_sub(o->u.cylinder.cap, o->u.cylinder.base)) > 0))
-			fail_at(F, l, "cylinder base and cap are the same point");
-		if (accept_open(F))
-			o->flags |= OBJ_OPEN;
-		break;
-	}
-	case SHAPE_CONE: {
-		struct src_loc rl = tloc(peek(F).t);
-		o->u.cone.base = parse_vector(F);
-		optional_comma(F);
-		o->u.cone.base_radius = parse_float(F);
-		optional_comma(F);
-		o->u.cone.cap = parse_vector(F);
-		optional_comma(F);
-		o->u.cone.cap_radius = parse_float(F);
-		if (o->u.cone.base_radius < 0 || o->u.cone.cap_radius < 0 ||
-		    (o->u.cone.base_radius == 0 && o->u.cone.cap_radius == 0))
-			fail_at(F, rl, "cone radii must not be negative, and not both zero");
-		if (!(v3_len(v3_sub(o->u.cone.cap, o->u.cone.base)) > 0))
-			fail_at(F, l, "cone base and cap are the same point");
-		if (accept_open(F))
-			o->flags |= OBJ_OPEN;
-		break;
-	}
-	case SHAPE_DISC: {
-		struct src_loc nl;
-		o->u.disc.centre = parse_vector(F);
-		optional_comma(F);
-		nl = tloc(peek(F).t);
-		o->u.disc.normal = unit_or_fail(F, parse_vector(F), nl, "disc normal");
-		optional_comma(F);
-		nl = tloc(peek(F).t);
-		o->u.disc.radius = parse_float(F);
-		positive(F, o->u.disc.radius, nl, "disc radius");
-		for (;;) {
-			struct tv t = next(F);
-			if (tpunct(t, ',')) {
-				t = next(F);
-			}
-			if (is_num_start(t) && !(t.t->kind == TK_WORD && t.t->u.name->kw >= 0 &&
-						 (tkw(t) == KW_x || tkw(t) == KW_y || tkw(t) == KW_z))) {
-				unget(F, t);
-				o->u.disc.hole = parse_float(F);
-				continue;
-			}
-			unget(F, t);
-			break;
-		}
-		break;
-	}
-	case SHAPE_POLY:
-		parse_poly(F, o, kw, l, &v->unsup);
-		break;
-	case SHAPE_BLOB:
-		parse_blob(F, o, &v->unsup);
-		break;
-	case SHAPE_TEXT:
-		parse_text(F, o, &v->unsup);
-		break;
-	case SHAPE_SUPERELLIPSOID: {
-		struct src_loc el = tloc(peek(F).t);
-		vec3 en = parse_vector(F);
-		if (!(en.x > 0 && en.y > 0))
-			fail_at(F, el, "superellipsoid exponents must be positive, found <%g, %g>", en.x, en.y);
-		o->u.superell.e = en.x;
-		o->u.superell.n = en.y;
-		break;
-	}
-	case SHAPE_TORUS: {
-		struct src_loc rl = tloc(peek(F).t);
-		o->u.torus.major = parse_float(F);
-		optional_comma(F);
-		o->u.torus.minor = parse_float(F);
-		positive(F, o->u.torus.major, rl, "torus major radius");
-		positive(F, o->u.torus.minor, rl, "torus minor radius");
-		break;
-	}
-	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: {
-		int i;
-		for (i = 0; i < 3; i++) {
-			o->u.triangle.p[i] = parse_vector(F);
-			optional_comma(F);
-			if (k == SHAPE_SMOOTH_TRIANGLE) {
-				struct src_loc nl = tloc(peek(F).t);
-				o->u.triangle.n[i] = unit_or_fail(F, parse_vector(F), nl, "smooth_triangle normal");
-				optional_comma(F);
-			}
-		}
-		if (degenerate_triangle(o->u.triangle.p[0], o->u.triangle.p[1], o->u.triangle.p[2]))
-			warn_at(F, l, "degenerate triangle");
-		break;
-	}
-	case SHAPE_MESH:
-		if (kw == KW_mesh)
-			parse_mesh(F, o, l);
-		else
-			parse_mesh2(F, o, l);
-		break;
-	case SHAPE_POLYGON: {
-		struct src_loc cl = tloc(peek(F).t);
-		double n = parse_float(F);
-		size_t i, cnt;
-		if (n < 3)
-			fail_at(F, cl, "a polygon needs at least three points");
-		if (n > 1e8)
-			fail_at(F, cl, "too many polygon points");
-		cnt = (size_t)n;
-		o->u.polygon.npoints = cnt;
-		o->u.polygon.points = sa(F, cnt * sizeof(vec3));
-		for (i = 0; i < cnt; i++) {
-			optional_comma(F);
-			o->u.polygon.points[i] = parse_vector(F);
-		}
-		{
-			vec3 a = o->u.polygon.points[0], b = o->u.polygon.points[cnt - 1];
-			if (a.x != b.x || a.y != b.y || a.z != b.z)
-				warn_at(F, l, "polygon not closed (the first point does not recur); POV-Ray closes it");
-		}
-		break;
-	}
-	default: {
-		/* CSG */
-		size_t nk;
-		struct scene_object **kp = parse_object_list(F, v, &nk);
-		if (nk < 2)
-			warn_at(F, l, "'%s' should have at least two objects", what);
-		o->u.csg.n = nk;
-		o->u.csg.children = kp;
-		break;
-	}
-	}
-	parse_obj_mods(F, v, what);
-	F->depth--;
-	return v;
-}
-
-static struct scene_object **parse_object_list(struct front *F, struct objv *v, size_t *np)
-{
-	struct scene_object *kids[8], **kp = kids, **out;
-	size_t nk = 0, capk = 8;
-	for (;;) {
-		struct tv t = next(F);
-		struct objv *c = parse_object(F, t);
-		if (!c) {
-			unget(F, t);
-			break;
-		}
-		inherit_unsup(&v->unsup, c->unsup);
-		if (c->o) {
-			if (nk == capk) {
-				struct scene_object **nkp = fa(F, capk * 2 * sizeof *nkp);
-				memcpy(nkp, kp, nk * sizeof *nkp);
-				kp = nkp;
-				capk *= 2;
-			}
-			kp[nk++] = c->o;
-		}
-		if (c->l || c->nlights) {
-			size_t add = (c->l ? 1 : 0) + c->nlights, j;
-			struct light **nl = fa(F, (v->nlights + add) * sizeof *nl);
-			if (v->nlights)
-				memcpy(nl, v->lights, v->nlights * sizeof *nl);
-			if (c->l)
-				nl[v->nlights++] = c->l;
-			for (j = 0; j < c->nlights; j++)
-				nl[v->nlights++] = c->lights[j];
-			v->lights = nl;
-		}
-	}
-	out = sa(F, (nk + 1) * sizeof *out);
-	memcpy(out, kp, nk * sizeof *kp);
-	*np = nk;
-	return out;
 }
 
 /* ---- light_source ---------------------------------------------------------- */
@@ -5446,7 +4967,7 @@ static struct value *parse_rvalue(struct front *F, struct src_loc at)
 		return v;
 	case KW_transform: {
 		struct xform *x = fa(F, sizeof *x);
-		parse_transform_block(F, x);
+		(void)parse_transform_item(F, t, x);
 		v = val_new(F, V_XF, l);
 		v->p = x;
 		return v;
@@ -5611,71 +5132,835 @@ static void place(struct front *F, struct objv *v, struct src_loc start, struct 
 		place_object(F, v->o, &deflt, out);
 }
 
-static void statement(struct front *F, struct tv t, struct objlist *out)
+/* ---- the statement grammar (grammar/scene.y) and its actions -------------- */
+
+/* the token kinds scn_lex gives keywords (0: a plain KWORD) */
+static int scn_keyword(int kw)
 {
-	struct src_loc l = tloc(t.t);
-	struct objv *v;
-	switch (tkw(t)) {
-	case KW_camera: {
-		struct camera *c;
-		expect(F, '{', "after 'camera'");
-		c = parse_camera_body(F, l);
-		if (F->camera_seen)
-			warn_at(F, l, "more than one camera in the scene: the last one is used");
-		F->camera_seen = true;
-		F->scene->camera = *c;
-		F->scene->has_camera = true;
-		return;
-	}
-	case KW_background:
-		expect(F, '{', "after 'background'");
-		F->scene->background = parse_colour(F, false);
-		F->scene->has_background = true;
-		expect(F, '}', "to close 'background'");
-		return;
-	case KW_global_settings:
-		parse_global_settings(F);
-		return;
-	case KW_default:
-		warn_at(F, l, "'default' should be written '#default'");
-		parse_default(F);
-		return;
-	case KW_declare: case KW_local: case KW_include:
-		fail_at(F, l, "'%s' needs a '#' in front", t.t->u.name->s);
-	case KW_version:
-		fail_at(F, l, "'version' needs a '#' in front (POV-Ray would silently stop reading here)");
-	case KW_max_trace_level:
-		warn_at(F, l, "'max_trace_level' belongs in global_settings");
-		F->scene->max_trace_level = (int)dclamp(parse_float(F), 1, 256);
-		return;
-	case KW_sky_sphere: {
-		const struct unsup *u = NULL;
-		struct sky_sphere *sk;
-		expect(F, '{', "after 'sky_sphere'");
-		sk = parse_sky_sphere_body(F, l, &u);
-		if (u) {
-			error_unsup(F, u, l);
-			return;
-		}
-		if (F->scene->sky_sphere)
-			warn_at(F, l, "only one sky_sphere is used: the last one");
-		F->scene->sky_sphere = sk;
-		return;
-	}
-	case KW_fog:
-		expect(F, '{', "after 'fog'");
-		scene_add_fog(F, parse_fog_body(F, l));
-		return;
-	case KW_rainbow: case KW_media: case KW_radiosity:
-	case KW_photons:
-		fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
+	switch (kw) {
+	case KW_sphere: return SC_SPHERE;
+	case KW_box: return SC_BOX;
+	case KW_plane: return SC_PLANE;
+	case KW_cylinder: return SC_CYLINDER;
+	case KW_cone: return SC_CONE;
+	case KW_disc: return SC_DISC;
+	case KW_torus: return SC_TORUS;
+	case KW_triangle: return SC_TRIANGLE;
+	case KW_smooth_triangle: return SC_SMOOTH_TRIANGLE;
+	case KW_superellipsoid: return SC_SUPERELLIPSOID;
+	case KW_mesh: case KW_mesh2: case KW_polygon: case KW_quadric: case KW_cubic: case KW_quartic:
+	case KW_poly: case KW_blob: case KW_text:
+		return SC_HSHAPE;
+	case KW_union: case KW_composite: case KW_merge: case KW_intersection: case KW_difference:
+		return SC_CSG;
+	case KW_object: return SC_OBJECT;
+	case KW_light_source: return SC_LIGHT_SOURCE;
+	case KW_translate: return SC_TRANSLATE;
+	case KW_rotate: return SC_ROTATE;
+	case KW_scale: return SC_SCALE;
+	case KW_matrix: return SC_MATRIX;
+	case KW_transform: return SC_TRANSFORM;
+	case KW_inverse: return SC_INVERSE;
+	case KW_texture: case KW_pigment: case KW_finish: case KW_normal: case KW_interior:
+	case KW_interior_texture: case KW_material:
+		return SC_BODY;
+	case KW_no_shadow: case KW_uv_mapping: case KW_cutaway_textures:
+		return SC_FLAG;
+	case KW_hollow: case KW_no_image: case KW_no_reflection: case KW_double_illuminate:
+	case KW_no_radiosity: case KW_sturm: case KW_hierarchy:
+		return SC_FLAG_BOOL;
+	case KW_split_union: return SC_SPLIT_UNION;
+	case KW_bounded_by: return SC_BOUNDED_BY;
+	case KW_clipped_by: return SC_CLIPPED_BY;
+	case KW_open: return SC_OPEN;
+	case KW_photons: case KW_radiosity: return SC_PHOTONS_RAD;
+	case KW_camera: return SC_CAMERA;
+	case KW_background: return SC_BACKGROUND;
+	case KW_global_settings: return SC_GLOBAL_SETTINGS;
+	case KW_default: return SC_DEFAULT;
+	case KW_declare: case KW_local: case KW_include: case KW_version: return SC_NEEDS_HASH;
+	case KW_max_trace_level: return SC_MAX_TRACE_LEVEL;
+	case KW_sky_sphere: return SC_SKY_SPHERE;
+	case KW_fog: return SC_FOG;
+	case KW_rainbow: case KW_media: return SC_UNSUP_ITEM;
 	default:
 		break;
 	}
-	v = parse_object(F, t);
-	if (!v)
-		fail_expected(F, t, "an object, a directive or a scene item");
-	place(F, v, l, out);
+	if (is_unsup_shape(kw))
+		return SC_UNSUP_SHAPE;
+	if (is_colour_kw(kw))
+		return SC_CKW;
+	return 0;
+}
+
+static int scn_class(struct tv t)
+{
+	int k;
+	switch (t.t->kind) {
+	case TK_EOF: return SC_EOI;
+	case TK_NUM: return SC_VAL;
+	case TK_STR: return SC_STR;
+	case TK_PUNCT:
+		switch (t.t->ch) {
+		case '{': case '}': case ',':
+			return t.t->ch;
+		case '<': case '(': case '+': case '-': case '!':
+			return SC_VAL;
+		default:
+			return SC_OTHER;
+		}
+	case TK_WORD:
+		break;
+	default:
+		return SC_OTHER;
+	}
+	if (t.t->u.name->kw < 0) {
+		if (!t.val)
+			return SC_UNDECL;
+		switch (t.val->k) {
+		case V_NUM: return SC_VAL;
+		case V_STR: return SC_STR;
+		case V_OBJ: return SC_ID_OBJ;
+		case V_XF: return SC_ID_XF;
+		case V_UNSUP: return SC_ID_UNSUP;
+		default: return SC_ID_OTHER;
+		}
+	}
+	if ((k = scn_keyword(tkw(t))) != 0)
+		return k;
+	if (is_num_start(t))
+		return SC_VAL;
+	if (is_string_start(t))
+		return SC_STR;
+	return SC_KWORD;
+}
+
+int scn_lex(SCN_STYPE *lval, SCN_LTYPE *lloc, struct front *F)
+{
+	struct tv t;
+	if (F->it_start) {
+		int s = F->it_start;
+		F->it_start = 0;
+		memset(lval, 0, sizeof *lval);
+		memset(lloc, 0, sizeof *lloc);
+		return s;
+	}
+	t = next(F);
+	F->it_prev = F->it_last;
+	F->it_last = t;
+	lval->t = t;
+	*lloc = tloc(t.t);
+	return scn_class(t);
+}
+
+/* Whether t begins what START_OBJ reads (the grammar's "member"). */
+static bool is_object_start(struct tv t)
+{
+	switch (scn_class(t)) {
+	case SC_ID_OBJ: case SC_ID_UNSUP: case SC_UNSUP_SHAPE: case SC_OBJECT: case SC_LIGHT_SOURCE:
+	case SC_SPHERE: case SC_BOX: case SC_PLANE: case SC_CYLINDER: case SC_CONE: case SC_DISC:
+	case SC_TORUS: case SC_TRIANGLE: case SC_SMOOTH_TRIANGLE: case SC_SUPERELLIPSOID: case SC_HSHAPE:
+	case SC_CSG: case SC_FOG: case SC_SKY_SPHERE: case SC_UNSUP_ITEM:
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* One run of the statement grammar from start token start. */
+static void scene_parse(struct front *F, int start)
+{
+	int saved = F->it_start;
+	F->it_start = start;
+	if (scn_parse(F) != 0)
+		fail_at(F, tloc(F->it_last.t), "the scene parser ran out of stack (nesting too deep)");
+	F->it_start = saved;
+}
+
+/* the objects being read, innermost last */
+static struct item_cur *cur(struct front *F)
+{
+	return &F->it_cur[F->it_ncur - 1];
+}
+
+void item_push(struct front *F, struct objv *v, const char *what)
+{
+	struct item_cur *c;
+	if (F->it_ncur == F->it_capcur) {
+		int n = F->it_capcur ? 2 * F->it_capcur : 16;
+		struct item_cur *a = fa(F, (size_t)n * sizeof *a);
+		if (F->it_ncur)
+			memcpy(a, F->it_cur, (size_t)F->it_ncur * sizeof *a);
+		F->it_cur = a;
+		F->it_capcur = n;
+	}
+	c = &F->it_cur[F->it_ncur++];
+	c->v = v;
+	c->o = v->o;
+	c->what = what;
+}
+
+struct objv *item_pop(struct front *F)
+{
+	return F->it_cur[--F->it_ncur].v;
+}
+
+/* An object starting at token first, or NULL (first is pushed back). */
+static struct objv *parse_object(struct front *F, struct tv first)
+{
+	if (!is_object_start(first))
+		return NULL;
+	unget(F, first);
+	scene_parse(F, SC_START_OBJ);
+	return F->it_obj;
+}
+
+/* object modifiers of v through the closing '}' */
+static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
+{
+	item_push(F, v, what);
+	scene_parse(F, SC_START_MODS);
+	(void)item_pop(F);
+}
+
+/* a transformation item starting at t (a keyword already read) */
+static bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
+{
+	switch (tkw(t)) {
+	case KW_translate: case KW_rotate: case KW_scale: case KW_matrix: case KW_transform:
+		break;
+	default:
+		return false;
+	}
+	unget(F, t);
+	scene_parse(F, SC_START_XF);
+	*out = F->it_xf;
+	return true;
+}
+
+/* ---- syntax errors ---- */
+
+static const char *tok_text(struct tv t)
+{
+	return t.t->kind == TK_WORD ? t.t->u.name->s : "";
+}
+
+void item_syntax_error(struct front *F, unsigned want)
+{
+	struct tv t = F->it_last, p = F->it_prev;
+	char w[160];
+	const char *what = F->it_ncur ? cur(F)->what : NULL;
+	if (tkw(t) == KW_open && (want & IW_MODIFIER))
+		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
+	if (want & IW_ITEM) {
+		snprintf(w, sizeof w, "an object, a directive or a scene item");
+	} else if (want & IW_MODIFIER) {
+		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
+	} else if (want & IW_XF_BLOCK) {
+		snprintf(w, sizeof w, "a transformation or '}' in 'transform'");
+	} else if ((want & IW_XF_ID) && (want & IW_LBRACE)) {
+		snprintf(w, sizeof w, "'{' or a transform identifier after 'transform'");
+	} else if (want & IW_VALUE) {
+		snprintf(w, sizeof w, "a numeric expression");
+	} else if ((want & IW_OBJECT) && (want & IW_RBRACE)) {
+		snprintf(w, sizeof w, "an object or '}'");
+	} else if (want & IW_OBJECT) {
+		snprintf(w, sizeof w, "an object");
+	} else if (want == IW_LBRACE && p.t && p.t->kind == TK_WORD) {
+		snprintf(w, sizeof w, "'{' after '%s'", tok_text(p));
+	} else if (want & IW_LBRACE) {
+		snprintf(w, sizeof w, "'{'");
+	} else if (want & IW_RBRACE) {
+		snprintf(w, sizeof w, "'}'");
+	} else {
+		snprintf(w, sizeof w, "something else");
+	}
+	fail_expected(F, t, w);
+}
+
+/* ---- scene items ---- */
+
+void item_place(struct front *F, struct objv *v)
+{
+	place(F, v, F->it_stmt, F->it_out);
+}
+
+void item_camera(struct front *F, struct tv kw)
+{
+	struct src_loc l = tloc(kw.t);
+	struct camera *c = parse_camera_body(F, l);
+	if (F->camera_seen)
+		warn_at(F, l, "more than one camera in the scene: the last one is used");
+	F->camera_seen = true;
+	F->scene->camera = *c;
+	F->scene->has_camera = true;
+}
+
+void item_background(struct front *F)
+{
+	F->scene->background = parse_colour(F, false);
+	F->scene->has_background = true;
+}
+
+void item_global_settings(struct front *F)
+{
+	parse_global_settings(F);
+}
+
+void item_default(struct front *F, struct tv kw)
+{
+	warn_at(F, tloc(kw.t), "'default' should be written '#default'");
+	parse_default(F);
+}
+
+void item_needs_hash(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_version)
+		fail_at(F, tloc(kw.t), "'version' needs a '#' in front (POV-Ray would silently stop reading here)");
+	fail_at(F, tloc(kw.t), "'%s' needs a '#' in front", tok_text(kw));
+}
+
+void item_max_trace_level(struct front *F, struct tv kw, double v)
+{
+	warn_at(F, tloc(kw.t), "'max_trace_level' belongs in global_settings");
+	F->scene->max_trace_level = (int)dclamp(v, 1, 256);
+}
+
+void item_sky_sphere(struct front *F, struct tv kw)
+{
+	const struct unsup *u = NULL;
+	struct src_loc l = tloc(kw.t);
+	struct sky_sphere *sk = parse_sky_sphere_body(F, l, &u);
+	if (u) {
+		error_unsup(F, u, l);
+		return;
+	}
+	if (F->scene->sky_sphere)
+		warn_at(F, l, "only one sky_sphere is used: the last one");
+	F->scene->sky_sphere = sk;
+}
+
+void item_fog(struct front *F, struct tv kw)
+{
+	scene_add_fog(F, parse_fog_body(F, tloc(kw.t)));
+}
+
+void item_unsupported(struct front *F, struct tv kw)
+{
+	fail_at(F, tloc(kw.t), "'%s' is not supported by strahl", tok_text(kw));
+}
+
+/* ---- objects ---- */
+
+struct objv *item_copy(struct front *F, struct tv id)
+{
+	return objv_copy(F, id.val->p);
+}
+
+struct objv *item_unsup_value(struct front *F, struct tv id)
+{
+	struct objv *v = objv_new(F);
+	v->unsup = id.val->unsup;
+	return v;
+}
+
+struct objv *item_unsup_shape(struct front *F, struct tv kw)
+{
+	struct objv *v = objv_new(F);
+	mark_unsup(F, &v->unsup, kw.t->u.name->s, tloc(kw.t));
+	skip_braces(F);
+	return v;
+}
+
+struct objv *item_light(struct front *F, struct tv kw)
+{
+	struct objv *v = objv_new(F);
+	v->l = parse_light_body(F, v, tloc(kw.t));
+	return v;
+}
+
+static enum shape_kind shape_of(int kw)
+{
+	switch (kw) {
+	case KW_sphere: return SHAPE_SPHERE;
+	case KW_box: return SHAPE_BOX;
+	case KW_plane: return SHAPE_PLANE;
+	case KW_cylinder: return SHAPE_CYLINDER;
+	case KW_cone: return SHAPE_CONE;
+	case KW_disc: return SHAPE_DISC;
+	case KW_torus: return SHAPE_TORUS;
+	case KW_triangle: return SHAPE_TRIANGLE;
+	case KW_smooth_triangle: return SHAPE_SMOOTH_TRIANGLE;
+	case KW_mesh: case KW_mesh2: return SHAPE_MESH;
+	case KW_polygon: return SHAPE_POLYGON;
+	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: return SHAPE_POLY;
+	case KW_blob: return SHAPE_BLOB;
+	case KW_text: return SHAPE_TEXT;
+	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
+	case KW_merge: return SHAPE_MERGE;
+	case KW_intersection: return SHAPE_INTERSECTION;
+	case KW_difference: return SHAPE_DIFFERENCE;
+	default: return SHAPE_UNION;
+	}
+}
+
+void item_begin(struct front *F, struct tv kw)
+{
+	struct src_loc l = tloc(kw.t);
+	struct objv *v;
+	if (++F->depth > F->opts->limits.max_nesting)
+		fail_at(F, l, "objects nested more than %d deep (raise it with --max-nesting)",
+			F->opts->limits.max_nesting);
+	v = objv_new(F);
+	v->o = obj_new(F, shape_of(tkw(kw)), l);
+	item_push(F, v, kw.t->u.name->s);
+	cur(F)->kw = tkw(kw);
+	cur(F)->loc = l;
+}
+
+struct objv *item_end(struct front *F)
+{
+	F->depth--;
+	return item_pop(F);
+}
+
+/* "sphere { S ... }": the object is a copy of S */
+void item_like(struct front *F, struct tv id)
+{
+	struct item_cur *c = cur(F);
+	F->nobjects--; /* the object item_begin made is dropped */
+	c->v = objv_copy(F, id.val->p);
+	c->o = c->v->o;
+}
+
+void item_sphere(struct front *F, vec3 c, double r, struct src_loc rl)
+{
+	struct scene_object *o = cur(F)->o;
+	positive(F, r, rl, "sphere radius");
+	o->u.sphere.centre = c;
+	o->u.sphere.radius = r;
+}
+
+void item_box(struct front *F, vec3 a, vec3 b)
+{
+	struct scene_object *o = cur(F)->o;
+	o->u.box.lo = v3_min(a, b);
+	o->u.box.hi = v3_max(a, b);
+}
+
+void item_plane(struct front *F, vec3 n, struct src_loc nl, double d)
+{
+	struct scene_object *o = cur(F)->o;
+	o->u.plane.normal = unit_or_fail(F, n, nl, "plane normal");
+	o->u.plane.d = d;
+}
+
+void item_cylinder(struct front *F, vec3 a, vec3 b, double r, struct src_loc rl, bool open)
+{
+	struct item_cur *c = cur(F);
+	struct scene_object *o = c->o;
+	o->u.cylinder.base = a;
+	o->u.cylinder.cap = b;
+	o->u.cylinder.radius = r;
+	positive(F, r, rl, "cylinder radius");
+	if (!(v3_len(v3_sub(b, a)) > 0))
+		fail_at(F, c->loc, "cylinder base and cap are the same point");
+	if (open)
+		o->flags |= OBJ_OPEN;
+}
+
+void item_cone(struct front *F, vec3 a, double ra, struct src_loc rl, vec3 b, double rb, bool open)
+{
+	struct item_cur *c = cur(F);
+	struct scene_object *o = c->o;
+	o->u.cone.base = a;
+	o->u.cone.base_radius = ra;
+	o->u.cone.cap = b;
+	o->u.cone.cap_radius = rb;
+	if (ra < 0 || rb < 0 || (ra == 0 && rb == 0))
+		fail_at(F, rl, "cone radii must not be negative, and not both zero");
+	if (!(v3_len(v3_sub(b, a)) > 0))
+		fail_at(F, c->loc, "cone base and cap are the same point");
+	if (open)
+		o->flags |= OBJ_OPEN;
+}
+
+void item_disc(struct front *F, vec3 c, vec3 n, struct src_loc nl, double r, struct src_loc rl)
+{
+	struct scene_object *o = cur(F)->o;
+	o->u.disc.centre = c;
+	o->u.disc.normal = unit_or_fail(F, n, nl, "disc normal");
+	o->u.disc.radius = r;
+	positive(F, r, rl, "disc radius");
+}
+
+void item_disc_hole(struct front *F, double h)
+{
+	cur(F)->o->u.disc.hole = h;
+}
+
+void item_torus(struct front *F, double major, double minor, struct src_loc rl)
+{
+	struct scene_object *o = cur(F)->o;
+	o->u.torus.major = major;
+	o->u.torus.minor = minor;
+	positive(F, major, rl, "torus major radius");
+	positive(F, minor, rl, "torus minor radius");
+}
+
+void item_triangle(struct front *F, vec3 a, vec3 b, vec3 c)
+{
+	struct item_cur *k = cur(F);
+	struct scene_object *o = k->o;
+	o->u.triangle.p[0] = a;
+	o->u.triangle.p[1] = b;
+	o->u.triangle.p[2] = c;
+	if (degenerate_triangle(a, b, c))
+		warn_at(F, k->loc, "degenerate triangle");
+}
+
+void item_smooth_triangle(struct front *F, vec3 a, struct src_loc la, vec3 na, vec3 b, struct src_loc lb, vec3 nb,
+			  vec3 c, struct src_loc lc, vec3 nc)
+{
+	struct scene_object *o = cur(F)->o;
+	o->u.triangle.n[0] = unit_or_fail(F, na, la, "smooth_triangle normal");
+	o->u.triangle.n[1] = unit_or_fail(F, nb, lb, "smooth_triangle normal");
+	o->u.triangle.n[2] = unit_or_fail(F, nc, lc, "smooth_triangle normal");
+	item_triangle(F, a, b, c);
+}
+
+void item_superellipsoid(struct front *F, vec3 en, struct src_loc l)
+{
+	struct scene_object *o = cur(F)->o;
+	if (!(en.x > 0 && en.y > 0))
+		fail_at(F, l, "superellipsoid exponents must be positive, found <%g, %g>", en.x, en.y);
+	o->u.superell.e = en.x;
+	o->u.superell.n = en.y;
+}
+
+/* the heads the item functions read: meshes, polygon, polynomials, blob,
+ * text (or an object identifier, as for the other shapes) */
+void item_hshape(struct front *F)
+{
+	struct item_cur *c = cur(F);
+	struct scene_object *o = c->o;
+	struct tv t = peek(F);
+	if (t.val && t.val->k == V_OBJ) {
+		next(F);
+		item_like(F, t);
+		return;
+	}
+	switch (c->kw) {
+	case KW_mesh: parse_mesh(F, o, c->loc); break;
+	case KW_mesh2: parse_mesh2(F, o, c->loc); break;
+	case KW_blob: parse_blob(F, o, &c->v->unsup); break;
+	case KW_text: parse_text(F, o, &c->v->unsup); break;
+	case KW_polygon: parse_polygon(F, o, c->loc); break;
+	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
+	}
+}
+
+struct olist *item_list(struct front *F)
+{
+	return fa(F, sizeof(struct olist));
+}
+
+void item_list_add(struct front *F, struct olist *l, struct objv *c)
+{
+	inherit_unsup(&l->unsup, c->unsup);
+	if (c->o) {
+		if (l->n == l->cap) {
+			size_t cap = l->cap ? 2 * l->cap : 8;
+			struct scene_object **a = fa(F, cap * sizeof *a);
+			if (l->n)
+				memcpy(a, l->v, l->n * sizeof *a);
+			l->v = a;
+			l->cap = cap;
+		}
+		l->v[l->n++] = c->o;
+	}
+	if (c->l || c->nlights) {
+		size_t add = (c->l ? 1 : 0) + c->nlights, j;
+		struct light **nl = fa(F, (l->nlights + add) * sizeof *nl);
+		if (l->nlights)
+			memcpy(nl, l->lights, l->nlights * sizeof *nl);
+		if (c->l)
+			nl[l->nlights++] = c->l;
+		for (j = 0; j < c->nlights; j++)
+			nl[l->nlights++] = c->lights[j];
+		l->lights = nl;
+	}
+}
+
+/* the objects of l, as the scene keeps them; the lights go to v */
+static struct scene_object **list_take(struct front *F, struct objv *v, const struct olist *l)
+{
+	struct scene_object **out = sa(F, (l->n + 1) * sizeof *out);
+	if (l->n)
+		memcpy(out, l->v, l->n * sizeof *out);
+	inherit_unsup(&v->unsup, l->unsup);
+	if (l->nlights) {
+		struct light **nl = fa(F, (v->nlights + l->nlights) * sizeof *nl);
+		if (v->nlights)
+			memcpy(nl, v->lights, v->nlights * sizeof *nl);
+		memcpy(nl + v->nlights, l->lights, l->nlights * sizeof *nl);
+		v->nlights += l->nlights;
+		v->lights = nl;
+	}
+	return out;
+}
+
+void item_csg(struct front *F, struct olist *kids)
+{
+	struct item_cur *c = cur(F);
+	struct scene_object *o = c->o;
+	if (kids->n < 2)
+		warn_at(F, c->loc, "'%s' should have at least two objects", c->what);
+	o->u.csg.children = list_take(F, c->v, kids);
+	o->u.csg.n = kids->n;
+}
+
+/* ---- modifiers ---- */
+
+void item_xform(struct front *F, const struct xform *x)
+{
+	objv_xform(F, cur(F)->v, x);
+}
+
+/* texture pigment finish normal interior interior_texture material, after
+ * their '{' */
+void item_body(struct front *F, struct tv kw)
+{
+	struct item_cur *c = cur(F);
+	struct objv *v = c->v;
+	struct scene_object *o = c->o;
+	struct src_loc l = tloc(kw.t);
+	switch (tkw(kw)) {
+	case KW_texture: {
+		struct texture *tx = parse_texture_body(F, &v->unsup, l);
+		if (o)
+			o->texture = o->texture ? tex_stack(F, tx, o->texture) : tx;
+		break;
+	}
+	case KW_pigment:
+		if (o) {
+			struct pigment *pg = parse_pigment_body(F, o->texture ? o->texture->layers[0].pigment
+								: F->def_pig, &v->unsup, l);
+			if (!o->texture && F->last_plain && F->last_plain->layers[0].pigment == pg &&
+			    F->last_plain->layers[0].finish == F->def_fin) {
+				o->texture = F->last_plain; /* equal plain textures are shared */
+			} else {
+				struct texture *tx = obj_plain_texture(F, o, l);
+				tx->layers[0].pigment = pg;
+				if (tx->nlayers == 1)
+					F->last_plain = tx;
+			}
+		} else {
+			(void)parse_pigment_body(F, F->def_pig, &v->unsup, l);
+		}
+		break;
+	case KW_finish:
+		if (o) {
+			struct texture *tx = obj_plain_texture(F, o, l);
+			tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, &v->unsup);
+		} else {
+			(void)parse_finish_body(F, F->def_fin, &v->unsup);
+		}
+		break;
+	case KW_interior: {
+		struct interior *in = parse_interior_body(F, o ? o->interior : NULL, &v->unsup);
+		if (o)
+			o->interior = in;
+		break;
+	}
+	case KW_interior_texture: {
+		struct texture *tx = parse_texture_body(F, &v->unsup, l);
+		if (o)
+			o->interior_texture = tx;
+		break;
+	}
+	case KW_material: {
+		struct material m;
+		parse_material_body(F, &m, o ? o->interior : NULL, &v->unsup);
+		if (o && m.tex)
+			o->texture = o->texture ? tex_stack(F, m.tex, o->texture) : m.tex;
+		if (o && m.in)
+			o->interior = m.in;
+		break;
+	}
+	default: /* KW_normal */
+		if (o) {
+			struct texture *tx = obj_plain_texture(F, o, l);
+			tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, &v->unsup, l);
+		} else {
+			(void)parse_normal_body(F, NULL, &v->unsup, l);
+		}
+		break;
+	}
+}
+
+/* no_shadow no_image no_reflection belong to the whole, clipped_by
+ * included (v->o is the clip wrapper then); the others to the object */
+void item_flag(struct front *F, struct tv kw, bool on)
+{
+	struct item_cur *c = cur(F);
+	switch (tkw(kw)) {
+	case KW_no_shadow: set_flag(c->v->o, OBJ_NO_SHADOW, true); break;
+	case KW_hollow: set_flag(c->o, OBJ_HOLLOW, on); break;
+	case KW_no_image: set_flag(c->v->o, OBJ_NO_IMAGE, on); break;
+	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
+	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
+	default: break; /* no_radiosity sturm hierarchy uv_mapping cutaway_textures */
+	}
+	(void)F;
+}
+
+void item_inverse(struct front *F)
+{
+	struct item_cur *c = cur(F);
+	if (c->o)
+		c->o->flags ^= OBJ_INVERSE;
+}
+
+bool item_bool(double v)
+{
+	return fabs(v) > EPS;
+}
+
+/* POV-Ray tests the object only for rays that meet these and may replace
+ * its bounding box by theirs (which can cut what a shape shows); strahl
+ * ignores them (man strahl-scene), but keeps them on the object for
+ * export, which writes them back so that POV-Ray renders the export as
+ * the original */
+void item_bounded_by(struct front *F, struct olist *l)
+{
+	struct item_cur *c = cur(F);
+	struct objv *v = c->v;
+	size_t b;
+	v->bound = list_take(F, v, l);
+	v->nbound = l->n;
+	if (c->o && v->nbound) {
+		c->o->nbound = v->nbound;
+		c->o->bound = sa(F, v->nbound * sizeof *c->o->bound);
+		for (b = 0; b < v->nbound; b++)
+			c->o->bound[b] = obj_copy(F, v->bound[b]);
+	}
+}
+
+void item_clipped_by_bound(struct front *F, struct tv kw)
+{
+	struct objv *v = cur(F)->v;
+	clip_object(F, v, v->bound, v->nbound, tloc(kw.t));
+}
+
+void item_clipped_by(struct front *F, struct tv kw, struct olist *l)
+{
+	struct objv *v = cur(F)->v;
+	clip_object(F, v, list_take(F, v, l), l->n, tloc(kw.t));
+}
+
+void item_skip_block(struct front *F)
+{
+	skip_rest(F);
+}
+
+void item_stray_colour(struct front *F, struct tv t)
+{
+	char w[96];
+	if (is_colour_start(t)) {
+		unget(F, t);
+		(void)parse_colour(F, false);
+		warn_at(F, tloc(t.t), "a colour directly in an object is ignored (put it in a pigment)");
+		return;
+	}
+	snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", cur(F)->what);
+	fail_expected(F, t, w);
+}
+
+/* ---- transformations ---- */
+
+static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
+{
+	F->xf_loc = l;
+	/* e.g. scale 1e-310: finite, but its inverse is not */
+	if (!xf_finite(x))
+		fail_at(F, l, "the transformation or its inverse is not a finite number");
+}
+
+void item_translate(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+{
+	xform_translate(x, v);
+	xf_done(F, x, l);
+}
+
+void item_rotate(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+{
+	xform_rotate(x, v);
+	xf_done(F, x, l);
+}
+
+void item_scale(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+{
+	xform_scale(x, v);
+	xf_done(F, x, l);
+}
+
+void item_matrix(struct front *F, struct xform *x, struct src_loc l)
+{
+	parse_matrix(F, x, l);
+	xf_done(F, x, l);
+}
+
+void item_xf_id(struct front *F, struct xform *x, struct tv id, struct src_loc l)
+{
+	*x = *(const struct xform *)id.val->p;
+	xf_done(F, x, l);
+}
+
+void item_xf_block(struct front *F, struct xform *x, const struct xfl *b, struct src_loc l)
+{
+	*x = b->x;
+	if (b->inverse)
+		xform_invert(x);
+	xf_done(F, x, l);
+}
+
+void item_xfl_begin(struct xfl *b)
+{
+	xform_identity(&b->x);
+	b->inverse = false;
+}
+
+void item_xfl_add(struct xfl *b, const struct xform *x)
+{
+	xform_compose(&b->x, &b->x, x);
+}
+
+/* ---- values ---- */
+
+static void give_back(struct front *F, struct tv t)
+{
+	if (t.t != F->it_last.t)
+		fail_at(F, tloc(t.t), "internal error: the scene parser read past a value");
+	unget(F, t);
+}
+
+vec3 item_vector(struct front *F, struct tv t)
+{
+	give_back(F, t);
+	return parse_vector(F);
+}
+
+vec3 item_scale_vector(struct front *F, struct tv t, struct tv kw)
+{
+	give_back(F, t);
+	return scale_vector(F, tloc(kw.t));
+}
+
+double item_float(struct front *F, struct tv t)
+{
+	give_back(F, t);
+	return parse_float(F);
 }
 
 static bool is_stmt_start(struct tv t)
@@ -5728,6 +6013,8 @@ static void parse_scene(struct front *F, struct objlist *out)
 				eb--;
 		}
 		F->bal = 0;
+		F->it_ncur = 0;
+		F->it_start = 0;
 		F->recovered = true;
 	}
 	for (;;) {
@@ -5740,7 +6027,10 @@ static void parse_scene(struct front *F, struct objlist *out)
 		F->recovered = false;
 		if (tpunct(t, '}'))
 			fail_expected(F, t, "an object, a directive or a scene item (unbalanced '}')");
-		statement(F, t, out);
+		F->it_stmt = tloc(t.t);
+		F->it_out = out;
+		unget(F, t);
+		scene_parse(F, SC_START_STMT);
 	}
 	{
 		struct reader *r = rd_top(F);

@@ -1,0 +1,110 @@
+/* items.h - what the statement grammar (grammar/scene.y) calls in parse.c.
+ *
+ * The grammar reads the structure of scene items and objects; these
+ * functions build them (the scene graph of src/scene), check their values
+ * with locations, and read the bodies still written as item functions.
+ * Every function taking a struct tv takes a token the grammar has just
+ * shifted; those that read from the stream are called only where the
+ * parser holds no lookahead token (see scene.y).
+ */
+#ifndef STRAHL_FRONT_ITEMS_H
+#define STRAHL_FRONT_ITEMS_H
+
+#include <stdbool.h>
+
+#include "front/front.h"
+#include "math/vec.h"
+#include "math/xform.h"
+
+/* objects of a CSG, clipped_by or bounded_by, with the lights among them */
+struct olist {
+	struct scene_object **v;
+	size_t n, cap;
+	struct light **lights;
+	size_t nlights;
+	const struct unsup *unsup;
+};
+
+/* transform { } as read so far */
+struct xfl {
+	struct xform x;
+	bool inverse;
+};
+
+/* what the parser expected at a syntax error (item_syntax_error) */
+enum {
+	IW_VALUE = 1 << 0, IW_MODIFIER = 1 << 1, IW_ITEM = 1 << 2, IW_OBJECT = 1 << 3,
+	IW_OPEN = 1 << 4, IW_CLIPPED_BY = 1 << 5, IW_BOUNDED_BY = 1 << 6, IW_XF_ID = 1 << 7,
+	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11
+};
+FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
+
+/* scene items */
+void item_place(struct front *F, struct objv *v);
+void item_camera(struct front *F, struct tv kw);
+void item_background(struct front *F);
+void item_global_settings(struct front *F);
+void item_default(struct front *F, struct tv kw);
+FRONT_NORETURN void item_needs_hash(struct front *F, struct tv kw);
+void item_max_trace_level(struct front *F, struct tv kw, double v);
+void item_sky_sphere(struct front *F, struct tv kw);
+void item_fog(struct front *F, struct tv kw);
+FRONT_NORETURN void item_unsupported(struct front *F, struct tv kw);
+
+/* objects: item_begin makes the object of a shape keyword the current
+ * one, the head functions fill it, item_end returns it */
+struct objv *item_copy(struct front *F, struct tv id);
+struct objv *item_unsup_value(struct front *F, struct tv id);
+struct objv *item_unsup_shape(struct front *F, struct tv kw);
+struct objv *item_light(struct front *F, struct tv kw);
+void item_push(struct front *F, struct objv *v, const char *what);
+struct objv *item_pop(struct front *F);
+void item_begin(struct front *F, struct tv kw);
+struct objv *item_end(struct front *F);
+void item_like(struct front *F, struct tv id);
+void item_sphere(struct front *F, vec3 c, double r, struct src_loc rl);
+void item_box(struct front *F, vec3 a, vec3 b);
+void item_plane(struct front *F, vec3 n, struct src_loc nl, double d);
+void item_cylinder(struct front *F, vec3 a, vec3 b, double r, struct src_loc rl, bool open);
+void item_cone(struct front *F, vec3 a, double ra, struct src_loc rl, vec3 b, double rb, bool open);
+void item_disc(struct front *F, vec3 c, vec3 n, struct src_loc nl, double r, struct src_loc rl);
+void item_disc_hole(struct front *F, double h);
+void item_torus(struct front *F, double major, double minor, struct src_loc rl);
+void item_triangle(struct front *F, vec3 a, vec3 b, vec3 c);
+void item_smooth_triangle(struct front *F, vec3 a, struct src_loc la, vec3 na, vec3 b, struct src_loc lb, vec3 nb,
+			  vec3 c, struct src_loc lc, vec3 nc);
+void item_superellipsoid(struct front *F, vec3 en, struct src_loc l);
+void item_hshape(struct front *F);
+void item_csg(struct front *F, struct olist *kids);
+struct olist *item_list(struct front *F);
+void item_list_add(struct front *F, struct olist *l, struct objv *v);
+
+/* modifiers of the current object */
+void item_xform(struct front *F, const struct xform *x);
+void item_body(struct front *F, struct tv kw);
+void item_flag(struct front *F, struct tv kw, bool on);
+void item_inverse(struct front *F);
+bool item_bool(double v);
+void item_bounded_by(struct front *F, struct olist *l);
+void item_clipped_by_bound(struct front *F, struct tv kw);
+void item_clipped_by(struct front *F, struct tv kw, struct olist *l);
+void item_skip_block(struct front *F);
+void item_stray_colour(struct front *F, struct tv t);
+
+/* transformations */
+void item_translate(struct front *F, struct xform *x, vec3 v, struct src_loc l);
+void item_rotate(struct front *F, struct xform *x, vec3 v, struct src_loc l);
+void item_scale(struct front *F, struct xform *x, vec3 v, struct src_loc l);
+void item_matrix(struct front *F, struct xform *x, struct src_loc l);
+void item_xf_id(struct front *F, struct xform *x, struct tv id, struct src_loc l);
+void item_xf_block(struct front *F, struct xform *x, const struct xfl *b, struct src_loc l);
+void item_xfl_begin(struct xfl *b);
+void item_xfl_add(struct xfl *b, const struct xform *x);
+
+/* values: t (just shifted) goes back to the stream, the expression
+ * parser reads the value */
+vec3 item_vector(struct front *F, struct tv t);
+vec3 item_scale_vector(struct front *F, struct tv t, struct tv kw);
+double item_float(struct front *F, struct tv t);
+
+#endif
