@@ -1,4 +1,4 @@
-/* test_grammar.c - the bison expression grammar (grammar/scene.y), its
+/* test_grammar.c - the bison expression grammar (grammar/expr.y), its
  * trees and the expression cache of loop and macro bodies, through
  * strahl_compile and #debug output.  Where a result is POV-Ray's, it was
  * checked with povray 3.7.0.10 (SDL_SUBSET 2). */
