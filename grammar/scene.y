@@ -65,8 +65,7 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 	vec3 p;
 	double d;
 	bool b;
-	struct xform xf;
-	struct xfl xl;          /* transform { } so far */
+	int xi;                 /* a transformation on F's transformation stack */
 }
 
 %token START_STMT START_OBJ START_MODS START_XF
@@ -98,8 +97,7 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 %type <p> vec svec
 %type <d> flt
 %type <b> opt_bool opt_open
-%type <xf> xf_item
-%type <xl> xf_list
+%type <xi> xf_item xf_list
 
 %%
 
@@ -107,7 +105,7 @@ unit
 	: START_STMT stmt                { YYACCEPT; }
 	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
 	| START_MODS obj_mods '}'        { YYACCEPT; }
-	| START_XF xf_item               { F->it_xf = $2; YYACCEPT; }
+	| START_XF xf_item               { item_xf_result(F, $2); YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
@@ -242,7 +240,7 @@ obj_mods
 	;
 
 obj_mod
-	: xf_item                        { item_xform(F, &$1); }
+	: xf_item                        { item_xform(F, $1); }
 	| BODY '{'                       { item_body(F, $1); }
 	| FLAG                           { item_flag(F, $1, true); }
 	| INVERSE                        { item_inverse(F); }
@@ -264,20 +262,23 @@ opt_bool
 
 /* ---- transformations ------------------------------------------------------ */
 
+/* Transformations live on a stack in F (item_xf_*), not in the parser's
+ * values: those stay small, as bison copies one per reduction.  Each is
+ * taken by the rule above it, innermost first. */
 xf_item
-	: TRANSLATE vec                  { item_translate(F, &$$, $2, @1); }
-	| ROTATE vec                     { item_rotate(F, &$$, $2, @1); }
-	| SCALE svec                     { item_scale(F, &$$, $2, @1); }
-	| MATRIX                         { item_matrix(F, &$$, @1); }
-	| TRANSFORM ID_XF                { item_xf_id(F, &$$, $2, @1); }
-	| TRANSFORM '{' xf_list '}'      { item_xf_block(F, &$$, &$3, @1); }
+	: TRANSLATE vec                  { $$ = item_translate(F, $2, @1); }
+	| ROTATE vec                     { $$ = item_rotate(F, $2, @1); }
+	| SCALE svec                     { $$ = item_scale(F, $2, @1); }
+	| MATRIX                         { $$ = item_matrix(F, @1); }
+	| TRANSFORM ID_XF                { $$ = item_xf_id(F, $2, @1); }
+	| TRANSFORM '{' xf_list '}'      { $$ = item_xf_block(F, $3, @1); }
 	;
 
 xf_list
-	: %empty                         { item_xfl_begin(&$$); }
-	| xf_list xf_item                { $$ = $1; item_xfl_add(&$$, &$2); }
-	| xf_list ID_XF                  { $$ = $1; item_xfl_add(&$$, (const struct xform *)$2.val->p); }
-	| xf_list INVERSE                { $$ = $1; $$.inverse = true; }
+	: %empty                         { $$ = item_xf_list(F); }
+	| xf_list xf_item                { $$ = $1; item_xf_add(F, $1, $2); }
+	| xf_list ID_XF                  { $$ = $1; item_xf_add(F, $1, item_xf_id(F, $2, @2)); }
+	| xf_list INVERSE                { $$ = $1; item_xf_inverse(F, $1); }
 	;
 
 /* ---- values: the expression parser reads them ------------------------------ */

@@ -151,6 +151,12 @@ struct scope {
 	struct binding *list;
 };
 
+/* a transformation the statement grammar is reading (items.h) */
+struct item_xf {
+	struct xform x;
+	bool inverse;           /* transform { ... inverse } */
+};
+
 /* an object the statement grammar is reading (items.h) */
 struct item_cur {
 	struct objv *v;
@@ -243,6 +249,8 @@ struct front {
 	int it_ncur, it_capcur;
 	struct objv *it_obj;     /* START_OBJ's object */
 	struct xform it_xf;      /* START_XF's transformation */
+	struct item_xf *it_xs;   /* the grammar's transformations (a stack) */
+	int it_nxs, it_capxs;
 	struct src_loc it_stmt;  /* where the statement began */
 	struct objlist *it_out;  /* where its objects go */
 };

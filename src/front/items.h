@@ -25,12 +25,6 @@ struct olist {
 	const struct unsup *unsup;
 };
 
-/* transform { } as read so far */
-struct xfl {
-	struct xform x;
-	bool inverse;
-};
-
 /* what the parser expected at a syntax error (item_syntax_error) */
 enum {
 	IW_VALUE = 1 << 0, IW_MODIFIER = 1 << 1, IW_ITEM = 1 << 2, IW_OBJECT = 1 << 3,
@@ -80,7 +74,7 @@ struct olist *item_list(struct front *F);
 void item_list_add(struct front *F, struct olist *l, struct objv *v);
 
 /* modifiers of the current object */
-void item_xform(struct front *F, const struct xform *x);
+void item_xform(struct front *F, int xi);
 void item_body(struct front *F, struct tv kw);
 void item_flag(struct front *F, struct tv kw, bool on);
 void item_inverse(struct front *F);
@@ -91,15 +85,18 @@ void item_clipped_by(struct front *F, struct tv kw, struct olist *l);
 void item_skip_block(struct front *F);
 void item_stray_colour(struct front *F, struct tv t);
 
-/* transformations */
-void item_translate(struct front *F, struct xform *x, vec3 v, struct src_loc l);
-void item_rotate(struct front *F, struct xform *x, vec3 v, struct src_loc l);
-void item_scale(struct front *F, struct xform *x, vec3 v, struct src_loc l);
-void item_matrix(struct front *F, struct xform *x, struct src_loc l);
-void item_xf_id(struct front *F, struct xform *x, struct tv id, struct src_loc l);
-void item_xf_block(struct front *F, struct xform *x, const struct xfl *b, struct src_loc l);
-void item_xfl_begin(struct xfl *b);
-void item_xfl_add(struct xfl *b, const struct xform *x);
+/* transformations: indices into F's transformation stack; each function
+ * that takes one takes it off (it must be the top) */
+int item_translate(struct front *F, vec3 v, struct src_loc l);
+int item_rotate(struct front *F, vec3 v, struct src_loc l);
+int item_scale(struct front *F, vec3 v, struct src_loc l);
+int item_matrix(struct front *F, struct src_loc l);
+int item_xf_id(struct front *F, struct tv id, struct src_loc l);
+int item_xf_list(struct front *F);
+void item_xf_add(struct front *F, int list, int xi);
+void item_xf_inverse(struct front *F, int list);
+int item_xf_block(struct front *F, int list, struct src_loc l);
+void item_xf_result(struct front *F, int xi);
 
 /* values: t (just shifted) goes back to the stream, the expression
  * parser reads the value */

@@ -5722,9 +5722,12 @@ void item_csg(struct front *F, struct olist *kids)
 
 /* ---- modifiers ---- */
 
-void item_xform(struct front *F, const struct xform *x)
+static struct xform *xs_pop(struct front *F, int xi);
+
+void item_xform(struct front *F, int xi)
 {
-	objv_xform(F, cur(F)->v, x);
+	struct xform x = *xs_pop(F, xi);
+	objv_xform(F, cur(F)->v, &x);
 }
 
 /* texture pigment finish normal interior interior_texture material, after
@@ -5887,53 +5890,103 @@ static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
 		fail_at(F, l, "the transformation or its inverse is not a finite number");
 }
 
-void item_translate(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+static int xs_push(struct front *F)
 {
-	xform_translate(x, v);
-	xf_done(F, x, l);
+	if (F->it_nxs == F->it_capxs) {
+		int n = F->it_capxs ? 2 * F->it_capxs : 16;
+		struct item_xf *a = fa(F, (size_t)n * sizeof *a);
+		if (F->it_nxs)
+			memcpy(a, F->it_xs, (size_t)F->it_nxs * sizeof *a);
+		F->it_xs = a;
+		F->it_capxs = n;
+	}
+	F->it_xs[F->it_nxs].inverse = false;
+	return F->it_nxs++;
 }
 
-void item_rotate(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+/* the transformation xi, taken off the stack (valid until the next push) */
+static struct xform *xs_pop(struct front *F, int xi)
 {
-	xform_rotate(x, v);
-	xf_done(F, x, l);
+	if (xi != F->it_nxs - 1)
+		fail_at(F, F->xf_loc, "internal error: transformations taken out of order");
+	F->it_nxs--;
+	return &F->it_xs[xi].x;
 }
 
-void item_scale(struct front *F, struct xform *x, vec3 v, struct src_loc l)
+static int xs_done(struct front *F, int xi, struct src_loc l)
 {
-	xform_scale(x, v);
-	xf_done(F, x, l);
+	xf_done(F, &F->it_xs[xi].x, l);
+	return xi;
 }
 
-void item_matrix(struct front *F, struct xform *x, struct src_loc l)
+int item_translate(struct front *F, vec3 v, struct src_loc l)
 {
-	parse_matrix(F, x, l);
-	xf_done(F, x, l);
+	int xi = xs_push(F);
+	xform_translate(&F->it_xs[xi].x, v);
+	return xs_done(F, xi, l);
 }
 
-void item_xf_id(struct front *F, struct xform *x, struct tv id, struct src_loc l)
+int item_rotate(struct front *F, vec3 v, struct src_loc l)
 {
-	*x = *(const struct xform *)id.val->p;
-	xf_done(F, x, l);
+	int xi = xs_push(F);
+	xform_rotate(&F->it_xs[xi].x, v);
+	return xs_done(F, xi, l);
 }
 
-void item_xf_block(struct front *F, struct xform *x, const struct xfl *b, struct src_loc l)
+int item_scale(struct front *F, vec3 v, struct src_loc l)
 {
-	*x = b->x;
+	int xi = xs_push(F);
+	xform_scale(&F->it_xs[xi].x, v);
+	return xs_done(F, xi, l);
+}
+
+int item_matrix(struct front *F, struct src_loc l)
+{
+	struct xform m;
+	int xi;
+	parse_matrix(F, &m, l);
+	xi = xs_push(F);
+	F->it_xs[xi].x = m;
+	return xs_done(F, xi, l);
+}
+
+int item_xf_id(struct front *F, struct tv id, struct src_loc l)
+{
+	int xi = xs_push(F);
+	F->it_xs[xi].x = *(const struct xform *)id.val->p;
+	return xs_done(F, xi, l);
+}
+
+int item_xf_list(struct front *F)
+{
+	int xi = xs_push(F);
+	xform_identity(&F->it_xs[xi].x);
+	return xi;
+}
+
+void item_xf_add(struct front *F, int list, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	xform_compose(&F->it_xs[list].x, &F->it_xs[list].x, &x);
+}
+
+void item_xf_inverse(struct front *F, int list)
+{
+	F->it_xs[list].inverse = true;
+}
+
+int item_xf_block(struct front *F, int list, struct src_loc l)
+{
+	struct item_xf *b = &F->it_xs[list];
 	if (b->inverse)
-		xform_invert(x);
-	xf_done(F, x, l);
-}
-
-void item_xfl_begin(struct xfl *b)
-{
-	xform_identity(&b->x);
+		xform_invert(&b->x);
 	b->inverse = false;
+	return xs_done(F, list, l);
 }
 
-void item_xfl_add(struct xfl *b, const struct xform *x)
+void item_xf_result(struct front *F, int xi)
 {
-	xform_compose(&b->x, &b->x, x);
+	F->it_xf = *xs_pop(F, xi);
 }
 
 /* ---- values ---- */
@@ -6014,6 +6067,7 @@ static void parse_scene(struct front *F, struct objlist *out)
 		}
 		F->bal = 0;
 		F->it_ncur = 0;
+		F->it_nxs = 0;
 		F->it_start = 0;
 		F->recovered = true;
 	}
