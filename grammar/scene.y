@@ -334,7 +334,7 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 	for (i = 0; i < n; i++) {
 		switch (exp[i]) {
 		case YYSYMBOL_VAL: want |= IW_VALUE; break;
-		case YYSYMBOL_TRANSLATE: want |= IW_MODIFIER; break;
+		case YYSYMBOL_BODY: want |= IW_MODIFIER; break;
 		case YYSYMBOL_CAMERA: want |= IW_ITEM; break;
 		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
 		case YYSYMBOL_OPEN: want |= IW_OPEN; break;

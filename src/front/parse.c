@@ -5354,7 +5354,7 @@ void item_syntax_error(struct front *F, unsigned want)
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	if (want & IW_ITEM) {
 		snprintf(w, sizeof w, "an object, a directive or a scene item");
-	} else if (want & IW_MODIFIER) {
+	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
 		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
 	} else if (want & IW_XF_BLOCK) {
 		snprintf(w, sizeof w, "a transformation or '}' in 'transform'");
