@@ -1,5 +1,6 @@
-/* scene.y - the statement level of POV-Ray 3.7's SDL: scene items, objects,
- * CSG, object modifiers and transformations (SDL_SUBSET 3, 4).
+/* scene.y - the statement level of POV-Ray 3.7's SDL: scene items (camera,
+ * light_source, global_settings, background ...), objects, CSG, object
+ * modifiers and transformations (SDL_SUBSET 3, 4).
  *
  * A pure, reentrant parser with locations, LAC and custom error messages,
  * like the expression grammar (grammar/expr.y), over the same token stream
@@ -11,16 +12,17 @@
  * That happens in a state whose only action is that reduction, so the
  * parser never holds a lookahead token while another parser reads.  The
  * same holds for the bodies still read by the item functions of parse.c
- * (textures, pigments, finishes, normals, interiors, lights, cameras,
- * meshes ...): each runs from the action of the rule that ends at its
- * '{', and reads through its '}'.
+ * (textures, pigments, finishes, normals, interiors, media-like blocks,
+ * sky_sphere, fog, the data of meshes, polygons, polynomials, blobs and
+ * text): each runs from the action of the rule that ends at its '{' (or
+ * at its shape's '{'), and reads through its '}' (or to the first token
+ * that is not its data).
  *
  * Start tokens select what one call reads:
  *   START_STMT  one scene statement (the statement loop of parse.c runs
  *               the scene, recovering at statement boundaries);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
- *   START_MODS  object modifiers through the closing '}' for an object
- *               the caller began (a light identifier in light_source);
+ *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
  *   START_XF    one transformation item (pigments, cameras, lights).
  * No rule ends on a lookahead token: every call ends on a token it has
  * shifted, so the stream is left exactly after what the call read.
@@ -68,7 +70,7 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 	int xi;                 /* a transformation on F's transformation stack */
 }
 
-%token START_STMT START_OBJ START_MODS START_XF
+%token START_STMT START_OBJ START_XF START_CAMERA
 /* value starts (handed to the expression parser) and the other tokens
  * the stream can deliver */
 %token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
@@ -84,13 +86,25 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 %token <t> BODY FLAG FLAG_BOOL SPLIT_UNION BOUNDED_BY CLIPPED_BY OPEN PHOTONS_RAD
 /* scene items */
 %token <t> CAMERA BACKGROUND GLOBAL_SETTINGS DEFAULT NEEDS_HASH MAX_TRACE_LEVEL SKY_SPHERE FOG UNSUP_ITEM
+/* camera items: CAM_TYPE perspective orthographic fisheye ultra_wide_angle
+ * omnimax panoramic spherical mesh_camera; CAM_VEC location look_at right up
+ * direction sky focal_point; CAM_FLT confidence variance */
+%token <t> ID_CAM CAM_TYPE CAM_VEC CAM_FLT ANGLE BLUR_SAMPLES APERTURE
+/* light items: LT_FLAG parallel shadowless jitter circular orient; LT_SPOT
+ * radius falloff tightness; LT_FLT fade_distance fade_power adaptive;
+ * LT_BOOL area_illumination media_interaction media_attenuation */
+%token <t> SPOTLIGHT LT_FLAG POINT_AT LT_SPOT LT_FLT AREA_LIGHT LT_BOOL LOOKS_LIKE PROJECTED_THROUGH
+/* global_settings items: GS_FLT adc_bailout noise_generator number_of_waves
+ * max_intersections; GS_COLOUR ambient_light irid_wavelength; GS_UNSUP
+ * subsurface mm_per_unit */
+%token <t> ASSUMED_GAMMA GS_FLT GS_COLOUR CHARSET HF_GRAY_16 GS_UNSUP
 
 /* A value right after a FLAG_BOOL is its value, after a disc's radius its
  * hole radius; anywhere else among the modifiers it is a stray value
  * (obj_mod: VAL).  Shifting it is what POV-Ray does: these two rules
  * reduce only when no value follows. */
 %precedence LOW
-%precedence VAL
+%precedence VAL CAM_TYPE
 
 %type <v> object member
 %type <ol> children
@@ -104,17 +118,17 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 unit
 	: START_STMT stmt                { YYACCEPT; }
 	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
-	| START_MODS obj_mods '}'        { YYACCEPT; }
 	| START_XF xf_item               { item_xf_result(F, $2); YYACCEPT; }
+	| START_CAMERA camera '}'        { item_camera_value(F); YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
 
 stmt
 	: object                         { item_place(F, $1); }
-	| CAMERA '{'                     { item_camera(F, $1); }
+	| CAMERA '{'                     { item_camera_loc(F, $1); } camera '}' { item_camera(F); }
 	| BACKGROUND '{'                 { item_background(F); } '}'
-	| GLOBAL_SETTINGS                { item_global_settings(F); }
+	| GLOBAL_SETTINGS '{' gs_items '}' 
 	| DEFAULT                        { item_default(F, $1); }
 	| NEEDS_HASH                     { item_needs_hash(F, $1); }
 	| MAX_TRACE_LEVEL flt            { item_max_trace_level(F, $1, $2); }
@@ -131,7 +145,7 @@ object
 	| ID_UNSUP                       { $$ = item_unsup_value(F, $1); }
 	| UNSUP_SHAPE                    { $$ = item_unsup_shape(F, $1); }
 	| OBJECT '{' member              { item_push(F, $3, "object"); } obj_mods '}' { $$ = item_pop(F); }
-	| LIGHT_SOURCE '{'               { $$ = item_light(F, $1); }
+	| LIGHT_SOURCE '{'               { item_light_begin(F, $1); } light '}' { $$ = item_light_end(F); }
 	| SPHERE open sphere obj_mods '}'               { $$ = item_end(F); }
 	| BOX open box obj_mods '}'                     { $$ = item_end(F); }
 	| PLANE open plane obj_mods '}'                 { $$ = item_end(F); }
@@ -281,6 +295,97 @@ xf_list
 	| xf_list INVERSE                { $$ = $1; item_xf_inverse(F, $1); }
 	;
 
+/* ---- camera -------------------------------------------------------------- */
+
+camera
+	: cam_begin ID_CAM               { item_camera_id(F, $2); } cam_xfs
+	| cam_begin cam_type cam_items
+	;
+cam_begin
+	: %empty                         { item_camera_begin(F); }
+	;
+/* the type comes first; a type later is an error (cam_item) */
+cam_type
+	: %empty %prec LOW
+	| CAM_TYPE                       { item_camera_type(F, $1); }
+	| CYLINDER flt                   { item_camera_cylinder(F, $2, @2); }
+	;
+cam_items
+	: %empty
+	| cam_items cam_item
+	;
+cam_item
+	: xf_item                        { item_camera_xform(F, $1); }
+	| CAM_VEC vec                    { item_camera_vec(F, $1, $2); }
+	| ANGLE                          { item_camera_no_angle(F, $1); }
+	| ANGLE flt                      { item_camera_angle(F, $1, $2); }
+	| ANGLE flt opt_comma flt        { item_camera_angle(F, $1, $2); item_camera_v_angle(F, $1, $4, @4); }
+	| BLUR_SAMPLES flt
+	| BLUR_SAMPLES flt opt_comma flt
+	| CAM_FLT flt
+	| APERTURE flt                   { item_camera_aperture(F, $1, $2); }
+	| CAM_TYPE                       { item_camera_late_type(F, $1); }
+	| BODY                           { item_camera_body(F, $1); }
+	;
+/* after a camera identifier only transformations */
+cam_xfs
+	: %empty
+	| cam_xfs xf_item                { item_camera_id_xform(F, $2); }
+	;
+
+/* ---- light_source (the light is the current object) ------------------------ */
+
+light
+	: like_light obj_mods
+	| vec opt_comma colour           { item_light_head(F, $1); } light_items
+	;
+like_light
+	: ID_OBJ                         { item_light_like(F, $1); }
+	;
+light_items
+	: %empty
+	| light_items light_item
+	;
+light_item
+	: xf_item                        { item_xform(F, $1); }
+	| SPOTLIGHT                      { item_light_kind(F, $1); }
+	| CYLINDER                       { item_light_kind(F, $1); }
+	| LT_FLAG                        { item_light_flag(F, $1); }
+	| POINT_AT                       { item_light_needs_direction(F, $1); } vec { item_light_point_at(F, $3); }
+	| LT_SPOT                        { item_light_needs_spot(F, $1); } flt { item_light_float(F, $1, $3); }
+	| LT_FLT flt                     { item_light_float(F, $1, $2); }
+	| AREA_LIGHT vec opt_comma vec opt_comma flt opt_comma flt
+	                                 { item_light_area(F, $2, $4, $6, @6, $8); }
+	| LT_BOOL opt_bool               { item_light_bool(F, $1, $2); }
+	| PHOTONS_RAD '{'                { item_skip_block(F); }
+	| LOOKS_LIKE '{' member          { item_push(F, $3, "looks_like"); } obj_mods '}' { item_looks_like(F, item_pop(F)); }
+	| PROJECTED_THROUGH              { item_projected_through(F, $1); }
+	;
+/* an rgb colour read by the item functions (rgb, red ..., an expression),
+ * left in F for the rule that takes it */
+colour
+	: CKW                            { item_colour(F, $1); }
+	| VAL                            { item_colour(F, $1); }
+	;
+
+/* ---- global_settings ------------------------------------------------------- */
+
+gs_items
+	: %empty
+	| gs_items gs_item
+	;
+gs_item
+	: ASSUMED_GAMMA CKW              { item_gamma_kw(F, $1, $2); }
+	| ASSUMED_GAMMA flt              { item_gamma(F, $1, $2); }
+	| MAX_TRACE_LEVEL flt            { item_gs_max_trace_level(F, $1, $2); }
+	| GS_FLT flt                     { item_gs_float(F, $1, $2); }
+	| GS_COLOUR colour               { item_gs_colour(F, $1); }
+	| CHARSET                        { item_charset(F); }
+	| HF_GRAY_16 opt_bool
+	| PHOTONS_RAD                    { item_gs_radiosity(F, $1); } '{' { item_gs_photons(F, $1); }
+	| GS_UNSUP                       { item_unsupported(F, $1); }
+	;
+
 /* ---- values: the expression parser reads them ------------------------------ */
 
 vec
@@ -336,6 +441,10 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		case YYSYMBOL_VAL: want |= IW_VALUE; break;
 		case YYSYMBOL_BODY: want |= IW_MODIFIER; break;
 		case YYSYMBOL_CAMERA: want |= IW_ITEM; break;
+		case YYSYMBOL_TRANSLATE: want |= IW_XF; break;
+		case YYSYMBOL_CAM_VEC: want |= IW_CAMERA; break;
+		case YYSYMBOL_POINT_AT: want |= IW_LIGHT; break;
+		case YYSYMBOL_ASSUMED_GAMMA: want |= IW_GLOBAL; break;
 		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
 		case YYSYMBOL_OPEN: want |= IW_OPEN; break;
 		case YYSYMBOL_CLIPPED_BY: want |= IW_CLIPPED_BY; break;

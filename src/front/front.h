@@ -164,6 +164,7 @@ struct item_cur {
 	const char *what;       /* its keyword, for messages */
 	int kw;
 	struct src_loc loc;
+	bool spot;              /* a light: spotlight or cylinder given */
 };
 
 struct front {
@@ -253,6 +254,11 @@ struct front {
 	int it_nxs, it_capxs;
 	struct src_loc it_stmt;  /* where the statement began */
 	struct objlist *it_out;  /* where its objects go */
+	struct camera *it_cam;   /* the camera being read */
+	bool it_cam_id;          /* it began from an identifier */
+	struct src_loc it_camloc; /* its keyword */
+	struct camera *it_camres; /* START_CAMERA's camera */
+	struct colour it_col;    /* the grammar's last colour */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -29,15 +29,14 @@ struct olist {
 enum {
 	IW_VALUE = 1 << 0, IW_MODIFIER = 1 << 1, IW_ITEM = 1 << 2, IW_OBJECT = 1 << 3,
 	IW_OPEN = 1 << 4, IW_CLIPPED_BY = 1 << 5, IW_BOUNDED_BY = 1 << 6, IW_XF_ID = 1 << 7,
-	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11
+	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11,
+	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15
 };
 FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
 
 /* scene items */
 void item_place(struct front *F, struct objv *v);
-void item_camera(struct front *F, struct tv kw);
 void item_background(struct front *F);
-void item_global_settings(struct front *F);
 void item_default(struct front *F, struct tv kw);
 FRONT_NORETURN void item_needs_hash(struct front *F, struct tv kw);
 void item_max_trace_level(struct front *F, struct tv kw, double v);
@@ -50,7 +49,6 @@ FRONT_NORETURN void item_unsupported(struct front *F, struct tv kw);
 struct objv *item_copy(struct front *F, struct tv id);
 struct objv *item_unsup_value(struct front *F, struct tv id);
 struct objv *item_unsup_shape(struct front *F, struct tv kw);
-struct objv *item_light(struct front *F, struct tv kw);
 void item_push(struct front *F, struct objv *v, const char *what);
 struct objv *item_pop(struct front *F);
 void item_begin(struct front *F, struct tv kw);
@@ -97,6 +95,51 @@ void item_xf_add(struct front *F, int list, int xi);
 void item_xf_inverse(struct front *F, int list);
 int item_xf_block(struct front *F, int list, struct src_loc l);
 void item_xf_result(struct front *F, int xi);
+
+/* camera: the camera being read is F->it_cam */
+void item_camera_loc(struct front *F, struct tv kw);
+void item_camera(struct front *F);
+void item_camera_value(struct front *F);
+void item_camera_begin(struct front *F);
+void item_camera_id(struct front *F, struct tv id);
+void item_camera_id_xform(struct front *F, int xi);
+void item_camera_type(struct front *F, struct tv kw);
+void item_camera_cylinder(struct front *F, double d, struct src_loc l);
+void item_camera_xform(struct front *F, int xi);
+void item_camera_vec(struct front *F, struct tv kw, vec3 v);
+void item_camera_no_angle(struct front *F, struct tv kw);
+void item_camera_angle(struct front *F, struct tv kw, double a);
+void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l);
+void item_camera_aperture(struct front *F, struct tv kw, double a);
+FRONT_NORETURN void item_camera_late_type(struct front *F, struct tv kw);
+FRONT_NORETURN void item_camera_body(struct front *F, struct tv kw);
+
+/* light_source: the light is the current object's (cur->v->l) */
+void item_light_begin(struct front *F, struct tv kw);
+struct objv *item_light_end(struct front *F);
+void item_light_like(struct front *F, struct tv id);
+void item_light_head(struct front *F, vec3 at);
+void item_light_kind(struct front *F, struct tv kw);
+void item_light_flag(struct front *F, struct tv kw);
+void item_light_needs_direction(struct front *F, struct tv kw);
+void item_light_point_at(struct front *F, vec3 v);
+void item_light_needs_spot(struct front *F, struct tv kw);
+void item_light_float(struct front *F, struct tv kw, double v);
+void item_light_area(struct front *F, vec3 a1, vec3 a2, double n1, struct src_loc l, double n2);
+void item_light_bool(struct front *F, struct tv kw, bool on);
+void item_looks_like(struct front *F, struct objv *c);
+void item_projected_through(struct front *F, struct tv kw);
+void item_colour(struct front *F, struct tv t);
+
+/* global_settings */
+void item_gamma_kw(struct front *F, struct tv kw, struct tv value);
+void item_gamma(struct front *F, struct tv kw, double g);
+void item_gs_max_trace_level(struct front *F, struct tv kw, double m);
+void item_gs_float(struct front *F, struct tv kw, double v);
+void item_gs_colour(struct front *F, struct tv kw);
+void item_charset(struct front *F);
+void item_gs_radiosity(struct front *F, struct tv kw);
+void item_gs_photons(struct front *F, struct tv kw);
 
 /* values: t (just shifted) goes back to the stream, the expression
  * parser reads the value */

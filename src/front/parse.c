@@ -3540,8 +3540,6 @@ static void clip_object(struct front *F, struct objv *v, struct scene_object **c
 	v->o = w;
 }
 
-static void parse_obj_mods(struct front *F, struct objv *v, const char *what);
-
 static void positive(struct front *F, double r, struct src_loc l, const char *what)
 {
 	if (!(r > 0))
@@ -4032,7 +4030,6 @@ static bool is_unsup_shape(int kw)
 	}
 }
 
-static struct light *parse_light_body(struct front *F, struct objv *v, struct src_loc l);
 
 /* polygon { N, p1, p2 ... } after its '{' */
 static void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l)
@@ -4060,276 +4057,9 @@ static void parse_polygon(struct front *F, struct scene_object *o, struct src_lo
 
 /* ---- light_source ---------------------------------------------------------- */
 
-static struct light *parse_light_body(struct front *F, struct objv *v, struct src_loc l)
-{
-	struct light *L = sa(F, sizeof *L);
-	struct tv t = peek(F);
-	bool spot_like = false;
-	if (t.val && t.val->k == V_OBJ && ((struct objv *)t.val->p)->l) {
-		struct objv *c;
-		next(F);
-		c = objv_copy(F, t.val->p);
-		*v = *c;
-		parse_obj_mods(F, v, "light_source");
-		return v->l;
-	}
-	L->loc = l;
-	L->kind = LIGHT_POINT;
-	L->point_at = v3(0, 0, 1);
-	L->radius_deg = 30;
-	L->falloff_deg = 45;
-	L->adaptive = 100;
-	L->media_interaction = true;
-	L->location = parse_vector(F);
-	optional_comma(F);
-	L->colour = parse_colour(F, true);
-	v->l = L;
-	for (;;) {
-		struct xform x;
-		int kw;
-		struct src_loc il;
-		t = next(F);
-		kw = tkw(t);
-		il = tloc(t.t);
-		if (tpunct(t, '}'))
-			break;
-		if (parse_transform_item(F, t, &x)) {
-			light_xform(F, L, &x);
-			continue;
-		}
-		switch (kw) {
-		case KW_spotlight:
-			L->kind = LIGHT_SPOT;
-			L->radius_deg = 30;
-			L->falloff_deg = 45;
-			L->tightness = 0;
-			spot_like = true;
-			continue;
-		case KW_cylinder:
-			L->kind = LIGHT_CYLINDER;
-			L->radius_deg = 0.75;
-			L->falloff_deg = 1;
-			L->tightness = 0;
-			L->parallel = true;
-			spot_like = true;
-			continue;
-		case KW_parallel: L->parallel = true; continue;
-		case KW_shadowless: L->shadowless = true; continue;
-		case KW_point_at:
-			if (!spot_like && !L->parallel)
-				fail_at(F, il, "'point_at' needs 'spotlight', 'cylinder' or 'parallel' first");
-			L->point_at = parse_vector(F);
-			continue;
-		case KW_radius: case KW_falloff: case KW_tightness: {
-			double d;
-			if (!spot_like)
-				fail_at(F, il, "'%s' cannot be used with a point light (write 'spotlight' or 'cylinder' first)",
-					t.t->u.name->s);
-			d = parse_float(F);
-			if (kw == KW_radius) L->radius_deg = d;
-			else if (kw == KW_falloff) L->falloff_deg = d;
-			else L->tightness = d;
-			continue;
-		}
-		case KW_fade_distance: L->fade_distance = parse_float(F); continue;
-		case KW_fade_power: L->fade_power = parse_float(F); continue;
-		case KW_area_light: {
-			double a, b;
-			struct src_loc sl;
-			L->area = true;
-			L->axis1 = parse_vector(F);
-			optional_comma(F);
-			L->axis2 = parse_vector(F);
-			optional_comma(F);
-			sl = tloc(peek(F).t);
-			a = parse_float(F);
-			optional_comma(F);
-			b = parse_float(F);
-			if (dtoi(a) <= 0 || dtoi(b) <= 0)
-				fail_at(F, sl, "area_light sizes must be at least 1");
-			L->size1 = dtoi(a);
-			L->size2 = dtoi(b);
-			continue;
-		}
-		case KW_adaptive: L->adaptive = dtoi(parse_float(F)); continue;
-		case KW_jitter: L->jitter = true; continue;
-		case KW_circular: L->circular = true; continue;
-		case KW_orient: L->orient = true; continue;
-		case KW_area_illumination: L->area_illumination = opt_bool(F); continue;
-		case KW_media_interaction: L->media_interaction = opt_bool(F); continue;
-		case KW_media_attenuation: L->media_attenuation = opt_bool(F); continue;
-		case KW_photons: skip_braces(F); continue;
-		case KW_looks_like: {
-			struct tv ot;
-			struct objv *c;
-			struct xform x2;
-			expect(F, '{', "after 'looks_like'");
-			ot = next(F);
-			c = parse_object(F, ot);
-			if (!c)
-				fail_expected(F, ot, "an object in 'looks_like'");
-			parse_obj_mods(F, c, "looks_like");
-			inherit_unsup(&v->unsup, c->unsup);
-			if (c->o) {
-				xform_translate(&x2, L->location);
-				obj_xform(F, c->o, &x2);
-				c->o->flags |= OBJ_NO_SHADOW;
-				L->looks_like = c->o;
-			}
-			continue;
-		}
-		case KW_projected_through:
-			mark_unsup(F, &v->unsup, "projected_through", il);
-			skip_braces(F);
-			continue;
-		default:
-			fail_expected(F, t, "a light_source item or '}'");
-		}
-	}
-	if (L->circular && !L->area)
-		warn_at(F, l, "'circular' only affects area lights");
-	if (L->orient && !L->area)
-		warn_at(F, l, "'orient' only affects area lights");
-	if (L->circular && L->area && (L->size1 < 2 || L->size2 < 2))
-		fail_at(F, l, "'circular' needs both area_light sizes above 1");
-	if (L->kind == LIGHT_POINT && L->parallel)
-		L->kind = LIGHT_PARALLEL_POINT;
-	if (!isfinite(v3_maxabs(L->location)) || !isfinite(v3_maxabs(L->point_at)))
-		fail_at(F, l, "the light's location or point_at is not a finite number");
-	if (spot_like || L->parallel) {
-		/* the light's direction is point_at - location: it must exist,
-		 * judged against the size of the coordinates it came from */
-		double sc = fmax(v3_maxabs(L->point_at), v3_maxabs(L->location));
-		double d = v3_len(v3_sub(L->point_at, L->location));
-		if (!(d > 64.0 * DBL_EPSILON * sc) || !isfinite(d))
-			fail_at(F, l, "light_source point_at equals its location: the %s light has no direction",
-				L->kind == LIGHT_SPOT ? "spot" : L->kind == LIGHT_CYLINDER ? "cylinder" : "parallel");
-	}
-	if (L->area) {
-		double l1 = v3_len(L->axis1), l2 = v3_len(L->axis2);
-		double sc = fmax(l1, l2);
-		if (!(l1 > 0) || !(l2 > 0))
-			warn_at(F, l, "area_light axis %d has zero length: the lights of that axis coincide",
-				!(l1 > 0) ? 1 : 2);
-		else if (!(v3_len(v3_cross(L->axis1, L->axis2)) > 64.0 * DBL_EPSILON * sc * sc))
-			warn_at(F, l, "area_light axes are parallel: the area light is a line of lights");
-	}
-	return L;
-}
-
 /* ---- camera ------------------------------------------------------------------ */
 
-static struct camera *parse_camera_body(struct front *F, struct src_loc l)
-{
-	struct camera *c = sa(F, sizeof *c);
-	struct tv t = next(F);
-	const char *why;
-	*c = F->cam_default;
-	c->loc = l;
-	if (t.val && t.val->k == V_CAM) {
-		*c = *(struct camera *)t.val->p;
-		for (;;) {
-			struct xform x;
-			t = next(F);
-			if (tpunct(t, '}'))
-				return c;
-			if (!parse_transform_item(F, t, &x))
-				fail_expected(F, t, "a transformation or '}' (only transformations may follow a camera identifier)");
-			c->location = xform_point(&x, c->location);
-			c->direction = xform_dir(&x, c->direction);
-			c->up = xform_dir(&x, c->up);
-			c->right = xform_dir(&x, c->right);
-		}
-	}
-	switch (tkw(t)) {
-	case KW_perspective: c->kind = CAM_PERSPECTIVE; t = next(F); break;
-	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; t = next(F); break;
-	case KW_fisheye: c->kind = CAM_FISHEYE; t = next(F); break;
-	case KW_ultra_wide_angle: c->kind = CAM_ULTRA_WIDE_ANGLE; t = next(F); break;
-	case KW_omnimax: c->kind = CAM_OMNIMAX; t = next(F); break;
-	case KW_panoramic: c->kind = CAM_PANORAMIC; t = next(F); break;
-	case KW_spherical:
-		c->kind = CAM_SPHERICAL;
-		c->angle = 360; /* POV-Ray's defaults: all around, half up and down */
-		c->v_angle = 180;
-		t = next(F);
-		break;
-	case KW_mesh_camera:
-		fail_at(F, tloc(t.t), "'%s' camera is not supported by strahl", t.t->u.name->s);
-	case KW_cylinder: {
-		struct src_loc kl = tloc(peek(F).t);
-		double d = parse_float(F);
-		int i = (int)d;
-		if (!(d >= 1 && d < 5))
-			fail_at(F, kl, "cylinder camera type must be 1, 2, 3 or 4, found %g", d);
-		c->kind = (enum camera_kind)(CAM_CYLINDER1 + (i - 1));
-		t = next(F);
-		break;
-	}
-	default: break;
-	}
-	for (;; t = next(F)) {
-		struct xform x;
-		int kw = tkw(t);
-		if (tpunct(t, '}'))
-			break;
-		if (parse_transform_item(F, t, &x)) {
-			xform_compose(&c->trans, &c->trans, &x);
-			continue;
-		}
-		switch (kw) {
-		case KW_location: c->location = parse_vector(F); continue;
-		case KW_look_at: c->look_at = parse_vector(F); c->has_look_at = true; continue;
-		case KW_right: c->right = parse_vector(F); c->has_right = true; continue;
-		case KW_up: c->up = parse_vector(F); c->has_up = true; continue;
-		case KW_direction: c->direction = parse_vector(F); continue;
-		case KW_sky: c->sky = parse_vector(F); continue;
-		case KW_angle: {
-			struct src_loc al = tloc(t.t);
-			if (c->kind == CAM_ORTHOGRAPHIC && !is_num_start(peek(F))) {
-				c->has_angle = true;
-				c->angle = 0;
-				continue;
-			}
-			c->angle = parse_float(F);
-			if (c->angle < 0)
-				fail_at(F, al, "negative camera angle");
-			c->has_angle = true;
-			if (c->kind == CAM_SPHERICAL) {
-				/* angle H [, V]: V is half of H unless given */
-				optional_comma(F);
-				c->v_angle = is_num_start(peek(F)) ? parse_float(F) : c->angle * 0.5;
-				if (c->v_angle < 0)
-					fail_at(F, al, "negative vertical camera angle");
-			}
-			continue;
-		}
-		case KW_focal_point: (void)parse_vector(F); continue;
-		case KW_blur_samples:
-			(void)parse_float(F);
-			optional_comma(F);
-			if (is_num_start(peek(F)))
-				(void)parse_float(F);
-			continue;
-		case KW_confidence: case KW_variance: (void)parse_float(F); continue;
-		case KW_aperture: {
-			struct src_loc al = tloc(t.t);
-			if (parse_float(F) > 0)
-				fail_at(F, al, "focal blur ('aperture') is not supported by strahl");
-			continue;
-		}
-		case KW_perspective: case KW_orthographic:
-			fail_at(F, tloc(t.t), "the camera type must be the first item in 'camera'");
-		case KW_normal:
-			fail_at(F, tloc(t.t), "'normal' in a camera is not supported by strahl");
-		default:
-			fail_expected(F, t, "a camera item or '}'");
-		}
-	}
-	if (!scene_camera_finish(c, &why))
-		fail_at(F, l, "%s", why);
-	return c;
-}
+static struct camera *parse_camera_body(struct front *F, struct src_loc l);
 
 /* ---- noise patterns, sky_sphere, fog ------------------------------------------ */
 
@@ -4595,82 +4325,6 @@ static void scene_add_fog(struct front *F, const struct fog *f)
 }
 
 /* ---- global_settings, background, #default ---------------------------------- */
-
-static void parse_global_settings(struct front *F)
-{
-	struct scene *s = F->scene;
-	expect(F, '{', "after 'global_settings'");
-	for (;;) {
-		struct tv t = next(F);
-		struct src_loc l = tloc(t.t);
-		if (tpunct(t, '}'))
-			return;
-		switch (tkw(t)) {
-		case KW_assumed_gamma: {
-			double g;
-			if (accept_kw(F, KW_srgb)) {
-				g = 2.2;
-			} else {
-				g = parse_float(F);
-			}
-			if (F->gamma_given) {
-				warn_at(F, l, "a second assumed_gamma is ignored");
-				continue;
-			}
-			if (!(g > 0))
-				fail_at(F, l, "assumed_gamma must be positive");
-			F->gamma_given = true;
-			s->gamma_mode = GAMMA_ASSUMED;
-			s->assumed_gamma = g;
-			continue;
-		}
-		case KW_max_trace_level: {
-			double m = parse_float(F);
-			int i = dtoi(m);
-			if (i < 1)
-				i = 1;
-			if (m > 256) {
-				warn_at(F, l, "max_trace_level %g is above the maximum 256; using 256", m);
-				i = 256;
-			}
-			s->max_trace_level = i;
-			continue;
-		}
-		case KW_adc_bailout: s->adc_bailout = parse_float(F); continue;
-		case KW_ambient_light: s->ambient_light = parse_colour(F, true); continue;
-		case KW_irid_wavelength: {
-			struct colour c = parse_colour(F, true);
-			s->irid_wavelength = v3(c.r, c.g, c.b);
-			continue;
-		}
-		case KW_charset: next(F); continue;
-		case KW_noise_generator: {
-			double g = parse_float(F);
-			s->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
-			continue;
-		}
-		case KW_number_of_waves: {
-			double w = parse_float(F);
-			s->number_of_waves = w < 1 ? 1 : w > 1000 ? 1000 : (int)w;
-			continue;
-		}
-		case KW_max_intersections:
-			(void)parse_float(F);
-			continue;
-		case KW_hf_gray_16: (void)opt_bool(F); continue;
-		case KW_photons:
-			warn_at(F, l, "photons are not modelled by strahl; settings ignored");
-			skip_braces(F);
-			continue;
-		case KW_radiosity:
-			fail_at(F, l, "'radiosity' is not supported by strahl");
-		case KW_subsurface: case KW_mm_per_unit:
-			fail_at(F, l, "'%s' is not supported by strahl", t.t->u.name->s);
-		default:
-			fail_expected(F, t, "a global_settings item or '}'");
-		}
-	}
-}
 
 static void parse_default(struct front *F)
 {
@@ -5183,6 +4837,32 @@ static int scn_keyword(int kw)
 	case KW_sky_sphere: return SC_SKY_SPHERE;
 	case KW_fog: return SC_FOG;
 	case KW_rainbow: case KW_media: return SC_UNSUP_ITEM;
+	case KW_perspective: case KW_orthographic: case KW_fisheye: case KW_ultra_wide_angle: case KW_omnimax:
+	case KW_panoramic: case KW_spherical: case KW_mesh_camera:
+		return SC_CAM_TYPE;
+	case KW_location: case KW_look_at: case KW_right: case KW_up: case KW_direction: case KW_sky:
+	case KW_focal_point:
+		return SC_CAM_VEC;
+	case KW_confidence: case KW_variance: return SC_CAM_FLT;
+	case KW_angle: return SC_ANGLE;
+	case KW_blur_samples: return SC_BLUR_SAMPLES;
+	case KW_aperture: return SC_APERTURE;
+	case KW_spotlight: return SC_SPOTLIGHT;
+	case KW_parallel: case KW_shadowless: case KW_jitter: case KW_circular: case KW_orient: return SC_LT_FLAG;
+	case KW_point_at: return SC_POINT_AT;
+	case KW_radius: case KW_falloff: case KW_tightness: return SC_LT_SPOT;
+	case KW_fade_distance: case KW_fade_power: case KW_adaptive: return SC_LT_FLT;
+	case KW_area_light: return SC_AREA_LIGHT;
+	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
+	case KW_looks_like: return SC_LOOKS_LIKE;
+	case KW_projected_through: return SC_PROJECTED_THROUGH;
+	case KW_assumed_gamma: return SC_ASSUMED_GAMMA;
+	case KW_adc_bailout: case KW_noise_generator: case KW_number_of_waves: case KW_max_intersections:
+		return SC_GS_FLT;
+	case KW_ambient_light: case KW_irid_wavelength: return SC_GS_COLOUR;
+	case KW_charset: return SC_CHARSET;
+	case KW_hf_gray_16: return SC_HF_GRAY_16;
+	case KW_subsurface: case KW_mm_per_unit: return SC_GS_UNSUP;
 	default:
 		break;
 	}
@@ -5223,6 +4903,7 @@ static int scn_class(struct tv t)
 		case V_OBJ: return SC_ID_OBJ;
 		case V_XF: return SC_ID_XF;
 		case V_UNSUP: return SC_ID_UNSUP;
+		case V_CAM: return SC_ID_CAM;
 		default: return SC_ID_OTHER;
 		}
 	}
@@ -5271,9 +4952,16 @@ static bool is_object_start(struct tv t)
 static void scene_parse(struct front *F, int start)
 {
 	int saved = F->it_start;
+	struct camera *cam = F->it_cam;
+	bool cam_id = F->it_cam_id;
+	struct src_loc camloc = F->it_camloc;
 	F->it_start = start;
 	if (scn_parse(F) != 0)
 		fail_at(F, tloc(F->it_last.t), "the scene parser ran out of stack (nesting too deep)");
+	/* a camera declared inside a camera (a directive between its tokens) */
+	F->it_cam = cam;
+	F->it_cam_id = cam_id;
+	F->it_camloc = camloc;
 	F->it_start = saved;
 }
 
@@ -5315,14 +5003,6 @@ static struct objv *parse_object(struct front *F, struct tv first)
 	return F->it_obj;
 }
 
-/* object modifiers of v through the closing '}' */
-static void parse_obj_mods(struct front *F, struct objv *v, const char *what)
-{
-	item_push(F, v, what);
-	scene_parse(F, SC_START_MODS);
-	(void)item_pop(F);
-}
-
 /* a transformation item starting at t (a keyword already read) */
 static bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
 {
@@ -5354,10 +5034,18 @@ void item_syntax_error(struct front *F, unsigned want)
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	if (want & IW_ITEM) {
 		snprintf(w, sizeof w, "an object, a directive or a scene item");
+	} else if (want & IW_CAMERA) {
+		snprintf(w, sizeof w, "a camera item or '}'");
+	} else if (want & IW_LIGHT) {
+		snprintf(w, sizeof w, "a light_source item or '}'");
+	} else if (want & IW_GLOBAL) {
+		snprintf(w, sizeof w, "a global_settings item or '}'");
 	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
 		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
 	} else if (want & IW_XF_BLOCK) {
 		snprintf(w, sizeof w, "a transformation or '}' in 'transform'");
+	} else if (want & IW_XF) {
+		snprintf(w, sizeof w, "a transformation or '}' (only transformations may follow a camera identifier)");
 	} else if ((want & IW_XF_ID) && (want & IW_LBRACE)) {
 		snprintf(w, sizeof w, "'{' or a transform identifier after 'transform'");
 	} else if (want & IW_VALUE) {
@@ -5385,26 +5073,10 @@ void item_place(struct front *F, struct objv *v)
 	place(F, v, F->it_stmt, F->it_out);
 }
 
-void item_camera(struct front *F, struct tv kw)
-{
-	struct src_loc l = tloc(kw.t);
-	struct camera *c = parse_camera_body(F, l);
-	if (F->camera_seen)
-		warn_at(F, l, "more than one camera in the scene: the last one is used");
-	F->camera_seen = true;
-	F->scene->camera = *c;
-	F->scene->has_camera = true;
-}
-
 void item_background(struct front *F)
 {
 	F->scene->background = parse_colour(F, false);
 	F->scene->has_background = true;
-}
-
-void item_global_settings(struct front *F)
-{
-	parse_global_settings(F);
 }
 
 void item_default(struct front *F, struct tv kw)
@@ -5469,13 +5141,6 @@ struct objv *item_unsup_shape(struct front *F, struct tv kw)
 	struct objv *v = objv_new(F);
 	mark_unsup(F, &v->unsup, kw.t->u.name->s, tloc(kw.t));
 	skip_braces(F);
-	return v;
-}
-
-struct objv *item_light(struct front *F, struct tv kw)
-{
-	struct objv *v = objv_new(F);
-	v->l = parse_light_body(F, v, tloc(kw.t));
 	return v;
 }
 
@@ -5987,6 +5652,427 @@ int item_xf_block(struct front *F, int list, struct src_loc l)
 void item_xf_result(struct front *F, int xi)
 {
 	F->it_xf = *xs_pop(F, xi);
+}
+
+static void give_back(struct front *F, struct tv t);
+
+/* ---- camera ---- */
+
+void item_camera_loc(struct front *F, struct tv kw)
+{
+	F->it_camloc = tloc(kw.t);
+}
+
+void item_camera_begin(struct front *F)
+{
+	struct camera *c = sa(F, sizeof *c);
+	*c = F->cam_default;
+	c->loc = F->it_camloc;
+	F->it_cam = c;
+	F->it_cam_id = false;
+}
+
+void item_camera_id(struct front *F, struct tv id)
+{
+	*F->it_cam = *(const struct camera *)id.val->p;
+	F->it_cam_id = true;
+}
+
+void item_camera_id_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	struct camera *c = F->it_cam;
+	c->location = xform_point(&x, c->location);
+	c->direction = xform_dir(&x, c->direction);
+	c->up = xform_dir(&x, c->up);
+	c->right = xform_dir(&x, c->right);
+}
+
+void item_camera_type(struct front *F, struct tv kw)
+{
+	struct camera *c = F->it_cam;
+	switch (tkw(kw)) {
+	case KW_perspective: c->kind = CAM_PERSPECTIVE; break;
+	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; break;
+	case KW_fisheye: c->kind = CAM_FISHEYE; break;
+	case KW_ultra_wide_angle: c->kind = CAM_ULTRA_WIDE_ANGLE; break;
+	case KW_omnimax: c->kind = CAM_OMNIMAX; break;
+	case KW_panoramic: c->kind = CAM_PANORAMIC; break;
+	case KW_spherical:
+		c->kind = CAM_SPHERICAL;
+		c->angle = 360; /* POV-Ray's defaults: all around, half up and down */
+		c->v_angle = 180;
+		break;
+	default: /* mesh_camera */
+		fail_at(F, tloc(kw.t), "'%s' camera is not supported by strahl", tok_text(kw));
+	}
+}
+
+void item_camera_cylinder(struct front *F, double d, struct src_loc l)
+{
+	if (!(d >= 1 && d < 5))
+		fail_at(F, l, "cylinder camera type must be 1, 2, 3 or 4, found %g", d);
+	F->it_cam->kind = (enum camera_kind)(CAM_CYLINDER1 + ((int)d - 1));
+}
+
+void item_camera_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	xform_compose(&F->it_cam->trans, &F->it_cam->trans, &x);
+}
+
+void item_camera_vec(struct front *F, struct tv kw, vec3 v)
+{
+	struct camera *c = F->it_cam;
+	switch (tkw(kw)) {
+	case KW_location: c->location = v; break;
+	case KW_look_at: c->look_at = v; c->has_look_at = true; break;
+	case KW_right: c->right = v; c->has_right = true; break;
+	case KW_up: c->up = v; c->has_up = true; break;
+	case KW_direction: c->direction = v; break;
+	case KW_sky: c->sky = v; break;
+	default: break; /* focal_point */
+	}
+}
+
+/* 'angle' without a value: an orthographic camera's "as perspective" */
+void item_camera_no_angle(struct front *F, struct tv kw)
+{
+	(void)kw;
+	if (F->it_cam->kind != CAM_ORTHOGRAPHIC)
+		fail_expected(F, F->it_last, "a numeric expression");
+	F->it_cam->has_angle = true;
+	F->it_cam->angle = 0;
+}
+
+void item_camera_angle(struct front *F, struct tv kw, double a)
+{
+	struct camera *c = F->it_cam;
+	if (a < 0)
+		fail_at(F, tloc(kw.t), "negative camera angle");
+	c->angle = a;
+	c->has_angle = true;
+	if (c->kind == CAM_SPHERICAL)
+		c->v_angle = a * 0.5; /* angle H [, V]: V is half of H unless given */
+}
+
+void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l)
+{
+	if (F->it_cam->kind != CAM_SPHERICAL)
+		fail_at(F, l, "a second 'angle' value is read only for a spherical camera");
+	if (a < 0)
+		fail_at(F, tloc(kw.t), "negative vertical camera angle");
+	F->it_cam->v_angle = a;
+}
+
+void item_camera_aperture(struct front *F, struct tv kw, double a)
+{
+	if (a > 0)
+		fail_at(F, tloc(kw.t), "focal blur ('aperture') is not supported by strahl");
+}
+
+void item_camera_late_type(struct front *F, struct tv kw)
+{
+	fail_at(F, tloc(kw.t), "the camera type must be the first item in 'camera'");
+}
+
+void item_camera_body(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_normal)
+		fail_at(F, tloc(kw.t), "'normal' in a camera is not supported by strahl");
+	fail_expected(F, kw, "a camera item or '}'");
+}
+
+static struct camera *camera_end(struct front *F)
+{
+	const char *why;
+	if (!F->it_cam_id && !scene_camera_finish(F->it_cam, &why))
+		fail_at(F, F->it_cam->loc, "%s", why);
+	return F->it_cam;
+}
+
+void item_camera(struct front *F)
+{
+	struct camera *c = camera_end(F);
+	if (F->camera_seen)
+		warn_at(F, F->it_camloc, "more than one camera in the scene: the last one is used");
+	F->camera_seen = true;
+	F->scene->camera = *c;
+	F->scene->has_camera = true;
+}
+
+void item_camera_value(struct front *F)
+{
+	F->it_camres = camera_end(F);
+}
+
+/* camera { ... } after its '{' (a #declare) */
+static struct camera *parse_camera_body(struct front *F, struct src_loc l)
+{
+	F->it_camloc = l;
+	scene_parse(F, SC_START_CAMERA);
+	return F->it_camres;
+}
+
+/* ---- light_source ---- */
+
+void item_light_begin(struct front *F, struct tv kw)
+{
+	struct objv *v = objv_new(F);
+	struct light *L = sa(F, sizeof *L);
+	L->loc = tloc(kw.t);
+	L->kind = LIGHT_POINT;
+	L->point_at = v3(0, 0, 1);
+	L->radius_deg = 30;
+	L->falloff_deg = 45;
+	L->adaptive = 100;
+	L->media_interaction = true;
+	v->l = L;
+	item_push(F, v, "light_source");
+	cur(F)->kw = tkw(kw);
+	cur(F)->loc = L->loc;
+	cur(F)->spot = false;
+}
+
+/* light_source { L ... }: a copy of the light L, then object modifiers */
+void item_light_like(struct front *F, struct tv id)
+{
+	struct item_cur *c = cur(F);
+	const struct objv *s = id.val->p;
+	if (!s->l)
+		fail_expected(F, id, "a numeric expression");
+	c->v = objv_copy(F, s);
+	c->o = c->v->o;
+	c->kw = -1;
+}
+
+void item_light_head(struct front *F, vec3 at)
+{
+	struct light *L = cur(F)->v->l;
+	L->location = at;
+	L->colour = F->it_col;
+}
+
+void item_colour(struct front *F, struct tv t)
+{
+	give_back(F, t);
+	F->it_col = parse_colour(F, true);
+}
+
+void item_light_kind(struct front *F, struct tv kw)
+{
+	struct item_cur *c = cur(F);
+	struct light *L = c->v->l;
+	if (tkw(kw) == KW_spotlight) {
+		L->kind = LIGHT_SPOT;
+		L->radius_deg = 30;
+		L->falloff_deg = 45;
+	} else {
+		L->kind = LIGHT_CYLINDER;
+		L->radius_deg = 0.75;
+		L->falloff_deg = 1;
+		L->parallel = true;
+	}
+	L->tightness = 0;
+	c->spot = true;
+}
+
+void item_light_flag(struct front *F, struct tv kw)
+{
+	struct light *L = cur(F)->v->l;
+	switch (tkw(kw)) {
+	case KW_parallel: L->parallel = true; break;
+	case KW_shadowless: L->shadowless = true; break;
+	case KW_jitter: L->jitter = true; break;
+	case KW_circular: L->circular = true; break;
+	default: L->orient = true; break;
+	}
+}
+
+void item_light_needs_direction(struct front *F, struct tv kw)
+{
+	struct item_cur *c = cur(F);
+	if (!c->spot && !c->v->l->parallel)
+		fail_at(F, tloc(kw.t), "'point_at' needs 'spotlight', 'cylinder' or 'parallel' first");
+}
+
+void item_light_point_at(struct front *F, vec3 v)
+{
+	cur(F)->v->l->point_at = v;
+}
+
+void item_light_needs_spot(struct front *F, struct tv kw)
+{
+	if (!cur(F)->spot)
+		fail_at(F, tloc(kw.t), "'%s' cannot be used with a point light (write 'spotlight' or 'cylinder' first)",
+			tok_text(kw));
+}
+
+void item_light_float(struct front *F, struct tv kw, double d)
+{
+	struct light *L = cur(F)->v->l;
+	switch (tkw(kw)) {
+	case KW_radius: L->radius_deg = d; break;
+	case KW_falloff: L->falloff_deg = d; break;
+	case KW_tightness: L->tightness = d; break;
+	case KW_fade_distance: L->fade_distance = d; break;
+	case KW_fade_power: L->fade_power = d; break;
+	default: L->adaptive = dtoi(d); break;
+	}
+}
+
+void item_light_area(struct front *F, vec3 a1, vec3 a2, double n1, struct src_loc l, double n2)
+{
+	struct light *L = cur(F)->v->l;
+	L->area = true;
+	L->axis1 = a1;
+	L->axis2 = a2;
+	if (dtoi(n1) <= 0 || dtoi(n2) <= 0)
+		fail_at(F, l, "area_light sizes must be at least 1");
+	L->size1 = dtoi(n1);
+	L->size2 = dtoi(n2);
+}
+
+void item_light_bool(struct front *F, struct tv kw, bool on)
+{
+	struct light *L = cur(F)->v->l;
+	switch (tkw(kw)) {
+	case KW_area_illumination: L->area_illumination = on; break;
+	case KW_media_interaction: L->media_interaction = on; break;
+	default: L->media_attenuation = on; break;
+	}
+}
+
+/* the object placed at the light's location, casting no shadow */
+void item_looks_like(struct front *F, struct objv *c)
+{
+	struct objv *v = cur(F)->v;
+	struct light *L = v->l;
+	struct xform x;
+	inherit_unsup(&v->unsup, c->unsup);
+	if (c->o) {
+		xform_translate(&x, L->location);
+		obj_xform(F, c->o, &x);
+		c->o->flags |= OBJ_NO_SHADOW;
+		L->looks_like = c->o;
+	}
+}
+
+void item_projected_through(struct front *F, struct tv kw)
+{
+	mark_unsup(F, &cur(F)->v->unsup, "projected_through", tloc(kw.t));
+	skip_braces(F);
+}
+
+struct objv *item_light_end(struct front *F)
+{
+	struct item_cur *c = cur(F);
+	struct light *L = c->v->l;
+	struct src_loc l = c->loc;
+	if (c->kw < 0)
+		return item_pop(F); /* from an identifier: already checked */
+	if (L->circular && !L->area)
+		warn_at(F, l, "'circular' only affects area lights");
+	if (L->orient && !L->area)
+		warn_at(F, l, "'orient' only affects area lights");
+	if (L->circular && L->area && (L->size1 < 2 || L->size2 < 2))
+		fail_at(F, l, "'circular' needs both area_light sizes above 1");
+	if (L->kind == LIGHT_POINT && L->parallel)
+		L->kind = LIGHT_PARALLEL_POINT;
+	if (!isfinite(v3_maxabs(L->location)) || !isfinite(v3_maxabs(L->point_at)))
+		fail_at(F, l, "the light's location or point_at is not a finite number");
+	if (c->spot || L->parallel) {
+		/* the light's direction is point_at - location: it must exist,
+		 * judged against the size of the coordinates it came from */
+		double sc = fmax(v3_maxabs(L->point_at), v3_maxabs(L->location));
+		double d = v3_len(v3_sub(L->point_at, L->location));
+		if (!(d > 64.0 * DBL_EPSILON * sc) || !isfinite(d))
+			fail_at(F, l, "light_source point_at equals its location: the %s light has no direction",
+				L->kind == LIGHT_SPOT ? "spot" : L->kind == LIGHT_CYLINDER ? "cylinder" : "parallel");
+	}
+	if (L->area) {
+		double l1 = v3_len(L->axis1), l2 = v3_len(L->axis2);
+		double sc = fmax(l1, l2);
+		if (!(l1 > 0) || !(l2 > 0))
+			warn_at(F, l, "area_light axis %d has zero length: the lights of that axis coincide",
+				!(l1 > 0) ? 1 : 2);
+		else if (!(v3_len(v3_cross(L->axis1, L->axis2)) > 64.0 * DBL_EPSILON * sc * sc))
+			warn_at(F, l, "area_light axes are parallel: the area light is a line of lights");
+	}
+	return item_pop(F);
+}
+
+/* ---- global_settings ---- */
+
+void item_gamma_kw(struct front *F, struct tv kw, struct tv value)
+{
+	if (tkw(value) != KW_srgb)
+		fail_expected(F, value, "a numeric expression or 'srgb'");
+	item_gamma(F, kw, 2.2);
+}
+
+void item_gamma(struct front *F, struct tv kw, double g)
+{
+	struct scene *s = F->scene;
+	struct src_loc l = tloc(kw.t);
+	if (F->gamma_given) {
+		warn_at(F, l, "a second assumed_gamma is ignored");
+		return;
+	}
+	if (!(g > 0))
+		fail_at(F, l, "assumed_gamma must be positive");
+	F->gamma_given = true;
+	s->gamma_mode = GAMMA_ASSUMED;
+	s->assumed_gamma = g;
+}
+
+void item_gs_max_trace_level(struct front *F, struct tv kw, double m)
+{
+	int i = dtoi(m);
+	if (i < 1)
+		i = 1;
+	if (m > 256) {
+		warn_at(F, tloc(kw.t), "max_trace_level %g is above the maximum 256; using 256", m);
+		i = 256;
+	}
+	F->scene->max_trace_level = i;
+}
+
+void item_gs_float(struct front *F, struct tv kw, double v)
+{
+	struct scene *s = F->scene;
+	switch (tkw(kw)) {
+	case KW_adc_bailout: s->adc_bailout = v; break;
+	case KW_noise_generator: s->noise_generator = v < 1 ? 1 : v > 3 ? 3 : (int)v; break;
+	case KW_number_of_waves: s->number_of_waves = v < 1 ? 1 : v > 1000 ? 1000 : (int)v; break;
+	default: break; /* max_intersections */
+	}
+}
+
+void item_gs_colour(struct front *F, struct tv kw)
+{
+	struct colour c = F->it_col;
+	if (tkw(kw) == KW_ambient_light)
+		F->scene->ambient_light = c;
+	else
+		F->scene->irid_wavelength = v3(c.r, c.g, c.b);
+}
+
+void item_charset(struct front *F)
+{
+	(void)next(F);
+}
+
+void item_gs_radiosity(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_radiosity)
+		fail_at(F, tloc(kw.t), "'radiosity' is not supported by strahl");
+}
+
+void item_gs_photons(struct front *F, struct tv kw)
+{
+	warn_at(F, tloc(kw.t), "photons are not modelled by strahl; settings ignored");
+	skip_rest(F);
 }
 
 /* ---- values ---- */
