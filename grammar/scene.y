@@ -19,8 +19,9 @@
  * that is not its data).
  *
  * Start tokens select what one call reads:
- *   START_STMT  one scene statement (the statement loop of parse.c runs
- *               the scene, recovering at statement boundaries);
+ *   START_SCENE the statements through the end of the file (after an
+ *               error, parse.c skips to the next statement and starts
+ *               again there);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
  *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
  *   START_XF    one transformation item (pigments, cameras, lights).
@@ -70,7 +71,7 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 	int xi;                 /* a transformation on F's transformation stack */
 }
 
-%token START_STMT START_OBJ START_XF START_CAMERA
+%token START_SCENE START_OBJ START_XF START_CAMERA
 /* value starts (handed to the expression parser) and the other tokens
  * the stream can deliver */
 %token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
@@ -116,13 +117,23 @@ static void item_parser_stack(struct front *F, const char *msg, void **ss, size_
 %%
 
 unit
-	: START_STMT stmt                { YYACCEPT; }
+	: START_SCENE stmts EOI          { YYACCEPT; }
 	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
 	| START_XF xf_item               { item_xf_result(F, $2); YYACCEPT; }
 	| START_CAMERA camera '}'        { item_camera_value(F); YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
+
+/* After an error the statement loop of parse.c skips to the next
+ * statement and starts the parser again there. */
+stmts
+	: %empty
+	| stmts stmt_begin stmt
+	;
+stmt_begin
+	: %empty                         { item_stmt_begin(F); }
+	;
 
 stmt
 	: object                         { item_place(F, $1); }

@@ -21,10 +21,13 @@
 struct num eval_fill(double x, int terms)
 {
 	struct num r;
-	int i;
 	r.n = terms < 1 ? 1 : terms;
-	for (i = 0; i < 5; i++)
-		r.v[i] = i < r.n ? x : 0;
+	/* unrolled: this runs for every number an expression touches */
+	r.v[0] = x;
+	r.v[1] = r.n > 1 ? x : 0;
+	r.v[2] = r.n > 2 ? x : 0;
+	r.v[3] = r.n > 3 ? x : 0;
+	r.v[4] = r.n > 4 ? x : 0;
 	return r;
 }
 

@@ -35,6 +35,7 @@ enum {
 FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
 
 /* scene items */
+void item_stmt_begin(struct front *F);
 void item_place(struct front *F, struct objv *v);
 void item_background(struct front *F);
 void item_default(struct front *F, struct tv kw);

@@ -5033,7 +5033,8 @@ void item_syntax_error(struct front *F, unsigned want)
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	if (want & IW_ITEM) {
-		snprintf(w, sizeof w, "an object, a directive or a scene item");
+		snprintf(w, sizeof w, "an object, a directive or a scene item%s",
+			 tpunct(t, '}') ? " (unbalanced '}')" : "");
 	} else if (want & IW_CAMERA) {
 		snprintf(w, sizeof w, "a camera item or '}'");
 	} else if (want & IW_LIGHT) {
@@ -5067,6 +5068,15 @@ void item_syntax_error(struct front *F, unsigned want)
 }
 
 /* ---- scene items ---- */
+
+/* a statement begins at the parser's lookahead token: the braces of a
+ * failed statement are counted from here (parse_scene) */
+void item_stmt_begin(struct front *F)
+{
+	struct tv t = F->it_last;
+	F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
+	F->it_stmt = tloc(t.t);
+}
 
 void item_place(struct front *F, struct objv *v)
 {
@@ -6165,12 +6175,10 @@ static void parse_scene(struct front *F, struct objlist *out)
 		if (F->recovered && !is_stmt_start(t))
 			continue; /* the rest of a failed statement or directive */
 		F->recovered = false;
-		if (tpunct(t, '}'))
-			fail_expected(F, t, "an object, a directive or a scene item (unbalanced '}')");
-		F->it_stmt = tloc(t.t);
 		F->it_out = out;
 		unget(F, t);
-		scene_parse(F, SC_START_STMT);
+		scene_parse(F, SC_START_SCENE);
+		break;
 	}
 	{
 		struct reader *r = rd_top(F);
