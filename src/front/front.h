@@ -259,6 +259,7 @@ struct front {
 	struct src_loc it_camloc; /* its keyword */
 	struct camera *it_camres; /* START_CAMERA's camera */
 	struct colour it_col;    /* the grammar's last colour */
+	struct objv *objv_free;  /* objv records to use again */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

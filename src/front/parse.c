@@ -3342,14 +3342,54 @@ static struct texture *parse_texture_body(struct front *F, const struct unsup **
 
 /* ---- objects ------------------------------------------------------------- */
 
+/* objv records of objects already placed or taken into a CSG are used
+ * again (a scene of a million spheres would otherwise keep a million) */
 static struct objv *objv_new(struct front *F)
 {
-	return fa(F, sizeof(struct objv));
+	struct objv *v = F->objv_free;
+	if (!v)
+		return fa(F, sizeof(struct objv));
+	F->objv_free = (struct objv *)(void *)v->o;
+	memset(v, 0, sizeof *v);
+	return v;
+}
+
+static void objv_free(struct front *F, struct objv *v)
+{
+	v->o = (struct scene_object *)(void *)F->objv_free;
+	F->objv_free = v;
+}
+
+/* An object holds only its own shape's member of the union: a sphere
+ * needs 104 of the 216 bytes a smooth triangle does.  Nothing copies or
+ * reads an object as a whole struct (obj_copy copies this size). */
+static size_t obj_size(enum shape_kind k)
+{
+	const struct scene_object *o = NULL;
+	size_t u = offsetof(struct scene_object, u);
+	switch (k) {
+	case SHAPE_SPHERE: return u + sizeof o->u.sphere;
+	case SHAPE_BOX: return u + sizeof o->u.box;
+	case SHAPE_PLANE: return u + sizeof o->u.plane;
+	case SHAPE_CYLINDER: return u + sizeof o->u.cylinder;
+	case SHAPE_CONE: return u + sizeof o->u.cone;
+	case SHAPE_DISC: return u + sizeof o->u.disc;
+	case SHAPE_TORUS: return u + sizeof o->u.torus;
+	case SHAPE_POLYGON: return u + sizeof o->u.polygon;
+	case SHAPE_POLY: return u + sizeof o->u.poly;
+	case SHAPE_BLOB: return u + sizeof o->u.blob;
+	case SHAPE_TEXT: return u + sizeof o->u.text;
+	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
+	case SHAPE_MESH: return u + sizeof o->u.mesh;
+	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
+		return u + sizeof o->u.csg;
+	default: return sizeof *o; /* triangles */
+	}
 }
 
 static struct scene_object *obj_new(struct front *F, enum shape_kind k, struct src_loc l)
 {
-	struct scene_object *o = sa(F, sizeof *o);
+	struct scene_object *o = sa(F, obj_size(k));
 	if (++F->nobjects > F->opts->limits.max_objects)
 		fail_at(F, l, "more than %zu objects (raise it with --max-objects)", F->opts->limits.max_objects);
 	o->kind = k;
@@ -3364,9 +3404,9 @@ static bool is_csg(enum shape_kind k)
 
 static struct scene_object *obj_copy(struct front *F, const struct scene_object *s)
 {
-	struct scene_object *o = sa(F, sizeof *o);
+	struct scene_object *o = sa(F, obj_size(s->kind));
 	size_t i;
-	*o = *s;
+	memcpy(o, s, obj_size(s->kind));
 	if (s->nbound) {
 		o->bound = sa(F, s->nbound * sizeof *o->bound);
 		for (i = 0; i < s->nbound; i++)
@@ -5081,6 +5121,7 @@ void item_stmt_begin(struct front *F)
 void item_place(struct front *F, struct objv *v)
 {
 	place(F, v, F->it_stmt, F->it_out);
+	objv_free(F, v);
 }
 
 void item_background(struct front *F)
@@ -5365,6 +5406,7 @@ void item_list_add(struct front *F, struct olist *l, struct objv *c)
 			nl[l->nlights++] = c->lights[j];
 		l->lights = nl;
 	}
+	objv_free(F, c);
 }
 
 /* the objects of l, as the scene keeps them; the lights go to v */
