@@ -141,14 +141,13 @@ fi
 # ---- 3. front-end throughput (strahl check: compile only)
 if want frontend; then
 echo "== front end (strahl check)"
+# issue 3 part 6: a #while loop that creates 1,000,000 spheres
 cat > "$D/loop.scene" <<'SC'
-#declare S = 0;
 #declare I = 0;
 #while (I < 1000000)
-  #declare S = S + I * 0.5;
+  sphere { <mod(I, 1000), 0, div(I, 1000)>, 0.4 }
   #declare I = I + 1;
 #end
-sphere { 0, 1 pigment { rgb 1 } }
 SC
 awk 'BEGIN { for (i = 0; i < 1000000; i++)
 	printf "sphere { <%d, %d, %d>, 0.4 pigment { rgb <%.3f, 0.5, 0.5> } }\n", i % 1000, 0, int(i / 1000), (i % 97) / 97 }' \
@@ -163,7 +162,7 @@ done
 lt=$(median < "$D/l.times"); ft=$(median < "$D/f.times")
 fbytes=$(stat -c %s "$D/literal1m.scene")
 awk -v lt="$lt" -v ft="$ft" -v fb="$fbytes" -v lrss="$lrss" -v frss="$frss" 'BEGIN {
-	printf "  1M-iteration #while loop: %.2f s (%.2f M iterations/s), peak RSS %d KB\n", lt, 1 / lt, lrss
+	printf "  #while loop creating 1M spheres: %.2f s (%.2f M spheres/s), peak RSS %d KB\n", lt, 1 / lt, lrss
 	printf "  1M literal spheres (%.1f MB): %.2f s = %.1f MB/s, %.0f bytes/object peak RSS\n", fb / 1e6, ft, fb / 1e6 / ft, frss * 1024 / 1e6
 }'
 csv frontend strahl while1M wall_s "$lt"; csv frontend strahl while1M peak_rss_kb "$lrss"
