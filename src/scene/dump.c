@@ -164,14 +164,30 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 			pobj(o, s, d + 1, ob->u.csg.children[i]);
 }
 
+static const char *camera_kind_name(enum camera_kind k)
+{
+	switch (k) {
+	case CAM_ORTHOGRAPHIC: return "orthographic";
+	case CAM_FISHEYE: return "fisheye";
+	case CAM_ULTRA_WIDE_ANGLE: return "ultra_wide_angle";
+	case CAM_OMNIMAX: return "omnimax";
+	case CAM_PANORAMIC: return "panoramic";
+	case CAM_SPHERICAL: return "spherical";
+	case CAM_CYLINDER1: return "cylinder 1";
+	case CAM_CYLINDER2: return "cylinder 2";
+	case CAM_CYLINDER3: return "cylinder 3";
+	case CAM_CYLINDER4: return "cylinder 4";
+	default: return "perspective";
+	}
+}
+
 void scene_dump(FILE *o, const struct scene *s)
 {
 	size_t i;
 	const struct camera *c = &s->camera;
 	fprintf(o, "scene version %d%s gamma_mode %d assumed_gamma %.9g\n", s->version,
 		s->version_given ? "" : " (default)", (int)s->gamma_mode, s->assumed_gamma);
-	fprintf(o, "camera%s %s location ", s->has_camera ? "" : " (default)",
-		c->kind == CAM_ORTHOGRAPHIC ? "orthographic" : "perspective");
+	fprintf(o, "camera%s %s location ", s->has_camera ? "" : " (default)", camera_kind_name(c->kind));
 	pv(o, c->location);
 	fputs(" direction ", o);
 	pv(o, c->direction);
