@@ -49,8 +49,6 @@ struct ast *sdl_result(struct front *F);
 	((Cur) = (N) ? YYRHSLOC(Rhs, 1) : YYRHSLOC(Rhs, 0))
 
 static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg);
-static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			       void **ls, size_t lss, ptrdiff_t *size);
 }
 
 %define api.prefix {sdl_}
@@ -177,27 +175,6 @@ arg
 struct ast *sdl_result(struct front *F)
 {
 	return F->ast_out;
-}
-
-static void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			       void **ls, size_t lss, ptrdiff_t *size)
-{
-	ptrdiff_t n = *size * 2;
-	void *a, *b, *c;
-	if (n > (ptrdiff_t)1 << 26) {
-		struct src_loc none = { 0, 0, 0 };
-		front_fail(F, none, "expression nested too deeply for the parser (%s)", msg);
-	}
-	a = front_alloc(F, (size_t)n * sizeof(yy_state_t));
-	b = front_alloc(F, (size_t)n * sizeof(YYSTYPE));
-	c = front_alloc(F, (size_t)n * sizeof(YYLTYPE));
-	memcpy(a, *ss, sss);
-	memcpy(b, *vs, vss);
-	memcpy(c, *ls, lss);
-	*ss = a;
-	*vs = b;
-	*ls = c;
-	*size = n;
 }
 
 static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg)

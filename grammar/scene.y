@@ -42,13 +42,11 @@ int scn_lex(SCN_STYPE *lval, SCN_LTYPE *lloc, struct front *F);
 
 /* the stacks grow in the compiler's arena, as the expression parser's */
 #define yyoverflow(msg, ss, sss, vs, vss, ls, lss, size) \
-	item_parser_stack(F, (msg), (void **)(ss), (sss), (void **)(vs), (vss), (void **)(ls), (lss), (size))
+	front_parser_stack(F, (msg), (void **)(ss), (sss), (void **)(vs), (vss), (void **)(ls), (lss), (size))
 #define YYLLOC_DEFAULT(Cur, Rhs, N) \
 	((Cur) = (N) ? YYRHSLOC(Rhs, 1) : YYRHSLOC(Rhs, 0))
 
 static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
-static void item_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			      void **ls, size_t lss, ptrdiff_t *size);
 }
 
 %define api.prefix {scn_}
@@ -410,27 +408,6 @@ flt
 	;
 
 %%
-
-static void item_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
-			      void **ls, size_t lss, ptrdiff_t *size)
-{
-	ptrdiff_t n = *size * 2;
-	void *a, *b, *c;
-	if (n > (ptrdiff_t)1 << 26) {
-		struct src_loc none = { 0, 0, 0 };
-		front_fail(F, none, "scene nested too deeply for the parser (%s)", msg);
-	}
-	a = front_alloc(F, (size_t)n * sizeof(yy_state_t));
-	b = front_alloc(F, (size_t)n * sizeof(YYSTYPE));
-	c = front_alloc(F, (size_t)n * sizeof(YYLTYPE));
-	memcpy(a, *ss, sss);
-	memcpy(b, *vs, vss);
-	memcpy(c, *ls, lss);
-	*ss = a;
-	*vs = b;
-	*ls = c;
-	*size = n;
-}
 
 static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg)
 {

@@ -284,5 +284,10 @@ struct src_loc front_tloc(const struct token *t);
 int front_kw(const struct token *t);
 int front_dtoi(double d);
 void *front_alloc(struct front *F, size_t n);
+/* yyoverflow of both grammars: the three full stacks (sss, vss, lss bytes
+ * for *size entries each) doubled in the compiler's arena, so that a
+ * diagnostic can longjmp out of a parse with nothing to free */
+void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			void **ls, size_t lss, ptrdiff_t *size);
 
 #endif

@@ -1676,6 +1676,26 @@ static bool is_string_start(struct tv t);
 /* The lexer of the expression grammar: a token of the stream with its
  * type, as POV-Ray's tokenizer types identifiers.  The start token of the
  * parse comes first. */
+static void *stack_double(struct front *F, void *old, size_t bytes)
+{
+	void *n = front_alloc(F, 2 * bytes);
+	memcpy(n, old, bytes);
+	return n;
+}
+
+void front_parser_stack(struct front *F, const char *msg, void **ss, size_t sss, void **vs, size_t vss,
+			void **ls, size_t lss, ptrdiff_t *size)
+{
+	if (*size > (ptrdiff_t)1 << 25) {
+		struct src_loc none = { 0, 0, 0 };
+		fail_at(F, none, "nested too deeply for the parser (%s)", msg);
+	}
+	*ss = stack_double(F, *ss, sss);
+	*vs = stack_double(F, *vs, vss);
+	*ls = stack_double(F, *ls, lss);
+	*size *= 2;
+}
+
 int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 {
 	struct tv t;
