@@ -1,6 +1,6 @@
 /* scene.y - the statement level of POV-Ray 3.7's SDL: scene items (camera,
  * light_source, global_settings, background ...), objects, CSG, object
- * modifiers and transformations (SDL_SUBSET 3, 4).
+ * modifiers, transformations, finishes and interiors (SDL_SUBSET 3, 4).
  *
  * A pure, reentrant parser with locations, LAC and custom error messages,
  * like the expression grammar (grammar/expr.y), over the same token stream
@@ -12,9 +12,8 @@
  * That happens in a state whose only action is that reduction, so the
  * parser never holds a lookahead token while another parser reads.  The
  * same holds for the bodies still read by the item functions of parse.c
- * (textures, pigments, finishes, normals, interiors, media-like blocks,
- * sky_sphere, fog, the data of meshes, polygons, polynomials, blobs and
- * text): each runs from the action of the rule that ends at its '{' (or
+ * (textures, pigments, normals and their maps, sky_sphere, fog, #default,
+ * the data of meshes, polygons, polynomials, blobs and text): each runs from the action of the rule that ends at its '{' (or
  * at its shape's '{'), and reads through its '}' (or to the first token
  * that is not its data).
  *
@@ -24,6 +23,8 @@
  *               again there);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
  *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
+ *   START_FINISH, START_INTERIOR  a finish's or interior's items through
+ *               its '}', for the item functions and #declare.
  *   START_XF    one transformation item (pigments, cameras, lights).
  * No rule ends on a lookahead token: every call ends on a token it has
  * shifted, so the stream is left exactly after what the call read.
@@ -69,7 +70,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 	int xi;                 /* a transformation on F's transformation stack */
 }
 
-%token START_SCENE START_OBJ START_XF START_CAMERA
+%token START_SCENE START_OBJ START_XF START_CAMERA START_FINISH START_INTERIOR
 /* value starts (handed to the expression parser) and the other tokens
  * the stream can deliver */
 %token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
@@ -90,13 +91,17 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
  * direction sky focal_point; CAM_FLT confidence variance */
 %token <t> ID_CAM CAM_TYPE CAM_VEC CAM_FLT ANGLE BLUR_SAMPLES APERTURE
 /* light items: LT_FLAG parallel shadowless jitter circular orient; LT_SPOT
- * radius falloff tightness; LT_FLT fade_distance fade_power adaptive;
- * LT_BOOL area_illumination media_interaction media_attenuation */
-%token <t> SPOTLIGHT LT_FLAG POINT_AT LT_SPOT LT_FLT AREA_LIGHT LT_BOOL LOOKS_LIKE PROJECTED_THROUGH
-/* global_settings items: GS_FLT adc_bailout noise_generator number_of_waves
- * max_intersections; GS_COLOUR ambient_light irid_wavelength; GS_UNSUP
- * subsurface mm_per_unit */
-%token <t> ASSUMED_GAMMA GS_FLT GS_COLOUR CHARSET HF_GRAY_16 GS_UNSUP
+ * radius falloff tightness; LT_BOOL area_illumination media_interaction
+ * media_attenuation */
+%token <t> SPOTLIGHT LT_FLAG POINT_AT LT_SPOT AREA_LIGHT LT_BOOL LOOKS_LIKE PROJECTED_THROUGH
+/* keywords followed by one float (FLT_KW) or one rgb colour (COLOUR_KW) in
+ * the items of lights, finishes, interiors and global_settings, each
+ * item's action taking its own; UNSUP_KW subsurface mm_per_unit */
+%token <t> FLT_KW COLOUR_KW UNSUP_KW
+%token <t> ASSUMED_GAMMA CHARSET HF_GRAY_16
+/* finish and interior items */
+%token <t> ID_FIN ID_INT DIFFUSE ALBEDO ALBEDO_FLT METALLIC CONSERVE_ENERGY REFLECTION IRID
+%token <t> THICKNESS TURBULENCE FRESNEL EXPONENT
 
 /* A value right after a FLAG_BOOL is its value, after a disc's radius its
  * hole radius; anywhere else among the modifiers it is a stray value
@@ -119,6 +124,8 @@ unit
 	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
 	| START_XF xf_item               { item_xf_result(F, $2); YYACCEPT; }
 	| START_CAMERA camera '}'        { item_camera_value(F); YYACCEPT; }
+	| START_FINISH finish '}'        { YYACCEPT; }
+	| START_INTERIOR interior '}'    { YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
@@ -362,7 +369,7 @@ light_item
 	| LT_FLAG                        { item_light_flag(F, $1); }
 	| POINT_AT                       { item_light_needs_direction(F, $1); } vec { item_light_point_at(F, $3); }
 	| LT_SPOT                        { item_light_needs_spot(F, $1); } flt { item_light_float(F, $1, $3); }
-	| LT_FLT flt                     { item_light_float(F, $1, $2); }
+	| FLT_KW flt                     { item_light_float(F, $1, $2); }
 	| AREA_LIGHT vec opt_comma vec opt_comma flt opt_comma flt
 	                                 { item_light_area(F, $2, $4, $6, @6, $8); }
 	| LT_BOOL opt_bool               { item_light_bool(F, $1, $2); }
@@ -387,12 +394,82 @@ gs_item
 	: ASSUMED_GAMMA CKW              { item_gamma_kw(F, $1, $2); }
 	| ASSUMED_GAMMA flt              { item_gamma(F, $1, $2); }
 	| MAX_TRACE_LEVEL flt            { item_gs_max_trace_level(F, $1, $2); }
-	| GS_FLT flt                     { item_gs_float(F, $1, $2); }
-	| GS_COLOUR colour               { item_gs_colour(F, $1); }
+	| FLT_KW flt                     { item_gs_float(F, $1, $2); }
+	| COLOUR_KW colour               { item_gs_colour(F, $1); }
 	| CHARSET                        { item_charset(F); }
 	| HF_GRAY_16 opt_bool
 	| PHOTONS_RAD                    { item_gs_radiosity(F, $1); } '{' { item_gs_photons(F, $1); }
-	| GS_UNSUP                       { item_unsupported(F, $1); }
+	| UNSUP_KW                       { item_unsupported(F, $1); }
+	;
+
+/* ---- finish and interior (F->it_fin, F->it_in, begun by the caller) -------- */
+
+finish
+	: fin_id fin_items
+	;
+fin_id
+	: %empty
+	| ID_FIN                         { item_finish_id(F, $1); }
+	;
+fin_items
+	: %empty
+	| fin_items fin_item
+	;
+fin_item
+	: COLOUR_KW colour               { item_finish_colour(F, $1); }
+	| DIFFUSE opt_albedo flt         { item_finish_diffuse(F, $3); }
+	| DIFFUSE opt_albedo flt opt_comma flt { item_finish_diffuse(F, $3); item_finish_diffuse_back(F, $5); }
+	| ALBEDO_FLT opt_albedo flt      { item_finish_float(F, $1, $3); }
+	| FLT_KW flt                     { item_finish_float(F, $1, $2); }
+	| METALLIC                       { F->it_fin->metallic = 1; }
+	| METALLIC flt                   { F->it_fin->metallic = $2; }
+	| CONSERVE_ENERGY                { F->it_fin->conserve_energy = true; }
+	| REFLECTION colour              { item_reflection(F); }
+	| REFLECTION '{' colour          { item_reflection(F); } opt_comma refl_max refl_items '}'
+	| IRID '{' flt                   { F->it_fin->irid = $3; } irid_items '}'
+	| UNSUP_KW                       { item_finish_unsupported(F, $1); }
+	;
+opt_albedo
+	: %empty
+	| ALBEDO
+	;
+refl_max
+	: %empty
+	| colour                         { item_reflection_max(F); }
+	;
+refl_items
+	: %empty
+	| refl_items refl_item
+	;
+refl_item
+	: FRESNEL                        { F->it_fin->reflect_fresnel = true; }
+	| FRESNEL flt                    { F->it_fin->reflect_fresnel = item_bool($2); }
+	| LT_SPOT flt                    { item_reflection_falloff(F, $1, $2); }
+	| EXPONENT flt                   { item_reflection_exponent(F, $1, $2); }
+	| METALLIC                       { F->it_fin->reflect_metallic = 1; }
+	| METALLIC flt                   { F->it_fin->reflect_metallic = $2; }
+	;
+irid_items
+	: %empty
+	| irid_items THICKNESS flt       { F->it_fin->irid_thickness = $3; }
+	| irid_items TURBULENCE vec      { F->it_fin->irid_turbulence = $3.x; }
+	;
+
+interior
+	: int_id int_items
+	;
+int_id
+	: %empty
+	| ID_INT                         { item_interior_id(F, $1); }
+	;
+int_items
+	: %empty
+	| int_items int_item
+	;
+int_item
+	: FLT_KW flt                     { item_interior_float(F, $1, $2); }
+	| COLOUR_KW colour               { item_interior_colour(F, $1); }
+	| UNSUP_ITEM                     { item_interior_media(F, $1); }
 	;
 
 /* ---- values: the expression parser reads them ------------------------------ */
@@ -433,6 +510,10 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		case YYSYMBOL_CAM_VEC: want |= IW_CAMERA; break;
 		case YYSYMBOL_POINT_AT: want |= IW_LIGHT; break;
 		case YYSYMBOL_ASSUMED_GAMMA: want |= IW_GLOBAL; break;
+		case YYSYMBOL_CONSERVE_ENERGY: want |= IW_FINISH; break;
+		case YYSYMBOL_FLT_KW: want |= IW_FLT_KW; break;
+		case YYSYMBOL_FRESNEL: want |= IW_REFLECTION; break;
+		case YYSYMBOL_THICKNESS: want |= IW_IRID; break;
 		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
 		case YYSYMBOL_OPEN: want |= IW_OPEN; break;
 		case YYSYMBOL_CLIPPED_BY: want |= IW_CLIPPED_BY; break;

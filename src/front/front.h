@@ -260,6 +260,9 @@ struct front {
 	struct camera *it_camres; /* START_CAMERA's camera */
 	struct colour it_col;    /* the grammar's last colour */
 	struct objv *objv_free;  /* objv records to use again */
+	struct finish *it_fin;   /* the finish being read (START_FINISH) */
+	struct interior *it_in;  /* the interior being read (START_INTERIOR) */
+	const struct unsup **it_u; /* where their unsupported features go */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -30,7 +30,8 @@ enum {
 	IW_VALUE = 1 << 0, IW_MODIFIER = 1 << 1, IW_ITEM = 1 << 2, IW_OBJECT = 1 << 3,
 	IW_OPEN = 1 << 4, IW_CLIPPED_BY = 1 << 5, IW_BOUNDED_BY = 1 << 6, IW_XF_ID = 1 << 7,
 	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11,
-	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15
+	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15,
+	IW_FINISH = 1 << 16, IW_FLT_KW = 1 << 17, IW_REFLECTION = 1 << 18, IW_IRID = 1 << 19
 };
 FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
 
@@ -141,6 +142,22 @@ void item_gs_colour(struct front *F, struct tv kw);
 void item_charset(struct front *F);
 void item_gs_radiosity(struct front *F, struct tv kw);
 void item_gs_photons(struct front *F, struct tv kw);
+
+/* finish and interior: the one being read is F->it_fin, F->it_in */
+void item_finish_id(struct front *F, struct tv id);
+void item_finish_colour(struct front *F, struct tv kw);
+void item_finish_diffuse(struct front *F, double d);
+void item_finish_diffuse_back(struct front *F, double d);
+void item_finish_float(struct front *F, struct tv kw, double v);
+void item_reflection(struct front *F);
+void item_reflection_max(struct front *F);
+void item_reflection_falloff(struct front *F, struct tv kw, double v);
+void item_reflection_exponent(struct front *F, struct tv kw, double e);
+void item_finish_unsupported(struct front *F, struct tv kw);
+void item_interior_id(struct front *F, struct tv id);
+void item_interior_float(struct front *F, struct tv kw, double v);
+void item_interior_colour(struct front *F, struct tv kw);
+void item_interior_media(struct front *F, struct tv kw);
 
 /* values: t (just shifted) goes back to the stream, the expression
  * parser reads the value */

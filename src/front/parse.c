@@ -2865,158 +2865,34 @@ static struct finish *fin_keep(struct front *F, const struct finish *f)
 	return k;
 }
 
+static void scene_parse(struct front *F, int start);
+
+/* finish { ... } after its '{', on base (the statement grammar reads it) */
 static struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u)
 {
-	struct finish fb, *f = &fb;
-	struct tv t = next(F);
-	memcpy(f, base, sizeof *f);
-	if (t.val && t.val->k == V_FIN) {
-		memcpy(f, t.val->p, sizeof *f);
-		t = next(F);
-	}
-	for (;; t = next(F)) {
-		struct colour c;
-		switch (tkw(t)) {
-		case KW_ambient:
-			c = parse_colour(F, true);
-			f->ambient = c;
-			continue;
-		case KW_emission:
-			f->emission = parse_colour(F, true);
-			continue;
-		case KW_diffuse:
-			(void)accept_kw(F, KW_albedo);
-			f->diffuse = parse_float(F);
-			optional_comma(F);
-			if (is_num_start(peek(F)))
-				f->diffuse_back = parse_float(F);
-			continue;
-		case KW_brilliance: f->brilliance = parse_float(F); continue;
-		case KW_phong: (void)accept_kw(F, KW_albedo); f->phong = parse_float(F); continue;
-		case KW_phong_size: f->phong_size = parse_float(F); continue;
-		case KW_specular: (void)accept_kw(F, KW_albedo); f->specular = parse_float(F); continue;
-		case KW_roughness: {
-			double r = parse_float(F);
-			if (r == 0)
-				warn_at(F, tloc(t.t), "zero roughness ignored");
-			else
-				f->roughness_inv = 1.0 / r;
-			continue;
-		}
-		case KW_metallic:
-			f->metallic = 1;
-			if (is_num_start(peek(F)))
-				f->metallic = parse_float(F);
-			continue;
-		case KW_crand: f->crand = parse_float(F); continue;
-		case KW_conserve_energy: f->conserve_energy = true; continue;
-		case KW_reflection_exponent: {
-			double e = parse_float(F);
-			if (e == 0)
-				fail_at(F, tloc(t.t), "reflection_exponent must not be 0");
-			f->reflect_exponent_inv = 1.0 / e;
-			continue;
-		}
-		case KW_reflection:
-			if (accept(F, '{')) {
-				struct tv x;
-				f->reflect_min = f->reflect_max = parse_colour(F, true);
-				optional_comma(F);
-				x = peek(F);
-				if (is_colour_start(x) || is_num_start(x))
-					f->reflect_max = parse_colour(F, true);
-				for (;;) {
-					x = next(F);
-					if (tpunct(x, '}'))
-						break;
-					switch (tkw(x)) {
-					case KW_fresnel:
-						f->reflect_fresnel = true;
-						if (is_num_start(peek(F)))
-							f->reflect_fresnel = fabs(parse_float(F)) > EPS;
-						break;
-					case KW_falloff: f->reflect_falloff = parse_float(F); break;
-					case KW_exponent: {
-						double e = parse_float(F);
-						if (e == 0)
-							fail_at(F, tloc(x.t), "reflection exponent must not be 0");
-						f->reflect_exponent_inv = 1.0 / e;
-						break;
-					}
-					case KW_metallic:
-						f->reflect_metallic = 1;
-						if (is_num_start(peek(F)))
-							f->reflect_metallic = parse_float(F);
-						break;
-					default:
-						fail_expected(F, x, "a reflection item or '}'");
-					}
-				}
-			} else {
-				f->reflect_min = f->reflect_max = parse_colour(F, true);
-			}
-			continue;
-		case KW_irid:
-			expect(F, '{', "after 'irid'");
-			f->irid = parse_float(F);
-			for (;;) {
-				struct tv x = next(F);
-				if (tpunct(x, '}'))
-					break;
-				if (tkw(x) == KW_thickness)
-					f->irid_thickness = parse_float(F);
-				else if (tkw(x) == KW_turbulence)
-					f->irid_turbulence = parse_vector(F).x;
-				else
-					fail_expected(F, x, "'thickness', 'turbulence' or '}' in 'irid'");
-			}
-			continue;
-		case KW_ior: f->legacy_ior = parse_float(F); continue;
-		case KW_refraction: f->legacy_refraction = parse_float(F); continue;
-		case KW_caustics: (void)parse_float(F); continue;
-		case KW_subsurface:
-			mark_unsup(F, u, "subsurface", tloc(t.t));
-			skip_braces(F);
-			continue;
-		default:
-			break;
-		}
-		if (tpunct(t, '}'))
-			return fin_keep(F, f);
-		fail_expected(F, t, "a finish item or '}'");
-	}
+	struct finish fb, *saved = F->it_fin;
+	const struct unsup **su = F->it_u;
+	memcpy(&fb, base, sizeof fb);
+	F->it_fin = &fb;
+	F->it_u = u;
+	scene_parse(F, SC_START_FINISH);
+	F->it_fin = saved;
+	F->it_u = su;
+	return fin_keep(F, &fb);
 }
 
+/* interior { ... } after its '{', on base (or the default) */
 static struct interior *parse_interior_body(struct front *F, const struct interior *base, const struct unsup **u)
 {
-	struct interior *in = sa(F, sizeof *in);
-	struct tv t = next(F);
+	struct interior *in = sa(F, sizeof *in), *saved = F->it_in;
+	const struct unsup **su = F->it_u;
 	*in = base ? *base : interior_default();
-	if (t.val && t.val->k == V_INT) {
-		*in = *(struct interior *)t.val->p;
-		t = next(F);
-	}
-	for (;; t = next(F)) {
-		switch (tkw(t)) {
-		case KW_ior: in->ior = parse_float(F); continue;
-		case KW_dispersion: in->dispersion = parse_float(F); continue;
-		case KW_dispersion_samples: (void)parse_float(F); continue;
-		case KW_caustics: in->caustics = parse_float(F); continue;
-		case KW_fade_color: case KW_fade_colour: in->fade_colour = parse_colour(F, true); continue;
-		case KW_fade_distance: in->fade_distance = parse_float(F); continue;
-		case KW_fade_power: in->fade_power = parse_float(F); continue;
-		case KW_refraction: (void)parse_float(F); continue;
-		case KW_media:
-			mark_unsup(F, u, "media", tloc(t.t));
-			skip_braces(F);
-			continue;
-		default:
-			break;
-		}
-		if (tpunct(t, '}'))
-			return in;
-		fail_expected(F, t, "an interior item or '}'");
-	}
+	F->it_in = in;
+	F->it_u = u;
+	scene_parse(F, SC_START_INTERIOR);
+	F->it_in = saved;
+	F->it_u = su;
+	return in;
 }
 
 /* Room for one more element in an arena array of n (capacity *cap,
@@ -4911,18 +4787,33 @@ static int scn_keyword(int kw)
 	case KW_parallel: case KW_shadowless: case KW_jitter: case KW_circular: case KW_orient: return SC_LT_FLAG;
 	case KW_point_at: return SC_POINT_AT;
 	case KW_radius: case KW_falloff: case KW_tightness: return SC_LT_SPOT;
-	case KW_fade_distance: case KW_fade_power: case KW_adaptive: return SC_LT_FLT;
+	case KW_fade_distance: case KW_fade_power: case KW_adaptive: case KW_brilliance: case KW_phong_size:
+	case KW_crand: case KW_roughness: case KW_reflection_exponent: case KW_ior: case KW_refraction:
+	case KW_caustics: case KW_dispersion: case KW_dispersion_samples:
+		return SC_FLT_KW;
+	case KW_ambient: case KW_emission: case KW_fade_color: case KW_fade_colour: return SC_COLOUR_KW;
+	case KW_diffuse: return SC_DIFFUSE;
+	case KW_albedo: return SC_ALBEDO;
+	case KW_phong: case KW_specular: return SC_ALBEDO_FLT;
+	case KW_metallic: return SC_METALLIC;
+	case KW_conserve_energy: return SC_CONSERVE_ENERGY;
+	case KW_reflection: return SC_REFLECTION;
+	case KW_irid: return SC_IRID;
+	case KW_thickness: return SC_THICKNESS;
+	case KW_turbulence: return SC_TURBULENCE;
+	case KW_fresnel: return SC_FRESNEL;
+	case KW_exponent: return SC_EXPONENT;
 	case KW_area_light: return SC_AREA_LIGHT;
 	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
 	case KW_looks_like: return SC_LOOKS_LIKE;
 	case KW_projected_through: return SC_PROJECTED_THROUGH;
 	case KW_assumed_gamma: return SC_ASSUMED_GAMMA;
 	case KW_adc_bailout: case KW_noise_generator: case KW_number_of_waves: case KW_max_intersections:
-		return SC_GS_FLT;
-	case KW_ambient_light: case KW_irid_wavelength: return SC_GS_COLOUR;
+		return SC_FLT_KW;
+	case KW_ambient_light: case KW_irid_wavelength: return SC_COLOUR_KW;
 	case KW_charset: return SC_CHARSET;
 	case KW_hf_gray_16: return SC_HF_GRAY_16;
-	case KW_subsurface: case KW_mm_per_unit: return SC_GS_UNSUP;
+	case KW_subsurface: case KW_mm_per_unit: return SC_UNSUP_KW;
 	default:
 		break;
 	}
@@ -4964,6 +4855,8 @@ static int scn_class(struct tv t)
 		case V_XF: return SC_ID_XF;
 		case V_UNSUP: return SC_ID_UNSUP;
 		case V_CAM: return SC_ID_CAM;
+		case V_FIN: return SC_ID_FIN;
+		case V_INT: return SC_ID_INT;
 		default: return SC_ID_OTHER;
 		}
 	}
@@ -5101,6 +4994,14 @@ void item_syntax_error(struct front *F, unsigned want)
 		snprintf(w, sizeof w, "a light_source item or '}'");
 	} else if (want & IW_GLOBAL) {
 		snprintf(w, sizeof w, "a global_settings item or '}'");
+	} else if (want & IW_FINISH) {
+		snprintf(w, sizeof w, "a finish item or '}'");
+	} else if (want & IW_REFLECTION) {
+		snprintf(w, sizeof w, "a reflection item or '}'");
+	} else if (want & IW_IRID) {
+		snprintf(w, sizeof w, "'thickness', 'turbulence' or '}' in 'irid'");
+	} else if (want & IW_FLT_KW) {
+		snprintf(w, sizeof w, "an interior item or '}'");
 	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
 		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
 	} else if (want & IW_XF_BLOCK) {
@@ -5728,6 +5629,126 @@ void item_xf_result(struct front *F, int xi)
 
 static void give_back(struct front *F, struct tv t);
 
+/* ---- finish and interior ---- */
+
+void item_finish_id(struct front *F, struct tv id)
+{
+	memcpy(F->it_fin, id.val->p, sizeof *F->it_fin);
+	inherit_unsup(F->it_u, id.val->unsup);
+}
+
+void item_finish_colour(struct front *F, struct tv kw)
+{
+	switch (tkw(kw)) {
+	case KW_ambient: F->it_fin->ambient = F->it_col; break;
+	case KW_emission: F->it_fin->emission = F->it_col; break;
+	default: fail_expected(F, kw, "a finish item or '}'");
+	}
+}
+
+void item_finish_diffuse(struct front *F, double d)
+{
+	F->it_fin->diffuse = d;
+}
+
+void item_finish_diffuse_back(struct front *F, double d)
+{
+	F->it_fin->diffuse_back = d;
+}
+
+void item_finish_float(struct front *F, struct tv kw, double v)
+{
+	struct finish *f = F->it_fin;
+	switch (tkw(kw)) {
+	case KW_phong: f->phong = v; break;
+	case KW_specular: f->specular = v; break;
+	case KW_brilliance: f->brilliance = v; break;
+	case KW_phong_size: f->phong_size = v; break;
+	case KW_crand: f->crand = v; break;
+	case KW_roughness:
+		if (v == 0)
+			warn_at(F, tloc(kw.t), "zero roughness ignored");
+		else
+			f->roughness_inv = 1.0 / v;
+		break;
+	case KW_reflection_exponent:
+		if (v == 0)
+			fail_at(F, tloc(kw.t), "reflection_exponent must not be 0");
+		f->reflect_exponent_inv = 1.0 / v;
+		break;
+	case KW_ior: f->legacy_ior = v; break;
+	case KW_refraction: f->legacy_refraction = v; break;
+	case KW_caustics: break;
+	default: fail_expected(F, kw, "a finish item or '}'");
+	}
+}
+
+void item_reflection(struct front *F)
+{
+	F->it_fin->reflect_min = F->it_fin->reflect_max = F->it_col;
+}
+
+void item_reflection_max(struct front *F)
+{
+	F->it_fin->reflect_max = F->it_col;
+}
+
+void item_reflection_falloff(struct front *F, struct tv kw, double v)
+{
+	if (tkw(kw) != KW_falloff)
+		fail_expected(F, kw, "a reflection item or '}'");
+	F->it_fin->reflect_falloff = v;
+}
+
+void item_reflection_exponent(struct front *F, struct tv kw, double e)
+{
+	if (e == 0)
+		fail_at(F, tloc(kw.t), "reflection exponent must not be 0");
+	F->it_fin->reflect_exponent_inv = 1.0 / e;
+}
+
+void item_finish_unsupported(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_subsurface)
+		fail_expected(F, kw, "a finish item or '}'");
+	mark_unsup(F, F->it_u, "subsurface", tloc(kw.t));
+	skip_braces(F);
+}
+
+void item_interior_id(struct front *F, struct tv id)
+{
+	*F->it_in = *(const struct interior *)id.val->p;
+}
+
+void item_interior_float(struct front *F, struct tv kw, double v)
+{
+	struct interior *in = F->it_in;
+	switch (tkw(kw)) {
+	case KW_ior: in->ior = v; break;
+	case KW_dispersion: in->dispersion = v; break;
+	case KW_caustics: in->caustics = v; break;
+	case KW_fade_distance: in->fade_distance = v; break;
+	case KW_fade_power: in->fade_power = v; break;
+	case KW_dispersion_samples: case KW_refraction: break;
+	default: fail_expected(F, kw, "an interior item or '}'");
+	}
+}
+
+void item_interior_colour(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_fade_color && tkw(kw) != KW_fade_colour)
+		fail_expected(F, kw, "an interior item or '}'");
+	F->it_in->fade_colour = F->it_col;
+}
+
+void item_interior_media(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_media)
+		fail_expected(F, kw, "an interior item or '}'");
+	mark_unsup(F, F->it_u, "media", tloc(kw.t));
+	skip_braces(F);
+}
+
 /* ---- camera ---- */
 
 void item_camera_loc(struct front *F, struct tv kw)
@@ -5989,7 +6010,8 @@ void item_light_float(struct front *F, struct tv kw, double d)
 	case KW_tightness: L->tightness = d; break;
 	case KW_fade_distance: L->fade_distance = d; break;
 	case KW_fade_power: L->fade_power = d; break;
-	default: L->adaptive = dtoi(d); break;
+	case KW_adaptive: L->adaptive = dtoi(d); break;
+	default: fail_expected(F, kw, "a light_source item or '}'");
 	}
 }
 
@@ -6117,7 +6139,8 @@ void item_gs_float(struct front *F, struct tv kw, double v)
 	case KW_adc_bailout: s->adc_bailout = v; break;
 	case KW_noise_generator: s->noise_generator = v < 1 ? 1 : v > 3 ? 3 : (int)v; break;
 	case KW_number_of_waves: s->number_of_waves = v < 1 ? 1 : v > 1000 ? 1000 : (int)v; break;
-	default: break; /* max_intersections */
+	case KW_max_intersections: break;
+	default: fail_expected(F, kw, "a global_settings item or '}'");
 	}
 }
 
@@ -6126,8 +6149,10 @@ void item_gs_colour(struct front *F, struct tv kw)
 	struct colour c = F->it_col;
 	if (tkw(kw) == KW_ambient_light)
 		F->scene->ambient_light = c;
-	else
+	else if (tkw(kw) == KW_irid_wavelength)
 		F->scene->irid_wavelength = v3(c.r, c.g, c.b);
+	else
+		fail_expected(F, kw, "a global_settings item or '}'");
 }
 
 void item_charset(struct front *F)
