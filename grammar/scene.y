@@ -1,6 +1,7 @@
 /* scene.y - the statement level of POV-Ray 3.7's SDL: scene items (camera,
  * light_source, global_settings, background ...), objects, CSG, object
- * modifiers, transformations, finishes and interiors (SDL_SUBSET 3, 4).
+ * modifiers, transformations, textures, materials, finishes and interiors
+ * (SDL_SUBSET 3, 4).
  *
  * A pure, reentrant parser with locations, LAC and custom error messages,
  * like the expression grammar (grammar/expr.y), over the same token stream
@@ -12,7 +13,7 @@
  * That happens in a state whose only action is that reduction, so the
  * parser never holds a lookahead token while another parser reads.  The
  * same holds for the bodies still read by the item functions of parse.c
- * (textures, pigments, normals and their maps, sky_sphere, fog, #default,
+ * (pigments, normals and their maps, sky_sphere, fog, #default,
  * the data of meshes, polygons, polynomials, blobs and text): each runs from the action of the rule that ends at its '{' (or
  * at its shape's '{'), and reads through its '}' (or to the first token
  * that is not its data).
@@ -23,8 +24,9 @@
  *               again there);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
  *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
- *   START_FINISH, START_INTERIOR  a finish's or interior's items through
- *               its '}', for the item functions and #declare.
+ *   START_FINISH, START_INTERIOR, START_TEXTURE, START_MATERIAL  the
+ *               items of one through its '}', for the item functions and
+ *               #declare.
  *   START_XF    one transformation item (pigments, cameras, lights).
  * No rule ends on a lookahead token: every call ends on a token it has
  * shifted, so the stream is left exactly after what the call read.
@@ -70,7 +72,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 	int xi;                 /* a transformation on F's transformation stack */
 }
 
-%token START_SCENE START_OBJ START_XF START_CAMERA START_FINISH START_INTERIOR
+%token START_SCENE START_OBJ START_XF START_CAMERA START_FINISH START_INTERIOR START_TEXTURE START_MATERIAL
 /* value starts (handed to the expression parser) and the other tokens
  * the stream can deliver */
 %token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
@@ -102,6 +104,9 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 /* finish and interior items */
 %token <t> ID_FIN ID_INT DIFFUSE ALBEDO ALBEDO_FLT METALLIC CONSERVE_ENERGY REFLECTION IRID
 %token <t> THICKNESS TURBULENCE FRESNEL EXPONENT
+/* textures and materials: PATTERN_KW the patterns of patterned textures
+ * (not modelled) */
+%token <t> ID_TEX ID_PIG ID_NRM ID_MAT PATTERN_KW NO_BUMP_SCALE
 
 /* A value right after a FLAG_BOOL is its value, after a disc's radius its
  * hole radius; anywhere else among the modifiers it is a stray value
@@ -126,6 +131,8 @@ unit
 	| START_CAMERA camera '}'        { item_camera_value(F); YYACCEPT; }
 	| START_FINISH finish '}'        { YYACCEPT; }
 	| START_INTERIOR interior '}'    { YYACCEPT; }
+	| START_TEXTURE texture          { YYACCEPT; }
+	| START_MATERIAL material '}'    { YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
@@ -472,6 +479,51 @@ int_item
 	| UNSUP_ITEM                     { item_interior_media(F, $1); }
 	;
 
+/* ---- texture and material (F->it_tex, F->it_mat, begun by the caller) ------ */
+
+texture
+	: tex_head tex_items '}'
+	| tex_head PATTERN_KW            { item_texture_pattern(F, $2); }
+	| tex_head OBJECT                { item_texture_pattern(F, $2); }
+	| tex_head HSHAPE                { item_texture_pattern(F, $2); }
+	;
+tex_head
+	: tex_id tex_ids
+	;
+tex_id
+	: %empty
+	| ID_TEX                         { item_texture_id(F, $1); }
+	;
+/* a pigment, finish or normal identifier is a layer's own */
+tex_ids
+	: %empty
+	| tex_ids ID_PIG                 { item_texture_part(F, $2); }
+	| tex_ids ID_FIN                 { item_texture_part(F, $2); }
+	| tex_ids ID_NRM                 { item_texture_part(F, $2); }
+	| tex_ids ID_UNSUP               { item_texture_part(F, $2); }
+	;
+tex_items
+	: %empty
+	| tex_items tex_item
+	;
+tex_item
+	: BODY '{'                       { item_texture_body(F, $1); }
+	| NO_BUMP_SCALE
+	| xf_item                        { item_texture_xform(F, $1); }
+	;
+
+material
+	: mat_id mat_items
+	;
+mat_id
+	: %empty
+	| ID_MAT                         { item_material_id(F, $1); }
+	;
+mat_items
+	: %empty
+	| mat_items BODY '{'             { item_material_body(F, $2); }
+	;
+
 /* ---- values: the expression parser reads them ------------------------------ */
 
 vec
@@ -514,6 +566,7 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		case YYSYMBOL_FLT_KW: want |= IW_FLT_KW; break;
 		case YYSYMBOL_FRESNEL: want |= IW_REFLECTION; break;
 		case YYSYMBOL_THICKNESS: want |= IW_IRID; break;
+		case YYSYMBOL_NO_BUMP_SCALE: want |= IW_TEXTURE; break;
 		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
 		case YYSYMBOL_OPEN: want |= IW_OPEN; break;
 		case YYSYMBOL_CLIPPED_BY: want |= IW_CLIPPED_BY; break;

@@ -262,6 +262,9 @@ struct front {
 	struct objv *objv_free;  /* objv records to use again */
 	struct finish *it_fin;   /* the finish being read (START_FINISH) */
 	struct interior *it_in;  /* the interior being read (START_INTERIOR) */
+	struct texture *it_tex;  /* the texture being read (START_TEXTURE) */
+	struct material *it_mat; /* the material being read (START_MATERIAL) */
+	const struct interior *it_mat_base; /* its interior's base */
 	const struct unsup **it_u; /* where their unsupported features go */
 };
 

@@ -31,7 +31,8 @@ enum {
 	IW_OPEN = 1 << 4, IW_CLIPPED_BY = 1 << 5, IW_BOUNDED_BY = 1 << 6, IW_XF_ID = 1 << 7,
 	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11,
 	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15,
-	IW_FINISH = 1 << 16, IW_FLT_KW = 1 << 17, IW_REFLECTION = 1 << 18, IW_IRID = 1 << 19
+	IW_FINISH = 1 << 16, IW_FLT_KW = 1 << 17, IW_REFLECTION = 1 << 18, IW_IRID = 1 << 19,
+	IW_TEXTURE = 1 << 20
 };
 FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
 
@@ -158,6 +159,15 @@ void item_interior_id(struct front *F, struct tv id);
 void item_interior_float(struct front *F, struct tv kw, double v);
 void item_interior_colour(struct front *F, struct tv kw);
 void item_interior_media(struct front *F, struct tv kw);
+
+/* texture and material: the one being read is F->it_tex, F->it_mat */
+void item_texture_pattern(struct front *F, struct tv kw);
+void item_texture_id(struct front *F, struct tv id);
+void item_texture_part(struct front *F, struct tv id);
+void item_texture_body(struct front *F, struct tv kw);
+void item_texture_xform(struct front *F, int xi);
+void item_material_id(struct front *F, struct tv id);
+void item_material_body(struct front *F, struct tv kw);
 
 /* values: t (just shifted) goes back to the stream, the expression
  * parser reads the value */

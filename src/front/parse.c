@@ -2866,6 +2866,9 @@ static struct finish *fin_keep(struct front *F, const struct finish *f)
 }
 
 static void scene_parse(struct front *F, int start);
+static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l);
+static void parse_material_body(struct front *F, struct material *m, const struct interior *base,
+				const struct unsup **u);
 
 /* finish { ... } after its '{', on base (the statement grammar reads it) */
 static struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u)
@@ -3180,62 +3183,6 @@ static void parse_normal_map_body(struct front *F, struct normal *n, const struc
 }
 
 /* texture { ... } after the '{' */
-static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l)
-{
-	struct texture *tx = tex_default(F, l);
-	struct tv t = next(F);
-	if (t.val && t.val->k == V_TEX) {
-		tx = tex_copy(F, t.val->p);
-		inherit_unsup(u, t.val->unsup);
-		t = next(F);
-	}
-	for (;;) {
-		if (t.val && t.val->k == V_PIG) {
-			tx->layers[0].pigment = t.val->p;
-			inherit_unsup(u, t.val->unsup);
-		} else if (t.val && t.val->k == V_FIN) {
-			tx->layers[0].finish = t.val->p;
-			inherit_unsup(u, t.val->unsup);
-		} else if (t.val && t.val->k == V_NRM) {
-			tx->layers[0].normal = t.val->p;
-			inherit_unsup(u, t.val->unsup);
-		} else if (t.val && t.val->k == V_UNSUP) {
-			inherit_unsup(u, t.val->unsup);
-		} else {
-			break;
-		}
-		t = next(F);
-	}
-	if (is_unsup_pattern(tkw(t)) || tkw(t) == KW_checker || tkw(t) == KW_gradient ||
-	    tkw(t) == KW_material_map) {
-		mark_unsup(F, u, "patterned texture", tloc(t.t));
-		skip_rest(F);
-		return tx;
-	}
-	for (;; t = next(F)) {
-		struct xform x;
-		int kw = tkw(t);
-		if (tpunct(t, '}'))
-			return tx;
-		if (kw == KW_pigment) {
-			expect(F, '{', "after 'pigment'");
-			tx->layers[0].pigment = parse_pigment_body(F, tx->layers[0].pigment, u, tloc(t.t));
-		} else if (kw == KW_finish) {
-			expect(F, '{', "after 'finish'");
-			tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, u);
-		} else if (kw == KW_normal) {
-			expect(F, '{', "after 'normal'");
-			tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, u, tloc(t.t));
-		} else if (kw == KW_no_bump_scale) {
-			continue;
-		} else if (parse_transform_item(F, t, &x)) {
-			tx = tex_xform(F, tx, &x);
-		} else {
-			fail_expected(F, t, "a texture item or '}'");
-		}
-	}
-}
-
 /* ---- objects ------------------------------------------------------------- */
 
 /* objv records of objects already placed or taken into a CSG are used
@@ -3418,39 +3365,6 @@ static struct texture *obj_plain_texture(struct front *F, struct scene_object *o
 }
 
 /* OBJ_MODS up to and including the closing '}' */
-/* material { [Name] texture { } ... interior { } }: the textures layer as
- * an object's do; the last interior wins */
-static void parse_material_body(struct front *F, struct material *m, const struct interior *base,
-				const struct unsup **u)
-{
-	struct tv t = next(F);
-	m->tex = NULL;
-	m->in = NULL;
-	if (t.val && t.val->k == V_MAT) {
-		*m = *(const struct material *)t.val->p;
-		inherit_unsup(u, t.val->unsup);
-		t = next(F);
-	}
-	for (;; t = next(F)) {
-		if (tpunct(t, '}'))
-			return;
-		if (tkw(t) == KW_texture) {
-			struct texture *tx;
-			expect(F, '{', "after 'texture'");
-			tx = parse_texture_body(F, u, tloc(t.t));
-			m->tex = m->tex ? tex_stack(F, tx, m->tex) : tx;
-		} else if (tkw(t) == KW_interior) {
-			expect(F, '{', "after 'interior'");
-			m->in = parse_interior_body(F, m->in ? m->in : base, u);
-		} else if (tkw(t) == KW_interior_texture) {
-			mark_unsup(F, u, "interior_texture", tloc(t.t));
-			skip_braces(F);
-		} else {
-			fail_expected(F, t, "'texture', 'interior' or '}' in 'material'");
-		}
-	}
-}
-
 /* A clipped_by B: intersection { A, B } with B a member that only limits
  * (OBJ_NO_SURFACE): hits of A outside B are dropped, B never shows, and a
  * point is inside only when it is inside both (POV-Ray's Point_In_Clip) */
@@ -4803,6 +4717,8 @@ static int scn_keyword(int kw)
 	case KW_turbulence: return SC_TURBULENCE;
 	case KW_fresnel: return SC_FRESNEL;
 	case KW_exponent: return SC_EXPONENT;
+	case KW_no_bump_scale: return SC_NO_BUMP_SCALE;
+	case KW_checker: case KW_gradient: case KW_material_map: return SC_PATTERN_KW;
 	case KW_area_light: return SC_AREA_LIGHT;
 	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
 	case KW_looks_like: return SC_LOOKS_LIKE;
@@ -4819,6 +4735,8 @@ static int scn_keyword(int kw)
 	}
 	if (is_unsup_shape(kw))
 		return SC_UNSUP_SHAPE;
+	if (is_unsup_pattern(kw))
+		return SC_PATTERN_KW;
 	if (is_colour_kw(kw))
 		return SC_CKW;
 	return 0;
@@ -4856,6 +4774,10 @@ static int scn_class(struct tv t)
 		case V_UNSUP: return SC_ID_UNSUP;
 		case V_CAM: return SC_ID_CAM;
 		case V_FIN: return SC_ID_FIN;
+		case V_TEX: return SC_ID_TEX;
+		case V_PIG: return SC_ID_PIG;
+		case V_NRM: return SC_ID_NRM;
+		case V_MAT: return SC_ID_MAT;
 		case V_INT: return SC_ID_INT;
 		default: return SC_ID_OTHER;
 		}
@@ -4994,6 +4916,8 @@ void item_syntax_error(struct front *F, unsigned want)
 		snprintf(w, sizeof w, "a light_source item or '}'");
 	} else if (want & IW_GLOBAL) {
 		snprintf(w, sizeof w, "a global_settings item or '}'");
+	} else if (want & IW_TEXTURE) {
+		snprintf(w, sizeof w, "a texture item or '}'");
 	} else if (want & IW_FINISH) {
 		snprintf(w, sizeof w, "a finish item or '}'");
 	} else if (want & IW_REFLECTION) {
@@ -5002,6 +4926,8 @@ void item_syntax_error(struct front *F, unsigned want)
 		snprintf(w, sizeof w, "'thickness', 'turbulence' or '}' in 'irid'");
 	} else if (want & IW_FLT_KW) {
 		snprintf(w, sizeof w, "an interior item or '}'");
+	} else if ((want & IW_MODIFIER) && !(want & IW_XF)) {
+		snprintf(w, sizeof w, "'texture', 'interior' or '}' in 'material'");
 	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
 		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
 	} else if (want & IW_XF_BLOCK) {
@@ -5628,6 +5554,115 @@ void item_xf_result(struct front *F, int xi)
 }
 
 static void give_back(struct front *F, struct tv t);
+
+/* ---- texture and material ---- */
+
+void item_texture_pattern(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_object || tkw(kw) == KW_cubic || is_unsup_pattern(tkw(kw)) || tkw(kw) == KW_checker ||
+	    tkw(kw) == KW_gradient || tkw(kw) == KW_material_map) {
+		mark_unsup(F, F->it_u, "patterned texture", tloc(kw.t));
+		skip_rest(F);
+		return;
+	}
+	fail_expected(F, kw, "a texture item or '}'");
+}
+
+void item_texture_id(struct front *F, struct tv id)
+{
+	F->it_tex = tex_copy(F, id.val->p);
+	inherit_unsup(F->it_u, id.val->unsup);
+}
+
+void item_texture_part(struct front *F, struct tv id)
+{
+	struct texture *tx = F->it_tex;
+	switch (id.val->k) {
+	case V_PIG: tx->layers[0].pigment = id.val->p; break;
+	case V_FIN: tx->layers[0].finish = id.val->p; break;
+	case V_NRM: tx->layers[0].normal = id.val->p; break;
+	default: break;
+	}
+	inherit_unsup(F->it_u, id.val->unsup);
+}
+
+void item_texture_body(struct front *F, struct tv kw)
+{
+	struct texture *tx = F->it_tex;
+	struct src_loc l = tloc(kw.t);
+	switch (tkw(kw)) {
+	case KW_pigment: tx->layers[0].pigment = parse_pigment_body(F, tx->layers[0].pigment, F->it_u, l); break;
+	case KW_finish: tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, F->it_u); break;
+	case KW_normal: tx->layers[0].normal = parse_normal_body(F, tx->layers[0].normal, F->it_u, l); break;
+	default: fail_expected(F, kw, "a texture item or '}'");
+	}
+}
+
+void item_texture_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	F->it_tex = tex_xform(F, F->it_tex, &x);
+}
+
+/* texture { ... } after its '{' (the statement grammar reads it) */
+static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	struct texture *saved = F->it_tex, *tx;
+	const struct unsup **su = F->it_u;
+	F->it_tex = tex_default(F, l);
+	F->it_u = u;
+	scene_parse(F, SC_START_TEXTURE);
+	tx = F->it_tex;
+	F->it_tex = saved;
+	F->it_u = su;
+	return tx;
+}
+
+void item_material_id(struct front *F, struct tv id)
+{
+	*F->it_mat = *(const struct material *)id.val->p;
+	inherit_unsup(F->it_u, id.val->unsup);
+}
+
+/* material { [Name] texture { } ... interior { } }: the textures layer as
+ * an object's do; the last interior wins */
+void item_material_body(struct front *F, struct tv kw)
+{
+	struct material *m = F->it_mat;
+	switch (tkw(kw)) {
+	case KW_texture: {
+		struct texture *tx = parse_texture_body(F, F->it_u, tloc(kw.t));
+		m->tex = m->tex ? tex_stack(F, tx, m->tex) : tx;
+		break;
+	}
+	case KW_interior:
+		m->in = parse_interior_body(F, m->in ? m->in : F->it_mat_base, F->it_u);
+		break;
+	case KW_interior_texture:
+		mark_unsup(F, F->it_u, "interior_texture", tloc(kw.t));
+		skip_rest(F);
+		break;
+	default:
+		fail_expected(F, kw, "'texture', 'interior' or '}' in 'material'");
+	}
+}
+
+static void parse_material_body(struct front *F, struct material *m, const struct interior *base,
+				const struct unsup **u)
+{
+	struct material *saved = F->it_mat;
+	const struct interior *sb = F->it_mat_base;
+	const struct unsup **su = F->it_u;
+	m->tex = NULL;
+	m->in = NULL;
+	F->it_mat = m;
+	F->it_mat_base = base;
+	F->it_u = u;
+	scene_parse(F, SC_START_MATERIAL);
+	F->it_mat = saved;
+	F->it_mat_base = sb;
+	F->it_u = su;
+}
 
 /* ---- finish and interior ---- */
 
