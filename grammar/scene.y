@@ -1,7 +1,7 @@
 /* scene.y - the statement level of POV-Ray 3.7's SDL: scene items (camera,
  * light_source, global_settings, background ...), objects, CSG, object
- * modifiers, transformations, textures, materials, finishes and interiors
- * (SDL_SUBSET 3, 4).
+ * modifiers, transformations, textures, materials, finishes, interiors,
+ * sky_sphere, fog and #default (SDL_SUBSET 3, 4).
  *
  * A pure, reentrant parser with locations, LAC and custom error messages,
  * like the expression grammar (grammar/expr.y), over the same token stream
@@ -13,7 +13,7 @@
  * That happens in a state whose only action is that reduction, so the
  * parser never holds a lookahead token while another parser reads.  The
  * same holds for the bodies still read by the item functions of parse.c
- * (pigments, normals and their maps, sky_sphere, fog, #default,
+ * (pigments, normals and their maps,
  * the data of meshes, polygons, polynomials, blobs and text): each runs from the action of the rule that ends at its '{' (or
  * at its shape's '{'), and reads through its '}' (or to the first token
  * that is not its data).
@@ -24,9 +24,10 @@
  *               again there);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
  *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
- *   START_FINISH, START_INTERIOR, START_TEXTURE, START_MATERIAL  the
- *               items of one through its '}', for the item functions and
- *               #declare.
+ *   START_FINISH, START_INTERIOR, START_TEXTURE, START_MATERIAL, START_SKY,
+ *   START_FOG   the items of one through its '}', for the item functions
+ *               and #declare;
+ *   START_DEFAULT  #default { ... } (a directive: it runs from the stream).
  *   START_XF    one transformation item (pigments, cameras, lights).
  * No rule ends on a lookahead token: every call ends on a token it has
  * shifted, so the stream is left exactly after what the call read.
@@ -72,7 +73,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 	int xi;                 /* a transformation on F's transformation stack */
 }
 
-%token START_SCENE START_OBJ START_XF START_CAMERA START_FINISH START_INTERIOR START_TEXTURE START_MATERIAL
+%token START_SCENE START_OBJ START_XF START_CAMERA START_FINISH START_INTERIOR START_TEXTURE START_MATERIAL START_SKY START_FOG START_DEFAULT
 /* value starts (handed to the expression parser) and the other tokens
  * the stream can deliver */
 %token <t> VAL STR CKW ID_OBJ ID_XF ID_UNSUP ID_OTHER UNDECL KWORD OTHER EOI
@@ -107,6 +108,8 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 /* textures and materials: PATTERN_KW the patterns of patterned textures
  * (not modelled) */
 %token <t> ID_TEX ID_PIG ID_NRM ID_MAT PATTERN_KW NO_BUMP_SCALE
+/* sky_sphere and fog */
+%token <t> ID_SKY ID_FOG DISTANCE
 
 /* A value right after a FLAG_BOOL is its value, after a disc's radius its
  * hole radius; anywhere else among the modifiers it is a stray value
@@ -133,6 +136,9 @@ unit
 	| START_INTERIOR interior '}'    { YYACCEPT; }
 	| START_TEXTURE texture          { YYACCEPT; }
 	| START_MATERIAL material '}'    { YYACCEPT; }
+	| START_SKY sky '}'              { YYACCEPT; }
+	| START_FOG fog '}'              { YYACCEPT; }
+	| START_DEFAULT '{' def_items '}' { YYACCEPT; }
 	;
 
 /* ---- scene items ---------------------------------------------------------- */
@@ -524,6 +530,58 @@ mat_items
 	| mat_items BODY '{'             { item_material_body(F, $2); }
 	;
 
+/* ---- sky_sphere, fog, #default (F->it_sky, F->it_fog begun by the caller) --- */
+
+sky
+	: sky_id sky_items
+	;
+sky_id
+	: %empty
+	| ID_SKY                         { item_sky_id(F, $1); }
+	;
+sky_items
+	: %empty
+	| sky_items sky_item
+	;
+sky_item
+	: BODY '{'                       { item_sky_pigment(F, $1); }
+	| COLOUR_KW colour               { item_sky_emission(F, $1); }
+	| xf_item                        { item_sky_xform(F, $1); }
+	;
+
+fog
+	: fog_id fog_items
+	;
+fog_id
+	: %empty
+	| ID_FOG                         { item_fog_id(F, $1); }
+	;
+fog_items
+	: %empty
+	| fog_items fog_item
+	;
+/* a value alone is a colour identifier, or the distance without its
+ * keyword (POV-Ray's old syntax) */
+fog_item
+	: CKW                            { item_fog_value(F, $1); }
+	| VAL                            { item_fog_value(F, $1); }
+	| DISTANCE flt                   { F->it_fog->distance = $2; }
+	| FLT_KW flt                     { item_fog_float(F, $1, $2); }
+	| CAM_VEC vec                    { item_fog_up(F, $1, $2); }
+	| TURBULENCE vec                 { item_fog_turbulence(F, $2); }
+	| xf_item                        { item_fog_xform(F, $1); }
+	;
+
+def_items
+	: %empty
+	| def_items def_item
+	;
+def_item
+	: BODY '{'                       { item_default_body(F, $1); }
+	| CAMERA '{'                     { item_skip_block(F); }
+	| PHOTONS_RAD '{'                { item_default_radiosity(F, $1); }
+	;
+
 /* ---- values: the expression parser reads them ------------------------------ */
 
 vec
@@ -557,7 +615,10 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		switch (exp[i]) {
 		case YYSYMBOL_VAL: want |= IW_VALUE; break;
 		case YYSYMBOL_BODY: want |= IW_MODIFIER; break;
-		case YYSYMBOL_CAMERA: want |= IW_ITEM; break;
+		case YYSYMBOL_GLOBAL_SETTINGS: want |= IW_ITEM; break;
+		case YYSYMBOL_CAMERA: want |= IW_DEFAULT; break;
+		case YYSYMBOL_COLOUR_KW: want |= IW_COLOUR_KW; break;
+		case YYSYMBOL_DISTANCE: want |= IW_FOG; break;
 		case YYSYMBOL_TRANSLATE: want |= IW_XF; break;
 		case YYSYMBOL_CAM_VEC: want |= IW_CAMERA; break;
 		case YYSYMBOL_POINT_AT: want |= IW_LIGHT; break;

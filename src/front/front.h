@@ -155,6 +155,7 @@ struct scope {
 struct item_xf {
 	struct xform x;
 	bool inverse;           /* transform { ... inverse } */
+	int kw;                 /* translate, rotate ... (KW_transform for a block) */
 };
 
 /* an object the statement grammar is reading (items.h) */
@@ -266,6 +267,8 @@ struct front {
 	struct material *it_mat; /* the material being read (START_MATERIAL) */
 	const struct interior *it_mat_base; /* its interior's base */
 	const struct unsup **it_u; /* where their unsupported features go */
+	struct item_sky *it_sky; /* the sky_sphere being read (START_SKY) */
+	struct fog *it_fog;      /* the fog being read (START_FOG) */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -32,7 +32,7 @@ enum {
 	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11,
 	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15,
 	IW_FINISH = 1 << 16, IW_FLT_KW = 1 << 17, IW_REFLECTION = 1 << 18, IW_IRID = 1 << 19,
-	IW_TEXTURE = 1 << 20
+	IW_TEXTURE = 1 << 20, IW_DEFAULT = 1 << 21, IW_COLOUR_KW = 1 << 22, IW_FOG = 1 << 23
 };
 FRONT_NORETURN void item_syntax_error(struct front *F, unsigned want);
 
@@ -168,6 +168,22 @@ void item_texture_body(struct front *F, struct tv kw);
 void item_texture_xform(struct front *F, int xi);
 void item_material_id(struct front *F, struct tv id);
 void item_material_body(struct front *F, struct tv kw);
+
+/* sky_sphere and fog: the one being read is F->it_sky, F->it_fog */
+void item_sky_id(struct front *F, struct tv id);
+void item_sky_pigment(struct front *F, struct tv kw);
+void item_sky_emission(struct front *F, struct tv kw);
+void item_sky_xform(struct front *F, int xi);
+void item_fog_id(struct front *F, struct tv id);
+void item_fog_value(struct front *F, struct tv t);
+void item_fog_float(struct front *F, struct tv kw, double v);
+void item_fog_up(struct front *F, struct tv kw, vec3 v);
+void item_fog_turbulence(struct front *F, vec3 v);
+void item_fog_xform(struct front *F, int xi);
+
+/* #default */
+void item_default_body(struct front *F, struct tv kw);
+void item_default_radiosity(struct front *F, struct tv kw);
 
 /* values: t (just shifted) goes back to the stream, the expression
  * parser reads the value */

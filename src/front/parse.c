@@ -2866,6 +2866,8 @@ static struct finish *fin_keep(struct front *F, const struct finish *f)
 }
 
 static void scene_parse(struct front *F, int start);
+static struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u);
+static struct fog *parse_fog_body(struct front *F, struct src_loc l);
 static struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l);
 static void parse_material_body(struct front *F, struct material *m, const struct interior *base,
 				const struct unsup **u);
@@ -4037,132 +4039,6 @@ static struct blend_map *parse_pigment_map_body(struct front *F, const struct un
 
 /* sky_sphere { [SKY_SPHERE_ID] pigment {..}.. emission C transforms }
  * after the '{' */
-static struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l,
-						const struct unsup **u)
-{
-	struct sky_sphere *sk = sa(F, sizeof *sk);
-	struct pigment base;
-	struct pigment *pigs[256];
-	size_t n = 0;
-	struct tv t = next(F);
-	memset(&base, 0, sizeof base);
-	base.kind = PAT_SOLID;
-	base.frequency = 1;
-	sk->emission = (struct colour){ 1, 1, 1, 0, 0 };
-	if (t.val && t.val->k == V_SKY) {
-		const struct sky_sphere *from = t.val->p;
-		inherit_unsup(u, t.val->unsup);
-		*sk = *from;
-		n = from->npigments;
-		memcpy(pigs, from->pigments, n * sizeof *pigs);
-	} else {
-		unget(F, t);
-	}
-	sk->loc = l;
-	for (;;) {
-		struct xform x;
-		t = next(F);
-		if (tpunct(t, '}'))
-			break;
-		if (tkw(t) == KW_pigment) {
-			struct src_loc pl = tloc(t.t);
-			expect(F, '{', "after 'pigment'");
-			if (n == 256)
-				fail_at(F, pl, "more than 256 pigments in sky_sphere");
-			pigs[n++] = parse_pigment_body(F, &base, u, pl);
-		} else if (tkw(t) == KW_emission) {
-			sk->emission = parse_colour(F, true);
-		} else if (parse_transform_item(F, t, &x)) {
-			sk->trans = xf_then(F, sk->trans, &x);
-		} else {
-			fail_expected(F, t, "a sky_sphere item or '}'");
-		}
-	}
-	if (n == 0)
-		fail_at(F, l, "empty sky_sphere: it needs a pigment");
-	sk->npigments = n;
-	sk->pigments = sa(F, n * sizeof *sk->pigments);
-	memcpy(sk->pigments, pigs, n * sizeof *pigs);
-	return sk;
-}
-
-/* fog { [FOG_ID] ... } after the '{' */
-static struct fog *parse_fog_body(struct front *F, struct src_loc l)
-{
-	struct fog f, *r;
-	struct tv t = next(F);
-	memset(&f, 0, sizeof f);
-	f.type = FOG_CONSTANT;
-	f.up = v3(0, 1, 0);
-	f.turb_depth = 0.5;
-	if (t.val && t.val->k == V_FOG)
-		f = *(const struct fog *)t.val->p;
-	else
-		unget(F, t);
-	f.loc = l;
-	for (;;) {
-		struct xform x;
-		int kw;
-		t = next(F);
-		kw = tkw(t);
-		if (tpunct(t, '}'))
-			break;
-		if (is_colour_start(t)) {
-			unget(F, t);
-			f.colour = parse_colour(F, false);
-		} else if (kw == KW_distance) {
-			f.distance = parse_float(F);
-		} else if (is_num_start(t)) {
-			unget(F, t);
-			warn_at(F, tloc(t.t), "the fog distance should follow the 'distance' keyword");
-			f.distance = parse_float(F);
-		} else if (kw == KW_fog_type) {
-			double v = parse_float(F);
-			f.type = (int)v;
-			if (f.type != FOG_CONSTANT && f.type != FOG_GROUND)
-				warn_at(F, tloc(t.t), "unknown fog_type %g: treated as constant fog", v);
-		} else if (kw == KW_fog_alt) {
-			f.alt = parse_float(F);
-		} else if (kw == KW_fog_offset) {
-			f.offset = parse_float(F);
-		} else if (kw == KW_turb_depth) {
-			f.turb_depth = parse_float(F);
-		} else if (kw == KW_up) {
-			f.up = parse_vector(F);
-		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
-			if (!f.has_turb) {
-				f.has_turb = true;
-				f.octaves = 6;
-				f.omega = 0.5;
-				f.lambda = 2.0;
-			}
-			if (kw == KW_turbulence) {
-				f.turbulence = parse_vector(F);
-			} else if (kw == KW_octaves) {
-				double o = parse_float(F);
-				f.octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
-			} else if (kw == KW_omega) {
-				f.omega = parse_float(F);
-			} else {
-				f.lambda = parse_float(F);
-			}
-		} else if (parse_transform_item(F, t, &x)) {
-			/* transformations turn the fog's up vector only */
-			if (kw == KW_translate)
-				warn_at(F, tloc(t.t), "a fog's up vector cannot be translated");
-			f.up = xform_dir(&x, f.up);
-		} else {
-			fail_expected(F, t, "a fog item or '}'");
-		}
-	}
-	if (f.type == FOG_GROUND && f.alt == 0)
-		warn_at(F, l, "ground fog with fog_alt 0 has no height");
-	f.up = v3_norm(f.up);
-	r = sa(F, sizeof *r);
-	*r = f;
-	return r;
-}
-
 static void scene_add_fog(struct front *F, const struct fog *f)
 {
 	struct scene *sc = F->scene;
@@ -4175,64 +4051,6 @@ static void scene_add_fog(struct front *F, const struct fog *f)
 }
 
 /* ---- global_settings, background, #default ---------------------------------- */
-
-static void parse_default(struct front *F)
-{
-	struct tv t = next(F);
-	if (!tpunct(t, '{'))
-		fail_expected(F, t, "'{' after '#default'");
-	for (;;) {
-		struct src_loc l;
-		t = next(F);
-		l = tloc(t.t);
-		if (tpunct(t, '}'))
-			return;
-		switch (tkw(t)) {
-		case KW_texture: {
-			const struct unsup *u = NULL;
-			struct texture *tx;
-			expect(F, '{', "after 'texture'");
-			tx = parse_texture_body(F, &u, l);
-			if (u)
-				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
-			F->def_pig = tx->layers[0].pigment;
-			F->def_fin = tx->layers[0].finish;
-			F->def_nrm = tx->layers[0].normal;
-			F->def_nrm_typed = F->def_nrm != NULL;
-			continue;
-		}
-		case KW_pigment: {
-			const struct unsup *u = NULL;
-			expect(F, '{', "after 'pigment'");
-			F->def_pig = parse_pigment_body(F, F->def_pig, &u, l);
-			if (u)
-				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
-			continue;
-		}
-		case KW_finish: {
-			const struct unsup *u = NULL;
-			expect(F, '{', "after 'finish'");
-			F->def_fin = parse_finish_body(F, F->def_fin, &u);
-			continue;
-		}
-		case KW_normal: {
-			const struct unsup *u = NULL;
-			bool typed;
-			expect(F, '{', "after 'normal'");
-			F->def_nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
-			F->def_nrm_typed = typed;
-			if (u)
-				fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
-			continue;
-		}
-		case KW_camera: case KW_radiosity:
-			skip_braces(F);
-			continue;
-		default:
-			fail_expected(F, t, "'texture', 'pigment' or 'finish' in '#default'");
-		}
-	}
-}
 
 /* ---- right-hand sides ---------------------------------------------------------- */
 
@@ -4718,6 +4536,10 @@ static int scn_keyword(int kw)
 	case KW_fresnel: return SC_FRESNEL;
 	case KW_exponent: return SC_EXPONENT;
 	case KW_no_bump_scale: return SC_NO_BUMP_SCALE;
+	case KW_distance: return SC_DISTANCE;
+	case KW_fog_type: case KW_fog_alt: case KW_fog_offset: case KW_turb_depth: case KW_octaves: case KW_omega:
+	case KW_lambda:
+		return SC_FLT_KW;
 	case KW_checker: case KW_gradient: case KW_material_map: return SC_PATTERN_KW;
 	case KW_area_light: return SC_AREA_LIGHT;
 	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
@@ -4778,6 +4600,8 @@ static int scn_class(struct tv t)
 		case V_PIG: return SC_ID_PIG;
 		case V_NRM: return SC_ID_NRM;
 		case V_MAT: return SC_ID_MAT;
+		case V_SKY: return SC_ID_SKY;
+		case V_FOG: return SC_ID_FOG;
 		case V_INT: return SC_ID_INT;
 		default: return SC_ID_OTHER;
 		}
@@ -4910,6 +4734,10 @@ void item_syntax_error(struct front *F, unsigned want)
 	if (want & IW_ITEM) {
 		snprintf(w, sizeof w, "an object, a directive or a scene item%s",
 			 tpunct(t, '}') ? " (unbalanced '}')" : "");
+	} else if (want & IW_DEFAULT) {
+		snprintf(w, sizeof w, "'texture', 'pigment' or 'finish' in '#default'");
+	} else if (want & IW_FOG) {
+		snprintf(w, sizeof w, "a fog item or '}'");
 	} else if (want & IW_CAMERA) {
 		snprintf(w, sizeof w, "a camera item or '}'");
 	} else if (want & IW_LIGHT) {
@@ -4926,6 +4754,8 @@ void item_syntax_error(struct front *F, unsigned want)
 		snprintf(w, sizeof w, "'thickness', 'turbulence' or '}' in 'irid'");
 	} else if (want & IW_FLT_KW) {
 		snprintf(w, sizeof w, "an interior item or '}'");
+	} else if ((want & IW_MODIFIER) && (want & IW_COLOUR_KW)) {
+		snprintf(w, sizeof w, "a sky_sphere item or '}'");
 	} else if ((want & IW_MODIFIER) && !(want & IW_XF)) {
 		snprintf(w, sizeof w, "'texture', 'interior' or '}' in 'material'");
 	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
@@ -5465,6 +5295,7 @@ static int xs_push(struct front *F)
 		F->it_capxs = n;
 	}
 	F->it_xs[F->it_nxs].inverse = false;
+	F->it_xs[F->it_nxs].kw = KW_transform;
 	return F->it_nxs++;
 }
 
@@ -5486,6 +5317,7 @@ static int xs_done(struct front *F, int xi, struct src_loc l)
 int item_translate(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
+	F->it_xs[xi].kw = KW_translate;
 	xform_translate(&F->it_xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
@@ -5493,6 +5325,7 @@ int item_translate(struct front *F, vec3 v, struct src_loc l)
 int item_rotate(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
+	F->it_xs[xi].kw = KW_rotate;
 	xform_rotate(&F->it_xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
@@ -5500,6 +5333,7 @@ int item_rotate(struct front *F, vec3 v, struct src_loc l)
 int item_scale(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
+	F->it_xs[xi].kw = KW_scale;
 	xform_scale(&F->it_xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
@@ -5554,6 +5388,215 @@ void item_xf_result(struct front *F, int xi)
 }
 
 static void give_back(struct front *F, struct tv t);
+
+/* ---- sky_sphere, fog, #default ---- */
+
+struct item_sky {
+	struct sky_sphere *sk;
+	struct pigment base;
+	struct pigment *pigs[256];
+	size_t n;
+};
+
+void item_sky_id(struct front *F, struct tv id)
+{
+	struct item_sky *s = F->it_sky;
+	const struct sky_sphere *from = id.val->p;
+	struct src_loc l = s->sk->loc;
+	inherit_unsup(F->it_u, id.val->unsup);
+	*s->sk = *from;
+	s->sk->loc = l;
+	s->n = from->npigments;
+	memcpy(s->pigs, from->pigments, s->n * sizeof *s->pigs);
+}
+
+void item_sky_pigment(struct front *F, struct tv kw)
+{
+	struct item_sky *s = F->it_sky;
+	struct src_loc pl = tloc(kw.t);
+	if (tkw(kw) != KW_pigment)
+		fail_expected(F, kw, "a sky_sphere item or '}'");
+	if (s->n == 256)
+		fail_at(F, pl, "more than 256 pigments in sky_sphere");
+	s->pigs[s->n++] = parse_pigment_body(F, &s->base, F->it_u, pl);
+}
+
+void item_sky_emission(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_emission)
+		fail_expected(F, kw, "a sky_sphere item or '}'");
+	F->it_sky->sk->emission = F->it_col;
+}
+
+void item_sky_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	F->it_sky->sk->trans = xf_then(F, F->it_sky->sk->trans, &x);
+}
+
+/* sky_sphere { ... } after its '{' */
+static struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u)
+{
+	struct item_sky *s = fa(F, sizeof *s), *saved = F->it_sky;
+	const struct unsup **su = F->it_u;
+	struct sky_sphere *sk;
+	s->sk = sk = sa(F, sizeof *sk);
+	s->base.kind = PAT_SOLID;
+	s->base.frequency = 1;
+	sk->emission = (struct colour){ 1, 1, 1, 0, 0 };
+	sk->loc = l;
+	F->it_sky = s;
+	F->it_u = u;
+	scene_parse(F, SC_START_SKY);
+	F->it_sky = saved;
+	F->it_u = su;
+	if (s->n == 0)
+		fail_at(F, l, "empty sky_sphere: it needs a pigment");
+	sk->npigments = s->n;
+	sk->pigments = sa(F, s->n * sizeof *sk->pigments);
+	memcpy(sk->pigments, s->pigs, s->n * sizeof *s->pigs);
+	return sk;
+}
+
+void item_fog_id(struct front *F, struct tv id)
+{
+	struct src_loc l = F->it_fog->loc;
+	*F->it_fog = *(const struct fog *)id.val->p;
+	F->it_fog->loc = l;
+}
+
+void item_fog_value(struct front *F, struct tv t)
+{
+	give_back(F, t);
+	if (is_colour_start(t)) {
+		F->it_fog->colour = parse_colour(F, false);
+		return;
+	}
+	warn_at(F, tloc(t.t), "the fog distance should follow the 'distance' keyword");
+	F->it_fog->distance = parse_float(F);
+}
+
+static void fog_turb_defaults(struct fog *f)
+{
+	if (!f->has_turb) {
+		f->has_turb = true;
+		f->octaves = 6;
+		f->omega = 0.5;
+		f->lambda = 2.0;
+	}
+}
+
+void item_fog_float(struct front *F, struct tv kw, double v)
+{
+	struct fog *f = F->it_fog;
+	switch (tkw(kw)) {
+	case KW_fog_type:
+		f->type = (int)v;
+		if (f->type != FOG_CONSTANT && f->type != FOG_GROUND)
+			warn_at(F, tloc(kw.t), "unknown fog_type %g: treated as constant fog", v);
+		break;
+	case KW_fog_alt: f->alt = v; break;
+	case KW_fog_offset: f->offset = v; break;
+	case KW_turb_depth: f->turb_depth = v; break;
+	case KW_octaves: fog_turb_defaults(f); f->octaves = v < 1 ? 1 : v > 10 ? 10 : (int)v; break;
+	case KW_omega: fog_turb_defaults(f); f->omega = v; break;
+	case KW_lambda: fog_turb_defaults(f); f->lambda = v; break;
+	default: fail_expected(F, kw, "a fog item or '}'");
+	}
+}
+
+void item_fog_up(struct front *F, struct tv kw, vec3 v)
+{
+	if (tkw(kw) != KW_up)
+		fail_expected(F, kw, "a fog item or '}'");
+	F->it_fog->up = v;
+}
+
+void item_fog_turbulence(struct front *F, vec3 v)
+{
+	fog_turb_defaults(F->it_fog);
+	F->it_fog->turbulence = v;
+}
+
+/* transformations turn the fog's up vector only */
+void item_fog_xform(struct front *F, int xi)
+{
+	int kw = F->it_xs[xi].kw;
+	struct xform x = *xs_pop(F, xi);
+	if (kw == KW_translate)
+		warn_at(F, F->xf_loc, "a fog's up vector cannot be translated");
+	F->it_fog->up = xform_dir(&x, F->it_fog->up);
+}
+
+/* fog { [FOG_ID] ... } after the '{' */
+static struct fog *parse_fog_body(struct front *F, struct src_loc l)
+{
+	struct fog *f = sa(F, sizeof *f), *saved = F->it_fog;
+	f->type = FOG_CONSTANT;
+	f->up = v3(0, 1, 0);
+	f->turb_depth = 0.5;
+	f->loc = l;
+	F->it_fog = f;
+	scene_parse(F, SC_START_FOG);
+	F->it_fog = saved;
+	if (f->type == FOG_GROUND && f->alt == 0)
+		warn_at(F, l, "ground fog with fog_alt 0 has no height");
+	f->up = v3_norm(f->up);
+	return f;
+}
+
+void item_default_body(struct front *F, struct tv kw)
+{
+	const struct unsup *u = NULL;
+	struct src_loc l = tloc(kw.t);
+	switch (tkw(kw)) {
+	case KW_texture: {
+		struct texture *tx = parse_texture_body(F, &u, l);
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		F->def_pig = tx->layers[0].pigment;
+		F->def_fin = tx->layers[0].finish;
+		F->def_nrm = tx->layers[0].normal;
+		F->def_nrm_typed = F->def_nrm != NULL;
+		break;
+	}
+	case KW_pigment:
+		F->def_pig = parse_pigment_body(F, F->def_pig, &u, l);
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		break;
+	case KW_finish:
+		F->def_fin = parse_finish_body(F, F->def_fin, &u);
+		break;
+	case KW_normal: {
+		bool typed;
+		F->def_nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
+		F->def_nrm_typed = typed;
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		break;
+	}
+	default:
+		fail_expected(F, kw, "'texture', 'pigment' or 'finish' in '#default'");
+	}
+}
+
+void item_default_radiosity(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_radiosity)
+		fail_expected(F, kw, "'texture', 'pigment' or 'finish' in '#default'");
+	skip_rest(F);
+}
+
+/* #default { ... } (and 'default' without its '#') */
+static void parse_default(struct front *F)
+{
+	struct tv t = next(F);
+	if (!tpunct(t, '{'))
+		fail_expected(F, t, "'{' after '#default'");
+	unget(F, t);
+	scene_parse(F, SC_START_DEFAULT);
+}
 
 /* ---- texture and material ---- */
 
