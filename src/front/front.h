@@ -139,6 +139,7 @@ struct cond {
 	double end, step;
 	double sval;            /* switch value */
 	bool matched;           /* switch: a clause has matched */
+	bool failed;            /* loop: an error in its body; it ends at its #end */
 };
 
 /* A delivered token: the raw token plus the snapshot of its binding. */

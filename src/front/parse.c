@@ -855,6 +855,10 @@ static void dir_end(struct front *F, struct src_loc at)
 	case C_WHILE: {
 		size_t after = r->pos;
 		double v;
+		if (c->failed) {
+			F->ncond--;
+			return;
+		}
 		loop_limit(F, c);
 		r->pos = c->pos;
 		v = parse_cond(F);
@@ -867,6 +871,10 @@ static void dir_end(struct front *F, struct src_loc at)
 	case C_FOR: {
 		struct binding *b = bref(c->var->bind);
 		double i;
+		if (c->failed) {
+			F->ncond--;
+			return;
+		}
 		if (!b || b->val->k != V_NUM || b->val->n != 1)
 			fail_at(F, c->loc, "#for loop variable '%s' must remain defined and a float during the loop",
 				c->var->s);
@@ -6326,6 +6334,11 @@ static void parse_scene(struct front *F, struct objlist *out)
 			else if (tpunct(t, '}'))
 				eb--;
 		}
+		/* the loops around the error end at their #end: each pass would
+		 * only repeat it */
+		for (i = 0; i < F->ncond; i++)
+			if (F->cond[i].k == C_WHILE || F->cond[i].k == C_FOR)
+				F->cond[i].failed = true;
 		F->bal = 0;
 		F->it_ncur = 0;
 		F->it_nxs = 0;

@@ -130,11 +130,16 @@ static void camera_finish__tiny_but_regular_camera__succeeds(void **st)
 	scene_free(s);
 }
 
-static void lexer_error_in_loop__stops_after_max_errors_replays(void **st)
+static void lexer_error_in_loop__is_reported_once_and_ends_the_loop(void **st)
 {
+	char msg[4096];
 	(void)st;
-	expect_error("#declare I = 0;\n#while (I < 100000)\n sphere { 0, 1 \001 }\n #declare I = I + 1;\n#end\n",
-		     "read 20 times");
+	/* one error; the loop ends at its #end after that pass (I is 1) */
+	assert_int_equal(compile_text("#declare I = 0;\n#while (I < 100000)\n sphere { 0, 1 \001 }\n #declare I = I + 1;\n"
+				      "#end\n#if (I != 1) #error \"the loop went on\" #end\n",
+				      msg, sizeof msg, NULL), 1);
+	if (!strstr(msg, "t.scene:3:16: error: illegal character in input (byte 0x01)"))
+		fail_msg("wanted the lexer error in: %s", msg);
 }
 
 static void nested_conditionals__name_the_option(void **st)
@@ -178,7 +183,7 @@ int main(void)
 		cmocka_unit_test(camera_finish__direction_in_picture_plane__fails),
 		cmocka_unit_test(camera_finish__parallel_up_and_right__fails),
 		cmocka_unit_test(camera_finish__tiny_but_regular_camera__succeeds),
-		cmocka_unit_test(lexer_error_in_loop__stops_after_max_errors_replays),
+		cmocka_unit_test(lexer_error_in_loop__is_reported_once_and_ends_the_loop),
 		cmocka_unit_test(nested_conditionals__name_the_option),
 		cmocka_unit_test(built_string__over_limit__names_the_option),
 		cmocka_unit_test(empty_text__compiles_with_a_warning),
