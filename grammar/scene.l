@@ -1,5 +1,7 @@
 /* scene.l - the scanner for strahl scene files (SDL_SUBSET 1).
- * Reentrant; every token is appended to an array (lex_text in lex.h). */
+ * Reentrant; every token is appended to an array (lex_text in lex.h), or,
+ * for the main file, to a window that is lexed on demand (lex_stream_*):
+ * the scanner then returns after each batch of tokens and resumes. */
 %option reentrant noyywrap nounput noinput never-interactive
 %option nodefault warn 8bit full
 %option prefix="slx"
@@ -43,8 +45,24 @@ struct lexer {
 	int abort;            /* the error callback asked to stop */
 	struct token *tok;
 	size_t n, cap;
+	size_t lim;           /* the scanner returns once n reaches it */
+	struct tokwin *win;   /* stream: the window tok lies in */
+	size_t keep;          /* stream: tokens below it may go */
+	bool discard;         /* check only: tok is a small buffer, reused */
 	uint32_t tline, tcol; /* start of the current token */
 };
+
+static void lx_grow(struct lexer *L)
+{
+	if (L->win) {
+		L->cap = tokwin_grow(L->win, L->keep);
+	} else if (L->discard) {
+		L->n = 0;
+	} else {
+		L->cap = L->cap ? L->cap * 2 : 1024;
+		L->tok = xrealloc(L->tok, L->cap * sizeof *L->tok);
+	}
+}
 
 static void lx_advance(struct lexer *L, const char *s, size_t n)
 {
@@ -76,10 +94,8 @@ static int lx_may_break(char c)
 static struct token *lx_push(struct lexer *L, int kind)
 {
 	struct token *t;
-	if (L->n == L->cap) {
-		L->cap = L->cap ? L->cap * 2 : 1024;
-		L->tok = xrealloc(L->tok, L->cap * sizeof *L->tok);
-	}
+	if (L->n == L->cap)
+		lx_grow(L);
 	t = &L->tok[L->n++];
 	memset(t, 0, sizeof *t);
 	t->kind = (uint8_t)kind;
@@ -173,6 +189,8 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
 		yyextra->prev = 0; \
 		yyextra->pos += (size_t)yyleng; \
 	} }
+/* a batch of the stream is complete: return, to resume after this token */
+#define YY_BREAK if (yyextra->n >= yyextra->lim) return 1; break;
 #define YY_INPUT(buf, result, max) { \
 	struct lexer *L_ = yyextra; size_t k_ = L_->len - L_->rd; \
 	if (k_ > (size_t)(max)) k_ = (size_t)(max); \
@@ -216,6 +234,8 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 {WORD}                  { if (yyleng > 255)
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "identifier too long (more than 255 characters)");
+			  else if (yyextra->discard)
+				lx_push(yyextra, TK_WORD);
 			  else
 				lx_push(yyextra, TK_WORD)->u.name =
 					names_intern(yyextra->names, yytext, (size_t)yyleng); }
@@ -299,40 +319,132 @@ struct name *names_intern(struct names *t, const char *s, size_t n)
 
 /* ---- driver ------------------------------------------------------------- */
 
+static void lx_init(struct lexer *L, const char *text, size_t len, unsigned file, int skip_bom,
+		    struct arena *a, struct names *names, lex_error_fn err, void *user)
+{
+	size_t start = 0;
+	memset(L, 0, sizeof *L);
+	if (skip_bom)
+		while (start < len && (unsigned char)text[start] > 127)
+			start++;
+	L->text = text;
+	L->len = len;
+	L->rd = start;
+	L->pos = start;
+	L->file = file;
+	L->line = 1;
+	L->col = 1;
+	L->arena = a;
+	L->names = names;
+	L->err = err;
+	L->user = user;
+	L->lim = SIZE_MAX;
+}
+
+/* the end of the text: the closing TK_EOF */
+static void lx_finish(struct lexer *L)
+{
+	L->tline = L->line;
+	L->tcol = L->col;
+	L->lim = SIZE_MAX;
+	lx_push(L, TK_EOF);
+}
+
 int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
 	     struct arena *a, struct names *names, lex_error_fn err, void *user,
 	     struct lex_out *out)
 {
 	struct lexer L;
 	yyscan_t sc;
-	size_t start = 0;
-	memset(&L, 0, sizeof L);
-	if (skip_bom)
-		while (start < len && (unsigned char)text[start] > 127)
-			start++;
-	L.text = text;
-	L.len = len;
-	L.rd = start;
-	L.pos = start;
-	L.file = file;
-	L.line = 1;
-	L.col = 1;
-	L.arena = a;
-	L.names = names;
-	L.err = err;
-	L.user = user;
-	L.cap = len / 6 + 64; /* about one token per 6 bytes: avoids most regrowth */
+	lx_init(&L, text, len, file, skip_bom, a, names, err, user);
+	if (out) {
+		L.cap = len / 6 + 64; /* about one token per 6 bytes: avoids most regrowth */
+	} else {
+		L.discard = true;
+		L.cap = 256;
+	}
 	L.tok = xmalloc(L.cap * sizeof *L.tok);
 	if (slxlex_init_extra(&L, &sc) != 0)
 		oom_fail();
 	slxlex(sc);
 	slxlex_destroy(sc);
-	L.tline = L.line;
-	L.tcol = L.col;
-	lx_push(&L, TK_EOF);
-	out->tok = L.tok;
-	out->n = L.n;
+	lx_finish(&L);
+	if (out) {
+		out->tok = L.tok;
+		out->n = L.n;
+	} else {
+		free(L.tok);
+	}
 	return L.nerr;
+}
+
+/* ---- the main file, on demand ------------------------------------------- */
+
+#define LX_BATCH 16384 /* tokens lexed per call at least */
+
+struct lex_stream {
+	struct lexer L;
+	yyscan_t sc;
+	bool done;
+};
+
+struct lex_stream *lex_stream_open(const char *text, size_t len, unsigned file, int skip_bom,
+				   struct arena *a, struct names *names)
+{
+	struct lex_stream *s;
+	/* every token but the last TK_EOF and an unterminated comment's error
+	 * consumes at least one byte */
+	struct tokwin *w = tokwin_new(len + 2);
+	if (!w)
+		return NULL;
+	s = xmalloc(sizeof *s);
+	lx_init(&s->L, text, len, file, skip_bom, a, names, NULL, NULL);
+	s->L.win = w;
+	s->L.tok = tokwin_base(w);
+	s->done = false;
+	if (slxlex_init_extra(&s->L, &s->sc) != 0)
+		oom_fail();
+	return s;
+}
+
+size_t lex_stream_more(struct lex_stream *s, size_t need, size_t keep)
+{
+	struct lexer *L = &s->L;
+	if (s->done)
+		return L->n;
+	L->keep = keep;
+	L->lim = need > L->n + LX_BATCH ? need : L->n + LX_BATCH;
+	if (slxlex(s->sc) == 0) {
+		slxlex_destroy(s->sc);
+		lx_finish(L);
+		s->done = true;
+	}
+	return L->n;
+}
+
+struct token *lex_stream_tokens(const struct lex_stream *s)
+{
+	return s->L.tok;
+}
+
+bool lex_stream_done(const struct lex_stream *s)
+{
+	return s->done;
+}
+
+int lex_stream_errors(const struct lex_stream *s)
+{
+	return s->L.nerr;
+}
+
+void lex_stream_close(struct lex_stream *s)
+{
+	if (!s)
+		return;
+	if (!s->done)
+		slxlex_destroy(s->sc);
+	tokwin_free(s->L.win);
+	free(s);
 }
 
 static void lex_fatal(const char *msg)

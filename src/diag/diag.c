@@ -36,6 +36,8 @@ void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const cha
 	static const char *const col[] = { "\033[1;31m", "\033[1;35m", "\033[1;36m" };
 	const struct diag_file *f = NULL;
 	FILE *o = d->out ? d->out : stderr;
+	if (d->before && d->before(d->user))
+		return;
 	if (lv == DIAG_ERROR)
 		d->nerrors++;
 	else if (lv == DIAG_WARNING)

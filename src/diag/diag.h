@@ -25,6 +25,8 @@ struct diag {
 	/* file table, indexed by src_loc.file */
 	const struct diag_file *(*file)(void *user, unsigned idx);
 	void *user;
+	/* run before each message; nonzero: the message is dropped */
+	bool (*before)(void *user);
 	unsigned last_file, last_line, last_col; /* of the last error or warning */
 };
 

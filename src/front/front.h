@@ -50,6 +50,7 @@ struct macro {
 	struct name *name;
 	unsigned file;
 	size_t body, end;  /* token range: body start .. the '#' of its #end */
+	const struct token *tok; /* its own copy of them, through the #end */
 	size_t nparams;
 	struct name **params;
 	struct src_loc loc;
@@ -226,6 +227,13 @@ struct front {
 	unsigned long events;    /* directives, macro calls, reader changes */
 	struct xcache *xc;       /* trees of expressions in loops and macros */
 	size_t nxc, nxc_cap;
+	struct lex_stream *lxs;  /* the main file, lexed on demand (NULL: whole) */
+	unsigned sfile;          /* its file index */
+	size_t shi;              /* its tokens lexed so far (SIZE_MAX: all) */
+	size_t smark;            /* where the current top-level statement began */
+	bool settled;            /* its lexical errors are reported */
+	bool lexstop;            /* and they stopped the compilation */
+	bool parsing;            /* parse_scene is running */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

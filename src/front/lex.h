@@ -1,12 +1,16 @@
 /* lex.h - the scanner: one source text becomes one array of raw tokens.
  *
- * Every file is lexed exactly once (grammar/scene.l, flex, reentrant); macros
- * and loops replay ranges of the stored array.  Identifiers are interned so
- * that the token stream can find their bindings in O(1).
+ * Every file is lexed exactly once (grammar/scene.l, flex, reentrant); loops
+ * replay ranges of the stored array, macros copies of their bodies.  An
+ * included file is lexed whole; the main file on demand, into a window
+ * (lex_stream_*) whose tokens the parser can no longer go back to are
+ * dropped.  Identifiers are interned so that the token stream can find
+ * their bindings in O(1).
  */
 #ifndef STRAHL_FRONT_LEX_H
 #define STRAHL_FRONT_LEX_H
 
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -69,9 +73,33 @@ struct lex_out {
 };
 
 /* Lex text[0..len) of file number file.  skip_bom: skip leading bytes > 127
- * (main file only).  Returns the number of lexical errors. */
+ * (main file only).  Returns the number of lexical errors.  out == NULL:
+ * only report the errors (the tokens are not kept). */
 int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
 	     struct arena *a, struct names *names, lex_error_fn err, void *user,
 	     struct lex_out *out);
+
+/* The same tokens, lexed on demand, without reporting errors (TK_ERROR
+ * tokens are made as lex_text makes them; lex_text(..., NULL) reports
+ * them).  Token i lies at lex_stream_tokens(s)[i] for the whole
+ * compilation, once lexed and until it drops below a keep mark; a token's
+ * address is never reused.  NULL when the address space is not there. */
+struct lex_stream;
+struct lex_stream *lex_stream_open(const char *text, size_t len, unsigned file, int skip_bom,
+				   struct arena *a, struct names *names);
+/* Lex on until at least need tokens exist or the TK_EOF is made; tokens
+ * below keep may be dropped.  Returns the number of tokens made. */
+size_t lex_stream_more(struct lex_stream *s, size_t need, size_t keep);
+struct token *lex_stream_tokens(const struct lex_stream *s);
+bool lex_stream_done(const struct lex_stream *s);
+int lex_stream_errors(const struct lex_stream *s);
+void lex_stream_close(struct lex_stream *s);
+
+/* tokwin.c: the address space of a stream's tokens (maxtok at most) */
+struct tokwin;
+struct tokwin *tokwin_new(size_t maxtok);
+struct token *tokwin_base(const struct tokwin *w);
+size_t tokwin_grow(struct tokwin *w, size_t keep);
+void tokwin_free(struct tokwin *w);
 
 #endif

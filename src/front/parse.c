@@ -151,10 +151,13 @@ static void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
 		longjmp(*F->recover, 1);
 }
 
+static void stream_settle(struct front *F);
+
 static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, const char *msg)
 {
 	struct front *F = user;
 	struct src_loc l;
+	stream_settle(F); /* the main file's errors come first */
 	if (F->stop)
 		return 1;
 	l.file = file;
@@ -219,10 +222,104 @@ static unsigned add_file(struct front *F, const char *path, char *text, size_t l
 	F->dfiles[idx].name = F->files[idx].path;
 	F->dfiles[idx].text = text;
 	F->dfiles[idx].len = len;
+	if (main_file) {
+		F->sfile = idx;
+		F->shi = SIZE_MAX;
+		F->lxs = lex_stream_open(text, len, idx, 1, F->arena, F->names);
+		if (F->lxs) {
+			F->files[idx].tok = lex_stream_tokens(F->lxs);
+			F->files[idx].ntok = SIZE_MAX; /* not known yet */
+			F->shi = 0;
+			return idx;
+		}
+	}
 	lex_text(text, len, idx, main_file, F->arena, F->names, lex_err_cb, F, &lo);
 	F->files[idx].tok = lo.tok;
 	F->files[idx].ntok = lo.n;
 	return idx;
+}
+
+/* ---- the main file's tokens, on demand -----------------------------------
+ * The main file is lexed in batches as the parser reaches them (lex.h), and
+ * its tokens behind the parser are dropped: all but those from the start
+ * of the current top-level statement (parse_scene marks it: no token of an
+ * earlier statement is held then but pushed-back ones), and those of every
+ * #while and #for still running, which jump back.  A macro keeps a copy of
+ * its body (dir_macro); included files are lexed whole, as before.
+ *
+ * lex_text reported a file's lexical errors before the parse began, and
+ * they still come first: the stream reports none, and the first time the
+ * stream meets an error or anything is about to be reported or printed
+ * (the diag hook, #debug), a scan of the whole file reports them all
+ * (stream_settle).  When they stop the compilation, the parse that ran
+ * so far has printed nothing and stops without a word, as it never ran. */
+
+/* the lowest token index the parser may still read */
+static size_t stream_keep(const struct front *F)
+{
+	size_t keep = F->smark;
+	int i;
+	for (i = 0; i < F->ncond; i++) {
+		const struct cond *c = &F->cond[i];
+		const struct reader *r = &F->rd[c->reader];
+		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->sfile &&
+		    c->pos < keep)
+			keep = c->pos;
+	}
+	return keep;
+}
+
+/* A top-level statement begins. */
+static void stream_mark(struct front *F)
+{
+	const struct reader *r = &F->rd[0];
+	uintptr_t base = (uintptr_t)F->files[F->sfile].tok;
+	size_t m;
+	int i;
+	if (!F->lxs || r->kind != RD_FILE || r->file != F->sfile)
+		return;
+	m = r->pos;
+	for (i = 0; i < F->npush; i++) {
+		uintptr_t a = (uintptr_t)F->push[i].t;
+		if (a >= base && (a - base) / sizeof(struct token) < m)
+			m = (a - base) / sizeof(struct token);
+	}
+	F->smark = m;
+}
+
+static void stream_settle(struct front *F)
+{
+	const struct srcfile *f;
+	bool stop = F->stop;
+	if (!F->lxs || F->settled)
+		return;
+	F->settled = true;
+	if (lex_stream_done(F->lxs) && lex_stream_errors(F->lxs) == 0)
+		return;
+	f = &F->files[F->sfile];
+	lex_text(f->text, f->len, F->sfile, 1, F->arena, F->names, lex_err_cb, F, NULL);
+	if (F->stop && !stop)
+		F->lexstop = true;
+}
+
+/* the diag hook: the main file's errors first; none of the parse's own
+ * messages once they stopped the compilation */
+static bool diag_before(void *user)
+{
+	struct front *F = user;
+	stream_settle(F);
+	return F->lexstop && F->parsing;
+}
+
+/* Lex the main file through token index need - 1 (or its end). */
+static void stream_fill(struct front *F, size_t need)
+{
+	size_t n = lex_stream_more(F->lxs, need, stream_keep(F));
+	F->shi = lex_stream_done(F->lxs) ? SIZE_MAX : n;
+	if (lex_stream_errors(F->lxs))
+		stream_settle(F);
+	if (F->lexstop && F->parsing)
+		longjmp(*F->recover, 1);
 }
 
 /* ---- scopes and bindings ------------------------------------------------- */
@@ -406,7 +503,14 @@ static void rd_pop(struct front *F)
 
 static const struct token *rd_tokens(struct front *F, const struct reader *r)
 {
-	return F->files[r->file].tok;
+	return r->kind == RD_MACRO ? r->macro->tok : F->files[r->file].tok;
+}
+
+/* The tokens of r through r->pos + k exist (or its TK_EOF does). */
+static void rd_need(struct front *F, const struct reader *r, size_t k)
+{
+	if (r->pos + k >= F->shi && r->kind == RD_FILE && r->file == F->sfile)
+		stream_fill(F, r->pos + k + 1);
 }
 
 /* The next raw token of the current reader, leaving readers that ended. */
@@ -414,7 +518,9 @@ static const struct token *raw_get(struct front *F)
 {
 	for (;;) {
 		struct reader *r = rd_top(F);
-		const struct token *t = &rd_tokens(F, r)[r->pos];
+		const struct token *t;
+		rd_need(F, r, 1);
+		t = &rd_tokens(F, r)[r->pos];
 		if (r->kind == RD_MACRO && r->pos >= r->end) {
 			rd_pop(F);
 			continue;
@@ -435,7 +541,9 @@ static const struct token *raw_get(struct front *F)
 static const struct token *raw_here(struct front *F)
 {
 	struct reader *r = rd_top(F);
-	const struct token *t = &rd_tokens(F, r)[r->pos];
+	const struct token *t;
+	rd_need(F, r, 1);
+	t = &rd_tokens(F, r)[r->pos];
 	if (t->kind != TK_EOF && !(r->kind == RD_MACRO && r->pos >= r->end))
 		r->pos++;
 	return t;
@@ -444,6 +552,7 @@ static const struct token *raw_here(struct front *F)
 static const struct token *raw_peek_here(struct front *F)
 {
 	struct reader *r = rd_top(F);
+	rd_need(F, r, 1);
 	return &rd_tokens(F, r)[r->pos];
 }
 
@@ -466,7 +575,9 @@ static int skip_block(struct front *F, struct src_loc open, const char *what, bo
 	struct reader *r = rd_top(F);
 	const struct token *tok = rd_tokens(F, r);
 	for (;;) {
-		const struct token *t = &tok[r->pos];
+		const struct token *t;
+		rd_need(F, r, 1);
+		t = &tok[r->pos];
 		if (t->kind == TK_EOF || (r->kind == RD_MACRO && r->pos >= r->end))
 			fail_at(F, open, "end of file reached but #end expected for this '%s'", what);
 		r->pos++;
@@ -931,6 +1042,19 @@ static void dir_macro(struct front *F, struct src_loc at)
 	m->loc = at;
 	skip_block(F, at, "#macro", false, false, 0);
 	m->end = rd_top(F)->pos - 2;
+	{
+		/* the body's own copy, through the '#' 'end': the main file's
+		 * tokens go once read, and a call replays them at any time */
+		size_t n = m->end + 2 - m->body;
+		struct token *c = fa(F, (n + 1) * sizeof *c);
+		memcpy(c, rd_tokens(F, rd_top(F)) + m->body, n * sizeof *c);
+		c[n] = c[n - 1];
+		c[n].kind = TK_EOF;
+		memset(&c[n].u, 0, sizeof c[n].u);
+		m->tok = c;
+		m->end -= m->body;
+		m->body = 0;
+	}
 	m->nparams = np;
 	m->params = fa(F, (np + 1) * sizeof *m->params);
 	memcpy(m->params, params, np * sizeof *params);
@@ -1267,8 +1391,12 @@ static void dir_message(struct front *F, struct src_loc at, int kw)
 	struct lstr *raw = parse_string(F);
 	FILE *o = F->opts->diag ? F->opts->diag : stderr;
 	if (kw == KW_debug) {
-		if (!F->opts->quiet)
+		if (!F->opts->quiet) {
+			stream_settle(F);
+			if (F->lexstop)
+				longjmp(*F->recover, 1);
 			fputs(raw->s, o);
+		}
 	} else if (kw == KW_warning) {
 		warn_at(F, at, "#warning: %s", raw->s);
 	} else {
@@ -2029,6 +2157,7 @@ static bool expr_literal(struct front *F, int start, int *terms, struct num *out
 	struct num v;
 	if (F->npush != 1 || pos == 0)
 		return false;
+	rd_need(F, r, 32); /* the longest literal: '<' and 5 signed terms */
 	base = rd_tokens(F, r);
 	p = F->push[0].t;
 	if (p != &base[pos - 1])
@@ -5731,7 +5860,9 @@ static void parse_scene(struct front *F, struct objlist *out)
 		F->recovered = true;
 	}
 	for (;;) {
-		struct tv t = next(F);
+		struct tv t;
+		stream_mark(F);
+		t = next(F);
 		if (t.t->kind == TK_EOF)
 			break;
 		F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
@@ -5831,6 +5962,7 @@ static void compile_run(struct job *job)
 	F->diag.colour = o->diag_colour;
 	F->diag.file = dfile;
 	F->diag.user = F;
+	F->diag.before = diag_before;
 	F->version = 370;
 	scene_camera_default(&F->cam_default);
 	{
@@ -5880,8 +6012,16 @@ static void compile_run(struct job *job)
 	predeclare(F, "initial_clock", 0);
 	predeclare(F, "initial_frame", 0);
 	apply_defines(F);
-	if (F->diag.nerrors == 0 || !F->stop)
+	if (F->diag.nerrors == 0 || !F->stop) {
+		F->parsing = true;
 		parse_scene(F, &out);
+		F->parsing = false;
+	}
+	stream_settle(F);
+	lex_stream_close(F->lxs);
+	if (F->lxs)
+		F->files[mainf].tok = NULL;
+	F->lxs = NULL;
 	{
 		struct scene *s = F->scene;
 		s->nobjects = out.n;

@@ -1,0 +1,82 @@
+/* tokwin.c - the address space of the main file's token window (lex.h).
+ *
+ * The tokens of the main file are lexed on demand into one reserved range
+ * of address space, each at its own index, so that a token's address never
+ * changes and is never reused within a compilation: pointer arithmetic over
+ * the tokens and pointer keys (the expression cache) stay valid.  The pages
+ * of tokens the parser can no longer go back to (below the keep mark) are
+ * moved, with their physical memory, to the end of the window instead of
+ * faulting in new pages (mremap), and their old place becomes inaccessible
+ * again: a stale token pointer faults instead of reading other tokens.
+ */
+#define _GNU_SOURCE
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <sys/mman.h>
+#include <unistd.h>
+
+#include "front/lex.h"
+#include "util/arena.h"
+
+#define TW_STEP ((size_t)1 << 20) /* bytes mapped at a time */
+
+struct tokwin {
+	char *base;
+	size_t size;       /* bytes reserved */
+	size_t lo, hi;     /* [lo, hi): the mapped, writable bytes */
+};
+
+struct tokwin *tokwin_new(size_t maxtok)
+{
+	struct tokwin *w;
+	size_t bytes;
+	void *p;
+	if (maxtok > (SIZE_MAX - 2 * TW_STEP) / sizeof(struct token))
+		return NULL;
+	bytes = (maxtok * sizeof(struct token) + TW_STEP - 1) / TW_STEP * TW_STEP + TW_STEP;
+	p = mmap(NULL, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+	if (p == MAP_FAILED)
+		return NULL;
+	w = xmalloc(sizeof *w);
+	w->base = p;
+	w->size = bytes;
+	w->lo = w->hi = 0;
+	return w;
+}
+
+struct token *tokwin_base(const struct tokwin *w)
+{
+	return (struct token *)(void *)w->base;
+}
+
+/* Room for more tokens: the next TW_STEP bytes become writable, made of
+ * the pages below keep (a token index) when there are enough of them.
+ * Returns the number of tokens that fit now. */
+size_t tokwin_grow(struct tokwin *w, size_t keep)
+{
+	size_t dead = keep * sizeof(struct token) / TW_STEP * TW_STEP;
+	if (w->hi + TW_STEP > w->size)
+		oom_fail(); /* more tokens than bytes of text: cannot happen */
+	if (dead >= w->lo + TW_STEP &&
+	    mremap(w->base + w->lo, TW_STEP, TW_STEP, MREMAP_MAYMOVE | MREMAP_FIXED, w->base + w->hi) !=
+		    MAP_FAILED) {
+		/* the hole it left is reserved again, inaccessible */
+		if (mmap(w->base + w->lo, TW_STEP, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_FIXED,
+			 -1, 0) == MAP_FAILED)
+			oom_fail();
+		w->lo += TW_STEP;
+	} else if (mprotect(w->base + w->hi, TW_STEP, PROT_READ | PROT_WRITE) != 0) {
+		oom_fail();
+	}
+	w->hi += TW_STEP;
+	return w->hi / sizeof(struct token);
+}
+
+void tokwin_free(struct tokwin *w)
+{
+	if (!w)
+		return;
+	munmap(w->base, w->size);
+	free(w);
+}
