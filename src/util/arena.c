@@ -1,17 +1,24 @@
 /* arena.c - chunked bump allocator and the out-of-memory path. */
+#define _DEFAULT_SOURCE /* MAP_ANONYMOUS, madvise */
 #include "util/arena.h"
 
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/mman.h>
 
 #define ARENA_CHUNK (1u << 20)
 #define ARENA_ALIGN 16u
+/* chunks this big are pages of their own, huge pages where the system
+ * gives them (a big scene's first touch of its memory was a page fault
+ * every 4 KiB), and come zeroed */
+#define ARENA_MAPPED ((size_t)4 << 20)
 
 struct chunk {
 	struct chunk *next;
 	size_t size, used;
+	size_t mapped;  /* bytes mmap'd (zero-filled), 0: malloc'd */
 	/* data follows, aligned */
 };
 
@@ -78,9 +85,36 @@ void arena_free(struct arena *a)
 		return;
 	for (struct chunk *c = a->head, *n; c; c = n) {
 		n = c->next;
-		free(c);
+		if (c->mapped)
+			munmap(c, c->mapped);
+		else
+			free(c);
 	}
 	free(a);
+}
+
+static struct chunk *chunk_new(size_t cap)
+{
+	size_t n = hdr_size() + cap;
+	struct chunk *c;
+#if defined(MAP_ANONYMOUS)
+	if (n >= ARENA_MAPPED) {
+		void *p = mmap(NULL, n, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+		if (p != MAP_FAILED) {
+#if defined(MADV_HUGEPAGE)
+			(void)madvise(p, n, MADV_HUGEPAGE); /* a hint: no harm if refused */
+#endif
+			c = p;
+			c->mapped = n;
+			return c;
+		}
+	}
+#endif
+	c = malloc(n);
+	if (!c)
+		oom_fail();
+	c->mapped = 0;
+	return c;
 }
 
 void *arena_alloc(struct arena *a, size_t size)
@@ -99,9 +133,7 @@ void *arena_alloc(struct arena *a, size_t size)
 		cap = size > grow / 4 ? size : grow;
 		if (cap > SIZE_MAX - hdr_size())
 			oom_fail();
-		c = malloc(hdr_size() + cap);
-		if (!c)
-			oom_fail();
+		c = chunk_new(cap);
 		c->size = cap;
 		c->used = 0;
 		if (size > grow / 4 && a->head) {
@@ -116,7 +148,7 @@ void *arena_alloc(struct arena *a, size_t size)
 	}
 	void *p = (char *)c + hdr_size() + c->used;
 	c->used += size;
-	return memset(p, 0, size);
+	return c->mapped ? p : memset(p, 0, size); /* a mapped chunk is zero where unused */
 }
 
 char *arena_strdup(struct arena *a, const char *s)
