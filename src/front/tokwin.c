@@ -19,7 +19,7 @@
 #include "front/lex.h"
 #include "util/arena.h"
 
-#define TW_STEP ((size_t)1 << 20) /* bytes mapped at a time */
+#define TW_STEP ((size_t)1 << 22) /* bytes mapped at a time */
 
 struct tokwin {
 	char *base;
