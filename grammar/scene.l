@@ -31,7 +31,7 @@ STRAHL_NORETURN static void lex_fatal(const char *msg);
 
 struct lexer {
 	const char *text;
-	size_t len, pos, rd;  /* pos: offset of the next unlexed byte; rd: of the next unread */
+	size_t len, rd;       /* rd: offset of the next byte unread by flex */
 	unsigned file;
 	uint32_t line, col;
 	int prev;             /* last newline byte seen, for CRLF / LFCR pairs */
@@ -82,13 +82,6 @@ static void lx_advance(struct lexer *L, const char *s, size_t n)
 			L->prev = 0;
 		}
 	}
-	L->pos += n;
-}
-
-static int lx_may_break(char c)
-{
-	return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a' ||
-	       c == '\0' || c == '/' || c == '"';
 }
 
 static struct token *lx_push(struct lexer *L, int kind)
@@ -178,17 +171,13 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
 	lx_push(L, TK_STR)->u.str = ls;
 }
 
-/* Only blanks, comments and strings can hold a line end: every other
- * token just moves the column (most of a scene file's tokens). */
 #define YY_USER_ACTION { if (yyextra->abort) yyterminate(); \
-	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; \
-	if (YY_START == COMMENT || lx_may_break(yytext[0])) \
-		lx_advance(yyextra, yytext, (size_t)yyleng); \
-	else { \
-		yyextra->col += (uint32_t)yyleng; \
-		yyextra->prev = 0; \
-		yyextra->pos += (size_t)yyleng; \
-	} }
+	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; }
+/* Each rule moves the position past its text: only blanks, comments and
+ * strings can hold a line end (LX_LINES); every other token just moves the
+ * column (LX_COLS; most of a scene file's tokens). */
+#define LX_LINES lx_advance(yyextra, yytext, (size_t)yyleng)
+#define LX_COLS { yyextra->col += (uint32_t)yyleng; yyextra->prev = 0; }
 /* a batch of the stream is complete: return, to resume after this token */
 #define YY_BREAK if (yyextra->n >= yyextra->lim) return 1; break;
 #define YY_INPUT(buf, result, max) { \
@@ -206,32 +195,38 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 
 %%
 
-[ \t\r\n\f\v\x1a\0]+     { }
-"//"[^\r\n]*            { }
-"/*"                    { yyextra->depth = 1; yyextra->cline = yyextra->tline;
+[ \t\f\v\x1a\0]+          { LX_COLS; }
+[ \t\r\n\f\v\x1a\0]+     { LX_LINES; }
+"//"[^\r\n]*            { LX_COLS; }
+"/*"                    { LX_COLS; yyextra->depth = 1; yyextra->cline = yyextra->tline;
 			  yyextra->ccol = yyextra->tcol; BEGIN(COMMENT); }
-<COMMENT>"/*"           { yyextra->depth++; }
-<COMMENT>"*/"           { if (--yyextra->depth == 0) BEGIN(INITIAL); }
-<COMMENT>[^/*]+         { }
-<COMMENT>[/*]           { }
+<COMMENT>"/*"           { LX_LINES; yyextra->depth++; }
+<COMMENT>"*/"           { LX_LINES; if (--yyextra->depth == 0) BEGIN(INITIAL); }
+<COMMENT>[^/*]+         { LX_LINES; }
+<COMMENT>[/*]           { LX_LINES; }
 <COMMENT><<EOF>>        { lx_error(yyextra, yyextra->cline, yyextra->ccol,
 				   "unterminated comment: no '*/' closing this '/*'");
 			  BEGIN(INITIAL); yyterminate(); }
 
 {DIG}+\.{DIG}*{EXP}?\.  |
 \.{DIG}+{EXP}?\.        |
-{DIG}+[eE][+-]?{DIG}*\. { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+{DIG}+[eE][+-]?{DIG}*\. { LX_COLS; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unexpected additional '.' in number"); }
 {NUM}                   { double v = 0;
-			  errno = 0;
-			  if (!lx_fast_number(yytext, (size_t)yyleng, &v))
+			  bool ok = true;
+			  LX_COLS;
+			  if (!lx_fast_number(yytext, (size_t)yyleng, &v)) {
+				errno = 0;
 				v = strtod(yytext, NULL);
-			  if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
-				lx_error(yyextra, yyextra->tline, yyextra->tcol,
-					 "number literal out of range");
+				ok = isfinite(v) && !(errno == ERANGE && fabs(v) > 1.0);
+			  }
+			  if (ok)
+				lx_push(yyextra, TK_NUM)->u.num = v;
 			  else
-				lx_push(yyextra, TK_NUM)->u.num = v; }
-{WORD}                  { if (yyleng > 255)
+				lx_error(yyextra, yyextra->tline, yyextra->tcol,
+					 "number literal out of range"); }
+{WORD}                  { LX_COLS;
+			  if (yyleng > 255)
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "identifier too long (more than 255 characters)");
 			  else if (yyextra->discard)
@@ -239,17 +234,18 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 			  else
 				lx_push(yyextra, TK_WORD)->u.name =
 					names_intern(yyextra->names, yytext, (size_t)yyleng); }
-\"([^"\\]|\\[^\r\n])*\"  { lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
-\"([^"\\]|\\[^\r\n])*\\[\r\n] { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+\"([^"\\]|\\[^\r\n])*\"  { LX_LINES; lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
+\"([^"\\]|\\[^\r\n])*\\[\r\n] { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal (backslash before the end of the line)"); }
-\"([^"\\]|\\[^\r\n])*\\?  { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+\"([^"\\]|\\[^\r\n])*\\?  { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal: no closing '\"'"); }
-"<="                    { lx_push(yyextra, TK_LE); }
-">="                    { lx_push(yyextra, TK_GE); }
-"!="                    { lx_push(yyextra, TK_NE); }
-"#"                     { lx_push(yyextra, TK_HASH); }
-[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`] { lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
+"<="                    { LX_COLS; lx_push(yyextra, TK_LE); }
+">="                    { LX_COLS; lx_push(yyextra, TK_GE); }
+"!="                    { LX_COLS; lx_push(yyextra, TK_NE); }
+"#"                     { LX_COLS; lx_push(yyextra, TK_HASH); }
+[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`] { LX_COLS; lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
 .                       { char m[64];
+			  LX_LINES;
 			  snprintf(m, sizeof m, "illegal character in input (byte 0x%02x)",
 				   (unsigned)(unsigned char)yytext[0]);
 			  lx_error(yyextra, yyextra->tline, yyextra->tcol, m); }
@@ -330,7 +326,6 @@ static void lx_init(struct lexer *L, const char *text, size_t len, unsigned file
 	L->text = text;
 	L->len = len;
 	L->rd = start;
-	L->pos = start;
 	L->file = file;
 	L->line = 1;
 	L->col = 1;
