@@ -114,6 +114,7 @@ struct srcfile {
 	size_t len;
 	struct token *tok;
 	size_t ntok;
+	bool mapped;     /* text is mapped (src_free) */
 };
 
 enum reader_kind { RD_FILE, RD_MACRO };

@@ -101,5 +101,9 @@ struct tokwin *tokwin_new(size_t maxtok);
 struct token *tokwin_base(const struct tokwin *w);
 size_t tokwin_grow(struct tokwin *w, size_t keep);
 void tokwin_free(struct tokwin *w);
+/* the text of the open file fd, len bytes, mapped instead of read, a NUL
+ * after it (NULL: it cannot be); lex_unmap_text gives it back */
+char *lex_map_text(int fd, size_t len);
+void lex_unmap_text(char *text, size_t len);
 
 #endif

@@ -29,6 +29,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "front/features.h"
 #include <pthread.h>
@@ -170,11 +172,29 @@ static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, co
 
 /* ---- files --------------------------------------------------------------- */
 
-static bool read_all(const char *path, char **text, size_t *len)
+/* files this big are mapped rather than read (no copy, no fresh memory) */
+#define MAP_MIN ((size_t)1 << 20)
+
+static bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 {
 	FILE *f;
 	char *buf = NULL;
 	size_t n = 0, cap = 0;
+	*mapped = false;
+	if (strcmp(path, "-") != 0) {
+		struct stat st;
+		int fd = open(path, O_RDONLY);
+		if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)MAP_MIN &&
+		    (uintmax_t)st.st_size < SIZE_MAX / 2 && (buf = lex_map_text(fd, (size_t)st.st_size)) != NULL) {
+			close(fd);
+			*text = buf;
+			*len = (size_t)st.st_size;
+			*mapped = true;
+			return true;
+		}
+		if (fd >= 0)
+			close(fd);
+	}
 	if (strcmp(path, "-") == 0)
 		f = stdin;
 	else
@@ -206,7 +226,16 @@ static bool read_all(const char *path, char **text, size_t *len)
 	return true;
 }
 
-static unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool main_file)
+static void src_free(struct srcfile *f)
+{
+	if (f->mapped)
+		lex_unmap_text(f->text, f->len);
+	else
+		free(f->text);
+	free(f->tok);
+}
+
+static unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file)
 {
 	unsigned idx;
 	struct lex_out lo;
@@ -219,6 +248,7 @@ static unsigned add_file(struct front *F, const char *path, char *text, size_t l
 	F->files[idx].path = arena_strdup(F->arena, path);
 	F->files[idx].text = text;
 	F->files[idx].len = len;
+	F->files[idx].mapped = mapped;
 	F->dfiles[idx].name = F->files[idx].path;
 	F->dfiles[idx].text = text;
 	F->dfiles[idx].len = len;
@@ -1256,13 +1286,14 @@ static void dir_include(struct front *F, struct src_loc at)
 		char *text;
 		size_t len;
 		int before = F->diag.nerrors;
-		if (!read_all(path, &text, &len)) {
+		bool mapped;
+		if (!read_all(path, &text, &len, &mapped)) {
 			int e = errno;
 			free(path);
 			fail_at(F, at, "cannot open include file '%s': %s", s->s, strerror(e));
 		}
 		add_dep(F, path);
-		idx = add_file(F, path, text, len, false);
+		idx = add_file(F, path, text, len, mapped, false);
 		if (F->diag.nerrors > before) {
 			free(path);
 			fail_silent(F);
@@ -5952,6 +5983,7 @@ static void compile_run(struct job *job)
 	char *text;
 	size_t len, i;
 	unsigned mainf;
+	bool mapped = false;
 	memset(F, 0, sizeof *F);
 	F->arena = arena_new();
 	F->scene = scene_new();
@@ -5979,7 +6011,7 @@ static void compile_run(struct job *job)
 		text = xmalloc(len + 1);
 		memcpy(text, o->text, len);
 		text[len] = 0;
-	} else if (!read_all(o->path ? o->path : "-", &text, &len)) {
+	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
 		struct src_loc none = { 0, 0, 0 };
 		diag_msg(&F->diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
 			 strerror(errno));
@@ -5991,7 +6023,7 @@ static void compile_run(struct job *job)
 		return;
 	}
 	add_dep(F, o->path ? o->path : "-");
-	mainf = add_file(F, o->path ? o->path : "-", text, len, true);
+	mainf = add_file(F, o->path ? o->path : "-", text, len, mapped, true);
 	scope_push(F); /* the global table */
 	F->nrd = 0;
 	F->caprd = 16;
@@ -6055,10 +6087,8 @@ static void compile_run(struct job *job)
 	} else {
 		r->scene = F->scene;
 	}
-	for (i = 0; i < F->nfiles; i++) {
-		free(F->files[i].text);
-		free(F->files[i].tok);
-	}
+	for (i = 0; i < F->nfiles; i++)
+		src_free(&F->files[i]);
 	free(F->files);
 	free(F->dfiles);
 	free(F->rd);

@@ -73,6 +73,30 @@ size_t tokwin_grow(struct tokwin *w, size_t keep)
 	return w->hi / sizeof(struct token);
 }
 
+char *lex_map_text(int fd, size_t len)
+{
+	size_t pg = (size_t)sysconf(_SC_PAGESIZE);
+	size_t all;
+	char *p;
+	if (len == 0 || len > SIZE_MAX - 2 * pg)
+		return NULL;
+	all = (len / pg + 1) * pg; /* a byte at least after the text */
+	p = mmap(NULL, all, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+	if (p == MAP_FAILED)
+		return NULL;
+	if (mmap(p, len, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_FIXED, fd, 0) == MAP_FAILED) {
+		munmap(p, all);
+		return NULL;
+	}
+	return p; /* the rest of the file's last page and the page after are zero */
+}
+
+void lex_unmap_text(char *text, size_t len)
+{
+	size_t pg = (size_t)sysconf(_SC_PAGESIZE);
+	munmap(text, (len / pg + 1) * pg);
+}
+
 void tokwin_free(struct tokwin *w)
 {
 	if (!w)
