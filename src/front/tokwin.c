@@ -19,11 +19,13 @@
 #include "front/lex.h"
 #include "util/arena.h"
 
-#define TW_STEP ((size_t)1 << 22) /* bytes mapped at a time */
+#define TW_STEP ((size_t)1 << 22) /* bytes mapped at a time: whole page tables */
 
 struct tokwin {
-	char *base;
-	size_t size;       /* bytes reserved */
+	void *map;         /* the reservation, map_size bytes */
+	size_t map_size;
+	char *base;        /* in it, aligned to TW_STEP */
+	size_t size;       /* bytes from base */
 	size_t lo, hi;     /* [lo, hi): the mapped, writable bytes */
 };
 
@@ -32,14 +34,17 @@ struct tokwin *tokwin_new(size_t maxtok)
 	struct tokwin *w;
 	size_t bytes;
 	void *p;
-	if (maxtok > (SIZE_MAX - 2 * TW_STEP) / sizeof(struct token))
+	if (maxtok > (SIZE_MAX - 3 * TW_STEP) / sizeof(struct token))
 		return NULL;
 	bytes = (maxtok * sizeof(struct token) + TW_STEP - 1) / TW_STEP * TW_STEP + TW_STEP;
-	p = mmap(NULL, bytes, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+	/* a step more, for the alignment: mremap moves whole page tables then */
+	p = mmap(NULL, bytes + TW_STEP, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
 	if (p == MAP_FAILED)
 		return NULL;
 	w = xmalloc(sizeof *w);
-	w->base = p;
+	w->map = p;
+	w->map_size = bytes + TW_STEP;
+	w->base = (char *)p + (TW_STEP - (uintptr_t)p % TW_STEP) % TW_STEP;
 	w->size = bytes;
 	w->lo = w->hi = 0;
 	return w;
@@ -101,6 +106,6 @@ void tokwin_free(struct tokwin *w)
 {
 	if (!w)
 		return;
-	munmap(w->base, w->size);
+	munmap(w->map, w->map_size);
 	free(w);
 }
