@@ -84,18 +84,23 @@ static void lx_advance(struct lexer *L, const char *s, size_t n)
 	}
 }
 
-static struct token *lx_push(struct lexer *L, int kind)
+static inline struct token *lx_push(struct lexer *L, int kind)
 {
 	struct token *t;
 	if (L->n == L->cap)
 		lx_grow(L);
 	t = &L->tok[L->n++];
-	memset(t, 0, sizeof *t);
-	t->kind = (uint8_t)kind;
-	t->file = (uint16_t)L->file;
-	t->line = L->tline;
-	t->col = L->tcol;
+	*t = (struct token){ .kind = (uint8_t)kind, .file = (uint16_t)L->file, .line = L->tline, .col = L->tcol };
 	return t;
+}
+
+/* The commonest tokens take the blanks after them into their match (one
+ * match fewer); their own text is the rest. */
+static size_t lx_trim(const char *s, size_t n)
+{
+	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+		n--;
+	return n;
 }
 
 /* A decimal literal with at most 15 significant digits and a power of ten
@@ -190,6 +195,7 @@ DIG   [0-9]
 EXP   [eE][+-]?{DIG}*
 NUM   {DIG}+(\.{DIG}*)?{EXP}?|\.{DIG}+{EXP}?
 WORD  [A-Za-z_][A-Za-z0-9_]*
+BL    [ \t]*
 
 %x COMMENT
 
@@ -212,10 +218,10 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 \.{DIG}+{EXP}?\.        |
 {DIG}+[eE][+-]?{DIG}*\. { LX_COLS; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unexpected additional '.' in number"); }
-{NUM}                   { double v = 0;
+{NUM}{BL}               { double v = 0;
 			  bool ok = true;
 			  LX_COLS;
-			  if (!lx_fast_number(yytext, (size_t)yyleng, &v)) {
+			  if (!lx_fast_number(yytext, lx_trim(yytext, (size_t)yyleng), &v)) {
 				errno = 0;
 				v = strtod(yytext, NULL);
 				ok = isfinite(v) && !(errno == ERANGE && fabs(v) > 1.0);
@@ -225,15 +231,16 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 			  else
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "number literal out of range"); }
-{WORD}                  { LX_COLS;
-			  if (yyleng > 255)
+{WORD}{BL}              { size_t n = lx_trim(yytext, (size_t)yyleng);
+			  LX_COLS;
+			  if (n > 255)
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "identifier too long (more than 255 characters)");
 			  else if (yyextra->discard)
 				lx_push(yyextra, TK_WORD);
 			  else
 				lx_push(yyextra, TK_WORD)->u.name =
-					names_intern(yyextra->names, yytext, (size_t)yyleng); }
+					names_intern(yyextra->names, yytext, n); }
 \"([^"\\]|\\[^\r\n])*\"  { LX_LINES; lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
 \"([^"\\]|\\[^\r\n])*\\[\r\n] { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal (backslash before the end of the line)"); }
@@ -243,7 +250,7 @@ WORD  [A-Za-z_][A-Za-z0-9_]*
 ">="                    { LX_COLS; lx_push(yyextra, TK_GE); }
 "!="                    { LX_COLS; lx_push(yyextra, TK_NE); }
 "#"                     { LX_COLS; lx_push(yyextra, TK_HASH); }
-[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`] { LX_COLS; lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
+[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`]{BL} { LX_COLS; lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
 .                       { char m[64];
 			  LX_LINES;
 			  snprintf(m, sizeof m, "illegal character in input (byte 0x%02x)",
