@@ -232,6 +232,7 @@ struct front {
 	unsigned sfile;          /* its file index */
 	size_t shi;              /* its tokens lexed so far (SIZE_MAX: all) */
 	size_t smark;            /* where the current top-level statement began */
+	const struct token *tv_last; /* the last token next() delivered */
 	bool settled;            /* its lexical errors are reported */
 	bool lexstop;            /* and they stopped the compilation */
 	bool parsing;            /* parse_scene is running */

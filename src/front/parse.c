@@ -299,18 +299,20 @@ static size_t stream_keep(const struct front *F)
 	return keep;
 }
 
-/* A top-level statement begins. */
+/* A top-level statement begins: the tokens held now are the pushed-back
+ * ones and the last one delivered (a parser's lookahead). */
 static void stream_mark(struct front *F)
 {
 	const struct reader *r = &F->rd[0];
 	uintptr_t base = (uintptr_t)F->files[F->sfile].tok;
+	uintptr_t a;
 	size_t m;
 	int i;
 	if (!F->lxs || r->kind != RD_FILE || r->file != F->sfile)
 		return;
 	m = r->pos;
-	for (i = 0; i < F->npush; i++) {
-		uintptr_t a = (uintptr_t)F->push[i].t;
+	for (i = 0; i <= F->npush; i++) {
+		a = (uintptr_t)(i < F->npush ? F->push[i].t : F->tv_last);
 		if (a >= base && (a - base) / sizeof(struct token) < m)
 			m = (a - base) / sizeof(struct token);
 	}
@@ -1505,7 +1507,7 @@ static void directive(struct front *F, const struct token *hash)
 	}
 }
 
-static struct tv next(struct front *F)
+static struct tv next_tok(struct front *F)
 {
 	for (;;) {
 		const struct token *t;
@@ -1571,6 +1573,14 @@ static struct tv next(struct front *F)
 		}
 		return r;
 	}
+}
+
+/* The next token (a parser may hold the last one as its lookahead). */
+static struct tv next(struct front *F)
+{
+	struct tv r = next_tok(F);
+	F->tv_last = r.t;
+	return r;
 }
 
 /* A look at the next token that leaves a directive for later: the
