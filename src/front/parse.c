@@ -272,10 +272,12 @@ static unsigned add_file(struct front *F, const char *path, char *text, size_t l
 /* ---- the main file's tokens, on demand -----------------------------------
  * The main file is lexed in batches as the parser reaches them (lex.h), and
  * its tokens behind the parser are dropped: all but those from the start
- * of the current top-level statement (parse_scene marks it: no token of an
- * earlier statement is held then but pushed-back ones), and those of every
- * #while and #for still running, which jump back.  A macro keeps a copy of
- * its body (dir_macro); included files are lexed whole, as before.
+ * of the current top-level statement (the statement loop calls stream_mark
+ * as each begins: no token of an earlier one is held then but pushed-back
+ * ones and the parser's lookahead), and those of every #while and #for
+ * still running, which jump back.  A macro keeps a copy of its body
+ * (dir_macro); included files are lexed whole, as before.  A stale token
+ * pointer faults (tokwin.c) rather than read another token.
  *
  * lex_text reported a file's lexical errors before the parse began, and
  * they still come first: the stream reports none, and the first time the
@@ -299,6 +301,10 @@ static size_t stream_keep(const struct front *F)
 	return keep;
 }
 
+/* tokens kept before the mark besides: a parser may keep the last few it
+ * read (for its messages) */
+#define STREAM_SLACK 64
+
 /* A top-level statement begins: the tokens held now are the pushed-back
  * ones and the last one delivered (a parser's lookahead). */
 static void stream_mark(struct front *F)
@@ -316,7 +322,7 @@ static void stream_mark(struct front *F)
 		if (a >= base && (a - base) / sizeof(struct token) < m)
 			m = (a - base) / sizeof(struct token);
 	}
-	F->smark = m;
+	F->smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
 }
 
 static void stream_settle(struct front *F)
