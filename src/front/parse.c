@@ -1,10 +1,12 @@
 /* parse.c - token stream, directives, and the scene items of the language.
  *
  * The stream sits between the token arrays (one per file, lexed once by
- * grammar/scene.l) and the parsers: it runs directives between any two
- * tokens, replays macro bodies and loops from the stored arrays (no
- * re-lexing), and hands identifiers out with a snapshot of their current
- * binding and their type, as POV-Ray's tokenizer does (SDL_SUBSET 0, 4).
+ * grammar/scene.l; the main file's on demand, into a window that drops what
+ * the parser has passed) and the parsers: it runs directives between any
+ * two tokens, replays loops from the stored tokens and macro bodies from
+ * their copies (no re-lexing), and hands identifiers out with a snapshot
+ * of their current binding and their type, as POV-Ray's tokenizer does
+ * (SDL_SUBSET 0, 4).
  * Names are interned and shallow-bound (name->bind is the innermost visible
  * binding), so a lookup is one pointer load.
  *
