@@ -50,7 +50,8 @@ struct macro {
 	struct name *name;
 	unsigned file;
 	size_t body, end;  /* token range: body start .. the '#' of its #end */
-	const struct token *tok; /* its own copy of them, through the #end */
+	const struct token *tok; /* the tokens body and end index */
+	size_t copied;     /* tok is a copy of the main file's from this index (else SIZE_MAX) */
 	size_t nparams;
 	struct name **params;
 	struct src_loc loc;

@@ -1082,16 +1082,30 @@ static void dir_macro(struct front *F, struct src_loc at)
 	m->loc = at;
 	skip_block(F, at, "#macro", false, false, 0);
 	m->end = rd_top(F)->pos - 2;
-	{
-		/* the body's own copy, through the '#' 'end': the main file's
-		 * tokens go once read, and a call replays them at any time */
+	m->tok = rd_tokens(F, rd_top(F));
+	m->copied = SIZE_MAX;
+	if (rd_top(F)->kind == RD_FILE && rd_top(F)->file == F->sfile && F->lxs) {
+		/* the main file's tokens go once read, and a call replays the
+		 * body at any time: its own copy, through the '#' 'end' (the
+		 * one a definition made here before, the same tokens, when it
+		 * runs again in a loop) */
 		size_t n = m->end + 2 - m->body;
-		struct token *c = fa(F, (n + 1) * sizeof *c);
-		memcpy(c, rd_tokens(F, rd_top(F)) + m->body, n * sizeof *c);
-		c[n] = c[n - 1];
-		c[n].kind = TK_EOF;
-		memset(&c[n].u, 0, sizeof c[n].u);
-		m->tok = c;
+		const struct macro *old = NULL;
+		for (b = nm->bind; b && b->scope != 0; b = b->down)
+			;
+		if (b && b->val && b->val->k == V_MACRO)
+			old = b->val->p;
+		if (old && old->file == m->file && old->copied == m->body && old->end == m->end - m->body) {
+			m->tok = old->tok;
+		} else {
+			struct token *c = fa(F, (n + 1) * sizeof *c);
+			memcpy(c, m->tok + m->body, n * sizeof *c);
+			c[n] = c[n - 1];
+			c[n].kind = TK_EOF;
+			memset(&c[n].u, 0, sizeof c[n].u);
+			m->tok = c;
+		}
+		m->copied = m->body;
 		m->end -= m->body;
 		m->body = 0;
 	}

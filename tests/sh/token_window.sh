@@ -73,5 +73,18 @@ out=$("$STRAHL" check "$T/stop.scene" 2>&1); rc=$?
 if printf '%s\n' "$out" | grep -q 'parse ran'; then echo "stop: the parse printed: $out" | head -n 5; fail=1; fi
 printf '%s\n' "$out" | grep -q 'too many errors' || { echo "stop: no 'too many errors'"; fail=1; }
 
+# a macro defined again and again in a loop keeps one copy of its body
+{ echo '#declare I = 0; #while (I < 100000)'
+  echo '#macro M(A) #local B = A + 1 + 2 + 3 + 4 + 5 + 6 + 7 + 8 + 9 + 10 + 11 + 12 + 13 + 14 + 15; #end'
+  echo 'M(I)'
+  echo '#declare I = I + 1; #end'
+  echo 'sphere { 0, 1 }'; } > "$T/redefine.scene"
+expect_ok redefine
+if [ -x /usr/bin/time ]; then
+	/usr/bin/time -f '%M' -o "$T/rss" "$STRAHL" check "$T/redefine.scene" >/dev/null 2>&1
+	rss=$(tail -n 1 "$T/rss")
+	[ "$rss" -lt 200000 ] || { echo "redefine: peak RSS $rss KB (a body copy per definition?)"; fail=1; }
+fi
+
 [ $fail = 0 ] && echo "token_window: ok"
 exit $fail
