@@ -1,5 +1,7 @@
 /* scene.l - the scanner for strahl scene files (SDL_SUBSET 1).
- * Reentrant; every token is appended to an array (lex_text in lex.h). */
+ * Reentrant; every token is appended to an array (lex_text in lex.h), or,
+ * for the main file, to a window that is lexed on demand (lex_stream_*):
+ * the scanner then returns after each batch of tokens and resumes. */
 %option reentrant noyywrap nounput noinput never-interactive
 %option nodefault warn 8bit full
 %option prefix="slx"
@@ -29,7 +31,7 @@ STRAHL_NORETURN static void lex_fatal(const char *msg);
 
 struct lexer {
 	const char *text;
-	size_t len, pos, rd;  /* pos: offset of the next unlexed byte; rd: of the next unread */
+	size_t len, rd;       /* rd: offset of the next byte unread by flex */
 	unsigned file;
 	uint32_t line, col;
 	int prev;             /* last newline byte seen, for CRLF / LFCR pairs */
@@ -43,8 +45,24 @@ struct lexer {
 	int abort;            /* the error callback asked to stop */
 	struct token *tok;
 	size_t n, cap;
+	size_t lim;           /* the scanner returns once n reaches it */
+	struct tokwin *win;   /* stream: the window tok lies in */
+	size_t keep;          /* stream: tokens below it may go */
+	bool discard;         /* check only: tok is a small buffer, reused */
 	uint32_t tline, tcol; /* start of the current token */
 };
+
+static void lx_grow(struct lexer *L)
+{
+	if (L->win) {
+		L->cap = tokwin_grow(L->win, L->keep);
+	} else if (L->discard) {
+		L->n = 0;
+	} else {
+		L->cap = L->cap ? L->cap * 2 : 1024;
+		L->tok = xrealloc(L->tok, L->cap * sizeof *L->tok);
+	}
+}
 
 static void lx_advance(struct lexer *L, const char *s, size_t n)
 {
@@ -64,29 +82,25 @@ static void lx_advance(struct lexer *L, const char *s, size_t n)
 			L->prev = 0;
 		}
 	}
-	L->pos += n;
 }
 
-static int lx_may_break(char c)
-{
-	return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v' || c == '\x1a' ||
-	       c == '\0' || c == '/' || c == '"';
-}
-
-static struct token *lx_push(struct lexer *L, int kind)
+static inline struct token *lx_push(struct lexer *L, int kind)
 {
 	struct token *t;
-	if (L->n == L->cap) {
-		L->cap = L->cap ? L->cap * 2 : 1024;
-		L->tok = xrealloc(L->tok, L->cap * sizeof *L->tok);
-	}
+	if (L->n == L->cap)
+		lx_grow(L);
 	t = &L->tok[L->n++];
-	memset(t, 0, sizeof *t);
-	t->kind = (uint8_t)kind;
-	t->file = (uint16_t)L->file;
-	t->line = L->tline;
-	t->col = L->tcol;
+	*t = (struct token){ .kind = (uint8_t)kind, .file = (uint16_t)L->file, .line = L->tline, .col = L->tcol };
 	return t;
+}
+
+/* The commonest tokens take the blanks after them into their match (one
+ * match fewer); their own text is the rest. */
+static size_t lx_trim(const char *s, size_t n)
+{
+	while (n > 0 && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+		n--;
+	return n;
 }
 
 /* A decimal literal with at most 15 significant digits and a power of ten
@@ -162,17 +176,15 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
 	lx_push(L, TK_STR)->u.str = ls;
 }
 
-/* Only blanks, comments and strings can hold a line end: every other
- * token just moves the column (most of a scene file's tokens). */
 #define YY_USER_ACTION { if (yyextra->abort) yyterminate(); \
-	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; \
-	if (YY_START == COMMENT || lx_may_break(yytext[0])) \
-		lx_advance(yyextra, yytext, (size_t)yyleng); \
-	else { \
-		yyextra->col += (uint32_t)yyleng; \
-		yyextra->prev = 0; \
-		yyextra->pos += (size_t)yyleng; \
-	} }
+	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; }
+/* Each rule moves the position past its text: only blanks, comments and
+ * strings can hold a line end (LX_LINES); every other token just moves the
+ * column (LX_COLS; most of a scene file's tokens). */
+#define LX_LINES lx_advance(yyextra, yytext, (size_t)yyleng)
+#define LX_COLS { yyextra->col += (uint32_t)yyleng; yyextra->prev = 0; }
+/* a batch of the stream is complete: return, to resume after this token */
+#define YY_BREAK if (yyextra->n >= yyextra->lim) return 1; break;
 #define YY_INPUT(buf, result, max) { \
 	struct lexer *L_ = yyextra; size_t k_ = L_->len - L_->rd; \
 	if (k_ > (size_t)(max)) k_ = (size_t)(max); \
@@ -183,53 +195,64 @@ DIG   [0-9]
 EXP   [eE][+-]?{DIG}*
 NUM   {DIG}+(\.{DIG}*)?{EXP}?|\.{DIG}+{EXP}?
 WORD  [A-Za-z_][A-Za-z0-9_]*
+BL    [ \t]*
 
 %x COMMENT
 
 %%
 
-[ \t\r\n\f\v\x1a\0]+     { }
-"//"[^\r\n]*            { }
-"/*"                    { yyextra->depth = 1; yyextra->cline = yyextra->tline;
+[ \t\f\v\x1a\0]+          { LX_COLS; }
+[ \t\r\n\f\v\x1a\0]+     { LX_LINES; }
+"//"[^\r\n]*            { LX_COLS; }
+"/*"                    { LX_COLS; yyextra->depth = 1; yyextra->cline = yyextra->tline;
 			  yyextra->ccol = yyextra->tcol; BEGIN(COMMENT); }
-<COMMENT>"/*"           { yyextra->depth++; }
-<COMMENT>"*/"           { if (--yyextra->depth == 0) BEGIN(INITIAL); }
-<COMMENT>[^/*]+         { }
-<COMMENT>[/*]           { }
+<COMMENT>"/*"           { LX_LINES; yyextra->depth++; }
+<COMMENT>"*/"           { LX_LINES; if (--yyextra->depth == 0) BEGIN(INITIAL); }
+<COMMENT>[^/*]+         { LX_LINES; }
+<COMMENT>[/*]           { LX_LINES; }
 <COMMENT><<EOF>>        { lx_error(yyextra, yyextra->cline, yyextra->ccol,
 				   "unterminated comment: no '*/' closing this '/*'");
 			  BEGIN(INITIAL); yyterminate(); }
 
 {DIG}+\.{DIG}*{EXP}?\.  |
 \.{DIG}+{EXP}?\.        |
-{DIG}+[eE][+-]?{DIG}*\. { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+{DIG}+[eE][+-]?{DIG}*\. { LX_COLS; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unexpected additional '.' in number"); }
-{NUM}                   { double v = 0;
-			  errno = 0;
-			  if (!lx_fast_number(yytext, (size_t)yyleng, &v))
+{NUM}{BL}               { double v = 0;
+			  bool ok = true;
+			  LX_COLS;
+			  if (!lx_fast_number(yytext, lx_trim(yytext, (size_t)yyleng), &v)) {
+				errno = 0;
 				v = strtod(yytext, NULL);
-			  if (!isfinite(v) || (errno == ERANGE && fabs(v) > 1.0))
-				lx_error(yyextra, yyextra->tline, yyextra->tcol,
-					 "number literal out of range");
+				ok = isfinite(v) && !(errno == ERANGE && fabs(v) > 1.0);
+			  }
+			  if (ok)
+				lx_push(yyextra, TK_NUM)->u.num = v;
 			  else
-				lx_push(yyextra, TK_NUM)->u.num = v; }
-{WORD}                  { if (yyleng > 255)
+				lx_error(yyextra, yyextra->tline, yyextra->tcol,
+					 "number literal out of range"); }
+{WORD}{BL}              { size_t n = lx_trim(yytext, (size_t)yyleng);
+			  LX_COLS;
+			  if (n > 255)
 				lx_error(yyextra, yyextra->tline, yyextra->tcol,
 					 "identifier too long (more than 255 characters)");
+			  else if (yyextra->discard)
+				lx_push(yyextra, TK_WORD);
 			  else
 				lx_push(yyextra, TK_WORD)->u.name =
-					names_intern(yyextra->names, yytext, (size_t)yyleng); }
-\"([^"\\]|\\[^\r\n])*\"  { lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
-\"([^"\\]|\\[^\r\n])*\\[\r\n] { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+					names_intern(yyextra->names, yytext, n); }
+\"([^"\\]|\\[^\r\n])*\"  { LX_LINES; lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
+\"([^"\\]|\\[^\r\n])*\\[\r\n] { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal (backslash before the end of the line)"); }
-\"([^"\\]|\\[^\r\n])*\\?  { lx_error(yyextra, yyextra->tline, yyextra->tcol,
+\"([^"\\]|\\[^\r\n])*\\?  { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal: no closing '\"'"); }
-"<="                    { lx_push(yyextra, TK_LE); }
-">="                    { lx_push(yyextra, TK_GE); }
-"!="                    { lx_push(yyextra, TK_NE); }
-"#"                     { lx_push(yyextra, TK_HASH); }
-[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`] { lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
+"<="                    { LX_COLS; lx_push(yyextra, TK_LE); }
+">="                    { LX_COLS; lx_push(yyextra, TK_GE); }
+"!="                    { LX_COLS; lx_push(yyextra, TK_NE); }
+"#"                     { LX_COLS; lx_push(yyextra, TK_HASH); }
+[{}()\[\]<>,;:?=+\-*/!&|.@$^%'~\\`]{BL} { LX_COLS; lx_push(yyextra, TK_PUNCT)->ch = (uint8_t)yytext[0]; }
 .                       { char m[64];
+			  LX_LINES;
 			  snprintf(m, sizeof m, "illegal character in input (byte 0x%02x)",
 				   (unsigned)(unsigned char)yytext[0]);
 			  lx_error(yyextra, yyextra->tline, yyextra->tcol, m); }
@@ -299,40 +322,131 @@ struct name *names_intern(struct names *t, const char *s, size_t n)
 
 /* ---- driver ------------------------------------------------------------- */
 
+static void lx_init(struct lexer *L, const char *text, size_t len, unsigned file, int skip_bom,
+		    struct arena *a, struct names *names, lex_error_fn err, void *user)
+{
+	size_t start = 0;
+	memset(L, 0, sizeof *L);
+	if (skip_bom)
+		while (start < len && (unsigned char)text[start] > 127)
+			start++;
+	L->text = text;
+	L->len = len;
+	L->rd = start;
+	L->file = file;
+	L->line = 1;
+	L->col = 1;
+	L->arena = a;
+	L->names = names;
+	L->err = err;
+	L->user = user;
+	L->lim = SIZE_MAX;
+}
+
+/* the end of the text: the closing TK_EOF */
+static void lx_finish(struct lexer *L)
+{
+	L->tline = L->line;
+	L->tcol = L->col;
+	L->lim = SIZE_MAX;
+	lx_push(L, TK_EOF);
+}
+
 int lex_text(const char *text, size_t len, unsigned file, int skip_bom,
 	     struct arena *a, struct names *names, lex_error_fn err, void *user,
 	     struct lex_out *out)
 {
 	struct lexer L;
 	yyscan_t sc;
-	size_t start = 0;
-	memset(&L, 0, sizeof L);
-	if (skip_bom)
-		while (start < len && (unsigned char)text[start] > 127)
-			start++;
-	L.text = text;
-	L.len = len;
-	L.rd = start;
-	L.pos = start;
-	L.file = file;
-	L.line = 1;
-	L.col = 1;
-	L.arena = a;
-	L.names = names;
-	L.err = err;
-	L.user = user;
-	L.cap = len / 6 + 64; /* about one token per 6 bytes: avoids most regrowth */
+	lx_init(&L, text, len, file, skip_bom, a, names, err, user);
+	if (out) {
+		L.cap = len / 6 + 64; /* about one token per 6 bytes: avoids most regrowth */
+	} else {
+		L.discard = true;
+		L.cap = 256;
+	}
 	L.tok = xmalloc(L.cap * sizeof *L.tok);
 	if (slxlex_init_extra(&L, &sc) != 0)
 		oom_fail();
 	slxlex(sc);
 	slxlex_destroy(sc);
-	L.tline = L.line;
-	L.tcol = L.col;
-	lx_push(&L, TK_EOF);
-	out->tok = L.tok;
-	out->n = L.n;
+	lx_finish(&L);
+	if (out) {
+		out->tok = L.tok;
+		out->n = L.n;
+	} else {
+		free(L.tok);
+	}
 	return L.nerr;
+}
+
+/* ---- the main file, on demand ------------------------------------------- */
+
+#define LX_BATCH 16384 /* tokens lexed per call at least */
+
+struct lex_stream {
+	struct lexer L;
+	yyscan_t sc;
+	bool done;
+};
+
+struct lex_stream *lex_stream_open(const char *text, size_t len, unsigned file, int skip_bom,
+				   struct arena *a, struct names *names)
+{
+	struct lex_stream *s;
+	/* every token but the last TK_EOF and an unterminated comment's error
+	 * consumes at least one byte */
+	struct tokwin *w = tokwin_new(len + 2);
+	if (!w)
+		return NULL;
+	s = xmalloc(sizeof *s);
+	lx_init(&s->L, text, len, file, skip_bom, a, names, NULL, NULL);
+	s->L.win = w;
+	s->L.tok = tokwin_base(w);
+	s->done = false;
+	if (slxlex_init_extra(&s->L, &s->sc) != 0)
+		oom_fail();
+	return s;
+}
+
+size_t lex_stream_more(struct lex_stream *s, size_t need, size_t keep)
+{
+	struct lexer *L = &s->L;
+	if (s->done)
+		return L->n;
+	L->keep = keep;
+	L->lim = need > L->n + LX_BATCH ? need : L->n + LX_BATCH;
+	if (slxlex(s->sc) == 0) {
+		slxlex_destroy(s->sc);
+		lx_finish(L);
+		s->done = true;
+	}
+	return L->n;
+}
+
+struct token *lex_stream_tokens(const struct lex_stream *s)
+{
+	return s->L.tok;
+}
+
+bool lex_stream_done(const struct lex_stream *s)
+{
+	return s->done;
+}
+
+int lex_stream_errors(const struct lex_stream *s)
+{
+	return s->L.nerr;
+}
+
+void lex_stream_close(struct lex_stream *s)
+{
+	if (!s)
+		return;
+	if (!s->done)
+		slxlex_destroy(s->sc);
+	tokwin_free(s->L.win);
+	free(s);
 }
 
 static void lex_fatal(const char *msg)

@@ -50,6 +50,8 @@ struct macro {
 	struct name *name;
 	unsigned file;
 	size_t body, end;  /* token range: body start .. the '#' of its #end */
+	const struct token *tok; /* the tokens body and end index */
+	size_t copied;     /* tok is a copy of the main file's from this index (else SIZE_MAX) */
 	size_t nparams;
 	struct name **params;
 	struct src_loc loc;
@@ -113,6 +115,7 @@ struct srcfile {
 	size_t len;
 	struct token *tok;
 	size_t ntok;
+	bool mapped;     /* text is mapped (src_free) */
 };
 
 enum reader_kind { RD_FILE, RD_MACRO };
@@ -270,6 +273,14 @@ struct front {
 	const struct unsup **it_u; /* where their unsupported features go */
 	struct item_sky *it_sky; /* the sky_sphere being read (START_SKY) */
 	struct fog *it_fog;      /* the fog being read (START_FOG) */
+	struct lex_stream *lxs;  /* the main file, lexed on demand (NULL: whole) */
+	unsigned sfile;          /* its file index */
+	size_t shi;              /* its tokens lexed so far (SIZE_MAX: all) */
+	size_t smark;            /* where the current top-level statement began */
+	const struct token *tv_last; /* the last token next() delivered */
+	bool settled;            /* its lexical errors are reported */
+	bool lexstop;            /* and they stopped the compilation */
+	bool parsing;            /* parse_scene is running */
 };
 
 /* ---- services of parse.c for the parser and the evaluator --------------- */

@@ -1,10 +1,12 @@
 /* parse.c - token stream, directives, and the scene items of the language.
  *
  * The stream sits between the token arrays (one per file, lexed once by
- * grammar/scene.l) and the parsers: it runs directives between any two
- * tokens, replays macro bodies and loops from the stored arrays (no
- * re-lexing), and hands identifiers out with a snapshot of their current
- * binding and their type, as POV-Ray's tokenizer does (SDL_SUBSET 0, 4).
+ * grammar/scene.l; the main file's on demand, into a window that drops what
+ * the parser has passed) and the parsers: it runs directives between any
+ * two tokens, replays loops from the stored tokens and macro bodies from
+ * their copies (no re-lexing), and hands identifiers out with a snapshot
+ * of their current binding and their type, as POV-Ray's tokenizer does
+ * (SDL_SUBSET 0, 4).
  * Names are interned and shallow-bound (name->bind is the innermost visible
  * binding), so a lookup is one pointer load.
  *
@@ -29,6 +31,8 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
 
 #include "front/features.h"
 #include <pthread.h>
@@ -153,10 +157,13 @@ static void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
 		longjmp(*F->recover, 1);
 }
 
+static void stream_settle(struct front *F);
+
 static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, const char *msg)
 {
 	struct front *F = user;
 	struct src_loc l;
+	stream_settle(F); /* the main file's errors come first */
 	if (F->stop)
 		return 1;
 	l.file = file;
@@ -169,11 +176,29 @@ static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, co
 
 /* ---- files --------------------------------------------------------------- */
 
-static bool read_all(const char *path, char **text, size_t *len)
+/* files this big are mapped rather than read (no copy, no fresh memory) */
+#define MAP_MIN ((size_t)1 << 20)
+
+static bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 {
 	FILE *f;
 	char *buf = NULL;
 	size_t n = 0, cap = 0;
+	*mapped = false;
+	if (strcmp(path, "-") != 0) {
+		struct stat st;
+		int fd = open(path, O_RDONLY);
+		if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)MAP_MIN &&
+		    (uintmax_t)st.st_size < SIZE_MAX / 2 && (buf = lex_map_text(fd, (size_t)st.st_size)) != NULL) {
+			close(fd);
+			*text = buf;
+			*len = (size_t)st.st_size;
+			*mapped = true;
+			return true;
+		}
+		if (fd >= 0)
+			close(fd);
+	}
 	if (strcmp(path, "-") == 0)
 		f = stdin;
 	else
@@ -205,7 +230,16 @@ static bool read_all(const char *path, char **text, size_t *len)
 	return true;
 }
 
-static unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool main_file)
+static void src_free(struct srcfile *f)
+{
+	if (f->mapped)
+		lex_unmap_text(f->text, f->len);
+	else
+		free(f->text);
+	free(f->tok);
+}
+
+static unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file)
 {
 	unsigned idx;
 	struct lex_out lo;
@@ -218,13 +252,116 @@ static unsigned add_file(struct front *F, const char *path, char *text, size_t l
 	F->files[idx].path = arena_strdup(F->arena, path);
 	F->files[idx].text = text;
 	F->files[idx].len = len;
+	F->files[idx].mapped = mapped;
 	F->dfiles[idx].name = F->files[idx].path;
 	F->dfiles[idx].text = text;
 	F->dfiles[idx].len = len;
+	if (main_file) {
+		F->sfile = idx;
+		F->shi = SIZE_MAX;
+		F->lxs = lex_stream_open(text, len, idx, 1, F->arena, F->names);
+		if (F->lxs) {
+			F->files[idx].tok = lex_stream_tokens(F->lxs);
+			F->files[idx].ntok = SIZE_MAX; /* not known yet */
+			F->shi = 0;
+			return idx;
+		}
+	}
 	lex_text(text, len, idx, main_file, F->arena, F->names, lex_err_cb, F, &lo);
 	F->files[idx].tok = lo.tok;
 	F->files[idx].ntok = lo.n;
 	return idx;
+}
+
+/* ---- the main file's tokens, on demand -----------------------------------
+ * The main file is lexed in batches as the parser reaches them (lex.h), and
+ * its tokens behind the parser are dropped: all but those from the start
+ * of the current top-level statement (the statement loop calls stream_mark
+ * as each begins: no token of an earlier one is held then but pushed-back
+ * ones and the parser's lookahead), and those of every #while and #for
+ * still running, which jump back.  A macro keeps a copy of its body
+ * (dir_macro); included files are lexed whole, as before.  A stale token
+ * pointer faults (tokwin.c) rather than read another token.
+ *
+ * lex_text reported a file's lexical errors before the parse began, and
+ * they still come first: the stream reports none, and the first time the
+ * stream meets an error or anything is about to be reported or printed
+ * (the diag hook, #debug), a scan of the whole file reports them all
+ * (stream_settle).  When they stop the compilation, the parse that ran
+ * so far has printed nothing and stops without a word, as it never ran. */
+
+/* the lowest token index the parser may still read */
+static size_t stream_keep(const struct front *F)
+{
+	size_t keep = F->smark;
+	int i;
+	for (i = 0; i < F->ncond; i++) {
+		const struct cond *c = &F->cond[i];
+		const struct reader *r = &F->rd[c->reader];
+		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->sfile &&
+		    c->pos < keep)
+			keep = c->pos;
+	}
+	return keep;
+}
+
+/* tokens kept before the mark besides: a parser may keep the last few it
+ * read (for its messages) */
+#define STREAM_SLACK 64
+
+/* A top-level statement begins: the tokens held now are the pushed-back
+ * ones and the last one delivered (a parser's lookahead). */
+static void stream_mark(struct front *F)
+{
+	const struct reader *r = &F->rd[0];
+	uintptr_t base = (uintptr_t)F->files[F->sfile].tok;
+	uintptr_t a;
+	size_t m;
+	int i;
+	if (!F->lxs || r->kind != RD_FILE || r->file != F->sfile)
+		return;
+	m = r->pos;
+	for (i = 0; i <= F->npush; i++) {
+		a = (uintptr_t)(i < F->npush ? F->push[i].t : F->tv_last);
+		if (a >= base && (a - base) / sizeof(struct token) < m)
+			m = (a - base) / sizeof(struct token);
+	}
+	F->smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
+}
+
+static void stream_settle(struct front *F)
+{
+	const struct srcfile *f;
+	bool stop = F->stop;
+	if (!F->lxs || F->settled)
+		return;
+	F->settled = true;
+	if (lex_stream_done(F->lxs) && lex_stream_errors(F->lxs) == 0)
+		return;
+	f = &F->files[F->sfile];
+	lex_text(f->text, f->len, F->sfile, 1, F->arena, F->names, lex_err_cb, F, NULL);
+	if (F->stop && !stop)
+		F->lexstop = true;
+}
+
+/* the diag hook: the main file's errors first; none of the parse's own
+ * messages once they stopped the compilation */
+static bool diag_before(void *user)
+{
+	struct front *F = user;
+	stream_settle(F);
+	return F->lexstop && F->parsing;
+}
+
+/* Lex the main file through token index need - 1 (or its end). */
+static void stream_fill(struct front *F, size_t need)
+{
+	size_t n = lex_stream_more(F->lxs, need, stream_keep(F));
+	F->shi = lex_stream_done(F->lxs) ? SIZE_MAX : n;
+	if (lex_stream_errors(F->lxs))
+		stream_settle(F);
+	if (F->lexstop && F->parsing)
+		longjmp(*F->recover, 1);
 }
 
 /* ---- scopes and bindings ------------------------------------------------- */
@@ -408,7 +545,14 @@ static void rd_pop(struct front *F)
 
 static const struct token *rd_tokens(struct front *F, const struct reader *r)
 {
-	return F->files[r->file].tok;
+	return r->kind == RD_MACRO ? r->macro->tok : F->files[r->file].tok;
+}
+
+/* The tokens of r through r->pos + k exist (or its TK_EOF does). */
+static void rd_need(struct front *F, const struct reader *r, size_t k)
+{
+	if (r->pos + k >= F->shi && r->kind == RD_FILE && r->file == F->sfile)
+		stream_fill(F, r->pos + k + 1);
 }
 
 /* The next raw token of the current reader, leaving readers that ended. */
@@ -416,7 +560,9 @@ static const struct token *raw_get(struct front *F)
 {
 	for (;;) {
 		struct reader *r = rd_top(F);
-		const struct token *t = &rd_tokens(F, r)[r->pos];
+		const struct token *t;
+		rd_need(F, r, 1);
+		t = &rd_tokens(F, r)[r->pos];
 		if (r->kind == RD_MACRO && r->pos >= r->end) {
 			rd_pop(F);
 			continue;
@@ -437,7 +583,9 @@ static const struct token *raw_get(struct front *F)
 static const struct token *raw_here(struct front *F)
 {
 	struct reader *r = rd_top(F);
-	const struct token *t = &rd_tokens(F, r)[r->pos];
+	const struct token *t;
+	rd_need(F, r, 1);
+	t = &rd_tokens(F, r)[r->pos];
 	if (t->kind != TK_EOF && !(r->kind == RD_MACRO && r->pos >= r->end))
 		r->pos++;
 	return t;
@@ -446,6 +594,7 @@ static const struct token *raw_here(struct front *F)
 static const struct token *raw_peek_here(struct front *F)
 {
 	struct reader *r = rd_top(F);
+	rd_need(F, r, 1);
 	return &rd_tokens(F, r)[r->pos];
 }
 
@@ -468,7 +617,9 @@ static int skip_block(struct front *F, struct src_loc open, const char *what, bo
 	struct reader *r = rd_top(F);
 	const struct token *tok = rd_tokens(F, r);
 	for (;;) {
-		const struct token *t = &tok[r->pos];
+		const struct token *t;
+		rd_need(F, r, 1);
+		t = &tok[r->pos];
 		if (t->kind == TK_EOF || (r->kind == RD_MACRO && r->pos >= r->end))
 			fail_at(F, open, "end of file reached but #end expected for this '%s'", what);
 		r->pos++;
@@ -941,6 +1092,33 @@ static void dir_macro(struct front *F, struct src_loc at)
 	m->loc = at;
 	skip_block(F, at, "#macro", false, false, 0);
 	m->end = rd_top(F)->pos - 2;
+	m->tok = rd_tokens(F, rd_top(F));
+	m->copied = SIZE_MAX;
+	if (rd_top(F)->kind == RD_FILE && rd_top(F)->file == F->sfile && F->lxs) {
+		/* the main file's tokens go once read, and a call replays the
+		 * body at any time: its own copy, through the '#' 'end' (the
+		 * one a definition made here before, the same tokens, when it
+		 * runs again in a loop) */
+		size_t n = m->end + 2 - m->body;
+		const struct macro *old = NULL;
+		for (b = nm->bind; b && b->scope != 0; b = b->down)
+			;
+		if (b && b->val && b->val->k == V_MACRO)
+			old = b->val->p;
+		if (old && old->file == m->file && old->copied == m->body && old->end == m->end - m->body) {
+			m->tok = old->tok;
+		} else {
+			struct token *c = fa(F, (n + 1) * sizeof *c);
+			memcpy(c, m->tok + m->body, n * sizeof *c);
+			c[n] = c[n - 1];
+			c[n].kind = TK_EOF;
+			memset(&c[n].u, 0, sizeof c[n].u);
+			m->tok = c;
+		}
+		m->copied = m->body;
+		m->end -= m->body;
+		m->body = 0;
+	}
 	m->nparams = np;
 	m->params = fa(F, (np + 1) * sizeof *m->params);
 	memcpy(m->params, params, np * sizeof *params);
@@ -1142,13 +1320,14 @@ static void dir_include(struct front *F, struct src_loc at)
 		char *text;
 		size_t len;
 		int before = F->diag.nerrors;
-		if (!read_all(path, &text, &len)) {
+		bool mapped;
+		if (!read_all(path, &text, &len, &mapped)) {
 			int e = errno;
 			free(path);
 			fail_at(F, at, "cannot open include file '%s': %s", s->s, strerror(e));
 		}
 		add_dep(F, path);
-		idx = add_file(F, path, text, len, false);
+		idx = add_file(F, path, text, len, mapped, false);
 		if (F->diag.nerrors > before) {
 			free(path);
 			fail_silent(F);
@@ -1277,8 +1456,12 @@ static void dir_message(struct front *F, struct src_loc at, int kw)
 	struct lstr *raw = parse_string(F);
 	FILE *o = F->opts->diag ? F->opts->diag : stderr;
 	if (kw == KW_debug) {
-		if (!F->opts->quiet)
+		if (!F->opts->quiet) {
+			stream_settle(F);
+			if (F->lexstop)
+				longjmp(*F->recover, 1);
 			fputs(raw->s, o);
+		}
 	} else if (kw == KW_warning) {
 		warn_at(F, at, "#warning: %s", raw->s);
 	} else {
@@ -1356,7 +1539,7 @@ static void directive(struct front *F, const struct token *hash)
 	}
 }
 
-static struct tv next(struct front *F)
+static struct tv next_tok(struct front *F)
 {
 	for (;;) {
 		const struct token *t;
@@ -1422,6 +1605,14 @@ static struct tv next(struct front *F)
 		}
 		return r;
 	}
+}
+
+/* The next token (a parser may hold the last one as its lookahead). */
+static struct tv next(struct front *F)
+{
+	struct tv r = next_tok(F);
+	F->tv_last = r.t;
+	return r;
 }
 
 /* A look at the next token that leaves a directive for later: the
@@ -2059,6 +2250,7 @@ static bool expr_literal(struct front *F, int start, int *terms, struct num *out
 	struct num v;
 	if (F->npush != 1 || pos == 0)
 		return false;
+	rd_need(F, r, 32); /* the longest literal: '<' and 5 signed terms */
 	base = rd_tokens(F, r);
 	p = F->push[0].t;
 	if (p != &base[pos - 1])
@@ -4799,6 +4991,7 @@ void item_syntax_error(struct front *F, unsigned want)
 void item_stmt_begin(struct front *F)
 {
 	struct tv t = F->it_last;
+	stream_mark(F); /* tokens before this statement may go */
 	F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
 	F->it_stmt = tloc(t.t);
 }
@@ -6346,7 +6539,9 @@ static void parse_scene(struct front *F, struct objlist *out)
 		F->recovered = true;
 	}
 	for (;;) {
-		struct tv t = next(F);
+		struct tv t;
+		stream_mark(F);
+		t = next(F);
 		if (t.t->kind == TK_EOF)
 			break;
 		F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
@@ -6437,6 +6632,7 @@ static void compile_run(struct job *job)
 	char *text;
 	size_t len, i;
 	unsigned mainf;
+	bool mapped = false;
 	memset(F, 0, sizeof *F);
 	F->arena = arena_new();
 	F->scene = scene_new();
@@ -6447,6 +6643,7 @@ static void compile_run(struct job *job)
 	F->diag.colour = o->diag_colour;
 	F->diag.file = dfile;
 	F->diag.user = F;
+	F->diag.before = diag_before;
 	F->version = 370;
 	scene_camera_default(&F->cam_default);
 	{
@@ -6463,7 +6660,7 @@ static void compile_run(struct job *job)
 		text = xmalloc(len + 1);
 		memcpy(text, o->text, len);
 		text[len] = 0;
-	} else if (!read_all(o->path ? o->path : "-", &text, &len)) {
+	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
 		struct src_loc none = { 0, 0, 0 };
 		diag_msg(&F->diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
 			 strerror(errno));
@@ -6475,7 +6672,7 @@ static void compile_run(struct job *job)
 		return;
 	}
 	add_dep(F, o->path ? o->path : "-");
-	mainf = add_file(F, o->path ? o->path : "-", text, len, true);
+	mainf = add_file(F, o->path ? o->path : "-", text, len, mapped, true);
 	scope_push(F); /* the global table */
 	F->nrd = 0;
 	F->caprd = 16;
@@ -6496,8 +6693,16 @@ static void compile_run(struct job *job)
 	predeclare(F, "initial_clock", 0);
 	predeclare(F, "initial_frame", 0);
 	apply_defines(F);
-	if (F->diag.nerrors == 0 || !F->stop)
+	if (F->diag.nerrors == 0 || !F->stop) {
+		F->parsing = true;
 		parse_scene(F, &out);
+		F->parsing = false;
+	}
+	stream_settle(F);
+	lex_stream_close(F->lxs);
+	if (F->lxs)
+		F->files[mainf].tok = NULL;
+	F->lxs = NULL;
 	{
 		struct scene *s = F->scene;
 		s->nobjects = out.n;
@@ -6531,10 +6736,8 @@ static void compile_run(struct job *job)
 	} else {
 		r->scene = F->scene;
 	}
-	for (i = 0; i < F->nfiles; i++) {
-		free(F->files[i].text);
-		free(F->files[i].tok);
-	}
+	for (i = 0; i < F->nfiles; i++)
+		src_free(&F->files[i]);
 	free(F->files);
 	free(F->dfiles);
 	free(F->rd);
