@@ -2898,6 +2898,28 @@ static struct pigment *pig_keep(struct front *F, const struct pigment *p)
 	return F->last_pig;
 }
 
+static bool is_turb_kw(int kw)
+{
+	return kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda;
+}
+
+/* turbulence, octaves, omega or lambda of a pattern (the first one sets
+ * the others' defaults) */
+static void parse_turb_item(struct front *F, struct pigment *p, int kw)
+{
+	pig_turb(p);
+	if (kw == KW_turbulence) {
+		p->turbulence = parse_vector(F);
+	} else if (kw == KW_octaves) {
+		double o = parse_float(F);
+		p->octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
+	} else if (kw == KW_omega) {
+		p->omega = parse_float(F);
+	} else {
+		p->lambda = parse_float(F);
+	}
+}
+
 /* The body of a pigment up to and including `close` ('}' for pigment {},
  * ']' for a pigment_map entry). */
 static struct pigment *parse_pigment_upto(struct front *F, const struct pigment *base,
@@ -3008,18 +3030,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");
 			expect(F, '{', "after 'pigment_map'");
 			p->map = parse_pigment_map_body(F, u, tloc(t.t));
-		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
-			pig_turb(p);
-			if (kw == KW_turbulence) {
-				p->turbulence = parse_vector(F);
-			} else if (kw == KW_octaves) {
-				double o = parse_float(F);
-				p->octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
-			} else if (kw == KW_omega) {
-				p->omega = parse_float(F);
-			} else {
-				p->lambda = parse_float(F);
-			}
+		} else if (is_turb_kw(kw)) {
+			parse_turb_item(F, p, kw);
 		} else if (kw == KW_agate_turb) {
 			if (p->kind != PAT_AGATE)
 				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
@@ -3305,18 +3317,8 @@ static struct normal *parse_normal_typed(struct front *F, const struct normal *b
 			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
 		} else if (parse_transform_item(F, t, &x)) {
 			p->trans = xf_then(F, p->trans, &x);
-		} else if (kw == KW_turbulence || kw == KW_octaves || kw == KW_omega || kw == KW_lambda) {
-			pig_turb(p);
-			if (kw == KW_turbulence) {
-				p->turbulence = parse_vector(F);
-			} else if (kw == KW_octaves) {
-				double o = parse_float(F);
-				p->octaves = o < 1 ? 1 : o > 10 ? 10 : (int)o;
-			} else if (kw == KW_omega) {
-				p->omega = parse_float(F);
-			} else {
-				p->lambda = parse_float(F);
-			}
+		} else if (is_turb_kw(kw)) {
+			parse_turb_item(F, p, kw);
 		} else if (kw == KW_agate_turb) {
 			if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
 				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
