@@ -114,7 +114,9 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 /* A value right after a FLAG_BOOL is its value, after a disc's radius its
  * hole radius; anywhere else among the modifiers it is a stray value
  * (obj_mod: VAL).  Shifting it is what POV-Ray does: these two rules
- * reduce only when no value follows. */
+ * reduce only when no value follows.  Likewise a camera type at the
+ * start of a camera is its type (cam_type), not the late one cam_item
+ * refuses. */
 %precedence LOW
 %precedence VAL CAM_TYPE
 
@@ -155,7 +157,7 @@ stmt_begin
 
 stmt
 	: object                         { item_place(F, $1); }
-	| CAMERA '{'                     { item_camera_loc(F, $1); } camera '}' { item_camera(F); }
+	| CAMERA '{'                     { item_camera(F, $1); }
 	| BACKGROUND '{'                 { item_background(F); } '}'
 	| GLOBAL_SETTINGS '{' gs_items '}' 
 	| DEFAULT                        { item_default(F, $1); }
@@ -629,9 +631,6 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		case YYSYMBOL_THICKNESS: want |= IW_IRID; break;
 		case YYSYMBOL_NO_BUMP_SCALE: want |= IW_TEXTURE; break;
 		case YYSYMBOL_SPHERE: want |= IW_OBJECT; break;
-		case YYSYMBOL_OPEN: want |= IW_OPEN; break;
-		case YYSYMBOL_CLIPPED_BY: want |= IW_CLIPPED_BY; break;
-		case YYSYMBOL_BOUNDED_BY: want |= IW_BOUNDED_BY; break;
 		case YYSYMBOL_ID_XF: want |= IW_XF_ID; break;
 		case YYSYMBOL_INVERSE: want |= IW_XF_BLOCK; break;
 		default: {
@@ -640,8 +639,6 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 				want |= IW_LBRACE;
 			else if (s[0] == '\'' && s[1] == '}')
 				want |= IW_RBRACE;
-			else if (s[0] == '\'' && s[1] == ',')
-				want |= IW_COMMA;
 			break;
 		}
 		}

@@ -28,8 +28,7 @@ struct olist {
 /* what the parser expected at a syntax error (item_syntax_error) */
 enum {
 	IW_VALUE = 1 << 0, IW_MODIFIER = 1 << 1, IW_ITEM = 1 << 2, IW_OBJECT = 1 << 3,
-	IW_OPEN = 1 << 4, IW_CLIPPED_BY = 1 << 5, IW_BOUNDED_BY = 1 << 6, IW_XF_ID = 1 << 7,
-	IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10, IW_COMMA = 1 << 11,
+	IW_XF_ID = 1 << 7, IW_XF_BLOCK = 1 << 8, IW_LBRACE = 1 << 9, IW_RBRACE = 1 << 10,
 	IW_XF = 1 << 12, IW_CAMERA = 1 << 13, IW_LIGHT = 1 << 14, IW_GLOBAL = 1 << 15,
 	IW_FINISH = 1 << 16, IW_FLT_KW = 1 << 17, IW_REFLECTION = 1 << 18, IW_IRID = 1 << 19,
 	IW_TEXTURE = 1 << 20, IW_DEFAULT = 1 << 21, IW_COLOUR_KW = 1 << 22, IW_FOG = 1 << 23
@@ -100,8 +99,7 @@ int item_xf_block(struct front *F, int list, struct src_loc l);
 void item_xf_result(struct front *F, int xi);
 
 /* camera: the camera being read is F->it_cam */
-void item_camera_loc(struct front *F, struct tv kw);
-void item_camera(struct front *F);
+void item_camera(struct front *F, struct tv kw);
 void item_camera_value(struct front *F);
 void item_camera_begin(struct front *F);
 void item_camera_id(struct front *F, struct tv id);

@@ -4853,16 +4853,9 @@ static bool is_object_start(struct tv t)
 static void scene_parse(struct front *F, int start)
 {
 	int saved = F->it_start;
-	struct camera *cam = F->it_cam;
-	bool cam_id = F->it_cam_id;
-	struct src_loc camloc = F->it_camloc;
 	F->it_start = start;
 	if (scn_parse(F) != 0)
 		fail_at(F, tloc(F->it_last.t), "the scene parser ran out of stack (nesting too deep)");
-	/* a camera declared inside a camera (a directive between its tokens) */
-	F->it_cam = cam;
-	F->it_cam_id = cam_id;
-	F->it_camloc = camloc;
 	F->it_start = saved;
 }
 
@@ -5412,7 +5405,6 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
 	default: break; /* no_radiosity sturm hierarchy uv_mapping cutaway_textures */
 	}
-	(void)F;
 }
 
 void item_inverse(struct front *F)
@@ -6032,11 +6024,6 @@ void item_interior_media(struct front *F, struct tv kw)
 
 /* ---- camera ---- */
 
-void item_camera_loc(struct front *F, struct tv kw)
-{
-	F->it_camloc = tloc(kw.t);
-}
-
 void item_camera_begin(struct front *F)
 {
 	struct camera *c = sa(F, sizeof *c);
@@ -6165,27 +6152,35 @@ static struct camera *camera_end(struct front *F)
 	return F->it_cam;
 }
 
-void item_camera(struct front *F)
-{
-	struct camera *c = camera_end(F);
-	if (F->camera_seen)
-		warn_at(F, F->it_camloc, "more than one camera in the scene: the last one is used");
-	F->camera_seen = true;
-	F->scene->camera = *c;
-	F->scene->has_camera = true;
-}
-
 void item_camera_value(struct front *F)
 {
 	F->it_camres = camera_end(F);
 }
 
-/* camera { ... } after its '{' (a #declare) */
+/* camera { ... } after its '{' (the statement grammar reads it) */
 static struct camera *parse_camera_body(struct front *F, struct src_loc l)
 {
+	struct camera *saved = F->it_cam, *c;
+	bool saved_id = F->it_cam_id;
+	struct src_loc saved_loc = F->it_camloc;
 	F->it_camloc = l;
 	scene_parse(F, SC_START_CAMERA);
-	return F->it_camres;
+	c = F->it_camres;
+	F->it_cam = saved;
+	F->it_cam_id = saved_id;
+	F->it_camloc = saved_loc;
+	return c;
+}
+
+void item_camera(struct front *F, struct tv kw)
+{
+	struct src_loc l = tloc(kw.t);
+	struct camera *c = parse_camera_body(F, l);
+	if (F->camera_seen)
+		warn_at(F, l, "more than one camera in the scene: the last one is used");
+	F->camera_seen = true;
+	F->scene->camera = *c;
+	F->scene->has_camera = true;
 }
 
 /* ---- light_source ---- */
