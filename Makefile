@@ -3,6 +3,7 @@
 #   make render      render examples/*.scene into build/examples/*.png
 #   make check       every test (unit, diagnostics, hostile input, conformance)
 #   make bench       benchmarks (figures, not pass/fail)
+#   make tables      copy the coverage tables of the last runs from build/ to tests/
 #   make install     PREFIX=/usr/local DESTDIR=
 #
 # Knobs: V=1 (show commands), WERROR=1 (warnings are errors, CI),
@@ -164,6 +165,14 @@ tradeoff: $(BIN)
 	$(Q)sh tools/bootstrap.sh gnuplot-nox
 	$(Q)sh tools/tradeoff.sh $(B)
 
+# The committed tables, refreshed from the last runs in the build folder
+# (make check, make samples and make tradeoff write only under $(B)/).
+tables:
+	$(Q)test -s $(B)/conformance/README.md || { echo "tables: run make check (or make conformance) first"; exit 1; }
+	cp $(B)/conformance/README.md tests/scenes/README.md
+	$(Q)if [ -e $(B)/samples/README.full ]; then cp $(B)/samples/README.md tests/samples/README.md; \
+	else echo "tables: no whole make samples run in $(B)/samples: tests/samples/README.md kept"; fi
+
 # POV-Ray's own sample scenes rendered by both (POV-Ray's pictures cached)
 samples: $(BIN)
 	$(Q)sh tools/bootstrap.sh povray-examples
@@ -217,6 +226,6 @@ clean:
 	rm -rf $(B)
 
 help:
-	@sed -n '2,12p' Makefile
+	@sed -n '2,13p' Makefile
 
-.PHONY: all render check conformance references bench tradeoff samples fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance references tables bench tradeoff samples fuzz fuzz-afl install uninstall clean help

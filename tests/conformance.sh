@@ -13,7 +13,7 @@
 #    A missing reference, a POV-Ray failure, a strahl error, crash or time-out,
 #    a missing output or unreadable figures are failures, never skipped.
 # 3. OUT_DIR/index.html (worst first: both pictures, heat map, figures) and
-#    SCENES_DIR/README.md (the coverage table), then the closing line
+#    OUT_DIR/README.md (the coverage table), then the closing line
 #    "N passed, N failed".  Exit status 1 when anything failed.
 #
 # Limits: min-psnr=X and max-bad=Y on a scene's first line, else MIN_PSNR
@@ -26,8 +26,7 @@
 #   STRAHL       the renderer (BUILD/strahl); STRAHL_COMPARE: the program
 #                whose "compare" makes the figures (defaults to STRAHL)
 #   README_OUT   where the coverage table goes ("none": nowhere); by default
-#                SCENES_DIR/README.md, but OUT_DIR/README.md when STRAHL or
-#                STRAHL_COMPARE is not BUILD/strahl or a perturbation is on
+#                OUT_DIR/README.md (`make tables` refreshes tests/scenes/README.md)
 #   STRAHL_CONFORMANCE_PERTURB       scene names (comma/space) or "all":
 #                spoil strahl's picture before comparing (honesty tests)
 #   STRAHL_CONFORMANCE_PERTURB_MODE  box (default: a red square over 2 % of
@@ -44,15 +43,9 @@ OUT_DIR=$(abs "${OUT_DIR:-$B/conformance}")
 REF_DIR=$(abs "${REF_DIR:-$B/references}")
 STRAHL=$(abs "${STRAHL:-$B/strahl}")
 STRAHL_COMPARE=$(abs "${STRAHL_COMPARE:-$STRAHL}")
-# The coverage table beside the scenes tells what strahl does: it is written
-# there only for the build's own strahl, unspoilt; any other run writes it
-# into OUT_DIR.
-if [ "$STRAHL" = "$ROOT/$B/strahl" ] && [ "$STRAHL_COMPARE" = "$STRAHL" ] &&
-	[ -z "${STRAHL_CONFORMANCE_PERTURB:-}" ]; then
-	README_OUT=${README_OUT:-$SCENES_DIR/README.md}
-else
-	README_OUT=${README_OUT:-$OUT_DIR/README.md}
-fi
+# The coverage table is written into OUT_DIR, never into the work tree:
+# `make tables` copies the build's own unspoilt table to tests/scenes/README.md.
+README_OUT=${README_OUT:-$OUT_DIR/README.md}
 MIN_PSNR=${MIN_PSNR:-40}
 MAX_BAD=${MAX_BAD:-0.5}
 TOLERANCE=${TOLERANCE:-2/255}

@@ -7,16 +7,16 @@
 #            keyed by scene path, mtime and size; strahl/ is redone each run)
 #   FILTER   only scenes whose path below the sample folder matches the
 #            shell pattern *FILTER* (e.g. "advanced/", "chess"); a filtered
-#            run does not touch tests/samples/README.md
+#            run makes no table for tests/samples/README.md
 #
-# Writes BUILD/samples/index.html, BUILD/samples/README.md and, for a full
-# run, tests/samples/README.md.  Prints the summary line and the ranking of
+# Writes BUILD/samples/index.html and BUILD/samples/README.md (never the work
+# tree: after a full run, `make tables` copies the table to tests/samples/).  Prints the summary line and the ranking of
 # unmodelled features.  Environment: SAMPLES_DIR (the sample folder),
 # SAMPLES_JOBS (2), SAMPLES_W/SAMPLES_H (160x120), SAMPLES_POV_TIMEOUT and
 # SAMPLES_TIMEOUT (60 s for POV-Ray and for strahl),
 # SAMPLES_MATCH_DB (30), STRAHL (the binary; default BUILD/strahl),
 # SAMPLES_LIST (a file of scene paths below the sample folder, one a line:
-# only those scenes, like a FILTER; tests/samples/README.md is untouched).
+# only those scenes, like a FILTER).
 set -u
 case ${1:-} in -h|--help) sed -n '2,/^set -u/p' "$0" | sed '$d; s/^# \{0,1\}//'; exit 0 ;; esac
 if [ $# -lt 1 ] || [ $# -gt 2 ] || [ -z "$1" ]; then
@@ -133,10 +133,10 @@ awk -v md="$out/README.md" -v html="$out/index.html" -v cmd="$cmd" -v thr="$thr"
 	-v W="$W" -v H="$H" -v povver="$povver" -v strahlver="$strahlver" \
 	-v html_rel="build/samples/index.html" -f "$here/samples/report.awk" "$tsv" >"$out/summary.txt" || exit 3
 if [ -z "$filter" ]; then
-	mkdir -p "$top/tests/samples" && cp "$out/README.md" "$top/tests/samples/README.md.tmp" &&
-	mv -f "$top/tests/samples/README.md.tmp" "$top/tests/samples/README.md" || exit 3
-	echo "samples: wrote $out/index.html and tests/samples/README.md"
+	: > "$out/README.full"   # a whole run: `make tables` may copy README.md to tests/samples/
+	echo "samples: wrote $out/index.html and $out/README.md (make tables copies it to tests/samples/README.md)"
 else
-	echo "samples: wrote $out/index.html and $out/README.md (filtered: tests/samples/README.md untouched)"
+	rm -f "$out/README.full"
+	echo "samples: wrote $out/index.html and $out/README.md (filtered: not a table for tests/samples)"
 fi
 cat "$out/summary.txt"
