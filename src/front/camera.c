@@ -1,0 +1,164 @@
+/* camera.c - the camera. */
+
+#include "front/parse_int.h"
+
+/* ---- camera ---- */
+
+void item_camera_begin(struct front *F)
+{
+	struct camera *c = sa(F, sizeof *c);
+	*c = F->cam_default;
+	c->loc = F->it_camloc;
+	F->it_cam = c;
+	F->it_cam_id = false;
+}
+
+void item_camera_id(struct front *F, struct tv id)
+{
+	*F->it_cam = *(const struct camera *)id.val->p;
+	F->it_cam_id = true;
+}
+
+void item_camera_id_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	struct camera *c = F->it_cam;
+	c->location = xform_point(&x, c->location);
+	c->direction = xform_dir(&x, c->direction);
+	c->up = xform_dir(&x, c->up);
+	c->right = xform_dir(&x, c->right);
+}
+
+void item_camera_type(struct front *F, struct tv kw)
+{
+	struct camera *c = F->it_cam;
+	switch (tkw(kw)) {
+	case KW_perspective: c->kind = CAM_PERSPECTIVE; break;
+	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; break;
+	case KW_fisheye: c->kind = CAM_FISHEYE; break;
+	case KW_ultra_wide_angle: c->kind = CAM_ULTRA_WIDE_ANGLE; break;
+	case KW_omnimax: c->kind = CAM_OMNIMAX; break;
+	case KW_panoramic: c->kind = CAM_PANORAMIC; break;
+	case KW_spherical:
+		c->kind = CAM_SPHERICAL;
+		c->angle = 360; /* POV-Ray's defaults: all around, half up and down */
+		c->v_angle = 180;
+		break;
+	default: /* mesh_camera */
+		fail_at(F, tloc(kw.t), "'%s' camera is not supported by strahl", tok_text(kw));
+	}
+}
+
+void item_camera_cylinder(struct front *F, double d, struct src_loc l)
+{
+	if (!(d >= 1 && d < 5))
+		fail_at(F, l, "cylinder camera type must be 1, 2, 3 or 4, found %g", d);
+	F->it_cam->kind = (enum camera_kind)(CAM_CYLINDER1 + ((int)d - 1));
+}
+
+void item_camera_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	xform_compose(&F->it_cam->trans, &F->it_cam->trans, &x);
+}
+
+void item_camera_vec(struct front *F, struct tv kw, vec3 v)
+{
+	struct camera *c = F->it_cam;
+	switch (tkw(kw)) {
+	case KW_location: c->location = v; break;
+	case KW_look_at: c->look_at = v; c->has_look_at = true; break;
+	case KW_right: c->right = v; c->has_right = true; break;
+	case KW_up: c->up = v; c->has_up = true; break;
+	case KW_direction: c->direction = v; break;
+	case KW_sky: c->sky = v; break;
+	default: break; /* focal_point */
+	}
+}
+
+/* 'angle' without a value: an orthographic camera's "as perspective" */
+void item_camera_no_angle(struct front *F, struct tv kw)
+{
+	(void)kw;
+	if (F->it_cam->kind != CAM_ORTHOGRAPHIC)
+		fail_expected(F, F->it_last, "a numeric expression");
+	F->it_cam->has_angle = true;
+	F->it_cam->angle = 0;
+}
+
+void item_camera_angle(struct front *F, struct tv kw, double a)
+{
+	struct camera *c = F->it_cam;
+	if (a < 0)
+		fail_at(F, tloc(kw.t), "negative camera angle");
+	c->angle = a;
+	c->has_angle = true;
+	if (c->kind == CAM_SPHERICAL)
+		c->v_angle = a * 0.5; /* angle H [, V]: V is half of H unless given */
+}
+
+void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l)
+{
+	if (F->it_cam->kind != CAM_SPHERICAL)
+		fail_at(F, l, "a second 'angle' value is read only for a spherical camera");
+	if (a < 0)
+		fail_at(F, tloc(kw.t), "negative vertical camera angle");
+	F->it_cam->v_angle = a;
+}
+
+void item_camera_aperture(struct front *F, struct tv kw, double a)
+{
+	if (a > 0)
+		fail_at(F, tloc(kw.t), "focal blur ('aperture') is not supported by strahl");
+}
+
+void item_camera_late_type(struct front *F, struct tv kw)
+{
+	fail_at(F, tloc(kw.t), "the camera type must be the first item in 'camera'");
+}
+
+void item_camera_body(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_normal)
+		fail_at(F, tloc(kw.t), "'normal' in a camera is not supported by strahl");
+	fail_expected(F, kw, "a camera item or '}'");
+}
+
+static struct camera *camera_end(struct front *F)
+{
+	const char *why;
+	if (!F->it_cam_id && !scene_camera_finish(F->it_cam, &why))
+		fail_at(F, F->it_cam->loc, "%s", why);
+	return F->it_cam;
+}
+
+void item_camera_value(struct front *F)
+{
+	F->it_camres = camera_end(F);
+}
+
+/* camera { ... } after its '{' (the statement grammar reads it) */
+struct camera *parse_camera_body(struct front *F, struct src_loc l)
+{
+	struct camera *saved = F->it_cam, *c;
+	bool saved_id = F->it_cam_id;
+	struct src_loc saved_loc = F->it_camloc;
+	F->it_camloc = l;
+	scene_parse(F, SC_START_CAMERA);
+	c = F->it_camres;
+	F->it_cam = saved;
+	F->it_cam_id = saved_id;
+	F->it_camloc = saved_loc;
+	return c;
+}
+
+void item_camera(struct front *F, struct tv kw)
+{
+	struct src_loc l = tloc(kw.t);
+	struct camera *c = parse_camera_body(F, l);
+	if (F->camera_seen)
+		warn_at(F, l, "more than one camera in the scene: the last one is used");
+	F->camera_seen = true;
+	F->scene->camera = *c;
+	F->scene->has_camera = true;
+}

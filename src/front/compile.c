@@ -1,0 +1,245 @@
+/* compile.c - entry points: strahl_compile, its options and result, the
+ * compile thread. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <pthread.h>
+
+#include "front/parse_int.h"
+
+struct job {
+	const struct compile_opts *o;
+	struct compile_result *r;
+	bool ok;
+};
+
+/* ---- entry points ------------------------------------------------------------ */
+
+void compile_opts_default(struct compile_opts *o)
+{
+	memset(o, 0, sizeof *o);
+	o->image_width = 800;
+	o->image_height = 600;
+	o->limits.max_loop_iterations = 10000000;
+	o->limits.max_include_depth = 64;
+	o->limits.max_macro_depth = 1000;
+	o->limits.max_nesting = 10000;
+	o->limits.max_string_length = 1u << 20;
+	o->limits.max_objects = 100000000;
+	o->limits.max_errors = 20;
+	o->diag = stderr;
+}
+
+
+static void predeclare(struct front *F, const char *name, double v)
+{
+	struct name *nm = names_intern(F->names, name, strlen(name));
+	struct src_loc none = { 0, 0, 0 };
+	declare_global(F, nm, val_float(F, v, none));
+}
+
+static void apply_defines(struct front *F)
+{
+	size_t i;
+	for (i = 0; i < F->opts->ndefines; i++) {
+		const struct compile_define *d = &F->opts->defines[i];
+		const char *nmtext = d->name, *val = d->value ? d->value : "1";
+		size_t nlen = strlen(nmtext);
+		struct name *nm;
+		struct src_loc none = { 0, 0, 0 };
+		char *end;
+		double x;
+		/* POV-Ray's INI form Declare=NAME=VALUE */
+		if (strcmp(nmtext, "Declare") == 0 && strchr(val, '=')) {
+			nmtext = val;
+			nlen = (size_t)(strchr(val, '=') - val);
+			val = strchr(val, '=') + 1;
+		}
+		nm = names_intern(F->names, nmtext, nlen);
+		errno = 0;
+		x = strtod(val, &end);
+		if (*val && *end == 0 && errno == 0 && isfinite(x)) {
+			declare_global(F, nm, val_float(F, x, none));
+		} else {
+			struct value *v = val_new(F, V_STR, none);
+			v->s = lstr_make(F, val, strlen(val));
+			declare_global(F, nm, v);
+		}
+	}
+}
+
+static void compile_run(struct job *job)
+{
+	const struct compile_opts *o = job->o;
+	struct compile_result *r = job->r;
+	struct front FF, *F = &FF;
+	struct objlist out = { NULL, 0, 0 };
+	char *text;
+	size_t len, i;
+	unsigned mainf;
+	bool mapped = false;
+	memset(F, 0, sizeof *F);
+	F->arena = arena_new();
+	F->scene = scene_new();
+	F->opts = o;
+	F->res = r;
+	F->names = names_new(F->arena);
+	F->diag.out = o->diag ? o->diag : stderr;
+	F->diag.colour = o->diag_colour;
+	F->diag.file = dfile;
+	F->diag.user = F;
+	F->diag.before = diag_before;
+	F->version = 370;
+	scene_camera_default(&F->cam_default);
+	{
+		struct pigment *p = sa(F, sizeof *p);
+		struct finish *f = sa(F, sizeof *f);
+		p->kind = PAT_SOLID;
+		p->frequency = 1;
+		*f = finish_default();
+		F->def_pig = p;
+		F->def_fin = f;
+	}
+	if (o->text) {
+		len = o->text_len ? o->text_len : strlen(o->text);
+		text = xmalloc(len + 1);
+		memcpy(text, o->text, len);
+		text[len] = 0;
+	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
+		struct src_loc none = { 0, 0, 0 };
+		diag_msg(&F->diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
+			 strerror(errno));
+		r->io_error = true;
+		r->nerrors = 1;
+		scene_free(F->scene);
+		arena_free(F->arena);
+		job->ok = false;
+		return;
+	}
+	add_dep(F, o->path ? o->path : "-");
+	mainf = add_file(F, o->path ? o->path : "-", text, len, mapped, true);
+	scope_push(F); /* the global table */
+	F->nrd = 0;
+	F->caprd = 16;
+	F->rd = xmalloc(16 * sizeof *F->rd);
+	F->rd[0].kind = RD_FILE;
+	F->rd[0].file = mainf;
+	F->rd[0].pos = 0;
+	F->rd[0].end = F->files[mainf].ntok;
+	F->rd[0].scope = 0;
+	F->rd[0].cond_base = 0;
+	F->nrd = 1;
+	predeclare(F, "image_width", o->image_width);
+	predeclare(F, "image_height", o->image_height);
+	predeclare(F, "clock_delta", 0);
+	predeclare(F, "final_clock", 0);
+	predeclare(F, "final_frame", 0);
+	predeclare(F, "frame_number", 0);
+	predeclare(F, "initial_clock", 0);
+	predeclare(F, "initial_frame", 0);
+	apply_defines(F);
+	if (F->diag.nerrors == 0 || !F->stop) {
+		F->parsing = true;
+		parse_scene(F, &out);
+		F->parsing = false;
+	}
+	stream_settle(F);
+	lex_stream_close(F->lxs);
+	if (F->lxs)
+		F->files[mainf].tok = NULL;
+	F->lxs = NULL;
+	{
+		struct scene *s = F->scene;
+		s->nobjects = out.n;
+		s->objects = sa(F, (out.n + 1) * sizeof *s->objects);
+		if (out.n)
+			memcpy(s->objects, out.v, out.n * sizeof *out.v);
+		s->default_texture = tex_default(F, F->cam_default.loc);
+		if (!F->gamma_given) {
+			if (s->version >= 370 && s->version_given) {
+				s->gamma_mode = GAMMA_IMPLIED;
+				s->assumed_gamma = 1.0;
+			} else {
+				s->gamma_mode = GAMMA_NONE;
+			}
+		}
+		s->nfiles = F->nfiles;
+		s->files = sa(F, (F->nfiles + 1) * sizeof *s->files);
+		for (i = 0; i < F->nfiles; i++)
+			s->files[i] = arena_strdup(s->arena, F->files[i].path);
+		if (F->diag.nerrors == 0 && s->nobjects == 0 && s->nlights == 0) {
+			struct src_loc none = { 0, 0, 0 };
+			diag_msg(&F->diag, DIAG_WARNING, none, "no objects in the scene");
+		}
+	}
+	free(out.v);
+	r->nerrors = F->diag.nerrors;
+	r->nwarnings = F->diag.nwarnings;
+	if (F->diag.nerrors) {
+		scene_free(F->scene);
+		r->scene = NULL;
+	} else {
+		r->scene = F->scene;
+	}
+	for (i = 0; i < F->nfiles; i++)
+		src_free(&F->files[i]);
+	free(F->files);
+	free(F->dfiles);
+	free(F->rd);
+	free(F->cond);
+	free(F->scopes);
+	free(F->push);
+	ast_pool_free(F);
+	xc_free(F);
+	free(F->yy_ctx);
+	free(F->rng);
+	free(F->brace);
+	arena_free(F->arena);
+	job->ok = r->nerrors == 0;
+}
+
+static void *compile_thread(void *arg)
+{
+	compile_run(arg);
+	return NULL;
+}
+
+bool strahl_compile(const struct compile_opts *o, struct compile_result *r)
+{
+	struct job job;
+	pthread_attr_t at;
+	pthread_t th;
+	memset(r, 0, sizeof *r);
+	job.o = o;
+	job.r = r;
+	job.ok = false;
+	/* the recursive-descent parser gets a deep stack of its own, so that
+	 * limits.max_nesting, not the C stack, bounds nesting */
+	if (pthread_attr_init(&at) == 0) {
+		bool done = false;
+		if (pthread_attr_setstacksize(&at, (size_t)1 << 30) == 0 &&
+		    pthread_create(&th, &at, compile_thread, &job) == 0) {
+			pthread_join(th, NULL);
+			done = true;
+		}
+		pthread_attr_destroy(&at);
+		if (done)
+			return job.ok;
+	}
+	compile_run(&job);
+	return job.ok;
+}
+
+void compile_result_release(struct compile_result *r)
+{
+	size_t i;
+	if (!r)
+		return;
+	scene_free(r->scene);
+	for (i = 0; i < r->ndeps; i++)
+		free(r->deps[i]);
+	free(r->deps);
+	compile_features_release(r);
+	memset(r, 0, sizeof *r);
+}

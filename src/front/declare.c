@@ -1,0 +1,402 @@
+/* declare.c - declarations: #declare / #local, #undef, arrays, and the
+ * right-hand sides of declarations (parse_rvalue). */
+#include <string.h>
+
+#include "front/parse_int.h"
+
+static struct array *parse_array(struct front *F, struct src_loc l);
+
+void dir_declare(struct front *F, struct src_loc at, bool local)
+{
+	struct name *nm;
+	const struct token *t = raw_peek_here(F);
+	struct value *v;
+	struct tv tv;
+	(void)at;
+	if (is_word(t, KW_deprecated)) {
+		raw_here(F);
+		if (is_word(raw_peek_here(F), KW_once))
+			raw_here(F);
+		(void)parse_string(F);
+	}
+	t = raw_peek_here(F);
+	if (t->kind == TK_WORD && t->u.name->kw < 0) {
+		struct binding *b = bref(t->u.name->bind);
+		if (b && b->val && b->val->k == V_MACRO)
+			fail_at(F, tloc(t), "cannot redeclare macro '%s' as a value", t->u.name->s);
+	}
+	nm = raw_name(F, local ? "#local" : "#declare");
+	t = raw_peek_here(F);
+	if (is_punct(t, '[')) {
+		struct binding *b = bref(nm->bind);
+		struct value **slot;
+		if (!b || !b->val || b->val->k != V_ARRAY)
+			fail_at(F, tloc(t), "'%s' is not an array", nm->s);
+		slot = array_slot(F, b->val->p, tloc(t));
+		t = raw_here(F);
+		if (!is_punct(t, '='))
+			fail_at(F, tloc(t), "expected '=' after the array element");
+		v = parse_rvalue(F, tloc(t));
+		*slot = v;
+		tv = next(F);
+		if (!is_punct(tv.t, ';')) {
+			if (v->k == V_NUM && F->version >= 350)
+				fail_at(F, tloc(tv.t), "expected ';' after the value of '%s[...]'", nm->s);
+			unget(F, tv);
+		}
+		return;
+	}
+	t = raw_here(F);
+	if (!is_punct(t, '='))
+		fail_at(F, tloc(t), "expected '=' after '%s %s'", local ? "#local" : "#declare", nm->s);
+	F->rv_scratch_ok = true;
+	v = parse_rvalue(F, tloc(t));
+	F->rv_scratch_ok = false;
+	if (v == &F->rv_scratch) {
+		/* a number: update the binding's own value in place when it has one
+		 * (numeric values held by bindings are never shared), so a loop
+		 * counter costs no memory per iteration */
+		struct binding *b = bref(nm->bind);
+		bool here = b && (!local || nm->bind->scope == F->nscopes - 1);
+		if (here && b->val && b->val->k == V_NUM) {
+			struct src_loc keep = b->val->loc;
+			*b->val = F->rv_scratch;
+			b->val->loc = keep;
+			v = b->val;
+		} else {
+			v = val_new(F, V_NUM, F->rv_scratch.loc);
+			*v = F->rv_scratch;
+			if (local)
+				declare_local(F, nm, v);
+			else
+				declare_global(F, nm, v);
+		}
+	} else if (local) {
+		declare_local(F, nm, v);
+	} else {
+		declare_global(F, nm, v);
+	}
+	refresh_push(F, nm);
+	tv = next(F);
+	if (!is_punct(tv.t, ';')) {
+		if (v->k == V_NUM && F->version >= 350)
+			fail_at(F, tloc(tv.t), "expected ';' after the value of '%s' (required for floats, vectors and colours)",
+				nm->s);
+		unget(F, tv);
+	}
+}
+
+void dir_undef(struct front *F, struct src_loc at)
+{
+	struct name *nm = raw_name(F, "#undef");
+	(void)at;
+	if (!nm->bind) {
+		warn_at(F, at, "'#undef %s': no such identifier", nm->s);
+		return;
+	}
+	nm->bind = nm->bind->down;
+	refresh_push(F, nm);
+}
+
+static bool is_unsup_rvalue(int kw)
+{
+	switch (kw) {
+	case KW_material: case KW_function: case KW_spline:
+	case KW_rainbow: case KW_media: case KW_density:
+	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
+	case KW_density_map: case KW_material_map: case KW_interior_texture:
+		return true;
+	default:
+		return false;
+	}
+}
+
+/* [i][j]... after an array name: the element's slot */
+struct value **array_slot(struct front *F, struct array *a, struct src_loc l)
+{
+	size_t idx = 0;
+	int d;
+	for (d = 0; d < a->ndims; d++) {
+		double i;
+		struct src_loc il;
+		const struct token *t = raw_here(F);
+		if (!is_punct(t, '['))
+			fail_at(F, tloc(t), "expected '[' : the array has %d dimensions", a->ndims);
+		il = tloc(peek(F).t);
+		i = parse_float(F);
+		expect(F, ']', "after the subscript");
+		if (!(i >= 0 && i < (double)a->dims[d]))
+			fail_at(F, il, "array subscript %g out of range (0..%zu)", i, a->dims[d] - 1);
+		idx = idx * a->dims[d] + (size_t)i;
+	}
+	(void)l;
+	return &a->e[idx];
+}
+
+static void array_init(struct front *F, struct array *a, int d, size_t base, size_t stride)
+{
+	size_t i;
+	expect(F, '{', "to start the array elements");
+	for (i = 0; i < a->dims[d]; i++) {
+		if (d + 1 == a->ndims)
+			a->e[base + i] = parse_rvalue(F, tloc(peek(F).t));
+		else
+			array_init(F, a, d + 1, base + i * (stride / a->dims[d]) * 1, stride / a->dims[d]);
+		if (i + 1 < a->dims[d])
+			expect(F, ',', "between array elements");
+		else
+			optional_comma(F);
+	}
+	expect(F, '}', "after the last array element");
+}
+
+/* array [N] {[M]} [ { elements } ] after the keyword */
+static struct array *parse_array(struct front *F, struct src_loc l)
+{
+	struct array *a = fa(F, sizeof *a);
+	size_t n = 1;
+	for (;;) {
+		/* the look past "]" leaves a directive for later: it may use
+		 * the array, which is bound only when this is done */
+		struct tv t = a->ndims ? peek_nodir(F) : peek(F);
+		struct src_loc dl;
+		double d;
+		if (!tpunct(t, '['))
+			break;
+		next(F);
+		if (a->ndims == 5)
+			fail_at(F, tloc(t.t), "arrays have at most 5 dimensions");
+		dl = tloc(peek(F).t);
+		d = parse_float(F);
+		expect(F, ']', "after the array size");
+		if (!(d >= 1) || d > 1e8 || n * (size_t)d > 100000000)
+			fail_at(F, dl, "bad array size %g", d);
+		a->dims[a->ndims++] = (size_t)d;
+		n *= (size_t)d;
+	}
+	if (!a->ndims)
+		fail_at(F, l, "expected '[' and a size after 'array'");
+	a->n = n;
+	a->e = fa(F, n * sizeof *a->e);
+	if (tpunct(peek_nodir(F), '{'))
+		array_init(F, a, 0, 0, n);
+	return a;
+}
+
+struct value *parse_rvalue(struct front *F, struct src_loc at)
+{
+	struct tv t = next(F);
+	if (!is_num_start(t) || is_colour_kw(tkw(t)))
+		F->rv_scratch_ok = false;
+	struct src_loc l = tloc(t.t);
+	int kw = tkw(t);
+	struct value *v;
+	(void)at;
+	if (is_colour_kw(kw)) {
+		struct colour c;
+		unget(F, t);
+		c = parse_colour(F, false);
+		v = val_new(F, V_NUM, l);
+		v->n = 5;
+		v->v[0] = c.r; v->v[1] = c.g; v->v[2] = c.b; v->v[3] = c.f; v->v[4] = c.t;
+		return v;
+	}
+	if (is_num_start(t)) {
+		int terms = 1;
+		struct num r;
+		bool scratch = F->rv_scratch_ok;
+		F->rv_scratch_ok = false;
+		unget(F, t);
+		r = parse_sum(F, &terms);
+		if (scratch) {
+			v = &F->rv_scratch;
+			memset(v, 0, sizeof *v);
+			v->k = V_NUM;
+			v->loc = l;
+		} else {
+			v = val_new(F, V_NUM, l);
+		}
+		v->n = r.n;
+		memcpy(v->v, r.v, sizeof r.v);
+		return v;
+	}
+	if (is_string_start(t)) {
+		unget(F, t);
+		v = val_new(F, V_STR, l);
+		v->s = parse_string(F);
+		return v;
+	}
+	if (t.t->kind == TK_WORD && kw < 0) {
+		if (!t.val) {
+			diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
+			suggest(F, t);
+			context_notes(F);
+			check_error_limit(F);
+			longjmp(*F->recover, 2);
+		}
+		if (t.val->k == V_OBJ) {
+			v = val_new(F, V_OBJ, l);
+			v->p = objv_copy(F, t.val->p);
+			v->unsup = t.val->unsup;
+			return v;
+		}
+		if (t.val->k == V_ARRAY) {
+			/* arrays are copied: elements of the copy are assigned apart */
+			const struct array *src = t.val->p;
+			struct array *a = fa(F, sizeof *a);
+			*a = *src;
+			a->e = fa(F, (a->n + 1) * sizeof *a->e);
+			memcpy(a->e, src->e, a->n * sizeof *a->e);
+			v = val_new(F, V_ARRAY, l);
+			v->p = a;
+			return v;
+		}
+		return t.val;
+	}
+	switch (kw) {
+	case KW_texture: {
+		const struct unsup *u = NULL;
+		struct texture *tx;
+		expect(F, '{', "after 'texture'");
+		tx = parse_texture_body(F, &u, l);
+		for (;;) {
+			struct tv n2 = peek_nodir(F);
+			struct texture *t2;
+			if (tkw(n2) != KW_texture)
+				break;
+			next(F);
+			expect(F, '{', "after 'texture'");
+			t2 = parse_texture_body(F, &u, tloc(n2.t));
+			tx = tex_stack(F, t2, tx);
+		}
+		v = val_new(F, V_TEX, l);
+		v->p = tx;
+		v->unsup = u;
+		return v;
+	}
+	case KW_pigment: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'pigment'");
+		v = val_new(F, V_PIG, l);
+		v->p = parse_pigment_body(F, F->def_pig, &u, l);
+		v->unsup = u;
+		return v;
+	}
+	case KW_finish: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'finish'");
+		v = val_new(F, V_FIN, l);
+		v->p = parse_finish_body(F, F->def_fin, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_normal: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'normal'");
+		v = val_new(F, V_NRM, l);
+		v->p = parse_normal_body(F, NULL, &u, l);
+		v->unsup = u;
+		return v;
+	}
+	case KW_interior: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'interior'");
+		v = val_new(F, V_INT, l);
+		v->p = parse_interior_body(F, NULL, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_camera:
+		expect(F, '{', "after 'camera'");
+		v = val_new(F, V_CAM, l);
+		v->p = parse_camera_body(F, l);
+		return v;
+	case KW_sky_sphere: {
+		const struct unsup *u = NULL;
+		expect(F, '{', "after 'sky_sphere'");
+		v = val_new(F, V_SKY, l);
+		v->p = parse_sky_sphere_body(F, l, &u);
+		v->unsup = u;
+		return v;
+	}
+	case KW_fog:
+		expect(F, '{', "after 'fog'");
+		v = val_new(F, V_FOG, l);
+		v->p = parse_fog_body(F, l);
+		return v;
+	case KW_color_map: case KW_colour_map:
+		expect(F, '{', "after 'color_map'");
+		v = val_new(F, V_CMAP, l);
+		v->p = parse_colour_map_body(F, l);
+		return v;
+	case KW_transform: {
+		struct xform *x = fa(F, sizeof *x);
+		(void)parse_transform_item(F, t, x);
+		v = val_new(F, V_XF, l);
+		v->p = x;
+		return v;
+	}
+	case KW_array:
+		v = val_new(F, V_ARRAY, l);
+		v->p = parse_array(F, l);
+		return v;
+	case KW_material: {
+		const struct unsup *u = NULL;
+		struct material *m = fa(F, sizeof *m);
+		expect(F, '{', "after 'material'");
+		parse_material_body(F, m, NULL, &u);
+		v = val_new(F, V_MAT, l);
+		v->p = m;
+		v->unsup = u;
+		return v;
+	}
+	default:
+		break;
+	}
+	if (is_unsup_rvalue(kw)) {
+		struct unsup *u = fa(F, sizeof *u);
+		struct tv n2;
+		u->what = t.t->u.name->s;
+		u->loc = l;
+		n2 = next(F);
+		if (tpunct(n2, '(')) {
+			int d = 1;
+			while (d) {
+				struct tv x = next(F);
+				if (x.t->kind == TK_EOF)
+					fail_expected(F, x, "')'");
+				if (tpunct(x, '(')) d++;
+				else if (tpunct(x, ')')) d--;
+			}
+			n2 = next(F);
+		}
+		while (tpunct(n2, '[')) {
+			int d = 1;
+			while (d) {
+				struct tv x = next(F);
+				if (x.t->kind == TK_EOF)
+					fail_expected(F, x, "']'");
+				if (tpunct(x, '[')) d++;
+				else if (tpunct(x, ']')) d--;
+			}
+			n2 = next(F);
+		}
+		if (tpunct(n2, '{'))
+			skip_rest(F);
+		else
+			unget(F, n2);
+		v = val_new(F, V_UNSUP, l);
+		v->unsup = u;
+		return v;
+	}
+	{
+		struct objv *o = parse_object(F, t);
+		if (o) {
+			v = val_new(F, V_OBJ, l);
+			v->p = o;
+			v->unsup = o->unsup;
+			return v;
+		}
+	}
+	fail_expected(F, t, "a value to declare");
+}

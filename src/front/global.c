@@ -1,0 +1,338 @@
+/* global.c - scene-wide items: global_settings, background, sky_sphere, fog,
+ * #default. */
+#include <string.h>
+
+#include "front/parse_int.h"
+
+/* sky_sphere { [SKY_SPHERE_ID] pigment {..}.. emission C transforms }
+ * after the '{' */
+static void scene_add_fog(struct front *F, const struct fog *f)
+{
+	struct scene *sc = F->scene;
+	struct fog *nf = sa(F, (sc->nfogs + 1) * sizeof *nf);
+	if (sc->nfogs)
+		memcpy(nf, sc->fogs, sc->nfogs * sizeof *nf);
+	nf[sc->nfogs] = *f;
+	sc->fogs = nf;
+	sc->nfogs++;
+}
+
+void item_background(struct front *F)
+{
+	F->scene->background = parse_colour(F, false);
+	F->scene->has_background = true;
+}
+
+void item_default(struct front *F, struct tv kw)
+{
+	warn_at(F, tloc(kw.t), "'default' should be written '#default'");
+	parse_default(F);
+}
+
+void item_needs_hash(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_version)
+		fail_at(F, tloc(kw.t), "'version' needs a '#' in front (POV-Ray would silently stop reading here)");
+	fail_at(F, tloc(kw.t), "'%s' needs a '#' in front", tok_text(kw));
+}
+
+void item_max_trace_level(struct front *F, struct tv kw, double v)
+{
+	warn_at(F, tloc(kw.t), "'max_trace_level' belongs in global_settings");
+	F->scene->max_trace_level = (int)dclamp(v, 1, 256);
+}
+
+void item_sky_sphere(struct front *F, struct tv kw)
+{
+	const struct unsup *u = NULL;
+	struct src_loc l = tloc(kw.t);
+	struct sky_sphere *sk = parse_sky_sphere_body(F, l, &u);
+	if (u) {
+		error_unsup(F, u, l);
+		return;
+	}
+	if (F->scene->sky_sphere)
+		warn_at(F, l, "only one sky_sphere is used: the last one");
+	F->scene->sky_sphere = sk;
+}
+
+void item_fog(struct front *F, struct tv kw)
+{
+	scene_add_fog(F, parse_fog_body(F, tloc(kw.t)));
+}
+
+void item_sky_id(struct front *F, struct tv id)
+{
+	struct item_sky *s = F->it_sky;
+	const struct sky_sphere *from = id.val->p;
+	struct src_loc l = s->sk->loc;
+	inherit_unsup(F->it_u, id.val->unsup);
+	*s->sk = *from;
+	s->sk->loc = l;
+	s->n = from->npigments;
+	memcpy(s->pigs, from->pigments, s->n * sizeof *s->pigs);
+}
+
+void item_sky_pigment(struct front *F, struct tv kw)
+{
+	struct item_sky *s = F->it_sky;
+	struct src_loc pl = tloc(kw.t);
+	if (tkw(kw) != KW_pigment)
+		fail_expected(F, kw, "a sky_sphere item or '}'");
+	if (s->n == 256)
+		fail_at(F, pl, "more than 256 pigments in sky_sphere");
+	s->pigs[s->n++] = parse_pigment_body(F, &s->base, F->it_u, pl);
+}
+
+void item_sky_emission(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_emission)
+		fail_expected(F, kw, "a sky_sphere item or '}'");
+	F->it_sky->sk->emission = F->it_col;
+}
+
+void item_sky_xform(struct front *F, int xi)
+{
+	struct xform x = *xs_pop(F, xi);
+	F->it_sky->sk->trans = xf_then(F, F->it_sky->sk->trans, &x);
+}
+
+/* sky_sphere { ... } after its '{' */
+struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u)
+{
+	struct item_sky *s = fa(F, sizeof *s), *saved = F->it_sky;
+	const struct unsup **su = F->it_u;
+	struct sky_sphere *sk;
+	s->sk = sk = sa(F, sizeof *sk);
+	s->base.kind = PAT_SOLID;
+	s->base.frequency = 1;
+	sk->emission = (struct colour){ 1, 1, 1, 0, 0 };
+	sk->loc = l;
+	F->it_sky = s;
+	F->it_u = u;
+	scene_parse(F, SC_START_SKY);
+	F->it_sky = saved;
+	F->it_u = su;
+	if (s->n == 0)
+		fail_at(F, l, "empty sky_sphere: it needs a pigment");
+	sk->npigments = s->n;
+	sk->pigments = sa(F, s->n * sizeof *sk->pigments);
+	memcpy(sk->pigments, s->pigs, s->n * sizeof *s->pigs);
+	return sk;
+}
+
+void item_fog_id(struct front *F, struct tv id)
+{
+	struct src_loc l = F->it_fog->loc;
+	*F->it_fog = *(const struct fog *)id.val->p;
+	F->it_fog->loc = l;
+}
+
+void item_fog_value(struct front *F, struct tv t)
+{
+	give_back(F, t);
+	if (is_colour_start(t)) {
+		F->it_fog->colour = parse_colour(F, false);
+		return;
+	}
+	warn_at(F, tloc(t.t), "the fog distance should follow the 'distance' keyword");
+	F->it_fog->distance = parse_float(F);
+}
+
+static void fog_turb_defaults(struct fog *f)
+{
+	if (!f->has_turb) {
+		f->has_turb = true;
+		f->octaves = 6;
+		f->omega = 0.5;
+		f->lambda = 2.0;
+	}
+}
+
+void item_fog_float(struct front *F, struct tv kw, double v)
+{
+	struct fog *f = F->it_fog;
+	switch (tkw(kw)) {
+	case KW_fog_type:
+		f->type = (int)v;
+		if (f->type != FOG_CONSTANT && f->type != FOG_GROUND)
+			warn_at(F, tloc(kw.t), "unknown fog_type %g: treated as constant fog", v);
+		break;
+	case KW_fog_alt: f->alt = v; break;
+	case KW_fog_offset: f->offset = v; break;
+	case KW_turb_depth: f->turb_depth = v; break;
+	case KW_octaves: fog_turb_defaults(f); f->octaves = v < 1 ? 1 : v > 10 ? 10 : (int)v; break;
+	case KW_omega: fog_turb_defaults(f); f->omega = v; break;
+	case KW_lambda: fog_turb_defaults(f); f->lambda = v; break;
+	default: fail_expected(F, kw, "a fog item or '}'");
+	}
+}
+
+void item_fog_up(struct front *F, struct tv kw, vec3 v)
+{
+	if (tkw(kw) != KW_up)
+		fail_expected(F, kw, "a fog item or '}'");
+	F->it_fog->up = v;
+}
+
+void item_fog_turbulence(struct front *F, vec3 v)
+{
+	fog_turb_defaults(F->it_fog);
+	F->it_fog->turbulence = v;
+}
+
+/* transformations turn the fog's up vector only */
+void item_fog_xform(struct front *F, int xi)
+{
+	int kw = F->it_xs[xi].kw;
+	struct xform x = *xs_pop(F, xi);
+	if (kw == KW_translate)
+		warn_at(F, F->xf_loc, "a fog's up vector cannot be translated");
+	F->it_fog->up = xform_dir(&x, F->it_fog->up);
+}
+
+/* fog { [FOG_ID] ... } after the '{' */
+struct fog *parse_fog_body(struct front *F, struct src_loc l)
+{
+	struct fog *f = sa(F, sizeof *f), *saved = F->it_fog;
+	f->type = FOG_CONSTANT;
+	f->up = v3(0, 1, 0);
+	f->turb_depth = 0.5;
+	f->loc = l;
+	F->it_fog = f;
+	scene_parse(F, SC_START_FOG);
+	F->it_fog = saved;
+	if (f->type == FOG_GROUND && f->alt == 0)
+		warn_at(F, l, "ground fog with fog_alt 0 has no height");
+	f->up = v3_norm(f->up);
+	return f;
+}
+
+void item_default_body(struct front *F, struct tv kw)
+{
+	const struct unsup *u = NULL;
+	struct src_loc l = tloc(kw.t);
+	switch (tkw(kw)) {
+	case KW_texture: {
+		struct texture *tx = parse_texture_body(F, &u, l);
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		F->def_pig = tx->layers[0].pigment;
+		F->def_fin = tx->layers[0].finish;
+		F->def_nrm = tx->layers[0].normal;
+		F->def_nrm_typed = F->def_nrm != NULL;
+		break;
+	}
+	case KW_pigment:
+		F->def_pig = parse_pigment_body(F, F->def_pig, &u, l);
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		break;
+	case KW_finish:
+		F->def_fin = parse_finish_body(F, F->def_fin, &u);
+		break;
+	case KW_normal: {
+		bool typed;
+		F->def_nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
+		F->def_nrm_typed = typed;
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		break;
+	}
+	default:
+		fail_expected(F, kw, "'texture', 'pigment' or 'finish' in '#default'");
+	}
+}
+
+void item_default_radiosity(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_radiosity)
+		fail_expected(F, kw, "'texture', 'pigment' or 'finish' in '#default'");
+	skip_rest(F);
+}
+
+/* #default { ... } (and 'default' without its '#') */
+void parse_default(struct front *F)
+{
+	struct tv t = next(F);
+	if (!tpunct(t, '{'))
+		fail_expected(F, t, "'{' after '#default'");
+	unget(F, t);
+	scene_parse(F, SC_START_DEFAULT);
+}
+
+/* ---- global_settings ---- */
+
+void item_gamma_kw(struct front *F, struct tv kw, struct tv value)
+{
+	if (tkw(value) != KW_srgb)
+		fail_expected(F, value, "a numeric expression or 'srgb'");
+	item_gamma(F, kw, 2.2);
+}
+
+void item_gamma(struct front *F, struct tv kw, double g)
+{
+	struct scene *s = F->scene;
+	struct src_loc l = tloc(kw.t);
+	if (F->gamma_given) {
+		warn_at(F, l, "a second assumed_gamma is ignored");
+		return;
+	}
+	if (!(g > 0))
+		fail_at(F, l, "assumed_gamma must be positive");
+	F->gamma_given = true;
+	s->gamma_mode = GAMMA_ASSUMED;
+	s->assumed_gamma = g;
+}
+
+void item_gs_max_trace_level(struct front *F, struct tv kw, double m)
+{
+	int i = dtoi(m);
+	if (i < 1)
+		i = 1;
+	if (m > 256) {
+		warn_at(F, tloc(kw.t), "max_trace_level %g is above the maximum 256; using 256", m);
+		i = 256;
+	}
+	F->scene->max_trace_level = i;
+}
+
+void item_gs_float(struct front *F, struct tv kw, double v)
+{
+	struct scene *s = F->scene;
+	switch (tkw(kw)) {
+	case KW_adc_bailout: s->adc_bailout = v; break;
+	case KW_noise_generator: s->noise_generator = v < 1 ? 1 : v > 3 ? 3 : (int)v; break;
+	case KW_number_of_waves: s->number_of_waves = v < 1 ? 1 : v > 1000 ? 1000 : (int)v; break;
+	case KW_max_intersections: break;
+	default: fail_expected(F, kw, "a global_settings item or '}'");
+	}
+}
+
+void item_gs_colour(struct front *F, struct tv kw)
+{
+	struct colour c = F->it_col;
+	if (tkw(kw) == KW_ambient_light)
+		F->scene->ambient_light = c;
+	else if (tkw(kw) == KW_irid_wavelength)
+		F->scene->irid_wavelength = v3(c.r, c.g, c.b);
+	else
+		fail_expected(F, kw, "a global_settings item or '}'");
+}
+
+void item_charset(struct front *F)
+{
+	(void)next(F);
+}
+
+void item_gs_radiosity(struct front *F, struct tv kw)
+{
+	if (tkw(kw) == KW_radiosity)
+		fail_at(F, tloc(kw.t), "'radiosity' is not supported by strahl");
+}
+
+void item_gs_photons(struct front *F, struct tv kw)
+{
+	warn_at(F, tloc(kw.t), "photons are not modelled by strahl; settings ignored");
+	skip_rest(F);
+}

@@ -1,0 +1,272 @@
+/* normal.c - normals: normal patterns, slope and normal maps. */
+#include <string.h>
+
+#include "front/parse_int.h"
+
+static void parse_normal_map_body(struct front *F, struct normal *n, const struct unsup **u,
+				  struct src_loc l);
+
+/* Room for one more element in an arena array of n (capacity *cap,
+ * doubled when full): the old elements are copied, the old block stays in
+ * the arena. */
+static void *sa_grow(struct front *F, void *old, size_t n, size_t *cap, size_t size)
+{
+	void *b;
+	if (n < *cap)
+		return old;
+	*cap = *cap ? *cap * 2 : 8;
+	b = sa(F, *cap * size);
+	if (n)
+		memcpy(b, old, n * size);
+	return b;
+}
+
+/* slope_map { [value <height, slope>] ... } after the '{' */
+static void parse_slope_map_body(struct front *F, struct normal *n, struct src_loc l)
+{
+	size_t cap = 0;
+	struct slope_entry *e = NULL;
+	n->nslope = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'slope_map'");
+		e = sa_grow(F, e, n->nslope, &cap, sizeof *e);
+		struct slope_entry *x = &e[n->nslope++];
+		x->value = parse_float(F);
+		optional_comma(F);
+		vec3 hs = parse_vector(F);
+		x->height = hs.x;
+		x->slope = hs.y;
+		expect(F, ']', "to close a 'slope_map' entry");
+	}
+	if (n->nslope == 0)
+		fail_at(F, l, "slope_map has no entries");
+	n->slope = e;
+}
+
+struct normal *parse_normal_typed(struct front *F, const struct normal *base,
+					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+{
+	struct normal *n = sa(F, sizeof *n);
+	struct pigment *p = &n->pat;
+	bool have = base != NULL;
+	struct tv t;
+	int kw;
+	if (!base && F->def_nrm) {
+		base = F->def_nrm;
+		have = F->def_nrm_typed;
+	}
+	t = next(F);
+	if (base) {
+		*n = *base;
+	} else {
+		n->kind = NRM_BUMPS;
+		n->amount = 0.5;
+		n->accuracy = 0.02;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+	}
+	n->loc = l;
+	if (t.val && t.val->k == V_NRM) {
+		*n = *(const struct normal *)t.val->p;
+		n->loc = l;
+		have = true;
+		if (t.val->unsup) {
+			inherit_unsup(u, t.val->unsup);
+			skip_to(F, close);
+			return n;
+		}
+		t = next(F);
+	}
+	kw = tkw(t);
+	if (kw == KW_bumps || kw == KW_dents || kw == KW_wrinkles || kw == KW_ripples || kw == KW_waves) {
+		n->kind = kw == KW_bumps ? NRM_BUMPS : kw == KW_dents ? NRM_DENTS
+			: kw == KW_wrinkles ? NRM_WRINKLES : kw == KW_ripples ? NRM_RIPPLES : NRM_WAVES;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->phase = 0;
+		p->wave = WAVE_RAMP;
+		have = true;
+	} else if (kw == KW_gradient) {
+		vec3 v = parse_vector(F);
+		if (v3_len(v) == 0)
+			fail_at(F, tloc(t.t), "gradient direction has zero length");
+		n->kind = NRM_PATTERN;
+		p->kind = PAT_GRADIENT;
+		p->vector = v3_norm(v);
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		have = true;
+	} else if (is_noise_pattern(kw)) {
+		n->kind = NRM_PATTERN;
+		p->wave = WAVE_RAMP;
+		set_noise_pattern(p, kw);
+		if (kw == KW_spiral1 || kw == KW_spiral2)
+			p->arms = (double)(short)parse_float(F);
+		have = true;
+	} else if (kw == KW_quilted) {
+		n->kind = NRM_QUILTED;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->control0 = n->control1 = 1;
+		have = true;
+	} else if (kw == KW_average) {
+		n->kind = NRM_AVERAGE;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->nmap = 0;
+		have = true;
+	} else if (kw == KW_checker || kw == KW_hexagon) {
+		/* list patterns: checker normal { } normal { } is a normal_map
+		 * with entries at 0 and 1 (hexagon: 0, 1, 2) */
+		int nl = kw == KW_checker ? 2 : 3, got = 0;
+		struct normal *ent[3] = { NULL, NULL, NULL };
+		n->kind = NRM_PATTERN;
+		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
+		p->frequency = 0;
+		p->wave = WAVE_RAMP;
+		p->map = NULL;
+		n->nmap = 0;
+		n->map = NULL;
+		while (got < nl && tkw(peek(F)) == KW_normal) {
+			struct tv c = next(F);
+			expect(F, '{', "after 'normal'");
+			ent[got++] = parse_normal_body(F, NULL, u, tloc(c.t));
+			optional_comma(F);
+		}
+		if (got > 0) {
+			n->nmap = (size_t)nl;
+			n->map = sa(F, (size_t)nl * sizeof *n->map);
+			for (int i = 0; i < nl; i++) {
+				n->map[i].value = i;
+				n->map[i].normal = ent[i];
+				if (!ent[i]) {
+					/* not given: a flat entry */
+					struct normal *z = sa(F, sizeof *z);
+					z->kind = NRM_BUMPS;
+					z->accuracy = 0.02;
+					z->pat.kind = PAT_BOZO;
+					z->pat.frequency = 1;
+					n->map[i].normal = z;
+				}
+			}
+		}
+		have = true;
+	} else if (is_unsup_pattern(kw) || kw == KW_facets || kw == KW_bump_map) {
+		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+		skip_to(F, close);
+		return n;
+	} else {
+		unget(F, t);
+	}
+	if (typed)
+		*typed = have;
+	else if (!have)
+		fail_at(F, l, "no normal type given");
+	/* the amount may follow the pattern, after an optional comma */
+	optional_comma(F);
+	if (is_num_start(peek(F)))
+		n->amount = parse_float(F);
+	for (;;) {
+		struct xform x;
+		t = next(F);
+		kw = tkw(t);
+		if (tpunct(t, close))
+			break;
+		if (kw == KW_bump_size) {
+			n->amount = parse_float(F);
+		} else if (kw == KW_accuracy) {
+			n->accuracy = parse_float(F);
+			if (!(n->accuracy != 0))
+				fail_at(F, tloc(t.t), "accuracy must not be 0");
+		} else if (kw == KW_no_bump_scale) {
+			n->no_bump_scale = true;
+		} else if (n->kind == NRM_QUILTED && (kw == KW_control0 || kw == KW_control1)) {
+			if (kw == KW_control0)
+				n->control0 = parse_float(F);
+			else
+				n->control1 = parse_float(F);
+		} else if (kw == KW_frequency) {
+			p->frequency = parse_float(F);
+		} else if (kw == KW_phase) {
+			p->phase = parse_float(F);
+		} else if (is_wave(kw)) {
+			set_wave(F, p, kw);
+		} else if (kw == KW_noise_generator) {
+			double g = parse_float(F);
+			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+		} else if (parse_transform_item(F, t, &x)) {
+			p->trans = xf_then(F, p->trans, &x);
+		} else if (is_turb_kw(kw)) {
+			parse_turb_item(F, p, kw);
+		} else if (kw == KW_agate_turb) {
+			if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
+				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
+			p->agate_turb = parse_float(F);
+		} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE &&
+			   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
+			if (kw == KW_form)
+				p->crackle_form = parse_vector(F);
+			else if (kw == KW_metric)
+				p->crackle_metric = parse_vector(F).x;
+			else if (kw == KW_offset)
+				p->crackle_offset = parse_float(F);
+			else
+				p->crackle_solid = true;
+		} else if (kw == KW_slope_map) {
+			if (n->kind != NRM_PATTERN)
+				fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");
+			expect(F, '{', "after 'slope_map'");
+			parse_slope_map_body(F, n, tloc(t.t));
+		} else if (kw == KW_normal_map) {
+			if (n->kind != NRM_PATTERN && n->kind != NRM_AVERAGE)
+				fail_at(F, tloc(t.t), "cannot use normal_map with this normal type");
+			expect(F, '{', "after 'normal_map'");
+			parse_normal_map_body(F, n, u, tloc(t.t));
+		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
+			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+			skip_to(F, close);
+			return n;
+		} else {
+			fail_expected(F, t, "a normal modifier or '}'");
+		}
+	}
+	return n;
+}
+
+struct normal *parse_normal_body(struct front *F, const struct normal *base,
+					const struct unsup **u, struct src_loc l)
+{
+	return parse_normal_typed(F, base, u, l, NULL, '}');
+}
+
+/* normal_map { [value NORMAL_BODY] ... } after the '{': each entry starts
+ * from the #default normal, as POV-Ray's do */
+static void parse_normal_map_body(struct front *F, struct normal *n, const struct unsup **u,
+				  struct src_loc l)
+{
+	size_t cap = 0;
+	struct normal_map_entry *e = NULL;
+	n->nmap = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (!tpunct(t, '['))
+			fail_expected(F, t, "'[' or '}' in 'normal_map'");
+		e = sa_grow(F, e, n->nmap, &cap, sizeof *e);
+		struct normal_map_entry *x = &e[n->nmap++];
+		/* average's weights may be left out: 1 */
+		x->value = n->kind == NRM_AVERAGE && !is_num_start(peek(F)) ? 1 : parse_float(F);
+		optional_comma(F);
+		x->normal = parse_normal_typed(F, NULL, u, tloc(t.t), NULL, ']');
+	}
+	if (n->nmap == 0)
+		fail_at(F, l, "normal_map has no entries");
+	n->map = e;
+}

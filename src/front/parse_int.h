@@ -1,0 +1,224 @@
+/* parse_int.h - what the files of the front end (the .c files of src/front) share:
+ * the token stream, directives and macros, the expression drivers and the
+ * item builders call one another across these files.  Not for outside
+ * src/front (the statement grammar calls items.h, the rest front.h). */
+#ifndef STRAHL_FRONT_PARSE_INT_H
+#define STRAHL_FRONT_PARSE_INT_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "eval/eval.h"
+#include "front/ast.h"
+#include "front/features.h"
+#include "front/front.h"
+#include "front/items.h"
+#include "front/keywords.h"
+#include "expr.tab.h"
+#include "scene.tab.h"
+#include "util/arena.h"
+
+#define EPS 1e-10
+#define warn_at front_warn
+#define fail_at front_fail
+
+static inline void *fa(struct front *F, size_t n) { return arena_alloc(F->arena, n); }
+static inline void *sa(struct front *F, size_t n) { return scene_alloc(F->scene, n); }
+
+static inline struct src_loc tloc(const struct token *t)
+{
+	struct src_loc l;
+	l.file = t->file;
+	l.line = t->line;
+	l.col = t->col;
+	return l;
+}
+
+struct objlist {
+	struct scene_object **v;
+	size_t n, cap;
+};
+
+/* ---- sky_sphere, fog, #default ---- */
+
+struct item_sky {
+	struct sky_sphere *sk;
+	struct pigment base;
+	struct pigment *pigs[256];
+	size_t n;
+};
+
+/* syntax.c */
+const struct diag_file *dfile(void *user, unsigned idx);
+void context_notes(struct front *F);
+void check_error_limit(struct front *F);
+FRONT_PRINTF(3, 4) void note_at(struct front *F, struct src_loc l, const char *fmt, ...);
+FRONT_PRINTF(3, 4) void error_at(struct front *F, struct src_loc l, const char *fmt, ...);
+void suggest(struct front *F, struct tv t);
+FRONT_NORETURN void fail_expected(struct front *F, struct tv t, const char *what);
+const char *tok_text(struct tv t);
+
+/* source.c */
+bool read_all(const char *path, char **text, size_t *len, bool *mapped);
+void src_free(struct srcfile *f);
+unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file);
+void stream_mark(struct front *F);
+void stream_settle(struct front *F);
+bool diag_before(void *user);
+void stream_fill(struct front *F, size_t need);
+char *find_include(struct front *F, const char *name, unsigned from);
+void add_dep(struct front *F, const char *path);
+void dir_include(struct front *F, struct src_loc at);
+
+/* scope.c */
+void scope_push(struct front *F);
+void scope_pop(struct front *F);
+struct binding *bind_new(struct front *F, struct name *nm, int scope, struct value *v);
+struct binding *bref(struct binding *b);
+void declare_global(struct front *F, struct name *nm, struct value *v);
+void declare_local(struct front *F, struct name *nm, struct value *v);
+struct value *val_new(struct front *F, enum vkind k, struct src_loc l);
+struct value *val_float(struct front *F, double x, struct src_loc l);
+
+/* stream.c */
+struct reader *rd_top(struct front *F);
+void rd_push(struct front *F, enum reader_kind k, unsigned file, size_t pos, size_t end,
+		    struct src_loc from);
+struct cond *cond_push(struct front *F, enum cond_kind k, struct src_loc l);
+const char *cond_word(enum cond_kind k);
+void rd_pop(struct front *F);
+const struct token *rd_tokens(struct front *F, const struct reader *r);
+void rd_need(struct front *F, const struct reader *r, size_t k);
+const struct token *raw_here(struct front *F);
+const struct token *raw_peek_here(struct front *F);
+bool is_word(const struct token *t, int kw);
+bool is_punct(const struct token *t, int ch);
+int skip_block(struct front *F, struct src_loc open, const char *what, bool want_else, bool want_case,
+		      int depth);
+int dtoi(double d);
+STRAHL_NORETURN void fail_silent(struct front *F);
+void unget(struct front *F, struct tv t);
+struct tv peek(struct front *F);
+void refresh_push(struct front *F, struct name *nm);
+struct name *raw_name(struct front *F, const char *after);
+void raw_expect(struct front *F, int ch, const char *after);
+struct tv next(struct front *F);
+struct tv peek_nodir(struct front *F);
+int tkw(struct tv t);
+bool tpunct(struct tv t, int ch);
+void expect(struct front *F, int ch, const char *ctx);
+bool accept_punct(struct front *F, int ch);
+bool accept_kw(struct front *F, int kw);
+void optional_comma(struct front *F);
+
+/* directive.c */
+void directive(struct front *F, const struct token *hash);
+
+/* macro.c */
+void dir_macro(struct front *F, struct src_loc at);
+void invoke_macro(struct front *F, const struct token *call, struct macro *m);
+
+/* declare.c */
+void dir_declare(struct front *F, struct src_loc at, bool local);
+void dir_undef(struct front *F, struct src_loc at);
+struct value **array_slot(struct front *F, struct array *a, struct src_loc l);
+struct value *parse_rvalue(struct front *F, struct src_loc at);
+
+/* value.c */
+void xc_free(struct front *F);
+struct num parse_full(struct front *F, int *terms);
+struct num parse_sum(struct front *F, int *terms);
+double parse_cond(struct front *F);
+double parse_float(struct front *F);
+vec3 parse_vector(struct front *F);
+struct lstr *parse_string(struct front *F);
+struct num promote(struct num a, int n);
+struct lstr *lstr_make(struct front *F, const char *s, size_t n);
+bool is_string_start(struct tv t);
+bool is_colour_kw(int kw);
+bool is_num_start(struct tv t);
+
+/* unsup.c */
+void mark_unsup(struct front *F, const struct unsup **u, const char *what, struct src_loc l);
+void inherit_unsup(const struct unsup **u, const struct unsup *from);
+void skip_rest(struct front *F);
+void skip_braces(struct front *F);
+void error_unsup(struct front *F, const struct unsup *u, struct src_loc use);
+
+/* xform.c */
+struct xform *xf_then(struct front *F, const struct xform *a, const struct xform *x);
+vec3 scale_vector(struct front *F, struct src_loc l);
+bool parse_transform_item(struct front *F, struct tv t, struct xform *out);
+struct xform *xs_pop(struct front *F, int xi);
+
+/* pigment.c */
+bool is_colour_start(struct tv t);
+struct colour parse_colour(struct front *F, bool rgb_only);
+struct pigment *pig_xform(struct front *F, const struct pigment *p, const struct xform *x);
+struct blend_map *parse_colour_map_body(struct front *F, struct src_loc l);
+bool is_wave(int kw);
+bool is_unsup_pattern(int kw);
+void set_wave(struct front *F, struct pigment *p, int kw);
+bool is_turb_kw(int kw);
+void parse_turb_item(struct front *F, struct pigment *p, int kw);
+struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l);
+bool is_noise_pattern(int kw);
+void set_noise_pattern(struct pigment *p, int kw);
+void skip_to(struct front *F, int close);
+
+/* texture.c */
+struct texture *tex_copy(struct front *F, const struct texture *s);
+struct texture *tex_xform(struct front *F, const struct texture *s, const struct xform *x);
+struct texture *tex_stack(struct front *F, const struct texture *top, const struct texture *bottom);
+struct texture *tex_default(struct front *F, struct src_loc l);
+struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u);
+struct interior *parse_interior_body(struct front *F, const struct interior *base, const struct unsup **u);
+struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l);
+void parse_material_body(struct front *F, struct material *m, const struct interior *base,
+				const struct unsup **u);
+
+/* normal.c */
+struct normal *parse_normal_typed(struct front *F, const struct normal *base,
+					 const struct unsup **u, struct src_loc l, bool *typed, int close);
+struct normal *parse_normal_body(struct front *F, const struct normal *base,
+					const struct unsup **u, struct src_loc l);
+
+/* object.c */
+struct objv *objv_new(struct front *F);
+void objv_free(struct front *F, struct objv *v);
+struct objv *objv_copy(struct front *F, const struct objv *s);
+void obj_xform(struct front *F, struct scene_object *o, const struct xform *x);
+bool opt_bool(struct front *F);
+void positive(struct front *F, double r, struct src_loc l, const char *what);
+bool degenerate_triangle(vec3 a, vec3 b, vec3 c);
+vec3 *sa_realloc_guard(struct front *F, vec3 *old, size_t n, size_t cap);
+void place(struct front *F, struct objv *v, struct src_loc start, struct objlist *out);
+
+/* shape_data.c */
+void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l);
+void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l);
+void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc l, const struct unsup **u);
+void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u);
+void parse_text(struct front *F, struct scene_object *o, const struct unsup **u);
+bool is_unsup_shape(int kw);
+void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l);
+
+/* global.c */
+struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u);
+struct fog *parse_fog_body(struct front *F, struct src_loc l);
+void parse_default(struct front *F);
+
+/* stmt.c */
+void scene_parse(struct front *F, int start);
+struct item_cur *cur(struct front *F);
+struct objv *parse_object(struct front *F, struct tv first);
+void give_back(struct front *F, struct tv t);
+bool is_stmt_start(struct tv t);
+void parse_scene(struct front *F, struct objlist *out);
+
+/* camera.c */
+struct camera *parse_camera_body(struct front *F, struct src_loc l);
+
+#endif

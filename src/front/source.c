@@ -1,0 +1,360 @@
+/* source.c - source files: reading and mapping them, lexing the main file on
+ * demand into a token window, #include (search path, dependencies). */
+#include <errno.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <fcntl.h>
+#include <unistd.h>
+
+#include "front/parse_int.h"
+
+#define MAP_MIN ((size_t)1 << 20)
+
+#define STREAM_SLACK 64
+
+static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, const char *msg)
+{
+	struct front *F = user;
+	struct src_loc l;
+	stream_settle(F); /* the main file's errors come first */
+	if (F->stop)
+		return 1;
+	l.file = file;
+	l.line = line;
+	l.col = col;
+	diag_msg(&F->diag, DIAG_ERROR, l, "%s", msg);
+	check_error_limit(F);
+	return F->stop;
+}
+
+bool read_all(const char *path, char **text, size_t *len, bool *mapped)
+{
+	FILE *f;
+	char *buf = NULL;
+	size_t n = 0, cap = 0;
+	*mapped = false;
+	if (strcmp(path, "-") != 0) {
+		struct stat st;
+		int fd = open(path, O_RDONLY);
+		if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)MAP_MIN &&
+		    (uintmax_t)st.st_size < SIZE_MAX / 2 && (buf = lex_map_text(fd, (size_t)st.st_size)) != NULL) {
+			close(fd);
+			*text = buf;
+			*len = (size_t)st.st_size;
+			*mapped = true;
+			return true;
+		}
+		if (fd >= 0)
+			close(fd);
+	}
+	if (strcmp(path, "-") == 0)
+		f = stdin;
+	else
+		f = fopen(path, "rb");
+	if (!f)
+		return false;
+	for (;;) {
+		size_t k;
+		if (cap - n < 65536) {
+			cap = cap ? cap * 2 : 65536 * 2;
+			buf = xrealloc(buf, cap + 1);
+		}
+		k = fread(buf + n, 1, cap - n, f);
+		n += k;
+		if (k == 0)
+			break;
+	}
+	if (ferror(f)) {
+		if (f != stdin)
+			fclose(f);
+		free(buf);
+		return false;
+	}
+	if (f != stdin)
+		fclose(f);
+	buf[n] = 0;
+	*text = buf;
+	*len = n;
+	return true;
+}
+
+void src_free(struct srcfile *f)
+{
+	if (f->mapped)
+		lex_unmap_text(f->text, f->len);
+	else
+		free(f->text);
+	free(f->tok);
+}
+
+unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file)
+{
+	unsigned idx;
+	struct lex_out lo;
+	if (F->nfiles == F->capfiles) {
+		F->capfiles = F->capfiles ? F->capfiles * 2 : 16;
+		F->files = xrealloc(F->files, F->capfiles * sizeof *F->files);
+		F->dfiles = xrealloc(F->dfiles, F->capfiles * sizeof *F->dfiles);
+	}
+	idx = (unsigned)F->nfiles++;
+	F->files[idx].path = arena_strdup(F->arena, path);
+	F->files[idx].text = text;
+	F->files[idx].len = len;
+	F->files[idx].mapped = mapped;
+	F->dfiles[idx].name = F->files[idx].path;
+	F->dfiles[idx].text = text;
+	F->dfiles[idx].len = len;
+	if (main_file) {
+		F->sfile = idx;
+		F->shi = SIZE_MAX;
+		F->lxs = lex_stream_open(text, len, idx, 1, F->arena, F->names);
+		if (F->lxs) {
+			F->files[idx].tok = lex_stream_tokens(F->lxs);
+			F->files[idx].ntok = SIZE_MAX; /* not known yet */
+			F->shi = 0;
+			return idx;
+		}
+	}
+	lex_text(text, len, idx, main_file, F->arena, F->names, lex_err_cb, F, &lo);
+	F->files[idx].tok = lo.tok;
+	F->files[idx].ntok = lo.n;
+	return idx;
+}
+
+/* ---- the main file's tokens, on demand -----------------------------------
+ * The main file is lexed in batches as the parser reaches them (lex.h), and
+ * its tokens behind the parser are dropped: all but those from the start
+ * of the current top-level statement (the statement loop calls stream_mark
+ * as each begins: no token of an earlier one is held then but pushed-back
+ * ones and the parser's lookahead), and those of every #while and #for
+ * still running, which jump back.  A macro keeps a copy of its body
+ * (dir_macro); included files are lexed whole, as before.  A stale token
+ * pointer faults (tokwin.c) rather than read another token.
+ *
+ * lex_text reported a file's lexical errors before the parse began, and
+ * they still come first: the stream reports none, and the first time the
+ * stream meets an error or anything is about to be reported or printed
+ * (the diag hook, #debug), a scan of the whole file reports them all
+ * (stream_settle).  When they stop the compilation, the parse that ran
+ * so far has printed nothing and stops without a word, as it never ran. */
+
+/* the lowest token index the parser may still read */
+static size_t stream_keep(const struct front *F)
+{
+	size_t keep = F->smark;
+	int i;
+	for (i = 0; i < F->ncond; i++) {
+		const struct cond *c = &F->cond[i];
+		const struct reader *r = &F->rd[c->reader];
+		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->sfile &&
+		    c->pos < keep)
+			keep = c->pos;
+	}
+	return keep;
+}
+
+/* A top-level statement begins: the tokens held now are the pushed-back
+ * ones and the last one delivered (a parser's lookahead). */
+void stream_mark(struct front *F)
+{
+	const struct reader *r = &F->rd[0];
+	uintptr_t base = (uintptr_t)F->files[F->sfile].tok;
+	uintptr_t a;
+	size_t m;
+	int i;
+	if (!F->lxs || r->kind != RD_FILE || r->file != F->sfile)
+		return;
+	m = r->pos;
+	for (i = 0; i <= F->npush; i++) {
+		a = (uintptr_t)(i < F->npush ? F->push[i].t : F->tv_last);
+		if (a >= base && (a - base) / sizeof(struct token) < m)
+			m = (a - base) / sizeof(struct token);
+	}
+	F->smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
+}
+
+void stream_settle(struct front *F)
+{
+	const struct srcfile *f;
+	bool stop = F->stop;
+	if (!F->lxs || F->settled)
+		return;
+	F->settled = true;
+	if (lex_stream_done(F->lxs) && lex_stream_errors(F->lxs) == 0)
+		return;
+	f = &F->files[F->sfile];
+	lex_text(f->text, f->len, F->sfile, 1, F->arena, F->names, lex_err_cb, F, NULL);
+	if (F->stop && !stop)
+		F->lexstop = true;
+}
+
+/* the diag hook: the main file's errors first; none of the parse's own
+ * messages once they stopped the compilation */
+bool diag_before(void *user)
+{
+	struct front *F = user;
+	stream_settle(F);
+	return F->lexstop && F->parsing;
+}
+
+/* Lex the main file through token index need - 1 (or its end). */
+void stream_fill(struct front *F, size_t need)
+{
+	size_t n = lex_stream_more(F->lxs, need, stream_keep(F));
+	F->shi = lex_stream_done(F->lxs) ? SIZE_MAX : n;
+	if (lex_stream_errors(F->lxs))
+		stream_settle(F);
+	if (F->lexstop && F->parsing)
+		longjmp(*F->recover, 1);
+}
+
+static bool file_exists(const char *p)
+{
+	struct stat st;
+	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+}
+
+static char *path_join(const char *dir, const char *name)
+{
+	size_t a = strlen(dir), b = strlen(name);
+	char *p = xmalloc(a + b + 2);
+	memcpy(p, dir, a);
+	if (a && dir[a - 1] != '/')
+		p[a++] = '/';
+	memcpy(p + a, name, b + 1);
+	return p;
+}
+
+static char *try_dir(const char *dir, const char *name)
+{
+	size_t n = strlen(name);
+	char *p = dir ? path_join(dir, name) : xstrdup(name);
+	char *q;
+	if (file_exists(p))
+		return p;
+	if (n >= 4 && strcmp(name + n - 4, ".inc") == 0) {
+		free(p);
+		return NULL;
+	}
+	q = xmalloc(strlen(p) + 5);
+	sprintf(q, "%s.inc", p);
+	free(p);
+	if (file_exists(q))
+		return q;
+	free(q);
+	return NULL;
+}
+
+/* SDL include search (compile.h): the including file's folder, -I, $STRAHL_PATH,
+ * then POV-Ray's include folder. */
+char *find_include(struct front *F, const char *name, unsigned from)
+{
+	char *p;
+	size_t i;
+	const char *env;
+	if (name[0] == '/')
+		return try_dir(NULL, name);
+	{
+		const char *fp = F->files[from].path;
+		const char *sl = strrchr(fp, '/');
+		if (sl) {
+			char *dir = xmalloc((size_t)(sl - fp) + 1);
+			memcpy(dir, fp, (size_t)(sl - fp));
+			dir[sl - fp] = 0;
+			p = try_dir(dir, name);
+			free(dir);
+		} else {
+			p = try_dir(NULL, name);
+		}
+		if (p)
+			return p;
+	}
+	for (i = 0; i < F->opts->ninclude_dirs; i++)
+		if ((p = try_dir(F->opts->include_dirs[i], name)))
+			return p;
+	env = getenv("STRAHL_PATH");
+	while (env && *env) {
+		const char *c = strchr(env, ':');
+		size_t n = c ? (size_t)(c - env) : strlen(env);
+		if (n) {
+			char *dir = xmalloc(n + 1);
+			memcpy(dir, env, n);
+			dir[n] = 0;
+			p = try_dir(dir, name);
+			free(dir);
+			if (p)
+				return p;
+		}
+		env = c ? c + 1 : NULL;
+	}
+	return try_dir("/usr/share/povray-3.7/include", name);
+}
+
+void add_dep(struct front *F, const char *path)
+{
+	struct compile_result *r = F->res;
+	size_t i;
+	for (i = 0; i < r->ndeps; i++)
+		if (strcmp(r->deps[i], path) == 0)
+			return;
+	r->deps = xrealloc(r->deps, (r->ndeps + 1) * sizeof *r->deps);
+	r->deps[r->ndeps++] = xstrdup(path);
+}
+
+void dir_include(struct front *F, struct src_loc at)
+{
+	struct lstr *s = parse_string(F);
+	char *path;
+	size_t i;
+	unsigned idx = (unsigned)F->nfiles;
+	int k;
+	path = find_include(F, s->s, rd_top(F)->file);
+	if (!path)
+		fail_at(F, at, "cannot find include file '%s'", s->s);
+	for (k = 0; k < F->nrd; k++) {
+		if (F->rd[k].kind == RD_FILE && strcmp(F->files[F->rd[k].file].path, path) == 0) {
+			diag_msg(&F->diag, DIAG_ERROR, at, "'%s' includes itself", path);
+			for (k = F->nrd - 1; k > 0; k--)
+				if (F->rd[k].kind == RD_FILE)
+					note_at(F, F->rd[k].from, "'%s' included from here",
+						F->files[F->rd[k].file].path);
+			free(path);
+			check_error_limit(F);
+			longjmp(*F->recover, 2);
+		}
+	}
+	if (F->include_depth >= F->opts->limits.max_include_depth) {
+		free(path);
+		fail_at(F, at, "include files nested more than %d deep (raise it with --max-include-depth)",
+			F->opts->limits.max_include_depth);
+	}
+	for (i = 0; i < F->nfiles; i++) {
+		if (strcmp(F->files[i].path, path) == 0) {
+			idx = (unsigned)i;
+			break;
+		}
+	}
+	if (idx == F->nfiles) {
+		char *text;
+		size_t len;
+		int before = F->diag.nerrors;
+		bool mapped;
+		if (!read_all(path, &text, &len, &mapped)) {
+			int e = errno;
+			free(path);
+			fail_at(F, at, "cannot open include file '%s': %s", s->s, strerror(e));
+		}
+		add_dep(F, path);
+		idx = add_file(F, path, text, len, mapped, false);
+		if (F->diag.nerrors > before) {
+			free(path);
+			fail_silent(F);
+		}
+	}
+	free(path);
+	F->include_depth++;
+	rd_push(F, RD_FILE, idx, 0, F->files[idx].ntok, at);
+}

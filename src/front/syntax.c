@@ -1,0 +1,318 @@
+/* syntax.c - diagnostics: located errors and warnings, the notes of the
+ * include and macro context, token descriptions and the wording of syntax
+ * errors. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "front/parse_int.h"
+
+/* ---- diagnostics ------------------------------------------------------- */
+
+const struct diag_file *dfile(void *user, unsigned idx)
+{
+	struct front *F = user;
+	return idx < F->nfiles ? &F->dfiles[idx] : NULL;
+}
+
+void context_notes(struct front *F)
+{
+	int i;
+	const struct reader *rd = F->rd;
+	int nrd = F->nrd;
+	if (F->yy_use_ctx) {
+		/* an expression evaluated after its parse read past the end of
+		 * the macro or file it came from: the readers of that moment */
+		rd = F->yy_ctx;
+		nrd = F->yy_nctx;
+	}
+	for (i = nrd - 1; i > 0; i--) {
+		const struct reader *r = &rd[i];
+		if (nrd > 12 && i == nrd - 6) {
+			struct src_loc none = { 0, 0, 0 };
+			diag_msg(&F->diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", nrd - 11);
+			i = 6;
+			continue;
+		}
+		if (r->kind == RD_MACRO)
+			diag_msg(&F->diag, DIAG_NOTE, r->from, "in macro '%s' called here", r->macro->name->s);
+		else
+			diag_msg(&F->diag, DIAG_NOTE, r->from, "in file included from here");
+	}
+	F->yy_use_ctx = false;
+}
+
+void check_error_limit(struct front *F)
+{
+	if (F->diag.nerrors >= F->opts->limits.max_errors && !F->stop) {
+		struct src_loc none = { 0, 0, 0 };
+		F->stop = true;
+		diag_msg(&F->diag, DIAG_NOTE, none, "too many errors (%d), stopping", F->diag.nerrors);
+		F->diag.nerrors--; /* the note is not an error */
+		F->diag.nerrors++;
+	}
+}
+
+/* A warning: parsing goes on. */
+void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
+	va_end(ap);
+}
+
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+void note_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_NOTE, l, fmt, ap);
+	va_end(ap);
+}
+
+/* An error that abandons the current statement. */
+void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	va_end(ap);
+	context_notes(F);
+	check_error_limit(F);
+	longjmp(*F->recover, 1);
+}
+
+/* An error after which parsing goes on. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 3, 4)))
+#endif
+void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	va_end(ap);
+	context_notes(F);
+	check_error_limit(F);
+	if (F->stop)
+		longjmp(*F->recover, 1);
+}
+
+static const char *kind_name(enum vkind k, int n)
+{
+	switch (k) {
+	case V_NUM:
+		return n == 1 ? "float" : n == 5 ? "colour" : "vector";
+	case V_STR: return "string";
+	case V_OBJ: return "object";
+	case V_TEX: return "texture";
+	case V_PIG: return "pigment";
+	case V_FIN: return "finish";
+	case V_INT: return "interior";
+	case V_CAM: return "camera";
+	case V_XF: return "transform";
+	case V_CMAP: return "color_map";
+	case V_MACRO: return "macro";
+	case V_ARRAY: return "array";
+	case V_SKY: return "sky_sphere";
+	case V_FOG: return "fog";
+	case V_MAT: return "material";
+	case V_NRM: return "normal";
+	case V_UNSUP: return "unsupported";
+	}
+	return "value";
+}
+
+static const char *describe(struct front *F, struct tv t)
+{
+	char *b = fa(F, 300);
+	switch (t.t->kind) {
+	case TK_EOF: return "end of file";
+	case TK_NUM: return "a number";
+	case TK_STR: return "a string";
+	case TK_LE: return "'<='";
+	case TK_GE: return "'>='";
+	case TK_NE: return "'!='";
+	case TK_HASH: return "'#'";
+	case TK_ERROR: return "an invalid token";
+	case TK_PUNCT:
+		snprintf(b, 300, "'%c'", t.t->ch);
+		return b;
+	case TK_WORD:
+		if (t.t->u.name->kw >= 0)
+			snprintf(b, 300, "keyword '%s'", t.t->u.name->s);
+		else if (!t.val)
+			snprintf(b, 300, "undeclared identifier '%s'", t.t->u.name->s);
+		else
+			snprintf(b, 300, "%s identifier '%s'", kind_name(t.val->k, t.val->n), t.t->u.name->s);
+		return b;
+	}
+	return "?";
+}
+
+/* "did you mean" for a misspelt keyword or identifier */
+void suggest(struct front *F, struct tv t)
+{
+	const char *s, *best = NULL;
+	int bd, k, i;
+	if (t.t->kind != TK_WORD || t.t->u.name->kw >= 0 || t.val)
+		return;
+	s = t.t->u.name->s;
+	if (strlen(s) < 3)
+		return;
+	bd = strlen(s) <= 4 ? 1 : 2;
+	for (k = 0; k < KW_COUNT; k++) {
+		int d = diag_edit_distance(s, kw_name(k), bd);
+		if (d <= bd && (d < bd || !best)) {
+			bd = d;
+			best = kw_name(k);
+		}
+	}
+	for (i = 0; i < F->nscopes; i++) {
+		struct binding *b;
+		for (b = F->scopes[i].list; b; b = b->snext) {
+			int d = diag_edit_distance(s, b->name->s, bd);
+			if (d <= bd && (d < bd || !best) && strcmp(s, b->name->s) != 0) {
+				bd = d;
+				best = b->name->s;
+			}
+		}
+	}
+	if (best)
+		note_at(F, tloc(t.t), "did you mean '%s'?", best);
+}
+
+#if defined(__GNUC__)
+__attribute__((noreturn))
+#endif
+void fail_expected(struct front *F, struct tv t, const char *what)
+{
+	struct src_loc l = tloc(t.t);
+	if (t.t->kind == TK_ERROR)
+		fail_silent(F);
+	if (t.val && t.val->k == V_UNSUP && t.val->unsup) {
+		diag_msg(&F->diag, DIAG_ERROR, l, "'%s' is not supported by strahl", t.val->unsup->what);
+		note_at(F, t.val->unsup->loc, "'%s' was declared here", t.t->u.name->s);
+		context_notes(F);
+		check_error_limit(F);
+		longjmp(*F->recover, 2);
+	}
+	if (t.t->kind == TK_WORD && t.t->u.name->kw < 0 && !t.val)
+		diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s' (expected %s)", t.t->u.name->s, what);
+	else
+		diag_msg(&F->diag, DIAG_ERROR, l, "expected %s, found %s", what, describe(F, t));
+	suggest(F, t);
+	if ((t.t->kind == TK_EOF || is_stmt_start(t)) && F->nbrace)
+		note_at(F, F->brace[F->nbrace - 1], "to match this '{'");
+	context_notes(F);
+	check_error_limit(F);
+	longjmp(*F->recover, 2);
+}
+
+void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what)
+{
+	struct tv tv;
+	tv.t = t;
+	tv.val = val;
+	fail_expected(F, tv, what);
+}
+
+/* The parser's own message: what the grammar expected at the token it
+ * could not take (F->yy_last), in the words of the hand-written items. */
+void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n)
+{
+	char what[160];
+	int i;
+	bool expr = false, str = false;
+	size_t k = 0;
+	if (msg) /* bison's own: its stack is exhausted */
+		fail_at(F, l, "expression nested too deeply for the parser (%s)", msg);
+	what[0] = 0;
+	for (i = 0; i < n; i++)
+		if (kinds[i] == 'N')
+			expr = true;
+		else if (kinds[i] == 'S')
+			str = true;
+	/* closers first ("')' or a numeric expression"); a ',' where a value
+	 * may follow anyway is optional and not worth naming */
+	for (i = 0; i < n && k + 24 < sizeof what; i++) {
+		int c = kinds[i];
+		if (c <= 0 || !strchr(")>]:,", c) || ((expr || str) && c == ','))
+			continue;
+		k += (size_t)snprintf(what + k, sizeof what - k, "%s'%c'", k ? " or " : "", c);
+	}
+	if (expr || str || !k)
+		snprintf(what + k, sizeof what - k, "%s%s", k ? " or " : "",
+			 str && !expr ? "a string expression" : "a numeric expression");
+	fail_expected(F, F->yy_last, what);
+}
+
+/* ---- syntax errors ---- */
+
+const char *tok_text(struct tv t)
+{
+	return t.t->kind == TK_WORD ? t.t->u.name->s : "";
+}
+
+void item_syntax_error(struct front *F, unsigned want)
+{
+	struct tv t = F->it_last, p = F->it_prev;
+	char w[160];
+	const char *what = F->it_ncur ? cur(F)->what : NULL;
+	if (tkw(t) == KW_open && (want & IW_MODIFIER))
+		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
+	if (want & IW_ITEM) {
+		snprintf(w, sizeof w, "an object, a directive or a scene item%s",
+			 tpunct(t, '}') ? " (unbalanced '}')" : "");
+	} else if (want & IW_DEFAULT) {
+		snprintf(w, sizeof w, "'texture', 'pigment' or 'finish' in '#default'");
+	} else if (want & IW_FOG) {
+		snprintf(w, sizeof w, "a fog item or '}'");
+	} else if (want & IW_CAMERA) {
+		snprintf(w, sizeof w, "a camera item or '}'");
+	} else if (want & IW_LIGHT) {
+		snprintf(w, sizeof w, "a light_source item or '}'");
+	} else if (want & IW_GLOBAL) {
+		snprintf(w, sizeof w, "a global_settings item or '}'");
+	} else if (want & IW_TEXTURE) {
+		snprintf(w, sizeof w, "a texture item or '}'");
+	} else if (want & IW_FINISH) {
+		snprintf(w, sizeof w, "a finish item or '}'");
+	} else if (want & IW_REFLECTION) {
+		snprintf(w, sizeof w, "a reflection item or '}'");
+	} else if (want & IW_IRID) {
+		snprintf(w, sizeof w, "'thickness', 'turbulence' or '}' in 'irid'");
+	} else if (want & IW_FLT_KW) {
+		snprintf(w, sizeof w, "an interior item or '}'");
+	} else if ((want & IW_MODIFIER) && (want & IW_COLOUR_KW)) {
+		snprintf(w, sizeof w, "a sky_sphere item or '}'");
+	} else if ((want & IW_MODIFIER) && !(want & IW_XF)) {
+		snprintf(w, sizeof w, "'texture', 'interior' or '}' in 'material'");
+	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
+		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
+	} else if (want & IW_XF_BLOCK) {
+		snprintf(w, sizeof w, "a transformation or '}' in 'transform'");
+	} else if (want & IW_XF) {
+		snprintf(w, sizeof w, "a transformation or '}' (only transformations may follow a camera identifier)");
+	} else if ((want & IW_XF_ID) && (want & IW_LBRACE)) {
+		snprintf(w, sizeof w, "'{' or a transform identifier after 'transform'");
+	} else if (want & IW_VALUE) {
+		snprintf(w, sizeof w, "a numeric expression");
+	} else if ((want & IW_OBJECT) && (want & IW_RBRACE)) {
+		snprintf(w, sizeof w, "an object or '}'");
+	} else if (want & IW_OBJECT) {
+		snprintf(w, sizeof w, "an object");
+	} else if (want == IW_LBRACE && p.t && p.t->kind == TK_WORD) {
+		snprintf(w, sizeof w, "'{' after '%s'", tok_text(p));
+	} else if (want & IW_LBRACE) {
+		snprintf(w, sizeof w, "'{'");
+	} else if (want & IW_RBRACE) {
+		snprintf(w, sizeof w, "'}'");
+	} else {
+		snprintf(w, sizeof w, "something else");
+	}
+	fail_expected(F, t, w);
+}
