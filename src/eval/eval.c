@@ -281,7 +281,7 @@ static vec3 arg_vector(struct front *F, const struct ast *e)
 
 static double rng_next(struct front *F, double idx, struct src_loc l)
 {
-	long i = front_dtoi(idx);
+	long i = eval_dtoi(idx);
 	if (i < 0 || (size_t)i >= F->nrng)
 		front_fail(F, l, "rand(%g): no random stream with that number (use seed())", idx);
 	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
@@ -294,7 +294,7 @@ static double rng_seed(struct front *F, double s)
 		F->caprng = F->caprng ? F->caprng * 2 : 8;
 		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
 	}
-	F->rng[F->nrng] = (unsigned)front_dtoi(s);
+	F->rng[F->nrng] = (unsigned)eval_dtoi(s);
 	return (double)F->nrng++;
 }
 
@@ -394,16 +394,16 @@ static struct num calln(struct front *F, const struct ast *n, int *terms)
 	case KW_max: case KW_min: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: {
 		const struct ast *e = n->a->list;
 		double acc = arg_float(F, e);
-		int ia = front_dtoi(acc);
+		int ia = eval_dtoi(acc);
 		for (e = e->next; e; e = e->next) {
 			if (e->sep != ',')
 				front_fail(F, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(n));
 			b = arg_float(F, e);
 			if (kw == KW_max) acc = fmax(acc, b);
 			else if (kw == KW_min) acc = fmin(acc, b);
-			else if (kw == KW_bitwise_and) ia &= front_dtoi(b);
-			else if (kw == KW_bitwise_or) ia |= front_dtoi(b);
-			else ia ^= front_dtoi(b);
+			else if (kw == KW_bitwise_and) ia &= eval_dtoi(b);
+			else if (kw == KW_bitwise_or) ia |= eval_dtoi(b);
+			else ia ^= eval_dtoi(b);
 		}
 		if (kw != KW_max && kw != KW_min)
 			acc = ia;
@@ -490,9 +490,9 @@ static struct num calln(struct front *F, const struct ast *n, int *terms)
 		if (kw == KW_dimensions)
 			return eval_fill(ar->ndims, *terms);
 		d = arg_float(F, A.e[1]);
-		if (front_dtoi(d) < 1 || front_dtoi(d) > ar->ndims)
+		if (eval_dtoi(d) < 1 || eval_dtoi(d) > ar->ndims)
 			return eval_fill(0, *terms);
-		return eval_fill((double)ar->dims[front_dtoi(d) - 1], *terms);
+		return eval_fill((double)ar->dims[eval_dtoi(d) - 1], *terms);
 	}
 	default:
 		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
@@ -747,7 +747,7 @@ struct lstr *eval_str(struct front *F, const struct ast *n)
 		struct lstr *sep, *acc = eval_lstr(F, "", 0);
 		double L, P;
 		get_args(F, n, &A, 5, 5, -1);
-		k = front_dtoi(arg_float(F, A.e[0]));
+		k = eval_dtoi(arg_float(F, A.e[0]));
 		v = eval_num(F, A.e[1], &terms);
 		sep = eval_str(F, A.e[2]);
 		L = arg_float(F, A.e[3]);

@@ -10,6 +10,8 @@
 #ifndef STRAHL_EVAL_EVAL_H
 #define STRAHL_EVAL_EVAL_H
 
+#include <limits.h>
+
 #include "front/ast.h"
 #include "front/front.h"
 
@@ -21,6 +23,17 @@ bool eval_is_str(const struct ast *n);
 /* how the lexer hands a keyword to the grammar */
 enum { KC_OTHER, KC_CONST, KC_FN1, KC_FN, KC_UNSUP };
 int eval_kw_class(int kw);
+
+/* a float as an int, as POV-Ray converts: saturating at the int range,
+ * NaN to 0 */
+static inline int eval_dtoi(double d)
+{
+	if (!(d > (double)INT_MIN))
+		return d != d ? 0 : INT_MIN;
+	if (!(d < (double)INT_MAX))
+		return INT_MAX;
+	return (int)d;
+}
 
 struct num eval_fill(double x, int terms);
 struct num eval_promote(struct num a, int n);

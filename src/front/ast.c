@@ -65,7 +65,7 @@ struct ast *ast_leaf(struct front *F, enum ast_kind k, const struct token *t, st
 	n->kind = (uint8_t)k;
 	n->tok = t;
 	n->val = val;
-	n->loc = front_tloc(t);
+	n->loc = tloc(t);
 	n->op = front_kw(t);
 	n->depth = 1;
 	return n;

@@ -183,6 +183,211 @@ static struct array *parse_array(struct front *F, struct src_loc l)
 	return a;
 }
 
+/* ---- right-hand sides: one function per kind of value ------------------ */
+
+static struct value *rv_colour(struct front *F, struct tv t, struct src_loc l)
+{
+	struct colour c;
+	struct value *v;
+	unget(F, t);
+	c = parse_colour(F, false);
+	v = val_new(F, V_NUM, l);
+	v->n = 5;
+	v->v[0] = c.r; v->v[1] = c.g; v->v[2] = c.b; v->v[3] = c.f; v->v[4] = c.t;
+	return v;
+}
+
+/* a number; one declared in place (dir_declare) goes to F->rv_scratch */
+static struct value *rv_number(struct front *F, struct tv t, struct src_loc l)
+{
+	int terms = 1;
+	struct num r;
+	struct value *v;
+	bool scratch = F->rv_scratch_ok;
+	F->rv_scratch_ok = false;
+	unget(F, t);
+	r = parse_sum(F, &terms);
+	if (scratch) {
+		v = &F->rv_scratch;
+		memset(v, 0, sizeof *v);
+		v->k = V_NUM;
+		v->loc = l;
+	} else {
+		v = val_new(F, V_NUM, l);
+	}
+	v->n = r.n;
+	memcpy(v->v, r.v, sizeof r.v);
+	return v;
+}
+
+/* an identifier: its value (objects and arrays copied) */
+static struct value *rv_ident(struct front *F, struct tv t, struct src_loc l)
+{
+	struct value *v;
+	if (!t.val) {
+		diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
+		suggest(F, t);
+		context_notes(F);
+		check_error_limit(F);
+		longjmp(*F->recover, 2);
+	}
+	if (t.val->k == V_OBJ) {
+		v = val_new(F, V_OBJ, l);
+		v->p = objv_copy(F, t.val->p);
+		v->unsup = t.val->unsup;
+		return v;
+	}
+	if (t.val->k == V_ARRAY) {
+		/* arrays are copied: elements of the copy are assigned apart */
+		const struct array *src = t.val->p;
+		struct array *a = fa(F, sizeof *a);
+		*a = *src;
+		a->e = fa(F, (a->n + 1) * sizeof *a->e);
+		memcpy(a->e, src->e, a->n * sizeof *a->e);
+		v = val_new(F, V_ARRAY, l);
+		v->p = a;
+		return v;
+	}
+	return t.val;
+}
+
+/* The item bodies a declaration can hold: KEYWORD { body } */
+static void *rv_texture(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	struct texture *tx = parse_texture_body(F, u, l);
+	for (;;) {
+		/* texture { } texture { }: layered */
+		struct tv n2 = peek_nodir(F);
+		if (tkw(n2) != KW_texture)
+			break;
+		next(F);
+		expect(F, '{', "after 'texture'");
+		tx = tex_stack(F, parse_texture_body(F, u, tloc(n2.t)), tx);
+	}
+	return tx;
+}
+static void *rv_pigment(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	return parse_pigment_body(F, F->def_pig, u, l);
+}
+static void *rv_finish(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)l;
+	return parse_finish_body(F, F->def_fin, u);
+}
+static void *rv_normal(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	return parse_normal_body(F, NULL, u, l);
+}
+static void *rv_interior(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)l;
+	return parse_interior_body(F, NULL, u);
+}
+static void *rv_camera(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_camera_body(F, l);
+}
+static void *rv_sky_sphere(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	return parse_sky_sphere_body(F, l, u);
+}
+static void *rv_fog(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_fog_body(F, l);
+}
+static void *rv_colour_map(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_colour_map_body(F, l);
+}
+static void *rv_material(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	struct material *m = fa(F, sizeof *m);
+	(void)l;
+	parse_material_body(F, m, NULL, u);
+	return m;
+}
+
+static const struct rv_body {
+	int kw;
+	enum vkind k;
+	const char *after;      /* for "expected '{' after ..." */
+	void *(*body)(struct front *F, const struct unsup **u, struct src_loc l);
+} rv_bodies[] = {
+	{ KW_texture, V_TEX, "after 'texture'", rv_texture },
+	{ KW_pigment, V_PIG, "after 'pigment'", rv_pigment },
+	{ KW_finish, V_FIN, "after 'finish'", rv_finish },
+	{ KW_normal, V_NRM, "after 'normal'", rv_normal },
+	{ KW_interior, V_INT, "after 'interior'", rv_interior },
+	{ KW_camera, V_CAM, "after 'camera'", rv_camera },
+	{ KW_sky_sphere, V_SKY, "after 'sky_sphere'", rv_sky_sphere },
+	{ KW_fog, V_FOG, "after 'fog'", rv_fog },
+	{ KW_color_map, V_CMAP, "after 'color_map'", rv_colour_map },
+	{ KW_colour_map, V_CMAP, "after 'color_map'", rv_colour_map },
+	{ KW_material, V_MAT, "after 'material'", rv_material },
+};
+
+/* KEYWORD { body } of rv_bodies; NULL when kw is none of them */
+static struct value *rv_item(struct front *F, int kw, struct src_loc l)
+{
+	for (size_t i = 0; i < sizeof rv_bodies / sizeof rv_bodies[0]; i++) {
+		const struct rv_body *b = &rv_bodies[i];
+		const struct unsup *u = NULL;
+		struct value *v;
+		if (b->kw != kw)
+			continue;
+		expect(F, '{', b->after);
+		v = val_new(F, b->k, l);
+		v->p = b->body(F, &u, l);
+		v->unsup = u;
+		return v;
+	}
+	return NULL;
+}
+
+/* skips the balanced open..close group that t opens (t is open) */
+static void rv_skip_group(struct front *F, int open, int close)
+{
+	int d = 1;
+	while (d) {
+		struct tv x = next(F);
+		if (x.t->kind == TK_EOF)
+			fail_expected(F, x, close == ')' ? "')'" : "']'");
+		if (tpunct(x, open)) d++;
+		else if (tpunct(x, close)) d--;
+	}
+}
+
+/* a feature strahl does not model: KEYWORD [( ... )] [[ ... ]]... [{ ... }],
+ * carried as a V_UNSUP value until it is used */
+static struct value *rv_unsup(struct front *F, struct tv t, struct src_loc l)
+{
+	struct unsup *u = fa(F, sizeof *u);
+	struct value *v;
+	struct tv n2;
+	u->what = t.t->u.name->s;
+	u->loc = l;
+	n2 = next(F);
+	if (tpunct(n2, '(')) {
+		rv_skip_group(F, '(', ')');
+		n2 = next(F);
+	}
+	while (tpunct(n2, '[')) {
+		rv_skip_group(F, '[', ']');
+		n2 = next(F);
+	}
+	if (tpunct(n2, '{'))
+		skip_rest(F);
+	else
+		unget(F, n2);
+	v = val_new(F, V_UNSUP, l);
+	v->unsup = u;
+	return v;
+}
+
 struct value *parse_rvalue(struct front *F, struct src_loc at)
 {
 	struct tv t = next(F);
@@ -191,212 +396,42 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 	struct src_loc l = tloc(t.t);
 	int kw = tkw(t);
 	struct value *v;
+	struct objv *o;
 	(void)at;
-	if (is_colour_kw(kw)) {
-		struct colour c;
-		unget(F, t);
-		c = parse_colour(F, false);
-		v = val_new(F, V_NUM, l);
-		v->n = 5;
-		v->v[0] = c.r; v->v[1] = c.g; v->v[2] = c.b; v->v[3] = c.f; v->v[4] = c.t;
-		return v;
-	}
-	if (is_num_start(t)) {
-		int terms = 1;
-		struct num r;
-		bool scratch = F->rv_scratch_ok;
-		F->rv_scratch_ok = false;
-		unget(F, t);
-		r = parse_sum(F, &terms);
-		if (scratch) {
-			v = &F->rv_scratch;
-			memset(v, 0, sizeof *v);
-			v->k = V_NUM;
-			v->loc = l;
-		} else {
-			v = val_new(F, V_NUM, l);
-		}
-		v->n = r.n;
-		memcpy(v->v, r.v, sizeof r.v);
-		return v;
-	}
+	if (is_colour_kw(kw))
+		return rv_colour(F, t, l);
+	if (is_num_start(t))
+		return rv_number(F, t, l);
 	if (is_string_start(t)) {
 		unget(F, t);
 		v = val_new(F, V_STR, l);
 		v->s = parse_string(F);
 		return v;
 	}
-	if (t.t->kind == TK_WORD && kw < 0) {
-		if (!t.val) {
-			diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
-			suggest(F, t);
-			context_notes(F);
-			check_error_limit(F);
-			longjmp(*F->recover, 2);
-		}
-		if (t.val->k == V_OBJ) {
-			v = val_new(F, V_OBJ, l);
-			v->p = objv_copy(F, t.val->p);
-			v->unsup = t.val->unsup;
-			return v;
-		}
-		if (t.val->k == V_ARRAY) {
-			/* arrays are copied: elements of the copy are assigned apart */
-			const struct array *src = t.val->p;
-			struct array *a = fa(F, sizeof *a);
-			*a = *src;
-			a->e = fa(F, (a->n + 1) * sizeof *a->e);
-			memcpy(a->e, src->e, a->n * sizeof *a->e);
-			v = val_new(F, V_ARRAY, l);
-			v->p = a;
-			return v;
-		}
-		return t.val;
-	}
-	switch (kw) {
-	case KW_texture: {
-		const struct unsup *u = NULL;
-		struct texture *tx;
-		expect(F, '{', "after 'texture'");
-		tx = parse_texture_body(F, &u, l);
-		for (;;) {
-			struct tv n2 = peek_nodir(F);
-			struct texture *t2;
-			if (tkw(n2) != KW_texture)
-				break;
-			next(F);
-			expect(F, '{', "after 'texture'");
-			t2 = parse_texture_body(F, &u, tloc(n2.t));
-			tx = tex_stack(F, t2, tx);
-		}
-		v = val_new(F, V_TEX, l);
-		v->p = tx;
-		v->unsup = u;
+	if (t.t->kind == TK_WORD && kw < 0)
+		return rv_ident(F, t, l);
+	if ((v = rv_item(F, kw, l)) != NULL)
 		return v;
-	}
-	case KW_pigment: {
-		const struct unsup *u = NULL;
-		expect(F, '{', "after 'pigment'");
-		v = val_new(F, V_PIG, l);
-		v->p = parse_pigment_body(F, F->def_pig, &u, l);
-		v->unsup = u;
-		return v;
-	}
-	case KW_finish: {
-		const struct unsup *u = NULL;
-		expect(F, '{', "after 'finish'");
-		v = val_new(F, V_FIN, l);
-		v->p = parse_finish_body(F, F->def_fin, &u);
-		v->unsup = u;
-		return v;
-	}
-	case KW_normal: {
-		const struct unsup *u = NULL;
-		expect(F, '{', "after 'normal'");
-		v = val_new(F, V_NRM, l);
-		v->p = parse_normal_body(F, NULL, &u, l);
-		v->unsup = u;
-		return v;
-	}
-	case KW_interior: {
-		const struct unsup *u = NULL;
-		expect(F, '{', "after 'interior'");
-		v = val_new(F, V_INT, l);
-		v->p = parse_interior_body(F, NULL, &u);
-		v->unsup = u;
-		return v;
-	}
-	case KW_camera:
-		expect(F, '{', "after 'camera'");
-		v = val_new(F, V_CAM, l);
-		v->p = parse_camera_body(F, l);
-		return v;
-	case KW_sky_sphere: {
-		const struct unsup *u = NULL;
-		expect(F, '{', "after 'sky_sphere'");
-		v = val_new(F, V_SKY, l);
-		v->p = parse_sky_sphere_body(F, l, &u);
-		v->unsup = u;
-		return v;
-	}
-	case KW_fog:
-		expect(F, '{', "after 'fog'");
-		v = val_new(F, V_FOG, l);
-		v->p = parse_fog_body(F, l);
-		return v;
-	case KW_color_map: case KW_colour_map:
-		expect(F, '{', "after 'color_map'");
-		v = val_new(F, V_CMAP, l);
-		v->p = parse_colour_map_body(F, l);
-		return v;
-	case KW_transform: {
+	if (kw == KW_transform) {
 		struct xform *x = fa(F, sizeof *x);
 		(void)parse_transform_item(F, t, x);
 		v = val_new(F, V_XF, l);
 		v->p = x;
 		return v;
 	}
-	case KW_array:
+	if (kw == KW_array) {
 		v = val_new(F, V_ARRAY, l);
 		v->p = parse_array(F, l);
 		return v;
-	case KW_material: {
-		const struct unsup *u = NULL;
-		struct material *m = fa(F, sizeof *m);
-		expect(F, '{', "after 'material'");
-		parse_material_body(F, m, NULL, &u);
-		v = val_new(F, V_MAT, l);
-		v->p = m;
-		v->unsup = u;
+	}
+	if (is_unsup_rvalue(kw))
+		return rv_unsup(F, t, l);
+	o = parse_object(F, t);
+	if (o) {
+		v = val_new(F, V_OBJ, l);
+		v->p = o;
+		v->unsup = o->unsup;
 		return v;
-	}
-	default:
-		break;
-	}
-	if (is_unsup_rvalue(kw)) {
-		struct unsup *u = fa(F, sizeof *u);
-		struct tv n2;
-		u->what = t.t->u.name->s;
-		u->loc = l;
-		n2 = next(F);
-		if (tpunct(n2, '(')) {
-			int d = 1;
-			while (d) {
-				struct tv x = next(F);
-				if (x.t->kind == TK_EOF)
-					fail_expected(F, x, "')'");
-				if (tpunct(x, '(')) d++;
-				else if (tpunct(x, ')')) d--;
-			}
-			n2 = next(F);
-		}
-		while (tpunct(n2, '[')) {
-			int d = 1;
-			while (d) {
-				struct tv x = next(F);
-				if (x.t->kind == TK_EOF)
-					fail_expected(F, x, "']'");
-				if (tpunct(x, '[')) d++;
-				else if (tpunct(x, ']')) d--;
-			}
-			n2 = next(F);
-		}
-		if (tpunct(n2, '{'))
-			skip_rest(F);
-		else
-			unget(F, n2);
-		v = val_new(F, V_UNSUP, l);
-		v->unsup = u;
-		return v;
-	}
-	{
-		struct objv *o = parse_object(F, t);
-		if (o) {
-			v = val_new(F, V_OBJ, l);
-			v->p = o;
-			v->unsup = o->unsup;
-			return v;
-		}
 	}
 	fail_expected(F, t, "a value to declare");
 }

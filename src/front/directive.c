@@ -330,9 +330,9 @@ static void dir_version(struct front *F, struct src_loc at)
 	if (t.t->kind != TK_WORD || strcmp(t.t->u.name->s, "unofficial") != 0)
 		unget(F, t);
 	v = parse_float(F);
-	if (dtoi(v * 100 + 0.5) > 371)
+	if (eval_dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
-	F->version = dtoi(v * 100 + 0.5);
+	F->version = eval_dtoi(v * 100 + 0.5);
 	if (F->nrd == 1 && !F->version_given) {
 		F->version_given = true;
 		F->scene->version_given = true;

@@ -283,6 +283,16 @@ struct front {
 	bool parsing;            /* parse_scene is running */
 };
 
+/* where token t is */
+static inline struct src_loc tloc(const struct token *t)
+{
+	struct src_loc l;
+	l.file = t->file;
+	l.line = t->line;
+	l.col = t->col;
+	return l;
+}
+
 /* ---- services of parse.c for the parser and the evaluator --------------- */
 
 #if defined(__GNUC__)
@@ -301,9 +311,7 @@ FRONT_NORETURN void front_fail_tok(struct front *F, const struct token *t, struc
 /* a syntax error of the expression parser: the expected tokens as
  * characters ('N' an expression, 0 end) */
 FRONT_NORETURN void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n);
-struct src_loc front_tloc(const struct token *t);
 int front_kw(const struct token *t);
-int front_dtoi(double d);
 void *front_alloc(struct front *F, size_t n);
 /* yyoverflow of both grammars: the three full stacks (sss, vss, lss bytes
  * for *size entries each) doubled in the compiler's arena, so that a

@@ -287,7 +287,7 @@ void item_gamma(struct front *F, struct tv kw, double g)
 
 void item_gs_max_trace_level(struct front *F, struct tv kw, double m)
 {
-	int i = dtoi(m);
+	int i = eval_dtoi(m);
 	if (i < 1)
 		i = 1;
 	if (m > 256) {

@@ -107,7 +107,7 @@ void item_light_float(struct front *F, struct tv kw, double d)
 	case KW_tightness: L->tightness = d; break;
 	case KW_fade_distance: L->fade_distance = d; break;
 	case KW_fade_power: L->fade_power = d; break;
-	case KW_adaptive: L->adaptive = dtoi(d); break;
+	case KW_adaptive: L->adaptive = eval_dtoi(d); break;
 	default: fail_expected(F, kw, "a light_source item or '}'");
 	}
 }
@@ -118,10 +118,10 @@ void item_light_area(struct front *F, vec3 a1, vec3 a2, double n1, struct src_lo
 	L->area = true;
 	L->axis1 = a1;
 	L->axis2 = a2;
-	if (dtoi(n1) <= 0 || dtoi(n2) <= 0)
+	if (eval_dtoi(n1) <= 0 || eval_dtoi(n2) <= 0)
 		fail_at(F, l, "area_light sizes must be at least 1");
-	L->size1 = dtoi(n1);
-	L->size2 = dtoi(n2);
+	L->size1 = eval_dtoi(n1);
+	L->size2 = eval_dtoi(n2);
 }
 
 void item_light_bool(struct front *F, struct tv kw, bool on)

@@ -47,19 +47,10 @@ static void parse_slope_map_body(struct front *F, struct normal *n, struct src_l
 	n->slope = e;
 }
 
-struct normal *parse_normal_typed(struct front *F, const struct normal *base,
-					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+/* a fresh normal n for normal { }: a copy of base, else bumps 0.5 */
+static void nrm_init(struct normal *n, const struct normal *base, struct src_loc l)
 {
-	struct normal *n = sa(F, sizeof *n);
 	struct pigment *p = &n->pat;
-	bool have = base != NULL;
-	struct tv t;
-	int kw;
-	if (!base && F->def_nrm) {
-		base = F->def_nrm;
-		have = F->def_nrm_typed;
-	}
-	t = next(F);
 	if (base) {
 		*n = *base;
 	} else {
@@ -70,6 +61,181 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 		p->frequency = 1;
 	}
 	n->loc = l;
+}
+
+/* checker normal { } normal { } (hexagon: three) is a normal_map with
+ * entries at 0 and 1 (0, 1, 2); an entry not given is flat */
+static void nrm_list_pattern(struct front *F, struct normal *n, int kw, const struct unsup **u)
+{
+	struct pigment *p = &n->pat;
+	int nl = kw == KW_checker ? 2 : 3, got = 0;
+	struct normal *ent[3] = { NULL, NULL, NULL };
+	n->kind = NRM_PATTERN;
+	p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
+	p->frequency = 0;
+	p->wave = WAVE_RAMP;
+	p->map = NULL;
+	n->nmap = 0;
+	n->map = NULL;
+	while (got < nl && tkw(peek(F)) == KW_normal) {
+		struct tv c = next(F);
+		expect(F, '{', "after 'normal'");
+		ent[got++] = parse_normal_body(F, NULL, u, tloc(c.t));
+		optional_comma(F);
+	}
+	if (got == 0)
+		return;
+	n->nmap = (size_t)nl;
+	n->map = sa(F, (size_t)nl * sizeof *n->map);
+	for (int i = 0; i < nl; i++) {
+		n->map[i].value = i;
+		n->map[i].normal = ent[i];
+		if (!ent[i]) {
+			struct normal *z = sa(F, sizeof *z);
+			z->kind = NRM_BUMPS;
+			z->accuracy = 0.02;
+			z->pat.kind = PAT_BOZO;
+			z->pat.frequency = 1;
+			n->map[i].normal = z;
+		}
+	}
+}
+
+enum nrm_typed { NT_NONE, NT_TYPED, NT_STOP };
+
+/* the normal's pattern keyword t, if it is one: NT_TYPED; NT_STOP: an
+ * unsupported one (marked, the body skipped to close) */
+static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t, const struct unsup **u,
+				  int close)
+{
+	struct pigment *p = &n->pat;
+	int kw = tkw(t);
+	if (kw == KW_bumps || kw == KW_dents || kw == KW_wrinkles || kw == KW_ripples || kw == KW_waves) {
+		n->kind = kw == KW_bumps ? NRM_BUMPS : kw == KW_dents ? NRM_DENTS
+			: kw == KW_wrinkles ? NRM_WRINKLES : kw == KW_ripples ? NRM_RIPPLES : NRM_WAVES;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->phase = 0;
+		p->wave = WAVE_RAMP;
+	} else if (kw == KW_gradient) {
+		vec3 v = parse_vector(F);
+		if (v3_len(v) == 0)
+			fail_at(F, tloc(t.t), "gradient direction has zero length");
+		n->kind = NRM_PATTERN;
+		p->kind = PAT_GRADIENT;
+		p->vector = v3_norm(v);
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+	} else if (is_noise_pattern(kw)) {
+		n->kind = NRM_PATTERN;
+		p->wave = WAVE_RAMP;
+		set_noise_pattern(p, kw);
+		if (kw == KW_spiral1 || kw == KW_spiral2)
+			p->arms = (double)(short)parse_float(F);
+	} else if (kw == KW_quilted) {
+		n->kind = NRM_QUILTED;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->control0 = n->control1 = 1;
+	} else if (kw == KW_average) {
+		n->kind = NRM_AVERAGE;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		n->nmap = 0;
+	} else if (kw == KW_checker || kw == KW_hexagon) {
+		nrm_list_pattern(F, n, kw, u);
+	} else if (is_unsup_pattern(kw) || kw == KW_facets || kw == KW_bump_map) {
+		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+		skip_to(F, close);
+		return NT_STOP;
+	} else {
+		return NT_NONE;
+	}
+	return NT_TYPED;
+}
+
+/* one modifier t of the normal's body; false: an unsupported one (marked,
+ * the body skipped to close) */
+static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const struct unsup **u, int close)
+{
+	struct pigment *p = &n->pat;
+	struct xform x;
+	int kw = tkw(t);
+	if (kw == KW_bump_size) {
+		n->amount = parse_float(F);
+	} else if (kw == KW_accuracy) {
+		n->accuracy = parse_float(F);
+		if (!(n->accuracy != 0))
+			fail_at(F, tloc(t.t), "accuracy must not be 0");
+	} else if (kw == KW_no_bump_scale) {
+		n->no_bump_scale = true;
+	} else if (n->kind == NRM_QUILTED && (kw == KW_control0 || kw == KW_control1)) {
+		if (kw == KW_control0)
+			n->control0 = parse_float(F);
+		else
+			n->control1 = parse_float(F);
+	} else if (kw == KW_frequency) {
+		p->frequency = parse_float(F);
+	} else if (kw == KW_phase) {
+		p->phase = parse_float(F);
+	} else if (is_wave(kw)) {
+		set_wave(F, p, kw);
+	} else if (kw == KW_noise_generator) {
+		double g = parse_float(F);
+		p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+	} else if (parse_transform_item(F, t, &x)) {
+		p->trans = xf_then(F, p->trans, &x);
+	} else if (is_turb_kw(kw)) {
+		parse_turb_item(F, p, kw);
+	} else if (kw == KW_agate_turb) {
+		if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
+			fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
+		p->agate_turb = parse_float(F);
+	} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE &&
+		   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
+		if (kw == KW_form)
+			p->crackle_form = parse_vector(F);
+		else if (kw == KW_metric)
+			p->crackle_metric = parse_vector(F).x;
+		else if (kw == KW_offset)
+			p->crackle_offset = parse_float(F);
+		else
+			p->crackle_solid = true;
+	} else if (kw == KW_slope_map) {
+		if (n->kind != NRM_PATTERN)
+			fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");
+		expect(F, '{', "after 'slope_map'");
+		parse_slope_map_body(F, n, tloc(t.t));
+	} else if (kw == KW_normal_map) {
+		if (n->kind != NRM_PATTERN && n->kind != NRM_AVERAGE)
+			fail_at(F, tloc(t.t), "cannot use normal_map with this normal type");
+		expect(F, '{', "after 'normal_map'");
+		parse_normal_map_body(F, n, u, tloc(t.t));
+	} else if (kw == KW_warp || is_unsup_pattern(kw)) {
+		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
+		skip_to(F, close);
+		return false;
+	} else {
+		fail_expected(F, t, "a normal modifier or '}'");
+	}
+	return true;
+}
+
+struct normal *parse_normal_typed(struct front *F, const struct normal *base,
+					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+{
+	struct normal *n = sa(F, sizeof *n);
+	bool have = base != NULL;
+	enum nrm_typed nt;
+	struct tv t;
+	if (!base && F->def_nrm) {
+		base = F->def_nrm;
+		have = F->def_nrm_typed;
+	}
+	t = next(F);
+	nrm_init(n, base, l);
 	if (t.val && t.val->k == V_NRM) {
 		*n = *(const struct normal *)t.val->p;
 		n->loc = l;
@@ -81,89 +247,13 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 		}
 		t = next(F);
 	}
-	kw = tkw(t);
-	if (kw == KW_bumps || kw == KW_dents || kw == KW_wrinkles || kw == KW_ripples || kw == KW_waves) {
-		n->kind = kw == KW_bumps ? NRM_BUMPS : kw == KW_dents ? NRM_DENTS
-			: kw == KW_wrinkles ? NRM_WRINKLES : kw == KW_ripples ? NRM_RIPPLES : NRM_WAVES;
-		p->kind = PAT_BOZO;
-		p->frequency = 1;
-		p->phase = 0;
-		p->wave = WAVE_RAMP;
-		have = true;
-	} else if (kw == KW_gradient) {
-		vec3 v = parse_vector(F);
-		if (v3_len(v) == 0)
-			fail_at(F, tloc(t.t), "gradient direction has zero length");
-		n->kind = NRM_PATTERN;
-		p->kind = PAT_GRADIENT;
-		p->vector = v3_norm(v);
-		p->frequency = 1;
-		p->wave = WAVE_RAMP;
-		have = true;
-	} else if (is_noise_pattern(kw)) {
-		n->kind = NRM_PATTERN;
-		p->wave = WAVE_RAMP;
-		set_noise_pattern(p, kw);
-		if (kw == KW_spiral1 || kw == KW_spiral2)
-			p->arms = (double)(short)parse_float(F);
-		have = true;
-	} else if (kw == KW_quilted) {
-		n->kind = NRM_QUILTED;
-		p->kind = PAT_BOZO;
-		p->frequency = 1;
-		p->wave = WAVE_RAMP;
-		n->control0 = n->control1 = 1;
-		have = true;
-	} else if (kw == KW_average) {
-		n->kind = NRM_AVERAGE;
-		p->kind = PAT_BOZO;
-		p->frequency = 1;
-		p->wave = WAVE_RAMP;
-		n->nmap = 0;
-		have = true;
-	} else if (kw == KW_checker || kw == KW_hexagon) {
-		/* list patterns: checker normal { } normal { } is a normal_map
-		 * with entries at 0 and 1 (hexagon: 0, 1, 2) */
-		int nl = kw == KW_checker ? 2 : 3, got = 0;
-		struct normal *ent[3] = { NULL, NULL, NULL };
-		n->kind = NRM_PATTERN;
-		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
-		p->frequency = 0;
-		p->wave = WAVE_RAMP;
-		p->map = NULL;
-		n->nmap = 0;
-		n->map = NULL;
-		while (got < nl && tkw(peek(F)) == KW_normal) {
-			struct tv c = next(F);
-			expect(F, '{', "after 'normal'");
-			ent[got++] = parse_normal_body(F, NULL, u, tloc(c.t));
-			optional_comma(F);
-		}
-		if (got > 0) {
-			n->nmap = (size_t)nl;
-			n->map = sa(F, (size_t)nl * sizeof *n->map);
-			for (int i = 0; i < nl; i++) {
-				n->map[i].value = i;
-				n->map[i].normal = ent[i];
-				if (!ent[i]) {
-					/* not given: a flat entry */
-					struct normal *z = sa(F, sizeof *z);
-					z->kind = NRM_BUMPS;
-					z->accuracy = 0.02;
-					z->pat.kind = PAT_BOZO;
-					z->pat.frequency = 1;
-					n->map[i].normal = z;
-				}
-			}
-		}
-		have = true;
-	} else if (is_unsup_pattern(kw) || kw == KW_facets || kw == KW_bump_map) {
-		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
-		skip_to(F, close);
+	nt = nrm_pattern(F, n, t, u, close);
+	if (nt == NT_STOP)
 		return n;
-	} else {
+	if (nt == NT_TYPED)
+		have = true;
+	else
 		unget(F, t);
-	}
 	if (typed)
 		*typed = have;
 	else if (!have)
@@ -173,68 +263,11 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 	if (is_num_start(peek(F)))
 		n->amount = parse_float(F);
 	for (;;) {
-		struct xform x;
 		t = next(F);
-		kw = tkw(t);
 		if (tpunct(t, close))
 			break;
-		if (kw == KW_bump_size) {
-			n->amount = parse_float(F);
-		} else if (kw == KW_accuracy) {
-			n->accuracy = parse_float(F);
-			if (!(n->accuracy != 0))
-				fail_at(F, tloc(t.t), "accuracy must not be 0");
-		} else if (kw == KW_no_bump_scale) {
-			n->no_bump_scale = true;
-		} else if (n->kind == NRM_QUILTED && (kw == KW_control0 || kw == KW_control1)) {
-			if (kw == KW_control0)
-				n->control0 = parse_float(F);
-			else
-				n->control1 = parse_float(F);
-		} else if (kw == KW_frequency) {
-			p->frequency = parse_float(F);
-		} else if (kw == KW_phase) {
-			p->phase = parse_float(F);
-		} else if (is_wave(kw)) {
-			set_wave(F, p, kw);
-		} else if (kw == KW_noise_generator) {
-			double g = parse_float(F);
-			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
-		} else if (parse_transform_item(F, t, &x)) {
-			p->trans = xf_then(F, p->trans, &x);
-		} else if (is_turb_kw(kw)) {
-			parse_turb_item(F, p, kw);
-		} else if (kw == KW_agate_turb) {
-			if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
-				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
-			p->agate_turb = parse_float(F);
-		} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE &&
-			   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
-			if (kw == KW_form)
-				p->crackle_form = parse_vector(F);
-			else if (kw == KW_metric)
-				p->crackle_metric = parse_vector(F).x;
-			else if (kw == KW_offset)
-				p->crackle_offset = parse_float(F);
-			else
-				p->crackle_solid = true;
-		} else if (kw == KW_slope_map) {
-			if (n->kind != NRM_PATTERN)
-				fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");
-			expect(F, '{', "after 'slope_map'");
-			parse_slope_map_body(F, n, tloc(t.t));
-		} else if (kw == KW_normal_map) {
-			if (n->kind != NRM_PATTERN && n->kind != NRM_AVERAGE)
-				fail_at(F, tloc(t.t), "cannot use normal_map with this normal type");
-			expect(F, '{', "after 'normal_map'");
-			parse_normal_map_body(F, n, u, tloc(t.t));
-		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
-			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
-			skip_to(F, close);
+		if (!nrm_modifier(F, n, t, u, close))
 			return n;
-		} else {
-			fail_expected(F, t, "a normal modifier or '}'");
-		}
 	}
 	return n;
 }

@@ -26,15 +26,6 @@
 static inline void *fa(struct front *F, size_t n) { return arena_alloc(F->arena, n); }
 static inline void *sa(struct front *F, size_t n) { return scene_alloc(F->scene, n); }
 
-static inline struct src_loc tloc(const struct token *t)
-{
-	struct src_loc l;
-	l.file = t->file;
-	l.line = t->line;
-	l.col = t->col;
-	return l;
-}
-
 struct objlist {
 	struct scene_object **v;
 	size_t n, cap;
@@ -96,7 +87,6 @@ bool is_word(const struct token *t, int kw);
 bool is_punct(const struct token *t, int ch);
 int skip_block(struct front *F, struct src_loc open, const char *what, bool want_else, bool want_case,
 		      int depth);
-int dtoi(double d);
 STRAHL_NORETURN void fail_silent(struct front *F);
 void unget(struct front *F, struct tv t);
 struct tv peek(struct front *F);

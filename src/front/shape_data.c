@@ -194,7 +194,7 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 				vec3 v = parse_vector(F);
 				struct mesh_tri *tr = &m->tris[i];
 				int k;
-				tr->v[0] = dtoi(v.x); tr->v[1] = dtoi(v.y); tr->v[2] = dtoi(v.z);
+				tr->v[0] = eval_dtoi(v.x); tr->v[1] = eval_dtoi(v.y); tr->v[2] = eval_dtoi(v.z);
 				tr->n[0] = tr->n[1] = tr->n[2] = -1;
 				tr->tex = -1;
 				for (k = 0; k < 3; k++)
@@ -204,7 +204,7 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 				optional_comma(F);
 				if (m->ntextures && peek(F).t->kind == TK_NUM) {
 					double a = parse_float(F);
-					tr->tex = dtoi(a);
+					tr->tex = eval_dtoi(a);
 					optional_comma(F);
 					if (peek(F).t->kind == TK_NUM) {
 						(void)parse_float(F);
@@ -238,7 +238,7 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 			for (i = 0; i < nn; i++) {
 				int k;
 				int32_t ix[3];
-				ix[0] = dtoi(nidx[i].x); ix[1] = dtoi(nidx[i].y); ix[2] = dtoi(nidx[i].z);
+				ix[0] = eval_dtoi(nidx[i].x); ix[1] = eval_dtoi(nidx[i].y); ix[2] = eval_dtoi(nidx[i].z);
 				for (k = 0; k < 3; k++) {
 					if (ix[k] < 0 || (size_t)ix[k] >= m->nnormals)
 						fail_at(F, l, "mesh2 normal index %d out of range", ix[k]);

@@ -218,15 +218,6 @@ int skip_block(struct front *F, struct src_loc open, const char *what, bool want
 }
 
 /* double to int without undefined behaviour: saturates, NaN gives 0 */
-int dtoi(double d)
-{
-	if (!(d > (double)INT_MIN))
-		return d != d ? 0 : INT_MIN;
-	if (!(d < (double)INT_MAX))
-		return INT_MAX;
-	return (int)d;
-}
-
 /* Lexer errors were reported already: abandon the statement silently. */
 STRAHL_NORETURN void fail_silent(struct front *F)
 {
@@ -429,19 +420,9 @@ void optional_comma(struct front *F)
 	(void)accept_punct(F, ',');
 }
 
-struct src_loc front_tloc(const struct token *t)
-{
-	return tloc(t);
-}
-
 int front_kw(const struct token *t)
 {
 	return t && t->kind == TK_WORD ? t->u.name->kw : KW_NONE;
-}
-
-int front_dtoi(double d)
-{
-	return dtoi(d);
 }
 
 void *front_alloc(struct front *F, size_t n)
