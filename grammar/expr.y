@@ -2,7 +2,7 @@
  *
  * A pure, reentrant parser with locations, LAC and custom error messages.
  * It does not read files: its tokens come from the directive and macro
- * layer of src/front/parse.c (sdl_lex), which runs directives between any
+ * layer of src/front (sdl_lex in value.c), which runs directives between any
  * two tokens, replays macros, resolves A[i] subscripts and gives every
  * identifier a type (the "lexer hack" SDL_SUBSET 0 asks for).  The scene
  * items call the parser whenever they need a value, once per value, with a
@@ -89,10 +89,10 @@ static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg);
 %%
 
 unit
-	: START_SUM sum stop_sum    { F->ast_out = $2; F->ast_stop = true; YYACCEPT; }
-	| START_FULL full stop_full { F->ast_out = $2; F->ast_stop = true; YYACCEPT; }
-	| START_COND '(' full ')'   { F->ast_out = $3; F->ast_stop = false; YYACCEPT; }
-	| START_STR string          { F->ast_out = $2; F->ast_stop = false; YYACCEPT; }
+	: START_SUM sum stop_sum    { F->ex.ast_out = $2; F->ex.ast_stop = true; YYACCEPT; }
+	| START_FULL full stop_full { F->ex.ast_out = $2; F->ex.ast_stop = true; YYACCEPT; }
+	| START_COND '(' full ')'   { F->ex.ast_out = $3; F->ex.ast_stop = false; YYACCEPT; }
+	| START_STR string          { F->ex.ast_out = $2; F->ex.ast_stop = false; YYACCEPT; }
 	;
 
 /* what may follow a complete value: everything that cannot continue it */
@@ -174,7 +174,7 @@ arg
 
 struct ast *sdl_result(struct front *F)
 {
-	return F->ast_out;
+	return F->ex.ast_out;
 }
 
 static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg)

@@ -5,14 +5,14 @@
  *
  * A pure, reentrant parser with locations, LAC and custom error messages,
  * like the expression grammar (grammar/expr.y), over the same token stream
- * (scn_lex in src/front/parse.c: directives already run, macros replayed,
+ * (scn_lex in src/front/stmt.c: directives already run, macros replayed,
  * identifiers typed).  Values are not parsed here: a token that can only
  * begin a value comes as VAL, and the rule that takes it (vec, flt) hands
  * it back to the stream and calls the expression parser, which reads the
  * whole value with POV-Ray's rules (its term count, the end of a value).
  * That happens in a state whose only action is that reduction, so the
  * parser never holds a lookahead token while another parser reads.  The
- * same holds for the bodies still read by the item functions of parse.c
+ * same holds for the bodies still read by the item functions of src/front
  * (pigments, normals and their maps,
  * the data of meshes, polygons, polynomials, blobs and text): each runs from the action of the rule that ends at its '{' (or
  * at its shape's '{'), and reads through its '}' (or to the first token
@@ -20,7 +20,7 @@
  *
  * Start tokens select what one call reads:
  *   START_SCENE the statements through the end of the file (after an
- *               error, parse.c skips to the next statement and starts
+ *               error, stmt.c skips to the next statement and starts
  *               again there);
  *   START_OBJ   one object (#declare's right-hand side, looks_like);
  *   START_CAMERA a camera's items through its '}' (#declare C = camera {);
@@ -131,7 +131,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 
 unit
 	: START_SCENE stmts EOI          { YYACCEPT; }
-	| START_OBJ member               { F->it_obj = $2; YYACCEPT; }
+	| START_OBJ member               { F->it.obj = $2; YYACCEPT; }
 	| START_XF xf_item               { item_xf_result(F, $2); YYACCEPT; }
 	| START_CAMERA camera '}'        { item_camera_value(F); YYACCEPT; }
 	| START_FINISH finish '}'        { YYACCEPT; }
@@ -145,7 +145,7 @@ unit
 
 /* ---- scene items ---------------------------------------------------------- */
 
-/* After an error the statement loop of parse.c skips to the next
+/* After an error the statement loop of stmt.c skips to the next
  * statement and starts the parser again there. */
 stmts
 	: %empty
@@ -417,7 +417,7 @@ gs_item
 	| UNSUP_KW                       { item_unsupported(F, $1); }
 	;
 
-/* ---- finish and interior (F->it_fin, F->it_in, begun by the caller) -------- */
+/* ---- finish and interior (F->it.fin, F->it.in, begun by the caller) -------- */
 
 finish
 	: fin_id fin_items
@@ -436,12 +436,12 @@ fin_item
 	| DIFFUSE opt_albedo flt opt_comma flt { item_finish_diffuse(F, $3); item_finish_diffuse_back(F, $5); }
 	| ALBEDO_FLT opt_albedo flt      { item_finish_float(F, $1, $3); }
 	| FLT_KW flt                     { item_finish_float(F, $1, $2); }
-	| METALLIC                       { F->it_fin->metallic = 1; }
-	| METALLIC flt                   { F->it_fin->metallic = $2; }
-	| CONSERVE_ENERGY                { F->it_fin->conserve_energy = true; }
+	| METALLIC                       { F->it.fin->metallic = 1; }
+	| METALLIC flt                   { F->it.fin->metallic = $2; }
+	| CONSERVE_ENERGY                { F->it.fin->conserve_energy = true; }
 	| REFLECTION colour              { item_reflection(F); }
 	| REFLECTION '{' colour          { item_reflection(F); } opt_comma refl_max refl_items '}'
-	| IRID '{' flt                   { F->it_fin->irid = $3; } irid_items '}'
+	| IRID '{' flt                   { F->it.fin->irid = $3; } irid_items '}'
 	| UNSUP_KW                       { item_finish_unsupported(F, $1); }
 	;
 opt_albedo
@@ -457,17 +457,17 @@ refl_items
 	| refl_items refl_item
 	;
 refl_item
-	: FRESNEL                        { F->it_fin->reflect_fresnel = true; }
-	| FRESNEL flt                    { F->it_fin->reflect_fresnel = item_bool($2); }
+	: FRESNEL                        { F->it.fin->reflect_fresnel = true; }
+	| FRESNEL flt                    { F->it.fin->reflect_fresnel = item_bool($2); }
 	| LT_SPOT flt                    { item_reflection_falloff(F, $1, $2); }
 	| EXPONENT flt                   { item_reflection_exponent(F, $1, $2); }
-	| METALLIC                       { F->it_fin->reflect_metallic = 1; }
-	| METALLIC flt                   { F->it_fin->reflect_metallic = $2; }
+	| METALLIC                       { F->it.fin->reflect_metallic = 1; }
+	| METALLIC flt                   { F->it.fin->reflect_metallic = $2; }
 	;
 irid_items
 	: %empty
-	| irid_items THICKNESS flt       { F->it_fin->irid_thickness = $3; }
-	| irid_items TURBULENCE vec      { F->it_fin->irid_turbulence = $3.x; }
+	| irid_items THICKNESS flt       { F->it.fin->irid_thickness = $3; }
+	| irid_items TURBULENCE vec      { F->it.fin->irid_turbulence = $3.x; }
 	;
 
 interior
@@ -487,7 +487,7 @@ int_item
 	| UNSUP_ITEM                     { item_interior_media(F, $1); }
 	;
 
-/* ---- texture and material (F->it_tex, F->it_mat, begun by the caller) ------ */
+/* ---- texture and material (F->it.tex, F->it.mat, begun by the caller) ------ */
 
 texture
 	: tex_head tex_items '}'
@@ -532,7 +532,7 @@ mat_items
 	| mat_items BODY '{'             { item_material_body(F, $2); }
 	;
 
-/* ---- sky_sphere, fog, #default (F->it_sky, F->it_fog begun by the caller) --- */
+/* ---- sky_sphere, fog, #default (F->it.sky, F->it.fog begun by the caller) --- */
 
 sky
 	: sky_id sky_items
@@ -567,7 +567,7 @@ fog_items
 fog_item
 	: CKW                            { item_fog_value(F, $1); }
 	| VAL                            { item_fog_value(F, $1); }
-	| DISTANCE flt                   { F->it_fog->distance = $2; }
+	| DISTANCE flt                   { F->it.fog->distance = $2; }
 	| FLT_KW flt                     { item_fog_float(F, $1, $2); }
 	| CAM_VEC vec                    { item_fog_up(F, $1, $2); }
 	| TURBULENCE vec                 { item_fog_turbulence(F, $2); }

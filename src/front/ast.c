@@ -10,15 +10,15 @@
 
 static struct ast *ast_alloc(struct front *F)
 {
-	size_t c = F->ast_used / AST_CHUNK, i = F->ast_used % AST_CHUNK;
+	size_t c = F->ex.ast_used / AST_CHUNK, i = F->ex.ast_used % AST_CHUNK;
 	struct ast *n;
-	if (c == F->ast_nchunk) {
-		F->ast_chunk = xrealloc(F->ast_chunk, (c + 1) * sizeof *F->ast_chunk);
-		F->ast_chunk[c] = xmalloc(AST_CHUNK * sizeof **F->ast_chunk);
-		F->ast_nchunk = c + 1;
+	if (c == F->ex.ast_nchunk) {
+		F->ex.ast_chunk = xrealloc(F->ex.ast_chunk, (c + 1) * sizeof *F->ex.ast_chunk);
+		F->ex.ast_chunk[c] = xmalloc(AST_CHUNK * sizeof **F->ex.ast_chunk);
+		F->ex.ast_nchunk = c + 1;
 	}
-	F->ast_used++;
-	n = &F->ast_chunk[c][i];
+	F->ex.ast_used++;
+	n = &F->ex.ast_chunk[c][i];
 	/* every field but the number, which only numeric leaves use */
 	n->sep = 0;
 	n->nlist = 0;
@@ -32,28 +32,28 @@ static struct ast *ast_alloc(struct front *F)
 
 size_t ast_mark(struct front *F)
 {
-	return F->ast_used;
+	return F->ex.ast_used;
 }
 
 void ast_release(struct front *F, size_t mark)
 {
-	if (mark < F->ast_used)
-		F->ast_used = mark;
+	if (mark < F->ex.ast_used)
+		F->ex.ast_used = mark;
 }
 
 void ast_pool_free(struct front *F)
 {
 	size_t i;
-	for (i = 0; i < F->ast_nchunk; i++)
-		free(F->ast_chunk[i]);
-	free(F->ast_chunk);
-	F->ast_chunk = NULL;
-	F->ast_nchunk = F->ast_used = 0;
+	for (i = 0; i < F->ex.ast_nchunk; i++)
+		free(F->ex.ast_chunk[i]);
+	free(F->ex.ast_chunk);
+	F->ex.ast_chunk = NULL;
+	F->ex.ast_nchunk = F->ex.ast_used = 0;
 }
 
 static void depth_check(struct front *F, struct ast *n)
 {
-	if (F->depth + n->depth > F->opts->limits.max_nesting)
+	if (F->lim.depth + n->depth > F->opts->limits.max_nesting)
 		front_fail(F, n->loc,
 			"expression nested too deeply (limit %d, each '(' counting 5; raise it with --max-nesting)",
 			F->opts->limits.max_nesting);

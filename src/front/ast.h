@@ -2,7 +2,7 @@
  * evaluates.
  *
  * The bison parser reads one expression at a time from the token stream
- * (the directive and macro layer of parse.c, which runs directives between
+ * (the directive and macro layer of src/front/stream.c, which runs directives between
  * any two tokens, as POV-Ray's tokenizer does) and hands back a tree; the
  * evaluator turns it into a number, vector, colour or string.  Identifier
  * leaves carry a copy of the value their name had when the token was read,

@@ -7,22 +7,22 @@
 void item_camera_begin(struct front *F)
 {
 	struct camera *c = sa(F, sizeof *c);
-	*c = F->cam_default;
-	c->loc = F->it_camloc;
-	F->it_cam = c;
-	F->it_cam_id = false;
+	*c = F->lang.cam_default;
+	c->loc = F->it.camloc;
+	F->it.cam = c;
+	F->it.cam_id = false;
 }
 
 void item_camera_id(struct front *F, struct tv id)
 {
-	*F->it_cam = *(const struct camera *)id.val->p;
-	F->it_cam_id = true;
+	*F->it.cam = *(const struct camera *)id.val->p;
+	F->it.cam_id = true;
 }
 
 void item_camera_id_xform(struct front *F, int xi)
 {
 	struct xform x = *xs_pop(F, xi);
-	struct camera *c = F->it_cam;
+	struct camera *c = F->it.cam;
 	c->location = xform_point(&x, c->location);
 	c->direction = xform_dir(&x, c->direction);
 	c->up = xform_dir(&x, c->up);
@@ -31,7 +31,7 @@ void item_camera_id_xform(struct front *F, int xi)
 
 void item_camera_type(struct front *F, struct tv kw)
 {
-	struct camera *c = F->it_cam;
+	struct camera *c = F->it.cam;
 	switch (tkw(kw)) {
 	case KW_perspective: c->kind = CAM_PERSPECTIVE; break;
 	case KW_orthographic: c->kind = CAM_ORTHOGRAPHIC; break;
@@ -53,18 +53,18 @@ void item_camera_cylinder(struct front *F, double d, struct src_loc l)
 {
 	if (!(d >= 1 && d < 5))
 		fail_at(F, l, "cylinder camera type must be 1, 2, 3 or 4, found %g", d);
-	F->it_cam->kind = (enum camera_kind)(CAM_CYLINDER1 + ((int)d - 1));
+	F->it.cam->kind = (enum camera_kind)(CAM_CYLINDER1 + ((int)d - 1));
 }
 
 void item_camera_xform(struct front *F, int xi)
 {
 	struct xform x = *xs_pop(F, xi);
-	xform_compose(&F->it_cam->trans, &F->it_cam->trans, &x);
+	xform_compose(&F->it.cam->trans, &F->it.cam->trans, &x);
 }
 
 void item_camera_vec(struct front *F, struct tv kw, vec3 v)
 {
-	struct camera *c = F->it_cam;
+	struct camera *c = F->it.cam;
 	switch (tkw(kw)) {
 	case KW_location: c->location = v; break;
 	case KW_look_at: c->look_at = v; c->has_look_at = true; break;
@@ -80,15 +80,15 @@ void item_camera_vec(struct front *F, struct tv kw, vec3 v)
 void item_camera_no_angle(struct front *F, struct tv kw)
 {
 	(void)kw;
-	if (F->it_cam->kind != CAM_ORTHOGRAPHIC)
-		fail_expected(F, F->it_last, "a numeric expression");
-	F->it_cam->has_angle = true;
-	F->it_cam->angle = 0;
+	if (F->it.cam->kind != CAM_ORTHOGRAPHIC)
+		fail_expected(F, F->it.last, "a numeric expression");
+	F->it.cam->has_angle = true;
+	F->it.cam->angle = 0;
 }
 
 void item_camera_angle(struct front *F, struct tv kw, double a)
 {
-	struct camera *c = F->it_cam;
+	struct camera *c = F->it.cam;
 	if (a < 0)
 		fail_at(F, tloc(kw.t), "negative camera angle");
 	c->angle = a;
@@ -99,11 +99,11 @@ void item_camera_angle(struct front *F, struct tv kw, double a)
 
 void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l)
 {
-	if (F->it_cam->kind != CAM_SPHERICAL)
+	if (F->it.cam->kind != CAM_SPHERICAL)
 		fail_at(F, l, "a second 'angle' value is read only for a spherical camera");
 	if (a < 0)
 		fail_at(F, tloc(kw.t), "negative vertical camera angle");
-	F->it_cam->v_angle = a;
+	F->it.cam->v_angle = a;
 }
 
 void item_camera_aperture(struct front *F, struct tv kw, double a)
@@ -127,28 +127,28 @@ void item_camera_body(struct front *F, struct tv kw)
 static struct camera *camera_end(struct front *F)
 {
 	const char *why;
-	if (!F->it_cam_id && !scene_camera_finish(F->it_cam, &why))
-		fail_at(F, F->it_cam->loc, "%s", why);
-	return F->it_cam;
+	if (!F->it.cam_id && !scene_camera_finish(F->it.cam, &why))
+		fail_at(F, F->it.cam->loc, "%s", why);
+	return F->it.cam;
 }
 
 void item_camera_value(struct front *F)
 {
-	F->it_camres = camera_end(F);
+	F->it.camres = camera_end(F);
 }
 
 /* camera { ... } after its '{' (the statement grammar reads it) */
 struct camera *parse_camera_body(struct front *F, struct src_loc l)
 {
-	struct camera *saved = F->it_cam, *c;
-	bool saved_id = F->it_cam_id;
-	struct src_loc saved_loc = F->it_camloc;
-	F->it_camloc = l;
+	struct camera *saved = F->it.cam, *c;
+	bool saved_id = F->it.cam_id;
+	struct src_loc saved_loc = F->it.camloc;
+	F->it.camloc = l;
 	scene_parse(F, SC_START_CAMERA);
-	c = F->it_camres;
-	F->it_cam = saved;
-	F->it_cam_id = saved_id;
-	F->it_camloc = saved_loc;
+	c = F->it.camres;
+	F->it.cam = saved;
+	F->it.cam_id = saved_id;
+	F->it.camloc = saved_loc;
 	return c;
 }
 
@@ -156,9 +156,9 @@ void item_camera(struct front *F, struct tv kw)
 {
 	struct src_loc l = tloc(kw.t);
 	struct camera *c = parse_camera_body(F, l);
-	if (F->camera_seen)
+	if (F->lang.camera_seen)
 		warn_at(F, l, "more than one camera in the scene: the last one is used");
-	F->camera_seen = true;
+	F->lang.camera_seen = true;
 	F->scene->camera = *c;
 	F->scene->has_camera = true;
 }

@@ -85,21 +85,21 @@ static void compile_run(struct job *job)
 	F->opts = o;
 	F->res = r;
 	F->names = names_new(F->arena);
-	F->diag.out = o->diag ? o->diag : stderr;
-	F->diag.colour = o->diag_colour;
-	F->diag.file = dfile;
-	F->diag.user = F;
-	F->diag.before = diag_before;
-	F->version = 370;
-	scene_camera_default(&F->cam_default);
+	F->err.diag.out = o->diag ? o->diag : stderr;
+	F->err.diag.colour = o->diag_colour;
+	F->err.diag.file = dfile;
+	F->err.diag.user = F;
+	F->err.diag.before = diag_before;
+	F->lang.version = 370;
+	scene_camera_default(&F->lang.cam_default);
 	{
 		struct pigment *p = sa(F, sizeof *p);
 		struct finish *f = sa(F, sizeof *f);
 		p->kind = PAT_SOLID;
 		p->frequency = 1;
 		*f = finish_default();
-		F->def_pig = p;
-		F->def_fin = f;
+		F->def.pig = p;
+		F->def.fin = f;
 	}
 	if (o->text) {
 		len = o->text_len ? o->text_len : strlen(o->text);
@@ -108,7 +108,7 @@ static void compile_run(struct job *job)
 		text[len] = 0;
 	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
 		struct src_loc none = { 0, 0, 0 };
-		diag_msg(&F->diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
+		diag_msg(&F->err.diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
 			 strerror(errno));
 		r->io_error = true;
 		r->nerrors = 1;
@@ -120,16 +120,16 @@ static void compile_run(struct job *job)
 	add_dep(F, o->path ? o->path : "-");
 	mainf = add_file(F, o->path ? o->path : "-", text, len, mapped, true);
 	scope_push(F); /* the global table */
-	F->nrd = 0;
-	F->caprd = 16;
-	F->rd = xmalloc(16 * sizeof *F->rd);
-	F->rd[0].kind = RD_FILE;
-	F->rd[0].file = mainf;
-	F->rd[0].pos = 0;
-	F->rd[0].end = F->files[mainf].ntok;
-	F->rd[0].scope = 0;
-	F->rd[0].cond_base = 0;
-	F->nrd = 1;
+	F->st.nrd = 0;
+	F->st.caprd = 16;
+	F->st.rd = xmalloc(16 * sizeof *F->st.rd);
+	F->st.rd[0].kind = RD_FILE;
+	F->st.rd[0].file = mainf;
+	F->st.rd[0].pos = 0;
+	F->st.rd[0].end = F->src.files[mainf].ntok;
+	F->st.rd[0].scope = 0;
+	F->st.rd[0].cond_base = 0;
+	F->st.nrd = 1;
 	predeclare(F, "image_width", o->image_width);
 	predeclare(F, "image_height", o->image_height);
 	predeclare(F, "clock_delta", 0);
@@ -139,24 +139,24 @@ static void compile_run(struct job *job)
 	predeclare(F, "initial_clock", 0);
 	predeclare(F, "initial_frame", 0);
 	apply_defines(F);
-	if (F->diag.nerrors == 0 || !F->stop) {
-		F->parsing = true;
+	if (F->err.diag.nerrors == 0 || !F->err.stop) {
+		F->it.parsing = true;
 		parse_scene(F, &out);
-		F->parsing = false;
+		F->it.parsing = false;
 	}
 	stream_settle(F);
-	lex_stream_close(F->lxs);
-	if (F->lxs)
-		F->files[mainf].tok = NULL;
-	F->lxs = NULL;
+	lex_stream_close(F->src.lxs);
+	if (F->src.lxs)
+		F->src.files[mainf].tok = NULL;
+	F->src.lxs = NULL;
 	{
 		struct scene *s = F->scene;
 		s->nobjects = out.n;
 		s->objects = sa(F, (out.n + 1) * sizeof *s->objects);
 		if (out.n)
 			memcpy(s->objects, out.v, out.n * sizeof *out.v);
-		s->default_texture = tex_default(F, F->cam_default.loc);
-		if (!F->gamma_given) {
+		s->default_texture = tex_default(F, F->lang.cam_default.loc);
+		if (!F->lang.gamma_given) {
 			if (s->version >= 370 && s->version_given) {
 				s->gamma_mode = GAMMA_IMPLIED;
 				s->assumed_gamma = 1.0;
@@ -164,37 +164,37 @@ static void compile_run(struct job *job)
 				s->gamma_mode = GAMMA_NONE;
 			}
 		}
-		s->nfiles = F->nfiles;
-		s->files = sa(F, (F->nfiles + 1) * sizeof *s->files);
-		for (i = 0; i < F->nfiles; i++)
-			s->files[i] = arena_strdup(s->arena, F->files[i].path);
-		if (F->diag.nerrors == 0 && s->nobjects == 0 && s->nlights == 0) {
+		s->nfiles = F->src.nfiles;
+		s->files = sa(F, (F->src.nfiles + 1) * sizeof *s->files);
+		for (i = 0; i < F->src.nfiles; i++)
+			s->files[i] = arena_strdup(s->arena, F->src.files[i].path);
+		if (F->err.diag.nerrors == 0 && s->nobjects == 0 && s->nlights == 0) {
 			struct src_loc none = { 0, 0, 0 };
-			diag_msg(&F->diag, DIAG_WARNING, none, "no objects in the scene");
+			diag_msg(&F->err.diag, DIAG_WARNING, none, "no objects in the scene");
 		}
 	}
 	free(out.v);
-	r->nerrors = F->diag.nerrors;
-	r->nwarnings = F->diag.nwarnings;
-	if (F->diag.nerrors) {
+	r->nerrors = F->err.diag.nerrors;
+	r->nwarnings = F->err.diag.nwarnings;
+	if (F->err.diag.nerrors) {
 		scene_free(F->scene);
 		r->scene = NULL;
 	} else {
 		r->scene = F->scene;
 	}
-	for (i = 0; i < F->nfiles; i++)
-		src_free(&F->files[i]);
-	free(F->files);
-	free(F->dfiles);
-	free(F->rd);
-	free(F->cond);
-	free(F->scopes);
-	free(F->push);
+	for (i = 0; i < F->src.nfiles; i++)
+		src_free(&F->src.files[i]);
+	free(F->src.files);
+	free(F->src.dfiles);
+	free(F->st.rd);
+	free(F->dir.cond);
+	free(F->sc.scopes);
+	free(F->st.push);
 	ast_pool_free(F);
 	xc_free(F);
-	free(F->yy_ctx);
+	free(F->ex.yy_ctx);
 	free(F->rng);
-	free(F->brace);
+	free(F->err.brace);
 	arena_free(F->arena);
 	job->ok = r->nerrors == 0;
 }

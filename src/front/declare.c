@@ -40,7 +40,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 		*slot = v;
 		tv = next(F);
 		if (!is_punct(tv.t, ';')) {
-			if (v->k == V_NUM && F->version >= 350)
+			if (v->k == V_NUM && F->lang.version >= 350)
 				fail_at(F, tloc(tv.t), "expected ';' after the value of '%s[...]'", nm->s);
 			unget(F, tv);
 		}
@@ -49,23 +49,23 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	t = raw_here(F);
 	if (!is_punct(t, '='))
 		fail_at(F, tloc(t), "expected '=' after '%s %s'", local ? "#local" : "#declare", nm->s);
-	F->rv_scratch_ok = true;
+	F->decl.rv_scratch_ok = true;
 	v = parse_rvalue(F, tloc(t));
-	F->rv_scratch_ok = false;
-	if (v == &F->rv_scratch) {
+	F->decl.rv_scratch_ok = false;
+	if (v == &F->decl.rv_scratch) {
 		/* a number: update the binding's own value in place when it has one
 		 * (numeric values held by bindings are never shared), so a loop
 		 * counter costs no memory per iteration */
 		struct binding *b = bref(nm->bind);
-		bool here = b && (!local || nm->bind->scope == F->nscopes - 1);
+		bool here = b && (!local || nm->bind->scope == F->sc.nscopes - 1);
 		if (here && b->val && b->val->k == V_NUM) {
 			struct src_loc keep = b->val->loc;
-			*b->val = F->rv_scratch;
+			*b->val = F->decl.rv_scratch;
 			b->val->loc = keep;
 			v = b->val;
 		} else {
-			v = val_new(F, V_NUM, F->rv_scratch.loc);
-			*v = F->rv_scratch;
+			v = val_new(F, V_NUM, F->decl.rv_scratch.loc);
+			*v = F->decl.rv_scratch;
 			if (local)
 				declare_local(F, nm, v);
 			else
@@ -79,7 +79,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	refresh_push(F, nm);
 	tv = next(F);
 	if (!is_punct(tv.t, ';')) {
-		if (v->k == V_NUM && F->version >= 350)
+		if (v->k == V_NUM && F->lang.version >= 350)
 			fail_at(F, tloc(tv.t), "expected ';' after the value of '%s' (required for floats, vectors and colours)",
 				nm->s);
 		unget(F, tv);
@@ -197,18 +197,18 @@ static struct value *rv_colour(struct front *F, struct tv t, struct src_loc l)
 	return v;
 }
 
-/* a number; one declared in place (dir_declare) goes to F->rv_scratch */
+/* a number; one declared in place (dir_declare) goes to F->decl.rv_scratch */
 static struct value *rv_number(struct front *F, struct tv t, struct src_loc l)
 {
 	int terms = 1;
 	struct num r;
 	struct value *v;
-	bool scratch = F->rv_scratch_ok;
-	F->rv_scratch_ok = false;
+	bool scratch = F->decl.rv_scratch_ok;
+	F->decl.rv_scratch_ok = false;
 	unget(F, t);
 	r = parse_sum(F, &terms);
 	if (scratch) {
-		v = &F->rv_scratch;
+		v = &F->decl.rv_scratch;
 		memset(v, 0, sizeof *v);
 		v->k = V_NUM;
 		v->loc = l;
@@ -225,11 +225,11 @@ static struct value *rv_ident(struct front *F, struct tv t, struct src_loc l)
 {
 	struct value *v;
 	if (!t.val) {
-		diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
+		diag_msg(&F->err.diag, DIAG_ERROR, l, "undeclared identifier '%s'", t.t->u.name->s);
 		suggest(F, t);
 		context_notes(F);
 		check_error_limit(F);
-		longjmp(*F->recover, 2);
+		longjmp(*F->err.recover, 2);
 	}
 	if (t.val->k == V_OBJ) {
 		v = val_new(F, V_OBJ, l);
@@ -268,12 +268,12 @@ static void *rv_texture(struct front *F, const struct unsup **u, struct src_loc 
 }
 static void *rv_pigment(struct front *F, const struct unsup **u, struct src_loc l)
 {
-	return parse_pigment_body(F, F->def_pig, u, l);
+	return parse_pigment_body(F, F->def.pig, u, l);
 }
 static void *rv_finish(struct front *F, const struct unsup **u, struct src_loc l)
 {
 	(void)l;
-	return parse_finish_body(F, F->def_fin, u);
+	return parse_finish_body(F, F->def.fin, u);
 }
 static void *rv_normal(struct front *F, const struct unsup **u, struct src_loc l)
 {
@@ -392,7 +392,7 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 {
 	struct tv t = next(F);
 	if (!is_num_start(t) || is_colour_kw(tkw(t)))
-		F->rv_scratch_ok = false;
+		F->decl.rv_scratch_ok = false;
 	struct src_loc l = tloc(t.t);
 	int kw = tkw(t);
 	struct value *v;

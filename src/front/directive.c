@@ -10,8 +10,8 @@
 
 static struct cond *cond_top(struct front *F)
 {
-	if (F->ncond > rd_top(F)->cond_base)
-		return &F->cond[F->ncond - 1];
+	if (F->dir.ncond > rd_top(F)->cond_base)
+		return &F->dir.cond[F->dir.ncond - 1];
 	return NULL;
 }
 
@@ -34,20 +34,20 @@ static void loop_limit(struct front *F, struct cond *c)
 	if (++c->iterations > F->opts->limits.max_loop_iterations) {
 		struct src_loc l = c->loc;
 		enum cond_kind k = c->k;
-		F->ncond = (int)(c - F->cond);
+		F->dir.ncond = (int)(c - F->dir.cond);
 		fail_at(F, l, "%s loop exceeded %ld iterations (raise it with --max-iterations)",
 			cond_word(k), F->opts->limits.max_loop_iterations);
 	}
-	if (++F->loop_total > total) {
+	if (++F->dir.loop_total > total) {
 		/* the budget is spent for every loop still to run: stop here
 		 * rather than report each remaining loop */
-		diag_msg(&F->diag, DIAG_ERROR, c->loc,
+		diag_msg(&F->err.diag, DIAG_ERROR, c->loc,
 			 "%s loop: the loops of this scene exceeded %lld iterations in total "
 			 "(raise it with --max-total-iterations)", cond_word(c->k), total);
 		context_notes(F);
-		F->ncond = (int)(c - F->cond);
-		F->stop = true;
-		longjmp(*F->recover, 1);
+		F->dir.ncond = (int)(c - F->dir.cond);
+		F->err.stop = true;
+		longjmp(*F->err.recover, 1);
 	}
 }
 
@@ -55,19 +55,19 @@ static void loop_limit(struct front *F, struct cond *c)
  * #end so that the #end does not count as a second error. */
 #define GUARDED_HEADER(F, at, what, code)                                    \
 	do {                                                                  \
-		jmp_buf jb_, *outer_ = (F)->recover;                          \
+		jmp_buf jb_, *outer_ = (F)->err.recover;                          \
 		int rc_;                                                      \
-		(F)->recover = &jb_;                                          \
+		(F)->err.recover = &jb_;                                          \
 		if ((rc_ = setjmp(jb_)) == 0) {                               \
 			code;                                                 \
-			(F)->recover = outer_;                                \
+			(F)->err.recover = outer_;                                \
 		} else {                                                      \
-			(F)->recover = outer_;                                \
-			if (!(F)->stop) {                                     \
-				(F)->npush = 0;                               \
+			(F)->err.recover = outer_;                                \
+			if (!(F)->err.stop) {                                     \
+				(F)->st.npush = 0;                               \
 				skip_block((F), (at), (what), false, false, 0); \
 			}                                                     \
-			longjmp(*outer_, (F)->stop ? 1 : 2);                  \
+			longjmp(*outer_, (F)->err.stop ? 1 : 2);                  \
 		}                                                             \
 	} while (0)
 
@@ -118,7 +118,7 @@ static void switch_clauses(struct front *F, struct cond *c, int kw)
 	for (;;) {
 		bool match = false;
 		if (kw == KW_end) {
-			F->ncond--;
+			F->dir.ncond--;
 			return;
 		}
 		if (kw == KW_case) {
@@ -159,7 +159,7 @@ static void dir_switch(struct front *F, struct src_loc at)
 	kw = skip_block(F, at, "#switch", false, true, 0);
 	if (kw == KW_else)
 		fail_at(F, at, "'#else' before the first '#case' or '#range' of this '#switch'");
-	switch_clauses(F, &F->cond[F->ncond - 1], kw);
+	switch_clauses(F, &F->dir.cond[F->dir.ncond - 1], kw);
 }
 
 /* Skip a balanced ( ... ) of raw tokens. */
@@ -259,13 +259,13 @@ static void dir_end(struct front *F, struct src_loc at)
 	}
 	switch (c->k) {
 	case C_IF: case C_ELSE: case C_SWITCH:
-		F->ncond--;
+		F->dir.ncond--;
 		return;
 	case C_WHILE: {
 		size_t after = r->pos;
 		double v;
 		if (c->failed) {
-			F->ncond--;
+			F->dir.ncond--;
 			return;
 		}
 		loop_limit(F, c);
@@ -273,7 +273,7 @@ static void dir_end(struct front *F, struct src_loc at)
 		v = parse_cond(F);
 		if (!(fabs(v) > EPS)) {
 			r->pos = after;
-			F->ncond--;
+			F->dir.ncond--;
 		}
 		return;
 	}
@@ -281,7 +281,7 @@ static void dir_end(struct front *F, struct src_loc at)
 		struct binding *b = bref(c->var->bind);
 		double i;
 		if (c->failed) {
-			F->ncond--;
+			F->dir.ncond--;
 			return;
 		}
 		if (!b || b->val->k != V_NUM || b->val->n != 1)
@@ -293,12 +293,12 @@ static void dir_end(struct front *F, struct src_loc at)
 		if (for_continues(i, c->end, c->step)) {
 			r->pos = c->pos;
 		} else {
-			F->ncond--;
+			F->dir.ncond--;
 		}
 		return;
 	}
 	case C_MACRO:
-		F->ncond--;
+		F->dir.ncond--;
 		return;
 	}
 }
@@ -306,17 +306,17 @@ static void dir_end(struct front *F, struct src_loc at)
 static void dir_break(struct front *F, struct src_loc at)
 {
 	int i, ifs = 0;
-	for (i = F->ncond - 1; i >= rd_top(F)->cond_base; i--) {
-		struct cond *c = &F->cond[i];
+	for (i = F->dir.ncond - 1; i >= rd_top(F)->cond_base; i--) {
+		struct cond *c = &F->dir.cond[i];
 		if (c->k == C_WHILE || c->k == C_FOR || c->k == C_SWITCH) {
 			skip_block(F, at, "#break", false, false, ifs);
-			F->ncond = i;
+			F->dir.ncond = i;
 			return;
 		}
 		ifs++;
 	}
 	if (rd_top(F)->kind == RD_MACRO) {
-		F->ncond = rd_top(F)->cond_base;
+		F->dir.ncond = rd_top(F)->cond_base;
 		rd_pop(F);
 		return;
 	}
@@ -332,13 +332,13 @@ static void dir_version(struct front *F, struct src_loc at)
 	v = parse_float(F);
 	if (eval_dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
-	F->version = eval_dtoi(v * 100 + 0.5);
-	if (F->nrd == 1 && !F->version_given) {
-		F->version_given = true;
+	F->lang.version = eval_dtoi(v * 100 + 0.5);
+	if (F->st.nrd == 1 && !F->lang.version_given) {
+		F->lang.version_given = true;
 		F->scene->version_given = true;
 	}
-	if (F->nrd == 1)
-		F->scene->version = F->version;
+	if (F->st.nrd == 1)
+		F->scene->version = F->lang.version;
 	t = next(F);
 	if (!is_punct(t.t, ';'))
 		unget(F, t);
@@ -351,24 +351,24 @@ static void dir_message(struct front *F, struct src_loc at, int kw)
 	if (kw == KW_debug) {
 		if (!F->opts->quiet) {
 			stream_settle(F);
-			if (F->lexstop)
-				longjmp(*F->recover, 1);
+			if (F->src.lexstop)
+				longjmp(*F->err.recover, 1);
 			fputs(raw->s, o);
 		}
 	} else if (kw == KW_warning) {
 		warn_at(F, at, "#warning: %s", raw->s);
 	} else {
-		diag_msg(&F->diag, DIAG_ERROR, at, "#error: %s", raw->s);
+		diag_msg(&F->err.diag, DIAG_ERROR, at, "#error: %s", raw->s);
 		context_notes(F);
-		F->stop = true;
-		longjmp(*F->recover, 1);
+		F->err.stop = true;
+		longjmp(*F->err.recover, 1);
 	}
 }
 
 void directive(struct front *F, const struct token *hash)
 {
 	const struct token *t = raw_peek_here(F);
-	F->events++;
+	F->st.events++;
 	struct src_loc at = tloc(hash);
 	struct cond *c;
 	if (t->kind != TK_WORD)
@@ -412,7 +412,7 @@ void directive(struct front *F, const struct token *hash)
 		c = cond_top(F);
 		if (c && c->k == C_IF) {
 			skip_block(F, at, "#if", false, false, 0);
-			F->ncond--;
+			F->dir.ncond--;
 			return;
 		}
 		if (c && c->k == C_SWITCH && t->u.name->kw == KW_else)

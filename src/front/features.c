@@ -338,7 +338,7 @@ static void record(struct front *F, struct feature_state *s, const struct featur
 	cf->name = kw_name(d->kw);
 	cf->kind = d->kind;
 	cf->modelled = d->modelled;
-	df = t->file < F->nfiles ? &F->dfiles[t->file] : NULL;
+	df = t->file < F->src.nfiles ? &F->src.dfiles[t->file] : NULL;
 	cf->file = xstrdup(df && df->name ? df->name : "?");
 	cf->line = t->line;
 	cf->col = t->col;

@@ -172,115 +172,153 @@ struct item_cur {
 	bool spot;              /* a light: spotlight or cylinder given */
 };
 
+/* One compilation.  The fields are grouped by the file that owns them:
+ * the others may read them, only that file's functions keep them right. */
 struct front {
+	/* the compilation (compile.c) */
 	struct arena *arena;     /* the compiler's own memory */
 	struct scene *scene;
 	const struct compile_opts *opts;
 	struct compile_result *res;
-	struct diag diag;
 	struct names *names;
-
-	struct srcfile *files;
-	struct diag_file *dfiles;
-	size_t nfiles, capfiles;
-
-	struct reader *rd;
-	int nrd, caprd;
-	struct cond *cond;
-	int ncond, capcond;
-	struct scope *scopes;
-	int nscopes, capscopes;
-
-	struct tv *push;
-	int npush, cappush;
-
-	jmp_buf *recover;
-	int depth;               /* nesting, against limits.max_nesting */
-	int macro_depth;
-	int include_depth;
-	bool stop;               /* too many errors */
-	int nsilent;
-	struct src_loc xf_loc;   /* where the last transformation item began */             /* statements abandoned on already-reported lexer errors */
-
-	int version;             /* *100 */
-	bool version_given;
-	bool gamma_given;
-	struct texture *def_tex; /* current #default texture (one layer) */
-	struct finish *def_fin;
-	struct pigment *def_pig;
-	struct normal *def_nrm;  /* #default normal; NULL: none */
-	bool def_nrm_typed;      /* it names a pattern (else only modifiers) */
-	struct texture *def_cache; /* the last default texture handed out */
-	struct pigment *last_pig;  /* the last pigment made (shared when equal) */
-	struct finish *last_fin;   /* the last finish made (shared when equal) */
-	struct texture *last_plain; /* the last texture made for an object's pigment */
-
-	/* rand() streams */
-	unsigned *rng;
-	size_t nrng, caprng;
-	size_t nobjects;
-	bool camera_seen;
-	struct camera cam_default;
-	int nodir;               /* >0: a '#' is delivered as a token */
-	bool recovered;          /* the last statement failed */
-	struct src_loc *brace;   /* open '{' (for "to match this '{'") */
-	size_t nbrace, capbrace;
-	unsigned long ticks;     /* tokens read, for polling opts->cancel */
-	struct value rv_scratch; /* a number declared in place (dir_declare) */
-	bool rv_scratch_ok;
-	long bal;                /* '{' minus '}' read from the readers */
-	long long loop_total;    /* loop iterations of all loops, against the total budget */
 	struct feature_state *features; /* opts->features: what was seen (features.c) */
 
-	/* the expression parser (grammar/expr.y) and its trees */
-	struct ast **ast_chunk;
-	size_t ast_nchunk, ast_used;
-	struct ast *ast_out;     /* the tree of the last parse */
-	bool ast_stop;           /* it ended on a token that goes back */
-	int yy_start;            /* the start token to hand out first */
-	int yy_paren;            /* open '(' of the current parse */
-	struct tv yy_last;       /* the last token handed to the parser */
-	int yy_active;           /* parses in progress */
-	struct reader *yy_ctx;   /* the readers when a parse left a macro or */
-	int yy_nctx, yy_capctx;  /* file (-1: it did not), for the notes of */
-	bool yy_use_ctx;         /* an error found while evaluating its tree */
-	unsigned long events;    /* directives, macro calls, reader changes */
-	struct xcache *xc;       /* trees of expressions in loops and macros */
-	size_t nxc, nxc_cap;
+	/* source files (source.c): every file read, the main one lexed on demand */
+	struct {
+		struct srcfile *files;
+		struct diag_file *dfiles;
+		size_t nfiles, capfiles;
+		struct lex_stream *lxs;  /* the main file, lexed on demand (NULL: whole) */
+		unsigned sfile;          /* its file index */
+		size_t shi;              /* its tokens lexed so far (SIZE_MAX: all) */
+		size_t smark;            /* where the current top-level statement began */
+		bool settled;            /* its lexical errors are reported */
+		bool lexstop;            /* and they stopped the compilation */
+	} src;
 
-	/* the statement parser (grammar/scene.y) */
-	int it_start;            /* the start token to hand out first */
-	struct tv it_last, it_prev; /* the last two tokens handed to it */
-	struct item_cur *it_cur; /* the objects being read, innermost last */
-	int it_ncur, it_capcur;
-	struct objv *it_obj;     /* START_OBJ's object */
-	struct xform it_xf;      /* START_XF's transformation */
-	struct item_xf *it_xs;   /* the grammar's transformations (a stack) */
-	int it_nxs, it_capxs;
-	struct src_loc it_stmt;  /* where the statement began */
-	struct objlist *it_out;  /* where its objects go */
-	struct camera *it_cam;   /* the camera being read */
-	bool it_cam_id;          /* it began from an identifier */
-	struct src_loc it_camloc; /* its keyword */
-	struct camera *it_camres; /* START_CAMERA's camera */
-	struct colour it_col;    /* the grammar's last colour */
-	struct objv *objv_free;  /* objv records to use again */
-	struct finish *it_fin;   /* the finish being read (START_FINISH) */
-	struct interior *it_in;  /* the interior being read (START_INTERIOR) */
-	struct texture *it_tex;  /* the texture being read (START_TEXTURE) */
-	struct material *it_mat; /* the material being read (START_MATERIAL) */
-	const struct interior *it_mat_base; /* its interior's base */
-	const struct unsup **it_u; /* where their unsupported features go */
-	struct item_sky *it_sky; /* the sky_sphere being read (START_SKY) */
-	struct fog *it_fog;      /* the fog being read (START_FOG) */
-	struct lex_stream *lxs;  /* the main file, lexed on demand (NULL: whole) */
-	unsigned sfile;          /* its file index */
-	size_t shi;              /* its tokens lexed so far (SIZE_MAX: all) */
-	size_t smark;            /* where the current top-level statement began */
-	const struct token *tv_last; /* the last token next() delivered */
-	bool settled;            /* its lexical errors are reported */
-	bool lexstop;            /* and they stopped the compilation */
-	bool parsing;            /* parse_scene is running */
+	/* the token stream (stream.c): readers, pushed-back tokens */
+	struct {
+		struct reader *rd;
+		int nrd, caprd;
+		struct tv *push;
+		int npush, cappush;
+		const struct token *tv_last; /* the last token next() delivered */
+		int nodir;               /* >0: a '#' is delivered as a token */
+		unsigned long ticks;     /* tokens read, for polling opts->cancel */
+		unsigned long events;    /* directives, macro calls, reader changes */
+	} st;
+
+	/* conditionals and loops (directive.c) */
+	struct {
+		struct cond *cond;
+		int ncond, capcond;
+		long long loop_total;    /* loop iterations of all loops, against the total budget */
+	} dir;
+
+	/* scopes (scope.c) */
+	struct {
+		struct scope *scopes;
+		int nscopes, capscopes;
+	} sc;
+
+	/* nesting, against limits.max_nesting (stream.c, macro.c, source.c) */
+	struct {
+		int depth;
+		int macro_depth;
+		int include_depth;
+	} lim;
+
+	/* diagnostics and recovery (syntax.c, the statement loop of stmt.c) */
+	struct {
+		struct diag diag;
+		jmp_buf *recover;
+		bool stop;               /* too many errors */
+		int nsilent;             /* statements abandoned on already-reported lexer errors */
+		bool recovered;          /* the last statement failed */
+		struct src_loc *brace;   /* open '{' (for "to match this '{'") */
+		size_t nbrace, capbrace;
+		long bal;                /* '{' minus '}' read from the readers */
+	} err;
+
+	/* scene-wide state of the language (global.c, camera.c, compile.c) */
+	struct {
+		int version;             /* *100 */
+		bool version_given;
+		bool gamma_given;
+		bool camera_seen;
+		struct camera cam_default;
+		size_t nobjects;
+	} lang;
+
+	/* #default and the sharing of equal items (texture.c, pigment.c, global.c) */
+	struct {
+		struct texture *tex;     /* current #default texture (one layer) */
+		struct finish *fin;
+		struct pigment *pig;
+		struct normal *nrm;      /* #default normal; NULL: none */
+		bool nrm_typed;          /* it names a pattern (else only modifiers) */
+		struct texture *cache;   /* the last default texture handed out */
+		struct pigment *last_pig;  /* the last pigment made (shared when equal) */
+		struct finish *last_fin;   /* the last finish made (shared when equal) */
+		struct texture *last_plain; /* the last texture made for an object's pigment */
+	} def;
+
+	/* rand() streams (the evaluator's) */
+	unsigned *rng;
+	size_t nrng, caprng;
+
+	/* declarations (declare.c) */
+	struct {
+		struct value rv_scratch; /* a number declared in place (dir_declare) */
+		bool rv_scratch_ok;
+	} decl;
+
+	/* the expression parser (grammar/expr.y, value.c) and its trees (ast.c) */
+	struct {
+		struct ast **ast_chunk;
+		size_t ast_nchunk, ast_used;
+		struct ast *ast_out;     /* the tree of the last parse */
+		bool ast_stop;           /* it ended on a token that goes back */
+		int yy_start;            /* the start token to hand out first */
+		int yy_paren;            /* open '(' of the current parse */
+		struct tv yy_last;       /* the last token handed to the parser */
+		int yy_active;           /* parses in progress */
+		struct reader *yy_ctx;   /* the readers when a parse left a macro or */
+		int yy_nctx, yy_capctx;  /* file (-1: it did not), for the notes of */
+		bool yy_use_ctx;         /* an error found while evaluating its tree */
+		struct xcache *xc;       /* trees of expressions in loops and macros */
+		size_t nxc, nxc_cap;
+	} ex;
+
+	/* the statement parser (grammar/scene.y, stmt.c) and the items it reads */
+	struct {
+		int start;               /* the start token to hand out first */
+		struct tv last, prev;    /* the last two tokens handed to it */
+		struct item_cur *cur;    /* the objects being read, innermost last */
+		int ncur, capcur;
+		struct objv *obj;        /* START_OBJ's object */
+		struct xform xf;         /* START_XF's transformation */
+		struct item_xf *xs;      /* the grammar's transformations (a stack) */
+		int nxs, capxs;
+		struct src_loc xf_loc;   /* where the last transformation item began */
+		struct src_loc stmt;     /* where the statement began */
+		struct objlist *out;     /* where its objects go */
+		struct camera *cam;      /* the camera being read */
+		bool cam_id;             /* it began from an identifier */
+		struct src_loc camloc;   /* its keyword */
+		struct camera *camres;   /* START_CAMERA's camera */
+		struct colour col;       /* the grammar's last colour */
+		struct objv *objv_free;  /* objv records to use again */
+		struct finish *fin;      /* the finish being read (START_FINISH) */
+		struct interior *in;     /* the interior being read (START_INTERIOR) */
+		struct texture *tex;     /* the texture being read (START_TEXTURE) */
+		struct material *mat;    /* the material being read (START_MATERIAL) */
+		const struct interior *mat_base; /* its interior's base */
+		const struct unsup **u;  /* where their unsupported features go */
+		struct item_sky *sky;    /* the sky_sphere being read (START_SKY) */
+		struct fog *fog;         /* the fog being read (START_FOG) */
+		bool parsing;            /* parse_scene is running */
+	} it;
 };
 
 /* where token t is */
@@ -293,7 +331,7 @@ static inline struct src_loc tloc(const struct token *t)
 	return l;
 }
 
-/* ---- services of parse.c for the parser and the evaluator --------------- */
+/* ---- services of the front end (syntax.c, stream.c) for the grammars and the evaluator */
 
 #if defined(__GNUC__)
 #define FRONT_NORETURN __attribute__((noreturn))

@@ -63,10 +63,10 @@ void item_fog(struct front *F, struct tv kw)
 
 void item_sky_id(struct front *F, struct tv id)
 {
-	struct item_sky *s = F->it_sky;
+	struct item_sky *s = F->it.sky;
 	const struct sky_sphere *from = id.val->p;
 	struct src_loc l = s->sk->loc;
-	inherit_unsup(F->it_u, id.val->unsup);
+	inherit_unsup(F->it.u, id.val->unsup);
 	*s->sk = *from;
 	s->sk->loc = l;
 	s->n = from->npigments;
@@ -75,44 +75,44 @@ void item_sky_id(struct front *F, struct tv id)
 
 void item_sky_pigment(struct front *F, struct tv kw)
 {
-	struct item_sky *s = F->it_sky;
+	struct item_sky *s = F->it.sky;
 	struct src_loc pl = tloc(kw.t);
 	if (tkw(kw) != KW_pigment)
 		fail_expected(F, kw, "a sky_sphere item or '}'");
 	if (s->n == 256)
 		fail_at(F, pl, "more than 256 pigments in sky_sphere");
-	s->pigs[s->n++] = parse_pigment_body(F, &s->base, F->it_u, pl);
+	s->pigs[s->n++] = parse_pigment_body(F, &s->base, F->it.u, pl);
 }
 
 void item_sky_emission(struct front *F, struct tv kw)
 {
 	if (tkw(kw) != KW_emission)
 		fail_expected(F, kw, "a sky_sphere item or '}'");
-	F->it_sky->sk->emission = F->it_col;
+	F->it.sky->sk->emission = F->it.col;
 }
 
 void item_sky_xform(struct front *F, int xi)
 {
 	struct xform x = *xs_pop(F, xi);
-	F->it_sky->sk->trans = xf_then(F, F->it_sky->sk->trans, &x);
+	F->it.sky->sk->trans = xf_then(F, F->it.sky->sk->trans, &x);
 }
 
 /* sky_sphere { ... } after its '{' */
 struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u)
 {
-	struct item_sky *s = fa(F, sizeof *s), *saved = F->it_sky;
-	const struct unsup **su = F->it_u;
+	struct item_sky *s = fa(F, sizeof *s), *saved = F->it.sky;
+	const struct unsup **su = F->it.u;
 	struct sky_sphere *sk;
 	s->sk = sk = sa(F, sizeof *sk);
 	s->base.kind = PAT_SOLID;
 	s->base.frequency = 1;
 	sk->emission = (struct colour){ 1, 1, 1, 0, 0 };
 	sk->loc = l;
-	F->it_sky = s;
-	F->it_u = u;
+	F->it.sky = s;
+	F->it.u = u;
 	scene_parse(F, SC_START_SKY);
-	F->it_sky = saved;
-	F->it_u = su;
+	F->it.sky = saved;
+	F->it.u = su;
 	if (s->n == 0)
 		fail_at(F, l, "empty sky_sphere: it needs a pigment");
 	sk->npigments = s->n;
@@ -123,20 +123,20 @@ struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, cons
 
 void item_fog_id(struct front *F, struct tv id)
 {
-	struct src_loc l = F->it_fog->loc;
-	*F->it_fog = *(const struct fog *)id.val->p;
-	F->it_fog->loc = l;
+	struct src_loc l = F->it.fog->loc;
+	*F->it.fog = *(const struct fog *)id.val->p;
+	F->it.fog->loc = l;
 }
 
 void item_fog_value(struct front *F, struct tv t)
 {
 	give_back(F, t);
 	if (is_colour_start(t)) {
-		F->it_fog->colour = parse_colour(F, false);
+		F->it.fog->colour = parse_colour(F, false);
 		return;
 	}
 	warn_at(F, tloc(t.t), "the fog distance should follow the 'distance' keyword");
-	F->it_fog->distance = parse_float(F);
+	F->it.fog->distance = parse_float(F);
 }
 
 static void fog_turb_defaults(struct fog *f)
@@ -151,7 +151,7 @@ static void fog_turb_defaults(struct fog *f)
 
 void item_fog_float(struct front *F, struct tv kw, double v)
 {
-	struct fog *f = F->it_fog;
+	struct fog *f = F->it.fog;
 	switch (tkw(kw)) {
 	case KW_fog_type:
 		f->type = (int)v;
@@ -172,36 +172,36 @@ void item_fog_up(struct front *F, struct tv kw, vec3 v)
 {
 	if (tkw(kw) != KW_up)
 		fail_expected(F, kw, "a fog item or '}'");
-	F->it_fog->up = v;
+	F->it.fog->up = v;
 }
 
 void item_fog_turbulence(struct front *F, vec3 v)
 {
-	fog_turb_defaults(F->it_fog);
-	F->it_fog->turbulence = v;
+	fog_turb_defaults(F->it.fog);
+	F->it.fog->turbulence = v;
 }
 
 /* transformations turn the fog's up vector only */
 void item_fog_xform(struct front *F, int xi)
 {
-	int kw = F->it_xs[xi].kw;
+	int kw = F->it.xs[xi].kw;
 	struct xform x = *xs_pop(F, xi);
 	if (kw == KW_translate)
-		warn_at(F, F->xf_loc, "a fog's up vector cannot be translated");
-	F->it_fog->up = xform_dir(&x, F->it_fog->up);
+		warn_at(F, F->it.xf_loc, "a fog's up vector cannot be translated");
+	F->it.fog->up = xform_dir(&x, F->it.fog->up);
 }
 
 /* fog { [FOG_ID] ... } after the '{' */
 struct fog *parse_fog_body(struct front *F, struct src_loc l)
 {
-	struct fog *f = sa(F, sizeof *f), *saved = F->it_fog;
+	struct fog *f = sa(F, sizeof *f), *saved = F->it.fog;
 	f->type = FOG_CONSTANT;
 	f->up = v3(0, 1, 0);
 	f->turb_depth = 0.5;
 	f->loc = l;
-	F->it_fog = f;
+	F->it.fog = f;
 	scene_parse(F, SC_START_FOG);
-	F->it_fog = saved;
+	F->it.fog = saved;
 	if (f->type == FOG_GROUND && f->alt == 0)
 		warn_at(F, l, "ground fog with fog_alt 0 has no height");
 	f->up = v3_norm(f->up);
@@ -217,24 +217,24 @@ void item_default_body(struct front *F, struct tv kw)
 		struct texture *tx = parse_texture_body(F, &u, l);
 		if (u)
 			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
-		F->def_pig = tx->layers[0].pigment;
-		F->def_fin = tx->layers[0].finish;
-		F->def_nrm = tx->layers[0].normal;
-		F->def_nrm_typed = F->def_nrm != NULL;
+		F->def.pig = tx->layers[0].pigment;
+		F->def.fin = tx->layers[0].finish;
+		F->def.nrm = tx->layers[0].normal;
+		F->def.nrm_typed = F->def.nrm != NULL;
 		break;
 	}
 	case KW_pigment:
-		F->def_pig = parse_pigment_body(F, F->def_pig, &u, l);
+		F->def.pig = parse_pigment_body(F, F->def.pig, &u, l);
 		if (u)
 			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
 		break;
 	case KW_finish:
-		F->def_fin = parse_finish_body(F, F->def_fin, &u);
+		F->def.fin = parse_finish_body(F, F->def.fin, &u);
 		break;
 	case KW_normal: {
 		bool typed;
-		F->def_nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
-		F->def_nrm_typed = typed;
+		F->def.nrm = parse_normal_typed(F, NULL, &u, l, &typed, '}');
+		F->def.nrm_typed = typed;
 		if (u)
 			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
 		break;
@@ -274,13 +274,13 @@ void item_gamma(struct front *F, struct tv kw, double g)
 {
 	struct scene *s = F->scene;
 	struct src_loc l = tloc(kw.t);
-	if (F->gamma_given) {
+	if (F->lang.gamma_given) {
 		warn_at(F, l, "a second assumed_gamma is ignored");
 		return;
 	}
 	if (!(g > 0))
 		fail_at(F, l, "assumed_gamma must be positive");
-	F->gamma_given = true;
+	F->lang.gamma_given = true;
 	s->gamma_mode = GAMMA_ASSUMED;
 	s->assumed_gamma = g;
 }
@@ -311,7 +311,7 @@ void item_gs_float(struct front *F, struct tv kw, double v)
 
 void item_gs_colour(struct front *F, struct tv kw)
 {
-	struct colour c = F->it_col;
+	struct colour c = F->it.col;
 	if (tkw(kw) == KW_ambient_light)
 		F->scene->ambient_light = c;
 	else if (tkw(kw) == KW_irid_wavelength)

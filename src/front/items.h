@@ -1,4 +1,5 @@
-/* items.h - what the statement grammar (grammar/scene.y) calls in parse.c.
+/* items.h - what the statement grammar (grammar/scene.y) calls in src/front
+ * (object.c, xform.c, texture.c, camera.c, light.c, global.c, stmt.c).
  *
  * The grammar reads the structure of scene items and objects; these
  * functions build them (the scene graph of src/scene), check their values
@@ -98,7 +99,7 @@ void item_xf_inverse(struct front *F, int list);
 int item_xf_block(struct front *F, int list, struct src_loc l);
 void item_xf_result(struct front *F, int xi);
 
-/* camera: the camera being read is F->it_cam */
+/* camera: the camera being read is F->it.cam */
 void item_camera(struct front *F, struct tv kw);
 void item_camera_value(struct front *F);
 void item_camera_begin(struct front *F);
@@ -142,7 +143,7 @@ void item_charset(struct front *F);
 void item_gs_radiosity(struct front *F, struct tv kw);
 void item_gs_photons(struct front *F, struct tv kw);
 
-/* finish and interior: the one being read is F->it_fin, F->it_in */
+/* finish and interior: the one being read is F->it.fin, F->it.in */
 void item_finish_id(struct front *F, struct tv id);
 void item_finish_colour(struct front *F, struct tv kw);
 void item_finish_diffuse(struct front *F, double d);
@@ -158,7 +159,7 @@ void item_interior_float(struct front *F, struct tv kw, double v);
 void item_interior_colour(struct front *F, struct tv kw);
 void item_interior_media(struct front *F, struct tv kw);
 
-/* texture and material: the one being read is F->it_tex, F->it_mat */
+/* texture and material: the one being read is F->it.tex, F->it.mat */
 void item_texture_pattern(struct front *F, struct tv kw);
 void item_texture_id(struct front *F, struct tv id);
 void item_texture_part(struct front *F, struct tv id);
@@ -167,7 +168,7 @@ void item_texture_xform(struct front *F, int xi);
 void item_material_id(struct front *F, struct tv id);
 void item_material_body(struct front *F, struct tv kw);
 
-/* sky_sphere and fog: the one being read is F->it_sky, F->it_fog */
+/* sky_sphere and fog: the one being read is F->it.sky, F->it.fog */
 void item_sky_id(struct front *F, struct tv id);
 void item_sky_pigment(struct front *F, struct tv kw);
 void item_sky_emission(struct front *F, struct tv kw);

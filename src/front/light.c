@@ -40,13 +40,13 @@ void item_light_head(struct front *F, vec3 at)
 {
 	struct light *L = cur(F)->v->l;
 	L->location = at;
-	L->colour = F->it_col;
+	L->colour = F->it.col;
 }
 
 void item_colour(struct front *F, struct tv t)
 {
 	give_back(F, t);
-	F->it_col = parse_colour(F, true);
+	F->it.col = parse_colour(F, true);
 }
 
 void item_light_kind(struct front *F, struct tv kw)

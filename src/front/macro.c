@@ -33,7 +33,7 @@ void dir_macro(struct front *F, struct src_loc at)
 	m->end = rd_top(F)->pos - 2;
 	m->tok = rd_tokens(F, rd_top(F));
 	m->copied = SIZE_MAX;
-	if (rd_top(F)->kind == RD_FILE && rd_top(F)->file == F->sfile && F->lxs) {
+	if (rd_top(F)->kind == RD_FILE && rd_top(F)->file == F->src.sfile && F->src.lxs) {
 		/* the main file's tokens go once read, and a call replays the
 		 * body at any time: its own copy, through the '#' 'end' (the
 		 * one a definition made here before, the same tokens, when it
@@ -75,7 +75,7 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 {
 	struct value *vals[256];
 	struct binding *refs[256];
-	F->events++;
+	F->st.events++;
 	size_t na = 0, i;
 	struct tv t = next(F);
 	if (!is_punct(t.t, '('))
@@ -93,11 +93,11 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 				m->nparams);
 		/* exactly one identifier: by reference */
 		a = t.t;
-		if (F->npush == 1 && a->kind == TK_WORD && a->u.name->kw < 0) {
+		if (F->st.npush == 1 && a->kind == TK_WORD && a->u.name->kw < 0) {
 			const struct token *nx = raw_peek_here(F);
 			if (is_punct(nx, ',') || is_punct(nx, ')')) {
 				struct binding *b = bref(a->u.name->bind);
-				F->npush--;
+				F->st.npush--;
 				if (!b)
 					fail_at(F, tloc(a), "cannot pass uninitialized identifier '%s' as a macro argument",
 						a->u.name->s);
@@ -112,14 +112,14 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 	if (na < m->nparams)
 		fail_at(F, tloc(call), "macro '%s' expects %zu arguments but %zu were given", m->name->s,
 			m->nparams, na);
-	if (F->macro_depth >= F->opts->limits.max_macro_depth)
+	if (F->lim.macro_depth >= F->opts->limits.max_macro_depth)
 		fail_at(F, tloc(call), "macro calls nested more than %d deep (raise it with --max-macro-depth)",
 			F->opts->limits.max_macro_depth);
-	F->macro_depth++;
+	F->lim.macro_depth++;
 	rd_push(F, RD_MACRO, m->file, m->body, m->end, tloc(call));
 	rd_top(F)->macro = m;
 	for (i = 0; i < na; i++) {
-		struct binding *b = bind_new(F, m->params[i], F->nscopes - 1, NULL);
+		struct binding *b = bind_new(F, m->params[i], F->sc.nscopes - 1, NULL);
 		if (refs[i]) {
 			b->ref = refs[i];
 			b->val = refs[i]->val;

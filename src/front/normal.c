@@ -230,9 +230,9 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 	bool have = base != NULL;
 	enum nrm_typed nt;
 	struct tv t;
-	if (!base && F->def_nrm) {
-		base = F->def_nrm;
-		have = F->def_nrm_typed;
+	if (!base && F->def.nrm) {
+		base = F->def.nrm;
+		have = F->def.nrm_typed;
 	}
 	t = next(F);
 	nrm_init(n, base, l);

@@ -15,18 +15,18 @@
  * again (a scene of a million spheres would otherwise keep a million) */
 struct objv *objv_new(struct front *F)
 {
-	struct objv *v = F->objv_free;
+	struct objv *v = F->it.objv_free;
 	if (!v)
 		return fa(F, sizeof(struct objv));
-	F->objv_free = (struct objv *)(void *)v->o;
+	F->it.objv_free = (struct objv *)(void *)v->o;
 	memset(v, 0, sizeof *v);
 	return v;
 }
 
 void objv_free(struct front *F, struct objv *v)
 {
-	v->o = (struct scene_object *)(void *)F->objv_free;
-	F->objv_free = v;
+	v->o = (struct scene_object *)(void *)F->it.objv_free;
+	F->it.objv_free = v;
 }
 
 /* An object holds only its own shape's member of the union: a sphere
@@ -59,7 +59,7 @@ static size_t obj_size(enum shape_kind k)
 static struct scene_object *obj_new(struct front *F, enum shape_kind k, struct src_loc l)
 {
 	struct scene_object *o = sa(F, obj_size(k));
-	if (++F->nobjects > F->opts->limits.max_objects)
+	if (++F->lang.nobjects > F->opts->limits.max_objects)
 		fail_at(F, l, "more than %zu objects (raise it with --max-objects)", F->opts->limits.max_objects);
 	o->kind = k;
 	o->loc = l;
@@ -272,11 +272,11 @@ static void post_process(struct front *F, struct scene_object *o, struct texture
 	} else if (!o->texture) {
 		if (!*deflt) {
 			/* one copy per #default state, shared by the objects placed with it */
-			if (!F->def_cache || F->def_cache->layers[0].pigment != F->def_pig ||
-			    F->def_cache->layers[0].finish != F->def_fin ||
-			    F->def_cache->layers[0].normal != (F->def_nrm_typed ? F->def_nrm : NULL))
-				F->def_cache = tex_default(F, o->loc);
-			*deflt = F->def_cache;
+			if (!F->def.cache || F->def.cache->layers[0].pigment != F->def.pig ||
+			    F->def.cache->layers[0].finish != F->def.fin ||
+			    F->def.cache->layers[0].normal != (F->def.nrm_typed ? F->def.nrm : NULL))
+				F->def.cache = tex_default(F, o->loc);
+			*deflt = F->def.cache;
 		}
 		o->texture = *deflt;
 	}
@@ -332,6 +332,34 @@ void place(struct front *F, struct objv *v, struct src_loc start, struct objlist
 		place_object(F, v->o, &deflt, out);
 }
 
+void item_push(struct front *F, struct objv *v, const char *what)
+{
+	struct item_cur *c;
+	if (F->it.ncur == F->it.capcur) {
+		int n = F->it.capcur ? 2 * F->it.capcur : 16;
+		struct item_cur *a = fa(F, (size_t)n * sizeof *a);
+		if (F->it.ncur)
+			memcpy(a, F->it.cur, (size_t)F->it.ncur * sizeof *a);
+		F->it.cur = a;
+		F->it.capcur = n;
+	}
+	c = &F->it.cur[F->it.ncur++];
+	c->v = v;
+	c->o = v->o;
+	c->what = what;
+}
+
+struct objv *item_pop(struct front *F)
+{
+	return F->it.cur[--F->it.ncur].v;
+}
+
+void item_place(struct front *F, struct objv *v)
+{
+	place(F, v, F->it.stmt, F->it.out);
+	objv_free(F, v);
+}
+
 /* ---- objects ---- */
 
 struct objv *item_copy(struct front *F, struct tv id)
@@ -383,7 +411,7 @@ void item_begin(struct front *F, struct tv kw)
 {
 	struct src_loc l = tloc(kw.t);
 	struct objv *v;
-	if (++F->depth > F->opts->limits.max_nesting)
+	if (++F->lim.depth > F->opts->limits.max_nesting)
 		fail_at(F, l, "objects nested more than %d deep (raise it with --max-nesting)",
 			F->opts->limits.max_nesting);
 	v = objv_new(F);
@@ -395,7 +423,7 @@ void item_begin(struct front *F, struct tv kw)
 
 struct objv *item_end(struct front *F)
 {
-	F->depth--;
+	F->lim.depth--;
 	return item_pop(F);
 }
 
@@ -403,7 +431,7 @@ struct objv *item_end(struct front *F)
 void item_like(struct front *F, struct tv id)
 {
 	struct item_cur *c = cur(F);
-	F->nobjects--; /* the object item_begin made is dropped */
+	F->lang.nobjects--; /* the object item_begin made is dropped */
 	c->v = objv_copy(F, id.val->p);
 	c->o = c->v->o;
 }
@@ -620,18 +648,18 @@ void item_body(struct front *F, struct tv kw)
 	case KW_pigment:
 		if (o) {
 			struct pigment *pg = parse_pigment_body(F, o->texture ? o->texture->layers[0].pigment
-								: F->def_pig, &v->unsup, l);
-			if (!o->texture && F->last_plain && F->last_plain->layers[0].pigment == pg &&
-			    F->last_plain->layers[0].finish == F->def_fin) {
-				o->texture = F->last_plain; /* equal plain textures are shared */
+								: F->def.pig, &v->unsup, l);
+			if (!o->texture && F->def.last_plain && F->def.last_plain->layers[0].pigment == pg &&
+			    F->def.last_plain->layers[0].finish == F->def.fin) {
+				o->texture = F->def.last_plain; /* equal plain textures are shared */
 			} else {
 				struct texture *tx = obj_plain_texture(F, o, l);
 				tx->layers[0].pigment = pg;
 				if (tx->nlayers == 1)
-					F->last_plain = tx;
+					F->def.last_plain = tx;
 			}
 		} else {
-			(void)parse_pigment_body(F, F->def_pig, &v->unsup, l);
+			(void)parse_pigment_body(F, F->def.pig, &v->unsup, l);
 		}
 		break;
 	case KW_finish:
@@ -639,7 +667,7 @@ void item_body(struct front *F, struct tv kw)
 			struct texture *tx = obj_plain_texture(F, o, l);
 			tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, &v->unsup);
 		} else {
-			(void)parse_finish_body(F, F->def_fin, &v->unsup);
+			(void)parse_finish_body(F, F->def.fin, &v->unsup);
 		}
 		break;
 	case KW_interior: {

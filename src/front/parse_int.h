@@ -1,7 +1,52 @@
-/* parse_int.h - what the files of the front end (the .c files of src/front) share:
- * the token stream, directives and macros, the expression drivers and the
- * item builders call one another across these files.  Not for outside
- * src/front (the statement grammar calls items.h, the rest front.h). */
+/* parse_int.h - what the files of the front end share: the token stream,
+ * directives and macros, the expression drivers and the item builders call
+ * one another across them.  Not for outside src/front (the statement
+ * grammar calls items.h, the rest of strahl front.h and strahl/compile.h).
+ *
+ * The stream sits between the token arrays (one per file, lexed once by
+ * grammar/scene.l; the main file's on demand, into a window that drops what
+ * the parser has passed) and the parsers: it runs directives between any
+ * two tokens, replays loops from the stored tokens and macro bodies from
+ * their copies (no re-lexing), and hands identifiers out with a snapshot
+ * of their current binding and their type, as POV-Ray's tokenizer does
+ * (SDL_SUBSET 0, 4).
+ * Names are interned and shallow-bound (name->bind is the innermost visible
+ * binding), so a lookup is one pointer load.
+ *
+ * Values -- every float, vector, colour and string -- are read by the bison
+ * grammar (grammar/expr.y, through sdl_lex of value.c) into trees that
+ * src/eval evaluates.  The scene items (objects, textures, lights, camera,
+ * settings) are read by the statement grammar (grammar/scene.y) and the
+ * item functions, the way POV-Ray's own parser reads them: "the first token decides", items in any order,
+ * the last one wins; each item builds its part of the scene graph from the
+ * values the evaluator hands back.  Nested parses (#if conditions, #declare
+ * values, macro arguments) are plain recursive calls.  Errors longjmp to
+ * the statement loop, which skips the rest of the statement by brace
+ * balance (no cascades); the compile runs on a thread with a 1 GiB stack
+ * so that limits.max_nesting, not the C stack, bounds nesting.
+ *
+ * The files, by the language's areas:
+ *   source.c     source files, the main file's token window, #include
+ *   stream.c     readers and the token stream (directives between tokens)
+ *   directive.c  #if #ifdef #switch #while #for #end #break #version #debug ...
+ *   macro.c      #macro and macro calls
+ *   scope.c      scopes and bindings
+ *   declare.c    #declare #local #undef, arrays, right-hand sides
+ *   value.c      the expression grammar's feed, the expression cache, the
+ *                float/vector/string drivers
+ *   unsup.c      features strahl does not model
+ *   stmt.c       the statement grammar's lexer, the statement loop
+ *   object.c     objects, CSG, placing objects in the scene
+ *   shape_data.c mesh, mesh2, polynomials, blob, text, polygon
+ *   xform.c      transformations
+ *   pigment.c    colours, pigments, patterns, colour and pigment maps
+ *   texture.c    textures, finishes, interiors, material
+ *   normal.c     normals, slope and normal maps
+ *   camera.c     the camera;  light.c  light sources
+ *   global.c     global_settings, background, sky_sphere, fog, #default
+ *   syntax.c     diagnostics and the wording of syntax errors
+ *   compile.c    strahl_compile and its thread
+ */
 #ifndef STRAHL_FRONT_PARSE_INT_H
 #define STRAHL_FRONT_PARSE_INT_H
 
@@ -40,6 +85,10 @@ struct item_sky {
 	size_t n;
 };
 
+/* hot paths (stream.c, value.c) */
+struct tv next_tok(struct front *F);
+struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first);
+
 /* syntax.c */
 const struct diag_file *dfile(void *user, unsigned idx);
 void context_notes(struct front *F);
@@ -66,37 +115,27 @@ void dir_include(struct front *F, struct src_loc at);
 void scope_push(struct front *F);
 void scope_pop(struct front *F);
 struct binding *bind_new(struct front *F, struct name *nm, int scope, struct value *v);
-struct binding *bref(struct binding *b);
 void declare_global(struct front *F, struct name *nm, struct value *v);
 void declare_local(struct front *F, struct name *nm, struct value *v);
 struct value *val_new(struct front *F, enum vkind k, struct src_loc l);
 struct value *val_float(struct front *F, double x, struct src_loc l);
 
 /* stream.c */
-struct reader *rd_top(struct front *F);
 void rd_push(struct front *F, enum reader_kind k, unsigned file, size_t pos, size_t end,
 		    struct src_loc from);
 struct cond *cond_push(struct front *F, enum cond_kind k, struct src_loc l);
 const char *cond_word(enum cond_kind k);
 void rd_pop(struct front *F);
-const struct token *rd_tokens(struct front *F, const struct reader *r);
-void rd_need(struct front *F, const struct reader *r, size_t k);
 const struct token *raw_here(struct front *F);
 const struct token *raw_peek_here(struct front *F);
-bool is_word(const struct token *t, int kw);
-bool is_punct(const struct token *t, int ch);
 int skip_block(struct front *F, struct src_loc open, const char *what, bool want_else, bool want_case,
 		      int depth);
 STRAHL_NORETURN void fail_silent(struct front *F);
-void unget(struct front *F, struct tv t);
 struct tv peek(struct front *F);
 void refresh_push(struct front *F, struct name *nm);
 struct name *raw_name(struct front *F, const char *after);
 void raw_expect(struct front *F, int ch, const char *after);
-struct tv next(struct front *F);
 struct tv peek_nodir(struct front *F);
-int tkw(struct tv t);
-bool tpunct(struct tv t, int ch);
 void expect(struct front *F, int ch, const char *ctx);
 bool accept_punct(struct front *F, int ch);
 bool accept_kw(struct front *F, int kw);
@@ -118,16 +157,12 @@ struct value *parse_rvalue(struct front *F, struct src_loc at);
 /* value.c */
 void xc_free(struct front *F);
 struct num parse_full(struct front *F, int *terms);
-struct num parse_sum(struct front *F, int *terms);
 double parse_cond(struct front *F);
 double parse_float(struct front *F);
 vec3 parse_vector(struct front *F);
 struct lstr *parse_string(struct front *F);
 struct num promote(struct num a, int n);
 struct lstr *lstr_make(struct front *F, const char *s, size_t n);
-bool is_string_start(struct tv t);
-bool is_colour_kw(int kw);
-bool is_num_start(struct tv t);
 
 /* unsup.c */
 void mark_unsup(struct front *F, const struct unsup **u, const char *what, struct src_loc l);
@@ -202,7 +237,6 @@ void parse_default(struct front *F);
 
 /* stmt.c */
 void scene_parse(struct front *F, int start);
-struct item_cur *cur(struct front *F);
 struct objv *parse_object(struct front *F, struct tv first);
 void give_back(struct front *F, struct tv t);
 bool is_stmt_start(struct tv t);
@@ -210,5 +244,131 @@ void parse_scene(struct front *F, struct objlist *out);
 
 /* camera.c */
 struct camera *parse_camera_body(struct front *F, struct src_loc l);
+
+/* ---- small helpers of the hot paths, inline in every file ------------- */
+
+/* the binding b stands for (a by-reference macro parameter: the caller's) */
+static inline struct binding *bref(struct binding *b)
+{
+	while (b && b->ref)
+		b = b->ref;
+	return b;
+}
+
+static inline struct reader *rd_top(struct front *F) { return &F->st.rd[F->st.nrd - 1]; }
+
+static inline const struct token *rd_tokens(struct front *F, const struct reader *r)
+{
+	return r->kind == RD_MACRO ? r->macro->tok : F->src.files[r->file].tok;
+}
+
+/* The tokens of r through r->pos + k exist (or its TK_EOF does). */
+static inline void rd_need(struct front *F, const struct reader *r, size_t k)
+{
+	if (r->pos + k >= F->src.shi && r->kind == RD_FILE && r->file == F->src.sfile)
+		stream_fill(F, r->pos + k + 1);
+}
+
+static inline int tkw(struct tv t)
+{
+	return t.t->kind == TK_WORD ? t.t->u.name->kw : KW_NONE;
+}
+
+static inline bool tpunct(struct tv t, int ch)
+{
+	return t.t->kind == TK_PUNCT && t.t->ch == ch;
+}
+
+static inline bool is_punct(const struct token *t, int ch)
+{
+	return t->kind == TK_PUNCT && t->ch == ch;
+}
+
+static inline bool is_word(const struct token *t, int kw)
+{
+	return t->kind == TK_WORD && t->u.name->kw == kw;
+}
+
+/* The next token (a parser may hold the last one as its lookahead). */
+static inline struct tv next(struct front *F)
+{
+	struct tv r = next_tok(F);
+	F->st.tv_last = r.t;
+	return r;
+}
+
+/* the objects being read, innermost last */
+static inline struct item_cur *cur(struct front *F)
+{
+	return &F->it.cur[F->it.ncur - 1];
+}
+
+static inline void unget(struct front *F, struct tv t)
+{
+	if (F->st.npush == F->st.cappush) {
+		F->st.cappush = F->st.cappush ? F->st.cappush * 2 : 16;
+		F->st.push = xrealloc(F->st.push, (size_t)F->st.cappush * sizeof *F->st.push);
+	}
+	F->st.push[F->st.npush++] = t;
+}
+
+static inline struct num parse_sum(struct front *F, int *terms)
+{
+	struct src_loc l;
+	return expr_num(F, START_SUM, terms, &l);
+}
+
+static inline bool is_colour_kw(int kw)
+{
+	switch (kw) {
+	case KW_rgb: case KW_rgbf: case KW_rgbt: case KW_rgbft: case KW_srgb: case KW_srgbf:
+	case KW_srgbt: case KW_srgbft: case KW_red: case KW_green: case KW_blue: case KW_filter:
+	case KW_transmit: case KW_alpha: case KW_color: case KW_colour:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static inline bool is_num_start(struct tv t)
+{
+	switch (t.t->kind) {
+	case TK_NUM: return true;
+	case TK_PUNCT: return t.t->ch == '<' || t.t->ch == '(' || t.t->ch == '+' || t.t->ch == '-' || t.t->ch == '!';
+	case TK_WORD: break;
+	default: return false;
+	}
+	if (t.val)
+		return t.val->k == V_NUM;
+	switch (tkw(t)) {
+	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
+	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:
+	case KW_ceil: case KW_clock: case KW_clock_on: case KW_cos: case KW_cosh: case KW_defined:
+	case KW_degrees: case KW_div: case KW_exp: case KW_false: case KW_floor: case KW_int: case KW_ln:
+	case KW_log: case KW_max: case KW_min: case KW_mod: case KW_no: case KW_off: case KW_on: case KW_pi:
+	case KW_pow: case KW_radians: case KW_rand: case KW_seed: case KW_select: case KW_sin: case KW_sinh:
+	case KW_sqrt: case KW_strcmp: case KW_strlen: case KW_tan: case KW_tanh: case KW_true: case KW_val:
+	case KW_vdot: case KW_version: case KW_vlength: case KW_yes: case KW_vaxis_rotate: case KW_vcross:
+	case KW_vnormalize: case KW_vrotate: case KW_x: case KW_y: case KW_z: case KW_t: case KW_u: case KW_v:
+	case KW_dimension_size: case KW_dimensions: case KW_file_exists: case KW_inside: case KW_now:
+	case KW_vturbulence: case KW_trace: case KW_min_extent: case KW_max_extent: case KW_sqr:
+	case KW_sum: case KW_prod:
+		return true;
+	default:
+		return false;
+	}
+}
+
+static inline bool is_string_start(struct tv t)
+{
+	switch (tkw(t)) {
+	case KW_str: case KW_concat: case KW_chr: case KW_substr: case KW_strupr: case KW_strlwr:
+	case KW_vstr: case KW_datetime:
+		return true;
+	default:
+		break;
+	}
+	return t.t->kind == TK_STR || (t.val && t.val->k == V_STR);
+}
 
 #endif

@@ -45,7 +45,7 @@ struct colour parse_colour(struct front *F, bool rgb_only)
 		int terms = n, i;
 		struct num r;
 		struct src_loc el = tloc(peek(F).t);
-		if ((kw == KW_srgb || kw == KW_srgbf || kw == KW_srgbt || kw == KW_srgbft) && !F->gamma_given)
+		if ((kw == KW_srgb || kw == KW_srgbf || kw == KW_srgbt || kw == KW_srgbft) && !F->lang.gamma_given)
 			fail_at(F, l, "'%s' colours need assumed_gamma to be set first", t.t->u.name->s);
 		r = parse_full(F, &terms);
 		if (r.n > n)
@@ -244,7 +244,7 @@ void set_wave(struct front *F, struct pigment *p, int kw)
  * equal (a loop placing a million spheres makes one pigment, not a million). */
 static struct pigment *pig_keep(struct front *F, const struct pigment *p)
 {
-	const struct pigment *q = F->last_pig;
+	const struct pigment *q = F->def.last_pig;
 	if (q && q->kind == p->kind && q->loc.file == p->loc.file && q->loc.line == p->loc.line &&
 	    q->loc.col == p->loc.col && memcmp(&q->colour, &p->colour, sizeof p->colour) == 0 &&
 	    q->map == p->map && q->vector.x == p->vector.x && q->vector.y == p->vector.y &&
@@ -254,9 +254,9 @@ static struct pigment *pig_keep(struct front *F, const struct pigment *p)
 	    q->turbulence.y == p->turbulence.y && q->turbulence.z == p->turbulence.z &&
 	    q->octaves == p->octaves && q->omega == p->omega && q->lambda == p->lambda &&
 	    q->agate_turb == p->agate_turb && q->noise_generator == p->noise_generator)
-		return F->last_pig;
-	F->last_pig = pig_copy(F, p);
-	return F->last_pig;
+		return F->def.last_pig;
+	F->def.last_pig = pig_copy(F, p);
+	return F->def.last_pig;
 }
 
 bool is_turb_kw(int kw)
@@ -332,7 +332,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 				} else if (tkw(c) == KW_pigment) {
 					next(F);
 					expect(F, '{', "after 'pigment'");
-					m->e[i].pigment = parse_pigment_body(F, F->def_pig, u, tloc(c.t));
+					m->e[i].pigment = parse_pigment_body(F, F->def.pig, u, tloc(c.t));
 				} else {
 					break;
 				}

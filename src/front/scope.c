@@ -6,16 +6,16 @@
 
 void scope_push(struct front *F)
 {
-	if (F->nscopes == F->capscopes) {
-		F->capscopes = F->capscopes ? F->capscopes * 2 : 16;
-		F->scopes = xrealloc(F->scopes, (size_t)F->capscopes * sizeof *F->scopes);
+	if (F->sc.nscopes == F->sc.capscopes) {
+		F->sc.capscopes = F->sc.capscopes ? F->sc.capscopes * 2 : 16;
+		F->sc.scopes = xrealloc(F->sc.scopes, (size_t)F->sc.capscopes * sizeof *F->sc.scopes);
 	}
-	F->scopes[F->nscopes++].list = NULL;
+	F->sc.scopes[F->sc.nscopes++].list = NULL;
 }
 
 void scope_pop(struct front *F)
 {
-	struct scope *s = &F->scopes[--F->nscopes];
+	struct scope *s = &F->sc.scopes[--F->sc.nscopes];
 	struct binding *b;
 	for (b = s->list; b; b = b->snext) {
 		/* unlink b from its name's chain (it is normally the top) */
@@ -33,9 +33,9 @@ struct binding *bind_new(struct front *F, struct name *nm, int scope, struct val
 	b->val = v;
 	b->name = nm;
 	b->scope = scope;
-	b->snext = F->scopes[scope].list;
-	F->scopes[scope].list = b;
-	if (scope == F->nscopes - 1 || !nm->bind) {
+	b->snext = F->sc.scopes[scope].list;
+	F->sc.scopes[scope].list = b;
+	if (scope == F->sc.nscopes - 1 || !nm->bind) {
 		b->down = nm->bind;
 		nm->bind = b;
 	} else {
@@ -50,13 +50,6 @@ struct binding *bind_new(struct front *F, struct name *nm, int scope, struct val
 }
 
 /* #declare: update the visible binding, else create a global one. */
-struct binding *bref(struct binding *b)
-{
-	while (b && b->ref)
-		b = b->ref;
-	return b;
-}
-
 void declare_global(struct front *F, struct name *nm, struct value *v)
 {
 	if (nm->bind)
@@ -68,7 +61,7 @@ void declare_global(struct front *F, struct name *nm, struct value *v)
 /* #local: the newest scope. */
 void declare_local(struct front *F, struct name *nm, struct value *v)
 {
-	int top = F->nscopes - 1;
+	int top = F->sc.nscopes - 1;
 	if (nm->bind && nm->bind->scope == top)
 		bref(nm->bind)->val = v;
 	else

@@ -20,14 +20,14 @@ static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, co
 	struct front *F = user;
 	struct src_loc l;
 	stream_settle(F); /* the main file's errors come first */
-	if (F->stop)
+	if (F->err.stop)
 		return 1;
 	l.file = file;
 	l.line = line;
 	l.col = col;
-	diag_msg(&F->diag, DIAG_ERROR, l, "%s", msg);
+	diag_msg(&F->err.diag, DIAG_ERROR, l, "%s", msg);
 	check_error_limit(F);
-	return F->stop;
+	return F->err.stop;
 }
 
 bool read_all(const char *path, char **text, size_t *len, bool *mapped)
@@ -94,33 +94,33 @@ unsigned add_file(struct front *F, const char *path, char *text, size_t len, boo
 {
 	unsigned idx;
 	struct lex_out lo;
-	if (F->nfiles == F->capfiles) {
-		F->capfiles = F->capfiles ? F->capfiles * 2 : 16;
-		F->files = xrealloc(F->files, F->capfiles * sizeof *F->files);
-		F->dfiles = xrealloc(F->dfiles, F->capfiles * sizeof *F->dfiles);
+	if (F->src.nfiles == F->src.capfiles) {
+		F->src.capfiles = F->src.capfiles ? F->src.capfiles * 2 : 16;
+		F->src.files = xrealloc(F->src.files, F->src.capfiles * sizeof *F->src.files);
+		F->src.dfiles = xrealloc(F->src.dfiles, F->src.capfiles * sizeof *F->src.dfiles);
 	}
-	idx = (unsigned)F->nfiles++;
-	F->files[idx].path = arena_strdup(F->arena, path);
-	F->files[idx].text = text;
-	F->files[idx].len = len;
-	F->files[idx].mapped = mapped;
-	F->dfiles[idx].name = F->files[idx].path;
-	F->dfiles[idx].text = text;
-	F->dfiles[idx].len = len;
+	idx = (unsigned)F->src.nfiles++;
+	F->src.files[idx].path = arena_strdup(F->arena, path);
+	F->src.files[idx].text = text;
+	F->src.files[idx].len = len;
+	F->src.files[idx].mapped = mapped;
+	F->src.dfiles[idx].name = F->src.files[idx].path;
+	F->src.dfiles[idx].text = text;
+	F->src.dfiles[idx].len = len;
 	if (main_file) {
-		F->sfile = idx;
-		F->shi = SIZE_MAX;
-		F->lxs = lex_stream_open(text, len, idx, 1, F->arena, F->names);
-		if (F->lxs) {
-			F->files[idx].tok = lex_stream_tokens(F->lxs);
-			F->files[idx].ntok = SIZE_MAX; /* not known yet */
-			F->shi = 0;
+		F->src.sfile = idx;
+		F->src.shi = SIZE_MAX;
+		F->src.lxs = lex_stream_open(text, len, idx, 1, F->arena, F->names);
+		if (F->src.lxs) {
+			F->src.files[idx].tok = lex_stream_tokens(F->src.lxs);
+			F->src.files[idx].ntok = SIZE_MAX; /* not known yet */
+			F->src.shi = 0;
 			return idx;
 		}
 	}
 	lex_text(text, len, idx, main_file, F->arena, F->names, lex_err_cb, F, &lo);
-	F->files[idx].tok = lo.tok;
-	F->files[idx].ntok = lo.n;
+	F->src.files[idx].tok = lo.tok;
+	F->src.files[idx].ntok = lo.n;
 	return idx;
 }
 
@@ -144,12 +144,12 @@ unsigned add_file(struct front *F, const char *path, char *text, size_t len, boo
 /* the lowest token index the parser may still read */
 static size_t stream_keep(const struct front *F)
 {
-	size_t keep = F->smark;
+	size_t keep = F->src.smark;
 	int i;
-	for (i = 0; i < F->ncond; i++) {
-		const struct cond *c = &F->cond[i];
-		const struct reader *r = &F->rd[c->reader];
-		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->sfile &&
+	for (i = 0; i < F->dir.ncond; i++) {
+		const struct cond *c = &F->dir.cond[i];
+		const struct reader *r = &F->st.rd[c->reader];
+		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->src.sfile &&
 		    c->pos < keep)
 			keep = c->pos;
 	}
@@ -160,35 +160,35 @@ static size_t stream_keep(const struct front *F)
  * ones and the last one delivered (a parser's lookahead). */
 void stream_mark(struct front *F)
 {
-	const struct reader *r = &F->rd[0];
-	uintptr_t base = (uintptr_t)F->files[F->sfile].tok;
+	const struct reader *r = &F->st.rd[0];
+	uintptr_t base = (uintptr_t)F->src.files[F->src.sfile].tok;
 	uintptr_t a;
 	size_t m;
 	int i;
-	if (!F->lxs || r->kind != RD_FILE || r->file != F->sfile)
+	if (!F->src.lxs || r->kind != RD_FILE || r->file != F->src.sfile)
 		return;
 	m = r->pos;
-	for (i = 0; i <= F->npush; i++) {
-		a = (uintptr_t)(i < F->npush ? F->push[i].t : F->tv_last);
+	for (i = 0; i <= F->st.npush; i++) {
+		a = (uintptr_t)(i < F->st.npush ? F->st.push[i].t : F->st.tv_last);
 		if (a >= base && (a - base) / sizeof(struct token) < m)
 			m = (a - base) / sizeof(struct token);
 	}
-	F->smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
+	F->src.smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
 }
 
 void stream_settle(struct front *F)
 {
 	const struct srcfile *f;
-	bool stop = F->stop;
-	if (!F->lxs || F->settled)
+	bool stop = F->err.stop;
+	if (!F->src.lxs || F->src.settled)
 		return;
-	F->settled = true;
-	if (lex_stream_done(F->lxs) && lex_stream_errors(F->lxs) == 0)
+	F->src.settled = true;
+	if (lex_stream_done(F->src.lxs) && lex_stream_errors(F->src.lxs) == 0)
 		return;
-	f = &F->files[F->sfile];
-	lex_text(f->text, f->len, F->sfile, 1, F->arena, F->names, lex_err_cb, F, NULL);
-	if (F->stop && !stop)
-		F->lexstop = true;
+	f = &F->src.files[F->src.sfile];
+	lex_text(f->text, f->len, F->src.sfile, 1, F->arena, F->names, lex_err_cb, F, NULL);
+	if (F->err.stop && !stop)
+		F->src.lexstop = true;
 }
 
 /* the diag hook: the main file's errors first; none of the parse's own
@@ -197,18 +197,18 @@ bool diag_before(void *user)
 {
 	struct front *F = user;
 	stream_settle(F);
-	return F->lexstop && F->parsing;
+	return F->src.lexstop && F->it.parsing;
 }
 
 /* Lex the main file through token index need - 1 (or its end). */
 void stream_fill(struct front *F, size_t need)
 {
-	size_t n = lex_stream_more(F->lxs, need, stream_keep(F));
-	F->shi = lex_stream_done(F->lxs) ? SIZE_MAX : n;
-	if (lex_stream_errors(F->lxs))
+	size_t n = lex_stream_more(F->src.lxs, need, stream_keep(F));
+	F->src.shi = lex_stream_done(F->src.lxs) ? SIZE_MAX : n;
+	if (lex_stream_errors(F->src.lxs))
 		stream_settle(F);
-	if (F->lexstop && F->parsing)
-		longjmp(*F->recover, 1);
+	if (F->src.lexstop && F->it.parsing)
+		longjmp(*F->err.recover, 1);
 }
 
 static bool file_exists(const char *p)
@@ -258,7 +258,7 @@ char *find_include(struct front *F, const char *name, unsigned from)
 	if (name[0] == '/')
 		return try_dir(NULL, name);
 	{
-		const char *fp = F->files[from].path;
+		const char *fp = F->src.files[from].path;
 		const char *sl = strrchr(fp, '/');
 		if (sl) {
 			char *dir = xmalloc((size_t)(sl - fp) + 1);
@@ -309,38 +309,38 @@ void dir_include(struct front *F, struct src_loc at)
 	struct lstr *s = parse_string(F);
 	char *path;
 	size_t i;
-	unsigned idx = (unsigned)F->nfiles;
+	unsigned idx = (unsigned)F->src.nfiles;
 	int k;
 	path = find_include(F, s->s, rd_top(F)->file);
 	if (!path)
 		fail_at(F, at, "cannot find include file '%s'", s->s);
-	for (k = 0; k < F->nrd; k++) {
-		if (F->rd[k].kind == RD_FILE && strcmp(F->files[F->rd[k].file].path, path) == 0) {
-			diag_msg(&F->diag, DIAG_ERROR, at, "'%s' includes itself", path);
-			for (k = F->nrd - 1; k > 0; k--)
-				if (F->rd[k].kind == RD_FILE)
-					note_at(F, F->rd[k].from, "'%s' included from here",
-						F->files[F->rd[k].file].path);
+	for (k = 0; k < F->st.nrd; k++) {
+		if (F->st.rd[k].kind == RD_FILE && strcmp(F->src.files[F->st.rd[k].file].path, path) == 0) {
+			diag_msg(&F->err.diag, DIAG_ERROR, at, "'%s' includes itself", path);
+			for (k = F->st.nrd - 1; k > 0; k--)
+				if (F->st.rd[k].kind == RD_FILE)
+					note_at(F, F->st.rd[k].from, "'%s' included from here",
+						F->src.files[F->st.rd[k].file].path);
 			free(path);
 			check_error_limit(F);
-			longjmp(*F->recover, 2);
+			longjmp(*F->err.recover, 2);
 		}
 	}
-	if (F->include_depth >= F->opts->limits.max_include_depth) {
+	if (F->lim.include_depth >= F->opts->limits.max_include_depth) {
 		free(path);
 		fail_at(F, at, "include files nested more than %d deep (raise it with --max-include-depth)",
 			F->opts->limits.max_include_depth);
 	}
-	for (i = 0; i < F->nfiles; i++) {
-		if (strcmp(F->files[i].path, path) == 0) {
+	for (i = 0; i < F->src.nfiles; i++) {
+		if (strcmp(F->src.files[i].path, path) == 0) {
 			idx = (unsigned)i;
 			break;
 		}
 	}
-	if (idx == F->nfiles) {
+	if (idx == F->src.nfiles) {
 		char *text;
 		size_t len;
-		int before = F->diag.nerrors;
+		int before = F->err.diag.nerrors;
 		bool mapped;
 		if (!read_all(path, &text, &len, &mapped)) {
 			int e = errno;
@@ -349,12 +349,12 @@ void dir_include(struct front *F, struct src_loc at)
 		}
 		add_dep(F, path);
 		idx = add_file(F, path, text, len, mapped, false);
-		if (F->diag.nerrors > before) {
+		if (F->err.diag.nerrors > before) {
 			free(path);
 			fail_silent(F);
 		}
 	}
 	free(path);
-	F->include_depth++;
-	rd_push(F, RD_FILE, idx, 0, F->files[idx].ntok, at);
+	F->lim.include_depth++;
+	rd_push(F, RD_FILE, idx, 0, F->src.files[idx].ntok, at);
 }

@@ -168,16 +168,16 @@ static int scn_class(struct tv t)
 int scn_lex(SCN_STYPE *lval, SCN_LTYPE *lloc, struct front *F)
 {
 	struct tv t;
-	if (F->it_start) {
-		int s = F->it_start;
-		F->it_start = 0;
+	if (F->it.start) {
+		int s = F->it.start;
+		F->it.start = 0;
 		memset(lval, 0, sizeof *lval);
 		memset(lloc, 0, sizeof *lloc);
 		return s;
 	}
 	t = next(F);
-	F->it_prev = F->it_last;
-	F->it_last = t;
+	F->it.prev = F->it.last;
+	F->it.last = t;
 	lval->t = t;
 	*lloc = tloc(t.t);
 	return scn_class(t);
@@ -200,39 +200,11 @@ static bool is_object_start(struct tv t)
 /* One run of the statement grammar from start token start. */
 void scene_parse(struct front *F, int start)
 {
-	int saved = F->it_start;
-	F->it_start = start;
+	int saved = F->it.start;
+	F->it.start = start;
 	if (scn_parse(F) != 0)
-		fail_at(F, tloc(F->it_last.t), "the scene parser ran out of stack (nesting too deep)");
-	F->it_start = saved;
-}
-
-/* the objects being read, innermost last */
-struct item_cur *cur(struct front *F)
-{
-	return &F->it_cur[F->it_ncur - 1];
-}
-
-void item_push(struct front *F, struct objv *v, const char *what)
-{
-	struct item_cur *c;
-	if (F->it_ncur == F->it_capcur) {
-		int n = F->it_capcur ? 2 * F->it_capcur : 16;
-		struct item_cur *a = fa(F, (size_t)n * sizeof *a);
-		if (F->it_ncur)
-			memcpy(a, F->it_cur, (size_t)F->it_ncur * sizeof *a);
-		F->it_cur = a;
-		F->it_capcur = n;
-	}
-	c = &F->it_cur[F->it_ncur++];
-	c->v = v;
-	c->o = v->o;
-	c->what = what;
-}
-
-struct objv *item_pop(struct front *F)
-{
-	return F->it_cur[--F->it_ncur].v;
+		fail_at(F, tloc(F->it.last.t), "the scene parser ran out of stack (nesting too deep)");
+	F->it.start = saved;
 }
 
 /* An object starting at token first, or NULL (first is pushed back). */
@@ -242,7 +214,7 @@ struct objv *parse_object(struct front *F, struct tv first)
 		return NULL;
 	unget(F, first);
 	scene_parse(F, SC_START_OBJ);
-	return F->it_obj;
+	return F->it.obj;
 }
 
 /* ---- scene items ---- */
@@ -251,23 +223,17 @@ struct objv *parse_object(struct front *F, struct tv first)
  * failed statement are counted from here (parse_scene) */
 void item_stmt_begin(struct front *F)
 {
-	struct tv t = F->it_last;
+	struct tv t = F->it.last;
 	stream_mark(F); /* tokens before this statement may go */
-	F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
-	F->it_stmt = tloc(t.t);
-}
-
-void item_place(struct front *F, struct objv *v)
-{
-	place(F, v, F->it_stmt, F->it_out);
-	objv_free(F, v);
+	F->err.bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
+	F->it.stmt = tloc(t.t);
 }
 
 /* ---- values ---- */
 
 void give_back(struct front *F, struct tv t)
 {
-	if (t.t != F->it_last.t)
+	if (t.t != F->it.last.t)
 		fail_at(F, tloc(t.t), "internal error: the scene parser read past a value");
 	unget(F, t);
 }
@@ -309,23 +275,23 @@ bool is_stmt_start(struct tv t)
 void parse_scene(struct front *F, struct objlist *out)
 {
 	jmp_buf jb;
-	F->recover = &jb;
+	F->err.recover = &jb;
 	if (setjmp(jb)) {
-		if (F->stop)
+		if (F->err.stop)
 			return;
 		/* recover: drop what was read of the statement, through its braces */
-		long eb = F->bal;
+		long eb = F->err.bal;
 		int i;
-		F->depth = 0;
-		F->nodir = 0;
-		F->yy_active = 0;
-		F->yy_paren = 0;
-		F->yy_start = 0;
+		F->lim.depth = 0;
+		F->st.nodir = 0;
+		F->ex.yy_active = 0;
+		F->ex.yy_paren = 0;
+		F->ex.yy_start = 0;
 		ast_release(F, 0);
-		for (i = 0; i < F->npush; i++) {
-			if (tpunct(F->push[i], '{'))
+		for (i = 0; i < F->st.npush; i++) {
+			if (tpunct(F->st.push[i], '{'))
 				eb--;
-			else if (tpunct(F->push[i], '}'))
+			else if (tpunct(F->st.push[i], '}'))
 				eb++;
 		}
 		while (eb > 0) {
@@ -341,14 +307,14 @@ void parse_scene(struct front *F, struct objlist *out)
 		}
 		/* the loops around the error end at their #end: each pass would
 		 * only repeat it */
-		for (i = 0; i < F->ncond; i++)
-			if (F->cond[i].k == C_WHILE || F->cond[i].k == C_FOR)
-				F->cond[i].failed = true;
-		F->bal = 0;
-		F->it_ncur = 0;
-		F->it_nxs = 0;
-		F->it_start = 0;
-		F->recovered = true;
+		for (i = 0; i < F->dir.ncond; i++)
+			if (F->dir.cond[i].k == C_WHILE || F->dir.cond[i].k == C_FOR)
+				F->dir.cond[i].failed = true;
+		F->err.bal = 0;
+		F->it.ncur = 0;
+		F->it.nxs = 0;
+		F->it.start = 0;
+		F->err.recovered = true;
 	}
 	for (;;) {
 		struct tv t;
@@ -356,19 +322,19 @@ void parse_scene(struct front *F, struct objlist *out)
 		t = next(F);
 		if (t.t->kind == TK_EOF)
 			break;
-		F->bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
-		if (F->recovered && !is_stmt_start(t))
+		F->err.bal = tpunct(t, '{') ? 1 : tpunct(t, '}') ? -1 : 0;
+		if (F->err.recovered && !is_stmt_start(t))
 			continue; /* the rest of a failed statement or directive */
-		F->recovered = false;
-		F->it_out = out;
+		F->err.recovered = false;
+		F->it.out = out;
 		unget(F, t);
 		scene_parse(F, SC_START_SCENE);
 		break;
 	}
 	{
 		struct reader *r = rd_top(F);
-		while (F->ncond > r->cond_base) {
-			struct cond *c = &F->cond[--F->ncond];
+		while (F->dir.ncond > r->cond_base) {
+			struct cond *c = &F->dir.cond[--F->dir.ncond];
 			error_at(F, c->loc, "end of file reached but #end expected for this '%s'", cond_word(c->k));
 		}
 	}

@@ -6,45 +6,41 @@
 
 #include "front/parse_int.h"
 
-/* ---- readers ------------------------------------------------------------- */
-
-struct reader *rd_top(struct front *F) { return &F->rd[F->nrd - 1]; }
-
 void rd_push(struct front *F, enum reader_kind k, unsigned file, size_t pos, size_t end,
 		    struct src_loc from)
 {
 	struct reader *r;
-	if (F->nrd == F->caprd) {
-		F->caprd = F->caprd ? F->caprd * 2 : 16;
-		F->rd = xrealloc(F->rd, (size_t)F->caprd * sizeof *F->rd);
+	if (F->st.nrd == F->st.caprd) {
+		F->st.caprd = F->st.caprd ? F->st.caprd * 2 : 16;
+		F->st.rd = xrealloc(F->st.rd, (size_t)F->st.caprd * sizeof *F->st.rd);
 	}
-	F->events++;
-	r = &F->rd[F->nrd++];
+	F->st.events++;
+	r = &F->st.rd[F->st.nrd++];
 	memset(r, 0, sizeof *r);
 	r->kind = k;
 	r->file = file;
 	r->pos = pos;
 	r->end = end;
 	r->from = from;
-	r->cond_base = F->ncond;
+	r->cond_base = F->dir.ncond;
 	scope_push(F);
-	r->scope = F->nscopes - 1;
+	r->scope = F->sc.nscopes - 1;
 }
 
 struct cond *cond_push(struct front *F, enum cond_kind k, struct src_loc l)
 {
 	struct cond *c;
-	if (F->ncond == F->capcond) {
-		F->capcond = F->capcond ? F->capcond * 2 : 16;
-		F->cond = xrealloc(F->cond, (size_t)F->capcond * sizeof *F->cond);
+	if (F->dir.ncond == F->dir.capcond) {
+		F->dir.capcond = F->dir.capcond ? F->dir.capcond * 2 : 16;
+		F->dir.cond = xrealloc(F->dir.cond, (size_t)F->dir.capcond * sizeof *F->dir.cond);
 	}
-	if (F->ncond >= 200 + F->opts->limits.max_macro_depth)
+	if (F->dir.ncond >= 200 + F->opts->limits.max_macro_depth)
 		fail_at(F, l, "conditionals and macro calls nested more than %d deep (raise it with --max-macro-depth)",
 			200 + F->opts->limits.max_macro_depth);
-	c = &F->cond[F->ncond++];
+	c = &F->dir.cond[F->dir.ncond++];
 	memset(c, 0, sizeof *c);
 	c->k = k;
-	c->reader = F->nrd - 1;
+	c->reader = F->st.nrd - 1;
 	c->loc = l;
 	return c;
 }
@@ -65,47 +61,35 @@ const char *cond_word(enum cond_kind k)
 void rd_pop(struct front *F)
 {
 	struct reader *r = rd_top(F);
-	F->events++;
-	if (F->yy_active && F->yy_nctx < 0) {
-		if (F->nrd > F->yy_capctx) {
-			F->yy_capctx = F->nrd * 2;
-			F->yy_ctx = xrealloc(F->yy_ctx, (size_t)F->yy_capctx * sizeof *F->yy_ctx);
+	F->st.events++;
+	if (F->ex.yy_active && F->ex.yy_nctx < 0) {
+		if (F->st.nrd > F->ex.yy_capctx) {
+			F->ex.yy_capctx = F->st.nrd * 2;
+			F->ex.yy_ctx = xrealloc(F->ex.yy_ctx, (size_t)F->ex.yy_capctx * sizeof *F->ex.yy_ctx);
 		}
-		memcpy(F->yy_ctx, F->rd, (size_t)F->nrd * sizeof *F->rd);
-		F->yy_nctx = F->nrd;
+		memcpy(F->ex.yy_ctx, F->st.rd, (size_t)F->st.nrd * sizeof *F->st.rd);
+		F->ex.yy_nctx = F->st.nrd;
 	}
-	while (F->ncond > r->cond_base) {
-		struct cond *c = &F->cond[F->ncond - 1];
+	while (F->dir.ncond > r->cond_base) {
+		struct cond *c = &F->dir.cond[F->dir.ncond - 1];
 		if (r->kind == RD_FILE) {
 			struct src_loc l = c->loc;
-			F->ncond--;
+			F->dir.ncond--;
 			error_at(F, l, "end of file reached but #end expected for this '%s'", cond_word(c->k));
 		} else {
 			struct src_loc l = c->loc;
 			enum cond_kind k = c->k;
-			F->ncond--;
+			F->dir.ncond--;
 			error_at(F, l, "this '%s' is not closed before the end of macro '%s'", cond_word(k),
 				 r->macro->name->s);
 		}
 	}
 	scope_pop(F);
 	if (r->kind == RD_MACRO)
-		F->macro_depth--;
+		F->lim.macro_depth--;
 	else
-		F->include_depth--;
-	F->nrd--;
-}
-
-const struct token *rd_tokens(struct front *F, const struct reader *r)
-{
-	return r->kind == RD_MACRO ? r->macro->tok : F->files[r->file].tok;
-}
-
-/* The tokens of r through r->pos + k exist (or its TK_EOF does). */
-void rd_need(struct front *F, const struct reader *r, size_t k)
-{
-	if (r->pos + k >= F->shi && r->kind == RD_FILE && r->file == F->sfile)
-		stream_fill(F, r->pos + k + 1);
+		F->lim.include_depth--;
+	F->st.nrd--;
 }
 
 /* The next raw token of the current reader, leaving readers that ended. */
@@ -121,7 +105,7 @@ static const struct token *raw_get(struct front *F)
 			continue;
 		}
 		if (t->kind == TK_EOF) {
-			if (F->nrd == 1) {
+			if (F->st.nrd == 1) {
 				return t;
 			}
 			rd_pop(F);
@@ -149,16 +133,6 @@ const struct token *raw_peek_here(struct front *F)
 	struct reader *r = rd_top(F);
 	rd_need(F, r, 1);
 	return &rd_tokens(F, r)[r->pos];
-}
-
-bool is_word(const struct token *t, int kw)
-{
-	return t->kind == TK_WORD && t->u.name->kw == kw;
-}
-
-bool is_punct(const struct token *t, int ch)
-{
-	return t->kind == TK_PUNCT && t->ch == ch;
 }
 
 /* Skip raw tokens to the directive that ends the current block.  want_else:
@@ -221,29 +195,20 @@ int skip_block(struct front *F, struct src_loc open, const char *what, bool want
 /* Lexer errors were reported already: abandon the statement silently. */
 STRAHL_NORETURN void fail_silent(struct front *F)
 {
-	if (F->stop)
-		longjmp(*F->recover, 1);
+	if (F->err.stop)
+		longjmp(*F->err.recover, 1);
 	/* a loop or macro body replays its bad token on every pass: abandoning
 	 * the same statement without a new message would let the loop run to
 	 * its iteration limit, so these count against max_errors too */
-	if (++F->nsilent >= F->opts->limits.max_errors) {
+	if (++F->err.nsilent >= F->opts->limits.max_errors) {
 		struct src_loc none = { 0, 0, 0 };
-		F->stop = true;
-		diag_msg(&F->diag, DIAG_ERROR, none,
+		F->err.stop = true;
+		diag_msg(&F->err.diag, DIAG_ERROR, none,
 			 "stopping: input already reported as erroneous was read %d times "
-			 "(a loop or macro over it; raise the limit with --max-errors)", F->nsilent);
-		longjmp(*F->recover, 1);
+			 "(a loop or macro over it; raise the limit with --max-errors)", F->err.nsilent);
+		longjmp(*F->err.recover, 1);
 	}
-	longjmp(*F->recover, 2);
-}
-
-void unget(struct front *F, struct tv t)
-{
-	if (F->npush == F->cappush) {
-		F->cappush = F->cappush ? F->cappush * 2 : 16;
-		F->push = xrealloc(F->push, (size_t)F->cappush * sizeof *F->push);
-	}
-	F->push[F->npush++] = t;
+	longjmp(*F->err.recover, 2);
 }
 
 struct tv peek(struct front *F)
@@ -257,10 +222,10 @@ struct tv peek(struct front *F)
 void refresh_push(struct front *F, struct name *nm)
 {
 	int i;
-	for (i = 0; i < F->npush; i++) {
-		if (F->push[i].t->kind == TK_WORD && F->push[i].t->u.name == nm) {
+	for (i = 0; i < F->st.npush; i++) {
+		if (F->st.push[i].t->kind == TK_WORD && F->st.push[i].t->u.name == nm) {
 			struct binding *b = bref(nm->bind);
-			F->push[i].val = b ? b->val : NULL;
+			F->st.push[i].val = b ? b->val : NULL;
 		}
 	}
 }
@@ -283,44 +248,44 @@ void raw_expect(struct front *F, int ch, const char *after)
 		fail_at(F, tloc(t), "expected '%c' after '%s'", ch, after);
 }
 
-static struct tv next_tok(struct front *F)
+struct tv next_tok(struct front *F)
 {
 	for (;;) {
 		const struct token *t;
 		struct tv r;
-		if (F->npush) {
-			r = F->push[--F->npush];
-			if (r.t->kind == TK_HASH && !F->nodir) {
+		if (F->st.npush) {
+			r = F->st.push[--F->st.npush];
+			if (r.t->kind == TK_HASH && !F->st.nodir) {
 				directive(F, r.t);
 				continue;
 			}
 			return r;
 		}
 		t = raw_get(F);
-		if ((++F->ticks & 4095) == 0 && F->opts->cancel && *F->opts->cancel) {
+		if ((++F->st.ticks & 4095) == 0 && F->opts->cancel && *F->opts->cancel) {
 			struct src_loc none = { 0, 0, 0 };
-			diag_msg(&F->diag, DIAG_ERROR, none, "interrupted");
-			F->stop = true;
-			longjmp(*F->recover, 1);
+			diag_msg(&F->err.diag, DIAG_ERROR, none, "interrupted");
+			F->err.stop = true;
+			longjmp(*F->err.recover, 1);
 		}
 		if (t->kind == TK_PUNCT) {
 			if (t->ch == '{') {
-				F->bal++;
-				if (F->nbrace == F->capbrace) {
-					F->capbrace = F->capbrace ? F->capbrace * 2 : 64;
-					F->brace = xrealloc(F->brace, F->capbrace * sizeof *F->brace);
+				F->err.bal++;
+				if (F->err.nbrace == F->err.capbrace) {
+					F->err.capbrace = F->err.capbrace ? F->err.capbrace * 2 : 64;
+					F->err.brace = xrealloc(F->err.brace, F->err.capbrace * sizeof *F->err.brace);
 				}
-				F->brace[F->nbrace++] = tloc(t);
+				F->err.brace[F->err.nbrace++] = tloc(t);
 			} else if (t->ch == '}') {
-				F->bal--;
-				if (F->nbrace)
-					F->nbrace--;
+				F->err.bal--;
+				if (F->err.nbrace)
+					F->err.nbrace--;
 			}
 		}
 		r.t = t;
 		r.val = NULL;
 		if (t->kind == TK_HASH) {
-			if (F->nodir)
+			if (F->st.nodir)
 				return r;
 			directive(F, t);
 			continue;
@@ -339,7 +304,7 @@ static struct tv next_tok(struct front *F)
 			if (r.val && r.val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
 				/* A[i][j] is one token carrying the element (SDL_SUBSET 0) */
 				struct value **slot;
-				F->events++;
+				F->st.events++;
 				slot = array_slot(F, r.val->p, tloc(t));
 				if (!*slot)
 					fail_at(F, tloc(t), "array element of '%s' used before it was assigned",
@@ -351,37 +316,17 @@ static struct tv next_tok(struct front *F)
 	}
 }
 
-/* The next token (a parser may hold the last one as its lookahead). */
-struct tv next(struct front *F)
-{
-	struct tv r = next_tok(F);
-	F->tv_last = r.t;
-	return r;
-}
-
 /* A look at the next token that leaves a directive for later: the
  * lookahead after a complete declaration value must not run the next
  * #declare before this one is bound (POV-Ray's Ok_To_Declare). */
 struct tv peek_nodir(struct front *F)
 {
 	struct tv t;
-	F->nodir++;
+	F->st.nodir++;
 	t = next(F);
-	F->nodir--;
+	F->st.nodir--;
 	unget(F, t);
 	return t;
-}
-
-/* ---- token descriptions -------------------------------------------------- */
-
-int tkw(struct tv t)
-{
-	return t.t->kind == TK_WORD ? t.t->u.name->kw : KW_NONE;
-}
-
-bool tpunct(struct tv t, int ch)
-{
-	return t.t->kind == TK_PUNCT && t.t->ch == ch;
 }
 
 void expect(struct front *F, int ch, const char *ctx)

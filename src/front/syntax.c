@@ -12,44 +12,44 @@
 const struct diag_file *dfile(void *user, unsigned idx)
 {
 	struct front *F = user;
-	return idx < F->nfiles ? &F->dfiles[idx] : NULL;
+	return idx < F->src.nfiles ? &F->src.dfiles[idx] : NULL;
 }
 
 void context_notes(struct front *F)
 {
 	int i;
-	const struct reader *rd = F->rd;
-	int nrd = F->nrd;
-	if (F->yy_use_ctx) {
+	const struct reader *rd = F->st.rd;
+	int nrd = F->st.nrd;
+	if (F->ex.yy_use_ctx) {
 		/* an expression evaluated after its parse read past the end of
 		 * the macro or file it came from: the readers of that moment */
-		rd = F->yy_ctx;
-		nrd = F->yy_nctx;
+		rd = F->ex.yy_ctx;
+		nrd = F->ex.yy_nctx;
 	}
 	for (i = nrd - 1; i > 0; i--) {
 		const struct reader *r = &rd[i];
 		if (nrd > 12 && i == nrd - 6) {
 			struct src_loc none = { 0, 0, 0 };
-			diag_msg(&F->diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", nrd - 11);
+			diag_msg(&F->err.diag, DIAG_NOTE, none, "(%d more nested macro calls or includes)", nrd - 11);
 			i = 6;
 			continue;
 		}
 		if (r->kind == RD_MACRO)
-			diag_msg(&F->diag, DIAG_NOTE, r->from, "in macro '%s' called here", r->macro->name->s);
+			diag_msg(&F->err.diag, DIAG_NOTE, r->from, "in macro '%s' called here", r->macro->name->s);
 		else
-			diag_msg(&F->diag, DIAG_NOTE, r->from, "in file included from here");
+			diag_msg(&F->err.diag, DIAG_NOTE, r->from, "in file included from here");
 	}
-	F->yy_use_ctx = false;
+	F->ex.yy_use_ctx = false;
 }
 
 void check_error_limit(struct front *F)
 {
-	if (F->diag.nerrors >= F->opts->limits.max_errors && !F->stop) {
+	if (F->err.diag.nerrors >= F->opts->limits.max_errors && !F->err.stop) {
 		struct src_loc none = { 0, 0, 0 };
-		F->stop = true;
-		diag_msg(&F->diag, DIAG_NOTE, none, "too many errors (%d), stopping", F->diag.nerrors);
-		F->diag.nerrors--; /* the note is not an error */
-		F->diag.nerrors++;
+		F->err.stop = true;
+		diag_msg(&F->err.diag, DIAG_NOTE, none, "too many errors (%d), stopping", F->err.diag.nerrors);
+		F->err.diag.nerrors--; /* the note is not an error */
+		F->err.diag.nerrors++;
 	}
 }
 
@@ -58,7 +58,7 @@ void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_WARNING, l, fmt, ap);
+	diag_vmsg(&F->err.diag, DIAG_WARNING, l, fmt, ap);
 	va_end(ap);
 }
 
@@ -69,7 +69,7 @@ void note_at(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_NOTE, l, fmt, ap);
+	diag_vmsg(&F->err.diag, DIAG_NOTE, l, fmt, ap);
 	va_end(ap);
 }
 
@@ -78,11 +78,11 @@ void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
 	va_end(ap);
 	context_notes(F);
 	check_error_limit(F);
-	longjmp(*F->recover, 1);
+	longjmp(*F->err.recover, 1);
 }
 
 /* An error after which parsing goes on. */
@@ -93,12 +93,12 @@ void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->diag, DIAG_ERROR, l, fmt, ap);
+	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
 	va_end(ap);
 	context_notes(F);
 	check_error_limit(F);
-	if (F->stop)
-		longjmp(*F->recover, 1);
+	if (F->err.stop)
+		longjmp(*F->err.recover, 1);
 }
 
 static const char *kind_name(enum vkind k, int n)
@@ -171,9 +171,9 @@ void suggest(struct front *F, struct tv t)
 			best = kw_name(k);
 		}
 	}
-	for (i = 0; i < F->nscopes; i++) {
+	for (i = 0; i < F->sc.nscopes; i++) {
 		struct binding *b;
-		for (b = F->scopes[i].list; b; b = b->snext) {
+		for (b = F->sc.scopes[i].list; b; b = b->snext) {
 			int d = diag_edit_distance(s, b->name->s, bd);
 			if (d <= bd && (d < bd || !best) && strcmp(s, b->name->s) != 0) {
 				bd = d;
@@ -194,22 +194,22 @@ void fail_expected(struct front *F, struct tv t, const char *what)
 	if (t.t->kind == TK_ERROR)
 		fail_silent(F);
 	if (t.val && t.val->k == V_UNSUP && t.val->unsup) {
-		diag_msg(&F->diag, DIAG_ERROR, l, "'%s' is not supported by strahl", t.val->unsup->what);
+		diag_msg(&F->err.diag, DIAG_ERROR, l, "'%s' is not supported by strahl", t.val->unsup->what);
 		note_at(F, t.val->unsup->loc, "'%s' was declared here", t.t->u.name->s);
 		context_notes(F);
 		check_error_limit(F);
-		longjmp(*F->recover, 2);
+		longjmp(*F->err.recover, 2);
 	}
 	if (t.t->kind == TK_WORD && t.t->u.name->kw < 0 && !t.val)
-		diag_msg(&F->diag, DIAG_ERROR, l, "undeclared identifier '%s' (expected %s)", t.t->u.name->s, what);
+		diag_msg(&F->err.diag, DIAG_ERROR, l, "undeclared identifier '%s' (expected %s)", t.t->u.name->s, what);
 	else
-		diag_msg(&F->diag, DIAG_ERROR, l, "expected %s, found %s", what, describe(F, t));
+		diag_msg(&F->err.diag, DIAG_ERROR, l, "expected %s, found %s", what, describe(F, t));
 	suggest(F, t);
-	if ((t.t->kind == TK_EOF || is_stmt_start(t)) && F->nbrace)
-		note_at(F, F->brace[F->nbrace - 1], "to match this '{'");
+	if ((t.t->kind == TK_EOF || is_stmt_start(t)) && F->err.nbrace)
+		note_at(F, F->err.brace[F->err.nbrace - 1], "to match this '{'");
 	context_notes(F);
 	check_error_limit(F);
-	longjmp(*F->recover, 2);
+	longjmp(*F->err.recover, 2);
 }
 
 void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what)
@@ -221,7 +221,7 @@ void front_fail_tok(struct front *F, const struct token *t, struct value *val, c
 }
 
 /* The parser's own message: what the grammar expected at the token it
- * could not take (F->yy_last), in the words of the hand-written items. */
+ * could not take (F->ex.yy_last), in the words of the hand-written items. */
 void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n)
 {
 	char what[160];
@@ -247,7 +247,7 @@ void front_syntax_error(struct front *F, struct src_loc l, const char *msg, cons
 	if (expr || str || !k)
 		snprintf(what + k, sizeof what - k, "%s%s", k ? " or " : "",
 			 str && !expr ? "a string expression" : "a numeric expression");
-	fail_expected(F, F->yy_last, what);
+	fail_expected(F, F->ex.yy_last, what);
 }
 
 /* ---- syntax errors ---- */
@@ -259,9 +259,9 @@ const char *tok_text(struct tv t)
 
 void item_syntax_error(struct front *F, unsigned want)
 {
-	struct tv t = F->it_last, p = F->it_prev;
+	struct tv t = F->it.last, p = F->it.prev;
 	char w[160];
-	const char *what = F->it_ncur ? cur(F)->what : NULL;
+	const char *what = F->it.ncur ? cur(F)->what : NULL;
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	if (want & IW_ITEM) {

@@ -46,10 +46,10 @@ void skip_braces(struct front *F)
 void error_unsup(struct front *F, const struct unsup *u, struct src_loc use)
 {
 	if (use.line && (use.line != u->loc.line || use.col != u->loc.col || use.file != u->loc.file)) {
-		diag_msg(&F->diag, DIAG_ERROR, use, "'%s' is not supported by strahl", u->what);
+		diag_msg(&F->err.diag, DIAG_ERROR, use, "'%s' is not supported by strahl", u->what);
 		note_at(F, u->loc, "'%s' appears here", u->what);
 	} else {
-		diag_msg(&F->diag, DIAG_ERROR, u->loc, "'%s' is not supported by strahl", u->what);
+		diag_msg(&F->err.diag, DIAG_ERROR, u->loc, "'%s' is not supported by strahl", u->what);
 	}
 	context_notes(F);
 	check_error_limit(F);

@@ -33,7 +33,7 @@ struct xcache {
 static double lex_defined(struct front *F)
 {
 	const struct token *n;
-	F->events++;
+	F->st.events++;
 	expect(F, '(', "after 'defined'");
 	n = raw_here(F);
 	if (n->kind != TK_WORD)
@@ -78,15 +78,15 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 	struct tv t;
 	struct ast *n;
 	int kw;
-	if (F->yy_start) {
-		int s = F->yy_start;
-		F->yy_start = 0;
+	if (F->ex.yy_start) {
+		int s = F->ex.yy_start;
+		F->ex.yy_start = 0;
 		lval->n = NULL;
 		memset(lloc, 0, sizeof *lloc);
 		return s;
 	}
 	t = next(F);
-	F->yy_last = t;
+	F->ex.yy_last = t;
 	*lloc = tloc(t.t);
 	switch (t.t->kind) {
 	case TK_EOF: return EOI;
@@ -105,13 +105,13 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 	case TK_PUNCT:
 		switch (t.t->ch) {
 		case '(':
-			if (F->depth + 5 * ++F->yy_paren > F->opts->limits.max_nesting)
+			if (F->lim.depth + 5 * ++F->ex.yy_paren > F->opts->limits.max_nesting)
 				fail_at(F, tloc(t.t),
 					"expression nested too deeply (limit %d, each '(' counting 5; raise it with --max-nesting)",
 					F->opts->limits.max_nesting);
 			return '(';
 		case ')':
-			F->yy_paren--;
+			F->ex.yy_paren--;
 			return ')';
 		case '+': case '-': case '*': case '/': case '!': case '.': case '<': case '>':
 		case '=': case '&': case '|': case '?': case ':': case ',': case '{': case '}':
@@ -212,16 +212,16 @@ static struct ast *tree_copy(struct front *F, const struct ast *n, struct ast **
 static size_t xc_slot(const struct front *F, const struct token *t, int start)
 {
 	uintptr_t h = ((uintptr_t)t >> 3) * 2654435761u + (uintptr_t)start;
-	return (size_t)(h ^ (h >> 17)) & (F->nxc_cap - 1);
+	return (size_t)(h ^ (h >> 17)) & (F->ex.nxc_cap - 1);
 }
 
 static struct xcache *xc_find(struct front *F, const struct token *t, int start)
 {
 	size_t i;
-	if (!F->nxc_cap)
+	if (!F->ex.nxc_cap)
 		return NULL;
-	for (i = xc_slot(F, t, start);; i = (i + 1) & (F->nxc_cap - 1)) {
-		struct xcache *x = &F->xc[i];
+	for (i = xc_slot(F, t, start);; i = (i + 1) & (F->ex.nxc_cap - 1)) {
+		struct xcache *x = &F->ex.xc[i];
 		if (!x->tok)
 			return NULL;
 		if (x->tok == t && x->start == start)
@@ -236,24 +236,24 @@ static void xc_store(struct front *F, const struct token *t, int start, uint32_t
 	int nid = 0, cap = 0;
 	if (!x) {
 		size_t i;
-		if ((F->nxc + 1) * 2 > F->nxc_cap) {
-			size_t oc = F->nxc_cap, k;
-			struct xcache *old = F->xc;
-			F->nxc_cap = oc ? oc * 2 : 64;
-			F->xc = xmalloc(F->nxc_cap * sizeof *F->xc);
-			memset(F->xc, 0, F->nxc_cap * sizeof *F->xc);
+		if ((F->ex.nxc + 1) * 2 > F->ex.nxc_cap) {
+			size_t oc = F->ex.nxc_cap, k;
+			struct xcache *old = F->ex.xc;
+			F->ex.nxc_cap = oc ? oc * 2 : 64;
+			F->ex.xc = xmalloc(F->ex.nxc_cap * sizeof *F->ex.xc);
+			memset(F->ex.xc, 0, F->ex.nxc_cap * sizeof *F->ex.xc);
 			for (k = 0; k < oc; k++)
 				if (old[k].tok) {
-					for (i = xc_slot(F, old[k].tok, old[k].start); F->xc[i].tok; i = (i + 1) & (F->nxc_cap - 1))
+					for (i = xc_slot(F, old[k].tok, old[k].start); F->ex.xc[i].tok; i = (i + 1) & (F->ex.nxc_cap - 1))
 						;
-					F->xc[i] = old[k];
+					F->ex.xc[i] = old[k];
 				}
 			free(old);
 		}
-		for (i = xc_slot(F, t, start); F->xc[i].tok; i = (i + 1) & (F->nxc_cap - 1))
+		for (i = xc_slot(F, t, start); F->ex.xc[i].tok; i = (i + 1) & (F->ex.nxc_cap - 1))
 			;
-		x = &F->xc[i];
-		F->nxc++;
+		x = &F->ex.xc[i];
+		F->ex.nxc++;
 	} else {
 		free(x->ids);
 	}
@@ -269,12 +269,12 @@ static void xc_store(struct front *F, const struct token *t, int start, uint32_t
 void xc_free(struct front *F)
 {
 	size_t i;
-	for (i = 0; i < F->nxc_cap; i++)
-		if (F->xc[i].tok)
-			free(F->xc[i].ids);
-	free(F->xc);
-	F->xc = NULL;
-	F->nxc = F->nxc_cap = 0;
+	for (i = 0; i < F->ex.nxc_cap; i++)
+		if (F->ex.xc[i].tok)
+			free(F->ex.xc[i].ids);
+	free(F->ex.xc);
+	F->ex.xc = NULL;
+	F->ex.nxc = F->ex.nxc_cap = 0;
 }
 
 /* whether the stream is replaying: a loop or a macro body */
@@ -283,8 +283,8 @@ static bool replaying(const struct front *F, const struct reader *r)
 	int i;
 	if (r->kind == RD_MACRO)
 		return true;
-	for (i = F->ncond - 1; i >= r->cond_base; i--)
-		if (F->cond[i].k == C_WHILE || F->cond[i].k == C_FOR)
+	for (i = F->dir.ncond - 1; i >= r->cond_base; i--)
+		if (F->dir.cond[i].k == C_WHILE || F->dir.cond[i].k == C_FOR)
 			return true;
 	return false;
 }
@@ -312,9 +312,9 @@ static struct ast *xc_reuse(struct front *F, struct xcache *x, struct reader *r)
 			memcpy(l->v, v->v, sizeof l->v);
 		}
 	}
-	F->npush = 0;
+	F->st.npush = 0;
 	r->pos += x->len - 1;
-	F->ticks += x->len;
+	F->st.ticks += x->len;
 	return x->tree;
 }
 
@@ -322,57 +322,57 @@ static struct ast *xc_reuse(struct front *F, struct xcache *x, struct reader *r)
  * ended it goes back to the stream. */
 static struct ast *expr_parse(struct front *F, int start, struct src_loc *first)
 {
-	int saved_paren = F->yy_paren, saved_start = F->yy_start;
+	int saved_paren = F->ex.yy_paren, saved_start = F->ex.yy_start;
 	struct ast *a;
 	struct tv p = peek(F);
 	struct reader *r = rd_top(F);
 	const struct token *base = rd_tokens(F, r);
 	unsigned long ev0;
-	int nrd0 = F->nrd;
+	int nrd0 = F->st.nrd;
 	size_t pos0 = r->pos;
-	bool cacheable = F->npush == 1 && r->pos > 0 && p.t == &base[r->pos - 1] && replaying(F, r);
+	bool cacheable = F->st.npush == 1 && r->pos > 0 && p.t == &base[r->pos - 1] && replaying(F, r);
 	*first = tloc(p.t);
 	if (cacheable) {
 		struct xcache *x = xc_find(F, p.t, start);
 		if (x && (a = xc_reuse(F, x, r)) != NULL) {
-			F->yy_nctx = -1;
+			F->ex.yy_nctx = -1;
 			return a;
 		}
 	}
-	F->events++;
-	ev0 = F->events;
-	F->yy_start = start;
-	F->yy_paren = 0;
-	F->yy_nctx = -1;
-	F->yy_active++;
-	if (sdl_parse(F) != 0 || !F->ast_out)
+	F->st.events++;
+	ev0 = F->st.events;
+	F->ex.yy_start = start;
+	F->ex.yy_paren = 0;
+	F->ex.yy_nctx = -1;
+	F->ex.yy_active++;
+	if (sdl_parse(F) != 0 || !F->ex.ast_out)
 		fail_at(F, *first, "the expression parser ran out of stack (nesting too deep)");
-	F->yy_active--;
-	a = F->ast_out;
-	F->ast_out = NULL;
-	if (cacheable && F->events == ev0 && F->nrd == nrd0 && rd_top(F)->file == r->file) {
+	F->ex.yy_active--;
+	a = F->ex.ast_out;
+	F->ex.ast_out = NULL;
+	if (cacheable && F->st.events == ev0 && F->st.nrd == nrd0 && rd_top(F)->file == r->file) {
 		/* r is still valid: no reader was pushed or popped */
-		size_t end = r->pos - (F->ast_stop ? 1u : 0u);
-		if (end >= pos0 && (!F->ast_stop || F->yy_last.t == &base[end]))
-			xc_store(F, p.t, start, (uint32_t)(end - pos0 + 1), F->ast_stop, a);
+		size_t end = r->pos - (F->ex.ast_stop ? 1u : 0u);
+		if (end >= pos0 && (!F->ex.ast_stop || F->ex.yy_last.t == &base[end]))
+			xc_store(F, p.t, start, (uint32_t)(end - pos0 + 1), F->ex.ast_stop, a);
 	}
-	if (F->ast_stop)
-		unget(F, F->yy_last);
-	F->yy_paren = saved_paren;
-	F->yy_start = saved_start;
+	if (F->ex.ast_stop)
+		unget(F, F->ex.yy_last);
+	F->ex.yy_paren = saved_paren;
+	F->ex.yy_start = saved_start;
 	return a;
 }
 
 /* evaluation of the tree just parsed, with the notes of its context */
 static void eval_begin(struct front *F)
 {
-	F->yy_use_ctx = F->yy_nctx >= 0;
+	F->ex.yy_use_ctx = F->ex.yy_nctx >= 0;
 }
 
 static void eval_end(struct front *F)
 {
-	F->yy_use_ctx = false;
-	F->yy_nctx = -1;
+	F->ex.yy_use_ctx = false;
+	F->ex.yy_nctx = -1;
 }
 
 /* Whether raw token t, after a complete value, ends it for certain: it
@@ -407,11 +407,11 @@ static bool expr_literal(struct front *F, int start, int *terms, struct num *out
 	const struct token *base, *t, *p;
 	size_t pos = r->pos, end = r->kind == RD_MACRO ? r->end : SIZE_MAX;
 	struct num v;
-	if (F->npush != 1 || pos == 0)
+	if (F->st.npush != 1 || pos == 0)
 		return false;
 	rd_need(F, r, 32); /* the longest literal: '<' and 5 signed terms */
 	base = rd_tokens(F, r);
-	p = F->push[0].t;
+	p = F->st.push[0].t;
 	if (p != &base[pos - 1])
 		return false;
 	if (p->kind == TK_NUM) {
@@ -456,14 +456,14 @@ static bool expr_literal(struct front *F, int start, int *terms, struct num *out
 		return false;
 	}
 	*first = tloc(p);
-	F->ticks += pos - r->pos + 1;
+	F->st.ticks += pos - r->pos + 1;
 	r->pos = pos;
-	F->npush = 0;
+	F->st.npush = 0;
 	return true;
 }
 
 /* SUM or FULL with the caller's term count */
-static struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first)
+struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first)
 {
 	size_t mark = ast_mark(F);
 	struct ast *a;
@@ -483,12 +483,6 @@ struct num parse_full(struct front *F, int *terms)
 {
 	struct src_loc l;
 	return expr_num(F, START_FULL, terms, &l);
-}
-
-struct num parse_sum(struct front *F, int *terms)
-{
-	struct src_loc l;
-	return expr_num(F, START_SUM, terms, &l);
 }
 
 static double want_float(struct front *F, struct num r, struct src_loc l)
@@ -556,58 +550,4 @@ struct num promote(struct num a, int n)
 struct lstr *lstr_make(struct front *F, const char *s, size_t n)
 {
 	return eval_lstr(F, s, n);
-}
-
-
-bool is_string_start(struct tv t)
-{
-	switch (tkw(t)) {
-	case KW_str: case KW_concat: case KW_chr: case KW_substr: case KW_strupr: case KW_strlwr:
-	case KW_vstr: case KW_datetime:
-		return true;
-	default:
-		break;
-	}
-	return t.t->kind == TK_STR || (t.val && t.val->k == V_STR);
-}
-
-bool is_colour_kw(int kw)
-{
-	switch (kw) {
-	case KW_rgb: case KW_rgbf: case KW_rgbt: case KW_rgbft: case KW_srgb: case KW_srgbf:
-	case KW_srgbt: case KW_srgbft: case KW_red: case KW_green: case KW_blue: case KW_filter:
-	case KW_transmit: case KW_alpha: case KW_color: case KW_colour:
-		return true;
-	default:
-		return false;
-	}
-}
-
-bool is_num_start(struct tv t)
-{
-	switch (t.t->kind) {
-	case TK_NUM: return true;
-	case TK_PUNCT: return t.t->ch == '<' || t.t->ch == '(' || t.t->ch == '+' || t.t->ch == '-' || t.t->ch == '!';
-	case TK_WORD: break;
-	default: return false;
-	}
-	if (t.val)
-		return t.val->k == V_NUM;
-	switch (tkw(t)) {
-	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
-	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:
-	case KW_ceil: case KW_clock: case KW_clock_on: case KW_cos: case KW_cosh: case KW_defined:
-	case KW_degrees: case KW_div: case KW_exp: case KW_false: case KW_floor: case KW_int: case KW_ln:
-	case KW_log: case KW_max: case KW_min: case KW_mod: case KW_no: case KW_off: case KW_on: case KW_pi:
-	case KW_pow: case KW_radians: case KW_rand: case KW_seed: case KW_select: case KW_sin: case KW_sinh:
-	case KW_sqrt: case KW_strcmp: case KW_strlen: case KW_tan: case KW_tanh: case KW_true: case KW_val:
-	case KW_vdot: case KW_version: case KW_vlength: case KW_yes: case KW_vaxis_rotate: case KW_vcross:
-	case KW_vnormalize: case KW_vrotate: case KW_x: case KW_y: case KW_z: case KW_t: case KW_u: case KW_v:
-	case KW_dimension_size: case KW_dimensions: case KW_file_exists: case KW_inside: case KW_now:
-	case KW_vturbulence: case KW_trace: case KW_min_extent: case KW_max_extent: case KW_sqr:
-	case KW_sum: case KW_prod:
-		return true;
-	default:
-		return false;
-	}
 }

@@ -27,7 +27,7 @@ struct xform *xf_then(struct front *F, const struct xform *a, const struct xform
 	else
 		*r = *x;
 	if (!xf_finite(r))
-		fail_at(F, F->xf_loc, "the transformations together overflow: the result is not a finite number");
+		fail_at(F, F->it.xf_loc, "the transformations together overflow: the result is not a finite number");
 	return r;
 }
 
@@ -93,7 +93,7 @@ bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
 	}
 	unget(F, t);
 	scene_parse(F, SC_START_XF);
-	*out = F->it_xf;
+	*out = F->it.xf;
 	return true;
 }
 
@@ -101,7 +101,7 @@ bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
 
 static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
 {
-	F->xf_loc = l;
+	F->it.xf_loc = l;
 	/* e.g. scale 1e-310: finite, but its inverse is not */
 	if (!xf_finite(x))
 		fail_at(F, l, "the transformation or its inverse is not a finite number");
@@ -109,55 +109,55 @@ static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
 
 static int xs_push(struct front *F)
 {
-	if (F->it_nxs == F->it_capxs) {
-		int n = F->it_capxs ? 2 * F->it_capxs : 16;
+	if (F->it.nxs == F->it.capxs) {
+		int n = F->it.capxs ? 2 * F->it.capxs : 16;
 		struct item_xf *a = fa(F, (size_t)n * sizeof *a);
-		if (F->it_nxs)
-			memcpy(a, F->it_xs, (size_t)F->it_nxs * sizeof *a);
-		F->it_xs = a;
-		F->it_capxs = n;
+		if (F->it.nxs)
+			memcpy(a, F->it.xs, (size_t)F->it.nxs * sizeof *a);
+		F->it.xs = a;
+		F->it.capxs = n;
 	}
-	F->it_xs[F->it_nxs].inverse = false;
-	F->it_xs[F->it_nxs].kw = KW_transform;
-	return F->it_nxs++;
+	F->it.xs[F->it.nxs].inverse = false;
+	F->it.xs[F->it.nxs].kw = KW_transform;
+	return F->it.nxs++;
 }
 
 /* the transformation xi, taken off the stack (valid until the next push) */
 struct xform *xs_pop(struct front *F, int xi)
 {
-	if (xi != F->it_nxs - 1)
-		fail_at(F, F->xf_loc, "internal error: transformations taken out of order");
-	F->it_nxs--;
-	return &F->it_xs[xi].x;
+	if (xi != F->it.nxs - 1)
+		fail_at(F, F->it.xf_loc, "internal error: transformations taken out of order");
+	F->it.nxs--;
+	return &F->it.xs[xi].x;
 }
 
 static int xs_done(struct front *F, int xi, struct src_loc l)
 {
-	xf_done(F, &F->it_xs[xi].x, l);
+	xf_done(F, &F->it.xs[xi].x, l);
 	return xi;
 }
 
 int item_translate(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
-	F->it_xs[xi].kw = KW_translate;
-	xform_translate(&F->it_xs[xi].x, v);
+	F->it.xs[xi].kw = KW_translate;
+	xform_translate(&F->it.xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
 
 int item_rotate(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
-	F->it_xs[xi].kw = KW_rotate;
-	xform_rotate(&F->it_xs[xi].x, v);
+	F->it.xs[xi].kw = KW_rotate;
+	xform_rotate(&F->it.xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
 
 int item_scale(struct front *F, vec3 v, struct src_loc l)
 {
 	int xi = xs_push(F);
-	F->it_xs[xi].kw = KW_scale;
-	xform_scale(&F->it_xs[xi].x, v);
+	F->it.xs[xi].kw = KW_scale;
+	xform_scale(&F->it.xs[xi].x, v);
 	return xs_done(F, xi, l);
 }
 
@@ -167,38 +167,38 @@ int item_matrix(struct front *F, struct src_loc l)
 	int xi;
 	parse_matrix(F, &m, l);
 	xi = xs_push(F);
-	F->it_xs[xi].x = m;
+	F->it.xs[xi].x = m;
 	return xs_done(F, xi, l);
 }
 
 int item_xf_id(struct front *F, struct tv id, struct src_loc l)
 {
 	int xi = xs_push(F);
-	F->it_xs[xi].x = *(const struct xform *)id.val->p;
+	F->it.xs[xi].x = *(const struct xform *)id.val->p;
 	return xs_done(F, xi, l);
 }
 
 int item_xf_list(struct front *F)
 {
 	int xi = xs_push(F);
-	xform_identity(&F->it_xs[xi].x);
+	xform_identity(&F->it.xs[xi].x);
 	return xi;
 }
 
 void item_xf_add(struct front *F, int list, int xi)
 {
 	struct xform x = *xs_pop(F, xi);
-	xform_compose(&F->it_xs[list].x, &F->it_xs[list].x, &x);
+	xform_compose(&F->it.xs[list].x, &F->it.xs[list].x, &x);
 }
 
 void item_xf_inverse(struct front *F, int list)
 {
-	F->it_xs[list].inverse = true;
+	F->it.xs[list].inverse = true;
 }
 
 int item_xf_block(struct front *F, int list, struct src_loc l)
 {
-	struct item_xf *b = &F->it_xs[list];
+	struct item_xf *b = &F->it.xs[list];
 	if (b->inverse)
 		xform_invert(&b->x);
 	b->inverse = false;
@@ -207,5 +207,5 @@ int item_xf_block(struct front *F, int list, struct src_loc l)
 
 void item_xf_result(struct front *F, int xi)
 {
-	F->it_xf = *xs_pop(F, xi);
+	F->it.xf = *xs_pop(F, xi);
 }
