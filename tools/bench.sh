@@ -219,7 +219,7 @@ if command -v valgrind >/dev/null 2>&1; then
 		"$STRAHL" render --quiet --threads 1 -W 64 -H 48 -o "$D/one.png" "$D/one.scene" >/dev/null 2>&1 || true
 	echo "  instructions, whole process (callgrind), top inclusive:"
 	callgrind_annotate --inclusive=yes "$D/cg.startup" 2>/dev/null |
-		grep -E 'PROGRAM TOTALS|_dl_start|_dl_relocate|png_|render_scene|compile|lower_scene|omp|main ' |
+		grep -E 'PROGRAM TOTALS|_dl_start|_dl_relocate|png_|render_frame|compile|lower_scene|omp|main ' |
 		head -n 12 | sed 's/^/    /'
 fi
 
@@ -249,7 +249,7 @@ fi
 
 # ---- 6. cost ladder: callgrind instructions per pixel, 80x60, 1 thread
 if want ladder && command -v valgrind >/dev/null 2>&1; then
-	echo "== cost ladder: instructions per pixel in render_scene (callgrind, 80x60, 1 thread)"
+	echo "== cost ladder: instructions per pixel in render_frame (callgrind, 80x60, 1 thread)"
 	ladder() { # STEP: the scene with every feature up to STEP
 		ls_=$1
 		echo "camera { location <0, 1, -4> look_at <0, 0.3, 0> }"
@@ -278,7 +278,7 @@ if want ladder && command -v valgrind >/dev/null 2>&1; then
 		st=$s; [ $s -ge 10 ] && st=9
 		ladder $st > "$D/ladder$s.scene"
 		aa=""; [ $s -ge 10 ] && aa="-A 0.3"
-		valgrind --tool=callgrind --dump-instr=no --toggle-collect='render_scene' \
+		valgrind --tool=callgrind --dump-instr=no --toggle-collect='render_frame' \
 			--callgrind-out-file="$D/cg.ladder$s" "$STRAHL" render --quiet --threads 1 $aa \
 			-W 80 -H 60 -o "$D/ladder$s.png" "$D/ladder$s.scene" > /dev/null 2> "$D/cg.err" || true
 		ir=$(sed -n 's/^summary: *\([0-9]*\).*/\1/p' "$D/cg.ladder$s" | head -n 1)

@@ -5,14 +5,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 
-/* A picture as the renderer makes it: 4 floats per pixel, row 0 at the top.
- * r g b are linear working-space values (not clipped); a is alpha = 1 - t,
- * with rgb already including the transparent background's contribution
- * (POV-Ray's premultiplied internal form, POVRAY_FACTS 7.3). */
-struct image {
-	int width, height;
-	float *px; /* width*height*4 */
-};
+#include "util/pixels.h" /* struct image */
 
 struct image *img_new(int width, int height); /* NULL when out of memory */
 void img_free(struct image *im);

@@ -1,4 +1,5 @@
-/* render.h - lowering a scene into its render form and tracing it. */
+/* render.h - tracing a render form (src/lower/rform.h, made by
+ * strahl/lower.h's lower_scene) into a pixel buffer. */
 #ifndef STRAHL_RENDER_H
 #define STRAHL_RENDER_H
 
@@ -6,8 +7,8 @@
 #include <stdbool.h>
 #include <stdint.h>
 
-#include "strahl/image.h"
-#include "strahl/scene.h"
+#include "lower/rform.h"
+#include "util/pixels.h"
 
 struct render_opts {
 	int width, height;    /* default 800x600 */
@@ -29,32 +30,20 @@ struct render_opts {
 };
 
 struct render_stats {
-	double seconds_lower, seconds_render;
+	double seconds_lower;  /* the caller's: render_frame leaves it as it is */
+	double seconds_render;
 	uint64_t rays_camera, rays_shadow, rays_reflected, rays_refracted;
 	uint64_t tests_bvh_node, tests_primitive;
 	size_t bytes_render_form;
 	unsigned features; /* what the lowered scene uses (enum render_feature) */
 };
 
-enum render_feature {
-	FEAT_TRANSFORMS = 1u << 0,
-	FEAT_SHADOWS = 1u << 1,
-	FEAT_REFLECTION = 1u << 2,
-	FEAT_TRANSPARENCY = 1u << 3,
-	FEAT_REFRACTION = 1u << 4,
-	FEAT_CSG = 1u << 5,
-	FEAT_AREA_LIGHTS = 1u << 6,
-	FEAT_SPOTLIGHTS = 1u << 7,
-	FEAT_PATTERNS = 1u << 8,
-	FEAT_HIGHLIGHTS = 1u << 9,
-	FEAT_FADE = 1u << 10,
-};
-
 void render_opts_default(struct render_opts *o);
 
-/* Render sc into out (allocated by the caller at o->width x o->height).
- * Returns false only when cancelled or out of memory (err set). */
-bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
+/* Trace rf into out (allocated by the caller at o->width x o->height);
+ * builds the tracer's tables on the first call (thread-safe).  Returns
+ * false only when cancelled (err set). */
+bool render_frame(const struct rform *rf, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen);
 
 #endif

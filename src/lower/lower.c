@@ -1,16 +1,18 @@
-/* lower.c - scene graph -> render form (see lower.h). */
-#include "lower/lower.h"
-#include "render/blob.h"
+/* lower.c - scene graph -> render form (strahl/lower.h, lower/rform.h). */
+#include "strahl/lower.h"
+
+#include <omp.h>
 
 #include <float.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/blob.h"
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/text.h"
-#include "strahl/render.h"
+#include "lower/rform.h"
 #include "util/arena.h"
 
 /* const view of a matrix (C99 does not convert double[4][3] implicitly) */
@@ -23,6 +25,7 @@ struct lslot {
 
 struct lctx {
 	struct rform *rf;
+	const struct scene *sc;
 	struct arena *a;
 	/* pointer -> lowered texture, open addressing; key and value side by
 	 * side, one cache line per probe */
@@ -218,7 +221,7 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 	r->crackle_metric = p->crackle_metric;
 	r->crackle_offset = p->crackle_offset;
 	r->crackle_solid = p->crackle_solid;
-	r->noise_gen = p->noise_generator ? p->noise_generator : noise_scene_generator(L->rf->sc);
+	r->noise_gen = p->noise_generator ? p->noise_generator : noise_scene_generator(L->sc);
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {
 		double m[4][3];
@@ -267,7 +270,7 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 	r->nslope = n->nslope;
 	r->control0 = n->control0;
 	r->control1 = n->control1;
-	r->nwaves = L->rf->sc->number_of_waves > 0 ? L->rf->sc->number_of_waves : NORMAL_NWAVES;
+	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;
 	if (r->nwaves > NORMAL_MAX_WAVES)
 		r->nwaves = NORMAL_MAX_WAVES;
 	r->slope = n->slope;
@@ -571,7 +574,7 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		}
 		return true;
 	}
-	o->tex = lower_tex(L, in.tex ? in.tex : L->rf->sc->default_texture);
+	o->tex = lower_tex(L, in.tex ? in.tex : L->sc->default_texture);
 	o->itex = so->interior_texture ? lower_tex(L, so->interior_texture) : NULL;
 	if (o->interior->ior != 1.0 && !(o->tex->opaque && (!o->itex || o->itex->opaque)))
 		rf->features |= FEAT_REFRACTION;
@@ -687,19 +690,10 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 	case SHAPE_BLOB: {
 		const struct scene_blob *sb = so->u.blob;
 		struct blob_data *bd = lalloc(L, sizeof *bd);
-		struct blob_comp *bc = lalloc(L, (sb->n ? sb->n : 1) * sizeof *bc);
 		vec3 lo, hi;
-		for (size_t i = 0; i < sb->n; i++) {
-			bc[i].cylinder = sb->c[i].cylinder;
-			bc[i].a = sb->c[i].a;
-			bc[i].b = sb->c[i].b;
-			bc[i].r = sb->c[i].radius;
-			bc[i].s = sb->c[i].strength;
-			bc[i].xf = sb->c[i].xf;
-		}
 		bd->threshold = sb->threshold;
 		bd->n = sb->n;
-		bd->c = bc;
+		bd->c = sb->c;
 		if (ident) {
 			o->xk = XK_TRANSLATE;
 			o->off = v3(m[3][0], m[3][1], m[3][2]);
@@ -919,19 +913,93 @@ static void lower_top(struct lctx *L, const struct scene_object *so, struct inhe
 		rf->obj[rf->nobj++] = o;
 }
 
-struct rform *lower_scene(const struct scene *sc) { return lower_scene_mt(sc, 1); }
-
-struct rform *lower_scene_mt(const struct scene *sc, int threads)
+/* The scene-wide settings the tracer reads, and the fogs. */
+static void lower_settings(struct lctx *L, const struct scene *sc)
 {
+	struct rform *rf = L->rf;
+	rf->version = sc->version;
+	rf->gamma_mode = sc->gamma_mode;
+	rf->assumed_gamma = sc->assumed_gamma;
+	rf->background = sc->background;
+	rf->ambient_light = sc->ambient_light;
+	rf->max_trace_level = sc->max_trace_level;
+	rf->adc_bailout = sc->adc_bailout;
+	rf->irid_wavelength = sc->irid_wavelength;
+	rf->nfogs = sc->nfogs;
+	rf->fogs = lalloc(L, (sc->nfogs ? sc->nfogs : 1) * sizeof *rf->fogs);
+	for (size_t i = 0; i < sc->nfogs; i++) {
+		const struct fog *f = &sc->fogs[i];
+		struct rfog *r = &rf->fogs[i];
+		r->type = f->type;
+		r->distance = f->distance;
+		r->colour = f->colour;
+		r->offset = f->offset;
+		r->alt = f->alt;
+		r->up = f->up;
+		r->has_turb = f->has_turb;
+		r->turbulence = f->turbulence;
+		r->octaves = f->octaves;
+		r->omega = f->omega;
+		r->lambda = f->lambda;
+		r->turb_depth = f->turb_depth;
+		r->noise_gen = noise_scene_generator(sc);
+	}
+}
+
+/* A light: its centred position and axis, spot cosines, and the rest as
+ * written. */
+static void lower_light(struct rform *rf, const struct light *l, struct rlight *r)
+{
+	r->pos = v3_sub(l->location, rf->origin);
+	r->dir = v3_norm(v3_sub(l->point_at, l->location));
+	r->colour = l->colour;
+	if (l->kind == LIGHT_SPOT) {
+		r->cos_radius = cos(l->radius_deg * (M_PI / 180));
+		r->cos_falloff = cos(l->falloff_deg * (M_PI / 180));
+		rf->features |= FEAT_SPOTLIGHTS;
+	} else if (l->kind == LIGHT_CYLINDER) {
+		r->cos_radius = l->radius_deg;
+		r->cos_falloff = l->falloff_deg;
+		rf->features |= FEAT_SPOTLIGHTS;
+	}
+	r->area = l->area && (l->size1 > 1 || l->size2 > 1);
+	if (r->area)
+		rf->features |= FEAT_AREA_LIGHTS;
+	r->axis1 = l->axis1;
+	r->axis2 = l->axis2;
+	if (!l->shadowless)
+		rf->features |= FEAT_SHADOWS;
+	if (l->fade_power > 0 && l->fade_distance != 0)
+		rf->features |= FEAT_FADE;
+	r->kind = l->kind;
+	r->parallel = l->parallel;
+	r->shadowless = l->shadowless;
+	r->tightness = l->tightness;
+	r->fade_distance = l->fade_distance;
+	r->fade_power = l->fade_power;
+	r->size1 = l->size1;
+	r->size2 = l->size2;
+	r->adaptive = l->adaptive;
+	r->jitter = l->jitter;
+	r->circular = l->circular;
+	r->orient = l->orient;
+	r->media_interaction = l->media_interaction;
+	r->media_attenuation = l->media_attenuation;
+}
+
+struct rform *lower_scene(const struct scene *sc, int threads)
+{
+	if (threads <= 0)
+		threads = omp_get_max_threads();
 	struct arena *a = arena_new();
 	struct rform *rf = arena_alloc(a, sizeof *rf);
 	struct lctx L;
 	memset(&L, 0, sizeof L);
 	L.rf = rf;
+	L.sc = sc;
 	L.threads = threads;
 	L.a = a;
 	rf->arena = a;
-	rf->sc = sc;
 	rf->default_interior = interior_default();
 	rf->origin = sc->camera.location;
 	rf->cam_dir = sc->camera.direction;
@@ -981,33 +1049,10 @@ struct rform *lower_scene_mt(const struct scene *sc, int threads)
 		prim_of(&rf->uprim[i], rf->obj[rf->unbounded[i]]);
 	/* lights */
 	rf->lights = arena_alloc(a, (sc->nlights ? sc->nlights : 1) * sizeof *rf->lights);
-	for (size_t i = 0; i < sc->nlights; i++) {
-		const struct light *l = sc->lights[i];
-		struct rlight *r = &rf->lights[rf->nlights++];
-		r->src = l;
-		r->pos = v3_sub(l->location, rf->origin);
-		r->dir = v3_norm(v3_sub(l->point_at, l->location));
-		r->colour = l->colour;
-		if (l->kind == LIGHT_SPOT) {
-			r->cos_radius = cos(l->radius_deg * (M_PI / 180));
-			r->cos_falloff = cos(l->falloff_deg * (M_PI / 180));
-			rf->features |= FEAT_SPOTLIGHTS;
-		} else if (l->kind == LIGHT_CYLINDER) {
-			r->cos_radius = l->radius_deg;
-			r->cos_falloff = l->falloff_deg;
-			rf->features |= FEAT_SPOTLIGHTS;
-		}
-		r->area = l->area && (l->size1 > 1 || l->size2 > 1);
-		if (r->area)
-			rf->features |= FEAT_AREA_LIGHTS;
-		r->axis1 = l->axis1;
-		r->axis2 = l->axis2;
-		if (!l->shadowless)
-			rf->features |= FEAT_SHADOWS;
-		if (l->fade_power > 0 && l->fade_distance != 0)
-			rf->features |= FEAT_FADE;
-	}
+	for (size_t i = 0; i < sc->nlights; i++)
+		lower_light(rf, sc->lights[i], &rf->lights[rf->nlights++]);
 	lower_sky(&L, sc);
+	lower_settings(&L, sc);
 	/* POV-Ray's noise tables only for the scenes that use them (patterns,
 	 * fog turbulence; normals set them up themselves) */
 	if ((rf->features & FEAT_PATTERNS) || sc->nfogs)

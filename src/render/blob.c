@@ -31,9 +31,9 @@ double blob_field(const struct blob_data *b, vec3 P)
 	for (i = 0; i < b->n; i++) {
 		const struct blob_comp *c = &b->c[i];
 		vec3 p = c->xf ? xform_inv_point(c->xf, P) : P, nr;
-		double q = comp_d2(c, p, &nr) / (c->r * c->r);
+		double q = comp_d2(c, p, &nr) / (c->radius * c->radius);
 		if (q < 1)
-			f += c->s * (1 - q) * (1 - q);
+			f += c->strength * (1 - q) * (1 - q);
 	}
 	return f;
 }
@@ -45,10 +45,10 @@ vec3 blob_gradient(const struct blob_data *b, vec3 P)
 	for (i = 0; i < b->n; i++) {
 		const struct blob_comp *c = &b->c[i];
 		vec3 p = c->xf ? xform_inv_point(c->xf, P) : P, nr, gl;
-		double r2 = c->r * c->r, q = comp_d2(c, p, &nr) / r2;
+		double r2 = c->radius * c->radius, q = comp_d2(c, p, &nr) / r2;
 		if (!(q < 1))
 			continue;
-		gl = v3_scale(v3_sub(p, nr), -4 * c->s * (1 - q) / r2);
+		gl = v3_scale(v3_sub(p, nr), -4 * c->strength * (1 - q) / r2);
 		g = v3_add(g, c->xf ? xform_normal(c->xf, gl) : gl);
 	}
 	return g;
@@ -125,24 +125,24 @@ static int comp_pieces(const struct blob_comp *c, vec3 ro, vec3 rd, struct piece
 	double dd = v3_dot(d, d);
 	if (!c->cylinder) {
 		vec3 w = v3_sub(p, c->a);
-		return add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->r, c->s, -INFINITY, INFINITY);
+		return add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->radius, c->strength, -INFINITY, INFINITY);
 	} else {
 		vec3 ab = v3_sub(c->b, c->a), w = v3_sub(p, c->a), wb = v3_sub(p, c->b), u;
 		double L = v3_len(ab), hw, hd, a, b;
 		if (!(L > 0))
-			return add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->r, c->s, -INFINITY, INFINITY);
+			return add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->radius, c->strength, -INFINITY, INFINITY);
 		u = v3_scale(ab, 1 / L);
 		hw = v3_dot(w, u);
 		hd = v3_dot(d, u);
 		/* the tube, where the projection is on the segment */
 		lin_range(hw, hd, 0, L, &a, &b);
-		n = add_piece(pc, n, cap, dd - hd * hd, 2 * (v3_dot(w, d) - hw * hd), v3_dot(w, w) - hw * hw, c->r,
-			      c->s, a, b);
+		n = add_piece(pc, n, cap, dd - hd * hd, 2 * (v3_dot(w, d) - hw * hd), v3_dot(w, w) - hw * hw, c->radius,
+			      c->strength, a, b);
 		/* the hemispheres beyond either end */
 		lin_range(hw, hd, -INFINITY, 0, &a, &b);
-		n = add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->r, c->s, a, b);
+		n = add_piece(pc, n, cap, dd, 2 * v3_dot(w, d), v3_dot(w, w), c->radius, c->strength, a, b);
 		lin_range(hw, hd, L, INFINITY, &a, &b);
-		n = add_piece(pc, n, cap, dd, 2 * v3_dot(wb, d), v3_dot(wb, wb), c->r, c->s, a, b);
+		n = add_piece(pc, n, cap, dd, 2 * v3_dot(wb, d), v3_dot(wb, wb), c->radius, c->strength, a, b);
 		return n;
 	}
 }
@@ -173,7 +173,7 @@ int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double t
 	}
 	for (j = 0; j < b->n; j++) {
 		np = comp_pieces(&b->c[j], ro, rd, pc, np, capp);
-		sums += fabs(b->c[j].s);
+		sums += fabs(b->c[j].strength);
 	}
 	for (i = 0; i < np; i++) {
 		if (pc[i].t1 <= tmin || pc[i].t0 >= tmax)
@@ -244,10 +244,10 @@ bool blob_bounds(const struct blob_data *b, vec3 *lo, vec3 *hi)
 	*hi = v3(-INFINITY, -INFINITY, -INFINITY);
 	for (i = 0; i < b->n; i++) {
 		const struct blob_comp *c = &b->c[i];
-		vec3 e = v3(c->r, c->r, c->r), l = v3_sub(v3_min(c->a, c->cylinder ? c->b : c->a), e);
+		vec3 e = v3(c->radius, c->radius, c->radius), l = v3_sub(v3_min(c->a, c->cylinder ? c->b : c->a), e);
 		vec3 h = v3_add(v3_max(c->a, c->cylinder ? c->b : c->a), e);
 		int k;
-		if (!(c->s > 0))
+		if (!(c->strength > 0))
 			continue; /* negative components only take away */
 		for (k = 0; k < 8; k++) {
 			vec3 p = v3(k & 1 ? h.x : l.x, k & 2 ? h.y : l.y, k & 4 ? h.z : l.z);

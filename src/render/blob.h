@@ -15,21 +15,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "lower/rform.h"
 #include "math/vec.h"
-#include "math/xform.h"
 
-struct blob_comp {
-	bool cylinder;
-	vec3 a, b;                /* sphere: centre a; cylinder: a to b */
-	double r, s;              /* radius, strength */
-	const struct xform *xf;   /* component frame -> blob frame, or NULL */
-};
-
-struct blob_data {
-	double threshold;
-	size_t n;
-	const struct blob_comp *c;
-};
+/* struct blob_comp (strahl/types.h) and struct blob_data (lower/rform.h) */
 
 /* the field at P (blob frame) */
 double blob_field(const struct blob_data *b, vec3 P);

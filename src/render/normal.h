@@ -8,7 +8,7 @@
 #ifndef STRAHL_RENDER_NORMAL_H
 #define STRAHL_RENDER_NORMAL_H
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 
 /* POV-Ray's number_of_waves default: the wave sources of ripples and waves;
  * global_settings number_of_waves may ask for up to NORMAL_MAX_WAVES. */

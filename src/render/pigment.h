@@ -2,7 +2,7 @@
 #ifndef STRAHL_RENDER_PIGMENT_H
 #define STRAHL_RENDER_PIGMENT_H
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 
 /* The pigment's colour at the centred-world point P. */
 struct colour pig_eval(const struct rpig *p, vec3 P);

@@ -1,4 +1,4 @@
-/* render.c - render_scene(): camera rays, sampling (POVRAY_FACTS 1.4, 9.x)
+/* render.c - render_frame(): camera rays, sampling (POVRAY_FACTS 1.4, 9.x)
  * and the OpenMP tile loop. */
 #include "strahl/render.h"
 
@@ -9,7 +9,6 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "lower/lower.h"
 #include "render/render_internal.h"
 #include "render/trace.h"
 #include "util/arena.h"
@@ -501,17 +500,16 @@ void render_team_starting(bool on)
 	team_starting = 1;
 }
 
-bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
+bool render_frame(const struct rform *rf, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen)
 {
-	double t0 = omp_get_wtime();
+	double t1 = omp_get_wtime();
 	render_tables_init();
 	struct render_stats st;
 	memset(&st, 0, sizeof st);
+	if (stats)
+		st.seconds_lower = stats->seconds_lower;
 	int threads = o->threads > 0 ? o->threads : omp_get_max_threads();
-	struct rform *rf = lower_scene_mt(sc, threads);
-	double t1 = omp_get_wtime();
-	st.seconds_lower = t1 - t0;
 	st.features = rf->features;
 	st.bytes_render_form = rf->bytes;
 
@@ -533,8 +531,8 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	R.W = out->width;
 	R.H = out->height;
 	R.aa_gamma = 1.0 / 2.5;
-	if (sc->gamma_mode == GAMMA_ASSUMED)
-		R.aa_gamma = sc->assumed_gamma / 2.5;
+	if (rf->gamma_mode == GAMMA_ASSUMED)
+		R.aa_gamma = rf->assumed_gamma / 2.5;
 	trace_containers_at(rf, v3(0, 0, 0), &R.cam_cont);
 
 	/* a block larger than the image renders exactly like the whole image */
@@ -601,7 +599,6 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	if (cancelled(&oo))
 		stop = true;
 	st.seconds_render = omp_get_wtime() - t1;
-	lower_free(rf);
 	if (stats)
 		*stats = st;
 	if (stop) {

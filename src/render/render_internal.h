@@ -4,7 +4,7 @@
 
 #include <stdbool.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 
 /* Build the noise hash table (POVRAY_FACTS 6.7 LCG) and the jitter table. */
 void render_tables_init(void);

@@ -1,5 +1,5 @@
 /* shape.h - ray/shape intersection, normals and inside tests on the render
- * form (src/lower/lower.h).  Rays are in the centred world; t is the ray
+ * form (src/lower/rform.h).  Rays are in the centred world; t is the ray
  * parameter (the direction need not be unit length). */
 #ifndef STRAHL_RENDER_SHAPE_H
 #define STRAHL_RENDER_SHAPE_H
@@ -7,7 +7,7 @@
 #include <float.h>
 #include <stdbool.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 
 struct hit {
 	double t;

@@ -10,7 +10,6 @@
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
-#include "strahl/render.h"
 #include "util/arena.h"
 
 #define MAX_SHADOW_CROSSINGS 64
@@ -22,13 +21,12 @@ void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool al
 {
 	memset(c, 0, sizeof *c);
 	c->rf = rf;
-	c->sc = rf->sc;
 	c->quality = quality;
 	c->alpha = alpha;
 	size_t cap = 1;
 	for (size_t i = 0; i < rf->nlights; i++) {
-		const struct light *l = rf->lights[i].src;
-		if (rf->lights[i].area) {
+		const struct rlight *l = &rf->lights[i];
+		if (l->area) {
 			size_t n = (size_t)(l->size1 > 1 ? l->size1 : 1) * (size_t)(l->size2 > 1 ? l->size2 : 1);
 			if (n > cap)
 				cap = n;
@@ -362,11 +360,10 @@ static void sky_layers(const struct tctx *c, vec3 rd, double col[3], double fil[
 /* The colour of a ray that hits nothing: sky_sphere, then background. */
 static struct col5 sky(const struct tctx *c, vec3 rd, enum ray_type type)
 {
-	const struct scene *sc = c->sc;
 	const struct rform *rf = c->rf;
-	struct colour bg = sc->background;
+	struct colour bg = rf->background;
 	struct col5 r = { 0, 0, 0, 0, 0 };
-	if (sc->version >= 370) {
+	if (rf->version >= 370) {
 		double col[3] = { 0, 0, 0 }, fil[3] = { 1, 1, 1 };
 		if (rf->nsky)
 			sky_layers(c, rd, col, fil);
@@ -431,7 +428,7 @@ static struct col5 sky(const struct tctx *c, vec3 rd, enum ray_type type)
 
 /* POV-Ray's fog turbulence: the fog's width shrinks by the turbulence
  * at the segment's middle pm (world), less so the longer the segment. */
-static double fog_turb_width(const struct tctx *c, const struct fog *f, vec3 pm, double width)
+static double fog_turb_width(const struct rfog *f, vec3 pm, double width)
 {
 	struct noise_turb nt;
 	nt.octaves = f->octaves;
@@ -439,13 +436,13 @@ static double fog_turb_width(const struct tctx *c, const struct fog *f, vec3 pm,
 	nt.lambda = f->lambda;
 	vec3 p = v3_mul(pm, f->turbulence);
 	double k = exp(-width / f->distance);
-	double tv = noise_turbulence(p, &nt, noise_scene_generator(c->sc)) * f->turb_depth;
+	double tv = noise_turbulence(p, &nt, f->noise_gen) * f->turb_depth;
 	return width * (1.0 - k * fmin(1.0, tv));
 }
 
 /* Transmittance of one fog along the segment (origin ro centred, unit
  * rd, length width) (POV-Ray 3.7 constant and ground fog). */
-static double fog_att(const struct tctx *c, const struct fog *f, vec3 ro, vec3 rd, double width)
+static double fog_att(const struct tctx *c, const struct rfog *f, vec3 ro, vec3 rd, double width)
 {
 	vec3 p1 = v3_add(ro, c->rf->origin);
 	if (f->type == FOG_GROUND) {
@@ -468,11 +465,11 @@ static double fog_att(const struct tctx *c, const struct fog *f, vec3 ro, vec3 r
 				dens = 1.0 / (s * s + 1.0);
 		}
 		if (f->has_turb)
-			width = fog_turb_width(c, f, v3_scale(v3_add(p1, p2), 0.5), width);
+			width = fog_turb_width(f, v3_scale(v3_add(p1, p2), 0.5), width);
 		return exp(-width * dens / f->distance);
 	}
 	if (f->has_turb)
-		width = fog_turb_width(c, f, v3_madd(p1, rd, width / 2), width);
+		width = fog_turb_width(f, v3_madd(p1, rd, width / 2), width);
 	return exp(-width / f->distance);
 }
 
@@ -481,12 +478,12 @@ static double fog_att(const struct tctx *c, const struct fog *f, vec3 ro, vec3 r
  * ComputeFog). */
 static void fog_sum(const struct tctx *c, vec3 ro, vec3 rd, double depth, double sa[3], double *sc_)
 {
-	const struct scene *sc = c->sc;
+	const struct rform *rf = c->rf;
 	sa[0] = sa[1] = sa[2] = 1;
 	if (sc_)
 		sc_[0] = sc_[1] = sc_[2] = 0;
-	for (size_t i = 0; i < sc->nfogs; i++) {
-		const struct fog *f = &sc->fogs[i];
+	for (size_t i = 0; i < rf->nfogs; i++) {
+		const struct rfog *f = &rf->fogs[i];
 		if (!(fabs(f->distance) > 1e-10))
 			continue;
 		double att = fog_att(c, f, ro, rd, depth);
@@ -738,7 +735,7 @@ static void area_sample(struct area_ctx *A, int u, int v, double out[3])
 		out[2] = cc[2];
 		return;
 	}
-	const struct light *sl = A->l->src;
+	const struct rlight *sl = A->l;
 	double fu = u, fv = v;
 	if (sl->jitter) {
 		uint32_t h1 = hash32(A->seed ^ ((uint64_t)idx * 0x9E3779B97F4A7C15ull));
@@ -785,7 +782,7 @@ static void area_rec(struct area_ctx *A, int u1, int v1, int u2, int v2, int lev
 	area_sample(A, u1, v2, c01);
 	area_sample(A, u2, v2, c11);
 	bool small = (u2 - u1 <= 1) && (v2 - v1 <= 1);
-	bool split = !small && (level < A->l->src->adaptive || differ(A, c00, c10) ||
+	bool split = !small && (level < A->l->adaptive || differ(A, c00, c10) ||
 				differ(A, c00, c01) || differ(A, c10, c11) || differ(A, c01, c11));
 	if (!split) {
 		for (int i = 0; i < 3; i++)
@@ -806,7 +803,7 @@ static void area_rec(struct area_ctx *A, int u1, int v1, int u2, int v2, int lev
 static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, vec3 L,
 			       const double cl[3])
 {
-	const struct light *sl = l->src;
+	const struct rlight *sl = l;
 	struct area_ctx A;
 	A.c = c;
 	A.l = l;
@@ -841,7 +838,7 @@ static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, v
 static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, vec3 Ng,
 		     double ofs, bool allow_back, struct light_at *out)
 {
-	const struct light *sl = l->src;
+	const struct rlight *sl = l;
 	out->on = false;
 	out->shadowless = sl->shadowless;
 	bool parallel = sl->parallel || sl->kind == LIGHT_PARALLEL_POINT || sl->kind == LIGHT_CYLINDER;
@@ -885,7 +882,7 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 	}
 	if (sl->fade_power > 0 && sl->fade_distance != 0)
 		f *= 2.0 / (1.0 + pow(fabs(dist / sl->fade_distance), sl->fade_power));
-	double r = sl->colour.r * f, g = sl->colour.g * f, b = sl->colour.b * f;
+	double r = l->colour.r * f, g = l->colour.g * f, b = l->colour.b * f;
 	if (fabs(r) < 1e-10 && fabs(g) < 1e-10 && fabs(b) < 1e-10)
 		return;
 	out->back = v3_dot(Nl, L) < 1e-10;
@@ -908,7 +905,7 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 		r *= S.r;
 		g *= S.g;
 		b *= S.b;
-		if (c->sc->nfogs && sl->media_interaction && sl->media_attenuation && dist > 0) {
+		if (c->rf->nfogs && sl->media_interaction && sl->media_attenuation && dist > 0) {
 			/* fog on the way to the light (POV-Ray's ComputeShadowMedia) */
 			double a[3];
 			fog_light_path(c, Pofs, L, dist, a);
@@ -979,7 +976,6 @@ static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
 static struct col5 shade(struct tctx *c, const struct shade_in *si)
 {
 	const struct rform *rf = c->rf;
-	const struct scene *sc = c->sc;
 	const struct hit *h = si->h;
 	const struct robj *o = h->obj;
 	vec3 ns, ng;
@@ -1002,7 +998,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 			fl[0] *= pc.r * pc.f + pc.t;
 			fl[1] *= pc.g * pc.f + pc.t;
 			fl[2] *= pc.b * pc.f + pc.t;
-			if (!(fmin(1.0, fabs(grey(fl[0], fl[1], fl[2]))) > sc->adc_bailout))
+			if (!(fmin(1.0, fabs(grey(fl[0], fl[1], fl[2]))) > rf->adc_bailout))
 				break;
 		}
 		return res;
@@ -1033,7 +1029,7 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 	double rwt[MAX_LAYERS];
 	bool has_refl[MAX_LAYERS];
 	size_t nlay = tx->n < MAX_LAYERS ? tx->n : MAX_LAYERS;
-	double adc = sc->adc_bailout;
+	double adc = rf->adc_bailout;
 	/* relative IOR for fresnel: entering n_obj / n_outside */
 	double nrel = 1;
 	{
@@ -1058,12 +1054,12 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 		vec3 Nb = l == 0 ? Ntop : bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, Nl, P) : Nl;
 		double cos_b = -v3_dot(D, Nb);
 		Nref[l] = Nb;
-		double att = sc->version >= 370 ? 1 - pc.f - pc.t
+		double att = rf->version >= 370 ? 1 - pc.f - pc.t
 						: 1 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t);
 		double E[3];
-		E[0] = pc.r * (fin->ambient.r * sc->ambient_light.r + fin->emission.r) * att;
-		E[1] = pc.g * (fin->ambient.g * sc->ambient_light.g + fin->emission.g) * att;
-		E[2] = pc.b * (fin->ambient.b * sc->ambient_light.b + fin->emission.b) * att;
+		E[0] = pc.r * (fin->ambient.r * rf->ambient_light.r + fin->emission.r) * att;
+		E[1] = pc.g * (fin->ambient.g * rf->ambient_light.g + fin->emission.g) * att;
+		E[2] = pc.b * (fin->ambient.b * rf->ambient_light.b + fin->emission.b) * att;
 		double pcol[3] = { pc.r, pc.g, pc.b };
 		for (size_t i = 0; i < nl; i++) {
 			if (!la[i].on)
@@ -1117,8 +1113,8 @@ static struct col5 shade(struct tctx *c, const struct shade_in *si)
 				}
 			}
 			if (fin->irid != 0) {
-				double lam[3] = { sc->irid_wavelength.x, sc->irid_wavelength.y,
-						  sc->irid_wavelength.z };
+				double lam[3] = { rf->irid_wavelength.x, rf->irid_wavelength.y,
+						  rf->irid_wavelength.z };
 				double path = fabs(nd) + fabs(v3_dot(Nb, D));
 				for (int k = 0; k < 3; k++)
 					acc[k] *= 1 + fin->irid * cos(2 * M_PI * fin->irid_thickness * path / lam[k]);
@@ -1288,12 +1284,12 @@ static struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, doub
 {
 	struct col5 black = { 0, 0, 0, 0, 0 };
 	*depth = INFINITY;
-	if (level > c->sc->max_trace_level || weight < c->sc->adc_bailout)
+	if (level > c->rf->max_trace_level || weight < c->rf->adc_bailout)
 		return black;
 	struct hit h;
 	/* fog acts on rays travelling through the atmosphere: inside hollow
 	 * objects only (POV-Ray's hollow ray) */
-	bool fog = c->sc->nfogs > 0;
+	bool fog = c->rf->nfogs > 0;
 	for (int i = 0; fog && cont && i < cont->n; i++)
 		fog = cont->hollow[i];
 	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {

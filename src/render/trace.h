@@ -5,7 +5,7 @@
 
 #include <stdint.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 #include "render/shape.h"
 
 /* A five-channel colour in double. */
@@ -37,7 +37,6 @@ struct light_at {
 /* Per-thread tracing state: counters and scratch memory. */
 struct tctx {
 	const struct rform *rf;
-	const struct scene *sc;
 	int quality;
 	bool alpha;
 	uint64_t rays_camera, rays_shadow, rays_reflected, rays_refracted;

@@ -555,7 +555,7 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		const struct scene_blob *bl = ob->u.blob;
 		fprintf(o, "blob { threshold " G "\n", bl->threshold);
 		for (i = 0; i < bl->n; i++) {
-			const struct scene_blob_comp *c = &bl->c[i];
+			const struct blob_comp *c = &bl->c[i];
 			ind(o, d + 1);
 			fputs(c->cylinder ? "cylinder { " : "sphere { ", o);
 			wv(o, c->a);

@@ -14,6 +14,7 @@
 
 #include "strahl/compile.h"
 #include "strahl/image.h"
+#include "strahl/lower.h"
 #include "strahl/render.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
@@ -55,7 +56,10 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		if (im) {
 			struct render_stats st;
 			char err[256];
-			render_scene(r.scene, &ro, im, &st, err, sizeof err);
+			struct rform *rf = lower_scene(r.scene, ro.threads);
+			memset(&st, 0, sizeof st);
+			render_frame(rf, &ro, im, &st, err, sizeof err);
+			lower_free(rf);
 			img_free(im);
 		}
 	}

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "strahl/image.h"
+#include "strahl/lower.h"
 #include "strahl/render.h"
 #include "strahl/scene.h"
 
@@ -181,12 +182,24 @@ static inline struct light *fx_light(struct scene *s, vec3 pos, struct colour c)
 	return l;
 }
 
+/* compile -> lower -> render, as the application does */
+static inline bool fx_render_scene(const struct scene *s, const struct render_opts *o,
+				   struct image *im, struct render_stats *st, char *err,
+				   size_t errlen)
+{
+	struct rform *rf = lower_scene(s, o->threads);
+	memset(st, 0, sizeof *st);
+	bool ok = render_frame(rf, o, im, st, err, errlen);
+	lower_free(rf);
+	return ok;
+}
+
 static inline struct image *fx_render_opts(const struct scene *s, const struct render_opts *o)
 {
 	struct image *im = img_new(o->width, o->height);
 	char err[128];
 	struct render_stats st;
-	if (!im || !render_scene(s, o, im, &st, err, sizeof err)) {
+	if (!im || !fx_render_scene(s, o, im, &st, err, sizeof err)) {
 		fprintf(stderr, "render failed\n");
 		abort();
 	}

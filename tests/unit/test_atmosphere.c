@@ -9,6 +9,7 @@
 #include <cmocka.h>
 
 #include "strahl/image.h"
+#include "strahl/lower.h"
 #include "strahl/render.h"
 #include "test_front_fixtures.h"
 
@@ -28,7 +29,11 @@ static void centre_pixel(const char *text, double out[3])
 	o.width = 1;
 	o.height = 1;
 	struct image *im = img_new(1, 1);
-	assert_true(im && render_scene(x.r.scene, &o, im, &st, err, sizeof err));
+	assert_non_null(im);
+	struct rform *rf = lower_scene(x.r.scene, o.threads);
+	memset(&st, 0, sizeof st);
+	assert_true(render_frame(rf, &o, im, &st, err, sizeof err));
+	lower_free(rf);
 	for (int i = 0; i < 3; i++)
 		out[i] = im->px[i];
 	img_free(im);

@@ -7,7 +7,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/trace.h"
 #include "render_fixtures.h"
 #include "util/arena.h"
@@ -35,7 +36,7 @@ static void bvh_traversal__many_spheres__matches_brute_force(void **st)
 	for (int i = 0; i < 500; i++)
 		fx_add(s, fx_sphere(s, v3(20 * ur() - 10, 20 * ur() - 10, 20 * ur() + 5), 0.1 + 0.5 * ur(), t));
 	fx_add(s, fx_plane(s, v3(0, 1, 0), -12, t));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nunbounded, 1);
 	assert_true(rf->bvh.nnodes > 1);
 	struct tctx tc;
@@ -150,7 +151,7 @@ static void lowering__ten_thousand_textured_spheres__render_form_under_450_bytes
 		struct texture *t = fx_tex(s, fx_rgb(ur(), ur(), ur()), NULL);
 		fx_add(s, fx_sphere(s, v3(i % 100, 0, i / 100 + 5), 0.4, t));
 	}
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nobj, N);
 	/* 900 bytes each before the compact form; arena chunks are 1 MB */
 	assert_true(rf->bytes < (size_t)N * 450);
@@ -186,7 +187,7 @@ static void bvh_slab__axis_parallel_ray_on_box_face__is_not_lost(void **st)
 	struct texture *t = fx_tex(s, fx_rgb(1, 1, 1), NULL);
 	for (int i = 0; i < 8; i++)
 		fx_add(s, fx_box(s, v3(i, 0, 5), v3(i + 0.5, 1, 6), t));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	struct tctx tc;
 	trace_ctx_init(&tc, rf, 9, false);
 	struct hit h;
@@ -208,7 +209,7 @@ static void bvh_build__exponentially_spaced_objects__no_subtree_is_lost(void **s
 		double x = pow(1.01, k);
 		fx_add(s, fx_sphere(s, v3(x, 0, 0), 1e-3 * x, t));
 	}
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	struct tctx tc;
 	trace_ctx_init(&tc, rf, 9, false);
 	int missed = 0;

@@ -6,7 +6,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/render_internal.h"
 #include "render_fixtures.h"
 
@@ -14,7 +15,7 @@ static void perspective_ray__top_left_pixel__goes_up_and_left(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	vec3 ro, rd;
 	render_camera_ray(rf, 10, 10, 0.5, 0.5, &ro, &rd);
 	vec3 e = v3_norm(v3(-0.45 * 1.33, 0.45, 1));
@@ -41,7 +42,7 @@ static void orthographic_ray__moves_origin_not_direction(void **st)
 	s->camera.has_look_at = true;
 	const char *why;
 	assert_true(scene_camera_finish(&s->camera, &why));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	vec3 ro, rd;
 	render_camera_ray(rf, 10, 10, 0.5, 9.5, &ro, &rd);
 	/* 13.3 x 10 units at distance 10; centred on the camera */

@@ -6,7 +6,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render_fixtures.h"
 
 static void difference__becomes_intersection_with_inverted_later_children(void **st)
@@ -19,7 +20,7 @@ static void difference__becomes_intersection_with_inverted_later_children(void *
 	d->texture = t;
 	d->flags |= OBJ_NO_SHADOW;
 	fx_add(s, d);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	const struct robj *o = rf->obj[0];
 	assert_int_equal(o->kind, SHAPE_INTERSECTION);
 	assert_int_equal(o->g.csg.n, 2);
@@ -46,7 +47,7 @@ static void textures__shared_scene_texture__lowered_once_and_opacity_known(void 
 	fx_add(s, fx_sphere(s, v3(0, 0, 5), 1, t));
 	fx_add(s, fx_sphere(s, v3(3, 0, 5), 1, t));
 	fx_add(s, fx_sphere(s, v3(6, 0, 5), 1, g));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_ptr_equal(rf->obj[0]->tex, rf->obj[1]->tex);
 	assert_true(rf->obj[0]->tex->opaque);
 	assert_false(rf->obj[2]->tex->opaque);
@@ -67,7 +68,7 @@ static void plane__any_affine_transform__is_folded_exactly(void **st)
 	fx_transform(s, p, &r);
 	fx_transform(s, p, &t);
 	fx_add(s, p);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	const struct robj *o = rf->obj[0];
 	assert_int_equal(o->xk, XK_NONE);
 	assert_near(o->g.plane.n.x, -1, 0);
@@ -86,7 +87,7 @@ static void lights__spot_cosines_and_centred_positions(void **st)
 	l->kind = LIGHT_SPOT;
 	l->radius_deg = 60;
 	l->point_at = v3(1, 2, 13);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_near(rf->lights[0].pos.z, -7, 0);
 	assert_near(rf->lights[0].cos_radius, 0.5, 1e-15);
 	assert_near(rf->lights[0].dir.z, 1, 0);
@@ -115,7 +116,7 @@ static void prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_b
 	fx_transform(s, e, &sc);
 	fx_add(s, e);
 	fx_add(s, fx_box(s, v3(-1, 6, 4), v3(1, 7, 6), t));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nunbounded, 1);
 	assert_int_equal(rf->uprim[0].kind, RPRIM_PLANE);
 	assert_ptr_equal(rf->uprim[0].o, rf->obj[rf->unbounded[0]]);

@@ -8,7 +8,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/noise.h"
 #include "render/pigment.h"
 #include "test_front_fixtures.h"
@@ -132,7 +133,7 @@ static void lower_pigment(struct lowered *L, const char *pigment)
 	if (!L->x.ok)
 		fprintf(stderr, "%s\n", L->x.out);
 	assert_true(L->x.ok);
-	L->rf = lower_scene(L->x.r.scene);
+	L->rf = lower_scene(L->x.r.scene, 1);
 	assert_true(L->rf->nobj == 1);
 	L->pig = L->rf->obj[0]->tex->layers[0].pig;
 }

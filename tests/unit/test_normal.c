@@ -8,7 +8,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
@@ -30,7 +31,7 @@ static void fx_open(struct fixture *f, const char *text)
 		print_error("%s\n", f->x.out ? f->x.out : "");
 		fail();
 	}
-	f->rf = lower_scene(f->x.r.scene);
+	f->rf = lower_scene(f->x.r.scene, 1);
 }
 
 static void fx_close(struct fixture *f)

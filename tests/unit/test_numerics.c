@@ -19,7 +19,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/shape.h"
 #include "render/trace.h"
 #include "math/xform.h"
@@ -614,7 +615,7 @@ static void lowering__rotated_box_scaled_by_1e_plus_minus_120__keeps_its_inverse
 		fx_transform(s, b, &r);
 		fx_transform(s, b, &sc);
 		fx_add(s, b);
-		struct rform *rf = lower_scene(s);
+		struct rform *rf = lower_scene(s, 1);
 		const struct robj *o = rf->obj[0];
 		assert_int_equal(o->xk, XK_MATRIX);
 		/* the box's centre is 10 S in front of the camera */
@@ -658,7 +659,7 @@ static void lowering__scene_far_from_origin__is_recentred_on_the_camera_exactly(
 	double T = 1e12;
 	fx_camera(s, v3(T, T, T - 5), v3(T, T, T));
 	fx_add(s, fx_sphere(s, v3(T, T, T), 1e-3, fx_tex(s, fx_rgb(1, 1, 1), NULL)));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	const struct robj *o = rf->obj[0];
 	assert_true(o->kind == SHAPE_SPHERE && o->xk == XK_NONE);
 	/* centre - camera is exact in double: the sphere keeps its 1e-3 */

@@ -7,7 +7,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/render_internal.h"
 #include "render/trace.h"
 #include "render_fixtures.h"
@@ -244,7 +245,7 @@ static void secondary_rays__from_random_hits__never_rehit_own_surface(void **st)
 				fx_add(s, fx_box(s, v3_sub(c, v3(k, 0.5 * k, 2 * k)), v3_add(c, v3(k, 0.5 * k, 2 * k)), t));
 			else
 				fx_add(s, fx_cylinder(s, v3_sub(c, v3(0, k, 0)), v3_add(c, v3(0, k, 0)), 0.7 * k, t));
-			struct rform *rf = lower_scene(s);
+			struct rform *rf = lower_scene(s, 1);
 			struct tctx tc;
 			trace_ctx_init(&tc, rf, 9, false);
 			for (int i = 0; i < 2000; i++) {
@@ -376,7 +377,7 @@ static void features__plain_scene__pays_only_for_what_it_uses(void **st)
 	struct image *im = img_new(16, 12);
 	struct render_stats st2;
 	char err[64];
-	assert_true(render_scene(s, &o, im, &st2, err, sizeof err));
+	assert_true(fx_render_scene(s, &o, im, &st2, err, sizeof err));
 	assert_int_equal(st2.features & (FEAT_SHADOWS | FEAT_REFLECTION | FEAT_TRANSPARENCY | FEAT_TRANSFORMS), 0);
 	assert_int_equal(st2.rays_camera, 16 * 12);
 	assert_int_equal(st2.rays_shadow, 0);
@@ -387,7 +388,7 @@ static void features__plain_scene__pays_only_for_what_it_uses(void **st)
 
 	s = general_scene(1, v3(0, 0, 0));
 	im = img_new(16, 12);
-	assert_true(render_scene(s, &o, im, &st2, err, sizeof err));
+	assert_true(fx_render_scene(s, &o, im, &st2, err, sizeof err));
 	unsigned want = FEAT_SHADOWS | FEAT_REFLECTION | FEAT_TRANSPARENCY | FEAT_REFRACTION | FEAT_HIGHLIGHTS;
 	assert_int_equal(st2.features & want, want);
 	assert_true(st2.rays_shadow > 0);
@@ -410,7 +411,7 @@ static void cancel__flag_set__render_returns_false(void **st)
 	struct image *im = img_new(32, 24);
 	char err[64];
 	struct render_stats st2;
-	assert_false(render_scene(s, &o, im, &st2, err, sizeof err));
+	assert_false(fx_render_scene(s, &o, im, &st2, err, sizeof err));
 	assert_int_equal(st2.rays_camera, 0);
 	img_free(im);
 	scene_free(s);
@@ -480,7 +481,7 @@ static void trace_intersect__crowd__same_hit_as_testing_every_object(void **st)
 {
 	(void)st;
 	struct scene *s = crowd_scene();
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	struct tctx c;
 	trace_ctx_init(&c, rf, 9, false);
 	uint32_t seed = 7;
@@ -522,7 +523,7 @@ static void shadow_cache__any_cached_record__same_answer_as_no_cache(void **st)
 {
 	(void)st;
 	struct scene *s = crowd_scene();
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	struct tctx c;
 	trace_ctx_init(&c, rf, 9, false);
 	assert_false(rf->features & FEAT_TRANSPARENCY); /* the any-hit path */

@@ -6,7 +6,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/shape.h"
 #include "render_fixtures.h"
 
@@ -14,7 +15,7 @@
 static struct rform *one(struct scene *s, struct scene_object *o)
 {
 	fx_add(s, o);
-	return lower_scene(s);
+	return lower_scene(s, 1);
 }
 
 static int sorted_hits(const struct robj *o, vec3 ro, vec3 rd, double *t, int cap)
@@ -189,7 +190,7 @@ static void cylinder_hit__side_caps_and_open(void **st)
 	c2->flags |= OBJ_OPEN;
 	fx_add(s, c);
 	fx_add(s, c2);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	double tt[4];
 	/* through the side */
 	assert_int_equal(sorted_hits(rf->obj[0], v3(-3, 1, 0), v3(1, 0, 0), tt, 4), 2);
@@ -343,7 +344,7 @@ static void triangle_hit__shared_edge__is_watertight(void **st)
 	struct texture *t = fx_tex(s, fx_rgb(1, 1, 1), NULL);
 	fx_add(s, tri(s, v3(0, 0, 1), v3(1, 0, 1), v3(0, 1, 1), t));
 	fx_add(s, tri(s, v3(1, 0, 1), v3(1, 1, 1), v3(0, 1, 1), t));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	/* rays through points on the shared diagonal x + y = 1 */
 	int missed = 0;
 	for (int i = 1; i < 1000; i++) {
@@ -621,7 +622,7 @@ static void sphere_and_plane_records__random_rays__same_bits_as_shape_nearest(vo
 	struct texture *tx = fx_tex(s, fx_rgb(1, 1, 1), NULL);
 	fx_add(s, fx_sphere(s, v3(0.3, -0.2, 5), 1.25, tx));
 	fx_add(s, fx_plane(s, v3(0.2, 1, -0.1), -0.75, tx));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	const struct robj *sp = rf->obj[0], *pl = rf->obj[1];
 	assert_int_equal(sp->kind, SHAPE_SPHERE);
 	assert_int_equal(pl->kind, SHAPE_PLANE);

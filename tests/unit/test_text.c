@@ -7,7 +7,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/shape.h"
 #include "render/text.h"
 #include "render_fixtures.h"
@@ -337,7 +338,7 @@ static void shape_text__in_a_difference__inside_test_cuts_the_box(void **st)
 				  "  text { ttf \"timrom.ttf\" \"l\" 5, 0 translate <0, 0, -1> } }\n",
 				  &ok);
 	assert_true(ok);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nobj, 1);
 	const struct robj *o = rf->obj[0];
 	const struct text_data *t = s->objects[0]->u.csg.children[1]->u.text;

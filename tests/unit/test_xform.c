@@ -6,7 +6,8 @@
 
 #include <cmocka.h>
 
-#include "lower/lower.h"
+#include "lower/rform.h"
+#include "strahl/lower.h"
 #include "render/shape.h"
 #include "render_fixtures.h"
 
@@ -91,7 +92,7 @@ static void lowering__rigid_transform__gets_fast_inverse_that_is_exact(void **st
 	fx_transform(s, o, &r);
 	fx_transform(s, o, &t);
 	fx_add(s, o);
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	const struct robj *ro = rf->obj[0];
 	assert_int_equal(ro->xk, XK_MATRIX);
 	vec3 p = v3(0.5, -0.25, 2);
@@ -109,7 +110,7 @@ static void lowering__camera_far_away__world_is_recentred_on_camera(void **st)
 	struct scene *s = fx_scene();
 	fx_camera(s, v3(1e10, 0, 0), v3(1e10, 0, 1));
 	fx_add(s, fx_sphere(s, v3(1e10 + 1, 2, 3), 1, fx_tex(s, fx_rgb(1, 1, 1), NULL)));
-	struct rform *rf = lower_scene(s);
+	struct rform *rf = lower_scene(s, 1);
 	assert_near(rf->obj[0]->g.sphere.c.x, 1, 0);
 	assert_near(rf->obj[0]->g.sphere.c.z, 3, 0);
 	assert_int_equal(rf->obj[0]->xk, XK_NONE);

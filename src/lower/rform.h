@@ -1,6 +1,8 @@
-/* lower.h - the render form: a scene flattened for tracing.
+/* rform.h - the render form: a scene flattened for tracing, all the tracer
+ * reads (it includes nothing of the scene graph: only util, math and the
+ * plain types of strahl/types.h).
  *
- * Lowering (lower.c) turns the scene graph into this form:
+ * Lowering (lower.c, include/strahl/lower.h) turns the scene graph into this form:
  *  - the world is re-centred on the camera: every position is stored
  *    relative to the camera location, so precision does not depend on how
  *    far the scene is from the origin;
@@ -12,15 +14,30 @@
  *    pattern-space matrix;
  *  - finite top-level objects go into a BVH, unbounded ones into a list.
  */
-#ifndef STRAHL_LOWER_LOWER_H
-#define STRAHL_LOWER_LOWER_H
+#ifndef STRAHL_LOWER_RFORM_H
+#define STRAHL_LOWER_RFORM_H
 
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
 #include "lower/bvh.h"
-#include "strahl/scene.h"
+#include "strahl/types.h"
+
+/* What a lowered scene uses (struct rform's features, the render stats). */
+enum render_feature {
+	FEAT_TRANSFORMS = 1u << 0,
+	FEAT_SHADOWS = 1u << 1,
+	FEAT_REFLECTION = 1u << 2,
+	FEAT_TRANSPARENCY = 1u << 3,
+	FEAT_REFRACTION = 1u << 4,
+	FEAT_CSG = 1u << 5,
+	FEAT_AREA_LIGHTS = 1u << 6,
+	FEAT_SPOTLIGHTS = 1u << 7,
+	FEAT_PATTERNS = 1u << 8,
+	FEAT_HIGHLIGHTS = 1u << 9,
+	FEAT_FADE = 1u << 10,
+};
 
 struct rpig;
 
@@ -66,7 +83,7 @@ struct rnormal {
 	const struct rpig *pat;
 	const struct rpig *raw;   /* NRM_PATTERN only */
 	size_t nslope;            /* slope_map (scene.h struct normal) */
-	const struct slope_entry *slope;
+	const struct slope_entry *slope; /* strahl/types.h */
 	size_t nmap;              /* normal_map: entries in this normal's space */
 	struct rnmap { double value; const struct rnormal *n; } *map;
 	double amount, delta;
@@ -94,7 +111,13 @@ struct rtex {
 /* How an object's own coordinates relate to the centred world. */
 enum xf_kind { XK_NONE, XK_TRANSLATE, XK_MATRIX };
 
-struct blob_data;
+/* A blob (render/blob.h): its components are the scene's (strahl/types.h). */
+struct blob_data {
+	double threshold;
+	size_t n;
+	const struct blob_comp *c;
+};
+
 struct text_data;
 
 struct robj {
@@ -148,17 +171,37 @@ struct rprim {
 };
 
 struct rlight {
-	const struct light *src;
 	vec3 pos;            /* centred */
 	vec3 dir;            /* spot/cylinder/parallel axis: unit, from light to point_at */
 	struct colour colour;
 	double cos_radius, cos_falloff;
-	bool area;
+	bool area;           /* an area light with more than one sample */
 	vec3 axis1, axis2;
+	/* the rest as the scene's light (strahl/scene.h struct light) */
+	enum light_kind kind;
+	bool parallel, shadowless;
+	double tightness, fade_distance, fade_power;
+	int size1, size2, adaptive;
+	bool jitter, circular, orient;
+	bool media_interaction, media_attenuation;
+};
+
+/* A fog (strahl/scene.h struct fog) with its noise generator resolved. */
+struct rfog {
+	int type;              /* enum fog_type */
+	double distance;
+	struct colour colour;
+	double offset, alt;
+	vec3 up;
+	bool has_turb;
+	vec3 turbulence;
+	int octaves;
+	double omega, lambda;
+	double turb_depth;
+	int noise_gen;         /* 1..3 */
 };
 
 struct rform {
-	const struct scene *sc;
 	vec3 origin;                 /* world position of the centred origin (camera) */
 	size_t nobj;
 	struct robj **obj;           /* top-level objects */
@@ -184,13 +227,17 @@ struct rform {
 	bool sky_has_xf;
 	double sky_inv[4][3];
 	struct colour sky_emission;
+	/* the scene-wide settings the tracer reads (strahl/scene.h struct scene) */
+	int version;                 /* language version * 100 */
+	enum gamma_mode gamma_mode;
+	double assumed_gamma;
+	struct colour background;
+	struct colour ambient_light;
+	int max_trace_level;
+	double adc_bailout;
+	vec3 irid_wavelength;
+	size_t nfogs;
+	struct rfog *fogs;           /* in written order */
 };
-
-/* Lower sc into a new render form (never NULL; aborts when out of memory). */
-struct rform *lower_scene(const struct scene *sc);
-/* The same, with the BVH over the top-level objects built by up to
- * `threads` threads (the same tree for any count). */
-struct rform *lower_scene_mt(const struct scene *sc, int threads);
-void lower_free(struct rform *rf);
 
 #endif

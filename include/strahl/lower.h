@@ -1,0 +1,18 @@
+/* lower.h - lowering: the scene graph into its render form (src/lower/rform.h),
+ * the one form the tracer reads. */
+#ifndef STRAHL_LOWER_H
+#define STRAHL_LOWER_H
+
+#include "strahl/scene.h"
+
+struct rform;
+
+/* Lower sc into a new render form (never NULL; aborts when out of memory),
+ * with the BVH over the top-level objects built by up to `threads` threads
+ * (the same tree for any count; 0 or less: OpenMP's default).  The form
+ * points into sc (finishes, interiors, meshes, blobs, outlines): sc must
+ * outlive it. */
+struct rform *lower_scene(const struct scene *sc, int threads);
+void lower_free(struct rform *rf);
+
+#endif
