@@ -3925,7 +3925,7 @@ static void parse_poly(struct front *F, struct scene_object *o, int kw, struct s
 
 /* the modifiers of a blob component: transforms (its own frame), and
  * textures, which POV-Ray blends by field weight and strahl does not */
-static void blob_comp_mods(struct front *F, struct scene_blob_comp *c, const struct unsup **u)
+static void blob_comp_mods(struct front *F, struct blob_comp *c, const struct unsup **u)
 {
 	for (;;) {
 		struct tv t = next(F);
@@ -3959,7 +3959,7 @@ static void parse_blob(struct front *F, struct scene_object *o, const struct uns
 	b->c = sa(F, cap * sizeof *b->c);
 	for (;;) {
 		struct tv t = next(F);
-		struct scene_blob_comp *c;
+		struct blob_comp *c;
 		int kw = tkw(t);
 		if (kw == KW_threshold) {
 			b->threshold = parse_float(F);
@@ -3974,7 +3974,7 @@ static void parse_blob(struct front *F, struct scene_object *o, const struct uns
 			break;
 		}
 		if (b->n == cap) {
-			struct scene_blob_comp *nc = sa(F, cap * 2 * sizeof *nc);
+			struct blob_comp *nc = sa(F, cap * 2 * sizeof *nc);
 			memcpy(nc, b->c, cap * sizeof *nc);
 			b->c = nc;
 			cap *= 2;
