@@ -26,6 +26,7 @@
 #include "strahl/cli.h"
 #include "strahl/compile.h"
 #include "strahl/image.h"
+#include "strahl/lower.h"
 #include "strahl/render.h"
 #include "util/arena.h"
 #include "util/atomic.h"
@@ -711,7 +712,10 @@ static int cmd_render(int argc, char **argv)
 	memset(&st, 0, sizeof st);
 	char err[512];
 	double t1 = now_seconds();
-	bool rendered = render_scene(cr.scene, &c.ro, im, &st, err, sizeof err);
+	struct rform *rf = lower_scene(cr.scene, c.ro.threads);
+	st.seconds_lower = now_seconds() - t1;
+	bool rendered = render_frame(rf, &c.ro, im, &st, err, sizeof err);
+	lower_free(rf);
 	double t_render = now_seconds() - t1;
 	if (pr.shown)
 		fputs("\n", stderr);
