@@ -120,8 +120,6 @@ struct texture {
 
 /* ---- objects ----------------------------------------------------------- */
 
-struct text_data;
-
 struct scene_object {
 	enum shape_kind kind;
 	unsigned flags;           /* enum object_flag */
@@ -146,18 +144,31 @@ struct scene_object {
 		struct { size_t npoints; vec3 *points; } polygon; /* as written */
 		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
 		struct scene_blob *blob;
-		struct text_data *text;  /* render/text.h */
+		struct scene_text *text;
 		struct { double e, n; } superell;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;
 };
 
-
+/* blob: the components are plain data (struct blob_comp, strahl/types.h) */
 struct scene_blob {
 	double threshold;
 	size_t n;
 	struct blob_comp *c;
+};
+
+/* text { ttf FONT STRING thickness, offset }: one laid-out glyph outline
+ * per character (strahl/types.h), read by the front end (front/font.c) */
+struct scene_text {
+	char *font;              /* the font file as written */
+	char *path;              /* the file that was read */
+	char *string;            /* the text, bytes as written */
+	size_t len;
+	double thickness;        /* extrusion along +z from 0 */
+	vec3 offset;             /* as written */
+	size_t nglyphs;
+	struct text_glyph *g;    /* one per character, in order */
 };
 
 /* ---- lights and camera ------------------------------------------------- */
@@ -257,6 +268,10 @@ struct scene {
 	size_t nfiles;
 	char **files;
 };
+
+/* POV-Ray's colours of checker (the first two) and hexagon (all three)
+ * written without their own: blue, green, red. */
+extern const struct colour scene_list_colours[3];
 
 /* Defaults used by the front end and by tests that build scenes by hand. */
 struct finish finish_default(void);

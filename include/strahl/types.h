@@ -161,6 +161,21 @@ struct blob_comp {
 	struct xform *xf;
 };
 
+/* text { ttf ... }: glyph outlines (read by front/font.c). */
+/* One outline piece: a line p0-p2 (p1 unused) or a quadratic Bezier with
+ * control point p1, in the glyph's own em units. */
+struct text_seg {
+	double x0, y0, x1, y1, x2, y2;
+	bool line;
+};
+
+struct text_glyph {
+	double dx, dy;           /* placement: text space = glyph space + (dx, dy) */
+	size_t nseg;
+	struct text_seg *seg;
+	double lo[2], hi[2];     /* bounds of the segments' points, glyph space */
+};
+
 /* ---- lights, camera, fog, gamma ------------------------------------------ */
 
 enum light_kind { LIGHT_POINT, LIGHT_SPOT, LIGHT_CYLINDER, LIGHT_PARALLEL_POINT };

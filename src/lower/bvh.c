@@ -7,8 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "render/render_internal.h"
 #include "util/arena.h"
+#include "util/team.h"
 
 struct bb {
 	vec3 lo, hi;
@@ -302,10 +302,10 @@ void bvh_build_mt(struct bvh *b, void *arena, size_t n, const vec3 *lo, const ve
 		B.par_depth = 1;
 		while ((1 << B.par_depth) < 4 * threads && B.par_depth < 8)
 			B.par_depth++;
-		render_team_starting(true);
+		team_starting(true);
 #pragma omp parallel num_threads(threads)
 		{
-			render_team_starting(false);
+			team_starting(false);
 #pragma omp single
 			build_rec(&B, 0, n, 0);
 		}

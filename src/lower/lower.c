@@ -7,11 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "render/blob.h"
-#include "render/noise.h"
-#include "render/normal.h"
-#include "render/pigment.h"
-#include "render/text.h"
+#include "lower/bounds.h"
 #include "lower/rform.h"
 #include "util/arena.h"
 
@@ -33,7 +29,17 @@ struct lctx {
 	struct lslot *slots;
 	struct rtex *black; /* for objects with no texture at all */
 	int threads;        /* for the BVH builds */
+	int noise_gen;      /* the scene's noise generator */
 };
+
+/* The scene's noise generator: global_settings noise_generator, else
+ * POV-Ray's default (2; 1 for language versions before 3.5). */
+static int noise_scene_generator(const struct scene *sc)
+{
+	if (sc->noise_generator >= 1 && sc->noise_generator <= 3)
+		return sc->noise_generator;
+	return sc->version < 350 ? 1 : 2;
+}
 
 static void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }
 
@@ -189,6 +195,53 @@ static const struct colour C_BLACK = { 0, 0, 0, 0, 0 };
 
 static bool colour_opaque(struct colour c) { return c.f == 0 && c.t == 0; }
 
+/* ---- default colour maps (POV-Ray's pigment.cpp defaults) ------------------ */
+
+#define E(v, r, g, b) { v, { r, g, b, 0, 0 }, NULL }
+static const struct rmap_entry MAP_GREY[] = { E(0, 0, 0, 0), E(1, 1, 1, 1) };
+static const struct rmap_entry MAP_RADIAL[] = {
+	E(0.0, 0, 1, 1), E(0.333, 1, 1, 0), E(0.666, 1, 0, 1), E(1.0, 0, 1, 1),
+};
+static const struct rmap_entry MAP_BOZO[] = {
+	E(0.4, 1, 1, 1), E(0.4, 0, 1, 0), E(0.6, 0, 1, 0),
+	E(0.6, 0, 0, 1), E(0.8, 0, 0, 1), E(0.8, 1, 0, 0),
+};
+static const struct rmap_entry MAP_WOOD[] = { E(0.6, 0.666, 0.312, 0.2), E(0.6, 0.4, 0.1333, 0.066) };
+static const struct rmap_entry MAP_MARBLE[] = {
+	E(0.0, 0.9, 0.8, 0.8), E(0.9, 0.9, 0.08, 0.08), E(0.9, 0, 0, 0),
+};
+static const struct rmap_entry MAP_AGATE[] = {
+	E(0.0, 1.0, 1.0, 1.0), E(0.5, 0.95, 0.75, 0.5), E(0.5, 0.9, 0.7, 0.5),
+	E(0.6, 0.9, 0.7, 0.4), E(0.6, 1.0, 0.7, 0.4), E(1.0, 0.6, 0.3, 0.0),
+};
+#undef E
+
+/* POV-Ray's colour map for a pattern written without one; *n receives the
+ * number of entries.  checker and hexagon: the scene's list colours
+ * (scene_list_colours), values 0, 1 (, 2). */
+static struct rmap_entry *default_map(struct lctx *L, enum pattern_kind kind, size_t *n)
+{
+	if (kind == PAT_CHECKER || kind == PAT_HEXAGON) {
+		*n = kind == PAT_CHECKER ? 2 : 3;
+		struct rmap_entry *m = lalloc(L, *n * sizeof *m);
+		for (size_t i = 0; i < *n; i++) {
+			m[i].value = (double)i;
+			m[i].colour = scene_list_colours[i];
+		}
+		return m;
+	}
+#define RET(m) do { *n = sizeof m / sizeof m[0]; return (struct rmap_entry *)m; } while (0)
+	switch (kind) {
+	case PAT_RADIAL: RET(MAP_RADIAL);
+	case PAT_BOZO: RET(MAP_BOZO);
+	case PAT_WOOD: RET(MAP_WOOD);
+	case PAT_MARBLE: RET(MAP_MARBLE);
+	case PAT_AGATE: RET(MAP_AGATE);
+	default: RET(MAP_GREY);
+	}
+#undef RET
+}
+
 static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque);
 
 static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
@@ -221,7 +274,7 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 	r->crackle_metric = p->crackle_metric;
 	r->crackle_offset = p->crackle_offset;
 	r->crackle_solid = p->crackle_solid;
-	r->noise_gen = p->noise_generator ? p->noise_generator : noise_scene_generator(L->sc);
+	r->noise_gen = p->noise_generator ? p->noise_generator : L->noise_gen;
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {
 		double m[4][3];
@@ -251,7 +304,7 @@ static struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opa
 		}
 	} else {
 		/* POV-Ray's default map for the pattern (static entries) */
-		r->map = (struct rmap_entry *)pig_default_map(p->kind, &r->nmap);
+		r->map = default_map(L, p->kind, &r->nmap);
 	}
 	L->rf->features |= FEAT_PATTERNS;
 	return r;
@@ -292,8 +345,6 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 			for (int j = 0; j < 3; j++)
 				r->lin[i][j] = n->pat.trans->m[i][j];
 	}
-	if (n->kind == NRM_RIPPLES || n->kind == NRM_WAVES)
-		normal_init();
 	if (n->nmap) {
 		/* the entries live in this normal's space, not the centred
 		 * world: lower them without the camera shift */
@@ -708,7 +759,10 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 	}
 	case SHAPE_TEXT: {
 		vec3 lo, hi;
-		if (!so->u.text || !text_bounds(so->u.text, &lo, &hi))
+		if (!so->u.text)
+			return false;
+		lower_text(so->u.text, &o->g.text);
+		if (!text_bounds(&o->g.text, &lo, &hi))
 			return false; /* no outline: nothing to see */
 		if (ident) {
 			o->xk = XK_TRANSLATE;
@@ -716,7 +770,6 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		} else {
 			set_matrix(o, m);
 		}
-		o->g.text = so->u.text;
 		bounds_from_obj_box(o, lo, hi);
 		break;
 	}
@@ -942,7 +995,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 		r->omega = f->omega;
 		r->lambda = f->lambda;
 		r->turb_depth = f->turb_depth;
-		r->noise_gen = noise_scene_generator(sc);
+		r->noise_gen = L->noise_gen;
 	}
 }
 
@@ -997,6 +1050,7 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	memset(&L, 0, sizeof L);
 	L.rf = rf;
 	L.sc = sc;
+	L.noise_gen = noise_scene_generator(sc);
 	L.threads = threads;
 	L.a = a;
 	rf->arena = a;
@@ -1053,10 +1107,6 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 		lower_light(rf, sc->lights[i], &rf->lights[rf->nlights++]);
 	lower_sky(&L, sc);
 	lower_settings(&L, sc);
-	/* POV-Ray's noise tables only for the scenes that use them (patterns,
-	 * fog turbulence; normals set them up themselves) */
-	if ((rf->features & FEAT_PATTERNS) || sc->nfogs)
-		noise_init();
 	free(L.slots);
 	rf->bytes = arena_bytes(a);
 	return rf;

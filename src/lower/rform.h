@@ -78,6 +78,11 @@ struct rpig {
  * pat carries the normal's transform and turbulence (and, for NRM_PATTERN,
  * the pattern); raw is the same pattern without them, for the gradient's
  * samples around the warped point. */
+/* POV-Ray's number_of_waves default: the wave sources of ripples and waves;
+ * global_settings number_of_waves may ask for up to NORMAL_MAX_WAVES. */
+#define NORMAL_NWAVES 10
+#define NORMAL_MAX_WAVES 1000
+
 struct rnormal {
 	enum normal_kind kind;
 	const struct rpig *pat;
@@ -118,7 +123,13 @@ struct blob_data {
 	const struct blob_comp *c;
 };
 
-struct text_data;
+/* A text object (render/text.h): the glyph outlines are the scene's
+ * (strahl/types.h), extruded from z = 0 to thickness. */
+struct rtext {
+	double thickness;
+	size_t nglyphs;
+	const struct text_glyph *g;
+};
 
 struct robj {
 	enum shape_kind kind;
@@ -142,7 +153,7 @@ struct robj {
 		struct { vec3 n; double d; int ax0, ax1; size_t np; double *xy; } poly;
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
-		const struct text_data *text;                    /* SHAPE_TEXT (render/text.h) */
+		struct rtext text;                               /* SHAPE_TEXT (render/text.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;

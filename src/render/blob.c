@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "render/blob.h"
-#include "render/shape.h"
+#include "math/roots.h"
 
 /* squared distance from p to the component's centre or segment, and the
  * nearest point of it */
@@ -206,7 +206,7 @@ int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double t
 			deg--;
 		if (deg <= 0)
 			continue;
-		nr = shape_poly_roots(c, deg, a, z, roots);
+		nr = poly_roots_in(c, deg, a, z, roots);
 		for (m = 0; m < nr && nt < cap; m++) {
 			double r = roots[m];
 			int it;
@@ -234,29 +234,4 @@ int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double t
 		free(e);
 	}
 	return nt;
-}
-
-bool blob_bounds(const struct blob_data *b, vec3 *lo, vec3 *hi)
-{
-	bool any = false;
-	size_t i;
-	*lo = v3(INFINITY, INFINITY, INFINITY);
-	*hi = v3(-INFINITY, -INFINITY, -INFINITY);
-	for (i = 0; i < b->n; i++) {
-		const struct blob_comp *c = &b->c[i];
-		vec3 e = v3(c->radius, c->radius, c->radius), l = v3_sub(v3_min(c->a, c->cylinder ? c->b : c->a), e);
-		vec3 h = v3_add(v3_max(c->a, c->cylinder ? c->b : c->a), e);
-		int k;
-		if (!(c->strength > 0))
-			continue; /* negative components only take away */
-		for (k = 0; k < 8; k++) {
-			vec3 p = v3(k & 1 ? h.x : l.x, k & 2 ? h.y : l.y, k & 4 ? h.z : l.z);
-			if (c->xf)
-				p = xform_point(c->xf, p);
-			*lo = v3_min(*lo, p);
-			*hi = v3_max(*hi, p);
-		}
-		any = true;
-	}
-	return any;
 }

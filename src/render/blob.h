@@ -28,7 +28,5 @@ vec3 blob_gradient(const struct blob_data *b, vec3 P);
  * at most cap written; a root within the field's rounding error of a
  * ray that starts on the surface is that surface and is left out */
 int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double tmax, double *t, int cap);
-/* bounds (blob frame) of the support of the positive components */
-bool blob_bounds(const struct blob_data *b, vec3 *lo, vec3 *hi);
 
 #endif

@@ -9,93 +9,21 @@
 
 #include <stdint.h>
 
-#include "strahl/scene.h"
-
-#define HASH_N 4096
 
 /* the lattice offset POV-Ray applies before masking (MINX = -10000) */
 #define LATTICE_OFFSET 10000
 
-static unsigned short hash_tab[2 * HASH_N];
-static int noise_ready;
+/* the tables (noise.h), built by render_tables_init (render/tables.c) */
+unsigned short noise_hash[2 * NOISE_HASH_N];
+int noise_solid_perm[2 * (NOISE_SOLID_N + 1)];
+vec3 noise_solid_grad[2 * (NOISE_SOLID_N + 1)];
+double noise_prand[NOISE_PRAND_N];
 
-/* POV-Ray's pattern random sequence: 32768 draws of mt19937 (default
- * seed 5489) scaled by 2^-32 */
-#define PRAND_N 32768
-static double prand[PRAND_N];
-
-static void prand_init(void)
-{
-	/* the Mersenne Twister MT19937 (Matsumoto and Nishimura 1998) */
-	static uint32_t mt[624];
-	int idx = 624;
-	mt[0] = 5489u;
-	for (int i = 1; i < 624; i++)
-		mt[i] = 1812433253u * (mt[i - 1] ^ (mt[i - 1] >> 30)) + (uint32_t)i;
-	for (int k = 0; k < PRAND_N; k++) {
-		if (idx >= 624) {
-			for (int i = 0; i < 624; i++) {
-				uint32_t y = (mt[i] & 0x80000000u) | (mt[(i + 1) % 624] & 0x7fffffffu);
-				mt[i] = mt[(i + 397) % 624] ^ (y >> 1) ^ ((y & 1u) ? 0x9908b0dfu : 0u);
-			}
-			idx = 0;
-		}
-		uint32_t y = mt[idx++];
-		y ^= y >> 11;
-		y ^= (y << 7) & 0x9d2c5680u;
-		y ^= (y << 15) & 0xefc60000u;
-		y ^= y >> 18;
-		prand[k] = (double)y / 4294967296.0;
-	}
-}
-
-double noise_pattern_rand(size_t i) { return prand[i % PRAND_N]; }
+double noise_pattern_rand(size_t i) { return noise_prand[i % NOISE_PRAND_N]; }
 
 int noise_hash3(int x, int y, int z)
 {
-	return hash_tab[hash_tab[hash_tab[x & 0xfff] ^ (y & 0xfff)] ^ (z & 0xfff)];
-}
-
-/* generator 3 (Perlin's gradient noise): 2048 gradients on the unit
- * sphere and a permutation, both drawn from POV-Ray's generator */
-#define SOLID_N 2048
-static int solid_perm[2 * (SOLID_N + 1)];
-static vec3 solid_grad[2 * (SOLID_N + 1)];
-
-static int lcg_next(uint32_t *s)
-{
-	*s = *s * 1812433253u + 12345u;
-	return (int)((*s >> 16) & 0x7FFFu);
-}
-
-static void solid_init(void)
-{
-	uint32_t seed = 1;
-	for (int i = 0; i < SOLID_N; i++) {
-		double v[3], s;
-		do {
-			for (int j = 0; j < 3; j++)
-				v[j] = (double)(lcg_next(&seed) % (SOLID_N << 1) - SOLID_N) / (double)SOLID_N;
-			s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
-		} while (s > 1.0 || s < 1.0e-5);
-		s = 1.0 / sqrt(s);
-		solid_grad[i] = v3(v[0] * s, v[1] * s, v[2] * s);
-	}
-	for (int i = 0; i < SOLID_N; i++)
-		solid_perm[i] = i;
-	/* POV-Ray's shuffle starts at the (still zero) slot SOLID_N and steps
-	 * by two */
-	solid_perm[SOLID_N] = 0;
-	for (int i = SOLID_N; i > 0; i -= 2) {
-		int k = solid_perm[i];
-		int j = lcg_next(&seed) % SOLID_N;
-		solid_perm[i] = solid_perm[j];
-		solid_perm[j] = k;
-	}
-	for (int i = 0; i < SOLID_N + 2; i++) {
-		solid_perm[SOLID_N + i] = solid_perm[i];
-		solid_grad[SOLID_N + i] = solid_grad[i];
-	}
+	return noise_hash[noise_hash[noise_hash[x & 0xfff] ^ (y & 0xfff)] ^ (z & 0xfff)];
 }
 
 /* POV-Ray's offset that keeps the lattice coordinate positive */
@@ -106,8 +34,8 @@ static void solid_axis(double p, int *b0, int *b1, double *r0, double *r1)
 	double t = p + SOLID_ROLLOVER;
 	double ft = floor(t);
 	long long it = fabs(ft) < 4.0e18 ? (long long)ft : 0;
-	*b0 = (int)(it & (SOLID_N - 1));
-	*b1 = (*b0 + 1) & (SOLID_N - 1);
+	*b0 = (int)(it & (NOISE_SOLID_N - 1));
+	*b1 = (*b0 + 1) & (NOISE_SOLID_N - 1);
 	*r0 = t - (double)it;
 	*r1 = *r0 - 1.0;
 }
@@ -116,7 +44,7 @@ static double lerp(double t, double a, double b) { return a + t * (b - a); }
 
 static double gdot(int k, double x, double y, double z)
 {
-	return x * solid_grad[k].x + y * solid_grad[k].y + z * solid_grad[k].z;
+	return x * noise_solid_grad[k].x + y * noise_solid_grad[k].y + z * noise_solid_grad[k].z;
 }
 
 static double solid_noise(vec3 p)
@@ -126,9 +54,9 @@ static double solid_noise(vec3 p)
 	solid_axis(p.x, &bx0, &bx1, &rx0, &rx1);
 	solid_axis(p.y, &by0, &by1, &ry0, &ry1);
 	solid_axis(p.z, &bz0, &bz1, &rz0, &rz1);
-	int i = solid_perm[bx0], j = solid_perm[bx1];
-	int b00 = solid_perm[i + by0], b10 = solid_perm[j + by0];
-	int b01 = solid_perm[i + by1], b11 = solid_perm[j + by1];
+	int i = noise_solid_perm[bx0], j = noise_solid_perm[bx1];
+	int b00 = noise_solid_perm[i + by0], b10 = noise_solid_perm[j + by0];
+	int b01 = noise_solid_perm[i + by1], b11 = noise_solid_perm[j + by1];
 	double sx = rx0 * rx0 * (3.0 - 2.0 * rx0);
 	double sy = ry0 * ry0 * (3.0 - 2.0 * ry0);
 	double sz = rz0 * rz0 * (3.0 - 2.0 * rz0);
@@ -140,36 +68,6 @@ static double solid_noise(vec3 p)
 	b = lerp(sx, gdot(b01 + bz1, rx0, ry1, rz1), gdot(b11 + bz1, rx1, ry1, rz1));
 	d = lerp(sy, a, b);
 	return lerp(sz, c, d);
-}
-
-int noise_scene_generator(const struct scene *sc)
-{
-	if (sc->noise_generator >= 1 && sc->noise_generator <= 3)
-		return sc->noise_generator;
-	return sc->version < 350 ? 1 : 2;
-}
-
-void noise_init(void)
-{
-	uint32_t seed = 0;
-	if (noise_ready)
-		return;
-	for (int i = 0; i < HASH_N; i++)
-		hash_tab[i] = (unsigned short)i;
-	/* POV-Ray's generator: s = s * 1812433253 + 12345 (32-bit), the swap
-	 * index is bits 16..30 of s modulo the table size */
-	for (int i = HASH_N - 1; i >= 0; i--) {
-		seed = seed * 1812433253u + 12345u;
-		int j = (int)((seed >> 16) & 0x7FFFu) % HASH_N;
-		unsigned short t = hash_tab[i];
-		hash_tab[i] = hash_tab[j];
-		hash_tab[j] = t;
-	}
-	for (int i = 0; i < HASH_N; i++)
-		hash_tab[HASH_N + i] = hash_tab[i];
-	solid_init();
-	prand_init();
-	noise_ready = 1;
 }
 
 /* The lattice cell below v as POV-Ray computes it (truncation, with a
@@ -191,10 +89,10 @@ static int lattice(double v, double *frac)
 
 static double scurve(double a) { return a * a * (3.0 - 2.0 * a); }
 
-static int hash2(int a, int b) { return hash_tab[hash_tab[a] ^ b]; }
+static int hash2(int a, int b) { return noise_hash[noise_hash[a] ^ b]; }
 
 /* index of the corner's coefficients in noise_rtable */
-static int coef_index(int h2, int iz) { return hash_tab[h2 ^ iz] & 0xFF; }
+static int coef_index(int h2, int iz) { return noise_hash[h2 ^ iz] & 0xFF; }
 
 /* the corner's linear term: 0.5 R[k] + R[k+1] x + R[k+2] y + R[k+3] z,
  * the first coefficient being the halved slot POV-Ray fills at start-up */

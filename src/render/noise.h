@@ -2,9 +2,8 @@
  *
  * The same algorithm as POV-Ray's OriNoise/OriDNoise (generators 1 and 2)
  * so that bozo, granite, wood and the other noise patterns give POV-Ray's
- * pictures.  noise_init() builds the hash permutation; call it once before
- * any other function here (lower_scene() does), it is idempotent but not
- * thread-safe. */
+ * pictures.  Its tables are built by render_tables_init() (render/tables.h,
+ * which render_frame runs). */
 #ifndef STRAHL_RENDER_NOISE_H
 #define STRAHL_RENDER_NOISE_H
 
@@ -17,18 +16,20 @@
 /* POV-Ray's RTable (even slots only), see noise_tables.c. */
 extern const double noise_rtable[NOISE_RTABLE_N];
 
+#define NOISE_HASH_N 4096   /* the hash permutation, stored twice in a row */
+#define NOISE_SOLID_N 2048  /* generator 3's gradients */
+#define NOISE_PRAND_N 32768 /* POV-Ray's pattern random sequence */
+
+extern unsigned short noise_hash[2 * NOISE_HASH_N];
+extern int noise_solid_perm[2 * (NOISE_SOLID_N + 1)];
+extern vec3 noise_solid_grad[2 * (NOISE_SOLID_N + 1)];
+extern double noise_prand[NOISE_PRAND_N];
+
 /* Turbulence parameters: octaves 1..10, omega, lambda. */
 struct noise_turb {
 	int octaves;
 	double omega, lambda;
 };
-
-void noise_init(void);
-
-struct scene;
-/* The scene's noise generator: global_settings noise_generator, else
- * POV-Ray's default (2; 1 for language versions before 3.5). */
-int noise_scene_generator(const struct scene *sc);
 
 /* Scalar noise in [0,1] at p.  gen 1: original range mapping (sum + 0.5);
  * gen 2: range-corrected (POV-Ray's default); gen 3: Perlin's gradient

@@ -7,30 +7,12 @@
 #include "render/noise.h"
 #include "render/pigment.h"
 
-static vec3 wave_src[NORMAL_MAX_WAVES];
-static double wave_freq[NORMAL_MAX_WAVES];
-static bool waves_ready;
 
-void normal_init(void)
-{
-	if (waves_ready)
-		return;
-	noise_init();
-	/* POV-Ray's Initialize_Waves: the sources are DNoise at (i, 0, 0),
-	 * normalized; the frequencies come from its 32-bit LCG */
-	uint32_t r = (uint32_t)-560851967;
-	for (int i = 0; i < NORMAL_MAX_WAVES; i++) {
-		vec3 d = noise_dvec(v3((double)i, 0, 0));
-		double l = v3_len(d);
-		wave_src[i] = l > 0 ? v3_scale(d, 1.0 / l) : d;
-		r = r * 1812433253u + 12345u;
-		wave_freq[i] = (double)((r >> 16) & 0x7FFFu) * 0.000030518509476 + 0.01;
-	}
-	waves_ready = true;
-}
+vec3 normal_waves_src[NORMAL_MAX_WAVES];
+double normal_waves_freq[NORMAL_MAX_WAVES];
 
-vec3 normal_wave_source(int i) { return wave_src[i]; }
-double normal_wave_frequency(int i) { return wave_freq[i]; }
+vec3 normal_wave_source(int i) { return normal_waves_src[i]; }
+double normal_wave_frequency(int i) { return normal_waves_freq[i]; }
 
 /* POV-Ray's cycloidal(): one sine period per unit */
 static double cycloidal(double v)
@@ -79,14 +61,14 @@ static vec3 wave_sum(const struct rnormal *n, vec3 q, bool waves)
 	const struct rpig *p = n->pat;
 	int nw = n->nwaves;
 	for (int i = 0; i < nw; i++) {
-		vec3 d = v3_sub(q, wave_src[i]);
+		vec3 d = v3_sub(q, normal_waves_src[i]);
 		double len = v3_len(d);
 		if (len == 0)
 			len = 1;
 		double s;
 		if (waves) {
-			double idx = len * p->frequency * wave_freq[i] + p->phase;
-			s = cycloidal(idx) * n->amount / wave_freq[i];
+			double idx = len * p->frequency * normal_waves_freq[i] + p->phase;
+			s = cycloidal(idx) * n->amount / normal_waves_freq[i];
 		} else {
 			double idx = len * p->frequency + p->phase;
 			s = cycloidal(idx) * n->amount;

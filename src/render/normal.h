@@ -10,14 +10,10 @@
 
 #include "lower/rform.h"
 
-/* POV-Ray's number_of_waves default: the wave sources of ripples and waves;
- * global_settings number_of_waves may ask for up to NORMAL_MAX_WAVES. */
-#define NORMAL_NWAVES 10
-#define NORMAL_MAX_WAVES 1000
-
-/* Build the wave sources (POV-Ray's Initialize_Waves).  Idempotent, not
- * thread-safe: lowering calls it before rendering starts. */
-void normal_init(void);
+/* The wave sources of ripples and waves, built by render_tables_init
+ * (render/tables.h). */
+extern vec3 normal_waves_src[NORMAL_MAX_WAVES];
+extern double normal_waves_freq[NORMAL_MAX_WAVES];
 
 /* The wave source i (unit vector) and its frequency, 0 <= i < NORMAL_MAX_WAVES. */
 vec3 normal_wave_source(int i);

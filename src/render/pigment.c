@@ -324,45 +324,6 @@ double pig_value(const struct rpig *p, vec3 P)
 	return wave(p, v);
 }
 
-/* ---- default colour maps (POV-Ray's pigment.cpp defaults) ------------------ */
-
-#define E(v, r, g, b) { v, { r, g, b, 0, 0 }, NULL }
-static const struct rmap_entry MAP_GREY[] = { E(0, 0, 0, 0), E(1, 1, 1, 1) };
-static const struct rmap_entry MAP_CHECKER[] = { E(0, 0, 0, 1), E(1, 0, 1, 0) };
-static const struct rmap_entry MAP_HEXAGON[] = { E(0, 0, 0, 1), E(1, 0, 1, 0), E(2, 1, 0, 0) };
-static const struct rmap_entry MAP_RADIAL[] = {
-	E(0.0, 0, 1, 1), E(0.333, 1, 1, 0), E(0.666, 1, 0, 1), E(1.0, 0, 1, 1),
-};
-static const struct rmap_entry MAP_BOZO[] = {
-	E(0.4, 1, 1, 1), E(0.4, 0, 1, 0), E(0.6, 0, 1, 0),
-	E(0.6, 0, 0, 1), E(0.8, 0, 0, 1), E(0.8, 1, 0, 0),
-};
-static const struct rmap_entry MAP_WOOD[] = { E(0.6, 0.666, 0.312, 0.2), E(0.6, 0.4, 0.1333, 0.066) };
-static const struct rmap_entry MAP_MARBLE[] = {
-	E(0.0, 0.9, 0.8, 0.8), E(0.9, 0.9, 0.08, 0.08), E(0.9, 0, 0, 0),
-};
-static const struct rmap_entry MAP_AGATE[] = {
-	E(0.0, 1.0, 1.0, 1.0), E(0.5, 0.95, 0.75, 0.5), E(0.5, 0.9, 0.7, 0.5),
-	E(0.6, 0.9, 0.7, 0.4), E(0.6, 1.0, 0.7, 0.4), E(1.0, 0.6, 0.3, 0.0),
-};
-#undef E
-
-const struct rmap_entry *pig_default_map(enum pattern_kind kind, size_t *n)
-{
-#define RET(m) do { *n = sizeof m / sizeof m[0]; return m; } while (0)
-	switch (kind) {
-	case PAT_CHECKER: RET(MAP_CHECKER);
-	case PAT_HEXAGON: RET(MAP_HEXAGON);
-	case PAT_RADIAL: RET(MAP_RADIAL);
-	case PAT_BOZO: RET(MAP_BOZO);
-	case PAT_WOOD: RET(MAP_WOOD);
-	case PAT_MARBLE: RET(MAP_MARBLE);
-	case PAT_AGATE: RET(MAP_AGATE);
-	default: RET(MAP_GREY);
-	}
-#undef RET
-}
-
 static struct colour entry_colour(const struct rmap_entry *e, vec3 P)
 {
 	return e->pig ? pig_eval(e->pig, P) : e->colour;

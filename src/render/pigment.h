@@ -11,8 +11,4 @@ double pig_value(const struct rpig *p, vec3 P);
 /* Colour-map lookup with POV-Ray's search rules (5-channel lerp). */
 struct colour pig_map(const struct rpig *p, double v, vec3 P);
 
-/* POV-Ray's colour map for a pattern written without one (the entries
- * are static; *n receives their number). */
-const struct rmap_entry *pig_default_map(enum pattern_kind kind, size_t *n);
-
 #endif

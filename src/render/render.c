@@ -9,9 +9,12 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "render/noise.h"
 #include "render/render_internal.h"
+#include "render/tables.h"
 #include "render/trace.h"
 #include "util/arena.h"
+#include "util/team.h"
 
 void render_opts_default(struct render_opts *o)
 {
@@ -32,56 +35,15 @@ void render_opts_default(struct render_opts *o)
 
 /* ---- deterministic jitter (POVRAY_FACTS 6.7, 9.4) ---------------------- */
 
-static unsigned short hash_tab[4096];
-static double jitter_tab[256];
-static int tables_ready;
 
-static void tables_build(void)
-{
-	uint32_t s = 0;
-	for (int i = 0; i < 4096; i++)
-		hash_tab[i] = (unsigned short)i;
-	for (int i = 4095; i >= 0; i--) {
-		s = s * 1812433253u + 12345u;
-		int j = (int)(((s >> 16) & 0x7FFF) % 4096);
-		unsigned short t = hash_tab[i];
-		hash_tab[i] = hash_tab[j];
-		hash_tab[j] = t;
-	}
-	/* jitter values (k - 128) / 256, in an order drawn from the same LCG */
-	int perm[256];
-	for (int i = 0; i < 256; i++)
-		perm[i] = i;
-	for (int i = 255; i > 0; i--) {
-		s = s * 1812433253u + 12345u;
-		int j = (int)(((s >> 16) & 0x7FFF) % (uint32_t)(i + 1));
-		int t = perm[i];
-		perm[i] = perm[j];
-		perm[j] = t;
-	}
-	for (int i = 0; i < 256; i++)
-		jitter_tab[i] = (perm[i] - 128) / 256.0;
-}
-
-void render_tables_init(void)
-{
-#pragma omp critical(strahl_render_tables)
-	{
-		if (!tables_ready) {
-			tables_build();
-			tables_ready = 1;
-		}
-	}
-}
-
-unsigned render_hash(int i) { return hash_tab[i & 0xFFF]; }
+unsigned render_hash(int i) { return noise_hash[i & 0xFFF]; }
 
 void render_jitter2d(double x, double y, double *jx, double *jy)
 {
 	int ix = (int)(1021 * x), iy = (int)(1019 * y);
 	int ix2 = (int)(1019 * x), iy2 = (int)(1021 * y);
-	*jx = jitter_tab[hash_tab[(hash_tab[ix & 0xFFF] ^ iy) & 0xFFF] & 0xFF];
-	*jy = jitter_tab[hash_tab[(hash_tab[ix2 & 0xFFF] ^ iy2) & 0xFFF] & 0xFF];
+	*jx = rt_jitter[noise_hash[(noise_hash[ix & 0xFFF] ^ iy) & 0xFFF] & 0xFF];
+	*jy = rt_jitter[noise_hash[(noise_hash[ix2 & 0xFFF] ^ iy2) & 0xFFF] & 0xFF];
 }
 
 /* ---- camera ----------------------------------------------------------------- */
@@ -462,44 +424,6 @@ static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, i
 
 /* ---- the tile loop ------------------------------------------------------------ */
 
-/* libgomp reports a team it cannot start (no memory for a thread's stack or
- * its own records) with its own message and exit(1), from inside the
- * parallel construct.  The flag is set just before the construct and cleared
- * by the first thing every thread does in it, so while it is still set at
- * exit the threads never started: say so and exit 3, strahl's status for
- * running out of memory. */
-static volatile sig_atomic_t team_starting;
-static int team_guard_installed;
-
-static void team_guard(void)
-{
-	if (team_starting) {
-		static const char msg[] =
-			"strahl: error: cannot start the render threads (out of memory); try --threads 1\n";
-		ssize_t w = write(2, msg, sizeof msg - 1);
-		(void)w;
-		_exit(3);
-	}
-}
-
-void render_team_starting(bool on)
-{
-	if (!on) {
-#pragma omp atomic write
-		team_starting = 0;
-		return;
-	}
-#pragma omp critical(strahl_render_tables)
-	{
-		if (!team_guard_installed) {
-			team_guard_installed = 1;
-			if (atexit(team_guard) != 0)
-				team_guard_installed = 0;
-		}
-	}
-	team_starting = 1;
-}
-
 bool render_frame(const struct rform *rf, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen)
 {
@@ -556,10 +480,10 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
-	render_team_starting(true);
+	team_starting(true);
 #pragma omp parallel num_threads(threads)
 	{
-		render_team_starting(false);
+		team_starting(false);
 		struct tctx tc;
 		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
 		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
@@ -595,7 +519,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 			st.tests_primitive += tc.tests_prim;
 		}
 	}
-	team_starting = 0;
+	team_starting(false);
 	if (cancelled(&oo))
 		stop = true;
 	st.seconds_render = omp_get_wtime() - t1;

@@ -6,8 +6,7 @@
 
 #include "lower/rform.h"
 
-/* Build the noise hash table (POVRAY_FACTS 6.7 LCG) and the jitter table. */
-void render_tables_init(void);
+/* render_tables_init(): render/tables.h */
 /* Entry i (mod 4096) of the noise hash table. */
 unsigned render_hash(int i);
 /* Deterministic jitter in [-0.5, 0.5) for a sample at (x, y) pixel units. */
@@ -18,11 +17,5 @@ void render_jitter2d(double x, double y, double *jx, double *jy);
  * sample is then transparent black, as in POV-Ray. */
 bool render_camera_ray(const struct rform *rf, int W, int H, double px, double py, vec3 *ro,
 		       vec3 *rd);
-
-/* Around every OpenMP parallel construct: true just before it, false as the
- * first thing each thread does in it.  While it is true at exit, libgomp
- * could not start the team (it exits 1 with its own message): strahl then
- * says so and exits 3 (out of memory). */
-void render_team_starting(bool on);
 
 #endif

@@ -6,6 +6,7 @@
  * discriminant and the cancellation-free root pair (NUMERICS.md 1).
  */
 #include "render/shape.h"
+#include "math/roots.h"
 #include "render/blob.h"
 #include "render/poly.h"
 #include "render/text.h"
@@ -317,7 +318,7 @@ static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 	c[1] = 4 * e * f - 8 * a1;
 	c[0] = e * e - 4 * a0;
 	double roots[4];
-	int nr = shape_poly_roots(c, 4, lo - s0, hi - s0, roots);
+	int nr = poly_roots_in(c, 4, lo - s0, hi - s0, roots);
 	int n = 0;
 	for (int i = 0; i < nr; i++)
 		n = push(buf, n, cap, o, (roots[i] + s0) / dl, tmin, tmax, 0, 0, 0);
@@ -345,7 +346,7 @@ static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 		/* |t| below which p(ro + t rd) stays within err0 of p(ro) */
 		near = c[1] != 0 ? 4 * err0 / fabs(c[1]) : deg >= 2 && c[2] != 0 ? sqrt(4 * err0 / fabs(c[2])) : 0;
 	}
-	nr = shape_poly_roots(c, deg, fmax(tmin, -bound), fmin(tmax, bound), roots);
+	nr = poly_roots_in(c, deg, fmax(tmin, -bound), fmin(tmax, bound), roots);
 	for (int i = 0; i < nr; i++) {
 		double t = roots[i], c2[POLY_MAX_ORDER + 1];
 		if (fabs(t) <= near)
@@ -450,7 +451,7 @@ static int hits_text(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 		     struct hit *buf, int cap)
 {
 	struct text_hit th[MAXH];
-	int nt = text_hits(o->g.text, ro, rd, tmin, tmax, th, cap < MAXH ? cap : MAXH);
+	int nt = text_hits(&o->g.text, ro, rd, tmin, tmax, th, cap < MAXH ? cap : MAXH);
 	int n = 0;
 	for (int i = 0; i < nt; i++) {
 		int part = th[i].n.z < 0 ? 1 : (th[i].n.z > 0 ? 2 : 0);
@@ -775,7 +776,7 @@ bool shape_inside(const struct robj *o, vec3 P)
 			in = blob_field(o->g.blob, p) > o->g.blob->threshold;
 			break;
 		case SHAPE_TEXT:
-			in = text_inside(o->g.text, p);
+			in = text_inside(&o->g.text, p);
 			break;
 		case SHAPE_SUPERELLIPSOID:
 			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&
@@ -791,102 +792,3 @@ bool shape_inside(const struct robj *o, vec3 P)
 	return in;
 }
 
-/* ---- polynomial roots -------------------------------------------------- */
-
-static double peval(const double *c, int deg, double x)
-{
-	double s = c[deg];
-	for (int i = deg - 1; i >= 0; i--)
-		s = s * x + c[i];
-	return s;
-}
-
-/* Bound on the rounding error of peval at x: gamma(2 deg + 1) sum |c_i| |x|^i
- * (Horner; the coefficients are taken as exact). */
-static double peval_err(const double *c, int deg, double x)
-{
-	double ax = fabs(x), s = fabs(c[deg]);
-	for (int i = deg - 1; i >= 0; i--)
-		s = s * ax + fabs(c[i]);
-	return shape_gamma(2 * deg + 1) * s;
-}
-
-/* Root of a monotonic polynomial in [a, b] with f(a), f(b) of opposite
- * signs: Newton steps guarded by bisection. */
-static double bracket_root(const double *c, const double *dc, int deg, double a, double b,
-			   double fa)
-{
-	double x = 0.5 * (a + b);
-	for (int it = 0; it < 200; it++) {
-		double fx = peval(c, deg, x);
-		if (fx == 0)
-			return x;
-		if ((fx < 0) == (fa < 0)) {
-			a = x;
-			fa = fx;
-		} else {
-			b = x;
-		}
-		double dfx = peval(dc, deg - 1, x);
-		double nx = dfx != 0 ? x - fx / dfx : 0.5 * (a + b);
-		if (!(nx > a && nx < b))
-			nx = 0.5 * (a + b);
-		if (nx == x || b - a <= 4 * DBL_EPSILON * fmax(fabs(a), fabs(b)))
-			return nx;
-		x = nx;
-	}
-	return x;
-}
-
-int shape_poly_roots(const double *c, int deg, double lo, double hi, double *out)
-{
-	while (deg > 0 && c[deg] == 0)
-		deg--;
-	if (deg <= 0 || !(lo <= hi))
-		return 0;
-	if (deg == 1) {
-		double x = -c[0] / c[1];
-		if (x >= lo && x <= hi) {
-			out[0] = x;
-			return 1;
-		}
-		return 0;
-	}
-	double dc[4];
-	for (int i = 1; i <= deg; i++)
-		dc[i - 1] = c[i] * i;
-	double crit[4];
-	int ncrit = shape_poly_roots(dc, deg - 1, lo, hi, crit);
-	double pts[6];
-	int np = 0;
-	pts[np++] = lo;
-	for (int i = 0; i < ncrit; i++)
-		if (crit[i] > pts[np - 1] && crit[i] < hi)
-			pts[np++] = crit[i];
-	pts[np++] = hi;
-	int n = 0;
-	for (int i = 0; i + 1 < np; i++) {
-		double a = pts[i], b = pts[i + 1];
-		double fa = peval(c, deg, a), fb = peval(c, deg, b);
-		/* At an extremum a value within its rounding error of zero is a
-		 * (double) root: a tangent ray touches the surface there, and the
-		 * sign of fa is noise, so no bracket would ever find it. */
-		if (i > 0 && fabs(fa) <= peval_err(c, deg, a))
-			fa = 0;
-		if (i + 2 < np && fabs(fb) <= peval_err(c, deg, b))
-			fb = 0;
-		if (fa == 0) {
-			if (n == 0 || out[n - 1] != a)
-				out[n++] = a;
-			continue;
-		}
-		if (fb == 0) {
-			if (i + 2 == np)
-				out[n++] = b;
-			continue;
-		}
-		if ((fa < 0) != (fb < 0))
-			out[n++] = bracket_root(c, dc, deg, a, b, fa);
-	}
-	return n;
-}

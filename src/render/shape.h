@@ -8,6 +8,7 @@
 #include <stdbool.h>
 
 #include "lower/rform.h"
+#include "math/roots.h"
 
 struct hit {
 	double t;
@@ -30,17 +31,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng);
 /* Is the centred-world point P inside o (OBJ_INVERSE applied)? */
 bool shape_inside(const struct robj *o, vec3 P);
 
-/* Real roots of sum c[i] x^i (deg 1..4, c[deg] != 0) in [lo, hi], sorted;
- * returns the count.  Isolates monotonic intervals through the roots of
- * the derivative, so no simple root is missed. */
-int shape_poly_roots(const double *c, int deg, double lo, double hi, double *out);
-
-/* Unit roundoff bound gamma(n) = n*eps/(1 - n*eps) (eps = DBL_EPSILON/2). */
-static inline double shape_gamma(int n)
-{
-	double e = DBL_EPSILON * 0.5;
-	return (n * e) / (1.0 - n * e);
-}
+/* Unit roundoff bound gamma(n) (math/roots.h; the roots of the quartic
+ * shapes are poly_roots_in's). */
+static inline double shape_gamma(int n) { return fp_gamma(n); }
 
 /* Roots of a t^2 - 2 b t + c = 0 given the perpendicular-distance
  * discriminant disc = a*(r^2 - l^2) >= 0 (so b^2 - a c = disc up to

@@ -1,8 +1,7 @@
 /* dump.c - the evaluated scene graph as indented text (strahl check --dump). */
 #include <stdio.h>
 
-#include "strahl/compile.h"
-#include "render/text.h"
+#include "scene/output.h"
 
 static const char *file_of(const struct scene *s, struct src_loc l)
 {

@@ -7,8 +7,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "strahl/compile.h"
-#include "render/text.h"
+#include "scene/output.h"
 
 #define G "%.17g"
 
@@ -575,7 +574,7 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_TEXT: {
 		/* the parser adds POV-Ray's rotate <0.001, 0.001, 0.001> again:
 		 * undo it before the complete matrix */
-		const struct text_data *tx = ob->u.text;
+		const struct scene_text *tx = ob->u.text;
 		fputs("text { ttf ", o);
 		wqstr(o, tx ? tx->font : "", tx ? strlen(tx->font) : 0);
 		fputs(" ", o);

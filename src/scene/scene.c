@@ -6,6 +6,12 @@
 
 #include "util/arena.h"
 
+const struct colour scene_list_colours[3] = {
+	{ 0, 0, 1, 0, 0 },
+	{ 0, 1, 0, 0, 0 },
+	{ 1, 0, 0, 0, 0 },
+};
+
 struct finish finish_default(void)
 {
 	struct finish f;

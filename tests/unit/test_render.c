@@ -10,6 +10,7 @@
 #include "lower/rform.h"
 #include "strahl/lower.h"
 #include "render/render_internal.h"
+#include "render/tables.h"
 #include "render/trace.h"
 #include "render_fixtures.h"
 

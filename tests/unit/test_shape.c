@@ -7,6 +7,7 @@
 #include <cmocka.h>
 
 #include "lower/rform.h"
+#include "math/roots.h"
 #include "strahl/lower.h"
 #include "render/shape.h"
 #include "render_fixtures.h"
@@ -320,7 +321,7 @@ static void poly_roots__quartic_with_close_roots__finds_all(void **st)
 		memcpy(c, n, sizeof c);
 	}
 	double out[4];
-	int n = shape_poly_roots(c, 4, -10, 10, out);
+	int n = poly_roots_in(c, 4, -10, 10, out);
 	assert_int_equal(n, 4);
 	assert_near(out[0], -2, 1e-12);
 	assert_near(out[1], 1, 1e-9);

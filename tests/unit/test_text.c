@@ -7,6 +7,8 @@
 
 #include <cmocka.h>
 
+#include "front/font.h"
+#include "lower/bounds.h"
 #include "lower/rform.h"
 #include "strahl/lower.h"
 #include "render/shape.h"
@@ -17,13 +19,18 @@
 #define TIMROM "/usr/share/povray-3.7/include/timrom.ttf"
 #define CYRVETIC "/usr/share/povray-3.7/include/cyrvetic.ttf"
 
-static struct text_data *build(struct scene *s, const char *path, const char *str, double thick,
-			       vec3 off)
+/* the outlines as the front end reads them, in the render form's view */
+static struct rtext *build(struct scene *s, const char *path, const char *str, double thick,
+			   vec3 off)
 {
 	const char *err = NULL;
-	struct text_data *t = text_build(s, "font.ttf", path, str, strlen(str), thick, off, &err);
-	if (!t)
-		print_error("text_build: %s\n", err ? err : "?");
+	struct scene_text *st = font_text_build(s, "font.ttf", path, str, strlen(str), thick, off, &err);
+	if (!st) {
+		print_error("font_text_build: %s\n", err ? err : "?");
+		return NULL;
+	}
+	struct rtext *t = scene_alloc(s, sizeof *t);
+	lower_text(st, t);
 	return t;
 }
 
@@ -85,7 +92,7 @@ static void text_hits__extruded_square__hits_caps_and_walls_with_outward_normals
 	(void)st;
 	struct scene *s = fx_scene();
 	struct text_seg seg[8];
-	struct text_data t;
+	struct rtext t;
 	memset(&t, 0, sizeof t);
 	struct text_glyph g = square_glyph(seg);
 	g.dx = 2;
@@ -121,11 +128,11 @@ static void text_hits__extruded_square__hits_caps_and_walls_with_outward_normals
 	scene_free(s);
 }
 
-static void text_build__timrom_word__starts_at_x_zero_and_extrudes_to_thickness(void **st)
+static void font_text_build__timrom_word__starts_at_x_zero_and_extrudes_to_thickness(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
-	struct text_data *t = build(s, TIMROM, "Hello", 0.3, v3(0, 0, 0));
+	struct rtext *t = build(s, TIMROM, "Hello", 0.3, v3(0, 0, 0));
 	assert_non_null(t);
 	assert_int_equal(t->nglyphs, 5);
 	vec3 lo, hi;
@@ -142,12 +149,12 @@ static void text_build__timrom_word__starts_at_x_zero_and_extrudes_to_thickness(
 	scene_free(s);
 }
 
-static void text_build__offset_vector__moves_each_later_glyph_but_not_in_z(void **st)
+static void font_text_build__offset_vector__moves_each_later_glyph_but_not_in_z(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
-	struct text_data *a = build(s, TIMROM, "lll", 0.1, v3(0, 0, 0));
-	struct text_data *b = build(s, TIMROM, "lll", 0.1, v3(0.5, 0.25, 3));
+	struct rtext *a = build(s, TIMROM, "lll", 0.1, v3(0, 0, 0));
+	struct rtext *b = build(s, TIMROM, "lll", 0.1, v3(0.5, 0.25, 3));
 	assert_non_null(a);
 	assert_non_null(b);
 	assert_near(b->g[0].dx, a->g[0].dx, 0);
@@ -162,12 +169,12 @@ static void text_build__offset_vector__moves_each_later_glyph_but_not_in_z(void 
 	scene_free(s);
 }
 
-static void text_build__space__has_no_outline_but_advances(void **st)
+static void font_text_build__space__has_no_outline_but_advances(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
-	struct text_data *a = build(s, CYRVETIC, "ii", 0.1, v3(0, 0, 0));
-	struct text_data *b = build(s, CYRVETIC, "i i", 0.1, v3(0, 0, 0));
+	struct rtext *a = build(s, CYRVETIC, "ii", 0.1, v3(0, 0, 0));
+	struct rtext *b = build(s, CYRVETIC, "i i", 0.1, v3(0, 0, 0));
 	assert_non_null(a);
 	assert_non_null(b);
 	assert_int_equal(b->g[1].nseg, 0);
@@ -175,15 +182,15 @@ static void text_build__space__has_no_outline_but_advances(void **st)
 	scene_free(s);
 }
 
-static void text_build__not_a_font__fails_with_a_message(void **st)
+static void font_text_build__not_a_font__fails_with_a_message(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
 	const char *err = NULL;
-	assert_null(text_build(s, "x.ttf", "/usr/share/povray-3.7/include/colors.inc", "A", 1, 1,
+	assert_null(font_text_build(s, "x.ttf", "/usr/share/povray-3.7/include/colors.inc", "A", 1, 1,
 			       v3(0, 0, 0), &err));
 	assert_non_null(err);
-	assert_null(text_build(s, "x.ttf", "/nonexistent/font.ttf", "A", 1, 1, v3(0, 0, 0), &err));
+	assert_null(font_text_build(s, "x.ttf", "/nonexistent/font.ttf", "A", 1, 1, v3(0, 0, 0), &err));
 	assert_non_null(err);
 	scene_free(s);
 }
@@ -192,7 +199,7 @@ static void text_inside__letter_o__stroke_inside_counter_outside(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
-	struct text_data *t = build(s, TIMROM, "O", 0.5, v3(0, 0, 0));
+	struct rtext *t = build(s, TIMROM, "O", 0.5, v3(0, 0, 0));
 	assert_non_null(t);
 	const struct text_glyph *g = &t->g[0];
 	double ym = 0.5 * (g->lo[1] + g->hi[1]);
@@ -220,7 +227,7 @@ static void text_hits__ray_along_a_long_line__keeps_the_nearest_when_the_buffer_
 	char str[101];
 	memset(str, 'l', 100);
 	str[100] = 0;
-	struct text_data *t = build(s, TIMROM, str, 0.2, v3(0, 0, 0));
+	struct rtext *t = build(s, TIMROM, str, 0.2, v3(0, 0, 0));
 	assert_non_null(t);
 	/* one outline shared by the hundred characters */
 	assert_ptr_equal(t->g[0].seg, t->g[99].seg);
@@ -341,7 +348,7 @@ static void shape_text__in_a_difference__inside_test_cuts_the_box(void **st)
 	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nobj, 1);
 	const struct robj *o = rf->obj[0];
-	const struct text_data *t = s->objects[0]->u.csg.children[1]->u.text;
+	const struct scene_text *t = s->objects[0]->u.csg.children[1]->u.text;
 	const struct text_glyph *g = &t->g[0];
 	double xs = g->dx + 0.5 * (g->lo[0] + g->hi[0]), ys = 0.3;
 	/* in the stroke of the l the box is cut away: the ray passes through */
@@ -367,10 +374,10 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(glyph_inside__square_with_curved_hole__follows_even_odd_rule),
 		cmocka_unit_test(text_hits__extruded_square__hits_caps_and_walls_with_outward_normals),
-		cmocka_unit_test(text_build__timrom_word__starts_at_x_zero_and_extrudes_to_thickness),
-		cmocka_unit_test(text_build__offset_vector__moves_each_later_glyph_but_not_in_z),
-		cmocka_unit_test(text_build__space__has_no_outline_but_advances),
-		cmocka_unit_test(text_build__not_a_font__fails_with_a_message),
+		cmocka_unit_test(font_text_build__timrom_word__starts_at_x_zero_and_extrudes_to_thickness),
+		cmocka_unit_test(font_text_build__offset_vector__moves_each_later_glyph_but_not_in_z),
+		cmocka_unit_test(font_text_build__space__has_no_outline_but_advances),
+		cmocka_unit_test(font_text_build__not_a_font__fails_with_a_message),
 		cmocka_unit_test(text_inside__letter_o__stroke_inside_counter_outside),
 		cmocka_unit_test(text_hits__ray_along_a_long_line__keeps_the_nearest_when_the_buffer_fills),
 		cmocka_unit_test(parse_text__ttf_string_thickness_offset__builds_a_text_object),

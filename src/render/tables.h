@@ -1,0 +1,18 @@
+/* tables.h - the tracer's fixed tables, built once, here
+ * (render_tables_init, which render_frame calls), from POV-Ray's
+ * generators: the noise hash permutation (also the jitter hash), the
+ * jitter values, Perlin's gradients and permutation (noise generator 3),
+ * the pattern random sequence (render/noise.h) and the wave sources of
+ * ripples and waves (render/normal.h).  Read-only once built. */
+#ifndef STRAHL_RENDER_TABLES_H
+#define STRAHL_RENDER_TABLES_H
+
+#define RT_JITTER_N 256
+
+/* the jitter values (the hash is noise.h's noise_hash) */
+extern double rt_jitter[RT_JITTER_N];
+
+/* Build every table; thread-safe, the work is done once per process. */
+void render_tables_init(void);
+
+#endif
