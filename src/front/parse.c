@@ -42,7 +42,7 @@
 #include "front/front.h"
 #include "front/items.h"
 #include "front/keywords.h"
-#include "render/text.h"
+#include "front/font.h"
 #include "expr.tab.h"
 #include "scene.tab.h"
 #include "util/arena.h"
@@ -2953,12 +2953,12 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		m->n = (size_t)nl;
 		m->e = sa(F, (size_t)nl * sizeof *m->e);
 		m->e[0].value = 0;
-		m->e[0].colour = (struct colour){ 0, 0, 1, 0, 0 };
+		m->e[0].colour = scene_list_colours[0];
 		m->e[1].value = 1;
-		m->e[1].colour = (struct colour){ 0, 1, 0, 0, 0 };
+		m->e[1].colour = scene_list_colours[1];
 		if (nl == 3) {
 			m->e[2].value = 2;
-			m->e[2].colour = (struct colour){ 1, 0, 0, 0, 0 };
+			m->e[2].colour = scene_list_colours[2];
 		}
 		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
 		p->frequency = 0;
@@ -4059,7 +4059,7 @@ static void parse_text(struct front *F, struct scene_object *o, const struct uns
 		memcpy(p2, path, strlen(path) + 1);
 		free(path);
 		add_dep(F, p2);
-		o->u.text = text_build(F->scene, font->s, p2, str->s, str->len, thick, off, &err);
+		o->u.text = font_text_build(F->scene, font->s, p2, str->s, str->len, thick, off, &err);
 		if (!o->u.text)
 			fail_at(F, fl, "font file '%s': %s", font->s, err ? err : "cannot be read");
 	}
