@@ -76,9 +76,7 @@ void compile_result_release(struct compile_result *r);
 /* Frees r->features (compile_result_release does not); idempotent. */
 void compile_features_release(struct compile_result *r);
 
-/* Inspection: the evaluated scene graph as indented text with source
- * locations, and as flat POV-Ray SDL that POV-Ray renders the same. */
-void scene_dump(FILE *out, const struct scene *s);
-bool scene_export_sdl(FILE *out, const struct scene *s);
+/* Inspection: scene_dump, scene_export_sdl (the scene layer's). */
+#include "scene/output.h"
 
 #endif
