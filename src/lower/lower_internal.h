@@ -1,0 +1,64 @@
+/* lower_internal.h - what the parts of lowering share: the context, the
+ * transform helpers (lower_obj.c), textures (lower_tex.c) and objects
+ * (lower_obj.c); lower.c lowers the scene around them. */
+#ifndef STRAHL_LOWER_LOWER_INTERNAL_H
+#define STRAHL_LOWER_LOWER_INTERNAL_H
+
+#include <stdbool.h>
+#include <stddef.h>
+
+#include "lower/rform.h"
+#include "strahl/scene.h"
+#include "util/arena.h"
+
+/* const view of a matrix (C99 does not convert double[4][3] implicitly) */
+#define CM(m) ((const double(*)[3])(m))
+
+struct lslot {
+	const void *key;
+	void *val;
+};
+
+struct lctx {
+	struct rform *rf;
+	const struct scene *sc;
+	struct arena *a;
+	/* pointer -> lowered texture, open addressing; key and value side by
+	 * side, one cache line per probe */
+	size_t cap, used;
+	struct lslot *slots;
+	struct rtex *black; /* for objects with no texture at all */
+	int threads;        /* for the BVH builds */
+	int noise_gen;      /* the scene's noise generator */
+};
+
+static inline void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }
+
+/* ---- transforms (lower_obj.c) ---- */
+
+/* obj -> centred world matrix (t NULL: the identity) */
+void lower_centred(const struct xform *t, vec3 origin, double m[4][3]);
+/* the inverse of an affine m, exact in scale for huge and tiny scenes */
+bool lower_inverse(double out[4][3], double m[4][3]);
+
+/* ---- textures (lower_tex.c) ---- */
+
+/* the pigment (NULL: black); *opaque cleared where it lets light through */
+struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque);
+/* the texture (NULL: black with the default finish), once per texture */
+const struct rtex *lower_tex(struct lctx *L, const struct texture *t);
+
+/* ---- objects (lower_obj.c) ---- */
+
+/* what an object inherits from its CSG ancestors */
+struct inherit {
+	const struct texture *tex;
+	const struct interior *interior;
+	const void *ikey;
+	unsigned flags;
+};
+
+/* so lowered into a new robj; NULL: the object is dropped */
+struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in);
+
+#endif

@@ -1,0 +1,633 @@
+/* lower_obj.c - objects into the render form (lower_internal.h): the
+ * transform composed with the camera shift and folded into the shape where
+ * that is exact, else kept as a translation or a matrix with its inverse;
+ * bounds in the centred world; CSG pushed down. */
+#include "lower/lower_internal.h"
+
+#include <float.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lower/bounds.h"
+
+/* ---- transforms -------------------------------------------------------- */
+
+/* obj -> centred world matrix */
+void lower_centred(const struct xform *t, vec3 origin, double m[4][3])
+{
+	if (t)
+		memcpy(m, t->m, sizeof(double[4][3]));
+	else {
+		memset(m, 0, sizeof(double[4][3]));
+		m[0][0] = m[1][1] = m[2][2] = 1;
+	}
+	m[3][0] -= origin.x;
+	m[3][1] -= origin.y;
+	m[3][2] -= origin.z;
+}
+
+static bool lin_identity(double m[4][3])
+{
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			if (m[i][j] != (i == j ? 1.0 : 0.0))
+				return false;
+	return true;
+}
+
+static bool lin_diagonal(double m[4][3])
+{
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			if (i != j && m[i][j] != 0.0)
+				return false;
+	return true;
+}
+
+/* Linear part = s * orthonormal (to rounding)?  Sets *s. */
+static bool lin_similarity(double m[4][3], double *s)
+{
+	double n[3], tol = 64 * DBL_EPSILON;
+	for (int i = 0; i < 3; i++)
+		n[i] = m[i][0] * m[i][0] + m[i][1] * m[i][1] + m[i][2] * m[i][2];
+	double s2 = (n[0] + n[1] + n[2]) / 3;
+	if (!(s2 > 0))
+		return false;
+	for (int i = 0; i < 3; i++)
+		if (fabs(n[i] - s2) > tol * s2)
+			return false;
+	for (int i = 0; i < 3; i++)
+		for (int j = i + 1; j < 3; j++) {
+			double d = m[i][0] * m[j][0] + m[i][1] * m[j][1] + m[i][2] * m[j][2];
+			if (fabs(d) > tol * s2)
+				return false;
+		}
+	*s = sqrt(s2);
+	return true;
+}
+
+/* affine_inverse on the linear part scaled by a power of two near its
+ * largest entry (exact), so that the determinant neither overflows nor
+ * underflows for scenes scaled by 1e+-100 and beyond (det ~ scale^3). */
+bool lower_inverse(double out[4][3], double m[4][3])
+{
+	double mx = 0;
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			mx = fmax(mx, fabs(m[i][j]));
+	if (!(mx > 0) || !isfinite(mx))
+		return affine_inverse(out, m);
+	int e;
+	frexp(mx, &e);
+	double a[4][3], r[4][3];
+	memset(a, 0, sizeof a);
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			a[i][j] = ldexp(m[i][j], -e);
+	if (!affine_inverse(r, a))
+		return false;
+	/* (2^e A)^-1 = 2^-e A^-1 */
+	for (int i = 0; i < 3; i++)
+		for (int j = 0; j < 3; j++)
+			out[i][j] = ldexp(r[i][j], -e);
+	for (int j = 0; j < 3; j++)
+		out[3][j] = -(m[3][0] * out[0][j] + m[3][1] * out[1][j] + m[3][2] * out[2][j]);
+	return true;
+}
+
+/* Set the matrix and inverse of o (XK_MATRIX): fast inverse when rigid. */
+static void set_matrix(struct robj *o, double m[4][3])
+{
+	double s;
+	o->xk = XK_MATRIX;
+	memcpy(o->xf.m, m, sizeof(double[4][3]));
+	if (lin_similarity(m, &s) && fabs(s - 1) <= 64 * DBL_EPSILON) {
+		for (int i = 0; i < 3; i++)
+			for (int j = 0; j < 3; j++)
+				o->xf.inv[i][j] = m[j][i];
+		for (int j = 0; j < 3; j++)
+			o->xf.inv[3][j] = -(m[3][0] * m[j][0] + m[3][1] * m[j][1] + m[3][2] * m[j][2]);
+	} else if (!lower_inverse(o->xf.inv, m)) {
+		memset(o->xf.inv, 0, sizeof o->xf.inv);
+		o->xf.inv[0][0] = o->xf.inv[1][1] = o->xf.inv[2][2] = 1;
+	}
+}
+
+
+/* ---- objects ------------------------------------------------------------ */
+
+static void bounds_from_obj_box(struct robj *o, vec3 lo, vec3 hi)
+{
+	if (o->xk == XK_NONE) {
+		o->lo = lo;
+		o->hi = hi;
+	} else if (o->xk == XK_TRANSLATE) {
+		o->lo = v3_add(lo, o->off);
+		o->hi = v3_add(hi, o->off);
+	} else {
+		vec3 mn = v3(INFINITY, INFINITY, INFINITY), mx = v3(-INFINITY, -INFINITY, -INFINITY);
+		for (int k = 0; k < 8; k++) {
+			vec3 c = v3(k & 1 ? hi.x : lo.x, k & 2 ? hi.y : lo.y, k & 4 ? hi.z : lo.z);
+			vec3 p = xf_point(CM(o->xf.m), c);
+			mn = v3_min(mn, p);
+			mx = v3_max(mx, p);
+		}
+		o->lo = mn;
+		o->hi = mx;
+	}
+	o->bounded = true;
+}
+
+static void pts_bounds(const vec3 *p, size_t n, vec3 *lo, vec3 *hi)
+{
+	*lo = v3(INFINITY, INFINITY, INFINITY);
+	*hi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (size_t i = 0; i < n; i++) {
+		*lo = v3_min(*lo, p[i]);
+		*hi = v3_max(*hi, p[i]);
+	}
+}
+
+/* false for a degenerate axis (the object is dropped, as POV-Ray does) */
+static bool cyl_params(struct robj *o, vec3 base, vec3 cap, double r0, double r1)
+{
+	vec3 ax = v3_sub(cap, base);
+	double len = v3_len(ax);
+	if (!(len > 0) || !isfinite(len))
+		return false;
+	o->g.cyl.base = base;
+	o->g.cyl.axis = v3_scale(ax, 1.0 / len);
+	o->g.cyl.len = len;
+	o->g.cyl.r0 = r0;
+	o->g.cyl.r1 = r1;
+	return true;
+}
+
+static void cyl_bounds(struct robj *o)
+{
+	vec3 a = o->g.cyl.axis, b = o->g.cyl.base, c = v3_madd(b, a, o->g.cyl.len);
+	double r = fmax(fabs(o->g.cyl.r0), fabs(o->g.cyl.r1));
+	vec3 e = v3(r * sqrt(fmax(0, 1 - a.x * a.x)), r * sqrt(fmax(0, 1 - a.y * a.y)),
+		    r * sqrt(fmax(0, 1 - a.z * a.z)));
+	/* rounding of sqrt: widen slightly */
+	e = v3_scale(e, 1 + 1e-12);
+	bounds_from_obj_box(o, v3_sub(v3_min(b, c), e), v3_add(v3_max(b, c), e));
+}
+
+/* Build the polygon edge list per POVRAY_FACTS 3.8. */
+static void poly_build(struct lctx *L, struct robj *o, const vec3 *pts, size_t n)
+{
+	/* Newell normal */
+	vec3 nn = v3(0, 0, 0);
+	for (size_t i = 0; i < n; i++) {
+		vec3 a = pts[i], b = pts[(i + 1) % n];
+		nn.x += (a.y - b.y) * (a.z + b.z);
+		nn.y += (a.z - b.z) * (a.x + b.x);
+		nn.z += (a.x - b.x) * (a.y + b.y);
+	}
+	nn = v3_norm(nn);
+	o->g.poly.n = nn;
+	o->g.poly.d = n ? v3_dot(nn, pts[0]) : 0;
+	int drop = 0;
+	if (fabs(nn.y) > fabs(v3_comp(nn, drop)))
+		drop = 1;
+	if (fabs(nn.z) > fabs(v3_comp(nn, drop)))
+		drop = 2;
+	o->g.poly.ax0 = (drop + 1) % 3;
+	o->g.poly.ax1 = (drop + 2) % 3;
+	double *e = lalloc(L, (n + 1) * 4 * sizeof(double));
+	size_t ne = 0, start = 0;
+	for (size_t i = start; i < n;) {
+		size_t j = i + 1;
+		while (j < n && !(pts[j].x == pts[i].x && pts[j].y == pts[i].y && pts[j].z == pts[i].z))
+			j++;
+		/* sub-polygon pts[i..j] (j == n: close automatically) */
+		size_t last = j < n ? j : n;
+		for (size_t k = i; k < last; k++) {
+			vec3 a = pts[k], b = (k + 1 < last) ? pts[k + 1] : pts[i];
+			if (k + 1 == last && j < n)
+				b = pts[j];
+			e[4 * ne + 0] = v3_comp(a, o->g.poly.ax0);
+			e[4 * ne + 1] = v3_comp(a, o->g.poly.ax1);
+			e[4 * ne + 2] = v3_comp(b, o->g.poly.ax0);
+			e[4 * ne + 3] = v3_comp(b, o->g.poly.ax1);
+			ne++;
+		}
+		i = j + 1;
+	}
+	o->g.poly.np = ne;
+	o->g.poly.xy = e;
+}
+
+static void mesh_bvh(struct lctx *L, struct robj *o)
+{
+	const struct mesh_data *m = o->g.mesh.m;
+	size_t n = m->ntriangles;
+	vec3 *lo = xmalloc((n ? n : 1) * sizeof *lo), *hi = xmalloc((n ? n : 1) * sizeof *hi);
+	vec3 mlo = v3(INFINITY, INFINITY, INFINITY), mhi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (size_t i = 0; i < n; i++) {
+		vec3 p[3];
+		for (int k = 0; k < 3; k++)
+			p[k] = m->vertices[m->tris[i].v[k]];
+		pts_bounds(p, 3, &lo[i], &hi[i]);
+		mlo = v3_min(mlo, lo[i]);
+		mhi = v3_max(mhi, hi[i]);
+	}
+	bvh_build_mt(&o->g.mesh.bvh, L->a, n, lo, hi, L->threads);
+	free(lo);
+	free(hi);
+	if (n)
+		bounds_from_obj_box(o, mlo, mhi);
+}
+
+static double bounds_mag(const struct robj *o)
+{
+	return fmax(v3_maxabs(o->lo), v3_maxabs(o->hi));
+}
+
+
+/* the object's frame: object -> centred world, and what its linear part is */
+struct frame {
+	double m[4][3];
+	bool ident; /* the identity */
+	bool sim;   /* s times a rotation */
+	double s;
+};
+
+/* An object that keeps its own coordinates: a translation where the linear
+ * part is the identity, else the full matrix. */
+static void own_frame(struct robj *o, struct frame *f)
+{
+	if (f->ident) {
+		o->xk = XK_TRANSLATE;
+		o->off = v3(f->m[3][0], f->m[3][1], f->m[3][2]);
+	} else {
+		set_matrix(o, f->m);
+	}
+}
+
+/* the normal n (object space, unit) in the centred world */
+static vec3 world_normal(double m[4][3], vec3 n)
+{
+	struct robj tmp;
+	memset(&tmp, 0, sizeof tmp);
+	set_matrix(&tmp, m);
+	return v3_norm(xf_normal(CM(tmp.xf.inv), n));
+}
+
+/* CSG: the children (a difference becomes an intersection with its later
+ * members inverted), bounded by the region that holds every hit */
+static bool lower_csg(struct lctx *L, const struct scene_object *so, struct inherit in,
+		      struct robj *o)
+{
+	L->rf->features |= FEAT_CSG;
+	o->kind = so->kind == SHAPE_DIFFERENCE ? SHAPE_INTERSECTION : so->kind;
+	o->g.csg.n = so->u.csg.n;
+	o->g.csg.child = lalloc(L, (so->u.csg.n ? so->u.csg.n : 1) * sizeof(struct robj *));
+	size_t k = 0;
+	for (size_t i = 0; i < so->u.csg.n; i++) {
+		struct robj *c = lower_obj(L, so->u.csg.children[i], in);
+		if (!c)
+			continue;
+		if (so->kind == SHAPE_DIFFERENCE && i > 0)
+			c->flags ^= OBJ_INVERSE;
+		o->g.csg.child[k++] = c;
+	}
+	o->g.csg.n = k;
+	if (k == 0)
+		return false;
+	bool all = true;
+	vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (size_t i = 0; i < k; i++) {
+		struct robj *c = o->g.csg.child[i];
+		if (!c->bounded)
+			all = false;
+		else {
+			lo = v3_min(lo, c->lo);
+			hi = v3_max(hi, c->hi);
+		}
+		o->mag = fmax(o->mag, c->mag);
+	}
+	bool have = all;
+	if (o->kind == SHAPE_INTERSECTION) {
+		for (size_t i = 0; i < k; i++) {
+			struct robj *c = o->g.csg.child[i];
+			if (c->bounded && !(c->flags & OBJ_INVERSE) && c->kind != SHAPE_DISC &&
+			    c->kind != SHAPE_TRIANGLE && c->kind != SHAPE_SMOOTH_TRIANGLE &&
+			    c->kind != SHAPE_POLYGON && c->kind != SHAPE_MESH) {
+				if (!have) {
+					lo = c->lo;
+					hi = c->hi;
+					have = true;
+				} else {
+					lo = v3_max(lo, c->lo);
+					hi = v3_min(hi, c->hi);
+				}
+			}
+		}
+	}
+	if (have) {
+		o->bounded = true;
+		o->lo = lo;
+		o->hi = hi;
+	}
+	return true;
+}
+
+/* ---- the shapes: each false when the object is dropped ------------------ */
+
+static bool lower_sphere(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	if (f->sim) {
+		o->g.sphere.c = xf_point(CM(f->m), so->u.sphere.centre);
+		o->g.sphere.r = fabs(so->u.sphere.radius) * f->s;
+	} else {
+		set_matrix(o, f->m);
+		o->g.sphere.c = so->u.sphere.centre;
+		o->g.sphere.r = fabs(so->u.sphere.radius);
+	}
+	vec3 e = v3(o->g.sphere.r, o->g.sphere.r, o->g.sphere.r);
+	bounds_from_obj_box(o, v3_sub(o->g.sphere.c, e), v3_add(o->g.sphere.c, e));
+	return true;
+}
+
+static bool lower_box(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	if (lin_diagonal(f->m)) {
+		vec3 a = xf_point(CM(f->m), so->u.box.lo), b = xf_point(CM(f->m), so->u.box.hi);
+		o->g.box.lo = v3_min(a, b);
+		o->g.box.hi = v3_max(a, b);
+	} else {
+		set_matrix(o, f->m);
+		o->g.box.lo = v3_min(so->u.box.lo, so->u.box.hi);
+		o->g.box.hi = v3_max(so->u.box.lo, so->u.box.hi);
+	}
+	bounds_from_obj_box(o, o->g.box.lo, o->g.box.hi);
+	return true;
+}
+
+static bool lower_plane(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	vec3 n = v3_norm(so->u.plane.normal);
+	vec3 p0 = xf_point(CM(f->m), v3_scale(n, so->u.plane.d));
+	vec3 n2 = world_normal(f->m, n);
+	o->g.plane.n = n2;
+	o->g.plane.d = v3_dot(n2, p0);
+	o->mag = fabs(o->g.plane.d);
+	return true;
+}
+
+static bool lower_cyl(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	bool cyl = so->kind == SHAPE_CYLINDER;
+	vec3 b = cyl ? so->u.cylinder.base : so->u.cone.base;
+	vec3 c = cyl ? so->u.cylinder.cap : so->u.cone.cap;
+	double r0 = cyl ? so->u.cylinder.radius : so->u.cone.base_radius;
+	double r1 = cyl ? so->u.cylinder.radius : so->u.cone.cap_radius;
+	bool ok;
+	if (f->sim) {
+		ok = cyl_params(o, xf_point(CM(f->m), b), xf_point(CM(f->m), c), r0 * f->s, r1 * f->s);
+	} else {
+		set_matrix(o, f->m);
+		ok = cyl_params(o, b, c, r0, r1);
+	}
+	if (!ok)
+		return false;
+	if (!cyl && o->g.cyl.r0 == o->g.cyl.r1)
+		o->kind = SHAPE_CYLINDER;
+	cyl_bounds(o);
+	return true;
+}
+
+static bool lower_disc(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	double r = so->u.disc.radius, h = so->u.disc.hole;
+	vec3 n = v3_norm(so->u.disc.normal);
+	if (f->sim) {
+		o->g.disc.c = xf_point(CM(f->m), so->u.disc.centre);
+		o->g.disc.n = world_normal(f->m, n);
+		r *= f->s;
+		h *= f->s;
+	} else {
+		set_matrix(o, f->m);
+		o->g.disc.c = so->u.disc.centre;
+		o->g.disc.n = n;
+	}
+	o->g.disc.r2 = r * r;
+	o->g.disc.h2 = h * h;
+	vec3 e = v3(r, r, r);
+	bounds_from_obj_box(o, v3_sub(o->g.disc.c, e), v3_add(o->g.disc.c, e));
+	return true;
+}
+
+static bool lower_torus(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	own_frame(o, f);
+	double R = fabs(so->u.torus.major), r = fabs(so->u.torus.minor);
+	if (!(R > 0))
+		return false;
+	o->g.torus.R = R;
+	o->g.torus.r = r;
+	bounds_from_obj_box(o, v3(-R - r, -r, -R - r), v3(R + r, r, R + r));
+	return true;
+}
+
+static bool lower_superell(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	own_frame(o, f);
+	o->g.superell.e = so->u.superell.e;
+	o->g.superell.n = so->u.superell.n;
+	bounds_from_obj_box(o, v3(-1, -1, -1), v3(1, 1, 1));
+	return true;
+}
+
+static bool lower_blob(struct lctx *L, const struct scene_object *so, struct robj *o,
+		       struct frame *f)
+{
+	const struct scene_blob *sb = so->u.blob;
+	struct blob_data *bd = lalloc(L, sizeof *bd);
+	vec3 lo, hi;
+	bd->threshold = sb->threshold;
+	bd->n = sb->n;
+	bd->c = sb->c;
+	own_frame(o, f);
+	o->g.blob = bd;
+	if (!blob_bounds(bd, &lo, &hi))
+		return false; /* no positive component: nothing to see */
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
+static bool lower_textobj(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	vec3 lo, hi;
+	if (!so->u.text)
+		return false;
+	lower_text(so->u.text, &o->g.text);
+	if (!text_bounds(&o->g.text, &lo, &hi))
+		return false; /* no outline: nothing to see */
+	own_frame(o, f);
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
+/* unbounded, like a plane: tested by every ray */
+static bool lower_psurf(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	own_frame(o, f);
+	o->g.psurf.order = so->u.poly.order;
+	o->g.psurf.coef = so->u.poly.coef;
+	return true;
+}
+
+static bool lower_triangle(struct lctx *L, const struct scene_object *so, struct robj *o,
+			   struct frame *f)
+{
+	struct robj tmp;
+	memset(&tmp, 0, sizeof tmp);
+	set_matrix(&tmp, f->m);
+	vec3 *tn = NULL;
+	if (so->kind == SHAPE_SMOOTH_TRIANGLE) {
+		tn = lalloc(L, 3 * sizeof *tn);
+		o->g.tri.n = tn;
+	}
+	for (int k = 0; k < 3; k++) {
+		o->g.tri.p[k] = xf_point(CM(f->m), so->u.triangle.p[k]);
+		if (tn)
+			tn[k] = v3_norm(xf_normal(CM(tmp.xf.inv), v3_norm(so->u.triangle.n[k])));
+	}
+	vec3 ng = v3_cross(v3_sub(o->g.tri.p[0], o->g.tri.p[1]), v3_sub(o->g.tri.p[2], o->g.tri.p[1]));
+	if (!(v3_maxabs(ng) > 0))
+		return false;
+	o->g.tri.ng = v3_norm(ng);
+	vec3 lo, hi;
+	pts_bounds(o->g.tri.p, 3, &lo, &hi);
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
+static bool lower_polygon(struct lctx *L, const struct scene_object *so, struct robj *o,
+			  struct frame *f)
+{
+	size_t n = so->u.polygon.npoints;
+	if (n < 3)
+		return false;
+	vec3 *p = xmalloc(n * sizeof *p);
+	for (size_t i = 0; i < n; i++)
+		p[i] = xf_point(CM(f->m), so->u.polygon.points[i]);
+	poly_build(L, o, p, n);
+	vec3 lo, hi;
+	pts_bounds(p, n, &lo, &hi);
+	free(p);
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
+static bool lower_mesh(struct lctx *L, const struct scene_object *so, struct robj *o,
+		       struct frame *f)
+{
+	const struct mesh_data *md = so->u.mesh;
+	if (!md || md->ntriangles == 0)
+		return false;
+	own_frame(o, f);
+	o->g.mesh.m = md;
+	o->g.mesh.tex = lalloc(L, md->ntriangles * sizeof *o->g.mesh.tex);
+	for (size_t i = 0; i < md->ntriangles; i++) {
+		int32_t ti = md->tris[i].tex;
+		o->g.mesh.tex[i] = (ti >= 0 && (size_t)ti < md->ntextures && md->textures[ti])
+					   ? lower_tex(L, md->textures[ti])
+					   : o->tex;
+	}
+	mesh_bvh(L, o);
+	return true;
+}
+
+static bool lower_shape(struct lctx *L, const struct scene_object *so, struct robj *o,
+			struct frame *f)
+{
+	switch (so->kind) {
+	case SHAPE_SPHERE: return lower_sphere(so, o, f);
+	case SHAPE_BOX: return lower_box(so, o, f);
+	case SHAPE_PLANE: return lower_plane(so, o, f);
+	case SHAPE_CYLINDER: case SHAPE_CONE: return lower_cyl(so, o, f);
+	case SHAPE_DISC: return lower_disc(so, o, f);
+	case SHAPE_TORUS: return lower_torus(so, o, f);
+	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
+	case SHAPE_BLOB: return lower_blob(L, so, o, f);
+	case SHAPE_TEXT: return lower_textobj(so, o, f);
+	case SHAPE_POLY: return lower_psurf(so, o, f);
+	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: return lower_triangle(L, so, o, f);
+	case SHAPE_POLYGON: return lower_polygon(L, so, o, f);
+	case SHAPE_MESH: return lower_mesh(L, so, o, f);
+	default: return false;
+	}
+}
+
+/* Lower so into *o (zeroed by the caller); false: the object is dropped. */
+static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct inherit in,
+			   struct robj *o)
+{
+	struct rform *rf = L->rf;
+	const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
+	o->kind = so->kind;
+	o->flags = so->flags | (in.flags & pass);
+	if (so->texture)
+		in.tex = so->texture;
+	if (so->interior) {
+		in.interior = so->interior;
+		in.ikey = so->interior;
+	}
+	in.flags = o->flags;
+	o->interior = in.interior ? in.interior : &rf->default_interior;
+	o->ikey = in.ikey;
+	if (so->trans && !xform_is_identity(so->trans))
+		rf->features |= FEAT_TRANSFORMS;
+	if (so->kind >= SHAPE_UNION)
+		return lower_csg(L, so, in, o);
+	struct frame f;
+	f.s = 0;
+	lower_centred(so->trans, rf->origin, f.m);
+	f.ident = lin_identity(f.m);
+	f.sim = lin_similarity(f.m, &f.s);
+	o->tex = lower_tex(L, in.tex ? in.tex : L->sc->default_texture);
+	o->itex = so->interior_texture ? lower_tex(L, so->interior_texture) : NULL;
+	if (o->interior->ior != 1.0 && !(o->tex->opaque && (!o->itex || o->itex->opaque)))
+		rf->features |= FEAT_REFRACTION;
+	if (o->interior->fade_distance != 0)
+		rf->features |= FEAT_FADE;
+	if (!lower_shape(L, so, o, &f))
+		return false;
+	if (o->bounded)
+		o->mag = fmax(o->mag, bounds_mag(o));
+	return true;
+}
+
+/* The bytes o needs: the matrix only where it is used (XK_MATRIX), and of
+ * the geometry only its own kind's member for the common shapes, so a
+ * sphere takes 176 bytes rather than 432 (rform.h: never copy a robj by
+ * value). */
+static size_t robj_size(const struct robj *o)
+{
+	if (o->xk == XK_MATRIX)
+		return sizeof *o;
+	size_t g = offsetof(struct robj, g);
+	switch (o->kind) {
+	case SHAPE_SPHERE: return g + sizeof o->g.sphere;
+	case SHAPE_BOX: return g + sizeof o->g.box;
+	case SHAPE_PLANE: return g + sizeof o->g.plane;
+	default: return ROBJ_SIZE_NO_XF;
+	}
+}
+
+struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
+{
+	struct robj tmp;
+	memset(&tmp, 0, sizeof tmp);
+	if (!lower_obj_into(L, so, in, &tmp))
+		return NULL;
+	size_t n = robj_size(&tmp);
+	struct robj *o = lalloc(L, n);
+	memcpy(o, &tmp, n);
+	return o;
+}
+
