@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "front/parse_int.h"
-#include "render/text.h"
+#include "front/font.h"
 
 /* mesh { triangle {...} smooth_triangle {...} inside_vector V mods } */
 void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
@@ -311,7 +311,7 @@ void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc 
 
 /* the modifiers of a blob component: transforms (its own frame), and
  * textures, which POV-Ray blends by field weight and strahl does not */
-static void blob_comp_mods(struct front *F, struct scene_blob_comp *c, const struct unsup **u)
+static void blob_comp_mods(struct front *F, struct blob_comp *c, const struct unsup **u)
 {
 	for (;;) {
 		struct tv t = next(F);
@@ -345,7 +345,7 @@ void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u)
 	b->c = sa(F, cap * sizeof *b->c);
 	for (;;) {
 		struct tv t = next(F);
-		struct scene_blob_comp *c;
+		struct blob_comp *c;
 		int kw = tkw(t);
 		if (kw == KW_threshold) {
 			b->threshold = parse_float(F);
@@ -360,7 +360,7 @@ void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u)
 			break;
 		}
 		if (b->n == cap) {
-			struct scene_blob_comp *nc = sa(F, cap * 2 * sizeof *nc);
+			struct blob_comp *nc = sa(F, cap * 2 * sizeof *nc);
 			memcpy(nc, b->c, cap * sizeof *nc);
 			b->c = nc;
 			cap *= 2;
@@ -399,7 +399,7 @@ void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u)
 }
 
 /* text { ttf FILE [,] STRING [,] THICKNESS [,] OFFSET }: the font is found
- * like an include file and read here (render/text.h); POV-Ray's tiny
+ * like an include file and read here (front/font.h); POV-Ray's tiny
  * rotation <0.001, 0.001, 0.001> (against cracks along the axes) becomes
  * the object's first transform. */
 void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
@@ -445,7 +445,7 @@ void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
 		memcpy(p2, path, strlen(path) + 1);
 		free(path);
 		add_dep(F, p2);
-		o->u.text = text_build(F->scene, font->s, p2, str->s, str->len, thick, off, &err);
+		o->u.text = font_text_build(F->scene, font->s, p2, str->s, str->len, thick, off, &err);
 		if (!o->u.text)
 			fail_at(F, fl, "font file '%s': %s", font->s, err ? err : "cannot be read");
 	}
