@@ -212,7 +212,7 @@ static bool write_picture(const char *path, struct image *im)
 		fprintf(stderr, "strahl: error: cannot write '%s': out of memory\n", path);
 		return false;
 	}
-	struct img_write_opts o = {8, false, false, {true, 1.0}};
+	struct img_write_opts o = {.bits = 8, .enc = {true, 1.0}};
 	bool ok = img_write(path, im, &o, err, sizeof err);
 	if (!ok)
 		fprintf(stderr, "strahl: error: %s\n", err);

@@ -248,7 +248,7 @@ static void write_png(const char *name, float v, int dx)
 	}
 	if (dx)
 		im->px[0] = v + 0.25f * (float)dx;
-	struct img_write_opts o = {8, false, false, {true, 1.0}};
+	struct img_write_opts o = {.bits = 8, .enc = {true, 1.0}};
 	char err[256];
 	assert_true(img_write(file_at(name), im, &o, err, sizeof err));
 	img_free(im);
@@ -300,7 +300,7 @@ static void cmd_compare__different_sizes__exit_3(void **state)
 	(void)state;
 	write_png("c.png", 0.5f, 0);
 	struct image *im = img_new(5, 5);
-	struct img_write_opts o = {8, false, false, {true, 1.0}};
+	struct img_write_opts o = {.bits = 8, .enc = {true, 1.0}};
 	char err[256];
 	assert_true(img_write(file_at("small.png"), im, &o, err, sizeof err));
 	img_free(im);
