@@ -45,8 +45,8 @@ endif
 $(B)/config.mk: tools/bootstrap.sh
 	$(Q)mkdir -p $(B)
 	$(Q)sh tools/bootstrap.sh
-	$(Q){ echo "PKG_CFLAGS := $$($(PKG_CONFIG) --cflags libpng OpenEXR cmocka freetype2)"; \
-	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng freetype2) -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
+	$(Q){ echo "PKG_CFLAGS := $$($(PKG_CONFIG) --cflags libpng libjpeg OpenEXR cmocka freetype2)"; \
+	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng libjpeg freetype2) -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
 	      echo "CMOCKA_LIBS := $$($(PKG_CONFIG) --libs cmocka)"; } > $@.tmp && mv $@.tmp $@
 
 # ---- flags ------------------------------------------------------------------
