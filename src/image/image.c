@@ -1,5 +1,5 @@
-/* image.c - pixel buffers, the output transfer (POVRAY_FACTS 8.4, 7.3), and
- * the format dispatch of img_write and img_read. */
+/* image.c - pixel buffers, the output transfer (POVRAY_FACTS 8.4, 7.3), the
+ * formats' names, and the format dispatch of img_write and img_read. */
 #include "strahl/image.h"
 
 #include <errno.h>
@@ -108,10 +108,135 @@ void img_png_pixel(const struct img_write_opts *o, const float *px, double out[4
 	out[3] = clip01(a);
 }
 
+void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned max, unsigned q[4])
+{
+	double v[4];
+	img_png_pixel(o, px, v);
+	for (int c = 0; c < 4; c++)
+		q[c] = img_quantise(v[c], max);
+}
+
+double img_linear_value(const struct img_encoding *enc, double x)
+{
+	if (enc->linear) /* mode None: working gamma = display gamma = sRGB */
+		return img_srgb_decode(x);
+	double g = enc->working_gamma;
+	if (g > 0.0 && g != 1.0)
+		return x > 0.0 ? pow(x, g) : x < 0.0 ? -pow(-x, g) : 0.0;
+	return x;
+}
+
+bool img_put(FILE *fp, const void *p, size_t n, const char *path, char *err, size_t errlen)
+{
+	errno = 0;
+	if (n == 0 || fwrite(p, 1, n, fp) == n)
+		return true;
+	snprintf(err, errlen, "cannot write '%s': %s", path, strerror(errno ? errno : EIO));
+	return false;
+}
+
+/* ---- formats ----------------------------------------------------------- */
+
+static const struct {
+	const char *ext; /* as POV-Ray names the files */
+	bool alpha;
+} formats[] = {
+	[IMG_AUTO] = {NULL, false},     [IMG_PNG] = {".png", true},  [IMG_EXR] = {".exr", true},
+	[IMG_TGA] = {".tga", true},     [IMG_TGA_RLE] = {".tga", true}, [IMG_PPM] = {".ppm", false},
+	[IMG_HDR] = {".hdr", false},    [IMG_BMP] = {".bmp", true},  [IMG_JPEG] = {".jpg", false},
+};
+
+static bool known(enum img_format f)
+{
+	return (unsigned)f < sizeof formats / sizeof formats[0];
+}
+
+bool img_format_from_ext(const char *ext, enum img_format *f)
+{
+	static const struct {
+		const char *name;
+		enum img_format f;
+	} names[] = {{"png", IMG_PNG}, {"exr", IMG_EXR}, {"tga", IMG_TGA}, {"ppm", IMG_PPM},
+		     {"hdr", IMG_HDR}, {"bmp", IMG_BMP}, {"jpg", IMG_JPEG}, {"jpeg", IMG_JPEG}};
+	if (!ext)
+		return false;
+	if (*ext == '.')
+		ext++;
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+		if (strcasecmp(ext, names[i].name) == 0) {
+			*f = names[i].f;
+			return true;
+		}
+	return false;
+}
+
+const char *img_format_ext(enum img_format f)
+{
+	return known(f) ? formats[f].ext : NULL;
+}
+
+bool img_format_has_alpha(enum img_format f)
+{
+	return known(f) && formats[f].alpha;
+}
+
+enum img_format img_format_of_path(const char *path)
+{
+	const char *slash = strrchr(path, '/');
+	const char *dot = strrchr(slash ? slash + 1 : path, '.');
+	enum img_format f;
+	if (dot && img_format_from_ext(dot, &f))
+		return f;
+	return IMG_PNG;
+}
+
 bool img_path_is_exr(const char *path)
 {
-	size_t n = strlen(path);
-	return n >= 4 && strcasecmp(path + n - 4, ".exr") == 0;
+	return img_format_of_path(path) == IMG_EXR;
+}
+
+/* ---- writing ------------------------------------------------------------ */
+
+static const char *format_name(enum img_format f)
+{
+	switch (f) {
+	case IMG_PNG: return "PNG";
+	case IMG_EXR: return "OpenEXR";
+	case IMG_TGA: case IMG_TGA_RLE: return "TGA";
+	case IMG_PPM: return "PPM";
+	case IMG_HDR: return "Radiance HDR";
+	case IMG_BMP: return "BMP";
+	case IMG_JPEG: return "JPEG";
+	case IMG_AUTO: break;
+	}
+	return "unknown";
+}
+
+/* The options a format's encoder gets: its depth checked, 0 made 8, alpha
+ * only where the format stores it. */
+static bool check_opts(const char *path, enum img_format f, const struct img_write_opts *o,
+		       struct img_write_opts *use, char *err, size_t errlen)
+{
+	*use = *o;
+	use->format = f;
+	if (use->bits == 0)
+		use->bits = 8;
+	if (f == IMG_PNG && use->bits != 8 && use->bits != 16) {
+		snprintf(err, errlen, "cannot write '%s': PNG bit depth %d (8 or 16)", path, o->bits);
+		return false;
+	}
+	if (f == IMG_PPM && (use->bits < 5 || use->bits > 16)) {
+		snprintf(err, errlen, "cannot write '%s': PPM bit depth %d (5 to 16)", path, o->bits);
+		return false;
+	}
+	if (f == IMG_JPEG && (use->jpeg_quality < 0 || use->jpeg_quality > 100)) {
+		snprintf(err, errlen, "cannot write '%s': JPEG quality %d (1 to 100)", path,
+			 o->jpeg_quality);
+		return false;
+	}
+	if (!img_format_has_alpha(f))
+		use->alpha = false;
+	return true;
 }
 
 bool img_write(const char *path, const struct image *im, const struct img_write_opts *o,
@@ -121,21 +246,129 @@ bool img_write(const char *path, const struct image *im, const struct img_write_
 		snprintf(err, errlen, "cannot write '%s': empty image", path);
 		return false;
 	}
-	bool exr = img_path_is_exr(path);
-	if (!exr && o->bits != 8 && o->bits != 16) {
-		snprintf(err, errlen, "cannot write '%s': PNG bit depth %d (8 or 16)", path, o->bits);
+	enum img_format f = o->format == IMG_AUTO ? img_format_of_path(path) : o->format;
+	if (!known(f)) {
+		snprintf(err, errlen, "cannot write '%s': unknown image format %d", path, (int)f);
+		return false;
+	}
+	struct img_write_opts use;
+	if (!check_opts(path, f, o, &use, err, errlen))
+		return false;
+	if ((f == IMG_TGA || f == IMG_TGA_RLE) && (im->width > 65535 || im->height > 65535)) {
+		snprintf(err, errlen, "cannot write '%s': %dx%d is too large for %s (65535 at most)",
+			 path, im->width, im->height, format_name(f));
 		return false;
 	}
 	struct atomic_file af;
 	if (!atomic_open(&af, path, err, errlen))
 		return false;
-	bool ok = exr ? img_exr_write(af.fp, path, im, o, err, errlen)
-		      : img_png_write(af.fp, path, im, o, err, errlen);
+	bool ok = false;
+	switch (f) {
+	case IMG_EXR: ok = img_exr_write(af.fp, path, im, &use, err, errlen); break;
+	case IMG_TGA: ok = img_tga_write(af.fp, path, im, &use, false, err, errlen); break;
+	case IMG_TGA_RLE: ok = img_tga_write(af.fp, path, im, &use, true, err, errlen); break;
+	case IMG_PPM: ok = img_ppm_write(af.fp, path, im, &use, err, errlen); break;
+	case IMG_HDR: ok = img_hdr_write(af.fp, path, im, &use, err, errlen); break;
+	case IMG_BMP: ok = img_bmp_write(af.fp, path, im, &use, err, errlen); break;
+	case IMG_JPEG: ok = img_jpeg_write(af.fp, path, im, &use, err, errlen); break;
+	case IMG_PNG: case IMG_AUTO: ok = img_png_write(af.fp, path, im, &use, err, errlen); break;
+	}
 	if (!ok) {
 		atomic_abort(&af);
 		return false;
 	}
 	return atomic_commit(&af, err, errlen);
+}
+
+/* ---- reading ------------------------------------------------------------ */
+
+bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,
+		    size_t errlen)
+{
+	if (w <= 0 || h <= 0 || w > 65536 || h > 65536) {
+		snprintf(err, errlen, "cannot read '%s': image size %ldx%ld (1 to 65536 a side)", path,
+			 w, h);
+		return false;
+	}
+	size_t n = (size_t)w * (size_t)h;
+	float *px = malloc(n * 4 * sizeof(float));
+	if (!px) {
+		snprintf(err, errlen, "cannot read '%s': out of memory", path);
+		return false;
+	}
+	for (size_t i = 0; i < n * 4; i++)
+		px[i] = (i & 3) == 3 ? 1.0f : 0.0f;
+	out->px = px;
+	out->width = (int)w;
+	out->height = (int)h;
+	return true;
+}
+
+bool img_read_fail(struct img_file *out, const char *path, char *err, size_t errlen,
+		   const char *why)
+{
+	free(out->px);
+	out->px = NULL;
+	snprintf(err, errlen, "cannot read '%s': %s", path, why);
+	return false;
+}
+
+/* A whole stream in memory: *buf holds its first *len bytes, read already;
+ * on success *buf is a new buffer (the caller frees it) of *len bytes. */
+static bool slurp(FILE *fp, unsigned char **buf, size_t *len, const char *path, char *err,
+		  size_t errlen)
+{
+	size_t cap = 1 << 16, n = *len;
+	unsigned char *p = malloc(cap);
+	if (!p) {
+		snprintf(err, errlen, "cannot read '%s': out of memory", path);
+		return false;
+	}
+	memcpy(p, *buf, n);
+	for (;;) {
+		if (n == cap) {
+			unsigned char *q = cap < SIZE_MAX / 2 ? realloc(p, cap * 2) : NULL;
+			if (!q) {
+				free(p);
+				snprintf(err, errlen, "cannot read '%s': out of memory", path);
+				return false;
+			}
+			p = q;
+			cap *= 2;
+		}
+		size_t got = fread(p + n, 1, cap - n, fp);
+		n += got;
+		if (got == 0)
+			break;
+	}
+	if (ferror(fp)) {
+		int e = errno ? errno : EIO;
+		free(p);
+		snprintf(err, errlen, "cannot read '%s': %s", path, strerror(e));
+		return false;
+	}
+	*buf = p;
+	*len = n;
+	return true;
+}
+
+static bool read_buffer(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+			char *err, size_t errlen)
+{
+	if (n >= 2 && p[0] == 'P' && p[1] >= '1' && p[1] <= '6')
+		return img_ppm_read(p, n, path, out, err, errlen);
+	if (n >= 2 && p[0] == '#' && p[1] == '?')
+		return img_hdr_read(p, n, path, out, err, errlen);
+	if (n >= 2 && p[0] == 'B' && p[1] == 'M')
+		return img_bmp_read(p, n, path, out, err, errlen);
+	if (n >= 3 && p[0] == 0xff && p[1] == 0xd8 && p[2] == 0xff)
+		return img_jpeg_read(p, n, path, out, err, errlen);
+	if (img_tga_has_footer(p, n) || img_format_of_path(path) == IMG_TGA)
+		return img_tga_read(p, n, path, out, err, errlen);
+	snprintf(err, errlen,
+		 "cannot read '%s': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file",
+		 path);
+	return false;
 }
 
 bool img_read(const char *path, struct img_file *out, char *err, size_t errlen)
@@ -159,8 +392,13 @@ bool img_read(const char *path, struct img_file *out, char *err, size_t errlen)
 		fclose(fp);
 		return img_exr_read(path, out, err, errlen);
 	} else {
-		snprintf(err, errlen, "cannot read '%s': not a PNG or OpenEXR file", path);
-		ok = false;
+		unsigned char *buf = sig;
+		size_t n = got;
+		ok = slurp(fp, &buf, &n, path, err, errlen);
+		if (ok) {
+			ok = read_buffer(buf, n, path, out, err, errlen);
+			free(buf);
+		}
 	}
 	if (fp != stdin)
 		fclose(fp);

@@ -18,15 +18,57 @@ double img_srgb_decode(double v);
 void img_png_pixel(const struct img_write_opts *o, const float *px, double out[4]);
 /* Quantise a [0,1] file value: floor(clip(v)*max + 0.5). */
 unsigned img_quantise(double v, unsigned max);
+/* img_png_pixel quantised to 0..max: the codes every integer format
+ * (PNG, TGA, PPM, BMP, JPEG) stores; q[3] is max without o->alpha. */
+void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned max, unsigned q[4]);
+/* A working-space value as the linear formats (HDR) store it: the working
+ * gamma decoded; in gamma mode None the display's sRGB decoded, as POV-Ray
+ * 3.7 does (working and display gamma are the same then).  Not clipped. */
+double img_linear_value(const struct img_encoding *enc, double x);
+
+/* fwrite that says why it failed: "cannot write 'PATH': REASON". */
+bool img_put(FILE *fp, const void *p, size_t n, const char *path, char *err, size_t errlen);
 
 /* Encoders writing to an open stream; false with a message on error. */
 bool img_png_write(FILE *fp, const char *path, const struct image *im,
 		   const struct img_write_opts *o, char *err, size_t errlen);
 bool img_exr_write(FILE *fp, const char *path, const struct image *im,
 		   const struct img_write_opts *o, char *err, size_t errlen);
+bool img_tga_write(FILE *fp, const char *path, const struct image *im,
+		   const struct img_write_opts *o, bool rle, char *err, size_t errlen);
+bool img_ppm_write(FILE *fp, const char *path, const struct image *im,
+		   const struct img_write_opts *o, char *err, size_t errlen);
+bool img_hdr_write(FILE *fp, const char *path, const struct image *im,
+		   const struct img_write_opts *o, char *err, size_t errlen);
+bool img_bmp_write(FILE *fp, const char *path, const struct image *im,
+		   const struct img_write_opts *o, char *err, size_t errlen);
+bool img_jpeg_write(FILE *fp, const char *path, const struct image *im,
+		    const struct img_write_opts *o, char *err, size_t errlen);
 
 bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, size_t errlen);
 bool img_exr_read(const char *path, struct img_file *out, char *err, size_t errlen);
+/* Readers of a whole file in memory (p, n). */
+bool img_tga_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		  char *err, size_t errlen);
+bool img_ppm_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		  char *err, size_t errlen);
+bool img_hdr_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		  char *err, size_t errlen);
+bool img_bmp_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		  char *err, size_t errlen);
+bool img_jpeg_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		   char *err, size_t errlen);
+/* true when p..n ends in the TGA 2.0 footer. */
+bool img_tga_has_footer(const unsigned char *p, size_t n);
+
+/* For the readers: out's size and a zeroed pixel buffer (alpha 1), with
+ * "cannot read 'PATH': ..." when the size is 0, over 65536 a side (as for
+ * PNG) or the memory is not there. */
+bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,
+		    size_t errlen);
+/* "cannot read 'PATH': WHY" in err, out's pixels released; returns false. */
+bool img_read_fail(struct img_file *out, const char *path, char *err, size_t errlen,
+		   const char *why);
 
 /* true when path ends in ".exr" (any case). */
 bool img_path_is_exr(const char *path);

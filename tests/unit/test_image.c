@@ -119,7 +119,7 @@ static void write_one(const char *name, const float px[4], int bits, bool alpha,
 	struct image *im = img_new(1, 1);
 	assert_non_null(im);
 	memcpy(im->px, px, 4 * sizeof(float));
-	struct img_write_opts o = {bits, alpha, false, *e};
+	struct img_write_opts o = {.bits = bits, .alpha = alpha, .enc = *e};
 	char err[256] = "";
 	bool ok = img_write(path_in(name), im, &o, err, sizeof err);
 	if (!ok)
@@ -175,7 +175,7 @@ static void png_round_trip__eight_bit_rgb__gives_stored_values(void **state)
 		im->px[4 * i + 2] = (float)(i % 3) * 0.6f; /* 1.2 clips */
 		im->px[4 * i + 3] = 1;
 	}
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	char err[256];
 	assert_true(img_write(path_in("rt8.png"), im, &o, err, sizeof err));
 	struct img_file f;
@@ -281,7 +281,7 @@ static void exr_round_trip(bool as_float, bool alpha)
 		im->px[4 * i + 2] = -0.25f;
 		im->px[4 * i + 3] = (float)(i % 4) / 4.0f;
 	}
-	struct img_write_opts o = {8, alpha, as_float, srgb};
+	struct img_write_opts o = {.bits = 8, .alpha = alpha, .exr_float = as_float, .enc = srgb};
 	char err[256] = "";
 	const char *p = path_in(as_float ? "f.exr" : "h.exr");
 	if (!img_write(p, im, &o, err, sizeof err))
@@ -353,7 +353,7 @@ static void img_write__missing_folder__fails_with_message(void **state)
 {
 	(void)state;
 	struct image *im = test_picture(4, 4);
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	char err[256] = "";
 	assert_false(img_write(path_in("nope/out.png"), im, &o, err, sizeof err));
 	assert_non_null(strstr(err, "cannot write '"));
@@ -368,7 +368,7 @@ static void img_write__success__replaces_target_and_leaves_no_temp(void **state)
 	write_marker(p, "old");
 	chmod(p, 0640);
 	struct image *im = test_picture(4, 4);
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	char err[256] = "";
 	assert_true(img_write(p, im, &o, err, sizeof err));
 	assert_false(has_marker(p, "old"));
@@ -385,7 +385,7 @@ static void img_write__target_is_folder__fails_and_keeps_it(void **state)
 	const char *p = path_in("adir.png");
 	assert_int_equal(mkdir(p, 0755), 0);
 	struct image *im = test_picture(4, 4);
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	char err[256] = "";
 	assert_false(img_write(p, im, &o, err, sizeof err));
 	assert_non_null(strstr(err, "Is a directory"));
@@ -404,7 +404,7 @@ static void img_write__dev_full__reports_no_space(void **state)
 	if (stat("/dev/full", &st) != 0 || !S_ISCHR(st.st_mode))
 		skip();
 	struct image *im = test_picture(64, 64);
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	char err[256] = "";
 	assert_false(img_write("/dev/full", im, &o, err, sizeof err));
 	assert_string_equal(err, "cannot write '/dev/full': No space left on device");
@@ -482,7 +482,7 @@ static void img_write__read_only_folder__fails_and_keeps_old_file(void **state)
 		if (geteuid() == 0 && (setgid(65534) != 0 || setuid(65534) != 0))
 			_exit(10);
 		struct image *im = test_picture(4, 4);
-		struct img_write_opts o = {8, false, false, srgb};
+		struct img_write_opts o = {.bits = 8, .enc = srgb};
 		char err[256] = "";
 		if (img_write(p, im, &o, err, sizeof err))
 			_exit(11);
@@ -518,7 +518,7 @@ static void img_read__not_an_image__fails_with_message(void **state)
 	assert_non_null(strstr(err, "No such file"));
 	/* a truncated PNG */
 	struct image *im = test_picture(32, 32);
-	struct img_write_opts o = {8, false, false, srgb};
+	struct img_write_opts o = {.bits = 8, .enc = srgb};
 	assert_true(img_write(p, im, &o, err, sizeof err));
 	assert_int_equal(truncate(p, 100), 0);
 	assert_false(img_read(p, &f, err, sizeof err));
