@@ -659,8 +659,10 @@ static int cmd_render(int argc, char **argv)
 	struct stat ost;
 	bool special = strcmp(c.output, "-") == 0 ||
 		       (stat(c.output, &ost) == 0 && !S_ISREG(ost.st_mode) && !S_ISDIR(ost.st_mode));
-	if (!special && !has_ext(c.output, ".png") && !has_ext(c.output, ".exr")) {
-		usage_error("render ", "output '%s' must end in .png or .exr", c.output);
+	enum img_format ofmt;
+	if (!special && !img_format_from_ext(strrchr(c.output, '.'), &ofmt)) {
+		usage_error("render ", "output '%s' must end in .png, .exr, .tga, .ppm, .hdr, .bmp, .jpg or .jpeg",
+			    c.output);
 		return EXIT_USAGE;
 	}
 	if (c.bits < 0 && !has_ext(c.output, ".exr")) {
@@ -734,7 +736,15 @@ static int cmd_render(int argc, char **argv)
 	wo.enc.linear = cr.scene->gamma_mode == GAMMA_NONE;
 	wo.enc.working_gamma = cr.scene->gamma_mode == GAMMA_ASSUMED ? cr.scene->assumed_gamma : 1.0;
 	if (c.write_deps) {
-		char *dep = c.depfile ? NULL : default_output(c.output, has_ext(c.output, ".exr") ? ".exr.d" : ".png.d");
+		char *dep = NULL; /* OUTPUT.d, as x.png.d and x.exr.d */
+		enum img_format dfmt;
+		if (!c.depfile && img_format_from_ext(strrchr(c.output, '.'), &dfmt)) {
+			dep = xmalloc(strlen(c.output) + 3);
+			strcpy(dep, c.output);
+			strcat(dep, ".d");
+		} else if (!c.depfile) {
+			dep = default_output(c.output, ".png.d");
+		}
 		bool dok = write_deps(c.depfile ? c.depfile : dep, c.output, &cr, err, sizeof err);
 		free(dep);
 		if (!dok) {
