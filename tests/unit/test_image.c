@@ -1,5 +1,7 @@
 /* test_image.c - output encoding, PNG and OpenEXR round trips, PNG chunks,
- * and the no-loss behaviour of img_write. */
+ * the no-loss behaviour of img_write, and the formats' names and dispatch
+ * (the formats themselves: test_tga.c, test_ppm.c, test_hdr.c, test_bmp.c,
+ * test_jpeg.c). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -431,7 +433,7 @@ static void img_write_in_child(const char *p, bool exr)
 	if (setrlimit(RLIMIT_FSIZE, &rl) != 0)
 		_exit(10);
 	struct image *im = test_picture(200, 200);
-	struct img_write_opts o = {16, true, true, srgb};
+	struct img_write_opts o = {.bits = 16, .alpha = true, .exr_float = true, .enc = srgb};
 	char err[256] = "";
 	(void)exr;
 	bool ok = img_write(p, im, &o, err, sizeof err);
@@ -513,7 +515,8 @@ static void img_read__not_an_image__fails_with_message(void **state)
 	struct img_file f;
 	char err[256] = "";
 	assert_false(img_read(p, &f, err, sizeof err));
-	assert_non_null(strstr(err, "not a PNG or OpenEXR file"));
+	assert_non_null(
+	    strstr(err, "not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file"));
 	assert_false(img_read(path_in("absent.png"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "No such file"));
 	/* a truncated PNG */
@@ -592,6 +595,81 @@ static void png_read__grey_palette_and_low_depth__become_rgba(void **state)
 	img_file_release(&f);
 }
 
+/* ---- formats ------------------------------------------------------------ */
+
+static void img_format__names__as_povray_names_files(void **state)
+{
+	(void)state;
+	static const struct {
+		const char *ext;
+		enum img_format f;
+	} names[] = {{"png", IMG_PNG}, {".PNG", IMG_PNG}, {"exr", IMG_EXR}, {".tga", IMG_TGA},
+		     {"Tga", IMG_TGA}, {"ppm", IMG_PPM}, {".hdr", IMG_HDR}, {"bmp", IMG_BMP},
+		     {".jpg", IMG_JPEG}, {"JPEG", IMG_JPEG}};
+	for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+		enum img_format f = IMG_AUTO;
+		assert_true(img_format_from_ext(names[i].ext, &f));
+		assert_int_equal(f, names[i].f);
+	}
+	enum img_format f = IMG_PNG;
+	assert_false(img_format_from_ext("gif", &f));
+	assert_false(img_format_from_ext("", &f));
+	assert_false(img_format_from_ext(".tgax", &f));
+	assert_false(img_format_from_ext(NULL, &f));
+	assert_int_equal(f, IMG_PNG);
+	assert_string_equal(img_format_ext(IMG_PNG), ".png");
+	assert_string_equal(img_format_ext(IMG_EXR), ".exr");
+	assert_string_equal(img_format_ext(IMG_TGA), ".tga");
+	assert_string_equal(img_format_ext(IMG_TGA_RLE), ".tga");
+	assert_string_equal(img_format_ext(IMG_PPM), ".ppm");
+	assert_string_equal(img_format_ext(IMG_HDR), ".hdr");
+	assert_string_equal(img_format_ext(IMG_BMP), ".bmp");
+	assert_string_equal(img_format_ext(IMG_JPEG), ".jpg");
+	assert_null(img_format_ext(IMG_AUTO));
+	assert_int_equal(img_format_of_path("a/b.c/x.JPEG"), IMG_JPEG);
+	assert_int_equal(img_format_of_path("a.tga/x"), IMG_PNG);
+	assert_int_equal(img_format_of_path("/dev/full"), IMG_PNG);
+	assert_true(img_format_has_alpha(IMG_TGA) && img_format_has_alpha(IMG_BMP));
+	assert_false(img_format_has_alpha(IMG_JPEG) || img_format_has_alpha(IMG_PPM) ||
+		     img_format_has_alpha(IMG_HDR));
+}
+
+/* IMG_AUTO follows the extension; a format given wins over it; every
+ * format written is read back as that format. */
+static void img_write__format__by_extension_or_as_given(void **state)
+{
+	(void)state;
+	struct image *im = test_picture(5, 4);
+	char err[256];
+	static const struct {
+		const char *name;
+		enum img_format f;
+		unsigned char magic[3];
+	} cases[] = {{"a.tga", IMG_AUTO, {0, 0, 2}},       {"a.ppm", IMG_AUTO, {'P', '6', '\n'}},
+		     {"a.hdr", IMG_AUTO, {'#', '?', 'R'}}, {"a.bmp", IMG_AUTO, {'B', 'M', 54 + 4 * 16}},
+		     {"a.jpeg", IMG_AUTO, {0xff, 0xd8, 0xff}}, {"a.png", IMG_TGA_RLE, {0, 0, 10}},
+		     {"a.png", IMG_PPM, {'P', '6', '\n'}}, {"b.jpg", IMG_PNG, {0x89, 'P', 'N'}}};
+	for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+		struct img_write_opts o = {.bits = 8, .enc = srgb, .format = cases[i].f};
+		const char *p = path_in(cases[i].name);
+		assert_true(img_write(p, im, &o, err, sizeof err));
+		unsigned char head[3] = {0};
+		FILE *fp = fopen(p, "rb");
+		assert_non_null(fp);
+		assert_int_equal(fread(head, 1, 3, fp), 3);
+		fclose(fp);
+		assert_memory_equal(head, cases[i].magic, 3);
+		struct img_file f;
+		assert_true(img_read(p, &f, err, sizeof err));
+		assert_int_equal(f.width, 5);
+		img_file_release(&f);
+	}
+	struct img_write_opts o = {.bits = 8, .enc = srgb, .format = (enum img_format)42};
+	assert_false(img_write(path_in("x.png"), im, &o, err, sizeof err));
+	assert_non_null(strstr(err, "unknown image format 42"));
+	img_free(im);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -614,6 +692,8 @@ int main(void)
 		cmocka_unit_test(img_write__read_only_folder__fails_and_keeps_old_file),
 		cmocka_unit_test(img_read__not_an_image__fails_with_message),
 		cmocka_unit_test(png_read__grey_palette_and_low_depth__become_rgba),
+		cmocka_unit_test(img_format__names__as_povray_names_files),
+		cmocka_unit_test(img_write__format__by_extension_or_as_given),
 	};
 	return cmocka_run_group_tests(tests, make_dir, remove_dir);
 }
