@@ -15,7 +15,8 @@ static const char usage_line[] =
 	"                      [--min-psnr DB] [--max-bad PCT] [--json] [--quiet] A B\n";
 
 static const char help_text[] =
-	"Compare two pictures (PNG 8/16-bit or OpenEXR) and print how they differ.\n"
+	"Compare two pictures (PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP, JPEG) and\n"
+	"print how they differ.\n"
 	"\n"
 	"  --tolerance T        a pixel is bad when a channel is off by more than T\n"
 	"                       (N/255 or a fraction of full scale; default 2/255)\n"
@@ -29,7 +30,7 @@ static const char help_text[] =
 	"PSNR is computed as ImageMagick 6's compare -metric PSNR does (R G B, each\n"
 	"weighted by its pixel's alpha; \"inf\" when identical).  Errors are\n"
 	"in 0-255 units of the stored values, and in linear 0-1 units after decoding\n"
-	"sRGB (PNG) or as stored (EXR).\n"
+	"sRGB (the integer formats) or as stored (EXR, HDR).\n"
 	"Exit status: 0 compared (and matched), 1 did not match, 2 usage error,\n"
 	"3 unreadable file, different sizes, or an output that could not be written.\n";
 
