@@ -36,6 +36,14 @@ struct compile_opts {
 	size_t ndefines;
 	int image_width, image_height; /* the values of image_width/image_height */
 	double clock;
+	/* animation (POV-Ray +K...): the predeclared identifiers; all 0 when
+	 * the scene is not animated */
+	bool clock_on;
+	double clock_delta, initial_clock, final_clock;
+	int frame_number, initial_frame, final_frame;
+	/* where #debug, #render and #statistics text goes; NULL: diag
+	 * (nothing when quiet) */
+	FILE *debug_out;
 	struct compile_limits limits;
 	FILE *diag;              /* where diagnostics go (stderr) */
 	bool diag_colour;        /* colour the output (a terminal) */

@@ -538,7 +538,7 @@ static struct num eval_const(struct front *F, const struct ast *n, int *terms)
 	case KW_true: case KW_yes: case KW_on: return eval_fill(1, *terms);
 	case KW_false: case KW_no: case KW_off: return eval_fill(0, *terms);
 	case KW_clock: return eval_fill(F->opts->clock, *terms);
-	case KW_clock_on: return eval_fill(0, *terms);
+	case KW_clock_on: return eval_fill(F->opts->clock_on ? 1 : 0, *terms);
 	case KW_version: return eval_fill(F->version / 100.0, *terms);
 	default:
 		front_fail(F, n->loc, "'%s' is not supported by strahl", kw_name(n->op));

@@ -1454,9 +1454,9 @@ static void dir_undef(struct front *F, struct src_loc at)
 static void dir_message(struct front *F, struct src_loc at, int kw)
 {
 	struct lstr *raw = parse_string(F);
-	FILE *o = F->opts->diag ? F->opts->diag : stderr;
+	FILE *o = F->opts->debug_out ? F->opts->debug_out : F->opts->diag ? F->opts->diag : stderr;
 	if (kw == KW_debug) {
-		if (!F->opts->quiet) {
+		if (!F->opts->quiet || F->opts->debug_out) {
 			stream_settle(F);
 			if (F->lexstop)
 				longjmp(*F->recover, 1);
@@ -6683,12 +6683,12 @@ static void compile_run(struct job *job)
 	F->nrd = 1;
 	predeclare(F, "image_width", o->image_width);
 	predeclare(F, "image_height", o->image_height);
-	predeclare(F, "clock_delta", 0);
-	predeclare(F, "final_clock", 0);
-	predeclare(F, "final_frame", 0);
-	predeclare(F, "frame_number", 0);
-	predeclare(F, "initial_clock", 0);
-	predeclare(F, "initial_frame", 0);
+	predeclare(F, "clock_delta", o->clock_delta);
+	predeclare(F, "final_clock", o->final_clock);
+	predeclare(F, "final_frame", o->final_frame);
+	predeclare(F, "frame_number", o->frame_number);
+	predeclare(F, "initial_clock", o->initial_clock);
+	predeclare(F, "initial_frame", o->initial_frame);
 	apply_defines(F);
 	if (F->diag.nerrors == 0 || !F->stop) {
 		F->parsing = true;
