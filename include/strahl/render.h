@@ -23,7 +23,9 @@ struct render_opts {
 	int spp;              /* > 0: strahl's stratified supersampling, n*n grid with n = ceil(sqrt(spp)) */
 	bool alpha;           /* POV-Ray +UA */
 	volatile sig_atomic_t *cancel; /* set non-zero to stop early (SIGINT) */
-	/* progress: called from one thread now and then; frac in 0..1 */
+	/* progress: called after each block, one call at a time (from any
+	 * thread), and once more with frac 1 when the picture is complete;
+	 * frac in 0..1, rays: all threads' rays of every kind so far */
 	void (*progress)(void *ud, double frac, uint64_t rays);
 	void *progress_ud;
 };

@@ -555,6 +555,7 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	if (threads < 1)
 		threads = 1;
 	long done_blocks = 0;
+	uint64_t rays_done = 0; /* all threads' rays, for the progress line */
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
@@ -563,6 +564,7 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	{
 		render_team_starting(false);
 		struct tctx tc;
+		uint64_t tc_reported = 0;
 		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
 		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
 		unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
@@ -581,8 +583,15 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 			long d;
 #pragma omp atomic capture
 			d = ++done_blocks;
-			if (oo.progress && omp_get_thread_num() == 0)
-				oo.progress(oo.progress_ud, (double)d / (double)nblocks, tc.rays_camera);
+			if (oo.progress) {
+				uint64_t tr = tc.rays_camera + tc.rays_shadow + tc.rays_reflected + tc.rays_refracted;
+#pragma omp critical(strahl_progress)
+				{
+					rays_done += tr - tc_reported;
+					oo.progress(oo.progress_ud, (double)d / (double)nblocks, rays_done);
+				}
+				tc_reported = tr;
+			}
 		}
 		free(buf);
 		free(dn);
@@ -600,6 +609,8 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	team_starting = 0;
 	if (cancelled(&oo))
 		stop = true;
+	else if (oo.progress)
+		oo.progress(oo.progress_ud, 1.0, st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted);
 	st.seconds_render = omp_get_wtime() - t1;
 	lower_free(rf);
 	if (stats)
