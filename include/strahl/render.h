@@ -22,6 +22,11 @@ struct render_opts {
 	int block_size;       /* 32 (POV-Ray +BS); AA method 1 depends on it */
 	int spp;              /* > 0: strahl's stratified supersampling, n*n grid with n = ceil(sqrt(spp)) */
 	bool alpha;           /* POV-Ray +UA */
+	/* a partial render (POV-Ray +SC +EC +SR +ER): only the blocks that meet
+	 * columns [x0, x1) and rows [y0, y1) are traced, the other pixels stay 0;
+	 * x1 == 0: the whole picture.  A pixel's value does not depend on the
+	 * region. */
+	int region_x0, region_y0, region_x1, region_y1;
 	volatile sig_atomic_t *cancel; /* set non-zero to stop early (SIGINT) */
 	/* progress: called after each block, one call at a time (from any
 	 * thread), and once more with frac 1 when the picture is complete;

@@ -554,7 +554,12 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 		threads = (int)nblocks;
 	if (threads < 1)
 		threads = 1;
-	long done_blocks = 0;
+	long done_blocks = 0, todo_blocks = nblocks;
+	if (oo.region_x1 > 0) {
+		int bx0 = oo.region_x0 / bs, bx1 = (oo.region_x1 + bs - 1) / bs;
+		int by0 = oo.region_y0 / bs, by1 = (oo.region_y1 + bs - 1) / bs;
+		todo_blocks = (long)(bx1 - bx0) * (by1 - by0);
+	}
 	uint64_t rays_done = 0; /* all threads' rays, for the progress line */
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
@@ -574,6 +579,9 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 				continue;
 			int x0 = (int)(b % nbx) * bs, y0 = (int)(b / nbx) * bs;
 			int w = R.W - x0 < bs ? R.W - x0 : bs, h = R.H - y0 < bs ? R.H - y0 : bs;
+			if (oo.region_x1 > 0 && (x0 + w <= oo.region_x0 || x0 >= oo.region_x1 ||
+						 y0 + h <= oo.region_y0 || y0 >= oo.region_y1))
+				continue;
 			if (oo.spp > 0 || oo.aa_method == 0)
 				block_plain(&R, &tc, out, x0, y0, w, h);
 			else if (oo.aa_method == 1)
@@ -588,7 +596,7 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 #pragma omp critical(strahl_progress)
 				{
 					rays_done += tr - tc_reported;
-					oo.progress(oo.progress_ud, (double)d / (double)nblocks, rays_done);
+					oo.progress(oo.progress_ud, (double)d / (double)todo_blocks, rays_done);
 				}
 				tc_reported = tr;
 			}
