@@ -1,4 +1,5 @@
-/* compare.c - strahl compare: how far apart two pictures are. */
+/* cmd_compare.c - strahl compare: how far apart two pictures are (the
+ * command; the metrics are image/metrics.c). */
 #include "strahl/cli.h"
 
 #include <math.h>
