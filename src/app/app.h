@@ -149,6 +149,8 @@ int region_parse_option(struct region_spec *r, const char *val); /* 0 or 1 (bad)
 
 /* Streams (streams.c). */
 void streams_default(struct stream_set *s);
+/* Empty the stream files at the start of a run, as POV-Ray does. */
+void streams_start(const struct stream_set *s);
 /* Text of stream id: to the console when on, appended to its file when set. */
 void stream_write(const struct stream_set *s, enum stream_id id, const char *text, size_t len);
 /* Diagnostics text (errors and warnings as diag prints them) split onto the

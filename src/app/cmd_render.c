@@ -108,6 +108,7 @@ int cmd_render(int argc, char **argv)
 	struct frames fr;
 	if ((rc = anim_resolve(&j, &fr)))
 		return rc;
+	streams_start(&j.streams);
 	struct frame_times ft;
 	memset(&ft, 0, sizeof ft);
 	long n;

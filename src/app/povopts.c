@@ -361,7 +361,7 @@ static int stream_of(const struct pov_opt *o)
 }
 
 static const char *const stream_default_file[NSTREAMS] = {
-	"DEBUG.OUT", "FATAL.OUT", "RENDER.OUT", "STATS.OUT", "WARNING.OUT",
+	"debug.out", "fatal.out", "render.out", "stats.out", "warning.out",
 };
 
 SETTER(s_console)
@@ -395,7 +395,7 @@ SETTER(s_stream_file)
 		if (s >= 0 && s != i)
 			continue;
 		if (bool_word(val, &b))
-			j->streams.file[i] = b ? stream_default_file[i] : NULL;
+			j->streams.file[i] = !b ? NULL : s < 0 ? "alltext.out" : stream_default_file[i];
 		else
 			j->streams.file[i] = *val ? val : NULL;
 	}

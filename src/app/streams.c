@@ -34,6 +34,23 @@ void stream_write(const struct stream_set *s, enum stream_id id, const char *tex
 	}
 }
 
+void streams_start(const struct stream_set *s)
+{
+	for (int i = 0; i < NSTREAMS; i++) {
+		bool first = true;
+		for (int k = 0; k < i; k++)
+			if (s->file[k] && s->file[i] && strcmp(s->file[k], s->file[i]) == 0)
+				first = false;
+		if (s->file[i] && first) {
+			FILE *f = fopen(s->file[i], "w");
+			if (f)
+				fclose(f);
+			else
+				app_warning("cannot write the stream file '%s'", s->file[i]);
+		}
+	}
+}
+
 bool streams_capture(const struct stream_set *s)
 {
 	for (int i = 0; i < NSTREAMS; i++)
