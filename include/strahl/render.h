@@ -23,8 +23,15 @@ struct render_opts {
 	int block_size;       /* 32 (POV-Ray +BS); AA method 1 depends on it */
 	int spp;              /* > 0: strahl's stratified supersampling, n*n grid with n = ceil(sqrt(spp)) */
 	bool alpha;           /* POV-Ray +UA */
+	/* a partial render (POV-Ray +SC +EC +SR +ER): only the blocks that meet
+	 * columns [x0, x1) and rows [y0, y1) are traced, the other pixels stay 0;
+	 * x1 == 0: the whole picture.  A pixel's value does not depend on the
+	 * region. */
+	int region_x0, region_y0, region_x1, region_y1;
 	volatile sig_atomic_t *cancel; /* set non-zero to stop early (SIGINT) */
-	/* progress: called from one thread now and then; frac in 0..1 */
+	/* progress: called after each block, one call at a time (from any
+	 * thread), and once more with frac 1 when the picture is complete;
+	 * frac in 0..1, rays: all threads' rays of every kind so far */
 	void (*progress)(void *ud, double frac, uint64_t rays);
 	void *progress_ud;
 };

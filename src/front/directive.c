@@ -347,9 +347,9 @@ static void dir_version(struct front *F, struct src_loc at)
 static void dir_message(struct front *F, struct src_loc at, int kw)
 {
 	struct lstr *raw = parse_string(F);
-	FILE *o = F->opts->diag ? F->opts->diag : stderr;
+	FILE *o = F->opts->debug_out ? F->opts->debug_out : F->opts->diag ? F->opts->diag : stderr;
 	if (kw == KW_debug) {
-		if (!F->opts->quiet) {
+		if (!F->opts->quiet || F->opts->debug_out) {
 			stream_settle(F);
 			if (F->src.lexstop)
 				longjmp(*F->err.recover, 1);

@@ -476,7 +476,13 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 		threads = (int)nblocks;
 	if (threads < 1)
 		threads = 1;
-	long done_blocks = 0;
+	long done_blocks = 0, todo_blocks = nblocks;
+	if (oo.region_x1 > 0) {
+		int bx0 = oo.region_x0 / bs, bx1 = (oo.region_x1 + bs - 1) / bs;
+		int by0 = oo.region_y0 / bs, by1 = (oo.region_y1 + bs - 1) / bs;
+		todo_blocks = (long)(bx1 - bx0) * (by1 - by0);
+	}
+	uint64_t rays_done = 0; /* all threads' rays, for the progress line */
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
@@ -485,6 +491,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	{
 		team_starting(false);
 		struct tctx tc;
+		uint64_t tc_reported = 0;
 		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
 		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
 		unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
@@ -494,6 +501,9 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 				continue;
 			int x0 = (int)(b % nbx) * bs, y0 = (int)(b / nbx) * bs;
 			int w = R.W - x0 < bs ? R.W - x0 : bs, h = R.H - y0 < bs ? R.H - y0 : bs;
+			if (oo.region_x1 > 0 && (x0 + w <= oo.region_x0 || x0 >= oo.region_x1 ||
+						 y0 + h <= oo.region_y0 || y0 >= oo.region_y1))
+				continue;
 			if (oo.spp > 0 || oo.aa_method == 0)
 				block_plain(&R, &tc, out, x0, y0, w, h);
 			else if (oo.aa_method == 1)
@@ -503,8 +513,15 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 			long d;
 #pragma omp atomic capture
 			d = ++done_blocks;
-			if (oo.progress && omp_get_thread_num() == 0)
-				oo.progress(oo.progress_ud, (double)d / (double)nblocks, tc.rays_camera);
+			if (oo.progress) {
+				uint64_t tr = tc.rays_camera + tc.rays_shadow + tc.rays_reflected + tc.rays_refracted;
+#pragma omp critical(strahl_progress)
+				{
+					rays_done += tr - tc_reported;
+					oo.progress(oo.progress_ud, (double)d / (double)todo_blocks, rays_done);
+				}
+				tc_reported = tr;
+			}
 		}
 		free(buf);
 		free(dn);
@@ -522,6 +539,8 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	team_starting(false);
 	if (cancelled(&oo))
 		stop = true;
+	else if (oo.progress)
+		oo.progress(oo.progress_ud, 1.0, st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted);
 	st.seconds_render = omp_get_wtime() - t1;
 	if (stats)
 		*stats = st;
