@@ -112,28 +112,12 @@ static inline struct bb bb_grow(struct bb a, vec3 lo, vec3 hi)
 }
 
 
-static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth)
+/* The binned SAH split of items [first, first + count) (bounds box, their
+ * centres' bounds cb): its axis, or -1 when no split beats a leaf; *bin:
+ * the last bin on the left. */
+static int best_split(const struct bbuild *B, size_t first, size_t count, int depth, struct bb box,
+		      struct bb cb, int *bin)
 {
-	uint32_t me = (uint32_t)B->nnodes++;
-	struct bb box = bb_empty(), cb = bb_empty();
-	for (size_t i = first; i < first + count; i++) {
-		const struct bitem *t = &B->it[i];
-		grow3(&box.lo, &box.hi, &t->lo, &t->hi);
-		vec3 c = cen_of(t);
-		grow3(&cb.lo, &cb.hi, &c, &c);
-	}
-	struct bvh_node *nd = &B->nodes[me];
-	nd->lo[0] = f_down(box.lo.x);
-	nd->lo[1] = f_down(box.lo.y);
-	nd->lo[2] = f_down(box.lo.z);
-	nd->hi[0] = f_up(box.hi.x);
-	nd->hi[1] = f_up(box.hi.y);
-	nd->hi[2] = f_up(box.hi.z);
-	if (count <= 2) {
-		nd->off = (int32_t)first;
-		nd->count = (int32_t)count;
-		return me;
-	}
 	/* bin all candidate axes in one pass over the items */
 	bool active[3];
 	double cmin3[3], sc3[3];
@@ -197,28 +181,29 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 			}
 		}
 	}
-	if (best_axis < 0) {
-		if (count <= 8 && depth < MAX_DEPTH + 8) {
-			nd->off = (int32_t)first;
-			nd->count = (int32_t)count;
-			return me;
-		}
-	}
+	*bin = best_bin;
+	return best_axis;
+}
+
+/* Partition the items by the split (axis, bin); returns the left count
+ * (the middle when the split does not divide them). */
+static size_t partition(struct bbuild *B, size_t first, size_t count, struct bb cb, int axis,
+			int bin)
+{
 	size_t mid;
-	if (best_axis < 0) {
+	if (axis < 0) {
 		/* no useful split (or too deep): halve the list */
-		best_axis = 0;
 		mid = count / 2;
-	} else if (v3_comp(cb.hi, best_axis) > v3_comp(cb.lo, best_axis)) {
-		double cmin = v3_comp(cb.lo, best_axis), cmax = v3_comp(cb.hi, best_axis);
+	} else if (v3_comp(cb.hi, axis) > v3_comp(cb.lo, axis)) {
+		double cmin = v3_comp(cb.lo, axis), cmax = v3_comp(cb.hi, axis);
 		double sc = NBINS / (cmax - cmin);
 		size_t i = first, j = first + count;
 		while (i < j) {
-			double c = v3_comp(cen_of(&B->it[i]), best_axis);
+			double c = v3_comp(cen_of(&B->it[i]), axis);
 			int b = (int)((c - cmin) * sc);
 			if (b >= NBINS)
 				b = NBINS - 1;
-			if (b <= best_bin) {
+			if (b <= bin) {
 				i++;
 			} else {
 				j--;
@@ -233,38 +218,82 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 	} else {
 		mid = count / 2;
 	}
+	return mid;
+}
+
+static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth);
+
+/* Both halves as tasks, each into its own nodes, then appended in the
+ * serial order: the same tree, node for node.  Returns the right child. */
+static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, size_t mid, int depth)
+{
+	uint32_t right;
+	struct bbuild S[2];
+	size_t f2[2] = { first, first + mid }, c2[2] = { mid, count - mid };
+	for (int k = 0; k < 2; k++) {
+		S[k].it = B->it;
+		S[k].nodes = xmalloc(2 * c2[k] * sizeof *S[k].nodes);
+		S[k].nnodes = 0;
+		S[k].par_depth = B->par_depth;
+	}
+	for (int k = 0; k < 2; k++) {
+		struct bbuild *Sk = &S[k];
+		size_t fk = f2[k], ck = c2[k];
+#pragma omp task firstprivate(Sk, fk, ck, depth)
+		build_rec(Sk, fk, ck, depth + 1);
+	}
+#pragma omp taskwait
+	right = 0;
+	for (int k = 0; k < 2; k++) {
+		uint32_t base = (uint32_t)B->nnodes;
+		if (k == 1)
+			right = base;
+		for (size_t i = 0; i < S[k].nnodes; i++) {
+			struct bvh_node n2 = S[k].nodes[i];
+			if (n2.count <= 0)
+				n2.off += (int32_t)base; /* an inner node's right child */
+			B->nodes[B->nnodes++] = n2;
+		}
+		free(S[k].nodes);
+	}
+	return right;
+}
+
+static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth)
+{
+	uint32_t me = (uint32_t)B->nnodes++;
+	struct bb box = bb_empty(), cb = bb_empty();
+	for (size_t i = first; i < first + count; i++) {
+		const struct bitem *t = &B->it[i];
+		grow3(&box.lo, &box.hi, &t->lo, &t->hi);
+		vec3 c = cen_of(t);
+		grow3(&cb.lo, &cb.hi, &c, &c);
+	}
+	struct bvh_node *nd = &B->nodes[me];
+	nd->lo[0] = f_down(box.lo.x);
+	nd->lo[1] = f_down(box.lo.y);
+	nd->lo[2] = f_down(box.lo.z);
+	nd->hi[0] = f_up(box.hi.x);
+	nd->hi[1] = f_up(box.hi.y);
+	nd->hi[2] = f_up(box.hi.z);
+	if (count <= 2) {
+		nd->off = (int32_t)first;
+		nd->count = (int32_t)count;
+		return me;
+	}
+	int best_bin;
+	int best_axis = best_split(B, first, count, depth, box, cb, &best_bin);
+	if (best_axis < 0 && count <= 8 && depth < MAX_DEPTH + 8) {
+		nd->off = (int32_t)first;
+		nd->count = (int32_t)count;
+		return me;
+	}
+	size_t mid = partition(B, first, count, cb, best_axis, best_bin);
+	if (best_axis < 0)
+		best_axis = 0;
 	uint32_t right;
 	if (B->par_depth > depth && count >= BVH_PAR_MIN) {
-		/* the two halves as tasks, each into its own nodes, then
-		 * appended in the serial order: the same tree, node for node */
-		struct bbuild S[2];
-		size_t f2[2] = { first, first + mid }, c2[2] = { mid, count - mid };
-		for (int k = 0; k < 2; k++) {
-			S[k].it = B->it;
-			S[k].nodes = xmalloc(2 * c2[k] * sizeof *S[k].nodes);
-			S[k].nnodes = 0;
-			S[k].par_depth = B->par_depth;
-		}
-		for (int k = 0; k < 2; k++) {
-			struct bbuild *Sk = &S[k];
-			size_t fk = f2[k], ck = c2[k];
-#pragma omp task firstprivate(Sk, fk, ck, depth)
-			build_rec(Sk, fk, ck, depth + 1);
-		}
-#pragma omp taskwait
-		right = 0;
-		for (int k = 0; k < 2; k++) {
-			uint32_t base = (uint32_t)B->nnodes;
-			if (k == 1)
-				right = base;
-			for (size_t i = 0; i < S[k].nnodes; i++) {
-				struct bvh_node n2 = S[k].nodes[i];
-				if (n2.count <= 0)
-					n2.off += (int32_t)base; /* an inner node's right child */
-				B->nodes[B->nnodes++] = n2;
-			}
-			free(S[k].nodes);
-		}
+		right = build_halves_par(B, first, count, mid, depth);
 	} else {
 		build_rec(B, first, mid, depth + 1);
 		right = build_rec(B, first + mid, count - mid, depth + 1);
