@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "render/blob.h"
+#include "math/interval.h"
 #include "math/roots.h"
 
 /* squared distance from p to the component's centre or segment, and the
@@ -75,16 +76,9 @@ static int add_piece(struct piece *pc, int n, int cap, double qa, double qb, dou
 		double sq = sqrt(disc), qq = -0.5 * (qb + copysign(sq, qb));
 		t0 = qq / qa;
 		t1 = qq != 0 ? (qc - r2) / qq : -t0;
-		if (t0 > t1) {
-			double tt = t0;
-			t0 = t1;
-			t1 = tt;
-		}
+		interval_sort(&t0, &t1);
 	}
-	if (a > t0)
-		t0 = a;
-	if (b < t1)
-		t1 = b;
+	interval_narrow(a, b, &t0, &t1);
 	if (!(t0 < t1))
 		return n;
 	x = qa / r2;
@@ -112,11 +106,7 @@ static void lin_range(double h0, double h1, double lo, double hi, double *a, dou
 	}
 	*a = (lo - h0) / h1;
 	*b = (hi - h0) / h1;
-	if (*a > *b) {
-		double t = *a;
-		*a = *b;
-		*b = t;
-	}
+	interval_sort(a, b);
 }
 
 static int comp_pieces(const struct blob_comp *c, vec3 ro, vec3 rd, struct piece *pc, int n, int cap)

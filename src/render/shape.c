@@ -6,6 +6,7 @@
  * discriminant and the cancellation-free root pair (NUMERICS.md 1).
  */
 #include "render/shape.h"
+#include "math/interval.h"
 #include "math/roots.h"
 #include "render/blob.h"
 #include "render/poly.h"
@@ -82,12 +83,10 @@ static int hits_box(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 		double t0 = (lo - oi) / di, t1 = (hi - oi) / di;
 		int p0 = 2 * i, p1 = 2 * i + 1;
 		if (t0 > t1) {
-			double tt = t0;
-			t0 = t1;
-			t1 = tt;
 			p0 = 2 * i + 1;
 			p1 = 2 * i;
 		}
+		interval_sort(&t0, &t1);
 		if (t0 > tn) {
 			tn = t0;
 			pn = p0;

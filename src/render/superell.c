@@ -9,6 +9,7 @@
 #include <math.h>
 
 #include "render/superell.h"
+#include "math/interval.h"
 
 static double apow(double x, double p)
 {
@@ -58,15 +59,8 @@ int superell_hits(double e, double n, vec3 ro, vec3 rd, double tmin, double tmax
 		}
 		a = (-1 - o) / d;
 		b = (1 - o) / d;
-		if (a > b) {
-			double s = a;
-			a = b;
-			b = s;
-		}
-		if (a > t0)
-			t0 = a;
-		if (b < t1)
-			t1 = b;
+		interval_sort(&a, &b);
+		interval_narrow(a, b, &t0, &t1);
 	}
 	if (!(t0 < t1))
 		return 0;

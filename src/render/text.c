@@ -12,6 +12,7 @@
  * a shared end point does not slip between two segments.
  */
 #include "render/text.h"
+#include "math/interval.h"
 
 #include <float.h>
 #include <math.h>
@@ -168,15 +169,8 @@ static bool box_maybe(const struct text_glyph *g, double z0, double z1, vec3 o, 
 			continue;
 		}
 		double t0 = (a - ov[i]) / dv[i], t1 = (b - ov[i]) / dv[i];
-		if (t0 > t1) {
-			double tt = t0;
-			t0 = t1;
-			t1 = tt;
-		}
-		if (t0 > tn)
-			tn = t0;
-		if (t1 < tf)
-			tf = t1;
+		interval_sort(&t0, &t1);
+		interval_narrow(t0, t1, &tn, &tf);
 	}
 	return tn <= tf;
 }
