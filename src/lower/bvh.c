@@ -111,7 +111,6 @@ static inline struct bb bb_grow(struct bb a, vec3 lo, vec3 hi)
 	return a;
 }
 
-
 /* The binned SAH split of items [first, first + count) (bounds box, their
  * centres' bounds cb): its axis, or -1 when no split beats a leaf; *bin:
  * the last bin on the left. */

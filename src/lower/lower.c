@@ -18,7 +18,6 @@ static int noise_scene_generator(const struct scene *sc)
 	return sc->version < 350 ? 1 : 2;
 }
 
-
 /* ---- the scene ------------------------------------------------------------ */
 
 static void prim_of(struct rprim *p, const struct robj *o)

@@ -113,7 +113,6 @@ static void set_matrix(struct robj *o, double m[4][3])
 	}
 }
 
-
 /* ---- objects ------------------------------------------------------------ */
 
 static void bounds_from_obj_box(struct robj *o, vec3 lo, vec3 hi)
@@ -244,7 +243,6 @@ static double bounds_mag(const struct robj *o)
 {
 	return fmax(v3_maxabs(o->lo), v3_maxabs(o->hi));
 }
-
 
 /* the object's frame: object -> centred world, and what its linear part is */
 struct frame {

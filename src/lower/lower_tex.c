@@ -52,7 +52,6 @@ static void map_put(struct lctx *L, const void *k, void *v)
 	L->slots[i].val = v;
 }
 
-
 /* ---- pigments and textures ------------------------------------------------ */
 
 static const struct colour C_BLACK = { 0, 0, 0, 0, 0 };

@@ -9,7 +9,6 @@
 
 #include <stdint.h>
 
-
 /* the lattice offset POV-Ray applies before masking (MINX = -10000) */
 #define LATTICE_OFFSET 10000
 

@@ -7,7 +7,6 @@
 #include "render/noise.h"
 #include "render/pigment.h"
 
-
 vec3 normal_waves_src[NORMAL_MAX_WAVES];
 double normal_waves_freq[NORMAL_MAX_WAVES];
 

@@ -35,7 +35,6 @@ void render_opts_default(struct render_opts *o)
 
 /* ---- deterministic jitter (POVRAY_FACTS 6.7, 9.4) ---------------------- */
 
-
 unsigned render_hash(int i) { return noise_hash[i & 0xFFF]; }
 
 void render_jitter2d(double x, double y, double *jx, double *jy)

@@ -13,7 +13,6 @@
 #include "render/pigment.h"
 #include "util/arena.h"
 
-
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha)
 {
 	memset(c, 0, sizeof *c);
@@ -281,7 +280,6 @@ bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 	return intersect(c, ro, rd, tmin, tmax, type, h, false);
 }
 
-
 vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3 rd)
 {
 	return offset_by(P, ng, dir, offset_size(P, mag, ro, t, rd));
@@ -309,7 +307,6 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 		}
 	}
 }
-
 
 /* ---- shadows ---------------------------------------------------------------- */
 

@@ -39,7 +39,6 @@ static inline int cont_find(const struct containers *c, const void *key)
 	return -1;
 }
 
-
 static inline const struct rtex *hit_texture(const struct hit *h, bool back)
 {
 	const struct robj *o = h->obj;

@@ -145,7 +145,6 @@ static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, v
 	return s;
 }
 
-
 /* The light l as seen from the hit point P (facing normals Nl, Ng; ofs:
  * the hit's offset_size for the shadow ray's origin).  allow_back: keep
  * lights behind the surface (diffuse_back, double_illuminate). */
