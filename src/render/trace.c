@@ -1,7 +1,7 @@
 /* trace.c - tracing rays through the render form: intersection with the
  * BVH and the unbounded objects, secondary-ray offsets, the interiors a
  * point is in, shadow rays (POVRAY_FACTS 4.x, 5.x, 7.x). */
-#include "render/trace_internal.h"
+#include "render/trace.h"
 
 #include <stdlib.h>
 #include <string.h>

@@ -1,6 +1,6 @@
 /* trace_atmos.c - what a ray meets on its way: the sky_sphere and the
  * background at its end, fog along it (POVRAY_FACTS 7.x). */
-#include "render/trace_internal.h"
+#include "render/trace.h"
 
 #include "render/noise.h"
 #include "render/pigment.h"

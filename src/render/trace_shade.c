@@ -2,7 +2,7 @@
  * cylinders, fading, area lights, shadows) and the layers of its texture
  * (ambient, diffuse, highlights, iridescence, reflection, transmission and
  * refraction) (POVRAY_FACTS 4.1-4.13, 5.x). */
-#include "render/trace_internal.h"
+#include "render/trace.h"
 
 #include <string.h>
 
