@@ -2,7 +2,7 @@
  * cylinders, fading, area lights, shadows) and the layers of its texture
  * (ambient, diffuse, highlights, iridescence, reflection, transmission and
  * refraction) (POVRAY_FACTS 4.1-4.13, 5.x). */
-#include "render/trace_internal.h"
+#include "render/trace.h"
 
 #include <string.h>
 
@@ -144,7 +144,6 @@ static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, v
 	struct col5 s = { out[0], out[1], out[2], 0, 0 };
 	return s;
 }
-
 
 /* The light l as seen from the hit point P (facing normals Nl, Ng; ofs:
  * the hit's offset_size for the shadow ray's origin).  allow_back: keep
