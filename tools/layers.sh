@@ -19,7 +19,7 @@
 #   render  util math rform render + strahl/types.h
 #           (src/render, strahl/render.h: never scene.h, lowering, the front end or eval)
 #   image   util math image                 (src/image, strahl/image.h: nothing of the tracer)
-#   app     everything                      (src/main.c, src/app, strahl/cli.h)
+#   app     everything                      (src/main.c, src/app, src/mpi, strahl/cli.h)
 # Besides, no circle between two modules (a module is a .c file with its .h:
 # src/render/shape.c and shape.h are one), within a directory or across.
 set -u
@@ -45,7 +45,7 @@ function layer(p) {
 	if (p ~ /^src\/lower\// || p == "include/strahl/lower.h") return "lower"
 	if (p ~ /^src\/render\// || p == "include/strahl/render.h") return "render"
 	if (p ~ /^src\/image\// || p == "include/strahl/image.h") return "image"
-	if (p == "src/main.c" || p ~ /^src\/app\// || p == "include/strahl/cli.h") return "app"
+	if (p == "src/main.c" || p ~ /^src\/(app|mpi)\// || p == "include/strahl/cli.h") return "app"
 	return "?"
 }
 function allowed(from, to, target) {
