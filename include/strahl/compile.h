@@ -31,6 +31,9 @@ struct compile_opts {
 	const char *text;        /* if non-NULL: compile this text, named path */
 	size_t text_len;
 	const char *const *include_dirs; /* -I, in order */
+	/* #include searches the current folder first, as POV-Ray, instead of
+	 * the including file's folder */
+	bool include_pov_order;
 	size_t ninclude_dirs;
 	const struct compile_define *defines;
 	size_t ndefines;

@@ -1227,8 +1227,9 @@ static char *try_dir(const char *dir, const char *name)
 	return NULL;
 }
 
-/* SDL include search (compile.h): the including file's folder, -I, $STRAHL_PATH,
- * then POV-Ray's include folder. */
+/* SDL include search (compile.h): the including file's folder (or with
+ * include_pov_order the current folder), -I, $STRAHL_PATH, then POV-Ray's
+ * include folder. */
 static char *find_include(struct front *F, const char *name, unsigned from)
 {
 	char *p;
@@ -1236,7 +1237,11 @@ static char *find_include(struct front *F, const char *name, unsigned from)
 	const char *env;
 	if (name[0] == '/')
 		return try_dir(NULL, name);
-	{
+	if (F->opts->include_pov_order) {
+		/* POV-Ray's order: the current folder, not the including file's */
+		if ((p = try_dir(NULL, name)))
+			return p;
+	} else {
 		const char *fp = F->files[from].path;
 		const char *sl = strrchr(fp, '/');
 		if (sl) {
