@@ -212,6 +212,17 @@ static int o_max_err(struct job *j, const char *v)
 	return int_opt(v, 1, 1000000, &j->co.limits.max_errors);
 }
 
+static int o_include_order(struct job *j, const char *v)
+{
+	if (strcmp(v, "pov") == 0)
+		j->co.include_pov_order = true;
+	else if (strcmp(v, "strahl") == 0)
+		j->co.include_pov_order = false;
+	else
+		return 1;
+	return 0;
+}
+
 static int o_help(struct job *j, const char *v);
 static int o_pov_options(struct job *j, const char *v)
 {
@@ -227,6 +238,8 @@ static const struct strahl_opt opts[] = {
 	{ "height", 'H', A_REQ, FOR_ALL, o_height, "N", "height in pixels (default 600)" },
 	{ "define", 'D', A_REQ, FOR_ALL, o_define, "NAME=VALUE", "declare a float or string identifier" },
 	{ "include", 'I', A_REQ, FOR_ALL, o_include, "DIR", "add DIR to the include search path" },
+	{ "include-order", 0, A_REQ, FOR_ALL, o_include_order, "pov|strahl",
+	  "#include looks first in the current folder (pov) or the including file's (strahl, default)" },
 	{ "threads", 0, A_REQ, FOR_RENDER, o_threads, "N", "render threads (default: all cores)" },
 	{ "threshold", 'A', A_REQ, FOR_RENDER, o_threshold, "T", "adaptive anti-aliasing with this threshold" },
 	{ "aa-method", 0, A_REQ, FOR_RENDER, o_aa_method, "0|1|2", "POV-Ray's sampling method (default 1)" },
