@@ -3,6 +3,7 @@
 #   make render      render examples/*.scene into build/examples/*.png
 #   make check       every test (unit, diagnostics, hostile input, conformance)
 #   make bench       benchmarks (figures, not pass/fail)
+#   make animations  POV-Ray's animation samples by both renderers (figures)
 #   make install     PREFIX=/usr/local DESTDIR=
 #
 # Knobs: V=1 (show commands), WERROR=1 (warnings are errors, CI),
@@ -169,6 +170,11 @@ samples: $(BIN)
 	$(Q)sh tools/bootstrap.sh povray-examples
 	$(Q)sh tools/samples.sh $(B)
 
+# POV-Ray's animation samples, every frame by both (figures; not in make check)
+animations: $(BIN)
+	$(Q)sh tools/bootstrap.sh povray-examples
+	$(Q)sh tools/animations.sh $(B)
+
 # ---- fuzzing: libFuzzer (make fuzz) and AFL++ (make fuzz-afl) ---------------
 FUZZ_SECONDS ?= 60
 FUZZ_SEEDS = $(wildcard tests/scenes/*.scene examples/*.scene tests/diag/*.scene \
@@ -217,6 +223,6 @@ clean:
 	rm -rf $(B)
 
 help:
-	@sed -n '2,12p' Makefile
+	@sed -n '2,13p' Makefile
 
-.PHONY: all render check conformance references bench tradeoff samples fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance references bench tradeoff samples animations fuzz fuzz-afl install uninstall clean help
