@@ -102,6 +102,35 @@ expect 3 "check --features, missing file" "$STRAHL" check --features "$T/none.sc
 { for i in $(seq 1 30); do echo "julia_fractal { } julia_fractal { }"; done; echo "sphere { 0, 1 }"; } > "$T/feat_many.scene"
 expect 0 "check --features, many unmodelled uses" "$STRAHL" check --features "$T/feat_many.scene"
 grep -q '^sphere	' "$T/out" || { echo "FAIL: check --features stopped before the end"; fails=$((fails + 1)); }
+# POV-Ray command lines: a bare scene file, switches first, +Iscene, -V
+cat > "$T/p.pov" <<'SC'
+camera { location <0,0,-3> look_at 0 }
+light_source { <1,2,-3> color rgb 1 }
+sphere { 0, 1 pigment { rgb 1 } }
+#debug "DBG\n"
+SC
+cd "$T" && expect 0 "bare scene file" "$STRAHL" p.pov +W16 +H12
+[ -f "$T/p.png" ] || { echo "FAIL: 'strahl p.pov +W16 +H12' wrote no p.png"; fails=$((fails + 1)); }
+cd "$T" && expect 0 "-V first" "$STRAHL" -V +Ip +W8 +H6 +Oq
+[ -f "$T/q.png" ] || { echo "FAIL: '-V +Ip' wrote no q.png"; fails=$((fails + 1)); }
+cd "$T" && expect 0 "-GA silences #debug" "$STRAHL" -GA p.pov +W8 +H6 -F
+grep -q DBG "$T/err" && { echo "FAIL: -GA did not silence #debug"; fails=$((fails + 1)); }
+cd "$T" && expect 0 "+GF writes a file" "$STRAHL" +GDdbg.txt p.pov +W8 +H6 -F
+grep -q DBG "$T/dbg.txt" || { echo "FAIL: +GDdbg.txt has no #debug text"; fails=$((fails + 1)); }
+cd "$T" && expect 2 "-GD: no 'render' in the message" "$STRAHL" -MB -GD nofile.pov +Zx
+grep -q "'+Zx'" "$T/err" || { echo "FAIL: the error does not name '+Zx'"; fails=$((fails + 1)); }
+# includes: the including file's folder, or with --include-order=pov the current folder
+mkdir -p "$T/inc/sub"
+echo '#declare Rad = 0.5;' > "$T/inc/sub/r.inc"
+echo '#declare Rad = 0.25;' > "$T/inc/r.inc"
+printf '#include "r.inc"\n#debug concat("RAD ", str(Rad, 0, 2), "\\n")\n' > "$T/inc/sub/s.pov"
+cd "$T/inc" && expect 0 "include: the scene's folder" "$STRAHL" check sub/s.pov
+grep -q 'RAD 0.50' "$T/err" || { echo "FAIL: strahl's include order"; fails=$((fails + 1)); }
+cd "$T/inc" && expect 0 "include: POV-Ray's order" "$STRAHL" check --include-order=pov sub/s.pov
+grep -q 'RAD 0.25' "$T/err" || { echo "FAIL: --include-order=pov"; fails=$((fails + 1)); }
+cd "$ROOT" || exit 1
+# strahl merge needs an output and pieces
+expect 2 "merge without -o" "$STRAHL" merge "$T/p.png"
 # the built-in demo
 expect 0 "demo scene" "$STRAHL" render --quiet -W 40 -H 30 -o "$T/demo.png"
 [ -s "$T/demo.png" ] || { echo "FAIL: demo picture missing"; fails=$((fails + 1)); }
