@@ -437,7 +437,7 @@ static void progress__is_reported_with_fractions(void **st)
 	o.threads = 1;
 	o.progress = on_progress;
 	struct image *im = fx_render_opts(s, &o);
-	assert_int_equal(progress_calls, 12);
+	assert_int_equal(progress_calls, 13); /* each of the 12 blocks, then 100% at the end */
 	img_free(im);
 	scene_free(s);
 }
