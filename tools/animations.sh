@@ -15,7 +15,7 @@ OUT=$ROOT/$B/animations
 [ -d "$SRC" ] || { echo "animations: $SRC is missing (apt-get install povray-examples)"; exit 1; }
 rm -rf "$OUT"
 mkdir -p "$OUT"
-printf '%-14s %6s %6s %8s %8s  %s\n' scene frames match minPSNR strahl povray
+printf '%-14s %6s %6s %8s %8s %8s  %s\n' scene frames match minPSNR strahl povray note
 tot=0 totm=0 scenes=0 ok=0
 for dir in "$SRC"/*/; do
 	name=$(basename "$dir")
@@ -31,7 +31,7 @@ for dir in "$SRC"/*/; do
 	t1=$(date +%s.%N)
 	(cd "$OUT/$name/strahl" && nice "$STRAHL" "$i" +W$W +H$H -J -GD --quiet > strahl.log 2>&1); src=$?
 	t2=$(date +%s.%N)
-	n=0 m=0 min=inf
+	n=0 m=0 min=
 	for f in "$OUT/$name/pov/"*.png; do
 		[ -f "$f" ] || continue
 		n=$((n + 1))
@@ -40,7 +40,10 @@ for dir in "$SRC"/*/; do
 		p=$("$STRAHL" compare --json "$f" "$g" 2>/dev/null | sed -n 's/.*"psnr": *\([^,]*\),.*/\1/p')
 		[ -n "$p" ] || continue
 		if [ "$p" = inf ] || [ "$p" = '"inf"' ] || awk -v p="$p" 'BEGIN { exit !(p >= 40) }'; then m=$((m + 1)); fi
-		case $p in *inf*) ;; *) min=$(awk -v a="$min" -v p="$p" 'BEGIN { if (a == "inf" || p < a) printf "%.1f", p; else print a }') ;; esac
+		case $p in
+		*inf*) [ -z "$min" ] && min=inf ;;
+		*) min=$(awk -v a="$min" -v p="$p" 'BEGIN { if (a == "" || a == "inf" || p < a) printf "%.1f", p; else print a }') ;;
+		esac
 	done
 	sn=$(ls "$OUT/$name/strahl/"*.png 2>/dev/null | wc -l)
 	st=$(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.1fs", b - a }')
@@ -49,7 +52,7 @@ for dir in "$SRC"/*/; do
 	[ "$src" -ne 0 ] && note="strahl exit $src: $(grep -m 1 'error' "$OUT/$name/strahl/strahl.log" | cut -c 1-70)"
 	[ "$prc" -ne 0 ] && note="$note povray exit $prc"
 	[ "$sn" != "$n" ] && note="$note (strahl wrote $sn files)"
-	printf '%-14s %6d %6d %8s %8s %8s  %s\n' "$name" "$n" "$m" "$min" "$st" "$pt" "$note"
+	printf '%-14s %6d %6d %8s %8s %8s  %s\n' "$name" "$n" "$m" "${min:--}" "$st" "$pt" "$note"
 	tot=$((tot + n)); totm=$((totm + m))
 	[ "$n" -gt 0 ] && [ "$m" = "$n" ] && ok=$((ok + 1))
 done

@@ -61,13 +61,16 @@ static char *unquote(char *v)
 
 static int ini_line(struct job *j, char *s, const struct origin *w)
 {
+	if (!*s)
+		return 0;
 	if (s[0] == '+' || s[0] == '-') {
 		/* switches, blank-separated */
 		char *save = NULL;
 		for (char *t = strtok_r(s, " \t", &save); t; t = strtok_r(NULL, " \t", &save)) {
 			struct origin ws = *w;
 			ws.text = t;
-			int rc = args_pov_switch(j, t, &ws);
+			/* a key or a file among the switches: +KC declare=fp=0 */
+			int rc = t[0] == '+' || t[0] == '-' ? args_pov_switch(j, t, &ws) : ini_line(j, t, &ws);
 			if (rc)
 				return rc;
 		}

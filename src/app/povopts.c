@@ -433,6 +433,18 @@ SETTER(s_ignore)
 	return 0;
 }
 
+/* Antialias_Gamma: strahl's is POV-Ray's default 2.5; another is refused */
+SETTER(s_aa_gamma)
+{
+	double d;
+	UNUSED_ARGS;
+	if (!parse_double(val, &d)) return 1;
+	if (d == 2.5) return 0;
+	say_where(w, "error");
+	fprintf(stderr, "'%s' is not supported by strahl: %s\n", w->text, o->note);
+	return 2;
+}
+
 SETTER(s_refuse)
 {
 	UNUSED_ARGS;
@@ -507,6 +519,8 @@ static const struct pov_opt pov_opts[] = {
 	{ "Palette", NULL, IGNORED, s_ignore, "no preview window" },
 	{ "Render_Pattern", NULL, IGNORED, s_ignore, "the order of blocks does not change the picture" },
 	{ "Render_Block_Step", NULL, IGNORED, s_ignore, "the order of blocks does not change the picture" },
+	{ "Buffer_Output", "B", IGNORED, s_ignore, "strahl writes each file whole" },
+	{ "Buffer_Size", NULL, IGNORED, s_ignore, "strahl writes each file whole" },
 	{ "Create_Ini", "GI", IGNORED, s_ignore, "strahl writes no INI file" },
 	{ "Pre_Scene_Command", NULL, IGNORED, s_ignore, "strahl runs no shell hooks" },
 	{ "Pre_Frame_Command", NULL, IGNORED, s_ignore, "strahl runs no shell hooks" },
@@ -520,7 +534,7 @@ static const struct pov_opt pov_opts[] = {
 	{ "Post_Frame_Return", NULL, IGNORED, s_ignore, "strahl runs no shell hooks" },
 	{ "User_Abort_Return", NULL, IGNORED, s_ignore, "strahl runs no shell hooks" },
 	{ "Fatal_Error_Return", NULL, IGNORED, s_ignore, "strahl runs no shell hooks" },
-	{ "Antialias_Gamma", NULL, REFUSED, s_refuse, "strahl's anti-aliasing gamma is fixed at 2.5" },
+	{ "Antialias_Gamma", NULL, HONOURED, s_aa_gamma, "2.5 only: strahl's anti-aliasing gamma is fixed at 2.5, another is refused" },
 	{ "File_Gamma", NULL, REFUSED, s_refuse, "the scene's assumed_gamma decides the file's encoding" },
 	{ "Version", "MV", REFUSED, s_refuse, "write '#version' in the scene" },
 	{ "Include_Header", "HI", REFUSED, s_refuse, "write '#include' in the scene" },
@@ -569,7 +583,8 @@ int args_pov_key(struct job *j, const char *key, const char *val, const struct o
 {
 	for (size_t i = 0; i < NPOV; i++)
 		if (strcasecmp(pov_opts[i].key, key) == 0)
-			return run(j, &pov_opts[i], -1, val, w);
+			/* an empty value (Final_Frame=) leaves the setting as it was */
+			return *val ? run(j, &pov_opts[i], -1, val, w) : 0;
 	/* an unknown key: POV-Ray warns and goes on */
 	say_where(w, "warning");
 	fprintf(stderr, "unknown INI key '%s' ignored\n", key);

@@ -31,6 +31,7 @@ value() {
 	Output_to_File) echo off ;;
 	Bits_Per_Color) echo 8 ;;
 	Antialias_Threshold|Jitter_Amount) echo 0.3 ;;
+	Antialias_Gamma) echo 2.5 ;;
 	Antialias_Depth|Sampling_Method|Work_Threads) echo 2 ;;
 	Quality) echo 9 ;;
 	Library_Path) echo "$T" ;;

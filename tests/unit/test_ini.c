@@ -77,7 +77,7 @@ static void keys__comments_quotes_and_blanks(void **state)
 		     "Input_File_Name=\"my scene.pov\"\n"
 		     "// another comment\n"
 		     "Antialias=On\n"
-		     "+Q5 -J\n");
+		     "+Q5 -J declare=Fp=0 +KFF3\n");
 	assert_int_equal(read_ini(&j, path("a.ini")), 0);
 	assert_int_equal(j.ro.width, 320);
 	assert_int_equal(j.ro.height, 240);
@@ -85,6 +85,9 @@ static void keys__comments_quotes_and_blanks(void **state)
 	assert_int_equal(j.ro.aa_method, 1);
 	assert_int_equal(j.ro.quality, 5);
 	assert_false(j.ro.jitter);
+	assert_int_equal(j.ndefs, 1);
+	assert_string_equal(j.defs[0].name, "Fp");
+	assert_int_equal(j.kff, 3);
 	assert_string_equal(errbuf, "");
 }
 
