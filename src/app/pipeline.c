@@ -175,8 +175,9 @@ static int write_outputs(struct job *j, const char *out, const struct compile_re
 	wo.format = fmt[j->format];
 	wo.jpeg_quality = j->jpeg_quality;
 #else
-	if (j->format != OUT_PNG && j->format != OUT_EXR) {
-		fprintf(stderr, "%s: error: cannot write '%s': this strahl writes PNG and OpenEXR only\n",
+	/* img_write picks PNG or OpenEXR by the name's extension */
+	if ((j->format != OUT_PNG && j->format != OUT_EXR) || (j->format == OUT_EXR && strcmp(out, "-") == 0)) {
+		fprintf(stderr, "%s: error: cannot write '%s': this strahl writes PNG and OpenEXR files only\n",
 			progname, out);
 		return EXIT_IO;
 	}
