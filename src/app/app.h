@@ -169,6 +169,7 @@ struct frame_times {
 /* 0 or an exit status; out NULL writes no picture (-F). */
 int pipeline_frame(struct job *j, const char *out, long frame, struct frame_times *ft);
 bool compile_job(struct job *j, struct compile_result *cr, FILE *diag);
-void summary_print(const struct job *j, const struct frame_times *ft, long nframes, FILE *out);
+/* The closing summary on the statistics stream. */
+void summary_print(const struct job *j, const struct frame_times *ft, long nframes);
 
 #endif

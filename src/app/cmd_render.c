@@ -114,6 +114,6 @@ int cmd_render(int argc, char **argv)
 	long n;
 	rc = run_frames(&j, &fr, &ft, &n);
 	if (n > 0 && (j.stats || (!j.quiet && isatty(2))))
-		summary_print(&j, &ft, n, NULL);
+		summary_print(&j, &ft, n);
 	return rc;
 }

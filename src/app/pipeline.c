@@ -279,7 +279,7 @@ int pipeline_frame(struct job *j, const char *out, long frame, struct frame_time
 
 /* ---- the closing summary -------------------------------------------------------------- */
 
-void summary_print(const struct job *j, const struct frame_times *ft, long nframes, FILE *out)
+void summary_print(const struct job *j, const struct frame_times *ft, long nframes)
 {
 	const struct render_stats *st = &ft->st;
 	uint64_t total = st->rays_camera + st->rays_shadow + st->rays_reflected + st->rays_refracted;
@@ -309,9 +309,6 @@ void summary_print(const struct job *j, const struct frame_times *ft, long nfram
 		(unsigned long long)st->tests_bvh_node, (unsigned long long)st->tests_primitive, ft->cpu,
 		ft->threads, ft->threads == 1 ? "" : "s");
 	fclose(m);
-	if (out)
-		fwrite(text, 1, len, out);
-	else
-		stream_write(&j->streams, STREAM_STATS, text, len);
+	stream_write(&j->streams, STREAM_STATS, text, len);
 	free(text);
 }
