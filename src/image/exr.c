@@ -83,13 +83,12 @@ bool img_exr_write(FILE *fp, const char *path, const struct image *im,
 		snprintf(err, errlen, "cannot write '%s': out of memory", path);
 		return false;
 	}
-	/* working space -> linear, kept unclipped; alpha premultiplied as is */
-	double g = o->enc.working_gamma;
-	bool powlaw = !o->enc.linear && g > 0.0 && g != 1.0;
+	/* working space -> linear (img_linear_value: in gamma mode None the sRGB
+	 * decoded, as POV-Ray 3.7), kept unclipped; alpha premultiplied as is */
 	for (size_t i = 0; i < n; i++) {
 		double v = im->px[i];
-		if (powlaw && (i & 3) != 3)
-			v = v > 0.0 ? pow(v, g) : v < 0.0 ? -pow(-v, g) : 0.0;
+		if ((i & 3) != 3)
+			v = img_linear_value(&o->enc, v);
 		buf[i] = (float)v;
 	}
 	if (!o->alpha)

@@ -19,7 +19,7 @@ fi
 T=$(mktemp -d /tmp/strahl-formats-XXXXXX) || exit 1
 trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
-cp "$ROOT/tests/formats/g.pov" . || exit 1
+cp "$ROOT/tests/formats/g.pov" "$ROOT/tests/formats/leg.pov" . || exit 1
 fails=0
 fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 ok() { echo "ok   $*"; }
@@ -53,6 +53,14 @@ same "pixels (+FC = +FT)" pc.tga p.tga $exact
 same "pixels" p16.ppm s16.ppm --tolerance 2/65535 --max-bad 0
 same "pixels (RGBE)" p.hdr s.hdr --min-psnr 90
 for f in tga ppm bmp; do same "POV-Ray's PNG and its $f" p.png "p.$f" $exact; done
+# gamma mode None (leg.pov has no #version): both linear formats sRGB-decode
+for f in E H; do
+	povray -D -GA +W8 +H8 +F$f +Oleg_$f leg.pov >/dev/null 2>&1 || fail "povray +F$f leg.pov"
+done
+"$STRAHL" render --quiet -W 8 -H 8 -o leg.exr leg.pov && "$STRAHL" render --quiet -W 8 -H 8 -o leg.hdr leg.pov ||
+	fail "strahl render leg.pov"
+same "gamma mode None, OpenEXR" leg_E.exr leg.exr --tolerance 0.001 --max-bad 0
+same "gamma mode None, HDR" leg_H.hdr leg.hdr $exact
 same "across formats" s.tga s.ppm $exact
 same "across formats" p.bmp s.tga $exact
 

@@ -320,6 +320,37 @@ static void exr_round_trip__float__is_exact(void **state)
 	exr_round_trip(true, false);
 }
 
+/* Gamma mode None (no assumed_gamma): POV-Ray 3.7 writes EXR (and HDR) with
+ * the working values sRGB-decoded, its working and display gamma being the
+ * same sRGB then; assumed_gamma 2.2 gives the power law. */
+static void exr_write__gamma_modes__decode_as_povray(void **state)
+{
+	(void)state;
+	struct image *im = img_new(1, 1);
+	assert_non_null(im);
+	im->px[0] = 0.5f;
+	im->px[1] = 0.2f;
+	im->px[2] = 2.0f;
+	im->px[3] = 1.0f;
+	struct img_encoding modes[3] = {lin, srgb, {false, 2.2}};
+	for (int k = 0; k < 3; k++) {
+		struct img_write_opts o = {.bits = 8, .exr_float = true, .enc = modes[k]};
+		char err[256] = "";
+		if (!img_write(path_in("g.exr"), im, &o, err, sizeof err))
+			fail_msg("%s", err);
+		struct img_file f;
+		if (!img_read(path_in("g.exr"), &f, err, sizeof err))
+			fail_msg("%s", err);
+		for (int c = 0; c < 3; c++) {
+			double x = im->px[c];
+			double want = k == 0 ? img_srgb_decode(x) : k == 1 ? x : pow(x, 2.2);
+			assert_near(f.px[c], want, 1e-6 * want);
+		}
+		img_file_release(&f);
+	}
+	img_free(im);
+}
+
 /* ---- nothing lost --------------------------------------------------- */
 
 static void write_marker(const char *p, const char *text)
@@ -684,6 +715,7 @@ int main(void)
 		cmocka_unit_test(png_write__chunks__match_povray),
 		cmocka_unit_test(exr_round_trip__half__keeps_values_unclipped),
 		cmocka_unit_test(exr_round_trip__float__is_exact),
+		cmocka_unit_test(exr_write__gamma_modes__decode_as_povray),
 		cmocka_unit_test(img_write__missing_folder__fails_with_message),
 		cmocka_unit_test(img_write__success__replaces_target_and_leaves_no_temp),
 		cmocka_unit_test(img_write__target_is_folder__fails_and_keeps_it),
