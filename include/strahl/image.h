@@ -60,7 +60,7 @@ bool img_format_has_alpha(enum img_format f);
  *         sRGB-encoded;
  *   HDR   Radiance RGBE, linear, run-length coded scanlines, unclipped;
  *   BMP   24-bit BGR bottom-up (32-bit BGRA with alpha), sRGB-encoded;
- *   JPEG  8 bits, sRGB-encoded, quality jpeg_quality (0: 85), no chroma
+ *   JPEG  8 bits, sRGB-encoded, quality jpeg_quality (0 or 1: 85), no chroma
  *         subsampling.
  * bits matters for PNG (8, 16) and PPM (5..16); the other formats have one
  * depth and ignore it, as POV-Ray does. */
@@ -70,7 +70,7 @@ struct img_write_opts {
 	bool exr_float; /* EXR: 32-bit float instead of half */
 	struct img_encoding enc;
 	enum img_format format; /* IMG_AUTO: by the path's extension */
-	int jpeg_quality;       /* 1..100; 0: POV-Ray's default (85) */
+	int jpeg_quality;       /* 2..100; 0 or 1: POV-Ray's default, 85 */
 };
 
 /* Write to a temporary file beside path and rename it into place only when

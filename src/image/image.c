@@ -230,7 +230,7 @@ static bool check_opts(const char *path, enum img_format f, const struct img_wri
 		return false;
 	}
 	if (f == IMG_JPEG && (use->jpeg_quality < 0 || use->jpeg_quality > 100)) {
-		snprintf(err, errlen, "cannot write '%s': JPEG quality %d (1 to 100)", path,
+		snprintf(err, errlen, "cannot write '%s': JPEG quality %d (0 to 100)", path,
 			 o->jpeg_quality);
 		return false;
 	}

@@ -2,7 +2,7 @@
  * (libjpeg-turbo), and JPEG input.
  *
  * Output: 8-bit RGB, sRGB-encoded as for PNG, no alpha; libjpeg's defaults
- * (JFIF, YCbCr) at quality jpeg_quality (0: 85, POV-Ray's default) without
+ * (JFIF, YCbCr) at quality jpeg_quality (0 or 1: 85, POV-Ray's default) without
  * chroma subsampling, and a comment marker "Software: strahl" (POV-Ray's
  * comment also carries the render date; left out, so the same picture gives
  * the same file).  The file is made in memory and written in one piece.
@@ -81,7 +81,8 @@ static bool jpeg_encode(struct jpeg_w *s, const struct image *im, const struct i
 	s->ci.input_components = 3;
 	jpeg_set_defaults(&s->ci);
 	jpeg_set_colorspace(&s->ci, JCS_YCbCr);
-	jpeg_set_quality(&s->ci, o->jpeg_quality > 0 ? o->jpeg_quality : 85, TRUE);
+	/* 0 and 1 (POV-Ray: "compression on") mean its default, 85 */
+	jpeg_set_quality(&s->ci, o->jpeg_quality > 1 ? o->jpeg_quality : 85, TRUE);
 	s->ci.comp_info[0].h_samp_factor = 1; /* no chroma subsampling */
 	s->ci.comp_info[0].v_samp_factor = 1;
 	jpeg_start_compress(&s->ci, TRUE);
