@@ -111,11 +111,11 @@ bool img_bmp_read(const unsigned char *p, size_t n, const char *path, struct img
 	}
 	bool top_first = hh < 0;
 	long h = top_first ? -(long)hh : (long)hh;
+	size_t sz = bpp / 8, stride = w > 0 ? ((size_t)w * sz + 3) / 4 * 4 : 1;
+	if (w > 0 && w <= 65536 && h > 0 && h <= 65536 && (data > n || (n - data) / stride < (size_t)h))
+		return img_read_fail(out, path, err, errlen, "truncated BMP file");
 	if (!img_file_alloc(out, (long)w, h, path, err, errlen))
 		return false;
-	size_t sz = bpp / 8, stride = ((size_t)w * sz + 3) / 4 * 4;
-	if (data > n || (n - data) / stride < (size_t)h)
-		return img_read_fail(out, path, err, errlen, "truncated BMP file");
 	if (has_alpha && comp == 0) { /* alpha bytes all 0: an unused fourth byte */
 		has_alpha = false;
 		for (long y = 0; y < h && !has_alpha; y++)
@@ -132,6 +132,8 @@ bool img_bmp_read(const unsigned char *p, size_t n, const char *path, struct img
 			float *px = out->px + ((size_t)oy * (size_t)w + x) * 4;
 			for (int c = 0; c < (has_alpha ? 4 : 3); c++)
 				px[c] = (float)(row[x * sz + (size_t)ib[c]] / 255.0);
+			if (!has_alpha)
+				px[3] = 1.0f;
 		}
 	}
 	return true;

@@ -125,6 +125,7 @@ static void store(struct img_file *out, int y, const unsigned char (*s)[4])
 {
 	for (int x = 0; x < out->width; x++) {
 		float *px = out->px + ((size_t)y * (size_t)out->width + (size_t)x) * 4;
+		px[3] = 1.0f;
 		if (s[x][3] == 0) {
 			px[0] = px[1] = px[2] = 0.0f;
 			continue;
@@ -237,6 +238,8 @@ bool img_hdr_read(const unsigned char *p, size_t n, const char *path, struct img
 	const char *why = header(p, n, &at, &w, &h);
 	if (why)
 		return img_read_fail(out, path, err, errlen, why);
+	if (w > 0 && w <= 65536 && h > 0 && h <= 65536 && (size_t)h > (n - at) / 4) /* 4 bytes a row */
+		return img_read_fail(out, path, err, errlen, "truncated or bad Radiance HDR data");
 	if (!img_file_alloc(out, w, h, path, err, errlen))
 		return false;
 	out->channels = 3;

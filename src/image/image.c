@@ -290,14 +290,12 @@ bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char
 			 w, h);
 		return false;
 	}
-	size_t n = (size_t)w * (size_t)h;
-	float *px = malloc(n * 4 * sizeof(float));
+	/* calloc: a hostile header's huge size costs nothing until data fills it */
+	float *px = calloc((size_t)w * (size_t)h * 4, sizeof(float));
 	if (!px) {
 		snprintf(err, errlen, "cannot read '%s': out of memory", path);
 		return false;
 	}
-	for (size_t i = 0; i < n * 4; i++)
-		px[i] = (i & 3) == 3 ? 1.0f : 0.0f;
 	out->px = px;
 	out->width = (int)w;
 	out->height = (int)h;

@@ -61,7 +61,8 @@ bool img_jpeg_read(const unsigned char *p, size_t n, const char *path, struct im
 /* true when p..n ends in the TGA 2.0 footer. */
 bool img_tga_has_footer(const unsigned char *p, size_t n);
 
-/* For the readers: out's size and a zeroed pixel buffer (alpha 1), with
+/* For the readers: out's size and a zeroed pixel buffer (every reader sets
+ * each pixel's alpha, 1 where the file has none), with
  * "cannot read 'PATH': ..." when the size is 0, over 65536 a side (as for
  * PNG) or the memory is not there. */
 bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,

@@ -186,8 +186,11 @@ static const char *jpeg_decode(struct jpeg_r *s, const unsigned char *p, size_t 
 		jpeg_read_scanlines(&s->ci, rows, 1);
 		float *px = out->px + y * (size_t)out->width * 4;
 		for (size_t x = 0; x < (size_t)out->width; x++)
+		{
 			for (int c = 0; c < 3; c++)
 				px[x * 4 + (size_t)c] = (float)(s->row[x * 3 + (size_t)c] / 255.0);
+			px[x * 4 + 3] = 1.0f;
+		}
 	}
 	bool damaged = s->fail.pub.num_warnings > 0;
 	jpeg_finish_decompress(&s->ci);

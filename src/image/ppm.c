@@ -97,20 +97,23 @@ bool img_ppm_read(const unsigned char *p, size_t n, const char *path, struct img
 		return img_read_fail(out, path, err, errlen, "bad PPM header");
 	if (max < 1 || max > 65535)
 		return img_read_fail(out, path, err, errlen, "PPM maxval out of range (1 to 65535)");
+	bool plain = kind == '2' || kind == '3', grey = kind == '2' || kind == '5';
+	size_t npx = (size_t)w * (size_t)h, spp = grey ? 1 : 3, bytes = max > 255 ? 2 : 1;
+	if (w > 65536 || h > 65536)
+		npx = 0; /* img_file_alloc says why */
+	if (!plain) {
+		if (c.at >= n || !is_space(p[c.at]))
+			return img_read_fail(out, path, err, errlen, "bad PPM header");
+		c.at++; /* the single blank after maxval */
+	}
+	/* binary: every sample's bytes; plain: a digit and a blank at least */
+	if ((n - c.at) / (plain ? 2 : bytes) < npx * spp)
+		return img_read_fail(out, path, err, errlen, "truncated PPM file");
 	if (!img_file_alloc(out, (long)w, (long)h, path, err, errlen))
 		return false;
 	out->channels = 3;
 	out->bits = bits_of(max);
 	out->linear = false;
-	bool plain = kind == '2' || kind == '3', grey = kind == '2' || kind == '5';
-	size_t npx = (size_t)w * (size_t)h, spp = grey ? 1 : 3, bytes = max > 255 ? 2 : 1;
-	if (!plain) {
-		if (c.at >= n || !is_space(p[c.at]))
-			return img_read_fail(out, path, err, errlen, "bad PPM header");
-		c.at++; /* the single blank after maxval */
-		if (n - c.at < npx * spp * bytes)
-			return img_read_fail(out, path, err, errlen, "truncated PPM file");
-	}
 	for (size_t i = 0; i < npx; i++) {
 		float v[3];
 		for (size_t s = 0; s < spp; s++) {
@@ -131,6 +134,7 @@ bool img_ppm_read(const unsigned char *p, size_t n, const char *path, struct img
 		}
 		for (int k = 0; k < 3; k++)
 			out->px[i * 4 + (size_t)k] = v[grey ? 0 : k];
+		out->px[i * 4 + 3] = 1.0f;
 	}
 	return true;
 }

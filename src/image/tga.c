@@ -194,13 +194,13 @@ static void put_pixel(struct img_file *out, size_t i, const unsigned char *b, in
 	float *px = out->px + (y * w + x) * 4;
 	if (bpp == 8) {
 		px[0] = px[1] = px[2] = (float)(b[0] / 255.0);
+		px[3] = 1.0f;
 		return;
 	}
 	px[0] = (float)(b[2] / 255.0);
 	px[1] = (float)(b[1] / 255.0);
 	px[2] = (float)(b[0] / 255.0);
-	if (out->channels == 4)
-		px[3] = (float)(b[3] / 255.0);
+	px[3] = out->channels == 4 ? (float)(b[3] / 255.0) : 1.0f;
 }
 
 bool img_tga_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
@@ -219,6 +219,11 @@ bool img_tga_read(const unsigned char *p, size_t n, const char *path, struct img
 		return img_read_fail(out, path, err, errlen,
 				     "TGA pixel size not supported (8-bit grey, 24 or 32-bit colour)");
 	size_t off = 18 + (size_t)p[0] + (p[1] ? (size_t)cmap_len * ((cmap_bits + 7) / 8) : 0);
+	size_t npx = (size_t)get16(p + 12) * get16(p + 14), psz = bpp / 8;
+	/* the least data the pixels need: all of them raw, or 128 to a packet */
+	size_t least = rle ? (npx + 127) / 128 * (1 + psz) : npx * psz;
+	if (off > n || n - off < least)
+		return img_read_fail(out, path, err, errlen, "truncated TGA file");
 	if (!img_file_alloc(out, (long)get16(p + 12), (long)get16(p + 14), path, err, errlen))
 		return false;
 	out->channels = bpp == 32 && (desc & 0x0f) ? 4 : 3;

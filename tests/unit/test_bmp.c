@@ -95,6 +95,14 @@ static void bmp_read__bad_files__fail_with_messages(void **state)
 	save(path_in("pal.bmp"), b, sizeof b);
 	struct img_file f;
 	char err[256];
+	unsigned char huge[54];
+	memcpy(huge, b, 54);
+	huge[28] = 24;
+	put32(huge + 18, 60000);
+	put32(huge + 22, 60000);
+	save(path_in("huge.bmp"), huge, sizeof huge);
+	assert_false(img_read(path_in("huge.bmp"), &f, err, sizeof err));
+	assert_non_null(strstr(err, "truncated BMP file"));
 	assert_false(img_read(path_in("pal.bmp"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "BMP kind not supported"));
 }

@@ -96,6 +96,10 @@ static void ppm_read__bad_files__fail_with_messages(void **state)
 	save(path_in("b.pbm"), (const unsigned char *)pbm, sizeof pbm - 1);
 	assert_false(img_read(path_in("b.pbm"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "PBM bitmaps are not supported"));
+	static const char huge[] = "P6\n65536 65536\n255\n\1\2\3";
+	save(path_in("huge.ppm"), (const unsigned char *)huge, sizeof huge - 1);
+	assert_false(img_read(path_in("huge.ppm"), &f, err, sizeof err));
+	assert_non_null(strstr(err, "truncated PPM file"));
 	static const char m0[] = "P6\n1 1\n70000\n";
 	save(path_in("m0.ppm"), (const unsigned char *)m0, sizeof m0 - 1);
 	assert_false(img_read(path_in("m0.ppm"), &f, err, sizeof err));

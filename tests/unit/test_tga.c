@@ -171,6 +171,11 @@ static void tga_read__bad_files__fail_with_messages(void **state)
 	char err[256];
 	assert_false(img_read(path_in("cm.tga"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "colour-mapped TGA files are not supported"));
+	/* a huge size over a few bytes: refused before any pixel memory */
+	unsigned char huge[20] = {0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255, 24, 0};
+	save(path_in("huge.tga"), huge, sizeof huge);
+	assert_false(img_read(path_in("huge.tga"), &f, err, sizeof err));
+	assert_non_null(strstr(err, "truncated TGA file"));
 	unsigned char big[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 24, 0};
 	save(path_in("zero.tga"), big, sizeof big);
 	assert_false(img_read(path_in("zero.tga"), &f, err, sizeof err));
