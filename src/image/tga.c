@@ -8,10 +8,11 @@
  * left out (zero, "not given"), so the same picture gives the same file.
  * The run-length coder makes POV-Ray's packets, with one fix: after a
  * packet of 128 pixels POV-Ray 3.7 goes on comparing with the packet's last
- * pixel instead of the next one, and so can repeat a wrong pixel
- * (a 130-pixel row of A except one B at column 128 comes back without its
- * B); here the next packet starts from the next pixel.  Wherever POV-Ray's
- * file is right, the bytes are the same. */
+ * pixel instead of the next one, and where that pixel equals the one after
+ * the next, repeats it in place of the next (a 130-pixel row of A except one
+ * B at column 128 comes back without its B).  The coder here makes the same
+ * comparisons, so wherever POV-Ray's file is right the bytes are the same,
+ * and only in that one case takes the next pixel instead. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
@@ -79,11 +80,21 @@ static size_t rle_row(const unsigned char *px, int w, int ch, unsigned char *out
 {
 	size_t o = 0, sz = (size_t)ch;
 	int start = 0, cnt = 1;
-	bool raw = false, flush = false;
+	bool raw = false, flush = false, stale = false;
 	const unsigned char *cur = px;
 	for (;;) {
 		const unsigned char *next = start + cnt < w ? px + (size_t)(start + cnt) * sz : cur;
-		if (memcmp(cur, next, sz) == 0) {
+		bool same = memcmp(cur, next, sz) == 0;
+		if (stale) { /* cur is the pixel before start, as POV-Ray keeps it */
+			stale = false;
+			const unsigned char *here = px + (size_t)start * sz;
+			if (same && memcmp(here, cur, sz) != 0) { /* where POV-Ray goes wrong */
+				next = next == cur ? here : next;
+				cur = here;
+				same = memcmp(cur, next, sz) == 0;
+			}
+		}
+		if (same) {
 			if (!raw) {
 				cnt++;
 				flush = cnt >= 128 || start + cnt >= w;
@@ -115,9 +126,11 @@ static size_t rle_row(const unsigned char *px, int w, int ch, unsigned char *out
 		start += cnt;
 		if (start >= w)
 			return o;
+		/* after 128 pixels POV-Ray compares on with the packet's last one */
+		stale = cnt == 128;
+		cur = px + (size_t)(stale ? start - 1 : start) * sz;
 		raw = flush = false;
 		cnt = 1;
-		cur = px + (size_t)start * sz;
 	}
 }
 

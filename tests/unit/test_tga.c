@@ -59,6 +59,11 @@ static void tga_write__rle__matches_povray(void **state)
 	(void)state;
 	same_as_povray("g_T.tga", "g_C.tga", IMG_TGA_RLE, false);
 	same_as_povray("ga_T.tga", "ga_C.tga", IMG_TGA_RLE, true);
+	/* rows of 600: raw and repeat packets of 128 and more */
+	same_as_povray("wide_T.tga", "wide_C.tga", IMG_TGA_RLE, false);
+	/* 128 x A, B, B, C...: after the 128 POV-Ray compares A with B and
+	 * starts a raw packet, so must strahl */
+	same_as_povray("bb_T.tga", "bb_C.tga", IMG_TGA_RLE, false);
 }
 
 /* The gamma field: 2.2 (14416/6553) over a linear working space, 1 in
