@@ -34,7 +34,7 @@ void job_init(struct job *j, const char *cmd)
 	render_opts_default(&j->ro);
 	compile_opts_default(&j->co);
 	j->bits = 8;
-	j->jpeg_quality = 95;
+	j->jpeg_quality = 0; /* POV-Ray's default (image.h) */
 	j->max_pixels = 200000000L;
 	j->kfi = 1;
 	j->kff = 1;

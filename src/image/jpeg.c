@@ -2,7 +2,7 @@
  * (libjpeg-turbo), and JPEG input.
  *
  * Output: 8-bit RGB, sRGB-encoded as for PNG, no alpha; libjpeg's defaults
- * (JFIF, YCbCr) at quality jpeg_quality (0: 85, POV-Ray's default) without
+ * (JFIF, YCbCr) at quality jpeg_quality (0 or 1: 85, POV-Ray's default) without
  * chroma subsampling, and a comment marker "Software: strahl" (POV-Ray's
  * comment also carries the render date; left out, so the same picture gives
  * the same file).  The file is made in memory and written in one piece.
@@ -81,7 +81,8 @@ static bool jpeg_encode(struct jpeg_w *s, const struct image *im, const struct i
 	s->ci.input_components = 3;
 	jpeg_set_defaults(&s->ci);
 	jpeg_set_colorspace(&s->ci, JCS_YCbCr);
-	jpeg_set_quality(&s->ci, o->jpeg_quality > 0 ? o->jpeg_quality : 85, TRUE);
+	/* 0 and 1 (POV-Ray: "compression on") mean its default, 85 */
+	jpeg_set_quality(&s->ci, o->jpeg_quality > 1 ? o->jpeg_quality : 85, TRUE);
 	s->ci.comp_info[0].h_samp_factor = 1; /* no chroma subsampling */
 	s->ci.comp_info[0].v_samp_factor = 1;
 	jpeg_start_compress(&s->ci, TRUE);
@@ -185,8 +186,11 @@ static const char *jpeg_decode(struct jpeg_r *s, const unsigned char *p, size_t 
 		jpeg_read_scanlines(&s->ci, rows, 1);
 		float *px = out->px + y * (size_t)out->width * 4;
 		for (size_t x = 0; x < (size_t)out->width; x++)
+		{
 			for (int c = 0; c < 3; c++)
 				px[x * 4 + (size_t)c] = (float)(s->row[x * 3 + (size_t)c] / 255.0);
+			px[x * 4 + 3] = 1.0f;
+		}
 	}
 	bool damaged = s->fail.pub.num_warnings > 0;
 	jpeg_finish_decompress(&s->ci);

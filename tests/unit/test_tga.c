@@ -59,6 +59,11 @@ static void tga_write__rle__matches_povray(void **state)
 	(void)state;
 	same_as_povray("g_T.tga", "g_C.tga", IMG_TGA_RLE, false);
 	same_as_povray("ga_T.tga", "ga_C.tga", IMG_TGA_RLE, true);
+	/* rows of 600: raw and repeat packets of 128 and more */
+	same_as_povray("wide_T.tga", "wide_C.tga", IMG_TGA_RLE, false);
+	/* 128 x A, B, B, C...: after the 128 POV-Ray compares A with B and
+	 * starts a raw packet, so must strahl */
+	same_as_povray("bb_T.tga", "bb_C.tga", IMG_TGA_RLE, false);
 }
 
 /* The gamma field: 2.2 (14416/6553) over a linear working space, 1 in
@@ -171,6 +176,11 @@ static void tga_read__bad_files__fail_with_messages(void **state)
 	char err[256];
 	assert_false(img_read(path_in("cm.tga"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "colour-mapped TGA files are not supported"));
+	/* a huge size over a few bytes: refused before any pixel memory */
+	unsigned char huge[20] = {0, 0, 10, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 255, 255, 255, 24, 0};
+	save(path_in("huge.tga"), huge, sizeof huge);
+	assert_false(img_read(path_in("huge.tga"), &f, err, sizeof err));
+	assert_non_null(strstr(err, "truncated TGA file"));
 	unsigned char big[18] = {0, 0, 2, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 24, 0};
 	save(path_in("zero.tga"), big, sizeof big);
 	assert_false(img_read(path_in("zero.tga"), &f, err, sizeof err));
