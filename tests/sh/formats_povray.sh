@@ -97,7 +97,7 @@ if command -v identify >/dev/null 2>&1; then
 	done
 fi
 out=$("$STRAHL" render --quiet -W 4 -H 3 -o x.gif g.pov 2>&1); rc=$?
-[ "$rc" = 2 ] && printf '%s' "$out" | grep -qF "output 'x.gif' : unknown picture extension" &&
+[ "$rc" = 2 ] && printf '%s' "$out" | grep -qF "output 'x.gif': unknown picture extension" &&
 	ok "unknown extension refused" || fail "-o x.gif: exit $rc: $out"
 
 # ---- out of memory ------------------------------------------------------------------
