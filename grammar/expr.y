@@ -23,7 +23,7 @@
  * states without any unresolved conflict.
  */
 %code requires {
-#include "front/ast.h"
+#include "eval/ast.h"
 struct front;
 }
 
@@ -114,55 +114,55 @@ stop_full
 string
 	: STRING
 	| ID_STR
-	| FN1 '(' full ')' { $$ = ast_node(F, AST_CALL, $1, @1, ast_list1(F, $3), NULL, NULL); }
-	| FN '(' args ')'  { $$ = ast_node(F, AST_CALL, $1, @1, $3, NULL, NULL); }
+	| FN1 '(' full ')' { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, ast_list1(&F->ex.pool, $3), NULL, NULL); }
+	| FN '(' args ')'  { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, $3, NULL, NULL); }
 	;
 
 full
 	: sum %prec JUXT
-	| full '?' full ':' full { $$ = ast_node(F, AST_COND, '?', @1, $1, $3, $5); }
-	| full '&' full { $$ = ast_chain(F, 'b', $1, '&', @2, $3); }
-	| full '|' full { $$ = ast_chain(F, 'b', $1, '|', @2, $3); }
-	| full '<' full { $$ = ast_chain(F, 'r', $1, '<', @2, $3); }
-	| full '>' full { $$ = ast_chain(F, 'r', $1, '>', @2, $3); }
-	| full '=' full { $$ = ast_chain(F, 'r', $1, '=', @2, $3); }
-	| full LE full  { $$ = ast_chain(F, 'r', $1, 'l', @2, $3); }
-	| full GE full  { $$ = ast_chain(F, 'r', $1, 'g', @2, $3); }
-	| full NE full  { $$ = ast_chain(F, 'r', $1, 'n', @2, $3); }
+	| full '?' full ':' full { $$ = ast_node(&F->ex.pool, AST_COND, '?', @1, $1, $3, $5); }
+	| full '&' full { $$ = ast_chain(&F->ex.pool, 'b', $1, '&', @2, $3); }
+	| full '|' full { $$ = ast_chain(&F->ex.pool, 'b', $1, '|', @2, $3); }
+	| full '<' full { $$ = ast_chain(&F->ex.pool, 'r', $1, '<', @2, $3); }
+	| full '>' full { $$ = ast_chain(&F->ex.pool, 'r', $1, '>', @2, $3); }
+	| full '=' full { $$ = ast_chain(&F->ex.pool, 'r', $1, '=', @2, $3); }
+	| full LE full  { $$ = ast_chain(&F->ex.pool, 'r', $1, 'l', @2, $3); }
+	| full GE full  { $$ = ast_chain(&F->ex.pool, 'r', $1, 'g', @2, $3); }
+	| full NE full  { $$ = ast_chain(&F->ex.pool, 'r', $1, 'n', @2, $3); }
 	;
 
 sum
 	: NUMBER | ID_NUM | STRING | ID_STR | CONST | UNSUPFN
-	| sum '+' sum { $$ = ast_chain(F, 's', $1, '+', @2, $3); }
-	| sum '-' sum { $$ = ast_chain(F, 's', $1, '-', @2, $3); }
-	| sum '*' sum { $$ = ast_chain(F, 't', $1, '*', @2, $3); }
-	| sum '/' sum { $$ = ast_chain(F, 't', $1, '/', @2, $3); }
-	| '-' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '-', @1, $2, NULL, NULL); }
-	| '+' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '+', @1, $2, NULL, NULL); }
-	| '!' sum %prec UNARY { $$ = ast_node(F, AST_UNARY, '!', @1, $2, NULL, NULL); }
-	| sum '.' CONST  { $$ = ast_node(F, AST_DOT, $3->op, @2, $1, NULL, NULL); }
-	| sum '.' KWORD  { $$ = ast_node(F, AST_DOT, $3, @2, $1, NULL, NULL); }
-	| '(' full ')'       { $$ = ast_paren(F, $2); }
-	| '<' vlist '>'      { $$ = ast_node(F, AST_VEC, 0, @1, $2, NULL, NULL); }
-	| '<' vlist ',' '>'  { $$ = ast_node(F, AST_VEC, ',', @1, $2, NULL, NULL); $$->cloc = @3; }
-	| FN1 '(' full ')'   { $$ = ast_node(F, AST_CALL, $1, @1, ast_list1(F, $3), NULL, NULL); }
-	| FN '(' args ')'    { $$ = ast_node(F, AST_CALL, $1, @1, $3, NULL, NULL); }
+	| sum '+' sum { $$ = ast_chain(&F->ex.pool, 's', $1, '+', @2, $3); }
+	| sum '-' sum { $$ = ast_chain(&F->ex.pool, 's', $1, '-', @2, $3); }
+	| sum '*' sum { $$ = ast_chain(&F->ex.pool, 't', $1, '*', @2, $3); }
+	| sum '/' sum { $$ = ast_chain(&F->ex.pool, 't', $1, '/', @2, $3); }
+	| '-' sum %prec UNARY { $$ = ast_node(&F->ex.pool, AST_UNARY, '-', @1, $2, NULL, NULL); }
+	| '+' sum %prec UNARY { $$ = ast_node(&F->ex.pool, AST_UNARY, '+', @1, $2, NULL, NULL); }
+	| '!' sum %prec UNARY { $$ = ast_node(&F->ex.pool, AST_UNARY, '!', @1, $2, NULL, NULL); }
+	| sum '.' CONST  { $$ = ast_node(&F->ex.pool, AST_DOT, $3->op, @2, $1, NULL, NULL); }
+	| sum '.' KWORD  { $$ = ast_node(&F->ex.pool, AST_DOT, $3, @2, $1, NULL, NULL); }
+	| '(' full ')'       { $$ = ast_paren(&F->ex.pool, $2); }
+	| '<' vlist '>'      { $$ = ast_node(&F->ex.pool, AST_VEC, 0, @1, $2, NULL, NULL); }
+	| '<' vlist ',' '>'  { $$ = ast_node(&F->ex.pool, AST_VEC, ',', @1, $2, NULL, NULL); $$->cloc = @3; }
+	| FN1 '(' full ')'   { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, ast_list1(&F->ex.pool, $3), NULL, NULL); }
+	| FN '(' args ')'    { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, $3, NULL, NULL); }
 	;
 
 /* vector components: restricted expressions, commas optional */
 vlist
-	: sum %prec JUXT           { $$ = ast_list1(F, $1); }
-	| vlist sum %prec JUXT     { $$ = ast_append(F, $1, $2, 0, @2); }
-	| vlist ',' sum %prec JUXT { $$ = ast_append(F, $1, $3, ',', @2); }
+	: sum %prec JUXT           { $$ = ast_list1(&F->ex.pool, $1); }
+	| vlist sum %prec JUXT     { $$ = ast_append(&F->ex.pool, $1, $2, 0, @2); }
+	| vlist ',' sum %prec JUXT { $$ = ast_append(&F->ex.pool, $1, $3, ',', @2); }
 	;
 
 /* arguments of the built-ins: restricted expressions or identifiers of
  * other types (arrays for dimensions()); the evaluator checks the count,
  * the types and where a comma is required */
 args
-	: arg %prec JUXT           { $$ = ast_list1(F, $1); }
-	| args arg %prec JUXT      { $$ = ast_append(F, $1, $2, 0, @2); }
-	| args ',' arg %prec JUXT  { $$ = ast_append(F, $1, $3, ',', @2); }
+	: arg %prec JUXT           { $$ = ast_list1(&F->ex.pool, $1); }
+	| args arg %prec JUXT      { $$ = ast_append(&F->ex.pool, $1, $2, 0, @2); }
+	| args ',' arg %prec JUXT  { $$ = ast_append(&F->ex.pool, $1, $3, ',', @2); }
 	;
 
 arg

@@ -5,18 +5,42 @@
  * functions, rand() with POV-Ray's exact generator, string functions.
  */
 #include <math.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "eval/eval.h"
-#include "front/keywords.h"
-#include "front/lex.h"
 #include "math/vec.h"
 #include "math/xform.h"
 #include "util/arena.h"
+#include "util/lcg.h"
 
 #define EPS 1e-10
+
+void eval_fail(const struct eval_env *E, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	E->verror(E->user, l, fmt, ap);
+	va_end(ap);
+	E->abandon(E->user);
+	abort(); /* abandon does not return */
+}
+
+EVAL_PRINTF(3, 4) static void eval_warn(const struct eval_env *E, struct src_loc l, const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	E->vwarn(E->user, l, fmt, ap);
+	va_end(ap);
+}
+
+EVAL_NORETURN static void eval_fail_found(const struct eval_env *E, const struct ast *leaf, const char *what)
+{
+	E->fail_found(E->user, leaf, what);
+	abort(); /* fail_found does not return */
+}
 
 struct num eval_fill(double x, int terms)
 {
@@ -54,18 +78,18 @@ static void balance(struct num *a, struct num *b)
 		*b = eval_promote(*b, a->n);
 }
 
-static void check_finite(struct front *F, const struct num *r, struct src_loc l)
+static void check_finite(struct eval_env *E, const struct num *r, struct src_loc l)
 {
 	int i;
 	for (i = 0; i < r->n; i++)
 		if (!isfinite(r->v[i]))
-			front_fail(F, l, "the result is not a finite number");
+			eval_fail(E, l, "the result is not a finite number");
 }
 
-static double want_float(struct front *F, struct num r, struct src_loc l)
+static double want_float(struct eval_env *E, struct num r, struct src_loc l)
 {
 	if (r.n != 1)
-		front_fail(F, l, "expected a float, found a %s with %d components", r.n == 5 ? "colour" : "vector", r.n);
+		eval_fail(E, l, "expected a float, found a %s with %d components", r.n == 5 ? "colour" : "vector", r.n);
 	return r.v[0];
 }
 
@@ -84,18 +108,18 @@ static struct num vec_result(vec3 v, int *terms)
 
 /* ---- strings --------------------------------------------------------------- */
 
-struct lstr *eval_lstr(struct front *F, const char *s, size_t n)
+struct lstr *eval_lstr(struct eval_env *E, const char *s, size_t n)
 {
-	struct lstr *r = front_alloc(F, sizeof *r + n + 1);
+	struct lstr *r = arena_alloc(E->arena, sizeof *r + n + 1);
 	memcpy(r->s, s, n);
 	r->s[n] = 0;
 	r->len = (uint32_t)n;
 	return r;
 }
 
-struct lstr *eval_unescape(struct front *F, const struct lstr *raw, struct src_loc l)
+struct lstr *eval_unescape(struct eval_env *E, const struct lstr *raw, struct src_loc l)
 {
-	char *b = front_alloc(F, (size_t)raw->len * 2 + 1);
+	char *b = arena_alloc(E->arena, (size_t)raw->len * 2 + 1);
 	size_t i, j = 0;
 	for (i = 0; i < raw->len; i++) {
 		char c = raw->s[i];
@@ -119,7 +143,7 @@ struct lstr *eval_unescape(struct front *F, const struct lstr *raw, struct src_l
 			char hex[5];
 			unsigned long u;
 			if (raw->len - i - 1 < 4)
-				front_fail(F, l, "'\\u' needs four hexadecimal digits");
+				eval_fail(E, l, "'\\u' needs four hexadecimal digits");
 			memcpy(hex, raw->s + i + 1, 4);
 			hex[4] = 0;
 			u = strtoul(hex, NULL, 16);
@@ -137,17 +161,17 @@ struct lstr *eval_unescape(struct front *F, const struct lstr *raw, struct src_l
 			break;
 		}
 		default:
-			front_fail(F, l, "illegal escape sequence '\\%c' in string", c);
+			eval_fail(E, l, "illegal escape sequence '\\%c' in string", c);
 		}
 	}
-	return eval_lstr(F, b, j);
+	return eval_lstr(E, b, j);
 }
 
-static struct lstr *check_len(struct front *F, struct lstr *s, struct src_loc l)
+static struct lstr *check_len(struct eval_env *E, struct lstr *s, struct src_loc l)
 {
-	if (s->len > F->opts->limits.max_string_length)
-		front_fail(F, l, "string longer than %zu bytes (raise it with --max-string-length)",
-			F->opts->limits.max_string_length);
+	if (s->len > E->max_string_length)
+		eval_fail(E, l, "string longer than %zu bytes (raise it with --max-string-length)",
+			E->max_string_length);
 	return s;
 }
 
@@ -169,20 +193,20 @@ static int fmt_one(char *out, size_t n, double v, int li, int pi, bool g)
 	return g ? snprintf(out, n, "%*g", w, v) : snprintf(out, n, "%*f", w, v);
 }
 
-static struct lstr *fmt_num(struct front *F, double v, double L, double P)
+static struct lstr *fmt_num(struct eval_env *E, double v, double L, double P)
 {
 	char out[512];
 	int li = (int)dclampd(L, -200, 200), pi = (int)dclampd(P, -1, 200);
 	if (fmt_one(out, sizeof out, v, li, pi, false) >= 255)
 		fmt_one(out, sizeof out, v, li, pi, true);
-	return eval_lstr(F, out, strlen(out));
+	return eval_lstr(E, out, strlen(out));
 }
 
 static bool is_str_kw(int kw)
 {
 	switch (kw) {
-	case KW_str: case KW_concat: case KW_chr: case KW_substr: case KW_strupr: case KW_strlwr:
-	case KW_vstr: case KW_datetime:
+	case EV_str: case EV_concat: case EV_chr: case EV_substr: case EV_strupr: case EV_strlwr:
+	case EV_vstr: case EV_datetime:
 		return true;
 	default:
 		return false;
@@ -203,32 +227,28 @@ bool eval_is_str(const struct ast *n)
 
 /* ---- built-in functions ---------------------------------------------------- */
 
-int eval_kw_class(int kw)
+static const unsigned char op_class[EV_COUNT] = {
+	KC_OTHER,
+#define EVAL_OP_(name, cls) KC_##cls,
+	EVAL_BUILTINS(EVAL_OP_)
+#undef EVAL_OP_
+};
+
+static const char *const op_name[EV_COUNT] = {
+	"",
+#define EVAL_OP_(name, cls) #name,
+	EVAL_BUILTINS(EVAL_OP_)
+#undef EVAL_OP_
+};
+
+int eval_op_class(int op)
 {
-	switch (kw) {
-	case KW_x: case KW_y: case KW_z: case KW_t: case KW_u: case KW_v: case KW_pi:
-	case KW_true: case KW_yes: case KW_on: case KW_false: case KW_no: case KW_off:
-	case KW_clock: case KW_clock_on: case KW_version:
-		return KC_CONST;
-	case KW_abs: case KW_ceil: case KW_floor: case KW_cos: case KW_sin: case KW_tan: case KW_atan:
-	case KW_cosh: case KW_sinh: case KW_tanh: case KW_asinh: case KW_acosh: case KW_atanh:
-	case KW_exp: case KW_acos: case KW_asin: case KW_degrees: case KW_radians: case KW_int:
-	case KW_sqrt: case KW_ln: case KW_log: case KW_seed: case KW_rand: case KW_chr:
-		return KC_FN1;
-	case KW_atan2: case KW_div: case KW_mod: case KW_pow: case KW_max: case KW_min:
-	case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: case KW_select:
-	case KW_vlength: case KW_vdot: case KW_vcross: case KW_vnormalize: case KW_vrotate:
-	case KW_vaxis_rotate: case KW_strlen: case KW_asc: case KW_val: case KW_strcmp:
-	case KW_dimensions: case KW_dimension_size: case KW_str: case KW_vstr: case KW_concat:
-	case KW_substr: case KW_strupr: case KW_strlwr:
-		return KC_FN;
-	case KW_file_exists: case KW_inside: case KW_now: case KW_vturbulence: case KW_trace:
-	case KW_min_extent: case KW_max_extent: case KW_sqr: case KW_sum: case KW_prod:
-	case KW_datetime:
-		return KC_UNSUP;
-	default:
-		return KC_OTHER;
-	}
+	return op > 0 && op < EV_COUNT ? op_class[op] : KC_OTHER;
+}
+
+const char *eval_op_name(int op)
+{
+	return op > 0 && op < EV_COUNT ? op_name[op] : "";
 }
 
 struct args {
@@ -239,63 +259,62 @@ struct args {
 
 static const char *fn_name(const struct ast *call)
 {
-	return kw_name(call->op);
+	return eval_op_name(call->op);
 }
 
 /* the arguments of a call; lo..hi of them, commas optional unless
  * comma_from >= 0: then every argument from that index on needs one */
-static void get_args(struct front *F, const struct ast *call, struct args *a, int lo, int hi, int comma_from)
+static void get_args(struct eval_env *E, const struct ast *call, struct args *a, int lo, int hi, int comma_from)
 {
 	const struct ast *e;
 	a->call = call;
 	a->n = 0;
 	for (e = call->a->list; e; e = e->next) {
 		if (a->n >= hi) {
-			front_fail(F, e->sep == ',' ? e->cloc : e->loc, "too many arguments to '%s' (it takes %s%d)",
+			eval_fail(E, e->sep == ',' ? e->cloc : e->loc, "too many arguments to '%s' (it takes %s%d)",
 				fn_name(call), lo == hi ? "" : "at most ", hi);
 		}
 		if (comma_from >= 0 && a->n >= comma_from && e->sep != ',')
-			front_fail(F, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(call));
+			eval_fail(E, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(call));
 		a->e[a->n++] = e;
 	}
 	if (a->n < lo)
-		front_fail(F, call->loc, "'%s' needs %s%d argument%s, found %d", fn_name(call),
+		eval_fail(E, call->loc, "'%s' needs %s%d argument%s, found %d", fn_name(call),
 			lo == hi ? "" : "at least ", lo, lo == 1 ? "" : "s", a->n);
 }
 
-static double arg_float(struct front *F, const struct ast *e)
+static double arg_float(struct eval_env *E, const struct ast *e)
 {
 	int terms = 1;
-	return want_float(F, eval_num(F, e, &terms), e->loc);
+	return want_float(E, eval_num(E, e, &terms), e->loc);
 }
 
-static vec3 arg_vector(struct front *F, const struct ast *e)
+static vec3 arg_vector(struct eval_env *E, const struct ast *e)
 {
 	int terms = 3;
-	struct num r = eval_num(F, e, &terms);
+	struct num r = eval_num(E, e, &terms);
 	if (r.n > 3)
-		front_fail(F, e->loc, "expected a vector, found a colour");
+		eval_fail(E, e->loc, "expected a vector, found a colour");
 	r = eval_promote(r, 3);
 	return v3(r.v[0], r.v[1], r.v[2]);
 }
 
-static double rng_next(struct front *F, double idx, struct src_loc l)
+static double rng_next(struct eval_env *E, double idx, struct src_loc l)
 {
 	long i = eval_dtoi(idx);
-	if (i < 0 || (size_t)i >= F->nrng)
-		front_fail(F, l, "rand(%g): no random stream with that number (use seed())", idx);
-	F->rng[i] = F->rng[i] * 1812433253u + 12345u;
-	return F->rng[i] / 4294967295.0;
+	if (i < 0 || (size_t)i >= E->nrng)
+		eval_fail(E, l, "rand(%g): no random stream with that number (use seed())", idx);
+	return lcg_step(&E->rng[i]) / 4294967295.0;
 }
 
-static double rng_seed(struct front *F, double s)
+static double rng_seed(struct eval_env *E, double s)
 {
-	if (F->nrng == F->caprng) {
-		F->caprng = F->caprng ? F->caprng * 2 : 8;
-		F->rng = xrealloc(F->rng, F->caprng * sizeof *F->rng);
+	if (E->nrng == E->caprng) {
+		E->caprng = E->caprng ? E->caprng * 2 : 8;
+		E->rng = xrealloc(E->rng, E->caprng * sizeof *E->rng);
 	}
-	F->rng[F->nrng] = (unsigned)eval_dtoi(s);
-	return (double)F->nrng++;
+	E->rng[E->nrng] = (uint32_t)eval_dtoi(s);
+	return (double)E->nrng++;
 }
 
 static double trunc_int(double c)
@@ -304,145 +323,145 @@ static double trunc_int(double c)
 }
 
 /* one-argument float functions: the argument is a full expression */
-static struct num call1(struct front *F, const struct ast *n, int *terms)
+static struct num call1(struct eval_env *E, const struct ast *n, int *terms)
 {
 	const struct ast *arg = n->a->list;
 	struct src_loc l = n->loc;
 	int kw = n->op;
-	double a = arg_float(F, arg), r;
+	double a = arg_float(E, arg), r;
 	struct num res;
 	switch (kw) {
-	case KW_abs: r = fabs(a); break;
-	case KW_ceil: r = ceil(a); break;
-	case KW_floor: r = floor(a); break;
-	case KW_cos: r = cos(a); break;
-	case KW_sin: r = sin(a); break;
-	case KW_tan: r = tan(a); break;
-	case KW_atan: r = atan(a); break;
-	case KW_cosh: r = cosh(a); break;
-	case KW_sinh: r = sinh(a); break;
-	case KW_tanh: r = tanh(a); break;
-	case KW_asinh: r = asinh(a); break;
-	case KW_acosh: r = acosh(a); break;
-	case KW_atanh: r = atanh(a); break;
-	case KW_exp:
+	case EV_abs: r = fabs(a); break;
+	case EV_ceil: r = ceil(a); break;
+	case EV_floor: r = floor(a); break;
+	case EV_cos: r = cos(a); break;
+	case EV_sin: r = sin(a); break;
+	case EV_tan: r = tan(a); break;
+	case EV_atan: r = atan(a); break;
+	case EV_cosh: r = cosh(a); break;
+	case EV_sinh: r = sinh(a); break;
+	case EV_tanh: r = tanh(a); break;
+	case EV_asinh: r = asinh(a); break;
+	case EV_acosh: r = acosh(a); break;
+	case EV_atanh: r = atanh(a); break;
+	case EV_exp:
 		res = eval_fill(exp(a), *terms);
-		check_finite(F, &res, l);
+		check_finite(E, &res, l);
 		return res;
-	case KW_acos: case KW_asin:
+	case EV_acos: case EV_asin:
 		if (a < -1 || a > 1) {
-			front_warn(F, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == KW_acos ? "acos" : "asin", a);
+			eval_warn(E, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == EV_acos ? "acos" : "asin", a);
 			a = dclampd(a, -1, 1);
 		}
-		r = kw == KW_acos ? acos(a) : asin(a);
+		r = kw == EV_acos ? acos(a) : asin(a);
 		break;
-	case KW_degrees: r = a * (180.0 / M_PI); break;
-	case KW_radians: r = a * (M_PI / 180.0); break;
-	case KW_int: r = trunc_int(a); break;
-	case KW_sqrt:
+	case EV_degrees: r = a * (180.0 / M_PI); break;
+	case EV_radians: r = a * (M_PI / 180.0); break;
+	case EV_int: r = trunc_int(a); break;
+	case EV_sqrt:
 		if (a < 0)
-			front_fail(F, l, "sqrt of negative number %g", a);
+			eval_fail(E, l, "sqrt of negative number %g", a);
 		r = sqrt(a);
 		break;
-	case KW_ln: case KW_log:
+	case EV_ln: case EV_log:
 		if (a <= 0)
-			front_fail(F, l, "%s of non-positive number %g", kw == KW_ln ? "ln" : "log", a);
-		r = kw == KW_ln ? log(a) : log10(a);
+			eval_fail(E, l, "%s of non-positive number %g", kw == EV_ln ? "ln" : "log", a);
+		r = kw == EV_ln ? log(a) : log10(a);
 		break;
-	case KW_seed: r = rng_seed(F, a); break;
-	case KW_rand: r = rng_next(F, a, l); break;
+	case EV_seed: r = rng_seed(E, a); break;
+	case EV_rand: r = rng_next(E, a, l); break;
 	default:
-		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
 	return eval_fill(r, *terms);
 }
 
-static struct num calln(struct front *F, const struct ast *n, int *terms)
+static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 {
 	struct src_loc l = n->loc;
 	struct args A;
 	double a, b;
 	int kw = n->op;
 	switch (kw) {
-	case KW_atan2: case KW_div: case KW_mod: case KW_pow:
-		get_args(F, n, &A, 2, 2, -1);
-		a = arg_float(F, A.e[0]);
-		b = arg_float(F, A.e[1]);
-		if (kw == KW_atan2) {
+	case EV_atan2: case EV_div: case EV_mod: case EV_pow:
+		get_args(E, n, &A, 2, 2, -1);
+		a = arg_float(E, A.e[0]);
+		b = arg_float(E, A.e[1]);
+		if (kw == EV_atan2) {
 			if (fabs(a) <= EPS && fabs(b) <= EPS)
-				front_fail(F, l, "domain error in atan2(0, 0)");
+				eval_fail(E, l, "domain error in atan2(0, 0)");
 			return eval_fill(atan2(a, b), *terms);
 		}
-		if (kw == KW_div) {
+		if (kw == EV_div) {
 			if (b == 0)
-				front_fail(F, l, "division by zero in div()");
+				eval_fail(E, l, "division by zero in div()");
 			return eval_fill(trunc_int(a / b), *terms);
 		}
-		if (kw == KW_mod) {
+		if (kw == EV_mod) {
 			if (b == 0)
-				front_fail(F, l, "division by zero in mod()");
+				eval_fail(E, l, "division by zero in mod()");
 			return eval_fill(fmod(a, b), *terms);
 		}
 		{
 			struct num r;
 			if (a == 0 && b == 0)
-				front_fail(F, l, "domain error in pow(0, 0)");
+				eval_fail(E, l, "domain error in pow(0, 0)");
 			r = eval_fill(pow(a, b), *terms);
-			check_finite(F, &r, l);
+			check_finite(E, &r, l);
 			return r;
 		}
-	case KW_max: case KW_min: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor: {
+	case EV_max: case EV_min: case EV_bitwise_and: case EV_bitwise_or: case EV_bitwise_xor: {
 		const struct ast *e = n->a->list;
-		double acc = arg_float(F, e);
+		double acc = arg_float(E, e);
 		int ia = eval_dtoi(acc);
 		for (e = e->next; e; e = e->next) {
 			if (e->sep != ',')
-				front_fail(F, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(n));
-			b = arg_float(F, e);
-			if (kw == KW_max) acc = fmax(acc, b);
-			else if (kw == KW_min) acc = fmin(acc, b);
-			else if (kw == KW_bitwise_and) ia &= eval_dtoi(b);
-			else if (kw == KW_bitwise_or) ia |= eval_dtoi(b);
+				eval_fail(E, e->loc, "expected ',' or ')' in the arguments of '%s'", fn_name(n));
+			b = arg_float(E, e);
+			if (kw == EV_max) acc = fmax(acc, b);
+			else if (kw == EV_min) acc = fmin(acc, b);
+			else if (kw == EV_bitwise_and) ia &= eval_dtoi(b);
+			else if (kw == EV_bitwise_or) ia |= eval_dtoi(b);
 			else ia ^= eval_dtoi(b);
 		}
-		if (kw != KW_max && kw != KW_min)
+		if (kw != EV_max && kw != EV_min)
 			acc = ia;
 		return eval_fill(acc, *terms);
 	}
-	case KW_select: {
+	case EV_select: {
 		int tt = *terms;
 		struct num rb, rc, rd;
-		get_args(F, n, &A, 3, 4, -1);
+		get_args(E, n, &A, 3, 4, -1);
 		if (A.n == 4 && A.e[3]->sep != ',')
-			front_fail(F, A.e[3]->loc, "expected ',' before the fourth argument of 'select'");
-		a = arg_float(F, A.e[0]);
-		rb = eval_num(F, A.e[1], &tt);
-		rc = eval_num(F, A.e[2], &tt);
-		rd = A.n == 4 ? eval_num(F, A.e[3], &tt) : rc;
+			eval_fail(E, A.e[3]->loc, "expected ',' before the fourth argument of 'select'");
+		a = arg_float(E, A.e[0]);
+		rb = eval_num(E, A.e[1], &tt);
+		rc = eval_num(E, A.e[2], &tt);
+		rd = A.n == 4 ? eval_num(E, A.e[3], &tt) : rc;
 		if (a < 0)
 			return rb;
 		if (A.n == 4 && a > 0)
 			return rd;
 		return rc;
 	}
-	case KW_vlength: case KW_vnormalize: {
+	case EV_vlength: case EV_vnormalize: {
 		vec3 v;
-		get_args(F, n, &A, 1, 1, -1);
-		v = arg_vector(F, A.e[0]);
-		if (kw == KW_vlength)
+		get_args(E, n, &A, 1, 1, -1);
+		v = arg_vector(E, A.e[0]);
+		if (kw == EV_vlength)
 			return eval_fill(v3_len(v), *terms);
 		if (v3_len(v) == 0)
-			front_warn(F, l, "normalizing a zero-length vector");
+			eval_warn(E, l, "normalizing a zero-length vector");
 		return vec_result(v3_norm(v), terms);
 	}
-	case KW_vdot: case KW_vcross: case KW_vrotate: {
+	case EV_vdot: case EV_vcross: case EV_vrotate: {
 		vec3 v, w;
-		get_args(F, n, &A, 2, 2, -1);
-		v = arg_vector(F, A.e[0]);
-		w = arg_vector(F, A.e[1]);
-		if (kw == KW_vdot)
+		get_args(E, n, &A, 2, 2, -1);
+		v = arg_vector(E, A.e[0]);
+		w = arg_vector(E, A.e[1]);
+		if (kw == EV_vdot)
 			return eval_fill(v3_dot(v, w), *terms);
-		if (kw == KW_vcross)
+		if (kw == EV_vcross)
 			return vec_result(v3_cross(v, w), terms);
 		{
 			struct xform x;
@@ -450,52 +469,52 @@ static struct num calln(struct front *F, const struct ast *n, int *terms)
 			return vec_result(xform_point(&x, v), terms);
 		}
 	}
-	case KW_vaxis_rotate: {
+	case EV_vaxis_rotate: {
 		vec3 v, w;
 		struct xform x;
-		get_args(F, n, &A, 3, 3, -1);
-		v = arg_vector(F, A.e[0]);
-		w = arg_vector(F, A.e[1]);
-		a = arg_float(F, A.e[2]);
+		get_args(E, n, &A, 3, 3, -1);
+		v = arg_vector(E, A.e[0]);
+		w = arg_vector(E, A.e[1]);
+		a = arg_float(E, A.e[2]);
 		if (v3_len(w) == 0)
-			front_fail(F, l, "vaxis_rotate: zero-length axis");
+			eval_fail(E, l, "vaxis_rotate: zero-length axis");
 		xform_axis_rotate(&x, w, a);
 		return vec_result(xform_point(&x, v), terms);
 	}
-	case KW_strlen: case KW_asc: case KW_val: {
+	case EV_strlen: case EV_asc: case EV_val: {
 		struct lstr *s;
-		get_args(F, n, &A, 1, 1, -1);
-		s = eval_str(F, A.e[0]);
-		if (kw == KW_strlen) return eval_fill((double)s->len, *terms);
-		if (kw == KW_asc) return eval_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
+		get_args(E, n, &A, 1, 1, -1);
+		s = eval_str(E, A.e[0]);
+		if (kw == EV_strlen) return eval_fill((double)s->len, *terms);
+		if (kw == EV_asc) return eval_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
 		return eval_fill(atof(s->s), *terms);
 	}
-	case KW_strcmp: {
+	case EV_strcmp: {
 		struct lstr *s1, *s2;
-		get_args(F, n, &A, 2, 2, -1);
-		s1 = eval_str(F, A.e[0]);
-		s2 = eval_str(F, A.e[1]);
+		get_args(E, n, &A, 2, 2, -1);
+		s1 = eval_str(E, A.e[0]);
+		s2 = eval_str(E, A.e[1]);
 		return eval_fill((double)strcmp(s1->s, s2->s), *terms);
 	}
-	case KW_dimensions: case KW_dimension_size: {
+	case EV_dimensions: case EV_dimension_size: {
 		const struct array *ar;
 		double d = 0;
-		if (kw == KW_dimensions)
-			get_args(F, n, &A, 1, 1, -1);
+		if (kw == EV_dimensions)
+			get_args(E, n, &A, 1, 1, -1);
 		else
-			get_args(F, n, &A, 2, 2, -1);
+			get_args(E, n, &A, 2, 2, -1);
 		if (A.e[0]->kind != AST_OTHER || !A.e[0]->val || A.e[0]->val->k != V_ARRAY)
-			front_fail(F, A.e[0]->loc, "expected an array identifier in '%s'", fn_name(n));
+			eval_fail(E, A.e[0]->loc, "expected an array identifier in '%s'", fn_name(n));
 		ar = A.e[0]->val->p;
-		if (kw == KW_dimensions)
+		if (kw == EV_dimensions)
 			return eval_fill(ar->ndims, *terms);
-		d = arg_float(F, A.e[1]);
+		d = arg_float(E, A.e[1]);
 		if (eval_dtoi(d) < 1 || eval_dtoi(d) > ar->ndims)
 			return eval_fill(0, *terms);
 		return eval_fill((double)ar->dims[eval_dtoi(d) - 1], *terms);
 	}
 	default:
-		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
 }
 
@@ -504,48 +523,48 @@ static struct num calln(struct front *F, const struct ast *n, int *terms)
 static int component_index(int kw)
 {
 	switch (kw) {
-	case KW_x: case KW_u: case KW_red: return 0;
-	case KW_y: case KW_v: case KW_green: return 1;
-	case KW_z: case KW_blue: return 2;
-	case KW_t: case KW_filter: return 3;
-	case KW_transmit: return 4;
-	case KW_gray: return 5;
+	case EV_x: case EV_u: case EV_red: return 0;
+	case EV_y: case EV_v: case EV_green: return 1;
+	case EV_z: case EV_blue: return 2;
+	case EV_t: case EV_filter: return 3;
+	case EV_transmit: return 4;
+	case EV_gray: return 5;
 	default: return -1;
 	}
 }
 
-static struct num eval_const(struct front *F, const struct ast *n, int *terms)
+static struct num eval_const(struct eval_env *E, const struct ast *n, int *terms)
 {
 	struct num r;
 	memset(&r, 0, sizeof r);
 	switch (n->op) {
-	case KW_x: return vec_result(v3(1, 0, 0), terms);
-	case KW_y: return vec_result(v3(0, 1, 0), terms);
-	case KW_z: return vec_result(v3(0, 0, 1), terms);
-	case KW_t:
+	case EV_x: return vec_result(v3(1, 0, 0), terms);
+	case EV_y: return vec_result(v3(0, 1, 0), terms);
+	case EV_z: return vec_result(v3(0, 0, 1), terms);
+	case EV_t:
 		r.n = 4;
 		r.v[3] = 1;
 		if (*terms < 4)
 			*terms = 4;
 		return r;
-	case KW_u: case KW_v:
+	case EV_u: case EV_v:
 		r.n = 2;
-		r.v[n->op == KW_u ? 0 : 1] = 1;
+		r.v[n->op == EV_u ? 0 : 1] = 1;
 		if (*terms < 2)
 			*terms = 2;
 		return r;
-	case KW_pi: return eval_fill(M_PI, *terms);
-	case KW_true: case KW_yes: case KW_on: return eval_fill(1, *terms);
-	case KW_false: case KW_no: case KW_off: return eval_fill(0, *terms);
-	case KW_clock: return eval_fill(F->opts->clock, *terms);
-	case KW_clock_on: return eval_fill(0, *terms);
-	case KW_version: return eval_fill(F->lang.version / 100.0, *terms);
+	case EV_pi: return eval_fill(M_PI, *terms);
+	case EV_true: case EV_yes: case EV_on: return eval_fill(1, *terms);
+	case EV_false: case EV_no: case EV_off: return eval_fill(0, *terms);
+	case EV_clock: return eval_fill(E->clock, *terms);
+	case EV_clock_on: return eval_fill(0, *terms);
+	case EV_version: return eval_fill(E->version / 100.0, *terms);
 	default:
-		front_fail(F, n->loc, "'%s' is not supported by strahl", kw_name(n->op));
+		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
 	}
 }
 
-static struct num eval_vector(struct front *F, const struct ast *n)
+static struct num eval_vector(struct eval_env *E, const struct ast *n)
 {
 	struct num r;
 	const struct ast *e;
@@ -554,23 +573,23 @@ static struct num eval_vector(struct front *F, const struct ast *n)
 		int one = 1;
 		struct num c;
 		if (e->sep == ',' && r.n == 5)
-			front_fail(F, e->cloc, "expected '>' after the fifth vector component, found ','");
-		c = eval_num(F, e, &one);
+			eval_fail(E, e->cloc, "expected '>' after the fifth vector component, found ','");
+		c = eval_num(E, e, &one);
 		if (c.n != 1)
-			front_fail(F, e->loc, "vector components must be floats");
+			eval_fail(E, e->loc, "vector components must be floats");
 		if (r.n == 5)
 			r.v[4] = c.v[0];
 		else
 			r.v[r.n++] = c.v[0];
 	}
 	if (n->op == ',' && r.n == 5)
-		front_fail(F, n->cloc, "expected '>' after the fifth vector component, found ','");
+		eval_fail(E, n->cloc, "expected '>' after the fifth vector component, found ','");
 	if (r.n < 2)
-		front_fail(F, n->loc, "a vector needs at least two components");
+		eval_fail(E, n->loc, "a vector needs at least two components");
 	return r;
 }
 
-static struct num eval_dot(struct front *F, const struct ast *n, int *terms)
+static struct num eval_dot(struct eval_env *E, const struct ast *n, int *terms)
 {
 	const struct ast *chain[64], *p = n;
 	int k = 0, saved;
@@ -580,21 +599,21 @@ static struct num eval_dot(struct front *F, const struct ast *n, int *terms)
 		p = p->a;
 	}
 	saved = *terms;
-	r = eval_num(F, p, terms);
+	r = eval_num(E, p, terms);
 	while (k > 0) {
 		const struct ast *d = chain[--k];
 		int ci = component_index(d->op);
 		if (ci < 0)
-			front_fail(F, d->loc, "expected a component (x, y, z, t, u, v, red, green, blue, filter, transmit or gray) after '.'");
+			eval_fail(E, d->loc, "expected a component (x, y, z, t, u, v, red, green, blue, filter, transmit or gray) after '.'");
 		if (ci == 5) {
 			if (r.n < 3)
-				front_fail(F, d->loc, "'.gray' needs at least three components");
+				eval_fail(E, d->loc, "'.gray' needs at least three components");
 			*terms = saved;
 			r = eval_fill(0.297 * r.v[0] + 0.589 * r.v[1] + 0.114 * r.v[2], *terms);
 		} else {
 			if (ci >= r.n)
-				front_fail(F, d->loc, "'.%s' needs a value with at least %d components, found %d",
-					kw_name(d->op), ci + 1, r.n);
+				eval_fail(E, d->loc, "'.%s' needs a value with at least %d components, found %d",
+					eval_op_name(d->op), ci + 1, r.n);
 			*terms = saved;
 			r = eval_fill(r.v[ci], *terms);
 		}
@@ -615,23 +634,23 @@ static double cmp(int op, double a, double b)
 	}
 }
 
-static struct num eval_chain(struct front *F, const struct ast *n, int *terms)
+static struct num eval_chain(struct eval_env *E, const struct ast *n, int *terms)
 {
 	const struct ast *e = n->list;
 	struct num a;
 	if (n->op == 'r' && eval_is_str(e)) {
 		/* "a" < "b": one comparison of two strings */
-		struct lstr *s1 = eval_str(F, e), *s2;
+		struct lstr *s1 = eval_str(E, e), *s2;
 		e = e->next;
-		s2 = eval_str(F, e);
+		s2 = eval_str(E, e);
 		a = eval_fill(cmp(e->sep, (double)strcmp(s1->s, s2->s), 0), *terms);
 		e = e->next;
 	} else {
-		a = eval_num(F, e, terms);
+		a = eval_num(E, e, terms);
 		e = e->next;
 	}
 	for (; e; e = e->next) {
-		struct num b = eval_num(F, e, terms);
+		struct num b = eval_num(E, e, terms);
 		int i;
 		balance(&a, &b);
 		for (i = 0; i < a.n; i++) {
@@ -642,7 +661,7 @@ static struct num eval_chain(struct front *F, const struct ast *n, int *terms)
 			case '*': a.v[i] = x * y; break;
 			case '/':
 				if (y == 0)
-					front_fail(F, e->cloc, "division by zero");
+					eval_fail(E, e->cloc, "division by zero");
 				a.v[i] = x / y;
 				break;
 			case '&': a.v[i] = fabs(x) > EPS && fabs(y) > EPS; break;
@@ -651,12 +670,12 @@ static struct num eval_chain(struct front *F, const struct ast *n, int *terms)
 			}
 		}
 		if (n->op == 's' || n->op == 't')
-			check_finite(F, &a, e->cloc);
+			check_finite(E, &a, e->cloc);
 	}
 	return a;
 }
 
-struct num eval_num(struct front *F, const struct ast *n, int *terms)
+struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 {
 	struct num r;
 	int i;
@@ -670,9 +689,9 @@ struct num eval_num(struct front *F, const struct ast *n, int *terms)
 			*terms = r.n;
 		return r;
 	case AST_CONST:
-		return eval_const(F, n, terms);
+		return eval_const(E, n, terms);
 	case AST_UNARY:
-		r = eval_num(F, n->a, terms);
+		r = eval_num(E, n->a, terms);
 		for (i = 0; i < r.n; i++) {
 			if (n->op == '-')
 				r.v[i] = -r.v[i];
@@ -681,131 +700,131 @@ struct num eval_num(struct front *F, const struct ast *n, int *terms)
 		}
 		return r;
 	case AST_CHAIN:
-		return eval_chain(F, n, terms);
+		return eval_chain(E, n, terms);
 	case AST_COND: {
-		struct num c = eval_num(F, n->a, terms), a, b;
+		struct num c = eval_num(E, n->a, terms), a, b;
 		if (c.n != 1)
-			front_fail(F, n->loc, "the condition of '?:' must be a float");
-		a = eval_num(F, n->b, terms);
-		b = eval_num(F, n->c, terms);
+			eval_fail(E, n->loc, "the condition of '?:' must be a float");
+		a = eval_num(E, n->b, terms);
+		b = eval_num(E, n->c, terms);
 		return fabs(c.v[0]) > EPS ? a : b;
 	}
 	case AST_VEC:
-		r = eval_vector(F, n);
+		r = eval_vector(E, n);
 		*terms = r.n;
 		return r;
 	case AST_DOT:
-		return eval_dot(F, n, terms);
+		return eval_dot(E, n, terms);
 	case AST_CALL:
 		if (is_str_kw(n->op))
-			front_fail(F, n->loc, "expected a numeric expression, found the string function '%s'", fn_name(n));
-		if (eval_kw_class(n->op) == KC_FN1)
-			return call1(F, n, terms);
-		return calln(F, n, terms);
+			eval_fail(E, n->loc, "expected a numeric expression, found the string function '%s'", fn_name(n));
+		if (eval_op_class(n->op) == KC_FN1)
+			return call1(E, n, terms);
+		return calln(E, n, terms);
 	case AST_UNSUP:
-		front_fail(F, n->loc, "'%s' is not supported by strahl", kw_name(n->op));
+		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
 	case AST_STR: case AST_SVAL: case AST_OTHER:
-		front_fail_tok(F, n->tok, n->val, "a numeric expression");
+		eval_fail_found(E, n, "a numeric expression");
 	case AST_LIST:
 		break;
 	}
-	front_fail(F, n->loc, "expected a numeric expression");
+	eval_fail(E, n->loc, "expected a numeric expression");
 }
 
 /* ---- strings ------------------------------------------------------------------- */
 
-static struct lstr *concat2(struct front *F, const struct lstr *a, const struct lstr *b, struct src_loc l)
+static struct lstr *concat2(struct eval_env *E, const struct lstr *a, const struct lstr *b, struct src_loc l)
 {
-	char *buf = front_alloc(F, (size_t)a->len + b->len + 1);
+	char *buf = arena_alloc(E->arena, (size_t)a->len + b->len + 1);
 	memcpy(buf, a->s, a->len);
 	memcpy(buf + a->len, b->s, b->len);
-	return check_len(F, eval_lstr(F, buf, (size_t)a->len + b->len), l);
+	return check_len(E, eval_lstr(E, buf, (size_t)a->len + b->len), l);
 }
 
-struct lstr *eval_str(struct front *F, const struct ast *n)
+struct lstr *eval_str(struct eval_env *E, const struct ast *n)
 {
 	struct src_loc l = n->loc;
 	struct args A;
 	if (n->kind == AST_STR)
-		return eval_unescape(F, n->tok->u.str, l);
+		return eval_unescape(E, n->str, l);
 	if (n->kind == AST_SVAL)
 		return n->val->s;
 	if (n->kind != AST_CALL || !is_str_kw(n->op)) {
-		if (n->kind == AST_NUM && n->tok && n->tok->kind == TK_NUM)
-			front_fail(F, l, "expected a string expression, found a number");
+		if (n->kind == AST_NUM && n->lit)
+			eval_fail(E, l, "expected a string expression, found a number");
 		if (n->kind == AST_NUM || n->kind == AST_OTHER)
-			front_fail_tok(F, n->tok, n->val, "a string expression");
-		front_fail(F, l, "expected a string expression, found a numeric expression");
+			eval_fail_found(E, n, "a string expression");
+		eval_fail(E, l, "expected a string expression, found a numeric expression");
 	}
 	switch (n->op) {
-	case KW_str:
-		get_args(F, n, &A, 3, 3, -1);
-		return fmt_num(F, arg_float(F, A.e[0]), arg_float(F, A.e[1]), arg_float(F, A.e[2]));
-	case KW_vstr: {
+	case EV_str:
+		get_args(E, n, &A, 3, 3, -1);
+		return fmt_num(E, arg_float(E, A.e[0]), arg_float(E, A.e[1]), arg_float(E, A.e[2]));
+	case EV_vstr: {
 		int k, i, terms = 1;
 		struct num v;
-		struct lstr *sep, *acc = eval_lstr(F, "", 0);
+		struct lstr *sep, *acc = eval_lstr(E, "", 0);
 		double L, P;
-		get_args(F, n, &A, 5, 5, -1);
-		k = eval_dtoi(arg_float(F, A.e[0]));
-		v = eval_num(F, A.e[1], &terms);
-		sep = eval_str(F, A.e[2]);
-		L = arg_float(F, A.e[3]);
-		P = arg_float(F, A.e[4]);
+		get_args(E, n, &A, 5, 5, -1);
+		k = eval_dtoi(arg_float(E, A.e[0]));
+		v = eval_num(E, A.e[1], &terms);
+		sep = eval_str(E, A.e[2]);
+		L = arg_float(E, A.e[3]);
+		P = arg_float(E, A.e[4]);
 		k = k < 2 ? 2 : k > 5 ? 5 : k;
 		if (v.n == 1)
 			v.v[1] = v.v[2] = v.v[3] = v.v[4] = 0;
 		for (i = 0; i < k; i++) {
 			if (i)
-				acc = concat2(F, acc, sep, l);
-			acc = concat2(F, acc, fmt_num(F, i < v.n ? v.v[i] : 0.0, L, P), l);
+				acc = concat2(E, acc, sep, l);
+			acc = concat2(E, acc, fmt_num(E, i < v.n ? v.v[i] : 0.0, L, P), l);
 		}
 		return acc;
 	}
-	case KW_concat: {
+	case EV_concat: {
 		const struct ast *e = n->a->list;
-		struct lstr *acc = eval_str(F, e);
+		struct lstr *acc = eval_str(E, e);
 		for (e = e->next; e; e = e->next)
-			acc = concat2(F, acc, eval_str(F, e), l);
+			acc = concat2(E, acc, eval_str(E, e), l);
 		return acc;
 	}
-	case KW_chr: {
+	case EV_chr: {
 		double v;
 		char c[4];
-		get_args(F, n, &A, 1, 1, -1);
-		v = arg_float(F, A.e[0]);
+		get_args(E, n, &A, 1, 1, -1);
+		v = arg_float(E, A.e[0]);
 		if (v < 0 || v > 255 || (int)v == 0)
-			front_fail(F, l, "chr(%g): the value must be in 1..255", v);
+			eval_fail(E, l, "chr(%g): the value must be in 1..255", v);
 		c[0] = (char)(int)v;
-		return eval_lstr(F, c, 1);
+		return eval_lstr(E, c, 1);
 	}
-	case KW_substr: {
+	case EV_substr: {
 		struct lstr *s;
 		double p, k;
-		get_args(F, n, &A, 3, 3, -1);
-		s = eval_str(F, A.e[0]);
-		p = arg_float(F, A.e[1]);
-		k = arg_float(F, A.e[2]);
+		get_args(E, n, &A, 3, 3, -1);
+		s = eval_str(E, A.e[0]);
+		p = arg_float(E, A.e[1]);
+		k = arg_float(E, A.e[2]);
 		if (!(p >= 1 && k >= 0 && p + k - 1 <= (double)s->len))
-			front_fail(F, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, k);
-		return eval_lstr(F, s->s + (long)p - 1, (size_t)(long)k);
+			eval_fail(E, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, k);
+		return eval_lstr(E, s->s + (long)p - 1, (size_t)(long)k);
 	}
-	case KW_strupr: case KW_strlwr: {
+	case EV_strupr: case EV_strlwr: {
 		struct lstr *s, *r;
 		uint32_t i;
-		get_args(F, n, &A, 1, 1, -1);
-		s = eval_str(F, A.e[0]);
-		r = eval_lstr(F, s->s, s->len);
+		get_args(E, n, &A, 1, 1, -1);
+		s = eval_str(E, A.e[0]);
+		r = eval_lstr(E, s->s, s->len);
 		for (i = 0; i < r->len; i++) {
 			unsigned char c = (unsigned char)r->s[i];
-			if (n->op == KW_strupr && c >= 'a' && c <= 'z')
+			if (n->op == EV_strupr && c >= 'a' && c <= 'z')
 				r->s[i] = (char)(c - 32);
-			else if (n->op == KW_strlwr && c >= 'A' && c <= 'Z')
+			else if (n->op == EV_strlwr && c >= 'A' && c <= 'Z')
 				r->s[i] = (char)(c + 32);
 		}
 		return r;
 	}
 	default:
-		front_fail(F, l, "'%s' is not supported by strahl", fn_name(n));
+		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
 }

@@ -1,28 +1,26 @@
-/* eval.h - evaluating expression trees (src/front/ast.h) into values.
+/* eval.h - evaluating expression trees (src/eval/ast.h) into values.
  *
  * Numbers are POV-Ray's "terms": 1 to 5 doubles (float, vector, colour).
  * *terms is the count the context expects; a float fills that many
  * components, a vector literal sets it, operators promote (SDL_SUBSET 2.3).
  * Evaluation visits the operands left to right, as POV-Ray's parser does,
  * so rand() streams and term counts come out exactly as there.  Errors are
- * located diagnostics through front_fail (they do not return).
+ * located diagnostics through the environment's hooks (they do not return).
  */
 #ifndef STRAHL_EVAL_EVAL_H
 #define STRAHL_EVAL_EVAL_H
 
 #include <limits.h>
+#include <stdbool.h>
 
-#include "front/ast.h"
-#include "front/front.h"
+#include "eval/ast.h"
+#include "eval/env.h"
+#include "eval/value.h"
 
-struct num eval_num(struct front *F, const struct ast *n, int *terms);
-struct lstr *eval_str(struct front *F, const struct ast *n);
+struct num eval_num(struct eval_env *E, const struct ast *n, int *terms);
+struct lstr *eval_str(struct eval_env *E, const struct ast *n);
 /* whether the tree's value is a string */
 bool eval_is_str(const struct ast *n);
-
-/* how the lexer hands a keyword to the grammar */
-enum { KC_OTHER, KC_CONST, KC_FN1, KC_FN, KC_UNSUP };
-int eval_kw_class(int kw);
 
 /* a float as an int, as POV-Ray converts: saturating at the int range,
  * NaN to 0 */
@@ -38,9 +36,9 @@ static inline int eval_dtoi(double d)
 struct num eval_fill(double x, int terms);
 struct num eval_promote(struct num a, int n);
 
-/* strings of the compiler's arena */
-struct lstr *eval_lstr(struct front *F, const char *s, size_t n);
+/* strings of the environment's arena */
+struct lstr *eval_lstr(struct eval_env *E, const char *s, size_t n);
 /* a string literal's escapes (SDL_SUBSET 1.6) */
-struct lstr *eval_unescape(struct front *F, const struct lstr *raw, struct src_loc l);
+struct lstr *eval_unescape(struct eval_env *E, const struct lstr *raw, struct src_loc l);
 
 #endif

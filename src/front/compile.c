@@ -90,7 +90,7 @@ static void compile_run(struct job *job)
 	F->err.diag.file = dfile;
 	F->err.diag.user = F;
 	F->err.diag.before = diag_before;
-	F->lang.version = 370;
+	front_eval_env(F);
 	scene_camera_default(&F->lang.cam_default);
 	{
 		struct pigment *p = sa(F, sizeof *p);
@@ -190,10 +190,10 @@ static void compile_run(struct job *job)
 	free(F->dir.cond);
 	free(F->sc.scopes);
 	free(F->st.push);
-	ast_pool_free(F);
+	ast_pool_free(&F->ex.pool);
 	xc_free(F);
 	free(F->ex.yy_ctx);
-	free(F->rng);
+	free(F->ev.rng);
 	free(F->err.brace);
 	arena_free(F->arena);
 	job->ok = r->nerrors == 0;

@@ -40,7 +40,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 		*slot = v;
 		tv = next(F);
 		if (!is_punct(tv.t, ';')) {
-			if (v->k == V_NUM && F->lang.version >= 350)
+			if (v->k == V_NUM && F->ev.version >= 350)
 				fail_at(F, tloc(tv.t), "expected ';' after the value of '%s[...]'", nm->s);
 			unget(F, tv);
 		}
@@ -79,7 +79,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	refresh_push(F, nm);
 	tv = next(F);
 	if (!is_punct(tv.t, ';')) {
-		if (v->k == V_NUM && F->lang.version >= 350)
+		if (v->k == V_NUM && F->ev.version >= 350)
 			fail_at(F, tloc(tv.t), "expected ';' after the value of '%s' (required for floats, vectors and colours)",
 				nm->s);
 		unget(F, tv);

@@ -332,13 +332,13 @@ static void dir_version(struct front *F, struct src_loc at)
 	v = parse_float(F);
 	if (eval_dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
-	F->lang.version = eval_dtoi(v * 100 + 0.5);
+	F->ev.version = eval_dtoi(v * 100 + 0.5);
 	if (F->st.nrd == 1 && !F->lang.version_given) {
 		F->lang.version_given = true;
 		F->scene->version_given = true;
 	}
 	if (F->st.nrd == 1)
-		F->scene->version = F->lang.version;
+		F->scene->version = F->ev.version;
 	t = next(F);
 	if (!is_punct(t.t, ';'))
 		unget(F, t);

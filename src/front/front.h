@@ -1,5 +1,6 @@
 /* front.h - internal state of one compilation: files, token readers, scopes,
- * values.  Shared by src/front/ (stream, parser) and src/eval/ (values). */
+ * the items being read.  The front end's own (src/front, grammar/); the
+ * evaluator sees only its struct eval_env (src/eval/env.h). */
 #ifndef STRAHL_FRONT_FRONT_H
 #define STRAHL_FRONT_FRONT_H
 
@@ -8,6 +9,7 @@
 #include <stddef.h>
 
 #include "diag/diag.h"
+#include "eval/eval.h"
 #include "front/lex.h"
 #include "strahl/compile.h"
 #include "strahl/scene.h"
@@ -19,33 +21,6 @@ struct xcache;
 
 /* ---- values ------------------------------------------------------------- */
 
-enum vkind {
-	V_NUM,    /* float (n == 1), vector (2..4) or colour (5) */
-	V_STR,
-	V_OBJ,
-	V_TEX,
-	V_PIG,
-	V_FIN,
-	V_INT,
-	V_CAM,
-	V_XF,
-	V_CMAP,
-	V_MACRO,
-	V_ARRAY,  /* p: struct array */
-	V_SKY,    /* p: struct sky_sphere */
-	V_FOG,    /* p: struct fog */
-	V_MAT,    /* p: struct material */
-	V_NRM,    /* p: struct normal */
-	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
-};
-
-/* A feature that is not modelled, carried by values that contain it, so that
- * it only costs an error where it is really used. */
-struct unsup {
-	const char *what;
-	struct src_loc loc;
-};
-
 struct macro {
 	struct name *name;
 	unsigned file;
@@ -55,14 +30,6 @@ struct macro {
 	size_t nparams;
 	struct name **params;
 	struct src_loc loc;
-};
-
-/* array[d1][d2]...: elements in row-major order, NULL = not yet assigned */
-struct array {
-	int ndims;
-	size_t dims[5];
-	size_t n;
-	struct value **e;
 };
 
 /* material { texture { } interior { } }: either may be NULL */
@@ -82,16 +49,6 @@ struct objv {
 	struct scene_object **bound; /* bounded_by, for clipped_by { bounded_by } */
 };
 
-struct value {
-	enum vkind k;
-	int n;              /* V_NUM terms */
-	double v[5];
-	struct lstr *s;     /* V_STR */
-	void *p;            /* objv, texture, pigment, finish, interior, camera, xform, blend_map, macro */
-	const struct unsup *unsup;
-	struct src_loc loc; /* where it was made */
-};
-
 struct binding {
 	struct value *val;
 	struct binding *down;   /* the next older binding of the same name */
@@ -99,12 +56,6 @@ struct binding {
 	struct binding *snext;  /* next binding of the same scope */
 	struct binding *ref;    /* by-reference macro parameter: the caller's */
 	int scope;
-};
-
-/* a number of 1 to 5 terms (SDL_SUBSET 2.3) */
-struct num {
-	int n;
-	double v[5];
 };
 
 /* ---- files and readers ------------------------------------------------- */
@@ -242,8 +193,7 @@ struct front {
 
 	/* scene-wide state of the language (global.c, camera.c, compile.c) */
 	struct {
-		int version;             /* *100 */
-		bool version_given;
+		bool version_given;      /* (the version itself: ev.version) */
 		bool gamma_given;
 		bool camera_seen;
 		struct camera cam_default;
@@ -263,9 +213,10 @@ struct front {
 		struct texture *last_plain; /* the last texture made for an object's pigment */
 	} def;
 
-	/* rand() streams (the evaluator's) */
-	unsigned *rng;
-	size_t nrng, caprng;
+	/* what the evaluator sees of the compilation: arena, limits, clock,
+	 * the #version in force, rand() streams, the error hooks (compile.c
+	 * fills it; directive.c keeps its version) */
+	struct eval_env ev;
 
 	/* declarations (declare.c) */
 	struct {
@@ -275,8 +226,7 @@ struct front {
 
 	/* the expression parser (grammar/expr.y, value.c) and its trees (ast.c) */
 	struct {
-		struct ast **ast_chunk;
-		size_t ast_nchunk, ast_used;
+		struct ast_pool pool;    /* the trees' nodes */
 		struct ast *ast_out;     /* the tree of the last parse */
 		bool ast_stop;           /* it ended on a token that goes back */
 		int yy_start;            /* the start token to hand out first */
@@ -350,7 +300,6 @@ FRONT_NORETURN void front_fail_tok(struct front *F, const struct token *t, struc
  * characters ('N' an expression, 0 end) */
 FRONT_NORETURN void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n);
 int front_kw(const struct token *t);
-void *front_alloc(struct front *F, size_t n);
 /* yyoverflow of both grammars: the three full stacks (sss, vss, lss bytes
  * for *size entries each) doubled in the compiler's arena, so that a
  * diagnostic can longjmp out of a parse with nothing to free */

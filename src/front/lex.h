@@ -14,6 +14,8 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "eval/value.h"
+
 struct arena;
 struct binding;
 
@@ -36,11 +38,6 @@ struct name {
 	int kw;               /* enum keyword or KW_NONE */
 	struct binding *bind; /* newest visible binding, NULL when unbound */
 	struct name *next;    /* hash chain */
-};
-
-struct lstr {
-	uint32_t len;
-	char s[];             /* NUL-terminated */
 };
 
 struct token {

@@ -55,7 +55,7 @@
 #include <stdint.h>
 
 #include "eval/eval.h"
-#include "front/ast.h"
+#include "eval/ast.h"
 #include "front/features.h"
 #include "front/front.h"
 #include "front/items.h"
@@ -98,6 +98,9 @@ FRONT_PRINTF(3, 4) void error_at(struct front *F, struct src_loc l, const char *
 void suggest(struct front *F, struct tv t);
 FRONT_NORETURN void fail_expected(struct front *F, struct tv t, const char *what);
 const char *tok_text(struct tv t);
+
+/* syntax.c (the evaluator's environment) */
+void front_eval_env(struct front *F);
 
 /* source.c */
 bool read_all(const char *path, char **text, size_t *len, bool *mapped);

@@ -287,7 +287,7 @@ void parse_scene(struct front *F, struct objlist *out)
 		F->ex.yy_active = 0;
 		F->ex.yy_paren = 0;
 		F->ex.yy_start = 0;
-		ast_release(F, 0);
+		ast_release(&F->ex.pool, 0);
 		for (i = 0; i < F->st.npush; i++) {
 			if (tpunct(F->st.push[i], '{'))
 				eb--;

@@ -370,7 +370,3 @@ int front_kw(const struct token *t)
 	return t && t->kind == TK_WORD ? t->u.name->kw : KW_NONE;
 }
 
-void *front_alloc(struct front *F, size_t n)
-{
-	return fa(F, n);
-}

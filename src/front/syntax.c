@@ -212,6 +212,52 @@ void fail_expected(struct front *F, struct tv t, const char *what)
 	longjmp(*F->err.recover, 2);
 }
 
+/* ---- the evaluator's error hooks (struct eval_env) ---- */
+
+static void ev_verror(void *user, struct src_loc l, const char *fmt, va_list ap)
+{
+	struct front *F = user;
+	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
+	context_notes(F);
+	check_error_limit(F);
+}
+
+static void ev_vwarn(void *user, struct src_loc l, const char *fmt, va_list ap)
+{
+	struct front *F = user;
+	diag_vmsg(&F->err.diag, DIAG_WARNING, l, fmt, ap);
+}
+
+static void ev_abandon(void *user)
+{
+	struct front *F = user;
+	longjmp(*F->err.recover, 1);
+}
+
+static void ev_fail_found(void *user, const struct ast *leaf, const char *what)
+{
+	front_fail_tok(user, leaf->tok, leaf->val, what);
+}
+
+/* The evaluator's environment and the expression trees' pool, from F's
+ * options; F->ev.version is then the #version in force. */
+void front_eval_env(struct front *F)
+{
+	struct eval_env *E = &F->ev;
+	E->arena = F->arena;
+	E->max_string_length = F->opts->limits.max_string_length;
+	E->clock = F->opts->clock;
+	E->version = 370;
+	E->user = F;
+	E->verror = ev_verror;
+	E->vwarn = ev_vwarn;
+	E->abandon = ev_abandon;
+	E->fail_found = ev_fail_found;
+	F->ex.pool.depth = &F->lim.depth;
+	F->ex.pool.max_nesting = F->opts->limits.max_nesting;
+	F->ex.pool.env = E;
+}
+
 void front_fail_tok(struct front *F, const struct token *t, struct value *val, const char *what)
 {
 	struct tv tv;

@@ -50,12 +50,33 @@ static double lex_defined(struct front *F)
 	return n->u.name->bind ? 1.0 : 0.0;
 }
 
+/* the evaluator's code of a keyword (EV_NONE: not a built-in of it) */
+static int builtin_of(int kw)
+{
+	switch (kw) {
+#define EVAL_OP_(name, cls) case KW_##name: return EV_##name;
+	EVAL_BUILTINS(EVAL_OP_)
+#undef EVAL_OP_
+	default:
+		return EV_NONE;
+	}
+}
+
+/* a leaf of the expression tree for token t (val: its binding) */
+static struct ast *leaf(struct front *F, enum ast_kind k, const struct token *t, struct value *val)
+{
+	struct ast *n = ast_leaf(&F->ex.pool, k, tloc(t));
+	n->tok = t;
+	n->val = val;
+	return n;
+}
+
 /* The lexer of the expression grammar: a token of the stream with its
  * type, as POV-Ray's tokenizer types identifiers.  The start token of the
  * parse comes first. */
 static void *stack_double(struct front *F, void *old, size_t bytes)
 {
-	void *n = front_alloc(F, 2 * bytes);
+	void *n = fa(F, 2 * bytes);
 	memcpy(n, old, bytes);
 	return n;
 }
@@ -91,12 +112,14 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 	switch (t.t->kind) {
 	case TK_EOF: return EOI;
 	case TK_NUM:
-		n = lval->n = ast_leaf(F, AST_NUM, t.t, NULL);
+		n = lval->n = leaf(F, AST_NUM, t.t, NULL);
+		n->lit = 1;
 		n->n = 1;
 		n->v[0] = t.t->u.num;
 		return NUMBER;
 	case TK_STR:
-		lval->n = ast_leaf(F, AST_STR, t.t, NULL);
+		n = lval->n = leaf(F, AST_STR, t.t, NULL);
+		n->str = t.t->u.str;
 		return STRING;
 	case TK_LE: return LE;
 	case TK_GE: return GE;
@@ -132,31 +155,34 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 		if (t.val->k == V_NUM) {
 			/* the number now: a later #declare may change the binding
 			 * in place before the tree is evaluated */
-			n = lval->n = ast_leaf(F, AST_NUM, t.t, t.val);
+			n = lval->n = leaf(F, AST_NUM, t.t, t.val);
 			n->n = t.val->n;
 			memcpy(n->v, t.val->v, sizeof n->v);
 			return ID_NUM;
 		}
 		if (t.val->k == V_STR) {
-			lval->n = ast_leaf(F, AST_SVAL, t.t, t.val);
+			lval->n = leaf(F, AST_SVAL, t.t, t.val);
 			return ID_STR;
 		}
-		lval->n = ast_leaf(F, AST_OTHER, t.t, t.val);
+		lval->n = leaf(F, AST_OTHER, t.t, t.val);
 		return ID_OTHER;
 	}
 	if (kw == KW_defined) {
 		double d = lex_defined(F);
-		n = lval->n = ast_leaf(F, AST_NUM, t.t, NULL);
+		n = lval->n = leaf(F, AST_NUM, t.t, NULL);
 		n->n = 1;
 		n->v[0] = d;
 		return NUMBER;
 	}
-	switch (eval_kw_class(kw)) {
+	kw = builtin_of(kw);
+	switch (eval_op_class(kw)) {
 	case KC_CONST:
-		lval->n = ast_leaf(F, AST_CONST, t.t, NULL);
+		n = lval->n = leaf(F, AST_CONST, t.t, NULL);
+		n->op = kw;
 		return CONST;
 	case KC_UNSUP:
-		lval->n = ast_leaf(F, AST_UNSUP, t.t, NULL);
+		n = lval->n = leaf(F, AST_UNSUP, t.t, NULL);
+		n->op = kw;
 		return UNSUPFN;
 	case KC_FN1:
 		lval->kw = kw;
@@ -165,7 +191,7 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 		lval->kw = kw;
 		return FN;
 	default:
-		lval->kw = kw;
+		lval->kw = kw; /* a component after '.': its code, else EV_NONE */
 		return KWORD;
 	}
 }
@@ -465,7 +491,7 @@ static bool expr_literal(struct front *F, int start, int *terms, struct num *out
 /* SUM or FULL with the caller's term count */
 struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first)
 {
-	size_t mark = ast_mark(F);
+	size_t mark = ast_mark(&F->ex.pool);
 	struct ast *a;
 	struct num r;
 	(void)peek(F);
@@ -473,9 +499,9 @@ struct num expr_num(struct front *F, int start, int *terms, struct src_loc *firs
 		return r;
 	a = expr_parse(F, start, first);
 	eval_begin(F);
-	r = eval_num(F, a, terms);
+	r = eval_num(&F->ev, a, terms);
 	eval_end(F);
-	ast_release(F, mark);
+	ast_release(&F->ex.pool, mark);
 	return r;
 }
 
@@ -497,13 +523,13 @@ double parse_cond(struct front *F)
 {
 	int terms = 1;
 	struct src_loc l;
-	size_t mark = ast_mark(F);
+	size_t mark = ast_mark(&F->ex.pool);
 	struct ast *a = expr_parse(F, START_COND, &l);
 	struct num r;
 	eval_begin(F);
-	r = eval_num(F, a, &terms);
+	r = eval_num(&F->ev, a, &terms);
 	eval_end(F);
-	ast_release(F, mark);
+	ast_release(&F->ex.pool, mark);
 	l = a->loc;
 	if (r.n != 1)
 		fail_at(F, l, "the condition must be a float, found a %s", r.n == 5 ? "colour" : "vector");
@@ -531,14 +557,14 @@ vec3 parse_vector(struct front *F)
 
 struct lstr *parse_string(struct front *F)
 {
-	size_t mark = ast_mark(F);
+	size_t mark = ast_mark(&F->ex.pool);
 	struct src_loc l;
 	struct ast *a = expr_parse(F, START_STR, &l);
 	struct lstr *s;
 	eval_begin(F);
-	s = eval_str(F, a);
+	s = eval_str(&F->ev, a);
 	eval_end(F);
-	ast_release(F, mark);
+	ast_release(&F->ex.pool, mark);
 	return s;
 }
 
@@ -549,5 +575,5 @@ struct num promote(struct num a, int n)
 
 struct lstr *lstr_make(struct front *F, const char *s, size_t n)
 {
-	return eval_lstr(F, s, n);
+	return eval_lstr(&F->ev, s, n);
 }

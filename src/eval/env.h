@@ -1,0 +1,46 @@
+/* env.h - what the evaluator needs of the compilation around it (the
+ * front end fills it): an arena, limits, the clock, the #version in force,
+ * the rand() streams and the hooks its errors go through. */
+#ifndef STRAHL_EVAL_ENV_H
+#define STRAHL_EVAL_ENV_H
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "strahl/scene.h"
+
+struct arena;
+struct ast;
+
+#if defined(__GNUC__)
+#define EVAL_NORETURN __attribute__((noreturn))
+#define EVAL_PRINTF(a, b) __attribute__((format(printf, a, b)))
+#else
+#define EVAL_NORETURN
+#define EVAL_PRINTF(a, b)
+#endif
+
+/* What evaluation needs of the compilation around it. */
+struct eval_env {
+	struct arena *arena;      /* strings it makes */
+	size_t max_string_length; /* limits.max_string_length */
+	double clock;             /* the value of clock */
+	int version;              /* *100: the #version in force (the front end sets it) */
+	uint32_t *rng;            /* rand() streams, made by seed() */
+	size_t nrng, caprng;
+	/* error hooks, with user as their first argument: verror reports an
+	 * error (and returns), vwarn a warning; abandon leaves the statement
+	 * after an error (it does not return); fail_found reports "expected
+	 * WHAT, found ..." for a leaf of the wrong type (it does not return) */
+	void *user;
+	void (*verror)(void *user, struct src_loc l, const char *fmt, va_list ap);
+	void (*vwarn)(void *user, struct src_loc l, const char *fmt, va_list ap);
+	void (*abandon)(void *user);
+	void (*fail_found)(void *user, const struct ast *leaf, const char *what);
+};
+
+/* a located error through E's hooks; it does not return */
+EVAL_NORETURN EVAL_PRINTF(3, 4) void eval_fail(const struct eval_env *E, struct src_loc l, const char *fmt, ...);
+
+#endif
