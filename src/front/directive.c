@@ -130,9 +130,7 @@ static void switch_clauses(struct front *F, struct cond *c, int kw)
 			if (!is_punct(t.t, '('))
 				fail_at(F, tloc(t.t), "expected '(' after '#range'");
 			lo = parse_float(F);
-			t = next(F);
-			if (!is_punct(t.t, ','))
-				unget(F, t);
+			optional_comma(F);
 			hi = parse_float(F);
 			t = next(F);
 			if (!is_punct(t.t, ')'))
@@ -203,13 +201,9 @@ static void for_header(struct front *F, struct src_loc at, struct name **nmp, do
 	struct tv t;
 	raw_expect(F, '(', "#for");
 	nm = raw_name(F, "#for (");
-	t = next(F);
-	if (!is_punct(t.t, ','))
-		unget(F, t);
+	optional_comma(F);
 	a = parse_float(F);
-	t = next(F);
-	if (!is_punct(t.t, ','))
-		unget(F, t);
+	optional_comma(F);
 	b = parse_float(F);
 	t = next(F);
 	if (is_punct(t.t, ','))

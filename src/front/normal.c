@@ -118,12 +118,9 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		p->phase = 0;
 		p->wave = WAVE_RAMP;
 	} else if (kw == KW_gradient) {
-		vec3 v = parse_vector(F);
-		if (v3_len(v) == 0)
-			fail_at(F, tloc(t.t), "gradient direction has zero length");
 		n->kind = NRM_PATTERN;
 		p->kind = PAT_GRADIENT;
-		p->vector = v3_norm(v);
+		p->vector = parse_gradient(F, t);
 		p->frequency = 1;
 		p->wave = WAVE_RAMP;
 	} else if (is_noise_pattern(kw)) {
@@ -146,7 +143,7 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		n->nmap = 0;
 	} else if (kw == KW_checker || kw == KW_hexagon) {
 		nrm_list_pattern(F, n, kw, u);
-	} else if (is_unsup_pattern(kw) || kw == KW_facets || kw == KW_bump_map) {
+	} else if (is_unsup_normal_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);
 		return NT_STOP;
@@ -176,15 +173,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 			n->control0 = parse_float(F);
 		else
 			n->control1 = parse_float(F);
-	} else if (kw == KW_frequency) {
-		p->frequency = parse_float(F);
-	} else if (kw == KW_phase) {
-		p->phase = parse_float(F);
-	} else if (is_wave(kw)) {
-		set_wave(F, p, kw);
-	} else if (kw == KW_noise_generator) {
-		double g = parse_float(F);
-		p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+	} else if (parse_pattern_modifier(F, p, kw)) {
+		/* frequency, phase, a wave form, noise_generator */
 	} else if (parse_transform_item(F, t, &x)) {
 		p->trans = xf_then(F, p->trans, &x);
 	} else if (is_turb_kw(kw)) {
@@ -193,16 +183,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 		if (p->kind != PAT_AGATE || n->kind != NRM_PATTERN)
 			fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
 		p->agate_turb = parse_float(F);
-	} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE &&
-		   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
-		if (kw == KW_form)
-			p->crackle_form = parse_vector(F);
-		else if (kw == KW_metric)
-			p->crackle_metric = parse_vector(F).x;
-		else if (kw == KW_offset)
-			p->crackle_offset = parse_float(F);
-		else
-			p->crackle_solid = true;
+	} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
+		/* form, metric, offset, solid */
 	} else if (kw == KW_slope_map) {
 		if (n->kind != NRM_PATTERN)
 			fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");

@@ -335,14 +335,7 @@ void place(struct front *F, struct objv *v, struct src_loc start, struct objlist
 void item_push(struct front *F, struct objv *v, const char *what)
 {
 	struct item_cur *c;
-	if (F->it.ncur == F->it.capcur) {
-		int n = F->it.capcur ? 2 * F->it.capcur : 16;
-		struct item_cur *a = fa(F, (size_t)n * sizeof *a);
-		if (F->it.ncur)
-			memcpy(a, F->it.cur, (size_t)F->it.ncur * sizeof *a);
-		F->it.cur = a;
-		F->it.capcur = n;
-	}
+	F->it.cur = it_grow(F, F->it.cur, F->it.ncur, &F->it.capcur, sizeof *F->it.cur);
 	c = &F->it.cur[F->it.ncur++];
 	c->v = v;
 	c->o = v->o;

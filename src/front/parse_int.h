@@ -53,6 +53,7 @@
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "eval/eval.h"
 #include "eval/ast.h"
@@ -168,6 +169,9 @@ struct num promote(struct num a, int n);
 struct lstr *lstr_make(struct front *F, const char *s, size_t n);
 
 /* unsup.c */
+bool is_unsup_shape(int kw);
+bool is_unsup_pattern(int kw);
+bool is_unsup_normal_pattern(int kw);
 void mark_unsup(struct front *F, const struct unsup **u, const char *what, struct src_loc l);
 void inherit_unsup(const struct unsup **u, const struct unsup *from);
 void skip_rest(struct front *F);
@@ -186,7 +190,9 @@ struct colour parse_colour(struct front *F, bool rgb_only);
 struct pigment *pig_xform(struct front *F, const struct pigment *p, const struct xform *x);
 struct blend_map *parse_colour_map_body(struct front *F, struct src_loc l);
 bool is_wave(int kw);
-bool is_unsup_pattern(int kw);
+vec3 parse_gradient(struct front *F, struct tv kw);
+bool parse_pattern_modifier(struct front *F, struct pigment *p, int kw);
+bool parse_crackle_modifier(struct front *F, struct pigment *p, int kw);
 void set_wave(struct front *F, struct pigment *p, int kw);
 bool is_turb_kw(int kw);
 void parse_turb_item(struct front *F, struct pigment *p, int kw);
@@ -230,7 +236,6 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc l, const struct unsup **u);
 void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u);
 void parse_text(struct front *F, struct scene_object *o, const struct unsup **u);
-bool is_unsup_shape(int kw);
 void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l);
 
 /* global.c */
@@ -372,6 +377,23 @@ static inline bool is_string_start(struct tv t)
 		break;
 	}
 	return t.t->kind == TK_STR || (t.val && t.val->k == V_STR);
+}
+
+/* A stack of the statement grammar (n entries of size bytes at old, room
+ * for *cap) with room for one more: doubled in the compiler's arena, so
+ * that an error can leave it as it is. */
+static inline void *it_grow(struct front *F, void *old, int n, int *cap, size_t size)
+{
+	int c;
+	void *a;
+	if (n < *cap)
+		return old;
+	c = *cap ? 2 * *cap : 16;
+	a = fa(F, (size_t)c * size);
+	if (n)
+		memcpy(a, old, (size_t)n * size);
+	*cap = c;
+	return a;
 }
 
 #endif

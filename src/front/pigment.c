@@ -205,20 +205,49 @@ bool is_wave(int kw)
 	       kw == KW_scallop_wave || kw == KW_cubic_wave || kw == KW_poly_wave;
 }
 
-bool is_unsup_pattern(int kw)
+/* The modifiers every pattern takes (frequency, phase, a wave form,
+ * noise_generator): false when kw is none of them. */
+bool parse_pattern_modifier(struct front *F, struct pigment *p, int kw)
 {
-	switch (kw) {
-	case KW_bumps: case KW_dents: case KW_ripples:
-	case KW_waves:
-	case KW_cells: case KW_quilted: case KW_facets: case KW_brick:
-	case KW_mandel: case KW_julia: case KW_function:
-	case KW_pigment_pattern: case KW_image_map: case KW_tiling: case KW_pavement: case KW_average:
-	case KW_object: case KW_slope: case KW_aoi: case KW_cubic: case KW_magnet: case KW_square:
-	case KW_triangular: case KW_density_file: case KW_image_pattern:
-		return true;
-	default:
+	if (kw == KW_frequency) {
+		p->frequency = parse_float(F);
+	} else if (kw == KW_phase) {
+		p->phase = parse_float(F);
+	} else if (is_wave(kw)) {
+		set_wave(F, p, kw);
+	} else if (kw == KW_noise_generator) {
+		double g = parse_float(F);
+		p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+	} else {
 		return false;
 	}
+	return true;
+}
+
+/* crackle's modifiers (form, metric, offset, solid): false when kw is
+ * none of them */
+bool parse_crackle_modifier(struct front *F, struct pigment *p, int kw)
+{
+	if (kw == KW_form)
+		p->crackle_form = parse_vector(F);
+	else if (kw == KW_metric)
+		p->crackle_metric = parse_vector(F).x; /* a vector for old scenes: x is used */
+	else if (kw == KW_offset)
+		p->crackle_offset = parse_float(F);
+	else if (kw == KW_solid)
+		p->crackle_solid = true;
+	else
+		return false;
+	return true;
+}
+
+/* gradient's direction after the keyword kw: a unit vector */
+vec3 parse_gradient(struct front *F, struct tv kw)
+{
+	vec3 v = parse_vector(F);
+	if (v3_len(v) == 0)
+		fail_at(F, tloc(kw.t), "gradient direction has zero length");
+	return v3_norm(v);
 }
 
 void set_wave(struct front *F, struct pigment *p, int kw)
@@ -341,11 +370,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		}
 		p->map = m;
 	} else if (kw == KW_gradient) {
-		vec3 v = parse_vector(F);
-		if (v3_len(v) == 0)
-			fail_at(F, tloc(t.t), "gradient direction has zero length");
 		p->kind = PAT_GRADIENT;
-		p->vector = v3_norm(v);
+		p->vector = parse_gradient(F, t);
 		p->frequency = 1;
 		p->map = NULL;
 	} else if (is_noise_pattern(kw)) {
@@ -370,17 +396,10 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 				fail_at(F, tloc(t.t), "cannot use color_map with this pattern type");
 			expect(F, '{', "after 'color_map'");
 			p->map = parse_colour_map_body(F, tloc(t.t));
-		} else if (kw == KW_frequency) {
-			p->frequency = parse_float(F);
-		} else if (kw == KW_phase) {
-			p->phase = parse_float(F);
-		} else if (is_wave(kw)) {
-			set_wave(F, p, kw);
+		} else if (parse_pattern_modifier(F, p, kw)) {
+			/* frequency, phase, a wave form, noise_generator */
 		} else if (kw == KW_quick_color || kw == KW_quick_colour) {
 			(void)parse_colour(F, false);
-		} else if (kw == KW_noise_generator) {
-			double g = parse_float(F);
-			p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
 		} else if (parse_transform_item(F, t, &x)) {
 			if (map_has_pigments(p->map))
 				tmp = *pig_xform(F, p, &x); /* the entries move with it */
@@ -397,16 +416,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			if (p->kind != PAT_AGATE)
 				fail_at(F, tloc(t.t), "cannot use agate_turb with a non-agate pattern");
 			p->agate_turb = parse_float(F);
-		} else if (p->kind == PAT_CRACKLE &&
-			   (kw == KW_form || kw == KW_metric || kw == KW_offset || kw == KW_solid)) {
-			if (kw == KW_form)
-				p->crackle_form = parse_vector(F);
-			else if (kw == KW_metric)
-				p->crackle_metric = parse_vector(F).x; /* a vector for old scenes: x is used */
-			else if (kw == KW_offset)
-				p->crackle_offset = parse_float(F);
-			else
-				p->crackle_solid = true;
+		} else if (p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
+			/* form, metric, offset, solid */
 		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
 			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 			skip_to(F, close);

@@ -456,20 +456,6 @@ void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
 	}
 }
 
-bool is_unsup_shape(int kw)
-{
-	switch (kw) {
-	case KW_isosurface: case KW_lathe: case KW_sor: case KW_prism:
-	case KW_height_field: case KW_julia_fractal: case KW_parametric:
-	case KW_sphere_sweep: case KW_bicubic_patch:
-	case KW_ovus: case KW_polynomial: case KW_fog:
-	case KW_sky_sphere: case KW_rainbow: case KW_media:
-		return true;
-	default:
-		return false;
-	}
-}
-
 
 /* polygon { N, p1, p2 ... } after its '{' */
 void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l)

@@ -53,6 +53,15 @@ void check_error_limit(struct front *F)
 	}
 }
 
+/* An error with the notes of where it was reached from, counted against
+ * limits.max_errors. */
+static void report_error(struct front *F, struct src_loc l, const char *fmt, va_list ap)
+{
+	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
+	context_notes(F);
+	check_error_limit(F);
+}
+
 /* A warning: parsing goes on. */
 void front_warn(struct front *F, struct src_loc l, const char *fmt, ...)
 {
@@ -78,10 +87,8 @@ void front_fail(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
+	report_error(F, l, fmt, ap);
 	va_end(ap);
-	context_notes(F);
-	check_error_limit(F);
 	longjmp(*F->err.recover, 1);
 }
 
@@ -93,10 +100,8 @@ void error_at(struct front *F, struct src_loc l, const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
-	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
+	report_error(F, l, fmt, ap);
 	va_end(ap);
-	context_notes(F);
-	check_error_limit(F);
 	if (F->err.stop)
 		longjmp(*F->err.recover, 1);
 }
@@ -216,10 +221,7 @@ void fail_expected(struct front *F, struct tv t, const char *what)
 
 static void ev_verror(void *user, struct src_loc l, const char *fmt, va_list ap)
 {
-	struct front *F = user;
-	diag_vmsg(&F->err.diag, DIAG_ERROR, l, fmt, ap);
-	context_notes(F);
-	check_error_limit(F);
+	report_error(user, l, fmt, ap);
 }
 
 static void ev_vwarn(void *user, struct src_loc l, const char *fmt, va_list ap)
@@ -303,62 +305,64 @@ const char *tok_text(struct tv t)
 	return t.t->kind == TK_WORD ? t.t->u.name->s : "";
 }
 
+/* What item_syntax_error says was expected, by the grammar's flags: the
+ * first row whose flags are all in want (and none of its "none") wins. */
+enum { IWT_PLAIN, IWT_UNBALANCED, IWT_WHAT, IWT_AFTER_WORD };
+static const struct iw_row {
+	unsigned all, none;
+	unsigned char how;  /* IWT_UNBALANCED: a stray '}' is named; IWT_WHAT:
+	                     * the object's keyword follows; IWT_AFTER_WORD:
+	                     * want is exactly all, after a word, which follows */
+	const char *text;
+} iw_rows[] = {
+	{ IW_ITEM, 0, IWT_UNBALANCED, "an object, a directive or a scene item" },
+	{ IW_DEFAULT, 0, IWT_PLAIN, "'texture', 'pigment' or 'finish' in '#default'" },
+	{ IW_FOG, 0, IWT_PLAIN, "a fog item or '}'" },
+	{ IW_CAMERA, 0, IWT_PLAIN, "a camera item or '}'" },
+	{ IW_LIGHT, 0, IWT_PLAIN, "a light_source item or '}'" },
+	{ IW_GLOBAL, 0, IWT_PLAIN, "a global_settings item or '}'" },
+	{ IW_TEXTURE, 0, IWT_PLAIN, "a texture item or '}'" },
+	{ IW_FINISH, 0, IWT_PLAIN, "a finish item or '}'" },
+	{ IW_REFLECTION, 0, IWT_PLAIN, "a reflection item or '}'" },
+	{ IW_IRID, 0, IWT_PLAIN, "'thickness', 'turbulence' or '}' in 'irid'" },
+	{ IW_FLT_KW, 0, IWT_PLAIN, "an interior item or '}'" },
+	{ IW_MODIFIER | IW_COLOUR_KW, 0, IWT_PLAIN, "a sky_sphere item or '}'" },
+	{ IW_MODIFIER, IW_XF, IWT_PLAIN, "'texture', 'interior' or '}' in 'material'" },
+	{ IW_MODIFIER, 0, IWT_WHAT, "an object modifier or '}' to close '" }, /* INVERSE is one too */
+	{ IW_XF_BLOCK, 0, IWT_PLAIN, "a transformation or '}' in 'transform'" },
+	{ IW_XF, 0, IWT_PLAIN, "a transformation or '}' (only transformations may follow a camera identifier)" },
+	{ IW_XF_ID | IW_LBRACE, 0, IWT_PLAIN, "'{' or a transform identifier after 'transform'" },
+	{ IW_VALUE, 0, IWT_PLAIN, "a numeric expression" },
+	{ IW_OBJECT | IW_RBRACE, 0, IWT_PLAIN, "an object or '}'" },
+	{ IW_OBJECT, 0, IWT_PLAIN, "an object" },
+	{ IW_LBRACE, 0, IWT_AFTER_WORD, "'{' after '" },
+	{ IW_LBRACE, 0, IWT_PLAIN, "'{'" },
+	{ IW_RBRACE, 0, IWT_PLAIN, "'}'" },
+};
+
 void item_syntax_error(struct front *F, unsigned want)
 {
 	struct tv t = F->it.last, p = F->it.prev;
 	char w[160];
 	const char *what = F->it.ncur ? cur(F)->what : NULL;
+	size_t i;
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
-	if (want & IW_ITEM) {
-		snprintf(w, sizeof w, "an object, a directive or a scene item%s",
-			 tpunct(t, '}') ? " (unbalanced '}')" : "");
-	} else if (want & IW_DEFAULT) {
-		snprintf(w, sizeof w, "'texture', 'pigment' or 'finish' in '#default'");
-	} else if (want & IW_FOG) {
-		snprintf(w, sizeof w, "a fog item or '}'");
-	} else if (want & IW_CAMERA) {
-		snprintf(w, sizeof w, "a camera item or '}'");
-	} else if (want & IW_LIGHT) {
-		snprintf(w, sizeof w, "a light_source item or '}'");
-	} else if (want & IW_GLOBAL) {
-		snprintf(w, sizeof w, "a global_settings item or '}'");
-	} else if (want & IW_TEXTURE) {
-		snprintf(w, sizeof w, "a texture item or '}'");
-	} else if (want & IW_FINISH) {
-		snprintf(w, sizeof w, "a finish item or '}'");
-	} else if (want & IW_REFLECTION) {
-		snprintf(w, sizeof w, "a reflection item or '}'");
-	} else if (want & IW_IRID) {
-		snprintf(w, sizeof w, "'thickness', 'turbulence' or '}' in 'irid'");
-	} else if (want & IW_FLT_KW) {
-		snprintf(w, sizeof w, "an interior item or '}'");
-	} else if ((want & IW_MODIFIER) && (want & IW_COLOUR_KW)) {
-		snprintf(w, sizeof w, "a sky_sphere item or '}'");
-	} else if ((want & IW_MODIFIER) && !(want & IW_XF)) {
-		snprintf(w, sizeof w, "'texture', 'interior' or '}' in 'material'");
-	} else if (want & IW_MODIFIER) { /* INVERSE is one too */
-		snprintf(w, sizeof w, "an object modifier or '}' to close '%s'", what ? what : "object");
-	} else if (want & IW_XF_BLOCK) {
-		snprintf(w, sizeof w, "a transformation or '}' in 'transform'");
-	} else if (want & IW_XF) {
-		snprintf(w, sizeof w, "a transformation or '}' (only transformations may follow a camera identifier)");
-	} else if ((want & IW_XF_ID) && (want & IW_LBRACE)) {
-		snprintf(w, sizeof w, "'{' or a transform identifier after 'transform'");
-	} else if (want & IW_VALUE) {
-		snprintf(w, sizeof w, "a numeric expression");
-	} else if ((want & IW_OBJECT) && (want & IW_RBRACE)) {
-		snprintf(w, sizeof w, "an object or '}'");
-	} else if (want & IW_OBJECT) {
-		snprintf(w, sizeof w, "an object");
-	} else if (want == IW_LBRACE && p.t && p.t->kind == TK_WORD) {
-		snprintf(w, sizeof w, "'{' after '%s'", tok_text(p));
-	} else if (want & IW_LBRACE) {
-		snprintf(w, sizeof w, "'{'");
-	} else if (want & IW_RBRACE) {
-		snprintf(w, sizeof w, "'}'");
-	} else {
-		snprintf(w, sizeof w, "something else");
+	snprintf(w, sizeof w, "something else");
+	for (i = 0; i < sizeof iw_rows / sizeof iw_rows[0]; i++) {
+		const struct iw_row *r = &iw_rows[i];
+		if (r->how == IWT_AFTER_WORD ? want != r->all || !p.t || p.t->kind != TK_WORD
+		    : (want & r->all) != r->all || (want & r->none))
+			continue;
+		if (r->how == IWT_UNBALANCED)
+			snprintf(w, sizeof w, "%s%s", r->text, tpunct(t, '}') ? " (unbalanced '}')" : "");
+		else if (r->how == IWT_WHAT)
+			snprintf(w, sizeof w, "%s%s'", r->text, what ? what : "object");
+		else if (r->how == IWT_AFTER_WORD)
+			snprintf(w, sizeof w, "%s%s'", r->text, tok_text(p));
+		else
+			snprintf(w, sizeof w, "%s", r->text);
+		break;
 	}
 	fail_expected(F, t, w);
 }

@@ -1,6 +1,7 @@
 /* unsup.c - features strahl does not model: refused by name, or carried in
  * values until used. */
 
+#include "front/feature_list.h"
 #include "front/parse_int.h"
 
 /* ---- unsupported features -------------------------------------------------- */
@@ -58,4 +59,46 @@ void error_unsup(struct front *F, const struct unsup *u, struct src_loc use)
 void item_unsupported(struct front *F, struct tv kw)
 {
 	fail_at(F, tloc(kw.t), "'%s' is not supported by strahl", tok_text(kw));
+}
+
+/* ---- what the parser refuses, from the features table (feature_list.h) ---- */
+
+/* a shape strahl does not model */
+bool is_unsup_shape(int kw)
+{
+	switch (kw) {
+#define FEATURE_(k, kind, modelled) case KW_##k: return FK_##kind == FK_SHAPE && !(modelled);
+	FEATURES(FEATURE_)
+#undef FEATURE_
+	default:
+		return false;
+	}
+}
+
+/* a pigment pattern strahl does not model: the table's, and the pattern
+ * meanings of 'object' and 'cubic' (the table lists the statement and the
+ * shape) */
+bool is_unsup_pattern(int kw)
+{
+	if (kw == KW_object || kw == KW_cubic)
+		return true;
+	switch (kw) {
+#define FEATURE_(k, kind, modelled) case KW_##k: return FK_##kind == FK_PATTERN && !(modelled);
+	FEATURES(FEATURE_)
+#undef FEATURE_
+	default:
+		return false;
+	}
+}
+
+/* a normal pattern strahl does not model */
+bool is_unsup_normal_pattern(int kw)
+{
+	switch (kw) {
+#define FEATURE_(k, kind, modelled) case KW_##k: return !(modelled) || is_unsup_pattern(kw);
+	NORMAL_FEATURES(FEATURE_)
+#undef FEATURE_
+	default:
+		return is_unsup_pattern(kw);
+	}
 }

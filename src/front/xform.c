@@ -109,14 +109,7 @@ static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
 
 static int xs_push(struct front *F)
 {
-	if (F->it.nxs == F->it.capxs) {
-		int n = F->it.capxs ? 2 * F->it.capxs : 16;
-		struct item_xf *a = fa(F, (size_t)n * sizeof *a);
-		if (F->it.nxs)
-			memcpy(a, F->it.xs, (size_t)F->it.nxs * sizeof *a);
-		F->it.xs = a;
-		F->it.capxs = n;
-	}
+	F->it.xs = it_grow(F, F->it.xs, F->it.nxs, &F->it.capxs, sizeof *F->it.xs);
 	F->it.xs[F->it.nxs].inverse = false;
 	F->it.xs[F->it.nxs].kw = KW_transform;
 	return F->it.nxs++;
