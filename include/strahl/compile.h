@@ -36,6 +36,14 @@ struct compile_opts {
 	size_t ndefines;
 	int image_width, image_height; /* the values of image_width/image_height */
 	double clock;
+	/* animation (POV-Ray +K...): the predeclared identifiers; all 0 when
+	 * the scene is not animated */
+	bool clock_on;
+	double clock_delta, initial_clock, final_clock;
+	int frame_number, initial_frame, final_frame;
+	/* where #debug, #render and #statistics text goes; NULL: diag
+	 * (nothing when quiet) */
+	FILE *debug_out;
 	struct compile_limits limits;
 	FILE *diag;              /* where diagnostics go (stderr) */
 	bool diag_colour;        /* colour the output (a terminal) */
@@ -76,9 +84,7 @@ void compile_result_release(struct compile_result *r);
 /* Frees r->features (compile_result_release does not); idempotent. */
 void compile_features_release(struct compile_result *r);
 
-/* Inspection: the evaluated scene graph as indented text with source
- * locations, and as flat POV-Ray SDL that POV-Ray renders the same. */
-void scene_dump(FILE *out, const struct scene *s);
-bool scene_export_sdl(FILE *out, const struct scene *s);
+/* Inspection: scene_dump, scene_export_sdl (the scene layer's). */
+#include "scene/output.h"
 
 #endif

@@ -5,6 +5,7 @@
 #define STRAHL_EVAL_ENV_H
 
 #include <stdarg.h>
+#include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -26,6 +27,7 @@ struct eval_env {
 	struct arena *arena;      /* strings it makes */
 	size_t max_string_length; /* limits.max_string_length */
 	double clock;             /* the value of clock */
+	bool clock_on;            /* the value of clock_on (an animation) */
 	int version;              /* *100: the #version in force (the front end sets it) */
 	uint32_t *rng;            /* rand() streams, made by seed() */
 	size_t nrng, caprng;

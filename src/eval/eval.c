@@ -557,7 +557,7 @@ static struct num eval_const(struct eval_env *E, const struct ast *n, int *terms
 	case EV_true: case EV_yes: case EV_on: return eval_fill(1, *terms);
 	case EV_false: case EV_no: case EV_off: return eval_fill(0, *terms);
 	case EV_clock: return eval_fill(E->clock, *terms);
-	case EV_clock_on: return eval_fill(0, *terms);
+	case EV_clock_on: return eval_fill(E->clock_on ? 1 : 0, *terms);
 	case EV_version: return eval_fill(E->version / 100.0, *terms);
 	default:
 		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));

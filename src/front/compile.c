@@ -132,12 +132,12 @@ static void compile_run(struct job *job)
 	F->st.nrd = 1;
 	predeclare(F, "image_width", o->image_width);
 	predeclare(F, "image_height", o->image_height);
-	predeclare(F, "clock_delta", 0);
-	predeclare(F, "final_clock", 0);
-	predeclare(F, "final_frame", 0);
-	predeclare(F, "frame_number", 0);
-	predeclare(F, "initial_clock", 0);
-	predeclare(F, "initial_frame", 0);
+	predeclare(F, "clock_delta", o->clock_delta);
+	predeclare(F, "final_clock", o->final_clock);
+	predeclare(F, "final_frame", o->final_frame);
+	predeclare(F, "frame_number", o->frame_number);
+	predeclare(F, "initial_clock", o->initial_clock);
+	predeclare(F, "initial_frame", o->initial_frame);
 	apply_defines(F);
 	if (F->err.diag.nerrors == 0 || !F->err.stop) {
 		F->it.parsing = true;

@@ -343,12 +343,12 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		m->n = (size_t)nl;
 		m->e = sa(F, (size_t)nl * sizeof *m->e);
 		m->e[0].value = 0;
-		m->e[0].colour = (struct colour){ 0, 0, 1, 0, 0 };
+		m->e[0].colour = scene_list_colours[0];
 		m->e[1].value = 1;
-		m->e[1].colour = (struct colour){ 0, 1, 0, 0, 0 };
+		m->e[1].colour = scene_list_colours[1];
 		if (nl == 3) {
 			m->e[2].value = 2;
-			m->e[2].colour = (struct colour){ 1, 0, 0, 0, 0 };
+			m->e[2].colour = scene_list_colours[2];
 		}
 		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
 		p->frequency = 0;

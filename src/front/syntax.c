@@ -249,6 +249,7 @@ void front_eval_env(struct front *F)
 	E->arena = F->arena;
 	E->max_string_length = F->opts->limits.max_string_length;
 	E->clock = F->opts->clock;
+	E->clock_on = F->opts->clock_on;
 	E->version = 370;
 	E->user = F;
 	E->verror = ev_verror;

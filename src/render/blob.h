@@ -15,21 +15,10 @@
 #include <stdbool.h>
 #include <stddef.h>
 
+#include "lower/rform.h"
 #include "math/vec.h"
-#include "math/xform.h"
 
-struct blob_comp {
-	bool cylinder;
-	vec3 a, b;                /* sphere: centre a; cylinder: a to b */
-	double r, s;              /* radius, strength */
-	const struct xform *xf;   /* component frame -> blob frame, or NULL */
-};
-
-struct blob_data {
-	double threshold;
-	size_t n;
-	const struct blob_comp *c;
-};
+/* struct blob_comp (strahl/types.h) and struct blob_data (lower/rform.h) */
 
 /* the field at P (blob frame) */
 double blob_field(const struct blob_data *b, vec3 P);
@@ -39,7 +28,5 @@ vec3 blob_gradient(const struct blob_data *b, vec3 P);
  * at most cap written; a root within the field's rounding error of a
  * ray that starts on the surface is that surface and is left out */
 int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double tmax, double *t, int cap);
-/* bounds (blob frame) of the support of the positive components */
-bool blob_bounds(const struct blob_data *b, vec3 *lo, vec3 *hi);
 
 #endif

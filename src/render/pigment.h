@@ -2,7 +2,7 @@
 #ifndef STRAHL_RENDER_PIGMENT_H
 #define STRAHL_RENDER_PIGMENT_H
 
-#include "lower/lower.h"
+#include "lower/rform.h"
 
 /* The pigment's colour at the centred-world point P. */
 struct colour pig_eval(const struct rpig *p, vec3 P);
@@ -10,9 +10,5 @@ struct colour pig_eval(const struct rpig *p, vec3 P);
 double pig_value(const struct rpig *p, vec3 P);
 /* Colour-map lookup with POV-Ray's search rules (5-channel lerp). */
 struct colour pig_map(const struct rpig *p, double v, vec3 P);
-
-/* POV-Ray's colour map for a pattern written without one (the entries
- * are static; *n receives their number). */
-const struct rmap_entry *pig_default_map(enum pattern_kind kind, size_t *n);
 
 #endif

@@ -1,4 +1,4 @@
-/* render.c - render_scene(): camera rays, sampling (POVRAY_FACTS 1.4, 9.x)
+/* render.c - render_frame(): camera rays, sampling (POVRAY_FACTS 1.4, 9.x)
  * and the OpenMP tile loop. */
 #include "strahl/render.h"
 
@@ -9,10 +9,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "lower/lower.h"
+#include "render/noise.h"
 #include "render/render_internal.h"
+#include "render/tables.h"
 #include "render/trace.h"
 #include "util/arena.h"
+#include "util/team.h"
 
 void render_opts_default(struct render_opts *o)
 {
@@ -33,56 +35,15 @@ void render_opts_default(struct render_opts *o)
 
 /* ---- deterministic jitter (POVRAY_FACTS 6.7, 9.4) ---------------------- */
 
-static unsigned short hash_tab[4096];
-static double jitter_tab[256];
-static int tables_ready;
 
-static void tables_build(void)
-{
-	uint32_t s = 0;
-	for (int i = 0; i < 4096; i++)
-		hash_tab[i] = (unsigned short)i;
-	for (int i = 4095; i >= 0; i--) {
-		s = s * 1812433253u + 12345u;
-		int j = (int)(((s >> 16) & 0x7FFF) % 4096);
-		unsigned short t = hash_tab[i];
-		hash_tab[i] = hash_tab[j];
-		hash_tab[j] = t;
-	}
-	/* jitter values (k - 128) / 256, in an order drawn from the same LCG */
-	int perm[256];
-	for (int i = 0; i < 256; i++)
-		perm[i] = i;
-	for (int i = 255; i > 0; i--) {
-		s = s * 1812433253u + 12345u;
-		int j = (int)(((s >> 16) & 0x7FFF) % (uint32_t)(i + 1));
-		int t = perm[i];
-		perm[i] = perm[j];
-		perm[j] = t;
-	}
-	for (int i = 0; i < 256; i++)
-		jitter_tab[i] = (perm[i] - 128) / 256.0;
-}
-
-void render_tables_init(void)
-{
-#pragma omp critical(strahl_render_tables)
-	{
-		if (!tables_ready) {
-			tables_build();
-			tables_ready = 1;
-		}
-	}
-}
-
-unsigned render_hash(int i) { return hash_tab[i & 0xFFF]; }
+unsigned render_hash(int i) { return noise_hash[i & 0xFFF]; }
 
 void render_jitter2d(double x, double y, double *jx, double *jy)
 {
 	int ix = (int)(1021 * x), iy = (int)(1019 * y);
 	int ix2 = (int)(1019 * x), iy2 = (int)(1021 * y);
-	*jx = jitter_tab[hash_tab[(hash_tab[ix & 0xFFF] ^ iy) & 0xFFF] & 0xFF];
-	*jy = jitter_tab[hash_tab[(hash_tab[ix2 & 0xFFF] ^ iy2) & 0xFFF] & 0xFF];
+	*jx = rt_jitter[noise_hash[(noise_hash[ix & 0xFFF] ^ iy) & 0xFFF] & 0xFF];
+	*jy = rt_jitter[noise_hash[(noise_hash[ix2 & 0xFFF] ^ iy2) & 0xFFF] & 0xFF];
 }
 
 /* ---- camera ----------------------------------------------------------------- */
@@ -463,55 +424,16 @@ static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, i
 
 /* ---- the tile loop ------------------------------------------------------------ */
 
-/* libgomp reports a team it cannot start (no memory for a thread's stack or
- * its own records) with its own message and exit(1), from inside the
- * parallel construct.  The flag is set just before the construct and cleared
- * by the first thing every thread does in it, so while it is still set at
- * exit the threads never started: say so and exit 3, strahl's status for
- * running out of memory. */
-static volatile sig_atomic_t team_starting;
-static int team_guard_installed;
-
-static void team_guard(void)
-{
-	if (team_starting) {
-		static const char msg[] =
-			"strahl: error: cannot start the render threads (out of memory); try --threads 1\n";
-		ssize_t w = write(2, msg, sizeof msg - 1);
-		(void)w;
-		_exit(3);
-	}
-}
-
-void render_team_starting(bool on)
-{
-	if (!on) {
-#pragma omp atomic write
-		team_starting = 0;
-		return;
-	}
-#pragma omp critical(strahl_render_tables)
-	{
-		if (!team_guard_installed) {
-			team_guard_installed = 1;
-			if (atexit(team_guard) != 0)
-				team_guard_installed = 0;
-		}
-	}
-	team_starting = 1;
-}
-
-bool render_scene(const struct scene *sc, const struct render_opts *o, struct image *out,
+bool render_frame(const struct rform *rf, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen)
 {
-	double t0 = omp_get_wtime();
+	double t1 = omp_get_wtime();
 	render_tables_init();
 	struct render_stats st;
 	memset(&st, 0, sizeof st);
+	if (stats)
+		st.seconds_lower = stats->seconds_lower;
 	int threads = o->threads > 0 ? o->threads : omp_get_max_threads();
-	struct rform *rf = lower_scene_mt(sc, threads);
-	double t1 = omp_get_wtime();
-	st.seconds_lower = t1 - t0;
 	st.features = rf->features;
 	st.bytes_render_form = rf->bytes;
 
@@ -533,8 +455,8 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 	R.W = out->width;
 	R.H = out->height;
 	R.aa_gamma = 1.0 / 2.5;
-	if (sc->gamma_mode == GAMMA_ASSUMED)
-		R.aa_gamma = sc->assumed_gamma / 2.5;
+	if (rf->gamma_mode == GAMMA_ASSUMED)
+		R.aa_gamma = rf->assumed_gamma / 2.5;
 	trace_containers_at(rf, v3(0, 0, 0), &R.cam_cont);
 
 	/* a block larger than the image renders exactly like the whole image */
@@ -554,15 +476,22 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 		threads = (int)nblocks;
 	if (threads < 1)
 		threads = 1;
-	long done_blocks = 0;
+	long done_blocks = 0, todo_blocks = nblocks;
+	if (oo.region_x1 > 0) {
+		int bx0 = oo.region_x0 / bs, bx1 = (oo.region_x1 + bs - 1) / bs;
+		int by0 = oo.region_y0 / bs, by1 = (oo.region_y1 + bs - 1) / bs;
+		todo_blocks = (long)(bx1 - bx0) * (by1 - by0);
+	}
+	uint64_t rays_done = 0; /* all threads' rays, for the progress line */
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
-	render_team_starting(true);
+	team_starting(true);
 #pragma omp parallel num_threads(threads)
 	{
-		render_team_starting(false);
+		team_starting(false);
 		struct tctx tc;
+		uint64_t tc_reported = 0;
 		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
 		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
 		unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
@@ -572,6 +501,9 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 				continue;
 			int x0 = (int)(b % nbx) * bs, y0 = (int)(b / nbx) * bs;
 			int w = R.W - x0 < bs ? R.W - x0 : bs, h = R.H - y0 < bs ? R.H - y0 : bs;
+			if (oo.region_x1 > 0 && (x0 + w <= oo.region_x0 || x0 >= oo.region_x1 ||
+						 y0 + h <= oo.region_y0 || y0 >= oo.region_y1))
+				continue;
 			if (oo.spp > 0 || oo.aa_method == 0)
 				block_plain(&R, &tc, out, x0, y0, w, h);
 			else if (oo.aa_method == 1)
@@ -581,8 +513,15 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 			long d;
 #pragma omp atomic capture
 			d = ++done_blocks;
-			if (oo.progress && omp_get_thread_num() == 0)
-				oo.progress(oo.progress_ud, (double)d / (double)nblocks, tc.rays_camera);
+			if (oo.progress) {
+				uint64_t tr = tc.rays_camera + tc.rays_shadow + tc.rays_reflected + tc.rays_refracted;
+#pragma omp critical(strahl_progress)
+				{
+					rays_done += tr - tc_reported;
+					oo.progress(oo.progress_ud, (double)d / (double)todo_blocks, rays_done);
+				}
+				tc_reported = tr;
+			}
 		}
 		free(buf);
 		free(dn);
@@ -597,11 +536,12 @@ bool render_scene(const struct scene *sc, const struct render_opts *o, struct im
 			st.tests_primitive += tc.tests_prim;
 		}
 	}
-	team_starting = 0;
+	team_starting(false);
 	if (cancelled(&oo))
 		stop = true;
+	else if (oo.progress)
+		oo.progress(oo.progress_ud, 1.0, st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted);
 	st.seconds_render = omp_get_wtime() - t1;
-	lower_free(rf);
 	if (stats)
 		*stats = st;
 	if (stop) {
