@@ -391,16 +391,17 @@ static struct value *rv_unsup(struct front *F, struct tv t, struct src_loc l)
 struct value *parse_rvalue(struct front *F, struct src_loc at)
 {
 	struct tv t = next(F);
-	if (!is_num_start(t) || is_colour_kw(tkw(t)))
-		F->decl.rv_scratch_ok = false;
-	struct src_loc l = tloc(t.t);
+	bool num = is_num_start(t);
 	int kw = tkw(t);
+	struct src_loc l = tloc(t.t);
 	struct value *v;
 	struct objv *o;
 	(void)at;
+	if (!num || is_colour_kw(kw))
+		F->decl.rv_scratch_ok = false;
 	if (is_colour_kw(kw))
 		return rv_colour(F, t, l);
-	if (is_num_start(t))
+	if (num)
 		return rv_number(F, t, l);
 	if (is_string_start(t)) {
 		unget(F, t);

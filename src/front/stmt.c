@@ -114,27 +114,13 @@ static int scn_keyword(int kw)
 	return 0;
 }
 
-static int scn_class(struct tv t)
+/* a word's class (out of line: the punctuation path stays lean) */
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+static int scn_class_word(struct tv t)
 {
 	int k;
-	switch (t.t->kind) {
-	case TK_EOF: return SC_EOI;
-	case TK_NUM: return SC_VAL;
-	case TK_STR: return SC_STR;
-	case TK_PUNCT:
-		switch (t.t->ch) {
-		case '{': case '}': case ',':
-			return t.t->ch;
-		case '<': case '(': case '+': case '-': case '!':
-			return SC_VAL;
-		default:
-			return SC_OTHER;
-		}
-	case TK_WORD:
-		break;
-	default:
-		return SC_OTHER;
-	}
 	if (t.t->u.name->kw < 0) {
 		if (!t.val)
 			return SC_UNDECL;
@@ -163,6 +149,28 @@ static int scn_class(struct tv t)
 	if (is_string_start(t))
 		return SC_STR;
 	return SC_KWORD;
+}
+
+static int scn_class(struct tv t)
+{
+	switch (t.t->kind) {
+	case TK_EOF: return SC_EOI;
+	case TK_NUM: return SC_VAL;
+	case TK_STR: return SC_STR;
+	case TK_PUNCT:
+		switch (t.t->ch) {
+		case '{': case '}': case ',':
+			return t.t->ch;
+		case '<': case '(': case '+': case '-': case '!':
+			return SC_VAL;
+		default:
+			return SC_OTHER;
+		}
+	case TK_WORD:
+		return scn_class_word(t);
+	default:
+		return SC_OTHER;
+	}
 }
 
 int scn_lex(SCN_STYPE *lval, SCN_LTYPE *lloc, struct front *F)
