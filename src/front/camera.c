@@ -1,8 +1,7 @@
-/* camera.c - the camera. */
+/* camera.c - the camera: the item functions of camera { } that the
+ * statement grammar (grammar/scene.y) calls, and its checks. */
 
 #include "front/parse_int.h"
-
-/* ---- camera ---- */
 
 void item_camera_begin(struct front *F)
 {

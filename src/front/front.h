@@ -299,7 +299,6 @@ FRONT_NORETURN void front_fail_tok(struct front *F, const struct token *t, struc
 /* a syntax error of the expression parser: the expected tokens as
  * characters ('N' an expression, 0 end) */
 FRONT_NORETURN void front_syntax_error(struct front *F, struct src_loc l, const char *msg, const int *kinds, int n);
-int front_kw(const struct token *t);
 /* yyoverflow of both grammars: the three full stacks (sss, vss, lss bytes
  * for *size entries each) doubled in the compiler's arena, so that a
  * diagnostic can longjmp out of a parse with nothing to free */

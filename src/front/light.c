@@ -1,10 +1,10 @@
-/* light.c - light sources. */
+/* light.c - light sources: the item functions of light_source { } that the
+ * statement grammar (grammar/scene.y) calls (kinds, area lights,
+ * looks_like, projected_through) and its checks. */
 #include <float.h>
 #include <math.h>
 
 #include "front/parse_int.h"
-
-/* ---- light_source ---- */
 
 void item_light_begin(struct front *F, struct tv kw)
 {

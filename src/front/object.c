@@ -242,7 +242,7 @@ vec3 *sa_realloc_guard(struct front *F, vec3 *old, size_t n, size_t cap)
 	return r;
 }
 
-/* ---- the scene ------------------------------------------------------------- */
+/* ---- placing objects in the scene ------------------------------------------- */
 
 static void add_light(struct front *F, struct light *l)
 {
@@ -353,7 +353,7 @@ void item_place(struct front *F, struct objv *v)
 	objv_free(F, v);
 }
 
-/* ---- objects ---- */
+/* ---- the object items of the statement grammar ---- */
 
 struct objv *item_copy(struct front *F, struct tv id)
 {

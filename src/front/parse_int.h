@@ -72,13 +72,13 @@
 static inline void *fa(struct front *F, size_t n) { return arena_alloc(F->arena, n); }
 static inline void *sa(struct front *F, size_t n) { return scene_alloc(F->scene, n); }
 
+/* where placed objects go (object.c) */
 struct objlist {
 	struct scene_object **v;
 	size_t n, cap;
 };
 
-/* ---- sky_sphere, fog, #default ---- */
-
+/* a sky_sphere being read (global.c) */
 struct item_sky {
 	struct sky_sphere *sk;
 	struct pigment base;
@@ -86,7 +86,8 @@ struct item_sky {
 	size_t n;
 };
 
-/* hot paths (stream.c, value.c) */
+/* the token stream's and the expression drivers' entries behind the
+ * inline helpers at the end (stream.c, value.c) */
 struct tv next_tok(struct front *F);
 struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first);
 
@@ -99,8 +100,7 @@ FRONT_PRINTF(3, 4) void error_at(struct front *F, struct src_loc l, const char *
 void suggest(struct front *F, struct tv t);
 FRONT_NORETURN void fail_expected(struct front *F, struct tv t, const char *what);
 const char *tok_text(struct tv t);
-
-/* syntax.c (the evaluator's environment) */
+/* the evaluator's environment and hooks, the expression trees' pool */
 void front_eval_env(struct front *F);
 
 /* source.c */

@@ -103,7 +103,7 @@ struct colour parse_colour(struct front *F, bool rgb_only)
 	return c;
 }
 
-/* ---- pigments, finishes, interiors, textures ------------------------------ */
+/* ---- pigments ------------------------------------------------------------ */
 
 static struct pigment *pig_copy(struct front *F, const struct pigment *p)
 {
@@ -435,7 +435,7 @@ struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,
 	return parse_pigment_upto(F, base, u, l, '}');
 }
 
-/* ---- noise patterns, sky_sphere, fog ------------------------------------------ */
+/* ---- noise patterns, pigment maps ------------------------------------------ */
 
 bool is_noise_pattern(int kw)
 {

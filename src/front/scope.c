@@ -2,8 +2,6 @@
 
 #include "front/parse_int.h"
 
-/* ---- scopes and bindings ------------------------------------------------- */
-
 void scope_push(struct front *F)
 {
 	if (F->sc.nscopes == F->sc.capscopes) {

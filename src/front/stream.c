@@ -365,8 +365,3 @@ void optional_comma(struct front *F)
 	(void)accept_punct(F, ',');
 }
 
-int front_kw(const struct token *t)
-{
-	return t && t->kind == TK_WORD ? t->u.name->kw : KW_NONE;
-}
-

@@ -27,7 +27,7 @@ struct xcache {
 	int nid;
 };
 
-/* ---- expressions (SDL_SUBSET 2): grammar/scene.y + src/eval ------------ */
+/* ---- expressions (SDL_SUBSET 2): grammar/expr.y + src/eval ------------- */
 
 /* defined(Name) and defined(A[i]) look at the name without its value */
 static double lex_defined(struct front *F)

@@ -97,7 +97,7 @@ bool parse_transform_item(struct front *F, struct tv t, struct xform *out)
 	return true;
 }
 
-/* ---- transformations ---- */
+/* ---- the transformation items of the statement grammar ---- */
 
 static void xf_done(struct front *F, const struct xform *x, struct src_loc l)
 {
