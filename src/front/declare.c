@@ -40,7 +40,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 		*slot = v;
 		tv = next(F);
 		if (!is_punct(tv.t, ';')) {
-			if (v->k == V_NUM && F->lang.version >= 350)
+			if (v->k == V_NUM && F->ev.version >= 350)
 				fail_at(F, tloc(tv.t), "expected ';' after the value of '%s[...]'", nm->s);
 			unget(F, tv);
 		}
@@ -79,7 +79,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	refresh_push(F, nm);
 	tv = next(F);
 	if (!is_punct(tv.t, ';')) {
-		if (v->k == V_NUM && F->lang.version >= 350)
+		if (v->k == V_NUM && F->ev.version >= 350)
 			fail_at(F, tloc(tv.t), "expected ';' after the value of '%s' (required for floats, vectors and colours)",
 				nm->s);
 		unget(F, tv);
@@ -391,16 +391,17 @@ static struct value *rv_unsup(struct front *F, struct tv t, struct src_loc l)
 struct value *parse_rvalue(struct front *F, struct src_loc at)
 {
 	struct tv t = next(F);
-	if (!is_num_start(t) || is_colour_kw(tkw(t)))
-		F->decl.rv_scratch_ok = false;
-	struct src_loc l = tloc(t.t);
+	bool num = is_num_start(t);
 	int kw = tkw(t);
+	struct src_loc l = tloc(t.t);
 	struct value *v;
 	struct objv *o;
 	(void)at;
+	if (!num || is_colour_kw(kw))
+		F->decl.rv_scratch_ok = false;
 	if (is_colour_kw(kw))
 		return rv_colour(F, t, l);
-	if (is_num_start(t))
+	if (num)
 		return rv_number(F, t, l);
 	if (is_string_start(t)) {
 		unget(F, t);

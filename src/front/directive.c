@@ -130,9 +130,7 @@ static void switch_clauses(struct front *F, struct cond *c, int kw)
 			if (!is_punct(t.t, '('))
 				fail_at(F, tloc(t.t), "expected '(' after '#range'");
 			lo = parse_float(F);
-			t = next(F);
-			if (!is_punct(t.t, ','))
-				unget(F, t);
+			optional_comma(F);
 			hi = parse_float(F);
 			t = next(F);
 			if (!is_punct(t.t, ')'))
@@ -203,13 +201,9 @@ static void for_header(struct front *F, struct src_loc at, struct name **nmp, do
 	struct tv t;
 	raw_expect(F, '(', "#for");
 	nm = raw_name(F, "#for (");
-	t = next(F);
-	if (!is_punct(t.t, ','))
-		unget(F, t);
+	optional_comma(F);
 	a = parse_float(F);
-	t = next(F);
-	if (!is_punct(t.t, ','))
-		unget(F, t);
+	optional_comma(F);
 	b = parse_float(F);
 	t = next(F);
 	if (is_punct(t.t, ','))
@@ -332,13 +326,13 @@ static void dir_version(struct front *F, struct src_loc at)
 	v = parse_float(F);
 	if (eval_dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
-	F->lang.version = eval_dtoi(v * 100 + 0.5);
+	F->ev.version = eval_dtoi(v * 100 + 0.5);
 	if (F->st.nrd == 1 && !F->lang.version_given) {
 		F->lang.version_given = true;
 		F->scene->version_given = true;
 	}
 	if (F->st.nrd == 1)
-		F->scene->version = F->lang.version;
+		F->scene->version = F->ev.version;
 	t = next(F);
 	if (!is_punct(t.t, ';'))
 		unget(F, t);
