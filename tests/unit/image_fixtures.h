@@ -1,5 +1,6 @@
 /* image_fixtures.h - what the format suites (test_tga.c, test_ppm.c,
- * test_hdr.c, test_bmp.c, test_jpeg.c) share: a scratch folder, POV-Ray's
+ * test_hdr.c, test_bmp.c, test_jpeg.c) and test_image.c share: a scratch folder
+ * (tmpdir.h), POV-Ray's
  * own files in tests/formats/ (made from the scenes there by povray 3.7,
  * see tests/formats/README.md), pictures that reproduce a file's stored
  * codes, and the failure checks every writer and reader must pass. */
@@ -26,32 +27,7 @@
 
 #include "image/img_io.h"
 #include "strahl/image.h"
-
-static char tmpdir[256];
-
-static inline int make_dir(void **state)
-{
-	(void)state;
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/strahl-test-fmt-XXXXXX");
-	return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static inline int remove_dir(void **state)
-{
-	(void)state;
-	char cmd[600];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static inline const char *path_in(const char *name)
-{
-	static char buf[4][400];
-	static int k;
-	k = (k + 1) & 3;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-	return buf[k];
-}
+#include "tmpdir.h"
 
 /* tests/formats/NAME, from the source tree (ROOT, or the current folder). */
 static inline const char *fixture(const char *name)
@@ -189,20 +165,6 @@ static inline void assert_prefixes_fail(const char *good, const char *name, size
 		assert_null(f.px);
 	}
 	free(p);
-}
-
-/* Files in tmpdir whose name starts with '.' (temporary files). */
-static inline int count_hidden(void)
-{
-	DIR *d = opendir(tmpdir);
-	int n = 0;
-	struct dirent *e;
-	while (d && (e = readdir(d)))
-		if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
-			n++;
-	if (d)
-		closedir(d);
-	return n;
 }
 
 /* A missing folder, /dev/full and a file-size limit part way through: each

@@ -13,9 +13,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app/app.h"
-
-static char errbuf[4096];
+#include "app_fixtures.h"
 
 /* Read args into j with standard error captured into errbuf. */
 static int read_args(struct job *j, const char *cmd, int n, ...)
@@ -29,19 +27,10 @@ static int read_args(struct job *j, const char *cmd, int n, ...)
 	va_end(ap);
 	argv[n + 1] = NULL;
 	job_init(j, cmd);
-	fflush(stderr);
-	int saved = dup(2);
-	FILE *tmp = tmpfile();
-	dup2(fileno(tmp), 2);
+	stderr_capture();
 	bool done;
 	int rc = args_read(j, n + 1, argv, &done);
-	fflush(stderr);
-	dup2(saved, 2);
-	close(saved);
-	rewind(tmp);
-	size_t got = fread(errbuf, 1, sizeof errbuf - 1, tmp);
-	errbuf[got] = 0;
-	fclose(tmp);
+	stderr_release();
 	return rc;
 }
 

@@ -19,33 +19,11 @@
 #include "util/arena.h"
 #include "util/atomic.h"
 
-static char dir[128];
-
-static int setup(void **state)
-{
-	(void)state;
-	snprintf(dir, sizeof dir, "/tmp/strahl-test-atomic-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	char cmd[600];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static const char *at(const char *name)
-{
-	static char buf[256];
-	snprintf(buf, sizeof buf, "%s/%s", dir, name);
-	return buf;
-}
+#include "tmpdir.h"
 
 static int entries(void)
 {
-	DIR *d = opendir(dir);
+	DIR *d = opendir(tmpdir);
 	int n = 0;
 	struct dirent *e;
 	while (d && (e = readdir(d)))
@@ -59,7 +37,7 @@ static int entries(void)
 static void clear_dir(void)
 {
 	char cmd[600];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'/* '%s'/.[!.]*", dir, dir);
+	snprintf(cmd, sizeof cmd, "rm -rf '%s'/* '%s'/.[!.]*", tmpdir, tmpdir);
 	assert_int_equal(system(cmd), 0);
 }
 
@@ -70,7 +48,7 @@ static void atomic_commit__complete_file__appears_under_target_name(void **state
 	struct atomic_file af;
 	char err[256];
 	char target[256];
-	snprintf(target, sizeof target, "%s", at("out.bin"));
+	snprintf(target, sizeof target, "%s", path_in("out.bin"));
 	assert_true(atomic_open(&af, target, err, sizeof err));
 	assert_non_null(af.temp);
 	assert_non_null(strstr(af.temp, "/.out.bin.tmp"));
@@ -91,7 +69,7 @@ static void atomic_abort__after_writing__removes_temp_and_keeps_old(void **state
 	(void)state;
 	clear_dir();
 	char target[256];
-	snprintf(target, sizeof target, "%s", at("keep.bin"));
+	snprintf(target, sizeof target, "%s", path_in("keep.bin"));
 	FILE *fp = fopen(target, "w");
 	fputs("old", fp);
 	fclose(fp);
@@ -115,7 +93,7 @@ static void atomic_cleanup_all__registered_temp__is_removed(void **state)
 	clear_dir();
 	struct atomic_file af;
 	char err[256];
-	assert_true(atomic_open(&af, at("x.bin"), err, sizeof err));
+	assert_true(atomic_open(&af, path_in("x.bin"), err, sizeof err));
 	assert_int_equal(entries(), 1);
 	atomic_cleanup_all();
 	assert_int_equal(entries(), 0);
@@ -138,7 +116,7 @@ static void signal_cleanup__second_sigint__removes_temp_and_exits_130(void **sta
 		atomic_install_signal_cleanup(&stop);
 		struct atomic_file af;
 		char err[256];
-		if (!atomic_open(&af, at("render.png"), err, sizeof err))
+		if (!atomic_open(&af, path_in("render.png"), err, sizeof err))
 			_exit(10);
 		fputs("partial", af.fp);
 		fflush(af.fp);
@@ -168,7 +146,7 @@ static void signal_cleanup__sigterm_without_flag__exits_at_once(void **state)
 		atomic_install_signal_cleanup(NULL);
 		struct atomic_file af;
 		char err[256];
-		if (!atomic_open(&af, at("render.exr"), err, sizeof err))
+		if (!atomic_open(&af, path_in("render.exr"), err, sizeof err))
 			_exit(10);
 		raise(SIGTERM);
 		_exit(13);
@@ -192,7 +170,7 @@ static void oom_fail__during_write__removes_temp(void **state)
 		char err[256];
 		if (!freopen("/dev/null", "w", stderr))
 			_exit(9);
-		if (!atomic_open(&af, at("big.png"), err, sizeof err))
+		if (!atomic_open(&af, path_in("big.png"), err, sizeof err))
 			_exit(10);
 		oom_fail();
 	}
@@ -219,8 +197,8 @@ static void atomic_open__missing_folder__says_why(void **state)
 	(void)state;
 	struct atomic_file af;
 	char err[256] = "";
-	char p[256];
-	snprintf(p, sizeof p, "%s/none/x.png", dir);
+	char p[300];
+	snprintf(p, sizeof p, "%s/none/x.png", tmpdir);
 	assert_false(atomic_open(&af, p, err, sizeof err));
 	char want[400];
 	snprintf(want, sizeof want, "cannot write '%s': No such file or directory", p);
@@ -239,5 +217,5 @@ int main(void)
 		cmocka_unit_test(atomic_open__dash__writes_standard_output),
 		cmocka_unit_test(atomic_open__missing_folder__says_why),
 	};
-	return cmocka_run_group_tests(tests, setup, teardown);
+	return cmocka_run_group_tests(tests, make_dir, remove_dir);
 }

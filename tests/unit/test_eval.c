@@ -5,7 +5,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 static struct scene *ok_scene(struct fx_run *x, const char *text)
 {

@@ -24,6 +24,7 @@
 
 #include "image/img_io.h"
 #include "strahl/image.h"
+#include "tmpdir.h"
 
 #define assert_near(a, b, tol)                                                               \
 	do {                                                                                 \
@@ -31,46 +32,6 @@
 		if (!(fabs(a_ - b_) <= t_))                                                  \
 			fail_msg("%s = %.9g, expected %.9g (+-%g)", #a, a_, b_, t_);         \
 	} while (0)
-
-static char tmpdir[256];
-
-static int make_dir(void **state)
-{
-	(void)state;
-	snprintf(tmpdir, sizeof tmpdir, "/tmp/strahl-test-image-XXXXXX");
-	return mkdtemp(tmpdir) ? 0 : -1;
-}
-
-static int remove_dir(void **state)
-{
-	(void)state;
-	char cmd[600];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", tmpdir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static const char *path_in(const char *name)
-{
-	static char buf[4][400];
-	static int k;
-	k = (k + 1) & 3;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", tmpdir, name);
-	return buf[k];
-}
-
-/* Files in tmpdir whose name starts with '.' (temporary files). */
-static int count_hidden(void)
-{
-	DIR *d = opendir(tmpdir);
-	int n = 0;
-	struct dirent *e;
-	while (d && (e = readdir(d)))
-		if (e->d_name[0] == '.' && strcmp(e->d_name, ".") && strcmp(e->d_name, ".."))
-			n++;
-	if (d)
-		closedir(d);
-	return n;
-}
 
 static struct img_encoding srgb = {false, 1.0};
 static struct img_encoding lin = {true, 1.0};

@@ -12,23 +12,12 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "app/app.h"
-
-static char dir[64];
-static char errbuf[4096];
-
-static const char *path(const char *name)
-{
-	static char p[4][256];
-	static int k;
-	k = (k + 1) % 4;
-	snprintf(p[k], sizeof p[k], "%s/%s", dir, name);
-	return p[k];
-}
+#include "app_fixtures.h"
+#include "tmpdir.h"
 
 static void put(const char *name, const char *text)
 {
-	FILE *f = fopen(path(name), "w");
+	FILE *f = fopen(path_in(name), "w");
 	assert_non_null(f);
 	fputs(text, f);
 	fclose(f);
@@ -37,34 +26,10 @@ static void put(const char *name, const char *text)
 static int read_ini(struct job *j, const char *arg)
 {
 	job_init(j, "render ");
-	fflush(stderr);
-	int saved = dup(2);
-	FILE *tmp = tmpfile();
-	dup2(fileno(tmp), 2);
+	stderr_capture();
 	int rc = ini_read(j, arg, NULL);
-	fflush(stderr);
-	dup2(saved, 2);
-	close(saved);
-	rewind(tmp);
-	size_t got = fread(errbuf, 1, sizeof errbuf - 1, tmp);
-	errbuf[got] = 0;
-	fclose(tmp);
+	stderr_release();
 	return rc;
-}
-
-static int setup(void **state)
-{
-	(void)state;
-	strcpy(dir, "/tmp/test_ini_XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	char cmd[128];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
 }
 
 static void keys__comments_quotes_and_blanks(void **state)
@@ -78,7 +43,7 @@ static void keys__comments_quotes_and_blanks(void **state)
 		     "// another comment\n"
 		     "Antialias=On\n"
 		     "+Q5 -J declare=Fp=0 +KFF3\n");
-	assert_int_equal(read_ini(&j, path("a.ini")), 0);
+	assert_int_equal(read_ini(&j, path_in("a.ini")), 0);
 	assert_int_equal(j.ro.width, 320);
 	assert_int_equal(j.ro.height, 240);
 	assert_string_equal(j.input, "my scene.pov");
@@ -96,18 +61,18 @@ static void sections__head_always_section_when_chosen(void **state)
 	(void)state;
 	struct job j;
 	put("s.ini", "Width=8\nHeight=6\n[Low]\nWidth=2\n[High]\nWidth=16\nHeight=12\n");
-	assert_int_equal(read_ini(&j, path("s.ini")), 0);
+	assert_int_equal(read_ini(&j, path_in("s.ini")), 0);
 	assert_int_equal(j.ro.width, 8);
 	char arg[300];
-	snprintf(arg, sizeof arg, "%s[high]", path("s.ini"));
+	snprintf(arg, sizeof arg, "%s[high]", path_in("s.ini"));
 	assert_int_equal(read_ini(&j, arg), 0);
 	assert_int_equal(j.ro.width, 16);
 	assert_int_equal(j.ro.height, 12);
-	snprintf(arg, sizeof arg, "%s[Low]", path("s.ini"));
+	snprintf(arg, sizeof arg, "%s[Low]", path_in("s.ini"));
 	assert_int_equal(read_ini(&j, arg), 0);
 	assert_int_equal(j.ro.width, 2);
 	assert_int_equal(j.ro.height, 6);
-	snprintf(arg, sizeof arg, "%s[None]", path("s.ini"));
+	snprintf(arg, sizeof arg, "%s[None]", path_in("s.ini"));
 	assert_int_equal(read_ini(&j, arg), EXIT_USAGE);
 	assert_non_null(strstr(errbuf, "no section [None]"));
 }
@@ -117,13 +82,13 @@ static void unknown_keys__warn_with_file_and_line(void **state)
 	(void)state;
 	struct job j;
 	put("u.ini", "Width=8\n\nFrobnicate=1\n");
-	assert_int_equal(read_ini(&j, path("u.ini")), 0);
+	assert_int_equal(read_ini(&j, path_in("u.ini")), 0);
 	char want[300];
-	snprintf(want, sizeof want, "%s:3: warning: unknown INI key 'Frobnicate'", path("u.ini"));
+	snprintf(want, sizeof want, "%s:3: warning: unknown INI key 'Frobnicate'", path_in("u.ini"));
 	assert_non_null(strstr(errbuf, want));
 	put("b.ini", "Width=8\nHeight=zero\n");
-	assert_int_equal(read_ini(&j, path("b.ini")), EXIT_USAGE);
-	snprintf(want, sizeof want, "%s:2: error: bad value in 'Height=zero'", path("b.ini"));
+	assert_int_equal(read_ini(&j, path_in("b.ini")), EXIT_USAGE);
+	snprintf(want, sizeof want, "%s:2: error: bad value in 'Height=zero'", path_in("b.ini"));
 	assert_non_null(strstr(errbuf, want));
 }
 
@@ -133,16 +98,16 @@ static void nested__ini_names_another(void **state)
 	struct job j;
 	put("inner.ini", "Width=99\n");
 	char text[300];
-	snprintf(text, sizeof text, "Width=1\n%s\nHeight=7\n", path("inner.ini"));
+	snprintf(text, sizeof text, "Width=1\n%s\nHeight=7\n", path_in("inner.ini"));
 	put("outer.ini", text);
-	assert_int_equal(read_ini(&j, path("outer.ini")), 0);
+	assert_int_equal(read_ini(&j, path_in("outer.ini")), 0);
 	assert_int_equal(j.ro.width, 99);
 	assert_int_equal(j.ro.height, 7);
-	snprintf(text, sizeof text, "%s\n", path("self.ini"));
+	snprintf(text, sizeof text, "%s\n", path_in("self.ini"));
 	put("self.ini", text);
-	assert_int_equal(read_ini(&j, path("self.ini")), EXIT_USAGE);
+	assert_int_equal(read_ini(&j, path_in("self.ini")), EXIT_USAGE);
 	assert_non_null(strstr(errbuf, "nested"));
-	assert_int_equal(read_ini(&j, path("missing.ini")), EXIT_IO);
+	assert_int_equal(read_ini(&j, path_in("missing.ini")), EXIT_IO);
 }
 
 static void povini__is_read_first(void **state)
@@ -150,7 +115,7 @@ static void povini__is_read_first(void **state)
 	(void)state;
 	struct job j;
 	put("env.ini", "Width=33\n");
-	setenv("POVINI", path("env.ini"), 1);
+	setenv("POVINI", path_in("env.ini"), 1);
 	job_init(&j, "render ");
 	assert_int_equal(ini_read_default(&j), 0);
 	assert_int_equal(j.ro.width, 33);
@@ -170,5 +135,5 @@ int main(void)
 		cmocka_unit_test(nested__ini_names_another),
 		cmocka_unit_test(povini__is_read_first),
 	};
-	return cmocka_run_group_tests(tests, setup, teardown);
+	return cmocka_run_group_tests(tests, make_dir, remove_dir);
 }

@@ -13,7 +13,7 @@
 #include "strahl/lower.h"
 #include "render/noise.h"
 #include "render/pigment.h"
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 /* one 16-bit step of POV-Ray's output, plus its rounding */
 #define Q16 (1.0 / 65535.0)

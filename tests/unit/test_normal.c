@@ -14,7 +14,7 @@
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 #define TOL 1e-12
 

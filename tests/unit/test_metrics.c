@@ -1,5 +1,5 @@
-/* test_compare.c - image metrics on synthetic pictures with known answers,
- * and strahl compare's exit statuses. */
+/* test_metrics.c - image metrics (src/image/metrics.c) on synthetic
+ * pictures with known answers, the heat map and its legend text. */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -15,7 +15,6 @@
 
 #include "image/img_io.h"
 #include "image/metrics.h"
-#include "strahl/cli.h"
 #include "strahl/image.h"
 
 #define assert_near(a, b, tol)                                                               \
@@ -210,130 +209,6 @@ static void text__drawn__changes_pixels_inside_its_width(void **state)
 	img_free(im);
 }
 
-/* ---- the command -------------------------------------------------------- */
-
-static char dir[128];
-
-static int setup(void **state)
-{
-	(void)state;
-	snprintf(dir, sizeof dir, "/tmp/strahl-test-compare-XXXXXX");
-	return mkdtemp(dir) ? 0 : -1;
-}
-
-static int teardown(void **state)
-{
-	(void)state;
-	char cmd[600];
-	snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
-	return system(cmd) == 0 ? 0 : -1;
-}
-
-static const char *file_at(const char *name)
-{
-	static char buf[4][256];
-	static int k;
-	k = (k + 1) & 3;
-	snprintf(buf[k], sizeof buf[k], "%s/%s", dir, name);
-	return buf[k];
-}
-
-static void write_png(const char *name, float v, int dx)
-{
-	struct image *im = img_new(16, 8);
-	assert_non_null(im);
-	for (int i = 0; i < 16 * 8; i++) {
-		im->px[4 * i] = im->px[4 * i + 1] = im->px[4 * i + 2] = v;
-		im->px[4 * i + 3] = 1;
-	}
-	if (dx)
-		im->px[0] = v + 0.25f * (float)dx;
-	struct img_write_opts o = {.bits = 8, .enc = {true, 1.0}};
-	char err[256];
-	assert_true(img_write(file_at(name), im, &o, err, sizeof err));
-	img_free(im);
-}
-
-static int run(int n, ...)
-{
-	char *argv[16];
-	va_list ap;
-	va_start(ap, n);
-	argv[0] = (char *)"compare";
-	for (int i = 0; i < n; i++)
-		argv[i + 1] = va_arg(ap, char *);
-	va_end(ap);
-	argv[n + 1] = NULL;
-	fflush(stdout);
-	return cmd_compare(n + 1, argv);
-}
-
-static void cmd_compare__exit_statuses__follow_the_contract(void **state)
-{
-	(void)state;
-	write_png("a.png", 0.5f, 0);
-	write_png("b.png", 0.5f, 1);
-	char a[256], b[256], missing[256];
-	snprintf(a, sizeof a, "%s", file_at("a.png"));
-	snprintf(b, sizeof b, "%s", file_at("b.png"));
-	snprintf(missing, sizeof missing, "%s", file_at("missing.png"));
-	assert_int_equal(run(3, "--quiet", a, a), 0);
-	assert_int_equal(run(3, "--quiet", a, b), 0); /* no criteria: compared */
-	assert_int_equal(run(5, "--quiet", "--min-psnr", "99", a, b), 1);
-	assert_int_equal(run(5, "--quiet", "--min-psnr", "20", a, b), 0);
-	assert_int_equal(run(5, "--quiet", "--max-bad", "0", a, b), 1);
-	assert_int_equal(run(5, "--quiet", "--max-bad", "1", a, b), 0); /* 1 of 128 = 0.78% */
-	assert_int_equal(run(4, "--quiet", "--max-bad=0", "--tolerance=64/255", a), 2);
-	assert_int_equal(run(5, "--quiet", "--max-bad=0", "--tolerance=64/255", a, b), 0);
-	assert_int_equal(run(6, "--quiet", "--max-bad=0", "--tolerance", "0.2", a, b), 1);
-	assert_int_equal(run(3, "--quiet", a, missing), 3);
-	assert_int_equal(run(1, a), 2);
-	assert_int_equal(run(4, a, b, a), 2);
-	assert_int_equal(run(3, "--bogus", a, b), 2);
-	assert_int_equal(run(4, "--tolerance", "lots", a, b), 2);
-	assert_int_equal(run(2, "--min-psnr", a), 2);
-	assert_int_equal(run(1, "--help"), 0);
-}
-
-static void cmd_compare__different_sizes__exit_3(void **state)
-{
-	(void)state;
-	write_png("c.png", 0.5f, 0);
-	struct image *im = img_new(5, 5);
-	struct img_write_opts o = {.bits = 8, .enc = {true, 1.0}};
-	char err[256];
-	assert_true(img_write(file_at("small.png"), im, &o, err, sizeof err));
-	img_free(im);
-	char c[256], s[256];
-	snprintf(c, sizeof c, "%s", file_at("c.png"));
-	snprintf(s, sizeof s, "%s", file_at("small.png"));
-	assert_int_equal(run(3, "--quiet", c, s), 3);
-}
-
-static void cmd_compare__pictures__are_written_as_png(void **state)
-{
-	(void)state;
-	write_png("d.png", 0.3f, 0);
-	write_png("e.png", 0.3f, 2);
-	char d[256], e[256], h[256], s[256];
-	snprintf(d, sizeof d, "%s", file_at("d.png"));
-	snprintf(e, sizeof e, "%s", file_at("e.png"));
-	snprintf(h, sizeof h, "%s", file_at("heat.png"));
-	snprintf(s, sizeof s, "%s", file_at("sbs.png"));
-	assert_int_equal(run(7, "--quiet", "--diff", h, "--side-by-side", s, d, e), 0);
-	struct img_file f;
-	char err[256];
-	assert_true(img_read(h, &f, err, sizeof err));
-	assert_true(f.width >= 16 && f.height > 8);
-	img_file_release(&f);
-	assert_true(img_read(s, &f, err, sizeof err));
-	assert_true(f.width > 3 * 16);
-	img_file_release(&f);
-	char bad[256];
-	snprintf(bad, sizeof bad, "%s/no/such/dir/x.png", dir);
-	assert_int_equal(run(5, "--quiet", "--diff", bad, d, e), 3);
-}
-
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -345,9 +220,6 @@ int main(void)
 		cmocka_unit_test(metrics__linear_against_srgb__compares_encoded),
 		cmocka_unit_test(heatmap__small_images__are_wide_enough_for_the_legend),
 		cmocka_unit_test(text__drawn__changes_pixels_inside_its_width),
-		cmocka_unit_test(cmd_compare__exit_statuses__follow_the_contract),
-		cmocka_unit_test(cmd_compare__different_sizes__exit_3),
-		cmocka_unit_test(cmd_compare__pictures__are_written_as_png),
 	};
-	return cmocka_run_group_tests(tests, setup, teardown);
+	return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -1,4 +1,4 @@
-/* test_front.c - the token stream and directives, through strahl_compile.
+/* test_directive.c - the token stream and directives, through strahl_compile.
  * Expected outputs were checked against povray 3.7.0.10 (#debug). */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -9,7 +9,7 @@
 #include <unistd.h>
 #include <sys/stat.h>
 
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 #define OBJ "\nsphere{0,1}\n"
 

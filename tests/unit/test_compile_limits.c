@@ -1,4 +1,4 @@
-/* test_hostile_values.c - degenerate values and limits end in located
+/* test_compile_limits.c - degenerate values and limits end in located
  * diagnostics (issue #8 parts 3 and 4). */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -10,33 +10,24 @@
 
 #include <cmocka.h>
 
-#include "strahl/compile.h"
+#include "front_fixtures.h"
 #include "strahl/scene.h"
 
 /* Compiles text; returns the error count and the diagnostics in msg. */
 static int compile_text(const char *text, char *msg, size_t cap, int *nwarn)
 {
 	struct compile_opts co;
-	struct compile_result r;
-	FILE *d = tmpfile();
-	size_t n;
+	struct fx_run x;
 	int ne;
-	assert_non_null(d);
 	compile_opts_default(&co);
-	co.path = "t.scene";
-	co.text = text;
-	co.diag = d;
 	co.quiet = true;
 	co.limits.max_loop_iterations = 1000;
-	strahl_compile(&co, &r);
-	ne = r.nerrors;
+	fx_compile_opts(&x, &co, text);
+	ne = x.r.nerrors;
 	if (nwarn)
-		*nwarn = r.nwarnings;
-	compile_result_release(&r);
-	rewind(d);
-	n = fread(msg, 1, cap - 1, d);
-	msg[n] = 0;
-	fclose(d);
+		*nwarn = x.r.nwarnings;
+	snprintf(msg, cap, "%s", x.out ? x.out : "");
+	fx_release(&x);
 	return ne;
 }
 

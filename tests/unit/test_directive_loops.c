@@ -1,4 +1,4 @@
-/* test_loop_budget.c - the iterations of all loops of one compilation
+/* test_directive_loops.c - the iterations of all loops of one compilation
  * together are bounded (limits.max_total_iterations), so nested loops each
  * under the per-loop limit cannot multiply (issue #8). */
 #include <setjmp.h>
@@ -11,30 +11,22 @@
 
 #include <cmocka.h>
 
-#include "strahl/compile.h"
+#include "front_fixtures.h"
 
 /* Compiles text under the given limits; the diagnostics land in msg. */
 static bool compile_loops(const char *text, long per_loop, long total, char *msg, size_t cap)
 {
 	struct compile_opts co;
-	struct compile_result r;
-	FILE *d = tmpfile();
-	size_t n;
+	struct fx_run x;
 	bool ok;
-	assert_non_null(d);
 	compile_opts_default(&co);
-	co.path = "t.scene";
-	co.text = text;
-	co.diag = d;
 	co.quiet = true;
 	co.limits.max_loop_iterations = per_loop;
 	co.limits.max_total_iterations = total;
-	ok = strahl_compile(&co, &r);
-	compile_result_release(&r);
-	rewind(d);
-	n = fread(msg, 1, cap - 1, d);
-	msg[n] = 0;
-	fclose(d);
+	fx_compile_opts(&x, &co, text);
+	ok = x.ok;
+	snprintf(msg, cap, "%s", x.out ? x.out : "");
+	fx_release(&x);
 	return ok;
 }
 

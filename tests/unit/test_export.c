@@ -1,4 +1,4 @@
-/* test_front_export.c - scene_export_sdl() writes flat SDL that compiles back
+/* test_export.c - scene_export_sdl() writes flat SDL that compiles back
  * to the same scene graph, and scene_dump() shows it. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 /* scene_dump text without the "(file:line:col)" locations */
 static char *dump_text(const struct scene *s)

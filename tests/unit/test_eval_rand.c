@@ -1,4 +1,4 @@
-/* test_rand.c - seed()/rand() give POV-Ray 3.7's exact sequences.
+/* test_eval_rand.c - seed()/rand() give POV-Ray 3.7's exact sequences.
  * The expected digits were printed by povray 3.7.0.10 with #debug. */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -6,7 +6,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 #define THREE(s) "#declare R = seed(" s ");\n" \
 	"#debug concat(str(rand(R),0,10),\" \",str(rand(R),0,10),\" \",str(rand(R),0,10),\"\\n\")\nsphere{0,1}\n"

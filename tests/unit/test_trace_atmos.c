@@ -1,4 +1,4 @@
-/* test_atmosphere.c - sky_sphere and fog: parsing, defaults and the
+/* test_trace_atmos.c - sky_sphere and fog: parsing, defaults and the
  * colours of rays that miss or travel through fog (POVRAY_FACTS 7.1,
  * POV-Ray 3.7 ComputeSky / ComputeFog). */
 #include <setjmp.h>
@@ -11,7 +11,7 @@
 #include "strahl/image.h"
 #include "strahl/lower.h"
 #include "strahl/render.h"
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 /* Compile text (which must compile) and render its centre pixel (1x1
  * picture: the camera's own direction) in the working colour space. */

@@ -1,7 +1,7 @@
-/* test_front_fixtures.h - compile scene text in tests and capture diagnostics.
+/* front_fixtures.h - compile scene text in tests and capture diagnostics.
  * Header-only (static functions) for the front end's test programs. */
-#ifndef STRAHL_TESTS_TEST_FRONT_FIXTURES_H
-#define STRAHL_TESTS_TEST_FRONT_FIXTURES_H
+#ifndef STRAHL_TESTS_FRONT_FIXTURES_H
+#define STRAHL_TESTS_FRONT_FIXTURES_H
 
 #include <math.h>
 #include <stdio.h>

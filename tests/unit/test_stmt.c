@@ -1,4 +1,4 @@
-/* test_scene_grammar.c - the statement grammar (grammar/scene.y): scene
+/* test_stmt.c - the statement grammar (grammar/scene.y): scene
  * items, objects, CSG, object modifiers and transformations, read through
  * strahl_compile and checked on the scene graph.  Where the result is
  * POV-Ray's, it is POV-Ray 3.7's reading of the same text (SDL_SUBSET 3). */
@@ -9,7 +9,7 @@
 #include <cmocka.h>
 
 #include "strahl/scene.h"
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 static const struct scene_object *obj(const struct fx_run *x, size_t i)
 {

@@ -1,4 +1,4 @@
-/* test_shading.c - each shading term against POV-Ray's formulas and the
+/* test_trace_shade.c - each shading term against POV-Ray's formulas and the
  * VERIFIED numbers of POVRAY_FACTS (single-pixel renders: the default
  * camera at the origin looks along +z, so a 1x1 image traces one ray down
  * the z axis). */

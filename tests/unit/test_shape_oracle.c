@@ -1,4 +1,4 @@
-/* test_numerics.c - the intersection code against a binary128 oracle at
+/* test_shape_oracle.c - the intersection code against a binary128 oracle at
  * every scale (issue #6 part 4).
  *
  * The oracle is written here in __float128 arithmetic alone (square root

@@ -1,4 +1,4 @@
-/* test_grammar.c - the bison expression grammar (grammar/expr.y), its
+/* test_expr.c - the bison expression grammar (grammar/expr.y), its
  * trees and the expression cache of loop and macro bodies, through
  * strahl_compile and #debug output.  Where a result is POV-Ray's, it was
  * checked with povray 3.7.0.10 (SDL_SUBSET 2). */
@@ -8,7 +8,7 @@
 #include <stdint.h>
 #include <cmocka.h>
 
-#include "test_front_fixtures.h"
+#include "front_fixtures.h"
 
 #define OBJ "\nsphere { 0, 1 }\n"
 

@@ -1,4 +1,4 @@
-/* test_camera.c - primary rays (POVRAY_FACTS 1.4). */
+/* test_render_camera.c - primary rays (POVRAY_FACTS 1.4). */
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
