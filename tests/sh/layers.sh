@@ -43,5 +43,13 @@ plant circle src/util/arena.h '#include "util/atomic.h"'
 [ -f "$T/circle/src/util/atomic.h" ] && grep -q 'util/arena.h' "$T/circle/src/util/atomic.c" &&
 	expect circle 'include makes a circle: .*src/util/a.* -> .*src/util/a'
 
+# the README's "How the code is laid out" names every folder of src/
+sect=$(sed -n '/^## How the code is laid out/,/^## /p' "$ROOT/README.md")
+[ -n "$sect" ] || say "README.md has no section 'How the code is laid out'"
+for d in "$ROOT"/src/*/; do
+	n=src/$(basename "$d")/
+	printf '%s\n' "$sect" | grep -q "^$n" || say "README's layout section does not list $n"
+done
+
 [ "$fail" -eq 0 ] && echo "layers: ok"
 exit "$fail"
