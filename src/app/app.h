@@ -169,6 +169,14 @@ struct frame_times {
 /* 0 or an exit status; out NULL writes no picture (-F). */
 int pipeline_frame(struct job *j, const char *out, long frame, struct frame_times *ft);
 bool compile_job(struct job *j, struct compile_result *cr, FILE *diag);
+/* The -M file and the picture out (NULL: none) of a rendered frame; 0 or
+ * EXIT_IO after a message. */
+int write_outputs(struct job *j, const char *out, const struct compile_result *cr, const struct image *im);
+/* cmd_render.c: after args_read, the size limit, the format and the region
+ * (0 or an exit status); the name frame (-1: no number) is written to, NULL
+ * for -F (kept until exit). */
+int job_settle(struct job *j);
+char *frame_output(const struct job *j, const struct frames *fr, long frame);
 void summary_print(const struct job *j, const struct frame_times *ft, long nframes, FILE *out);
 
 #endif

@@ -57,7 +57,7 @@ static int settle_format(struct job *j)
 }
 
 /* The name frame (or -1) is written to; NULL for -F. */
-static char *frame_output(const struct job *j, const struct frames *fr, long frame)
+char *frame_output(const struct job *j, const struct frames *fr, long frame)
 {
 	if (j->output_off)
 		return NULL;
@@ -95,6 +95,14 @@ static int run_frames(struct job *j, const struct frames *fr, struct frame_times
 	return 0;
 }
 
+int job_settle(struct job *j)
+{
+	int rc;
+	if ((rc = check_size(j)) || (rc = settle_format(j)) || (rc = region_resolve(j)))
+		return rc;
+	return 0;
+}
+
 int cmd_render(int argc, char **argv)
 {
 	struct job j;
@@ -103,7 +111,7 @@ int cmd_render(int argc, char **argv)
 	int rc = args_read(&j, argc, argv, &done);
 	if (rc || done)
 		return rc;
-	if ((rc = check_size(&j)) || (rc = settle_format(&j)) || (rc = region_resolve(&j)))
+	if ((rc = job_settle(&j)))
 		return rc;
 	struct frames fr;
 	if ((rc = anim_resolve(&j, &fr)))

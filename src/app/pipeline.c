@@ -135,8 +135,7 @@ static bool write_deps(const char *depfile, const char *target, const struct com
 	return atomic_commit(&af, err, errlen);
 }
 
-static int write_outputs(struct job *j, const char *out, const struct compile_result *cr,
-			 const struct image *im)
+int write_outputs(struct job *j, const char *out, const struct compile_result *cr, const struct image *im)
 {
 	char err[512];
 	if (j->write_deps && out) {
