@@ -48,7 +48,12 @@ $(B)/config.mk: tools/bootstrap.sh
 	$(Q)sh tools/bootstrap.sh
 	$(Q){ echo "PKG_CFLAGS := $$($(PKG_CONFIG) --cflags libpng libjpeg OpenEXR cmocka freetype2)"; \
 	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng libjpeg freetype2) -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
-	      echo "CMOCKA_LIBS := $$($(PKG_CONFIG) --libs cmocka)"; } > $@.tmp && mv $@.tmp $@
+	      echo "CMOCKA_LIBS := $$($(PKG_CONFIG) --libs cmocka)"; \
+	      if command -v mpicc >/dev/null 2>&1 && mpicc --showme:compile >/dev/null 2>&1; then \
+		echo "MPI_CFLAGS := $$(mpicc --showme:compile)"; echo "MPI_LIBS := $$(mpicc --showme:link)"; \
+	      elif $(PKG_CONFIG) --exists ompi-c 2>/dev/null; then \
+		echo "MPI_CFLAGS := $$($(PKG_CONFIG) --cflags ompi-c)"; echo "MPI_LIBS := $$($(PKG_CONFIG) --libs ompi-c)"; \
+	      fi; } > $@.tmp && mv $@.tmp $@
 
 # ---- flags ------------------------------------------------------------------
 WARN := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes -Wmissing-prototypes \
@@ -71,7 +76,9 @@ GEN_CFLAGS  = $(ALL_CFLAGS) -Wno-unused-function -Wno-sign-compare -Wno-missing-
 	      -Wno-missing-declarations -Wno-unused-parameter
 
 # ---- sources ----------------------------------------------------------------
-LIB_SRC   := $(sort $(wildcard src/*/*.c))
+# src/mpi is strahl-mpi's own (MPI's headers), not the library's
+LIB_SRC   := $(sort $(filter-out src/mpi/%,$(wildcard src/*/*.c)))
+MPI_SRC   := $(sort $(wildcard src/mpi/*.c))
 GRAMMAR_Y := $(wildcard grammar/*.y)
 GRAMMAR_L := $(wildcard grammar/*.l)
 GEN_C     := $(patsubst grammar/%.y,$(B)/gen/%.tab.c,$(GRAMMAR_Y)) \
@@ -83,10 +90,16 @@ LIB_OBJ   := $(patsubst src/%.c,$(B)/obj/%.o,$(LIB_SRC)) \
 MAIN_OBJ  := $(B)/obj/main.o
 LIB       := $(B)/libstrahl.a
 BIN       := $(B)/strahl
+# strahl-mpi: built when Open MPI's compiler wrapper (or pkg-config's ompi-c)
+# is there (Debian: libopenmpi-dev, which the bootstrap installs)
+MPI_OBJ   := $(patsubst src/%.c,$(B)/obj/%.o,$(MPI_SRC))
+ifneq ($(MPI_LIBS),)
+MPI_BIN   := $(B)/strahl-mpi
+endif
 TEST_SRC  := $(sort $(wildcard tests/unit/test_*.c))
 TEST_BIN  := $(patsubst tests/unit/%.c,$(B)/tests/%,$(TEST_SRC))
 
-all: $(BIN)
+all: $(BIN) $(MPI_BIN)
 
 .SECONDARY: $(GEN_C) $(GEN_H)
 
@@ -109,6 +122,15 @@ $(B)/obj/%.o: src/%.c $(B)/config.mk | $(GEN_H)
 	$(call say,CC,$<)
 	@mkdir -p $(@D)
 	$(Q)$(CC) $(ALL_CFLAGS) -c -o $@ $<
+
+$(B)/obj/mpi/%.o: src/mpi/%.c $(B)/config.mk | $(GEN_H)
+	$(call say,MPICC,$<)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) $(MPI_CFLAGS) -c -o $@ $<
+
+$(B)/strahl-mpi: $(MPI_OBJ) $(LIB)
+	$(call say,LINK,$@)
+	$(Q)$(CC) $(ALL_LDFLAGS) -o $@ $(MPI_OBJ) $(LIB) $(LIBS) $(MPI_LIBS) -lpthread
 
 $(LIB): $(LIB_OBJ)
 	$(call say,AR,$@)
@@ -141,7 +163,7 @@ ifeq ($(EXAMPLES),)
 endif
 
 # ---- tests -------------------------------------------------------------------
-check: $(BIN) $(TEST_BIN) $(B)/tests/fuzz_replay
+check: $(BIN) $(MPI_BIN) $(TEST_BIN) $(B)/tests/fuzz_replay
 	$(Q)sh tests/check.sh $(B)
 
 # the fuzz entry point as a replay program for tests/fuzz/regressions
@@ -157,7 +179,7 @@ conformance: $(BIN)
 references: $(BIN)
 	$(Q)sh tests/references.sh $(B)
 
-bench: $(BIN)
+bench: $(BIN) $(MPI_BIN)
 	$(Q)sh tools/bench.sh $(B)
 
 # the speed/accuracy curve of both renderers
@@ -210,7 +232,7 @@ fuzz-afl: $(B)/fuzz/fuzz_scene_afl
 		-- $(B)/fuzz/fuzz_scene_afl
 
 # ---- install -----------------------------------------------------------------
-install: $(BIN)
+install: $(BIN) $(MPI_BIN)
 	install -d '$(DESTDIR)$(BINDIR)' '$(DESTDIR)$(MANDIR)/man1' '$(DESTDIR)$(MANDIR)/man5' '$(DESTDIR)$(SHAREDIR)'
 	install -m 755 $(BIN) '$(DESTDIR)$(BINDIR)/strahl'
 	install -m 644 man/strahl.1 '$(DESTDIR)$(MANDIR)/man1/strahl.1'

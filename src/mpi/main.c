@@ -1,0 +1,172 @@
+/* main.c - strahl-mpi: strahl render across the ranks of an MPI job.
+ *
+ *   mpirun -np N strahl-mpi render [strahl render's options, POV-Ray
+ *                                   switches, INI files] SCENE
+ *
+ * Every rank reads the same command line, compiles and lowers the scene
+ * itself, and takes units of work from rank 0's queue (work.c): whole
+ * frames when an animation has at least as many frames as there are ranks
+ * (frames.c), else tiles of each frame (tiles.c).  Each rank renders with
+ * its own OpenMP threads (--threads, OMP_NUM_THREADS).  Exit status as
+ * strahl render's, the same on every rank. */
+#include <fcntl.h>
+#include <mpi.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "mpi/smpi.h"
+#include "util/atomic.h"
+
+#define STRAHL_VERSION "0.1.0"
+
+static const char mpi_help[] =
+	"Usage: mpirun [-np N] strahl-mpi render [OPTION | +SWITCH | KEY=VALUE | FILE.ini]... [FILE]\n"
+	"Render a picture or an animation with strahl across the ranks of an MPI job:\n"
+	"the same options as 'strahl render' (see strahl render --help), the same\n"
+	"picture byte for byte.  Rank 0 hands out tiles of a frame, or whole frames\n"
+	"of an animation that has at least as many frames as ranks; each rank\n"
+	"renders with --threads (or OMP_NUM_THREADS) threads.\n\n"
+	"  -h, --help     show this help\n"
+	"      --version  show the version\n\n"
+	"Exit status: 0 success, 1 errors in the scene, 2 usage errors,\n"
+	"3 I/O or system errors, 130 interrupted.\n";
+
+int compile_everywhere(struct mpi_job *m, struct compile_result *cr)
+{
+	struct job *j = m->j;
+	char *text = NULL;
+	size_t len = 0;
+	FILE *mem = m->rank ? open_memstream(&text, &len) : NULL;
+	bool ok = compile_job(j, cr, mem);
+	if (mem)
+		fclose(mem);
+	int rc = ok ? 0 : cr->oom || cr->io_error ? EXIT_IO : EXIT_SCENE;
+	if (app_interrupted)
+		rc = EXIT_INTERRUPTED;
+	int bad = all_ok(rc == 0), worst = rc;
+	MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+	if (bad > 0 && m->rank == bad) {
+		if (text)
+			fwrite(text, 1, len, stderr);
+		fprintf(stderr, "%s: error: rank %d could not compile '%s', which rank 0 compiled; nothing was "
+			"written\n", progname, bad, j->co.path);
+	}
+	free(text);
+	return worst;
+}
+
+/* The command line on every rank; only rank 0 says what is wrong with it
+ * (every rank would say the same).  0, or an exit status; *done: --help. */
+static int read_job(struct mpi_job *m, int argc, char **argv, bool *done)
+{
+	int saved[2] = { -1, -1 };
+	if (m->rank != 0) {
+		int null = open("/dev/null", O_WRONLY);
+		fflush(stdout);
+		fflush(stderr);
+		for (int fd = 1; fd <= 2 && null >= 0; fd++) {
+			saved[fd - 1] = dup(fd);
+			dup2(null, fd);
+		}
+		if (null >= 0)
+			close(null);
+	}
+	int rc = args_read(m->j, argc, argv, done);
+	if (!rc && !*done)
+		rc = job_settle(m->j);
+	if (!rc && !*done)
+		rc = anim_resolve(m->j, &m->fr);
+	if (m->rank != 0) {
+		fflush(stdout);
+		fflush(stderr);
+		for (int fd = 1; fd <= 2; fd++)
+			if (saved[fd - 1] >= 0) {
+				dup2(saved[fd - 1], fd);
+				close(saved[fd - 1]);
+			}
+	}
+	int bad = all_ok(rc == 0), worst = rc;
+	MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+	if (bad > 0 && m->rank == 0)
+		fprintf(stderr, "%s: error: rank %d was given a command line that rank 0 accepted and it did not\n",
+			progname, bad);
+	return worst;
+}
+
+static void print_summary(struct mpi_job *m)
+{
+	double v[3] = { m->ft.cpu, 0, 0 }, s[3];
+	MPI_Reduce(v, s, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+	if (m->rank != 0)
+		return;
+	m->ft.cpu = s[0];
+	m->ft.threads = (m->j->ro.threads > 0 ? m->j->ro.threads : omp_get_max_threads()) * m->size;
+	if (m->frames_done > 0)
+		summary_print(m->j, &m->ft, m->frames_done, NULL);
+}
+
+static int mpi_render(struct mpi_job *m, int argc, char **argv)
+{
+	bool done = false;
+	int rc = read_job(m, argc, argv, &done);
+	if (rc || done)
+		return rc;
+	struct job *j = m->j;
+	if (m->rank == 0)
+		streams_start(&j->streams);
+	long nframes = m->fr.last - m->fr.first + 1;
+	if (m->fr.animated && nframes >= m->size)
+		rc = mpi_frames(m);
+	else
+		rc = mpi_tiles(m);
+	bool show = j->stats || (!j->quiet && isatty(2));
+	int any = show;
+	MPI_Bcast(&any, 1, MPI_INT, 0, MPI_COMM_WORLD);
+	if (any)
+		print_summary(m);
+	return rc;
+}
+
+int main(int argc, char **argv)
+{
+	int provided = 0;
+	if (MPI_Init_thread(&argc, &argv, MPI_THREAD_FUNNELED, &provided) != MPI_SUCCESS) {
+		fprintf(stderr, "strahl-mpi: error: MPI could not start\n");
+		return EXIT_IO;
+	}
+	struct mpi_job m;
+	memset(&m, 0, sizeof m);
+	MPI_Comm_rank(MPI_COMM_WORLD, &m.rank);
+	MPI_Comm_size(MPI_COMM_WORLD, &m.size);
+	progname = "strahl-mpi";
+	atomic_install_signal_cleanup(&app_interrupted);
+	int rc;
+	const char *cmd = argc > 1 ? argv[1] : "";
+	if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0) {
+		if (m.rank == 0)
+			fputs(mpi_help, stdout);
+		rc = 0;
+	} else if (strcmp(cmd, "--version") == 0) {
+		if (m.rank == 0)
+			printf("strahl-mpi %s (MPI ranks: %d)\n", STRAHL_VERSION, m.size);
+		rc = 0;
+	} else if (strcmp(cmd, "render") == 0) {
+		struct job j;
+		job_init(&j, "render ");
+		m.j = &j;
+		rc = mpi_render(&m, argc - 1, argv + 1);
+	} else {
+		if (m.rank == 0) {
+			if (argc < 2)
+				fputs(mpi_help, stderr);
+			else
+				fprintf(stderr, "strahl-mpi: error: unknown command '%s' (strahl-mpi render ...)\n", cmd);
+		}
+		rc = EXIT_USAGE;
+	}
+	MPI_Finalize();
+	return rc;
+}
