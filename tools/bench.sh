@@ -37,29 +37,7 @@ run_one() {
 stat_of() { awk -v k="$1" '$1 == k { print $2; exit }' "$D/err.out"; }
 
 # ---- 1. the N x N sphere grid (640x480, AA off, 2 lights, phong, reflection 0.15)
-grid() {
-	cat <<SC
-#version 3.7;
-global_settings { assumed_gamma 1 }
-#declare N = $1;
-#declare R = seed(7);
-camera { location <0, N*0.9, -N*1.2> look_at <0, 0, N*0.1> right x*4/3 angle 60 }
-light_source { <N, N*2, -N> color rgb 1 }
-light_source { <-N, N, -N*0.5> color rgb 0.5 }
-plane { y, -0.5 pigment { rgb <0.7, 0.7, 0.7> } finish { reflection 0.15 } }
-#declare I = 0;
-#while (I < N)
-  #declare J = 0;
-  #while (J < N)
-    sphere { <I - N/2, 0, J - N/2>, 0.4
-      pigment { rgb <rand(R), rand(R), rand(R)> }
-      finish { phong 0.8 reflection 0.15 } }
-    #declare J = J + 1;
-  #end
-  #declare I = I + 1;
-#end
-SC
-}
+grid() { sh tools/bench/grid.sh "$1"; }
 
 # bench_pair NAME PARAM SCENE W H RUNS: strahl (with --stats) and POV-Ray
 # alternately; medians of wall time, strahl's phases and POV-Ray's Trace Time

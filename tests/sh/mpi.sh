@@ -1,0 +1,129 @@
+#!/bin/sh
+# strahl-mpi under mpirun: the picture byte for byte as strahl render's at 1,
+# 2 and 3 ranks with 1 and 2 threads, anti-aliasing off and on (methods 1
+# and 2), a region, an animation (whole frames per rank, and tiles when there
+# are fewer frames than ranks); a scene error on every rank and on one rank
+# (one message, no file); a killed rank and SIGTERM to the launcher (non-zero
+# status, the old file intact, no temporary file left).  The bootstrap
+# installs Open MPI: without it this test fails.
+set -u
+cd "$ROOT"
+SM="$ROOT/$B/strahl-mpi"
+fail() { echo "FAIL: $*"; exit 1; }
+[ -x "$SM" ] || fail "$B/strahl-mpi was not built (Open MPI's libopenmpi-dev missing? tools/bootstrap.sh installs it)"
+command -v mpirun >/dev/null 2>&1 || fail "mpirun missing (openmpi-bin; tools/bootstrap.sh installs it)"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+T=$(mktemp -d "${TMPDIR:-/tmp}/strahl-mpi.XXXXXX")
+trap 'rm -rf "$T"' EXIT
+mpi() { np=$1; shift; mpirun --oversubscribe --allow-run-as-root -np "$np" "$@"; }
+
+# ---- byte identity ----------------------------------------------------------
+# each anti-aliasing mode at 1, 2 and 3 ranks, 1 and 2 threads (mpirun starts
+# in about a second: not every combination)
+S=examples/showcase.scene
+SIZE="-W 160 -H 120"
+AA1="+A0.1 +AM1 +BS16"
+AA2="+A0.05 +AM2 +R3"
+"$STRAHL" render --quiet $SIZE -o "$T/ref0.png" "$S" || fail "strahl render $S"
+"$STRAHL" render --quiet $SIZE $AA1 -o "$T/ref1.png" "$S" || fail "strahl render $AA1"
+"$STRAHL" render --quiet $SIZE $AA2 -o "$T/ref2.png" "$S" || fail "strahl render $AA2"
+"$STRAHL" render --quiet $SIZE $AA1 +SC0.2 +EC0.7 +SR13 +ER101 -o "$T/ref3.png" "$S" || fail "region render"
+for k in 1 2; do
+	cmp -s "$T/ref$k.png" "$T/ref0.png" && fail "anti-aliasing $k changes nothing: the test would not see its tiles"
+done
+# ref ranks threads
+for c in "0 1 1" "0 2 2" "0 3 1" "1 1 2" "1 2 1" "1 3 2" "2 2 2" "2 3 1" "3 3 1"; do
+	set -- $c
+	case $1 in 0) aa= ;; 1) aa=$AA1 ;; 2) aa=$AA2 ;; 3) aa="$AA1 +SC0.2 +EC0.7 +SR13 +ER101" ;; esac
+	rm -f "$T/m.png"
+	mpi $2 "$SM" render --quiet --stats $SIZE $aa --threads $3 -o "$T/m.png" "$S" 2> "$T/stats" ||
+		fail "strahl-mpi -np $2 --threads $3 '$aa' failed: $(cat "$T/stats")"
+	cmp -s "$T/ref$1.png" "$T/m.png" || fail "-np $2 --threads $3 '$aa': not strahl render's picture"
+	# the ranks were there: the summary counts every rank's threads
+	grep -q "on $(($2 * $3)) thread" "$T/stats" || fail "-np $2 --threads $3: $(cat "$T/stats")"
+done
+
+# ---- animation ----------------------------------------------------------------
+cat > "$T/anim.pov" <<'EOF'
+#version 3.7;
+camera { location <0, 1, -4> look_at 0 }
+light_source { <3, 5, -4> color rgb 1 }
+sphere { <clock * 2 - 1, 0, 0>, 0.7 pigment { rgb <1, clock, 0.2> } }
+plane { y, -1 pigment { checker rgb 1 rgb 0.2 } }
+EOF
+mkdir "$T/ref" "$T/mf" "$T/mt"
+"$STRAHL" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/ref/a.png" "$T/anim.pov" || fail "strahl render animation"
+mpi 2 "$SM" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/mf/a.png" "$T/anim.pov" ||
+	fail "strahl-mpi animation, 5 frames on 2 ranks"
+mpi 3 "$SM" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 +SF2 +EF3 -o "$T/mt/a.png" "$T/anim.pov" ||
+	fail "strahl-mpi animation, 2 frames on 3 ranks"
+for f in 1 2 3 4 5; do
+	cmp -s "$T/ref/a$f.png" "$T/mf/a$f.png" || fail "frame $f (frames per rank) differs from strahl render's"
+done
+[ "$(ls "$T/mt")" = "$(printf 'a2.png\na3.png')" ] || fail "+SF2 +EF3 on 3 ranks wrote: $(ls "$T/mt")"
+for f in 2 3; do
+	cmp -s "$T/ref/a$f.png" "$T/mt/a$f.png" || fail "frame $f (tiles) differs from strahl render's"
+done
+
+# ---- a scene error --------------------------------------------------------------
+printf 'sphere { 0, 1 pigment { rgb 1 }\nbox { 0 }\n' > "$T/bad.pov"
+echo old > "$T/out.png"
+err=$(mpi 3 "$SM" render --quiet -W 32 -H 32 -o "$T/out.png" "$T/bad.pov" 2>&1); rc=$?
+[ $rc -ne 0 ] || fail "a scene error on every rank: exit 0"
+n=$(printf '%s\n' "$err" | grep -c 'bad.pov:2:1: error:')
+[ "$n" = 1 ] || fail "a scene error on 3 ranks printed $n times (want once): $err"
+[ "$(cat "$T/out.png")" = old ] || fail "a scene error replaced the output file"
+# only rank 1 lacks OK (mpirun's MPMD form gives the ranks different arguments)
+printf '#ifndef (OK) #error "this rank was not given OK" #end\nsphere { 0, 1 pigment { rgb 1 } }\n' > "$T/one.pov"
+err=$(mpirun --oversubscribe --allow-run-as-root -np 1 "$SM" render --quiet -W 32 -H 32 -DOK=1 -o "$T/out.png" \
+	"$T/one.pov" : -np 1 "$SM" render --quiet -W 32 -H 32 -o "$T/out.png" "$T/one.pov" 2>&1); rc=$?
+[ $rc -ne 0 ] || fail "a scene error on rank 1: exit 0"
+printf '%s\n' "$err" | grep -q "one.pov:1:14: error: #error: this rank was not given OK" ||
+	fail "the scene error on rank 1 is not shown: $err"
+printf '%s\n' "$err" | grep -q "strahl-mpi: error: rank 1 could not compile '.*one.pov', which rank 0 compiled; nothing was written" ||
+	fail "no closing message for the error on rank 1: $err"
+[ "$(cat "$T/out.png")" = old ] || fail "a scene error on rank 1 replaced the output file"
+# a usage error is said once
+err=$(mpi 3 "$SM" render --no-such-option "$T/anim.pov" 2>&1); rc=$?
+[ $rc -ne 0 ] || fail "an unknown option: exit 0"
+[ "$(printf '%s\n' "$err" | grep -c "unknown option '--no-such-option'")" = 1 ] || fail "usage error not said once: $err"
+
+# ---- a killed rank, SIGTERM to the launcher ----------------------------------------
+sh tools/bench/grid.sh 100 > "$T/grid.pov" || fail "tools/bench/grid.sh"
+SLOW="--quiet --threads 1 -W 800 -H 600 +A0 +AM1 +R5"
+# the pid of rank $2 of the mpirun $1, once it runs (empty after 10 s)
+rank_pid() {
+	k=0
+	while [ $k -lt 100 ]; do
+		for p in $(pgrep -P "$1" 2>/dev/null); do
+			if tr '\0' '\n' < /proc/$p/environ 2>/dev/null | grep -qx "OMPI_COMM_WORLD_RANK=$2"; then
+				echo "$p"; return 0
+			fi
+		done
+		sleep 0.1; k=$((k + 1))
+	done
+}
+echo old > "$T/out.png"
+mpirun --oversubscribe --allow-run-as-root -np 2 "$SM" render $SLOW -o "$T/out.png" "$T/grid.pov" > "$T/kill.log" 2>&1 &
+mp=$!
+r1=$(rank_pid $mp 1)
+[ -n "$r1" ] || { kill $mp; fail "rank 1 never started"; }
+sleep 1
+kill -KILL "$r1"
+wait $mp; rc=$?
+[ $rc -ne 0 ] || fail "a killed rank: exit 0"
+grep -q "rank 1 .*exited on signal 9 (Killed)" "$T/kill.log" || fail "no message naming the killed rank: $(cat "$T/kill.log")"
+[ "$(cat "$T/out.png")" = old ] || fail "a killed rank: the output file was replaced"
+ls -a "$T" | grep -q '\.tmp' && fail "a killed rank left a temporary file: $(ls -a "$T")"
+
+mpirun --oversubscribe --allow-run-as-root -np 2 "$SM" render $SLOW -o "$T/out.png" "$T/grid.pov" > "$T/term.log" 2>&1 &
+mp=$!
+[ -n "$(rank_pid $mp 1)" ] || { kill $mp; fail "rank 1 never started"; }
+sleep 1
+kill -TERM $mp
+wait $mp; rc=$?
+[ $rc -ne 0 ] || fail "SIGTERM: exit 0"
+grep -q "strahl-mpi: interrupted; '.*out.png' was not written" "$T/term.log" || fail "SIGTERM: $(cat "$T/term.log")"
+[ "$(cat "$T/out.png")" = old ] || fail "SIGTERM: the output file was replaced"
+ls -a "$T" | grep -q '\.tmp' && fail "SIGTERM left a temporary file: $(ls -a "$T")"
+echo "mpi: ok"
