@@ -7,7 +7,8 @@
 # Sections: the N x N sphere grid against POV-Ray, a 1M-triangle mesh2,
 # front-end throughput, start-up, OpenMP scaling, and a callgrind cost
 # ladder (instructions per pixel as features are added; skipped without
-# valgrind).  BENCH_ONLY="grid mesh frontend startup scaling ladder" runs
+# valgrind), and strahl-mpi's strong scaling across MPI ranks (mpi).
+# BENCH_ONLY="grid mesh frontend startup scaling ladder mpi" runs
 # only the sections named.
 set -eu
 B=${1:-build}
@@ -265,5 +266,58 @@ if want ladder && command -v valgrind >/dev/null 2>&1; then
 		csv ladder strahl "$nm" instr_per_pixel "$ip"
 		prev=$ip
 	done
+fi
+# ---- 7. strahl-mpi: strong scaling of the grid across MPI ranks
+if want mpi; then
+if [ ! -x "$B/strahl-mpi" ] || ! command -v mpirun >/dev/null 2>&1; then
+	echo "== strahl-mpi: not built (Open MPI missing: tools/bootstrap.sh installs it)"
+else
+echo "== strahl-mpi: strong scaling, sphere grid N=100 (10,000 spheres), 640x480, medians of $RUNS"
+echo "   whole job (mpirun's start included) and the render phase (rank 0's wall clock, lowering included)"
+export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
+grid 100 > "$D/mpigrid.scene"
+# rank 0's "render X s (Y s wall)": Y
+render_wall() { awk '$1 == "render" { gsub(/[()]/, "", $4); print $4; exit }' "$D/err.out"; }
+for f in w r; do : > "$D/mb.$f"; done
+i=0
+while [ $i -lt "$RUNS" ]; do
+	set -- $(run_one "$STRAHL" render --quiet --stats --threads 1 -W 640 -H 480 -o "$D/mpi.png" "$D/mpigrid.scene")
+	echo "$1" >> "$D/mb.w"; render_wall >> "$D/mb.r"
+	i=$((i + 1))
+done
+bw=$(median < "$D/mb.w"); br=$(median < "$D/mb.r")
+csv mpi strahl 1x1 wall_s "$bw"; csv mpi strahl 1x1 render_wall_s "$br"
+printf '  %-22s %8s %8s %8s %6s\n' "ranks x threads" wall_s render_s speedup eff
+printf '  %-22s %8s %8s %8s %6s\n' "strahl render, 1 thread" "$bw" "$br" - -
+confs="1x1 2x1 4x1"
+[ "$NCPU" -ge 16 ] && confs="$confs 8x1 16x1 4x4"
+r1=""
+for c in $confs; do
+	np=${c%x*}; th=${c#*x}
+	for f in w r; do : > "$D/mb.$f"; done
+	i=0
+	while [ $i -lt "$RUNS" ]; do
+		set -- $(run_one mpirun --oversubscribe -np "$np" "$B/strahl-mpi" render --quiet --stats \
+			--threads "$th" -W 640 -H 480 -o "$D/mpi.png" "$D/mpigrid.scene")
+		echo "$1" >> "$D/mb.w"; render_wall >> "$D/mb.r"
+		i=$((i + 1))
+	done
+	w=$(median < "$D/mb.w"); r=$(median < "$D/mb.r")
+	[ -z "$r1" ] && r1=$r
+	over=""
+	[ $((np * th)) -gt "$NCPU" ] && over=" (oversubscribed: $((np * th)) on $NCPU cores)"
+	awk -v c="$c" -v w="$w" -v r="$r" -v r1="$r1" -v n="$((np * th))" -v o="$over" 'BEGIN {
+		printf "  %-22s %8s %8s %8.2f %5.0f%%%s\n", "strahl-mpi " c, w, r, r1 / r, 100 * r1 / r / n, o }'
+	csv mpi strahl-mpi "$c" wall_s "$w"; csv mpi strahl-mpi "$c" render_wall_s "$r"
+	if [ "$c" = 1x1 ]; then
+		awk -v w="$w" -v r="$r" -v bw="$bw" -v br="$br" 'BEGIN {
+			printf "  overhead of the MPI path at 1 rank: whole job %+.3f s (mpirun and MPI start-up), render %+.3f s (%+.1f%%)\n",
+				w - bw, r - br, (br > 0 ? 100 * (r - br) / br : 0) }'
+		csv mpi strahl-mpi 1x1 overhead_wall_s "$(awk -v a="$w" -v b="$bw" 'BEGIN { printf "%.3f", a - b }')"
+		csv mpi strahl-mpi 1x1 overhead_render_s "$(awk -v a="$r" -v b="$br" 'BEGIN { printf "%.3f", a - b }')"
+	fi
+done
+[ "$NCPU" -lt 4 ] && echo "   this machine has $NCPU cores: 4 ranks run oversubscribed (mpirun --oversubscribe), so the speed-up is bounded by $NCPU; beyond it the figures show the MPI path's cost"
+fi
 fi
 echo "wrote $CSV"
