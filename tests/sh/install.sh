@@ -9,7 +9,11 @@ for f in bin/strahl share/man/man1/strahl.1 share/man/man5/strahl-scene.5 share/
 	[ -f "$T/usr/$f" ] || { echo "not installed: $f"; exit 1; }
 done
 "$T/usr/bin/strahl" --version | grep -q '^strahl ' || { echo "installed binary does not run"; exit 1; }
-for m in man/strahl.1 man/strahl-scene.5; do
+if [ -x "$B/strahl-mpi" ]; then
+	[ -f "$T/usr/bin/strahl-mpi" ] && [ -f "$T/usr/share/man/man1/strahl-mpi.1" ] ||
+		{ echo "strahl-mpi or its man page not installed"; exit 1; }
+fi
+for m in man/*.1 man/*.5; do
 	w=$(LC_ALL=C.UTF-8 MANROFFSEQ='' MANWIDTH=80 man --warnings -l "$m" 2>&1 >/dev/null)
 	[ -z "$w" ] || { echo "man warnings for $m:"; echo "$w"; exit 1; }
 done
