@@ -5,6 +5,7 @@
 #   make bench       benchmarks (figures, not pass/fail)
 #   make tables      copy the coverage tables of the last runs from build/ to tests/
 #   make install     PREFIX=/usr/local DESTDIR=
+# build/strahl-mpi (src/mpi) is built too where Open MPI is installed.
 #
 # Knobs: V=1 (show commands), WERROR=1 (warnings are errors, CI),
 # SANITIZE=address,undefined, CFLAGS (yours; the project's own flags are added).
@@ -238,9 +239,14 @@ install: $(BIN) $(MPI_BIN)
 	install -m 644 man/strahl.1 '$(DESTDIR)$(MANDIR)/man1/strahl.1'
 	install -m 644 man/strahl-scene.5 '$(DESTDIR)$(MANDIR)/man5/strahl-scene.5'
 	install -m 644 share/strahl.mk '$(DESTDIR)$(SHAREDIR)/strahl.mk'
+ifneq ($(MPI_BIN),)
+	install -m 755 $(MPI_BIN) '$(DESTDIR)$(BINDIR)/strahl-mpi'
+	install -m 644 man/strahl-mpi.1 '$(DESTDIR)$(MANDIR)/man1/strahl-mpi.1'
+endif
 
 uninstall:
 	rm -f '$(DESTDIR)$(BINDIR)/strahl' '$(DESTDIR)$(MANDIR)/man1/strahl.1' \
+	      '$(DESTDIR)$(BINDIR)/strahl-mpi' '$(DESTDIR)$(MANDIR)/man1/strahl-mpi.1' \
 	      '$(DESTDIR)$(MANDIR)/man5/strahl-scene.5' '$(DESTDIR)$(SHAREDIR)/strahl.mk'
 	-rmdir '$(DESTDIR)$(SHAREDIR)' 2>/dev/null
 
