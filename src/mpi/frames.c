@@ -35,7 +35,7 @@ static int precheck(struct mpi_job *m)
 	j->co.image_width = j->ro.width;
 	j->co.image_height = j->ro.height;
 	struct compile_result cr;
-	int rc = compile_everywhere(m, &cr);
+	int rc = compile_everywhere(m, &cr, true);
 	compile_result_release(&cr);
 	return rc;
 }

@@ -34,12 +34,12 @@ static const char mpi_help[] =
 	"Exit status: 0 success, 1 errors in the scene, 2 usage errors,\n"
 	"3 I/O or system errors, 130 interrupted.\n";
 
-int compile_everywhere(struct mpi_job *m, struct compile_result *cr)
+int compile_everywhere(struct mpi_job *m, struct compile_result *cr, bool check_only)
 {
 	struct job *j = m->j;
 	char *text = NULL;
 	size_t len = 0;
-	FILE *mem = m->rank ? open_memstream(&text, &len) : NULL;
+	FILE *mem = m->rank || check_only ? open_memstream(&text, &len) : NULL;
 	bool ok = compile_job(j, cr, mem);
 	if (mem)
 		fclose(mem);
@@ -48,6 +48,8 @@ int compile_everywhere(struct mpi_job *m, struct compile_result *cr)
 		rc = EXIT_INTERRUPTED;
 	int bad = all_ok(rc == 0), worst = rc;
 	MPI_Allreduce(&rc, &worst, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+	if (m->rank == 0 && check_only && rc && text)
+		fwrite(text, 1, len, stderr);
 	if (bad > 0 && m->rank == bad) {
 		if (text)
 			fwrite(text, 1, len, stderr);

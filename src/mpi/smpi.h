@@ -42,9 +42,10 @@ struct round {
  * failed_unit and failed_rank say which. */
 int round_run(struct mpi_job *m, struct round *r);
 /* Compile the job on every rank, the diagnostics shown by rank 0 (or by
- * the one rank that failed where rank 0 did not): 0 or the worst exit
- * status, the same on every rank. */
-int compile_everywhere(struct mpi_job *m, struct compile_result *cr);
+ * the one rank that failed where rank 0 did not); check_only: rank 0 shows
+ * them only when it failed (the frame is compiled again to render it).
+ * 0 or the worst exit status, the same on every rank. */
+int compile_everywhere(struct mpi_job *m, struct compile_result *cr, bool check_only);
 /* Every rank's flag: the lowest rank whose ok is false, or -1. */
 int all_ok(bool ok);
 

@@ -203,7 +203,7 @@ int mpi_tiles(struct mpi_job *m)
 		j->co.image_height = j->ro.height;
 		double t0 = now_seconds();
 		struct compile_result cr;
-		int rc = compile_everywhere(m, &cr);
+		int rc = compile_everywhere(m, &cr, false);
 		m->ft.parse += now_seconds() - t0;
 		if (!rc)
 			rc = render_tiles(m, &cr, out);

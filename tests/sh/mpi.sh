@@ -2,8 +2,8 @@
 # strahl-mpi under mpirun: the picture byte for byte as strahl render's at 1,
 # 2 and 3 ranks with 1 and 2 threads, anti-aliasing off and on (methods 1
 # and 2), a region, an animation (whole frames per rank, and tiles when there
-# are fewer frames than ranks); a scene error on every rank and on one rank
-# (one message, no file); a killed rank and SIGTERM to the launcher (non-zero
+# are fewer frames than ranks); a scene error on every rank, on one rank and
+# in one frame (one message, no file); a killed rank and SIGTERM to the launcher (non-zero
 # status, the old file intact, no temporary file left).  The bootstrap
 # installs Open MPI: without it this test fails.
 set -u
@@ -83,6 +83,16 @@ printf '%s\n' "$err" | grep -q "one.pov:1:14: error: #error: this rank was not g
 printf '%s\n' "$err" | grep -q "strahl-mpi: error: rank 1 could not compile '.*one.pov', which rank 0 compiled; nothing was written" ||
 	fail "no closing message for the error on rank 1: $err"
 [ "$(cat "$T/out.png")" = old ] || fail "a scene error on rank 1 replaced the output file"
+# an error in frame 3 of 5 (frames per rank): the queue stops, frame 3 is
+# not written, the message names the frame
+printf '#if (frame_number = 3) #error "frame three" #end\nsphere { 0, 1 pigment { rgb 1 } }\n' > "$T/f3.pov"
+mkdir "$T/f3"
+err=$(mpi 2 "$SM" render --quiet -W 32 -H 32 +KFI1 +KFF5 -o "$T/f3/f.png" "$T/f3.pov" 2>&1); rc=$?
+[ $rc -ne 0 ] || fail "an error in frame 3: exit 0"
+printf '%s\n' "$err" | grep -q "strahl-mpi: error: frame 3 failed on rank [01]; [0-4] of 5 frames written" ||
+	fail "an error in frame 3: $err"
+[ "$(printf '%s\n' "$err" | grep -c 'error: #error: frame three')" = 1 ] || fail "frame 3's error not said once: $err"
+[ ! -e "$T/f3/f3.png" ] || fail "the failed frame 3 was written"
 # a usage error is said once
 err=$(mpi 3 "$SM" render --no-such-option "$T/anim.pov" 2>&1); rc=$?
 [ $rc -ne 0 ] || fail "an unknown option: exit 0"
