@@ -1,7 +1,7 @@
 /* tiles.c - one frame cut into tiles across the ranks.
  *
- * A tile is a rectangle of the renderer's blocks (+BS, 32 by default): one
- * row of blocks, or part of one when there are few rows.  Each rank renders
+ * A tile is a rectangle of the renderer's blocks (+BS, 32 by default): rows
+ * of blocks, or part of one when there are few rows.  Each rank renders
  * a tile as a partial render of the whole picture (render_opts' region),
  * and the renderer traces every block that meets a region whole, as the
  * full render does: a pixel does not depend on the region, so anti-aliasing
@@ -14,6 +14,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 
 #include "mpi/smpi.h"
 #include "strahl/lower.h"
@@ -26,7 +27,8 @@ struct tiling {
 	float *buf;            /* a tile's pixels, rows one after the other */
 	int bs;                /* the renderer's block size for this picture */
 	int bx0, by0;          /* the first block of the region */
-	int ntx, cols;         /* tiles per row of blocks, blocks per tile */
+	int ntx, cols;         /* tiles across, blocks across a tile */
+	int nty, rows;         /* tiles down, rows of blocks in a tile */
 	int rx0, ry0, rx1, ry1; /* the region (the whole picture when none) */
 	struct render_stats st; /* this rank's sums */
 };
@@ -43,7 +45,11 @@ static int block_size(const struct render_opts *o)
 	return bs;
 }
 
-static long tiling_init(struct tiling *t, const struct render_opts *o, int size)
+/* About four tiles per rank, for the queue to even the ranks out, but at
+ * least two blocks per thread in a tile where the picture has them, for the
+ * rank's threads to even out: whole rows of blocks, several to a tile or
+ * a row cut into parts. */
+static long tiling_init(struct tiling *t, const struct render_opts *o, int size, int threads)
 {
 	t->bs = block_size(o);
 	bool reg = o->region_x1 > 0;
@@ -52,23 +58,31 @@ static long tiling_init(struct tiling *t, const struct render_opts *o, int size)
 	int bs = t->bs;
 	t->bx0 = t->rx0 / bs, t->by0 = t->ry0 / bs;
 	int nbx = (t->rx1 + bs - 1) / bs - t->bx0, nby = (t->ry1 + bs - 1) / bs - t->by0;
-	/* about four tiles per rank, for the queue to even out */
-	long want = 4L * size;
-	t->ntx = (int)((want + nby - 1) / nby);
-	if (t->ntx > nbx)
-		t->ntx = nbx;
-	if (t->ntx < 1)
-		t->ntx = 1;
-	t->cols = (nbx + t->ntx - 1) / t->ntx;
-	t->ntx = (nbx + t->cols - 1) / t->cols;
-	return (long)t->ntx * nby;
+	long nb = (long)nbx * nby, want = 4L * size;
+	if (want > nb / (2L * threads))
+		want = nb / (2L * threads);
+	if (want < size)
+		want = size < nb ? size : nb;
+	if (want <= nby) {
+		t->rows = (int)((nby + want - 1) / want);
+		t->ntx = 1, t->cols = nbx;
+	} else {
+		t->rows = 1;
+		t->ntx = (int)((want + nby - 1) / nby);
+		if (t->ntx > nbx)
+			t->ntx = nbx;
+		t->cols = (nbx + t->ntx - 1) / t->ntx;
+		t->ntx = (nbx + t->cols - 1) / t->cols;
+	}
+	t->nty = (nby + t->rows - 1) / t->rows;
+	return (long)t->ntx * t->nty;
 }
 
 static void tile_rect(const struct tiling *t, long u, int *x0, int *y0, int *x1, int *y1)
 {
-	int by = t->by0 + (int)(u / t->ntx), bx = t->bx0 + (int)(u % t->ntx) * t->cols;
+	int by = t->by0 + (int)(u / t->ntx) * t->rows, bx = t->bx0 + (int)(u % t->ntx) * t->cols;
 	*x0 = bx * t->bs, *y0 = by * t->bs;
-	*x1 = *x0 + t->cols * t->bs, *y1 = *y0 + t->bs;
+	*x1 = *x0 + t->cols * t->bs, *y1 = *y0 + t->rows * t->bs;
 	if (*x0 < t->rx0) *x0 = t->rx0;
 	if (*y0 < t->ry0) *y0 = t->ry0;
 	if (*x1 > t->rx1) *x1 = t->rx1;
@@ -152,13 +166,14 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 	t.m = m;
 	struct round r;
 	memset(&r, 0, sizeof r);
-	r.n = tiling_init(&t, &j->ro, m->size);
+	int threads = j->ro.threads > 0 ? j->ro.threads : omp_get_max_threads();
+	r.n = tiling_init(&t, &j->ro, m->size, threads);
 	r.pixels = true;
 	r.run = run_tile;
 	r.gather = gather_tile;
 	r.ud = &t;
 	t.scratch = img_new(j->ro.width, j->ro.height);
-	t.buf = malloc((size_t)t.bs * (size_t)t.cols * (size_t)t.bs * 4 * sizeof(float));
+	t.buf = malloc((size_t)t.bs * (size_t)t.cols * (size_t)t.bs * (size_t)t.rows * 4 * sizeof(float));
 	t.picture = m->rank == 0 ? img_new(j->ro.width, j->ro.height) : t.scratch;
 	bool mem = t.scratch && t.buf && t.picture;
 	if (!mem)
@@ -193,28 +208,46 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 	return rc;
 }
 
-int mpi_tiles(struct mpi_job *m)
+static double cpu_seconds(void)
+{
+	struct rusage ru;
+	if (getrusage(RUSAGE_SELF, &ru) != 0)
+		return 0;
+	return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+	       1e-6 * (double)ru.ru_stime.tv_usec;
+}
+
+/* Frame f: compiled on every rank, tiled, written by rank 0. */
+static int tile_frame(struct mpi_job *m, long f)
 {
 	struct job *j = m->j;
-	for (long f = m->fr.first; f <= m->fr.last; f++) {
-		anim_set_clock(&j->co, &m->fr, f, j);
-		const char *out = m->rank == 0 ? frame_output(j, &m->fr, f) : NULL;
-		j->co.image_width = j->ro.width;
-		j->co.image_height = j->ro.height;
-		double t0 = now_seconds();
-		struct compile_result cr;
-		int rc = compile_everywhere(m, &cr, false);
-		m->ft.parse += now_seconds() - t0;
-		if (!rc)
-			rc = render_tiles(m, &cr, out);
-		compile_result_release(&cr);
-		if (rc) {
-			if (m->rank == 0 && m->fr.animated)
-				fprintf(stderr, "%s: error: frame %ld (clock %g) failed; %ld frame%s before it written\n",
-					progname, f, j->co.clock, m->frames_done, m->frames_done == 1 ? "" : "s");
-			return rc;
-		}
+	anim_set_clock(&j->co, &m->fr, f, j);
+	const char *out = m->rank == 0 ? frame_output(j, &m->fr, f) : NULL;
+	j->co.image_width = j->ro.width;
+	j->co.image_height = j->ro.height;
+	double t0 = now_seconds();
+	struct compile_result cr;
+	int rc = compile_everywhere(m, &cr, false);
+	m->ft.parse += now_seconds() - t0;
+	if (rc == EXIT_INTERRUPTED && m->rank == 0)
+		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, out ? out : "(no file)");
+	if (!rc)
+		rc = render_tiles(m, &cr, out);
+	compile_result_release(&cr);
+	if (rc && m->rank == 0 && m->fr.animated)
+		fprintf(stderr, "%s: error: frame %ld (clock %g) failed; %ld frame%s before it written\n", progname, f,
+			j->co.clock, m->frames_done, m->frames_done == 1 ? "" : "s");
+	if (!rc)
 		m->frames_done++;
-	}
-	return 0;
+	return rc;
+}
+
+int mpi_tiles(struct mpi_job *m)
+{
+	int rc = 0;
+	double c0 = cpu_seconds();
+	for (long f = m->fr.first; f <= m->fr.last && !rc; f++)
+		rc = tile_frame(m, f);
+	m->ft.cpu += cpu_seconds() - c0;
+	return rc;
 }

@@ -24,23 +24,29 @@ S=examples/showcase.scene
 SIZE="-W 160 -H 120"
 AA1="+A0.1 +AM1 +BS16"
 AA2="+A0.05 +AM2 +R3"
-"$STRAHL" render --quiet $SIZE -o "$T/ref0.png" "$S" || fail "strahl render $S"
-"$STRAHL" render --quiet $SIZE $AA1 -o "$T/ref1.png" "$S" || fail "strahl render $AA1"
-"$STRAHL" render --quiet $SIZE $AA2 -o "$T/ref2.png" "$S" || fail "strahl render $AA2"
-"$STRAHL" render --quiet $SIZE $AA1 +SC0.2 +EC0.7 +SR13 +ER101 -o "$T/ref3.png" "$S" || fail "region render"
+REG="+SC0.2 +EC0.7 +SR13 +ER101"
+k=0
+for aa in "" "$AA1" "$AA2" "$AA1 $REG"; do
+	"$STRAHL" render --quiet --stats $SIZE $aa -o "$T/ref$k.png" "$S" 2> "$T/ref$k.stats" || fail "strahl render $aa"
+	k=$((k + 1))
+done
+camera_rays() { awk '$1 == "camera" && $2 == "rays" { print $3 }' "$1"; }
 for k in 1 2; do
 	cmp -s "$T/ref$k.png" "$T/ref0.png" && fail "anti-aliasing $k changes nothing: the test would not see its tiles"
 done
 # ref ranks threads
 for c in "0 1 1" "0 2 2" "0 3 1" "1 1 2" "1 2 1" "1 3 2" "2 2 2" "2 3 1" "3 3 1"; do
 	set -- $c
-	case $1 in 0) aa= ;; 1) aa=$AA1 ;; 2) aa=$AA2 ;; 3) aa="$AA1 +SC0.2 +EC0.7 +SR13 +ER101" ;; esac
+	case $1 in 0) aa= ;; 1) aa=$AA1 ;; 2) aa=$AA2 ;; 3) aa="$AA1 $REG" ;; esac
 	rm -f "$T/m.png"
 	mpi $2 "$SM" render --quiet --stats $SIZE $aa --threads $3 -o "$T/m.png" "$S" 2> "$T/stats" ||
 		fail "strahl-mpi -np $2 --threads $3 '$aa' failed: $(cat "$T/stats")"
 	cmp -s "$T/ref$1.png" "$T/m.png" || fail "-np $2 --threads $3 '$aa': not strahl render's picture"
 	# the ranks were there: the summary counts every rank's threads
 	grep -q "on $(($2 * $3)) thread" "$T/stats" || fail "-np $2 --threads $3: $(cat "$T/stats")"
+	# tiles of whole blocks: no block traced twice, every ray counted once
+	[ "$(camera_rays "$T/stats")" = "$(camera_rays "$T/ref$1.stats")" ] ||
+		fail "-np $2 --threads $3 '$aa': $(camera_rays "$T/stats") camera rays, strahl render $(camera_rays "$T/ref$1.stats")"
 done
 
 # ---- animation ----------------------------------------------------------------
