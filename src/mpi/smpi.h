@@ -46,6 +46,9 @@ int round_run(struct mpi_job *m, struct round *r);
  * them only when it failed (the frame is compiled again to render it).
  * 0 or the worst exit status, the same on every rank. */
 int compile_everywhere(struct mpi_job *m, struct compile_result *cr, bool check_only);
+/* Rank 0's *v to every rank, waiting without spinning (rank 0 may be
+ * writing a file meanwhile). */
+void bcast_int(int *v);
 /* Every rank's flag: the lowest rank whose ok is false, or -1. */
 int all_ok(bool ok);
 

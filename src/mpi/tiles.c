@@ -204,7 +204,7 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 		img_free(t.picture);
 	img_free(t.scratch);
 	free(t.buf);
-	MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+	bcast_int(&rc);
 	return rc;
 }
 

@@ -74,6 +74,18 @@ static void nap(void)
 	nanosleep(&ts, NULL);
 }
 
+/* Wait for a request without spinning: MPI's blocking calls poll at full
+ * speed, which takes a core from the ranks still rendering beside it. */
+static void wait_quietly(MPI_Request *rq)
+{
+	for (int done = 0;;) {
+		MPI_Test(rq, &done, MPI_STATUS_IGNORE);
+		if (done)
+			return;
+		nap();
+	}
+}
+
 /* A rank's "done with msg[0] (status msg[1])": its pixels into the
  * picture, then the next unit for it; false when it was told to stop. */
 static bool serve(struct queue *q, int src, const int msg[2])
@@ -159,7 +171,9 @@ static void worker_main(struct round *r)
 		if (msg[0] >= 0 && msg[1] == 0 && r->pixels)
 			MPI_Send(px, (int)npx, MPI_FLOAT, 0, TAG_PIX, MPI_COMM_WORLD);
 		int go;
-		MPI_Recv(&go, 1, MPI_INT, 0, TAG_GO, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+		MPI_Request rq;
+		MPI_Irecv(&go, 1, MPI_INT, 0, TAG_GO, MPI_COMM_WORLD, &rq);
+		wait_quietly(&rq);
 		if (go < 0)
 			return;
 		msg[0] = go;
@@ -187,8 +201,15 @@ int round_run(struct mpi_job *m, struct round *r)
 	} else {
 		worker_main(r);
 	}
-	MPI_Bcast(&rc, 1, MPI_INT, 0, MPI_COMM_WORLD);
+	bcast_int(&rc);
 	return rc;
+}
+
+void bcast_int(int *v)
+{
+	MPI_Request rq;
+	MPI_Ibcast(v, 1, MPI_INT, 0, MPI_COMM_WORLD, &rq);
+	wait_quietly(&rq);
 }
 
 int all_ok(bool ok)
