@@ -22,6 +22,14 @@
 
 #define STRAHL_VERSION "0.1.0"
 
+#if defined(__SANITIZE_ADDRESS__)
+/* Open MPI leaks at MPI_Finalize, much of it from plugins it has unloaded
+ * by then (no names left to suppress): LeakSanitizer is off in strahl-mpi
+ * (SANITIZE=address); strahl and the unit tests check the shared code. */
+const char *__asan_default_options(void);
+const char *__asan_default_options(void) { return "detect_leaks=0"; }
+#endif
+
 static const char mpi_help[] =
 	"Usage: mpirun [-np N] strahl-mpi render [OPTION | +SWITCH | KEY=VALUE | FILE.ini]... [FILE]\n"
 	"Render a picture or an animation with strahl across the ranks of an MPI job:\n"
