@@ -106,7 +106,8 @@ err=$(mpi 3 "$SM" render --no-such-option "$T/anim.pov" 2>&1); rc=$?
 
 # ---- a killed rank, SIGTERM to the launcher ----------------------------------------
 sh tools/bench/grid.sh 100 > "$T/grid.pov" || fail "tools/bench/grid.sh"
-SLOW="--quiet --threads 1 -W 800 -H 600 +A0 +AM1 +R5"
+# far longer than the 2 s before the kill on any machine (37 rays a pixel)
+SLOW="--quiet --threads 1 -W 1024 -H 768 +A0 +AM1 +R6"
 # the pid of rank $2 of the mpirun $1, once it runs (empty after 10 s)
 rank_pid() {
 	k=0
@@ -124,7 +125,7 @@ mpirun --oversubscribe --allow-run-as-root -np 2 "$SM" render $SLOW -o "$T/out.p
 mp=$!
 r1=$(rank_pid $mp 1)
 [ -n "$r1" ] || { kill $mp; fail "rank 1 never started"; }
-sleep 1
+sleep 2
 kill -KILL "$r1"
 wait $mp; rc=$?
 [ $rc -ne 0 ] || fail "a killed rank: exit 0"
@@ -135,7 +136,7 @@ ls -a "$T" | grep -q '\.tmp' && fail "a killed rank left a temporary file: $(ls 
 mpirun --oversubscribe --allow-run-as-root -np 2 "$SM" render $SLOW -o "$T/out.png" "$T/grid.pov" > "$T/term.log" 2>&1 &
 mp=$!
 [ -n "$(rank_pid $mp 1)" ] || { kill $mp; fail "rank 1 never started"; }
-sleep 1
+sleep 2
 kill -TERM $mp
 wait $mp; rc=$?
 [ $rc -ne 0 ] || fail "SIGTERM: exit 0"
