@@ -106,13 +106,24 @@ static int read_job(struct mpi_job *m, int argc, char **argv, bool *done)
 	return worst;
 }
 
+/* The summary of strahl render, once: the rays, tests and CPU time of every
+ * rank added up, the threads of every rank counted, the phases' wall
+ * clock as rank 0 saw it. */
 static void print_summary(struct mpi_job *m)
 {
-	double v[3] = { m->ft.cpu, 0, 0 }, s[3];
-	MPI_Reduce(v, s, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
+	struct render_stats *st = &m->ft.st;
+	uint64_t v[6] = { st->rays_camera, st->rays_shadow, st->rays_reflected, st->rays_refracted,
+			  st->tests_bvh_node, st->tests_primitive };
+	uint64_t s[6];
+	MPI_Reduce(v, s, 6, MPI_UINT64_T, MPI_SUM, 0, MPI_COMM_WORLD);
+	double d[2] = { m->ft.cpu, st->seconds_render }, ds[2];
+	MPI_Reduce(d, ds, 2, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
 	if (m->rank != 0)
 		return;
-	m->ft.cpu = s[0];
+	st->rays_camera = s[0], st->rays_shadow = s[1], st->rays_reflected = s[2], st->rays_refracted = s[3];
+	st->tests_bvh_node = s[4], st->tests_primitive = s[5];
+	m->ft.cpu = ds[0];
+	st->seconds_render = ds[1];
 	m->ft.threads = (m->j->ro.threads > 0 ? m->j->ro.threads : omp_get_max_threads()) * m->size;
 	if (m->frames_done > 0)
 		summary_print(m->j, &m->ft, m->frames_done, NULL);

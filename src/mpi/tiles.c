@@ -142,22 +142,6 @@ static void gather_tile(struct round *r, long u, const float *px, size_t npx)
 		       w * 4 * sizeof(float));
 }
 
-/* The render statistics of every rank added up on rank 0. */
-static void reduce_stats(struct mpi_job *m, const struct render_stats *st)
-{
-	uint64_t v[6] = { st->rays_camera, st->rays_shadow, st->rays_reflected, st->rays_refracted,
-			  st->tests_bvh_node, st->tests_primitive };
-	uint64_t s[6];
-	MPI_Reduce(v, s, 6, MPI_UINT64_T, MPI_SUM, 0, MPI_COMM_WORLD);
-	double sec = st->seconds_render, ssum = 0;
-	MPI_Reduce(&sec, &ssum, 1, MPI_DOUBLE, MPI_SUM, 0, MPI_COMM_WORLD);
-	struct render_stats *a = &m->ft.st;
-	a->rays_camera += s[0], a->rays_shadow += s[1], a->rays_reflected += s[2], a->rays_refracted += s[3];
-	a->tests_bvh_node += s[4], a->tests_primitive += s[5];
-	a->seconds_render += ssum;
-	a->bytes_render_form = st->bytes_render_form;
-}
-
 static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char *out)
 {
 	struct job *j = m->j;
@@ -190,7 +174,7 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 		rc = round_run(m, &r);
 		lower_free(rf);
 		m->ft.render += now_seconds() - t0;
-		reduce_stats(m, &t.st);
+		add_stats(&m->ft.st, &t.st);
 	}
 	if (m->rank == 0 && rc == EXIT_INTERRUPTED) {
 		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, out ? out : "(no file)");

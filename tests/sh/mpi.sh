@@ -58,9 +58,14 @@ sphere { <clock * 2 - 1, 0, 0>, 0.7 pigment { rgb <1, clock, 0.2> } }
 plane { y, -1 pigment { checker rgb 1 rgb 0.2 } }
 EOF
 mkdir "$T/ref" "$T/mf" "$T/mt"
-"$STRAHL" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/ref/a.png" "$T/anim.pov" || fail "strahl render animation"
-mpi 2 "$SM" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/mf/a.png" "$T/anim.pov" ||
+"$STRAHL" render --quiet --stats -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/ref/a.png" "$T/anim.pov" 2> "$T/ref.stats" ||
+	fail "strahl render animation"
+mpi 2 "$SM" render --quiet --stats -W 64 -H 48 +A0.1 +KFI1 +KFF5 -o "$T/mf/a.png" "$T/anim.pov" 2> "$T/mf.stats" ||
 	fail "strahl-mpi animation, 5 frames on 2 ranks"
+# the summary adds up the frames of both ranks
+grep -q "(64x48, 5 frames)" "$T/mf.stats" || fail "frames per rank, summary: $(cat "$T/mf.stats")"
+[ "$(camera_rays "$T/mf.stats")" = "$(camera_rays "$T/ref.stats")" ] ||
+	fail "frames per rank: $(camera_rays "$T/mf.stats") camera rays, strahl render $(camera_rays "$T/ref.stats")"
 mpi 3 "$SM" render --quiet -W 64 -H 48 +A0.1 +KFI1 +KFF5 +SF2 +EF3 -o "$T/mt/a.png" "$T/anim.pov" ||
 	fail "strahl-mpi animation, 2 frames on 3 ranks"
 for f in 1 2 3 4 5; do
