@@ -192,8 +192,8 @@ int round_run(struct mpi_job *m, struct round *r)
 		if (abandoned) {
 			/* a rank did not answer: it is gone, or stuck; the
 			 * job ends here without the collective goodbye */
-			fprintf(stderr, "%s: error: interrupted, and a rank did not answer; nothing was written\n",
-				progname);
+			fprintf(stderr, "%s: interrupted; a rank did not stop within 3 s and the job ends "
+				"without it; no unfinished picture was written\n", progname);
 			fflush(NULL);
 			atomic_cleanup_all();
 			_exit(EXIT_INTERRUPTED);
