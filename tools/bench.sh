@@ -297,7 +297,7 @@ for c in $confs; do
 	for f in w r; do : > "$D/mb.$f"; done
 	i=0
 	while [ $i -lt "$RUNS" ]; do
-		set -- $(run_one mpirun --oversubscribe -np "$np" "$B/strahl-mpi" render --quiet --stats \
+		set -- $(run_one mpirun --oversubscribe --bind-to none -np "$np" "$B/strahl-mpi" render --quiet --stats \
 			--threads "$th" -W 640 -H 480 -o "$D/mpi.png" "$D/mpigrid.scene")
 		echo "$1" >> "$D/mb.w"; render_wall >> "$D/mb.r"
 		i=$((i + 1))

@@ -10,6 +10,7 @@
 # STRAHL_FLAGS (any strahl render options: "+W3840 +H2160 +A0.3", or
 # "+KFI1 +KFF500" for an animation, whose frames the ranks share).
 set -eu
+# --bind-to none: a rank's threads may use every core of its node
 # shellcheck disable=SC2086 # STRAHL_FLAGS is a list of options
-exec mpirun "${STRAHL_MPI:-strahl-mpi}" render --quiet --threads "${SLURM_CPUS_PER_TASK:-1}" \
-	${STRAHL_FLAGS:-} -o "${OUT:-picture.png}" "${SCENE:-scene.pov}"
+exec mpirun --map-by node --bind-to none "${STRAHL_MPI:-strahl-mpi}" render --quiet \
+	--threads "${SLURM_CPUS_PER_TASK:-1}" ${STRAHL_FLAGS:-} -o "${OUT:-picture.png}" "${SCENE:-scene.pov}"
