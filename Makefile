@@ -254,6 +254,6 @@ clean:
 	rm -rf $(B)
 
 help:
-	@sed -n '2,13p' Makefile
+	@sed -n '2,11p' Makefile
 
 .PHONY: all render check conformance references tables bench tradeoff samples fuzz fuzz-afl install uninstall clean help
