@@ -200,7 +200,9 @@ int cmd_merge(int argc, char **argv)
 		wo.bits = pieces[0].bits == 16 ? 16 : 8;
 		wo.alpha = pieces[0].channels == 4;
 		wo.exr_float = pieces[0].linear && pieces[0].bits == 32;
-		wo.enc.linear = true;
+		/* the pieces' values as stored: codes for encoded files (written
+		 * as they are), linear values for EXR (no sRGB decoding) */
+		wo.enc.linear = !pieces[0].linear;
 		wo.enc.working_gamma = 1.0;
 		to_premultiplied(im, wo.alpha && !pieces[0].linear);
 		if (!img_write(out, im, &wo, err, sizeof err)) {
