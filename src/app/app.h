@@ -30,6 +30,7 @@ void app_warning(const char *fmt, ...);
 bool parse_int(const char *s, long lo, long hi, long *out);
 bool parse_double(const char *s, double *out);
 double now_seconds(void);
+double cpu_seconds(void); /* user + system, all threads */
 /* Memory kept until exit (released by an atexit handler): p, or for a grown
  * block, the block that replaces old. */
 void *own(void *old, void *p);

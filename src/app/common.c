@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/resource.h>
 #include <time.h>
 
 #include "app/app.h"
@@ -54,6 +55,16 @@ bool parse_double(const char *s, double *out)
 		return false;
 	*out = v;
 	return true;
+}
+
+/* user + system CPU seconds of the process so far (all threads) */
+double cpu_seconds(void)
+{
+	struct rusage ru;
+	if (getrusage(RUSAGE_SELF, &ru) != 0)
+		return 0;
+	return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
+	       1e-6 * (double)ru.ru_stime.tv_usec;
 }
 
 double now_seconds(void)

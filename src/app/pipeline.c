@@ -176,15 +176,6 @@ int write_outputs(struct job *j, const char *out, const struct compile_result *c
 
 /* ---- one frame --------------------------------------------------------------------- */
 
-static double cpu_seconds(void)
-{
-	struct rusage ru;
-	if (getrusage(RUSAGE_SELF, &ru) != 0)
-		return 0;
-	return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
-	       1e-6 * (double)ru.ru_stime.tv_usec;
-}
-
 static void add_stats(struct frame_times *ft, const struct render_stats *st)
 {
 	ft->st.seconds_lower += st->seconds_lower;

@@ -13,18 +13,6 @@
 
 #include "image/img_io.h"
 
-static void put16(unsigned char *p, unsigned v)
-{
-	p[0] = (unsigned char)(v & 0xff);
-	p[1] = (unsigned char)(v >> 8 & 0xff);
-}
-
-static void put32(unsigned char *p, uint32_t v)
-{
-	for (int i = 0; i < 4; i++)
-		p[i] = (unsigned char)(v >> (8 * i) & 0xff);
-}
-
 bool img_bmp_write(FILE *fp, const char *path, const struct image *im,
 		   const struct img_write_opts *o, char *err, size_t errlen)
 {
@@ -36,14 +24,14 @@ bool img_bmp_write(FILE *fp, const char *path, const struct image *im,
 		return false;
 	}
 	unsigned char head[54] = {'B', 'M'};
-	put32(head + 2, (uint32_t)(54 + count));
-	put32(head + 10, 54);
-	put32(head + 14, 40);
-	put32(head + 18, (uint32_t)w);
-	put32(head + 22, (uint32_t)h);
-	put16(head + 26, 1);
-	put16(head + 28, (unsigned)ch * 8);
-	put32(head + 34, (uint32_t)count); /* BI_RGB (0) at 30, resolution 0 */
+	img_put32le(head + 2, (uint32_t)(54 + count));
+	img_put32le(head + 10, 54);
+	img_put32le(head + 14, 40);
+	img_put32le(head + 18, (uint32_t)w);
+	img_put32le(head + 22, (uint32_t)h);
+	img_put16le(head + 26, 1);
+	img_put16le(head + 28, (unsigned)ch * 8);
+	img_put32le(head + 34, (uint32_t)count); /* BI_RGB (0) at 30, resolution 0 */
 	unsigned char *row = calloc(1, (size_t)stride);
 	if (!row) {
 		snprintf(err, errlen, "cannot write '%s': out of memory", path);

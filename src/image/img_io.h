@@ -5,6 +5,7 @@
 
 #include <stdbool.h>
 #include <stddef.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include "strahl/image.h"
@@ -73,5 +74,18 @@ bool img_read_fail(struct img_file *out, const char *path, char *err, size_t err
 
 /* true when path ends in ".exr" (any case). */
 bool img_path_is_exr(const char *path);
+
+/* little-endian fields of the TGA and BMP headers */
+static inline void img_put16le(unsigned char *p, unsigned v)
+{
+	p[0] = (unsigned char)(v & 0xff);
+	p[1] = (unsigned char)(v >> 8 & 0xff);
+}
+
+static inline void img_put32le(unsigned char *p, uint32_t v)
+{
+	for (int i = 0; i < 4; i++)
+		p[i] = (unsigned char)(v >> (8 * i) & 0xff);
+}
 
 #endif

@@ -31,18 +31,6 @@ enum {
 
 static const char footer_sig[18] = "TRUEVISION-XFILE."; /* with its NUL */
 
-static void put16(unsigned char *p, unsigned v)
-{
-	p[0] = (unsigned char)(v & 0xff);
-	p[1] = (unsigned char)(v >> 8 & 0xff);
-}
-
-static void put32(unsigned char *p, uint32_t v)
-{
-	for (int i = 0; i < 4; i++)
-		p[i] = (unsigned char)(v >> (8 * i) & 0xff);
-}
-
 /* The gamma POV-Ray records: its approximate decoding gamma of the file's
  * transfer, 2.2 for sRGB over a linear working space, 2.2/g over a power
  * law g, 1 in gamma mode None (no correction), in units of 1/6553. */
@@ -140,8 +128,8 @@ bool img_tga_write(FILE *fp, const char *path, const struct image *im,
 	int w = im->width, h = im->height, ch = o->alpha ? 4 : 3;
 	unsigned char head[18] = {0};
 	head[2] = rle ? 10 : 2;
-	put16(head + 12, (unsigned)w);
-	put16(head + 14, (unsigned)h);
+	img_put16le(head + 12, (unsigned)w);
+	img_put16le(head + 14, (unsigned)h);
 	head[16] = (unsigned char)(ch * 8);
 	head[17] = o->alpha ? 0x28 : 0x20; /* top row first; 8 alpha bits */
 	unsigned char *row = malloc((size_t)w * (size_t)ch);
@@ -169,14 +157,14 @@ bool img_tga_write(FILE *fp, const char *path, const struct image *im,
 	}
 	unsigned char tail[EXT_SIZE + FOOTER_SIZE] = {0};
 	unsigned char *ext = tail, *foot = tail + EXT_SIZE;
-	put16(ext, EXT_SIZE);
+	img_put16le(ext, EXT_SIZE);
 	memcpy(ext + EXT_SOFTWARE, "strahl", 6);
 	ext[EXT_VERSION + 2] = ' ';
-	put16(ext + EXT_GAMMA, gamma_field(&o->enc));
-	put16(ext + EXT_GAMMA + 2, 6553);
-	put32(ext + EXT_SCANLINE, 18);
+	img_put16le(ext + EXT_GAMMA, gamma_field(&o->enc));
+	img_put16le(ext + EXT_GAMMA + 2, 6553);
+	img_put32le(ext + EXT_SCANLINE, 18);
 	ext[EXT_ALPHA] = o->alpha ? 3 : 0;
-	put32(foot, (uint32_t)pos);
+	img_put32le(foot, (uint32_t)pos);
 	memcpy(foot + 8, footer_sig, sizeof footer_sig);
 	return img_put(fp, tail, sizeof tail, path, err, errlen);
 }

@@ -192,15 +192,6 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 	return rc;
 }
 
-static double cpu_seconds(void)
-{
-	struct rusage ru;
-	if (getrusage(RUSAGE_SELF, &ru) != 0)
-		return 0;
-	return (double)ru.ru_utime.tv_sec + 1e-6 * (double)ru.ru_utime.tv_usec + (double)ru.ru_stime.tv_sec +
-	       1e-6 * (double)ru.ru_stime.tv_usec;
-}
-
 /* Frame f: compiled on every rank, tiled, written by rank 0. */
 static int tile_frame(struct mpi_job *m, long f)
 {
