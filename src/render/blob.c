@@ -145,7 +145,29 @@ static int cmp_d(const void *a, const void *b)
 
 #define BLOB_LOCAL 192
 
+static int blob_hits_unit(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double tmax, double *t,
+			  int cap);
+
+/* Solved along the unit direction of blob space, in the distance s = t |rd|:
+ * the quartics' coefficients then do not depend on how the blob is scaled
+ * (rd ~ 1/S would make them ~ S^-i, and the degree test drop real terms). */
 int blob_hits(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double tmax, double *t, int cap)
+{
+	double dl = v3_len(rd);
+	int n, i, k = 0;
+	if (!(dl > 0) || !isfinite(dl))
+		return 0;
+	n = blob_hits_unit(b, ro, v3_scale(rd, 1 / dl), tmin * dl, tmax * dl, t, cap);
+	for (i = 0; i < n; i++) {
+		double ti = t[i] / dl;
+		if (ti > tmin && ti < tmax)
+			t[k++] = ti;
+	}
+	return k;
+}
+
+static int blob_hits_unit(const struct blob_data *b, vec3 ro, vec3 rd, double tmin, double tmax, double *t,
+			  int cap)
 {
 	struct piece local[BLOB_LOCAL], *pc = local;
 	double elocal[2 * BLOB_LOCAL], *e = elocal, near = -1, sums = fabs(b->threshold);

@@ -330,9 +330,18 @@ static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
  * as exact as p's rounding allows, far coarser than the offset secondary
  * rays get; so when the origin is on the surface within that error, the
  * root within the same error of t = 0 is the surface the ray leaves. */
-static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+static int hits_psurf(const struct robj *o, vec3 ro, vec3 wd, double tmin, double tmax,
 		      struct hit *buf, int cap)
 {
+	/* solved along the unit direction of object space, in its distance
+	 * s = t |wd|: the coefficients then do not depend on how the object
+	 * is scaled (wd ~ 1/S would give c_i ~ S^-i) */
+	double dl = v3_len(wd);
+	if (!(dl > 0) || !isfinite(dl))
+		return 0;
+	vec3 rd = v3_scale(wd, 1 / dl);
+	tmin *= dl;
+	tmax *= dl;
 	double c[POLY_MAX_ORDER + 1], roots[POLY_MAX_ORDER], bound = 0, near = -1;
 	int deg = poly_along_ray(o->g.psurf.coef, o->g.psurf.order, ro, rd, c), nr, n = 0;
 	if (deg <= 0)
@@ -363,9 +372,9 @@ static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 				break; /* not a simple root nearby: keep the bracketed one */
 			t += dt;
 		}
-		if (fabs(t) <= near)
+		if (fabs(t) <= near || !(t > tmin && t < tmax))
 			continue;
-		n = push(buf, n, cap, o, t, tmin, tmax, 0, 0, 0);
+		n = push(buf, n, cap, o, t / dl, -INFINITY, INFINITY, 0, 0, 0);
 	}
 	return n;
 }
