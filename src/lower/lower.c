@@ -103,6 +103,24 @@ static void lower_top(struct lctx *L, const struct scene_object *so, struct inhe
 		rf->obj[rf->nobj++] = o;
 }
 
+/* The depth fog sees on a ray that hits nothing: POV-Ray's fixed 2e10 for a
+ * scene of up to 20 units, growing with the scene beyond that (its bounded
+ * objects, lights and look_at, from the camera), so that the sky behind a
+ * fog is as fogged in the scene scaled up as at unit scale. */
+static double fog_miss_depth(const struct rform *rf, const struct scene *sc)
+{
+	double size = 0;
+	for (size_t i = 0; i < rf->nobj; i++)
+		if (rf->obj[i]->bounded)
+			size = fmax(size, fmax(v3_maxabs(rf->obj[i]->lo), v3_maxabs(rf->obj[i]->hi)));
+	for (size_t i = 0; i < rf->nlights; i++)
+		size = fmax(size, v3_maxabs(rf->lights[i].pos));
+	if (sc->camera.has_look_at)
+		size = fmax(size, v3_maxabs(v3_sub(sc->camera.look_at, sc->camera.location)));
+	double d = 1e9 * size;
+	return isfinite(d) && d > FOG_MISS_DEPTH ? d : FOG_MISS_DEPTH;
+}
+
 /* The scene-wide settings the tracer reads, and the fogs. */
 static void lower_settings(struct lctx *L, const struct scene *sc)
 {
@@ -116,6 +134,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->adc_bailout = sc->adc_bailout;
 	rf->irid_wavelength = sc->irid_wavelength;
 	rf->nfogs = sc->nfogs;
+	rf->fog_miss_depth = fog_miss_depth(rf, sc);
 	rf->fogs = lalloc(L, (sc->nfogs ? sc->nfogs : 1) * sizeof *rf->fogs);
 	for (size_t i = 0; i < sc->nfogs; i++) {
 		const struct fog *f = &sc->fogs[i];

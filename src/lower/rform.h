@@ -198,6 +198,10 @@ struct rlight {
 };
 
 /* A fog (strahl/scene.h struct fog) with its noise generator resolved. */
+/* POV-Ray's depth of a ray that hits nothing (BOUND_HUGE): the least
+ * rform.fog_miss_depth */
+#define FOG_MISS_DEPTH 2.0e10
+
 struct rfog {
 	int type;              /* enum fog_type */
 	double distance;
@@ -249,6 +253,7 @@ struct rform {
 	vec3 irid_wavelength;
 	size_t nfogs;
 	struct rfog *fogs;           /* in written order */
+	double fog_miss_depth;       /* the depth fog sees on a ray that hits nothing */
 };
 
 #endif

@@ -442,7 +442,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {
 		struct col5 r = trace_sky(c, rd, type);
 		if (fog)
-			trace_apply_fog(c, ro, rd, FOG_MISS_DEPTH, &r);
+			trace_apply_fog(c, ro, rd, c->rf->fog_miss_depth, &r);
 		return r;
 	}
 	*depth = h.t;

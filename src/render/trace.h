@@ -83,9 +83,6 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist);
 
 #define MAX_SHADOW_CROSSINGS 64
 
-/* POV-Ray's depth of a ray that hits nothing (BOUND_HUGE) */
-#define FOG_MISS_DEPTH 2.0e10
-
 static inline double grey(double r, double g, double b) { return 0.297 * r + 0.589 * g + 0.114 * b; }
 static inline double max3(double a, double b, double c) { return v3_fmax(a, v3_fmax(b, c)); }
 

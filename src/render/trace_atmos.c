@@ -151,8 +151,8 @@ static void fog_sum(const struct tctx *c, vec3 ro, vec3 rd, double depth, double
 		sc_[0] = sc_[1] = sc_[2] = 0;
 	for (size_t i = 0; i < rf->nfogs; i++) {
 		const struct rfog *f = &rf->fogs[i];
-		if (!(fabs(f->distance) > 1e-10))
-			continue;
+		if (f->distance == 0 || !isfinite(f->distance))
+			continue; /* distance 0: no fog (any other is a length) */
 		double att = fog_att(c, f, ro, rd, depth);
 		const struct colour k = f->colour;
 		if (att < k.t)
