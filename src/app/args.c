@@ -3,7 +3,9 @@
  * it), POV-Ray's switches (+W160, -GA), INI keys (Width=160), INI files
  * (scene.ini, scene.ini[Low]) and the scene file, in any order; later
  * settings override earlier ones, as in POV-Ray. */
+#include <errno.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,10 +52,28 @@ void job_add_include(struct job *j, const char *dir)
 	j->incs[j->nincs++] = dir;
 }
 
+/* A -D value that is meant as a number but is not a finite double
+ * (1e999, nan, inf, 3x): refused, rather than declared as a string that
+ * fails later at its first use.  Other text is a string. */
+static bool define_value_ok(const char *v)
+{
+	const char *w = v + (*v == '+' || *v == '-');
+	if (strcasecmp(w, "nan") == 0 || strcasecmp(w, "inf") == 0 || strcasecmp(w, "infinity") == 0)
+		return false;
+	if (!*v || !strchr("0123456789+-.", *v))
+		return true;
+	char *end;
+	errno = 0;
+	double x = strtod(v, &end);
+	if (end == v)
+		return true; /* "-abc": text */
+	return *end == 0 && isfinite(x) && !(errno == ERANGE && fabs(x) > 1);
+}
+
 bool job_add_define(struct job *j, const char *arg)
 {
 	const char *eq = strchr(arg, '=');
-	if (!eq || eq == arg)
+	if (!eq || eq == arg || !define_value_ok(eq + 1))
 		return false;
 	char *name = own(NULL, xmalloc((size_t)(eq - arg) + 1));
 	memcpy(name, arg, (size_t)(eq - arg));
