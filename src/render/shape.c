@@ -130,7 +130,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			double disc = (r0 - l) * (r0 + l);
 			if (disc >= 0) {
 				double t0, t1;
-				shape_qroots(A, b, v3_dot(wp, wp) - r0 * r0, A * disc, &t0, &t1);
+				shape_qroots(A, b, shape_sq_minus(wp, r0), A * disc, &t0, &t1);
 				double s0 = wa + t0 * da, s1 = wa + t1 * da;
 				if (s0 >= 0 && s0 <= h)
 					n = push(buf, n, cap, o, t0, tmin, tmax, 0, 0, 0);
@@ -156,7 +156,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 		double rw = r0 + k * wa2;
 		double qa = A - k * k * da * da;
 		double qb = v3_dot(wp2, dp) - k * da * rw;
-		double qc = v3_dot(wp2, wp2) - rw * rw;
+		double qc = shape_sq_minus(wp2, rw);
 		double ts[2];
 		int nt = 0;
 		if (qa == 0) {

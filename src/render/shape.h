@@ -56,6 +56,32 @@ static inline void shape_qroots(double a, double b, double c, double disc, doubl
 	*t1 = lt ? r1 : r0;
 }
 
+/* f.f - r^2 when it cancels (|f| close to r: a ray starting near the
+ * surface, such as on a huge ground sphere): the products by error-free
+ * fma splits and the sums by TwoSum, so the result is rounded once. */
+static inline double shape_sq_minus_exact(vec3 f, double r, double p1, double p2, double p3,
+					  double pr)
+{
+	double e = (fma(f.x, f.x, -p1) + fma(f.y, f.y, -p2)) + (fma(f.z, f.z, -p3) - fma(r, r, -pr));
+	double s1 = p1 + p2, z = s1 - p1, e1 = (p1 - (s1 - z)) + (p2 - z);
+	double s2 = s1 + p3;
+	z = s2 - s1;
+	double e2 = (s1 - (s2 - z)) + (p3 - z);
+	double c = s2 - pr; /* exact (Sterbenz) when it cancels */
+	return c + ((e1 + e2) + e);
+}
+
+/* f.f - r^2, compensated only where it cancels (a branch on the rarely
+ * taken side: rays far from the sphere pay one compare). */
+static inline double shape_sq_minus(vec3 f, double r)
+{
+	double p1 = f.x * f.x, p2 = f.y * f.y, p3 = f.z * f.z, pr = r * r;
+	double s = (p1 + p2) + p3, c = s - pr;
+	if (fabs(c) < 0.5 * s)
+		c = shape_sq_minus_exact(f, r, p1, p2, p3, pr);
+	return c;
+}
+
 /* Both roots (t0 <= t1) of the ray ro + t rd on the sphere (centre, r):
  * false when the ray misses.  The one sphere test of the renderer: the
  * leaf test in shape.c and the traversal's inline record (trace.c) both
@@ -71,7 +97,7 @@ static inline bool shape_sphere_roots(vec3 centre, double r, vec3 ro, vec3 rd, d
 	double disc = (r - sqrt(l2)) * (r + sqrt(l2));
 	if (!(disc >= 0))
 		return false;
-	double c = v3_dot(f, f) - r * r;
+	double c = shape_sq_minus(f, r);
 	shape_qroots(a, b, c, a * disc, t0, t1);
 	return true;
 }
