@@ -107,13 +107,18 @@ bool scene_camera_finish(struct camera *c, const char **why)
 	if (c->has_look_at) {
 		double ld = v3_len(c->direction), lu = v3_len(c->up), lr = v3_len(c->right);
 		double h = v3_dot(v3_cross(c->up, c->direction), c->right);
-		vec3 d = v3_sub(c->look_at, c->location);
-		double scale = fmax(v3_maxabs(c->look_at), v3_maxabs(c->location));
-		if (negligible(v3_len(d), scale)) {
-			*why = "camera look_at equals its location";
+		vec3 d0 = v3_sub(c->look_at, c->location), d;
+		double m = v3_maxabs(d0);
+		/* any difference gives a direction (a close pair only a coarse
+		 * one); none, or an infinite one, gives none */
+		if (!(m > 0) || !isfinite(m)) {
+			*why = "camera look_at equals its location: they must differ, by at least the "
+			       "spacing of doubles at their coordinates (2.2e-16 of their magnitude)";
 			return false;
 		}
-		d = v3_norm(d);
+		d = v3_norm(d0);
+		if (!isfinite(v3_maxabs(d)))
+			d = v3_norm(v3_scale(d0, 1 / m)); /* |d0|^2 left the range of doubles */
 		vec3 r = v3_cross(c->sky, d);
 		if (negligible(v3_len(r), v3_len(c->sky))) {
 			/* POV-Ray warns and keeps the old right vector */
