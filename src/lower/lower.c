@@ -226,6 +226,8 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 		struct inherit in = { NULL, NULL, sc->objects[i], 0 };
 		lower_top(&L, sc->objects[i], in);
 	}
+	for (size_t i = 0; i < rf->nobj; i++)
+		rf->obj[i]->rank = (uint32_t)i;
 	/* BVH over bounded objects */
 	size_t nb = 0;
 	for (size_t i = 0; i < rf->nobj; i++)

@@ -142,6 +142,7 @@ struct robj {
 	bool bounded;
 	vec3 lo, hi;          /* centred-world bounds */
 	double mag;           /* magnitude of the coordinates, for error bounds */
+	uint32_t rank;        /* top-level objects: scene order, which wins a tie */
 	union {
 		struct { vec3 c; double r; } sphere;
 		struct { vec3 lo, hi; } box;

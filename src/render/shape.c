@@ -598,10 +598,16 @@ bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double t
 		n = shape_hits(o, ro, rd, tmin, tmax, buf, MAXH);
 	if (n == 0)
 		return false;
+	/* coincident surfaces: a hit within the error bound of the nearest
+	 * one so far is a tie, which the first found (the first child) wins,
+	 * whatever rounding did at this scale (trace.c's struct nearest) */
 	int best = 0;
-	for (int i = 1; i < n; i++)
-		if (buf[i].t < buf[best].t)
+	double rom = v3_maxabs(ro), rdm = v3_maxabs(rd);
+	for (int i = 1; i < n; i++) {
+		double w = 16 * DBL_EPSILON * (rom + fabs(buf[best].t) * rdm + o->mag) / rdm;
+		if (buf[i].t < buf[best].t - w)
 			best = i;
+	}
 	*h = buf[best];
 	return true;
 }

@@ -60,18 +60,56 @@ static bool skip_flags(unsigned flags, enum ray_type type)
 	}
 }
 
+/* The nearest hit so far and the tie window around it.  Two surfaces that
+ * coincide give hits whose difference is rounding, and which one rounding
+ * puts first changes with the scene's scale: so a hit within the window of
+ * the nearest one (its error bound, 16 eps of the magnitudes the two t
+ * were computed from) is a tie, which the object first in the scene wins,
+ * as at unit scale in POV-Ray (where the two t are equal).  The tests take
+ * tlim = t + w as their limit. */
+struct nearest {
+	bool found;
+	double t, w, tlim;
+	double tmax;       /* the ray's own limit, which no hit passes */
+	double rom, rdm;   /* max |ro_i|, max |rd_i| */
+};
+
+static inline void nearest_init(struct nearest *b, vec3 ro, vec3 rd, double tmax)
+{
+	b->found = false;
+	b->t = b->tlim = b->tmax = tmax;
+	b->w = 0;
+	b->rom = v3_maxabs(ro);
+	b->rdm = v3_maxabs(rd);
+}
+
+/* Does a hit at t on o replace the nearest one (h)? */
+static inline bool nearest_better(const struct nearest *b, const struct hit *h, double t,
+				  const struct robj *o)
+{
+	return !b->found || t < b->t - b->w || o->rank < h->obj->rank;
+}
+
+static inline void nearest_take(struct nearest *b, double t, const struct robj *o)
+{
+	b->found = true;
+	b->t = t;
+	b->w = 16 * DBL_EPSILON * (b->rom + fabs(t) * b->rdm + o->mag) / b->rdm;
+	b->tlim = t + b->w < b->tmax ? t + b->w : b->tmax;
+}
+
 static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, double tmin,
-		     double *tmax, enum ray_type type, struct hit *h)
+		     struct nearest *b, enum ray_type type, struct hit *h)
 {
 	if (skip_flags(o->flags, type))
 		return false;
 	c->tests_prim++;
 	struct hit hh;
-	if (shape_nearest(o, ro, rd, tmin, *tmax, &hh)) {
+	if (shape_nearest(o, ro, rd, tmin, b->tlim, &hh) && nearest_better(b, h, hh.t, o)) {
 		if (o->kind >= SHAPE_UNION && (o->flags & OBJ_INVERSE))
 			hh.flip = !hh.flip;
 		*h = hh;
-		*tmax = hh.t;
+		nearest_take(b, hh.t, o);
 		return true;
 	}
 	return false;
@@ -91,22 +129,24 @@ static inline void prim_hit(struct hit *h, const struct rprim *p, double t)
  * the record (shape.h's tests, the same bits shape_nearest gives), the
  * rest through their object. */
 static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec3 rd,
-			     double tmin, double *tmax, enum ray_type type, struct hit *h)
+			     double tmin, struct nearest *b, enum ray_type type, struct hit *h)
 {
 	double t;
 	if (p->kind == RPRIM_OBJ)
-		return test_obj(c, p->o, ro, rd, tmin, tmax, type, h);
+		return test_obj(c, p->o, ro, rd, tmin, b, type, h);
 	if (skip_flags(p->flags, type))
 		return false;
 	c->tests_prim++;
 	if (p->kind == RPRIM_SPHERE) {
-		if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, *tmax, &t))
+		if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, b->tlim, &t))
 			return false;
-	} else if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, *tmax, &t)) {
+	} else if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, b->tlim, &t)) {
 		return false;
 	}
+	if (!nearest_better(b, h, t, p->o))
+		return false;
 	prim_hit(h, p, t);
-	*tmax = t;
+	nearest_take(b, t, p->o);
 	return true;
 }
 
@@ -153,7 +193,8 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 		      enum ray_type type, struct hit *h, bool any)
 {
 	const struct rform *rf = c->rf;
-	bool found = false;
+	struct nearest nb;
+	nearest_init(&nb, ro, rd, tmax);
 	for (size_t i = 0; i < rf->nunbounded; i++) {
 		const struct rprim *p = &rf->uprim[i];
 		if (p->kind == RPRIM_PLANE) {
@@ -162,17 +203,16 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 			if (skip_flags(p->flags, type))
 				continue;
 			c->tests_prim++;
-			if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, tmax, &t))
+			if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, nb.tlim, &t) ||
+			    !nearest_better(&nb, h, t, p->o))
 				continue;
 			prim_hit(h, p, t);
-			tmax = t;
-			found = true;
+			nearest_take(&nb, t, p->o);
 			if (any) {
 				c->hit_prim = p;
 				return true;
 			}
-		} else if (test_prim(c, p, ro, rd, tmin, &tmax, type, h)) {
-			found = true;
+		} else if (test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 			if (any) {
 				c->hit_prim = &rf->uprim[i];
 				return true;
@@ -181,7 +221,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	}
 	const struct bvh *b = &rf->bvh;
 	if (b->nnodes == 0)
-		return found;
+		return nb.found;
 	struct node_ray nr;
 	nr.o = ro;
 	nr.id = shape_inv_dir(rd);
@@ -207,7 +247,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	const struct rprim *prim = rf->prim;
 	double tn0;
 	uint32_t cur = 0;
-	if (!node_slab(&nr, &nodes[0], tmin, tmax, &tn0))
+	if (!node_slab(&nr, &nodes[0], tmin, nb.tlim, &tn0))
 		sp = -1;
 	while (sp >= 0) {
 		const struct bvh_node *nd = &nodes[cur];
@@ -220,14 +260,14 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 					if (skip_flags(p->flags, type))
 						continue;
 					nprim++;
-					if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, tmax, &t))
+					if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, nb.tlim, &t) ||
+					    !nearest_better(&nb, h, t, p->o))
 						continue;
 					prim_hit(h, p, t);
-					tmax = t;
-				} else if (!test_prim(c, p, ro, rd, tmin, &tmax, type, h)) {
+					nearest_take(&nb, t, p->o);
+				} else if (!test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 					continue;
 				}
-				found = true;
 				if (any) {
 					c->hit_prim = p;
 					c->tests_node += ntests;
@@ -239,8 +279,8 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 			uint32_t l = cur + 1, r = (uint32_t)nd->off;
 			uint32_t n1 = nr.neg[-nd->count] ? r : l, n2 = n1 == l ? r : l;
 			double t1, t2;
-			bool h1 = node_slab(&nr, &nodes[n1], tmin, tmax, &t1);
-			bool h2 = node_slab(&nr, &nodes[n2], tmin, tmax, &t2);
+			bool h1 = node_slab(&nr, &nodes[n1], tmin, nb.tlim, &t1);
+			bool h2 = node_slab(&nr, &nodes[n2], tmin, nb.tlim, &t2);
 			ntests += 2;
 			if (h1) {
 				if (h2 && sp < 128) {
@@ -263,7 +303,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 				break;
 			}
 			sp--;
-			if (stn[sp] <= tmax) {
+			if (stn[sp] <= nb.tlim) {
 				cur = stack[sp];
 				break;
 			}
@@ -271,7 +311,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	}
 	c->tests_node += ntests;
 	c->tests_prim += nprim;
-	return found;
+	return nb.found;
 }
 
 bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
@@ -348,7 +388,8 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			 * that shadowed this light's last ray (the answer is the
 			 * same, only found sooner) */
 			const struct rprim **slot = c->occ_slot;
-			double tm = tmax;
+			struct nearest tm;
+			nearest_init(&tm, o, L, tmax);
 			if (slot && *slot && test_prim(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
 				S.r = S.g = S.b = 0;
 				return S;
