@@ -226,8 +226,10 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 		struct inherit in = { NULL, NULL, sc->objects[i], 0 };
 		lower_top(&L, sc->objects[i], in);
 	}
+	/* the order that wins a tie between coincident surfaces: POV-Ray's,
+	 * the unbounded objects first, each kind in scene order */
 	for (size_t i = 0; i < rf->nobj; i++)
-		rf->obj[i]->rank = (uint32_t)i;
+		rf->obj[i]->rank = (uint32_t)(rf->obj[i]->bounded ? rf->nobj + i : i);
 	/* BVH over bounded objects */
 	size_t nb = 0;
 	for (size_t i = 0; i < rf->nobj; i++)

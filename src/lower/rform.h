@@ -142,7 +142,7 @@ struct robj {
 	bool bounded;
 	vec3 lo, hi;          /* centred-world bounds */
 	double mag;           /* magnitude of the coordinates, for error bounds */
-	uint32_t rank;        /* top-level objects: scene order, which wins a tie */
+	uint32_t rank;        /* top-level objects: which wins a tie (lower first) */
 	union {
 		struct { vec3 c; double r; } sphere;
 		struct { vec3 lo, hi; } box;

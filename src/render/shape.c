@@ -57,6 +57,25 @@ static int push(struct hit *buf, int n, int cap, const struct robj *o, double t,
 
 /* ---- leaves ------------------------------------------------------------ */
 
+/* the products by error-free fma splits, the sums by TwoSum */
+double shape_sq_minus_exact(vec3 f, double r)
+{
+	double p1 = f.x * f.x, p2 = f.y * f.y, p3 = f.z * f.z, pr = r * r;
+	double e = (fma(f.x, f.x, -p1) + fma(f.y, f.y, -p2)) + (fma(f.z, f.z, -p3) - fma(r, r, -pr));
+	double s1 = p1 + p2, z = s1 - p1, e1 = (p1 - (s1 - z)) + (p2 - z);
+	double s2 = s1 + p3;
+	z = s2 - s1;
+	double e2 = (s1 - (s2 - z)) + (p3 - z);
+	double c = s2 - pr; /* exact (Sterbenz) when it cancels */
+	return c + ((e1 + e2) + e);
+}
+
+void shape_sphere_near(vec3 f, double r, double a, double b, double disc, double *t0, double *t1)
+{
+	double c = shape_sq_minus_exact(f, r), dt = b * b - a * c;
+	shape_qroots(a, b, c, dt >= 0 ? dt : disc, t0, t1);
+}
+
 static int hits_sphere(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
 {
@@ -130,7 +149,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			double disc = (r0 - l) * (r0 + l);
 			if (disc >= 0) {
 				double t0, t1;
-				shape_qroots(A, b, shape_sq_minus(wp, r0), A * disc, &t0, &t1);
+				shape_qroots(A, b, shape_sq_minus(wp, r0, b), A * disc, &t0, &t1);
 				double s0 = wa + t0 * da, s1 = wa + t1 * da;
 				if (s0 >= 0 && s0 <= h)
 					n = push(buf, n, cap, o, t0, tmin, tmax, 0, 0, 0);
@@ -156,7 +175,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 		double rw = r0 + k * wa2;
 		double qa = A - k * k * da * da;
 		double qb = v3_dot(wp2, dp) - k * da * rw;
-		double qc = shape_sq_minus(wp2, rw);
+		double qc = shape_sq_minus(wp2, rw, -qb);
 		double ts[2];
 		int nt = 0;
 		if (qa == 0) {

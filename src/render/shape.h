@@ -35,11 +35,18 @@ bool shape_inside(const struct robj *o, vec3 P);
  * shapes are poly_roots_in's). */
 static inline double shape_gamma(int n) { return fp_gamma(n); }
 
+/* the traversal's per-sphere tests, inlined whatever the heuristics say */
+#if defined(__GNUC__)
+#define SHAPE_HOT_INLINE __attribute__((always_inline)) inline
+#else
+#define SHAPE_HOT_INLINE inline
+#endif
+
 /* Roots of a t^2 - 2 b t + c = 0 given the perpendicular-distance
  * discriminant disc = a*(r^2 - l^2) >= 0 (so b^2 - a c = disc up to
  * rounding).  t0 <= t1. */
-static inline void shape_qroots(double a, double b, double c, double disc, double *t0,
-				double *t1)
+static SHAPE_HOT_INLINE void shape_qroots(double a, double b, double c, double disc,
+					  double *t0, double *t1)
 {
 	double q = b + copysign(sqrt(disc), b);
 	double r0, r1;
@@ -57,37 +64,38 @@ static inline void shape_qroots(double a, double b, double c, double disc, doubl
 }
 
 /* f.f - r^2 when it cancels (|f| close to r: a ray starting near the
- * surface, such as on a huge ground sphere): the products by error-free
- * fma splits and the sums by TwoSum, so the result is rounded once. */
-static inline double shape_sq_minus_exact(vec3 f, double r, double p1, double p2, double p3,
-					  double pr)
-{
-	double e = (fma(f.x, f.x, -p1) + fma(f.y, f.y, -p2)) + (fma(f.z, f.z, -p3) - fma(r, r, -pr));
-	double s1 = p1 + p2, z = s1 - p1, e1 = (p1 - (s1 - z)) + (p2 - z);
-	double s2 = s1 + p3;
-	z = s2 - s1;
-	double e2 = (s1 - (s2 - z)) + (p3 - z);
-	double c = s2 - pr; /* exact (Sterbenz) when it cancels */
-	return c + ((e1 + e2) + e);
-}
+ * surface, such as on a huge ground sphere), rounded once (shape.c; out of
+ * line, so that the hot inline tests stay small). */
+double shape_sq_minus_exact(vec3 f, double r);
 
-/* f.f - r^2, compensated only where it cancels (a branch on the rarely
- * taken side: rays far from the sphere pay one compare). */
-static inline double shape_sq_minus(vec3 f, double r)
+/* f.f - r^2, compensated where it cancels (an origin within about 0.3 r
+ * of the surface: a camera over a huge ground sphere) and the ray can meet
+ * the sphere ahead: from inside (c < 0) or heading for the centre (b =
+ * -f.d > 0).  A secondary ray leaving the surface outwards does neither,
+ * and rays far from the sphere pay one compare. */
+static SHAPE_HOT_INLINE double shape_sq_minus(vec3 f, double r, double b)
 {
-	double p1 = f.x * f.x, p2 = f.y * f.y, p3 = f.z * f.z, pr = r * r;
-	double s = (p1 + p2) + p3, c = s - pr;
-	if (fabs(c) < 0.5 * s)
-		c = shape_sq_minus_exact(f, r, p1, p2, p3, pr);
+	double s = v3_dot(f, f), c = s - r * r;
+	if (fabs(c) < 0.5 * s && (c < 0 || b > 0))
+		c = shape_sq_minus_exact(f, r);
 	return c;
 }
+
+/* The sphere's roots where f.f - r^2 cancels (shape_sq_minus's case): c
+ * compensated, and the discriminant then b^2 - a c, which no longer
+ * cancels (a c is the small term), rather than the perpendicular form,
+ * whose ~eps |f| error in the distance l is all of r^2 - l^2 near the
+ * horizon of a huge sphere.  disc: the perpendicular form, kept when b^2 -
+ * a c rounds below 0 (shape.c, out of line). */
+void shape_sphere_near(vec3 f, double r, double a, double b, double disc, double *t0,
+		       double *t1);
 
 /* Both roots (t0 <= t1) of the ray ro + t rd on the sphere (centre, r):
  * false when the ray misses.  The one sphere test of the renderer: the
  * leaf test in shape.c and the traversal's inline record (trace.c) both
  * call it, so the two give the same bits. */
-static inline bool shape_sphere_roots(vec3 centre, double r, vec3 ro, vec3 rd, double *t0,
-				      double *t1)
+static SHAPE_HOT_INLINE bool shape_sphere_roots(vec3 centre, double r, vec3 ro, vec3 rd,
+						 double *t0, double *t1)
 {
 	vec3 f = v3_sub(ro, centre);
 	double a = v3_dot(rd, rd);
@@ -97,14 +105,18 @@ static inline bool shape_sphere_roots(vec3 centre, double r, vec3 ro, vec3 rd, d
 	double disc = (r - sqrt(l2)) * (r + sqrt(l2));
 	if (!(disc >= 0))
 		return false;
-	double c = shape_sq_minus(f, r);
+	double s = v3_dot(f, f), c = s - r * r;
+	if (fabs(c) < 0.5 * s && (c < 0 || b > 0)) {
+		shape_sphere_near(f, r, a, b, a * disc, t0, t1);
+		return true;
+	}
 	shape_qroots(a, b, c, a * disc, t0, t1);
 	return true;
 }
 
 /* The nearest sphere root in (tmin, tmax), as the leaf test picks it. */
-static inline bool shape_sphere_nearest(vec3 centre, double r, vec3 ro, vec3 rd, double tmin,
-					double tmax, double *t)
+static SHAPE_HOT_INLINE bool shape_sphere_nearest(vec3 centre, double r, vec3 ro, vec3 rd,
+						  double tmin, double tmax, double *t)
 {
 	double t0, t1;
 	if (!shape_sphere_roots(centre, r, ro, rd, &t0, &t1))

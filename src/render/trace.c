@@ -71,30 +71,32 @@ struct nearest {
 	bool found;
 	double t, w, tlim;
 	double tmax;       /* the ray's own limit, which no hit passes */
-	double rom, rdm;   /* max |ro_i|, max |rd_i| */
 };
 
-static inline void nearest_init(struct nearest *b, vec3 ro, vec3 rd, double tmax)
+static inline void nearest_init(struct nearest *b, double tmax)
 {
 	b->found = false;
 	b->t = b->tlim = b->tmax = tmax;
 	b->w = 0;
-	b->rom = v3_maxabs(ro);
-	b->rdm = v3_maxabs(rd);
 }
 
-/* Does a hit at t on o replace the nearest one (h)? */
+/* Does a hit at t (t < tlim) on o replace the nearest one (h)?  Before the
+ * first hit w is 0 and t < t_max, so h is not read. */
 static inline bool nearest_better(const struct nearest *b, const struct hit *h, double t,
 				  const struct robj *o)
 {
-	return !b->found || t < b->t - b->w || o->rank < h->obj->rank;
+	return t < b->t - b->w || o->rank < h->obj->rank;
 }
 
-static inline void nearest_take(struct nearest *b, double t, const struct robj *o)
+/* w: 16 eps of |t| + |ro|/|rd| + the object's magnitude / |rd| (1-norms) */
+static inline void nearest_take(struct nearest *b, double t, const struct robj *o, vec3 ro,
+				vec3 rd)
 {
+	double l1d = fabs(rd.x) + fabs(rd.y) + fabs(rd.z);
+	double l1o = fabs(ro.x) + fabs(ro.y) + fabs(ro.z);
 	b->found = true;
 	b->t = t;
-	b->w = 16 * DBL_EPSILON * (b->rom + fabs(t) * b->rdm + o->mag) / b->rdm;
+	b->w = 16 * DBL_EPSILON * (fabs(t) + (l1o + o->mag) / l1d);
 	b->tlim = t + b->w < b->tmax ? t + b->w : b->tmax;
 }
 
@@ -109,7 +111,7 @@ static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, dou
 		if (o->kind >= SHAPE_UNION && (o->flags & OBJ_INVERSE))
 			hh.flip = !hh.flip;
 		*h = hh;
-		nearest_take(b, hh.t, o);
+		nearest_take(b, hh.t, o, ro, rd);
 		return true;
 	}
 	return false;
@@ -146,7 +148,7 @@ static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec
 	if (!nearest_better(b, h, t, p->o))
 		return false;
 	prim_hit(h, p, t);
-	nearest_take(b, t, p->o);
+	nearest_take(b, t, p->o, ro, rd);
 	return true;
 }
 
@@ -194,7 +196,7 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 {
 	const struct rform *rf = c->rf;
 	struct nearest nb;
-	nearest_init(&nb, ro, rd, tmax);
+	nearest_init(&nb, tmax);
 	for (size_t i = 0; i < rf->nunbounded; i++) {
 		const struct rprim *p = &rf->uprim[i];
 		if (p->kind == RPRIM_PLANE) {
@@ -207,11 +209,11 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 			    !nearest_better(&nb, h, t, p->o))
 				continue;
 			prim_hit(h, p, t);
-			nearest_take(&nb, t, p->o);
 			if (any) {
 				c->hit_prim = p;
 				return true;
 			}
+			nearest_take(&nb, t, p->o, ro, rd);
 		} else if (test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 			if (any) {
 				c->hit_prim = &rf->uprim[i];
@@ -264,7 +266,10 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 					    !nearest_better(&nb, h, t, p->o))
 						continue;
 					prim_hit(h, p, t);
-					nearest_take(&nb, t, p->o);
+					if (!any) {
+						nearest_take(&nb, t, p->o, ro, rd);
+						continue;
+					}
 				} else if (!test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 					continue;
 				}
@@ -389,7 +394,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			 * same, only found sooner) */
 			const struct rprim **slot = c->occ_slot;
 			struct nearest tm;
-			nearest_init(&tm, o, L, tmax);
+			nearest_init(&tm, tmax);
 			if (slot && *slot && test_prim(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
 				S.r = S.g = S.b = 0;
 				return S;

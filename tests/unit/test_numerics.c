@@ -21,6 +21,7 @@
 
 #include "lower/rform.h"
 #include "strahl/lower.h"
+#include "render/blob.h"
 #include "render/shape.h"
 #include "render/trace.h"
 #include "math/xform.h"
@@ -650,6 +651,72 @@ static void triangle__scaled_by_1e_plus_minus_150__hit_distance_does_not_overflo
 	}
 }
 
+/* ---- algebraic shapes: the direction's length does not matter --------- */
+
+/* (issue #17 part 1) a quartic torus and a blob seen along a direction
+ * scaled by 1e-150 .. 1e150, as an object scaled by 1/k sees a world ray:
+ * the same hits in units of the direction's length */
+static void poly_and_blob__direction_scaled_by_1e_plus_minus_150__same_hits(void **st)
+{
+	(void)st;
+	/* (x^2+y^2+z^2+R^2-r^2)^2 - 4R^2(x^2+z^2), R = 0.5, r = 0.25 */
+	static double coef[35];
+	coef[0] = 1; coef[4] = 2; coef[7] = 2; coef[9] = -0.625;
+	coef[20] = 1; coef[23] = 2; coef[25] = 0.375;
+	coef[30] = 1; coef[32] = -0.625; coef[34] = 0.03515625;
+	struct robj o = leaf(SHAPE_POLY);
+	o.g.psurf.order = 4;
+	o.g.psurf.coef = coef;
+	static const struct blob_comp comp[2] = {
+		{ false, { 0, 0, 0 }, { 0, 0, 0 }, 0.6, 1, NULL },
+		{ false, { 0.4375, 0.25, 0 }, { 0, 0, 0 }, 0.5, 1, NULL },
+	};
+	struct blob_data bd = { 0.5, 2, comp };
+	static const double k[] = { 1e-150, 1e-100, 1e-30, 1e-3, 3, 1e3, 1e30, 1e100, 1e150 };
+	vec3 ro = v3(0.1, 0.05, -3), d = v3_norm(v3(0.05, 0.01, 1));
+	double t1 = nearest(&o, ro, d), bt1[16];
+	int nb1 = blob_hits(&bd, ro, d, 0, INFINITY, bt1, 16);
+	assert_true(t1 > 0);
+	assert_true(nb1 >= 2);
+	for (size_t i = 0; i < sizeof k / sizeof k[0]; i++) {
+		double tk = nearest(&o, ro, v3_scale(d, k[i])), bt[16];
+		assert_near(tk * k[i], t1, 1e-13 * t1);
+		int nb = blob_hits(&bd, ro, v3_scale(d, k[i]), 0, INFINITY, bt, 16);
+		assert_int_equal(nb, nb1);
+		for (int j = 0; j < nb; j++)
+			assert_near(bt[j] * k[i], bt1[j], 1e-13 * bt1[j]);
+	}
+}
+
+/* (issue #17 part 4) a camera 2^-18 above a ground sphere of radius 1e6:
+ * f.f - r^2 = 2^-17 r + 2^-36 cancels 40 bits; compensated, the hit
+ * distance is within a few ulps of binary128's */
+static void sphere__origin_4e_minus_6_above_a_huge_sphere__near_root_within_16_ulps(void **st)
+{
+	(void)st;
+	rng_state = 7;
+	double worst = 0;
+	for (int i = 0; i < 2000; i++) {
+		vec3 c = v3(0, -1e6, 0), ro = v3(0, 0x1p-18, 0);
+		/* looking down at 1e-3 .. 1 radians below the horizon */
+		double a = log_uniform(1e-3, 1), az = 2 * M_PI * urand();
+		vec3 rd = v3(cos(a) * cos(az), -sin(a), cos(a) * sin(az));
+		struct robj o = leaf(SHAPE_SPHERE);
+		o.g.sphere.c = c;
+		o.g.sphere.r = 1e6;
+		double t = nearest(&o, ro, rd);
+		qv f = qv_sub(qv_of(ro), qv_of(c)), d = qv_of(rd);
+		q128 qa = qv_dot(d, d), qb = -qv_dot(f, d);
+		qv fp = qv_madd(f, d, qb / qa);
+		q128 l = qsqrt(qv_dot(fp, fp)), r = (q128)1e6;
+		q128 ts = q_nearest(qa, qb, qv_dot(f, f) - r * r, qa * (r - l) * (r + l));
+		assert_true(t > 0);
+		worst = fmax(worst, ulps(t, ts));
+	}
+	print_message("ground sphere: worst %.2f ulps\n", worst);
+	assert_true(worst <= 16);
+}
+
 /* ---- world precision and slabs ------------------------------------------- */
 
 static void lowering__scene_far_from_origin__is_recentred_on_the_camera_exactly(void **st)
@@ -727,6 +794,8 @@ int main(void)
 		cmocka_unit_test(triangle__scaled_by_1e_plus_minus_150__hit_distance_does_not_overflow),
 		cmocka_unit_test(lowering__scene_far_from_origin__is_recentred_on_the_camera_exactly),
 		cmocka_unit_test(slab__axis_parallel_rays__inside_on_the_face_or_outside),
+		cmocka_unit_test(poly_and_blob__direction_scaled_by_1e_plus_minus_150__same_hits),
+		cmocka_unit_test(sphere__origin_4e_minus_6_above_a_huge_sphere__near_root_within_16_ulps),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
