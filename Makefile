@@ -2,6 +2,7 @@
 #
 #   make render      render examples/*.scene into build/examples/*.png
 #   make check       every test (unit, diagnostics, hostile input, conformance)
+#   make numerics    the full scale and offset sweeps of tests/numerics
 #   make bench       benchmarks (figures, not pass/fail)
 #   make tables      copy the coverage tables of the last runs from build/ to tests/
 #   make install     PREFIX=/usr/local DESTDIR=
@@ -154,6 +155,9 @@ $(B)/tests/fuzz_replay: tests/fuzz/fuzz_scene.c $(LIB) $(B)/config.mk
 conformance: $(BIN)
 	$(Q)sh tests/conformance.sh $(B)
 
+numerics: $(BIN)
+	$(Q)STRAHL=$(abspath $(STRAHL)) ROOT=$(CURDIR) B=$(B) NUMERICS_FULL=1 sh tests/numerics/sweep.sh
+
 references: $(BIN)
 	$(Q)sh tests/references.sh $(B)
 
@@ -228,4 +232,4 @@ clean:
 help:
 	@sed -n '2,13p' Makefile
 
-.PHONY: all render check conformance references tables bench tradeoff samples fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance numerics references tables bench tradeoff samples fuzz fuzz-afl install uninstall clean help
