@@ -1,15 +1,16 @@
 #!/bin/sh
 # numerics_range.sh - measure the clean range of scales and offsets of
-# strahl and of POV-Ray on tests/numerics/invariance.scene.  Each renderer is
-# compared with its own unit-scale picture; "clean" means PSNR >= 50 dB
+# strahl and of POV-Ray on a scene of tests/numerics (invariance.scene by
+# default; algebraic, fog and stacked take the same S and T).  Each renderer
+# is compared with its own unit-scale picture; "clean" means PSNR >= 50 dB
 # (scales) or 46 dB (offsets).  Prints a Markdown table.
-#   sh tools/numerics_range.sh BUILD
+#   sh tools/numerics_range.sh BUILD [SCENE]
 set -u
 B=${1:-build}
 STRAHL=$B/strahl
 D=$B/numerics-range
 mkdir -p "$D"
-S=tests/numerics/invariance.scene
+S=${2:-tests/numerics/invariance.scene}
 W=160; H=120
 sr() { "$STRAHL" render --quiet -W $W -H $H -o "$D/s_$1.png" ${2:+-D "$2"} "$S" >/dev/null 2>&1; }
 pr() { povray +I"$S" +O"$D/p_$1.png" +W$W +H$H -D -GA +FN8 ${2:+"Declare=$2"} >/dev/null 2>&1; }
