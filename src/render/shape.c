@@ -57,6 +57,25 @@ static int push(struct hit *buf, int n, int cap, const struct robj *o, double t,
 
 /* ---- leaves ------------------------------------------------------------ */
 
+/* the products by error-free fma splits, the sums by TwoSum */
+double shape_sq_minus_exact(vec3 f, double r)
+{
+	double p1 = f.x * f.x, p2 = f.y * f.y, p3 = f.z * f.z, pr = r * r;
+	double e = (fma(f.x, f.x, -p1) + fma(f.y, f.y, -p2)) + (fma(f.z, f.z, -p3) - fma(r, r, -pr));
+	double s1 = p1 + p2, z = s1 - p1, e1 = (p1 - (s1 - z)) + (p2 - z);
+	double s2 = s1 + p3;
+	z = s2 - s1;
+	double e2 = (s1 - (s2 - z)) + (p3 - z);
+	double c = s2 - pr; /* exact (Sterbenz) when it cancels */
+	return c + ((e1 + e2) + e);
+}
+
+void shape_sphere_near(vec3 f, double r, double a, double b, double disc, double *t0, double *t1)
+{
+	double c = shape_sq_minus_exact(f, r), dt = b * b - a * c;
+	shape_qroots(a, b, c, dt >= 0 ? dt : disc, t0, t1);
+}
+
 static int hits_sphere(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
 {
@@ -130,7 +149,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 			double disc = (r0 - l) * (r0 + l);
 			if (disc >= 0) {
 				double t0, t1;
-				shape_qroots(A, b, v3_dot(wp, wp) - r0 * r0, A * disc, &t0, &t1);
+				shape_qroots(A, b, shape_sq_minus(wp, r0, b), A * disc, &t0, &t1);
 				double s0 = wa + t0 * da, s1 = wa + t1 * da;
 				if (s0 >= 0 && s0 <= h)
 					n = push(buf, n, cap, o, t0, tmin, tmax, 0, 0, 0);
@@ -156,7 +175,7 @@ static int hits_cyl(const struct robj *o, vec3 ro, vec3 rd, double tmin, double 
 		double rw = r0 + k * wa2;
 		double qa = A - k * k * da * da;
 		double qb = v3_dot(wp2, dp) - k * da * rw;
-		double qc = v3_dot(wp2, wp2) - rw * rw;
+		double qc = shape_sq_minus(wp2, rw, -qb);
 		double ts[2];
 		int nt = 0;
 		if (qa == 0) {
@@ -330,9 +349,18 @@ static int hits_torus(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
  * as exact as p's rounding allows, far coarser than the offset secondary
  * rays get; so when the origin is on the surface within that error, the
  * root within the same error of t = 0 is the surface the ray leaves. */
-static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+static int hits_psurf(const struct robj *o, vec3 ro, vec3 wd, double tmin, double tmax,
 		      struct hit *buf, int cap)
 {
+	/* solved along the unit direction of object space, in its distance
+	 * s = t |wd|: the coefficients then do not depend on how the object
+	 * is scaled (wd ~ 1/S would give c_i ~ S^-i) */
+	double dl = v3_len(wd);
+	if (!(dl > 0) || !isfinite(dl))
+		return 0;
+	vec3 rd = v3_scale(wd, 1 / dl);
+	tmin *= dl;
+	tmax *= dl;
 	double c[POLY_MAX_ORDER + 1], roots[POLY_MAX_ORDER], bound = 0, near = -1;
 	int deg = poly_along_ray(o->g.psurf.coef, o->g.psurf.order, ro, rd, c), nr, n = 0;
 	if (deg <= 0)
@@ -363,9 +391,9 @@ static int hits_psurf(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 				break; /* not a simple root nearby: keep the bracketed one */
 			t += dt;
 		}
-		if (fabs(t) <= near)
+		if (fabs(t) <= near || !(t > tmin && t < tmax))
 			continue;
-		n = push(buf, n, cap, o, t, tmin, tmax, 0, 0, 0);
+		n = push(buf, n, cap, o, t / dl, -INFINITY, INFINITY, 0, 0, 0);
 	}
 	return n;
 }
@@ -589,10 +617,16 @@ bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double t
 		n = shape_hits(o, ro, rd, tmin, tmax, buf, MAXH);
 	if (n == 0)
 		return false;
+	/* coincident surfaces: a hit within the error bound of the nearest
+	 * one so far is a tie, which the first found (the first child) wins,
+	 * whatever rounding did at this scale (trace.c's struct nearest) */
 	int best = 0;
-	for (int i = 1; i < n; i++)
-		if (buf[i].t < buf[best].t)
+	double rom = v3_maxabs(ro), rdm = v3_maxabs(rd);
+	for (int i = 1; i < n; i++) {
+		double w = 16 * DBL_EPSILON * (rom + fabs(buf[best].t) * rdm + o->mag) / rdm;
+		if (buf[i].t < buf[best].t - w)
 			best = i;
+	}
 	*h = buf[best];
 	return true;
 }
