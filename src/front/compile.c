@@ -158,8 +158,12 @@ static void compile_run(struct job *job)
 		s->default_texture = tex_default(F, F->lang.cam_default.loc);
 		if (!F->lang.gamma_given) {
 			if (s->version >= 370 && s->version_given) {
+				struct src_loc none = { 0, 0, 0 };
 				s->gamma_mode = GAMMA_IMPLIED;
 				s->assumed_gamma = 1.0;
+				if (F->err.diag.nerrors == 0)
+					diag_msg(&F->err.diag, DIAG_WARNING, none, "assumed_gamma not specified in "
+						"this POV-Ray 3.7 scene: working gamma 1.0 (add 'global_settings { assumed_gamma 1 }')");
 			} else {
 				s->gamma_mode = GAMMA_NONE;
 			}

@@ -326,13 +326,15 @@ static void dir_version(struct front *F, struct src_loc at)
 	v = parse_float(F);
 	if (eval_dtoi(v * 100 + 0.5) > 371)
 		fail_at(F, at, "this scene requires POV-Ray version %g or later; strahl reads 3.7", v);
+	/* POV-Ray counts every #version that runs, in the main file, an
+	 * include file (colors.inc sets 3.5 and restores the version before)
+	 * or a macro: the last one decides the scene's version (gamma, the
+	 * 3.7 defaults); with none at all the scene is a 3.6.2 one, while
+	 * 'version' still reads 3.7. */
 	F->ev.version = eval_dtoi(v * 100 + 0.5);
-	if (F->st.nrd == 1 && !F->lang.version_given) {
-		F->lang.version_given = true;
-		F->scene->version_given = true;
-	}
-	if (F->st.nrd == 1)
-		F->scene->version = F->ev.version;
+	F->lang.version_given = true;
+	F->scene->version_given = true;
+	F->scene->version = F->ev.version;
 	t = next(F);
 	if (!is_punct(t.t, ';'))
 		unget(F, t);
