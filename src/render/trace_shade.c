@@ -554,8 +554,12 @@ static bool shade_transmit(struct shading *S)
 	struct col5 T = { 0, 0, 0, 0, 0 };
 	double depth = INFINITY;
 	if (fabs(eta - 1) < 1e-10) {
+		/* a ray that goes straight on keeps its level (POV-Ray's
+		 * continued ray), but stops at max_trace_level all the same:
+		 * with max_trace_level 1 nothing is seen through a surface */
 		vec3 org = offset_by(P, Ng, D, S->ofs);
-		T = trace_level(c, org, D, si->level, tw, si->type, &nc, &depth);
+		if (si->level < c->rf->max_trace_level)
+			T = trace_level(c, org, D, si->level, tw, si->type, &nc, &depth);
 	} else {
 		/* a perturbed top normal may face away from the ray (POV-Ray) */
 		double n = -v3_dot(D, S->Ntop);
