@@ -77,6 +77,10 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 	struct binding *refs[256];
 	F->st.events++;
 	size_t na = 0, i;
+	/* a call on the right of '#declare X =': the arguments are values of
+	 * their own, never the declaration's scratch number (which a #local in
+	 * the body would overwrite) */
+	F->decl.rv_scratch_ok = false;
 	struct tv t = next(F);
 	if (!is_punct(t.t, '('))
 		fail_at(F, tloc(t.t), "expected '(' after macro name '%s'", m->name->s);
