@@ -255,7 +255,12 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 			fail_at(F, tloc(kw.t), "reflection_exponent must not be 0");
 		f->reflect_exponent_inv = 1.0 / v;
 		break;
-	case KW_ior: f->legacy_ior = v; break;
+	case KW_ior:
+		/* POV-Ray 3.x moves it to the object's interior (lower_obj.c) */
+		warn_at(F, tloc(kw.t), "'ior' in a finish is old syntax: it becomes the object's "
+			"interior ior (write 'interior { ior %g }')", v);
+		f->legacy_ior = v;
+		break;
 	case KW_refraction: f->legacy_refraction = v; break;
 	case KW_caustics: break;
 	default: fail_expected(F, kw, "a finish item or '}'");

@@ -90,6 +90,8 @@ static void lower_top(struct lctx *L, const struct scene_object *so, struct inhe
 			ci.tex = so->texture;
 		if (so->interior)
 			ci.interior = so->interior;
+		ci.interior = lower_legacy_ior(L, so, ci);
+		ci.shared = true;
 		ci.flags = so->flags | (in.flags & pass);
 		for (size_t i = 0; i < so->u.csg.n; i++) {
 			struct inherit cc = ci;
@@ -204,7 +206,7 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 		ntop += count_top(sc->objects[i]);
 	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
 	for (size_t i = 0; i < sc->nobjects; i++) {
-		struct inherit in = { NULL, NULL, sc->objects[i], 0 };
+		struct inherit in = { NULL, NULL, sc->objects[i], 0, false };
 		lower_top(&L, sc->objects[i], in);
 	}
 	/* BVH over bounded objects */

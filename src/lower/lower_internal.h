@@ -56,7 +56,12 @@ struct inherit {
 	const struct interior *interior;
 	const void *ikey;
 	unsigned flags;
+	bool shared; /* a member: interior as its parent's (finish { ior }) */
 };
+
+/* the interior after finish { ior } moved into it (in.interior when none) */
+const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_object *so,
+					struct inherit in);
 
 /* so lowered into a new robj; NULL: the object is dropped */
 struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in);

@@ -561,6 +561,42 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	}
 }
 
+/* finish { ior } (the old syntax): POV-Ray moves the ior of an object's top
+ * finish (its texture's, else the parent's, else the default texture's)
+ * into its interior, parent first, then the members in order; members
+ * without an interior of their own share the parent's, so the last ior
+ * written holds for the whole group.  0: none written. */
+static double group_ior(const struct lctx *L, const struct scene_object *so,
+			const struct texture *tex, double cur)
+{
+	if (so->texture)
+		tex = so->texture;
+	const struct texture *t = tex ? tex : L->sc->default_texture;
+	if (t && t->nlayers && t->layers[0].finish && t->layers[0].finish->legacy_ior != 0)
+		cur = t->layers[0].finish->legacy_ior;
+	if (so->kind >= SHAPE_UNION)
+		for (size_t i = 0; i < so->u.csg.n; i++)
+			if (!so->u.csg.children[i]->interior)
+				cur = group_ior(L, so->u.csg.children[i], tex, cur);
+	return cur;
+}
+
+const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_object *so,
+					struct inherit in)
+{
+	if (in.shared && !so->interior)
+		return in.interior; /* the group's, settled at its head */
+	double ior = group_ior(L, so, in.tex, 0);
+	const struct interior *b = in.interior ? in.interior : &L->rf->default_interior;
+	if (ior == 0 || (b->ior == ior && b->dispersion == 1))
+		return in.interior;
+	struct interior *n = lalloc(L, sizeof *n);
+	*n = *b;
+	n->ior = ior;
+	n->dispersion = 1;
+	return n;
+}
+
 /* Lower so into *o (zeroed by the caller); false: the object is dropped. */
 static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct inherit in,
 			   struct robj *o)
@@ -576,6 +612,8 @@ static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct
 		in.ikey = so->interior;
 	}
 	in.flags = o->flags;
+	in.interior = lower_legacy_ior(L, so, in);
+	in.shared = true; /* for the members */
 	o->interior = in.interior ? in.interior : &rf->default_interior;
 	o->ikey = in.ikey;
 	if (so->trans && !xform_is_identity(so->trans))
