@@ -494,6 +494,7 @@ texture
 	| tex_head PATTERN_KW            { item_texture_pattern(F, $2); }
 	| tex_head OBJECT                { item_texture_pattern(F, $2); }
 	| tex_head HSHAPE                { item_texture_pattern(F, $2); }
+	| tex_head tex_items FLAG        { item_texture_pattern(F, $3); }
 	;
 tex_head
 	: tex_id tex_ids

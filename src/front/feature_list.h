@@ -75,6 +75,7 @@ enum feature_kind {
 	X(area_light, LIGHT, 1) \
 	X(looks_like, LIGHT, 1) \
 	X(projected_through, LIGHT, 0) \
+	X(light_group, LIGHT, 0) \
 	/* camera */ \
 	X(camera, CAMERA, 1) \
 	X(perspective, CAMERA, 1) \
@@ -101,6 +102,7 @@ enum feature_kind {
 	X(interior_texture, TEXTURE, 1) \
 	X(texture_map, TEXTURE, 0) \
 	X(material_map, TEXTURE, 0) \
+	X(tiles, TEXTURE, 0) \
 	X(normal_map, TEXTURE, 1) \
 	X(slope_map, TEXTURE, 1) \
 	/* patterns */ \

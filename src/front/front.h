@@ -232,6 +232,7 @@ struct front {
 		int yy_start;            /* the start token to hand out first */
 		int yy_paren;            /* open '(' of the current parse */
 		struct tv yy_last;       /* the last token handed to the parser */
+		struct tv yy_prev;       /* the one before it (NULL t: none) */
 		int yy_active;           /* parses in progress */
 		struct reader *yy_ctx;   /* the readers when a parse left a macro or */
 		int yy_nctx, yy_capctx;  /* file (-1: it did not), for the notes of */

@@ -195,7 +195,7 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 			fail_at(F, tloc(t.t), "cannot use normal_map with this normal type");
 		expect(F, '{', "after 'normal_map'");
 		parse_normal_map_body(F, n, u, tloc(t.t));
-	} else if (kw == KW_warp || is_unsup_pattern(kw)) {
+	} else if (kw == KW_warp || kw == KW_uv_mapping || is_unsup_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);
 		return false;

@@ -706,7 +706,8 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	case KW_no_image: set_flag(c->v->o, OBJ_NO_IMAGE, on); break;
 	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
-	default: break; /* no_radiosity sturm hierarchy uv_mapping cutaway_textures */
+	case KW_uv_mapping: mark_unsup(F, &c->v->unsup, "uv_mapping", tloc(kw.t)); break;
+	default: break; /* no_radiosity sturm hierarchy cutaway_textures */
 	}
 }
 

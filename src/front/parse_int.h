@@ -90,6 +90,7 @@ struct item_sky {
  * inline helpers at the end (stream.c, value.c) */
 struct tv next_tok(struct front *F);
 struct num expr_num(struct front *F, int start, int *terms, struct src_loc *first);
+bool expr_unsup_fn(const struct token *t);
 
 /* syntax.c */
 const struct diag_file *dfile(void *user, unsigned idx);

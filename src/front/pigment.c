@@ -418,7 +418,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			p->agate_turb = parse_float(F);
 		} else if (p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
 			/* form, metric, offset, solid */
-		} else if (kw == KW_warp || is_unsup_pattern(kw)) {
+		} else if (kw == KW_warp || kw == KW_uv_mapping || is_unsup_pattern(kw)) {
 			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 			skip_to(F, close);
 			return pig_keep(F, p);

@@ -90,7 +90,8 @@ static int scn_keyword(int kw)
 	case KW_fog_type: case KW_fog_alt: case KW_fog_offset: case KW_turb_depth: case KW_octaves: case KW_omega:
 	case KW_lambda:
 		return SC_FLT_KW;
-	case KW_checker: case KW_gradient: case KW_material_map: return SC_PATTERN_KW;
+	case KW_checker: case KW_gradient: case KW_material_map: case KW_tiles: return SC_PATTERN_KW;
+	case KW_light_group: return SC_UNSUP_SHAPE;
 	case KW_area_light: return SC_AREA_LIGHT;
 	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
 	case KW_looks_like: return SC_LOOKS_LIKE;

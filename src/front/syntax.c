@@ -279,6 +279,11 @@ void front_syntax_error(struct front *F, struct src_loc l, const char *msg, cons
 	size_t k = 0;
 	if (msg) /* bison's own: its stack is exhausted */
 		fail_at(F, l, "expression nested too deeply for the parser (%s)", msg);
+	/* a call of a function strahl lacks, where the grammar cannot stop
+	 * before its '(' (#if (inside(O, P))): refused by name */
+	if (F->ex.yy_last.t && tpunct(F->ex.yy_last, '(') && expr_unsup_fn(F->ex.yy_prev.t))
+		fail_at(F, tloc(F->ex.yy_prev.t), "'%s' is not supported by strahl",
+			F->ex.yy_prev.t->u.name->s);
 	what[0] = 0;
 	for (i = 0; i < n; i++)
 		if (kinds[i] == 'N')

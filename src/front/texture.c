@@ -109,6 +109,11 @@ void item_texture_pattern(struct front *F, struct tv kw)
 		skip_rest(F);
 		return;
 	}
+	if (tkw(kw) == KW_tiles || tkw(kw) == KW_uv_mapping) {
+		mark_unsup(F, F->it.u, tkw(kw) == KW_tiles ? "tiles" : "uv_mapping", tloc(kw.t));
+		skip_rest(F);
+		return;
+	}
 	fail_expected(F, kw, "a texture item or '}'");
 }
 

@@ -62,6 +62,13 @@ static int builtin_of(int kw)
 	}
 }
 
+/* t names a built-in function strahl does not model (trace, inside ...) */
+bool expr_unsup_fn(const struct token *t)
+{
+	return t && t->kind == TK_WORD && t->u.name->kw >= 0 &&
+	       eval_op_class(builtin_of(t->u.name->kw)) == KC_UNSUP;
+}
+
 /* a leaf of the expression tree for token t (val: its binding) */
 static struct ast *leaf(struct front *F, enum ast_kind k, const struct token *t, struct value *val)
 {
@@ -102,11 +109,13 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 	if (F->ex.yy_start) {
 		int s = F->ex.yy_start;
 		F->ex.yy_start = 0;
+		F->ex.yy_last.t = NULL;
 		lval->n = NULL;
 		memset(lloc, 0, sizeof *lloc);
 		return s;
 	}
 	t = next(F);
+	F->ex.yy_prev = F->ex.yy_last;
 	F->ex.yy_last = t;
 	*lloc = tloc(t.t);
 	switch (t.t->kind) {

@@ -281,6 +281,7 @@ static const struct use uses[] = {
 	{ "ultra_wide_angle", "camera { ultra_wide_angle location -z look_at 0 }", false },
 	{ "omnimax", "camera { omnimax location -z look_at 0 }", false },
 	{ "panoramic", "camera { panoramic location -z look_at 0 }", false },
+	{ "light_group", "light_group { light_source { <1, 1, 1> rgb 1 } sphere { 0, 1 } }", false },
 	{ "mesh_camera", "camera { mesh_camera { 1, 0 } location -z }", false },
 	{ "aperture", "camera { location -z look_at 0 aperture 0.5 }", false },
 	{ "background", "background { color rgb 1 }", false },
@@ -298,6 +299,7 @@ static const struct use uses[] = {
 	{ "interior_texture", S("interior_texture { pigment { rgb 1 } }"), false },
 	{ "texture_map", S("texture { gradient x texture_map { [0 pigment { rgb 0 }] [1 pigment { rgb 1 }] } }"), false },
 	{ "material_map", S("texture { material_map { png \"a.png\" } }"), false },
+	{ "tiles", S("texture { tiles { texture { pigment { rgb 1 } } tile2 texture { pigment { rgb 0 } } } }"), false },
 	{ "normal_map", S("normal { gradient x normal_map { [0 bumps 0.5] [1 dents 0.5] } }"), false },
 	{ "slope_map", S("normal { gradient x slope_map { [0 <0,1>] [1 <1,0>] } }"), false },
 	{ "pigment_map", S("pigment { gradient x pigment_map { [0 rgb 0] [1 rgb 1] } }"), false },
@@ -393,7 +395,7 @@ static const struct use uses[] = {
 	{ "open", "cylinder { 0, y, 1 open }", false },
 	{ "bounded_by", S("bounded_by { box { -2, 2 } }"), false },
 	{ "clipped_by", S("clipped_by { plane { y, 0 } }"), false },
-	{ "uv_mapping", S("uv_mapping"), true },
+	{ "uv_mapping", S("uv_mapping"), false },
 	{ "cutaway_textures", "difference { sphere { 0, 1 } sphere { x, 1 } cutaway_textures }", true },
 };
 
