@@ -142,10 +142,7 @@ static void array_init(struct front *F, struct array *a, int d, size_t base, siz
 			a->e[base + i] = parse_rvalue(F, tloc(peek(F).t));
 		else
 			array_init(F, a, d + 1, base + i * (stride / a->dims[d]) * 1, stride / a->dims[d]);
-		if (i + 1 < a->dims[d])
-			expect(F, ',', "between array elements");
-		else
-			optional_comma(F);
+		optional_comma(F); /* POV-Ray reads "{ 1 2 3 }" and "{ 1, 2, 3, }" */
 	}
 	expect(F, '}', "after the last array element");
 }

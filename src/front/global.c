@@ -33,6 +33,15 @@ void item_needs_hash(struct front *F, struct tv kw)
 {
 	if (tkw(kw) == KW_version)
 		fail_at(F, tloc(kw.t), "'version' needs a '#' in front (POV-Ray would silently stop reading here)");
+	/* the 3.0-era forms POV-Ray still reads between statements, warning */
+	if (tkw(kw) == KW_declare || tkw(kw) == KW_include) {
+		warn_at(F, tloc(kw.t), "'%s' should be written '#%s'", tok_text(kw), tok_text(kw));
+		if (tkw(kw) == KW_declare)
+			dir_declare(F, tloc(kw.t), false);
+		else
+			dir_include(F, tloc(kw.t));
+		return;
+	}
 	fail_at(F, tloc(kw.t), "'%s' needs a '#' in front", tok_text(kw));
 }
 

@@ -41,7 +41,7 @@ void item_stmt_begin(struct front *F);
 void item_place(struct front *F, struct objv *v);
 void item_background(struct front *F);
 void item_default(struct front *F, struct tv kw);
-FRONT_NORETURN void item_needs_hash(struct front *F, struct tv kw);
+void item_needs_hash(struct front *F, struct tv kw);
 void item_max_trace_level(struct front *F, struct tv kw, double v);
 void item_sky_sphere(struct front *F, struct tv kw);
 void item_fog(struct front *F, struct tv kw);
