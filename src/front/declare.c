@@ -33,6 +33,8 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 		if (!b || !b->val || b->val->k != V_ARRAY)
 			fail_at(F, tloc(t), "'%s' is not an array", nm->s);
 		slot = array_slot(F, b->val->p, tloc(t));
+		while (*slot && (*slot)->k == V_ARRAY && is_punct(raw_peek_here(F), '['))
+			slot = array_slot(F, (*slot)->p, tloc(t)); /* M[i][j] of an array of arrays */
 		t = raw_here(F);
 		if (!is_punct(t, '='))
 			fail_at(F, tloc(t), "expected '=' after the array element");

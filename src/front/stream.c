@@ -301,8 +301,9 @@ struct tv next_tok(struct front *F)
 				continue;
 			}
 			r.val = b ? b->val : NULL;
-			if (r.val && r.val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
-				/* A[i][j] is one token carrying the element (SDL_SUBSET 0) */
+			while (r.val && r.val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
+				/* A[i][j] is one token carrying the element (SDL_SUBSET 0);
+				 * an element that is an array takes subscripts of its own */
 				struct value **slot;
 				F->st.events++;
 				slot = array_slot(F, r.val->p, tloc(t));
