@@ -31,9 +31,12 @@ struct compile_opts {
 	const char *text;        /* if non-NULL: compile this text, named path */
 	size_t text_len;
 	const char *const *include_dirs; /* -I, in order */
-	/* #include searches the current folder first, as POV-Ray, instead of
-	 * the including file's folder */
+	/* #include: by default POV-Ray's search (the current folder, -I,
+	 * $STRAHL_PATH, POV-Ray's include folder), then the including file's
+	 * folder; include_pov_order: POV-Ray's search only (--include-order=pov);
+	 * include_own_first: the including file's folder first (=strahl) */
 	bool include_pov_order;
+	bool include_own_first;
 	size_t ninclude_dirs;
 	const struct compile_define *defines;
 	size_t ndefines;

@@ -214,11 +214,9 @@ static int o_max_err(struct job *j, const char *v)
 
 static int o_include_order(struct job *j, const char *v)
 {
-	if (strcmp(v, "pov") == 0)
-		j->co.include_pov_order = true;
-	else if (strcmp(v, "strahl") == 0)
-		j->co.include_pov_order = false;
-	else
+	j->co.include_pov_order = strcmp(v, "pov") == 0;
+	j->co.include_own_first = strcmp(v, "strahl") == 0;
+	if (!j->co.include_pov_order && !j->co.include_own_first)
 		return 1;
 	return 0;
 }
@@ -239,7 +237,7 @@ static const struct strahl_opt opts[] = {
 	{ "define", 'D', A_REQ, FOR_ALL, o_define, "NAME=VALUE", "declare a float or string identifier" },
 	{ "include", 'I', A_REQ, FOR_ALL, o_include, "DIR", "add DIR to the include search path" },
 	{ "include-order", 0, A_REQ, FOR_ALL, o_include_order, "pov|strahl",
-	  "#include looks first in the current folder (pov) or the including file's (strahl, default)" },
+	  "#include: POV-Ray's search (default: then the including file's folder; pov: only), or that folder first (strahl)" },
 	{ "threads", 0, A_REQ, FOR_RENDER, o_threads, "N", "render threads (default: all cores)" },
 	{ "threshold", 'A', A_REQ, FOR_RENDER, o_threshold, "T", "adaptive anti-aliasing with this threshold" },
 	{ "aa-method", 0, A_REQ, FOR_RENDER, o_aa_method, "0|1|2", "POV-Ray's sampling method (default 1)" },

@@ -248,35 +248,46 @@ static char *try_dir(const char *dir, const char *name)
 	return NULL;
 }
 
-/* SDL include search (compile.h): the including file's folder (or with
- * include_pov_order the current folder), -I, $STRAHL_PATH, then POV-Ray's
- * include folder. */
+static char *find_include_pov(struct front *F, const char *name);
+
+/* name in the folder of source file from */
+static char *try_own_dir(struct front *F, const char *name, unsigned from)
+{
+	const char *fp = F->src.files[from].path;
+	const char *sl = strrchr(fp, '/');
+	char *dir, *p;
+	if (!sl)
+		return try_dir(NULL, name);
+	dir = xmalloc((size_t)(sl - fp) + 1);
+	memcpy(dir, fp, (size_t)(sl - fp));
+	dir[sl - fp] = 0;
+	p = try_dir(dir, name);
+	free(dir);
+	return p;
+}
+
+/* SDL include search (compile.h): POV-Ray's (the current folder, never the
+ * including file's: "dir/b.inc" named in dir/a.inc is ./dir/b.inc), -I,
+ * $STRAHL_PATH, POV-Ray's include folder, then, where POV-Ray would fail,
+ * the including file's folder; include_own_first looks there first. */
 char *find_include(struct front *F, const char *name, unsigned from)
+{
+	char *p;
+	if (name[0] == '/')
+		return try_dir(NULL, name);
+	if (F->opts->include_own_first)
+		return (p = try_own_dir(F, name, from)) ? p : find_include_pov(F, name);
+	if ((p = try_dir(NULL, name)) || (p = find_include_pov(F, name)) || F->opts->include_pov_order)
+		return p;
+	return try_own_dir(F, name, from);
+}
+
+/* -I, $STRAHL_PATH, then POV-Ray's include folder */
+static char *find_include_pov(struct front *F, const char *name)
 {
 	char *p;
 	size_t i;
 	const char *env;
-	if (name[0] == '/')
-		return try_dir(NULL, name);
-	if (F->opts->include_pov_order) {
-		/* POV-Ray's order: the current folder, not the including file's */
-		if ((p = try_dir(NULL, name)))
-			return p;
-	} else {
-		const char *fp = F->src.files[from].path;
-		const char *sl = strrchr(fp, '/');
-		if (sl) {
-			char *dir = xmalloc((size_t)(sl - fp) + 1);
-			memcpy(dir, fp, (size_t)(sl - fp));
-			dir[sl - fp] = 0;
-			p = try_dir(dir, name);
-			free(dir);
-		} else {
-			p = try_dir(NULL, name);
-		}
-		if (p)
-			return p;
-	}
 	for (i = 0; i < F->opts->ninclude_dirs; i++)
 		if ((p = try_dir(F->opts->include_dirs[i], name)))
 			return p;

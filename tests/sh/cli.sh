@@ -119,15 +119,26 @@ cd "$T" && expect 0 "+GF writes a file" "$STRAHL" +GDdbg.txt p.pov +W8 +H6 -F
 grep -q DBG "$T/dbg.txt" || { echo "FAIL: +GDdbg.txt has no #debug text"; fails=$((fails + 1)); }
 cd "$T" && expect 2 "-GD: no 'render' in the message" "$STRAHL" -MB -GD nofile.pov +Zx
 grep -q "'+Zx'" "$T/err" || { echo "FAIL: the error does not name '+Zx'"; fails=$((fails + 1)); }
-# includes: the including file's folder, or with --include-order=pov the current folder
+# includes: POV-Ray's order (the current folder first, never the including
+# file's), then the including file's folder where POV-Ray would fail;
+# --include-order=pov: POV-Ray's only; =strahl: the including file's first
 mkdir -p "$T/inc/sub"
 echo '#declare Rad = 0.5;' > "$T/inc/sub/r.inc"
 echo '#declare Rad = 0.25;' > "$T/inc/r.inc"
+echo '#declare Own = 7;' > "$T/inc/sub/own.inc"
 printf '#include "r.inc"\n#debug concat("RAD ", str(Rad, 0, 2), "\\n")\n' > "$T/inc/sub/s.pov"
-cd "$T/inc" && expect 0 "include: the scene's folder" "$STRAHL" check sub/s.pov
-grep -q 'RAD 0.50' "$T/err" || { echo "FAIL: strahl's include order"; fails=$((fails + 1)); }
-cd "$T/inc" && expect 0 "include: POV-Ray's order" "$STRAHL" check --include-order=pov sub/s.pov
-grep -q 'RAD 0.25' "$T/err" || { echo "FAIL: --include-order=pov"; fails=$((fails + 1)); }
+printf '#include "own.inc"\n#debug concat("OWN ", str(Own, 0, 0), "\\n")\n' > "$T/inc/sub/o.pov"
+printf '#include "sub/r.inc"\n' > "$T/inc/sub/a.inc"
+printf '#include "sub/a.inc"\n#debug concat("SUB ", str(Rad, 0, 2), "\\n")\n' > "$T/inc/d.pov"
+cd "$T/inc" && expect 0 "include: POV-Ray's order by default" "$STRAHL" check sub/s.pov
+grep -q 'RAD 0.25' "$T/err" || { echo "FAIL: the default include order is not POV-Ray's"; fails=$((fails + 1)); }
+cd "$T/inc" && expect 0 "include: dir/b.inc from dir/a.inc" "$STRAHL" check d.pov
+grep -q 'SUB 0.50' "$T/err" || { echo "FAIL: \"sub/r.inc\" named in sub/a.inc"; fails=$((fails + 1)); }
+cd "$T/inc" && expect 0 "include: the including file's folder last" "$STRAHL" check sub/o.pov
+grep -q 'OWN 7' "$T/err" || { echo "FAIL: the including file's folder as the last resort"; fails=$((fails + 1)); }
+cd "$T/inc" && expect 1 "include: POV-Ray's order only" "$STRAHL" check --include-order=pov sub/o.pov
+cd "$T/inc" && expect 0 "include: the including file's folder first" "$STRAHL" check --include-order=strahl sub/s.pov
+grep -q 'RAD 0.50' "$T/err" || { echo "FAIL: --include-order=strahl"; fails=$((fails + 1)); }
 cd "$ROOT" || exit 1
 # strahl merge needs an output and pieces
 expect 2 "merge without -o" "$STRAHL" merge "$T/p.png"
