@@ -294,19 +294,23 @@ static void supersample(struct rctx *R, struct tctx *c, int x, int y, struct col
 	int n = R->o->aa_depth;
 	struct col5 acc = *col;
 	double amt = R->o->jitter ? R->o->jitter_amount / n : 0;
-	for (int j = 0; j < n; j++)
-		for (int i = 0; i < n; i++) {
-			double ox = (i - (n - 1) * 0.5) / n, oy = (j - (n - 1) * 0.5) / n;
+	/* POV-Ray's sub-sample offsets, summed step by step as it sums them;
+	 * its jitter hashes the pixel's corner coordinates plus the offset */
+	double step = 1.0 / n, range = 0.5 - step * 0.5, oy = -range;
+	for (int j = 0; j < n; j++, oy += step) {
+		double ox = -range;
+		for (int i = 0; i < n; i++, ox += step) {
 			double px = x + 0.5 + ox, py = y + 0.5 + oy;
 			if (amt != 0) {
 				double jx, jy;
-				render_jitter2d(px, py, &jx, &jy);
+				render_jitter2d(x + ox, y + oy, &jx, &jy);
 				px += jx * amt;
 				py += jy * amt;
 			}
 			struct col5 s = sample(R, c, px, py);
 			cadd(&acc, &s, 1.0);
 		}
+	}
 	double k = 1.0 / (n * n + 1);
 	acc.r *= k;
 	acc.g *= k;

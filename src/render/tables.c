@@ -2,8 +2,8 @@
  *
  * POV-Ray fills them at start-up from its 32-bit LCG (util/lcg.h): the
  * 4096-entry hash permutation (swap index bits 16..30 of the state modulo
- * the table size, from the last slot down), then, from the same stream,
- * the order of the jitter values; generator 3's gradients and permutation
+ * the table size, from the last slot down); the jitter values are
+ * POV-Ray's table (jitter_table.c); generator 3's gradients and permutation
  * from a stream seeded 1; the wave frequencies from one seeded -560851967.
  * The pattern random sequence is 32768 draws of the Mersenne Twister
  * mt19937 with its default seed. */
@@ -33,20 +33,11 @@ static void hash_build(uint32_t *s)
 		noise_hash[NOISE_HASH_N + i] = noise_hash[i];
 }
 
-/* jitter values (k - 128) / 256, in an order drawn from the stream */
-static void jitter_build(uint32_t *s)
+/* the jitter values: POV-Ray's table (jitter_table.c), in double */
+static void jitter_build(void)
 {
-	int perm[RT_JITTER_N];
 	for (int i = 0; i < RT_JITTER_N; i++)
-		perm[i] = i;
-	for (int i = RT_JITTER_N - 1; i > 0; i--) {
-		int j = lcg_rand15(s) % (i + 1);
-		int t = perm[i];
-		perm[i] = perm[j];
-		perm[j] = t;
-	}
-	for (int i = 0; i < RT_JITTER_N; i++)
-		rt_jitter[i] = (perm[i] - 128) / 256.0;
+		rt_jitter[i] = rt_jitter_pov[i];
 }
 
 /* generator 3 (Perlin's gradient noise): gradients on the unit sphere and
@@ -132,7 +123,7 @@ void render_tables_init(void)
 		if (!tables_ready) {
 			uint32_t s = 0;
 			hash_build(&s);
-			jitter_build(&s);
+			jitter_build();
 			solid_build();
 			prand_build();
 			waves_build();

@@ -9,8 +9,10 @@
 
 #define RT_JITTER_N 256
 
-/* the jitter values (the hash is noise.h's noise_hash) */
+/* the jitter values (the hash is noise.h's noise_hash), from POV-Ray's
+ * table rt_jitter_pov (jitter_table.c) */
 extern double rt_jitter[RT_JITTER_N];
+extern const float rt_jitter_pov[RT_JITTER_N];
 
 /* Build every table; thread-safe, the work is done once per process. */
 void render_tables_init(void);

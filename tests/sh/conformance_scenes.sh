@@ -4,8 +4,9 @@
 # Checks tools/conformance/options.awk on made-up headers, then that every
 # tests/scenes/*.scene has a "// strahl:" first line and a "// features:"
 # second line, stays cheap (at most 320x240), avoids what POV-Ray does not
-# reproduce (jittered area lights or anti-aliasing, crand, photons,
-# radiosity, media), and that there are at least 40 of them.
+# reproduce (jittered area lights, crand, photons, radiosity, media), holds
+# jittered anti-aliasing to a real pixel limit, and that there are at least
+# 40 of them.
 set -u
 ROOT=${ROOT:-$(pwd)}
 cd "$ROOT" || exit 2
@@ -50,12 +51,13 @@ for s in tests/scenes/*.scene; do
 	if [ "$px" -gt 76800 ]; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: $sw is larger than 320x240"; continue
 	fi
-	# POV-Ray's jitter comes from a data table strahl does not copy, so a
-	# jittered AA scene may only ask for the 35 dB.
-	mp=$(sed -n '1s/.*min-psnr=\([0-9.]*\).*/\1/p' "$s")
+	# POV-Ray's AA jitter is a data table strahl carries
+	# (src/render/jitter_table.c): a jittered AA scene is held to the
+	# default limits like any other, never to a pixel limit of 100%.
+	mb=$(sed -n '1s/.*max-bad=\([0-9.]*\).*/\1/p' "$s")
 	if printf '%s\n' "$sw" | grep -q -e '+A' && ! printf '%s\n' "$sw" | grep -q -e '-J' &&
-		! awk -v m="${mp:-40}" 'BEGIN { exit !(m <= 35) }'; then
-		nbad=$((nbad + 1)); echo "NOT OK: $name: jittered anti-aliasing needs min-psnr=35 or less"; continue
+		awk -v m="${mb:-0.5}" 'BEGIN { exit !(m >= 100) }'; then
+		nbad=$((nbad + 1)); echo "NOT OK: $name: jittered anti-aliasing with no pixel limit"; continue
 	fi
 	if sed '1,2d; s|//.*||' "$s" | grep -q -w -E 'jitter|crand|photons|radiosity|media'; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: uses a feature POV-Ray does not reproduce"; continue
