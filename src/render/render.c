@@ -388,8 +388,10 @@ static struct col5 subdivide(struct rctx *R, struct tctx *c, double x, double y,
 	for (int i = 0; i < 5; i++) {
 		double px = pts[i][0], py = pts[i][1];
 		if (amt != 0) {
+			/* POV-Ray hashes its own coordinates: pixel centres on
+			 * whole numbers, strahl's on halves */
 			double jx, jy;
-			render_jitter2d(px, py, &jx, &jy);
+			render_jitter2d(px - 0.5, py - 0.5, &jx, &jy);
 			px += jx * amt;
 			py += jy * amt;
 		}
