@@ -33,6 +33,8 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 		if (!b || !b->val || b->val->k != V_ARRAY)
 			fail_at(F, tloc(t), "'%s' is not an array", nm->s);
 		slot = array_slot(F, b->val->p, tloc(t));
+		while (*slot && (*slot)->k == V_ARRAY && is_punct(raw_peek_here(F), '['))
+			slot = array_slot(F, (*slot)->p, tloc(t)); /* M[i][j] of an array of arrays */
 		t = raw_here(F);
 		if (!is_punct(t, '='))
 			fail_at(F, tloc(t), "expected '=' after the array element");
@@ -142,10 +144,7 @@ static void array_init(struct front *F, struct array *a, int d, size_t base, siz
 			a->e[base + i] = parse_rvalue(F, tloc(peek(F).t));
 		else
 			array_init(F, a, d + 1, base + i * (stride / a->dims[d]) * 1, stride / a->dims[d]);
-		if (i + 1 < a->dims[d])
-			expect(F, ',', "between array elements");
-		else
-			optional_comma(F);
+		optional_comma(F); /* POV-Ray reads "{ 1 2 3 }" and "{ 1, 2, 3, }" */
 	}
 	expect(F, '}', "after the last array element");
 }

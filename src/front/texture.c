@@ -109,6 +109,11 @@ void item_texture_pattern(struct front *F, struct tv kw)
 		skip_rest(F);
 		return;
 	}
+	if (tkw(kw) == KW_tiles || tkw(kw) == KW_uv_mapping) {
+		mark_unsup(F, F->it.u, tkw(kw) == KW_tiles ? "tiles" : "uv_mapping", tloc(kw.t));
+		skip_rest(F);
+		return;
+	}
 	fail_expected(F, kw, "a texture item or '}'");
 }
 
@@ -255,7 +260,12 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 			fail_at(F, tloc(kw.t), "reflection_exponent must not be 0");
 		f->reflect_exponent_inv = 1.0 / v;
 		break;
-	case KW_ior: f->legacy_ior = v; break;
+	case KW_ior:
+		/* POV-Ray 3.x moves it to the object's interior (lower_obj.c) */
+		warn_at(F, tloc(kw.t), "'ior' in a finish is old syntax: it becomes the object's "
+			"interior ior (write 'interior { ior %g }')", v);
+		f->legacy_ior = v;
+		break;
 	case KW_refraction: f->legacy_refraction = v; break;
 	case KW_caustics: break;
 	default: fail_expected(F, kw, "a finish item or '}'");
