@@ -39,16 +39,7 @@ bool img_bmp_write(FILE *fp, const char *path, const struct image *im,
 	}
 	bool ok = img_put(fp, head, sizeof head, path, err, errlen);
 	for (int y = h - 1; y >= 0 && ok; y--) {
-		for (int x = 0; x < w; x++) {
-			unsigned q[4];
-			img_pixel_codes(o, im->px + ((size_t)y * (size_t)w + (size_t)x) * 4, 255, q);
-			unsigned char *p = row + (size_t)x * (size_t)ch;
-			p[0] = (unsigned char)q[2];
-			p[1] = (unsigned char)q[1];
-			p[2] = (unsigned char)q[0];
-			if (ch == 4)
-				p[3] = (unsigned char)q[3];
-		}
+		img_bgr_row(im, o, y, ch, row);
 		ok = img_put(fp, row, (size_t)stride, path, err, errlen);
 	}
 	free(row);

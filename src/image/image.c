@@ -410,3 +410,19 @@ void img_file_release(struct img_file *f)
 	free(f->px);
 	f->px = NULL;
 }
+
+/* One row's pixel codes, BGR or BGRA (img_io.h). */
+void img_bgr_row(const struct image *im, const struct img_write_opts *o, int y, int ch,
+		 unsigned char *row)
+{
+	for (int x = 0; x < im->width; x++) {
+		unsigned q[4];
+		img_pixel_codes(o, im->px + ((size_t)y * (size_t)im->width + (size_t)x) * 4, 255, q);
+		unsigned char *p = row + (size_t)x * (size_t)ch;
+		p[0] = (unsigned char)q[2];
+		p[1] = (unsigned char)q[1];
+		p[2] = (unsigned char)q[0];
+		if (ch == 4)
+			p[3] = (unsigned char)q[3];
+	}
+}

@@ -75,6 +75,10 @@ bool img_read_fail(struct img_file *out, const char *path, char *err, size_t err
 /* true when path ends in ".exr" (any case). */
 bool img_path_is_exr(const char *path);
 
+/* Row y of im as 8-bit codes, blue green red (and alpha when ch is 4), as
+ * TGA and BMP store them. */
+void img_bgr_row(const struct image *im, const struct img_write_opts *o, int y, int ch, unsigned char *row);
+
 /* little-endian fields of the TGA and BMP headers */
 static inline void img_put16le(unsigned char *p, unsigned v)
 {

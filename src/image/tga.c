@@ -44,22 +44,6 @@ static unsigned gamma_field(const struct img_encoding *enc)
 	return (unsigned)(int)(6553.0 * (double)approx) & 0xffff;
 }
 
-/* One row's pixel codes, BGR or BGRA. */
-static void codes_row(const struct image *im, const struct img_write_opts *o, int y, int ch,
-		      unsigned char *row)
-{
-	for (int x = 0; x < im->width; x++) {
-		unsigned q[4];
-		img_pixel_codes(o, im->px + ((size_t)y * (size_t)im->width + (size_t)x) * 4, 255, q);
-		unsigned char *p = row + (size_t)x * (size_t)ch;
-		p[0] = (unsigned char)q[2];
-		p[1] = (unsigned char)q[1];
-		p[2] = (unsigned char)q[0];
-		if (ch == 4)
-			p[3] = (unsigned char)q[3];
-	}
-}
-
 /* Run-length code one row of w pixels of ch bytes into out (at most
  * w*(ch+1) bytes); returns the bytes used.  POV-Ray's packet choice: a
  * repeat packet for two or more equal pixels, a raw packet otherwise, a
@@ -142,7 +126,7 @@ bool img_tga_write(FILE *fp, const char *path, const struct image *im,
 	bool ok = img_put(fp, head, sizeof head, path, err, errlen);
 	uint64_t pos = sizeof head;
 	for (int y = 0; y < h && ok; y++) {
-		codes_row(im, o, y, ch, row);
+		img_bgr_row(im, o, y, ch, row);
 		size_t n = rle ? rle_row(row, w, ch, packed) : (size_t)w * (size_t)ch;
 		ok = img_put(fp, rle ? packed : row, n, path, err, errlen);
 		pos += n;
