@@ -136,6 +136,8 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->adc_bailout = sc->adc_bailout;
 	rf->irid_wavelength = sc->irid_wavelength;
 	rf->nfogs = sc->nfogs;
+	if (sc->nfogs)
+		rf->features |= FEAT_NOISE;
 	rf->fog_miss_depth = fog_miss_depth(rf, sc);
 	rf->fogs = lalloc(L, (sc->nfogs ? sc->nfogs : 1) * sizeof *rf->fogs);
 	for (size_t i = 0; i < sc->nfogs; i++) {

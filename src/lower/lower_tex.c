@@ -167,7 +167,7 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 		/* POV-Ray's default map for the pattern (static entries) */
 		r->map = default_map(L, p->kind, &r->nmap);
 	}
-	L->rf->features |= FEAT_PATTERNS;
+	L->rf->features |= FEAT_PATTERNS | FEAT_NOISE;
 	return r;
 }
 
@@ -190,6 +190,7 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 	r->slope = n->slope;
 	struct rpig *pat = lower_pig(L, &n->pat, &dummy);
 	r->pat = pat;
+	L->rf->features |= FEAT_NOISE;
 	if (n->kind == NRM_PATTERN) {
 		struct rpig *raw = lalloc(L, sizeof *raw);
 		*raw = *pat;

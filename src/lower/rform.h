@@ -37,6 +37,7 @@ enum render_feature {
 	FEAT_PATTERNS = 1u << 8,
 	FEAT_HIGHLIGHTS = 1u << 9,
 	FEAT_FADE = 1u << 10,
+	FEAT_NOISE = 1u << 11, /* patterns, normal perturbation or fog: POV-Ray's noise tables */
 };
 
 struct rpig;

@@ -433,7 +433,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 		  struct render_stats *stats, char *err, size_t errlen)
 {
 	double t1 = omp_get_wtime();
-	render_tables_init();
+	render_tables_init((rf->features & FEAT_NOISE) != 0);
 	struct render_stats st;
 	memset(&st, 0, sizeof st);
 	if (stats)

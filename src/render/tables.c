@@ -111,24 +111,29 @@ static void waves_build(void)
 	}
 }
 
-void render_tables_init(void)
+/* 0: nothing built; 1: the hash and the jitter; 2: the noise tables too */
+void render_tables_init(bool noise)
 {
-	int ready;
+	int want = noise ? 2 : 1, ready;
 #pragma omp atomic read
 	ready = tables_ready;
-	if (ready)
+	if (ready >= want)
 		return;
 #pragma omp critical(strahl_render_tables)
 	{
-		if (!tables_ready) {
+		if (tables_ready < 1) {
 			uint32_t s = 0;
 			hash_build(&s);
 			jitter_build();
+		}
+		if (want == 2 && tables_ready < 2) {
 			solid_build();
 			prand_build();
 			waves_build();
+		}
+		if (tables_ready < want) {
 #pragma omp atomic write
-			tables_ready = 1;
+			tables_ready = want;
 		}
 	}
 }

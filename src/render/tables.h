@@ -7,6 +7,8 @@
 #ifndef STRAHL_RENDER_TABLES_H
 #define STRAHL_RENDER_TABLES_H
 
+#include <stdbool.h>
+
 #define RT_JITTER_N 256
 
 /* the jitter values (the hash is noise.h's noise_hash), from POV-Ray's
@@ -14,7 +16,9 @@
 extern double rt_jitter[RT_JITTER_N];
 extern const float rt_jitter_pov[RT_JITTER_N];
 
-/* Build every table; thread-safe, the work is done once per process. */
-void render_tables_init(void);
+/* Build the tables a frame needs: the hash and the jitter always, and with
+ * noise (a scene with FEAT_NOISE) Perlin's gradients, the pattern sequence
+ * and the wave sources too; thread-safe, each built once per process. */
+void render_tables_init(bool noise);
 
 #endif

@@ -25,7 +25,7 @@ static void noise_value__povray_points__match_povray_bozo(void **st)
 	/* bozo with a black-white map and ramp wave is the noise itself */
 	static const double want[3] = { 24063, 28945, 31579 };
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	for (int i = 0; i < 3; i++)
 		assert_near(noise_value(PTS[i], 2), want[i] / 65535.0, Q16);
 }
@@ -34,7 +34,7 @@ static void noise_value__generator_3__matches_povray_perlin_noise(void **st)
 {
 	static const double want[3] = { 34411, 50519, 24387 };
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	for (int i = 0; i < 3; i++)
 		assert_near(noise_value(PTS[i], 3), want[i] / 65535.0, Q16);
 }
@@ -42,7 +42,7 @@ static void noise_value__generator_3__matches_povray_perlin_noise(void **st)
 static void pattern_rand__first_draws__are_mt19937_default_seed_over_2_32(void **st)
 {
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	/* mt19937 seeded 5489: 3499211612, 581869302, ... (the standard's
 	 * reference output); the 10000th draw is 4123659995 */
 	assert_near(noise_pattern_rand(0), 3499211612.0 / 4294967296.0, 0);
@@ -56,7 +56,7 @@ static void noise_value__lattice_point__is_one_corner_term(void **st)
 	/* at an integer point every smoothstep weight but one corner's is 0,
 	 * and that corner's linear part reduces to its constant */
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	for (int p = -3; p < 4; p++) {
 		double v = noise_value(v3(p, 2 * p + 1, 7 - p), 2);
 		bool found = false;
@@ -70,7 +70,7 @@ static void noise_value__many_points__stay_within_0_1_and_vary(void **st)
 {
 	double lo = 1, hi = 0;
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	for (int i = 0; i < 2000; i++) {
 		vec3 p = v3(i * 0.173 - 150, sin(i) * 40, i * -0.0371);
 		double a = noise_value(p, 2), b = noise_value(p, 1);
@@ -86,7 +86,7 @@ static void noise_value__generators_1_and_2__differ_by_their_range_mapping(void 
 	/* same raw sum s: gen 1 gives s + 0.5, gen 2 (s + 1.05242) 0.48985582 */
 	vec3 p = v3(0.41, 1.3, -2.7);
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	double s = noise_value(p, 1) - 0.5;
 	assert_near(noise_value(p, 2), (s + 1.05242) * 0.48985582, 1e-14);
 }
@@ -96,7 +96,7 @@ static void turbulence__one_octave__is_the_clipped_first_term(void **st)
 	struct noise_turb t = { 1, 0.5, 2.0 };
 	vec3 p = v3(3.3, -1.2, 0.6);
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	double n = 2 * noise_value(p, 2) - 0.5;
 	n = n < 0 ? 0 : n > 1 ? 1 : n;
 	assert_near(noise_turbulence(p, &t, 2), n, 0);
@@ -111,7 +111,7 @@ static void dturbulence__two_octaves__adds_omega_times_the_scaled_noise(void **s
 	struct noise_turb t = { 2, 0.3, 2.5 };
 	vec3 p = v3(-0.7, 2.2, 5.1);
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	vec3 d = noise_dturbulence(p, &t), a = noise_dvec(p), b = noise_dvec(v3_scale(p, 2.5));
 	assert_near(d.y, a.y + 0.3 * b.y, 1e-15);
 	assert_true(fabs(b.y) > 1e-6);
