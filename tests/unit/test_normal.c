@@ -232,7 +232,7 @@ static void perturb__rotated_normal__rotates_the_perturbation(void **st)
 static void waves__sources__are_unit_and_frequencies_in_povrays_range(void **st)
 {
 	(void)st;
-	render_tables_init();
+	render_tables_init(true);
 	double fsum = 0;
 	for (int i = 0; i < NORMAL_NWAVES; i++) {
 		assert_near(v3_len(normal_wave_source(i)), 1, 1e-12);
