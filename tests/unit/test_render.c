@@ -341,7 +341,7 @@ static void quality_levels__drop_lighting_shadows_and_reflection(void **st)
 static void noise_hash_and_jitter_tables__permutation_and_range(void **st)
 {
 	(void)st;
-	render_tables_init();
+	render_tables_init(false); /* the hash and the jitter need no noise tables */
 	static unsigned char seen[4096];
 	memset(seen, 0, sizeof seen);
 	for (int i = 0; i < 4096; i++) {
