@@ -104,36 +104,9 @@ out=$("$STRAHL" render --quiet -W 4 -H 3 -o x.gif g.pov 2>&1); rc=$?
 if grep -q __asan_init "$STRAHL" 2>/dev/null; then
 	echo "formats_povray: fault injection skipped for a sanitizer build"
 else
-	cat > failalloc.c <<'EOC'
-#include <errno.h>
-#include <stddef.h>
-#include <stdlib.h>
-void *__libc_malloc(size_t);
-void *__libc_calloc(size_t, size_t);
-void *__libc_realloc(void *, size_t);
-static long left = -2;
-static int fail_now(void)
-{
-	if (left == -2) {
-		const char *e = getenv("STRAHL_FAIL_AFTER");
-		left = e ? atol(e) : -1;
-	}
-	if (left < 0)
-		return 0;
-	if (left == 0) {
-		errno = ENOMEM;
-		return 1;
-	}
-	left--;
-	return 0;
-}
-void *malloc(size_t n) { return fail_now() ? NULL : __libc_malloc(n); }
-void *calloc(size_t a, size_t b) { return fail_now() ? NULL : __libc_calloc(a, b); }
-void *realloc(void *p, size_t n) { return fail_now() ? NULL : __libc_realloc(p, n); }
-EOC
 	ENOMEM_TEXT=$(perl -e '$! = 12; print "$!"' 2>/dev/null)
 	[ -n "$ENOMEM_TEXT" ] || ENOMEM_TEXT="Cannot allocate memory"
-	if ! ${CC:-cc} -shared -fPIC -O1 -o failalloc.so failalloc.c 2>cc.err; then
+	if ! ${CC:-cc} -shared -fPIC -O1 -o failalloc.so "$ROOT/tests/sh/failalloc.c" 2>cc.err; then
 		fail "cannot build the allocation fault injector: $(cat cc.err)"
 	else
 		inject() { # first last strahl-arguments...: fail allocation first, ..., last

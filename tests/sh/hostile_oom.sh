@@ -59,34 +59,7 @@ limited 300000 "out of memory for a 8000x8000 image" render --quiet --max-pixels
 
 # ---- 2. fault injection ----------------------------------------------------------
 CC=${CC:-cc}
-cat > "$T/failalloc.c" <<'EOF'
-#include <errno.h>
-#include <stddef.h>
-#include <stdlib.h>
-void *__libc_malloc(size_t);
-void *__libc_calloc(size_t, size_t);
-void *__libc_realloc(void *, size_t);
-static long left = -2;
-static int fail_now(void)
-{
-	if (left == -2) {
-		const char *e = getenv("STRAHL_FAIL_AFTER");
-		left = e ? atol(e) : -1;
-	}
-	if (left < 0)
-		return 0;
-	if (left == 0) {
-		errno = ENOMEM;
-		return 1;
-	}
-	left--;
-	return 0;
-}
-void *malloc(size_t n) { return fail_now() ? NULL : __libc_malloc(n); }
-void *calloc(size_t a, size_t b) { return fail_now() ? NULL : __libc_calloc(a, b); }
-void *realloc(void *p, size_t n) { return fail_now() ? NULL : __libc_realloc(p, n); }
-EOF
-if ! $CC -shared -fPIC -O1 -o "$T/failalloc.so" "$T/failalloc.c" 2>"$T/cc.err"; then
+if ! $CC -shared -fPIC -O1 -o "$T/failalloc.so" "$ROOT/tests/sh/failalloc.c" 2>"$T/cc.err"; then
 	fail "cannot build the allocation fault injector: $(cat "$T/cc.err")"
 else
 	cp "$ROOT/examples/grid.scene" "$ROOT/tests/scenes/sdl_macro_while.scene" "$T/"
