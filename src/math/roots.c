@@ -1,4 +1,4 @@
-/* roots.c - real roots of polynomials of degree 1 to 4 (roots.h). */
+/* roots.c - real roots of polynomials of degree 1 to 6 (roots.h). */
 #include "math/roots.h"
 
 #include <float.h>
@@ -53,7 +53,7 @@ int poly_roots_in(const double *c, int deg, double lo, double hi, double *out)
 {
 	while (deg > 0 && c[deg] == 0)
 		deg--;
-	if (deg <= 0 || !(lo <= hi))
+	if (deg <= 0 || deg > ROOTS_MAX_DEG || !(lo <= hi))
 		return 0;
 	if (deg == 1) {
 		double x = -c[0] / c[1];
@@ -63,12 +63,12 @@ int poly_roots_in(const double *c, int deg, double lo, double hi, double *out)
 		}
 		return 0;
 	}
-	double dc[4];
+	double dc[ROOTS_MAX_DEG];
 	for (int i = 1; i <= deg; i++)
 		dc[i - 1] = c[i] * i;
-	double crit[4];
+	double crit[ROOTS_MAX_DEG];
 	int ncrit = poly_roots_in(dc, deg - 1, lo, hi, crit);
-	double pts[6];
+	double pts[ROOTS_MAX_DEG + 2];
 	int np = 0;
 	pts[np++] = lo;
 	for (int i = 0; i < ncrit; i++)

@@ -12,9 +12,12 @@ static inline double fp_gamma(int n)
 	return (n * e) / (1.0 - n * e);
 }
 
-/* Real roots of sum c[i] x^i (deg 1..4, c[deg] != 0) in [lo, hi], sorted;
- * returns the count.  Isolates monotonic intervals through the roots of
- * the derivative, so no simple root is missed. */
+#define ROOTS_MAX_DEG 6
+
+/* Real roots of sum c[i] x^i (deg 1..6) in [lo, hi], sorted; returns the
+ * count (at most deg; leading zero coefficients are dropped).  Isolates
+ * monotonic intervals through the roots of the derivative, so no simple
+ * root is missed. */
 int poly_roots_in(const double *c, int deg, double lo, double hi, double *out);
 
 #endif
