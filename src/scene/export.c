@@ -343,6 +343,25 @@ static void wtexture(FILE *o, int d, const char *kw, const struct texture *t, co
 	}
 }
 
+/* prism, lathe, sor: the head as written (a linear prism closed) */
+static void wspline(FILE *o, const struct scene_object *ob)
+{
+	static const char *const kinds[] = { "linear_spline", "quadratic_spline", "cubic_spline", "bezier_spline" };
+	const struct scene_spline *s = ob->u.spline;
+	size_t i;
+	if (ob->kind == SHAPE_SOR)
+		fputs("sor {", o);
+	else
+		fprintf(o, "%s { %s", ob->kind == SHAPE_PRISM ? "prism" : "lathe", kinds[s->kind]);
+	if (ob->kind == SHAPE_PRISM)
+		fprintf(o, " %s " G ", " G ",", s->conic ? "conic_sweep" : "linear_sweep", s->h1, s->h2);
+	fprintf(o, " %zu", s->npoints);
+	for (i = 0; i < s->npoints; i++)
+		fprintf(o, ", <" G ", " G ">", s->p[i][0], s->p[i][1]);
+	fputs(s->open ? " open" : "", o);
+	fputs(s->sturm ? " sturm\n" : "\n", o);
+}
+
 static void wobject(FILE *o, int d, const struct scene_object *ob);
 
 static void wmods(FILE *o, int d, const struct scene_object *ob)
@@ -584,6 +603,9 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		fputs(" rotate <0, 0, -0.001> rotate <0, -0.001, 0> rotate <-0.001, 0, 0>\n", o);
 		break;
 	}
+	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
+		wspline(o, ob);
+		break;
 	case SHAPE_POLY: {
 		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
 		fprintf(o, "poly { %d, <", ob->u.poly.order);
