@@ -145,6 +145,7 @@ struct scene_object {
 		struct { int order; bool sturm; double *coef; } poly; /* POV-Ray's term order (render/poly.h) */
 		struct scene_blob *blob;
 		struct scene_text *text;
+		struct scene_spline *spline;               /* prism, lathe, sor */
 		struct { double e, n; } superell;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
@@ -169,6 +170,24 @@ struct scene_text {
 	vec3 offset;             /* as written */
 	size_t nglyphs;
 	struct text_glyph *g;    /* one per character, in order */
+};
+
+/* prism, lathe and sor: the 2-D points as written (x, y) and the
+ * segments POV-Ray makes of them, each by the index of its first point
+ * (the spline kind says how many follow).  A prism's x, y are its x, z; a
+ * lathe's and a sor's the radius and the height. */
+enum spline_kind { SPLINE_LINEAR, SPLINE_QUADRATIC, SPLINE_CUBIC, SPLINE_BEZIER };
+
+struct scene_spline {
+	enum spline_kind kind;   /* sor: always cubic (its own interpolation) */
+	bool conic;              /* prism: conic_sweep */
+	bool open;               /* prism, sor: no caps */
+	bool sturm;              /* as written (strahl's solver always isolates every root) */
+	double h1, h2;           /* prism: the heights, h1 <= h2 */
+	size_t npoints;
+	double (*p)[2];
+	size_t nseg;
+	size_t *seg;
 };
 
 /* ---- lights and camera ------------------------------------------------- */

@@ -111,6 +111,9 @@ enum shape_kind {
 	SHAPE_POLY,     /* quadric, cubic, quartic, poly: p(x,y,z) = 0, order 2..4 */
 	SHAPE_BLOB,     /* summed component fields reaching a threshold */
 	SHAPE_TEXT,     /* text { ttf ... }: extruded glyphs (render/text.h) */
+	SHAPE_PRISM,    /* prism, lathe, sor: a 2-D spline swept or turned */
+	SHAPE_LATHE,    /* (strahl/scene.h struct scene_spline, render/shape_spline.h) */
+	SHAPE_SOR,
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,

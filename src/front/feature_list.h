@@ -44,9 +44,9 @@ enum feature_kind {
 	X(polygon, SHAPE, 1) \
 	X(isosurface, SHAPE, 0) \
 	X(blob, SHAPE, 1) \
-	X(lathe, SHAPE, 0) \
-	X(sor, SHAPE, 0) \
-	X(prism, SHAPE, 0) \
+	X(lathe, SHAPE, 1) \
+	X(sor, SHAPE, 1) \
+	X(prism, SHAPE, 1) \
 	X(superellipsoid, SHAPE, 1) \
 	X(height_field, SHAPE, 0) \
 	X(julia_fractal, SHAPE, 0) \

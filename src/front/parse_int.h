@@ -238,6 +238,10 @@ void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc 
 void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u);
 void parse_text(struct front *F, struct scene_object *o, const struct unsup **u);
 void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l);
+/* shape_spline.c: prism, lathe, sor after their '{' */
+void parse_prism(struct front *F, struct scene_object *o, struct src_loc l);
+void parse_lathe(struct front *F, struct scene_object *o, struct src_loc l);
+void parse_sor(struct front *F, struct scene_object *o, struct src_loc l);
 
 /* global.c */
 struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "lower/bounds.h"
+#include "lower/lower_spline.h"
 
 /* ---- transforms -------------------------------------------------------- */
 
@@ -469,6 +470,17 @@ static bool lower_textobj(const struct scene_object *so, struct robj *o, struct 
 	return true;
 }
 
+static bool lower_splineobj(struct lctx *L, const struct scene_object *so, struct robj *o,
+			    struct frame *f)
+{
+	vec3 lo, hi;
+	if (!(o->g.spline = lower_spline(L, so, &lo, &hi)))
+		return false;
+	own_frame(o, f);
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
 /* unbounded, like a plane: tested by every ray */
 static bool lower_psurf(const struct scene_object *so, struct robj *o, struct frame *f)
 {
@@ -553,6 +565,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);
+	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);
 	case SHAPE_POLY: return lower_psurf(so, o, f);
 	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: return lower_triangle(L, so, o, f);
 	case SHAPE_POLYGON: return lower_polygon(L, so, o, f);

@@ -156,6 +156,7 @@ struct robj {
 		struct { int order; const double *coef; } psurf; /* SHAPE_POLY (render/poly.h) */
 		const struct blob_data *blob;                    /* SHAPE_BLOB (render/blob.h) */
 		struct rtext text;                               /* SHAPE_TEXT (render/text.h) */
+		const struct rspline *spline;   /* SHAPE_PRISM, _LATHE, _SOR (lower/rform_spline.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;

@@ -10,6 +10,7 @@
 #include "math/roots.h"
 #include "render/blob.h"
 #include "render/poly.h"
+#include "render/shape_spline.h"
 #include "render/text.h"
 #include "render/superell.h"
 
@@ -418,6 +419,19 @@ static int hits_blob(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+/* prism, lathe, sor (render/shape_spline.h): part the segment or cap, u
+ * the segment's parameter */
+static int hits_spline(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		       struct hit *buf, int cap)
+{
+	struct spline_hit sh[MAXH];
+	int nt = spline_hits(o->kind, o->g.spline, ro, rd, tmin, tmax, sh, cap < MAXH ? cap : MAXH);
+	int n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, sh[i].t, tmin, tmax, sh[i].part, sh[i].w, 0);
+	return n;
+}
+
 /* ---- mesh: its own BVH over triangles --------------------------------- */
 
 static vec3 mesh_vertex(const struct mesh_data *m, int32_t i) { return m->vertices[i]; }
@@ -508,6 +522,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_TEXT: return hits_text(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_SUPERELLIPSOID: return hits_superell(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
+	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return hits_spline(o, p, d, tmin, tmax, buf, cap);
 	default: return 0;
 	}
 }
@@ -692,6 +707,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
+	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
+		n = spline_normal(o->kind, o->g.spline, h->part, h->u, p);
+		break;
 	case SHAPE_SMOOTH_TRIANGLE: {
 		double b1 = h->u, b2 = h->v, b0 = 1 - b1 - b2;
 		s = v3_add(v3_add(v3_scale(o->g.tri.n[0], b0), v3_scale(o->g.tri.n[1], b1)),
@@ -810,6 +828,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_TEXT:
 			in = text_inside(&o->g.text, p);
+			break;
+		case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
+			in = spline_inside(o->kind, o->g.spline, p);
 			break;
 		case SHAPE_SUPERELLIPSOID:
 			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&
