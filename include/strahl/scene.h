@@ -146,6 +146,7 @@ struct scene_object {
 		struct scene_blob *blob;
 		struct scene_text *text;
 		struct scene_spline *spline;               /* prism, lathe, sor */
+		struct scene_patch *patch;                 /* bicubic_patch */
 		struct { double e, n; } superell;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
@@ -188,6 +189,16 @@ struct scene_spline {
 	double (*p)[2];
 	size_t nseg;
 	size_t *seg;
+};
+
+/* bicubic_patch: 16 control points, p[i][j] at u = i/3, v = j/3; POV-Ray
+ * subdivides it (in the world: after its transforms) until a piece is
+ * within flatness of a plane or u_steps / v_steps halvings are done */
+struct scene_patch {
+	int type;                /* 0 or 1: the same surface */
+	double flatness;
+	int u_steps, v_steps;
+	vec3 p[4][4];
 };
 
 /* ---- lights and camera ------------------------------------------------- */

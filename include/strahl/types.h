@@ -114,6 +114,7 @@ enum shape_kind {
 	SHAPE_PRISM,    /* prism, lathe, sor: a 2-D spline swept or turned */
 	SHAPE_LATHE,    /* (strahl/scene.h struct scene_spline, render/shape_spline.h) */
 	SHAPE_SOR,
+	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,

@@ -53,7 +53,7 @@ enum feature_kind {
 	X(parametric, SHAPE, 0) \
 	X(text, SHAPE, 1) \
 	X(sphere_sweep, SHAPE, 0) \
-	X(bicubic_patch, SHAPE, 0) \
+	X(bicubic_patch, SHAPE, 1) \
 	X(quadric, SHAPE, 1) \
 	X(poly, SHAPE, 1) \
 	X(cubic, SHAPE, 1) \

@@ -242,6 +242,7 @@ void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_prism(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_lathe(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_sor(struct front *F, struct scene_object *o, struct src_loc l);
+void parse_patch(struct front *F, struct scene_object *o, struct src_loc l);
 
 /* global.c */
 struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, const struct unsup **u);

@@ -254,3 +254,82 @@ void parse_sor(struct front *F, struct scene_object *o, struct src_loc l)
 	}
 	read_tail(F, s);
 }
+
+/* the largest u_steps and v_steps: 2^16 pieces of two triangles each */
+#define PATCH_MAX_STEPS 8
+
+static int patch_steps(struct front *F, const char *what)
+{
+	struct src_loc sl = tloc(peek(F).t);
+	double d = parse_float(F);
+	if (!(d >= 0 && d <= PATCH_MAX_STEPS))
+		fail_at(F, sl, "bicubic_patch: %s must be from 0 to %d, found %g", what, PATCH_MAX_STEPS, d);
+	return (int)d;
+}
+
+/* bicubic_patch { [type T] [flatness F] [u_steps U] [v_steps V] [accuracy A]
+ * [uv_vectors 4 x <u, v>] <16 points> mods }, or the old form T [F] U V */
+void parse_patch(struct front *F, struct scene_object *o, struct src_loc l)
+{
+	struct scene_patch *p = sa(F, sizeof *p);
+	struct src_loc tl = tloc(peek(F).t);
+	double type = -1;
+	memset(p, 0, sizeof *p);
+	o->u.patch = p;
+	for (;;) {
+		struct tv t = peek(F);
+		int kw = tkw(t);
+		if (kw == KW_type) {
+			next(F);
+			tl = tloc(peek(F).t);
+			type = parse_float(F);
+		} else if (kw == KW_flatness) {
+			next(F);
+			p->flatness = parse_float(F);
+		} else if (kw == KW_u_steps) {
+			next(F);
+			p->u_steps = patch_steps(F, "u_steps");
+		} else if (kw == KW_v_steps) {
+			next(F);
+			p->v_steps = patch_steps(F, "v_steps");
+		} else if (kw == KW_accuracy) {
+			next(F);
+			(void)parse_float(F); /* POV-Ray 3.7's types 0 and 1 do not read it */
+		} else if (kw == KW_uv_vectors) {
+			next(F); /* for uv_mapping, which strahl refuses by name */
+			for (int i = 0; i < 4; i++) {
+				(void)parse_vector(F);
+				optional_comma(F);
+			}
+			break;
+		} else if (type < 0 && t.t->kind == TK_NUM) {
+			/* the pre-3.0 form: type, [flatness,] u_steps, v_steps */
+			tl = tloc(t.t);
+			warn_at(F, tl, "bicubic_patch: the old form without keywords (type, u_steps ...)");
+			type = parse_float(F);
+			if (type == 2 || type == 3)
+				p->flatness = parse_float(F);
+			else
+				p->flatness = 0.1;
+			p->u_steps = patch_steps(F, "u_steps");
+			p->v_steps = patch_steps(F, "v_steps");
+			break;
+		} else {
+			break;
+		}
+	}
+	if (type > 1) {
+		warn_at(F, tl, "bicubic_patch type %g is no longer supported: type 1 (as POV-Ray)", type);
+		type = 1;
+	}
+	if (!(type >= 0))
+		fail_at(F, tl, "bicubic_patch: type 0 or 1 is required");
+	p->type = (int)type;
+	optional_comma(F);
+	for (int i = 0; i < 4; i++)
+		for (int j = 0; j < 4; j++) {
+			p->p[i][j] = parse_vector(F);
+			optional_comma(F);
+		}
+	(void)l;
+}

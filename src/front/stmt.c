@@ -22,6 +22,7 @@ static int scn_keyword(int kw)
 	case KW_superellipsoid: return SC_SUPERELLIPSOID;
 	case KW_mesh: case KW_mesh2: case KW_polygon: case KW_quadric: case KW_cubic: case KW_quartic:
 	case KW_poly: case KW_blob: case KW_text: case KW_prism: case KW_lathe: case KW_sor:
+	case KW_bicubic_patch:
 		return SC_HSHAPE;
 	case KW_union: case KW_composite: case KW_merge: case KW_intersection: case KW_difference:
 		return SC_CSG;
@@ -275,6 +276,7 @@ bool is_stmt_start(struct tv t)
 	case KW_global_settings: case KW_fog: case KW_sky_sphere: case KW_rainbow: case KW_media:
 	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism: case KW_text:
 	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+	case KW_bicubic_patch:
 		return true;
 	default:
 		return t.val && (t.val->k == V_OBJ || t.val->k == V_UNSUP);

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "lower/bounds.h"
+#include "lower/lower_patch.h"
 #include "lower/lower_spline.h"
 
 /* ---- transforms -------------------------------------------------------- */
@@ -552,6 +553,22 @@ static bool lower_mesh(struct lctx *L, const struct scene_object *so, struct rob
 	return true;
 }
 
+/* bicubic_patch: a mesh in the centred world (lower_patch.c) */
+static bool lower_patchobj(struct lctx *L, const struct scene_object *so, struct robj *o,
+			   struct frame *f)
+{
+	const struct mesh_data *md = lower_patch(L, so->u.patch, f->m);
+	if (!md)
+		return false;
+	o->kind = SHAPE_MESH;
+	o->g.mesh.m = md;
+	o->g.mesh.tex = lalloc(L, md->ntriangles * sizeof *o->g.mesh.tex);
+	for (size_t i = 0; i < md->ntriangles; i++)
+		o->g.mesh.tex[i] = o->tex;
+	mesh_bvh(L, o);
+	return true;
+}
+
 static bool lower_shape(struct lctx *L, const struct scene_object *so, struct robj *o,
 			struct frame *f)
 {
@@ -566,6 +583,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);
+	case SHAPE_BICUBIC: return lower_patchobj(L, so, o, f);
 	case SHAPE_POLY: return lower_psurf(so, o, f);
 	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: return lower_triangle(L, so, o, f);
 	case SHAPE_POLYGON: return lower_polygon(L, so, o, f);

@@ -112,7 +112,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -143,6 +143,10 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 				ob->u.text->offset.x, ob->u.text->offset.y, ob->u.text->offset.z);
 		break;
 	case SHAPE_MESH: fprintf(o, " %zu vertices %zu triangles", ob->u.mesh->nvertices, ob->u.mesh->ntriangles); break;
+	case SHAPE_BICUBIC:
+		fprintf(o, " type %d flatness %.9g u_steps %d v_steps %d", ob->u.patch->type, ob->u.patch->flatness,
+			ob->u.patch->u_steps, ob->u.patch->v_steps);
+		break;
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 		fprintf(o, " spline %d, %zu points, %zu segments%s%s", (int)ob->u.spline->kind, ob->u.spline->npoints,
 			ob->u.spline->nseg, ob->u.spline->conic ? " conic" : "", ob->u.spline->open ? " open" : "");

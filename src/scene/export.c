@@ -606,6 +606,15 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 		wspline(o, ob);
 		break;
+	case SHAPE_BICUBIC:
+		fprintf(o, "bicubic_patch { type %d flatness " G " u_steps %d v_steps %d\n", ob->u.patch->type,
+			ob->u.patch->flatness, ob->u.patch->u_steps, ob->u.patch->v_steps);
+		for (i = 0; i < 16; i++) {
+			fputs(i % 4 ? ", " : (i ? ",\n" : ""), o);
+			wv(o, ob->u.patch->p[i / 4][i % 4]);
+		}
+		fputs("\n", o);
+		break;
 	case SHAPE_POLY: {
 		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
 		fprintf(o, "poly { %d, <", ob->u.poly.order);
