@@ -254,7 +254,8 @@ static const struct use uses[] = {
 	{ "parametric", "parametric { }", false },
 	{ "text", "text { ttf \"timrom.ttf\" \"Hi\" 0.1, 0 }", false },
 	{ "sphere_sweep", "sphere_sweep { }", false },
-	{ "bicubic_patch", "bicubic_patch { }", false },
+	{ "bicubic_patch", "bicubic_patch { type 1 u_steps 1 v_steps 1 0, x, 2*x, 3*x, z, x+z, 2*x+z, 3*x+z, "
+	  "2*z, x+2*z, 2*x+2*z, 3*x+2*z, 3*z, x+3*z, 2*x+3*z, 3*x+3*z }", false },
 	{ "quadric", "quadric { <1,1,1>, <0,0,0>, <0,0,0>, -1 }", false },
 	{ "poly", "poly { 2, <1,0,0,0,1,0,0,1,0,-1> }", false },
 	{ "cubic", "cubic { <1,0,0,0,0,0,0,0,0,0,1,0,0,0,0,0,1,0,0,-1> }", false },
