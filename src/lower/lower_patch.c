@@ -48,14 +48,22 @@ static void split_v(const cpts *p, cpts *lo, cpts *hi)
 	}
 }
 
+/* the unit normal to a and b when the sine of their angle squared exceeds
+ * POV-Ray's 1e-10 (its |a x b|^2 > 1e-10 |a|^2 |b|^2, without the
+ * products that leave the range of doubles at 1e+-100) */
+static bool unit_cross(vec3 a, vec3 b, vec3 *n)
+{
+	vec3 c = v3_cross(v3_norm(a), v3_norm(b));
+	if (!(v3_len2(c) > 1e-10))
+		return false;
+	*n = v3_norm(c);
+	return true;
+}
+
 /* the unit normal of the plane through a, b, c (POV-Ray's subpatch_normal) */
 static bool plane_normal(vec3 a, vec3 b, vec3 c, vec3 *n)
 {
-	vec3 e1 = v3_sub(a, b), e2 = v3_sub(c, b), x = v3_cross(e1, e2);
-	if (!(v3_len2(x) > 1e-10 * v3_len2(e1) * v3_len2(e2)))
-		return false;
-	*n = v3_norm(x);
-	return true;
+	return unit_cross(v3_sub(a, b), v3_sub(c, b), n);
 }
 
 /* how far the control points stray from the plane of three corners; < 0
@@ -92,16 +100,14 @@ static vec3 patch_normal(const cpts *p, double u, double v)
 			tu = v3_madd(tu, p->q[i][j], du[i] * bv[j]);
 			tv = v3_madd(tv, p->q[i][j], bu[i] * dv[j]);
 		}
-	vec3 n = v3_cross(tu, tv);
-	if (!(v3_len2(n) > 1e-10 * v3_len2(tu) * v3_len2(tv)))
-		return v3(1, 0, 0);
-	return v3_norm(n);
+	vec3 n;
+	return unit_cross(tu, tv, &n) ? n : v3(1, 0, 0);
 }
 
 static bool tri_ok(vec3 a, vec3 b, vec3 c)
 {
-	vec3 e1 = v3_sub(b, a), e2 = v3_sub(c, a);
-	return v3_len2(v3_cross(e1, e2)) > 1e-10 * v3_len2(e1) * v3_len2(e2);
+	vec3 n;
+	return unit_cross(v3_sub(b, a), v3_sub(c, a), &n);
 }
 
 /* a piece: corners (u0, v0), (u0, v1), (u1, v1), (u1, v0), two triangles */

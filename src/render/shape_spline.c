@@ -72,12 +72,12 @@ static bool box_range(const struct rspline *s, vec3 ro, vec3 rd, double *t0, dou
 struct hitbuf {
 	struct spline_hit *h;
 	int n, cap;
-	double shift, tmin, tmax;
+	double shift, dl, tmin, tmax; /* t along the unit direction from the shifted origin */
 };
 
 static void add(struct hitbuf *b, double t, int part, double w)
 {
-	t += b->shift;
+	t = (t + b->shift) / b->dl;
 	if (!(t > b->tmin && t < b->tmax) || b->n >= b->cap)
 		return;
 	b->h[b->n].t = t;
@@ -299,10 +299,16 @@ static void sor_hits(const struct rspline *s, vec3 P, vec3 D, double dl, double 
 int spline_hits(enum shape_kind kind, const struct rspline *s, vec3 ro, vec3 rd, double tmin,
 		double tmax, struct spline_hit *out, int cap)
 {
+	/* along the unit direction: the polynomials' coefficients then have
+	 * the object's own size, whatever the transform's scale */
 	double t0, t1, dl = v3_len(rd);
-	if (!box_range(s, ro, rd, &t0, &t1) || t1 <= tmin || t0 >= tmax)
+	if (!(dl > 0 && dl < INFINITY))
 		return 0;
-	struct hitbuf b = { out, 0, cap, 0, tmin, tmax };
+	rd = v3_norm(rd);
+	if (!box_range(s, ro, rd, &t0, &t1) || t1 <= tmin * dl || t0 >= tmax * dl)
+		return 0;
+	struct hitbuf b = { out, 0, cap, 0, dl, tmin, tmax };
+	dl = 1; /* rd is unit from here */
 	/* start at the box: the polynomials then see coordinates of the
 	 * object's own size, however far the ray came from */
 	if (t0 > 0) {
