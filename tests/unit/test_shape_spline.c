@@ -1,4 +1,4 @@
-/* test_spline.c - prism, lathe and sor (src/render/shape_spline.c) on hand
+/* test_shape_spline.c - prism, lathe and sor (src/render/shape_spline.c) on hand
  * made render forms: a square prism, a cylinder turned from a line and
  * from a sor, against their closed forms; the even-odd inside of a prism
  * with a hole; the lathe's degree-6 roots; the same hits, scaled, at
