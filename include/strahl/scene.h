@@ -80,6 +80,12 @@ struct pigment {
 	vec3 crackle_form;
 	double crackle_metric, crackle_offset;
 	bool crackle_solid;
+	/* brick, the fractals, quilted, pigment_pattern (types.h); NULL for
+	 * the others */
+	const struct pat_params *pp;
+	/* warp { }s in written order (types.h) */
+	size_t nwarps;
+	const struct pat_warp *warps;
 };
 
 /* ---- finish, interior, texture ---------------------------------------- */

@@ -41,7 +41,60 @@ enum pattern_kind {
 	PAT_SPIRAL2,
 	PAT_HEXAGON,  /* map has exactly 3 entries, values 0, 1, 2 */
 	PAT_CRACKLE,  /* crackle_* fields */
+	/* the patterns of struct pat_params (pigment->pp) */
+	PAT_BRICK,    /* a list pattern: 0 mortar, 1 brick */
+	PAT_CELLS,
+	PAT_MANDEL,   /* mandel, julia and magnet: pp->fractal */
+	PAT_WAVES,
+	PAT_RIPPLES,
+	PAT_BUMPS,
+	PAT_DENTS,
+	PAT_QUILTED,  /* pp->control0, control1 */
+	PAT_PIGMENT,  /* pigment_pattern: the sub-pigment's grey */
 	PAT_COUNT
+};
+
+/* the fractal of PAT_MANDEL */
+enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
+
+struct pigment; /* the scene graph's (strahl/scene.h) */
+
+/* The parameters of the patterns that have more than a keyword (POV-Ray
+ * 3.7's defaults in brackets); shared, never changed once parsed. */
+struct pat_params {
+	vec3 brick_size;       /* <8, 3, 4.5> */
+	double mortar;         /* 0.5, stored as POV-Ray keeps it: float(m - 2e-10) */
+	enum fractal_kind fractal;
+	int iterations;        /* >= 1 */
+	int exponent;          /* mandel, julia: 2..33 */
+	double cu, cv;         /* julia and magnet julia: the complex parameter */
+	int ext_type, int_type; /* exterior (1) 0..8, interior (0) 0..6 */
+	double ext_factor, int_factor; /* 1, 1 */
+	double control0, control1;     /* quilted: 1, 1 (single precision) */
+	const struct pigment *sub;     /* pigment_pattern */
+};
+
+/* warp { } (POV-Ray 3.7's warps, applied newest first) */
+enum warp_kind { WARP_REPEAT, WARP_BLACK_HOLE, WARP_TURBULENCE, WARP_CYLINDRICAL, WARP_SPHERICAL,
+		 WARP_TOROIDAL, WARP_PLANAR, WARP_CUBIC };
+
+struct pat_warp {
+	enum warp_kind kind;
+	/* the pattern's transforms written before the warp: pattern space ->
+	 * the warp's space; NULL = identity */
+	const struct xform *space;
+	vec3 v;          /* repeat: offset; black_hole: centre; turbulence: the amount */
+	vec3 flip;       /* repeat: 1 or -1 per axis */
+	vec3 bh_repeat, bh_turb; /* black_hole repeat and turbulence (0: none) */
+	int axis;        /* repeat: 0..2 */
+	float width;     /* repeat */
+	double radius, strength, falloff; /* black_hole: 1, 1, 2 */
+	bool inverse, has_repeat, has_turb;
+	int bh_type;     /* black_hole type: 0 moves points, others do not */
+	int octaves;     /* turbulence: 6 */
+	float omega, lambda; /* turbulence: 0.5, 2 */
+	vec3 orientation; /* cylindrical, spherical, toroidal, planar: <0,0,1> */
+	double dist_exp, major_radius, offset; /* 0, 1 (toroidal), planar offset 0 */
 };
 
 enum wave_kind { WAVE_RAMP, WAVE_SINE, WAVE_TRIANGLE, WAVE_SCALLOP, WAVE_CUBIC, WAVE_POLY };

@@ -117,26 +117,26 @@ enum feature_kind {
 	X(spotted, PATTERN, 1) \
 	X(wood, PATTERN, 1) \
 	X(radial, PATTERN, 1) \
-	X(bumps, PATTERN, 0) \
-	X(dents, PATTERN, 0) \
-	X(ripples, PATTERN, 0) \
-	X(waves, PATTERN, 0) \
+	X(bumps, PATTERN, 1) \
+	X(dents, PATTERN, 1) \
+	X(ripples, PATTERN, 1) \
+	X(waves, PATTERN, 1) \
 	X(wrinkles, PATTERN, 1) \
 	X(crackle, PATTERN, 1) \
 	X(boxed, PATTERN, 1) \
 	X(planar, PATTERN, 1) \
 	X(spherical, PATTERN, 1) \
 	X(cylindrical, PATTERN, 1) \
-	X(cells, PATTERN, 0) \
-	X(quilted, PATTERN, 0) \
+	X(cells, PATTERN, 1) \
+	X(quilted, PATTERN, 1) \
 	X(facets, PATTERN, 0) \
-	X(brick, PATTERN, 0) \
+	X(brick, PATTERN, 1) \
 	X(hexagon, PATTERN, 1) \
 	X(spiral1, PATTERN, 1) \
 	X(spiral2, PATTERN, 1) \
-	X(mandel, PATTERN, 0) \
-	X(julia, PATTERN, 0) \
-	X(pigment_pattern, PATTERN, 0) \
+	X(mandel, PATTERN, 1) \
+	X(julia, PATTERN, 1) \
+	X(pigment_pattern, PATTERN, 1) \
 	X(image_map, PATTERN, 0) \
 	X(image_pattern, PATTERN, 0) \
 	X(tiling, PATTERN, 0) \
@@ -144,7 +144,7 @@ enum feature_kind {
 	X(average, PATTERN, 0) \
 	X(slope, PATTERN, 0) \
 	X(aoi, PATTERN, 0) \
-	X(magnet, PATTERN, 0) \
+	X(magnet, PATTERN, 1) \
 	X(square, PATTERN, 0) \
 	X(triangular, PATTERN, 0) \
 	X(density_file, PATTERN, 0) \
@@ -159,7 +159,7 @@ enum feature_kind {
 	X(cubic_wave, PATTERN_MOD, 1) \
 	X(poly_wave, PATTERN_MOD, 1) \
 	X(pigment_map, PATTERN_MOD, 1) \
-	X(warp, PATTERN_MOD, 0) \
+	X(warp, PATTERN_MOD, 1) \
 	/* finish */ \
 	X(ambient, FINISH, 1) \
 	X(emission, FINISH, 1) \
@@ -226,9 +226,9 @@ enum feature_kind {
 	X(wood, NORMAL_PATTERN, 1) \
 	X(checker, NORMAL_PATTERN, 1) \
 	X(hexagon, NORMAL_PATTERN, 1) \
-	X(brick, NORMAL_PATTERN, 0) \
+	X(brick, NORMAL_PATTERN, 1) \
 	X(crackle, NORMAL_PATTERN, 1) \
-	X(cells, NORMAL_PATTERN, 0) \
+	X(cells, NORMAL_PATTERN, 1) \
 	X(quilted, NORMAL_PATTERN, 1) \
 	X(facets, NORMAL_PATTERN, 0) \
 	X(radial, NORMAL_PATTERN, 1) \

@@ -68,11 +68,13 @@ static void nrm_init(struct normal *n, const struct normal *base, struct src_loc
 static void nrm_list_pattern(struct front *F, struct normal *n, int kw, const struct unsup **u)
 {
 	struct pigment *p = &n->pat;
-	int nl = kw == KW_checker ? 2 : 3, got = 0;
+	int nl = kw == KW_hexagon ? 3 : 2, got = 0;
 	struct normal *ent[3] = { NULL, NULL, NULL };
 	n->kind = NRM_PATTERN;
 	p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
 	p->frequency = 0;
+	if (kw == KW_brick)
+		set_brick(F, p, NULL);
 	p->wave = WAVE_RAMP;
 	p->map = NULL;
 	n->nmap = 0;
@@ -141,8 +143,11 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		p->frequency = 1;
 		p->wave = WAVE_RAMP;
 		n->nmap = 0;
-	} else if (kw == KW_checker || kw == KW_hexagon) {
+	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
 		nrm_list_pattern(F, n, kw, u);
+	} else if (parse_later_pattern(F, p, t, u)) {
+		/* cells, the fractals, pigment_pattern: their value's gradient */
+		n->kind = NRM_PATTERN;
 	} else if (is_unsup_normal_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);
@@ -185,6 +190,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 		p->agate_turb = parse_float(F);
 	} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
 		/* form, metric, offset, solid */
+	} else if (n->kind == NRM_PATTERN && parse_later_modifier(F, p, t)) {
+		/* brick_size, mortar, exponent, exterior, interior */
 	} else if (kw == KW_slope_map) {
 		if (n->kind != NRM_PATTERN)
 			fail_at(F, tloc(t.t), "cannot use slope_map with this normal type");

@@ -203,6 +203,13 @@ bool is_noise_pattern(int kw);
 void set_noise_pattern(struct pigment *p, int kw);
 void skip_to(struct front *F, int close);
 
+/* pattern.c */
+bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u);
+void set_brick(struct front *F, struct pigment *p, struct blend_map *m);
+void later_default_map(struct pigment *p);
+bool parse_later_modifier(struct front *F, struct pigment *p, struct tv t);
+void parse_warp(struct front *F, struct pigment *p);
+
 /* texture.c */
 struct texture *tex_copy(struct front *F, const struct texture *s);
 struct texture *tex_xform(struct front *F, const struct texture *s, const struct xform *x);

@@ -206,7 +206,7 @@ bool is_wave(int kw)
 }
 
 /* The modifiers every pattern takes (frequency, phase, a wave form,
- * noise_generator): false when kw is none of them. */
+ * noise_generator, warp): false when kw is none of them. */
 bool parse_pattern_modifier(struct front *F, struct pigment *p, int kw)
 {
 	if (kw == KW_frequency) {
@@ -218,6 +218,8 @@ bool parse_pattern_modifier(struct front *F, struct pigment *p, int kw)
 	} else if (kw == KW_noise_generator) {
 		double g = parse_float(F);
 		p->noise_generator = g < 1 ? 1 : g > 3 ? 3 : (int)g;
+	} else if (kw == KW_warp) {
+		parse_warp(F, p);
 	} else {
 		return false;
 	}
@@ -282,7 +284,12 @@ static struct pigment *pig_keep(struct front *F, const struct pigment *p)
 	    q->has_turb == p->has_turb && q->turbulence.x == p->turbulence.x &&
 	    q->turbulence.y == p->turbulence.y && q->turbulence.z == p->turbulence.z &&
 	    q->octaves == p->octaves && q->omega == p->omega && q->lambda == p->lambda &&
-	    q->agate_turb == p->agate_turb && q->noise_generator == p->noise_generator)
+	    q->agate_turb == p->agate_turb && q->noise_generator == p->noise_generator &&
+	    q->arms == p->arms && q->crackle_form.x == p->crackle_form.x &&
+	    q->crackle_form.y == p->crackle_form.y && q->crackle_form.z == p->crackle_form.z &&
+	    q->crackle_metric == p->crackle_metric && q->crackle_offset == p->crackle_offset &&
+	    q->crackle_solid == p->crackle_solid && q->pp == p->pp && q->nwarps == p->nwarps &&
+	    q->warps == p->warps)
 		return F->def.last_pig;
 	F->def.last_pig = pig_copy(F, p);
 	return F->def.last_pig;
@@ -336,9 +343,10 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		p->kind = PAT_SOLID;
 		p->colour = parse_colour(F, false);
 		p->map = NULL;
-	} else if (kw == KW_checker || kw == KW_hexagon) {
-		/* list patterns: checker (blue, green), hexagon (blue, green, red) */
-		int nl = kw == KW_checker ? 2 : 3;
+	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
+		/* list patterns: checker (blue, green), hexagon (blue, green,
+		 * red), brick (grey mortar, red brick) */
+		int nl = kw == KW_hexagon ? 3 : 2;
 		struct blend_map *m = sa(F, sizeof *m);
 		m->n = (size_t)nl;
 		m->e = sa(F, (size_t)nl * sizeof *m->e);
@@ -352,6 +360,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		}
 		p->kind = kw == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
 		p->frequency = 0;
+		if (kw == KW_brick)
+			set_brick(F, p, m);
 		{
 			int i;
 			for (i = 0; i < nl; i++) {
@@ -378,6 +388,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
 			p->arms = (double)(short)parse_float(F);
+	} else if (parse_later_pattern(F, p, t, u)) {
+		/* brick's relatives: cells, the fractals, waves, ... */
 	} else if (is_unsup_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);
@@ -392,7 +404,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		if (tpunct(t, close))
 			break;
 		if (kw == KW_color_map || kw == KW_colour_map) {
-			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON)
+			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON ||
+			    p->kind == PAT_BRICK)
 				fail_at(F, tloc(t.t), "cannot use color_map with this pattern type");
 			expect(F, '{', "after 'color_map'");
 			p->map = parse_colour_map_body(F, tloc(t.t));
@@ -406,7 +419,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			else
 				p->trans = xf_then(F, p->trans, &x);
 		} else if (kw == KW_pigment_map) {
-			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON)
+			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON ||
+			    p->kind == PAT_BRICK)
 				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");
 			expect(F, '{', "after 'pigment_map'");
 			p->map = parse_pigment_map_body(F, u, tloc(t.t));
@@ -418,6 +432,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			p->agate_turb = parse_float(F);
 		} else if (p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
 			/* form, metric, offset, solid */
+		} else if (parse_later_modifier(F, p, t)) {
+			/* brick_size, mortar, exponent, exterior, interior, control0/1 */
 		} else if (kw == KW_warp || kw == KW_uv_mapping || is_unsup_pattern(kw)) {
 			mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 			skip_to(F, close);
@@ -426,6 +442,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			fail_expected(F, t, "a pigment modifier or '}'");
 		}
 	}
+	later_default_map(p);
 	return pig_keep(F, p);
 }
 

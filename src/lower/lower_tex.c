@@ -136,6 +136,21 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 	r->crackle_offset = p->crackle_offset;
 	r->crackle_solid = p->crackle_solid;
 	r->noise_gen = p->noise_generator ? p->noise_generator : L->noise_gen;
+	/* the later patterns' parameters and the warps (render/pattern.h) */
+	r->pp = p->pp;
+	r->nwarps = p->nwarps;
+	r->warps = p->warps;
+	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;
+	if (r->nwaves > NORMAL_MAX_WAVES)
+		r->nwaves = NORMAL_MAX_WAVES;
+	if (p->pp && p->pp->sub) {
+		/* pigment_pattern's pigment lives in this pattern's space */
+		vec3 o = L->rf->origin;
+		bool sub_opaque = true;
+		L->rf->origin = v3(0, 0, 0);
+		r->sub = lower_pig(L, p->pp->sub, &sub_opaque);
+		L->rf->origin = o;
+	}
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {
 		double m[4][3];
@@ -195,6 +210,7 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 		struct rpig *raw = lalloc(L, sizeof *raw);
 		*raw = *pat;
 		raw->has_xf = false;
+		raw->nwarps = 0;
 		/* the warp happens once, at the centre point; marble and wood
 		 * keep turbulence inside their own formula */
 		if (raw->kind != PAT_MARBLE && raw->kind != PAT_WOOD)

@@ -71,6 +71,14 @@ struct rpig {
 	vec3 crackle_form;
 	double crackle_metric, crackle_offset;
 	bool crackle_solid;
+	/* the patterns of strahl/types.h struct pat_params, the warps (in
+	 * written order), pigment_pattern's pigment (in this pattern's space)
+	 * and the wave sources of waves and ripples */
+	const struct pat_params *pp;
+	size_t nwarps;
+	const struct pat_warp *warps;
+	const struct rpig *sub;
+	int nwaves;
 };
 
 #define RPIG_SIZE_SOLID offsetof(struct rpig, has_xf)

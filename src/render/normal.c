@@ -5,6 +5,7 @@
 #include <math.h>
 
 #include "render/noise.h"
+#include "render/pattern.h"
 #include "render/pigment.h"
 
 vec3 normal_waves_src[NORMAL_MAX_WAVES];
@@ -36,6 +37,8 @@ static vec3 warp_point(const struct rnormal *n, vec3 P)
 {
 	const struct rpig *p = n->pat;
 	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
+	if (p->nwarps)
+		q = warp_point_list(p->nwarps, p->warps, q);
 	bool own_turb = n->kind == NRM_PATTERN && (p->kind == PAT_MARBLE || p->kind == PAT_WOOD);
 	if (p->has_turb && !own_turb &&
 	    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0)) {
@@ -45,7 +48,7 @@ static vec3 warp_point(const struct rnormal *n, vec3 P)
 		q.y += d.y * p->turbulence.y;
 		q.z += d.z * p->turbulence.z;
 	}
-	return q;
+	return p->nwarps ? warp_clamp(q) : q;
 }
 
 static vec3 unit_or_same(vec3 v)

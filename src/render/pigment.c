@@ -6,6 +6,7 @@
 #include <stdlib.h>
 
 #include "render/noise.h"
+#include "render/pattern.h"
 
 /* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
 static double cycloidal(double v)
@@ -297,13 +298,15 @@ static double raw_value(const struct rpig *p, vec3 q)
 	case PAT_CRACKLE:
 		return crackle(p, q);
 	default:
-		return 0;
+		return pattern_value(p, q);
 	}
 }
 
 double pig_value(const struct rpig *p, vec3 P)
 {
 	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
+	if (p->nwarps)
+		q = warp_point_list(p->nwarps, p->warps, q);
 	/* the classic turbulence warp displaces the point, except for marble
 	 * and wood, which use turbulence in their own formula (POV-Ray's
 	 * Warp_EPoint; the spirals and agate use it both ways) */
@@ -315,6 +318,8 @@ double pig_value(const struct rpig *p, vec3 P)
 		q.y += d.y * p->turbulence.y;
 		q.z += d.z * p->turbulence.z;
 	}
+	if (p->nwarps)
+		q = warp_clamp(q);
 	double v = raw_value(p, q);
 	if (p->frequency != 0) {
 		v = fmod(v * p->frequency + p->phase, 1.00001);
