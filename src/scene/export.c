@@ -88,12 +88,143 @@ static void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
 static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj);
 static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform *outer);
 
+static void wwarp(FILE *o, const struct pat_warp *w)
+{
+	fputs(" warp { ", o);
+	switch (w->kind) {
+	case WARP_REPEAT: {
+		vec3 r = v3(w->axis == 0 ? w->width : 0, w->axis == 1 ? w->width : 0, w->axis == 2 ? w->width : 0);
+		fputs("repeat ", o);
+		wv(o, r);
+		fputs(" offset ", o);
+		wv(o, w->v);
+		fputs(" flip ", o);
+		wv(o, v3(w->flip.x < 0, w->flip.y < 0, w->flip.z < 0));
+		break;
+	}
+	case WARP_BLACK_HOLE:
+		fputs("black_hole ", o);
+		wv(o, w->v);
+		fprintf(o, ", " G " strength " G " falloff " G " type %d%s", w->radius, w->strength, w->falloff,
+			w->bh_type, w->inverse ? " inverse" : "");
+		if (w->has_repeat) {
+			fputs(" repeat ", o);
+			wv(o, w->bh_repeat);
+		}
+		if (w->has_turb) {
+			fputs(" turbulence ", o);
+			wv(o, w->bh_turb);
+		}
+		break;
+	case WARP_TURBULENCE:
+		fputs("turbulence ", o);
+		wv(o, w->v);
+		fprintf(o, " octaves %d omega " G " lambda " G, w->octaves, (double)w->omega, (double)w->lambda);
+		break;
+	case WARP_CYLINDRICAL:
+	case WARP_SPHERICAL:
+	case WARP_TOROIDAL:
+		fputs(w->kind == WARP_CYLINDRICAL ? "cylindrical" : w->kind == WARP_SPHERICAL ? "spherical" : "toroidal", o);
+		fputs(" orientation ", o);
+		wv(o, w->orientation);
+		fprintf(o, " dist_exp " G, w->dist_exp);
+		if (w->kind == WARP_TOROIDAL)
+			fprintf(o, " major_radius " G, w->major_radius);
+		break;
+	case WARP_PLANAR:
+		fputs("planar ", o);
+		wv(o, w->orientation);
+		fprintf(o, ", " G, w->offset);
+		break;
+	case WARP_CUBIC:
+		fputs("cubic", o);
+		break;
+	}
+	fputs(" }", o);
+}
+
+/* a pattern's warps, each after the transforms written before it, then
+ * the rest of its transform (relative to outer, when given) */
+static void wxf_pattern(FILE *o, const struct pigment *p, const struct xform *outer)
+{
+	const struct xform *prev = NULL, *t = p->trans;
+	struct xform inv, rel;
+	for (size_t i = 0; i < p->nwarps; i++) {
+		const struct pat_warp *w = &p->warps[i];
+		if (w->space != prev) {
+			if (prev) {
+				inv = *prev;
+				xform_invert(&inv);
+				if (w->space)
+					xform_compose(&rel, &inv, w->space);
+				else
+					rel = inv;
+				wxf(o, &rel);
+			} else {
+				wxf(o, w->space);
+			}
+			prev = w->space;
+		}
+		wwarp(o, w);
+	}
+	if (prev) {
+		inv = *prev;
+		xform_invert(&inv);
+		if (t)
+			xform_compose(&rel, &inv, t);
+		else
+			rel = inv;
+		t = &rel;
+	}
+	if (outer)
+		wxf_rel(o, t, outer);
+	else
+		wxf(o, t);
+}
+
+/* brick, the fractals, quilted, pigment_pattern: the keyword and its
+ * parameters */
+static void wpattern_later(FILE *o, const struct pigment *p)
+{
+	static const char *const ext[] = { "mandel", "julia", "magnet 1 mandel", "magnet 1 julia",
+		"magnet 2 mandel", "magnet 2 julia" };
+	const struct pat_params *pp = p->pp;
+	switch (p->kind) {
+	case PAT_CELLS: fputs("cells", o); break;
+	case PAT_WAVES: fputs("waves", o); break;
+	case PAT_RIPPLES: fputs("ripples", o); break;
+	case PAT_BUMPS: fputs("bumps", o); break;
+	case PAT_DENTS: fputs("dents", o); break;
+	case PAT_QUILTED:
+		fprintf(o, "quilted control0 " G " control1 " G, pp->control0, pp->control1);
+		break;
+	case PAT_MANDEL:
+		fputs(ext[pp->fractal], o);
+		if (pp->fractal != FRAC_MANDEL && pp->fractal != FRAC_MAGNET1M && pp->fractal != FRAC_MAGNET2M)
+			fprintf(o, " <" G ", " G ">,", pp->cu, pp->cv);
+		fprintf(o, " %d", pp->iterations);
+		if (pp->fractal == FRAC_MANDEL || pp->fractal == FRAC_JULIA)
+			fprintf(o, " exponent %d", pp->exponent);
+		fprintf(o, " exterior %d, " G " interior %d, " G, pp->ext_type, pp->ext_factor, pp->int_type,
+			pp->int_factor);
+		break;
+	case PAT_PIGMENT:
+		fputs("pigment_pattern { ", o);
+		wpigment_entry(o, pp->sub, NULL);
+		fputs(" }", o);
+		break;
+	default:
+		break;
+	}
+}
+
 static void wpattern_body(FILE *o, const struct pigment *p)
 {
 	static const char *const waves[] = { "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
 		"cubic_wave", "poly_wave" };
 	size_t i;
-	bool mapped = p->kind != PAT_SOLID && p->kind != PAT_CHECKER && p->kind != PAT_HEXAGON;
+	bool mapped = p->kind != PAT_SOLID && p->kind != PAT_CHECKER && p->kind != PAT_HEXAGON &&
+		      p->kind != PAT_BRICK;
 	if (p->kind == PAT_AGATE)
 		fprintf(o, " agate_turb " G, p->agate_turb);
 	bool pigs = false;
@@ -145,15 +276,22 @@ static void wpattern_head(FILE *o, const struct pigment *p)
 		wc(o, p->colour);
 		break;
 	case PAT_CHECKER:
-	case PAT_HEXAGON: {
-		int i, nl = p->kind == PAT_CHECKER ? 2 : 3;
-		fputs(p->kind == PAT_CHECKER ? "checker" : "hexagon", o);
+	case PAT_HEXAGON:
+	case PAT_BRICK: {
+		int i, nl = p->kind == PAT_HEXAGON ? 3 : 2;
+		fputs(p->kind == PAT_CHECKER ? "checker" : p->kind == PAT_BRICK ? "brick" : "hexagon", o);
 		for (i = 0; i < nl && p->map && (size_t)i < p->map->n; i++) {
 			fputs(i ? ", " : " ", o);
 			if (p->map->e[i].pigment)
 				wpigment(o, p->map->e[i].pigment, p->trans);
 			else
 				wc(o, p->map->e[i].colour);
+		}
+		if (p->kind == PAT_BRICK) {
+			fputs(" brick_size ", o);
+			wv(o, p->pp->brick_size);
+			/* POV-Ray takes 2e-10 off the mortar it reads */
+			fprintf(o, " mortar " G, p->pp->mortar + 2e-10);
 		}
 		break;
 	}
@@ -184,6 +322,7 @@ static void wpattern_head(FILE *o, const struct pigment *p)
 			p->crackle_solid ? " solid" : "");
 		break;
 	default:
+		wpattern_later(o, p);
 		break;
 	}
 }
@@ -194,10 +333,7 @@ static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform 
 {
 	wpattern_head(o, p);
 	wpattern_body(o, p);
-	if (outer)
-		wxf_rel(o, p->trans, outer);
-	else
-		wxf(o, p->trans);
+	wxf_pattern(o, p, outer);
 }
 
 static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
@@ -205,10 +341,7 @@ static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
 	fputs("pigment { ", o);
 	wpattern_head(o, p);
 	wpattern_body(o, p);
-	if (obj)
-		wxf_rel(o, p->trans, obj);
-	else
-		wxf(o, p->trans);
+	wxf_pattern(o, p, obj);
 	fputs(" }", o);
 }
 
@@ -234,7 +367,7 @@ static void wnormal_body(FILE *o, const struct normal *n, const struct xform *ob
 	static const char *const kinds[] = { "bumps", "dents", "wrinkles", "ripples", "waves" };
 	const struct pigment *p = &n->pat;
 	if (n->kind == NRM_PATTERN) {
-		bool list = p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON;
+		bool list = p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON || p->kind == PAT_BRICK;
 		wpattern_head(o, p);
 		if (list) {
 			for (size_t i = 0; i < n->nmap; i++) {
@@ -279,10 +412,7 @@ static void wnormal_body(FILE *o, const struct normal *n, const struct xform *ob
 	fprintf(o, " bump_size " G " accuracy " G, n->amount, n->accuracy);
 	if (n->no_bump_scale)
 		fputs(" no_bump_scale", o);
-	if (obj)
-		wxf_rel(o, p->trans, obj);
-	else
-		wxf(o, p->trans);
+	wxf_pattern(o, p, obj);
 }
 
 static void wnormal(FILE *o, const struct normal *n, const struct xform *obj)
