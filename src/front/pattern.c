@@ -37,6 +37,17 @@ static struct pat_params *pp_new(struct front *F, struct pigment *p)
 	return n;
 }
 
+/* a number read as POV-Ray's (int) casts it, held to [lo, hi] first */
+static int parse_int_in(struct front *F, double lo, double hi)
+{
+	double v = parse_float(F);
+	if (!(v >= lo))
+		v = lo;
+	if (v > hi)
+		v = hi;
+	return (int)v;
+}
+
 static int parse_iterations(struct front *F)
 {
 	struct src_loc l = tloc(peek(F).t);
@@ -60,7 +71,7 @@ static void fractal_defaults(struct pat_params *pp, enum fractal_kind k)
 static void parse_magnet(struct front *F, struct pat_params *pp)
 {
 	struct src_loc l = tloc(peek(F).t);
-	int type = (int)parse_float(F);
+	int type = parse_int_in(F, -1, 3);
 	struct tv t = next(F);
 	if (tkw(t) == KW_mandel) {
 		if (type != 1 && type != 2)
@@ -175,7 +186,7 @@ static void parse_exponent(struct front *F, struct pigment *p, struct src_loc l)
 	struct pat_params *pp = pp_w(F, p);
 	if (pp->fractal != FRAC_MANDEL && pp->fractal != FRAC_JULIA)
 		fail_at(F, l, "'exponent' can only be used with mandel or julia");
-	int e = (int)parse_float(F);
+	int e = parse_int_in(F, 0, 34);
 	if (e < 2 || e > 33) {
 		warn_at(F, l, "invalid %s pattern exponent: supported exponents are 2 to 33; using 2",
 			pp->fractal == FRAC_MANDEL ? "mandel" : "julia");
@@ -188,13 +199,13 @@ static void parse_exponent(struct front *F, struct pigment *p, struct src_loc l)
 static void parse_fractal_colouring(struct front *F, struct pigment *p, bool ext, struct src_loc l)
 {
 	struct pat_params *pp = pp_w(F, p);
-	int type = (int)parse_float(F);
+	int type = parse_int_in(F, -1, 9);
 	if (ext ? (type < 0 || type > 8) : (type < 0 || type > 6))
 		fail_at(F, l, ext ? "invalid fractal pattern exterior type: valid types are 0 to 8"
 				  : "invalid fractal pattern interior type: valid types are 0 to 6");
 	optional_comma(F);
 	double f = parse_float(F);
-	if (ext && (type == 7 || type == 8) && !(f >= 1 && f < 4294967295.0))
+	if (ext && (type == 7 || type == 8) && !(f >= 1 && f < 2147483647.0))
 		fail_at(F, l, "exterior types 7 and 8 need a factor of at least 1");
 	if (ext) {
 		pp->ext_type = type;
@@ -338,7 +349,7 @@ static void parse_warp_black_hole(struct front *F, struct pat_warp *w)
 			w->inverse = true;
 		} else if (kw == KW_type) {
 			next(F);
-			w->bh_type = (int)parse_float(F);
+			w->bh_type = parse_int_in(F, -1, 1);
 		} else if (kw == KW_repeat) {
 			next(F);
 			w->bh_repeat = parse_vector(F);

@@ -4,6 +4,7 @@
  * pattern.cpp; the code is strahl's). */
 #include "render/pattern.h"
 
+#include <limits.h>
 #include <math.h>
 
 #include "render/noise.h"
@@ -20,11 +21,18 @@ static double cycloidal(double v)
 	return -sin((-(v + floor(-v))) * 50000.0 / 50000.0 * (2 * M_PI));
 }
 
+/* (int)v as x86 converts it: INT_MIN where v is out of range (POV-Ray's
+ * casts, without C's undefined behaviour) */
+int pattern_int(double v)
+{
+	return v >= -2147483648.0 && v < 2147483648.0 ? (int)v : INT_MIN;
+}
+
 /* the fractional part of v / size as POV-Ray's brick takes it: truncated,
  * then lifted into [0, 1) */
 static double brick_frac(double v)
 {
-	double f = v - (double)(int)v;
+	double f = v - trunc(v);
 	return f < 0.0 ? f + 1.0 : f;
 }
 
@@ -214,8 +222,8 @@ double pattern_value(const struct rpig *p, vec3 q)
 	case PAT_BRICK:
 		return brick(p->pp, q);
 	case PAT_CELLS: {
-		int h = noise_hash3((int)floor(q.x + PAT_EPSILON), (int)floor(q.y + PAT_EPSILON),
-				    (int)floor(q.z + PAT_EPSILON));
+		int h = noise_hash3(pattern_int(floor(q.x + PAT_EPSILON)), pattern_int(floor(q.y + PAT_EPSILON)),
+				    pattern_int(floor(q.z + PAT_EPSILON)));
 		return fmin(noise_pattern_rand((size_t)h), 1.0);
 	}
 	case PAT_MANDEL:

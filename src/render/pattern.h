@@ -9,6 +9,9 @@
  * pattern-space point q, before frequency, phase and wave. */
 double pattern_value(const struct rpig *p, vec3 q);
 
+/* (int)v as x86 converts it, INT_MIN out of range (POV-Ray's casts). */
+int pattern_int(double v);
+
 /* The pattern-space point q through the n warps w (written order; the
  * newest applies first), each in the space of its transforms. */
 vec3 warp_point_list(size_t n, const struct pat_warp *w, vec3 q);

@@ -17,7 +17,7 @@ static vec3 repeat(const struct pat_warp *w, vec3 p)
 	int axis = w->axis;
 	float blk = (float)floor(c[axis] / (double)w->width);
 	c[axis] = c[axis] - (double)(blk * w->width);
-	if ((int)blk & 1) {
+	if (pattern_int(blk) & 1) {
 		for (int i = 0; i < 3; i++)
 			c[i] *= fl[i];
 		if (fl[axis] < 0)
@@ -33,11 +33,11 @@ static vec3 black_hole(const struct pat_warp *w, vec3 p)
 		int bx = 0, by = 0, bz = 0;
 		vec3 r = w->bh_repeat;
 		if (r.x >= WARP_EPSILON)
-			bx = (int)floor(p.x / r.x);
+			bx = pattern_int(floor(p.x / r.x));
 		if (r.y >= WARP_EPSILON)
-			by = (int)floor(p.y / r.y);
+			by = pattern_int(floor(p.y / r.y));
 		if (r.z >= WARP_EPSILON)
-			bz = (int)floor(p.z / r.z);
+			bz = pattern_int(floor(p.z / r.z));
 		if (w->has_turb) {
 			size_t seed = (size_t)noise_hash3(bx, by, bz);
 			c.x += noise_pattern_rand(seed) * w->bh_turb.x;
