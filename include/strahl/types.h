@@ -72,6 +72,7 @@ struct pat_params {
 	double ext_factor, int_factor; /* 1, 1 */
 	double control0, control1;     /* quilted: 1, 1 (single precision) */
 	const struct pigment *sub;     /* pigment_pattern */
+	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */
@@ -139,7 +140,8 @@ struct interior {
  * numerical gradient of its value. */
 enum normal_kind { NRM_BUMPS, NRM_DENTS, NRM_WRINKLES, NRM_RIPPLES, NRM_WAVES, NRM_PATTERN,
 		   NRM_AVERAGE, /* the weighted mean of its normal_map's entries */
-		   NRM_QUILTED };
+		   NRM_QUILTED,
+		   NRM_FACETS /* pat.pp: facets_size, facets_coords, facets_metric */ };
 
 /* one slope_map entry of a normal (struct normal) */
 struct slope_entry {

@@ -230,7 +230,7 @@ enum feature_kind {
 	X(crackle, NORMAL_PATTERN, 1) \
 	X(cells, NORMAL_PATTERN, 1) \
 	X(quilted, NORMAL_PATTERN, 1) \
-	X(facets, NORMAL_PATTERN, 0) \
+	X(facets, NORMAL_PATTERN, 1) \
 	X(radial, NORMAL_PATTERN, 1) \
 	X(boxed, NORMAL_PATTERN, 1) \
 	X(planar, NORMAL_PATTERN, 1) \

@@ -137,6 +137,12 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		p->frequency = 1;
 		p->wave = WAVE_RAMP;
 		n->control0 = n->control1 = 1;
+	} else if (kw == KW_facets) {
+		n->kind = NRM_FACETS;
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		set_facets(F, p);
 	} else if (kw == KW_average) {
 		n->kind = NRM_AVERAGE;
 		p->kind = PAT_BOZO;
@@ -190,6 +196,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 		p->agate_turb = parse_float(F);
 	} else if (n->kind == NRM_PATTERN && p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, kw)) {
 		/* form, metric, offset, solid */
+	} else if (n->kind == NRM_FACETS && parse_facets_modifier(F, p, t)) {
+		/* size, coords, metric */
 	} else if (n->kind == NRM_PATTERN && parse_later_modifier(F, p, t)) {
 		/* brick_size, mortar, exponent, exterior, interior */
 	} else if (kw == KW_slope_map) {

@@ -209,6 +209,8 @@ void set_brick(struct front *F, struct pigment *p, struct blend_map *m);
 void later_default_map(struct pigment *p);
 bool parse_later_modifier(struct front *F, struct pigment *p, struct tv t);
 void parse_warp(struct front *F, struct pigment *p);
+void set_facets(struct front *F, struct pigment *p);
+bool parse_facets_modifier(struct front *F, struct pigment *p, struct tv t);
 
 /* texture.c */
 struct texture *tex_copy(struct front *F, const struct texture *s);

@@ -243,6 +243,30 @@ bool parse_later_modifier(struct front *F, struct pigment *p, struct tv t)
 	return true;
 }
 
+/* facets (a normal only): size 0.1, coords 0, metric 2 */
+void set_facets(struct front *F, struct pigment *p)
+{
+	struct pat_params *pp = pp_new(F, p);
+	pp->facets_size = 0.1;
+	pp->facets_coords = 0;
+	pp->facets_metric = 2;
+}
+
+/* size, coords and metric of facets: false when t is none of them */
+bool parse_facets_modifier(struct front *F, struct pigment *p, struct tv t)
+{
+	int kw = tkw(t);
+	if (kw == KW_size)
+		pp_w(F, p)->facets_size = parse_float(F);
+	else if (kw == KW_coords)
+		pp_w(F, p)->facets_coords = parse_float(F);
+	else if (kw == KW_metric)
+		pp_w(F, p)->facets_metric = parse_vector(F).x; /* a vector for old scenes: x is used */
+	else
+		return false;
+	return true;
+}
+
 /* ---- warp { } ------------------------------------------------------------------ */
 
 static void parse_warp_turb(struct front *F, struct pat_warp *w)

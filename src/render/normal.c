@@ -3,6 +3,7 @@
 #include "render/normal.h"
 
 #include <math.h>
+#include <stdlib.h>
 
 #include "render/noise.h"
 #include "render/pattern.h"
@@ -132,6 +133,58 @@ static vec3 unwarp_normal(const struct rnormal *n, vec3 m)
 
 static vec3 perturb_at(const struct rnormal *n, vec3 N, vec3 P);
 
+/* POV-Ray's PickInCube: the random point of the unit cell of v */
+static vec3 cell_point(vec3 v)
+{
+	double fx = floor(v.x - 1e-10), fy = floor(v.y - 1e-10), fz = floor(v.z - 1e-10);
+	size_t seed = (size_t)noise_hash3(pattern_int(fx), pattern_int(fy), pattern_int(fz));
+	return v3(fx + noise_pattern_rand(seed), fy + noise_pattern_rand(seed + 1), fz + noise_pattern_rand(seed + 2));
+}
+
+/* the facets distance of d for the metric (2: squared; 1: the plain sum,
+ * signs kept, as POV-Ray computes it) */
+static double facets_dist(vec3 d, double metric)
+{
+	if (metric == 2)
+		return d.x * d.x + d.y * d.y + d.z * d.z;
+	if (metric == 1)
+		return d.x + d.y + d.z;
+	return pow(fabs(d.x), metric) + pow(fabs(d.y), metric) + pow(fabs(d.z), metric);
+}
+
+/* facets: the normal becomes the nearest random cell point around the
+ * (scaled) normal, or with coords, the point's noise across the normal */
+static vec3 facets(const struct pat_params *pp, vec3 N, vec3 q)
+{
+	double l = v3_len(N);
+	vec3 nn = l > 0 ? v3_scale(N, 1.0 / l) : N;
+	vec3 tv = pp->facets_coords != 0 ? q : nn;
+	double scale = pp->facets_size < 1e-6 ? 1e6 : 1.0 / pp->facets_size;
+	tv = v3_scale(tv, scale);
+	double best = 0;
+	vec3 near = v3(0, 0, 0);
+	bool first = true;
+	for (int ax = -2; ax <= 2; ax++)
+		for (int ay = -2; ay <= 2; ay++)
+			for (int az = -2; az <= 2; az++) {
+				if ((abs(ax) == 2) + (abs(ay) == 2) + (abs(az) == 2) > 1)
+					continue;
+				vec3 c = cell_point(v3(tv.x + ax, tv.y + ay, tv.z + az));
+				double s = facets_dist(v3_sub(c, tv), pp->facets_metric);
+				if (first || s < best) {
+					best = s;
+					near = c;
+					first = false;
+				}
+			}
+	if (pp->facets_coords == 0)
+		return near;
+	vec3 pert = noise_dvec(near);
+	double d = v3_dot(pert, nn);
+	pert = v3_sub(pert, v3_scale(nn, d));
+	return v3_madd(nn, pert, pp->facets_coords);
+}
+
 /* normal_map: the entries around the pattern's value, blended in this
  * normal's space (POV-Ray's Perturb_Normal with a normal blend map) */
 static vec3 perturb_map(const struct rnormal *n, vec3 N, vec3 P)
@@ -227,6 +280,9 @@ static vec3 perturb_at(const struct rnormal *n, vec3 N, vec3 P)
 		m = v3_madd(m, v, c * n->amount);
 		break;
 	}
+	case NRM_FACETS:
+		m = facets(p->pp, m, q);
+		break;
 	case NRM_PATTERN: {
 		/* the numerical gradient over the pyramid, with POV-Ray's two
 		 * fixed factors: -5 and the step relative to its default 0.02 */

@@ -393,6 +393,9 @@ static void wnormal_body(FILE *o, const struct normal *n, const struct xform *ob
 			wv(o, p->turbulence);
 			fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
 		}
+	} else if (n->kind == NRM_FACETS) {
+		fprintf(o, "facets size " G " coords " G " metric " G, p->pp->facets_size, p->pp->facets_coords,
+			p->pp->facets_metric);
 	} else if (n->kind == NRM_AVERAGE) {
 		fputs("average", o);
 		if (n->nmap)
