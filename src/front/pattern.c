@@ -98,7 +98,14 @@ static void parse_magnet(struct front *F, struct pat_params *pp)
 bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u)
 {
 	int kw = tkw(t);
-	p->frequency = 1;
+	switch (kw) {
+	case KW_cells: case KW_waves: case KW_ripples: case KW_bumps: case KW_dents: case KW_quilted:
+	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern:
+		p->frequency = 1;
+		break;
+	default:
+		return false;
+	}
 	switch (kw) {
 	case KW_cells: p->kind = PAT_CELLS; break;
 	case KW_waves: p->kind = PAT_WAVES; break;

@@ -17,6 +17,8 @@ unsigned short noise_hash[2 * NOISE_HASH_N];
 int noise_solid_perm[2 * (NOISE_SOLID_N + 1)];
 vec3 noise_solid_grad[2 * (NOISE_SOLID_N + 1)];
 double noise_prand[NOISE_PRAND_N];
+vec3 normal_waves_src[NOISE_MAX_WAVES];
+double normal_waves_freq[NOISE_MAX_WAVES];
 
 double noise_pattern_rand(size_t i) { return noise_prand[i % NOISE_PRAND_N]; }
 

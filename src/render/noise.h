@@ -25,6 +25,13 @@ extern int noise_solid_perm[2 * (NOISE_SOLID_N + 1)];
 extern vec3 noise_solid_grad[2 * (NOISE_SOLID_N + 1)];
 extern double noise_prand[NOISE_PRAND_N];
 
+/* The wave sources of ripples and waves (unit vectors) and their
+ * frequencies, built by render_tables_init (render/tables.h); as many as
+ * rform.h's NORMAL_MAX_WAVES. */
+#define NOISE_MAX_WAVES 1000
+extern vec3 normal_waves_src[NOISE_MAX_WAVES];
+extern double normal_waves_freq[NOISE_MAX_WAVES];
+
 /* Turbulence parameters: octaves 1..10, omega, lambda. */
 struct noise_turb {
 	int octaves;

@@ -6,11 +6,11 @@
 #include <stdlib.h>
 
 #include "render/noise.h"
-#include "render/pattern.h"
+#include "render/warp.h"
 #include "render/pigment.h"
 
-vec3 normal_waves_src[NORMAL_MAX_WAVES];
-double normal_waves_freq[NORMAL_MAX_WAVES];
+/* the noise module holds as many wave sources as the render form allows */
+typedef char normal_waves_fit[NOISE_MAX_WAVES == NORMAL_MAX_WAVES ? 1 : -1];
 
 vec3 normal_wave_source(int i) { return normal_waves_src[i]; }
 double normal_wave_frequency(int i) { return normal_waves_freq[i]; }

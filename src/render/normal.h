@@ -10,10 +10,8 @@
 
 #include "lower/rform.h"
 
-/* The wave sources of ripples and waves, built by render_tables_init
- * (render/tables.h). */
-extern vec3 normal_waves_src[NORMAL_MAX_WAVES];
-extern double normal_waves_freq[NORMAL_MAX_WAVES];
+/* The wave sources of ripples and waves are render/noise.h's
+ * normal_waves_src and normal_waves_freq. */
 
 /* The wave source i (unit vector) and its frequency, 0 <= i < NORMAL_MAX_WAVES. */
 vec3 normal_wave_source(int i);

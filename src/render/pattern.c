@@ -4,12 +4,10 @@
  * pattern.cpp; the code is strahl's). */
 #include "render/pattern.h"
 
-#include <limits.h>
 #include <math.h>
 
 #include "render/noise.h"
-#include "render/normal.h"
-#include "render/pigment.h"
+#include "render/warp.h"
 
 #define PAT_EPSILON 1.0e-10
 
@@ -19,13 +17,6 @@ static double cycloidal(double v)
 	if (v >= 0.0)
 		return sin((v - floor(v)) * 50000.0 / 50000.0 * (2 * M_PI));
 	return -sin((-(v + floor(-v))) * 50000.0 / 50000.0 * (2 * M_PI));
-}
-
-/* (int)v as x86 converts it: INT_MIN where v is out of range (POV-Ray's
- * casts, without C's undefined behaviour) */
-int pattern_int(double v)
-{
-	return v >= -2147483648.0 && v < 2147483648.0 ? (int)v : INT_MIN;
 }
 
 /* the fractional part of v / size as POV-Ray's brick takes it: truncated,
@@ -239,12 +230,6 @@ double pattern_value(const struct rpig *p, vec3 q)
 	}
 	case PAT_QUILTED:
 		return quilted(p->pp, q);
-	case PAT_PIGMENT: {
-		if (!p->sub)
-			return 0;
-		struct colour c = pig_eval(p->sub, q);
-		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
-	}
 	default:
 		return 0;
 	}

@@ -7,6 +7,7 @@
 
 #include "render/noise.h"
 #include "render/pattern.h"
+#include "render/warp.h"
 
 /* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
 static double cycloidal(double v)
@@ -297,6 +298,13 @@ static double raw_value(const struct rpig *p, vec3 q)
 		return hexagon(q);
 	case PAT_CRACKLE:
 		return crackle(p, q);
+	case PAT_PIGMENT: {
+		/* pigment_pattern: the grey of its pigment */
+		if (!p->sub)
+			return 0;
+		struct colour c = pig_eval(p->sub, q);
+		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
+	}
 	default:
 		return pattern_value(p, q);
 	}

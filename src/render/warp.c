@@ -1,7 +1,7 @@
 /* warp.c - POV-Ray 3.7's warps (its warps.cpp; the code is strahl's):
  * repeat, black_hole, turbulence, cylindrical, spherical, toroidal,
  * planar and cubic, each in the space of the transforms written before it. */
-#include "render/pattern.h"
+#include "render/warp.h"
 
 #include <math.h>
 
