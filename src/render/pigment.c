@@ -4,6 +4,7 @@
 #include "render/pigment.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "render/noise.h"
 #include "render/pattern.h"
@@ -310,7 +311,9 @@ static double raw_value(const struct rpig *p, vec3 q)
 	}
 }
 
-double pig_value(const struct rpig *p, vec3 P)
+/* the centred-world point P in p's pattern space, warped (POV-Ray's
+ * Warp_EPoint) */
+static vec3 pattern_point(const struct rpig *p, vec3 P)
 {
 	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
 	if (p->nwarps)
@@ -328,6 +331,12 @@ double pig_value(const struct rpig *p, vec3 P)
 	}
 	if (p->nwarps)
 		q = warp_clamp(q);
+	return q;
+}
+
+/* the pattern's value at the warped pattern-space point q */
+static double value_at(const struct rpig *p, vec3 q)
+{
 	double v = raw_value(p, q);
 	if (p->frequency != 0) {
 		v = fmod(v * p->frequency + p->phase, 1.00001);
@@ -335,6 +344,11 @@ double pig_value(const struct rpig *p, vec3 P)
 	if (v < 0)
 		v -= floor(v);
 	return wave(p, v);
+}
+
+double pig_value(const struct rpig *p, vec3 P)
+{
+	return value_at(p, pattern_point(p, P));
 }
 
 static struct colour entry_colour(const struct rmap_entry *e, vec3 P)
@@ -374,5 +388,19 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 {
 	if (p->kind == PAT_SOLID)
 		return p->colour;
+	if (p->nwarps) {
+		/* POV-Ray evaluates a pigment map's entries at the warped point:
+		 * back in the centred world it is the pattern's transform of it
+		 * (the entries carry the pattern's transform as well) */
+		vec3 q = pattern_point(p, P);
+		vec3 W = q;
+		if (p->has_xf) {
+			double inv[4][3], fwd[4][3];
+			memcpy(inv, p->inv, sizeof inv);
+			if (affine_inverse(fwd, inv))
+				W = xf_point((const double (*)[3])fwd, q);
+		}
+		return pig_map(p, value_at(p, q), W);
+	}
 	return pig_map(p, pig_value(p, P), P);
 }
