@@ -173,10 +173,12 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 		for (size_t i = 0; i < r->nmap; i++) {
 			r->map[i].value = p->map->e[i].value;
 			r->map[i].colour = p->map->e[i].colour;
-			if (p->map->e[i].pigment)
+			if (p->map->e[i].pigment) {
 				r->map[i].pig = lower_pig(L, p->map->e[i].pigment, opaque);
-			else if (!colour_opaque(p->map->e[i].colour))
+				r->map_pigs = true;
+			} else if (!colour_opaque(p->map->e[i].colour)) {
 				*opaque = false;
+			}
 		}
 	} else {
 		/* POV-Ray's default map for the pattern (static entries) */

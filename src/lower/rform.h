@@ -79,6 +79,7 @@ struct rpig {
 	const struct pat_warp *warps;
 	const struct rpig *sub;
 	int nwaves;
+	bool map_pigs; /* some map entry is a pigment */
 };
 
 #define RPIG_SIZE_SOLID offsetof(struct rpig, has_xf)

@@ -388,8 +388,11 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 {
 	if (p->kind == PAT_SOLID)
 		return p->colour;
-	if (p->nwarps) {
-		/* POV-Ray evaluates a pigment map's entries at the warped point:
+	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if ((p->nwarps || turb) && p->map_pigs) {
+		/* POV-Ray evaluates a pigment map's entries at the warped (and
+		 * turbulent) point:
 		 * back in the centred world it is the pattern's transform of it
 		 * (the entries carry the pattern's transform as well) */
 		vec3 q = pattern_point(p, P);
