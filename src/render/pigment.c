@@ -4,8 +4,11 @@
 #include "render/pigment.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "render/noise.h"
+#include "render/pattern.h"
+#include "render/warp.h"
 
 /* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
 static double cycloidal(double v)
@@ -296,14 +299,25 @@ static double raw_value(const struct rpig *p, vec3 q)
 		return hexagon(q);
 	case PAT_CRACKLE:
 		return crackle(p, q);
+	case PAT_PIGMENT: {
+		/* pigment_pattern: the grey of its pigment */
+		if (!p->sub)
+			return 0;
+		struct colour c = pig_eval(p->sub, q);
+		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
+	}
 	default:
-		return 0;
+		return pattern_value(p, q);
 	}
 }
 
-double pig_value(const struct rpig *p, vec3 P)
+/* the centred-world point P in p's pattern space, warped (POV-Ray's
+ * Warp_EPoint) */
+static vec3 pattern_point(const struct rpig *p, vec3 P)
 {
 	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
+	if (p->nwarps)
+		q = warp_point_list(p->nwarps, p->warps, q);
 	/* the classic turbulence warp displaces the point, except for marble
 	 * and wood, which use turbulence in their own formula (POV-Ray's
 	 * Warp_EPoint; the spirals and agate use it both ways) */
@@ -315,6 +329,14 @@ double pig_value(const struct rpig *p, vec3 P)
 		q.y += d.y * p->turbulence.y;
 		q.z += d.z * p->turbulence.z;
 	}
+	if (p->nwarps)
+		q = warp_clamp(q);
+	return q;
+}
+
+/* the pattern's value at the warped pattern-space point q */
+static double value_at(const struct rpig *p, vec3 q)
+{
 	double v = raw_value(p, q);
 	if (p->frequency != 0) {
 		v = fmod(v * p->frequency + p->phase, 1.00001);
@@ -322,6 +344,11 @@ double pig_value(const struct rpig *p, vec3 P)
 	if (v < 0)
 		v -= floor(v);
 	return wave(p, v);
+}
+
+double pig_value(const struct rpig *p, vec3 P)
+{
+	return value_at(p, pattern_point(p, P));
 }
 
 static struct colour entry_colour(const struct rmap_entry *e, vec3 P)
@@ -361,5 +388,22 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 {
 	if (p->kind == PAT_SOLID)
 		return p->colour;
+	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if ((p->nwarps || turb) && p->map_pigs) {
+		/* POV-Ray evaluates a pigment map's entries at the warped (and
+		 * turbulent) point:
+		 * back in the centred world it is the pattern's transform of it
+		 * (the entries carry the pattern's transform as well) */
+		vec3 q = pattern_point(p, P);
+		vec3 W = q;
+		if (p->has_xf) {
+			double inv[4][3], fwd[4][3];
+			memcpy(inv, p->inv, sizeof inv);
+			if (affine_inverse(fwd, inv))
+				W = xf_point((const double (*)[3])fwd, q);
+		}
+		return pig_map(p, value_at(p, q), W);
+	}
 	return pig_map(p, pig_value(p, P), P);
 }
