@@ -111,11 +111,27 @@ struct texture_layer {
 	struct normal *normal; /* NULL: the surface's own normal */
 };
 
-/* A texture: layers[0] is the TOP layer (the last one written). */
+struct texture;
+
+/* one texture_map entry: for PAT_AVERAGE the value is the weight */
+struct texture_map_entry {
+	double value;
+	struct texture *tex;
+};
+
+/* A texture: layers[0] is the TOP layer (the last one written).  A
+ * patterned texture (texture_map, a texture list of checker or hexagon,
+ * tiles, average) has no layers: pattern (never NULL then) is its pattern
+ * (kind, transform, wave ...; its map is unused) and map its entries in
+ * written order; POV-Ray layers nothing over or under it.  Its transforms
+ * are in the pattern and in every entry (the entries move with it). */
 struct texture {
 	struct src_loc loc;
 	size_t nlayers;
 	struct texture_layer *layers;
+	struct pigment *pattern; /* NULL: a plain (layered) texture */
+	size_t nmap;
+	struct texture_map_entry *map;
 };
 
 /* ---- objects ----------------------------------------------------------- */

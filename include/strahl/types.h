@@ -41,6 +41,7 @@ enum pattern_kind {
 	PAT_SPIRAL2,
 	PAT_HEXAGON,  /* map has exactly 3 entries, values 0, 1, 2 */
 	PAT_CRACKLE,  /* crackle_* fields */
+	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
 	PAT_COUNT
 };
 

@@ -9,6 +9,10 @@ static struct texture *tex_new(struct front *F, size_t nlayers, struct src_loc l
 	t->loc = l;
 	t->nlayers = nlayers;
 	t->layers = sa(F, (nlayers ? nlayers : 1) * sizeof *t->layers);
+	memset(t->layers, 0, (nlayers ? nlayers : 1) * sizeof *t->layers);
+	t->pattern = NULL;
+	t->nmap = 0;
+	t->map = NULL;
 	return t;
 }
 
@@ -16,6 +20,24 @@ struct texture *tex_copy(struct front *F, const struct texture *s)
 {
 	struct texture *t = tex_new(F, s->nlayers, s->loc);
 	memcpy(t->layers, s->layers, s->nlayers * sizeof *t->layers);
+	t->pattern = s->pattern;
+	t->nmap = s->nmap;
+	t->map = s->map;
+	return t;
+}
+
+/* a patterned texture: its pattern moves, and so does every entry (POV-Ray
+ * evaluates the entries in the pattern's space) */
+static struct texture *tex_xform_patterned(struct front *F, const struct texture *s, const struct xform *x)
+{
+	struct texture *t = tex_copy(F, s);
+	struct texture_map_entry *m = sa(F, s->nmap * sizeof *m);
+	t->pattern = pig_xform(F, s->pattern, x);
+	for (size_t i = 0; i < s->nmap; i++) {
+		m[i].value = s->map[i].value;
+		m[i].tex = tex_xform(F, s->map[i].tex, x);
+	}
+	t->map = m;
 	return t;
 }
 
@@ -25,6 +47,8 @@ struct texture *tex_xform(struct front *F, const struct texture *s, const struct
 	size_t i;
 	if (!s)
 		return NULL;
+	if (s->pattern)
+		return tex_xform_patterned(F, s, x);
 	t = tex_copy(F, s);
 	for (i = 0; i < t->nlayers; i++) {
 		if (t->layers[i].pigment)
@@ -42,6 +66,10 @@ struct texture *tex_xform(struct front *F, const struct texture *s, const struct
 /* top on top of bottom: layers[0] is the top */
 struct texture *tex_stack(struct front *F, const struct texture *top, const struct texture *bottom)
 {
+	if (bottom->pattern)
+		fail_at(F, top->loc, "cannot layer over a patterned texture");
+	if (top->pattern)
+		fail_at(F, top->loc, "cannot layer a patterned texture over another texture");
 	struct texture *t = tex_new(F, top->nlayers + bottom->nlayers, top->loc);
 	memcpy(t->layers, top->layers, top->nlayers * sizeof *t->layers);
 	memcpy(t->layers + top->nlayers, bottom->layers, bottom->nlayers * sizeof *t->layers);
@@ -101,20 +129,276 @@ struct interior *parse_interior_body(struct front *F, const struct interior *bas
 
 /* ---- texture and material ---- */
 
+/* ---- patterned textures ---------------------------------------------------- */
+
+static struct texture *parse_patterned(struct front *F, struct tv kw, int close);
+static void item_texture_pattern_upto(struct front *F, struct tv kw, int close);
+
+/* the keywords that may start a patterned texture */
+static bool is_tex_pattern(int k)
+{
+	return k == KW_checker || k == KW_hexagon || k == KW_gradient || k == KW_average || k == KW_tiles ||
+	       k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic ||
+	       is_noise_pattern(k) || is_unsup_pattern(k);
+}
+
+/* A texture body up to and including close (']' ends a texture_map entry):
+ * what the statement grammar's texture rule reads, by hand */
+static struct texture *parse_tex_upto(struct front *F, struct src_loc l, int close)
+{
+	struct texture *saved = F->it.tex, *tx;
+	bool first = true;
+	F->it.tex = tex_default(F, l);
+	for (;; first = false) {
+		struct tv t = next(F);
+		struct xform x;
+		int k = tkw(t);
+		if (tpunct(t, close))
+			break;
+		if (first && t.val && t.val->k == V_TEX) {
+			item_texture_id(F, t);
+		} else if (t.val && (t.val->k == V_PIG || t.val->k == V_FIN || t.val->k == V_NRM ||
+				     t.val->k == V_UNSUP)) {
+			item_texture_part(F, t);
+		} else if ((k == KW_pigment || k == KW_finish || k == KW_normal) && accept_punct(F, '{')) {
+			item_texture_body(F, t);
+		} else if (parse_transform_item(F, t, &x)) {
+			F->it.tex = tex_xform(F, F->it.tex, &x);
+		} else if (first && is_tex_pattern(k)) {
+			item_texture_pattern_upto(F, t, close);
+			break;
+		} else {
+			fail_expected(F, t, close == ']' ? "a texture item or ']'" : "a texture item or '}'");
+		}
+	}
+	tx = F->it.tex;
+	F->it.tex = saved;
+	return tx;
+}
+
+/* texture_map { [v TEXTURE_BODY] ... } after its '{'; average may leave
+ * out the value (a weight, 1) */
+static void parse_texture_map(struct front *F, struct texture *t, bool average, struct src_loc l)
+{
+	struct texture_map_entry e[256];
+	size_t n = 0;
+	for (;;) {
+		struct tv tk = next(F);
+		if (tpunct(tk, '}'))
+			break;
+		if (!tpunct(tk, '['))
+			fail_expected(F, tk, "'[' or '}' in 'texture_map'");
+		if (n == 256)
+			fail_at(F, l, "more than 256 entries in texture_map");
+		e[n].value = average && !is_num_start(peek(F)) ? 1 : parse_float(F);
+		optional_comma(F);
+		e[n].tex = parse_tex_upto(F, tloc(tk.t), ']');
+		n++;
+	}
+	if (n == 0)
+		fail_at(F, l, "a texture_map needs at least one entry");
+	t->map = sa(F, n * sizeof *t->map);
+	memcpy(t->map, e, n * sizeof *e);
+	t->nmap = n;
+}
+
+static void tex_map_new(struct front *F, struct texture *t, size_t n)
+{
+	t->nmap = n;
+	t->map = sa(F, n * sizeof *t->map);
+	for (size_t i = 0; i < n; i++) {
+		t->map[i].value = (double)i;
+		t->map[i].tex = NULL;
+	}
+}
+
+/* checker texture {..} texture {..}, hexagon with three: the textures
+ * left out are the default texture */
+static void parse_texture_list(struct front *F, struct texture *t, size_t nl, struct src_loc l)
+{
+	size_t i;
+	tex_map_new(F, t, nl);
+	for (i = 0; i < nl; i++) {
+		struct tv c = peek(F);
+		if (tkw(c) != KW_texture)
+			break;
+		next(F);
+		expect(F, '{', "after 'texture'");
+		t->map[i].tex = parse_texture_body(F, F->it.u, tloc(c.t));
+		optional_comma(F);
+	}
+	for (; i < nl; i++)
+		t->map[i].tex = tex_default(F, l);
+}
+
+/* tiles { texture {..}.. tile2 texture {..}.. } after 'tiles': a checker
+ * whose first tile is value 1 and tile2 value 0 (POV-Ray's old tiles);
+ * several textures in a tile layer as an object's do */
+static void parse_tiles(struct front *F, struct texture *t, struct src_loc l)
+{
+	struct texture *tile[2] = { NULL, NULL };
+	expect(F, '{', "after 'tiles'");
+	for (int k = 0; k < 2; k++) {
+		for (;;) {
+			struct tv c = peek(F);
+			if (tkw(c) != KW_texture)
+				break;
+			next(F);
+			expect(F, '{', "after 'texture'");
+			struct texture *tx = parse_texture_body(F, F->it.u, tloc(c.t));
+			tile[k] = tile[k] ? tex_stack(F, tx, tile[k]) : tx;
+		}
+		if (k == 0) {
+			struct tv c = next(F);
+			if (tkw(c) != KW_tile2)
+				fail_expected(F, c, "'texture' or 'tile2' in 'tiles'");
+		}
+	}
+	expect(F, '}', "to close 'tiles'");
+	if (!tile[0])
+		fail_at(F, l, "first texture missing from tiles");
+	tex_map_new(F, t, 2);
+	t->map[0].tex = tile[1] ? tile[1] : tex_default(F, l);
+	t->map[1].tex = tile[0];
+}
+
+/* the pattern of a patterned texture after its keyword kw: its kind; false
+ * when kw is no pattern strahl models */
+static bool tex_pattern_kind(struct front *F, struct texture *t, struct tv kw)
+{
+	struct pigment *p = t->pattern;
+	int k = tkw(kw);
+	if (k == KW_checker || k == KW_hexagon) {
+		p->kind = k == KW_checker ? PAT_CHECKER : PAT_HEXAGON;
+		p->frequency = 0;
+		parse_texture_list(F, t, k == KW_checker ? 2 : 3, tloc(kw.t));
+	} else if (k == KW_tiles) {
+		p->kind = PAT_CHECKER;
+		p->frequency = 0;
+		parse_tiles(F, t, tloc(kw.t));
+	} else if (k == KW_gradient) {
+		p->kind = PAT_GRADIENT;
+		p->vector = parse_gradient(F, kw);
+	} else if (k == KW_average) {
+		p->kind = PAT_AVERAGE;
+	} else if (is_noise_pattern(k)) {
+		set_noise_pattern(p, k);
+		if (k == KW_spiral1 || k == KW_spiral2)
+			p->arms = (double)(short)parse_float(F);
+	} else {
+		return false;
+	}
+	return true;
+}
+
+/* one modifier of a patterned texture (kw read): false when it is none */
+static bool tex_pattern_mod(struct front *F, struct texture *t, struct tv tk, bool list)
+{
+	struct pigment *p = t->pattern;
+	struct xform x;
+	int m = tkw(tk);
+	if (m == KW_texture_map) {
+		if (list)
+			fail_at(F, tloc(tk.t), "cannot use texture_map with this pattern type");
+		expect(F, '{', "after 'texture_map'");
+		parse_texture_map(F, t, p->kind == PAT_AVERAGE, tloc(tk.t));
+	} else if (parse_transform_item(F, tk, &x)) {
+		p->trans = xf_then(F, p->trans, &x);
+	} else if (m == KW_quick_color || m == KW_quick_colour) {
+		(void)parse_colour(F, false);
+	} else if (p->kind == PAT_CRACKLE && parse_crackle_modifier(F, p, m)) {
+		/* form, metric, offset, solid */
+	} else if (m == KW_agate_turb && p->kind == PAT_AGATE) {
+		p->agate_turb = parse_float(F);
+	} else if (is_turb_kw(m)) {
+		parse_turb_item(F, p, m);
+	} else {
+		return parse_pattern_modifier(F, p, m);
+	}
+	return true;
+}
+
+/* texture { PATTERN .. texture_map {..} .. } after the pattern's keyword,
+ * through close; NULL when kw is no pattern strahl models */
+static struct texture *parse_patterned(struct front *F, struct tv kw, int close)
+{
+	struct src_loc l = tloc(kw.t);
+	struct texture *t = tex_new(F, 0, l);
+	struct pigment *p = sa(F, sizeof *p);
+	int k = tkw(kw);
+	bool list = k == KW_checker || k == KW_hexagon || k == KW_tiles;
+	memset(p, 0, sizeof *p);
+	p->kind = PAT_SOLID;
+	p->loc = l;
+	p->frequency = 1;
+	p->wave = WAVE_RAMP;
+	t->pattern = p;
+	if (!tex_pattern_kind(F, t, kw))
+		return NULL;
+	for (;;) {
+		struct tv tk = next(F);
+		if (tpunct(tk, close))
+			break;
+		if (tex_pattern_mod(F, t, tk, list))
+			continue;
+		if (tkw(tk) == KW_warp || tkw(tk) == KW_uv_mapping || is_unsup_pattern(tkw(tk))) {
+			mark_unsup(F, F->it.u, tk.t->u.name->s, tloc(tk.t));
+			skip_to(F, close);
+			if (!t->map) {
+				tex_map_new(F, t, 1);
+				t->map[0].tex = tex_default(F, l);
+			}
+			return t;
+		}
+		fail_expected(F, tk, close == ']' ? "a texture pattern modifier or ']'"
+						  : "a texture pattern modifier or '}'");
+	}
+	if (!t->map)
+		fail_at(F, l, k == KW_average ? "average must have a texture_map"
+					      : "a patterned texture must have a texture_map");
+	/* POV-Ray evaluates the entries in the pattern's space: they move
+	 * with every transform of the pattern */
+	if (p->trans)
+		for (size_t i = 0; i < t->nmap; i++)
+			t->map[i].tex = tex_xform(F, t->map[i].tex, p->trans);
+	return t;
+}
+
+/* the texture being read is still the default one: only then may a
+ * pattern start it (POV-Ray takes none after a texture identifier, a
+ * pigment, a normal or a finish) */
+static bool tex_unmodified(struct front *F)
+{
+	const struct texture *t = F->it.tex;
+	return !t->pattern && t->nlayers == 1 && t->layers[0].pigment == F->def.pig &&
+	       t->layers[0].finish == F->def.fin &&
+	       t->layers[0].normal == (F->def.nrm_typed ? F->def.nrm : NULL);
+}
+
+static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
+{
+	int k = tkw(kw);
+	struct texture *t;
+	if (k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic || is_unsup_pattern(k)) {
+		mark_unsup(F, F->it.u,
+			   k == KW_material_map ? "material_map" : k == KW_uv_mapping ? "uv_mapping"
+											: "patterned texture",
+			   tloc(kw.t));
+		skip_to(F, close);
+		return;
+	}
+	if (is_tex_pattern(k) && !tex_unmodified(F))
+		fail_at(F, tloc(kw.t), "a texture pattern cannot follow a texture identifier, pigment, "
+				       "normal or finish");
+	t = parse_patterned(F, kw, close);
+	if (!t)
+		fail_expected(F, kw, close == ']' ? "a texture item or ']'" : "a texture item or '}'");
+	F->it.tex = t;
+}
+
 void item_texture_pattern(struct front *F, struct tv kw)
 {
-	if (tkw(kw) == KW_object || tkw(kw) == KW_cubic || is_unsup_pattern(tkw(kw)) || tkw(kw) == KW_checker ||
-	    tkw(kw) == KW_gradient || tkw(kw) == KW_material_map) {
-		mark_unsup(F, F->it.u, "patterned texture", tloc(kw.t));
-		skip_rest(F);
-		return;
-	}
-	if (tkw(kw) == KW_tiles || tkw(kw) == KW_uv_mapping) {
-		mark_unsup(F, F->it.u, tkw(kw) == KW_tiles ? "tiles" : "uv_mapping", tloc(kw.t));
-		skip_rest(F);
-		return;
-	}
-	fail_expected(F, kw, "a texture item or '}'");
+	item_texture_pattern_upto(F, kw, '}');
 }
 
 void item_texture_id(struct front *F, struct tv id)
@@ -126,6 +410,8 @@ void item_texture_id(struct front *F, struct tv id)
 void item_texture_part(struct front *F, struct tv id)
 {
 	struct texture *tx = F->it.tex;
+	if (tx->pattern && id.val->k != V_UNSUP)
+		fail_at(F, tloc(id.t), "a patterned texture takes no pigment, normal or finish");
 	switch (id.val->k) {
 	case V_PIG: tx->layers[0].pigment = id.val->p; break;
 	case V_FIN: tx->layers[0].finish = id.val->p; break;
@@ -139,6 +425,8 @@ void item_texture_body(struct front *F, struct tv kw)
 {
 	struct texture *tx = F->it.tex;
 	struct src_loc l = tloc(kw.t);
+	if (tx->pattern)
+		fail_at(F, l, "a patterned texture takes no pigment, normal or finish");
 	switch (tkw(kw)) {
 	case KW_pigment: tx->layers[0].pigment = parse_pigment_body(F, tx->layers[0].pigment, F->it.u, l); break;
 	case KW_finish: tx->layers[0].finish = parse_finish_body(F, tx->layers[0].finish, F->it.u); break;

@@ -223,6 +223,24 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 	return r;
 }
 
+/* a patterned texture: its pattern and its entries, each lowered once */
+static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex *r)
+{
+	bool dummy = true;
+	struct rtmap *m = lalloc(L, t->nmap * sizeof *m);
+	r->n = 0;
+	r->layers = &r->one;
+	r->pat = lower_pig(L, t->pattern, &dummy);
+	for (size_t i = 0; i < t->nmap; i++) {
+		m[i].value = t->map[i].value;
+		m[i].tex = lower_tex(L, t->map[i].tex);
+		r->opaque &= m[i].tex->opaque;
+		r->has_normal |= m[i].tex->has_normal;
+	}
+	r->nmap = t->nmap;
+	r->map = m;
+}
+
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 {
 	struct rtex *r = t ? map_get(L, t) : L->black;
@@ -230,7 +248,13 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 		return r;
 	r = lalloc(L, sizeof *r);
 	r->opaque = true;
-	if (!t || t->nlayers == 0) {
+	r->has_normal = false;
+	r->pat = NULL;
+	r->nmap = 0;
+	r->map = NULL;
+	if (t && t->pattern) {
+		lower_patterned(L, t, r);
+	} else if (!t || t->nlayers == 0) {
 		struct finish *f = lalloc(L, sizeof *f);
 		*f = finish_default();
 		r->n = 1;

@@ -106,12 +106,27 @@ struct rlayer {
 	const struct rnormal *nrm; /* NULL: no perturbation */
 };
 
+struct rtex;
+
+/* one entry of a patterned texture: value (a weight for PAT_AVERAGE) */
+struct rtmap {
+	double value;
+	const struct rtex *tex;
+};
+
+/* A texture: its layers, or (pat != NULL, n == 0) a patterned texture
+ * whose entries render/texture.h blends (every entry lit on its own and
+ * the results weighted, as POV-Ray does); opaque and has_normal then
+ * hold for every entry / some entry. */
 struct rtex {
 	size_t n;
 	struct rlayer *layers; /* &one when n == 1 */
 	struct rlayer one;
 	bool opaque; /* every layer is a solid colour with f = t = 0 */
 	bool has_normal; /* some layer has a normal perturbation */
+	const struct rpig *pat; /* NULL: a plain (layered) texture */
+	size_t nmap;
+	const struct rtmap *map;
 };
 
 /* How an object's own coordinates relate to the centred world. */

@@ -11,6 +11,7 @@
 
 #include "render/normal.h"
 #include "render/pigment.h"
+#include "render/texture.h"
 #include "util/arena.h"
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha)
@@ -373,6 +374,31 @@ void trace_fade_rgb(const struct interior *in, double depth, double out[3])
 	}
 }
 
+/* what the layers of the plain texture tx let through at Q onto S */
+static void shadow_layers(const struct tctx *c, const struct rtex *tx, const struct interior *in, vec3 Q, vec3 Nf,
+			  vec3 L, struct col5 *S)
+{
+	for (size_t i = 0; i < tx->n; i++) {
+		struct colour pc = pig_eval(tx->layers[i].pig, Q);
+		S->r *= pc.r * pc.f + pc.t;
+		S->g *= pc.g * pc.f + pc.t;
+		S->b *= pc.b * pc.f + pc.t;
+		if (in->caustics != 0) {
+			/* POV-Ray's fake caustics: the light through the
+			 * surface grows with the (perturbed) normal's
+			 * alignment with the shadow ray; POV-Ray stores
+			 * interior caustics times 45 */
+			vec3 Nc = Nf;
+			if (tx->layers[i].nrm && c->quality >= 8)
+				Nc = normal_perturb(tx->layers[i].nrm, Nc, Q);
+			double kc = 1 + pow(fabs(v3_dot(Nc, L)), 45 * in->caustics);
+			S->r *= kc;
+			S->g *= kc;
+			S->b *= kc;
+		}
+	}
+}
+
 struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 {
 	struct col5 S = { 1, 1, 1, 0, 0 };
@@ -419,24 +445,24 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			return S;
 		}
 		const struct interior *in = h.obj->interior;
-		for (size_t i = 0; i < tx->n; i++) {
-			struct colour pc = pig_eval(tx->layers[i].pig, Q);
-			S.r *= pc.r * pc.f + pc.t;
-			S.g *= pc.g * pc.f + pc.t;
-			S.b *= pc.b * pc.f + pc.t;
-			if (in->caustics != 0) {
-				/* POV-Ray's fake caustics: the light through the
-				 * surface grows with the (perturbed) normal's
-				 * alignment with the shadow ray; POV-Ray stores
-				 * interior caustics times 45 */
-				vec3 Nc = back ? v3_neg(ns) : ns;
-				if (tx->layers[i].nrm && c->quality >= 8)
-					Nc = normal_perturb(tx->layers[i].nrm, Nc, Q);
-				double kc = 1 + pow(fabs(v3_dot(Nc, L)), 45 * in->caustics);
-				S.r *= kc;
-				S.g *= kc;
-				S.b *= kc;
+		if (tx->pat) {
+			/* a patterned texture: its plain textures' filters,
+			 * weighted (render/texture.h) */
+			struct tex_leaf lv[TEX_MAX_LEAVES];
+			size_t nl = tex_leaves(tx, Q, lv);
+			struct col5 W = { 0, 0, 0, 0, 0 };
+			for (size_t i = 0; i < nl; i++) {
+				struct col5 F = { 1, 1, 1, 0, 0 };
+				shadow_layers(c, lv[i].tx, in, Q, back ? v3_neg(ns) : ns, L, &F);
+				W.r += lv[i].w * F.r;
+				W.g += lv[i].w * F.g;
+				W.b += lv[i].w * F.b;
 			}
+			S.r *= W.r;
+			S.g *= W.g;
+			S.b *= W.b;
+		} else {
+			shadow_layers(c, tx, in, Q, back ? v3_neg(ns) : ns, L, &S);
 		}
 		travelled += h.t;
 		if (in->fade_power > 0 && in->fade_distance != 0) {

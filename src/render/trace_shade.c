@@ -8,6 +8,7 @@
 
 #include "render/normal.h"
 #include "render/pigment.h"
+#include "render/texture.h"
 
 /* ---- lights ------------------------------------------------------------------ */
 
@@ -612,14 +613,13 @@ static void shade_reflect(struct shading *S)
 	}
 }
 
-struct col5 trace_shade(struct tctx *c, const struct shade_in *si)
+/* one plain texture at the hit: its layers, what passes them, what they
+ * reflect */
+static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 ns,
+			       vec3 ng, bool back)
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
-	vec3 ns, ng;
-	shape_normals(h, si->P, &ns, &ng);
-	bool back = v3_dot(ns, si->rd) > 0;
-	const struct rtex *tx = hit_texture(h, back);
 	if (c->quality < 2)
 		return shade_flat(rf, tx, si->P);
 	struct shading S;
@@ -652,4 +652,34 @@ struct col5 trace_shade(struct tctx *c, const struct shade_in *si)
 	if (c->quality >= 8 && !tir)
 		shade_reflect(&S);
 	return S.res;
+}
+
+/* a patterned texture: its plain textures, each shaded on its own, weighted
+ * (render/texture.h) */
+static struct col5 shade_patterned(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 ns,
+				   vec3 ng, bool back)
+{
+	struct tex_leaf lv[TEX_MAX_LEAVES];
+	size_t n = tex_leaves(tx, si->P, lv);
+	struct col5 res = { 0, 0, 0, 0, 0 };
+	for (size_t i = 0; i < n; i++) {
+		struct col5 r = shade_plain(c, si, lv[i].tx, ns, ng, back);
+		res.r += lv[i].w * r.r;
+		res.g += lv[i].w * r.g;
+		res.b += lv[i].w * r.b;
+		res.f += lv[i].w * r.f;
+		res.t += lv[i].w * r.t;
+	}
+	return res;
+}
+
+struct col5 trace_shade(struct tctx *c, const struct shade_in *si)
+{
+	vec3 ns, ng;
+	shape_normals(si->h, si->P, &ns, &ng);
+	bool back = v3_dot(ns, si->rd) > 0;
+	const struct rtex *tx = hit_texture(si->h, back);
+	if (tx->pat)
+		return shade_patterned(c, si, tx, ns, ng, back);
+	return shade_plain(c, si, tx, ns, ng, back);
 }

@@ -1,0 +1,50 @@
+/* texture.c - patterned textures: which entries of a texture_map blend at
+ * a point and with what weights (render/texture.h).  The entries' own
+ * transforms already hold the pattern's (front/texture.c), so every
+ * entry is evaluated at the same point. */
+#include "render/texture.h"
+
+#include "render/pigment.h"
+
+static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *out, size_t n)
+{
+	if (!tx->pat) {
+		if (n < TEX_MAX_LEAVES && w != 0) {
+			out[n].tx = tx;
+			out[n].w = w;
+			n++;
+		}
+		return n;
+	}
+	const struct rtmap *m = tx->map;
+	size_t k = tx->nmap;
+	if (tx->pat->kind == PAT_AVERAGE) {
+		/* the weighted mean; POV-Ray sums the weights in single precision */
+		float total = 0;
+		for (size_t i = 0; i < k; i++)
+			total += (float)m[i].value;
+		if (total == 0)
+			return n;
+		for (size_t i = 0; i < k; i++)
+			n = leaves(m[i].tex, P, w * (float)m[i].value / total, out, n);
+		return n;
+	}
+	/* POV-Ray's blend map search: at or past an entry's value that entry
+	 * alone, between two entries both, weighted by the distance */
+	double v = pig_value(tx->pat, P);
+	if (v >= m[k - 1].value)
+		return leaves(m[k - 1].tex, P, w, out, n);
+	size_t i = 0;
+	while (v > m[i].value)
+		i++;
+	if (i == 0 || v == m[i].value)
+		return leaves(m[i].tex, P, w, out, n);
+	double pw = (m[i].value - v) / (m[i].value - m[i - 1].value);
+	n = leaves(m[i].tex, P, w * (1 - pw), out, n);
+	return leaves(m[i - 1].tex, P, w * pw, out, n);
+}
+
+size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES])
+{
+	return leaves(tx, P, 1, out, 0);
+}
