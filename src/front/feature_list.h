@@ -100,9 +100,9 @@ enum feature_kind {
 	X(normal, TEXTURE, 1) \
 	X(material, TEXTURE, 1) \
 	X(interior_texture, TEXTURE, 1) \
-	X(texture_map, TEXTURE, 0) \
+	X(texture_map, TEXTURE, 1) \
 	X(material_map, TEXTURE, 0) \
-	X(tiles, TEXTURE, 0) \
+	X(tiles, TEXTURE, 1) \
 	X(normal_map, TEXTURE, 1) \
 	X(slope_map, TEXTURE, 1) \
 	/* patterns */ \
@@ -141,7 +141,7 @@ enum feature_kind {
 	X(image_pattern, PATTERN, 0) \
 	X(tiling, PATTERN, 0) \
 	X(pavement, PATTERN, 0) \
-	X(average, PATTERN, 0) \
+	X(average, PATTERN, 1) \
 	X(slope, PATTERN, 0) \
 	X(aoi, PATTERN, 0) \
 	X(magnet, PATTERN, 0) \

@@ -7,7 +7,8 @@
 
 static void pig_turb(struct pigment *p);
 static bool map_has_pigments(const struct blend_map *m);
-static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l);
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l,
+						bool average);
 
 /* ---- colours ------------------------------------------------------------- */
 
@@ -378,6 +379,9 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
 			p->arms = (double)(short)parse_float(F);
+	} else if (kw == KW_average) {
+		p->kind = PAT_AVERAGE;
+		p->map = NULL;
 	} else if (is_unsup_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);
@@ -409,7 +413,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON)
 				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");
 			expect(F, '{', "after 'pigment_map'");
-			p->map = parse_pigment_map_body(F, u, tloc(t.t));
+			p->map = parse_pigment_map_body(F, u, tloc(t.t), p->kind == PAT_AVERAGE);
 		} else if (is_turb_kw(kw)) {
 			parse_turb_item(F, p, kw);
 		} else if (kw == KW_agate_turb) {
@@ -426,6 +430,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			fail_expected(F, t, "a pigment modifier or '}'");
 		}
 	}
+	if (p->kind == PAT_AVERAGE && !p->map)
+		fail_at(F, l, "average must have a pigment_map");
 	return pig_keep(F, p);
 }
 
@@ -525,7 +531,8 @@ static bool map_has_pigments(const struct blend_map *m)
 }
 
 /* pigment_map { [v PIGMENT_BODY] ... } after the '{' */
-static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l)
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l,
+						bool average)
 {
 	struct blend_entry e[256];
 	struct pigment base;
@@ -544,7 +551,8 @@ static struct blend_map *parse_pigment_map_body(struct front *F, const struct un
 		if (n == 256)
 			fail_at(F, l, "more than 256 entries in pigment_map");
 		el = tloc(t.t);
-		e[n].value = parse_float(F);
+		/* average: the weight may be left out (1) */
+		e[n].value = average && !is_num_start(peek(F)) ? 1 : parse_float(F);
 		optional_comma(F);
 		memset(&e[n].colour, 0, sizeof e[n].colour);
 		e[n].pigment = parse_pigment_upto(F, &base, u, el, ']');

@@ -231,6 +231,11 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 	r->n = 0;
 	r->layers = &r->one;
 	r->pat = lower_pig(L, t->pattern, &dummy);
+	const struct pigment *p = t->pattern;
+	r->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+		   (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if (r->shift)
+		lower_centred(p->trans, L->rf->origin, r->fwd);
 	for (size_t i = 0; i < t->nmap; i++) {
 		m[i].value = t->map[i].value;
 		m[i].tex = lower_tex(L, t->map[i].tex);
@@ -252,6 +257,7 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 	r->pat = NULL;
 	r->nmap = 0;
 	r->map = NULL;
+	r->shift = false;
 	if (t && t->pattern) {
 		lower_patterned(L, t, r);
 	} else if (!t || t->nlayers == 0) {

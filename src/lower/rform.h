@@ -127,6 +127,11 @@ struct rtex {
 	const struct rpig *pat; /* NULL: a plain (layered) texture */
 	size_t nmap;
 	const struct rtmap *map;
+	/* the pattern's turbulence moves the point its entries see (POV-Ray
+	 * evaluates them at the warped point): fwd is the linear part of
+	 * pattern space -> centred world, which takes the shift back */
+	bool shift;
+	double fwd[4][3];
 };
 
 /* How an object's own coordinates relate to the centred world. */

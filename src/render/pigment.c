@@ -357,9 +357,37 @@ struct colour pig_map(const struct rpig *p, double v, vec3 P)
 	return c;
 }
 
+/* average: the entries' weighted mean (POV-Ray sums the weights in single
+ * precision) */
+static struct colour pig_average(const struct rpig *p, vec3 P)
+{
+	struct colour c = { 0, 0, 0, 0, 0 };
+	float total = 0;
+	for (size_t i = 0; i < p->nmap; i++) {
+		struct colour e = entry_colour(&p->map[i], P);
+		double w = (float)p->map[i].value;
+		c.r += w * e.r;
+		c.g += w * e.g;
+		c.b += w * e.b;
+		c.f += w * e.f;
+		c.t += w * e.t;
+		total += (float)p->map[i].value;
+	}
+	if (total != 0) {
+		c.r /= total;
+		c.g /= total;
+		c.b /= total;
+		c.f /= total;
+		c.t /= total;
+	}
+	return c;
+}
+
 struct colour pig_eval(const struct rpig *p, vec3 P)
 {
 	if (p->kind == PAT_SOLID)
 		return p->colour;
+	if (p->kind == PAT_AVERAGE)
+		return pig_average(p, P);
 	return pig_map(p, pig_value(p, P), P);
 }

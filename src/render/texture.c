@@ -4,7 +4,23 @@
  * entry is evaluated at the same point. */
 #include "render/texture.h"
 
+#include "render/noise.h"
 #include "render/pigment.h"
+
+/* the point a patterned texture's entries see: P moved by the pattern's
+ * turbulence, taken back to the centred world */
+static vec3 shifted(const struct rtex *tx, vec3 P)
+{
+	const struct rpig *p = tx->pat;
+	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
+	struct noise_turb t;
+	t.octaves = p->octaves;
+	t.omega = p->omega;
+	t.lambda = p->lambda;
+	vec3 d = noise_dturbulence(q, &t);
+	d = v3(d.x * p->turbulence.x, d.y * p->turbulence.y, d.z * p->turbulence.z);
+	return v3_add(P, xf_dir(tx->fwd, d));
+}
 
 static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *out, size_t n)
 {
@@ -12,12 +28,14 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		if (n < TEX_MAX_LEAVES && w != 0) {
 			out[n].tx = tx;
 			out[n].w = w;
+			out[n].Q = P;
 			n++;
 		}
 		return n;
 	}
 	const struct rtmap *m = tx->map;
 	size_t k = tx->nmap;
+	vec3 E = tx->shift ? shifted(tx, P) : P;
 	if (tx->pat->kind == PAT_AVERAGE) {
 		/* the weighted mean; POV-Ray sums the weights in single precision */
 		float total = 0;
@@ -26,22 +44,22 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		if (total == 0)
 			return n;
 		for (size_t i = 0; i < k; i++)
-			n = leaves(m[i].tex, P, w * (float)m[i].value / total, out, n);
+			n = leaves(m[i].tex, E, w * (float)m[i].value / total, out, n);
 		return n;
 	}
 	/* POV-Ray's blend map search: at or past an entry's value that entry
 	 * alone, between two entries both, weighted by the distance */
 	double v = pig_value(tx->pat, P);
 	if (v >= m[k - 1].value)
-		return leaves(m[k - 1].tex, P, w, out, n);
+		return leaves(m[k - 1].tex, E, w, out, n);
 	size_t i = 0;
 	while (v > m[i].value)
 		i++;
 	if (i == 0 || v == m[i].value)
-		return leaves(m[i].tex, P, w, out, n);
+		return leaves(m[i].tex, E, w, out, n);
 	double pw = (m[i].value - v) / (m[i].value - m[i - 1].value);
-	n = leaves(m[i].tex, P, w * (1 - pw), out, n);
-	return leaves(m[i - 1].tex, P, w * pw, out, n);
+	n = leaves(m[i].tex, E, w * (1 - pw), out, n);
+	return leaves(m[i - 1].tex, E, w * pw, out, n);
 }
 
 size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES])

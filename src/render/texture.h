@@ -16,10 +16,12 @@
 struct tex_leaf {
 	const struct rtex *tx; /* plain: tx->pat == NULL */
 	double w;
+	vec3 Q;                /* where its pigments and normals are evaluated */
 };
 
 /* the plain textures tx blends at the centred-world point P, with non-zero
- * weights summing to 1; a plain tx is its own only leaf */
+ * weights summing to 1 (a plain tx is its own only leaf), and the point
+ * each sees: P, moved by the turbulence of the patterns above it */
 size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES]);
 
 #endif

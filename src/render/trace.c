@@ -453,7 +453,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			struct col5 W = { 0, 0, 0, 0, 0 };
 			for (size_t i = 0; i < nl; i++) {
 				struct col5 F = { 1, 1, 1, 0, 0 };
-				shadow_layers(c, lv[i].tx, in, Q, back ? v3_neg(ns) : ns, L, &F);
+				shadow_layers(c, lv[i].tx, in, lv[i].Q, back ? v3_neg(ns) : ns, L, &F);
 				W.r += lv[i].w * F.r;
 				W.g += lv[i].w * F.g;
 				W.b += lv[i].w * F.b;

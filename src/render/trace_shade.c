@@ -301,6 +301,8 @@ struct shading {
 	const struct robj *o;
 	const struct rtex *tx;
 	vec3 P, D, Nl, Ng;
+	vec3 Q;         /* where the pigments and normals are evaluated (P, or
+	                 * moved by a patterned texture's turbulence) */
 	vec3 Ntop;      /* the top layer's normal, for refraction */
 	double ofs;     /* the size of every secondary ray's origin offset from P */
 	bool dbl;       /* double_illuminate */
@@ -468,9 +470,9 @@ static void shade_layer(struct shading *S, size_t l)
 	const struct rform *rf = S->c->rf;
 	const struct rtex *tx = S->tx;
 	const struct finish *fin = tx->layers[l].fin;
-	struct colour pc = pig_eval(tx->layers[l].pig, S->P);
+	struct colour pc = pig_eval(tx->layers[l].pig, S->Q);
 	vec3 Nb = l == 0 ? S->Ntop
-			 : S->bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, S->Nl, S->P)
+			 : S->bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, S->Nl, S->Q)
 							: S->Nl;
 	double cos_b = -v3_dot(S->D, Nb);
 	S->Nref[l] = Nb;
@@ -615,19 +617,20 @@ static void shade_reflect(struct shading *S)
 
 /* one plain texture at the hit: its layers, what passes them, what they
  * reflect */
-static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 ns,
-			       vec3 ng, bool back)
+static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 Q,
+			       vec3 ns, vec3 ng, bool back)
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
 	if (c->quality < 2)
-		return shade_flat(rf, tx, si->P);
+		return shade_flat(rf, tx, Q);
 	struct shading S;
 	S.c = c;
 	S.si = si;
 	S.o = h->obj;
 	S.tx = tx;
 	S.P = si->P;
+	S.Q = Q;
 	S.D = si->rd;
 	S.Nl = back ? v3_neg(ns) : ns;
 	S.Ng = v3_dot(ng, si->rd) > 0 ? v3_neg(ng) : ng;
@@ -639,7 +642,7 @@ static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const 
 	S.fil[0] = S.fil[1] = S.fil[2] = 1;
 	S.trans = 1;
 	S.nrel = shade_nrel(si, S.o);
-	S.Ntop = S.bump && tx->layers[0].nrm ? normal_perturb(tx->layers[0].nrm, S.Nl, S.P) : S.Nl;
+	S.Ntop = S.bump && tx->layers[0].nrm ? normal_perturb(tx->layers[0].nrm, S.Nl, S.Q) : S.Nl;
 	size_t nlay = tx->n < MAX_LAYERS ? tx->n : MAX_LAYERS;
 	double adc = rf->adc_bailout;
 	size_t l;
@@ -663,7 +666,7 @@ static struct col5 shade_patterned(struct tctx *c, const struct shade_in *si, co
 	size_t n = tex_leaves(tx, si->P, lv);
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {
-		struct col5 r = shade_plain(c, si, lv[i].tx, ns, ng, back);
+		struct col5 r = shade_plain(c, si, lv[i].tx, lv[i].Q, ns, ng, back);
 		res.r += lv[i].w * r.r;
 		res.g += lv[i].w * r.g;
 		res.b += lv[i].w * r.b;
@@ -681,5 +684,5 @@ struct col5 trace_shade(struct tctx *c, const struct shade_in *si)
 	const struct rtex *tx = hit_texture(si->h, back);
 	if (tx->pat)
 		return shade_patterned(c, si, tx, ns, ng, back);
-	return shade_plain(c, si, tx, ns, ng, back);
+	return shade_plain(c, si, tx, si->P, ns, ng, back);
 }
