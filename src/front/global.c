@@ -226,6 +226,8 @@ void item_default_body(struct front *F, struct tv kw)
 		struct texture *tx = parse_texture_body(F, &u, l);
 		if (u)
 			fail_at(F, u->loc, "'%s' is not supported by strahl", u->what);
+		if (tx->pattern)
+			fail_at(F, l, "the default texture cannot be a patterned texture");
 		F->def.pig = tx->layers[0].pigment;
 		F->def.fin = tx->layers[0].finish;
 		F->def.nrm = tx->layers[0].normal;

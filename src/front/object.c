@@ -631,6 +631,9 @@ void item_body(struct front *F, struct tv kw)
 	struct objv *v = c->v;
 	struct scene_object *o = c->o;
 	struct src_loc l = tloc(kw.t);
+	if (o && o->texture && o->texture->pattern &&
+	    (tkw(kw) == KW_pigment || tkw(kw) == KW_finish || tkw(kw) == KW_normal))
+		fail_at(F, l, "cannot layer over a patterned texture"); /* POV-Ray's rule */
 	switch (tkw(kw)) {
 	case KW_texture: {
 		struct texture *tx = parse_texture_body(F, &v->unsup, l);

@@ -338,7 +338,7 @@ static const struct use uses[] = {
 	{ "image_pattern", S("pigment { image_pattern { png \"a.png\" } }"), false },
 	{ "tiling", S("pigment { tiling 1 }"), false },
 	{ "pavement", S("pigment { pavement }"), false },
-	{ "average", S("pigment { average }"), false },
+	{ "average", S("pigment { average pigment_map { [1 rgb 1] [2 rgb 0] } }"), false },
 	{ "slope", S("pigment { slope y }"), false },
 	{ "aoi", S("pigment { aoi }"), false },
 	{ "magnet", S("pigment { magnet 1 mandel 20 }"), false },
