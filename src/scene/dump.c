@@ -107,6 +107,16 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 				f->ambient.r, f->diffuse, f->phong, f->specular, f->reflect_max.r);
 		}
 	}
+	if (t->pattern) {
+		ind(o, d + 1);
+		fprintf(o, "patterned, %zu entries\n", t->nmap);
+		ppig(o, d + 1, t->pattern);
+		for (i = 0; i < t->nmap; i++) {
+			char what_v[48];
+			snprintf(what_v, sizeof what_v, "entry %.9g:", t->map[i].value);
+			ptex(o, d + 2, what_v, t->map[i].tex);
+		}
+	}
 }
 
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)

@@ -5,6 +5,7 @@
  * that matrix with its own complete pattern-to-world matrix, so POV-Ray
  * applies nothing twice.  CSG nodes carry no transform of their own. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "scene/output.h"
@@ -177,6 +178,7 @@ static void wpattern_head(FILE *o, const struct pigment *p)
 	case PAT_BOXED: fputs("boxed", o); break;
 	case PAT_SPIRAL1: fprintf(o, "spiral1 " G, p->arms); break;
 	case PAT_SPIRAL2: fprintf(o, "spiral2 " G, p->arms); break;
+	case PAT_AVERAGE: fputs("average", o); break;
 	case PAT_CRACKLE:
 		fputs("crackle form ", o);
 		wv(o, p->crackle_form);
@@ -323,9 +325,146 @@ static void wfinish(FILE *o, const struct finish *f)
 	fputs(" }", o);
 }
 
+/* The layered textures inside patterned textures: POV-Ray reads one
+ * texture in a map entry, so they are declared before the objects (a
+ * #declare inside a texture is not found there), named by their place in
+ * this list, with the transform of the pattern that holds them (POV-Ray
+ * evaluates them in its space). */
+static struct layered_list {
+	struct layered_item { const struct texture *t; const struct xform *outer; } *e;
+	size_t n, cap;
+} layered;
+
+static void layered_collect(const struct texture *t)
+{
+	if (!t || !t->pattern)
+		return;
+	for (size_t i = 0; i < t->nmap; i++) {
+		const struct texture *e = t->map[i].tex;
+		layered_collect(e);
+		if (e->pattern || e->nlayers < 2)
+			continue;
+		if (layered.n == layered.cap) {
+			size_t nc = layered.cap ? 2 * layered.cap : 16;
+			struct layered_item *ne = realloc(layered.e, nc * sizeof *ne);
+			if (!ne)
+				continue; /* written as its top layer: see wtex_body */
+			layered.e = ne;
+			layered.cap = nc;
+		}
+		layered.e[layered.n].t = e;
+		layered.e[layered.n].outer = t->pattern->trans;
+		layered.n++;
+	}
+}
+
+static void layered_collect_obj(const struct scene_object *ob)
+{
+	layered_collect(ob->texture);
+	layered_collect(ob->interior_texture);
+	if (ob->kind == SHAPE_MESH)
+		for (size_t i = 0; i < ob->u.mesh->ntextures; i++)
+			layered_collect(ob->u.mesh->textures[i]);
+	if (ob->kind >= SHAPE_UNION)
+		for (size_t i = 0; i < ob->u.csg.n; i++)
+			layered_collect_obj(ob->u.csg.children[i]);
+}
+
+static size_t layered_index(const struct texture *t)
+{
+	for (size_t i = 0; i < layered.n; i++)
+		if (layered.e[i].t == t)
+			return i;
+	return layered.n;
+}
+
+static void wtex_body(FILE *o, const struct texture *t, const struct xform *outer);
+
+/* one plain layer's items, transforms relative to outer */
+static void wlayer(FILE *o, const struct texture_layer *y, const struct xform *outer)
+{
+	if (y->pigment)
+		wpigment(o, y->pigment, outer);
+	fputs(" ", o);
+	if (y->normal) {
+		wnormal(o, y->normal, outer);
+		fputs(" ", o);
+	}
+	if (y->finish)
+		wfinish(o, y->finish);
+}
+
+/* a patterned texture's items: the pattern, its entries (with transforms
+ * relative to the pattern's: POV-Ray evaluates them in its space), its
+ * transform relative to outer */
+static void wtex_patterned(FILE *o, const struct texture *t, const struct xform *outer)
+{
+	const struct pigment *p = t->pattern;
+	const struct xform *in = p->trans;
+	wpattern_head(o, p);
+	if (p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON) {
+		for (size_t i = 0; i < t->nmap; i++) {
+			fputs(" texture { ", o);
+			wtex_body(o, t->map[i].tex, in);
+			fputs(" }", o);
+		}
+	} else {
+		fputs(" texture_map {", o);
+		for (size_t i = 0; i < t->nmap; i++) {
+			fprintf(o, " [" G " ", t->map[i].value);
+			wtex_body(o, t->map[i].tex, in);
+			fputs("]", o);
+		}
+		fputs(" }", o);
+	}
+	wpattern_body(o, p);
+	if (outer)
+		wxf_rel(o, p->trans, outer);
+	else
+		wxf(o, p->trans);
+}
+
+/* a texture's body (inside texture { } or a texture_map entry); a layered
+ * one is declared on the spot (a map entry holds one texture) */
+static void wtex_body(FILE *o, const struct texture *t, const struct xform *outer)
+{
+	if (t->pattern) {
+		wtex_patterned(o, t, outer);
+	} else if (t->nlayers == 1) {
+		wlayer(o, &t->layers[0], outer);
+	} else {
+		size_t k = layered_index(t);
+		if (k < layered.n)
+			fprintf(o, "strahl_layered_%zu", k);
+		else
+			wlayer(o, &t->layers[0], outer); /* out of memory: the top layer */
+	}
+}
+
+static void wlayered_declarations(FILE *o)
+{
+	for (size_t k = 0; k < layered.n; k++) {
+		const struct texture *e = layered.e[k].t;
+		fprintf(o, "#declare strahl_layered_%zu =", k);
+		for (size_t j = e->nlayers; j-- > 0;) {
+			fputs(" texture { ", o);
+			wlayer(o, &e->layers[j], layered.e[k].outer);
+			fputs(" }", o);
+		}
+		fputs("\n", o);
+	}
+}
+
 static void wtexture(FILE *o, int d, const char *kw, const struct texture *t, const struct xform *obj)
 {
 	size_t i;
+	if (t->pattern) {
+		ind(o, d);
+		fprintf(o, "%s { ", kw);
+		wtex_patterned(o, t, obj);
+		fputs(" }\n", o);
+		return;
+	}
 	/* layers[0] is the top: POV-Ray wants the bottom first */
 	for (i = t->nlayers; i-- > 0;) {
 		ind(o, d);
@@ -423,6 +562,11 @@ static void wmesh(FILE *o, int d, const struct scene_object *ob)
 			const struct texture *t = m->textures[i];
 			size_t k;
 			ind(o, d + 2);
+			if (t->pattern) {
+				fputs("texture { ", o);
+				wtex_patterned(o, t, ob->trans);
+				fputs(" }", o);
+			}
 			for (k = t->nlayers; k-- > 0;) {
 				fputs("texture { ", o);
 				if (t->layers[k].pigment)
@@ -716,7 +860,14 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 	}
 	for (i = 0; i < s->nlights; i++)
 		wlight(o, s->lights[i]);
+	layered.n = 0;
+	for (i = 0; i < s->nobjects; i++)
+		layered_collect_obj(s->objects[i]);
+	wlayered_declarations(o);
 	for (i = 0; i < s->nobjects; i++)
 		wobject(o, 0, s->objects[i]);
+	free(layered.e);
+	layered.e = NULL;
+	layered.n = layered.cap = 0;
 	return !ferror(o);
 }
