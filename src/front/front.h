@@ -35,6 +35,7 @@ struct macro {
 /* material { texture { } interior { } }: either may be NULL */
 struct material {
 	struct texture *tex;
+	struct texture *itex; /* interior_texture; NULL unless given */
 	struct interior *in;
 };
 

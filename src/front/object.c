@@ -674,8 +674,8 @@ void item_body(struct front *F, struct tv kw)
 	}
 	case KW_interior_texture: {
 		struct texture *tx = parse_texture_body(F, &v->unsup, l);
-		if (o)
-			o->interior_texture = tx;
+		if (o) /* layered as textures are (POV-Ray's Link_Textures) */
+			o->interior_texture = o->interior_texture ? tex_stack(F, tx, o->interior_texture) : tx;
 		break;
 	}
 	case KW_material: {
@@ -683,6 +683,9 @@ void item_body(struct front *F, struct tv kw)
 		parse_material_body(F, &m, o ? o->interior : NULL, &v->unsup);
 		if (o && m.tex)
 			o->texture = o->texture ? tex_stack(F, m.tex, o->texture) : m.tex;
+		if (o && m.itex)
+			o->interior_texture = o->interior_texture ? tex_stack(F, m.itex, o->interior_texture)
+								  : m.itex;
 		if (o && m.in)
 			o->interior = m.in;
 		break;

@@ -461,8 +461,9 @@ void item_material_id(struct front *F, struct tv id)
 	inherit_unsup(F->it.u, id.val->unsup);
 }
 
-/* material { [Name] texture { } ... interior { } }: the textures layer as
- * an object's do; the last interior wins */
+/* material { [Name] texture { } ... interior_texture { } ... interior { } }:
+ * the textures (and the interior textures) layer as an object's do; the
+ * last interior wins */
 void item_material_body(struct front *F, struct tv kw)
 {
 	struct material *m = F->it.mat;
@@ -475,10 +476,12 @@ void item_material_body(struct front *F, struct tv kw)
 	case KW_interior:
 		m->in = parse_interior_body(F, m->in ? m->in : F->it.mat_base, F->it.u);
 		break;
-	case KW_interior_texture:
-		mark_unsup(F, F->it.u, "interior_texture", tloc(kw.t));
-		skip_rest(F);
+	case KW_interior_texture: {
+		/* layered as the textures are (POV-Ray's Link_Textures) */
+		struct texture *tx = parse_texture_body(F, F->it.u, tloc(kw.t));
+		m->itex = m->itex ? tex_stack(F, tx, m->itex) : tx;
 		break;
+	}
 	default:
 		fail_expected(F, kw, "'texture', 'interior' or '}' in 'material'");
 	}
@@ -491,6 +494,7 @@ void parse_material_body(struct front *F, struct material *m, const struct inter
 	const struct interior *sb = F->it.mat_base;
 	const struct unsup **su = F->it.u;
 	m->tex = NULL;
+	m->itex = NULL;
 	m->in = NULL;
 	F->it.mat = m;
 	F->it.mat_base = base;
