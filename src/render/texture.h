@@ -9,6 +9,17 @@
 
 #include "lower/rform.h"
 
+/* The shading of one plain texture is inlined where a plain texture is
+ * shaded, and the patterned path kept out of line: a scene without
+ * patterned textures runs the code it ran before, plus one test. */
+#if defined(__GNUC__)
+#define TEX_PLAIN_INLINE __attribute__((always_inline)) inline
+#define TEX_COLD __attribute__((noinline, cold))
+#else
+#define TEX_PLAIN_INLINE inline
+#define TEX_COLD
+#endif
+
 /* the most plain textures one point blends (two per blending level;
  * average maps add their entries); further ones are left out */
 #define TEX_MAX_LEAVES 32

@@ -375,8 +375,8 @@ void trace_fade_rgb(const struct interior *in, double depth, double out[3])
 }
 
 /* what the layers of the plain texture tx let through at Q onto S */
-static void shadow_layers(const struct tctx *c, const struct rtex *tx, const struct interior *in, vec3 Q, vec3 Nf,
-			  vec3 L, struct col5 *S)
+static TEX_PLAIN_INLINE void shadow_layers(const struct tctx *c, const struct rtex *tx, const struct interior *in,
+					   vec3 Q, vec3 Nf, vec3 L, struct col5 *S)
 {
 	for (size_t i = 0; i < tx->n; i++) {
 		struct colour pc = pig_eval(tx->layers[i].pig, Q);
@@ -397,6 +397,24 @@ static void shadow_layers(const struct tctx *c, const struct rtex *tx, const str
 			S->b *= kc;
 		}
 	}
+}
+
+/* a patterned texture: its plain textures' filters, weighted
+ * (render/texture.h) */
+static TEX_COLD struct col5 shadow_patterned(const struct tctx *c, const struct rtex *tx, const struct interior *in,
+					     vec3 Q, vec3 Nf, vec3 L)
+{
+	struct tex_leaf lv[TEX_MAX_LEAVES];
+	size_t nl = tex_leaves(tx, Q, lv);
+	struct col5 W = { 0, 0, 0, 0, 0 };
+	for (size_t i = 0; i < nl; i++) {
+		struct col5 F = { 1, 1, 1, 0, 0 };
+		shadow_layers(c, lv[i].tx, in, lv[i].Q, Nf, L, &F);
+		W.r += lv[i].w * F.r;
+		W.g += lv[i].w * F.g;
+		W.b += lv[i].w * F.b;
+	}
+	return W;
 }
 
 struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
@@ -446,18 +464,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 		}
 		const struct interior *in = h.obj->interior;
 		if (tx->pat) {
-			/* a patterned texture: its plain textures' filters,
-			 * weighted (render/texture.h) */
-			struct tex_leaf lv[TEX_MAX_LEAVES];
-			size_t nl = tex_leaves(tx, Q, lv);
-			struct col5 W = { 0, 0, 0, 0, 0 };
-			for (size_t i = 0; i < nl; i++) {
-				struct col5 F = { 1, 1, 1, 0, 0 };
-				shadow_layers(c, lv[i].tx, in, lv[i].Q, back ? v3_neg(ns) : ns, L, &F);
-				W.r += lv[i].w * F.r;
-				W.g += lv[i].w * F.g;
-				W.b += lv[i].w * F.b;
-			}
+			struct col5 W = shadow_patterned(c, tx, in, Q, back ? v3_neg(ns) : ns, L);
 			S.r *= W.r;
 			S.g *= W.g;
 			S.b *= W.b;

@@ -617,8 +617,8 @@ static void shade_reflect(struct shading *S)
 
 /* one plain texture at the hit: its layers, what passes them, what they
  * reflect */
-static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 Q,
-			       vec3 ns, vec3 ng, bool back)
+static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const struct rtex *tx,
+						vec3 Q, vec3 ns, vec3 ng, bool back)
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
@@ -659,7 +659,7 @@ static struct col5 shade_plain(struct tctx *c, const struct shade_in *si, const 
 
 /* a patterned texture: its plain textures, each shaded on its own, weighted
  * (render/texture.h) */
-static struct col5 shade_patterned(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 ns,
+static TEX_COLD struct col5 shade_patterned(struct tctx *c, const struct shade_in *si, const struct rtex *tx, vec3 ns,
 				   vec3 ng, bool back)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
