@@ -211,6 +211,8 @@ struct texture *tex_default(struct front *F, struct src_loc l);
 struct finish *parse_finish_body(struct front *F, const struct finish *base, const struct unsup **u);
 struct interior *parse_interior_body(struct front *F, const struct interior *base, const struct unsup **u);
 struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l);
+bool is_texture_pattern_kw(int kw);
+bool is_pattern_kw(int kw);
 void parse_material_body(struct front *F, struct material *m, const struct interior *base,
 				const struct unsup **u);
 

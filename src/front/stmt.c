@@ -108,7 +108,7 @@ static int scn_keyword(int kw)
 	}
 	if (is_unsup_shape(kw))
 		return SC_UNSUP_SHAPE;
-	if (is_unsup_pattern(kw) || is_noise_pattern(kw) || kw == KW_hexagon || kw == KW_average)
+	if (is_unsup_pattern(kw) || is_pattern_kw(kw))
 		return SC_PATTERN_KW;
 	if (is_colour_kw(kw))
 		return SC_CKW;

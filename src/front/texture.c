@@ -1,6 +1,8 @@
 /* texture.c - textures, finishes and interiors, material. */
+#include <stdio.h>
 #include <string.h>
 
+#include "front/feature_list.h"
 #include "front/parse_int.h"
 
 static struct texture *tex_new(struct front *F, size_t nlayers, struct src_loc l)
@@ -134,12 +136,25 @@ struct interior *parse_interior_body(struct front *F, const struct interior *bas
 static struct texture *parse_patterned(struct front *F, struct tv kw, int close);
 static void item_texture_pattern_upto(struct front *F, struct tv kw, int close);
 
-/* the keywords that may start a patterned texture */
-static bool is_tex_pattern(int k)
+/* every pattern keyword of the features table, modelled or not (the
+ * statement grammar's PATTERN_KW, stmt.c) */
+bool is_pattern_kw(int k)
 {
-	return k == KW_checker || k == KW_hexagon || k == KW_gradient || k == KW_average || k == KW_tiles ||
-	       k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic ||
-	       is_noise_pattern(k) || is_unsup_pattern(k);
+	switch (k) {
+#define FEATURE_(kw, kind, modelled) case KW_##kw: return FK_##kind == FK_PATTERN;
+	FEATURES(FEATURE_)
+#undef FEATURE_
+	default:
+		return false;
+	}
+}
+
+/* the keywords that may start a patterned texture (the statement grammar
+ * hands them to item_texture_pattern) */
+bool is_texture_pattern_kw(int k)
+{
+	return k == KW_tiles || k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic ||
+	       is_pattern_kw(k) || is_unsup_pattern(k);
 }
 
 /* A texture body up to and including close (']' ends a texture_map entry):
@@ -164,7 +179,7 @@ static struct texture *parse_tex_upto(struct front *F, struct src_loc l, int clo
 			item_texture_body(F, t);
 		} else if (parse_transform_item(F, t, &x)) {
 			F->it.tex = tex_xform(F, F->it.tex, &x);
-		} else if (first && is_tex_pattern(k)) {
+		} else if (first && is_texture_pattern_kw(k)) {
 			item_texture_pattern_upto(F, t, close);
 			break;
 		} else {
@@ -379,7 +394,7 @@ static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
 {
 	int k = tkw(kw);
 	struct texture *t;
-	if (k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic || is_unsup_pattern(k)) {
+	if (k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic) {
 		mark_unsup(F, F->it.u,
 			   k == KW_material_map ? "material_map" : k == KW_uv_mapping ? "uv_mapping"
 											: "patterned texture",
@@ -387,10 +402,23 @@ static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
 		skip_to(F, close);
 		return;
 	}
-	if (is_tex_pattern(k) && !tex_unmodified(F))
+	if (is_texture_pattern_kw(k) && !tex_unmodified(F))
 		fail_at(F, tloc(kw.t), "a texture pattern cannot follow a texture identifier, pigment, "
 				       "normal or finish");
 	t = parse_patterned(F, kw, close);
+	if (!t && is_texture_pattern_kw(k)) {
+		/* a pattern strahl does not model, or not in a texture */
+		const char *name = kw.t->u.name->s;
+		char *what = (char *)name;
+		if (!is_unsup_pattern(k)) {
+			size_t n = strlen(name) + sizeof " in a texture";
+			what = fa(F, n);
+			snprintf(what, n, "%s in a texture", name);
+		}
+		mark_unsup(F, F->it.u, what, tloc(kw.t));
+		skip_to(F, close);
+		return;
+	}
 	if (!t)
 		fail_expected(F, kw, close == ']' ? "a texture item or ']'" : "a texture item or '}'");
 	F->it.tex = t;
