@@ -227,23 +227,25 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex *r)
 {
 	bool dummy = true;
+	struct rtex_pattern *rp = lalloc(L, sizeof *rp);
 	struct rtmap *m = lalloc(L, t->nmap * sizeof *m);
+	const struct pigment *p = t->pattern;
 	r->n = 0;
 	r->layers = &r->one;
-	r->pat = lower_pig(L, t->pattern, &dummy);
-	const struct pigment *p = t->pattern;
-	r->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
-		   (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
-	if (r->shift)
-		lower_centred(p->trans, L->rf->origin, r->fwd);
+	rp->pig = lower_pig(L, p, &dummy);
+	rp->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if (rp->shift)
+		lower_centred(p->trans, L->rf->origin, rp->fwd);
 	for (size_t i = 0; i < t->nmap; i++) {
 		m[i].value = t->map[i].value;
 		m[i].tex = lower_tex(L, t->map[i].tex);
 		r->opaque &= m[i].tex->opaque;
 		r->has_normal |= m[i].tex->has_normal;
 	}
-	r->nmap = t->nmap;
-	r->map = m;
+	rp->nmap = t->nmap;
+	rp->map = m;
+	r->pat = rp;
 }
 
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
@@ -255,9 +257,6 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 	r->opaque = true;
 	r->has_normal = false;
 	r->pat = NULL;
-	r->nmap = 0;
-	r->map = NULL;
-	r->shift = false;
 	if (t && t->pattern) {
 		lower_patterned(L, t, r);
 	} else if (!t || t->nlayers == 0) {

@@ -114,17 +114,10 @@ struct rtmap {
 	const struct rtex *tex;
 };
 
-/* A texture: its layers, or (pat != NULL, n == 0) a patterned texture
- * whose entries render/texture.h blends (every entry lit on its own and
- * the results weighted, as POV-Ray does); opaque and has_normal then
- * hold for every entry / some entry. */
-struct rtex {
-	size_t n;
-	struct rlayer *layers; /* &one when n == 1 */
-	struct rlayer one;
-	bool opaque; /* every layer is a solid colour with f = t = 0 */
-	bool has_normal; /* some layer has a normal perturbation */
-	const struct rpig *pat; /* NULL: a plain (layered) texture */
+/* A patterned texture (render/texture.h blends its entries: every entry
+ * lit on its own and the results weighted, as POV-Ray does). */
+struct rtex_pattern {
+	const struct rpig *pig; /* the pattern; its map is unused */
 	size_t nmap;
 	const struct rtmap *map;
 	/* the pattern's turbulence moves the point its entries see (POV-Ray
@@ -132,6 +125,17 @@ struct rtex {
 	 * pattern space -> centred world, which takes the shift back */
 	bool shift;
 	double fwd[4][3];
+};
+
+/* A texture: its layers, or (pat != NULL, n == 0) a patterned texture;
+ * opaque and has_normal then hold for every entry / some entry. */
+struct rtex {
+	size_t n;
+	struct rlayer *layers; /* &one when n == 1 */
+	struct rlayer one;
+	bool opaque; /* every layer is a solid colour with f = t = 0 */
+	bool has_normal; /* some layer has a normal perturbation */
+	const struct rtex_pattern *pat; /* NULL: a plain (layered) texture */
 };
 
 /* How an object's own coordinates relate to the centred world. */

@@ -9,9 +9,9 @@
 
 /* the point a patterned texture's entries see: P moved by the pattern's
  * turbulence, taken back to the centred world */
-static vec3 shifted(const struct rtex *tx, vec3 P)
+static vec3 shifted(const struct rtex_pattern *tp, vec3 P)
 {
-	const struct rpig *p = tx->pat;
+	const struct rpig *p = tp->pig;
 	vec3 q = p->has_xf ? xf_point(p->inv, P) : P;
 	struct noise_turb t;
 	t.octaves = p->octaves;
@@ -19,7 +19,7 @@ static vec3 shifted(const struct rtex *tx, vec3 P)
 	t.lambda = p->lambda;
 	vec3 d = noise_dturbulence(q, &t);
 	d = v3(d.x * p->turbulence.x, d.y * p->turbulence.y, d.z * p->turbulence.z);
-	return v3_add(P, xf_dir(tx->fwd, d));
+	return v3_add(P, xf_dir(tp->fwd, d));
 }
 
 static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *out, size_t n)
@@ -33,10 +33,11 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		}
 		return n;
 	}
-	const struct rtmap *m = tx->map;
-	size_t k = tx->nmap;
-	vec3 E = tx->shift ? shifted(tx, P) : P;
-	if (tx->pat->kind == PAT_AVERAGE) {
+	const struct rtex_pattern *tp = tx->pat;
+	const struct rtmap *m = tp->map;
+	size_t k = tp->nmap;
+	vec3 E = tp->shift ? shifted(tp, P) : P;
+	if (tp->pig->kind == PAT_AVERAGE) {
 		/* the weighted mean; POV-Ray sums the weights in single precision */
 		float total = 0;
 		for (size_t i = 0; i < k; i++)
@@ -49,7 +50,7 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 	}
 	/* POV-Ray's blend map search: at or past an entry's value that entry
 	 * alone, between two entries both, weighted by the distance */
-	double v = pig_value(tx->pat, P);
+	double v = pig_value(tp->pig, P);
 	if (v >= m[k - 1].value)
 		return leaves(m[k - 1].tex, E, w, out, n);
 	size_t i = 0;

@@ -72,7 +72,11 @@ static inline struct texture *fx_tex_pf(struct scene *s, struct pigment *p, stru
 {
 	struct texture *t = scene_alloc(s, sizeof *t);
 	t->nlayers = 1;
+	t->pattern = NULL;
+	t->nmap = 0;
+	t->map = NULL;
 	t->layers = scene_alloc(s, sizeof *t->layers);
+	t->layers[0].normal = NULL;
 	t->layers[0].pigment = p;
 	t->layers[0].finish = f ? f : fx_finish(s);
 	return t;

@@ -35,14 +35,21 @@ static struct rtex plain(void)
 	return t;
 }
 
+/* the pattern parts live as long as the test: one slot per call */
+static struct rtex_pattern pats[8];
+static size_t npats;
+
 static struct rtex patterned(const struct rpig *pat, const struct rtmap *m, size_t n)
 {
 	struct rtex t;
+	struct rtex_pattern *tp = &pats[npats++ % 8];
 	memset(&t, 0, sizeof t);
+	memset(tp, 0, sizeof *tp);
 	t.layers = &t.one;
-	t.pat = pat;
-	t.map = m;
-	t.nmap = n;
+	tp->pig = pat;
+	tp->map = m;
+	tp->nmap = n;
+	t.pat = tp;
 	return t;
 }
 

@@ -486,7 +486,11 @@ static struct texture *two_layers(struct scene *s, struct colour top, struct col
 {
 	struct texture *t = scene_alloc(s, sizeof *t);
 	t->nlayers = 2;
+	t->pattern = NULL;
+	t->nmap = 0;
+	t->map = NULL;
 	t->layers = scene_alloc(s, 2 * sizeof *t->layers);
+	t->layers[0].normal = t->layers[1].normal = NULL;
 	t->layers[0].pigment = fx_solid(s, top);
 	t->layers[0].finish = flat(s, 1, 0);
 	t->layers[1].pigment = fx_solid(s, bottom);
