@@ -51,6 +51,7 @@ enum pattern_kind {
 	PAT_DENTS,
 	PAT_QUILTED,  /* pp->control0, control1 */
 	PAT_PIGMENT,  /* pigment_pattern: the sub-pigment's grey */
+	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
 	PAT_COUNT
 };
 

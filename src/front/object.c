@@ -641,6 +641,9 @@ void item_body(struct front *F, struct tv kw)
 	struct objv *v = c->v;
 	struct scene_object *o = c->o;
 	struct src_loc l = tloc(kw.t);
+	if (o && o->texture && o->texture->pattern &&
+	    (tkw(kw) == KW_pigment || tkw(kw) == KW_finish || tkw(kw) == KW_normal))
+		fail_at(F, l, "cannot layer over a patterned texture"); /* POV-Ray's rule */
 	switch (tkw(kw)) {
 	case KW_texture: {
 		struct texture *tx = parse_texture_body(F, &v->unsup, l);
@@ -681,8 +684,8 @@ void item_body(struct front *F, struct tv kw)
 	}
 	case KW_interior_texture: {
 		struct texture *tx = parse_texture_body(F, &v->unsup, l);
-		if (o)
-			o->interior_texture = tx;
+		if (o) /* layered as textures are (POV-Ray's Link_Textures) */
+			o->interior_texture = o->interior_texture ? tex_stack(F, tx, o->interior_texture) : tx;
 		break;
 	}
 	case KW_material: {
@@ -690,6 +693,9 @@ void item_body(struct front *F, struct tv kw)
 		parse_material_body(F, &m, o ? o->interior : NULL, &v->unsup);
 		if (o && m.tex)
 			o->texture = o->texture ? tex_stack(F, m.tex, o->texture) : m.tex;
+		if (o && m.itex)
+			o->interior_texture = o->interior_texture ? tex_stack(F, m.itex, o->interior_texture)
+								  : m.itex;
 		if (o && m.in)
 			o->interior = m.in;
 		break;

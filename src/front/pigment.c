@@ -7,7 +7,8 @@
 
 static void pig_turb(struct pigment *p);
 static bool map_has_pigments(const struct blend_map *m);
-static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l);
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l,
+						bool average);
 
 /* ---- colours ------------------------------------------------------------- */
 
@@ -388,6 +389,9 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
 			p->arms = (double)(short)parse_float(F);
+	} else if (kw == KW_average) {
+		p->kind = PAT_AVERAGE;
+		p->map = NULL;
 	} else if (parse_later_pattern(F, p, t, u)) {
 		/* brick's relatives: cells, the fractals, waves, ... */
 	} else if (is_unsup_pattern(kw)) {
@@ -423,7 +427,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 			    p->kind == PAT_BRICK)
 				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");
 			expect(F, '{', "after 'pigment_map'");
-			p->map = parse_pigment_map_body(F, u, tloc(t.t));
+			p->map = parse_pigment_map_body(F, u, tloc(t.t), p->kind == PAT_AVERAGE);
 		} else if (is_turb_kw(kw)) {
 			parse_turb_item(F, p, kw);
 		} else if (kw == KW_agate_turb) {
@@ -443,6 +447,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 		}
 	}
 	later_default_map(p);
+	if (p->kind == PAT_AVERAGE && !p->map)
+		fail_at(F, l, "average must have a pigment_map");
 	return pig_keep(F, p);
 }
 
@@ -542,7 +548,8 @@ static bool map_has_pigments(const struct blend_map *m)
 }
 
 /* pigment_map { [v PIGMENT_BODY] ... } after the '{' */
-static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l)
+static struct blend_map *parse_pigment_map_body(struct front *F, const struct unsup **u, struct src_loc l,
+						bool average)
 {
 	struct blend_entry e[256];
 	struct pigment base;
@@ -561,7 +568,8 @@ static struct blend_map *parse_pigment_map_body(struct front *F, const struct un
 		if (n == 256)
 			fail_at(F, l, "more than 256 entries in pigment_map");
 		el = tloc(t.t);
-		e[n].value = parse_float(F);
+		/* average: the weight may be left out (1) */
+		e[n].value = average && !is_num_start(peek(F)) ? 1 : parse_float(F);
 		optional_comma(F);
 		memset(&e[n].colour, 0, sizeof e[n].colour);
 		e[n].pigment = parse_pigment_upto(F, &base, u, el, ']');

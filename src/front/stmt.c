@@ -109,7 +109,7 @@ static int scn_keyword(int kw)
 	}
 	if (is_unsup_shape(kw))
 		return SC_UNSUP_SHAPE;
-	if (is_unsup_pattern(kw))
+	if (is_unsup_pattern(kw) || is_pattern_kw(kw))
 		return SC_PATTERN_KW;
 	if (is_colour_kw(kw))
 		return SC_CKW;

@@ -241,6 +241,31 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 	return r;
 }
 
+/* a patterned texture: its pattern and its entries, each lowered once */
+static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex *r)
+{
+	bool dummy = true;
+	struct rtex_pattern *rp = lalloc(L, sizeof *rp);
+	struct rtmap *m = lalloc(L, t->nmap * sizeof *m);
+	const struct pigment *p = t->pattern;
+	r->n = 0;
+	r->layers = &r->one;
+	rp->pig = lower_pig(L, p, &dummy);
+	rp->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
+		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if (rp->shift)
+		lower_centred(p->trans, L->rf->origin, rp->fwd);
+	for (size_t i = 0; i < t->nmap; i++) {
+		m[i].value = t->map[i].value;
+		m[i].tex = lower_tex(L, t->map[i].tex);
+		r->opaque &= m[i].tex->opaque;
+		r->has_normal |= m[i].tex->has_normal;
+	}
+	rp->nmap = t->nmap;
+	rp->map = m;
+	r->pat = rp;
+}
+
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 {
 	struct rtex *r = t ? map_get(L, t) : L->black;
@@ -248,7 +273,11 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 		return r;
 	r = lalloc(L, sizeof *r);
 	r->opaque = true;
-	if (!t || t->nlayers == 0) {
+	r->has_normal = false;
+	r->pat = NULL;
+	if (t && t->pattern) {
+		lower_patterned(L, t, r);
+	} else if (!t || t->nlayers == 0) {
 		struct finish *f = lalloc(L, sizeof *f);
 		*f = finish_default();
 		r->n = 1;

@@ -115,12 +115,36 @@ struct rlayer {
 	const struct rnormal *nrm; /* NULL: no perturbation */
 };
 
+struct rtex;
+
+/* one entry of a patterned texture: value (a weight for PAT_AVERAGE) */
+struct rtmap {
+	double value;
+	const struct rtex *tex;
+};
+
+/* A patterned texture (render/texture.h blends its entries: every entry
+ * lit on its own and the results weighted, as POV-Ray does). */
+struct rtex_pattern {
+	const struct rpig *pig; /* the pattern; its map is unused */
+	size_t nmap;
+	const struct rtmap *map;
+	/* the pattern's turbulence moves the point its entries see (POV-Ray
+	 * evaluates them at the warped point): fwd is the linear part of
+	 * pattern space -> centred world, which takes the shift back */
+	bool shift;
+	double fwd[4][3];
+};
+
+/* A texture: its layers, or (pat != NULL, n == 0) a patterned texture;
+ * opaque and has_normal then hold for every entry / some entry. */
 struct rtex {
 	size_t n;
 	struct rlayer *layers; /* &one when n == 1 */
 	struct rlayer one;
 	bool opaque; /* every layer is a solid colour with f = t = 0 */
 	bool has_normal; /* some layer has a normal perturbation */
+	const struct rtex_pattern *pat; /* NULL: a plain (layered) texture */
 };
 
 /* How an object's own coordinates relate to the centred world. */

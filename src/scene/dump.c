@@ -41,7 +41,7 @@ static void ppig(FILE *o, int d, const struct pigment *p)
 	static const char *const kinds[] = { "solid", "checker", "gradient", "bozo", "spotted",
 		"granite", "marble", "wood", "agate", "leopard", "onion", "wrinkles", "radial", "planar",
 		"spherical", "cylindrical", "boxed", "spiral1", "spiral2", "hexagon", "crackle", "brick",
-		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern" };
+		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");
@@ -106,6 +106,16 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 			ind(o, d + 1);
 			fprintf(o, "finish ambient %.9g diffuse %.9g phong %.9g specular %.9g reflection %.9g\n",
 				f->ambient.r, f->diffuse, f->phong, f->specular, f->reflect_max.r);
+		}
+	}
+	if (t->pattern) {
+		ind(o, d + 1);
+		fprintf(o, "patterned, %zu entries\n", t->nmap);
+		ppig(o, d + 1, t->pattern);
+		for (i = 0; i < t->nmap; i++) {
+			char what_v[48];
+			snprintf(what_v, sizeof what_v, "entry %.9g:", t->map[i].value);
+			ptex(o, d + 2, what_v, t->map[i].tex);
 		}
 	}
 }
