@@ -4,6 +4,7 @@
  * meaning: term counts and promotion, 1e-10 comparisons, the built-in
  * functions, rand() with POV-Ray's exact generator, string functions.
  */
+#include <ctype.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -78,12 +79,23 @@ static void balance(struct num *a, struct num *b)
 		*b = eval_promote(*b, a->n);
 }
 
-static void check_finite(struct eval_env *E, const struct num *r, struct src_loc l)
+/* The one rule of strahl-scene(5): no value of the language is NaN or
+ * infinite.  Numbers enter finite (literals, val(), -D, clock) and every
+ * operator and built-in result is checked here, so the items that read
+ * parameters never see a non-finite one. */
+static bool all_finite(const struct num *r)
 {
 	int i;
 	for (i = 0; i < r->n; i++)
 		if (!isfinite(r->v[i]))
-			eval_fail(E, l, "the result is not a finite number");
+			return false;
+	return true;
+}
+
+static void check_finite(struct eval_env *E, const struct num *r, struct src_loc l)
+{
+	if (!all_finite(r))
+		eval_fail(E, l, "the result is not a finite number");
 }
 
 static double want_float(struct eval_env *E, struct num r, struct src_loc l)
@@ -123,6 +135,8 @@ struct lstr *eval_unescape(struct eval_env *E, const struct lstr *raw, struct sr
 	size_t i, j = 0;
 	for (i = 0; i < raw->len; i++) {
 		char c = raw->s[i];
+		if (c == 0)
+			eval_fail(E, l, "a NUL byte inside a string literal (strings hold no NUL)");
 		if (c != '\\') {
 			b[j++] = c;
 			continue;
@@ -147,6 +161,11 @@ struct lstr *eval_unescape(struct eval_env *E, const struct lstr *raw, struct sr
 			memcpy(hex, raw->s + i + 1, 4);
 			hex[4] = 0;
 			u = strtoul(hex, NULL, 16);
+			if (!isxdigit((unsigned char)hex[0]) || !isxdigit((unsigned char)hex[1]) ||
+			    !isxdigit((unsigned char)hex[2]) || !isxdigit((unsigned char)hex[3]))
+				eval_fail(E, l, "'\\u' needs four hexadecimal digits, found '%s'", hex);
+			if (u == 0)
+				eval_fail(E, l, "'\\u0000' in a string (strings hold no NUL)");
 			i += 4;
 			if (u < 0x80) {
 				b[j++] = (char)u;
@@ -329,7 +348,6 @@ static struct num call1(struct eval_env *E, const struct ast *n, int *terms)
 	struct src_loc l = n->loc;
 	int kw = n->op;
 	double a = arg_float(E, arg), r;
-	struct num res;
 	switch (kw) {
 	case EV_abs: r = fabs(a); break;
 	case EV_ceil: r = ceil(a); break;
@@ -344,10 +362,7 @@ static struct num call1(struct eval_env *E, const struct ast *n, int *terms)
 	case EV_asinh: r = asinh(a); break;
 	case EV_acosh: r = acosh(a); break;
 	case EV_atanh: r = atanh(a); break;
-	case EV_exp:
-		res = eval_fill(exp(a), *terms);
-		check_finite(E, &res, l);
-		return res;
+	case EV_exp: r = exp(a); break;
 	case EV_acos: case EV_asin:
 		if (a < -1 || a > 1) {
 			eval_warn(E, l, "domain error in %s(%g): argument clamped to [-1, 1]", kw == EV_acos ? "acos" : "asin", a);
@@ -373,6 +388,8 @@ static struct num call1(struct eval_env *E, const struct ast *n, int *terms)
 	default:
 		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
+	if (!isfinite(r))
+		eval_fail(E, l, "%s(%.17g): the result is not a finite number", fn_name(n), a);
 	return eval_fill(r, *terms);
 }
 
@@ -402,14 +419,9 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 				eval_fail(E, l, "division by zero in mod()");
 			return eval_fill(fmod(a, b), *terms);
 		}
-		{
-			struct num r;
-			if (a == 0 && b == 0)
-				eval_fail(E, l, "domain error in pow(0, 0)");
-			r = eval_fill(pow(a, b), *terms);
-			check_finite(E, &r, l);
-			return r;
-		}
+		if (a == 0 && b == 0)
+			eval_fail(E, l, "domain error in pow(0, 0)");
+		return eval_fill(pow(a, b), *terms);
 	case EV_max: case EV_min: case EV_bitwise_and: case EV_bitwise_or: case EV_bitwise_xor: {
 		const struct ast *e = n->a->list;
 		double acc = arg_float(E, e);
@@ -487,7 +499,11 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		s = eval_str(E, A.e[0]);
 		if (kw == EV_strlen) return eval_fill((double)s->len, *terms);
 		if (kw == EV_asc) return eval_fill(s->len ? (double)(unsigned char)s->s[0] : 0.0, *terms);
-		return eval_fill(atof(s->s), *terms);
+		a = atof(s->s);
+		if (!isfinite(a))
+			eval_fail(E, l, "val(\"%.40s%s\"): the text reads as %s, not a finite number", s->s,
+				s->len > 40 ? "..." : "", a != a ? "NaN" : "an infinity");
+		return eval_fill(a, *terms);
 	}
 	case EV_strcmp: {
 		struct lstr *s1, *s2;
@@ -610,6 +626,7 @@ static struct num eval_dot(struct eval_env *E, const struct ast *n, int *terms)
 				eval_fail(E, d->loc, "'.gray' needs at least three components");
 			*terms = saved;
 			r = eval_fill(0.297 * r.v[0] + 0.589 * r.v[1] + 0.114 * r.v[2], *terms);
+			check_finite(E, &r, d->loc);
 		} else {
 			if (ci >= r.n)
 				eval_fail(E, d->loc, "'.%s' needs a value with at least %d components, found %d",
@@ -720,7 +737,10 @@ struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 			eval_fail(E, n->loc, "expected a numeric expression, found the string function '%s'", fn_name(n));
 		if (eval_op_class(n->op) == KC_FN1)
 			return call1(E, n, terms);
-		return calln(E, n, terms);
+		r = calln(E, n, terms);
+		if (!all_finite(&r))
+			eval_fail(E, n->loc, "%s(...): the result is not a finite number", fn_name(n));
+		return r;
 	case AST_UNSUP:
 		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
 	case AST_STR: case AST_SVAL: case AST_OTHER:
@@ -793,8 +813,10 @@ struct lstr *eval_str(struct eval_env *E, const struct ast *n)
 		char c[4];
 		get_args(E, n, &A, 1, 1, -1);
 		v = arg_float(E, A.e[0]);
-		if (v < 0 || v > 255 || (int)v == 0)
-			eval_fail(E, l, "chr(%g): the value must be in 1..255", v);
+		/* strahl's strings are bytes and never hold NUL: POV-Ray's chr
+		 * takes 0..65535 (UCS-2), chr(0) giving "" */
+		if (!(v >= 1 && v < 256))
+			eval_fail(E, l, "chr(%g): the value must be in 1..255 (a byte; strings hold no NUL)", v);
 		c[0] = (char)(int)v;
 		return eval_lstr(E, c, 1);
 	}
@@ -806,7 +828,10 @@ struct lstr *eval_str(struct eval_env *E, const struct ast *n)
 		p = arg_float(E, A.e[1]);
 		k = arg_float(E, A.e[2]);
 		if (!(p >= 1 && k >= 0 && p + k - 1 <= (double)s->len))
-			eval_fail(E, l, "substr(\"%s\", %g, %g): position or length out of range", s->s, p, k);
+			eval_fail(E, l, "substr(\"%.40s%s\", %g, %g): position or length out of range (the position "
+				"must be 1 or more, the length 0 or more, position + length - 1 at most %u, the "
+				"string's length)", s->s,
+				s->len > 40 ? "..." : "", p, k, (unsigned)s->len);
 		return eval_lstr(E, s->s + (long)p - 1, (size_t)(long)k);
 	}
 	case EV_strupr: case EV_strlwr: {

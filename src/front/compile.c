@@ -1,5 +1,6 @@
 /* compile.c - entry points: strahl_compile, its options and result, the
  * compile thread. */
+#include <ctype.h>
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
@@ -39,6 +40,29 @@ static void predeclare(struct front *F, const char *name, double v)
 	declare_global(F, nm, val_float(F, v, none));
 }
 
+/* A -D NAME=VALUE (or Declare=NAME=VALUE) declares an identifier: a name
+ * that is a keyword (pi, sphere, clock) or not an identifier at all is an
+ * error naming it (POV-Ray ignores such a declaration without a word). */
+static bool define_name_ok(struct front *F, const char *s, size_t n, const char *name, const char *val)
+{
+	struct src_loc none = { 0, 0, 0 };
+	size_t i;
+	bool ident = n > 0 && (isalpha((unsigned char)s[0]) || s[0] == '_');
+	for (i = 1; ident && i < n; i++)
+		ident = isalnum((unsigned char)s[i]) || s[i] == '_';
+	if (!ident) {
+		error_at(F, none, "-D %s=%s: '%.*s' is not an identifier (a letter or '_', then letters, digits, '_')",
+			 name, val, (int)n, s);
+		return false;
+	}
+	if (kw_lookup(s, n) >= 0) {
+		error_at(F, none, "-D %s=%s: '%.*s' is a keyword of the scene language and cannot be declared",
+			 name, val, (int)n, s);
+		return false;
+	}
+	return true;
+}
+
 static void apply_defines(struct front *F)
 {
 	size_t i;
@@ -56,6 +80,8 @@ static void apply_defines(struct front *F)
 			nlen = (size_t)(strchr(val, '=') - val);
 			val = strchr(val, '=') + 1;
 		}
+		if (!define_name_ok(F, nmtext, nlen, d->name, d->value ? d->value : ""))
+			continue;
 		nm = names_intern(F->names, nmtext, nlen);
 		errno = 0;
 		x = strtod(val, &end);

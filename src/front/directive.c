@@ -200,6 +200,12 @@ static void for_header(struct front *F, struct src_loc at, struct name **nmp, do
 	double a, b, step = 1;
 	struct tv t;
 	raw_expect(F, '(', "#for");
+	{
+		const struct token *t0 = raw_peek_here(F);
+		struct binding *b0 = t0->kind == TK_WORD && t0->u.name->kw < 0 ? bref(t0->u.name->bind) : NULL;
+		if (b0 && b0->val && b0->val->k == V_MACRO)
+			fail_at(F, tloc(t0), "cannot use macro '%s' as the '#for' loop variable", t0->u.name->s);
+	}
 	nm = raw_name(F, "#for (");
 	optional_comma(F);
 	a = parse_float(F);
