@@ -313,7 +313,7 @@ void item_interior_float(struct front *F, struct tv kw, double v)
 {
 	struct interior *in = F->it.in;
 	switch (tkw(kw)) {
-	case KW_ior: in->ior = v; break;
+	case KW_ior: positive(F, v, tloc(kw.t), "ior"); in->ior = v; break; /* the tracer divides by it */
 	case KW_dispersion: in->dispersion = v; break;
 	case KW_caustics: in->caustics = v; break;
 	case KW_fade_distance: in->fade_distance = v; break;
