@@ -389,7 +389,7 @@ static struct num call1(struct eval_env *E, const struct ast *n, int *terms)
 		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
 	if (!isfinite(r))
-		eval_fail(E, l, "%s(%.17g): the result is not a finite number", fn_name(n), a);
+		eval_fail(E, l, "%s(%g): the result is not a finite number", fn_name(n), a);
 	return eval_fill(r, *terms);
 }
 
@@ -421,6 +421,8 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		}
 		if (a == 0 && b == 0)
 			eval_fail(E, l, "domain error in pow(0, 0)");
+		if (!isfinite(pow(a, b)))
+			eval_fail(E, l, "pow(%g, %g): the result is not a finite number", a, b);
 		return eval_fill(pow(a, b), *terms);
 	case EV_max: case EV_min: case EV_bitwise_and: case EV_bitwise_or: case EV_bitwise_xor: {
 		const struct ast *e = n->a->list;
