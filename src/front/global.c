@@ -163,7 +163,7 @@ void item_fog_float(struct front *F, struct tv kw, double v)
 	struct fog *f = F->it.fog;
 	switch (tkw(kw)) {
 	case KW_fog_type:
-		f->type = (int)v;
+		f->type = eval_dtoi(v);
 		if (f->type != FOG_CONSTANT && f->type != FOG_GROUND)
 			warn_at(F, tloc(kw.t), "unknown fog_type %g: treated as constant fog", v);
 		break;
