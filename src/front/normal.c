@@ -128,7 +128,7 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		p->wave = WAVE_RAMP;
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
-			p->arms = (double)(short)parse_float(F);
+			p->arms = (double)(short)eval_dtoi(parse_float(F));
 	} else if (kw == KW_quilted) {
 		n->kind = NRM_QUILTED;
 		p->kind = PAT_BOZO;

@@ -377,7 +377,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 	} else if (is_noise_pattern(kw)) {
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
-			p->arms = (double)(short)parse_float(F);
+			p->arms = (double)(short)eval_dtoi(parse_float(F));
 	} else if (is_unsup_pattern(kw)) {
 		mark_unsup(F, u, t.t->u.name->s, tloc(t.t));
 		skip_to(F, close);

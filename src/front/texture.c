@@ -1,4 +1,5 @@
 /* texture.c - textures, finishes and interiors, material. */
+#include <math.h>
 #include <string.h>
 
 #include "front/parse_int.h"
@@ -252,12 +253,16 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 	case KW_roughness:
 		if (v == 0)
 			warn_at(F, tloc(kw.t), "zero roughness ignored");
+		else if (!isfinite(1.0 / v))
+			fail_at(F, tloc(kw.t), "roughness %g is too small: its inverse is not a finite number", v);
 		else
 			f->roughness_inv = 1.0 / v;
 		break;
 	case KW_reflection_exponent:
 		if (v == 0)
 			fail_at(F, tloc(kw.t), "reflection_exponent must not be 0");
+		if (!isfinite(1.0 / v))
+			fail_at(F, tloc(kw.t), "reflection_exponent %g is too small: its inverse is not a finite number", v);
 		f->reflect_exponent_inv = 1.0 / v;
 		break;
 	case KW_ior:
@@ -293,6 +298,8 @@ void item_reflection_exponent(struct front *F, struct tv kw, double e)
 {
 	if (e == 0)
 		fail_at(F, tloc(kw.t), "reflection exponent must not be 0");
+	if (!isfinite(1.0 / e))
+		fail_at(F, tloc(kw.t), "reflection exponent %g is too small: its inverse is not a finite number", e);
 	F->it.fin->reflect_exponent_inv = 1.0 / e;
 }
 
