@@ -288,6 +288,13 @@ static void dir_end(struct front *F, struct src_loc at)
 			fail_at(F, c->loc, "#for loop variable '%s' must remain defined and a float during the loop",
 				c->var->s);
 		i = b->val->v[0] + c->step;
+		if (!isfinite(i)) {
+			struct src_loc at0 = c->loc;
+			double v0 = b->val->v[0], s0 = c->step;
+			F->dir.ncond--; /* the loop ends here */
+			fail_at(F, at0, "#for loop variable '%s' overflows: %g + %g is not a finite number", c->var->s,
+				v0, s0);
+		}
 		b->val->v[0] = i; /* numeric values held by bindings are never shared */
 		loop_limit(F, c); /* every pass, as #while counts them */
 		if (for_continues(i, c->end, c->step)) {
