@@ -6,6 +6,8 @@
 
 #include "front/parse_int.h"
 
+#define AREA_LIGHT_MAX_SAMPLES 1000000
+
 void item_light_begin(struct front *F, struct tv kw)
 {
 	struct objv *v = objv_new(F);
@@ -119,7 +121,13 @@ void item_light_area(struct front *F, vec3 a1, vec3 a2, double n1, struct src_lo
 	L->axis1 = a1;
 	L->axis2 = a2;
 	if (eval_dtoi(n1) <= 0 || eval_dtoi(n2) <= 0)
-		fail_at(F, l, "area_light sizes must be at least 1");
+		fail_at(F, l, "area_light sizes must be at least 1, found %g, %g", n1, n2);
+	/* every rendering thread holds a colour per sample of the largest
+	 * area light: a bound instead of running out of memory (POV-Ray) */
+	if ((double)eval_dtoi(n1) * (double)eval_dtoi(n2) > AREA_LIGHT_MAX_SAMPLES)
+		fail_at(F, l, "area_light %d x %d is %.0f samples: at most %d (as 1000 x 1000) are allowed",
+			eval_dtoi(n1), eval_dtoi(n2), (double)eval_dtoi(n1) * (double)eval_dtoi(n2),
+			AREA_LIGHT_MAX_SAMPLES);
 	L->size1 = eval_dtoi(n1);
 	L->size2 = eval_dtoi(n2);
 }
