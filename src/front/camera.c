@@ -89,7 +89,7 @@ void item_camera_angle(struct front *F, struct tv kw, double a)
 {
 	struct camera *c = F->it.cam;
 	if (a < 0)
-		fail_at(F, tloc(kw.t), "negative camera angle");
+		fail_at(F, tloc(kw.t), "the camera angle must be 0 or more, found %g", a);
 	c->angle = a;
 	c->has_angle = true;
 	if (c->kind == CAM_SPHERICAL)
@@ -101,7 +101,7 @@ void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc
 	if (F->it.cam->kind != CAM_SPHERICAL)
 		fail_at(F, l, "a second 'angle' value is read only for a spherical camera");
 	if (a < 0)
-		fail_at(F, tloc(kw.t), "negative vertical camera angle");
+		fail_at(F, tloc(kw.t), "the vertical camera angle must be 0 or more, found %g", a);
 	F->it.cam->v_angle = a;
 }
 

@@ -288,7 +288,7 @@ void item_gamma(struct front *F, struct tv kw, double g)
 		return;
 	}
 	if (!(g > 0))
-		fail_at(F, l, "assumed_gamma must be positive");
+		fail_at(F, l, "assumed_gamma must be positive, found %g", g);
 	F->lang.gamma_given = true;
 	s->gamma_mode = GAMMA_ASSUMED;
 	s->assumed_gamma = g;

@@ -22,7 +22,7 @@ void dir_macro(struct front *F, struct src_loc at)
 		if (t->kind != TK_WORD || t->u.name->kw >= 0)
 			fail_at(F, tloc(t), "expected a parameter name or ')' in '#macro %s'", nm->s);
 		if (np == 256)
-			fail_at(F, tloc(t), "too many macro parameters");
+			fail_at(F, tloc(t), "too many parameters in '#macro %s' (at most 256)", nm->s);
 		params[np++] = t->u.name;
 	}
 	m->name = nm;
