@@ -61,6 +61,9 @@ struct colour parse_colour(struct front *F, bool rgb_only)
 			c.r = srgb_decode(c.r);
 			c.g = srgb_decode(c.g);
 			c.b = srgb_decode(c.b);
+			if (!isfinite(c.r) || !isfinite(c.g) || !isfinite(c.b))
+				fail_at(F, el, "the linear value of this '%s' colour is not a finite number",
+					t.t->u.name->s);
 		}
 		break;
 	}
