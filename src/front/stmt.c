@@ -275,6 +275,8 @@ bool is_stmt_start(struct tv t)
 	case KW_global_settings: case KW_fog: case KW_sky_sphere: case KW_rainbow: case KW_media:
 	case KW_isosurface: case KW_blob: case KW_lathe: case KW_sor: case KW_prism: case KW_text:
 	case KW_superellipsoid: case KW_height_field: case KW_julia_fractal: case KW_parametric:
+	case KW_quadric: case KW_poly: case KW_cubic: case KW_quartic: case KW_sphere_sweep:
+	case KW_bicubic_patch: case KW_ovus: case KW_polynomial: case KW_light_group:
 		return true;
 	default:
 		return t.val && (t.val->k == V_OBJ || t.val->k == V_UNSUP);

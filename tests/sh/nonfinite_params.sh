@@ -78,22 +78,31 @@ fog { distance X rgb 1 }
 #declare A = array[2] { X, 1 }
 #declare V = <1, X, 2>;
 P
-while IFS= read -r line; do
-	for form in 'val("nan")|val("nan"): the text reads as NaN, not a finite number' \
-		'-val("inf")|val("inf"): the text reads as an infinity, not a finite number' \
-		'(1e308 * 10)|the result is not a finite number' \
-		'atanh(1)|atanh(1): the result is not a finite number'; do
-		x=${form%%|*}; msg=${form#*|}
-		scene=$(printf '%s\n' "$line" | sed "s/X/$x/")
-		printf 'camera { location -5*z look_at 0 }\nlight_source { -9*z rgb 1 }\n%s\nsphere { 0, 1 }\n' "$scene" > "$T/p.pov"
+# one scene per form, a parameter a line (line 3 on): each line must get
+# its own located error there, and no other error
+for form in 'val("nan")|val("nan"): the text reads as NaN, not a finite number' \
+	'-val("inf")|val("inf"): the text reads as an infinity, not a finite number' \
+	'(1e308 * 10)|the result is not a finite number' \
+	'atanh(1)|atanh(1): the result is not a finite number'; do
+	x=${form%%|*}; msg=${form#*|}
+	{ printf 'camera { location -5*z look_at 0 }\nlight_source { -9*z rgb 1 }\n'
+	  sed "s/X/$x/" "$T/params"; printf 'sphere { 0, 1 }\n'; } > "$T/p.pov"
+	"$STRAHL" check --max-errors=1000 "$T/p.pov" >/dev/null 2>"$T/err"; rc=$?
+	[ "$rc" = 1 ] || { echo "FAIL: $x: exit $rc, want 1"; fails=$((fails + 1)); }
+	grep ': error: ' "$T/err" > "$T/errors"
+	k=3
+	while IFS= read -r line; do
 		n=$((n + 1))
-		"$STRAHL" check "$T/p.pov" >/dev/null 2>"$T/err"; rc=$?
-		first=$(head -n 1 "$T/err")
-		case "$first" in
-		*"p.pov:3:"*": error: "*"$msg"*) [ "$rc" = 1 ] || { echo "FAIL: $scene: exit $rc"; fails=$((fails + 1)); } ;;
-		*) echo "FAIL: $scene: exit $rc, want a located '$msg'"; sed 's/^/  | /' "$T/err" | head -n 4; fails=$((fails + 1)) ;;
-		esac
-	done
-done < "$T/params"
+		if ! grep -F "$T/p.pov:$k:" "$T/errors" | grep -qF -- ": error: $msg"; then
+			echo "FAIL: $(printf '%s' "$line" | sed "s/X/$x/"): no located '$msg' on line $k"
+			grep "^$T/p.pov:$k:" "$T/err" | sed 's/^/  | /' | head -n 3
+			fails=$((fails + 1))
+		fi
+		k=$((k + 1))
+	done < "$T/params"
+	total=$(wc -l < "$T/errors")
+	lines=$(wc -l < "$T/params")
+	[ "$total" -eq "$lines" ] || { echo "FAIL: $x: $total errors for $lines parameters"; sed 's/^/  | /' "$T/errors" | head -n 5; fails=$((fails + 1)); }
+done
 [ "$n" -ge 250 ] || { echo "FAIL: only $n cases ran"; fails=$((fails + 1)); }
 exit $((fails != 0))
