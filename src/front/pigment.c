@@ -62,6 +62,9 @@ struct colour parse_colour(struct front *F, bool rgb_only)
 			c.r = srgb_decode(c.r);
 			c.g = srgb_decode(c.g);
 			c.b = srgb_decode(c.b);
+			if (!isfinite(c.r) || !isfinite(c.g) || !isfinite(c.b))
+				fail_at(F, el, "the linear value of this '%s' colour is not a finite number",
+					t.t->u.name->s);
 		}
 		break;
 	}
@@ -388,7 +391,7 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 	} else if (is_noise_pattern(kw)) {
 		set_noise_pattern(p, kw);
 		if (kw == KW_spiral1 || kw == KW_spiral2)
-			p->arms = (double)(short)parse_float(F);
+			p->arms = (double)(short)eval_dtoi(parse_float(F));
 	} else if (kw == KW_average) {
 		p->kind = PAT_AVERAGE;
 		p->map = NULL;
