@@ -300,7 +300,7 @@ static bool tex_pattern_kind(struct front *F, struct texture *t, struct tv kw)
 	} else if (is_noise_pattern(k)) {
 		set_noise_pattern(p, k);
 		if (k == KW_spiral1 || k == KW_spiral2)
-			p->arms = (double)(short)parse_float(F);
+			p->arms = (double)(short)eval_dtoi(parse_float(F));
 	} else {
 		return false;
 	}
