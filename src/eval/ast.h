@@ -36,7 +36,7 @@ struct token;   /* the front end's; the evaluator never looks inside */
 #define EVAL_BUILTINS(X) \
 	X(x, CONST) X(y, CONST) X(z, CONST) X(t, CONST) X(u, CONST) X(v, CONST) X(pi, CONST) \
 	X(true, CONST) X(yes, CONST) X(on, CONST) X(false, CONST) X(no, CONST) X(off, CONST) \
-	X(clock, CONST) X(clock_on, CONST) X(version, CONST) \
+	X(clock, CONST) X(clock_on, CONST) X(version, CONST) X(now, CONST) \
 	X(red, COMP) X(green, COMP) X(blue, COMP) X(filter, COMP) X(transmit, COMP) X(gray, COMP) \
 	X(abs, FN1) X(ceil, FN1) X(floor, FN1) X(cos, FN1) X(sin, FN1) X(tan, FN1) X(atan, FN1) \
 	X(cosh, FN1) X(sinh, FN1) X(tanh, FN1) X(asinh, FN1) X(acosh, FN1) X(atanh, FN1) \
@@ -47,10 +47,9 @@ struct token;   /* the front end's; the evaluator never looks inside */
 	X(vlength, FN) X(vdot, FN) X(vcross, FN) X(vnormalize, FN) X(vrotate, FN) \
 	X(vaxis_rotate, FN) X(strlen, FN) X(asc, FN) X(val, FN) X(strcmp, FN) \
 	X(dimensions, FN) X(dimension_size, FN) X(str, FN) X(vstr, FN) X(concat, FN) \
-	X(substr, FN) X(strupr, FN) X(strlwr, FN) \
-	X(file_exists, UNSUP) X(inside, UNSUP) X(now, UNSUP) X(vturbulence, UNSUP) X(trace, UNSUP) \
-	X(min_extent, UNSUP) X(max_extent, UNSUP) X(sqr, UNSUP) X(sum, UNSUP) X(prod, UNSUP) \
-	X(datetime, UNSUP)
+	X(substr, FN) X(strupr, FN) X(strlwr, FN) X(datetime, FN) \
+	X(file_exists, UNSUP) X(inside, UNSUP) X(vturbulence, UNSUP) X(trace, UNSUP) \
+	X(min_extent, UNSUP) X(max_extent, UNSUP) X(sqr, UNSUP) X(sum, UNSUP) X(prod, UNSUP)
 
 enum eval_op {
 	EV_NONE,

@@ -10,6 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "eval/clock.h"
 #include "eval/eval.h"
 #include "math/vec.h"
 #include "math/xform.h"
@@ -559,6 +560,7 @@ static struct num eval_const(struct eval_env *E, const struct ast *n, int *terms
 	case EV_clock: return eval_fill(E->clock, *terms);
 	case EV_clock_on: return eval_fill(E->clock_on ? 1 : 0, *terms);
 	case EV_version: return eval_fill(E->version / 100.0, *terms);
+	case EV_now: return eval_fill(eval_now(), *terms);
 	default:
 		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
 	}
@@ -823,6 +825,21 @@ struct lstr *eval_str(struct eval_env *E, const struct ast *n)
 				r->s[i] = (char)(c + 32);
 		}
 		return r;
+	}
+	case EV_datetime: {
+		char out[256];
+		size_t k;
+		double d;
+		struct lstr *f = NULL;
+		get_args(E, n, &A, 1, 2, -1);
+		d = arg_float(E, A.e[0]);
+		if (A.n > 1)
+			f = eval_str(E, A.e[1]);
+		k = eval_datetime(out, sizeof out, d, f ? f->s : NULL);
+		if (k == 0)
+			eval_fail(E, l, "datetime(%g%s): the day must lie in the years 1 to 9999 and the format give "
+				  "1 to 255 characters", d, f ? ", format" : "");
+		return eval_lstr(E, out, k);
 	}
 	default:
 		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
