@@ -707,7 +707,10 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
 	case KW_uv_mapping: mark_unsup(F, &c->v->unsup, "uv_mapping", tloc(kw.t)); break;
-	default: break; /* no_radiosity sturm hierarchy cutaway_textures */
+	case KW_cutaway_textures:
+		warn_at(F, tloc(kw.t), "'cutaway_textures' is not modelled by strahl; ignored");
+		break;
+	default: break; /* no_radiosity sturm hierarchy */
 	}
 }
 

@@ -267,7 +267,10 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 		f->legacy_ior = v;
 		break;
 	case KW_refraction: f->legacy_refraction = v; break;
-	case KW_caustics: break;
+	case KW_caustics:
+		if (v != 0)
+			warn_at(F, tloc(kw.t), "'caustics' is not modelled by strahl; ignored");
+		break;
 	default: fail_expected(F, kw, "a finish item or '}'");
 	}
 }
@@ -314,8 +317,16 @@ void item_interior_float(struct front *F, struct tv kw, double v)
 	struct interior *in = F->it.in;
 	switch (tkw(kw)) {
 	case KW_ior: in->ior = v; break;
-	case KW_dispersion: in->dispersion = v; break;
-	case KW_caustics: in->caustics = v; break;
+	case KW_dispersion:
+		in->dispersion = v;
+		if (v != 1)
+			warn_at(F, tloc(kw.t), "'dispersion' is not modelled by strahl; ignored");
+		break;
+	case KW_caustics:
+		in->caustics = v;
+		if (v != 0)
+			warn_at(F, tloc(kw.t), "'caustics' is not modelled by strahl; ignored");
+		break;
 	case KW_fade_distance: in->fade_distance = v; break;
 	case KW_fade_power: in->fade_power = v; break;
 	case KW_dispersion_samples: case KW_refraction: break;
