@@ -69,21 +69,65 @@ static bool splits(const struct scene_object *so)
 	return so->kind == SHAPE_UNION && !(so->flags & OBJ_INVERSE);
 }
 
+/* A node of the walks over the top-level unions: on a heap stack, in the
+ * order of a recursive walk (the depth is the scene's). */
+struct top_item {
+	const struct scene_object *so;
+	struct inherit in;
+};
+
+struct top_stack {
+	struct top_item *v;
+	size_t n, cap;
+};
+
+static void top_push(struct top_stack *s, const struct scene_object *so, struct inherit in)
+{
+	if (s->n == s->cap) {
+		s->cap = s->cap ? 2 * s->cap : 64;
+		s->v = xrealloc(s->v, s->cap * sizeof *s->v);
+	}
+	s->v[s->n].so = so;
+	s->v[s->n].in = in;
+	s->n++;
+}
+
 static size_t count_top(const struct scene_object *so)
 {
 	size_t n = 0;
-	if (!splits(so))
-		return 1;
-	for (size_t i = 0; i < so->u.csg.n; i++)
-		n += count_top(so->u.csg.children[i]);
+	struct top_stack s = { NULL, 0, 0 };
+	struct inherit none;
+	memset(&none, 0, sizeof none);
+	top_push(&s, so, none);
+	while (s.n) {
+		const struct scene_object *o = s.v[--s.n].so;
+		if (!splits(o)) {
+			n++;
+			continue;
+		}
+		for (size_t i = 0; i < o->u.csg.n; i++)
+			top_push(&s, o->u.csg.children[i], none);
+	}
+	free(s.v);
 	return n;
 }
 
-static void lower_top(struct lctx *L, const struct scene_object *so, struct inherit in)
+static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
 {
 	struct rform *rf = L->rf;
-	if (splits(so)) {
-		/* what lower_obj_into hands a CSG's members */
+	struct top_stack s = { NULL, 0, 0 };
+	top_push(&s, top, top_in);
+	while (s.n) {
+		struct top_item e = s.v[--s.n];
+		const struct scene_object *so = e.so;
+		struct inherit in = e.in;
+		if (!splits(so)) {
+			struct robj *o = lower_obj(L, so, in);
+			if (o)
+				rf->obj[rf->nobj++] = o;
+			continue;
+		}
+		/* what obj_head hands a CSG's members */
 		const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
 		struct inherit ci = in;
 		if (so->texture)
@@ -93,16 +137,14 @@ static void lower_top(struct lctx *L, const struct scene_object *so, struct inhe
 		ci.interior = lower_legacy_ior(L, so, ci);
 		ci.shared = true;
 		ci.flags = so->flags | (in.flags & pass);
-		for (size_t i = 0; i < so->u.csg.n; i++) {
+		/* pushed last to first: lowered first to last */
+		for (size_t i = so->u.csg.n; i-- > 0;) {
 			struct inherit cc = ci;
 			cc.ikey = so->u.csg.children[i]; /* each its own object */
-			lower_top(L, so->u.csg.children[i], cc);
+			top_push(&s, so->u.csg.children[i], cc);
 		}
-		return;
 	}
-	struct robj *o = lower_obj(L, so, in);
-	if (o)
-		rf->obj[rf->nobj++] = o;
+	free(s.v);
 }
 
 /* The depth fog sees on a ray that hits nothing: POV-Ray's fixed 2e10 for a

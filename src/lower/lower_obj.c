@@ -273,25 +273,11 @@ static vec3 world_normal(double m[4][3], vec3 n)
 	return v3_norm(xf_normal(CM(tmp.xf.inv), n));
 }
 
-/* CSG: the children (a difference becomes an intersection with its later
- * members inverted), bounded by the region that holds every hit */
-static bool lower_csg(struct lctx *L, const struct scene_object *so, struct inherit in,
-		      struct robj *o)
+/* A CSG whose members are lowered (o->g.csg: the k kept): bounded by the
+ * region that holds every hit; false when no member is left. */
+static bool csg_close(struct robj *o)
 {
-	L->rf->features |= FEAT_CSG;
-	o->kind = so->kind == SHAPE_DIFFERENCE ? SHAPE_INTERSECTION : so->kind;
-	o->g.csg.n = so->u.csg.n;
-	o->g.csg.child = lalloc(L, (so->u.csg.n ? so->u.csg.n : 1) * sizeof(struct robj *));
-	size_t k = 0;
-	for (size_t i = 0; i < so->u.csg.n; i++) {
-		struct robj *c = lower_obj(L, so->u.csg.children[i], in);
-		if (!c)
-			continue;
-		if (so->kind == SHAPE_DIFFERENCE && i > 0)
-			c->flags ^= OBJ_INVERSE;
-		o->g.csg.child[k++] = c;
-	}
-	o->g.csg.n = k;
+	size_t k = o->g.csg.n;
 	if (k == 0)
 		return false;
 	bool all = true;
@@ -566,18 +552,40 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
  * into its interior, parent first, then the members in order; members
  * without an interior of their own share the parent's, so the last ior
  * written holds for the whole group.  0: none written. */
+struct gi_item {
+	const struct scene_object *so;
+	const struct texture *tex;
+};
+
 static double group_ior(const struct lctx *L, const struct scene_object *so,
 			const struct texture *tex, double cur)
 {
-	if (so->texture)
-		tex = so->texture;
-	const struct texture *t = tex ? tex : L->sc->default_texture;
-	if (t && t->nlayers && t->layers[0].finish && t->layers[0].finish->legacy_ior != 0)
-		cur = t->layers[0].finish->legacy_ior;
-	if (so->kind >= SHAPE_UNION)
-		for (size_t i = 0; i < so->u.csg.n; i++)
-			if (!so->u.csg.children[i]->interior)
-				cur = group_ior(L, so->u.csg.children[i], tex, cur);
+	/* in the order of a recursive walk (parent, then each member's
+	 * subtree), on a heap stack: the depth is the scene's */
+	size_t n = 0, cap = 16;
+	struct gi_item *st = xmalloc(cap * sizeof *st);
+	st[n++] = (struct gi_item){ so, tex };
+	while (n) {
+		struct gi_item e = st[--n];
+		if (e.so->texture)
+			e.tex = e.so->texture;
+		const struct texture *t = e.tex ? e.tex : L->sc->default_texture;
+		if (t && t->nlayers && t->layers[0].finish && t->layers[0].finish->legacy_ior != 0)
+			cur = t->layers[0].finish->legacy_ior;
+		if (e.so->kind < SHAPE_UNION)
+			continue;
+		for (size_t i = e.so->u.csg.n; i-- > 0;) {
+			const struct scene_object *c = e.so->u.csg.children[i];
+			if (c->interior)
+				continue;
+			if (n == cap) {
+				cap *= 2;
+				st = xrealloc(st, cap * sizeof *st);
+			}
+			st[n++] = (struct gi_item){ c, e.tex };
+		}
+	}
+	free(st);
 	return cur;
 }
 
@@ -597,29 +605,36 @@ const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_objec
 	return n;
 }
 
-/* Lower so into *o (zeroed by the caller); false: the object is dropped. */
-static bool lower_obj_into(struct lctx *L, const struct scene_object *so, struct inherit in,
-			   struct robj *o)
+/* What every object takes from its CSG ancestors (in: theirs; becomes what
+ * its own members inherit): kind, flags, interior. */
+static void obj_head(struct lctx *L, const struct scene_object *so, struct inherit *in,
+		     struct robj *o)
 {
 	struct rform *rf = L->rf;
 	const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
 	o->kind = so->kind;
-	o->flags = so->flags | (in.flags & pass);
+	o->flags = so->flags | (in->flags & pass);
 	if (so->texture)
-		in.tex = so->texture;
+		in->tex = so->texture;
 	if (so->interior) {
-		in.interior = so->interior;
-		in.ikey = so->interior;
+		in->interior = so->interior;
+		in->ikey = so->interior;
 	}
-	in.flags = o->flags;
-	in.interior = lower_legacy_ior(L, so, in);
-	in.shared = true; /* for the members */
-	o->interior = in.interior ? in.interior : &rf->default_interior;
-	o->ikey = in.ikey;
+	in->flags = o->flags;
+	in->interior = lower_legacy_ior(L, so, *in);
+	in->shared = true; /* for the members */
+	o->interior = in->interior ? in->interior : &rf->default_interior;
+	o->ikey = in->ikey;
 	if (so->trans && !xform_is_identity(so->trans))
 		rf->features |= FEAT_TRANSFORMS;
-	if (so->kind >= SHAPE_UNION)
-		return lower_csg(L, so, in, o);
+}
+
+/* Lower the shape so into *o (its head set by obj_head); false: the
+ * object is dropped. */
+static bool lower_leaf_into(struct lctx *L, const struct scene_object *so, struct inherit in,
+			    struct robj *o)
+{
+	struct rform *rf = L->rf;
 	struct frame f;
 	f.s = 0;
 	lower_centred(so->trans, rf->origin, f.m);
@@ -655,15 +670,94 @@ static size_t robj_size(const struct robj *o)
 	}
 }
 
-struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
+static struct robj *robj_keep(struct lctx *L, const struct robj *tmp)
 {
-	struct robj tmp;
-	memset(&tmp, 0, sizeof tmp);
-	if (!lower_obj_into(L, so, in, &tmp))
-		return NULL;
-	size_t n = robj_size(&tmp);
+	size_t n = robj_size(tmp);
 	struct robj *o = lalloc(L, n);
-	memcpy(o, &tmp, n);
+	memcpy(o, tmp, n);
 	return o;
 }
 
+/* A CSG being lowered: its members one after the other. */
+struct csg_frame {
+	const struct scene_object *so;
+	struct inherit in; /* what its members inherit */
+	struct robj **child;
+	size_t next, k;    /* the next member to lower; those kept */
+	enum shape_kind kind;
+	unsigned flags;
+	const struct interior *interior;
+	const void *ikey;
+};
+
+/* The CSG of f with its kept members, in the arena; NULL: dropped. */
+static struct robj *csg_done(struct lctx *L, const struct csg_frame *f)
+{
+	struct robj tmp;
+	memset(&tmp, 0, sizeof tmp);
+	tmp.kind = f->kind;
+	tmp.flags = f->flags;
+	tmp.interior = f->interior;
+	tmp.ikey = f->ikey;
+	tmp.g.csg.n = f->k;
+	tmp.g.csg.child = f->child;
+	return csg_close(&tmp) ? robj_keep(L, &tmp) : NULL;
+}
+
+/* Depth first on a heap stack, not the C stack: a scene may nest CSG as
+ * deep as its limits allow.  The work and its order (textures, arena) are
+ * those of the recursive walk: a CSG's members in order, each completely,
+ * then the CSG itself (a difference becomes an intersection with its later
+ * members inverted). */
+struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in)
+{
+	struct csg_frame *st = NULL;
+	size_t n = 0, cap = 0;
+	struct robj *r = NULL;
+	for (;;) {
+		/* open so (inheriting in) */
+		struct robj tmp;
+		memset(&tmp, 0, sizeof tmp);
+		obj_head(L, so, &in, &tmp);
+		if (so->kind < SHAPE_UNION) {
+			r = lower_leaf_into(L, so, in, &tmp) ? robj_keep(L, &tmp) : NULL;
+		} else {
+			L->rf->features |= FEAT_CSG;
+			if (n == cap) {
+				cap = cap ? 2 * cap : 16;
+				st = xrealloc(st, cap * sizeof *st);
+			}
+			struct csg_frame *f = &st[n++];
+			f->so = so;
+			f->in = in;
+			f->child = lalloc(L, (so->u.csg.n ? so->u.csg.n : 1) * sizeof(struct robj *));
+			f->next = f->k = 0;
+			f->kind = so->kind == SHAPE_DIFFERENCE ? SHAPE_INTERSECTION : so->kind;
+			f->flags = tmp.flags;
+			f->interior = tmp.interior;
+			f->ikey = tmp.ikey;
+		}
+		/* hand r to its CSG; close the CSGs whose members are done */
+		bool up = so->kind < SHAPE_UNION; /* r is complete */
+		for (;;) {
+			if (up && n == 0) {
+				free(st);
+				return r;
+			}
+			struct csg_frame *f = &st[n - 1];
+			if (up && r) {
+				if (f->so->kind == SHAPE_DIFFERENCE && f->next > 1)
+					r->flags ^= OBJ_INVERSE;
+				f->child[f->k++] = r;
+			}
+			if (f->next < f->so->u.csg.n)
+				break;
+			r = csg_done(L, f);
+			n--;
+			up = true;
+		}
+		struct csg_frame *f = &st[n - 1];
+		so = f->so->u.csg.children[f->next++];
+		in = f->in;
+	}
+}
