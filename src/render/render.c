@@ -3,6 +3,7 @@
 #include "strahl/render.h"
 
 #include <omp.h>
+#include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -427,7 +428,179 @@ static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, i
 		}
 }
 
+/* ---- the stacks of the render threads ---------------------------------------- */
+
+/* A ray recurses trace_level -> trace_shade -> trace_level once per level
+ * and once per surface a straight-on ray passes (those keep their level),
+ * and the CSG tests recurse once per CSG level.  The bytes per level,
+ * measured (frames of gcc 12 -O2: trace_level 416 + trace_shade 2688 =
+ * 3.1 KB; with ASan+UBSan 832 + 5280 = 6.1 KB; shape_hits 320 / 752 and
+ * shape_inside 128 / 272 per CSG level), with room to spare: */
+#if defined(__SANITIZE_ADDRESS__)
+#define STRAHL_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define STRAHL_ASAN 1
+#endif
+#endif
+#ifdef STRAHL_ASAN
+#define STACK_PER_LEVEL ((size_t)16 << 10)
+#define STACK_PER_CSG ((size_t)2 << 10)
+#define STACK_RESERVE ((size_t)8 << 20)  /* one ray's intersection and shading */
+#else
+#define STACK_PER_LEVEL ((size_t)6 << 10)
+#define STACK_PER_CSG ((size_t)1 << 10)
+#define STACK_RESERVE ((size_t)2 << 20)
+#endif
+#define STACK_MIN ((size_t)8 << 20)       /* what a thread had before */
+#define STACK_MAX_PASSED 4096             /* straight-on surfaces allowed for */
+#define STACK_MAX_CSG ((size_t)1 << 20)   /* CSG levels allowed for */
+
+/* The surfaces a straight line can pass (2 per object, more for a mesh,
+ * a blob, a torus, a poly; at most STACK_MAX_PASSED) and the deepest CSG,
+ * walked without recursion. */
+static void scene_depths(const struct rform *rf, size_t *passed, size_t *csg)
+{
+	size_t n = 0, cap = 64, deep = 0, cross = 0;
+	struct dw {
+		const struct robj *o;
+		size_t d;
+	} *st = xmalloc(cap * sizeof *st);
+	for (size_t i = 0; i < rf->nobj; i++) {
+		st[n++] = (struct dw){ rf->obj[i], 0 };
+		while (n) {
+			struct dw e = st[--n];
+			const struct robj *o = e.o;
+			if (o->kind < SHAPE_UNION) {
+				size_t k = 2;
+				if (o->kind == SHAPE_MESH)
+					k = o->g.mesh.m->ntriangles;
+				else if (o->kind == SHAPE_BLOB)
+					k = 2 * o->g.blob->n;
+				else if (o->kind == SHAPE_TORUS)
+					k = 4;
+				else if (o->kind == SHAPE_POLY)
+					k = (size_t)o->g.psurf.order;
+				if (cross < STACK_MAX_PASSED)
+					cross += k;
+				continue;
+			}
+			if (e.d + 1 > deep)
+				deep = e.d + 1;
+			for (size_t j = 0; j < o->g.csg.n; j++) {
+				if (n == cap) {
+					cap *= 2;
+					st = xrealloc(st, cap * sizeof *st);
+				}
+				st[n++] = (struct dw){ o->g.csg.child[j], e.d + 1 };
+			}
+		}
+	}
+	free(st);
+	*passed = cross < STACK_MAX_PASSED ? cross : STACK_MAX_PASSED;
+	*csg = deep < STACK_MAX_CSG ? deep : STACK_MAX_CSG;
+}
+
+/* the stack of a render thread, and the room its rays keep below them */
+static size_t render_stack(const struct rform *rf, size_t *reserve)
+{
+	size_t passed, csg;
+	scene_depths(rf, &passed, &csg);
+	size_t levels = (size_t)(rf->max_trace_level > 0 ? rf->max_trace_level : 1) + 2 + passed;
+	*reserve = STACK_RESERVE + csg * STACK_PER_CSG;
+	size_t s = *reserve + levels * STACK_PER_LEVEL + ((size_t)1 << 20);
+	return s > STACK_MIN ? s : STACK_MIN;
+}
+
 /* ---- the tile loop ------------------------------------------------------------ */
+
+/* What the render threads share. */
+struct render_team {
+	struct rctx *R;
+	struct image *out;
+	struct render_stats *st;
+	int nbx;
+	long nblocks, todo_blocks;
+	long next_block, done_blocks; /* atomic */
+	uint64_t rays_done;           /* all threads' rays, for the progress line */
+	size_t stack, reserve;
+	pthread_mutex_t lock;
+};
+
+/* One render thread: blocks in turn until none is left. */
+static void render_worker(void *arg, int thread)
+{
+	struct render_team *T = arg;
+	struct rctx *Rp = T->R;
+	const struct render_opts *oo = Rp->o;
+	const struct rform *rf = Rp->rf;
+	int bs = oo->block_size;
+	(void)thread;
+	struct tctx tc;
+	uint64_t tc_reported = 0;
+	trace_ctx_init(&tc, rf, oo->quality, oo->alpha);
+	/* this frame is near the top of the thread's stack */
+	uintptr_t top = (uintptr_t)&tc;
+	if (top > T->stack)
+		tc.stack_floor = top - T->stack + T->reserve;
+	struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
+	unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
+	for (;;) {
+		long b;
+#pragma omp atomic capture
+		b = T->next_block++;
+		if (b >= T->nblocks)
+			break;
+		if (cancelled(oo))
+			continue;
+		int x0 = (int)(b % T->nbx) * bs, y0 = (int)(b / T->nbx) * bs;
+		int w = Rp->W - x0 < bs ? Rp->W - x0 : bs, h = Rp->H - y0 < bs ? Rp->H - y0 : bs;
+		if (oo->region_x1 > 0 && (x0 + w <= oo->region_x0 || x0 >= oo->region_x1 ||
+					  y0 + h <= oo->region_y0 || y0 >= oo->region_y1))
+			continue;
+		if (oo->spp > 0 || oo->aa_method == 0)
+			block_plain(Rp, &tc, T->out, x0, y0, w, h);
+		else if (oo->aa_method == 1)
+			block_m1(Rp, &tc, T->out, x0, y0, w, h, buf, dn);
+		else
+			block_m2(Rp, &tc, T->out, x0, y0, w, h, buf);
+		long d;
+#pragma omp atomic capture
+		d = ++T->done_blocks;
+		if (oo->progress) {
+			uint64_t tr = tc.rays_camera + tc.rays_shadow + tc.rays_reflected + tc.rays_refracted;
+			pthread_mutex_lock(&T->lock);
+			T->rays_done += tr - tc_reported;
+			oo->progress(oo->progress_ud, (double)d / (double)T->todo_blocks, T->rays_done);
+			pthread_mutex_unlock(&T->lock);
+			tc_reported = tr;
+		}
+	}
+	free(buf);
+	free(dn);
+	trace_ctx_release(&tc);
+	pthread_mutex_lock(&T->lock);
+	T->st->rays_camera += tc.rays_camera;
+	T->st->rays_shadow += tc.rays_shadow;
+	T->st->rays_reflected += tc.rays_reflected;
+	T->st->rays_refracted += tc.rays_refracted;
+	T->st->tests_bvh_node += tc.tests_node;
+	T->st->tests_primitive += tc.tests_prim;
+	pthread_mutex_unlock(&T->lock);
+}
+
+/* trace_containers_at for the camera, on a stack that holds the CSG tests */
+struct cam_job {
+	const struct rform *rf;
+	struct containers *out;
+};
+
+static void cam_containers(void *arg, int i)
+{
+	struct cam_job *j = arg;
+	(void)i;
+	trace_containers_at(j->rf, v3(0, 0, 0), j->out);
+}
 
 bool render_frame(const struct rform *rf, const struct render_opts *o, struct image *out,
 		  struct render_stats *stats, char *err, size_t errlen)
@@ -462,7 +635,9 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	R.aa_gamma = 1.0 / 2.5;
 	if (rf->gamma_mode == GAMMA_ASSUMED)
 		R.aa_gamma = rf->assumed_gamma / 2.5;
-	trace_containers_at(rf, v3(0, 0, 0), &R.cam_cont);
+	size_t reserve, stack = render_stack(rf, &reserve);
+	struct cam_job cj = { rf, &R.cam_cont };
+	team_run(1, stack, cam_containers, &cj);
 
 	/* a block larger than the image renders exactly like the whole image */
 	int maxdim = R.W > R.H ? R.W : R.H;
@@ -481,67 +656,28 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 		threads = (int)nblocks;
 	if (threads < 1)
 		threads = 1;
-	long done_blocks = 0, todo_blocks = nblocks;
+	long todo_blocks = nblocks;
 	if (oo.region_x1 > 0) {
 		int bx0 = oo.region_x0 / bs, bx1 = (oo.region_x1 + bs - 1) / bs;
 		int by0 = oo.region_y0 / bs, by1 = (oo.region_y1 + bs - 1) / bs;
 		todo_blocks = (long)(bx1 - bx0) * (by1 - by0);
 	}
-	uint64_t rays_done = 0; /* all threads' rays, for the progress line */
 	bool stop = false;
 	memset(out->px, 0, (size_t)R.W * (size_t)R.H * 4 * sizeof(float));
 
-	team_starting(true);
-#pragma omp parallel num_threads(threads)
-	{
-		team_starting(false);
-		struct tctx tc;
-		uint64_t tc_reported = 0;
-		trace_ctx_init(&tc, rf, oo.quality, oo.alpha);
-		struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
-		unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
-#pragma omp for schedule(dynamic, 1)
-		for (long b = 0; b < nblocks; b++) {
-			if (cancelled(&oo))
-				continue;
-			int x0 = (int)(b % nbx) * bs, y0 = (int)(b / nbx) * bs;
-			int w = R.W - x0 < bs ? R.W - x0 : bs, h = R.H - y0 < bs ? R.H - y0 : bs;
-			if (oo.region_x1 > 0 && (x0 + w <= oo.region_x0 || x0 >= oo.region_x1 ||
-						 y0 + h <= oo.region_y0 || y0 >= oo.region_y1))
-				continue;
-			if (oo.spp > 0 || oo.aa_method == 0)
-				block_plain(&R, &tc, out, x0, y0, w, h);
-			else if (oo.aa_method == 1)
-				block_m1(&R, &tc, out, x0, y0, w, h, buf, dn);
-			else
-				block_m2(&R, &tc, out, x0, y0, w, h, buf);
-			long d;
-#pragma omp atomic capture
-			d = ++done_blocks;
-			if (oo.progress) {
-				uint64_t tr = tc.rays_camera + tc.rays_shadow + tc.rays_reflected + tc.rays_refracted;
-#pragma omp critical(strahl_progress)
-				{
-					rays_done += tr - tc_reported;
-					oo.progress(oo.progress_ud, (double)d / (double)todo_blocks, rays_done);
-				}
-				tc_reported = tr;
-			}
-		}
-		free(buf);
-		free(dn);
-		trace_ctx_release(&tc);
-#pragma omp critical(strahl_stats)
-		{
-			st.rays_camera += tc.rays_camera;
-			st.rays_shadow += tc.rays_shadow;
-			st.rays_reflected += tc.rays_reflected;
-			st.rays_refracted += tc.rays_refracted;
-			st.tests_bvh_node += tc.tests_node;
-			st.tests_primitive += tc.tests_prim;
-		}
-	}
-	team_starting(false);
+	struct render_team T;
+	memset(&T, 0, sizeof T);
+	T.R = &R;
+	T.out = out;
+	T.st = &st;
+	T.nbx = nbx;
+	T.nblocks = nblocks;
+	T.todo_blocks = todo_blocks;
+	T.stack = stack;
+	T.reserve = reserve;
+	pthread_mutex_init(&T.lock, NULL);
+	team_run(threads, T.stack, render_worker, &T);
+	pthread_mutex_destroy(&T.lock);
 	if (cancelled(&oo))
 		stop = true;
 	else if (oo.progress)

@@ -472,12 +472,26 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 	return S;
 }
 
+/* where the stack is now (it grows down) */
+static inline const void *trace_stack_here(void)
+{
+#if defined(__GNUC__)
+	return __builtin_frame_address(0);
+#else
+	char here;
+	const char *volatile p = &here;
+	return p;
+#endif
+}
+
 struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 			enum ray_type type, const struct containers *cont, double *depth)
 {
 	struct col5 black = { 0, 0, 0, 0, 0 };
 	*depth = INFINITY;
 	if (level > c->rf->max_trace_level || weight < c->rf->adc_bailout)
+		return black;
+	if ((uintptr_t)trace_stack_here() < c->stack_floor)
 		return black;
 	struct hit h;
 	/* fog acts on rays travelling through the atmosphere: inside hollow

@@ -53,6 +53,11 @@ struct tctx {
 	const struct rprim **occ;
 	const struct rprim **occ_slot;
 	const struct rprim *hit_prim; /* set by an any-hit intersection */
+	/* the lowest stack address trace_level may start at, with room below
+	 * for one ray's intersection and shading (0: no limit): past it a ray
+	 * is cut as at max_trace_level (render.c sizes the stacks so that no
+	 * depth the limits allow reaches it) */
+	uintptr_t stack_floor;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);

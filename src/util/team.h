@@ -9,7 +9,14 @@
 #define STRAHL_UTIL_TEAM_H
 
 #include <stdbool.h>
+#include <stddef.h>
 
 void team_starting(bool on);
+
+/* fn(arg, i) for i = 0 .. n - 1, each on a thread of its own with a stack
+ * of `stack` bytes (at least; OMP_STACKSIZE when that asks for more), and
+ * back when all have returned.  A thread that cannot start: strahl's
+ * message above and exit 3. */
+void team_run(int n, size_t stack, void (*fn)(void *arg, int i), void *arg);
 
 #endif
