@@ -94,14 +94,17 @@ static inline void grow3(vec3 *lo, vec3 *hi, const vec3 *a, const vec3 *b)
 	hi->z = b->z > hi->z ? b->z : hi->z;
 }
 
+/* The bin of centre c: 0 for a NaN or a value below the first (the bin
+ * the conversion of a NaN, INT_MIN, has always ended in), clamped before
+ * the conversion, which is undefined for a NaN. */
 static inline int bin_of(double c, double cmin, double sc)
 {
-	int b = (int)((c - cmin) * sc);
-	if (b >= NBINS)
-		b = NBINS - 1;
-	if (b < 0)
-		b = 0;
-	return b;
+	double x = (c - cmin) * sc;
+	if (!(x >= 0))
+		return 0;
+	if (x >= NBINS)
+		return NBINS - 1;
+	return (int)x;
 }
 
 /* as v3_min/v3_max, for boxes that are never NaN (see grow3) */
@@ -199,9 +202,7 @@ static size_t partition(struct bbuild *B, size_t first, size_t count, struct bb 
 		size_t i = first, j = first + count;
 		while (i < j) {
 			double c = v3_comp(cen_of(&B->it[i]), axis);
-			int b = (int)((c - cmin) * sc);
-			if (b >= NBINS)
-				b = NBINS - 1;
+			int b = bin_of(c, cmin, sc);
 			if (b <= bin) {
 				i++;
 			} else {
