@@ -94,6 +94,8 @@ static void top_push(struct top_stack *s, const struct scene_object *so, struct 
 
 static size_t count_top(const struct scene_object *so)
 {
+	if (!splits(so))
+		return 1;
 	size_t n = 0;
 	struct top_stack s = { NULL, 0, 0 };
 	struct inherit none;
@@ -115,6 +117,12 @@ static size_t count_top(const struct scene_object *so)
 static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
 {
 	struct rform *rf = L->rf;
+	if (!splits(top)) {
+		struct robj *o = lower_obj(L, top, top_in);
+		if (o)
+			rf->obj[rf->nobj++] = o;
+		return;
+	}
 	struct top_stack s = { NULL, 0, 0 };
 	top_push(&s, top, top_in);
 	while (s.n) {

@@ -557,21 +557,35 @@ struct gi_item {
 	const struct texture *tex;
 };
 
+/* the ior the top finish of so (texture tex inherited) writes, else cur */
+static double top_ior(const struct lctx *L, const struct scene_object *so,
+		      const struct texture **tex, double cur)
+{
+	if (so->texture)
+		*tex = so->texture;
+	const struct texture *t = *tex ? *tex : L->sc->default_texture;
+	if (t && t->nlayers && t->layers[0].finish && t->layers[0].finish->legacy_ior != 0)
+		cur = t->layers[0].finish->legacy_ior;
+	return cur;
+}
+
 static double group_ior(const struct lctx *L, const struct scene_object *so,
 			const struct texture *tex, double cur)
 {
-	/* in the order of a recursive walk (parent, then each member's
-	 * subtree), on a heap stack: the depth is the scene's */
+	cur = top_ior(L, so, &tex, cur);
+	if (so->kind < SHAPE_UNION)
+		return cur;
+	/* the members' subtrees in the order of a recursive walk, on a heap
+	 * stack: the depth is the scene's */
 	size_t n = 0, cap = 16;
 	struct gi_item *st = xmalloc(cap * sizeof *st);
 	st[n++] = (struct gi_item){ so, tex };
+	bool root = true;
 	while (n) {
 		struct gi_item e = st[--n];
-		if (e.so->texture)
-			e.tex = e.so->texture;
-		const struct texture *t = e.tex ? e.tex : L->sc->default_texture;
-		if (t && t->nlayers && t->layers[0].finish && t->layers[0].finish->legacy_ior != 0)
-			cur = t->layers[0].finish->legacy_ior;
+		if (!root)
+			cur = top_ior(L, e.so, &e.tex, cur);
+		root = false;
 		if (e.so->kind < SHAPE_UNION)
 			continue;
 		for (size_t i = e.so->u.csg.n; i-- > 0;) {
