@@ -176,6 +176,19 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
 	lx_push(L, TK_STR)->u.str = ls;
 }
 
+static size_t lx_input(struct lexer *L, char *buf, size_t max)
+{
+	size_t k = L->len - L->rd;
+	char *p, *end;
+	if (k > max)
+		k = max;
+	memcpy(buf, L->text + L->rd, k);
+	L->rd += k;
+	for (p = buf, end = buf + k; (p = memchr(p, 0, (size_t)(end - p))) != NULL; p++)
+		*p = 0x1a;
+	return k;
+}
+
 #define YY_USER_ACTION { if (yyextra->abort) yyterminate(); \
 	yyextra->tline = yyextra->line; yyextra->tcol = yyextra->col; }
 /* Each rule moves the position past its text: only blanks, comments and
@@ -183,12 +196,24 @@ static void lx_string(struct lexer *L, const char *s, size_t n)
  * column (LX_COLS; most of a scene file's tokens). */
 #define LX_LINES lx_advance(yyextra, yytext, (size_t)yyleng)
 #define LX_COLS { yyextra->col += (uint32_t)yyleng; yyextra->prev = 0; }
+/* the offset in the text of the current match (yytext lies in flex's
+ * buffer, which holds the text's bytes [rd - yy_n_chars, rd)) */
+#define LX_OFF (yyextra->rd - (size_t)yyg->yy_n_chars + \
+		(size_t)(yytext - YY_CURRENT_BUFFER_LVALUE->yy_ch_buf))
 /* a batch of the stream is complete: return, to resume after this token */
 #define YY_BREAK if (yyextra->n >= yyextra->lim) return 1; break;
-#define YY_INPUT(buf, result, max) { \
-	struct lexer *L_ = yyextra; size_t k_ = L_->len - L_->rd; \
-	if (k_ > (size_t)(max)) k_ = (size_t)(max); \
-	memcpy(buf, L_->text + L_->rd, k_); L_->rd += k_; result = (int)k_; }
+/* Linear time (issue 21):
+ * - flex reads at most YY_READ_BUF_SIZE bytes per refill and rescans the
+ *   token matched so far after each; a token longer than the buffer (a
+ *   long comment line) then costs its length at every refill.  Reads that
+ *   fill the whole buffer let it double instead: O(log n) refills.
+ * - NUL is flex's end-of-buffer mark: each NUL inside a match sends it back
+ *   to rescan the match from its start.  The scanner's copy of the text has
+ *   every NUL turned into 0x1a, which every rule treats as NUL (blanks,
+ *   comments, strings; lx_string takes a literal's bytes from the text
+ *   itself, so a string keeps its NULs). */
+#define YY_READ_BUF_SIZE (1 << 30)
+#define YY_INPUT(buf, result, max) { result = (int)lx_input(yyextra, buf, (size_t)(max)); }
 %}
 
 DIG   [0-9]
@@ -241,7 +266,7 @@ BL    [ \t]*
 			  else
 				lx_push(yyextra, TK_WORD)->u.name =
 					names_intern(yyextra->names, yytext, n); }
-\"([^"\\]|\\[^\r\n])*\"  { LX_LINES; lx_string(yyextra, yytext + 1, (size_t)yyleng - 2); }
+\"([^"\\]|\\[^\r\n])*\"  { LX_LINES; lx_string(yyextra, yyextra->text + LX_OFF + 1, (size_t)yyleng - 2); }
 \"([^"\\]|\\[^\r\n])*\\[\r\n] { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
 				   "unterminated string literal (backslash before the end of the line)"); }
 \"([^"\\]|\\[^\r\n])*\\?  { LX_LINES; lx_error(yyextra, yyextra->tline, yyextra->tcol,
