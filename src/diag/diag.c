@@ -5,29 +5,71 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* Find line `line` (1-based) with the scanner's rules: LF, CR, CRLF and LFCR
- * each end one line. */
-static const char *find_line(const char *t, size_t len, unsigned line, size_t *n)
+/* The line table of text: LF, CR, CRLF and LFCR each end one line (the
+ * scanner's rules).  Built once per file (at most 4 kept). */
+static const struct diag_lines *line_table(struct diag *d, const char *t, size_t len)
 {
-	size_t i = 0;
-	unsigned l = 1;
-	while (l < line && i < len) {
-		char c = t[i++];
-		if (c == '\n' || c == '\r') {
+	struct diag_lines *e;
+	size_t i, cap = 64, n = 0;
+	unsigned k;
+	for (k = 0; k < sizeof d->lines / sizeof *d->lines; k++)
+		if (d->lines[k].start && d->lines[k].text == t && d->lines[k].len == len)
+			return &d->lines[k];
+	e = &d->lines[d->lines_next++ % (sizeof d->lines / sizeof *d->lines)];
+	free(e->start);
+	e->start = NULL;
+	{
+		size_t *st = malloc(cap * sizeof *st);
+		if (!st)
+			return NULL;
+		st[n++] = 0;
+		for (i = 0; i < len;) {
+			char c = t[i++];
+			if (c != '\n' && c != '\r')
+				continue;
 			if (i < len && (t[i] == '\n' || t[i] == '\r') && t[i] != c)
 				i++;
-			l++;
+			if (n == cap) {
+				size_t *ns = realloc(st, cap * 2 * sizeof *st);
+				if (!ns) {
+					free(st);
+					return NULL;
+				}
+				st = ns;
+				cap *= 2;
+			}
+			st[n++] = i;
 		}
+		e->start = st;
 	}
-	if (l != line)
+	e->text = t;
+	e->len = len;
+	e->n = n;
+	return e;
+}
+
+/* Find line `line` (1-based) of t; *n: its length. */
+static const char *find_line(struct diag *d, const char *t, size_t len, unsigned line, size_t *n)
+{
+	const struct diag_lines *e = line_table(d, t, len);
+	size_t s, end;
+	if (!e || line == 0 || line > e->n)
 		return NULL;
-	{
-		size_t j = i;
-		while (j < len && t[j] != '\n' && t[j] != '\r')
-			j++;
-		*n = j - i;
+	s = e->start[line - 1];
+	end = line < e->n ? e->start[line] : len;
+	while (end > s && (t[end - 1] == '\n' || t[end - 1] == '\r'))
+		end--;
+	*n = end - s;
+	return t + s;
+}
+
+void diag_release(struct diag *d)
+{
+	unsigned k;
+	for (k = 0; k < sizeof d->lines / sizeof *d->lines; k++) {
+		free(d->lines[k].start);
+		d->lines[k].start = NULL;
 	}
-	return t + i;
 }
 
 void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const char *fmt, va_list ap)
@@ -35,9 +77,16 @@ void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const cha
 	static const char *const word[] = { "error", "warning", "note" };
 	static const char *const col[] = { "\033[1;31m", "\033[1;35m", "\033[1;36m" };
 	const struct diag_file *f = NULL;
-	FILE *o = d->out ? d->out : stderr;
+	FILE *out = d->out ? d->out : stderr, *o;
+	char *buf = NULL;
+	size_t nbuf = 0;
 	if (d->before && d->before(d->user))
 		return;
+	/* the message is made whole, then written at once: stderr is
+	 * unbuffered, and a caret line was a write per column */
+	o = open_memstream(&buf, &nbuf);
+	if (!o)
+		o = out;
 	if (lv == DIAG_ERROR)
 		d->nerrors++;
 	else if (lv == DIAG_WARNING)
@@ -64,7 +113,7 @@ void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const cha
 	if (f && f->text && !(lv == DIAG_NOTE && d->last_file == loc.file && d->last_line == loc.line &&
 			       d->last_col == loc.col)) {
 		size_t n = 0, i;
-		const char *s = find_line(f->text, f->len, loc.line, &n);
+		const char *s = find_line(d, f->text, f->len, loc.line, &n);
 		if (s) {
 			size_t from = 0, c = loc.col ? loc.col - 1 : 0;
 			const char *dots = "";
@@ -88,6 +137,11 @@ void diag_vmsg(struct diag *d, enum diag_level lv, struct src_loc loc, const cha
 			else
 				fputs("^\n", o);
 		}
+	}
+	if (o != out) {
+		if (fclose(o) == 0)
+			fwrite(buf, 1, nbuf, out);
+		free(buf);
 	}
 }
 

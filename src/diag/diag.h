@@ -28,7 +28,19 @@ struct diag {
 	/* run before each message; nonzero: the message is dropped */
 	bool (*before)(void *user);
 	unsigned last_file, last_line, last_col; /* of the last error or warning */
+	/* where each line starts, for the files messages were about (diag.c):
+	 * a message costs its line, not the text before it */
+	struct diag_lines {
+		const char *text;
+		size_t len;
+		size_t *start; /* start[i]: offset of line i + 1 */
+		size_t n;
+	} lines[4];
+	unsigned lines_next;
 };
+
+/* Free the line tables (the diag itself is the caller's). */
+void diag_release(struct diag *d);
 
 /* Print one diagnostic.  loc.line == 0 means "no location" (no prefix
  * beyond "strahl:"). */

@@ -109,10 +109,11 @@ static void compile_run(struct job *job)
 	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
 		struct src_loc none = { 0, 0, 0 };
 		diag_msg(&F->err.diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
-			 strerror(errno));
+			 read_error(o->path ? o->path : "-", errno));
 		r->io_error = true;
 		r->nerrors = 1;
 		scene_free(F->scene);
+		diag_release(&F->err.diag);
 		arena_free(F->arena);
 		job->ok = false;
 		return;
@@ -199,6 +200,7 @@ static void compile_run(struct job *job)
 	free(F->ex.yy_ctx);
 	free(F->ev.rng);
 	free(F->err.brace);
+	diag_release(&F->err.diag);
 	arena_free(F->arena);
 	job->ok = r->nerrors == 0;
 }

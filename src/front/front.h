@@ -145,6 +145,7 @@ struct front {
 		size_t smark;            /* where the current top-level statement began */
 		bool settled;            /* its lexical errors are reported */
 		bool lexstop;            /* and they stopped the compilation */
+		struct path_set *fset, *dset; /* files[] and res->deps by path (source.c) */
 	} src;
 
 	/* the token stream (stream.c): readers, pushed-back tokens */

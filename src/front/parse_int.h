@@ -106,6 +106,10 @@ void front_eval_env(struct front *F);
 
 /* source.c */
 bool read_all(const char *path, char **text, size_t *len, bool *mapped);
+/* why read_all(path) failed (errno e): what the path is when it is there
+ * but no regular file (a directory, FIFO, device), else strerror(e) */
+const char *read_error(const char *path, int e);
+const char *file_kind(const char *path); /* "a directory", ...; NULL: regular or none */
 void src_free(struct srcfile *f);
 unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file);
 void stream_mark(struct front *F);
@@ -113,6 +117,8 @@ void stream_settle(struct front *F);
 bool diag_before(void *user);
 void stream_fill(struct front *F, size_t need);
 char *find_include(struct front *F, const char *name, unsigned from);
+/* the same; *kind: what a path it found that is no regular file is */
+char *find_include_kind(struct front *F, const char *name, unsigned from, const char **kind);
 void add_dep(struct front *F, const char *path);
 void dir_include(struct front *F, struct src_loc at);
 

@@ -30,6 +30,107 @@ static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, co
 	return F->err.stop;
 }
 
+/* ---- paths already seen: files[] and the dependencies, in O(1) ---------- */
+
+struct path_set {
+	uint32_t *slot; /* index + 1, 0: empty */
+	size_t cap, n;
+};
+
+static size_t path_hash(const char *s)
+{
+	size_t h = 2166136261u;
+	for (; *s; s++)
+		h = (h ^ (unsigned char)*s) * 16777619u;
+	return h;
+}
+
+/* the index of path in set (names[i] the path of index i), or SIZE_MAX */
+static size_t pset_find(const struct path_set *set, const char *const *names, size_t stride,
+			const char *path)
+{
+	size_t i;
+	if (!set || !set->cap)
+		return SIZE_MAX;
+	for (i = path_hash(path) & (set->cap - 1); set->slot[i]; i = (i + 1) & (set->cap - 1)) {
+		size_t k = set->slot[i] - 1;
+		if (strcmp(*(const char *const *)(const void *)((const char *)names + k * stride), path) == 0)
+			return k;
+	}
+	return SIZE_MAX;
+}
+
+static void pset_add(struct arena *a, struct path_set **setp, const char *const *names, size_t stride,
+		     size_t idx)
+{
+	struct path_set *set = *setp;
+	size_t i;
+	if (!set)
+		set = *setp = arena_alloc(a, sizeof *set);
+	if (idx >= UINT32_MAX)
+		oom_fail();
+	if ((set->n + 1) * 2 > set->cap) {
+		size_t nc = set->cap ? set->cap * 2 : 64, k;
+		uint32_t *ns = arena_alloc(a, nc * sizeof *ns);
+		memset(ns, 0, nc * sizeof *ns);
+		for (k = 0; k < set->cap; k++) {
+			if (set->slot[k]) {
+				const char *p = *(const char *const *)(const void *)((const char *)names +
+					(set->slot[k] - 1) * stride);
+				for (i = path_hash(p) & (nc - 1); ns[i]; i = (i + 1) & (nc - 1))
+					;
+				ns[i] = set->slot[k];
+			}
+		}
+		set->slot = ns;
+		set->cap = nc;
+	}
+	{
+		const char *p = *(const char *const *)(const void *)((const char *)names + idx * stride);
+		for (i = path_hash(p) & (set->cap - 1); set->slot[i]; i = (i + 1) & (set->cap - 1))
+			;
+	}
+	set->slot[i] = (uint32_t)(idx + 1);
+	set->n++;
+}
+
+/* What a path that is there but no regular file is, for the message; NULL
+ * for a regular file or none. */
+const char *file_kind(const char *path)
+{
+	struct stat st;
+	if (stat(path, &st) != 0 || S_ISREG(st.st_mode))
+		return NULL;
+	if (S_ISDIR(st.st_mode))
+		return "a directory";
+	if (S_ISFIFO(st.st_mode))
+		return "a FIFO";
+	if (S_ISCHR(st.st_mode))
+		return "a character device";
+	if (S_ISBLK(st.st_mode))
+		return "a block device";
+	if (S_ISSOCK(st.st_mode))
+		return "a socket";
+	return "not a regular file";
+}
+
+/* why read_all(path) failed, errno e */
+const char *read_error(const char *path, int e)
+{
+	static const char *const what[] = { "a directory", "a FIFO", "a character device",
+					    "a block device", "a socket", "not a regular file" };
+	static const char *const msg[] = {
+		"it is a directory, not a regular file", "it is a FIFO, not a regular file",
+		"it is a character device, not a regular file", "it is a block device, not a regular file",
+		"it is a socket, not a regular file", "it is not a regular file" };
+	const char *k = strcmp(path, "-") ? file_kind(path) : NULL;
+	size_t i;
+	for (i = 0; k && i < sizeof what / sizeof *what; i++)
+		if (strcmp(k, what[i]) == 0)
+			return msg[i];
+	return strerror(e);
+}
+
 bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 {
 	FILE *f;
@@ -38,8 +139,14 @@ bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 	*mapped = false;
 	if (strcmp(path, "-") != 0) {
 		struct stat st;
-		int fd = open(path, O_RDONLY);
-		if (fd >= 0 && fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size >= (off_t)MAP_MIN &&
+		int fd = open(path, O_RDONLY | O_NONBLOCK); /* a FIFO must not block the open */
+		if (fd >= 0 && fstat(fd, &st) == 0 && !S_ISREG(st.st_mode)) {
+			/* a directory, FIFO or device (/dev/zero): refused, never read */
+			close(fd);
+			errno = EINVAL;
+			return false;
+		}
+		if (fd >= 0 && st.st_size >= (off_t)MAP_MIN &&
 		    (uintmax_t)st.st_size < SIZE_MAX / 2 && (buf = lex_map_text(fd, (size_t)st.st_size)) != NULL) {
 			close(fd);
 			*text = buf;
@@ -47,19 +154,25 @@ bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 			*mapped = true;
 			return true;
 		}
-		if (fd >= 0)
+		if (fd >= 0) {
+			/* a small file: its size, not a fixed 128 KiB (16k include files) */
+			cap = (size_t)st.st_size + 1;
+			buf = xmalloc(cap + 1);
 			close(fd);
+		}
 	}
 	if (strcmp(path, "-") == 0)
 		f = stdin;
 	else
 		f = fopen(path, "rb");
-	if (!f)
+	if (!f) {
+		free(buf);
 		return false;
+	}
 	for (;;) {
 		size_t k;
-		if (cap - n < 65536) {
-			cap = cap ? cap * 2 : 65536 * 2;
+		if (cap - n < 1) {
+			cap = cap < 65536 ? 65536 * 2 : cap * 2;
 			buf = xrealloc(buf, cap + 1);
 		}
 		k = fread(buf + n, 1, cap - n, f);
@@ -101,6 +214,8 @@ unsigned add_file(struct front *F, const char *path, char *text, size_t len, boo
 	}
 	idx = (unsigned)F->src.nfiles++;
 	F->src.files[idx].path = arena_strdup(F->arena, path);
+	pset_add(F->arena, &F->src.fset, (const char *const *)(const void *)&F->src.files[0].path,
+		 sizeof *F->src.files, idx);
 	F->src.files[idx].text = text;
 	F->src.files[idx].len = len;
 	F->src.files[idx].mapped = mapped;
@@ -211,10 +326,18 @@ void stream_fill(struct front *F, size_t need)
 		longjmp(*F->err.recover, 1);
 }
 
-static bool file_exists(const char *p)
+/* a regular file; *kind: what the first path that is there but no regular
+ * file is (a folder, a FIFO, a device), for "cannot find" */
+static bool file_exists(const char *p, const char **kind)
 {
 	struct stat st;
-	return stat(p, &st) == 0 && S_ISREG(st.st_mode);
+	if (stat(p, &st) != 0)
+		return false;
+	if (S_ISREG(st.st_mode))
+		return true;
+	if (!*kind)
+		*kind = file_kind(p);
+	return false;
 }
 
 static char *path_join(const char *dir, const char *name)
@@ -228,12 +351,12 @@ static char *path_join(const char *dir, const char *name)
 	return p;
 }
 
-static char *try_dir(const char *dir, const char *name)
+static char *try_dir(const char *dir, const char *name, const char **kind)
 {
 	size_t n = strlen(name);
 	char *p = dir ? path_join(dir, name) : xstrdup(name);
 	char *q;
-	if (file_exists(p))
+	if (file_exists(p, kind))
 		return p;
 	if (n >= 4 && strcmp(name + n - 4, ".inc") == 0) {
 		free(p);
@@ -242,26 +365,26 @@ static char *try_dir(const char *dir, const char *name)
 	q = xmalloc(strlen(p) + 5);
 	sprintf(q, "%s.inc", p);
 	free(p);
-	if (file_exists(q))
+	if (file_exists(q, kind))
 		return q;
 	free(q);
 	return NULL;
 }
 
-static char *find_include_pov(struct front *F, const char *name);
+static char *find_include_pov(struct front *F, const char *name, const char **kind);
 
 /* name in the folder of source file from */
-static char *try_own_dir(struct front *F, const char *name, unsigned from)
+static char *try_own_dir(struct front *F, const char *name, unsigned from, const char **kind)
 {
 	const char *fp = F->src.files[from].path;
 	const char *sl = strrchr(fp, '/');
 	char *dir, *p;
 	if (!sl)
-		return try_dir(NULL, name);
+		return try_dir(NULL, name, kind);
 	dir = xmalloc((size_t)(sl - fp) + 1);
 	memcpy(dir, fp, (size_t)(sl - fp));
 	dir[sl - fp] = 0;
-	p = try_dir(dir, name);
+	p = try_dir(dir, name, kind);
 	free(dir);
 	return p;
 }
@@ -270,26 +393,34 @@ static char *try_own_dir(struct front *F, const char *name, unsigned from)
  * including file's: "dir/b.inc" named in dir/a.inc is ./dir/b.inc), -I,
  * $STRAHL_PATH, POV-Ray's include folder, then, where POV-Ray would fail,
  * the including file's folder; include_own_first looks there first. */
-char *find_include(struct front *F, const char *name, unsigned from)
+char *find_include_kind(struct front *F, const char *name, unsigned from, const char **kind)
 {
 	char *p;
+	*kind = NULL;
 	if (name[0] == '/')
-		return try_dir(NULL, name);
+		return try_dir(NULL, name, kind);
 	if (F->opts->include_own_first)
-		return (p = try_own_dir(F, name, from)) ? p : find_include_pov(F, name);
-	if ((p = try_dir(NULL, name)) || (p = find_include_pov(F, name)) || F->opts->include_pov_order)
+		return (p = try_own_dir(F, name, from, kind)) ? p : find_include_pov(F, name, kind);
+	if ((p = try_dir(NULL, name, kind)) || (p = find_include_pov(F, name, kind)) ||
+	    F->opts->include_pov_order)
 		return p;
-	return try_own_dir(F, name, from);
+	return try_own_dir(F, name, from, kind);
+}
+
+char *find_include(struct front *F, const char *name, unsigned from)
+{
+	const char *kind;
+	return find_include_kind(F, name, from, &kind);
 }
 
 /* -I, $STRAHL_PATH, then POV-Ray's include folder */
-static char *find_include_pov(struct front *F, const char *name)
+static char *find_include_pov(struct front *F, const char *name, const char **kind)
 {
 	char *p;
 	size_t i;
 	const char *env;
 	for (i = 0; i < F->opts->ninclude_dirs; i++)
-		if ((p = try_dir(F->opts->include_dirs[i], name)))
+		if ((p = try_dir(F->opts->include_dirs[i], name, kind)))
 			return p;
 	env = getenv("STRAHL_PATH");
 	while (env && *env) {
@@ -299,25 +430,25 @@ static char *find_include_pov(struct front *F, const char *name)
 			char *dir = xmalloc(n + 1);
 			memcpy(dir, env, n);
 			dir[n] = 0;
-			p = try_dir(dir, name);
+			p = try_dir(dir, name, kind);
 			free(dir);
 			if (p)
 				return p;
 		}
 		env = c ? c + 1 : NULL;
 	}
-	return try_dir("/usr/share/povray-3.7/include", name);
+	return try_dir("/usr/share/povray-3.7/include", name, kind);
 }
 
 void add_dep(struct front *F, const char *path)
 {
 	struct compile_result *r = F->res;
-	size_t i;
-	for (i = 0; i < r->ndeps; i++)
-		if (strcmp(r->deps[i], path) == 0)
-			return;
-	r->deps = xrealloc(r->deps, (r->ndeps + 1) * sizeof *r->deps);
+	if (pset_find(F->src.dset, (const char *const *)r->deps, sizeof *r->deps, path) != SIZE_MAX)
+		return;
+	if ((r->ndeps & (r->ndeps - 1)) == 0) /* a power of two (or 0): double */
+		r->deps = xrealloc(r->deps, (r->ndeps ? r->ndeps * 2 : 1) * sizeof *r->deps);
 	r->deps[r->ndeps++] = xstrdup(path);
+	pset_add(F->arena, &F->src.dset, (const char *const *)r->deps, sizeof *r->deps, r->ndeps - 1);
 }
 
 void dir_include(struct front *F, struct src_loc at)
@@ -327,7 +458,10 @@ void dir_include(struct front *F, struct src_loc at)
 	size_t i;
 	unsigned idx = (unsigned)F->src.nfiles;
 	int k;
-	path = find_include(F, s->s, rd_top(F)->file);
+	const char *kind;
+	path = find_include_kind(F, s->s, rd_top(F)->file, &kind);
+	if (!path && kind)
+		fail_at(F, at, "cannot read include file '%s': it is %s, not a regular file", s->s, kind);
 	if (!path)
 		fail_at(F, at, "cannot find include file '%s'", s->s);
 	for (k = 0; k < F->st.nrd; k++) {
@@ -347,21 +481,19 @@ void dir_include(struct front *F, struct src_loc at)
 		fail_at(F, at, "include files nested more than %d deep (raise it with --max-include-depth)",
 			F->opts->limits.max_include_depth);
 	}
-	for (i = 0; i < F->src.nfiles; i++) {
-		if (strcmp(F->src.files[i].path, path) == 0) {
-			idx = (unsigned)i;
-			break;
-		}
-	}
+	i = pset_find(F->src.fset, (const char *const *)(const void *)&F->src.files[0].path, sizeof *F->src.files,
+		      path);
+	if (i != SIZE_MAX)
+		idx = (unsigned)i;
 	if (idx == F->src.nfiles) {
 		char *text;
 		size_t len;
 		int before = F->err.diag.nerrors;
 		bool mapped;
 		if (!read_all(path, &text, &len, &mapped)) {
-			int e = errno;
+			const char *why = read_error(path, errno);
 			free(path);
-			fail_at(F, at, "cannot open include file '%s': %s", s->s, strerror(e));
+			fail_at(F, at, "cannot open include file '%s': %s", s->s, why);
 		}
 		add_dep(F, path);
 		idx = add_file(F, path, text, len, mapped, false);
