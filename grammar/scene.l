@@ -90,7 +90,7 @@ static inline struct token *lx_push(struct lexer *L, int kind)
 	if (L->n == L->cap)
 		lx_grow(L);
 	t = &L->tok[L->n++];
-	*t = (struct token){ .kind = (uint8_t)kind, .file = (uint16_t)L->file, .line = L->tline, .col = L->tcol };
+	*t = (struct token){ .kind = (uint8_t)kind, .file = (uint32_t)L->file, .line = L->tline, .col = L->tcol };
 	return t;
 }
 

@@ -40,13 +40,15 @@ struct name {
 	struct name *next;    /* hash chain */
 };
 
+/* 24 bytes: the file index is 32 bits wide (any number of include files
+ * gets its own index; add_file refuses the 2^32nd) */
 struct token {
 	uint8_t kind;
 	uint8_t ch;
-	uint16_t file;
+	uint16_t spare;
 	uint32_t line;
 	uint32_t col;
-	uint32_t aux;
+	uint32_t file;
 	union {
 		double num;
 		struct name *name;

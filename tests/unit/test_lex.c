@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "front/keywords.h"
 #include "front/lex.h"
@@ -272,10 +273,111 @@ static void lex_identifiers__same_spelling__are_interned_once(void **state)
 	lx_free(&x);
 }
 
+/* ---- linear time and wide file indices (issue 21) ---------------------- */
+
+static void lex_file_index__past_65535__is_kept_whole(void **state)
+{
+	struct arena *a = arena_new();
+	struct names *nm = names_new(a);
+	struct lex_out o;
+	(void)state;
+	lex_text("a b", 3, 70001, 0, a, nm, NULL, NULL, &o);
+	assert_int_equal(o.n, 3);
+	assert_int_equal(o.tok[0].file, 70001);
+	assert_int_equal(o.tok[2].file, 70001);
+	free(o.tok);
+	arena_free(a);
+}
+
+/* NUL bytes are blanks; in a string literal they are kept, wherever the
+ * literal lies in the scanner's buffer */
+static void lex_nul_bytes__runs_and_in_strings__are_read_as_before(void **state)
+{
+	size_t n = 300000, i, k = 0, nstr = 0;
+	char *t = malloc(n + 64);
+	struct lx x;
+	(void)state;
+	memset(t, 0, n);
+	for (i = 1000; i + 20 < n; i += 7919) { /* strings "a\0b" scattered over NUL runs */
+		memcpy(t + i, "\"a\0b\"", 5);
+		nstr++;
+	}
+	memcpy(t + n, "\nword", 5);
+	lx_run(&x, t, n + 5, 0);
+	assert_int_equal(x.nerr, 0);
+	for (i = 0; i < x.o.n; i++) {
+		if (x.o.tok[i].kind == TK_STR) {
+			assert_int_equal(x.o.tok[i].u.str->len, 3);
+			assert_memory_equal(x.o.tok[i].u.str->s, "a\0b", 3);
+			k++;
+		}
+	}
+	assert_int_equal(k, nstr);
+	assert_int_equal(x.o.tok[x.o.n - 2].kind, TK_WORD);
+	assert_int_equal(x.o.tok[x.o.n - 2].line, 2);
+	assert_int_equal(x.o.tok[x.o.n - 2].col, 1);
+	lx_free(&x);
+	free(t);
+}
+
+/* the least CPU time of 3 scans of text */
+static double lex_cpu(const char *text, size_t len)
+{
+	double best = 1e30;
+	int r;
+	for (r = 0; r < 3; r++) {
+		struct lx x;
+		clock_t c0 = clock();
+		double d;
+		lx_run(&x, text, len, 0);
+		d = (double)(clock() - c0) / CLOCKS_PER_SEC;
+		assert_int_equal(x.nerr, 0);
+		lx_free(&x);
+		if (d < best)
+			best = d;
+	}
+	return best;
+}
+
+/* 4 times the text: less than 8 times the time (quadratic: 16); the 20 ms
+ * are the clock's granularity, not a deadline */
+static void lex_scaling(int fill, const char *head, size_t small)
+{
+	size_t big = 4 * small, h = strlen(head);
+	char *t = malloc(big + h + 16);
+	double t1, t4;
+	memcpy(t, head, h);
+	memset(t + h, fill, small);
+	memcpy(t + h + small, "\nx", 3);
+	t1 = lex_cpu(t, h + small + 2);
+	memset(t + h, fill, big);
+	memcpy(t + h + big, "\nx", 3);
+	t4 = lex_cpu(t, h + big + 2);
+	free(t);
+	if (!(t4 < 8 * t1 + 0.02))
+		fail_msg("%zu bytes: %.3f s, %zu bytes: %.3f s", small, t1, big, t4);
+}
+
+static void lex_time__long_comment_line__is_linear(void **state)
+{
+	(void)state;
+	lex_scaling('x', "//", (size_t)2 << 20);
+}
+
+static void lex_time__nul_run__is_linear(void **state)
+{
+	(void)state;
+	lex_scaling(0, "", (size_t)1 << 19);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(lex_numbers__povray_forms__give_the_values_povray_reads),
+		cmocka_unit_test(lex_file_index__past_65535__is_kept_whole),
+		cmocka_unit_test(lex_nul_bytes__runs_and_in_strings__are_read_as_before),
+		cmocka_unit_test(lex_time__long_comment_line__is_linear),
+		cmocka_unit_test(lex_time__nul_run__is_linear),
 		cmocka_unit_test(lex_number__hex_prefix__is_zero_then_identifier),
 		cmocka_unit_test(lex_number__two_dots__is_a_located_error),
 		cmocka_unit_test(lex_number__overflowing_literal__is_an_error),
