@@ -24,6 +24,8 @@ struct compile_limits {
 	size_t max_string_length;  /* default 1 MiB (literals: 255 as POV-Ray) */
 	size_t max_objects;        /* default 100,000,000 */
 	int max_errors;            /* stop after this many errors; default 20 */
+	size_t max_memory;         /* bytes the scene's memory may take; default
+	                            * half the machine's physical memory */
 };
 
 struct compile_opts {

@@ -226,6 +226,14 @@ static int o_max_str(struct job *j, const char *v)
 	return 0;
 }
 
+static int o_max_mem(struct job *j, const char *v)
+{
+	long n;
+	if (limit_long(v, LONG_MAX >> 20, &n)) return 1;
+	j->co.limits.max_memory = (size_t)n << 20;
+	return 0;
+}
+
 static int o_max_err(struct job *j, const char *v)
 {
 	j->max_errors_given = true;
@@ -282,6 +290,7 @@ static const struct strahl_opt opts[] = {
 	{ "max-nesting", 0, A_REQ, FOR_ALL, o_max_nest, "N", "nested blocks (default 10000)" },
 	{ "max-objects", 0, A_REQ, FOR_ALL, o_max_obj, "N", "objects (default 100000000)" },
 	{ "max-errors", 0, A_REQ, FOR_ALL, o_max_err, "N", "stop after N errors (default 20)" },
+	{ "max-memory", 0, A_REQ, FOR_ALL, o_max_mem, "MIB", "the scene's memory (default half the machine's)" },
 	{ "max-pixels", 0, A_REQ, FOR_ALL, o_max_pix, "N", "picture size limit (default 200000000)" },
 	{ "max-string-length", 0, A_REQ, FOR_ALL, o_max_str, "N", "string length limit (default 1 MiB)" },
 	{ "MD", 0, A_NONE, FOR_RENDER, o_md, NULL, "also write a make dependency file (OUT.d)" },

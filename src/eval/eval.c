@@ -782,11 +782,27 @@ struct lstr *eval_str(struct eval_env *E, const struct ast *n)
 		return acc;
 	}
 	case EV_concat: {
-		const struct ast *e = n->a->list;
-		struct lstr *acc = eval_str(E, e);
-		for (e = e->next; e; e = e->next)
-			acc = concat2(E, acc, eval_str(E, e), l);
-		return acc;
+		/* the parts first, then one copy: pairwise, many parts were
+		 * quadratic in time and memory before the length limit struck */
+		const struct ast *e;
+		size_t np = 0, k = 0, len = 0;
+		struct lstr **part, *r;
+		for (e = n->a->list; e; e = e->next)
+			np++;
+		part = arena_alloc(E->arena, np * sizeof *part);
+		for (e = n->a->list; e; e = e->next, k++) {
+			part[k] = eval_str(E, e);
+			len += part[k]->len;
+			if (len > E->max_string_length)
+				eval_fail(E, l, "string longer than %zu bytes (raise it with --max-string-length)",
+					  E->max_string_length);
+		}
+		r = arena_alloc(E->arena, sizeof *r + len + 1);
+		for (k = 0, len = 0; k < np; len += part[k]->len, k++)
+			memcpy(r->s + len, part[k]->s, part[k]->len);
+		r->s[len] = 0;
+		r->len = (uint32_t)len;
+		return r;
 	}
 	case EV_chr: {
 		double v;

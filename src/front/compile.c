@@ -28,6 +28,7 @@ void compile_opts_default(struct compile_opts *o)
 	o->limits.max_string_length = 1u << 20;
 	o->limits.max_objects = 100000000;
 	o->limits.max_errors = 20;
+	o->limits.max_memory = mem_default();
 	o->diag = stderr;
 }
 
@@ -142,7 +143,9 @@ static void compile_run(struct job *job)
 	apply_defines(F);
 	if (F->err.diag.nerrors == 0 || !F->err.stop) {
 		F->it.parsing = true;
+		mem_budget_start(F);
 		parse_scene(F, &out);
+		mem_budget_stop(F);
 		F->it.parsing = false;
 	}
 	stream_settle(F);

@@ -11,6 +11,7 @@
 #include "diag/diag.h"
 #include "eval/eval.h"
 #include "front/lex.h"
+#include "util/arena.h"
 #include "strahl/compile.h"
 #include "strahl/scene.h"
 
@@ -146,6 +147,7 @@ struct front {
 		bool settled;            /* its lexical errors are reported */
 		bool lexstop;            /* and they stopped the compilation */
 		struct path_set *fset, *dset; /* files[] and res->deps by path (source.c) */
+		struct arena_budget mem;      /* --max-memory, while parsing (source.c) */
 	} src;
 
 	/* the token stream (stream.c): readers, pushed-back tokens */

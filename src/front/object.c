@@ -73,8 +73,14 @@ static bool is_csg(enum shape_kind k)
 
 static struct scene_object *obj_copy(struct front *F, const struct scene_object *s)
 {
-	struct scene_object *o = sa(F, obj_size(s->kind));
+	struct scene_object *o;
 	size_t i;
+	/* a copy is an object too: `#declare O = union { object { O } ... }`
+	 * in a loop must meet --max-objects (issue 21) */
+	if (++F->lang.nobjects > F->opts->limits.max_objects)
+		fail_at(F, F->st.tv_last ? tloc(F->st.tv_last) : s->loc,
+			"more than %zu objects (raise it with --max-objects)", F->opts->limits.max_objects);
+	o = sa(F, obj_size(s->kind));
 	memcpy(o, s, obj_size(s->kind));
 	if (s->nbound) {
 		o->bound = sa(F, s->nbound * sizeof *o->bound);

@@ -110,6 +110,11 @@ bool read_all(const char *path, char **text, size_t *len, bool *mapped);
  * but no regular file (a directory, FIFO, device), else strerror(e) */
 const char *read_error(const char *path, int e);
 const char *file_kind(const char *path); /* "a directory", ...; NULL: regular or none */
+/* --max-memory: the default (half the physical memory), and the limit on
+ * the compiler's and the scene's arenas while the scene is parsed */
+size_t mem_default(void);
+void mem_budget_start(struct front *F);
+void mem_budget_stop(struct front *F);
 void src_free(struct srcfile *f);
 unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file);
 void stream_mark(struct front *F);

@@ -428,17 +428,22 @@ void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
 		/* as POV-Ray's file search: the name with ".ttf" added first,
 		 * then as written */
 		char *path = NULL;
-		const char *err = NULL;
+		const char *err = NULL, *kind = NULL;
 		char *p2;
 		{
 			char *wx = xmalloc(font->len + 5);
 			memcpy(wx, font->s, font->len);
 			memcpy(wx + font->len, ".ttf", 5);
-			path = find_include(F, wx, rd_top(F)->file);
+			path = find_include_kind(F, wx, rd_top(F)->file, &kind);
 			free(wx);
 		}
-		if (!path)
-			path = find_include(F, font->s, rd_top(F)->file);
+		if (!path) {
+			const char *k2;
+			path = find_include_kind(F, font->s, rd_top(F)->file, &k2);
+			kind = kind ? kind : k2;
+		}
+		if (!path && kind)
+			fail_at(F, fl, "cannot read font file '%s': it is %s, not a regular file", font->s, kind);
 		if (!path)
 			fail_at(F, fl, "cannot find font file '%s'", font->s);
 		p2 = sa(F, strlen(path) + 1);

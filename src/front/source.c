@@ -30,6 +30,51 @@ static int lex_err_cb(void *user, unsigned file, unsigned line, unsigned col, co
 	return F->err.stop;
 }
 
+/* ---- --max-memory ---------------------------------------------------------- */
+
+size_t mem_default(void)
+{
+	long pages = sysconf(_SC_PHYS_PAGES), pg = sysconf(_SC_PAGESIZE);
+	if (pages <= 0 || pg <= 0 || (uintmax_t)pages > SIZE_MAX / (uintmax_t)pg)
+		return SIZE_MAX;
+	return (size_t)pages * (size_t)pg / 2;
+}
+
+/* a chunk would take the scene's memory past the limit: a located error
+ * where the parser is, and the compilation stops */
+static void mem_over(void *user, size_t bytes)
+{
+	struct front *F = user;
+	struct src_loc l = { 0, 0, 0 };
+	size_t lim = F->src.mem.limit;
+	F->src.mem.limit = SIZE_MAX; /* what the stop itself needs */
+	if (!F->it.parsing || !F->err.recover)
+		return;
+	if (F->st.tv_last)
+		l = tloc(F->st.tv_last);
+	diag_msg(&F->err.diag, DIAG_ERROR, l,
+		 "the scene needs more than %zu MiB of memory (%zu MiB in use, %zu MiB more asked for; "
+		 "raise it with --max-memory)", lim >> 20, F->src.mem.used >> 20, (bytes + (1u << 20) - 1) >> 20);
+	F->err.stop = true;
+	longjmp(*F->err.recover, 1);
+}
+
+void mem_budget_start(struct front *F)
+{
+	F->src.mem.used = 0;
+	F->src.mem.limit = F->opts->limits.max_memory ? F->opts->limits.max_memory : SIZE_MAX;
+	F->src.mem.over = mem_over;
+	F->src.mem.user = F;
+	arena_set_budget(F->arena, &F->src.mem);
+	arena_set_budget(F->scene->arena, &F->src.mem);
+}
+
+void mem_budget_stop(struct front *F)
+{
+	arena_set_budget(F->arena, NULL);
+	arena_set_budget(F->scene->arena, NULL);
+}
+
 /* ---- paths already seen: files[] and the dependencies, in O(1) ---------- */
 
 struct path_set {

@@ -25,6 +25,7 @@ struct chunk {
 struct arena {
 	struct chunk *head;
 	size_t total;
+	struct arena_budget *budget;
 };
 
 static void (*oom_cleanup)(void);
@@ -133,6 +134,12 @@ void *arena_alloc(struct arena *a, size_t size)
 		cap = size > grow / 4 ? size : grow;
 		if (cap > SIZE_MAX - hdr_size())
 			oom_fail();
+		if (a->budget) {
+			struct arena_budget *b = a->budget;
+			if ((cap > b->limit || b->used > b->limit - cap) && b->over)
+				b->over(b->user, cap); /* before the chunk: it may be huge */
+			b->used += cap;
+		}
 		c = chunk_new(cap);
 		c->size = cap;
 		c->used = 0;
@@ -158,3 +165,10 @@ char *arena_strdup(struct arena *a, const char *s)
 }
 
 size_t arena_bytes(const struct arena *a) { return a->total; }
+
+void arena_set_budget(struct arena *a, struct arena_budget *b)
+{
+	a->budget = b;
+	if (b)
+		b->used += a->total;
+}

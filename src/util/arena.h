@@ -13,6 +13,17 @@ void *arena_alloc(struct arena *a, size_t size);
 char *arena_strdup(struct arena *a, const char *s);
 size_t arena_bytes(const struct arena *a);
 
+/* A limit on the memory of one or more arenas (a scene's, --max-memory):
+ * before a chunk that takes used past limit is allocated, over(user, bytes)
+ * runs; when it returns, the chunk is allocated all the same. */
+struct arena_budget {
+	size_t used, limit;
+	void (*over)(void *user, size_t bytes);
+	void *user;
+};
+/* b NULL: none; the arena's chunks so far count against b */
+void arena_set_budget(struct arena *a, struct arena_budget *b);
+
 /* The one out-of-memory path: prints "strahl: out of memory" and exits with
  * status 3 (after removing any temporary output file). */
 #if defined(__GNUC__)
