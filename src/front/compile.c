@@ -29,6 +29,7 @@ void compile_opts_default(struct compile_opts *o)
 	o->limits.max_string_length = 1u << 20;
 	o->limits.max_objects = 100000000;
 	o->limits.max_errors = 20;
+	o->limits.max_memory = mem_default();
 	o->diag = stderr;
 }
 
@@ -135,10 +136,11 @@ static void compile_run(struct job *job)
 	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
 		struct src_loc none = { 0, 0, 0 };
 		diag_msg(&F->err.diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
-			 strerror(errno));
+			 read_error(o->path ? o->path : "-", errno));
 		r->io_error = true;
 		r->nerrors = 1;
 		scene_free(F->scene);
+		diag_release(&F->err.diag);
 		arena_free(F->arena);
 		job->ok = false;
 		return;
@@ -167,7 +169,9 @@ static void compile_run(struct job *job)
 	apply_defines(F);
 	if (F->err.diag.nerrors == 0 || !F->err.stop) {
 		F->it.parsing = true;
+		mem_budget_start(F);
 		parse_scene(F, &out);
+		mem_budget_stop(F);
 		F->it.parsing = false;
 	}
 	stream_settle(F);
@@ -225,6 +229,7 @@ static void compile_run(struct job *job)
 	free(F->ex.yy_ctx);
 	free(F->ev.rng);
 	free(F->err.brace);
+	diag_release(&F->err.diag);
 	arena_free(F->arena);
 	job->ok = r->nerrors == 0;
 }
