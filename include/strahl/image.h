@@ -91,6 +91,12 @@ struct img_file {
 };
 
 bool img_read(const char *path, struct img_file *out, char *err, size_t errlen);
+/* The most pixels (width x height) img_read accepts, checked against each
+ * file's header before anything is decoded or allocated; the default is
+ * IMG_MAX_PIXELS_DEFAULT (the --max-pixels default). */
+#define IMG_MAX_PIXELS_DEFAULT 200000000L
+void img_set_max_pixels(long n);
+long img_max_pixels(void);
 void img_file_release(struct img_file *f);
 
 #endif

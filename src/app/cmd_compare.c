@@ -2,6 +2,8 @@
  * command; the metrics are image/metrics.c). */
 #include "strahl/cli.h"
 
+#include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
@@ -13,7 +15,8 @@
 
 static const char usage_line[] =
 	"usage: strahl compare [--tolerance T] [--diff OUT.png] [--side-by-side OUT.png]\n"
-	"                      [--min-psnr DB] [--max-bad PCT] [--json] [--quiet] A B\n";
+	"                      [--min-psnr DB] [--max-bad PCT] [--max-pixels N] [--json]\n"
+	"                      [--quiet] A B\n";
 
 static const char help_text[] =
 	"Compare two pictures (PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP, JPEG) and\n"
@@ -25,6 +28,8 @@ static const char help_text[] =
 	"  --side-by-side OUT.png  write A | B | heat map\n"
 	"  --min-psnr DB        exit 1 when the PSNR is below DB\n"
 	"  --max-bad PCT        exit 1 when more than PCT % of the pixels are bad\n"
+	"  --max-pixels N       refuse a picture of more than N pixels, before\n"
+	"                       decoding it (default 200000000)\n"
 	"  --json               print one JSON object instead of the table\n"
 	"  --quiet              print nothing (the exit status tells)\n"
 	"\n"
@@ -256,10 +261,10 @@ int cmd_compare(int argc, char **argv)
 		}
 		/* options with a value: --name VALUE or --name=VALUE */
 		static const char *const valued[] = {"--tolerance", "--diff", "--side-by-side", "--min-psnr",
-						     "--max-bad"};
+						     "--max-bad", "--max-pixels"};
 		int k = -1;
 		const char *val = NULL;
-		for (int j = 0; j < 5; j++) {
+		for (int j = 0; j < (int)(sizeof valued / sizeof valued[0]); j++) {
 			size_t n = strlen(valued[j]);
 			if (!strncmp(arg, valued[j], n) && (arg[n] == '\0' || arg[n] == '=')) {
 				k = j;
@@ -277,7 +282,7 @@ int cmd_compare(int argc, char **argv)
 		switch (k) {
 		case 0:
 			if (!parse_tolerance(val, &tolerance))
-				return usage_error("bad tolerance '%s' (N/255 or a fraction 0..1)", val);
+				return usage_error("invalid value '%s' for --tolerance (N/255 or a fraction 0 to 1)", val);
 			break;
 		case 1:
 			diff_path = val;
@@ -287,14 +292,24 @@ int cmd_compare(int argc, char **argv)
 			break;
 		case 3:
 			if (!parse_double(val, &min_psnr))
-				return usage_error("bad --min-psnr '%s' (a number of dB)", val);
+				return usage_error("invalid value '%s' for --min-psnr (a number of dB)", val);
 			have_min_psnr = true;
 			break;
-		default:
+		case 4:
 			if (!parse_double(val, &max_bad) || max_bad < 0)
-				return usage_error("bad --max-bad '%s' (a percentage)", val);
+				return usage_error("invalid value '%s' for --max-bad (a percentage, 0 or more)", val);
 			have_max_bad = true;
 			break;
+		default: {
+			char *end;
+			errno = 0;
+			long n = strtol(val, &end, 10);
+			if (errno || end == val || *end || n < 1)
+				return usage_error("invalid value '%s' for --max-pixels (a whole number, 1 to %ld)",
+						   val, LONG_MAX);
+			img_set_max_pixels(n);
+			break;
+		}
 		}
 	}
 	if (nfiles != 2)

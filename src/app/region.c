@@ -8,6 +8,7 @@
  * of a partial render is the whole picture with the pixels outside the
  * region black (alpha 0): 'strahl merge' puts such files together again,
  * byte-identical to the whole render. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -88,7 +89,8 @@ static const char merge_help[] =
 	"Put the files of a picture's partial renders (+SR +ER +SC +EC, --region)\n"
 	"together into the whole picture: each pixel from the piece that rendered\n"
 	"it (the one piece where it is not black with alpha 0).  The pieces must\n"
-	"have one size and format; OUT gets it.  Pieces that overlap must agree.\n";
+	"have one size and format; OUT gets it.  Pieces that overlap must agree.\n"
+	"  --max-pixels=N   refuse a piece of more than N pixels (default 200000000)\n";
 
 static bool zero_px(const float *p) { return p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0; }
 
@@ -157,6 +159,16 @@ int cmd_merge(int argc, char **argv)
 			out = argv[++i];
 		else if (strncmp(argv[i], "--output=", 9) == 0)
 			out = argv[i] + 9;
+		else if (strncmp(argv[i], "--max-pixels=", 13) == 0) {
+			long lim;
+			if (!parse_int(argv[i] + 13, 1, LONG_MAX, &lim)) {
+				usage_error("merge ", "invalid value '%s' for --max-pixels (a whole number, 1 to %ld)",
+					    argv[i] + 13, LONG_MAX);
+				free(names);
+				return EXIT_USAGE;
+			}
+			img_set_max_pixels(lim);
+		}
 		else if (argv[i][0] == '-' && argv[i][1]) {
 			usage_error("merge ", "unknown option '%s'", argv[i]);
 			free(names);

@@ -212,10 +212,9 @@ bool img_exr_read(const char *path, struct img_file *out, char *err, size_t errl
 			if (bit && chl->entries[i].pixel_type != EXR_PIXEL_HALF)
 				is_float = true;
 		}
-		if (w <= 0 || h <= 0 || w > 65536 || h > 65536) {
-			snprintf(io.msg, sizeof io.msg, "image size %lldx%lld out of range", (long long)w,
-				 (long long)h);
-			rv = EXR_ERR_INVALID_ATTR;
+		if (!img_check_size((long)w, (long)h, path, err, errlen)) {
+			exr_finish(&ctxt);
+			return false;
 		} else if ((have & 7) != 7 && !(have & 16)) {
 			snprintf(io.msg, sizeof io.msg, "no R G B (or Y) channels");
 			rv = EXR_ERR_INVALID_ATTR;

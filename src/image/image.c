@@ -282,14 +282,39 @@ bool img_write(const char *path, const struct image *im, const struct img_write_
 
 /* ---- reading ------------------------------------------------------------ */
 
-bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,
-		    size_t errlen)
+static long max_read_pixels = IMG_MAX_PIXELS_DEFAULT;
+
+void img_set_max_pixels(long n)
+{
+	max_read_pixels = n > 0 ? n : IMG_MAX_PIXELS_DEFAULT;
+}
+
+long img_max_pixels(void)
+{
+	return max_read_pixels;
+}
+
+bool img_check_size(long w, long h, const char *path, char *err, size_t errlen)
 {
 	if (w <= 0 || h <= 0 || w > 65536 || h > 65536) {
 		snprintf(err, errlen, "cannot read '%s': image size %ldx%ld (1 to 65536 a side)", path,
 			 w, h);
 		return false;
 	}
+	if ((double)w * (double)h > (double)max_read_pixels) {
+		snprintf(err, errlen, "cannot read '%s': %ldx%ld pixels (%.0f) exceed the limit of %ld "
+			 "pixels; raise it with --max-pixels", path, w, h, (double)w * (double)h,
+			 max_read_pixels);
+		return false;
+	}
+	return true;
+}
+
+bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,
+		    size_t errlen)
+{
+	if (!img_check_size(w, h, path, err, errlen))
+		return false;
 	/* calloc: a hostile header's huge size costs nothing until data fills it */
 	float *px = calloc((size_t)w * (size_t)h * 4, sizeof(float));
 	if (!px) {
@@ -323,7 +348,17 @@ static bool slurp(FILE *fp, unsigned char **buf, size_t *len, const char *path, 
 		return false;
 	}
 	memcpy(p, *buf, n);
+	/* no picture within the pixel limit is longer (plain 16-bit PPM text
+	 * takes at most 18 bytes a pixel): /dev/zero is not read until memory
+	 * runs out */
+	double most = (double)max_read_pixels * 24.0 + 1048576.0;
 	for (;;) {
+		if ((double)n > most) {
+			free(p);
+			snprintf(err, errlen, "cannot read '%s': longer than any picture of at most %ld pixels; "
+				 "raise the limit with --max-pixels", path, max_read_pixels);
+			return false;
+		}
 		if (n == cap) {
 			unsigned char *q = cap < SIZE_MAX / 2 ? realloc(p, cap * 2) : NULL;
 			if (!q) {

@@ -62,10 +62,15 @@ bool img_jpeg_read(const unsigned char *p, size_t n, const char *path, struct im
 /* true when p..n ends in the TGA 2.0 footer. */
 bool img_tga_has_footer(const unsigned char *p, size_t n);
 
+/* For the readers, from the header before anything else: false with
+ * "cannot read 'PATH': WxH pixels exceed the limit of N (--max-pixels)"
+ * when w*h is over img_max_pixels(), or "image size WxH (1 to 65536 a
+ * side)" when a side is out of range. */
+bool img_check_size(long w, long h, const char *path, char *err, size_t errlen);
 /* For the readers: out's size and a zeroed pixel buffer (every reader sets
  * each pixel's alpha, 1 where the file has none), with
- * "cannot read 'PATH': ..." when the size is 0, over 65536 a side (as for
- * PNG) or the memory is not there. */
+ * "cannot read 'PATH': ..." when img_check_size refuses the size or the
+ * memory is not there. */
 bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char *err,
 		    size_t errlen);
 /* "cannot read 'PATH': WHY" in err, out's pixels released; returns false. */

@@ -233,6 +233,11 @@ bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, s
 	png_read_info(s->png, s->info);
 	png_uint_32 w = png_get_image_width(s->png, s->info);
 	png_uint_32 h = png_get_image_height(s->png, s->info);
+	if (!img_check_size((long)w, (long)h, path, err, errlen)) {
+		png_destroy_read_struct(&s->png, &s->info, NULL);
+		free(s);
+		return false;
+	}
 	int depth = png_get_bit_depth(s->png, s->info);
 	int ctype = png_get_color_type(s->png, s->info);
 	bool has_alpha = (ctype & PNG_COLOR_MASK_ALPHA) || png_get_valid(s->png, s->info, PNG_INFO_tRNS);

@@ -33,7 +33,7 @@ expect 1 "" --quiet --max-bad 0 a.png b.png
 expect 0 "" --quiet --max-bad 0 --tolerance 128/255 a.png b.png
 expect 2 "usage: strahl compare" a.png
 expect 2 "unknown option '--frobnicate'" --frobnicate a.png b.png
-expect 2 "bad tolerance" --tolerance 3x a.png b.png
+expect 2 "invalid value '3x' for --tolerance (N/255 or a fraction 0 to 1)" --tolerance 3x a.png b.png
 expect 2 "needs a value" a.png b.png --min-psnr
 expect 3 "strahl: error: cannot read 'missing.png'" a.png missing.png
 expect 3 "strahl: error: cannot read 'junk.png': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file" junk.png a.png
