@@ -8,10 +8,12 @@
  *   strahl merge -o OUT PIECE...          partial renders into one picture
  *
  * The commands live in src/app/.  Exit status: 0 success, 1 errors in the
- * scene (or images differ), 2 usage errors, 3 I/O or system errors, 130
- * interrupted.
+ * scene (or images differ), 2 usage errors, 3 I/O or system errors (also a
+ * write to standard output that fails), 128 + N stopped by signal N (130
+ * SIGINT, 143 SIGTERM).
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <strings.h>
 #include <sys/stat.h>
@@ -69,6 +71,7 @@ int main(int argc, char **argv)
 		{ "compare", cmd_compare }, { "merge", cmd_merge },
 	};
 	atomic_install_signal_cleanup(&app_interrupted);
+	atexit(app_close_stdout);
 	if (argc < 2) {
 		main_help();
 		return EXIT_USAGE;
@@ -84,10 +87,10 @@ int main(int argc, char **argv)
 	}
 	for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
 		if (strcmp(cmd, cmds[i].name) == 0)
-			return cmds[i].run(argc - 1, argv + 1);
+			return app_exit_status(cmds[i].run(argc - 1, argv + 1));
 	if (pov_command_line(cmd)) {
 		argv[0] = (char *)"render";
-		return cmd_render(argc, argv);
+		return app_exit_status(cmd_render(argc, argv));
 	}
 	usage_error(NULL, "unknown command '%s'", cmd);
 	return EXIT_USAGE;

@@ -27,6 +27,15 @@ void usage_error(const char *cmd, const char *fmt, ...);
 __attribute__((format(printf, 1, 2)))
 #endif
 void app_warning(const char *fmt, ...);
+/* Standard output flushed: 0, or EXIT_IO after (once) "cannot write WHAT to
+ * standard output: REASON" (a full device, a closed pipe). */
+int app_stdout_done(const char *what);
+/* atexit: every write to standard output checked; a failure not reported
+ * yet is, and the status becomes EXIT_IO. */
+void app_close_stdout(void);
+/* EXIT_INTERRUPTED as 128 + the signal that stopped the work (130 for
+ * SIGINT, 143 for SIGTERM); any other status as it is. */
+int app_exit_status(int rc);
 bool parse_int(const char *s, long lo, long hi, long *out);
 bool parse_double(const char *s, double *out);
 double now_seconds(void);
@@ -170,8 +179,11 @@ struct frame_times {
 /* 0 or an exit status; out NULL writes no picture (-F). */
 int pipeline_frame(struct job *j, const char *out, long frame, struct frame_times *ft);
 bool compile_job(struct job *j, struct compile_result *cr, FILE *diag);
-/* The -M file and the picture out (NULL: none) of a rendered frame; 0 or
- * EXIT_IO after a message. */
+/* The picture out (NULL: none) of a rendered frame and, once it is
+ * written, the -M file; 0, EXIT_IO after a message, or EXIT_INTERRUPTED. */
+/* Before the work: out and the -M file are not the scene and can be
+ * written; 0 or an exit status after a message. */
+int outputs_check(const struct job *j, const char *out);
 int write_outputs(struct job *j, const char *out, const struct compile_result *cr, const struct image *im);
 /* cmd_render.c: after args_read, the size limit, the format and the region
  * (0 or an exit status); the name frame (-1: no number) is written to, NULL

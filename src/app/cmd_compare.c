@@ -10,8 +10,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "app/app.h"
 #include "image/metrics.h"
 #include "strahl/image.h"
+#include "util/atomic.h"
 
 static const char usage_line[] =
 	"usage: strahl compare [--tolerance T] [--diff OUT.png] [--side-by-side OUT.png]\n"
@@ -43,7 +45,7 @@ static const char help_text[] =
 #if defined(__GNUC__)
 __attribute__((format(printf, 1, 2)))
 #endif
-static int usage_error(const char *fmt, ...)
+static int cmp_usage(const char *fmt, ...)
 {
 	va_list ap;
 	va_start(ap, fmt);
@@ -55,7 +57,7 @@ static int usage_error(const char *fmt, ...)
 	return 2;
 }
 
-static bool parse_double(const char *s, double *out)
+static bool cmp_double(const char *s, double *out)
 {
 	char *end = NULL;
 	if (!s || !*s)
@@ -79,10 +81,10 @@ static bool parse_tolerance(const char *s, double *out)
 		memcpy(num, s, n);
 		num[n] = '\0';
 		double a, b;
-		if (!parse_double(num, &a) || !parse_double(slash + 1, &b) || b <= 0)
+		if (!cmp_double(num, &a) || !cmp_double(slash + 1, &b) || b <= 0)
 			return false;
 		*out = a / b;
-	} else if (!parse_double(s, out)) {
+	} else if (!cmp_double(s, out)) {
 		return false;
 	}
 	return *out >= 0.0 && *out <= 1.0;
@@ -238,7 +240,7 @@ int cmd_compare(int argc, char **argv)
 		const char *arg = argv[i];
 		if (options_done || arg[0] != '-' || strcmp(arg, "-") == 0) {
 			if (nfiles == 2)
-				return usage_error("too many files: '%s'", arg);
+				return cmp_usage("too many files: '%s'", arg);
 			files[nfiles++] = arg;
 			continue;
 		}
@@ -273,16 +275,16 @@ int cmd_compare(int argc, char **argv)
 			}
 		}
 		if (k < 0)
-			return usage_error("unknown option '%s'", arg);
+			return cmp_usage("unknown option '%s'", arg);
 		if (!val) {
 			if (i + 1 >= argc)
-				return usage_error("option '%s' needs a value", arg);
+				return cmp_usage("option '%s' needs a value", arg);
 			val = argv[++i];
 		}
 		switch (k) {
 		case 0:
 			if (!parse_tolerance(val, &tolerance))
-				return usage_error("invalid value '%s' for --tolerance (N/255 or a fraction 0 to 1)", val);
+				return cmp_usage("invalid value '%s' for --tolerance (N/255 or a fraction 0 to 1)", val);
 			break;
 		case 1:
 			diff_path = val;
@@ -291,13 +293,13 @@ int cmd_compare(int argc, char **argv)
 			sbs_path = val;
 			break;
 		case 3:
-			if (!parse_double(val, &min_psnr))
-				return usage_error("invalid value '%s' for --min-psnr (a number of dB)", val);
+			if (!cmp_double(val, &min_psnr))
+				return cmp_usage("invalid value '%s' for --min-psnr (a number of dB)", val);
 			have_min_psnr = true;
 			break;
 		case 4:
-			if (!parse_double(val, &max_bad) || max_bad < 0)
-				return usage_error("invalid value '%s' for --max-bad (a percentage, 0 or more)", val);
+			if (!cmp_double(val, &max_bad) || max_bad < 0)
+				return cmp_usage("invalid value '%s' for --max-bad (a percentage, 0 or more)", val);
 			have_max_bad = true;
 			break;
 		default: {
@@ -305,7 +307,7 @@ int cmd_compare(int argc, char **argv)
 			errno = 0;
 			long n = strtol(val, &end, 10);
 			if (errno || end == val || *end || n < 1)
-				return usage_error("invalid value '%s' for --max-pixels (a whole number, 1 to %ld)",
+				return cmp_usage("invalid value '%s' for --max-pixels (a whole number, 1 to %ld)",
 						   val, LONG_MAX);
 			img_set_max_pixels(n);
 			break;
@@ -313,7 +315,22 @@ int cmd_compare(int argc, char **argv)
 		}
 	}
 	if (nfiles != 2)
-		return usage_error("%s", nfiles ? "a second file is needed" : "two files are needed");
+		return cmp_usage("%s", nfiles ? "a second file is needed" : "two files are needed");
+	atomic_signal_polling(false); /* nothing here polls: a signal stops it at once */
+	const char *outs[2] = { diff_path, sbs_path };
+	for (int k = 0; k < 2; k++) {
+		char err[512];
+		for (int f = 0; f < 2 && outs[k]; f++)
+			if (atomic_same_file(files[f], outs[k])) {
+				fprintf(stderr, "strahl: error: input file '%s' is the same as output file '%s'\n",
+					files[f], outs[k]);
+				return 2;
+			}
+		if (outs[k] && !atomic_check(outs[k], err, sizeof err)) {
+			fprintf(stderr, "strahl: error: %s\n", err);
+			return 3;
+		}
+	}
 
 	struct img_file a, b;
 	char err[512];
@@ -345,7 +362,8 @@ int cmd_compare(int argc, char **argv)
 		print_text(stdout, files[0], files[1], &a, &b, &m);
 	if (!quiet && !json && (have_min_psnr || have_max_bad))
 		printf("%s\n", match ? "match" : "MISMATCH");
-	fflush(stdout);
+	if (app_stdout_done("the comparison"))
+		status = 3;
 	if (diff_path && !write_picture(diff_path, img_heatmap(&a, &b, &m)))
 		status = 3;
 	if (sbs_path && !write_picture(sbs_path, img_side_by_side(&a, &b, &m)))

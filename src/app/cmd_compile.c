@@ -75,8 +75,7 @@ static int check_features(struct job *j)
 		rc = EXIT_IO;
 	} else {
 		feature_print(stdout, &cr);
-		if (fflush(stdout) != 0) {
-			fprintf(stderr, "%s: error: cannot write the feature list: %s\n", progname, strerror(errno));
+		if (app_stdout_done("the feature list")) {
 			rc = EXIT_IO;
 		} else if (!ok && others > 0) {
 			rc = EXIT_SCENE;
@@ -125,9 +124,11 @@ int cmd_check(int argc, char **argv)
 		return check_features(&j);
 	struct compile_result cr;
 	bool ok = compile_job(&j, &cr, NULL);
-	if (ok && j.dump && !app_interrupted)
-		scene_dump(stdout, cr.scene);
 	rc = compile_status(&cr, ok);
+	if (!rc && j.dump) {
+		scene_dump(stdout, cr.scene);
+		rc = app_stdout_done("the scene dump");
+	}
 	compile_result_release(&cr);
 	return rc;
 }
@@ -136,18 +137,51 @@ static int export_to(const char *out, const struct scene *sc)
 {
 	char err[512];
 	struct atomic_file af;
-	if (!out)
-		return scene_export_sdl(stdout, sc) && fflush(stdout) == 0 ? 0 : EXIT_IO;
+	if (!out || strcmp(out, "-") == 0) {
+		bool ok = scene_export_sdl(stdout, sc);
+		if (app_stdout_done("the exported scene"))
+			return EXIT_IO;
+		if (!ok)
+			fprintf(stderr, "%s: error: cannot write the exported scene to standard output\n", progname);
+		return ok ? 0 : EXIT_IO;
+	}
 	if (!atomic_open(&af, out, err, sizeof err)) {
 		fprintf(stderr, "%s: error: %s\n", progname, err);
 		return EXIT_IO;
 	}
 	if (!scene_export_sdl(af.fp, sc)) {
+		int e = ferror(af.fp) ? errno : 0;
 		atomic_abort(&af);
-		fprintf(stderr, "%s: error: cannot write '%s'\n", progname, out);
+		if (app_interrupted) {
+			fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, out);
+			return EXIT_INTERRUPTED;
+		}
+		fprintf(stderr, "%s: error: cannot write '%s'%s%s\n", progname, out, e ? ": " : "", e ? strerror(e) : "");
 		return EXIT_IO;
 	}
 	if (!atomic_commit(&af, err, sizeof err)) {
+		if (app_interrupted) {
+			fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, out);
+			return EXIT_INTERRUPTED;
+		}
+		fprintf(stderr, "%s: error: %s\n", progname, err);
+		return EXIT_IO;
+	}
+	return 0;
+}
+
+/* export -o: not the scene, and writable, before compiling. */
+static int export_check(const struct job *j)
+{
+	char err[512];
+	if (!j->output || strcmp(j->output, "-") == 0)
+		return 0;
+	if (atomic_same_file(j->input, j->output)) {
+		fprintf(stderr, "%s: error: input file '%s' is the same as output file '%s'\n", progname, j->input,
+			j->output);
+		return EXIT_USAGE;
+	}
+	if (!atomic_check(j->output, err, sizeof err)) {
 		fprintf(stderr, "%s: error: %s\n", progname, err);
 		return EXIT_IO;
 	}
@@ -161,6 +195,8 @@ int cmd_export(int argc, char **argv)
 	int rc = read_args(&j, argc, argv);
 	if (rc)
 		return rc < 0 ? 0 : rc;
+	if ((rc = export_check(&j)))
+		return rc;
 	struct compile_result cr;
 	bool ok = compile_job(&j, &cr, NULL);
 	rc = compile_status(&cr, ok);

@@ -8,9 +8,11 @@
 #include <strings.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "app/app.h"
 #include "util/arena.h"
+#include "util/atomic.h"
 
 const char *progname = "strahl";
 volatile sig_atomic_t app_interrupted;
@@ -33,6 +35,41 @@ void app_warning(const char *fmt, ...)
 	vfprintf(stderr, fmt, ap);
 	va_end(ap);
 	fputc('\n', stderr);
+}
+
+static bool stdout_reported;
+
+int app_stdout_done(const char *what)
+{
+	errno = 0;
+	bool bad = ferror(stdout) != 0;
+	if (fflush(stdout) == 0 && !bad && !ferror(stdout))
+		return 0;
+	int e = errno;
+	if (!stdout_reported)
+		fprintf(stderr, "%s: error: cannot write %s to standard output%s%s\n", progname, what,
+			e ? ": " : "", e ? strerror(e) : "");
+	stdout_reported = true;
+	return EXIT_IO;
+}
+
+void app_close_stdout(void)
+{
+	if (app_stdout_done("the output") != 0) {
+		fflush(stderr);
+		_exit(EXIT_IO);
+	}
+	if (fclose(stdout) != 0 && !stdout_reported) {
+		fprintf(stderr, "%s: error: cannot write the output to standard output: %s\n", progname,
+			strerror(errno));
+		_exit(EXIT_IO);
+	}
+}
+
+int app_exit_status(int rc)
+{
+	int sig = atomic_signal_seen();
+	return rc == EXIT_INTERRUPTED && sig > 0 ? 128 + sig : rc;
 }
 
 bool parse_int(const char *s, long lo, long hi, long *out)

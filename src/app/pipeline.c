@@ -10,6 +10,7 @@
 
 #include "app/app.h"
 #include "strahl/lower.h"
+#include "util/arena.h"
 #include "util/atomic.h"
 
 static const char demo_scene[] =
@@ -135,23 +136,62 @@ static bool write_deps(const char *depfile, const char *target, const struct com
 	return atomic_commit(&af, err, errlen);
 }
 
-int write_outputs(struct job *j, const char *out, const struct compile_result *cr, const struct image *im)
+/* The -M file of the picture out: -MF's, else OUT.d; NULL without -MD
+ * or a picture (kept until exit). */
+static const char *dep_name(const struct job *j, const char *out)
 {
+	if (!j->write_deps || !out)
+		return NULL;
+	if (j->depfile)
+		return j->depfile;
+	char *dep = own(NULL, xmalloc(strlen(out) + 3));
+	sprintf(dep, "%s.d", out);
+	return dep;
+}
+
+/* A write that failed: 130 (or 128 + the signal) when a signal stopped
+ * it, else EXIT_IO after the message. */
+static int write_failed(const char *what, const char *err)
+{
+	if (app_interrupted) {
+		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, what);
+		return EXIT_INTERRUPTED;
+	}
+	fprintf(stderr, "%s: error: %s\n", progname, err);
+	return EXIT_IO;
+}
+
+/* Before any work: the picture and the -M file can be written, and
+ * neither is the scene (by device and inode, as gcc compares). */
+int outputs_check(const struct job *j, const char *out)
+{
+	const char *outs[2] = { out, dep_name(j, out) };
 	char err[512];
-	if (j->write_deps && out) {
-		char *dep = NULL;
-		if (!j->depfile) {
-			dep = malloc(strlen(out) + 3);
-			if (dep)
-				sprintf(dep, "%s.d", out);
+	for (int i = 0; i < 2; i++) {
+		if (!outs[i])
+			continue;
+		if (j->input && atomic_same_file(j->input, outs[i])) {
+			fprintf(stderr, "%s: error: input file '%s' is the same as output file '%s'\n", progname,
+				j->input, outs[i]);
+			return EXIT_USAGE;
 		}
-		bool ok = (j->depfile || dep) && write_deps(j->depfile ? j->depfile : dep, out, cr, err, sizeof err);
-		free(dep);
-		if (!ok) {
+		if (!atomic_check(outs[i], err, sizeof err)) {
 			fprintf(stderr, "%s: error: %s\n", progname, err);
 			return EXIT_IO;
 		}
 	}
+	if (outs[1] && (strcmp(outs[0], outs[1]) == 0 || atomic_same_file(outs[0], outs[1]))) {
+		fprintf(stderr, "%s: error: the dependency file '%s' is the picture '%s'\n", progname, outs[1],
+			outs[0]);
+		return EXIT_USAGE;
+	}
+	return 0;
+}
+
+/* The picture, then (only when it was written) the -M file. */
+int write_outputs(struct job *j, const char *out, const struct compile_result *cr, const struct image *im)
+{
+	char err[512];
 	if (!out)
 		return 0;
 	struct img_write_opts wo;
@@ -167,10 +207,11 @@ int write_outputs(struct job *j, const char *out, const struct compile_result *c
 	};
 	wo.format = fmt[j->format];
 	wo.jpeg_quality = j->jpeg_quality;
-	if (!img_write(out, im, &wo, err, sizeof err)) {
-		fprintf(stderr, "%s: error: %s\n", progname, err);
-		return EXIT_IO;
-	}
+	if (!img_write(out, im, &wo, err, sizeof err))
+		return write_failed(out, err);
+	const char *dep = dep_name(j, out);
+	if (dep && !write_deps(dep, out, cr, err, sizeof err))
+		return write_failed(dep, err);
 	return 0;
 }
 
@@ -235,13 +276,15 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 
 int pipeline_frame(struct job *j, const char *out, long frame, struct frame_times *ft)
 {
+	int rc = outputs_check(j, out);
+	if (rc)
+		return rc;
 	double c0 = cpu_seconds(), t0 = now_seconds();
 	struct compile_result cr;
 	j->co.image_width = j->ro.width;
 	j->co.image_height = j->ro.height;
 	bool ok = compile_job(j, &cr, NULL);
 	ft->parse += now_seconds() - t0;
-	int rc;
 	if (app_interrupted) {
 		fprintf(stderr, "%s: interrupted; '%s' was not written\n", progname, out ? out : "(no file)");
 		rc = EXIT_INTERRUPTED;
