@@ -36,6 +36,15 @@ void app_close_stdout(void);
 /* EXIT_INTERRUPTED as 128 + the signal that stopped the work (130 for
  * SIGINT, 143 for SIGTERM); any other status as it is. */
 int app_exit_status(int rc);
+/* What a refused option value must be ("a whole number from 1 to 4096"),
+ * said by the setter that refused it; taken (and cleared) by the message
+ * that names the option.  NULL when no setter said. */
+#if defined(__GNUC__)
+__attribute__((format(printf, 1, 2)))
+#endif
+void app_allowed(const char *fmt, ...);
+const char *app_allowed_take(void);
+/* Whole numbers lo..hi; finite numbers (not NaN, not infinite). */
 bool parse_int(const char *s, long lo, long hi, long *out);
 bool parse_double(const char *s, double *out);
 double now_seconds(void);

@@ -90,7 +90,10 @@ bool job_add_define(struct job *j, const char *arg)
 static int int_opt(const char *v, long lo, long hi, int *field)
 {
 	long n;
-	if (!parse_int(v, lo, hi, &n)) return 1;
+	if (!parse_int(v, lo, hi, &n)) {
+		app_allowed("a whole number from %ld to %ld", lo, hi);
+		return 1;
+	}
 	*field = (int)n;
 	return 0;
 }
@@ -99,7 +102,12 @@ static int o_output(struct job *j, const char *v) { j->output = v; j->output_pov
 static int o_width(struct job *j, const char *v) { return int_opt(v, 1, INT_MAX, &j->ro.width); }
 static int o_height(struct job *j, const char *v) { return int_opt(v, 1, INT_MAX, &j->ro.height); }
 static int o_include(struct job *j, const char *v) { job_add_include(j, v); return 0; }
-static int o_define(struct job *j, const char *v) { return job_add_define(j, v) ? 0 : 1; }
+static int o_define(struct job *j, const char *v)
+{
+	if (job_add_define(j, v)) return 0;
+	app_allowed("NAME=VALUE, VALUE a finite number or a string");
+	return 1;
+}
 static int o_threads(struct job *j, const char *v) { return int_opt(v, 1, 4096, &j->ro.threads); }
 static int o_aa_method(struct job *j, const char *v) { return int_opt(v, 0, 2, &j->ro.aa_method); }
 static int o_aa_depth(struct job *j, const char *v) { return int_opt(v, 1, 9, &j->ro.aa_depth); }
@@ -114,12 +122,20 @@ static int o_md(struct job *j, const char *v) { (void)v; j->write_deps = true; r
 static int o_mf(struct job *j, const char *v) { j->depfile = v; return 0; }
 static int o_dump(struct job *j, const char *v) { (void)v; j->dump = true; return 0; }
 static int o_features(struct job *j, const char *v) { (void)v; j->features = true; return 0; }
-static int o_region(struct job *j, const char *v) { return region_parse_option(&j->region, v); }
+static int o_region(struct job *j, const char *v)
+{
+	if (!region_parse_option(&j->region, v)) return 0;
+	app_allowed("X0,Y0,X1,Y1 (pixels from 0, X0 < X1, Y0 < Y1) or I/N (band I of N)");
+	return 1;
+}
 
 static int o_threshold(struct job *j, const char *v)
 {
 	double d;
-	if (!parse_double(v, &d) || d < 0) return 1;
+	if (!parse_double(v, &d) || d < 0) {
+		app_allowed("a number, 0 or more (the anti-aliasing threshold; above 1 counts as 1)");
+		return 1;
+	}
 	j->ro.aa_threshold = dclamp(d, 0, 1);
 	if (j->ro.aa_method <= 0)
 		j->ro.aa_method = j->ro.aa_method < 0 ? -j->ro.aa_method : 1;
@@ -131,7 +147,10 @@ static int o_jitter(struct job *j, const char *v)
 	double d;
 	j->ro.jitter = true;
 	if (v) {
-		if (!parse_double(v, &d)) return 1;
+		if (!parse_double(v, &d)) {
+			app_allowed("a number (the jitter amount, 0 to 1)");
+			return 1;
+		}
 		j->ro.jitter_amount = dclamp(d, 0, 1);
 	}
 	return 0;
@@ -156,6 +175,7 @@ static int o_quality(struct job *j, const char *v)
 		ro->aa_method = 0;
 		ro->spp = 64;
 	} else {
+		app_allowed("a whole number from 0 to 11, or draft, preview, final or reference");
 		return 1;
 	}
 	return 0;
@@ -164,7 +184,10 @@ static int o_quality(struct job *j, const char *v)
 static int o_bits(struct job *j, const char *v)
 {
 	long n;
-	if (!parse_int(v, 8, 16, &n) || (n != 8 && n != 16)) return 1;
+	if (!parse_int(v, 8, 16, &n) || (n != 8 && n != 16)) {
+		app_allowed("8 or 16");
+		return 1;
+	}
 	j->bits = (int)n;
 	return 0;
 }
@@ -173,6 +196,7 @@ static int o_bits(struct job *j, const char *v)
 static int o_frames(struct job *j, const char *v)
 {
 	char *end;
+	app_allowed("N (frames 1 to N) or A-B (whole numbers, 0 <= A <= B)");
 	long a = strtol(v, &end, 10), b;
 	if (end == v) return 1;
 	if (*end == 0) {
@@ -193,14 +217,20 @@ static int o_frames(struct job *j, const char *v)
 
 static int o_clock(struct job *j, const char *v)
 {
-	if (!parse_double(v, &j->clock)) return 1;
+	if (!parse_double(v, &j->clock)) {
+		app_allowed("a finite number");
+		return 1;
+	}
 	j->clock_set = true;
 	return 0;
 }
 
 static int limit_long(const char *v, long hi, long *out)
 {
-	return parse_int(v, 1, hi, out) ? 0 : 1;
+	if (parse_int(v, 1, hi, out))
+		return 0;
+	app_allowed("a whole number from 1 to %ld", hi);
+	return 1;
 }
 
 static int o_max_iter(struct job *j, const char *v) { return limit_long(v, LONG_MAX, &j->co.limits.max_loop_iterations); }
@@ -236,8 +266,10 @@ static int o_include_order(struct job *j, const char *v)
 {
 	j->co.include_pov_order = strcmp(v, "pov") == 0;
 	j->co.include_own_first = strcmp(v, "strahl") == 0;
-	if (!j->co.include_pov_order && !j->co.include_own_first)
+	if (!j->co.include_pov_order && !j->co.include_own_first) {
+		app_allowed("pov or strahl");
 		return 1;
+	}
 	return 0;
 }
 
@@ -364,6 +396,18 @@ static bool numeric(const char *s)
 	return s && parse_double(s, &d);
 }
 
+/* Meant as a number, finite or not ("0.3", "nan", "inf", "1e999", "3x"),
+ * and not a file: the value of -A rather than the scene. */
+static bool number_like(const char *s)
+{
+	if (!s || numeric(s))
+		return s != NULL;
+	char *end;
+	(void)strtod(s, &end);
+	struct stat st;
+	return end != s && stat(s, &st) != 0;
+}
+
 /* Is a "-X..." argument strahl's short option rather than POV-Ray's switch?
  * -o -q -h -I -MD -MF are strahl's; -W -H with a value mean the same in
  * both; -D is a declaration only with NAME=VALUE; -A only before a number. */
@@ -379,7 +423,7 @@ static bool strahl_short(const char *a, const char *next)
 		if (a[2]) return strchr(a, '=') != NULL;
 		return next && strchr(next, '=') && next[0] != '-' && next[0] != '+' &&
 		       strncasecmp(next, "Declare=", 8) != 0;
-	case 'A': return a[2] == 0 && numeric(next);
+	case 'A': return a[2] == 0 && number_like(next);
 	default: return false;
 	}
 }
@@ -396,11 +440,26 @@ static bool ini_key_arg(const char *a)
 	return true;
 }
 
+/* Set option o from val (arg as written); a refused value is named with
+ * the option and what it takes. */
 static int take(struct job *j, const struct strahl_opt *o, const char *val, const char *arg)
 {
+	app_allowed_take();
 	int r = o->set(j, val);
 	if (r == 1) {
-		usage_error(j->cmd, "invalid value '%s' in '%s'", val ? val : "", arg);
+		const char *allowed = app_allowed_take();
+		char name[64];
+		if (o->name[0] >= 'A' && o->name[0] <= 'Z')
+			snprintf(name, sizeof name, "-%s", o->name);
+		else if (arg[1] == '-' || !o->sh)
+			snprintf(name, sizeof name, "--%s", o->name);
+		else
+			snprintf(name, sizeof name, "-%c", o->sh);
+		size_t al = strlen(arg), vl = val ? strlen(val) : 0;
+		bool inside = val && al > vl && strcmp(arg + al - vl, val) == 0; /* --x=V, -WV */
+		usage_error(j->cmd, "invalid value '%s' %s '%s': %s takes %s%s", val ? val : "",
+			    inside ? "in" : "for", arg, name, allowed ? allowed : o->argname ? o->argname : "no value",
+			    allowed ? "" : " (see --help)");
 		return EXIT_USAGE;
 	}
 	return r == 2 ? -1 : 0;

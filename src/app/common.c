@@ -1,6 +1,7 @@
 /* common.c - the application layer's small helpers: messages, number
  * parsing, clocks, memory kept until exit, picture formats by name. */
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -72,6 +73,24 @@ int app_exit_status(int rc)
 	return rc == EXIT_INTERRUPTED && sig > 0 ? 128 + sig : rc;
 }
 
+static char allowed_text[200];
+
+void app_allowed(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(allowed_text, sizeof allowed_text, fmt, ap);
+	va_end(ap);
+}
+
+const char *app_allowed_take(void)
+{
+	static char out[sizeof allowed_text];
+	memcpy(out, allowed_text, sizeof out);
+	allowed_text[0] = '\0';
+	return out[0] ? out : NULL;
+}
+
 bool parse_int(const char *s, long lo, long hi, long *out)
 {
 	char *end;
@@ -88,7 +107,7 @@ bool parse_double(const char *s, double *out)
 	char *end;
 	errno = 0;
 	double v = strtod(s, &end);
-	if (errno || end == s || *end || !(v == v))
+	if (errno || end == s || *end || !isfinite(v))
 		return false;
 	*out = v;
 	return true;

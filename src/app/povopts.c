@@ -5,6 +5,7 @@
  * README and strahl(1) list it (tests/sh/pov_options.sh keeps them equal). */
 #include <ctype.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -40,6 +41,7 @@ static bool bool_word(const char *v, bool *b)
 		if (strcasecmp(v, yes[i]) == 0) { *b = true; return true; }
 		if (strcasecmp(v, no[i]) == 0) { *b = false; return true; }
 	}
+	app_allowed("on or off (also true/false, yes/no, 1/0)");
 	return false;
 }
 
@@ -59,10 +61,24 @@ static bool want_int(const char *val, long lo, long hi, long *n)
 	if (parse_int(val, lo, hi, n))
 		return true;
 	/* POV-Ray reads numbers as floats: Width=320.0 */
-	if (!parse_double(val, &d) || d < (double)lo || d > (double)hi)
+	if (!parse_double(val, &d) || d < (double)lo || d > (double)hi) {
+		app_allowed("a whole number from %ld to %ld", lo, hi);
 		return false;
+	}
 	*n = (long)d;
 	return true;
+}
+
+/* A finite number >= lo. */
+static bool want_number(const char *val, double lo, double *d)
+{
+	if (parse_double(val, d) && *d >= lo)
+		return true;
+	if (lo > -HUGE_VAL)
+		app_allowed("a number, %g or more", lo);
+	else
+		app_allowed("a finite number");
+	return false;
 }
 
 static void say_where(const struct origin *w, const char *what)
@@ -100,6 +116,7 @@ SETTER(s_height)
 SETTER(s_input)
 {
 	UNUSED_ARGS;
+	app_allowed("a file name");
 	if (!*val) return 1;
 	j->input = val;
 	return 0;
@@ -110,6 +127,7 @@ SETTER(s_output)
 	UNUSED_ARGS;
 	if (!*val) {
 		if (on == 0) { j->output_off = true; return 0; } /* -O: no file */
+		app_allowed("a file name, a folder ending in '/', or '-'");
 		return 1;
 	}
 	j->output = val;
@@ -134,6 +152,7 @@ SETTER(s_file_type)
 	if (on == 0) { j->output_off = true; return 0; }
 	if (on == 1)
 		j->output_off = false;
+	app_allowed("a type letter N E T C P H B J (or S), with a bit depth 5 to 16 or (J) a quality 0 to 100");
 	if (!*val)
 		return on == 1 ? 0 : 1;
 	enum out_format f;
@@ -157,9 +176,11 @@ SETTER(s_file_type)
 	if (val[1]) {
 		long n;
 		if (f == OUT_JPEG) {
+			app_allowed("J with a quality from 0 to 100");
 			if (!parse_int(val + 1, 0, 100, &n)) return 1;
 			j->jpeg_quality = (int)n;
 		} else {
+			app_allowed("%c with a bit depth from 5 to 16", toupper((unsigned char)val[0]));
 			if (!parse_int(val + 1, 5, 16, &n)) return 1;
 			j->bits = n > 8 ? 16 : 8;
 		}
@@ -193,7 +214,7 @@ SETTER(s_aa)
 	UNUSED_ARGS;
 	if (!want_bool(on, val, &b)) return 1;
 	if (on >= 0 && *val) {
-		if (!parse_double(val, &d) || d < 0) return 1;
+		if (!want_number(val, 0, &d)) return 1;
 		j->ro.aa_threshold = dclamp(d, 0, 1);
 	}
 	/* off keeps the method as a negative number for a later +A */
@@ -209,7 +230,7 @@ SETTER(s_aa_threshold)
 {
 	double d;
 	UNUSED_ARGS;
-	if (!parse_double(val, &d) || d < 0) return 1;
+	if (!want_number(val, 0, &d)) return 1;
 	j->ro.aa_threshold = dclamp(d, 0, 1);
 	return 0;
 }
@@ -240,7 +261,7 @@ SETTER(s_jitter)
 	if (!want_bool(on, val, &b)) return 1;
 	j->ro.jitter = b;
 	if (on >= 0 && *val) {
-		if (!parse_double(val, &d)) return 1;
+		if (!want_number(val, -HUGE_VAL, &d)) return 1;
 		j->ro.jitter_amount = dclamp(d, 0, 1);
 	}
 	return 0;
@@ -250,7 +271,7 @@ SETTER(s_jitter_amount)
 {
 	double d;
 	UNUSED_ARGS;
-	if (!parse_double(val, &d)) return 1;
+	if (!want_number(val, -HUGE_VAL, &d)) return 1;
 	j->ro.jitter_amount = dclamp(d, 0, 1);
 	return 0;
 }
@@ -267,6 +288,7 @@ SETTER(s_quality)
 SETTER(s_library)
 {
 	UNUSED_ARGS;
+	app_allowed("a folder");
 	if (!*val) return 1;
 	job_add_include(j, val);
 	return 0;
@@ -275,7 +297,9 @@ SETTER(s_library)
 SETTER(s_declare)
 {
 	UNUSED_ARGS;
-	return job_add_define(j, val) ? 0 : 1;
+	if (job_add_define(j, val)) return 0;
+	app_allowed("NAME=VALUE, VALUE a finite number or a string");
+	return 1;
 }
 
 SETTER(s_threads)
@@ -305,13 +329,13 @@ SETTER(s_kfi) { UNUSED_ARGS; j->kfi_set = true; return frame_value(val, &j->kfi)
 SETTER(s_kff) { UNUSED_ARGS; j->kff_set = true; return frame_value(val, &j->kff); }
 SETTER(s_sf) { UNUSED_ARGS; j->sf_set = true; return frame_value(val, &j->sf); }
 SETTER(s_ef) { UNUSED_ARGS; j->ef_set = true; return frame_value(val, &j->ef); }
-SETTER(s_ki) { UNUSED_ARGS; return parse_double(val, &j->ki) ? 0 : 1; }
-SETTER(s_kf) { UNUSED_ARGS; return parse_double(val, &j->kf) ? 0 : 1; }
+SETTER(s_ki) { UNUSED_ARGS; return want_number(val, -HUGE_VAL, &j->ki) ? 0 : 1; }
+SETTER(s_kf) { UNUSED_ARGS; return want_number(val, -HUGE_VAL, &j->kf) ? 0 : 1; }
 
 SETTER(s_clock)
 {
 	UNUSED_ARGS;
-	if (!parse_double(val, &j->clock)) return 1;
+	if (!want_number(val, -HUGE_VAL, &j->clock)) return 1;
 	j->clock_set = true;
 	return 0;
 }
@@ -328,7 +352,7 @@ SETTER(s_cyclic)
 static int region_value(const char *val, double *out)
 {
 	double d;
-	if (!parse_double(val, &d) || d < 0) return 1;
+	if (!want_number(val, 0, &d)) return 1;
 	*out = d;
 	return 0;
 }
@@ -438,7 +462,7 @@ SETTER(s_aa_gamma)
 {
 	double d;
 	UNUSED_ARGS;
-	if (!parse_double(val, &d)) return 1;
+	if (!want_number(val, -HUGE_VAL, &d)) return 1;
 	if (d == 2.5) return 0;
 	say_where(w, "error");
 	fprintf(stderr, "'%s' is not supported by strahl: %s\n", w->text, o->note);
@@ -566,15 +590,25 @@ void args_list_pov(FILE *out)
 	}
 }
 
+/* Set o; a refused value is named with the key (and switch), what the
+ * key is and what it takes. */
 static int run(struct job *j, const struct pov_opt *o, int on, const char *val, const struct origin *w)
 {
+	app_allowed_take();
 	int r = o->set(j, o, on, val, w);
 	if (r == 1) {
-		if (w->file)
-			fprintf(stderr, "%s:%u: error: bad value in '%s' (%s: %s)\n", w->file, w->line, w->text,
-				o->key, o->note);
+		const char *allowed = app_allowed_take();
+		char name[256];
+		if (o->sw)
+			snprintf(name, sizeof name, "%s (+%s, %s)", o->key, o->sw, o->note);
 		else
-			usage_error(j->cmd, "bad value in '%s' (%s: %s)", w->text, o->key, o->note);
+			snprintf(name, sizeof name, "%s (%s)", o->key, o->note);
+		if (w->file)
+			fprintf(stderr, "%s:%u: error: invalid value '%s' in '%s': %s takes %s\n", w->file, w->line,
+				val, w->text, name, allowed ? allowed : "another value");
+		else
+			usage_error(j->cmd, "invalid value '%s' in '%s': %s takes %s", val, w->text, name,
+				    allowed ? allowed : "another value");
 	}
 	return r ? EXIT_USAGE : 0;
 }

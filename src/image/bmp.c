@@ -90,8 +90,6 @@ bool img_bmp_read(const unsigned char *p, size_t n, const char *path, struct img
 	}
 	bool top_first = hh < 0;
 	long h = top_first ? -(long)hh : (long)hh;
-	if (!img_check_size((long)w, h, path, err, errlen))
-		return false;
 	size_t sz = bpp / 8, stride = w > 0 ? ((size_t)w * sz + 3) / 4 * 4 : 1;
 	if (w > 0 && w <= 65536 && h > 0 && h <= 65536 && (data > n || (n - data) / stride < (size_t)h))
 		return img_read_fail(out, path, err, errlen, "truncated BMP file");

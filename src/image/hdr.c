@@ -238,9 +238,7 @@ bool img_hdr_read(const unsigned char *p, size_t n, const char *path, struct img
 	const char *why = header(p, n, &at, &w, &h);
 	if (why)
 		return img_read_fail(out, path, err, errlen, why);
-	if (!img_check_size(w, h, path, err, errlen))
-		return false;
-	if ((size_t)h > (n - at) / 4) /* 4 bytes a row */
+	if (w > 0 && w <= 65536 && h > 0 && h <= 65536 && (size_t)h > (n - at) / 4) /* 4 bytes a row */
 		return img_read_fail(out, path, err, errlen, "truncated or bad Radiance HDR data");
 	if (!img_file_alloc(out, w, h, path, err, errlen))
 		return false;

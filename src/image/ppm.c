@@ -99,8 +99,8 @@ bool img_ppm_read(const unsigned char *p, size_t n, const char *path, struct img
 		return img_read_fail(out, path, err, errlen, "PPM maxval out of range (1 to 65535)");
 	bool plain = kind == '2' || kind == '3', grey = kind == '2' || kind == '5';
 	size_t npx = (size_t)w * (size_t)h, spp = grey ? 1 : 3, bytes = max > 255 ? 2 : 1;
-	if (!img_check_size((long)(w > 65537 ? 65537 : w), (long)(h > 65537 ? 65537 : h), path, err, errlen))
-		return false;
+	if (w > 65536 || h > 65536)
+		npx = 0; /* img_file_alloc says why */
 	if (!plain) {
 		if (c.at >= n || !is_space(p[c.at]))
 			return img_read_fail(out, path, err, errlen, "bad PPM header");

@@ -204,8 +204,6 @@ bool img_tga_read(const unsigned char *p, size_t n, const char *path, struct img
 		return img_read_fail(out, path, err, errlen,
 				     "TGA pixel size not supported (8-bit grey, 24 or 32-bit colour)");
 	size_t off = 18 + (size_t)p[0] + (p[1] ? (size_t)cmap_len * ((cmap_bits + 7) / 8) : 0);
-	if (!img_check_size((long)get16(p + 12), (long)get16(p + 14), path, err, errlen))
-		return false;
 	size_t npx = (size_t)get16(p + 12) * get16(p + 14), psz = bpp / 8;
 	/* the least data the pixels need: all of them raw, or 128 to a packet */
 	size_t least = rle ? (npx + 127) / 128 * (1 + psz) : npx * psz;

@@ -88,7 +88,7 @@ static void unknown_keys__warn_with_file_and_line(void **state)
 	assert_non_null(strstr(errbuf, want));
 	put("b.ini", "Width=8\nHeight=zero\n");
 	assert_int_equal(read_ini(&j, path_in("b.ini")), EXIT_USAGE);
-	snprintf(want, sizeof want, "%s:2: error: bad value in 'Height=zero'", path_in("b.ini"));
+	snprintf(want, sizeof want, "%s:2: error: invalid value 'zero' in 'Height=zero': Height (+H, picture height in pixels) takes a whole number from 1 to 2147483647", path_in("b.ini"));
 	assert_non_null(strstr(errbuf, want));
 }
 
