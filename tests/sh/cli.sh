@@ -145,5 +145,33 @@ expect 2 "merge without -o" "$STRAHL" merge "$T/p.png"
 # the built-in demo
 expect 0 "demo scene" "$STRAHL" render --quiet -W 40 -H 30 -o "$T/demo.png"
 [ -s "$T/demo.png" ] || { echo "FAIL: demo picture missing"; fails=$((fails + 1)); }
+# a refused value names the option, the value and what is allowed
+# (issue #21 part 7); -A before a value that is meant as a number is -A's
+cd "$T" || exit 1
+msg() { # msg STATUS TEXT ARGS...: exit STATUS and TEXT on standard error
+	want=$1; text=$2; shift 2
+	expect "$want" "$*" "$STRAHL" "$@"
+	grep_err "$*" "$text"
+}
+msg 2 "invalid value 'nan' for '-A': -A takes a number, 0 or more" render -W 8 -H 8 -A nan p.pov
+msg 2 "invalid value 'inf' for '-A': -A takes a number, 0 or more" render -W 8 -H 8 -A inf p.pov
+msg 2 "invalid value '0' in '--threads=0': --threads takes a whole number from 1 to 4096" render --threads=0 p.pov
+msg 2 "invalid value '0' for '--threads': --threads takes a whole number from 1 to 4096" render --threads 0 p.pov
+msg 2 "invalid value '0' in '-W0': -W takes a whole number from 1 to 2147483647" render -W0 p.pov
+msg 2 "invalid value '12' in '--bits=12': --bits takes 8 or 16" render --bits=12 p.pov
+msg 2 "invalid value 'x' in '--quality=x': --quality takes a whole number from 0 to 11, or draft" render --quality=x p.pov
+msg 2 "invalid value 'inf' in '--clock=inf': --clock takes a finite number" check --clock=inf p.pov
+msg 2 "invalid value '0' in '--max-errors=0': --max-errors takes a whole number from 1 to 1000000" check --max-errors=0 p.pov
+msg 2 "invalid value 'x' in '--include-order=x': --include-order takes pov or strahl" check --include-order=x p.pov
+msg 2 "invalid value '3-1' in '--frames=3-1': --frames takes N (frames 1 to N) or A-B" render --frames=3-1 p.pov
+msg 2 "invalid value '0' in '+W0': Width (+W, picture width in pixels) takes a whole number from 1 to 2147483647" +W0 p.pov
+msg 2 "invalid value 'maybe' in 'Antialias=maybe': Antialias (+A," Antialias=maybe p.pov
+msg 2 "invalid value 'nan' in '+Knan': Clock (+K, clock of a single picture) takes a finite number" +Knan p.pov
+msg 2 "invalid value 'J200' in '+FJ200': Output_File_Type (+F," +FJ200 p.pov
+printf 'Width=8\nQuality=12\n' > q.ini
+msg 2 "q.ini:2: error: invalid value '12' in 'Quality=12': Quality (+Q, quality 0..11 (10, 11 = 9)) takes a whole number from 0 to 11" q.ini p.pov
+msg 2 "invalid value 'x' for --max-pixels (a whole number, 1 to" compare --max-pixels x p.png p.png
+msg 2 "invalid value '0' for --max-pixels (a whole number, 1 to" merge -o m.png --max-pixels=0 p.png
+cd "$ROOT" || exit 1
 [ $fails -eq 0 ] && echo "cli: ok"
 [ $fails -eq 0 ]
