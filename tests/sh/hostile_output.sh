@@ -83,5 +83,69 @@ out=$("$STRAHL" render --quiet -W 8 -H 8 -o "$T/m2.png" -MD -MF "$T/d.d" "$T/bad
 [ ! -e "$T/m2.png" ] || fail "-MD with a bad scene: wrote a picture"
 notemp "$T"
 
+# issue #21 part 5: the scene is never the picture (device and inode, not
+# the name), as gcc refuses "input file 'x' is the same as output file"
+cp "$T/ok.scene" "$T/photo.png"
+out=$(cd "$T" && "$STRAHL" render --quiet -W 8 -H 8 photo.png 2>&1); rc=$?
+[ "$rc" = 2 ] || fail "scene named photo.png: exit $rc ($out)"
+printf '%s' "$out" | grep -qF "input file 'photo.png' is the same as output file 'photo.png'" || fail "photo.png: message '$out'"
+cmp -s "$T/ok.scene" "$T/photo.png" || fail "scene named photo.png: overwritten"
+cp "$T/ok.scene" "$T/s.pov"; ln "$T/s.pov" "$T/hard.png"; ln -s s.pov "$T/sym.png"
+for o in hard.png sym.png; do
+	out=$(cd "$T" && "$STRAHL" render --quiet -W 8 -H 8 -o $o s.pov 2>&1); rc=$?
+	[ "$rc" = 2 ] && printf '%s' "$out" | grep -qF "input file 's.pov' is the same as output file '$o'" ||
+		fail "-o $o (the scene by another name): exit $rc ($out)"
+done
+out=$(cd "$T" && "$STRAHL" render --quiet -W 8 -H 8 +FN +Os.pov -MD -MF s.pov s.pov 2>&1); rc=$?
+[ "$rc" = 2 ] || fail "-MF s.pov s.pov: exit $rc ($out)"
+out=$(cd "$T" && "$STRAHL" export -o s.pov s.pov 2>&1); rc=$?
+[ "$rc" = 2 ] && printf '%s' "$out" | grep -qF "input file 's.pov' is the same as output file 's.pov'" ||
+	fail "export -o s.pov s.pov: exit $rc ($out)"
+cmp -s "$T/ok.scene" "$T/s.pov" || fail "the scene s.pov was overwritten"
+rm -f "$T/hard.png" "$T/sym.png"
+
+# every write to standard output checked: a full device, a closed pipe
+for c in "check --dump" "export" "check --features"; do
+	out=$("$STRAHL" $c "$T/ok.scene" 2>&1 >/dev/full); rc=$?
+	[ "$rc" = 3 ] && printf '%s' "$out" | grep -qF "to standard output: No space left on device" ||
+		fail "$c > /dev/full: exit $rc ($out)"
+	{ sleep 0.3; "$STRAHL" $c "$T/ok.scene" 2>"$T/pipe.err"; echo $? > "$T/pipe.rc"; } | true
+	[ "$(cat "$T/pipe.rc")" = 3 ] && grep -qF "to standard output: Broken pipe" "$T/pipe.err" ||
+		fail "$c | closed pipe: exit $(cat "$T/pipe.rc") ($(cat "$T/pipe.err"))"
+done
+out=$("$STRAHL" --help 2>&1 >/dev/full); rc=$?
+[ "$rc" = 3 ] || fail "--help > /dev/full: exit $rc ($out)"
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o - "$T/ok.scene" 2>&1 >/dev/full); rc=$?
+[ "$rc" = 3 ] && [ "$(printf '%s\n' "$out" | grep -c error)" = 1 ] || fail "render -o - > /dev/full: exit $rc, one message ($out)"
+
+# the output folder and the name are checked before the render (the slow
+# scene takes seconds); a name too long for ".NAME.tmpXXXXXX" still works
+for o in "$T/none/p.png" "$T/$(printf 'n%.0s' $(seq 1 260)).png"; do
+	start=$(date +%s%N)
+	out=$("$STRAHL" render --quiet --threads 2 -W 640 -H 480 -o "$o" "$T/slow.scene" 2>&1); rc=$?
+	ms=$(( ($(date +%s%N) - start) / 1000000 ))
+	[ "$rc" = 3 ] || fail "unwritable output: exit $rc ($out)"
+	[ "$ms" -le 1000 ] || fail "unwritable output found after $ms ms, not before the render"
+done
+printf '%s' "$out" | grep -qF "File name too long" || fail "a 264-character name: message '$out'"
+long=$T/$(printf 'l%.0s' $(seq 1 250)).png
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o "$long" "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 0 ] && [ -s "$long" ] || fail "a 254-character name: exit $rc ($out)"
+out=$(STRAHL_TMPFILE=0 "$STRAHL" render --quiet -W 8 -H 8 -o "$long" "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 0 ] || fail "a 254-character name, named temporary file: exit $rc ($out)"
+rm -f "$long"; notemp "$T"
+
+# -MD writes the dependency file only when the picture was written
+rm -f "$T/dd.d"
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o /dev/full -MD -MF "$T/dd.d" "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 3 ] || fail "-MD, picture to /dev/full: exit $rc ($out)"
+[ ! -e "$T/dd.d" ] || fail "-MD wrote the dependency file of a picture that failed"
+out=$("$STRAHL" render --quiet -W 8 -H 8 -o "$T/md.png" -MD "$T/ok.scene" 2>&1); rc=$?
+[ "$rc" = 0 ] && grep -q "^$T/md.png:" "$T/md.png.d" || fail "-MD beside a written picture: exit $rc ($out)"
+
+# export to a full device or a closed pipe: exit 3 with a message
+out=$("$STRAHL" export "$T/ok.scene" 2>&1 >/dev/full); rc=$?
+[ "$rc" = 3 ] && [ -n "$out" ] || fail "export > /dev/full: exit $rc, message '$out'"
+
 [ $fails -eq 0 ] && echo "hostile output: ok"
 [ $fails -eq 0 ]
