@@ -39,7 +39,8 @@ static void main_help(void)
 	       "  -h, --help            show this help ('%s COMMAND --help' for more)\n"
 	       "      --version         show the version\n\n"
 	       "Exit status: 0 success, 1 errors in the scene or images differ,\n"
-	       "2 usage errors, 3 I/O or system errors.\n", progname, progname, progname);
+	       "2 usage errors, 3 I/O or system errors, 128+N stopped by signal N.\n",
+	       progname, progname, progname);
 }
 
 /* Does the first argument start a POV-Ray command line (a switch, an INI

@@ -1,7 +1,8 @@
 /* cli.h - the commands of the strahl program (the application layer,
  * src/app).  Each takes the command's own argv (argv[0] is its name) and
  * returns the exit status: 0 success, 1 errors in the scene (or pictures
- * differ), 2 usage errors, 3 I/O or system errors, 130 interrupted. */
+ * differ), 2 usage errors, 3 I/O or system errors, 130 interrupted (main
+ * turns it into 128 + the signal's number, app_exit_status). */
 #ifndef STRAHL_CLI_H
 #define STRAHL_CLI_H
 

@@ -368,7 +368,7 @@ static int o_help(struct job *j, const char *v)
 	}
 	if (m == FOR_RENDER)
 		printf("\nExit status: 0 success, 1 errors in the scene, 2 usage errors,\n"
-		       "3 I/O or system errors, 130 interrupted.\n");
+		       "3 I/O or system errors, 128+N stopped by signal N (130 SIGINT, 143 SIGTERM).\n");
 	return 2;
 }
 
