@@ -16,6 +16,7 @@
 
 #include "app/app.h"
 #include "strahl/cli.h"
+#include "util/atomic.h"
 
 int region_parse_option(struct region_spec *r, const char *v)
 {
@@ -181,8 +182,21 @@ int cmd_merge(int argc, char **argv)
 		free(names);
 		return EXIT_USAGE;
 	}
-	struct img_file *pieces = calloc((size_t)n, sizeof *pieces);
 	char err[512];
+	atomic_signal_polling(false); /* nothing here polls: a signal stops it at once */
+	for (int k = 0; k < n; k++)
+		if (atomic_same_file(names[k], out)) {
+			fprintf(stderr, "%s: error: input file '%s' is the same as output file '%s'\n", progname,
+				names[k], out);
+			free(names);
+			return EXIT_USAGE;
+		}
+	if (!atomic_check(out, err, sizeof err)) {
+		fprintf(stderr, "%s: error: %s\n", progname, err);
+		free(names);
+		return EXIT_IO;
+	}
+	struct img_file *pieces = calloc((size_t)n, sizeof *pieces);
 	int nread = 0;
 	for (; nread < n && pieces; nread++) {
 		if (!img_read(names[nread], &pieces[nread], err, sizeof err)) {

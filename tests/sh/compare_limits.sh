@@ -63,6 +63,8 @@ cp a.png keep.png
 expect 2 "input file 'keep.png' is the same as output file 'keep.png'" 400000 compare --diff keep.png keep.png a.png
 cmp -s a.png keep.png || bad "--diff over an input changed it"
 expect 3 "cannot write '$T/none/d.png': No such file or directory" 400000 compare --diff "$T/none/d.png" a.png a.png
+expect 2 "input file 'keep.png' is the same as output file 'keep.png'" 400000 merge -o keep.png a.png keep.png
+cmp -s a.png keep.png || bad "merge -o over a piece changed it"
 # what compare prints: a full device and a closed pipe are errors (exit 3)
 out=$("$STRAHL" compare --json a.png a.png 2>&1 >/dev/full); rc=$?
 [ "$rc" = 3 ] && printf '%s' "$out" | grep -qF "cannot write the comparison to standard output: No space left on device" ||
