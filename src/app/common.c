@@ -1,6 +1,7 @@
 /* common.c - the application layer's small helpers: messages, number
  * parsing, clocks, memory kept until exit, picture formats by name. */
 #include <errno.h>
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,9 +9,11 @@
 #include <strings.h>
 #include <sys/resource.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "app/app.h"
 #include "util/arena.h"
+#include "util/atomic.h"
 
 const char *progname = "strahl";
 volatile sig_atomic_t app_interrupted;
@@ -35,6 +38,59 @@ void app_warning(const char *fmt, ...)
 	fputc('\n', stderr);
 }
 
+static bool stdout_reported;
+
+int app_stdout_done(const char *what)
+{
+	errno = 0;
+	bool bad = ferror(stdout) != 0;
+	if (fflush(stdout) == 0 && !bad && !ferror(stdout))
+		return 0;
+	int e = errno;
+	if (!stdout_reported)
+		fprintf(stderr, "%s: error: cannot write %s to standard output%s%s\n", progname, what,
+			e ? ": " : "", e ? strerror(e) : "");
+	stdout_reported = true;
+	return EXIT_IO;
+}
+
+void app_close_stdout(void)
+{
+	if (app_stdout_done("the output") != 0) {
+		fflush(stderr);
+		_exit(EXIT_IO);
+	}
+	if (fclose(stdout) != 0 && !stdout_reported) {
+		fprintf(stderr, "%s: error: cannot write the output to standard output: %s\n", progname,
+			strerror(errno));
+		_exit(EXIT_IO);
+	}
+}
+
+int app_exit_status(int rc)
+{
+	int sig = atomic_signal_seen();
+	return rc == EXIT_INTERRUPTED && sig > 0 ? 128 + sig : rc;
+}
+
+static char allowed_text[200];
+
+void app_allowed(const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	vsnprintf(allowed_text, sizeof allowed_text, fmt, ap);
+	va_end(ap);
+}
+
+const char *app_allowed_take(void)
+{
+	static char out[sizeof allowed_text];
+	memcpy(out, allowed_text, sizeof out);
+	allowed_text[0] = '\0';
+	return out[0] ? out : NULL;
+}
+
 bool parse_int(const char *s, long lo, long hi, long *out)
 {
 	char *end;
@@ -51,7 +107,7 @@ bool parse_double(const char *s, double *out)
 	char *end;
 	errno = 0;
 	double v = strtod(s, &end);
-	if (errno || end == s || *end || !(v == v))
+	if (errno || end == s || *end || !isfinite(v))
 		return false;
 	*out = v;
 	return true;

@@ -8,6 +8,7 @@
  * of a partial render is the whole picture with the pixels outside the
  * region black (alpha 0): 'strahl merge' puts such files together again,
  * byte-identical to the whole render. */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +16,7 @@
 
 #include "app/app.h"
 #include "strahl/cli.h"
+#include "util/atomic.h"
 
 int region_parse_option(struct region_spec *r, const char *v)
 {
@@ -88,7 +90,8 @@ static const char merge_help[] =
 	"Put the files of a picture's partial renders (+SR +ER +SC +EC, --region)\n"
 	"together into the whole picture: each pixel from the piece that rendered\n"
 	"it (the one piece where it is not black with alpha 0).  The pieces must\n"
-	"have one size and format; OUT gets it.  Pieces that overlap must agree.\n";
+	"have one size and format; OUT gets it.  Pieces that overlap must agree.\n"
+	"  --max-pixels=N   refuse a piece of more than N pixels (default 200000000)\n";
 
 static bool zero_px(const float *p) { return p[0] == 0 && p[1] == 0 && p[2] == 0 && p[3] == 0; }
 
@@ -157,6 +160,16 @@ int cmd_merge(int argc, char **argv)
 			out = argv[++i];
 		else if (strncmp(argv[i], "--output=", 9) == 0)
 			out = argv[i] + 9;
+		else if (strncmp(argv[i], "--max-pixels=", 13) == 0) {
+			long lim;
+			if (!parse_int(argv[i] + 13, 1, LONG_MAX, &lim)) {
+				usage_error("merge ", "invalid value '%s' for --max-pixels (a whole number, 1 to %ld)",
+					    argv[i] + 13, LONG_MAX);
+				free(names);
+				return EXIT_USAGE;
+			}
+			img_set_max_pixels(lim);
+		}
 		else if (argv[i][0] == '-' && argv[i][1]) {
 			usage_error("merge ", "unknown option '%s'", argv[i]);
 			free(names);
@@ -169,8 +182,21 @@ int cmd_merge(int argc, char **argv)
 		free(names);
 		return EXIT_USAGE;
 	}
-	struct img_file *pieces = calloc((size_t)n, sizeof *pieces);
 	char err[512];
+	atomic_signal_polling(false); /* nothing here polls: a signal stops it at once */
+	for (int k = 0; k < n; k++)
+		if (atomic_same_file(names[k], out)) {
+			fprintf(stderr, "%s: error: input file '%s' is the same as output file '%s'\n", progname,
+				names[k], out);
+			free(names);
+			return EXIT_USAGE;
+		}
+	if (!atomic_check(out, err, sizeof err)) {
+		fprintf(stderr, "%s: error: %s\n", progname, err);
+		free(names);
+		return EXIT_IO;
+	}
+	struct img_file *pieces = calloc((size_t)n, sizeof *pieces);
 	int nread = 0;
 	for (; nread < n && pieces; nread++) {
 		if (!img_read(names[nread], &pieces[nread], err, sizeof err)) {
