@@ -9,6 +9,7 @@
 #include <sys/mman.h>
 
 #define ARENA_CHUNK (1u << 20)
+#define ARENA_FIRST (1u << 16)
 #define ARENA_ALIGN 16u
 /* chunks this big are pages of their own, huge pages where the system
  * gives them (a big scene's first touch of its memory was a page fault
@@ -127,6 +128,11 @@ void *arena_alloc(struct arena *a, size_t size)
 		/* chunks grow with the arena (a quarter of it, up to 64 MiB), so
 		 * a big scene is a few big blocks, not thousands of small ones */
 		size_t grow = a->total / 4 > ARENA_CHUNK ? a->total / 4 : ARENA_CHUNK;
+		/* the first chunk is small: most arenas of a small scene (and of
+		 * every fuzz input) hold a few KiB, and a megabyte is a mapping
+		 * of its own under ASan */
+		if (!a->head)
+			grow = ARENA_FIRST;
 		size_t cap;
 		if (grow > ((size_t)64 << 20))
 			grow = (size_t)64 << 20;
