@@ -60,6 +60,11 @@ struct compile_opts {
 	/* Record the POV-Ray features the scene uses into the result's
 	 * features (strahl check --features; src/front/features.c). */
 	bool features;
+	/* Compile on the calling thread, not on a thread of its own with a
+	 * 1 GiB stack (what bounds nesting is limits.max_nesting, not the C
+	 * stack): the caller's stack must be as deep.  The fuzz harnesses run
+	 * every input on one such thread (tests/fuzz/fuzz_main.c). */
+	bool same_thread;
 };
 
 /* One feature used: an item keyword, where it is first read, and whether

@@ -220,7 +220,7 @@ bool strahl_compile(const struct compile_opts *o, struct compile_result *r)
 	job.ok = false;
 	/* the recursive-descent parser gets a deep stack of its own, so that
 	 * limits.max_nesting, not the C stack, bounds nesting */
-	if (pthread_attr_init(&at) == 0) {
+	if (!o->same_thread && pthread_attr_init(&at) == 0) {
 		bool done = false;
 		if (pthread_attr_setstacksize(&at, (size_t)1 << 30) == 0 &&
 		    pthread_create(&th, &at, compile_thread, &job) == 0) {
