@@ -170,10 +170,10 @@ check: $(BIN) $(MPI_BIN) $(TEST_BIN) $(B)/tests/fuzz_replay
 	$(Q)sh tests/check.sh $(B)
 
 # the fuzz entry point as a replay program for tests/fuzz/regressions
-$(B)/tests/fuzz_replay: tests/fuzz/fuzz_scene.c $(LIB) $(B)/config.mk
+$(B)/tests/fuzz_replay: tests/fuzz/fuzz_replay.c tests/fuzz/fuzz_common.c $(LIB) $(B)/config.mk
 	$(call say,CC,$<)
 	@mkdir -p $(@D)
-	$(Q)$(CC) $(ALL_CFLAGS) -DSTRAHL_FUZZ_REPLAY -MF $(B)/tests/fuzz_replay.d -o $@ $< \
+	$(Q)$(CC) $(ALL_CFLAGS) -o $@ tests/fuzz/fuzz_replay.c tests/fuzz/fuzz_common.c \
 		$(ALL_LDFLAGS) $(LIB) $(LIBS)
 
 conformance: $(BIN)
@@ -211,36 +211,72 @@ animations: $(BIN)
 	$(Q)sh tools/bootstrap.sh povray-examples
 	$(Q)sh tools/animations.sh $(B)
 
-# ---- fuzzing: libFuzzer (make fuzz) and AFL++ (make fuzz-afl) ---------------
+# ---- fuzzing: libFuzzer (make fuzz, make fuzz-long) and AFL++ (make fuzz-afl) --
+# Two harnesses (tests/fuzz/README.md), built with clang and
+# -fsanitize=fuzzer,address,undefined over one set of instrumented objects:
+#   build/fuzz/fuzz_lower   compile + lower, no render (the fast one)
+#   build/fuzz/fuzz_render  compile + lower + an 8x6 render on one thread
+# Both read the corpus of build/fuzz/corpus/HARNESS (kept between runs), the
+# seeds of build/fuzz/seeds (every test scene, the examples, the regressions
+# and POV-Ray's samples, their include folders on STRAHL_PATH) and the
+# dictionary tests/fuzz/sdl.dict; they run in build/fuzz/run (what #fopen
+# writes lands there); crashes go to build/fuzz/artifacts/.
+#   make fuzz [FUZZ_SECONDS=60]   both, FUZZ_SECONDS split evenly between them
+#   make fuzz-long [FUZZ_LONG_SECONDS=28800] [FUZZ_JOBS=1] [FUZZ_WORKERS=1]
+#       the parse-and-lower harness for hours at nice 19 (overnight): FUZZ_JOBS
+#       runs on FUZZ_WORKERS processes (libFuzzer -jobs/-workers; one a core at
+#       most), corpus kept, logs in build/fuzz/logs; at the end it prints the
+#       executions of the run and the running total (tests/fuzz/TOTAL.md plus
+#       this run: add the run's line to TOTAL.md by hand).
+#   make fuzz-afl                 the parse-and-lower harness under AFL++
 FUZZ_SECONDS ?= 60
-FUZZ_SEEDS = $(wildcard tests/scenes/*.scene examples/*.scene tests/diag/*.scene \
-	tests/hostile/*.scene tests/fuzz/regressions/*)
-FUZZ_FLAGS = -std=c99 -D_XOPEN_SOURCE=700 -fopenmp -Iinclude -Isrc -I$(B)/gen $(PKG_CFLAGS) \
-	-O1 -g -fno-omit-frame-pointer -w
+FUZZ_LONG_SECONDS ?= 28800
+FUZZ_JOBS ?= 1
+FUZZ_WORKERS ?= 1
+FUZZ_CFLAGS = -std=c99 -D_XOPEN_SOURCE=700 -fopenmp -Iinclude -Isrc -I$(B)/gen $(PKG_CFLAGS) \
+	-O1 -g -fno-omit-frame-pointer -w -fno-sanitize-recover=all
+FUZZ_SAN = -fsanitize=address,undefined
+FUZZ_OBJ := $(patsubst src/%.c,$(B)/fuzz/obj/%.o,$(LIB_SRC)) \
+	    $(patsubst $(B)/gen/%.c,$(B)/fuzz/obj/gen/%.o,$(GEN_C)) $(B)/fuzz/obj/fuzz_common.o
 $(B)/fuzz/.deps: tools/bootstrap.sh
 	@mkdir -p $(@D)
 	$(Q)sh tools/bootstrap.sh clang libclang-rt-14-dev afl++
 	@touch $@
-$(B)/fuzz/fuzz_scene: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
+$(B)/fuzz/obj/gen/%.o: $(B)/gen/%.c $(B)/fuzz/.deps | $(GEN_H)
+	$(call say,CLANG,$<)
+	@mkdir -p $(@D)
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+$(B)/fuzz/obj/fuzz_common.o: tests/fuzz/fuzz_common.c $(B)/fuzz/.deps | $(GEN_H)
+	$(call say,CLANG,$<)
+	@mkdir -p $(@D)
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+$(B)/fuzz/obj/%.o: src/%.c $(B)/fuzz/.deps | $(GEN_H)
+	$(call say,CLANG,$<)
+	@mkdir -p $(@D)
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+.SECONDARY: $(FUZZ_OBJ)
+-include $(wildcard $(B)/fuzz/obj/*.d $(B)/fuzz/obj/*/*.d)
+# main() is fuzz_main.c's (the driver on a 1 GiB stack): libFuzzer without its own
+FUZZ_NO_MAIN = $(shell clang -print-resource-dir 2>/dev/null)/lib/linux/libclang_rt.fuzzer_no_main-x86_64.a
+$(B)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_main.c $(FUZZ_OBJ)
 	$(call say,CLANG,$@)
-	$(Q)clang $(FUZZ_FLAGS) -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all -o $@ \
-		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
-$(B)/fuzz/fuzz_scene_afl: tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -o $@ $< tests/fuzz/fuzz_main.c $(FUZZ_OBJ) \
+		$(FUZZ_NO_MAIN) -lstdc++ -lpthread $(LIBS)
+$(B)/fuzz/fuzz_lower_afl: tests/fuzz/fuzz_lower.c tests/fuzz/fuzz_main.c tests/fuzz/fuzz_common.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
 	$(call say,AFL-CC,$@)
-	$(Q)AFL_USE_ASAN=1 afl-clang-fast $(FUZZ_FLAGS) -fno-sanitize-recover=all -DSTRAHL_FUZZ_AFL -o $@ \
-		tests/fuzz/fuzz_scene.c $(LIB_SRC) $(GEN_C) $(LIBS)
-fuzz: $(B)/fuzz/fuzz_scene
-	@mkdir -p $(B)/fuzz/corpus $(B)/fuzz/artifacts
-	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/corpus/seed-$$(basename "$$f"); done
-	$(B)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
-		-max_len=65536 -dict=tests/fuzz/sdl.dict -artifact_prefix=$(B)/fuzz/artifacts/ -print_final_stats=1 \
-		$(B)/fuzz/corpus
-fuzz-afl: $(B)/fuzz/fuzz_scene_afl
-	@mkdir -p $(B)/fuzz/afl-seeds
-	$(Q)for f in $(FUZZ_SEEDS); do cp -f "$$f" $(B)/fuzz/afl-seeds/; done
+	$(Q)AFL_USE_ASAN=1 afl-clang-fast $(FUZZ_CFLAGS) -DSTRAHL_FUZZ_AFL -o $@ tests/fuzz/fuzz_lower.c \
+		tests/fuzz/fuzz_main.c tests/fuzz/fuzz_common.c $(LIB_SRC) $(GEN_C) $(LIBS)
+FUZZ_RUN = FUZZ_B=$(B) sh tests/fuzz/run.sh
+fuzz: $(B)/fuzz/fuzz_lower $(B)/fuzz/fuzz_render
+	$(Q)$(FUZZ_RUN) lower $$(( $(FUZZ_SECONDS) - $(FUZZ_SECONDS) / 2 ))
+	$(Q)$(FUZZ_RUN) render $$(( $(FUZZ_SECONDS) / 2 ))
+fuzz-long: $(B)/fuzz/fuzz_lower
+	$(Q)nice -n 19 $(FUZZ_RUN) lower $(FUZZ_LONG_SECONDS) -jobs=$(FUZZ_JOBS) -workers=$(FUZZ_WORKERS)
+fuzz-afl: $(B)/fuzz/fuzz_lower_afl
+	$(Q)FUZZ_B=$(B) sh tests/fuzz/run.sh --seeds-only
 	AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1 \
-		afl-fuzz -i $(B)/fuzz/afl-seeds -o $(B)/fuzz/afl-out -x tests/fuzz/sdl.dict -V $(FUZZ_SECONDS) -t 10000 \
-		-- $(B)/fuzz/fuzz_scene_afl
+		afl-fuzz -i $(B)/fuzz/seeds -o $(B)/fuzz/afl-out -x tests/fuzz/sdl.dict -V $(FUZZ_SECONDS) -t 10000 \
+		-- $(B)/fuzz/fuzz_lower_afl
 
 # ---- install -----------------------------------------------------------------
 install: $(BIN) $(MPI_BIN)
@@ -266,4 +302,4 @@ clean:
 help:
 	@sed -n '2,13p' Makefile
 
-.PHONY: all render check conformance numerics references tables bench tradeoff samples animations fuzz fuzz-afl install uninstall clean help
+.PHONY: all render check conformance numerics references tables bench tradeoff samples animations fuzz fuzz-long fuzz-afl install uninstall clean help

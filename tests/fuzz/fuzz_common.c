@@ -1,27 +1,29 @@
-/* fuzz_scene.c - one entry point over the whole pipeline: scene text ->
- * scene graph -> render form -> a tiny render.
+/* fuzz_common.c - one input through the pipeline, as the fuzz harnesses
+ * run it: scene text -> scene graph -> render form (-> a tiny render).
  *
- * Built three ways:
- *   - with libFuzzer (make fuzz): clang -fsanitize=fuzzer,address,undefined;
- *   - with AFL++ (make fuzz-afl): afl-clang-fast, reading one input on stdin;
- *   - as a replay program (make check): each argument is a file to run, so
- *     tests/fuzz/regressions/ stays fixed.
+ * Every input is compiled with the same options: diagnostics to /dev/null,
+ * small limits, the include search of the strahl command (the current
+ * folder, $STRAHL_PATH, POV-Ray's include folder: make fuzz runs in
+ * build/fuzz/run and puts the folders of the corpus's includes on
+ * STRAHL_PATH).
  */
-#include <stdint.h>
-#include <stdio.h>
+#include <stdbool.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "fuzz_common.h"
 #include "strahl/compile.h"
 #include "strahl/image.h"
 #include "strahl/lower.h"
 #include "strahl/render.h"
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size);
+#define FUZZ_W 8
+#define FUZZ_H 6
 
 static FILE *devnull;
+bool fuzz_same_thread;
 
-int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
+static bool fuzz_compile(const uint8_t *data, size_t size, struct compile_result *r)
 {
 	if (!devnull)
 		devnull = fopen("/dev/null", "w");
@@ -33,9 +35,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	co.text = size ? (const char *)data : "";
 	co.text_len = size;
 	co.diag = devnull;
+	co.debug_out = devnull;
 	co.quiet = true;
-	co.image_width = 8;
-	co.image_height = 6;
+	co.same_thread = fuzz_same_thread;
+	co.image_width = FUZZ_W;
+	co.image_height = FUZZ_H;
 	/* small limits keep each input fast; the limits themselves are tested.
 	 * The loop limit is per loop and nested loops multiply (a mutated
 	 * grid.scene whose outer counter never advances ran 20000 x 12 passes,
@@ -45,12 +49,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	co.limits.max_include_depth = 8;
 	co.limits.max_nesting = 2000;
 	co.limits.max_objects = 5000;
+	return strahl_compile(&co, r);
+}
+
+void fuzz_lower_one(const uint8_t *data, size_t size)
+{
 	struct compile_result r;
-	if (strahl_compile(&co, &r)) {
+	if (fuzz_compile(data, size, &r))
+		lower_free(lower_scene(r.scene, 1));
+	compile_result_release(&r);
+}
+
+void fuzz_render_one(const uint8_t *data, size_t size)
+{
+	struct compile_result r;
+	if (fuzz_compile(data, size, &r)) {
 		struct render_opts ro;
 		render_opts_default(&ro);
-		ro.width = 8;
-		ro.height = 6;
+		ro.width = FUZZ_W;
+		ro.height = FUZZ_H;
 		ro.threads = 1;
 		struct image *im = img_new(ro.width, ro.height);
 		if (im) {
@@ -64,49 +81,25 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 		}
 	}
 	compile_result_release(&r);
-	return 0;
 }
 
-#if defined(STRAHL_FUZZ_REPLAY) || defined(STRAHL_FUZZ_AFL)
-static int run_stream(FILE *f, const char *name)
+uint8_t *fuzz_read_all(FILE *f, size_t *n)
 {
-	size_t cap = 1 << 16, n = 0;
+	size_t cap = 1 << 16, k;
 	uint8_t *buf = malloc(cap);
+	*n = 0;
 	if (!buf)
-		return 3;
-	size_t k;
-	while ((k = fread(buf + n, 1, cap - n, f)) > 0) {
-		n += k;
-		if (n == cap) {
+		return NULL;
+	while ((k = fread(buf + *n, 1, cap - *n, f)) > 0) {
+		*n += k;
+		if (*n == cap) {
 			uint8_t *nb = realloc(buf, cap *= 2);
 			if (!nb) {
 				free(buf);
-				return 3;
+				return NULL;
 			}
 			buf = nb;
 		}
 	}
-	(void)name;
-	LLVMFuzzerTestOneInput(buf, n);
-	free(buf);
-	return 0;
+	return buf;
 }
-
-int main(int argc, char **argv)
-{
-	if (argc < 2)
-		return run_stream(stdin, "<stdin>");
-	for (int i = 1; i < argc; i++) {
-		FILE *f = fopen(argv[i], "rb");
-		if (!f) {
-			fprintf(stderr, "fuzz_replay: cannot open '%s'\n", argv[i]);
-			return 3;
-		}
-		int rc = run_stream(f, argv[i]);
-		fclose(f);
-		if (rc)
-			return rc;
-	}
-	return 0;
-}
-#endif
