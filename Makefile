@@ -222,16 +222,18 @@ animations: $(BIN)
 # dictionary tests/fuzz/sdl.dict; they run in build/fuzz/run (what #fopen
 # writes lands there); crashes go to build/fuzz/artifacts/.
 #   make fuzz [FUZZ_SECONDS=60]   both, FUZZ_SECONDS split evenly between them
-#   make fuzz-long [FUZZ_LONG_SECONDS=28800] [FUZZ_JOBS=1] [FUZZ_WORKERS=1]
-#       the parse-and-lower harness for hours at nice 19 (overnight): FUZZ_JOBS
-#       runs on FUZZ_WORKERS processes (libFuzzer -jobs/-workers; one a core at
-#       most), corpus kept, logs in build/fuzz/logs; at the end it prints the
+#   make fuzz-long [FUZZ_LONG_SECONDS=3600] [FUZZ_JOBS=8] [FUZZ_WORKERS=1]
+#       the parse-and-lower harness for hours at nice 19 (overnight: 8 jobs of
+#       an hour on one core): libFuzzer -jobs=FUZZ_JOBS -workers=FUZZ_WORKERS,
+#       each job FUZZ_LONG_SECONDS (a finding ends its job, the next goes on;
+#       one worker a core at most), the corpus kept in build/fuzz/corpus/lower,
+#       the jobs' logs in build/fuzz/run/fuzz-N.log; at the end it prints the
 #       executions of the run and the running total (tests/fuzz/TOTAL.md plus
 #       this run: add the run's line to TOTAL.md by hand).
 #   make fuzz-afl                 the parse-and-lower harness under AFL++
 FUZZ_SECONDS ?= 60
-FUZZ_LONG_SECONDS ?= 28800
-FUZZ_JOBS ?= 1
+FUZZ_LONG_SECONDS ?= 3600
+FUZZ_JOBS ?= 8
 FUZZ_WORKERS ?= 1
 FUZZ_CFLAGS = -std=c99 -D_XOPEN_SOURCE=700 -fopenmp -Iinclude -Isrc -I$(B)/gen $(PKG_CFLAGS) \
 	-O1 -g -fno-omit-frame-pointer -w -fno-sanitize-recover=all
