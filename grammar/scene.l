@@ -280,7 +280,7 @@ struct names *names_new(struct arena *a)
 {
 	struct names *t = arena_alloc(a, sizeof *t);
 	t->arena = a;
-	t->cap = 4096;
+	t->cap = 256; /* doubles as it fills: a small scene clears no 32 KiB table */
 	t->tab = arena_alloc(a, t->cap * sizeof *t->tab);
 	return t;
 }
