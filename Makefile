@@ -273,7 +273,7 @@ fuzz: $(B)/fuzz/fuzz_lower $(B)/fuzz/fuzz_render
 	$(Q)$(FUZZ_RUN) lower $$(( $(FUZZ_SECONDS) - $(FUZZ_SECONDS) / 2 ))
 	$(Q)$(FUZZ_RUN) render $$(( $(FUZZ_SECONDS) / 2 ))
 fuzz-long: $(B)/fuzz/fuzz_lower
-	$(Q)nice -n 19 $(FUZZ_RUN) lower $(FUZZ_LONG_SECONDS) -jobs=$(FUZZ_JOBS) -workers=$(FUZZ_WORKERS)
+	$(Q)FUZZ_B=$(B) nice -n 19 sh tests/fuzz/run.sh lower $(FUZZ_LONG_SECONDS) -jobs=$(FUZZ_JOBS) -workers=$(FUZZ_WORKERS)
 fuzz-afl: $(B)/fuzz/fuzz_lower_afl
 	$(Q)FUZZ_B=$(B) sh tests/fuzz/run.sh --seeds-only
 	AFL_SKIP_CPUFREQ=1 AFL_I_DONT_CARE_ABOUT_MISSING_CRASHES=1 AFL_NO_UI=1 \
