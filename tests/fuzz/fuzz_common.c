@@ -40,15 +40,20 @@ static bool fuzz_compile(const uint8_t *data, size_t size, struct compile_result
 	co.same_thread = fuzz_same_thread;
 	co.image_width = FUZZ_W;
 	co.image_height = FUZZ_H;
-	/* small limits keep each input fast; the limits themselves are tested.
-	 * The loop limit is per loop and nested loops multiply (a mutated
-	 * grid.scene whose outer counter never advances ran 20000 x 12 passes,
-	 * 10 s under ASan), so it is small here. */
-	co.limits.max_loop_iterations = 2000;
-	co.limits.max_macro_depth = 64;
+	/* small limits keep each input fast (the limits themselves are tested
+	 * in make check): a mutated sample that loops to the object limit was
+	 * a fifth of a second under ASan at 5,000 objects and 2,000 passes a
+	 * loop.  The loop limit is per loop and nested loops multiply (a
+	 * mutated grid.scene whose outer counter never advances ran 20000 x 12
+	 * passes, 10 s under ASan), so the total is bounded too. */
+	co.limits.max_loop_iterations = 250;
+	co.limits.max_total_iterations = 2000;
+	co.limits.max_macro_depth = 32;
 	co.limits.max_include_depth = 8;
-	co.limits.max_nesting = 2000;
-	co.limits.max_objects = 5000;
+	co.limits.max_nesting = 500;
+	co.limits.max_objects = 400;
+	co.limits.max_string_length = 1u << 16;
+	co.limits.max_errors = 5;
 	return strahl_compile(&co, r);
 }
 

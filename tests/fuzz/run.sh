@@ -14,7 +14,7 @@
 #
 # At the end: the executions of this run and the running total (the
 # "total:" line of tests/fuzz/TOTAL.md plus this run).  Environment: FUZZ_B
-# (the build folder, build), FUZZ_MAX_LEN (libFuzzer's -max_len, 16384:
+# (the build folder, build), FUZZ_LOG (the log), FUZZ_MAX_LEN (libFuzzer's -max_len, 16384:
 # longer seeds are cut there), SAMPLES_DIR.
 set -u
 B=${FUZZ_B:-build}
@@ -51,7 +51,7 @@ shift 2
 bin=$B/fuzz/fuzz_$h
 [ -x "$bin" ] || { echo "fuzz: $bin is not built (make $B/fuzz/fuzz_$h)" >&2; exit 3; }
 mkdir -p "$B/fuzz/corpus/$h" "$B/fuzz/artifacts" "$B/fuzz/logs" "$B/fuzz/run" || exit 3
-log=$B/fuzz/logs/$h.log
+log=${FUZZ_LOG:-$B/fuzz/logs/$h.log}
 rm -f "$B/fuzz/run"/fuzz-*.log
 echo "fuzz: $h for $secs s (corpus $B/fuzz/corpus/$h, log $log)"
 (cd "$B/fuzz/run" && STRAHL_PATH=$incpath "$bin" -max_total_time="$secs" -timeout=10 \
