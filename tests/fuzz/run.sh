@@ -25,17 +25,18 @@ samples=${SAMPLES_DIR:-/usr/share/povray-3.7/scenes}
 seeds=$B/fuzz/seeds
 rm -rf "$seeds" && mkdir -p "$seeds" || exit 3
 # seed-<path with / as __>
+# (one sed for all the names: a process or two a file took minutes at nice 19)
+copy_as() { # PREFIX FOLDER: copies each file named on stdin (below FOLDER)
+	sed 'p; s|/|__|g' | while IFS= read -r f && IFS= read -r n; do
+		cp "$2/$f" "$seeds/$1$n"
+	done
+}
 { find tests examples -type f \( -name '*.scene' -o -name '*.pov' -o -name '*.inc' \)
-  find tests/fuzz/regressions -type f; } | LC_ALL=C sort | while IFS= read -r f; do
-	cp "$f" "$seeds/seed-$(printf '%s' "$f" | sed 's|/|__|g')"
-done
+  find tests/fuzz/regressions -type f; } | LC_ALL=C sort | copy_as seed- .
 incpath=$top/tests/scenes:$top/tests/hostile:$top/tests/diag:$top/examples
 if [ -d "$samples" ]; then
-	(cd "$samples" && find -L . -type f \( -name '*.pov' -o -name '*.inc' \)) | LC_ALL=C sort |
-	while IFS= read -r f; do
-		f=${f#./}
-		cp "$samples/$f" "$seeds/pov-$(printf '%s' "$f" | sed 's|/|__|g')"
-	done
+	(cd "$samples" && find -L . -type f \( -name '*.pov' -o -name '*.inc' \)) | sed 's|^\./||' |
+		LC_ALL=C sort | copy_as pov- "$samples"
 	dirs=$(cd "$samples" && find -L . -type f -name '*.inc' | sed 's|/[^/]*$||; s|^\./\{0,1\}||' |
 		LC_ALL=C sort -u | sed "s|^|$samples/|; s|/\$||" | tr '\n' ':')
 	incpath=$incpath:${dirs%:}
@@ -52,6 +53,7 @@ bin=$B/fuzz/fuzz_$h
 [ -x "$bin" ] || { echo "fuzz: $bin is not built (make $B/fuzz/fuzz_$h)" >&2; exit 3; }
 mkdir -p "$B/fuzz/corpus/$h" "$B/fuzz/artifacts" "$B/fuzz/logs" "$B/fuzz/run" || exit 3
 log=${FUZZ_LOG:-$B/fuzz/logs/$h.log}
+case $log in /*) ;; *) log=$top/$log ;; esac
 rm -f "$B/fuzz/run"/fuzz-*.log
 echo "fuzz: $h for $secs s (corpus $B/fuzz/corpus/$h, log $log)"
 (cd "$B/fuzz/run" && STRAHL_PATH=$incpath "$bin" -max_total_time="$secs" -timeout=10 \
