@@ -6,8 +6,8 @@
 # Seeds (build/fuzz/seeds, remade each run): every scene, .pov and .inc file
 # under tests/ and examples/, the regressions, and POV-Ray's sample scenes
 # with their .inc files (SAMPLES_DIR, default /usr/share/povray-3.7/scenes).
-# Their include folders go on STRAHL_PATH, so "#include" in a seed finds what
-# it names.  The corpus (build/fuzz/corpus/HARNESS) is kept between runs;
+# Those .inc files are copied into build/fuzz/inc, which is STRAHL_PATH, so
+# "#include" in a seed finds what it names.  The corpus (build/fuzz/corpus/HARNESS) is kept between runs;
 # crashes, timeouts and leaks go to build/fuzz/artifacts/.  The run's
 # directory is build/fuzz/run (what #fopen writes lands there); the log is
 # build/fuzz/logs/HARNESS.log (with -jobs=N also build/fuzz/run/fuzz-*.log).
@@ -33,14 +33,18 @@ copy_as() { # PREFIX FOLDER: copies each file named on stdin (below FOLDER)
 }
 { find tests examples -type f \( -name '*.scene' -o -name '*.pov' -o -name '*.inc' \)
   find tests/fuzz/regressions -type f; } | LC_ALL=C sort | copy_as seed- .
-incpath=$top/tests/scenes:$top/tests/hostile:$top/tests/diag:$top/examples
+# the files the seeds include from their own folders, copied into one folder
+# for STRAHL_PATH (each #include tries every folder on it: 45 of them were a
+# twentieth of the harness's time in stat)
+inc=$B/fuzz/inc
+rm -rf "$inc" && mkdir -p "$inc" || exit 3
+find tests examples -type f -name '*.inc' -exec cp {} "$inc/" \;
 if [ -d "$samples" ]; then
 	(cd "$samples" && find -L . -type f \( -name '*.pov' -o -name '*.inc' \)) | sed 's|^\./||' |
 		LC_ALL=C sort | copy_as pov- "$samples"
-	dirs=$(cd "$samples" && find -L . -type f -name '*.inc' | sed 's|/[^/]*$||; s|^\./\{0,1\}||' |
-		LC_ALL=C sort -u | sed "s|^|$samples/|; s|/\$||" | tr '\n' ':')
-	incpath=$incpath:${dirs%:}
+	find -L "$samples" -type f -name '*.inc' -exec cp {} "$inc/" \;
 fi
+incpath=$inc
 [ "${1:-}" = --seeds-only ] && exit 0
 
 if [ $# -lt 2 ]; then
