@@ -62,7 +62,7 @@ rm -f "$B/fuzz/run"/fuzz-*.log
 echo "fuzz: $h for $secs s (corpus $B/fuzz/corpus/$h, log $log)"
 (cd "$B/fuzz/run" && STRAHL_PATH=$incpath "$bin" -max_total_time="$secs" -timeout=10 \
 	-rss_limit_mb=2048 -max_len="${FUZZ_MAX_LEN:-16384}" -dict="$top/tests/fuzz/sdl.dict" \
-	-artifact_prefix="$B/fuzz/artifacts/" -print_final_stats=1 "$@" \
+	-artifact_prefix="$B/fuzz/artifacts/" -print_final_stats=1 -entropic_scale_per_exec_time=1 "$@" \
 	"$B/fuzz/corpus/$h" "$seeds") >"$log" 2>&1
 rc=$?
 tail -n 25 "$log"
