@@ -225,13 +225,19 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 		if (t.val->unsup) {
 			inherit_unsup(u, t.val->unsup);
 			skip_to(F, close);
+			if (typed)
+				*typed = have;
 			return n;
 		}
 		t = next(F);
 	}
 	nt = nrm_pattern(F, n, t, u, close);
-	if (nt == NT_STOP)
+	if (nt == NT_STOP) {
+		/* an unsupported pattern (u is set): *typed is still read */
+		if (typed)
+			*typed = have;
 		return n;
+	}
 	if (nt == NT_TYPED)
 		have = true;
 	else
