@@ -231,6 +231,8 @@ animations: $(BIN)
 #       executions of the run and the running total (tests/fuzz/TOTAL.md plus
 #       this run: add the run's line to TOTAL.md by hand).
 #   make fuzz-afl                 the parse-and-lower harness under AFL++
+# FUZZ_SAN: the sanitizers (e.g. FUZZ_SAN="-fsanitize=address,undefined,float-cast-overflow,
+# float-divide-by-zero", with B=build/ff for a build of its own).
 FUZZ_SECONDS ?= 60
 FUZZ_LONG_SECONDS ?= 3600
 FUZZ_JOBS ?= 8
@@ -247,22 +249,22 @@ $(B)/fuzz/.deps: tools/bootstrap.sh
 $(B)/fuzz/obj/gen/%.o: $(B)/gen/%.c $(B)/fuzz/.deps | $(GEN_H)
 	$(call say,CLANG,$<)
 	@mkdir -p $(@D)
-	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -MMD -MP -c -o $@ $<
 $(B)/fuzz/obj/fuzz_common.o: tests/fuzz/fuzz_common.c $(B)/fuzz/.deps | $(GEN_H)
 	$(call say,CLANG,$<)
 	@mkdir -p $(@D)
-	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -MMD -MP -c -o $@ $<
 $(B)/fuzz/obj/%.o: src/%.c $(B)/fuzz/.deps | $(GEN_H)
 	$(call say,CLANG,$<)
 	@mkdir -p $(@D)
-	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -MMD -MP -c -o $@ $<
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -MMD -MP -c -o $@ $<
 .SECONDARY: $(FUZZ_OBJ)
 -include $(wildcard $(B)/fuzz/obj/*.d $(B)/fuzz/obj/*/*.d)
 # main() is fuzz_main.c's (the driver on a 1 GiB stack): libFuzzer without its own
 FUZZ_NO_MAIN = $(shell clang -print-resource-dir 2>/dev/null)/lib/linux/libclang_rt.fuzzer_no_main-x86_64.a
 $(B)/fuzz/fuzz_%: tests/fuzz/fuzz_%.c tests/fuzz/fuzz_main.c $(FUZZ_OBJ)
 	$(call say,CLANG,$@)
-	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN),fuzzer-no-link -o $@ $< tests/fuzz/fuzz_main.c $(FUZZ_OBJ) \
+	$(Q)clang $(FUZZ_CFLAGS) $(FUZZ_SAN) -fsanitize=fuzzer-no-link -o $@ $< tests/fuzz/fuzz_main.c $(FUZZ_OBJ) \
 		$(FUZZ_NO_MAIN) -lstdc++ -lpthread $(LIBS)
 $(B)/fuzz/fuzz_lower_afl: tests/fuzz/fuzz_lower.c tests/fuzz/fuzz_main.c tests/fuzz/fuzz_common.c $(LIB_SRC) $(GEN_C) $(B)/fuzz/.deps
 	$(call say,AFL-CC,$@)
