@@ -164,7 +164,8 @@ static void feature_print__list__writes_the_documented_columns(void **state)
 
 /* A use of every table entry.  ignored: strahl reads it without a word and
  * does not render it (so the compiler cannot tell; the table says "not
- * modelled"). */
+ * modelled").  No entry is ignored today: what strahl does not model it
+ * refuses or reads with a "not modelled" warning, and the test keeps it so. */
 struct use {
 	const char *kw;
 	const char *scene;
@@ -376,8 +377,8 @@ static const struct use uses[] = {
 	{ "fade_power", S("interior { fade_power 2 }"), false },
 	{ "fade_color", S("interior { fade_color rgb 0.5 }"), false },
 	{ "fade_colour", S("interior { fade_colour rgb 0.5 }"), false },
-	{ "dispersion", S("interior { ior 1.5 dispersion 1.1 }"), true },
-	{ "caustics", S("interior { caustics 1 }"), true },
+	{ "dispersion", S("interior { ior 1.5 dispersion 1.1 }"), false },
+	{ "caustics", S("interior { caustics 1 }"), false },
 	{ "density", S("hollow interior { media { density { spherical } } }"), false },
 	{ "assumed_gamma", "global_settings { assumed_gamma 1 }", false },
 	{ "max_trace_level", "global_settings { max_trace_level 5 }", false },
@@ -397,7 +398,7 @@ static const struct use uses[] = {
 	{ "bounded_by", S("bounded_by { box { -2, 2 } }"), false },
 	{ "clipped_by", S("clipped_by { plane { y, 0 } }"), false },
 	{ "uv_mapping", S("uv_mapping"), false },
-	{ "cutaway_textures", "difference { sphere { 0, 1 } sphere { x, 1 } cutaway_textures }", true },
+	{ "cutaway_textures", "difference { sphere { 0, 1 } sphere { x, 1 } cutaway_textures }", false },
 };
 
 static bool says_unmodelled(const char *diag)
