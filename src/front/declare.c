@@ -236,6 +236,8 @@ static struct value *rv_ident(struct front *F, struct tv t, struct src_loc l)
 		v->unsup = t.val->unsup;
 		return v;
 	}
+	if (t.val->k == V_UNSUP && tpunct(peek(F), '(')) /* a call: S(0.5) of a spline */
+		fail_expected(F, t, "a value to declare");
 	if (t.val->k == V_ARRAY) {
 		/* arrays are copied: elements of the copy are assigned apart */
 		const struct array *src = t.val->p;
