@@ -9,12 +9,7 @@
 #      threads; in a normal build with the main stack limited to 512 KB (the
 #      render threads size their own stacks), in a sanitizer build at the
 #      default stack (ASan frames are about twice as large).
-set -u
-STRAHL=${STRAHL:-build/strahl}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
 if grep -q __asan_init "$STRAHL" 2>/dev/null; then SAN=1; else SAN=0; fi
 export OMP_NUM_THREADS=2
 

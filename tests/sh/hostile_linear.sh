@@ -4,12 +4,7 @@
 # before (k times the input: less than 2k times the CPU time; quadratic is
 # k x k).  Files that are no regular file are refused saying what they are.
 # (The scanner's long tokens and NUL runs: tests/unit/test_lex.c.)
-set -u
-STRAHL=${STRAHL:-build/strahl}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
 
 # the least user+system CPU seconds of 3 runs of: strahl ARGS (in folder $1)
 cpu() {

@@ -2,12 +2,7 @@
 # matrix: a zero column is zero relative to the matrix's own scale (not
 # POV-Ray's absolute 1e-10), so a matrix that is simply small works; a
 # singular one stays a located error, a zero column a located warning.
-set -u
-STRAHL=${STRAHL:-build/strahl}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
 scene() { # scene NAME MATRIX-ITEMS
 	printf 'camera { location -3*z look_at 0 }\nlight_source { <1,2,-3> color rgb 1 }\n' > "$T/$1.scene"
 	printf 'sphere { 0, 1 pigment { rgb <1,0.5,0.2> } %s }\n' "$2" >> "$T/$1.scene"

@@ -4,12 +4,7 @@
 # doubling form too); concat() of many literals meets --max-string-length
 # at once; --max-memory stops a scene whose memory passes it, located and
 # naming the option (a copied union in a loop, a mesh2 of 1e9 vertices).
-set -u
-STRAHL=${STRAHL:-build/strahl}
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
 run() { # want-status message-substring scene [options]
 	want=$1; msg=$2; f=$3; shift 3
 	out=$(cd "$T" && timeout 30 "$STRAHL" check "$@" "$f" 2>&1); rc=$?
