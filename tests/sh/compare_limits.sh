@@ -15,10 +15,24 @@ cd "$T" || exit 1
 fail=0
 bad() { echo "FAIL $*"; fail=1; }
 convert -size 32x24 xc:gray50 a.png || exit 1
-# expect STATUS TEXT [ulimit -v KiB] ARGS...
+# a sanitizer build reserves terabytes of shadow memory at start, so no
+# ulimit -v there: ASan's own limits cap each allocation and the resident
+# size at the same figure instead
+if grep -q __asan_init "$STRAHL" 2>/dev/null; then SAN=1; else SAN=0; fi
+# run KiB ARGS...: strahl with its memory capped at KiB
+capped() {
+	mem=$1; shift
+	if [ "$SAN" = 1 ]; then
+		ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=$((mem / 1024)):hard_rss_limit_mb=$((mem / 1024)):allocator_may_return_null=1" \
+			timeout 10 "$STRAHL" "$@"
+	else
+		(ulimit -v "$mem"; timeout 10 "$STRAHL" "$@")
+	fi
+}
+# expect STATUS TEXT [memory cap in KiB] ARGS...
 expect() {
 	want=$1; text=$2; mem=$3; shift 3
-	out=$( (ulimit -v "$mem"; timeout 10 "$STRAHL" "$@") 2>&1); rc=$?
+	out=$(capped "$mem" "$@" 2>&1); rc=$?
 	if [ "$rc" != "$want" ] || ! printf '%s' "$out" | grep -qF -- "$text"; then
 		bad "$*: exit $rc (want $want), output: $(printf '%s' "$out" | head -n 3)"
 	else

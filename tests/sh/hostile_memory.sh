@@ -44,7 +44,14 @@ run 0 "" chain300.scene --max-objects=150000 --max-memory=64
 awk 'BEGIN { s = "\"" sprintf("%250s", "") "\""; gsub(/ /, "a", s); printf "#declare S = concat(%s", s
 	for (i = 1; i < 20000; i++) printf ", %s", s; print ");" }' > "$T/concat.scene"
 # 5 MB of text: one pass over it, not 4,000 copies of a growing string
-(cd "$T" && ulimit -v 400000 && timeout 30 "$STRAHL" check concat.scene) > "$T/out" 2>&1; rc=$?
+# (a sanitizer build reserves terabytes of shadow memory: ASan's own caps on
+# each allocation and on the resident size stand in for ulimit -v there)
+if grep -q __asan_init "$STRAHL" 2>/dev/null; then
+	(cd "$T" && ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}max_allocation_size_mb=390:hard_rss_limit_mb=390:allocator_may_return_null=1" \
+		timeout 30 "$STRAHL" check concat.scene) > "$T/out" 2>&1; rc=$?
+else
+	(cd "$T" && ulimit -v 400000 && timeout 30 "$STRAHL" check concat.scene) > "$T/out" 2>&1; rc=$?
+fi
 [ "$rc" = 1 ] || fail "concat of 20000 literals: exit $rc: $(head -c 300 "$T/out")"
 grep -qF "string longer than 1048576 bytes (raise it with --max-string-length)" "$T/out" ||
 	fail "concat of 20000 literals: $(head -c 300 "$T/out")"
