@@ -593,8 +593,10 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 		break;
 	case KW_refraction: f->legacy_refraction = v; break;
 	case KW_caustics:
+		/* POV-Ray 3.x moves it to the interior; strahl does not (yet) */
 		if (v != 0)
-			warn_at(F, tloc(kw.t), "'caustics' is not modelled by strahl; ignored");
+			warn_at(F, tloc(kw.t), "'caustics' in a finish is not modelled by strahl; ignored "
+				"(write 'interior { caustics %g }')", v);
 		break;
 	default: fail_expected(F, kw, "a finish item or '}'");
 	}
@@ -649,11 +651,7 @@ void item_interior_float(struct front *F, struct tv kw, double v)
 		if (v != 1)
 			warn_at(F, tloc(kw.t), "'dispersion' is not modelled by strahl; ignored");
 		break;
-	case KW_caustics:
-		in->caustics = v;
-		if (v != 0)
-			warn_at(F, tloc(kw.t), "'caustics' is not modelled by strahl; ignored");
-		break;
+	case KW_caustics: in->caustics = v; break;
 	case KW_fade_distance: in->fade_distance = v; break;
 	case KW_fade_power: in->fade_power = v; break;
 	case KW_dispersion_samples: case KW_refraction: break;
