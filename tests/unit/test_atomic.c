@@ -34,6 +34,17 @@ static int entries(void)
 	return n;
 }
 
+/* the first line of the file at path is want */
+static void assert_file_says(const char *path, const char *want)
+{
+	FILE *fp = fopen(path, "r");
+	char buf[64] = "";
+	assert_non_null(fp);
+	assert_non_null(fgets(buf, sizeof buf, fp));
+	fclose(fp);
+	assert_string_equal(buf, want);
+}
+
 /* The hidden named temporary file (where O_TMPFILE is missing). */
 static void named_temp(bool on)
 {
@@ -67,12 +78,7 @@ static void atomic_commit__complete_file__appears_under_target_name(void **state
 	fputs("payload", af.fp);
 	assert_int_equal(access(target, F_OK), -1); /* not there before commit */
 	assert_true(atomic_commit(&af, err, sizeof err));
-	FILE *fp = fopen(target, "r");
-	assert_non_null(fp);
-	char buf[16] = "";
-	assert_non_null(fgets(buf, sizeof buf, fp));
-	fclose(fp);
-	assert_string_equal(buf, "payload");
+	assert_file_says(target, "payload");
 	assert_int_equal(entries(), 1);
 }
 
@@ -94,11 +100,7 @@ static void atomic_abort__after_writing__removes_temp_and_keeps_old(void **state
 	assert_int_equal(entries(), 2);
 	atomic_abort(&af);
 	assert_int_equal(entries(), 1);
-	fp = fopen(target, "r");
-	char buf[8] = "";
-	assert_non_null(fgets(buf, sizeof buf, fp));
-	fclose(fp);
-	assert_string_equal(buf, "old");
+	assert_file_says(target, "old");
 }
 
 static void atomic_cleanup_all__registered_temp__is_removed(void **state)
@@ -207,11 +209,7 @@ static void atomic_commit__after_the_flag__keeps_the_old_file(void **state)
 	assert_true(WIFEXITED(st));
 	assert_int_equal(WEXITSTATUS(st), 0);
 	assert_int_equal(entries(), 1);
-	FILE *fp = fopen(path_in("keep.png"), "r");
-	char buf[8] = "";
-	assert_non_null(fgets(buf, sizeof buf, fp));
-	fclose(fp);
-	assert_string_equal(buf, "old");
+	assert_file_says(path_in("keep.png"), "old");
 }
 
 /* O_TMPFILE (ext4, tmpfs, xfs, btrfs have it): nothing in the folder until
@@ -236,11 +234,7 @@ static void atomic_open__unnamed__nothing_in_the_folder_until_commit(void **stat
 	fputs("more", af.fp);
 	assert_true(atomic_commit(&af, err, sizeof err));
 	assert_int_equal(entries(), 1);
-	FILE *fp = fopen(path_in("u.png"), "r");
-	char buf[8] = "";
-	assert_non_null(fgets(buf, sizeof buf, fp));
-	fclose(fp);
-	assert_string_equal(buf, "more");
+	assert_file_says(path_in("u.png"), "more");
 	fflush(NULL);
 	pid_t pid = fork();
 	assert_true(pid >= 0);

@@ -367,10 +367,10 @@ static int check_word(const struct word *w)
 		bad = 1;
 	}
 	if (bad) {
-		print_error("'%s' (%s%s%s): the compiler said %s:\n%s\n---\n%s\n", w->name,
+		print_error("'%s' (%s%s): the compiler said %s:\n%s\n---\n%s\n", w->name,
 			    w->st == ST_SUPPORTED ? "supported" : w->st == ST_DIFFERS ? "differences"
 			    : w->st == ST_IGNORED ? "ignored" : w->st == ST_RESERVED ? "reserved" : "refused as ",
-			    w->st == ST_REFUSED ? w->group : "", w->want[0] ? "" : "", ok ? "ok" : "error",
+			    w->st == ST_REFUSED ? w->group : "", ok ? "ok" : "error",
 			    w->scene, diag ? diag : "");
 	}
 	free(diag);
