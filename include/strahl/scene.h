@@ -58,6 +58,8 @@ struct blend_map {
 struct pigment {
 	enum pattern_kind kind;
 	struct src_loc loc;
+	int depth;             /* 1 + the deepest pigment inside (maps, pigment_pattern); 0 = 1 */
+	double parts;          /* itself and its parts, counted as copies (POV-Ray copies); 0 = 1 */
 	struct colour colour;  /* PAT_SOLID */
 	struct blend_map *map; /* patterns; NULL means the pattern's default map */
 	vec3 vector;           /* PAT_GRADIENT axis (unit) */
@@ -93,6 +95,8 @@ struct pigment {
 struct normal {
 	enum normal_kind kind;
 	struct src_loc loc;
+	int depth;          /* 1 + the deepest pigment or normal inside; 0 = 1 */
+	double parts;       /* as struct pigment's */
 	/* the pattern: kind (NRM_PATTERN only), trans (normal space -> world),
 	 * turbulence, frequency and phase (also ripples and waves), wave ... */
 	struct pigment pat;
@@ -133,6 +137,8 @@ struct texture_map_entry {
  * are in the pattern and in every entry (the entries move with it). */
 struct texture {
 	struct src_loc loc;
+	int depth;               /* 1 + the deepest texture, pigment or normal inside; 0 = 1 */
+	double parts;            /* as struct pigment's */
 	size_t nlayers;
 	struct texture_layer *layers;
 	struct pigment *pattern; /* NULL: a plain (layered) texture */
@@ -298,6 +304,7 @@ struct scene {
 	bool has_background;
 	struct colour ambient_light; /* rgb 1 */
 	int max_trace_level;     /* 5 */
+	int map_depth;           /* the deepest depth of a pigment, normal or texture */
 	double adc_bailout;      /* 1/255 */
 	vec3 irid_wavelength;    /* <0.70,0.52,0.48> */
 

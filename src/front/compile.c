@@ -198,6 +198,7 @@ static void compile_run(struct job *job)
 				s->gamma_mode = GAMMA_NONE;
 			}
 		}
+		s->map_depth = F->lim.map_depth_max;
 		s->nfiles = F->src.nfiles;
 		s->files = sa(F, (F->src.nfiles + 1) * sizeof *s->files);
 		for (i = 0; i < F->src.nfiles; i++)

@@ -179,6 +179,8 @@ struct front {
 	/* nesting, against limits.max_nesting (stream.c, macro.c, source.c) */
 	struct {
 		int depth;
+		int map_depth;      /* pigments, normals, textures inside each other */
+		int map_depth_max;
 		int macro_depth;
 		int include_depth;
 	} lim;

@@ -55,6 +55,13 @@ struct objv *item_unsup_shape(struct front *F, struct tv kw);
 void item_push(struct front *F, struct objv *v, const char *what);
 struct objv *item_pop(struct front *F);
 void item_begin(struct front *F, struct tv kw);
+/* a pigment, normal or texture body begins / ends (against max_nesting) */
+void nest_in(struct front *F, struct src_loc l);
+void nest_out(struct front *F);
+/* the depth of a pigment, normal or texture from its parts (max_nesting) */
+void pig_depth(struct front *F, struct pigment *p);
+void nrm_depth(struct front *F, struct normal *n);
+void tex_depth(struct front *F, struct texture *t);
 struct objv *item_end(struct front *F);
 void item_like(struct front *F, struct tv id);
 void item_sphere(struct front *F, vec3 c, double r, struct src_loc rl);

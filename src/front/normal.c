@@ -220,8 +220,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 	return true;
 }
 
-struct normal *parse_normal_typed(struct front *F, const struct normal *base,
-					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+static struct normal *normal_typed(struct front *F, const struct normal *base,
+				   const struct unsup **u, struct src_loc l, bool *typed, int close)
 {
 	struct normal *n = sa(F, sizeof *n);
 	bool have = base != NULL;
@@ -272,6 +272,17 @@ struct normal *parse_normal_typed(struct front *F, const struct normal *base,
 		if (!nrm_modifier(F, n, t, u, close))
 			return n;
 	}
+	return n;
+}
+
+struct normal *parse_normal_typed(struct front *F, const struct normal *base,
+					 const struct unsup **u, struct src_loc l, bool *typed, int close)
+{
+	nest_in(F, l);
+	struct normal *n = normal_typed(F, base, u, l, typed, close);
+	nest_out(F);
+	if (n)
+		nrm_depth(F, n);
 	return n;
 }
 

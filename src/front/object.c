@@ -412,6 +412,92 @@ static enum shape_kind shape_of(int kw)
 	}
 }
 
+/* A pigment, normal or texture inside another (through maps, layers or
+ * pigment_pattern): counted against limits.max_nesting like objects, and
+ * the deepest is kept for lowering and the render's stacks. */
+void nest_in(struct front *F, struct src_loc l)
+{
+	if (F->lim.depth + ++F->lim.map_depth > F->opts->limits.max_nesting)
+		fail_at(F, l, "pigments, normals and textures nested more than %d deep (raise it with --max-nesting)",
+			F->opts->limits.max_nesting);
+	if (F->lim.map_depth > F->lim.map_depth_max)
+		F->lim.map_depth_max = F->lim.map_depth;
+}
+
+void nest_out(struct front *F)
+{
+	F->lim.map_depth--;
+}
+
+struct nest {
+	int depth;
+	double parts;
+};
+
+static void nest_add(struct nest *n, int depth, double parts)
+{
+	if (depth > n->depth)
+		n->depth = depth;
+	n->parts += parts > 0 ? parts : 1;
+}
+
+/* depth = 1 + the deepest part inside, against limits.max_nesting (a
+ * pigment declared in terms of itself in a loop nests without braces);
+ * parts = itself and its parts as copies, against limits.max_objects (a
+ * map naming the pigment before it twice doubles with each pass) */
+static void nest_depth(struct front *F, struct src_loc l, int *depth, double *parts, struct nest n)
+{
+	*depth = n.depth + 1;
+	*parts = n.parts + 1;
+	if (*depth > F->opts->limits.max_nesting)
+		fail_at(F, l, "pigments, normals and textures nested more than %d deep (raise it with --max-nesting)",
+			F->opts->limits.max_nesting);
+	if (*parts > (double)F->opts->limits.max_objects)
+		fail_at(F, l, "a pigment, normal or texture of more than %zu parts, counting each use of a part "
+			"(raise it with --max-objects)", F->opts->limits.max_objects);
+	if (*depth > F->lim.map_depth_max)
+		F->lim.map_depth_max = *depth;
+}
+
+void pig_depth(struct front *F, struct pigment *p)
+{
+	struct nest n = { 0, 0 };
+	if (p->map)
+		for (size_t i = 0; i < p->map->n; i++)
+			if (p->map->e[i].pigment)
+				nest_add(&n, p->map->e[i].pigment->depth, p->map->e[i].pigment->parts);
+	if (p->pp && p->pp->sub)
+		nest_add(&n, p->pp->sub->depth, p->pp->sub->parts);
+	nest_depth(F, p->loc, &p->depth, &p->parts, n);
+}
+
+void nrm_depth(struct front *F, struct normal *nr)
+{
+	struct nest n = { 0, 0 };
+	nest_add(&n, nr->pat.depth, nr->pat.parts);
+	for (size_t i = 0; i < nr->nmap; i++)
+		if (nr->map[i].normal)
+			nest_add(&n, nr->map[i].normal->depth, nr->map[i].normal->parts);
+	nest_depth(F, nr->loc, &nr->depth, &nr->parts, n);
+}
+
+void tex_depth(struct front *F, struct texture *t)
+{
+	struct nest n = { 0, 0 };
+	if (t->pattern)
+		nest_add(&n, t->pattern->depth, t->pattern->parts);
+	for (size_t i = 0; i < t->nlayers; i++) {
+		if (t->layers[i].pigment)
+			nest_add(&n, t->layers[i].pigment->depth, t->layers[i].pigment->parts);
+		if (t->layers[i].normal)
+			nest_add(&n, t->layers[i].normal->depth, t->layers[i].normal->parts);
+	}
+	for (size_t i = 0; i < t->nmap; i++)
+		if (t->map[i].tex)
+			nest_add(&n, t->map[i].tex->depth, t->map[i].tex->parts);
+	nest_depth(F, t->loc, &t->depth, &t->parts, n);
+}
+
 void item_begin(struct front *F, struct tv kw)
 {
 	struct src_loc l = tloc(kw.t);

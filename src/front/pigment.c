@@ -323,8 +323,8 @@ void parse_turb_item(struct front *F, struct pigment *p, int kw)
 
 /* The body of a pigment up to and including `close` ('}' for pigment {},
  * ']' for a pigment_map entry). */
-static struct pigment *parse_pigment_upto(struct front *F, const struct pigment *base,
-					  const struct unsup **u, struct src_loc l, int close)
+static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
+				     const struct unsup **u, struct src_loc l, int close)
 {
 	struct pigment tmp, *p = &tmp;
 	struct tv t = next(F);
@@ -453,6 +453,16 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 	if (p->kind == PAT_AVERAGE && !p->map)
 		fail_at(F, l, "average must have a pigment_map");
 	return pig_keep(F, p);
+}
+
+static struct pigment *parse_pigment_upto(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l, int close)
+{
+	nest_in(F, l);
+	struct pigment *p = pigment_upto(F, base, u, l, close);
+	nest_out(F);
+	pig_depth(F, p);
+	return p;
 }
 
 struct pigment *parse_pigment_body(struct front *F, const struct pigment *base,

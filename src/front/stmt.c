@@ -295,6 +295,7 @@ void parse_scene(struct front *F, struct objlist *out)
 		long eb = F->err.bal;
 		int i;
 		F->lim.depth = 0;
+		F->lim.map_depth = 0;
 		F->st.nodir = 0;
 		F->ex.yy_active = 0;
 		F->ex.yy_paren = 0;

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "lower/lower_internal.h"
+#include "util/team.h"
 
 /* The scene's noise generator: global_settings noise_generator, else
  * POV-Ray's default (2; 1 for language versions before 3.5). */
@@ -250,7 +251,47 @@ static void lower_light(struct rform *rf, const struct light *l, struct rlight *
 	r->media_attenuation = l->media_attenuation;
 }
 
+static struct rform *lower_scene_here(const struct scene *sc, int threads);
+
+struct lower_job {
+	const struct scene *sc;
+	int threads;
+	struct rform *rf;
+};
+
+static void lower_job_run(void *arg, int i)
+{
+	struct lower_job *j = arg;
+	(void)i;
+	j->rf = lower_scene_here(j->sc, j->threads);
+}
+
+/* Pigments, normals and textures are lowered recursively (lower_tex.c):
+ * a scene whose nesting (the front end's depth, bounded by --max-nesting)
+ * outgrows the caller's stack is lowered on a thread with a stack sized
+ * for it. */
+#if defined(__SANITIZE_ADDRESS__)
+#define LOWER_PER_DEPTH ((size_t)4 << 10)
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define LOWER_PER_DEPTH ((size_t)4 << 10)
+#endif
+#endif
+#ifndef LOWER_PER_DEPTH
+#define LOWER_PER_DEPTH ((size_t)1 << 10)
+#endif
+#define LOWER_HERE_DEPTH 1000
+
 struct rform *lower_scene(const struct scene *sc, int threads)
+{
+	if (sc->map_depth <= LOWER_HERE_DEPTH)
+		return lower_scene_here(sc, threads);
+	struct lower_job j = { sc, threads, NULL };
+	team_run(1, ((size_t)8 << 20) + (size_t)sc->map_depth * LOWER_PER_DEPTH, lower_job_run, &j);
+	return j.rf;
+}
+
+static struct rform *lower_scene_here(const struct scene *sc, int threads)
 {
 	if (threads <= 0)
 		threads = omp_get_max_threads();
@@ -322,6 +363,7 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	lower_sky(&L, sc);
 	lower_settings(&L, sc);
 	free(L.slots);
+	rf->map_depth = L.max_depth;
 	rf->bytes = arena_bytes(a);
 	return rf;
 }

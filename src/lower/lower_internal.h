@@ -30,6 +30,7 @@ struct lctx {
 	struct rtex *black; /* for objects with no texture at all */
 	int threads;        /* for the BVH builds */
 	int noise_gen;      /* the scene's noise generator */
+	int depth, max_depth; /* pigments, normals and textures being lowered inside each other */
 };
 
 static inline void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }

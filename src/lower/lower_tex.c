@@ -105,7 +105,54 @@ static struct rmap_entry *default_map(struct lctx *L, enum pattern_kind kind, si
 #undef RET
 }
 
+/* Pigments and normals are lowered once per scene pigment and frame (the
+ * camera-centred world or the zero origin of a normal's own space): a
+ * pigment that names another twice in its map would otherwise be lowered
+ * 2^depth times.  The key is the pointer plus a tag; a struct's address is
+ * aligned, so no tagged key is another struct's plain address. */
+enum { KEY_PIG = 1, KEY_NRM = 3 };
+
+static const void *memo_key(const void *p, int tag, const struct lctx *L)
+{
+	vec3 o = L->rf->origin;
+	bool zero = o.x == 0 && o.y == 0 && o.z == 0;
+	return (const char *)p + tag + (zero ? 1 : 0);
+}
+
+struct pig_memo {
+	struct rpig *r;
+	bool opaque;
+};
+
+static void depth_in(struct lctx *L)
+{
+	if (++L->depth > L->max_depth)
+		L->max_depth = L->depth;
+}
+
+static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool *opaque);
+
 struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
+{
+	if (!p || p->kind == PAT_SOLID)
+		return lower_pig_once(L, p, opaque);
+	const void *k = memo_key(p, KEY_PIG, L);
+	struct pig_memo *m = map_get(L, k);
+	if (!m) {
+		bool op = true;
+		m = lalloc(L, sizeof *m);
+		depth_in(L);
+		m->r = lower_pig_once(L, p, &op);
+		L->depth--;
+		m->opaque = op;
+		map_put(L, k, m);
+	}
+	if (!m->opaque)
+		*opaque = false;
+	return m->r;
+}
+
+static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool *opaque)
 {
 	if (!p || p->kind == PAT_SOLID) {
 		/* kind and colour are all pig_eval reads of a solid pigment */
@@ -188,9 +235,22 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 	return r;
 }
 
-static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n);
+static const struct rnormal *lower_normal_once(struct lctx *L, const struct normal *n);
 
 static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n)
+{
+	const void *k = memo_key(n, KEY_NRM, L);
+	const struct rnormal *r = map_get(L, k);
+	if (!r) {
+		depth_in(L);
+		r = lower_normal_once(L, n);
+		L->depth--;
+		map_put(L, k, (void *)r);
+	}
+	return r;
+}
+
+static const struct rnormal *lower_normal_once(struct lctx *L, const struct normal *n)
 {
 	struct rnormal *r = lalloc(L, sizeof *r);
 	bool dummy = true;
@@ -271,6 +331,7 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 	struct rtex *r = t ? map_get(L, t) : L->black;
 	if (r)
 		return r;
+	depth_in(L);
 	r = lalloc(L, sizeof *r);
 	r->opaque = true;
 	r->has_normal = false;
@@ -310,6 +371,7 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 	}
 	if (!r->opaque)
 		L->rf->features |= FEAT_TRANSPARENCY;
+	L->depth--;
 	if (t)
 		map_put(L, t, r);
 	else

@@ -264,6 +264,7 @@ struct rform {
 	size_t nlights;
 	struct rlight *lights;
 	unsigned features;           /* enum render_feature */
+	int map_depth;               /* the deepest pigments, normals and textures inside each other */
 	size_t bytes;
 	/* camera, centred */
 	vec3 cam_dir, cam_up, cam_right;

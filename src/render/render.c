@@ -446,10 +446,12 @@ static void block_m2(struct rctx *R, struct tctx *c, struct image *im, int x0, i
 #ifdef STRAHL_ASAN
 #define STACK_PER_LEVEL ((size_t)16 << 10)
 #define STACK_PER_CSG ((size_t)2 << 10)
+#define STACK_PER_MAP ((size_t)8 << 10)
 #define STACK_RESERVE ((size_t)8 << 20)  /* one ray's intersection and shading */
 #else
 #define STACK_PER_LEVEL ((size_t)6 << 10)
 #define STACK_PER_CSG ((size_t)1 << 10)
+#define STACK_PER_MAP ((size_t)2 << 10)
 #define STACK_RESERVE ((size_t)2 << 20)
 #endif
 #define STACK_MIN ((size_t)8 << 20)       /* what a thread had before */
@@ -507,7 +509,8 @@ static size_t render_stack(const struct rform *rf, size_t *reserve)
 	size_t passed, csg;
 	scene_depths(rf, &passed, &csg);
 	size_t levels = (size_t)(rf->max_trace_level > 0 ? rf->max_trace_level : 1) + 2 + passed;
-	*reserve = STACK_RESERVE + csg * STACK_PER_CSG;
+	/* a pigment, normal or texture map evaluates its entries recursively */
+	*reserve = STACK_RESERVE + csg * STACK_PER_CSG + (size_t)rf->map_depth * STACK_PER_MAP;
 	size_t s = *reserve + levels * STACK_PER_LEVEL + ((size_t)1 << 20);
 	return s > STACK_MIN ? s : STACK_MIN;
 }
