@@ -135,6 +135,7 @@ struct interior *parse_interior_body(struct front *F, const struct interior *bas
 /* ---- patterned textures ---------------------------------------------------- */
 
 static struct texture *parse_patterned(struct front *F, struct tv kw, int close);
+static struct texture *parse_tex_upto(struct front *F, struct src_loc l, int close);
 static void item_texture_pattern_upto(struct front *F, struct tv kw, int close);
 
 /* every pattern keyword of the features table, modelled or not (the
@@ -160,7 +161,7 @@ bool is_texture_pattern_kw(int k)
 
 /* A texture body up to and including close (']' ends a texture_map entry):
  * what the statement grammar's texture rule reads, by hand */
-static struct texture *parse_tex_upto(struct front *F, struct src_loc l, int close)
+static struct texture *tex_upto(struct front *F, struct src_loc l, int close)
 {
 	struct texture *saved = F->it.tex, *tx;
 	bool first = true;
@@ -297,6 +298,11 @@ static bool tex_pattern_kind(struct front *F, struct texture *t, struct tv kw)
 		p->vector = parse_gradient(F, kw);
 	} else if (k == KW_average) {
 		p->kind = PAT_AVERAGE;
+	} else if (k == KW_brick) {
+		set_brick(F, p, NULL);
+		parse_texture_list(F, t, 2, tloc(kw.t));
+	} else if (parse_later_pattern(F, p, kw, F->it.u)) {
+		/* cells, the fractals, waves, ripples, bumps, ... */
 	} else if (is_noise_pattern(k)) {
 		set_noise_pattern(p, k);
 		if (k == KW_spiral1 || k == KW_spiral2)
@@ -328,6 +334,8 @@ static bool tex_pattern_mod(struct front *F, struct texture *t, struct tv tk, bo
 		p->agate_turb = parse_float(F);
 	} else if (is_turb_kw(m)) {
 		parse_turb_item(F, p, m);
+	} else if (parse_later_modifier(F, p, tk)) {
+		/* brick_size, mortar, exponent, exterior, interior, control0/1 */
 	} else {
 		return parse_pattern_modifier(F, p, m);
 	}
@@ -470,6 +478,16 @@ void item_texture_xform(struct front *F, int xi)
 	F->it.tex = tex_xform(F, F->it.tex, &x);
 }
 
+static struct texture *parse_tex_upto(struct front *F, struct src_loc l, int close)
+{
+	nest_in(F, l);
+	struct texture *t = tex_upto(F, l, close);
+	nest_out(F);
+	if (t)
+		tex_depth(F, t);
+	return t;
+}
+
 /* texture { ... } after its '{' (the statement grammar reads it) */
 struct texture *parse_texture_body(struct front *F, const struct unsup **u, struct src_loc l)
 {
@@ -477,8 +495,12 @@ struct texture *parse_texture_body(struct front *F, const struct unsup **u, stru
 	const struct unsup **su = F->it.u;
 	F->it.tex = tex_default(F, l);
 	F->it.u = u;
+	nest_in(F, l);
 	scene_parse(F, SC_START_TEXTURE);
+	nest_out(F);
 	tx = F->it.tex;
+	if (tx)
+		tex_depth(F, tx);
 	F->it.tex = saved;
 	F->it.u = su;
 	return tx;
