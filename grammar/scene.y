@@ -88,7 +88,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 %token <t> TRANSLATE ROTATE SCALE MATRIX TRANSFORM INVERSE
 %token <t> BODY FLAG FLAG_BOOL SPLIT_UNION BOUNDED_BY CLIPPED_BY OPEN PHOTONS_RAD
 /* scene items */
-%token <t> CAMERA BACKGROUND GLOBAL_SETTINGS DEFAULT NEEDS_HASH MAX_TRACE_LEVEL SKY_SPHERE FOG UNSUP_ITEM
+%token <t> CAMERA BACKGROUND GLOBAL_SETTINGS DEFAULT NEEDS_HASH MAX_TRACE_LEVEL SKY_SPHERE FOG RAINBOW UNSUP_ITEM
 /* camera items: CAM_TYPE perspective orthographic fisheye ultra_wide_angle
  * omnimax panoramic spherical mesh_camera; CAM_VEC location look_at right up
  * direction sky focal_point; CAM_FLT confidence variance */
@@ -165,6 +165,7 @@ stmt
 	| MAX_TRACE_LEVEL flt            { item_max_trace_level(F, $1, $2); }
 	| SKY_SPHERE '{'                 { item_sky_sphere(F, $1); }
 	| FOG '{'                        { item_fog(F, $1); }
+	| RAINBOW '{'                    { item_rainbow(F, $1); }
 	| UNSUP_ITEM                     { item_unsupported(F, $1); }
 	| PHOTONS_RAD                    { item_unsupported(F, $1); }
 	;

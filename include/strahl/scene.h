@@ -275,6 +275,19 @@ struct sky_sphere {
 				    * ray direction as a point (POV-Ray) */
 };
 
+/* A rainbow, with POV-Ray's parser's post-processing done: angle and
+ * width in radians, angle at the inner edge, arc_angle and falloff_angle
+ * half angles in radians (180 when not written: POV-Ray's raw default),
+ * antisolar, up and right unit and orthogonal.  pigment: the colour map as
+ * a gradient x pigment; NULL: the rainbow shows nothing. */
+struct rainbow {
+	struct src_loc loc;
+	double angle, width, distance, jitter;
+	double arc_angle, falloff_angle, falloff_width;
+	vec3 antisolar, up, right;
+	struct pigment *pigment;
+};
+
 struct fog {
 	struct src_loc loc;
 	int type;              /* enum fog_type; 1 by default */
@@ -322,6 +335,8 @@ struct scene {
 	struct sky_sphere *sky_sphere; /* NULL when none (the last one written wins) */
 	size_t nfogs;
 	struct fog *fogs;              /* in written order */
+	size_t nrainbows;
+	struct rainbow *rainbows;      /* in written order */
 
 	/* file table for src_loc.file */
 	size_t nfiles;

@@ -33,6 +33,7 @@ enum vkind {
 	V_ARRAY,  /* p: struct array */
 	V_SKY,    /* p: struct sky_sphere */
 	V_FOG,    /* p: struct fog */
+	V_RAINBOW, /* p: struct rainbow */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */

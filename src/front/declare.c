@@ -104,7 +104,7 @@ static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
 	case KW_material: case KW_function: case KW_spline:
-	case KW_rainbow: case KW_media: case KW_density:
+	case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
 		return true;
@@ -299,6 +299,11 @@ static void *rv_fog(struct front *F, const struct unsup **u, struct src_loc l)
 	(void)u;
 	return parse_fog_body(F, l);
 }
+static void *rv_rainbow(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_rainbow_body(F, l);
+}
 static void *rv_colour_map(struct front *F, const struct unsup **u, struct src_loc l)
 {
 	(void)u;
@@ -326,6 +331,7 @@ static const struct rv_body {
 	{ KW_camera, V_CAM, "after 'camera'", rv_camera },
 	{ KW_sky_sphere, V_SKY, "after 'sky_sphere'", rv_sky_sphere },
 	{ KW_fog, V_FOG, "after 'fog'", rv_fog },
+	{ KW_rainbow, V_RAINBOW, "after 'rainbow'", rv_rainbow },
 	{ KW_color_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_colour_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_material, V_MAT, "after 'material'", rv_material },

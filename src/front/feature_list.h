@@ -90,7 +90,7 @@ enum feature_kind {
 	X(background, ATMOSPHERE, 1) \
 	X(fog, ATMOSPHERE, 1) \
 	X(sky_sphere, ATMOSPHERE, 1) \
-	X(rainbow, ATMOSPHERE, 0) \
+	X(rainbow, ATMOSPHERE, 1) \
 	X(media, ATMOSPHERE, 0) \
 	X(global_settings, GLOBAL, 1) \
 	/* textures */ \

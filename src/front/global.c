@@ -1,5 +1,7 @@
 /* global.c - scene-wide items: global_settings, background, sky_sphere, fog,
+ * rainbow,
  * #default. */
+#include <math.h>
 #include <string.h>
 
 #include "front/parse_int.h"
@@ -346,4 +348,102 @@ void item_gs_photons(struct front *F, struct tv kw)
 {
 	warn_at(F, tloc(kw.t), "photons are not modelled by strahl; settings ignored");
 	skip_rest(F);
+}
+
+/* ---- rainbow ---------------------------------------------------------------- */
+
+static double rainbow_half_angle(struct front *F, struct tv kw)
+{
+	double v = parse_float(F);
+	if (v < 0 || v > 360)
+		fail_at(F, tloc(kw.t), "%s %g in a rainbow: it takes 0 to 360 degrees", tok_text(kw), v);
+	return v * (M_PI / 360.0);
+}
+
+/* POV-Ray's parser's checks and post-processing (also on a copy of a
+ * declared rainbow, as POV-Ray does them again there); a direction or up
+ * vector is refused only when it is zero (POV-Ray: shorter than 1e-5) */
+static void rainbow_finish(struct front *F, struct rainbow *r, bool arc, bool falloff)
+{
+	if (arc && !falloff)
+		r->falloff_angle = r->arc_angle;
+	if (r->arc_angle < r->falloff_angle)
+		fail_at(F, r->loc, "the arc_angle of a rainbow is smaller than its falloff_angle");
+	r->falloff_width = r->arc_angle - r->falloff_angle;
+	if (v3_dot(r->antisolar, r->antisolar) == 0)
+		fail_at(F, r->loc, "a rainbow's direction is zero (write 'direction <x, y, z>', away from the sun)");
+	if (v3_dot(r->up, r->up) == 0)
+		fail_at(F, r->loc, "a rainbow's up vector is zero");
+	r->antisolar = v3_norm(r->antisolar);
+	r->up = v3_norm(r->up);
+	if (fabs(1.0 - fabs(v3_dot(r->up, r->antisolar))) < 1e-10) /* unit vectors: POV-Ray's bound */
+		fail_at(F, r->loc, "a rainbow's up and direction vectors are parallel");
+	r->right = v3_cross(r->up, r->antisolar);
+	r->up = v3_norm(v3_cross(r->antisolar, r->right));
+	r->right = v3_norm(r->right);
+	r->angle = (r->angle - 0.5 * r->width) * (M_PI / 180.0);
+	r->width *= M_PI / 180.0;
+}
+
+struct rainbow *parse_rainbow_body(struct front *F, struct src_loc l)
+{
+	struct rainbow *r = sa(F, sizeof *r);
+	bool arc = false, falloff = false;
+	struct tv t = next(F);
+	if (t.val && t.val->k == V_RAINBOW) {
+		*r = *(const struct rainbow *)t.val->p;
+	} else {
+		unget(F, t);
+		r->distance = 1e7; /* POV-Ray's MAX_DISTANCE */
+		r->arc_angle = r->falloff_angle = 180;
+		r->up = v3(0, 1, 0);
+		r->right = v3(1, 0, 0);
+	}
+	r->loc = l;
+	for (;;) {
+		t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		switch (tkw(t)) {
+		case KW_angle: r->angle = parse_float(F); break;
+		case KW_width: r->width = parse_float(F); break;
+		case KW_distance: r->distance = parse_float(F); break;
+		case KW_jitter: r->jitter = parse_float(F); break;
+		case KW_direction: r->antisolar = parse_vector(F); break;
+		case KW_up: r->up = parse_vector(F); break;
+		case KW_falloff_angle: falloff = true; r->falloff_angle = rainbow_half_angle(F, t); break;
+		case KW_arc_angle: arc = true; r->arc_angle = rainbow_half_angle(F, t); break;
+		case KW_color_map: case KW_colour_map: {
+			struct pigment *p = sa(F, sizeof *p);
+			expect(F, '{', "after 'color_map'");
+			p->kind = PAT_GRADIENT;
+			p->loc = tloc(t.t);
+			p->vector = v3(1, 0, 0);
+			p->frequency = 1;
+			p->wave = WAVE_RAMP;
+			p->octaves = 6;
+			p->omega = 0.5;
+			p->lambda = 2;
+			p->agate_turb = 1;
+			p->map = parse_colour_map_body(F, tloc(t.t));
+			r->pigment = p;
+			break;
+		}
+		default:
+			fail_expected(F, t, "a rainbow item or '}'");
+		}
+	}
+	rainbow_finish(F, r, arc, falloff);
+	return r;
+}
+
+void item_rainbow(struct front *F, struct tv kw)
+{
+	struct scene *sc = F->scene;
+	struct rainbow *r = parse_rainbow_body(F, tloc(kw.t));
+	struct rainbow *nr = sa(F, (sc->nrainbows + 1) * sizeof *nr);
+	if (sc->nrainbows)
+		memcpy(nr, sc->rainbows, sc->nrainbows * sizeof *nr);
+	nr[sc->nrainbows++] = *r;
+	sc->rainbows = nr;
 }

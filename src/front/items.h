@@ -46,6 +46,8 @@ void item_max_trace_level(struct front *F, struct tv kw, double v);
 void item_sky_sphere(struct front *F, struct tv kw);
 void item_fog(struct front *F, struct tv kw);
 FRONT_NORETURN void item_unsupported(struct front *F, struct tv kw);
+/* rainbow { ... } after its '{', through '}' (global.c) */
+void item_rainbow(struct front *F, struct tv kw);
 
 /* objects: item_begin makes the object of a shape keyword the current
  * one, the head functions fill it, item_end returns it */

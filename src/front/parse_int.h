@@ -201,6 +201,8 @@ bool is_colour_start(struct tv t);
 struct colour parse_colour(struct front *F, bool rgb_only);
 struct pigment *pig_xform(struct front *F, const struct pigment *p, const struct xform *x);
 struct blend_map *parse_colour_map_body(struct front *F, struct src_loc l);
+/* rainbow { ... } after its '{', through '}' (global.c) */
+struct rainbow *parse_rainbow_body(struct front *F, struct src_loc l);
 bool is_wave(int kw);
 vec3 parse_gradient(struct front *F, struct tv kw);
 bool parse_pattern_modifier(struct front *F, struct pigment *p, int kw);

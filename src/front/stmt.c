@@ -55,7 +55,8 @@ static int scn_keyword(int kw)
 	case KW_max_trace_level: return SC_MAX_TRACE_LEVEL;
 	case KW_sky_sphere: return SC_SKY_SPHERE;
 	case KW_fog: return SC_FOG;
-	case KW_rainbow: case KW_media: return SC_UNSUP_ITEM;
+	case KW_rainbow: return SC_RAINBOW;
+	case KW_media: return SC_UNSUP_ITEM;
 	case KW_perspective: case KW_orthographic: case KW_fisheye: case KW_ultra_wide_angle: case KW_omnimax:
 	case KW_panoramic: case KW_spherical: case KW_mesh_camera:
 		return SC_CAM_TYPE;
@@ -200,7 +201,7 @@ static bool is_object_start(struct tv t)
 	case SC_ID_OBJ: case SC_ID_UNSUP: case SC_UNSUP_SHAPE: case SC_OBJECT: case SC_LIGHT_SOURCE:
 	case SC_SPHERE: case SC_BOX: case SC_PLANE: case SC_CYLINDER: case SC_CONE: case SC_DISC:
 	case SC_TORUS: case SC_TRIANGLE: case SC_SMOOTH_TRIANGLE: case SC_SUPERELLIPSOID: case SC_HSHAPE:
-	case SC_CSG: case SC_FOG: case SC_SKY_SPHERE: case SC_UNSUP_ITEM:
+	case SC_CSG: case SC_FOG: case SC_RAINBOW: case SC_SKY_SPHERE: case SC_UNSUP_ITEM:
 		return true;
 	default:
 		return false;

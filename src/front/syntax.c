@@ -124,6 +124,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_ARRAY: return "array";
 	case V_SKY: return "sky_sphere";
 	case V_FOG: return "fog";
+	case V_RAINBOW: return "rainbow";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
 	case V_UNSUP: return "unsupported";

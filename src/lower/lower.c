@@ -174,6 +174,36 @@ static double fog_miss_depth(const struct rform *rf, const struct scene *sc)
 	return isfinite(d) && d > FOG_MISS_DEPTH ? d : FOG_MISS_DEPTH;
 }
 
+/* The rainbows that show something; their colour maps are read at
+ * <index, 0, 0>, not at a centred position: lowered with the origin shift
+ * off. */
+static void lower_rainbows(struct lctx *L, const struct scene *sc)
+{
+	struct rform *rf = L->rf;
+	vec3 org = rf->origin;
+	bool opaque = true;
+	rf->rainbows = lalloc(L, (sc->nrainbows ? sc->nrainbows : 1) * sizeof *rf->rainbows);
+	rf->origin = v3(0, 0, 0);
+	for (size_t i = 0; i < sc->nrainbows; i++) {
+		const struct rainbow *r = &sc->rainbows[i];
+		if (!r->pigment || r->distance == 0 || r->width == 0)
+			continue;
+		struct rrainbow *q = &rf->rainbows[rf->nrainbows++];
+		q->angle = r->angle;
+		q->width = r->width;
+		q->distance = r->distance;
+		q->jitter = r->jitter;
+		q->arc_angle = r->arc_angle;
+		q->falloff_angle = r->falloff_angle;
+		q->falloff_width = r->falloff_width;
+		q->antisolar = r->antisolar;
+		q->up = r->up;
+		q->right = r->right;
+		q->pig = lower_pig(L, r->pigment, &opaque);
+	}
+	rf->origin = org;
+}
+
 /* The scene-wide settings the tracer reads, and the fogs. */
 static void lower_settings(struct lctx *L, const struct scene *sc)
 {
@@ -361,6 +391,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	for (size_t i = 0; i < sc->nlights; i++)
 		lower_light(rf, sc->lights[i], &rf->lights[rf->nlights++]);
 	lower_sky(&L, sc);
+	lower_rainbows(&L, sc);
 	lower_settings(&L, sc);
 	free(L.slots);
 	rf->map_depth = L.max_depth;

@@ -252,6 +252,15 @@ struct rfog {
 	int noise_gen;         /* 1..3 */
 };
 
+/* A rainbow (strahl/scene.h struct rainbow): its colour map as a pigment
+ * read at <index, 0, 0>; none when pig is NULL, distance or width 0. */
+struct rrainbow {
+	double angle, width, distance, jitter;
+	double arc_angle, falloff_angle, falloff_width;
+	vec3 antisolar, up, right;
+	const struct rpig *pig;
+};
+
 struct rform {
 	vec3 origin;                 /* world position of the centred origin (camera) */
 	size_t nobj;
@@ -291,6 +300,8 @@ struct rform {
 	size_t nfogs;
 	struct rfog *fogs;           /* in written order */
 	double fog_miss_depth;       /* the depth fog sees on a ray that hits nothing */
+	size_t nrainbows;
+	struct rrainbow *rainbows;   /* those that show something, in written order */
 };
 
 #endif

@@ -517,6 +517,16 @@ static inline const void *trace_stack_here(void)
 #endif
 }
 
+/* what the atmosphere does to a ray's colour: rainbows, then fog (POV-Ray's
+ * order) */
+static void atmosphere(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *r)
+{
+	if (c->rf->nrainbows)
+		trace_apply_rainbows(c, rd, depth, r);
+	if (c->rf->nfogs)
+		trace_apply_fog(c, ro, rd, depth, r);
+}
+
 struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 			enum ray_type type, const struct containers *cont, double *depth)
 {
@@ -529,13 +539,13 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	struct hit h;
 	/* fog acts on rays travelling through the atmosphere: inside hollow
 	 * objects only (POV-Ray's hollow ray) */
-	bool fog = c->rf->nfogs > 0;
+	bool fog = c->rf->nfogs > 0 || c->rf->nrainbows > 0;
 	for (int i = 0; fog && cont && i < cont->n; i++)
 		fog = cont->hollow[i];
 	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {
 		struct col5 r = trace_sky(c, rd, type);
 		if (fog)
-			trace_apply_fog(c, ro, rd, c->rf->fog_miss_depth, &r);
+			atmosphere(c, ro, rd, c->rf->fog_miss_depth, &r);
 		return r;
 	}
 	*depth = h.t;
@@ -551,7 +561,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	si.cont = cont;
 	struct col5 r = trace_shade(c, &si);
 	if (fog)
-		trace_apply_fog(c, ro, rd, h.t, &r);
+		atmosphere(c, ro, rd, h.t, &r);
 	return r;
 }
 

@@ -131,6 +131,8 @@ void trace_fade_rgb(const struct interior *in, double depth, double out[3]);
 struct col5 trace_sky(const struct tctx *c, vec3 rd, enum ray_type type);
 /* fog between the ray's origin and depth */
 void trace_apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col);
+/* the rainbows over col, brought back by a ray along rd from depth */
+void trace_apply_rainbows(const struct tctx *c, vec3 rd, double depth, struct col5 *col);
 /* the fogs' transmittance from P to a light at distance dist along L */
 void trace_fog_light_path(struct tctx *c, vec3 P, vec3 L, double dist, double a[3]);
 

@@ -1,6 +1,10 @@
 /* trace_atmos.c - what a ray meets on its way: the sky_sphere and the
- * background at its end, fog along it (POVRAY_FACTS 7.x). */
+ * background at its end, rainbows and fog along it (POVRAY_FACTS 7.x). */
 #include "render/trace.h"
+
+#include <string.h>
+
+#include "util/lcg.h"
 
 #include "render/noise.h"
 #include "render/pigment.h"
@@ -234,3 +238,71 @@ void trace_apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struc
 	col->t *= grey(sa[0], sa[1], sa[2]);
 }
 
+
+/* ---- rainbows ------------------------------------------------------------------ */
+
+/* jitter's draw in -1..1: POV-Ray draws from a random generator; strahl
+ * from the ray's direction, so that a picture does not depend on threads */
+static double rainbow_draw(vec3 rd)
+{
+	uint64_t b[3];
+	memcpy(&b[0], &rd.x, 8);
+	memcpy(&b[1], &rd.y, 8);
+	memcpy(&b[2], &rd.z, 8);
+	uint32_t s = (uint32_t)(b[0] ^ b[0] >> 32) ^ (uint32_t)(b[1] ^ b[1] >> 29) * 2654435761u ^
+		     (uint32_t)(b[2] ^ b[2] >> 27) * 40503u;
+	lcg_step(&s);
+	return 2.0 * ((double)lcg_step(&s) / 4294967296.0) - 1.0;
+}
+
+/* The rainbows over col, the colour a ray brought back from depth (POV-Ray's
+ * ComputeRainbow): each rainbow whose arc and band the direction is in adds
+ * its colour map's colour, faded by distance and falloff; the colours of
+ * all that apply are averaged. */
+void trace_apply_rainbows(const struct tctx *c, vec3 rd, double depth, struct col5 *col)
+{
+	const struct rform *rf = c->rf;
+	double ct[3] = { 0, 0, 0 }, cf = 1, ctr = 1;
+	int n = 0;
+	vec3 d = v3_norm(rd);
+	for (size_t i = 0; i < rf->nrainbows; i++) {
+		const struct rrainbow *rb = &rf->rainbows[i];
+		double x = v3_dot(d, rb->right), y = v3_dot(d, rb->up);
+		double l = x * x + y * y;
+		if (l > 0)
+			y /= sqrt(l);
+		double angle = fabs(acos(fmax(-1.0, fmin(1.0, y))));
+		if (angle > rb->arc_angle)
+			continue;
+		double dot1 = v3_dot(d, rb->antisolar);
+		if (dot1 < 0)
+			continue;
+		double index = (acos(fmin(1.0, dot1)) - rb->angle) / rb->width;
+		if (rb->jitter > 0)
+			index += rainbow_draw(d) * rb->jitter;
+		if (index < 0 || index > 1.0 - 1e-10)
+			continue;
+		struct colour cr = pig_eval(rb->pig, v3(index, 0, 0));
+		double fade = 0;
+		if (rb->falloff_width > 0 && angle > rb->falloff_angle) {
+			fade = (angle - rb->falloff_angle) / rb->falloff_width;
+			fade = (3.0 - 2.0 * fade) * fade * fade;
+		}
+		double k = exp(-depth / rb->distance);
+		k = fmax(k, fade * (1.0 - cr.t) + cr.t);
+		double ki = 1.0 - k, f = cr.f * ki;
+		ct[0] += k * col->r * ((1.0 - f) + f * cr.r) + ki * cr.r;
+		ct[1] += k * col->g * ((1.0 - f) + f * cr.g) + ki * cr.g;
+		ct[2] += k * col->b * ((1.0 - f) + f * cr.b) + ki * cr.b;
+		cf *= k * cr.f;
+		ctr *= k * cr.t;
+		n++;
+	}
+	if (n > 0) {
+		col->r = ct[0] / n;
+		col->g = ct[1] / n;
+		col->b = ct[2] / n;
+		col->f *= cf;
+		col->t *= ctr;
+	}
+}
