@@ -31,6 +31,25 @@ static uint64_t dbits(double d)
 	return u;
 }
 
+/* The seed of an area light's jitter at P: P's place relative to the
+ * light in units of the light's size, on a grid of 2^-24 of it, so that the
+ * same point of a scaled or moved scene draws the same jitter (a hash of
+ * P's own bits would change with every scale that is not a power of two). */
+static uint64_t jitter_seed(vec3 P, const struct rlight *l)
+{
+	double size = v3_len(l->axis1) + v3_len(l->axis2);
+	vec3 q = v3_sub(P, l->pos);
+	double c[3] = { q.x, q.y, q.z };
+	uint64_t s = 0;
+	for (int i = 0; i < 3; i++) {
+		double u = size > 0 ? c[i] / size * 16777216.0 : c[i];
+		/* far out of the grid's range: the bits themselves */
+		uint64_t k = fabs(u) < 9.0e15 ? (uint64_t)(int64_t)floor(u) : dbits(u);
+		s = s * 0x9E3779B97F4A7C15ull + k;
+	}
+	return s;
+}
+
 struct area_ctx {
 	struct tctx *c;
 	const struct rlight *l;
@@ -127,7 +146,7 @@ static struct col5 area_shadow(struct tctx *c, const struct rlight *l, vec3 P, v
 	A.n2 = sl->size2 > 1 ? sl->size2 : 1;
 	A.a1 = l->axis1;
 	A.a2 = l->axis2;
-	A.seed = dbits(P.x) * 31 + dbits(P.y) * 17 + dbits(P.z);
+	A.seed = jitter_seed(P, l);
 	for (int k = 0; k < 3; k++)
 		A.cl[k] = fabs(cl[k]);
 	if (sl->orient) {
