@@ -253,15 +253,29 @@ int text_hits(const struct rtext *t, vec3 ro, vec3 rd, double tmin, double tmax,
 {
 	double z0, z1;
 	zrange(t, &z0, &z1);
+	/* solved along rd scaled by the power of two nearest 1/|rd|: a scaled
+	 * object (rd ~ 1/S) would otherwise square rd into the quadratics'
+	 * coefficients and leave the range of doubles beyond S ~ 1e+-154;
+	 * every step is homogeneous in rd, so the exact scaling changes no
+	 * bit of the hits */
+	int e;
+	double dl = v3_len(rd);
+	if (!(dl > 0) || !isfinite(dl))
+		return 0;
+	frexp(dl, &e);
+	vec3 D = v3_scale(rd, ldexp(1, -e));
+	double lo = ldexp(tmin, e), hi = ldexp(tmax, e);
 	int n = 0;
 	for (size_t i = 0; i < t->nglyphs; i++) {
 		const struct text_glyph *g = &t->g[i];
 		if (!g->nseg)
 			continue;
 		vec3 P = v3(ro.x - g->dx, ro.y - g->dy, ro.z);
-		if (!box_maybe(g, z0, z1, P, rd, tmin, tmax))
+		if (!box_maybe(g, z0, z1, P, D, lo, hi))
 			continue;
-		n = glyph_hits(g, z0, z1, P, rd, tmin, tmax, buf, n, cap);
+		n = glyph_hits(g, z0, z1, P, D, lo, hi, buf, n, cap);
 	}
+	for (int i = 0; i < n; i++)
+		buf[i].t = ldexp(buf[i].t, -e);
 	return n;
 }
