@@ -537,6 +537,8 @@ static int leaf_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+static bool inside_at(const struct robj *o, vec3 P, vec3 d, bool tie);
+
 static bool child_maybe(const struct robj *c, vec3 ro, vec3 id, double tmin, double tmax)
 {
 	if (!c->bounded)
@@ -584,13 +586,18 @@ int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 			continue;
 		}
 		int w = start;
+		double rom = v3_maxabs(ro), rdm = v3_maxabs(rd);
 		for (int k = start; k < n; k++) {
 			vec3 P = v3_madd(ro, rd, buf[k].t);
+			/* the hit's error bound along the ray (shape_nearest's
+			 * tie window): a face of another child within it is
+			 * coincident with this one */
+			vec3 d = v3_scale(rd, 16 * DBL_EPSILON * (rom + fabs(buf[k].t) * rdm + o->mag) / rdm);
 			bool keep = true;
 			for (size_t j = 0; j < nc && keep; j++) {
 				if (j == i)
 					continue;
-				bool in = shape_inside(ch[j], P) != oinv;
+				bool in = inside_at(ch[j], P, d, true) != oinv;
 				if (kind == SHAPE_MERGE)
 					keep = !in;
 				else
@@ -769,7 +776,74 @@ static bool mesh_inside(const struct robj *o, vec3 p)
 	return (n & 1) != 0;
 }
 
-bool shape_inside(const struct robj *o, vec3 P)
+static bool leaf_inside(const struct robj *o, vec3 P)
+{
+	bool in = false;
+	vec3 p = obj_point(o, P);
+	switch (o->kind) {
+	case SHAPE_SPHERE: {
+		vec3 f = v3_sub(p, o->g.sphere.c);
+		in = v3_dot(f, f) < o->g.sphere.r * o->g.sphere.r;
+		break;
+	}
+	case SHAPE_BOX:
+		in = p.x >= o->g.box.lo.x && p.x <= o->g.box.hi.x && p.y >= o->g.box.lo.y &&
+		     p.y <= o->g.box.hi.y && p.z >= o->g.box.lo.z && p.z <= o->g.box.hi.z;
+		break;
+	case SHAPE_PLANE:
+		in = v3_dot(o->g.plane.n, p) <= o->g.plane.d;
+		break;
+	case SHAPE_CYLINDER:
+	case SHAPE_CONE: {
+		vec3 w = v3_sub(p, o->g.cyl.base);
+		double s = v3_dot(w, o->g.cyl.axis);
+		if (s >= 0 && s <= o->g.cyl.len) {
+			vec3 rad = v3_madd(w, o->g.cyl.axis, -s);
+			double rr = o->g.cyl.r0 + (o->g.cyl.r1 - o->g.cyl.r0) * (s / o->g.cyl.len);
+			in = v3_dot(rad, rad) <= rr * rr;
+		}
+		break;
+	}
+	case SHAPE_DISC:
+		in = v3_dot(o->g.disc.n, v3_sub(p, o->g.disc.c)) < 0;
+		break;
+	case SHAPE_TORUS: {
+		double R = o->g.torus.R, r = o->g.torus.r;
+		double q = sqrt(p.x * p.x + p.z * p.z) - R;
+		in = q * q + p.y * p.y < r * r;
+		break;
+	}
+	case SHAPE_MESH:
+		in = mesh_inside(o, p);
+		break;
+	case SHAPE_POLY:
+		in = poly_value(o->g.psurf.coef, o->g.psurf.order, p) < 0;
+		break;
+	case SHAPE_BLOB:
+		in = blob_field(o->g.blob, p) > o->g.blob->threshold;
+		break;
+	case SHAPE_TEXT:
+		in = text_inside(&o->g.text, p);
+		break;
+	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
+		in = spline_inside(o->kind, o->g.spline, p);
+		break;
+	case SHAPE_SUPERELLIPSOID:
+		in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&
+		     superell_value(o->g.superell.e, o->g.superell.n, p) < 0;
+		break;
+	default:
+		in = false;
+		break;
+	}
+	return in;
+}
+
+/* Inside o at P; with tie, a leaf whose surface P lies on within the
+ * displacement d (P - d or P + d inside it) counts as containing P, as
+ * the boundary of a box or plane does: coincident faces in CSG are then
+ * decided by that rule, not by how P rounded at this scale. */
+static bool inside_at(const struct robj *o, vec3 P, vec3 d, bool tie)
 {
 	bool in = false;
 	if (o->kind >= SHAPE_UNION) {
@@ -777,72 +851,23 @@ bool shape_inside(const struct robj *o, vec3 P)
 		if (o->kind == SHAPE_INTERSECTION) {
 			in = true;
 			for (size_t i = 0; i < nc && in; i++)
-				in = shape_inside(o->g.csg.child[i], P);
+				in = inside_at(o->g.csg.child[i], P, d, tie);
 		} else {
 			for (size_t i = 0; i < nc && !in; i++)
-				in = shape_inside(o->g.csg.child[i], P);
+				in = inside_at(o->g.csg.child[i], P, d, tie);
 		}
 	} else {
-		vec3 p = obj_point(o, P);
-		switch (o->kind) {
-		case SHAPE_SPHERE: {
-			vec3 f = v3_sub(p, o->g.sphere.c);
-			in = v3_dot(f, f) < o->g.sphere.r * o->g.sphere.r;
-			break;
-		}
-		case SHAPE_BOX:
-			in = p.x >= o->g.box.lo.x && p.x <= o->g.box.hi.x && p.y >= o->g.box.lo.y &&
-			     p.y <= o->g.box.hi.y && p.z >= o->g.box.lo.z && p.z <= o->g.box.hi.z;
-			break;
-		case SHAPE_PLANE:
-			in = v3_dot(o->g.plane.n, p) <= o->g.plane.d;
-			break;
-		case SHAPE_CYLINDER:
-		case SHAPE_CONE: {
-			vec3 w = v3_sub(p, o->g.cyl.base);
-			double s = v3_dot(w, o->g.cyl.axis);
-			if (s >= 0 && s <= o->g.cyl.len) {
-				vec3 rad = v3_madd(w, o->g.cyl.axis, -s);
-				double rr = o->g.cyl.r0 + (o->g.cyl.r1 - o->g.cyl.r0) * (s / o->g.cyl.len);
-				in = v3_dot(rad, rad) <= rr * rr;
-			}
-			break;
-		}
-		case SHAPE_DISC:
-			in = v3_dot(o->g.disc.n, v3_sub(p, o->g.disc.c)) < 0;
-			break;
-		case SHAPE_TORUS: {
-			double R = o->g.torus.R, r = o->g.torus.r;
-			double q = sqrt(p.x * p.x + p.z * p.z) - R;
-			in = q * q + p.y * p.y < r * r;
-			break;
-		}
-		case SHAPE_MESH:
-			in = mesh_inside(o, p);
-			break;
-		case SHAPE_POLY:
-			in = poly_value(o->g.psurf.coef, o->g.psurf.order, p) < 0;
-			break;
-		case SHAPE_BLOB:
-			in = blob_field(o->g.blob, p) > o->g.blob->threshold;
-			break;
-		case SHAPE_TEXT:
-			in = text_inside(&o->g.text, p);
-			break;
-		case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
-			in = spline_inside(o->kind, o->g.spline, p);
-			break;
-		case SHAPE_SUPERELLIPSOID:
-			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&
-			     superell_value(o->g.superell.e, o->g.superell.n, p) < 0;
-			break;
-		default:
-			in = false;
-			break;
-		}
+		in = leaf_inside(o, P);
+		if (!in && tie)
+			in = leaf_inside(o, v3_add(P, d)) || leaf_inside(o, v3_sub(P, d));
 	}
 	if (o->flags & OBJ_INVERSE)
 		in = !in;
 	return in;
+}
+
+bool shape_inside(const struct robj *o, vec3 P)
+{
+	return inside_at(o, P, v3(0, 0, 0), false);
 }
 
