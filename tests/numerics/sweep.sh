@@ -1,19 +1,35 @@
 #!/bin/sh
-# sweep.sh - the algebraic and spline shapes, fog and coincident faces at the scales
-# and offsets of issue #17: each picture within 50 dB (scale) or 46 dB
-# (offset) of the scene's unit picture.  make check runs the short list;
-# NUMERICS_FULL=1 (make numerics) runs every decade of the issue.
+# sweep.sh - every shape, pattern, normal, texture, light, camera, fog and
+# CSG case of tests/numerics/*.scene at the scales and offsets of issue #17:
+# each picture within 50 dB (scale) or 46 dB (offset) of the scene's unit
+# picture.  make check runs the short list (the algebraic, fog, coincident
+# and spline scenes at six scales, the others at S = 3 and T = 1e12);
+# NUMERICS_FULL=1 (make numerics) runs every scene at every decade of the
+# issue.  The scenes that hold to the ends of the range of doubles
+# (FAR_SCENES) are also rendered at 1e-300 and 1e300.
 set -u
 : "${STRAHL:?}" "${ROOT:?}" "${B:=build}"
 D=$ROOT/$B/numerics
 mkdir -p "$D"
 R="$STRAHL render --quiet -W 160 -H 120"
+CORE="algebraic fog stacked spline"
+MORE="patterns normals arealight arealight_jitter text csg textures shapes lights cameras"
+CAMERAS="camera_fisheye camera_panoramic camera_spherical camera_ultra_wide_angle camera_omnimax camera_cylinder"
+FAR_SCENES="algebraic text"
 if [ "${NUMERICS_FULL:-0}" = 1 ]; then
 	SCALES="1e-100 1e-30 1e-12 1e-6 1e-3 1.0000000000001 3 1e3 1e6 1e12 1e30 1e100"
 	OFFSETS="1e3 1e6 1e9 1e12"
+	FAR="1e-300 1e300"
+	SHORT_SCALES=$SCALES
+	SHORT_OFFSETS=$OFFSETS
+	ALL="$CORE $MORE $CAMERAS"
 else
 	SCALES="1e-100 1e-12 1.0000000000001 3 1e12 1e100"
 	OFFSETS="1e12"
+	FAR="1e300"
+	SHORT_SCALES="3"
+	SHORT_OFFSETS="1e12"
+	ALL="$CORE $MORE"
 fi
 fails=0
 check() { # scene name psnr -D...
@@ -25,9 +41,13 @@ check() { # scene name psnr -D...
 		echo "FAIL $s $n: $(echo "$out" | grep -i psnr | head -n 1)"; fails=$((fails + 1)); return; }
 	echo "ok $s $n: $(echo "$out" | grep -i psnr | head -n 1)"
 }
-for s in ${SWEEP_SCENES:-algebraic fog stacked spline}; do
-	$R -o "$D/$s-unit.png" "$ROOT/tests/numerics/$s.scene" || { echo "FAIL $s: unit render failed"; fails=$((fails + 1)); continue; }
-	for k in $SCALES; do check "$s" "S=$k" 50 -D "S=$k"; done
-	for k in $OFFSETS; do check "$s" "T=$k" 46 -D "T=$k"; done
+for s in ${SWEEP_SCENES:-$ALL}; do
+	$R -o "$D/$s-unit.png" "$ROOT/tests/numerics/$s.scene" 2>"$D/$s-unit.err" ||
+		{ echo "FAIL $s: unit render failed: $(head -n 1 "$D/$s-unit.err")"; fails=$((fails + 1)); continue; }
+	sc=$SHORT_SCALES; of=$SHORT_OFFSETS
+	case " $CORE " in *" $s "*) sc=$SCALES; of=$OFFSETS ;; esac
+	case " $FAR_SCENES " in *" $s "*) sc="$sc $FAR" ;; esac
+	for k in $sc; do check "$s" "S=$k" 50 -D "S=$k"; done
+	for k in $of; do check "$s" "T=$k" 46 -D "T=$k"; done
 done
 [ $fails -eq 0 ]
