@@ -220,6 +220,37 @@ static void text_inside__letter_o__stroke_inside_counter_outside(void **st)
 	scene_free(s);
 }
 
+/* A scaled text object sees its ray direction scaled by 1/S: the hits are
+ * the unit ones times S, bit for bit, out to the ends of the double range
+ * (the walls' quadratics square the direction; issue #17). */
+static void text_hits__direction_scaled_by_1e_pm_290__same_hits_scaled(void **st)
+{
+	(void)st;
+	struct scene *s = fx_scene();
+	struct rtext *t = build(s, CYRVETIC, "Qo", 0.25, v3(0, 0, 0));
+	assert_non_null(t);
+	vec3 ro = v3(-0.5, 0.3125, -1), rd = v3_norm(v3(1.25, 0.0625, 0.8));
+	struct text_hit h0[16], h1[16];
+	int n0 = sort_hits(h0, text_hits(t, ro, rd, 0, INFINITY, h0, 16));
+	assert_true(n0 >= 2);
+	const double k[] = { 0x1p-963, 0x1p963, 1e-290, 1e290, 3 };
+	for (size_t j = 0; j < sizeof k / sizeof k[0]; j++) {
+		int n1 = sort_hits(h1, text_hits(t, ro, v3_scale(rd, k[j]), 0, INFINITY, h1, 16));
+		assert_int_equal(n1, n0);
+		for (int i = 0; i < n0; i++) {
+			if (k[j] == 0x1p-963 || k[j] == 0x1p963) {
+				assert_true(h1[i].t == h0[i].t / k[j]);
+				assert_true(h1[i].n.x == h0[i].n.x && h1[i].n.y == h0[i].n.y);
+			} else {
+				assert_near(h1[i].t * k[j], h0[i].t, 1e-14 * h0[i].t);
+				assert_near(h1[i].n.x, h0[i].n.x, 1e-12);
+				assert_near(h1[i].n.y, h0[i].n.y, 1e-12);
+			}
+		}
+	}
+	scene_free(s);
+}
+
 static void text_hits__ray_along_a_long_line__keeps_the_nearest_when_the_buffer_fills(void **st)
 {
 	(void)st;
@@ -379,6 +410,7 @@ int main(void)
 		cmocka_unit_test(font_text_build__space__has_no_outline_but_advances),
 		cmocka_unit_test(font_text_build__not_a_font__fails_with_a_message),
 		cmocka_unit_test(text_inside__letter_o__stroke_inside_counter_outside),
+		cmocka_unit_test(text_hits__direction_scaled_by_1e_pm_290__same_hits_scaled),
 		cmocka_unit_test(text_hits__ray_along_a_long_line__keeps_the_nearest_when_the_buffer_fills),
 		cmocka_unit_test(parse_text__ttf_string_thickness_offset__builds_a_text_object),
 		cmocka_unit_test(parse_text__missing_font__is_an_error),
