@@ -556,6 +556,38 @@ static void csg_intersection__keeps_hits_inside_every_other_child(void **st)
 	scene_free(s);
 }
 
+/* Two boxes sharing their front face z = 1.5 (a scale of 3 makes the hit
+ * points round): every ray through the face meets it, and the first child
+ * wins the tie, whichever way P rounded against the other box's face. */
+static void csg_intersection__coincident_faces__first_child_wins_every_ray(void **st)
+{
+	(void)st;
+	struct scene *s = fx_scene();
+	struct texture *t = fx_tex(s, fx_rgb(1, 1, 1), NULL);
+	struct scene_object *ch[2] = { fx_box(s, v3(-1, -1, 0.5), v3(1, 1, 2), t),
+				       fx_box(s, v3(0, -1, 0.5), v3(2, 1, 2), t) };
+	struct scene_object *o = fx_csg(s, SHAPE_INTERSECTION, 2, ch);
+	struct xform sc;
+	xform_identity(&sc);
+	xform_scale(&sc, v3(3, 3, 3));
+	fx_transform(s, o, &sc);
+	struct rform *rf = one(s, o);
+	const struct robj *first = rf->obj[0]->g.csg.child[0];
+	int bad = 0;
+	for (int i = 1; i < 40; i++)
+		for (int j = 1; j < 40; j++) {
+			vec3 q = v3(3 * i / 40.0, 3 * (2 * j / 40.0 - 1), 1.5);
+			struct hit h;
+			vec3 d = v3_norm(q);
+			if (!shape_nearest(rf->obj[0], v3(0, 0, 0), d, 0, INFINITY, &h) ||
+			    h.obj != first || !(fabs(h.t * d.z - 1.5) <= 1e-14 * 1.5))
+				bad++;
+		}
+	assert_int_equal(bad, 0);
+	lower_free(rf);
+	scene_free(s);
+}
+
 static void csg_difference__subtracts_later_children_with_flipped_normals(void **st)
 {
 	(void)st;
@@ -709,6 +741,7 @@ int main(void)
 		cmocka_unit_test(csg_union__returns_nearest_of_all_children),
 		cmocka_unit_test(csg_merge__drops_internal_surfaces),
 		cmocka_unit_test(csg_intersection__keeps_hits_inside_every_other_child),
+		cmocka_unit_test(csg_intersection__coincident_faces__first_child_wins_every_ray),
 		cmocka_unit_test(csg_difference__subtracts_later_children_with_flipped_normals),
 		cmocka_unit_test(csg_inverse__flips_the_inside_test),
 		cmocka_unit_test(convex_polyhedron__intersection_of_planes__is_a_cube),
