@@ -328,18 +328,6 @@ bool atomic_open(struct atomic_file *af, const char *path, char *err, size_t err
 	return true;
 }
 
-static void sync_folder(const char *target)
-{
-	char dir[PATH_MAX];
-	if (!folder_of(target, dir, sizeof dir))
-		return;
-	int fd = open(dir, O_RDONLY);
-	if (fd >= 0) {
-		fsync(fd); /* best effort: some file systems refuse */
-		close(fd);
-	}
-}
-
 /* Fill the "XXXXXX" at the end of name with letters. */
 static void fill_template(char *name, unsigned seed)
 {
@@ -414,7 +402,13 @@ bool atomic_commit(struct atomic_file *af, char *err, size_t errlen)
 			put_err(err, errlen, af->shown, e);
 		return e == 0;
 	}
-	if (!e && fsync(fileno(af->fp)) != 0 && errno != EINVAL)
+	/* the data (and the size that reading it needs) on the disk before
+	 * the name points at it: fdatasync, not fsync, since no other metadata
+	 * bears on that.  The folder is not synced after the link: that would
+	 * only make the new name itself survive a power loss, which nothing
+	 * promises (complete or absent is the promise), and it cost a second
+	 * flush of 1 to 4 ms on every small render */
+	if (!e && fdatasync(fileno(af->fp)) != 0 && errno != EINVAL)
 		e = errno;
 	if (ferror(af->fp) && !e)
 		e = EIO;
@@ -442,7 +436,6 @@ bool atomic_commit(struct atomic_file *af, char *err, size_t errlen)
 		release(af);
 		return false;
 	}
-	sync_folder(af->target);
 	release(af);
 	return true;
 }

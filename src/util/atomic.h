@@ -2,7 +2,7 @@
  *
  * atomic_open() writes into an unnamed temporary file (O_TMPFILE) in the
  * target's folder where the file system has it, so that no signal, not even
- * SIGKILL, leaves anything behind; atomic_commit() flushes and fsyncs it
+ * SIGKILL, leaves anything behind; atomic_commit() flushes and fdatasyncs it
  * and links it into place (under the target's name where there is none
  * yet, else under a hidden name renamed over the target).  Elsewhere it
  * creates a hidden ".NAME.tmpXXXXXX" (".strahl.tmpXXXXXX" where NAME is too
