@@ -116,6 +116,67 @@ void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned m
 		q[c] = img_quantise(v[c], max);
 }
 
+/* the code of one channel value f (an opaque pixel's), as img_pixel_codes */
+static unsigned code_of(const struct img_encoding *enc, float f, unsigned max)
+{
+	return img_quantise(img_encode_value(enc, f), max);
+}
+
+/* the least float of code k or more, searched over the bit patterns of the
+ * non-negative floats (ordered as the floats); every non-positive input
+ * and NaN has code 0, +inf code max */
+static float least_of(const struct img_encoding *enc, unsigned k, unsigned max)
+{
+	uint32_t lo = 0, hi = 0x7f800000u; /* code(lo) < k <= code(hi) */
+	while (hi - lo > 1) {
+		uint32_t mid = lo + (hi - lo) / 2;
+		float f;
+		memcpy(&f, &mid, sizeof f);
+		if (code_of(enc, f, max) >= k)
+			hi = mid;
+		else
+			lo = mid;
+	}
+	float f;
+	memcpy(&f, &hi, sizeof f);
+	return f;
+}
+
+void img_codes_init(struct img_codes *c, const struct img_write_opts *o, unsigned max, size_t npixels)
+{
+	c->o = o;
+	c->max = max;
+	/* 255 bisections of 31 steps: worth it past a few thousand pixels */
+	c->table = max == 255 && !o->alpha && npixels >= 8192 && code_of(&o->enc, 0.0f, max) == 0;
+	if (!c->table)
+		return;
+	c->least[0] = 0.0f;
+	for (unsigned k = 1; k <= max; k++)
+		c->least[k] = least_of(&o->enc, k, max);
+}
+
+/* the number of k in 1..255 with least[k] <= f: the code (0 for a NaN) */
+static unsigned code_by_table(const float *least, float f)
+{
+	unsigned k = 0;
+	for (unsigned step = 128; step; step >>= 1)
+		if (f >= least[k + step])
+			k += step;
+	return k;
+}
+
+void img_codes_pixel(const struct img_codes *c, const float *px, unsigned q[4])
+{
+	if (!c->table) {
+		img_pixel_codes(c->o, px, c->max, q);
+		return;
+	}
+	q[0] = code_by_table(c->least, px[0]);
+	q[1] = code_by_table(c->least, px[1]);
+	q[2] = code_by_table(c->least, px[2]);
+	q[3] = c->max;
+}
+
 double img_linear_value(const struct img_encoding *enc, double x)
 {
 	if (enc->linear) /* mode None: working gamma = display gamma = sRGB */

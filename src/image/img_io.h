@@ -22,6 +22,20 @@ unsigned img_quantise(double v, unsigned max);
 /* img_png_pixel quantised to 0..max: the codes every integer format
  * (PNG, TGA, PPM, BMP, JPEG) stores; q[3] is max without o->alpha. */
 void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned max, unsigned q[4]);
+/* img_pixel_codes by table for 8-bit codes of an opaque picture (o->alpha
+ * false) of npixels or more (8192): the least float input of each code,
+ * found by bisection on img_pixel_codes's own arithmetic (which is
+ * monotone in the input), then a binary search per channel instead of the
+ * sRGB curve's pow: the same codes, bit for bit.  Elsewhere the direct
+ * computation.  The table lives in the struct (no allocation). */
+struct img_codes {
+	const struct img_write_opts *o;
+	unsigned max;
+	bool table;
+	float least[256]; /* least[k]: the least input of code k (k >= 1) */
+};
+void img_codes_init(struct img_codes *c, const struct img_write_opts *o, unsigned max, size_t npixels);
+void img_codes_pixel(const struct img_codes *c, const float *px, unsigned q[4]);
 /* A working-space value as the linear formats (HDR) store it: the working
  * gamma decoded; in gamma mode None the display's sRGB decoded, as POV-Ray
  * 3.7 does (working and display gamma are the same then).  Not clipped. */

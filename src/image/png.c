@@ -95,15 +95,17 @@ static void fill_rows(const struct image *im, const struct img_write_opts *o, un
 	int ch = o->alpha ? 4 : 3;
 	unsigned max = o->bits == 16 ? 65535u : 255u;
 	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
+	struct img_codes codes; /* the sRGB curve by table where that pays */
+	img_codes_init(&codes, o, max, (size_t)im->width * (size_t)im->height);
 	for (int y = 0; y < im->height; y++) {
 		unsigned char *row = buf + (size_t)y * stride;
 		rows[y] = row;
 		for (int x = 0; x < im->width; x++) {
 			const float *p = im->px + ((size_t)y * (size_t)im->width + (size_t)x) * 4;
-			double v[4];
-			img_png_pixel(o, p, v);
+			unsigned qc[4];
+			img_codes_pixel(&codes, p, qc);
 			for (int c = 0; c < ch; c++) {
-				unsigned q = img_quantise(v[c], max);
+				unsigned q = qc[c];
 				if (o->bits == 16) {
 					*row++ = (unsigned char)(q >> 8);
 					*row++ = (unsigned char)(q & 0xff);

@@ -110,6 +110,74 @@ static void png_write__half_step__rounds_up(void **state)
 	img_file_release(&f);
 }
 
+/* the code of f by img_pixel_codes, for one channel of an opaque pixel */
+static unsigned direct_code(const struct img_write_opts *o, float f)
+{
+	float px[4] = {f, 0, 0, 1};
+	unsigned q[4];
+	img_pixel_codes(o, px, 255, q);
+	return q[0];
+}
+
+static void codes_table__every_boundary__gives_the_direct_codes(void **state)
+{
+	(void)state;
+	struct img_encoding encs[4] = {{false, 1.0}, {true, 1.0}, {false, 2.2}, {false, 0.45}};
+	for (int e = 0; e < 4; e++) {
+		struct img_write_opts o;
+		memset(&o, 0, sizeof o);
+		o.enc = encs[e];
+		o.bits = 8;
+		struct img_codes c;
+		img_codes_init(&c, &o, 255, 640 * 480);
+		assert_true(c.table);
+		/* each code's least input, the float below it and the float above */
+		for (unsigned k = 1; k <= 255; k++) {
+			float t = c.least[k];
+			float near[3] = {nextafterf(t, -INFINITY), t, nextafterf(t, INFINITY)};
+			for (int i = 0; i < 3; i++) {
+				float px[4] = {near[i], near[i], near[i], 1};
+				unsigned q[4];
+				img_codes_pixel(&c, px, q);
+				if (q[0] != direct_code(&o, near[i]))
+					fail_msg("encoding %d: %.9g gives %u by table, %u directly", e,
+						 (double)near[i], q[0], direct_code(&o, near[i]));
+				assert_int_equal(q[3], 255);
+			}
+			assert_true(direct_code(&o, t) >= k);
+			assert_true(direct_code(&o, nextafterf(t, -INFINITY)) < k);
+		}
+		/* a sweep, the ends, NaN and the infinities */
+		for (int i = -100; i <= 20000; i++) {
+			float f = (float)i / 16384.0f;
+			float px[4] = {f, f * 0.5f, f * 2.0f, 1};
+			unsigned q[4];
+			img_codes_pixel(&c, px, q);
+			assert_int_equal(q[0], direct_code(&o, px[0]));
+			assert_int_equal(q[1], direct_code(&o, px[1]));
+			assert_int_equal(q[2], direct_code(&o, px[2]));
+		}
+		float odd[4] = {NAN, INFINITY, -INFINITY, 1};
+		unsigned q[4];
+		img_codes_pixel(&c, odd, q);
+		assert_int_equal(q[0], 0);
+		assert_int_equal(q[1], 255);
+		assert_int_equal(q[2], 0);
+	}
+	/* small pictures, alpha and 16 bits compute directly */
+	struct img_write_opts o;
+	memset(&o, 0, sizeof o);
+	o.enc = srgb;
+	struct img_codes c;
+	img_codes_init(&c, &o, 255, 64 * 48);
+	assert_false(c.table);
+	img_codes_init(&c, &o, 65535, 640 * 480);
+	assert_false(c.table);
+	o.alpha = true;
+	img_codes_init(&c, &o, 255, 640 * 480);
+	assert_false(c.table);
+}
+
 static void png_write__sixteen_bit__keeps_full_precision(void **state)
 {
 	(void)state;
@@ -669,6 +737,7 @@ int main(void)
 		cmocka_unit_test(encode__srgb_curve__is_piecewise_not_power),
 		cmocka_unit_test(encode__out_of_range__clips_after_transfer),
 		cmocka_unit_test(png_write__half_step__rounds_up),
+		cmocka_unit_test(codes_table__every_boundary__gives_the_direct_codes),
 		cmocka_unit_test(png_write__sixteen_bit__keeps_full_precision),
 		cmocka_unit_test(png_round_trip__eight_bit_rgb__gives_stored_values),
 		cmocka_unit_test(png_round_trip__alpha__stores_straight_colour),
