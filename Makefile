@@ -185,7 +185,9 @@ numerics: $(BIN)
 references: $(BIN)
 	$(Q)sh tests/references.sh $(B)
 
+# (Embree, the mesh section's ceiling, for the bench only: strahl does not link it)
 bench: $(BIN) $(MPI_BIN)
+	$(Q)sh tools/bootstrap.sh libembree-dev || echo "bench: without libembree-dev the mesh section has no Embree figure"
 	$(Q)sh tools/bench.sh $(B)
 
 # the speed/accuracy curve of both renderers

@@ -4,7 +4,8 @@
 # Prints tables and writes BUILD/bench/bench.csv
 # (benchmark,renderer,param,metric,value).  RUNS (default 3; BENCH_FULL=1:
 # 5, and every grid size repeated) alternating runs per measurement, medians.
-# Sections: the N x N sphere grid against POV-Ray, a 1M-triangle mesh2,
+# Sections: the N x N sphere grid against POV-Ray, a 1M-triangle mesh2
+# (with Embree's rate on it where libembree-dev is installed),
 # front-end throughput, start-up, OpenMP scaling, and a callgrind cost
 # ladder (instructions per pixel as features are added; skipped without
 # valgrind), and strahl-mpi's strong scaling across MPI ranks (mpi).
@@ -50,6 +51,7 @@ bench_pair() {
 		set -- $(run_one "$STRAHL" render --quiet --stats --threads 2 -W "$w" -H "$h" -o "$D/s.png" "$scene")
 		echo "$1" >> "$D/s.times"; srss=$2
 		stat_of parse >> "$D/sp.times"; stat_of lower >> "$D/sl.times"; stat_of render >> "$D/sr.times"
+		sform=$(awk '$1 == "lower" { print $6 }' "$D/err.out")
 		if [ $HAVE_POV = 1 ]; then
 			# no -GA: it would also silence the statistics with the Trace Time
 			set -- $(run_one povray +I"$scene" +O"$D/p.png" +W"$w" +H"$h" -D +WT2 +FN8)
@@ -64,7 +66,7 @@ bench_pair() {
 	ptr=$(median < "$D/pt.times")
 	csv "$name" strahl "$param" wall_s "$st"; csv "$name" strahl "$param" peak_rss_kb "$srss"
 	csv "$name" strahl "$param" parse_s "$sp"; csv "$name" strahl "$param" lower_s "$sl"
-	csv "$name" strahl "$param" render_s "$sr"
+	csv "$name" strahl "$param" render_s "$sr"; csv "$name" strahl "$param" render_form_bytes "$sform"
 	csv "$name" povray "$param" wall_s "$pt"; csv "$name" povray "$param" peak_rss_kb "$prss"
 	csv "$name" povray "$param" trace_s "$ptr"
 	ratio=$(awk -v a="$st" -v b="$pt" 'BEGIN { if (b > 0) printf "%.3f", a / b; else print "n/a" }')
@@ -82,7 +84,19 @@ for n in 10 100 316 1000; do
 	r=$RUNS
 	[ $n -ge 316 ] && [ "${BENCH_FULL:-0}" != 1 ] && r=1
 	bench_pair grid "N=$n" "$D/grid$n.scene" 640 480 $r
+	bps=$(awk -v f="$sform" -v n="$n" 'BEGIN { printf "%.0f", f / (n * n) }')
+	csv grid strahl "N=$n" render_form_bytes_per_sphere "$bps"
+	[ $n = 1000 ] && g1m_wall=$st && g1m_rss=$srss && g1m_bps=$bps
 done
+# the million spheres against issue #16's targets (1.5 s, 150 MB, 100
+# bytes per sphere), and the whole run's 1/2-thread efficiency
+set -- $(run_one "$STRAHL" render --quiet --threads 1 -W 640 -H 480 -o "$D/s.png" "$D/grid1000.scene")
+g1m_t1=$1
+awk -v w="$g1m_wall" -v rss="$g1m_rss" -v b="$g1m_bps" -v t1="$g1m_t1" 'BEGIN {
+	printf "  1M spheres (N=1000), 2 threads: whole process %.2f s (target 1.5), peak RSS %.0f MB (target 150), render form %d bytes/sphere (target 100); 1 thread %.2f s: 2-thread efficiency %.2f (target 0.75)\n",
+		w, rss / 1024, b, t1, t1 / (2 * w) }'
+csv grid strahl N=1000 wall_1thread_s "$g1m_t1"
+csv grid strahl N=1000 efficiency_2threads "$(awk -v a="$g1m_t1" -v b="$g1m_wall" 'BEGIN { printf "%.2f", a / (2 * b) }')"
 
 fi
 
@@ -113,6 +127,22 @@ if [ $HAVE_POV = 1 ]; then
 	set -- $(run_one povray +I"$D/mesh1m.scene" +O"$D/p.png" +W640 +H480 -D -GA +WT1 +FN8)
 	echo "  POV-Ray: whole process $1 s, peak RSS $2 KB"
 	csv mesh2 povray 1M wall_s "$1"; csv mesh2 povray 1M peak_rss_kb "$2"
+fi
+# the ceiling: Embree's single-ray rate on the same mesh and camera (one
+# thread, float, rtcIntersect1 per primary ray; tools/bench/embree_mesh.c),
+# strahl's rate from the same run above (its render phase: primary rays,
+# shading and the shadow rays of the hits)
+if [ -f /usr/include/embree3/rtcore.h ] &&
+   ${CC:-cc} -std=c99 -O2 -o "$D/embree_mesh" tools/bench/embree_mesh.c -lembree3 -lm 2>"$D/err.out"; then
+	set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1)
+	erate=$4; ebuild=$3
+	srate=$(awk -v c="$mcam" -v r="$mrender" 'BEGIN { printf "%.0f", c / r }')
+	awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" 'BEGIN {
+		printf "  Embree 3 (single rays, float, 1 thread): %.2f M primary rays/s, build %.2f s; strahl %.2f M/s, build %.2f s: ratio strahl/Embree %.3f\n", e / 1e6, eb, s / 1e6, sb, s / e }'
+	csv mesh2 embree 1M primary_rays_per_s "$erate"; csv mesh2 embree 1M build_s "$ebuild"
+	csv mesh2 strahl 1M ratio_to_embree "$(awk -v e="$erate" -v s="$srate" 'BEGIN { printf "%.3f", s / e }')"
+else
+	echo "  Embree: not installed (make bench installs libembree-dev as root; tools/bootstrap.sh)"
 fi
 
 fi
