@@ -135,18 +135,27 @@ static int best_split(const struct bbuild *B, size_t first, size_t count, int de
 			bin3[ax][b] = bb_empty();
 		}
 	}
-	if (active[0] || active[1] || active[2]) {
-		for (size_t i = first; i < first + count; i++) {
-			const struct bitem *t = &B->it[i];
-			vec3 cv = cen_of(t);
-			const vec3 *c = &cv;
-			for (int ax = 0; ax < 3; ax++) {
-				if (!active[ax])
-					continue;
-				int b = bin_of(v3_comp(*c, ax), cmin3[ax], sc3[ax]);
-				cnt3[ax][b]++;
-				grow3(&bin3[ax][b].lo, &bin3[ax][b].hi, &t->lo, &t->hi);
-			}
+	/* one pass per active axis: each a tight loop with the axis fixed
+	 * (the same bins, in the same order, as one pass over all three) */
+	for (int ax = 0; ax < 3; ax++) {
+		if (!active[ax])
+			continue;
+		struct bb *bins = bin3[ax];
+		size_t *cnt = cnt3[ax];
+		double cmin = cmin3[ax], sc = sc3[ax];
+		const struct bitem *t = &B->it[first], *end = t + count;
+		switch (ax) {
+#define BIN_PASS(X)                                                                     \
+	for (; t < end; t++) {                                                          \
+		int b = bin_of((t->lo.X + t->hi.X) * 0.5, cmin, sc);                   \
+		cnt[b]++;                                                               \
+		grow3(&bins[b].lo, &bins[b].hi, &t->lo, &t->hi);                        \
+	}                                                                               \
+	break;
+		case 0: BIN_PASS(x)
+		case 1: BIN_PASS(y)
+		default: BIN_PASS(z)
+#undef BIN_PASS
 		}
 	}
 	int best_axis = -1;
