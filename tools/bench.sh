@@ -135,7 +135,7 @@ fi
 if [ -f /usr/include/embree3/rtcore.h ] &&
    ${CC:-cc} -std=c99 -O2 -o "$D/embree_mesh" tools/bench/embree_mesh.c -lembree3 -lm 2>"$D/err.out"; then
 	set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1)
-	erate=$4; ebuild=$3
+	erate=$5; ebuild=$3 # "embree build_s S rays_per_s R ..."
 	srate=$(awk -v c="$mcam" -v r="$mrender" 'BEGIN { printf "%.0f", c / r }')
 	awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" 'BEGIN {
 		printf "  Embree 3 (single rays, float, 1 thread): %.2f M primary rays/s, build %.2f s; strahl %.2f M/s, build %.2f s: ratio strahl/Embree %.3f\n", e / 1e6, eb, s / 1e6, sb, s / e }'
