@@ -28,12 +28,9 @@ static struct bb bb_empty(void)
 	return b;
 }
 
-/* One item in list order: the partitions move whole records, so the
- * passes over a node's items read memory in sequence. */
-struct bitem {
-	vec3 lo, hi;
-	uint32_t id;
-};
+/* One item in list order (bvh.h): the partitions move whole records, so
+ * the passes over a node's items read memory in sequence. */
+#define bitem bvh_box
 
 /* the centroid, as the binning has always computed it */
 static inline vec3 cen_of(const struct bitem *t) { return v3_scale(v3_add(t->lo, t->hi), 0.5); }
@@ -321,16 +318,24 @@ void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 
 void bvh_build_mt(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi,
 		  int threads)
 {
-	memset(b, 0, sizeof *b);
-	if (n == 0)
-		return;
-	struct bbuild B;
-	B.it = xmalloc(n * sizeof *B.it);
+	struct bvh_box *it = xmalloc((n ? n : 1) * sizeof *it);
 	for (size_t i = 0; i < n; i++) {
-		B.it[i].lo = lo[i];
-		B.it[i].hi = hi[i];
-		B.it[i].id = (uint32_t)i;
+		it[i].lo = lo[i];
+		it[i].hi = hi[i];
+		it[i].id = (uint32_t)i;
 	}
+	bvh_build_boxes(b, arena, n, it, threads);
+}
+
+void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads)
+{
+	memset(b, 0, sizeof *b);
+	if (n == 0) {
+		free(boxes);
+		return;
+	}
+	struct bbuild B;
+	B.it = boxes;
 	/* at most 2n - 1 nodes while building; the arena keeps only those used */
 	B.nodes = xmalloc(2 * n * sizeof *B.nodes);
 	B.nnodes = 0;

@@ -23,6 +23,17 @@ struct bvh {
 	size_t nitems;
 };
 
+/* One box to build over: id is its index (0..n-1), what the leaves hold. */
+struct bvh_box {
+	vec3 lo, hi;
+	uint32_t id;
+};
+
+/* The same tree as bvh_build_mt over boxes[i].lo, .hi, built in the
+ * caller's boxes (xmalloc'd, n of them, id = i), which it reorders and
+ * frees: no second copy of the boxes while the tree is built. */
+void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads);
+
 /* Build a BVH over n boxes (binned SAH) in arena memory; items are
  * indices 0..n-1 into the boxes, reordered for the leaves. */
 void bvh_build(struct bvh *b, void *arena, size_t n, const vec3 *lo, const vec3 *hi);

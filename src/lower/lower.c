@@ -291,24 +291,23 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 			nb++;
 	rf->unbounded = arena_alloc(a, (rf->nobj - nb + 1) * sizeof *rf->unbounded);
 	uint32_t *map = xmalloc((nb + 1) * sizeof *map);
-	vec3 *lo = xmalloc((nb + 1) * sizeof *lo), *hi = xmalloc((nb + 1) * sizeof *hi);
+	struct bvh_box *boxes = xmalloc((nb + 1) * sizeof *boxes); /* the build frees it */
 	size_t k = 0;
 	for (size_t i = 0; i < rf->nobj; i++) {
 		if (rf->obj[i]->bounded) {
 			map[k] = (uint32_t)i;
-			lo[k] = rf->obj[i]->lo;
-			hi[k] = rf->obj[i]->hi;
+			boxes[k].lo = rf->obj[i]->lo;
+			boxes[k].hi = rf->obj[i]->hi;
+			boxes[k].id = (uint32_t)k;
 			k++;
 		} else {
 			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
 		}
 	}
-	bvh_build_mt(&rf->bvh, a, nb, lo, hi, threads);
+	bvh_build_boxes(&rf->bvh, a, nb, boxes, threads);
 	for (size_t i = 0; i < rf->bvh.nitems; i++)
 		rf->bvh.items[i] = map[rf->bvh.items[i]];
 	free(map);
-	free(lo);
-	free(hi);
 	rf->prim = arena_alloc(a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
 	for (size_t i = 0; i < rf->bvh.nitems; i++)
 		prim_of(&rf->prim[i], rf->obj[rf->bvh.items[i]]);

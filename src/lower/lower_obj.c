@@ -224,19 +224,18 @@ static void mesh_bvh(struct lctx *L, struct robj *o)
 {
 	const struct mesh_data *m = o->g.mesh.m;
 	size_t n = m->ntriangles;
-	vec3 *lo = xmalloc((n ? n : 1) * sizeof *lo), *hi = xmalloc((n ? n : 1) * sizeof *hi);
+	struct bvh_box *bx = xmalloc((n ? n : 1) * sizeof *bx); /* the build frees it */
 	vec3 mlo = v3(INFINITY, INFINITY, INFINITY), mhi = v3(-INFINITY, -INFINITY, -INFINITY);
 	for (size_t i = 0; i < n; i++) {
 		vec3 p[3];
 		for (int k = 0; k < 3; k++)
 			p[k] = m->vertices[m->tris[i].v[k]];
-		pts_bounds(p, 3, &lo[i], &hi[i]);
-		mlo = v3_min(mlo, lo[i]);
-		mhi = v3_max(mhi, hi[i]);
+		pts_bounds(p, 3, &bx[i].lo, &bx[i].hi);
+		bx[i].id = (uint32_t)i;
+		mlo = v3_min(mlo, bx[i].lo);
+		mhi = v3_max(mhi, bx[i].hi);
 	}
-	bvh_build_mt(&o->g.mesh.bvh, L->a, n, lo, hi, L->threads);
-	free(lo);
-	free(hi);
+	bvh_build_boxes(&o->g.mesh.bvh, L->a, n, bx, L->threads);
 	if (n)
 		bounds_from_obj_box(o, mlo, mhi);
 }
