@@ -109,7 +109,7 @@ static void bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_boun
 	arena_free(a);
 }
 
-static void bvh_build_mt__two_and_three_threads__same_tree_node_for_node(void **st)
+static void bvh_build_mt__two_and_three_threads_and_from_boxes__same_tree_node_for_node(void **st)
 {
 	(void)st;
 	/* large enough for several levels of tasks (halves of 2048 items and more) */
@@ -133,6 +133,19 @@ static void bvh_build_mt__two_and_three_threads__same_tree_node_for_node(void **
 	assert_memory_equal(three.nodes, one.nodes, one.nnodes * sizeof *one.nodes);
 	assert_memory_equal(two.items, one.items, N * sizeof *one.items);
 	assert_memory_equal(three.items, one.items, N * sizeof *one.items);
+	/* built from the caller's box array (lowering's way): the same tree */
+	struct bvh_box *bx = malloc(N * sizeof *bx);
+	assert_non_null(bx);
+	for (int i = 0; i < N; i++) {
+		bx[i].lo = lo[i];
+		bx[i].hi = hi[i];
+		bx[i].id = (uint32_t)i;
+	}
+	struct bvh four;
+	bvh_build_boxes(&four, a, N, bx, 2); /* frees bx */
+	assert_int_equal(four.nnodes, one.nnodes);
+	assert_memory_equal(four.nodes, one.nodes, one.nnodes * sizeof *one.nodes);
+	assert_memory_equal(four.items, one.items, N * sizeof *one.items);
 	/* every inner node's right child lies after its left subtree */
 	for (size_t n = 0; n < one.nnodes; n++)
 		if (one.nodes[n].count <= 0)
@@ -232,7 +245,7 @@ int main(void)
 		cmocka_unit_test(bvh_node__is_at_most_32_bytes),
 		cmocka_unit_test(bvh_traversal__many_spheres__matches_brute_force),
 		cmocka_unit_test(bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_bounds),
-		cmocka_unit_test(bvh_build_mt__two_and_three_threads__same_tree_node_for_node),
+		cmocka_unit_test(bvh_build_mt__two_and_three_threads_and_from_boxes__same_tree_node_for_node),
 		cmocka_unit_test(lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each),
 		cmocka_unit_test(fmax_fmin__nan_infinite_and_tiny_operands__match_libm),
 		cmocka_unit_test(bvh_slab__axis_parallel_ray_on_box_face__is_not_lost),
