@@ -134,13 +134,14 @@ fi
 # shading and the shadow rays of the hits)
 if [ -f /usr/include/embree3/rtcore.h ] &&
    ${CC:-cc} -std=c99 -O2 -o "$D/embree_mesh" tools/bench/embree_mesh.c -lembree3 -lm 2>"$D/err.out"; then
-	set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1)
-	erate=$5; ebuild=$3 # "embree build_s S rays_per_s R ..."
+	set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1 || echo failed)
+	erate=${5:-0}; ebuild=${3:-0} # "embree build_s S rays_per_s R ..."
 	srate=$(awk -v c="$mcam" -v r="$mrender" 'BEGIN { printf "%.0f", c / r }')
-	awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" 'BEGIN {
+	[ "$erate" != 0 ] && awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" 'BEGIN {
 		printf "  Embree 3 (single rays, float, 1 thread): %.2f M primary rays/s, build %.2f s; strahl %.2f M/s, build %.2f s: ratio strahl/Embree %.3f\n", e / 1e6, eb, s / 1e6, sb, s / e }'
+	[ "$erate" = 0 ] && echo "  Embree: the harness failed (tools/bench/embree_mesh.c)"
 	csv mesh2 embree 1M primary_rays_per_s "$erate"; csv mesh2 embree 1M build_s "$ebuild"
-	csv mesh2 strahl 1M ratio_to_embree "$(awk -v e="$erate" -v s="$srate" 'BEGIN { printf "%.3f", s / e }')"
+	csv mesh2 strahl 1M ratio_to_embree "$(awk -v e="$erate" -v s="$srate" 'BEGIN { if (e > 0) printf "%.3f", s / e; else print "n/a" }')"
 else
 	echo "  Embree: not installed (make bench installs libembree-dev as root; tools/bootstrap.sh)"
 fi
