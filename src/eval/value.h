@@ -35,6 +35,7 @@ enum vkind {
 	V_FOG,    /* p: struct fog */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
+	V_FN,     /* p: struct fn_code (src/math/fnvm.h), a float function */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
 };
 

@@ -2,6 +2,7 @@
  * right-hand sides of declarations (parse_rvalue). */
 #include <string.h>
 
+#include "front/function.h"
 #include "front/parse_int.h"
 
 static struct array *parse_array(struct front *F, struct src_loc l);
@@ -103,7 +104,7 @@ void dir_undef(struct front *F, struct src_loc at)
 static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
-	case KW_material: case KW_function: case KW_spline:
+	case KW_material: case KW_spline:
 	case KW_rainbow: case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
@@ -402,6 +403,8 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 		F->decl.rv_scratch_ok = false;
 	if (is_colour_kw(kw))
 		return rv_colour(F, t, l);
+	if (t.val && t.val->k == V_FN && !tpunct(peek(F), '('))
+		return t.val; /* #declare G = F: the same function */
 	if (num)
 		return rv_number(F, t, l);
 	if (is_string_start(t)) {
@@ -419,6 +422,21 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 		(void)parse_transform_item(F, t, x);
 		v = val_new(F, V_XF, l);
 		v->p = x;
+		return v;
+	}
+	if (kw == KW_function) {
+		const char *refused = NULL;
+		void *code = parse_function(F, l, true, NULL, &refused);
+		if (!code) {
+			struct unsup *u = fa(F, sizeof *u);
+			u->what = refused;
+			u->loc = l;
+			v = val_new(F, V_UNSUP, l);
+			v->unsup = u;
+			return v;
+		}
+		v = val_new(F, V_FN, l);
+		v->p = code;
 		return v;
 	}
 	if (kw == KW_array) {

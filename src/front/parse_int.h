@@ -375,7 +375,7 @@ static inline bool is_num_start(struct tv t)
 	default: return false;
 	}
 	if (t.val)
-		return t.val->k == V_NUM;
+		return t.val->k == V_NUM || t.val->k == V_FN; /* F(...) a call */
 	switch (tkw(t)) {
 	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
 	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:

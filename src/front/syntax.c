@@ -126,6 +126,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_FOG: return "fog";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
+	case V_FN: return "function";
 	case V_UNSUP: return "unsupported";
 	}
 	return "value";

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "front/function.h"
 #include "front/parse_int.h"
 
 /* ---- the expression cache ----------------------------------------------
@@ -76,6 +77,23 @@ static struct ast *leaf(struct front *F, enum ast_kind k, const struct token *t,
 	n->tok = t;
 	n->val = val;
 	return n;
+}
+
+/* F(a, b ...) of a user function: its value, as a number the grammar
+ * takes (the arguments are parses of their own, inside this one) */
+static int lex_call(struct front *F, struct tv t, SDL_STYPE *lval)
+{
+	struct tv last = F->ex.yy_last, prev = F->ex.yy_prev;
+	int paren = F->ex.yy_paren;
+	double v = call_function(F, t);
+	struct ast *n;
+	F->ex.yy_last = last;
+	F->ex.yy_prev = prev;
+	F->ex.yy_paren = paren;
+	n = lval->n = leaf(F, AST_NUM, t.t, NULL);
+	n->n = 1;
+	n->v[0] = v;
+	return NUMBER;
 }
 
 /* The lexer of the expression grammar: a token of the stream with its
@@ -173,6 +191,8 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 			lval->n = leaf(F, AST_SVAL, t.t, t.val);
 			return ID_STR;
 		}
+		if (t.val->k == V_FN)
+			return lex_call(F, t, lval);
 		lval->n = leaf(F, AST_OTHER, t.t, t.val);
 		return ID_OTHER;
 	}
