@@ -52,6 +52,7 @@ enum pattern_kind {
 	PAT_QUILTED,  /* pp->control0, control1 */
 	PAT_PIGMENT,  /* pigment_pattern: the sub-pigment's grey */
 	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
+	PAT_FUNCTION, /* function { }: pp->fn at the pattern-space point */
 	PAT_COUNT
 };
 
@@ -59,6 +60,7 @@ enum pattern_kind {
 enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
 
 struct pigment; /* the scene graph's (strahl/scene.h) */
+struct fn_code; /* a compiled function (src/math/fnvm.h) */
 
 /* The parameters of the patterns that have more than a keyword (POV-Ray
  * 3.7's defaults in brackets); shared, never changed once parsed. */
@@ -74,6 +76,7 @@ struct pat_params {
 	double control0, control1;     /* quilted: 1, 1 (single precision) */
 	const struct pigment *sub;     /* pigment_pattern */
 	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
+	const struct fn_code *fn;      /* function { } (src/math/fnvm.h) */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */

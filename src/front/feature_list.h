@@ -148,7 +148,7 @@ enum feature_kind {
 	X(square, PATTERN, 0) \
 	X(triangular, PATTERN, 0) \
 	X(density_file, PATTERN, 0) \
-	X(function, PATTERN, 0) \
+	X(function, PATTERN, 1) \
 	X(color_map, PATTERN_MOD, 1) \
 	X(colour_map, PATTERN_MOD, 1) \
 	X(turbulence, PATTERN_MOD, 1) \
@@ -239,6 +239,6 @@ enum feature_kind {
 	X(spiral1, NORMAL_PATTERN, 1) \
 	X(spiral2, NORMAL_PATTERN, 1) \
 	X(bump_map, NORMAL_PATTERN, 0) \
-	X(function, NORMAL_PATTERN, 0)
+	X(function, NORMAL_PATTERN, 1)
 
 #endif

@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "front/function.h"
 #include "front/parse_int.h"
 
 #define POV_EPSILON 1.0e-10
@@ -100,7 +101,7 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 	int kw = tkw(t);
 	switch (kw) {
 	case KW_cells: case KW_waves: case KW_ripples: case KW_bumps: case KW_dents: case KW_quilted:
-	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern:
+	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern: case KW_function:
 		p->frequency = 1;
 		break;
 	default:
@@ -141,6 +142,12 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 		p->kind = PAT_MANDEL;
 		parse_magnet(F, pp_new(F, p));
 		break;
+	case KW_function: {
+		const char *refused = NULL;
+		p->kind = PAT_FUNCTION;
+		pp_new(F, p)->fn = parse_function(F, tloc(t.t), false, NULL, &refused);
+		break;
+	}
 	case KW_pigment_pattern: {
 		struct pigment base;
 		struct src_loc l = tloc(t.t);

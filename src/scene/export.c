@@ -209,6 +209,10 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		fprintf(o, " exterior %d, " G " interior %d, " G, pp->ext_type, pp->ext_factor, pp->int_type,
 			pp->int_factor);
 		break;
+	case PAT_FUNCTION:
+		/* the compiled code has no source form: the exported file says so */
+		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
+		break;
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
