@@ -170,6 +170,7 @@ struct scene_object {
 		struct scene_spline *spline;               /* prism, lathe, sor */
 		struct scene_patch *patch;                 /* bicubic_patch */
 		struct { double e, n; } superell;
+		struct iso_params *iso;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

@@ -174,6 +174,7 @@ enum shape_kind {
 	SHAPE_LATHE,    /* (strahl/scene.h struct scene_spline, render/shape_spline.h) */
 	SHAPE_SOR,
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
+	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -196,6 +197,25 @@ enum object_flag {
 };
 
 struct texture; /* the scene graph's (strahl/scene.h) */
+
+/* isosurface { }: POV-Ray 3.7's parameters, defaults in brackets; the
+ * scene graph and the render form share it */
+#define ISO_MAX_TRACE 10   /* all_intersections */
+struct iso_params {
+	const struct fn_code *fn;  /* of x, y, z (src/math/fnvm.h) */
+	bool sphere;               /* contained_by sphere [box] */
+	vec3 lo, hi;               /* the box [<-1,-1,-1>, <1,1,1>] */
+	vec3 centre;               /* the sphere */
+	double radius;
+	double threshold;          /* [0] */
+	double accuracy;           /* [0.001] */
+	double max_gradient;       /* [1.1] */
+	bool eval;                 /* evaluate p0, p1, p2 */
+	double ev[3];
+	bool closed;               /* [true]; open: false */
+	int max_trace;             /* [1]; all_intersections: ISO_MAX_TRACE */
+	int noise_gen;             /* global_settings noise_generator, for the function's noise */
+};
 
 struct mesh_data {
 	size_t nvertices, nnormals, ntriangles, ntextures;

@@ -42,7 +42,7 @@ enum feature_kind {
 	X(mesh, SHAPE, 1) \
 	X(mesh2, SHAPE, 1) \
 	X(polygon, SHAPE, 1) \
-	X(isosurface, SHAPE, 0) \
+	X(isosurface, SHAPE, 1) \
 	X(blob, SHAPE, 1) \
 	X(lathe, SHAPE, 1) \
 	X(sor, SHAPE, 1) \

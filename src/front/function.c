@@ -296,7 +296,7 @@ static void primary(struct fnc *c)
 			return;
 		}
 		if (kw < 0 && t.val && t.val->k == V_UNSUP && t.val->unsup)
-			error_unsup(c->F, t.val->unsup, l);
+			fail_expected(c->F, t, "a float function");
 		if ((kw >= 0 || !t.val) && variable(c, t))
 			return;
 		if (kw < 0 && t.val)

@@ -22,4 +22,8 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
  * function's value. */
 double call_function(struct front *F, struct tv id);
 
+/* isosurface { function { } contained_by ... }: the head, after '{'
+ * (isosurface.c); the modifiers are the grammar's */
+void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l);
+
 #endif

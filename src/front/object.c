@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/function.h"
 #include "front/parse_int.h"
 
 /* texture { ... } after the '{' */
@@ -51,6 +52,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return u + sizeof o->u.spline;
 	case SHAPE_BICUBIC: return u + sizeof o->u.patch;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
+	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
 		return u + sizeof o->u.csg;
@@ -405,6 +407,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_sor: return SHAPE_SOR;
 	case KW_bicubic_patch: return SHAPE_BICUBIC;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
+	case KW_isosurface: return SHAPE_ISOSURFACE;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
 	case KW_difference: return SHAPE_DIFFERENCE;
@@ -568,6 +571,7 @@ void item_hshape(struct front *F)
 	case KW_lathe: parse_lathe(F, o, c->loc); break;
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
+	case KW_isosurface: parse_isosurface(F, o, c->loc); break;
 	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
 	}
 }

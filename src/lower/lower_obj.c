@@ -427,6 +427,26 @@ static bool lower_superell(const struct scene_object *so, struct robj *o, struct
 	return true;
 }
 
+/* isosurface: the parameters shared, the noise generator and open resolved */
+static bool lower_iso(struct lctx *L, const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	struct iso_params *p = lalloc(L, sizeof *p);
+	*p = *so->u.iso;
+	if (!p->noise_gen)
+		p->noise_gen = L->noise_gen;
+	if (so->flags & OBJ_OPEN)
+		p->closed = false;
+	own_frame(o, f);
+	o->g.iso = p;
+	if (p->sphere) {
+		vec3 e = v3(p->radius, p->radius, p->radius);
+		bounds_from_obj_box(o, v3_sub(p->centre, e), v3_add(p->centre, e));
+	} else {
+		bounds_from_obj_box(o, p->lo, p->hi);
+	}
+	return true;
+}
+
 static bool lower_blob(struct lctx *L, const struct scene_object *so, struct robj *o,
 		       struct frame *f)
 {
@@ -566,6 +586,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_DISC: return lower_disc(so, o, f);
 	case SHAPE_TORUS: return lower_torus(so, o, f);
 	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
+	case SHAPE_ISOSURFACE: return lower_iso(L, so, o, f);
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);

@@ -12,6 +12,7 @@
 #include "render/poly.h"
 #include "render/shape_spline.h"
 #include "render/text.h"
+#include "render/isosurface.h"
 #include "render/superell.h"
 
 #include <string.h>
@@ -501,6 +502,19 @@ static int hits_text(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+/* isosurface (render/isosurface.h): its depths count world units, so the
+ * direction goes in scaled by the world ray's length L; part is the
+ * container face (0: the function's surface) */
+static int hits_iso(const struct robj *o, vec3 ro, vec3 rd, double L, double tmin, double tmax,
+		    struct hit *buf, int cap)
+{
+	struct iso_hit ih[ISO_MAX_TRACE + 2];
+	int nt = iso_hits(o->g.iso, ro, v3_scale(rd, 1.0 / L), ih, ISO_MAX_TRACE + 2), n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, ih[i].s / L, tmin, tmax, ih[i].side, 0, 0);
+	return n;
+}
+
 /* ---- dispatch ---------------------------------------------------------- */
 
 static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double tmax,
@@ -530,7 +544,9 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 static int leaf_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		     struct hit *buf, int cap, bool nearest)
 {
-	int n = leaf_hits2(o, obj_point(o, ro), obj_dir(o, rd), tmin, tmax, buf, cap, nearest);
+	int n = o->kind == SHAPE_ISOSURFACE
+		? hits_iso(o, obj_point(o, ro), obj_dir(o, rd), v3_len(rd), tmin, tmax, buf, cap)
+		: leaf_hits2(o, obj_point(o, ro), obj_dir(o, rd), tmin, tmax, buf, cap, nearest);
 	if (o->flags & OBJ_INVERSE)
 		for (int i = 0; i < n; i++)
 			buf[i].flip = true;
@@ -704,6 +720,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_SUPERELLIPSOID:
 		n = v3_norm(superell_gradient(o->g.superell.e, o->g.superell.n, p));
 		break;
+	case SHAPE_ISOSURFACE:
+		n = iso_normal(o->g.iso, p, h->part);
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -831,6 +850,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 			in = spline_inside(o->kind, o->g.spline, p);
+			break;
+		case SHAPE_ISOSURFACE:
+			in = iso_inside(o->g.iso, p);
 			break;
 		case SHAPE_SUPERELLIPSOID:
 			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&

@@ -123,7 +123,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
