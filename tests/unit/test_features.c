@@ -244,7 +244,7 @@ static const struct use uses[] = {
 	{ "mesh", "mesh { triangle { 0, x, y } }", false },
 	{ "mesh2", "mesh2 { vertex_vectors { 3, 0, x, y } face_indices { 1, <0,1,2> } }", false },
 	{ "polygon", "polygon { 4, <0,0>, <1,0>, <1,1>, <0,0> }", false },
-	{ "isosurface", "isosurface { }", false },
+	{ "isosurface", "isosurface { function { x } }", false },
 	{ "blob", "blob { threshold 0.5 sphere { 0, 1, 1 } }", false },
 	{ "lathe", "lathe { linear_spline 3, <0, 0>, <1, 1>, <0, 2> }", false },
 	{ "sor", "sor { 4, <0, 0>, <1, 0>, <1, 1>, <0, 2> }", false },
