@@ -4,7 +4,10 @@
  * enclose a root under the slope bound max_gradient (evaluate adapts the
  * bound); accuracy ends the halving.  POV-Ray's cache of the last failed
  * interval is left out (with a true max_gradient it changes nothing), and
- * evaluate adapts the bound along one ray only. */
+ * evaluate adapts the bound along one ray only.  POV-Ray's absolute
+ * tolerances of the container (its EPSILON, DEPTH_TOLERANCE and BOUND_HUGE)
+ * are left out too, so that the picture does not depend on the scale when
+ * the function and accuracy scale with the scene (tests/numerics). */
 #include "render/isosurface.h"
 
 #include <math.h>
@@ -12,8 +15,6 @@
 #include "math/fnvm.h"
 #include "render/noise.h"
 
-#define ISO_EPSILON 1e-10    /* POV-Ray's EPSILON */
-#define ISO_HUGE 2.0e10      /* BOUND_HUGE */
 
 struct iso_ray {
 	const struct iso_params *p;
@@ -101,12 +102,12 @@ static bool find_root(struct iso_ray *r, double *d1, double d2)
 /* the container's depths and sides; false: missed */
 static bool box_span(const struct iso_params *p, vec3 P, vec3 D, double *d1, double *d2, int *s1, int *s2)
 {
-	double lo = 0.0, hi = ISO_HUGE;
+	double lo = 0.0, hi = INFINITY;
 	const double pp[3] = { P.x, P.y, P.z }, dd[3] = { D.x, D.y, D.z };
 	const double c1[3] = { p->lo.x, p->lo.y, p->lo.z }, c2[3] = { p->hi.x, p->hi.y, p->hi.z };
 	*s1 = *s2 = 0;
 	for (int i = 0; i < 3; i++) {
-		if (fabs(dd[i]) <= ISO_EPSILON) {
+		if (dd[i] == 0.0) {
 			if (pp[i] < c1[i] || pp[i] > c2[i])
 				return false;
 			continue;
@@ -127,7 +128,7 @@ static bool box_span(const struct iso_params *p, vec3 P, vec3 D, double *d1, dou
 			*s1 = sn;
 		}
 	}
-	if (hi < 1e-6)
+	if (!(hi > 0.0) || !isfinite(hi))
 		return false;
 	*d1 = lo;
 	*d2 = hi;
@@ -139,10 +140,10 @@ static bool sphere_span(const struct iso_params *p, vec3 P, vec3 D, double *d1, 
 	double len = v3_len(D);
 	vec3 u = v3_scale(D, 1.0 / len), oc = v3_sub(p->centre, P);
 	double occ = v3_dot(oc, oc), tca = v3_dot(oc, u), r2 = p->radius * p->radius, h;
-	if (occ >= r2 && tca < ISO_EPSILON)
+	if (occ >= r2 && tca <= 0.0)
 		return false;
 	h = r2 - occ + tca * tca;
-	if (!(h > ISO_EPSILON))
+	if (!(h > 0.0))
 		return false;
 	h = sqrt(h);
 	*d1 = (tca - h) / len;
@@ -207,7 +208,7 @@ int iso_hits(const struct iso_params *p, vec3 P, vec3 D, struct iso_hit *h, int 
 	r.maxg = p->max_gradient;
 	if (p->closed)
 		n = closed_ends(&r, &d1, d2, s1, s2, h, cap, &itrace);
-	tmax = d2 = fmin(d2, ISO_HUGE);
+	tmax = d2;
 	tmin = d1 = fmin(d2, d1);
 	if (tmax - tmin < p->accuracy)
 		return n ? n - 1 : 0;
@@ -239,7 +240,7 @@ vec3 iso_normal(const struct iso_params *p, vec3 P, int side)
 		return faces[side - 1];
 	if (p->sphere) {
 		vec3 rv = v3_sub(P, p->centre);
-		if (fabs(v3_len(rv) - p->radius) < ISO_EPSILON)
+		if (fabs(v3_len(rv) - p->radius) < 1e-10 * p->radius)
 			return v3_scale(rv, 1.0 / p->radius);
 	}
 	f = value(p, &cx, P);
