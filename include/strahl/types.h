@@ -215,6 +215,9 @@ struct iso_params {
 	bool closed;               /* [true]; open: false */
 	int max_trace;             /* [1]; all_intersections: ISO_MAX_TRACE */
 	int noise_gen;             /* global_settings noise_generator, for the function's noise */
+	double *found;             /* the steepest slope the root search met (renders raise it) */
+	const void *owner;         /* the scene object it was read for: copies (object { Name })
+	                            * share it, and as in POV-Ray only the original warns */
 };
 
 struct mesh_data {

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/isowarn.h"
 #include "strahl/lower.h"
 #include "util/arena.h"
 #include "util/atomic.h"
@@ -265,6 +266,7 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 		fprintf(stderr, "%s: error: %s\n", progname, err);
 		rc = EXIT_IO;
 	} else {
+		iso_warnings(j, cr->scene);
 		region_clear_outside(&ro, im);
 		double t2 = now_seconds();
 		rc = write_outputs(j, out, cr, im);

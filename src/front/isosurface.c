@@ -69,6 +69,8 @@ void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l)
 	p->max_gradient = 1.1;
 	p->closed = true;
 	p->max_trace = 1;
+	p->found = sa(F, sizeof *p->found);
+	*p->found = 0.0;
 	if (tkw(t) != KW_function)
 		fail_expected(F, t, "'function' (the isosurface's function)");
 	p->fn = parse_function(F, tloc(t.t), false, NULL, &refused);
@@ -97,6 +99,7 @@ void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l)
 		default:
 			unget(F, k);
 			check_values(F, p, l);
+			p->owner = o;
 			o->u.iso = p;
 			return;
 		}

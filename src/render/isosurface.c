@@ -24,6 +24,7 @@ struct iso_ray {
 	double inv;              /* 1 or -1: which side is sought */
 	double maxg;
 	double tl;               /* the root found */
+	double grad;             /* the steepest slope met (for the warnings) */
 };
 
 static double fn_noise(const double q[3], int gen, const void *user)
@@ -54,6 +55,8 @@ static bool root_r(struct iso_ray *r, double t1, double f1, double t2, double f2
 {
 	const struct iso_params *p = r->p;
 	double g = fabs((f2 - f1) * len);
+	if (g > r->grad)
+		r->grad = g;
 	if (p->eval && r->maxg < g * p->ev[1]) {
 		r->maxg = g * p->ev[1] * p->ev[1];
 		dt = r->maxg * r->vlen * t21;
@@ -151,6 +154,25 @@ static bool sphere_span(const struct iso_params *p, vec3 P, vec3 D, double *d1, 
 	return true;
 }
 
+/* the slope for POV-Ray's max_gradient warnings, shared by all threads */
+static void note_gradient(const struct iso_params *p, double g)
+{
+	double cur;
+	if (!p->found)
+		return;
+#pragma omp atomic read
+	cur = *p->found;
+	if (g > cur) {
+#pragma omp critical(strahl_iso_gradient)
+		{
+			if (g > *p->found) {
+#pragma omp atomic write
+				*p->found = g;
+			}
+		}
+	}
+}
+
 static int add(struct iso_hit *h, int n, int cap, double s, int side)
 {
 	if (n < cap) {
@@ -187,6 +209,30 @@ static int closed_ends(struct iso_ray *r, double *d1, double d2, int s1, int s2,
 	return n;
 }
 
+/* from the start of the interval: POV-Ray's max_trace roots, the sought
+ * side of the function changing after each */
+static int search(struct iso_ray *r, double tmin, double tmax, int itrace, struct iso_hit *h, int n, int cap)
+{
+	const struct iso_params *p = r->p;
+	double d1 = tmin;
+	if (d1 < p->accuracy && r->inv == 1 && fabs(at(r, tmin)) < r->maxg * p->accuracy * 4.0) {
+		/* the ray starts on the surface: step into it */
+		tmin = p->accuracy * 5.0;
+		if (at(r, tmin) < 0)
+			r->inv = -1;
+	}
+	for (; itrace < p->max_trace; itrace++) {
+		if (!find_root(r, &tmin, tmax))
+			break;
+		n = add(h, n, cap, tmin, 0);
+		tmin += p->accuracy * 5.0;
+		if (tmax - tmin < p->accuracy)
+			break;
+		r->inv = -r->inv;
+	}
+	return n;
+}
+
 int iso_hits(const struct iso_params *p, vec3 P, vec3 D, struct iso_hit *h, int cap)
 {
 	struct iso_ray r;
@@ -206,30 +252,17 @@ int iso_hits(const struct iso_params *p, vec3 P, vec3 D, struct iso_hit *h, int 
 	r.vlen = v3_len(D);
 	r.inv = 1;
 	r.maxg = p->max_gradient;
+	r.grad = 0.0;
 	if (p->closed)
 		n = closed_ends(&r, &d1, d2, s1, s2, h, cap, &itrace);
 	tmax = d2;
 	tmin = d1 = fmin(d2, d1);
 	if (tmax - tmin < p->accuracy)
 		return n ? n - 1 : 0;
-	if (d1 < p->accuracy && r.inv == 1 && fabs(at(&r, tmin)) < r.maxg * p->accuracy * 4.0) {
-		/* the ray starts on the surface: step into it */
-		tmin = p->accuracy * 5.0;
-		if (at(&r, tmin) < 0)
-			r.inv = -1;
-	}
-	for (; itrace < p->max_trace; itrace++) {
-		if (!find_root(&r, &tmin, tmax))
-			break;
-		n = add(h, n, cap, tmin, 0);
-		tmin += p->accuracy * 5.0;
-		if (tmax - tmin < p->accuracy)
-			break;
-		r.inv = -r.inv;
-	}
+	n = search(&r, tmin, tmax, itrace, h, n, cap);
+	note_gradient(p, r.grad);
 	return n;
 }
-
 vec3 iso_normal(const struct iso_params *p, vec3 P, int side)
 {
 	static const vec3 faces[6] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 }, { 0, 1, 0 }, { 0, 0, -1 }, { 0, 0, 1 } };
