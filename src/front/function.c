@@ -34,6 +34,8 @@ struct fnc {
 	int lslot[FN_MAX_LOCALS];
 	int slot_x, slot_y, slot_z;
 	int noise;
+	int has_pig;
+	bool had_params;         /* a parameter list was written */
 	const char *refused;     /* a kind of function strahl does not model */
 };
 
@@ -128,6 +130,37 @@ static void call_code(struct fnc *c, const struct fn_code *f, struct src_loc l, 
 	i = emit(c, FN_CALL, got, 1 - got);
 	c->ins[i].u.f = f;
 	c->noise |= f->noise;
+	c->has_pig |= f->has_pig;
+}
+
+/* P(x, y, z).member of a pigment function: POV-Ray's member names */
+static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+{
+	static const struct { const char *s; int i; } members[] = {
+		{ "x", 0 }, { "u", 0 }, { "y", 1 }, { "v", 1 }, { "z", 2 }, { "t", 3 }, { "red", 0 },
+		{ "green", 1 }, { "blue", 2 }, { "filter", 3 }, { "transmit", 4 }, { "gray", 5 }, { "grey", 5 },
+	};
+	struct tv m;
+	int got, i, k = -1;
+	got = arguments(c, "after the function's name", l);
+	if (got != 3)
+		fail_at(c->F, l, "function '%s' takes 3 parameters, not %d", name, got);
+	if (!accept_punct(c->F, '.'))
+		fail_at(c->F, tloc(peek(c->F).t),
+			"'%s' is a pigment function: its value is a colour, so a member ('.red', '.gray' ...) must follow",
+			name);
+	m = next(c->F);
+	if (m.t->kind == TK_WORD)
+		for (i = 0; i < (int)(sizeof members / sizeof members[0]); i++)
+			if (strcmp(m.t->u.name->s, members[i].s) == 0)
+				k = members[i].i;
+	if (k < 0)
+		fail_at(c->F, tloc(m.t), "invalid member: the members are x, y, z, t, u, v, red, green, blue, "
+			"filter, transmit, gray and grey");
+	i = emit(c, FN_PIG, k, -2);
+	c->ins[i].u.f = f;
+	c->noise = 1;
+	c->has_pig = 1;
 }
 
 /* select(c, a, b [, d]): c < 0 a, else b (three), c == 0 b, c > 0 d (four);
@@ -289,7 +322,12 @@ static void primary(struct fnc *c)
 			return;
 		}
 		if (kw < 0 && t.val && t.val->k == V_FN) {
-			call_code(c, t.val->p, l, t.t->u.name->s);
+			const struct fn_code *f = t.val->p;
+			if (f->pig) {
+				pigment_call(c, f, l, t.t->u.name->s);
+				return;
+			}
+			call_code(c, f, l, t.t->u.name->s);
 			if (tpunct(peek(c->F), '.'))
 				fail_at(c->F, tloc(peek(c->F).t), "'.' after a call of the float function '%s'",
 					t.t->u.name->s);
@@ -483,9 +521,40 @@ static struct fn_code *finish(struct fnc *c, struct src_loc l, const char *name)
 	f->nvars = c->nvars < c->np ? c->np : c->nvars;
 	f->need = f->nvars + (c->maxsp > c->callneed ? c->maxsp : c->callneed) + 1;
 	f->noise = c->noise;
+	f->has_pig = c->has_pig;
 	f->name = name ? name : "";
 	if (f->need > FN_MEM)
 		fail_at(c->F, l, "function too complex (it needs %d of %d stack entries)", f->need, FN_MEM);
+	return f;
+}
+
+/* function { pigment { ... } }: a function of x, y, z whose value is the
+ * pigment's colour there (used as P(x, y, z).red ... in functions) */
+static struct fn_code *pigment_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name,
+					const char **refused)
+{
+	struct front *F = c->F;
+	const struct unsup *u = NULL;
+	struct fn_code *f;
+	struct pigment *pig;
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a pigment function takes no parameter list");
+	next(F);
+	expect(F, '{', "after 'pigment'");
+	pig = parse_pigment_body(F, F->def.pig, &u, tloc(kw.t));
+	expect(F, '}', "after the pigment of the function");
+	if (u) {
+		*refused = u->what;
+		return NULL;
+	}
+	for (int i = 0; i < 3; i++)
+		emit(c, FN_VAR, i, 1);
+	emit(c, FN_PIG, 0, -2);
+	c->noise = 1;
+	c->has_pig = 1;
+	f = finish(c, l, name);
+	((struct fn_ins *)f->ins)[3].u.f = f;
+	f->pig = pig;
 	return f;
 }
 
@@ -502,6 +571,7 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 			fail_at(F, tloc(t.t), "a parameter list is allowed only where a function is declared");
 		next(F);
 		parameters(&c);
+		c.had_params = true;
 	} else {
 		c.np = 3;
 		c.pname[0] = "x";
@@ -524,11 +594,14 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 			return NULL;
 		}
 		return finish(&c, l, name);
-	case KW_pigment: case KW_pattern: case KW_transform: case KW_spline:
+	case KW_pigment:
 		if (!params)
 			break;
-		*refused = tkw(t) == KW_pigment ? "function { pigment { } } (a pigment function)"
-			 : tkw(t) == KW_pattern ? "function { pattern { } } (a pattern function)"
+		return pigment_function(&c, t, l, name, refused);
+	case KW_pattern: case KW_transform: case KW_spline:
+		if (!params)
+			break;
+		*refused = tkw(t) == KW_pattern ? "function { pattern { } } (a pattern function)"
 			 : tkw(t) == KW_transform ? "function { transform { } } (a transform function)"
 						  : "function { spline { } } (a spline function)";
 		skip_rest(F);
@@ -552,6 +625,9 @@ double call_function(struct front *F, struct tv id)
 	double args[FN_MAX_PARAMS];
 	struct src_loc l = tloc(id.t);
 	int i;
+	if (f->pig)
+		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
+			id.t->u.name->s);
 	if (f->noise)
 		fail_at(F, l, "function '%s' uses noise (f_noise3d and the like): calling it while the scene is read is not supported by strahl",
 			id.t->u.name->s);

@@ -2,6 +2,7 @@
  * transform composed with the camera shift and folded into the shape where
  * that is exact, else kept as a translation or a matrix with its inverse;
  * bounds in the centred world; CSG pushed down. */
+#include "lower/lower_fn.h"
 #include "lower/lower_internal.h"
 
 #include <float.h>
@@ -436,6 +437,7 @@ static bool lower_iso(struct lctx *L, const struct scene_object *so, struct robj
 		p->noise_gen = L->noise_gen;
 	if (so->flags & OBJ_OPEN)
 		p->closed = false;
+	p->fn = lower_fn(L, p->fn);
 	own_frame(o, f);
 	o->g.iso = p;
 	if (p->sphere) {

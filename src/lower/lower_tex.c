@@ -2,6 +2,7 @@
  * (lower_internal.h): each texture once, its pigments with their
  * centred-world to pattern-space matrices and their colour maps (POV-Ray's
  * default map where none is written). */
+#include "lower/lower_fn.h"
 #include "lower/lower_internal.h"
 
 #include <stdlib.h>
@@ -138,6 +139,13 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 	r->noise_gen = p->noise_generator ? p->noise_generator : L->noise_gen;
 	/* the later patterns' parameters and the warps (render/pattern.h) */
 	r->pp = p->pp;
+	if (p->kind == PAT_FUNCTION && p->pp && p->pp->fn && p->pp->fn->has_pig) {
+		/* a function reaching pigment functions: their pigments lowered */
+		struct pat_params *np = lalloc(L, sizeof *np);
+		*np = *p->pp;
+		np->fn = lower_fn(L, p->pp->fn);
+		r->pp = np;
+	}
 	r->nwarps = p->nwarps;
 	r->warps = p->warps;
 	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;

@@ -92,6 +92,16 @@ double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx)
 			st[sp] = fn_internal(i->u.j[0], st + sp, cx);
 			sp++;
 			break;
+		case FN_PIG: {
+			double col[5] = { 0, 0, 0, 0, 0 };
+			sp -= 3;
+			if (cx && cx->pigment && i->u.f->pig)
+				cx->pigment(i->u.f->pig, st + sp, col, cx->user);
+			/* POV-Ray's grey weights */
+			st[sp] = i->a == 5 ? 0.297 * col[0] + 0.589 * col[1] + 0.114 * col[2] : col[i->a];
+			sp++;
+			break;
+		}
 		default: /* FN_RET */
 			return st[sp - 1];
 		}

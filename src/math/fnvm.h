@@ -32,6 +32,8 @@ enum fn_opcode {
 	FN_JGT,   /* if vars[a] > vars[u.j[0]]: pc = u.j[1] (sum/prod loops) */
 	FN_CALL,  /* a arguments on the stack: replaced by u.f applied to them */
 	FN_INT,   /* a arguments: replaced by internal function u.j[0] */
+	FN_PIG,   /* 3 arguments: replaced by component a (0..4 red ... transmit,
+	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment) */
 	FN_RET
 };
 
@@ -66,15 +68,21 @@ struct fn_code {
 	int need;
 	int noise;          /* it or a callee needs fn_ctx.noise */
 	const char *name;   /* for messages ("" when anonymous) */
+	const void *pig;    /* a pigment function (function { pigment { } }): its
+	                     * pigment, the scene's until lowering puts the render
+	                     * form's in (fn_ctx.pigment reads it); else NULL */
+	int has_pig;        /* it or a callee has FN_PIG */
 };
 
 /* What a function may need of the stages above: the noise of the tracer
- * (f_noise3d and the noise-based internals); NULL members make those
- * internals return 0 (fn_internal_needs_noise says which ones need it). */
+ * (f_noise3d and the noise-based internals) and its pigments (pigment
+ * functions); NULL members make those return 0. */
 struct fn_ctx {
 	double (*noise)(const double p[3], int generator, const void *user);
 	const void *user;
 	int generator;      /* global_settings noise_generator (1..3) */
+	/* the colour (r, g, b, f, t) of pigment pig at p; NULL: black */
+	void (*pigment)(const void *pig, const double p[3], double out[5], const void *user);
 };
 
 /* the function's value at args[0 .. nparams) */

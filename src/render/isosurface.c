@@ -13,7 +13,10 @@
 #include <math.h>
 
 #include "math/fnvm.h"
-#include "render/noise.h"
+#include "render/fnctx.h"
+#include "render/pigment.h"
+
+static const struct fn_pig_hook hook = { pig_eval };
 
 
 struct iso_ray {
@@ -26,12 +29,6 @@ struct iso_ray {
 	double tl;               /* the root found */
 	double grad;             /* the steepest slope met (for the warnings) */
 };
-
-static double fn_noise(const double q[3], int gen, const void *user)
-{
-	(void)user;
-	return noise_value(v3(q[0], q[1], q[2]), gen);
-}
 
 static double value(const struct iso_params *p, const struct fn_ctx *cx, vec3 q)
 {
@@ -244,9 +241,7 @@ int iso_hits(const struct iso_params *p, vec3 P, vec3 D, struct iso_hit *h, int 
 	if (!in)
 		return 0;
 	r.p = p;
-	r.cx.noise = fn_noise;
-	r.cx.user = NULL;
-	r.cx.generator = p->noise_gen;
+	r.cx = render_fn_ctx(p->noise_gen, &hook);
 	r.P = P;
 	r.D = D;
 	r.vlen = v3_len(D);
@@ -266,7 +261,7 @@ int iso_hits(const struct iso_params *p, vec3 P, vec3 D, struct iso_hit *h, int 
 vec3 iso_normal(const struct iso_params *p, vec3 P, int side)
 {
 	static const vec3 faces[6] = { { -1, 0, 0 }, { 1, 0, 0 }, { 0, -1, 0 }, { 0, 1, 0 }, { 0, 0, -1 }, { 0, 0, 1 } };
-	struct fn_ctx cx = { fn_noise, NULL, p->noise_gen };
+	struct fn_ctx cx = render_fn_ctx(p->noise_gen, &hook);
 	double f, a = p->accuracy;
 	vec3 g;
 	if (side >= 1 && side <= 6)
@@ -287,7 +282,7 @@ vec3 iso_normal(const struct iso_params *p, vec3 P, int side)
 
 bool iso_inside(const struct iso_params *p, vec3 P)
 {
-	struct fn_ctx cx = { fn_noise, NULL, p->noise_gen };
+	struct fn_ctx cx = render_fn_ctx(p->noise_gen, &hook);
 	if (p->sphere) {
 		vec3 d = v3_sub(p->centre, P);
 		if (v3_dot(d, d) > p->radius * p->radius)

@@ -6,7 +6,6 @@
 
 #include <math.h>
 
-#include "math/fnvm.h"
 #include "render/noise.h"
 #include "render/warp.h"
 
@@ -208,13 +207,6 @@ static double quilted(const struct pat_params *pp, vec3 q)
 	return (fabs(v.x * c) + fabs(v.y * c) + fabs(v.z * c)) / 3.0;
 }
 
-/* the noise of f_noise3d and its relatives in a function pattern */
-static double fn_noise(const double p[3], int gen, const void *user)
-{
-	(void)user;
-	return noise_value(v3(p[0], p[1], p[2]), gen);
-}
-
 double pattern_value(const struct rpig *p, vec3 q)
 {
 	switch (p->kind) {
@@ -238,12 +230,6 @@ double pattern_value(const struct rpig *p, vec3 q)
 	}
 	case PAT_QUILTED:
 		return quilted(p->pp, q);
-	case PAT_FUNCTION: {
-		double a[3] = { q.x, q.y, q.z }, v;
-		struct fn_ctx cx = { fn_noise, NULL, p->noise_gen };
-		v = fn_eval(p->pp->fn, a, &cx);
-		return v > 1.0 ? fmod(v, 1.0) : v;
-	}
 	default:
 		return 0;
 	}

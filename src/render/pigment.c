@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/fnctx.h"
 #include "render/noise.h"
 #include "render/pattern.h"
 #include "render/warp.h"
@@ -299,6 +300,10 @@ static double raw_value(const struct rpig *p, vec3 q)
 		return hexagon(q);
 	case PAT_CRACKLE:
 		return crackle(p, q);
+	case PAT_FUNCTION: {
+		static const struct fn_pig_hook hook = { pig_eval };
+		return fn_pattern_value(p, q, &hook);
+	}
 	case PAT_PIGMENT: {
 		/* pigment_pattern: the grey of its pigment */
 		if (!p->sub)
