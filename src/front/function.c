@@ -628,6 +628,9 @@ double call_function(struct front *F, struct tv id)
 	if (f->pig)
 		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
 			id.t->u.name->s);
+	if (f->has_pig)
+		fail_at(F, l, "function '%s' uses a pigment function: calling it while the scene is read is not supported by strahl",
+			id.t->u.name->s);
 	if (f->noise)
 		fail_at(F, l, "function '%s' uses noise (f_noise3d and the like): calling it while the scene is read is not supported by strahl",
 			id.t->u.name->s);

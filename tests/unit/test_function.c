@@ -131,9 +131,31 @@ static void unmodelled_functions__are_refused_where_they_are_used(void **state)
 	assert_false(x.ok);
 	assert_true(fx_contains(&x, "'internal(0) ('f_algbr_cyl1' of functions.inc)' is not supported by strahl"));
 	fx_release(&x);
-	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z).red }\n");
+	fx_compile(&x, "#declare P = function { pattern { bozo } }\n#declare F = function { P(x, y, z) }\n");
 	assert_false(x.ok);
-	assert_true(fx_contains(&x, "'function { pigment { } } (a pigment function)' is not supported by strahl"));
+	assert_true(fx_contains(&x, "'function { pattern { } } (a pattern function)' is not supported by strahl"));
+	fx_release(&x);
+	/* a pigment function is for functions the tracer runs */
+	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z).red }\n"
+		       "#declare A = F(1, 2, 3);\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "t.scene:3:14: error: function 'F' uses a pigment function"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare A = P(1, 2, 3);\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "'P' is a pigment function: calling it while the scene is read is not supported"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z) }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "'P' is a pigment function: its value is a colour"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z).q }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "invalid member"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function(a) { pigment { rgb 1 } }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "a pigment function takes no parameter list"));
 	fx_release(&x);
 	fx_compile(&x, "#include \"functions.inc\"\n#declare A = f_noise3d(1, 2, 3);\n");
 	assert_false(x.ok);
@@ -150,7 +172,7 @@ static void interpreter__runs_hand_made_code(void **state)
 {
 	/* f(a) = select(a, 10, 20, 30): each branch jumps to the end */
 	struct fn_ins sel[9];
-	struct fn_code c = { sel, 9, 1, 1, 8, 0, "" };
+	struct fn_code c = { sel, 9, 1, 1, 8, 0, "", NULL, 0 };
 	double a;
 	int i;
 	(void)state;
@@ -173,7 +195,7 @@ static void interpreter__runs_hand_made_code(void **state)
 	{
 		/* g(a) = f(a) + 1 through FN_CALL, f(a) = a * 2 */
 		struct fn_ins fi[4], gi[5];
-		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f" }, g = { gi, 5, 1, 1, 12, 0, "g" };
+		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f", NULL, 0 }, g = { gi, 5, 1, 1, 12, 0, "g", NULL, 0 };
 		memset(fi, 0, sizeof fi);
 		memset(gi, 0, sizeof gi);
 		fi[0].op = FN_VAR; fi[0].a = 0;
