@@ -98,7 +98,7 @@ static int arguments(struct fnc *c, const char *what, struct src_loc l)
 	int n = 0;
 	expect(c->F, '(', what);
 	if (accept_punct(c->F, ')'))
-		fail_at(c->F, l, "'%s' needs at least one parameter", what + 6);
+		fail_at(c->F, l, "a call needs at least one parameter");
 	for (;;) {
 		expr_or(c);
 		n++;
@@ -431,8 +431,9 @@ static void expr_and(struct fnc *c)
 
 static void expr_or(struct fnc *c)
 {
-	if (c->F->lim.depth + c->n / 64 > c->F->opts->limits.max_nesting)
-		fail_at(c->F, tloc(peek(c->F).t), "function nested too deeply");
+	if (c->F->lim.depth >= c->F->opts->limits.max_nesting)
+		fail_at(c->F, tloc(peek(c->F).t), "function nested more than %d deep (raise it with --max-nesting)",
+			c->F->opts->limits.max_nesting);
 	c->F->lim.depth++;
 	expr_and(c);
 	while (tpunct(peek(c->F), '|')) {
@@ -487,7 +488,7 @@ static void internal_call(struct fnc *c, struct src_loc l)
 	t = next(c->F);
 	if (t.t->kind != TK_NUM)
 		fail_expected(c->F, t, "the number of an internal function");
-	n = (int)t.t->u.num;
+	n = t.t->u.num >= 0 && t.t->u.num < FN_NINTERNAL ? (int)t.t->u.num : -1;
 	expect(c->F, ')', "after the number of the internal function");
 	np = fn_internal_params(n);
 	if (t.t->u.num != n || np == 0)
