@@ -162,6 +162,11 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		fprintf(o, " spline %d, %zu points, %zu segments%s%s", (int)ob->u.spline->kind, ob->u.spline->npoints,
 			ob->u.spline->nseg, ob->u.spline->conic ? " conic" : "", ob->u.spline->open ? " open" : "");
 		break;
+	case SHAPE_ISOSURFACE:
+		fprintf(o, " %s threshold %.9g accuracy %.9g max_gradient %.9g max_trace %d%s",
+			ob->u.iso->sphere ? "sphere" : "box", ob->u.iso->threshold, ob->u.iso->accuracy,
+			ob->u.iso->max_gradient, ob->u.iso->max_trace, ob->u.iso->closed ? "" : " open");
+		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}
 	if (ob->flags)

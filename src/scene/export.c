@@ -904,6 +904,21 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		fputs(ob->u.poly.sturm ? "> sturm\n" : ">\n", o);
 		break;
 	}
+	case SHAPE_ISOSURFACE: {
+		/* the compiled function has no source form: the exported file says so */
+		const struct iso_params *p = ob->u.iso;
+		fputs("#error \"strahl export: an isosurface's function cannot be exported\"\n", o);
+		fputs("isosurface { function { 0 }", o);
+		if (p->sphere)
+			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
+				p->centre.z, p->radius);
+		else
+			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
+				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		fprintf(o, " threshold " G " accuracy " G " max_gradient " G " max_trace %d%s\n", p->threshold,
+			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
+		break;
+	}
 	default:
 		if (ob->kind == SHAPE_INTERSECTION && ob->u.csg.n >= 2 &&
 		    (ob->u.csg.children[1]->flags & OBJ_NO_SURFACE)) {
