@@ -394,13 +394,13 @@ static void unsupported__feature_used__is_a_located_error_with_a_note(void **sta
 {
 	struct fx_run x;
 	(void)state;
-	fx_compile(&x, "#declare I = isosurface { function { x } }\n#declare F = function(x) { x * 2 }\n"
-		       "object { I }\nisosurface { }\n");
+	fx_compile(&x, "#declare I = julia_fractal { <0.3, 0.2, 0, 0> }\n#declare F = function { pattern { bozo } }\n"
+		       "object { I }\njulia_fractal { }\n");
 	assert_false(x.ok);
 	assert_int_equal(x.r.nerrors, 2);
-	assert_true(fx_contains(&x, "t.scene:3:1: error: 'isosurface' is not supported by strahl"));
-	assert_true(fx_contains(&x, "t.scene:1:14: note: 'isosurface' appears here"));
-	assert_true(fx_contains(&x, "t.scene:4:1: error: 'isosurface' is not supported by strahl"));
+	assert_true(fx_contains(&x, "t.scene:3:1: error: 'julia_fractal' is not supported by strahl"));
+	assert_true(fx_contains(&x, "t.scene:1:14: note: 'julia_fractal' appears here"));
+	assert_true(fx_contains(&x, "t.scene:4:1: error: 'julia_fractal' is not supported by strahl"));
 	fx_release(&x);
 }
 
