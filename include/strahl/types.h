@@ -52,6 +52,7 @@ enum pattern_kind {
 	PAT_QUILTED,  /* pp->control0, control1 */
 	PAT_PIGMENT,  /* pigment_pattern: the sub-pigment's grey */
 	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
+	PAT_FUNCTION, /* function { }: pp->fn at the pattern-space point */
 	PAT_COUNT
 };
 
@@ -59,6 +60,7 @@ enum pattern_kind {
 enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
 
 struct pigment; /* the scene graph's (strahl/scene.h) */
+struct fn_code; /* a compiled function (src/math/fnvm.h) */
 
 /* The parameters of the patterns that have more than a keyword (POV-Ray
  * 3.7's defaults in brackets); shared, never changed once parsed. */
@@ -74,6 +76,7 @@ struct pat_params {
 	double control0, control1;     /* quilted: 1, 1 (single precision) */
 	const struct pigment *sub;     /* pigment_pattern */
 	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
+	const struct fn_code *fn;      /* function { } (src/math/fnvm.h) */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */
@@ -171,6 +174,7 @@ enum shape_kind {
 	SHAPE_LATHE,    /* (strahl/scene.h struct scene_spline, render/shape_spline.h) */
 	SHAPE_SOR,
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
+	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -193,6 +197,28 @@ enum object_flag {
 };
 
 struct texture; /* the scene graph's (strahl/scene.h) */
+
+/* isosurface { }: POV-Ray 3.7's parameters, defaults in brackets; the
+ * scene graph and the render form share it */
+#define ISO_MAX_TRACE 10   /* all_intersections */
+struct iso_params {
+	const struct fn_code *fn;  /* of x, y, z (src/math/fnvm.h) */
+	bool sphere;               /* contained_by sphere [box] */
+	vec3 lo, hi;               /* the box [<-1,-1,-1>, <1,1,1>] */
+	vec3 centre;               /* the sphere */
+	double radius;
+	double threshold;          /* [0] */
+	double accuracy;           /* [0.001] */
+	double max_gradient;       /* [1.1] */
+	bool eval;                 /* evaluate p0, p1, p2 */
+	double ev[3];
+	bool closed;               /* [true]; open: false */
+	int max_trace;             /* [1]; all_intersections: ISO_MAX_TRACE */
+	int noise_gen;             /* global_settings noise_generator, for the function's noise */
+	double *found;             /* the steepest slope the root search met (renders raise it) */
+	const void *owner;         /* the scene object it was read for: copies (object { Name })
+	                            * share it, and as in POV-Ray only the original warns */
+};
 
 struct mesh_data {
 	size_t nvertices, nnormals, ntriangles, ntextures;

@@ -36,6 +36,7 @@ enum vkind {
 	V_RAINBOW, /* p: struct rainbow */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
+	V_FN,     /* p: struct fn_code (src/math/fnvm.h), a float function */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
 };
 

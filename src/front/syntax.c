@@ -127,6 +127,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_RAINBOW: return "rainbow";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
+	case V_FN: return "function";
 	case V_UNSUP: return "unsupported";
 	}
 	return "value";

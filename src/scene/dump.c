@@ -41,7 +41,7 @@ static void ppig(FILE *o, int d, const struct pigment *p)
 	static const char *const kinds[] = { "solid", "checker", "gradient", "bozo", "spotted",
 		"granite", "marble", "wood", "agate", "leopard", "onion", "wrinkles", "radial", "planar",
 		"spherical", "cylindrical", "boxed", "spiral1", "spiral2", "hexagon", "crackle", "brick",
-		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average" };
+		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average", "function" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");
@@ -123,7 +123,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -161,6 +161,11 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 		fprintf(o, " spline %d, %zu points, %zu segments%s%s", (int)ob->u.spline->kind, ob->u.spline->npoints,
 			ob->u.spline->nseg, ob->u.spline->conic ? " conic" : "", ob->u.spline->open ? " open" : "");
+		break;
+	case SHAPE_ISOSURFACE:
+		fprintf(o, " %s threshold %.9g accuracy %.9g max_gradient %.9g max_trace %d%s",
+			ob->u.iso->sphere ? "sphere" : "box", ob->u.iso->threshold, ob->u.iso->accuracy,
+			ob->u.iso->max_gradient, ob->u.iso->max_trace, ob->u.iso->closed ? "" : " open");
 		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}

@@ -209,6 +209,10 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		fprintf(o, " exterior %d, " G " interior %d, " G, pp->ext_type, pp->ext_factor, pp->int_type,
 			pp->int_factor);
 		break;
+	case PAT_FUNCTION:
+		/* the compiled code has no source form: the exported file says so */
+		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
+		break;
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
@@ -898,6 +902,21 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		for (i = 0; i < (size_t)n; i++)
 			fprintf(o, "%s%.17g", i ? ", " : "", ob->u.poly.coef[i]);
 		fputs(ob->u.poly.sturm ? "> sturm\n" : ">\n", o);
+		break;
+	}
+	case SHAPE_ISOSURFACE: {
+		/* the compiled function has no source form: the exported file says so */
+		const struct iso_params *p = ob->u.iso;
+		fputs("#error \"strahl export: an isosurface's function cannot be exported\"\n", o);
+		fputs("isosurface { function { 0 }", o);
+		if (p->sphere)
+			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
+				p->centre.z, p->radius);
+		else
+			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
+				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		fprintf(o, " threshold " G " accuracy " G " max_gradient " G " max_trace %d%s\n", p->threshold,
+			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
 		break;
 	}
 	default:
