@@ -28,6 +28,24 @@ struct compile_limits {
 	                            * half the machine's physical memory */
 };
 
+/* Parse-time answers the front end cannot give itself, as it may not
+ * include lowering or the renderer: trace(), inside(), min_extent() and
+ * max_extent() of an object, vturbulence().  The app layer fills them
+ * (src/app/objquery.c); a NULL one refuses its built-in by name.  o is
+ * the object as the scene graph holds it (its transform to world). */
+struct compile_query {
+	void *user;
+	/* the nearest hit of the ray org + t dir (dir unit, t > 0) on o:
+	 * the point and o's normal there, outward (inverse applied) */
+	bool (*trace)(void *user, const struct scene_object *o, vec3 org, vec3 dir, vec3 *hit, vec3 *normal);
+	/* whether p is inside o (inverse applied) */
+	bool (*inside)(void *user, const struct scene_object *o, vec3 p);
+	/* POV-Ray's bounding box of o (its min_extent / max_extent) */
+	void (*bounds)(void *user, const struct scene_object *o, vec3 *lo, vec3 *hi);
+	/* POV-Ray's DTurbulence at p (noise generator independent) */
+	vec3 (*vturbulence)(void *user, vec3 p, int octaves, double omega, double lambda);
+};
+
 struct compile_opts {
 	const char *path;        /* the scene file; "-" = stdin */
 	const char *text;        /* if non-NULL: compile this text, named path */
@@ -40,6 +58,11 @@ struct compile_opts {
 	bool include_pov_order;
 	bool include_own_first;
 	size_t ninclude_dirs;
+	/* #fopen ... write/append: besides the current folder and below, the
+	 * folders the scene may write into (--write-path) */
+	const char *const *write_dirs;
+	size_t nwrite_dirs;
+	struct compile_query query;
 	const struct compile_define *defines;
 	size_t ndefines;
 	int image_width, image_height; /* the values of image_width/image_height */

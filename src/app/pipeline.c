@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/objquery.h"
 #include "strahl/lower.h"
 #include "util/arena.h"
 #include "util/atomic.h"
@@ -47,6 +48,7 @@ static const char demo_scene[] =
 bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 {
 	struct compile_opts *co = &j->co;
+	struct objquery oq;
 	co->path = j->input ? j->input : "<demo>";
 	if (!j->input) {
 		co->text = demo_scene;
@@ -63,7 +65,10 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 		co->diag = diag ? diag : stderr;
 		co->diag_colour = !diag && isatty(2) && getenv("NO_COLOR") == NULL;
 		co->debug_out = NULL;
-		return strahl_compile(co, cr);
+		objquery_install(&oq, co);
+		bool ok = strahl_compile(co, cr);
+		objquery_release(&oq, co);
+		return ok;
 	}
 	char *dt = NULL, *gt = NULL;
 	size_t dl = 0, gl = 0;
@@ -71,7 +76,9 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 	co->diag = dm ? dm : stderr;
 	co->diag_colour = false;
 	co->debug_out = co->quiet ? NULL : gm;
+	objquery_install(&oq, co);
 	bool ok = strahl_compile(co, cr);
+	objquery_release(&oq, co);
 	if (dm)
 		fclose(dm);
 	if (gm)

@@ -48,8 +48,8 @@ struct token;   /* the front end's; the evaluator never looks inside */
 	X(vaxis_rotate, FN) X(strlen, FN) X(asc, FN) X(val, FN) X(strcmp, FN) \
 	X(dimensions, FN) X(dimension_size, FN) X(str, FN) X(vstr, FN) X(concat, FN) \
 	X(substr, FN) X(strupr, FN) X(strlwr, FN) X(datetime, FN) \
-	X(file_exists, UNSUP) X(inside, UNSUP) X(vturbulence, UNSUP) X(trace, UNSUP) \
-	X(min_extent, UNSUP) X(max_extent, UNSUP) X(sqr, UNSUP) X(sum, UNSUP) X(prod, UNSUP)
+	X(file_exists, FN) X(inside, FN) X(vturbulence, FN) X(trace, FN) \
+	X(min_extent, FN) X(max_extent, FN) X(sqr, UNSUP) X(sum, UNSUP) X(prod, UNSUP)
 
 enum eval_op {
 	EV_NONE,

@@ -13,6 +13,7 @@
 
 struct arena;
 struct ast;
+struct value;
 
 #if defined(__GNUC__)
 #define EVAL_NORETURN __attribute__((noreturn))
@@ -40,6 +41,16 @@ struct eval_env {
 	void (*vwarn)(void *user, struct src_loc l, const char *fmt, va_list ap);
 	void (*abandon)(void *user);
 	void (*fail_found)(void *user, const struct ast *leaf, const char *what);
+	/* the built-ins that need the world around the evaluator (the front
+	 * end fills them; NULL: refused by name): file_exists() through the
+	 * include search; trace(), inside(), min_extent(), max_extent() of an
+	 * object value (they report their own errors at l); vturbulence() */
+	bool (*file_exists)(void *user, const char *name, struct src_loc l);
+	bool (*obj_trace)(void *user, const struct value *obj, struct src_loc l, vec3 org, vec3 dir, vec3 *hit,
+			  vec3 *normal);
+	bool (*obj_inside)(void *user, const struct value *obj, struct src_loc l, vec3 p);
+	void (*obj_bounds)(void *user, const struct value *obj, struct src_loc l, vec3 *lo, vec3 *hi);
+	vec3 (*vturbulence)(void *user, vec3 p, int octaves, double omega, double lambda);
 };
 
 /* a located error through E's hooks; it does not return */

@@ -533,6 +533,8 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		return eval_fill((double)ar->dims[eval_dtoi(d) - 1], *terms);
 	}
 	default:
+		if (eval_query_op(kw))
+			return eval_query(E, n, terms);
 		eval_fail(E, l, "'%s' is not supported by strahl", fn_name(n));
 	}
 }

@@ -33,6 +33,11 @@ static inline int eval_dtoi(double d)
 	return (int)d;
 }
 
+/* The built-ins answered through the environment's hooks (query.c):
+ * file_exists, trace, inside, min_extent, max_extent, vturbulence. */
+bool eval_query_op(int op);
+struct num eval_query(struct eval_env *E, const struct ast *n, int *terms);
+
 struct num eval_fill(double x, int terms);
 struct num eval_promote(struct num a, int n);
 

@@ -35,7 +35,8 @@ enum vkind {
 	V_FOG,    /* p: struct fog */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
-	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
+	V_UNSUP,  /* a declared feature strahl does not model (function, spline ...) */
+	V_FILE    /* p: an open file of #fopen (the front end's, src/front/fileio.c) */
 };
 
 /* A feature that is not modelled, carried by values that contain it, so that

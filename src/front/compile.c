@@ -7,6 +7,7 @@
 #include <string.h>
 #include <pthread.h>
 
+#include "front/fileio.h"
 #include "front/parse_int.h"
 
 struct job {
@@ -175,6 +176,7 @@ static void compile_run(struct job *job)
 		F->it.parsing = false;
 	}
 	stream_settle(F);
+	fio_close_all(F);
 	lex_stream_close(F->src.lxs);
 	if (F->src.lxs)
 		F->src.files[mainf].tok = NULL;

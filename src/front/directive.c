@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/fileio.h"
 #include "front/parse_int.h"
 
 static struct cond *cond_top(struct front *F)
@@ -434,8 +435,10 @@ void directive(struct front *F, const struct token *hash)
 			fail_at(F, at, "'#%s' outside of a '#switch'", t->u.name->s);
 		skip_parens(F); /* fall-through: the header is ignored */
 		return;
-	case KW_fopen: case KW_fclose: case KW_read: case KW_write:
-		fail_at(F, at, "'#%s' is not supported by strahl", t->u.name->s);
+	case KW_fopen: raw_here(F); dir_fopen(F, at); return;
+	case KW_fclose: raw_here(F); dir_fclose(F, at); return;
+	case KW_read: raw_here(F); dir_read(F, at); return;
+	case KW_write: raw_here(F); dir_write(F, at); return;
 	default:
 		return;
 	}

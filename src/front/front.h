@@ -222,6 +222,11 @@ struct front {
 	 * fills it; directive.c keeps its version) */
 	struct eval_env ev;
 
+	/* the files the scene opened with #fopen (fileio.c) */
+	struct {
+		struct ufile *open;
+	} fio;
+
 	/* declarations (declare.c) */
 	struct {
 		struct value rv_scratch; /* a number declared in place (dir_declare) */

@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/fileio.h"
 #include "front/parse_int.h"
 
 /* ---- diagnostics ------------------------------------------------------- */
@@ -127,6 +128,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
 	case V_UNSUP: return "unsupported";
+	case V_FILE: return "file";
 	}
 	return "value";
 }
@@ -256,6 +258,7 @@ void front_eval_env(struct front *F)
 	E->vwarn = ev_vwarn;
 	E->abandon = ev_abandon;
 	E->fail_found = ev_fail_found;
+	front_query_env(F);
 	F->ex.pool.depth = &F->lim.depth;
 	F->ex.pool.max_nesting = F->opts->limits.max_nesting;
 	F->ex.pool.env = E;
