@@ -58,8 +58,11 @@ struct compile_opts {
 	bool include_pov_order;
 	bool include_own_first;
 	size_t ninclude_dirs;
-	/* #fopen ... write/append: besides the current folder and below, the
-	 * folders the scene may write into (--write-path) */
+	/* #fopen ... write/append: whether the scene may write files at all
+	 * (false by default: the strahl commands set it), and besides the
+	 * current folder and below, the folders it may write into
+	 * (--write-path) */
+	bool allow_write;
 	const char *const *write_dirs;
 	size_t nwrite_dirs;
 	struct compile_query query;

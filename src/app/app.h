@@ -107,6 +107,8 @@ struct job {
 	struct compile_opts co;
 	const char **incs;
 	size_t nincs;
+	const char **wdirs;       /* --write-path */
+	size_t nwdirs;
 	struct compile_define *defs;
 	size_t ndefs;
 	/* animation, as POV-Ray's +K switches set it */

@@ -102,6 +102,16 @@ static int o_output(struct job *j, const char *v) { j->output = v; j->output_pov
 static int o_width(struct job *j, const char *v) { return int_opt(v, 1, INT_MAX, &j->ro.width); }
 static int o_height(struct job *j, const char *v) { return int_opt(v, 1, INT_MAX, &j->ro.height); }
 static int o_include(struct job *j, const char *v) { job_add_include(j, v); return 0; }
+static int o_write_path(struct job *j, const char *v)
+{
+	if (!*v) {
+		app_allowed("a folder");
+		return 1;
+	}
+	j->wdirs = own(j->wdirs, xrealloc(j->wdirs, (j->nwdirs + 1) * sizeof *j->wdirs));
+	j->wdirs[j->nwdirs++] = v;
+	return 0;
+}
 static int o_define(struct job *j, const char *v)
 {
 	if (job_add_define(j, v)) return 0;
@@ -298,6 +308,8 @@ static const struct strahl_opt opts[] = {
 	{ "include", 'I', A_REQ, FOR_ALL, o_include, "DIR", "add DIR to the include search path" },
 	{ "include-order", 0, A_REQ, FOR_ALL, o_include_order, "pov|strahl",
 	  "#include: POV-Ray's search (default: then the including file's folder; pov: only), or that folder first (strahl)" },
+	{ "write-path", 0, A_REQ, FOR_ALL, o_write_path, "DIR",
+	  "#fopen ... write/append may also write into DIR and below (besides the current folder)" },
 	{ "threads", 0, A_REQ, FOR_RENDER, o_threads, "N", "render threads (default: all cores)" },
 	{ "threshold", 'A', A_REQ, FOR_RENDER, o_threshold, "T", "adaptive anti-aliasing with this threshold" },
 	{ "aa-method", 0, A_REQ, FOR_RENDER, o_aa_method, "0|1|2", "POV-Ray's sampling method (default 1)" },

@@ -56,6 +56,9 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 	}
 	co->include_dirs = j->incs;
 	co->ninclude_dirs = j->nincs;
+	co->allow_write = true;
+	co->write_dirs = j->wdirs;
+	co->nwrite_dirs = j->nwdirs;
 	co->defines = j->defs;
 	co->ndefines = j->ndefs;
 	co->cancel = &app_interrupted;

@@ -90,6 +90,9 @@ static char *write_path(struct front *F, const char *name, struct src_loc at)
 	const char *sl = strrchr(name, '/'), *base = sl ? sl + 1 : name;
 	size_t i;
 	bool ok = false, given = false;
+	if (!F->opts->allow_write)
+		fail_at(F, at, "#fopen: this compilation writes no files (compile_opts.allow_write is off): '%s' "
+			"is not written", name);
 	if (!*name)
 		fail_at(F, at, "#fopen: the file name is empty");
 	if (!*base || strcmp(base, ".") == 0 || strcmp(base, "..") == 0)
