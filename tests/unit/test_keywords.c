@@ -22,6 +22,7 @@
 
 #include <cmocka.h>
 
+#include "app/objquery.h"
 #include "front/feature_list.h"
 #include "front/keywords.h"
 #include "strahl/compile.h"
@@ -318,15 +319,19 @@ static bool compile_text(const char *text, char **diag)
 	size_t len = 0;
 	FILE *d;
 	bool ok;
+	struct objquery oq;
 	compile_opts_default(&co);
 	co.path = "kw.scene";
 	co.text = text;
 	co.limits.max_errors = 5;
+	co.allow_write = true; /* the #write scenes write build/kw_out.txt */
+	objquery_install(&oq, &co); /* trace, inside, min_extent ... as strahl has them */
 	*diag = NULL;
 	d = open_memstream(diag, &len);
 	assert_non_null(d);
 	co.diag = d;
 	ok = strahl_compile(&co, &r);
+	objquery_release(&oq, &co);
 	fclose(d);
 	compile_result_release(&r);
 	return ok;
