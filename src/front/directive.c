@@ -103,8 +103,19 @@ static void dir_ifdef(struct front *F, struct src_loc at, bool want)
 	if (t->kind != TK_WORD)
 		fail_at(F, tloc(t), "expected an identifier in '%s'", want ? "#ifdef" : "#ifndef");
 	nm = t->u.name;
-	raw_expect(F, ')', nm->s);
 	def = nm->bind != NULL;
+	if (def && is_punct(raw_peek_here(F), '[')) {
+		/* #ifdef (A[i]): whether the element is assigned */
+		struct binding *b = bref(nm->bind);
+		struct value **slot;
+		if (!b->val || b->val->k != V_ARRAY)
+			fail_at(F, tloc(raw_peek_here(F)), "'%s' is not an array", nm->s);
+		slot = array_slot(F, b->val->p, tloc(t));
+		while (*slot && (*slot)->k == V_ARRAY && is_punct(raw_peek_here(F), '['))
+			slot = array_slot(F, (*slot)->p, tloc(t)); /* M[i][j] of an array of arrays */
+		def = *slot != NULL;
+	}
+	raw_expect(F, ')', nm->s);
 	if (def == want) {
 		cond_push(F, C_IF, at);
 		return;
