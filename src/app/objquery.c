@@ -252,8 +252,9 @@ static bool cone_corners(const struct scene_object *o, vec3 c[8])
 	vec3 b, e, ax;
 	double rb, re, len;
 	if (o->kind == SHAPE_CYLINDER) {
-		b = o->u.cylinder.base;
-		e = o->u.cylinder.cap;
+		/* POV-Ray's frame of a cylinder starts at its second point */
+		b = o->u.cylinder.cap;
+		e = o->u.cylinder.base;
 		rb = re = o->u.cylinder.radius;
 	} else {
 		b = o->u.cone.base;

@@ -383,6 +383,13 @@ void dir_read(struct front *F, struct src_loc at)
 		nm = t->u.name;
 		b = bref(nm->bind);
 		if (b && b->val && b->val->k == V_ARRAY && is_punct(raw_peek_here(F), '[')) {
+			const struct array *ar = b->val->p;
+			size_t k;
+			for (k = 0; k < ar->n && !ar->e[k]; k++)
+				;
+			if (k == ar->n) /* POV-Ray's "empty array" */
+				fail_at(F, tloc(t), "cannot #read into an element of '%s': no element of the array is "
+					"assigned yet (POV-Ray refuses it)", nm->s);
 			slot = array_slot(F, b->val->p, tloc(t));
 			old = *slot;
 		} else if (b) {
