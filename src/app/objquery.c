@@ -101,12 +101,30 @@ static struct rform *oq_lower(const struct scene_object *o, struct scene **scp)
 	return lower_scene(sc, 1);
 }
 
+static void oq_clear(struct objquery *q)
+{
+	size_t i;
+	for (i = 0; i < q->cap; i++)
+		if (q->e[i].key) {
+			lower_free(q->e[i].rf);
+			scene_free(q->e[i].sc);
+			q->e[i].key = NULL;
+		}
+	q->n = 0;
+}
+
+/* at most this many objects stay lowered (a loop that declares a new
+ * object each time it traces it makes a new one each time) */
+#define OQ_KEEP 64
+
 static const struct rform *oq_form(struct objquery *q, const struct scene_object *o)
 {
 	struct oq_entry *e = oq_find(q, o);
 	size_t i;
 	if (e)
 		return e->rf;
+	if (q->n >= OQ_KEEP)
+		oq_clear(q);
 	if ((q->n + 1) * 2 > q->cap)
 		oq_grow(q);
 	for (i = oq_hash(o, q->cap); q->e[i].key; i = (i + 1) & (q->cap - 1))
@@ -308,6 +326,41 @@ static bool lowered_box(struct objquery *q, const struct scene_object *o, vec3 *
 	return ok;
 }
 
+/* POV-Ray's box of a quadric in its normal form (no mixed terms) that is
+ * an ellipsoid, around its centre, in its own space (a transform moves
+ * the box's corners); false otherwise (POV-Ray leaves it unbounded, or
+ * bounds other forms only along some axes) */
+static bool quadric_box(const struct scene_object *o, vec3 *lo, vec3 *hi)
+{
+	const double *c = o->u.poly.coef;
+	double A = c[0], E = c[4], H = c[7], D = c[3] / 2, G = c[6] / 2, I = c[8] / 2, J = c[9];
+	vec3 t = v3(0, 0, 0);
+	if (o->u.poly.order != 2 || fabs(c[1]) >= 2 * POV_EPSILON || fabs(c[2]) >= 2 * POV_EPSILON ||
+	    fabs(c[5]) >= 2 * POV_EPSILON)
+		return false;
+	if (A != 0)
+		t.x = -D / A;
+	if (E != 0)
+		t.y = -G / E;
+	if (H != 0)
+		t.z = -I / H;
+	D += A * t.x; /* as POV-Ray: the linear terms after the shift */
+	G += E * t.y;
+	I += H * t.z;
+	J -= t.x * (A * t.x + 2 * D) + t.y * (E * t.y + 2 * G) + t.z * (H * t.z + 2 * I);
+	if (A < 0) {
+		A = -A;
+		E = -E;
+		H = -H;
+		J = -J;
+	}
+	if (!(A > 0 && E > 0 && H > 0 && J < 0))
+		return false;
+	*lo = v3_sub(t, v3(sqrt(-J / A), sqrt(-J / E), sqrt(-J / H)));
+	*hi = v3_add(t, v3(sqrt(-J / A), sqrt(-J / E), sqrt(-J / H)));
+	return true;
+}
+
 /* a shape's box: false when POV-Ray leaves it unbounded */
 static bool leaf_box(struct objquery *q, const struct scene_object *o, vec3 *lo, vec3 *hi)
 {
@@ -379,7 +432,12 @@ static bool leaf_box(struct objquery *q, const struct scene_object *o, vec3 *lo,
 		corners(l, h, c);
 		break;
 	}
-	case SHAPE_PLANE: case SHAPE_POLY:
+	case SHAPE_POLY:
+		if (!quadric_box(o, &l, &h))
+			return false;
+		corners(l, h, c);
+		break;
+	case SHAPE_PLANE:
 		return false;
 	default:
 		if (!lowered_box(q, o, &l, &h))
@@ -484,12 +542,7 @@ void objquery_install(struct objquery *q, struct compile_opts *co)
 
 void objquery_release(struct objquery *q, struct compile_opts *co)
 {
-	size_t i;
-	for (i = 0; i < q->cap; i++)
-		if (q->e[i].key) {
-			lower_free(q->e[i].rf);
-			scene_free(q->e[i].sc);
-		}
+	oq_clear(q);
 	free(q->e);
 	memset(q, 0, sizeof *q);
 	memset(&co->query, 0, sizeof co->query);
