@@ -455,19 +455,34 @@ static void write_binary(struct front *F, struct ufile *u, int kw)
 	}
 }
 
+/* the scene's files together take at most --max-memory bytes (a loop
+ * that writes for ever stops there) */
+static void write_budget(struct front *F, struct ufile *u, struct src_loc at)
+{
+	size_t lim = F->opts->limits.max_memory ? F->opts->limits.max_memory : SIZE_MAX;
+	if (F->fio.written > lim)
+		fail_at(F, at, "#write: the scene's files take more than %zu bytes (the --max-memory limit): '%s' is cut there",
+			lim, u->name);
+}
+
 /* #write (ID, ITEM, ...): strings as they are, numbers as POV-Ray prints */
 void dir_write(struct front *F, struct src_loc at)
 {
 	const struct token *idt;
 	struct ufile *u = file_arg(F, "#write", &idt);
-	(void)at;
+	long start;
 	if (u->reading)
 		fail_at(F, tloc(idt), "cannot write to '%s': it is open for reading", u->name);
+	start = ftell(u->out);
 	for (;;) {
 		struct tv t = peek(F);
 		int kw = tkw(t);
 		if (tpunct(t, ')')) {
+			long end = ftell(u->out);
 			next(F);
+			if (start >= 0 && end > start)
+				F->fio.written += (size_t)(end - start);
+			write_budget(F, u, at);
 			break;
 		}
 		if (tpunct(t, ',')) {

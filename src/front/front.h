@@ -225,6 +225,7 @@ struct front {
 	/* the files the scene opened with #fopen (fileio.c) */
 	struct {
 		struct ufile *open;
+		size_t written;          /* bytes #write wrote, against max_memory */
 	} fio;
 
 	/* declarations (declare.c) */
