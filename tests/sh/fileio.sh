@@ -89,8 +89,12 @@ expect_err run "e.pov:1:8: error: expected a file identifier (opened with #fopen
 expect_err run "e.pov:2:8: error: cannot read from 'w.txt': it is open for writing" "$(printf '#fopen F "w.txt" write\n#read (F, V)')"
 expect_err run "e.pov:2:31: error: cannot #read into 'V': it is a colour" "$(printf '#fopen F "d3.txt" read\n#declare V = rgb 1; #read (F, V)')"
 expect_err run "e.pov:1:35: error: expected a string or a numeric expression in '#write', found keyword 'rgb'" "$(printf '#fopen F "w.txt" write #write (F, rgb 1)')"
-expect_err /usr/share/povray-3.7 "strahl does not write 'x.txt' into the installed folders under /usr/share" '#fopen F "x.txt" write'
-[ ! -e /usr/share/povray-3.7/x.txt ] || fail "a file was written into /usr/share/povray-3.7"
+for d in /usr/share/povray-3.7 /usr/share; do
+	[ -d "$d" ] || continue
+	expect_err "$d" "strahl does not write 'x.txt' into the installed folders under /usr/share" '#fopen F "x.txt" write'
+	[ ! -e "$d/x.txt" ] || fail "a file was written into $d"
+	break
+done
 [ ! -e x.txt ] && [ ! -e other/x.txt ] || fail "a refused #fopen wrote a file"
 printf '#fopen F "%s/other/y.txt" write #write (F, "y") #fclose F\n' "$T" > ok.pov
 (cd run && "$STRAHL" check --write-path="$T/other" ../ok.pov) 2>e.err || fail "--write-path: $(head -n 2 e.err)"
