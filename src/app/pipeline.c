@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/objquery.h"
 #include "app/isowarn.h"
 #include "strahl/lower.h"
 #include "util/arena.h"
@@ -48,6 +49,7 @@ static const char demo_scene[] =
 bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 {
 	struct compile_opts *co = &j->co;
+	struct objquery oq;
 	co->path = j->input ? j->input : "<demo>";
 	if (!j->input) {
 		co->text = demo_scene;
@@ -55,6 +57,9 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 	}
 	co->include_dirs = j->incs;
 	co->ninclude_dirs = j->nincs;
+	co->allow_write = true;
+	co->write_dirs = j->wdirs;
+	co->nwrite_dirs = j->nwdirs;
 	co->defines = j->defs;
 	co->ndefines = j->ndefs;
 	co->cancel = &app_interrupted;
@@ -64,7 +69,10 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 		co->diag = diag ? diag : stderr;
 		co->diag_colour = !diag && isatty(2) && getenv("NO_COLOR") == NULL;
 		co->debug_out = NULL;
-		return strahl_compile(co, cr);
+		objquery_install(&oq, co);
+		bool ok = strahl_compile(co, cr);
+		objquery_release(&oq, co);
+		return ok;
 	}
 	char *dt = NULL, *gt = NULL;
 	size_t dl = 0, gl = 0;
@@ -72,7 +80,9 @@ bool compile_job(struct job *j, struct compile_result *cr, FILE *diag)
 	co->diag = dm ? dm : stderr;
 	co->diag_colour = false;
 	co->debug_out = co->quiet ? NULL : gm;
+	objquery_install(&oq, co);
 	bool ok = strahl_compile(co, cr);
+	objquery_release(&oq, co);
 	if (dm)
 		fclose(dm);
 	if (gm)

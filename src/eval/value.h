@@ -37,7 +37,8 @@ enum vkind {
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
 	V_FN,     /* p: struct fn_code (src/math/fnvm.h), a float function */
-	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
+	V_UNSUP,  /* a declared feature strahl does not model (function, spline ...) */
+	V_FILE    /* p: an open file of #fopen (the front end's, src/front/fileio.c) */
 };
 
 /* A feature that is not modelled, carried by values that contain it, so that

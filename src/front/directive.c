@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/fileio.h"
 #include "front/parse_int.h"
 
 static struct cond *cond_top(struct front *F)
@@ -102,8 +103,19 @@ static void dir_ifdef(struct front *F, struct src_loc at, bool want)
 	if (t->kind != TK_WORD)
 		fail_at(F, tloc(t), "expected an identifier in '%s'", want ? "#ifdef" : "#ifndef");
 	nm = t->u.name;
-	raw_expect(F, ')', nm->s);
 	def = nm->bind != NULL;
+	if (def && is_punct(raw_peek_here(F), '[')) {
+		/* #ifdef (A[i]): whether the element is assigned */
+		struct binding *b = bref(nm->bind);
+		struct value **slot;
+		if (!b->val || b->val->k != V_ARRAY)
+			fail_at(F, tloc(raw_peek_here(F)), "'%s' is not an array", nm->s);
+		slot = array_slot(F, b->val->p, tloc(t));
+		while (*slot && (*slot)->k == V_ARRAY && is_punct(raw_peek_here(F), '['))
+			slot = array_slot(F, (*slot)->p, tloc(t)); /* M[i][j] of an array of arrays */
+		def = *slot != NULL;
+	}
+	raw_expect(F, ')', nm->s);
 	if (def == want) {
 		cond_push(F, C_IF, at);
 		return;
@@ -434,8 +446,10 @@ void directive(struct front *F, const struct token *hash)
 			fail_at(F, at, "'#%s' outside of a '#switch'", t->u.name->s);
 		skip_parens(F); /* fall-through: the header is ignored */
 		return;
-	case KW_fopen: case KW_fclose: case KW_read: case KW_write:
-		fail_at(F, at, "'#%s' is not supported by strahl", t->u.name->s);
+	case KW_fopen: raw_here(F); dir_fopen(F, at); return;
+	case KW_fclose: raw_here(F); dir_fclose(F, at); return;
+	case KW_read: raw_here(F); dir_read(F, at); return;
+	case KW_write: raw_here(F); dir_write(F, at); return;
 	default:
 		return;
 	}

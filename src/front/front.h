@@ -224,6 +224,12 @@ struct front {
 	 * fills it; directive.c keeps its version) */
 	struct eval_env ev;
 
+	/* the files the scene opened with #fopen (fileio.c) */
+	struct {
+		struct ufile *open;
+		size_t written;          /* bytes #write wrote, against max_memory */
+	} fio;
+
 	/* declarations (declare.c) */
 	struct {
 		struct value rv_scratch; /* a number declared in place (dir_declare) */

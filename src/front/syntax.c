@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/fileio.h"
 #include "front/parse_int.h"
 
 /* ---- diagnostics ------------------------------------------------------- */
@@ -129,6 +130,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_NRM: return "normal";
 	case V_FN: return "function";
 	case V_UNSUP: return "unsupported";
+	case V_FILE: return "file";
 	}
 	return "value";
 }
@@ -258,6 +260,7 @@ void front_eval_env(struct front *F)
 	E->vwarn = ev_vwarn;
 	E->abandon = ev_abandon;
 	E->fail_found = ev_fail_found;
+	front_query_env(F);
 	F->ex.pool.depth = &F->lim.depth;
 	F->ex.pool.max_nesting = F->opts->limits.max_nesting;
 	F->ex.pool.env = E;
