@@ -50,7 +50,7 @@ $(B)/config.mk: tools/bootstrap.sh
 	$(Q)mkdir -p $(B)
 	$(Q)sh tools/bootstrap.sh
 	$(Q){ echo "PKG_CFLAGS := $$($(PKG_CONFIG) --cflags libpng libjpeg OpenEXR cmocka freetype2)"; \
-	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng libjpeg freetype2) -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
+	      echo "PKG_LIBS := $$($(PKG_CONFIG) --libs libpng libjpeg freetype2) -lgif -lOpenEXRCore-3_1 $$($(PKG_CONFIG) --libs-only-L OpenEXR)"; \
 	      echo "CMOCKA_LIBS := $$($(PKG_CONFIG) --libs cmocka)"; \
 	      if command -v mpicc >/dev/null 2>&1 && mpicc --showme:compile >/dev/null 2>&1; then \
 		echo "MPI_CFLAGS := $$(mpicc --showme:compile)"; echo "MPI_LIBS := $$(mpicc --showme:link)"; \

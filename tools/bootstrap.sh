@@ -4,7 +4,7 @@
 # exact command and fails.  Nothing to do: silent.  Extra package names may
 # be given as arguments (make fuzz adds clang, its libFuzzer runtime and afl++).
 set -u
-PKGS="gcc make pkg-config flex bison libpng-dev libjpeg62-turbo-dev libopenexr-dev libcmocka-dev libfreetype-dev povray povray-includes imagemagick time valgrind libopenmpi-dev openmpi-bin parallel"
+PKGS="gcc make pkg-config flex bison libpng-dev libjpeg62-turbo-dev libopenexr-dev libcmocka-dev libfreetype-dev libgif-dev povray povray-includes imagemagick time valgrind libopenmpi-dev openmpi-bin parallel"
 PKGS="$PKGS $*"
 missing=""
 for p in $PKGS; do

@@ -28,6 +28,30 @@ struct compile_limits {
 	                            * half the machine's physical memory */
 };
 
+/* An image file the scene reads (image_map, bump_map, image_pattern,
+ * height_field), as the front end asks the image loader for it: the file
+ * found, and how POV-Ray 3.7 would decode its values. */
+enum compile_gamma_mode {
+	CGAMMA_NONE,    /* no gamma handling (a legacy scene) */
+	CGAMMA_36,      /* assumed_gamma under #version < 3.7 */
+	CGAMMA_37       /* assumed_gamma under 3.7, or 3.7 without it (implied) */
+};
+
+struct compile_image_req {
+	const char *path;        /* the file */
+	bool gamma_correct;      /* image_map, material_map: true; height_field,
+	                          * bump_map, image_pattern: false */
+	enum compile_gamma_mode mode;
+	double working_gamma;    /* assumed_gamma (1 when implied) */
+	bool gamma_given;        /* the image's own `gamma G` (or `gamma srgb`) */
+	double gamma;            /* G; 0: sRGB */
+};
+
+/* Reads req->path into out (struct image_data of strahl/types.h; its
+ * buffers malloc'd, the caller frees them) or says why not in err. */
+typedef bool (*compile_image_loader)(const struct compile_image_req *req, struct image_data *out,
+				     char *err, size_t errlen);
+
 struct compile_opts {
 	const char *path;        /* the scene file; "-" = stdin */
 	const char *text;        /* if non-NULL: compile this text, named path */
@@ -67,6 +91,9 @@ struct compile_opts {
 	 * stack): the caller's stack must be as deep.  The fuzz harnesses run
 	 * every input on one such thread (tests/fuzz/fuzz_main.c). */
 	bool same_thread;
+	/* Reads the image files of image_map, height_field ...; NULL: the
+	 * scene may name none (a located error where it does). */
+	compile_image_loader load_image;
 };
 
 /* One feature used: an item keyword, where it is first read, and whether

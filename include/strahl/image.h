@@ -88,6 +88,19 @@ struct img_file {
 	int bits;       /* 8, 16 (PPM: 1..16), or 16/32 for EXR half/float, 32 for HDR */
 	bool linear;    /* EXR, HDR */
 	float *px;      /* width*height*4 */
+	/* What image_map and height_field need besides (POV-Ray 3.7's
+	 * rules, src/app/imgload.c): */
+	bool grey;      /* a grey file (PNG grey, PGM, grey TGA or JPEG) */
+	/* a palette image (GIF, paletted PNG): one palette index a pixel, and
+	 * the palette's npal entries (r g b alpha file values); px holds the
+	 * colours as well */
+	unsigned char *index;
+	int npal;
+	float *pal;
+	/* PNG: 1 when the file has an sRGB chunk, 2 when (without one) it
+	 * has a gAMA chunk (file_gamma: its encoding gamma), else 0 */
+	int gamma_chunk;
+	double file_gamma;
 };
 
 bool img_read(const char *path, struct img_file *out, char *err, size_t errlen);

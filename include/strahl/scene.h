@@ -169,6 +169,7 @@ struct scene_object {
 		struct scene_text *text;
 		struct scene_spline *spline;               /* prism, lathe, sor */
 		struct scene_patch *patch;                 /* bicubic_patch */
+		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;

@@ -52,6 +52,8 @@ enum pattern_kind {
 	PAT_QUILTED,  /* pp->control0, control1 */
 	PAT_PIGMENT,  /* pigment_pattern: the sub-pigment's grey */
 	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
+	PAT_IMAGE,    /* image_map: the colour of pp->image (no map) */
+	PAT_IMAGE_PATTERN, /* image_pattern: the value of pp->image */
 	PAT_COUNT
 };
 
@@ -59,6 +61,43 @@ enum pattern_kind {
 enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
 
 struct pigment; /* the scene graph's (strahl/scene.h) */
+
+/* ---- images (image_map, bump_map, image_pattern, height_field) --------- */
+
+/* An image file as read at compile time: colours in the working space (or
+ * the file's values where POV-Ray does no gamma correction), top row
+ * first.  Shared by every use of the file, never changed. */
+struct image_data {
+	int width, height;
+	bool grey;             /* a grey file (height_field's rule) */
+	bool deep;             /* more than 8 bits a channel */
+	bool has_alpha;
+	float *px;             /* width*height*4: r g b alpha */
+	/* a palette image (GIF, paletted PNG): its indices and palette
+	 * (r g b alpha); NULL when it has none */
+	uint8_t *index;
+	int npal;
+	float *pal;
+};
+
+/* POV-Ray's use_index / use_color / use_alpha */
+enum image_use { IMG_USE_INDEX, IMG_USE_COLOUR, IMG_USE_ALPHA };
+
+/* One use of an image: image_map { }, bump_map { }, image_pattern { }
+ * (POV-Ray 3.7's defaults in brackets). */
+struct image_map {
+	const struct image_data *img;
+	/* a palette image: its palette as r g b filter transmit, with this
+	 * use's filter and transmit (npal entries); NULL otherwise */
+	const float *pal5;
+	int map_type;          /* 0 planar, 1 spherical, 2 cylindrical, 5 torus [0] */
+	int interpolate;       /* 0 none, 2 bilinear, 3 bicubic, 4 normalized distance [0] */
+	bool once;
+	enum image_use use;
+	double width, height;  /* the image's size times repeat */
+	double off_u, off_v;   /* offset, in pixels (negated) */
+	double all_filter, all_transmit; /* filter all, transmit all [0] */
+};
 
 /* The parameters of the patterns that have more than a keyword (POV-Ray
  * 3.7's defaults in brackets); shared, never changed once parsed. */
@@ -74,6 +113,7 @@ struct pat_params {
 	double control0, control1;     /* quilted: 1, 1 (single precision) */
 	const struct pigment *sub;     /* pigment_pattern */
 	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
+	const struct image_map *image; /* image_map, image_pattern, bump_map */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */
@@ -142,7 +182,8 @@ struct interior {
 enum normal_kind { NRM_BUMPS, NRM_DENTS, NRM_WRINKLES, NRM_RIPPLES, NRM_WAVES, NRM_PATTERN,
 		   NRM_AVERAGE, /* the weighted mean of its normal_map's entries */
 		   NRM_QUILTED,
-		   NRM_FACETS /* pat.pp: facets_size, facets_coords, facets_metric */ };
+		   NRM_FACETS, /* pat.pp: facets_size, facets_coords, facets_metric */
+		   NRM_BUMP_MAP /* pat.pp->image: POV-Ray's bump_map */ };
 
 /* one slope_map entry of a normal (struct normal) */
 struct slope_entry {
@@ -171,6 +212,7 @@ enum shape_kind {
 	SHAPE_LATHE,    /* (strahl/scene.h struct scene_spline, render/shape_spline.h) */
 	SHAPE_SOR,
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
+	SHAPE_HFIELD,   /* height_field from an image (struct hfield_data) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -208,6 +250,18 @@ struct mesh_data {
 	struct texture **textures;
 	bool has_inside_vector;
 	vec3 inside_vector;
+};
+
+/* height_field: POV-Ray's grid of heights, 0..65535, row z = 0 the
+ * image's bottom row, in the object space <0,0,0>..<1,1,1> scaled from
+ * the grid space <0..w-1, 0..65536, 0..h-1> (render/hfield.c). */
+struct hfield_data {
+	int w, h;              /* grid points: the image's width and height */
+	uint16_t *y;           /* h rows of w heights */
+	double water;          /* water_level times 65536 */
+	bool smooth;
+	float *normals;        /* smooth: (h)*(w)*3 vertex normals, grid space */
+	uint16_t min_y, max_y;
 };
 
 /* blob { threshold T  sphere { a, r, s }  cylinder { a, b, r, s } ... }: each

@@ -13,6 +13,7 @@
 #include <sys/stat.h>
 
 #include "app/app.h"
+#include "app/imgload.h"
 #include "math/vec.h"
 #include "util/arena.h"
 
@@ -35,6 +36,7 @@ void job_init(struct job *j, const char *cmd)
 	j->cmd = cmd;
 	render_opts_default(&j->ro);
 	compile_opts_default(&j->co);
+	j->co.load_image = app_load_image;
 	j->bits = 8;
 	j->jpeg_quality = 0; /* POV-Ray's default (image.h) */
 	j->max_pixels = 200000000L;

@@ -48,7 +48,7 @@ enum feature_kind {
 	X(sor, SHAPE, 1) \
 	X(prism, SHAPE, 1) \
 	X(superellipsoid, SHAPE, 1) \
-	X(height_field, SHAPE, 0) \
+	X(height_field, SHAPE, 1) \
 	X(julia_fractal, SHAPE, 0) \
 	X(parametric, SHAPE, 0) \
 	X(text, SHAPE, 1) \
@@ -137,8 +137,8 @@ enum feature_kind {
 	X(mandel, PATTERN, 1) \
 	X(julia, PATTERN, 1) \
 	X(pigment_pattern, PATTERN, 1) \
-	X(image_map, PATTERN, 0) \
-	X(image_pattern, PATTERN, 0) \
+	X(image_map, PATTERN, 1) \
+	X(image_pattern, PATTERN, 1) \
 	X(tiling, PATTERN, 0) \
 	X(pavement, PATTERN, 0) \
 	X(average, PATTERN, 1) \
@@ -238,7 +238,7 @@ enum feature_kind {
 	X(cylindrical, NORMAL_PATTERN, 1) \
 	X(spiral1, NORMAL_PATTERN, 1) \
 	X(spiral2, NORMAL_PATTERN, 1) \
-	X(bump_map, NORMAL_PATTERN, 0) \
+	X(bump_map, NORMAL_PATTERN, 1) \
 	X(function, NORMAL_PATTERN, 0)
 
 #endif

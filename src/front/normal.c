@@ -1,6 +1,7 @@
 /* normal.c - normals: normal patterns, slope and normal maps. */
 #include <string.h>
 
+#include "front/image.h"
 #include "front/parse_int.h"
 
 static void parse_normal_map_body(struct front *F, struct normal *n, const struct unsup **u,
@@ -149,6 +150,12 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 		p->frequency = 1;
 		p->wave = WAVE_RAMP;
 		n->nmap = 0;
+	} else if (kw == KW_bump_map) {
+		p->kind = PAT_BOZO;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		if (!parse_bump_map(F, n, u)) /* image.c */
+			n->kind = NRM_BUMPS;
 	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
 		nrm_list_pattern(F, n, kw, u);
 	} else if (parse_later_pattern(F, p, t, u)) {

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "front/image.h"
 #include "front/parse_int.h"
 
 /* texture { ... } after the '{' */
@@ -50,6 +51,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_TEXT: return u + sizeof o->u.text;
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return u + sizeof o->u.spline;
 	case SHAPE_BICUBIC: return u + sizeof o->u.patch;
+	case SHAPE_HFIELD: return u + sizeof o->u.hfield;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
@@ -404,6 +406,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_lathe: return SHAPE_LATHE;
 	case KW_sor: return SHAPE_SOR;
 	case KW_bicubic_patch: return SHAPE_BICUBIC;
+	case KW_height_field: return SHAPE_HFIELD;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
@@ -568,6 +571,7 @@ void item_hshape(struct front *F)
 	case KW_lathe: parse_lathe(F, o, c->loc); break;
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
+	case KW_height_field: parse_height_field(F, o, &c->v->unsup); break;
 	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
 	}
 }

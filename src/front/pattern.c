@@ -4,6 +4,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "front/image.h"
 #include "front/parse_int.h"
 
 #define POV_EPSILON 1.0e-10
@@ -98,6 +99,10 @@ static void parse_magnet(struct front *F, struct pat_params *pp)
 bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u)
 {
 	int kw = tkw(t);
+	if (kw == KW_image_pattern) {
+		(void)parse_image_pattern(F, p, u); /* image.c; a refused form is marked in u */
+		return true;
+	}
 	switch (kw) {
 	case KW_cells: case KW_waves: case KW_ripples: case KW_bumps: case KW_dents: case KW_quilted:
 	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern:

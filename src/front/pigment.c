@@ -3,6 +3,7 @@
 #include <math.h>
 #include <string.h>
 
+#include "front/image.h"
 #include "front/parse_int.h"
 
 static void pig_turb(struct pigment *p);
@@ -395,6 +396,8 @@ static struct pigment *parse_pigment_upto(struct front *F, const struct pigment 
 	} else if (kw == KW_average) {
 		p->kind = PAT_AVERAGE;
 		p->map = NULL;
+	} else if (kw == KW_image_map) {
+		(void)parse_image_map(F, p, u); /* image.c; a refused form is marked in u */
 	} else if (parse_later_pattern(F, p, t, u)) {
 		/* brick's relatives: cells, the fractals, waves, ... */
 	} else if (is_unsup_pattern(kw)) {

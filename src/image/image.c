@@ -330,8 +330,7 @@ bool img_file_alloc(struct img_file *out, long w, long h, const char *path, char
 bool img_read_fail(struct img_file *out, const char *path, char *err, size_t errlen,
 		   const char *why)
 {
-	free(out->px);
-	out->px = NULL;
+	img_file_release(out);
 	snprintf(err, errlen, "cannot read '%s': %s", path, why);
 	return false;
 }
@@ -396,10 +395,12 @@ static bool read_buffer(const unsigned char *p, size_t n, const char *path, stru
 		return img_bmp_read(p, n, path, out, err, errlen);
 	if (n >= 3 && p[0] == 0xff && p[1] == 0xd8 && p[2] == 0xff)
 		return img_jpeg_read(p, n, path, out, err, errlen);
+	if (n >= 6 && (memcmp(p, "GIF87a", 6) == 0 || memcmp(p, "GIF89a", 6) == 0))
+		return img_gif_read(p, n, path, out, err, errlen);
 	if (img_tga_has_footer(p, n) || img_format_of_path(path) == IMG_TGA)
 		return img_tga_read(p, n, path, out, err, errlen);
 	snprintf(err, errlen,
-		 "cannot read '%s': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file",
+		 "cannot read '%s': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP, JPEG or GIF file",
 		 path);
 	return false;
 }
@@ -444,6 +445,10 @@ void img_file_release(struct img_file *f)
 		return;
 	free(f->px);
 	f->px = NULL;
+	free(f->index);
+	f->index = NULL;
+	free(f->pal);
+	f->pal = NULL;
 }
 
 /* One row's pixel codes, BGR or BGRA (img_io.h). */

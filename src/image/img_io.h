@@ -59,6 +59,10 @@ bool img_bmp_read(const unsigned char *p, size_t n, const char *path, struct img
 		  char *err, size_t errlen);
 bool img_jpeg_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
 		   char *err, size_t errlen);
+/* GIF (giflib): the first image, its palette and indices (struct
+ * img_file's index, pal), the transparent colour as alpha 0. */
+bool img_gif_read(const unsigned char *p, size_t n, const char *path, struct img_file *out,
+		  char *err, size_t errlen);
 /* true when p..n ends in the TGA 2.0 footer. */
 bool img_tga_has_footer(const unsigned char *p, size_t n);
 

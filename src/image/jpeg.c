@@ -165,6 +165,7 @@ static const char *jpeg_decode(struct jpeg_r *s, const unsigned char *p, size_t 
 		jpeg_destroy_decompress(&s->ci);
 		return "CMYK JPEG files are not supported";
 	}
+	out->grey = s->ci.jpeg_color_space == JCS_GRAYSCALE;
 	s->ci.out_color_space = JCS_RGB;
 	jpeg_start_decompress(&s->ci);
 	if (!img_file_alloc(out, (long)s->ci.output_width, (long)s->ci.output_height, path, err,

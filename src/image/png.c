@@ -202,6 +202,76 @@ static bool read_fail(struct png_read_state *s, const char *path, char *err, siz
 	return false;
 }
 
+/* The sRGB and gAMA chunks (struct img_file's gamma_chunk). */
+static void png_chunks(png_structp png, png_infop info, struct img_file *out)
+{
+	double g = 0;
+	if (png_get_valid(png, info, PNG_INFO_sRGB)) {
+		out->gamma_chunk = 1;
+	} else if (png_get_valid(png, info, PNG_INFO_gAMA) && png_get_gAMA(png, info, &g) && g > 0) {
+		out->gamma_chunk = 2;
+		out->file_gamma = g;
+	}
+}
+
+/* A paletted PNG: its indices and palette (tRNS as the entries' alpha),
+ * and px from them.  Runs under the caller's setjmp; false: out of memory. */
+static bool png_read_palette(struct png_read_state *s, struct img_file *out, int w, int h, int depth,
+			     bool has_alpha)
+{
+	png_structp png = s->png;
+	png_infop info = s->info;
+	png_colorp plte = NULL;
+	int nplte = 0, ntrans = 0;
+	png_bytep trans = NULL;
+	png_get_PLTE(png, info, &plte, &nplte);
+	if (has_alpha)
+		png_get_tRNS(png, info, &trans, &ntrans, NULL);
+	if (depth < 8)
+		png_set_packing(png);
+	png_set_interlace_handling(png);
+	png_read_update_info(png, info);
+	size_t n = (size_t)w * (size_t)h;
+	unsigned char *idx = malloc(n ? n : 1);
+	png_bytep *rows = malloc(sizeof *rows * (size_t)h);
+	s->rows = rows; /* freed by read_fail after a longjmp */
+	float *pal = malloc(sizeof(float) * 4 * 256);
+	float *px = malloc(sizeof(float) * 4 * (n ? n : 1));
+	if (!idx || !rows || !pal || !px) {
+		free(idx);
+		free(rows);
+		free(pal);
+		free(px);
+		s->rows = NULL;
+		return false;
+	}
+	for (int i = 0; i < 256; i++) {
+		bool in = i < nplte;
+		pal[4 * i] = in ? (float)(plte[i].red / 255.0) : 0;
+		pal[4 * i + 1] = in ? (float)(plte[i].green / 255.0) : 0;
+		pal[4 * i + 2] = in ? (float)(plte[i].blue / 255.0) : 0;
+		pal[4 * i + 3] = trans && i < ntrans ? (float)(trans[i] / 255.0) : 1;
+	}
+	for (int y = 0; y < h; y++)
+		rows[y] = idx + (size_t)y * (size_t)w;
+	/* the buffers belong to out before libpng may longjmp */
+	out->index = idx;
+	out->pal = pal;
+	out->px = px;
+	out->npal = nplte > 0 ? nplte : 1;
+	out->width = w;
+	out->height = h;
+	out->channels = has_alpha ? 4 : 3;
+	out->bits = 8;
+	png_read_image(png, rows);
+	png_read_end(png, NULL);
+	free(rows);
+	s->rows = NULL;
+	for (size_t i = 0; i < n; i++)
+		memcpy(px + 4 * i, pal + 4 * idx[i], 4 * sizeof(float));
+	return true;
+}
+
 bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, size_t errlen)
 {
 	struct png_read_state *s = calloc(1, sizeof *s);
@@ -221,8 +291,7 @@ bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, s
 		return false;
 	}
 	if (setjmp(png_jmpbuf(s->png))) {
-		free(out->px);
-		out->px = NULL;
+		img_file_release(out);
 		read_fail(s, path, err, errlen);
 		free(s);
 		return false;
@@ -241,8 +310,16 @@ bool img_png_read(FILE *fp, const char *path, struct img_file *out, char *err, s
 	int depth = png_get_bit_depth(s->png, s->info);
 	int ctype = png_get_color_type(s->png, s->info);
 	bool has_alpha = (ctype & PNG_COLOR_MASK_ALPHA) || png_get_valid(s->png, s->info, PNG_INFO_tRNS);
-	if (ctype == PNG_COLOR_TYPE_PALETTE)
-		png_set_palette_to_rgb(s->png);
+	png_chunks(s->png, s->info, out);
+	out->grey = !(ctype & PNG_COLOR_MASK_COLOR);
+	if (ctype == PNG_COLOR_TYPE_PALETTE) {
+		bool ok = png_read_palette(s, out, (int)w, (int)h, depth, has_alpha);
+		png_destroy_read_struct(&s->png, &s->info, NULL);
+		if (!ok)
+			snprintf(err, errlen, "cannot read '%s': out of memory", path);
+		free(s);
+		return ok;
+	}
 	if (ctype == PNG_COLOR_TYPE_GRAY || ctype == PNG_COLOR_TYPE_GRAY_ALPHA)
 		png_set_gray_to_rgb(s->png);
 	if (depth < 8)

@@ -112,6 +112,7 @@ bool img_ppm_read(const unsigned char *p, size_t n, const char *path, struct img
 	if (!img_file_alloc(out, (long)w, (long)h, path, err, errlen))
 		return false;
 	out->channels = 3;
+	out->grey = grey;
 	out->bits = bits_of(max);
 	out->linear = false;
 	for (size_t i = 0; i < npx; i++) {

@@ -212,6 +212,7 @@ bool img_tga_read(const unsigned char *p, size_t n, const char *path, struct img
 	if (!img_file_alloc(out, (long)get16(p + 12), (long)get16(p + 14), path, err, errlen))
 		return false;
 	out->channels = bpp == 32 && (desc & 0x0f) ? 4 : 3;
+	out->grey = grey;
 	out->bits = 8;
 	out->linear = false;
 	size_t sz = bpp / 8, total = (size_t)out->width * (size_t)out->height;

@@ -468,6 +468,20 @@ static bool lower_splineobj(struct lctx *L, const struct scene_object *so, struc
 	return true;
 }
 
+/* height_field: the grid's box, from the water level (or the lowest
+ * height) to the highest, in its unit object space */
+static bool lower_hfield(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	const struct hfield_data *h = so->u.hfield;
+	if (!h)
+		return false;
+	double base = h->water > h->min_y ? h->water : h->min_y;
+	own_frame(o, f);
+	o->g.hfield = h;
+	bounds_from_obj_box(o, v3(0, (base - 0.001) / 65536.0, 0), v3(1, (h->max_y + 0.001) / 65536.0, 1));
+	return true;
+}
+
 /* unbounded, like a plane: tested by every ray */
 static bool lower_psurf(const struct scene_object *so, struct robj *o, struct frame *f)
 {
@@ -570,6 +584,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_TEXT: return lower_textobj(so, o, f);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);
 	case SHAPE_BICUBIC: return lower_patchobj(L, so, o, f);
+	case SHAPE_HFIELD: return lower_hfield(so, o, f);
 	case SHAPE_POLY: return lower_psurf(so, o, f);
 	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: return lower_triangle(L, so, o, f);
 	case SHAPE_POLYGON: return lower_polygon(L, so, o, f);

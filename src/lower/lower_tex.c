@@ -167,6 +167,16 @@ struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque)
 			*opaque = false;
 		return r;
 	}
+	if (p->kind == PAT_IMAGE) {
+		/* clear where off the image (once, a map type's poles), its alpha,
+		 * filter and transmit */
+		const struct image_map *im = p->pp->image;
+		if (im->once || im->map_type != 0 || im->img->has_alpha || im->all_filter != 0 ||
+		    im->all_transmit != 0 || im->pal5)
+			*opaque = false;
+		L->rf->features |= FEAT_PATTERNS;
+		return r;
+	}
 	if (p->map && p->map->n > 0) {
 		r->nmap = p->map->n;
 		r->map = lalloc(L, r->nmap * sizeof *r->map);

@@ -191,6 +191,7 @@ struct robj {
 		struct rtext text;                               /* SHAPE_TEXT (render/text.h) */
 		const struct rspline *spline;   /* SHAPE_PRISM, _LATHE, _SOR (lower/rform_spline.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
+		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;

@@ -5,6 +5,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "render/image_map.h"
 #include "render/noise.h"
 #include "render/warp.h"
 #include "render/pigment.h"
@@ -282,6 +283,9 @@ static vec3 perturb_at(const struct rnormal *n, vec3 N, vec3 P)
 	}
 	case NRM_FACETS:
 		m = facets(p->pp, m, q);
+		break;
+	case NRM_BUMP_MAP:
+		m = image_map_bump(p->pp->image, q, m, n->amount);
 		break;
 	case NRM_PATTERN: {
 		/* the numerical gradient over the pyramid, with POV-Ray's two

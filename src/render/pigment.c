@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/image_map.h"
 #include "render/noise.h"
 #include "render/pattern.h"
 #include "render/warp.h"
@@ -299,6 +300,8 @@ static double raw_value(const struct rpig *p, vec3 q)
 		return hexagon(q);
 	case PAT_CRACKLE:
 		return crackle(p, q);
+	case PAT_IMAGE_PATTERN:
+		return image_map_value(p->pp->image, q);
 	case PAT_PIGMENT: {
 		/* pigment_pattern: the grey of its pigment */
 		if (!p->sub)
@@ -416,6 +419,8 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 		return p->colour;
 	if (p->kind == PAT_AVERAGE)
 		return pig_average(p, P);
+	if (p->kind == PAT_IMAGE)
+		return image_map_colour(p->pp->image, pattern_point(p, P));
 	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
 	if ((p->nwarps || turb) && p->map_pigs) {

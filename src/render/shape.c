@@ -13,6 +13,7 @@
 #include "render/shape_spline.h"
 #include "render/text.h"
 #include "render/superell.h"
+#include "render/hfield.h"
 
 #include <string.h>
 
@@ -501,6 +502,17 @@ static int hits_text(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+static int hits_hfield(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		       struct hit *buf, int cap)
+{
+	struct hfield_hit hh[MAXH];
+	int nt = hfield_hits(o->g.hfield, ro, rd, tmin, tmax, hh, cap < MAXH ? cap : MAXH);
+	int n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, hh[i].t, tmin, tmax, hh[i].part, 0, 0);
+	return n;
+}
+
 /* ---- dispatch ---------------------------------------------------------- */
 
 static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double tmax,
@@ -523,6 +535,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_SUPERELLIPSOID: return hits_superell(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return hits_spline(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_HFIELD: return hits_hfield(o, p, d, tmin, tmax, buf, cap);
 	default: return 0;
 	}
 }
@@ -725,6 +738,21 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_POLYGON:
 		n = o->g.poly.n;
 		break;
+	case SHAPE_HFIELD: {
+		vec3 cn[4];
+		double wt[4];
+		if (hfield_normal_parts(o->g.hfield, p, h->part, cn, wt) == 1) {
+			n = cn[0];
+			break;
+		}
+		/* smooth: the corners' world normals blended (POV-Ray's order) */
+		s = v3(0, 0, 0);
+		for (int i = 0; i < 4; i++)
+			s = v3_madd(s, world_normal(o, v3_norm(cn[i])), wt[i]);
+		n = v3_norm(s);
+		*ns = *ng = h->flip ? v3_neg(n) : n;
+		return;
+	}
 	case SHAPE_MESH: {
 		const struct mesh_data *m = o->g.mesh.m;
 		const struct mesh_tri *t = &m->tris[h->part];
@@ -831,6 +859,9 @@ bool shape_inside(const struct robj *o, vec3 P)
 			break;
 		case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 			in = spline_inside(o->kind, o->g.spline, p);
+			break;
+		case SHAPE_HFIELD:
+			in = hfield_inside(o->g.hfield, p);
 			break;
 		case SHAPE_SUPERELLIPSOID:
 			in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&

@@ -41,7 +41,7 @@ static void ppig(FILE *o, int d, const struct pigment *p)
 	static const char *const kinds[] = { "solid", "checker", "gradient", "bozo", "spotted",
 		"granite", "marble", "wood", "agate", "leopard", "onion", "wrinkles", "radial", "planar",
 		"spherical", "cylindrical", "boxed", "spiral1", "spiral2", "hexagon", "crackle", "brick",
-		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average" };
+		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average", "image_map", "image_pattern" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");
@@ -123,7 +123,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "height_field", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);

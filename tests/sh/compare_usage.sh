@@ -36,7 +36,7 @@ expect 2 "unknown option '--frobnicate'" --frobnicate a.png b.png
 expect 2 "invalid value '3x' for --tolerance (N/255 or a fraction 0 to 1)" --tolerance 3x a.png b.png
 expect 2 "needs a value" a.png b.png --min-psnr
 expect 3 "strahl: error: cannot read 'missing.png'" a.png missing.png
-expect 3 "strahl: error: cannot read 'junk.png': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file" junk.png a.png
+expect 3 "strahl: error: cannot read 'junk.png': not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP, JPEG or GIF file" junk.png a.png
 expect 3 "images differ in size: 32x24 and 32x25" a.png c.png
 expect 0 "usage: strahl compare" --help
 # the pictures are real PNGs of the documented shape

@@ -508,7 +508,7 @@ static void img_read__not_an_image__fails_with_message(void **state)
 	char err[256] = "";
 	assert_false(img_read(p, &f, err, sizeof err));
 	assert_non_null(
-	    strstr(err, "not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP or JPEG file"));
+	    strstr(err, "not a PNG, OpenEXR, TGA, PPM, Radiance HDR, BMP, JPEG or GIF file"));
 	assert_false(img_read(path_in("absent.png"), &f, err, sizeof err));
 	assert_non_null(strstr(err, "No such file"));
 	/* a truncated PNG */
