@@ -42,15 +42,22 @@ static double decode_value(const struct decode *d, double v)
 	return lin;
 }
 
-static bool is_ppm(const char *path)
+/* the file's first two bytes */
+static unsigned magic(const char *path)
 {
 	unsigned char b[2] = { 0, 0 };
 	FILE *f = fopen(path, "rb");
 	if (!f)
-		return false;
+		return 0;
 	size_t n = fread(b, 1, 2, f);
 	fclose(f);
-	return n == 2 && b[0] == 'P' && b[1] >= '1' && b[1] <= '6';
+	return n == 2 ? (unsigned)b[0] << 8 | b[1] : 0;
+}
+
+static bool is_ppm(const char *path)
+{
+	unsigned m = magic(path);
+	return (m >> 8) == 'P' && (m & 0xff) >= '1' && (m & 0xff) <= '6';
 }
 
 static struct decode decode_of(const struct compile_image_req *q, const struct img_file *f)
@@ -96,9 +103,16 @@ bool app_load_image(const struct compile_image_req *q, struct image_data *out, c
 		return false;
 	struct decode d = decode_of(q, &f);
 	size_t n = (size_t)f.width * (size_t)f.height;
+	/* POV-Ray keeps a grey PNG of 8 bits or less in 8 bits after decoding
+	 * (truncated) */
+	bool requant = f.grey && f.bits <= 8 && !f.index && magic(q->path) == 0x8950 && !d.raw;
 	for (size_t i = 0; i < n; i++)
-		for (int c = 0; c < 3; c++)
-			f.px[4 * i + c] = (float)decode_value(&d, f.px[4 * i + c]);
+		for (int c = 0; c < 3; c++) {
+			double v = decode_value(&d, f.px[4 * i + c]);
+			if (requant)
+				v = floor(v * 255.0 + 1e-6) / 255.0;
+			f.px[4 * i + c] = (float)v;
+		}
 	if (f.index)
 		for (int i = 0; i < f.npal; i++)
 			for (int c = 0; c < 3; c++)
