@@ -12,6 +12,7 @@
 
 #include <cmocka.h>
 
+#include "app/imgload.h"
 #include "front/features.h"
 #include "front/keywords.h"
 #include "strahl/compile.h"
@@ -32,6 +33,7 @@ static void compile_features(struct run *x, const char *text)
 	co.text = text;
 	co.quiet = true;
 	co.features = true;
+	co.load_image = app_load_image; /* the uses read tests/scenes/images */
 	co.limits.max_errors = 1000;
 	x->diag = NULL;
 	x->len = 0;
@@ -226,7 +228,7 @@ static const struct use normal_uses[] = {
 	{ "cylindrical", N("cylindrical 0.5"), false },
 	{ "spiral1", N("spiral1 3"), false },
 	{ "spiral2", N("spiral2 3"), false },
-	{ "bump_map", N("bump_map { png \"a.png\" }"), false },
+	{ "bump_map", N("bump_map { png \"tests/scenes/images/hill8.png\" }"), false },
 	{ "function", N("function { x }"), false },
 };
 
@@ -250,7 +252,7 @@ static const struct use uses[] = {
 	{ "sor", "sor { 4, <0, 0>, <1, 0>, <1, 1>, <0, 2> }", false },
 	{ "prism", "prism { 0, 1, 4, <0, 0>, <1, 0>, <0, 1>, <0, 0> }", false },
 	{ "superellipsoid", "superellipsoid { <0.5, 0.5> }", false },
-	{ "height_field", "height_field { }", false },
+	{ "height_field", "height_field { png \"tests/scenes/images/hill8.png\" }", false },
 	{ "julia_fractal", "julia_fractal { }", false },
 	{ "parametric", "parametric { }", false },
 	{ "text", "text { ttf \"timrom.ttf\" \"Hi\" 0.1, 0 }", false },
@@ -336,8 +338,8 @@ static const struct use uses[] = {
 	{ "mandel", S("pigment { mandel 20 }"), false },
 	{ "julia", S("pigment { julia <0.3,0.5>, 20 }"), false },
 	{ "pigment_pattern", S("pigment { pigment_pattern { checker } }"), false },
-	{ "image_map", S("pigment { image_map { png \"a.png\" } }"), false },
-	{ "image_pattern", S("pigment { image_pattern { png \"a.png\" } }"), false },
+	{ "image_map", S("pigment { image_map { png \"tests/scenes/images/rgb4.png\" } }"), false },
+	{ "image_pattern", S("pigment { image_pattern { png \"tests/scenes/images/hill8.png\" } }"), false },
 	{ "tiling", S("pigment { tiling 1 }"), false },
 	{ "pavement", S("pigment { pavement }"), false },
 	{ "average", S("pigment { average pigment_map { [1 rgb 1] [2 rgb 0] } }"), false },

@@ -22,6 +22,7 @@
 
 #include <cmocka.h>
 
+#include "app/imgload.h"
 #include "front/feature_list.h"
 #include "front/keywords.h"
 #include "strahl/compile.h"
@@ -321,6 +322,7 @@ static bool compile_text(const char *text, char **diag)
 	compile_opts_default(&co);
 	co.path = "kw.scene";
 	co.text = text;
+	co.load_image = app_load_image; /* the scenes read tests/scenes/images */
 	co.limits.max_errors = 5;
 	*diag = NULL;
 	d = open_memstream(diag, &len);
