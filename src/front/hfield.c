@@ -70,12 +70,32 @@ static void smooth_normals(struct front *F, struct hfield_data *f)
 		}
 }
 
+/* a refused height_field: its tokens up to (not through) its '}' */
+static void skip_body(struct front *F)
+{
+	int depth = 0;
+	for (;;) {
+		struct tv t = next(F);
+		if (t.t->kind == TK_EOF)
+			fail_expected(F, t, "'}'");
+		if (tpunct(t, '{') || tpunct(t, '[')) {
+			depth++;
+		} else if (depth == 0 && tpunct(t, '}')) {
+			unget(F, t);
+			return;
+		} else if (tpunct(t, '}') || tpunct(t, ']')) {
+			depth--;
+		}
+	}
+}
+
 void parse_height_field(struct front *F, struct scene_object *o, const struct unsup **u)
 {
 	struct src_loc l = tloc(peek(F).t);
 	const struct image_data *d = parse_image_file(F, false, u);
 	if (!d) {
 		o->u.hfield = NULL;
+		skip_body(F);
 		return;
 	}
 	if (d->width < 2 || d->height < 2)
