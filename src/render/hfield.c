@@ -56,6 +56,7 @@ struct hf_walk {
 	const struct hfield_data *f;
 	vec3 o, d;
 	double mind, maxd;
+	double tscale;       /* the caller's ray parameter per unit of the walk's */
 	struct hfield_hit *out;
 	int n, cap;
 };
@@ -63,7 +64,7 @@ struct hf_walk {
 static void add_hit(struct hf_walk *w, double t, int part)
 {
 	if (w->n < w->cap) {
-		w->out[w->n].t = t;
+		w->out[w->n].t = t * w->tscale;
 		w->out[w->n].part = part;
 		w->n++;
 	}
@@ -151,19 +152,27 @@ int hfield_hits(const struct hfield_data *f, vec3 ro, vec3 rd, double tmin, doub
 	w.f = f;
 	w.o = v3(ro.x * (f->w - 1), ro.y * 65536.0, ro.z * (f->h - 1));
 	w.d = v3(rd.x * (f->w - 1), rd.y * 65536.0, rd.z * (f->h - 1));
+	/* the walk's direction is a unit vector in grid space, so that its
+	 * tolerances do not depend on the object's scale */
+	double dl = v3_len(w.d);
+	if (!(dl > 0) || !isfinite(dl))
+		return 0;
+	w.d = v3_scale(w.d, 1.0 / dl);
+	w.tscale = 1.0 / dl;
 	w.out = out;
 	w.n = 0;
 	w.cap = cap;
 	box_of(f, &lo, &hi);
 	if (!clip_box(lo, hi, w.o, w.d, &t0, &t1))
 		return 0;
+	/* POV-Ray's least depth (HFIELD_TOLERANCE) in grid units */
 	if (t0 < HF_TOL) {
 		t0 = HF_TOL;
 		if (t0 > t1)
 			return 0;
 	}
-	w.mind = t0 > tmin ? t0 : tmin;
-	w.maxd = t1 < tmax ? t1 : tmax;
+	w.mind = t0 > tmin * dl ? t0 : tmin * dl;
+	w.maxd = t1 < tmax * dl ? t1 : tmax * dl;
 	if (w.mind > w.maxd)
 		return 0;
 	walk(&w, t0, t1);

@@ -25,7 +25,7 @@ check() { # scene name psnr -D...
 		echo "FAIL $s $n: $(echo "$out" | grep -i psnr | head -n 1)"; fails=$((fails + 1)); return; }
 	echo "ok $s $n: $(echo "$out" | grep -i psnr | head -n 1)"
 }
-for s in ${SWEEP_SCENES:-algebraic fog stacked spline}; do
+for s in ${SWEEP_SCENES:-algebraic fog stacked spline hfield}; do
 	$R -o "$D/$s-unit.png" "$ROOT/tests/numerics/$s.scene" || { echo "FAIL $s: unit render failed"; fails=$((fails + 1)); continue; }
 	for k in $SCALES; do check "$s" "S=$k" 50 -D "S=$k"; done
 	for k in $OFFSETS; do check "$s" "T=$k" 46 -D "T=$k"; done
