@@ -43,6 +43,8 @@ struct compile_image_req {
 	                          * bump_map, image_pattern: false */
 	enum compile_gamma_mode mode;
 	double working_gamma;    /* assumed_gamma (1 when implied) */
+	bool pot;                /* a POT file: a GIF whose right half holds the
+	                          * low bytes of 16-bit grey values */
 	bool gamma_given;        /* the image's own `gamma G` (or `gamma srgb`) */
 	double gamma;            /* G; 0: sRGB */
 };

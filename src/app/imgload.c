@@ -94,6 +94,34 @@ static struct decode decode_of(const struct compile_image_req *q, const struct i
 	return d;
 }
 
+/* POT: the GIF's left half the high bytes, its right half the low bytes
+ * of 16-bit grey values (no gamma, no palette) */
+static bool pot_of(const struct compile_image_req *q, struct img_file *f, char *err, size_t errlen)
+{
+	if (!f->index || f->width % 2 != 0) {
+		snprintf(err, errlen, "cannot read '%s': not a POT file (a GIF of even width)", q->path);
+		return false;
+	}
+	int w = f->width / 2, h = f->height;
+	for (int y = 0; y < h; y++)
+		for (int x = 0; x < w; x++) {
+			size_t row = (size_t)y * (size_t)f->width;
+			unsigned v = (unsigned)f->index[row + x] << 8 | f->index[row + x + w];
+			float *p = f->px + 4 * ((size_t)y * (size_t)w + x);
+			p[0] = p[1] = p[2] = (float)(v / 65535.0);
+			p[3] = 1;
+		}
+	free(f->index);
+	free(f->pal);
+	f->index = NULL;
+	f->pal = NULL;
+	f->width = w;
+	f->grey = true;
+	f->bits = 16;
+	f->channels = 3;
+	return true;
+}
+
 bool app_load_image(const struct compile_image_req *q, struct image_data *out, char *err,
 		    size_t errlen)
 {
@@ -101,7 +129,13 @@ bool app_load_image(const struct compile_image_req *q, struct image_data *out, c
 	memset(out, 0, sizeof *out);
 	if (!img_read(q->path, &f, err, errlen))
 		return false;
+	if (q->pot && !pot_of(q, &f, err, errlen)) {
+		img_file_release(&f);
+		return false;
+	}
 	struct decode d = decode_of(q, &f);
+	if (q->pot)
+		d.raw = true; /* POV-Ray adjusts no gamma there */
 	size_t n = (size_t)f.width * (size_t)f.height;
 	/* POV-Ray keeps a grey PNG of 8 bits or less in 8 bits after decoding
 	 * (truncated) */

@@ -122,7 +122,7 @@ const struct image_data *parse_image_file(struct front *F, bool gamma_correct, c
 	struct tv t = next(F);
 	struct src_loc l = tloc(t.t);
 	int type = tkw(t);
-	if (type == KW_function || type == KW_iff || type == KW_pot || type == KW_tiff) {
+	if (type == KW_function || type == KW_iff || type == KW_tiff) {
 		mark_unsup(F, u, type == KW_function ? "function image" : t.t->u.name->s, l);
 		return NULL;
 	}
@@ -144,6 +144,7 @@ const struct image_data *parse_image_file(struct front *F, bool gamma_correct, c
 	struct compile_image_req q;
 	memset(&q, 0, sizeof q);
 	q.gamma_correct = gamma_correct;
+	q.pot = type == KW_pot;
 	for (;;) {
 		struct tv g = peek(F);
 		if (tkw(g) == KW_gamma) {
