@@ -54,6 +54,8 @@ enum pattern_kind {
 	PAT_AVERAGE,  /* the weighted mean of its map's entries (values are weights) */
 	PAT_IMAGE,    /* image_map: the colour of pp->image (no map) */
 	PAT_IMAGE_PATTERN, /* image_pattern: the value of pp->image */
+	PAT_MATERIAL, /* material_map: pp->image's palette index (or red * 255)
+	               * picks a texture_map entry */
 	PAT_COUNT
 };
 

@@ -60,6 +60,17 @@ static bool is_ppm(const char *path)
 	return (m >> 8) == 'P' && (m & 0xff) >= '1' && (m & 0xff) <= '6';
 }
 
+/* POV-Ray reads a grey PNG of 8 bits or less through a grey palette: the
+ * decoded value's grey, in single precision, stored in 8 bits (truncated) */
+static float grey8(double v)
+{
+	float g = (float)v;
+	float y = g * 0.297f + g * 0.589f + g * 0.114f;
+	float q = y * 255.0f;
+	int k = q < 0 ? 0 : q > 255 ? 255 : (int)q;
+	return (float)k / 255.0f;
+}
+
 static struct decode decode_of(const struct compile_image_req *q, const struct img_file *f)
 {
 	struct decode d = { false, C_NONE, 1.0, 1.0 };
@@ -137,15 +148,11 @@ bool app_load_image(const struct compile_image_req *q, struct image_data *out, c
 	if (q->pot)
 		d.raw = true; /* POV-Ray adjusts no gamma there */
 	size_t n = (size_t)f.width * (size_t)f.height;
-	/* POV-Ray keeps a grey PNG of 8 bits or less in 8 bits after decoding
-	 * (truncated) */
-	bool requant = f.grey && f.bits <= 8 && !f.index && magic(q->path) == 0x8950 && !d.raw;
+	bool requant = f.grey && f.bits <= 8 && f.channels == 3 && !f.index && magic(q->path) == 0x8950;
 	for (size_t i = 0; i < n; i++)
 		for (int c = 0; c < 3; c++) {
 			double v = decode_value(&d, f.px[4 * i + c]);
-			if (requant)
-				v = floor(v * 255.0 + 1e-6) / 255.0;
-			f.px[4 * i + c] = (float)v;
+			f.px[4 * i + c] = requant ? grey8(v) : (float)v;
 		}
 	if (f.index)
 		for (int i = 0; i < f.npal; i++)

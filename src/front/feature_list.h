@@ -101,7 +101,7 @@ enum feature_kind {
 	X(material, TEXTURE, 1) \
 	X(interior_texture, TEXTURE, 1) \
 	X(texture_map, TEXTURE, 1) \
-	X(material_map, TEXTURE, 0) \
+	X(material_map, TEXTURE, 1) \
 	X(tiles, TEXTURE, 1) \
 	X(normal_map, TEXTURE, 1) \
 	X(slope_map, TEXTURE, 1) \

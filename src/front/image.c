@@ -356,3 +356,60 @@ bool parse_bump_map(struct front *F, struct normal *n, const struct unsup **u)
 	n->kind = NRM_BUMP_MAP;
 	return true;
 }
+
+/* material_map { [TYPE] "file" [once] [interpolate N] [map_type N]
+ * [repeat] [offset] texture { } ... } after the keyword: t's pattern and
+ * its entries, entry i the i-th texture */
+bool parse_material_map(struct front *F, struct texture *t, const struct unsup **u)
+{
+	struct texture_map_entry e[256];
+	size_t n = 0;
+	struct src_loc l = tloc(peek(F).t);
+	expect(F, '{', "after 'material_map'");
+	const struct image_data *d = parse_image_file(F, false, u);
+	if (!d) {
+		skip_to(F, '}');
+		return false;
+	}
+	struct image_map *m = map_new(F, d);
+	m->use = IMG_USE_INDEX;
+	for (;;) {
+		struct tv tk = next(F);
+		struct src_loc kl = tloc(tk.t);
+		int kw = tkw(tk);
+		if (kw == KW_once) {
+			m->once = true;
+		} else if (kw == KW_interpolate) {
+			m->interpolate = (int)parse_float(F);
+		} else if (kw == KW_map_type) {
+			m->map_type = (int)parse_float(F);
+			if (m->map_type != 1 && m->map_type != 2 && m->map_type != 5)
+				m->map_type = 0;
+		} else if (kw == KW_repeat || kw == KW_offset) {
+			parse_repeat_offset(F, m, kw, kl);
+		} else if (kw == KW_texture) {
+			if (n == 256)
+				fail_at(F, kl, "more than 256 textures in material_map");
+			expect(F, '{', "after 'texture'");
+			e[n].value = (double)n;
+			e[n].tex = parse_texture_body(F, u, kl);
+			n++;
+		} else if (tpunct(tk, '}')) {
+			break;
+		} else {
+			fail_expected(F, tk, n ? "'texture' or '}'" : "a material_map attribute or 'texture'");
+		}
+	}
+	if (n == 0)
+		fail_at(F, l, "a material_map needs at least one texture");
+	struct pat_params *pp = sa(F, sizeof *pp);
+	memset(pp, 0, sizeof *pp);
+	pp->image = m;
+	t->pattern->pp = pp;
+	t->pattern->kind = PAT_MATERIAL;
+	t->pattern->frequency = 0;
+	t->map = sa(F, n * sizeof *t->map);
+	memcpy(t->map, e, n * sizeof *e);
+	t->nmap = n;
+	return true;
+}

@@ -20,6 +20,11 @@ bool parse_image_map(struct front *F, struct pigment *p, const struct unsup **u)
 bool parse_image_pattern(struct front *F, struct pigment *p, const struct unsup **u);
 bool parse_bump_map(struct front *F, struct normal *n, const struct unsup **u);
 
+/* material_map { FILE ... texture { } ... } after the keyword: t (a
+ * patterned texture with its pattern allocated) becomes the material map;
+ * false: a refused form, marked in *u */
+bool parse_material_map(struct front *F, struct texture *t, const struct unsup **u);
+
 /* height_field { FILE [water_level W] [smooth] [hierarchy B] ... }: after
  * the '{', up to the object's modifiers. */
 void parse_height_field(struct front *F, struct scene_object *o, const struct unsup **u);

@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "front/feature_list.h"
+#include "front/image.h"
 #include "front/parse_int.h"
 
 static struct texture *tex_new(struct front *F, size_t nlayers, struct src_loc l)
@@ -297,6 +298,11 @@ static bool tex_pattern_kind(struct front *F, struct texture *t, struct tv kw)
 		p->vector = parse_gradient(F, kw);
 	} else if (k == KW_average) {
 		p->kind = PAT_AVERAGE;
+	} else if (k == KW_material_map) {
+		if (!parse_material_map(F, t, F->it.u)) { /* image.c */
+			tex_map_new(F, t, 1);
+			t->map[0].tex = tex_default(F, tloc(kw.t));
+		}
 	} else if (is_noise_pattern(k)) {
 		set_noise_pattern(p, k);
 		if (k == KW_spiral1 || k == KW_spiral2)
@@ -342,7 +348,7 @@ static struct texture *parse_patterned(struct front *F, struct tv kw, int close)
 	struct texture *t = tex_new(F, 0, l);
 	struct pigment *p = sa(F, sizeof *p);
 	int k = tkw(kw);
-	bool list = k == KW_checker || k == KW_hexagon || k == KW_tiles;
+	bool list = k == KW_checker || k == KW_hexagon || k == KW_tiles || k == KW_material_map;
 	memset(p, 0, sizeof *p);
 	p->kind = PAT_SOLID;
 	p->loc = l;
@@ -395,11 +401,8 @@ static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
 {
 	int k = tkw(kw);
 	struct texture *t;
-	if (k == KW_material_map || k == KW_uv_mapping || k == KW_object || k == KW_cubic) {
-		mark_unsup(F, F->it.u,
-			   k == KW_material_map ? "material_map" : k == KW_uv_mapping ? "uv_mapping"
-											: "patterned texture",
-			   tloc(kw.t));
+	if (k == KW_uv_mapping || k == KW_object || k == KW_cubic) {
+		mark_unsup(F, F->it.u, k == KW_uv_mapping ? "uv_mapping" : "patterned texture", tloc(kw.t));
 		skip_to(F, close);
 		return;
 	}

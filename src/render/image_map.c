@@ -245,6 +245,19 @@ struct colour image_map_colour(const struct image_map *m, vec3 p)
 	return colour_at(m, x, y, &index);
 }
 
+int image_map_index(const struct image_map *m, vec3 p)
+{
+	double x, y;
+	int index;
+	if (!map_pos(m, p, &x, &y))
+		return 0;
+	struct colour c = colour_at(m, x, y, &index);
+	if (index != -1)
+		return index;
+	double v = (double)(float)c.r * 255.0; /* POV-Ray's colour is single precision */
+	return v < 0 ? 0 : v > 1e6 ? 1000000 : (int)v;
+}
+
 static double grey_of(struct colour c)
 {
 	return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;

@@ -11,6 +11,9 @@
 struct colour image_map_colour(const struct image_map *m, vec3 p);
 /* image_pattern: the value 0..1 at p (0 off the image). */
 double image_map_value(const struct image_map *m, vec3 p);
+/* material_map: the palette index at p, else (int)(red * 255); 0 off
+ * the image. */
+int image_map_index(const struct image_map *m, vec3 p);
 /* bump_map: the normal N (pattern space) bent by the image at p. */
 vec3 image_map_bump(const struct image_map *m, vec3 p, vec3 N, double amount);
 

@@ -349,6 +349,11 @@ static double value_at(const struct rpig *p, vec3 q)
 	return wave(p, v);
 }
 
+int pig_material(const struct rpig *p, vec3 P)
+{
+	return image_map_index(p->pp->image, pattern_point(p, P));
+}
+
 double pig_value(const struct rpig *p, vec3 P)
 {
 	return value_at(p, pattern_point(p, P));

@@ -8,6 +8,8 @@
 struct colour pig_eval(const struct rpig *p, vec3 P);
 /* The wave-shaped, wrapped pattern value fed to the colour map. */
 double pig_value(const struct rpig *p, vec3 P);
+/* material_map (PAT_MATERIAL): the image index at P (render/image_map.h) */
+int pig_material(const struct rpig *p, vec3 P);
 /* Colour-map lookup with POV-Ray's search rules (5-channel lerp). */
 struct colour pig_map(const struct rpig *p, double v, vec3 P);
 

@@ -48,6 +48,14 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 			n = leaves(m[i].tex, E, w * (float)m[i].value / total, out, n);
 		return n;
 	}
+	if (tp->pig->kind == PAT_MATERIAL) {
+		/* material_map: the image's index picks one entry (POV-Ray's
+		 * wrap: only an index past the count wraps) */
+		int mi = pig_material(tp->pig, P);
+		if ((size_t)mi > k)
+			mi %= (int)k;
+		return leaves(m[(size_t)mi < k ? (size_t)mi : k - 1].tex, E, w, out, n);
+	}
 	/* POV-Ray's blend map search: at or past an entry's value that entry
 	 * alone, between two entries both, weighted by the distance */
 	double v = pig_value(tp->pig, P);

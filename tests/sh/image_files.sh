@@ -31,7 +31,7 @@ err 'sphere { 0, 1 pigment { image_map { png "rgb4.png" map_type 3 } } }' "inval
 err 'sphere { 0, 1 pigment { image_map { png "rgb4.png" filter 0, 0.5 } } }' "non color-mapped image"
 err 'sphere { 0, 1 pigment { image_map { iff "x.iff" } } }' "'iff' is not supported by strahl"
 err 'height_field { function 8, 8 { x } }' "'function image' is not supported by strahl"
-err 'sphere { 0, 1 texture { material_map { png "rgb4.png" texture { pigment { rgb 1 } } } } }' "'material_map' is not supported by strahl"
+err 'sphere { 0, 1 pigment { image_map { tiff "x.tiff" } } }' "'tiff' is not supported by strahl"
 # -MD: the images are dependencies
 scene 'sphere { 0, 1 pigment { image_map { png "rgb4.png" } } normal { bump_map { png "hill8" } } }
 height_field { png "hill8.png" smooth water_level 0.1 }' d.pov

@@ -302,7 +302,7 @@ static const struct use uses[] = {
 	{ "material", S("material { texture { pigment { rgb 1 } } }"), false },
 	{ "interior_texture", S("interior_texture { pigment { rgb 1 } }"), false },
 	{ "texture_map", S("texture { gradient x texture_map { [0 pigment { rgb 0 }] [1 pigment { rgb 1 }] } }"), false },
-	{ "material_map", S("texture { material_map { png \"a.png\" } }"), false },
+	{ "material_map", S("texture { material_map { png \"tests/scenes/images/rgb4.png\" texture { pigment { rgb 1 } } } }"), false },
 	{ "tiles", S("texture { tiles { texture { pigment { rgb 1 } } tile2 texture { pigment { rgb 0 } } } }"), false },
 	{ "normal_map", S("normal { gradient x normal_map { [0 bumps 0.5] [1 dents 0.5] } }"), false },
 	{ "slope_map", S("normal { gradient x slope_map { [0 <0,1>] [1 <1,0>] } }"), false },
