@@ -26,7 +26,12 @@
 
 static struct img_file make_file(int w, int h, int channels, float v)
 {
-	struct img_file f = {w, h, channels, 8, false, NULL};
+	struct img_file f;
+	memset(&f, 0, sizeof f);
+	f.width = w;
+	f.height = h;
+	f.channels = channels;
+	f.bits = 8;
 	f.px = malloc(sizeof(float) * 4 * (size_t)w * (size_t)h);
 	assert_non_null(f.px);
 	for (int i = 0; i < w * h; i++) {
