@@ -175,6 +175,7 @@ struct scene_object {
 		struct scene_text *text;
 		struct scene_spline *spline;               /* prism, lathe, sor */
 		struct scene_patch *patch;                 /* bicubic_patch */
+		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
 		struct iso_params *iso;
 		struct mesh_data *mesh;

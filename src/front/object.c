@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "front/function.h"
+#include "front/image.h"
 #include "front/parse_int.h"
 
 /* texture { ... } after the '{' */
@@ -51,6 +52,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_TEXT: return u + sizeof o->u.text;
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return u + sizeof o->u.spline;
 	case SHAPE_BICUBIC: return u + sizeof o->u.patch;
+	case SHAPE_HFIELD: return u + sizeof o->u.hfield;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
 	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
@@ -406,6 +408,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_lathe: return SHAPE_LATHE;
 	case KW_sor: return SHAPE_SOR;
 	case KW_bicubic_patch: return SHAPE_BICUBIC;
+	case KW_height_field: return SHAPE_HFIELD;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
 	case KW_isosurface: return SHAPE_ISOSURFACE;
 	case KW_merge: return SHAPE_MERGE;
@@ -658,6 +661,7 @@ void item_hshape(struct front *F)
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
 	case KW_isosurface: parse_isosurface(F, o, c->loc); break;
+	case KW_height_field: parse_height_field(F, o, &c->v->unsup); break;
 	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
 	}
 }

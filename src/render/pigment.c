@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "render/fnctx.h"
+#include "render/image_map.h"
 #include "render/noise.h"
 #include "render/pattern.h"
 #include "render/warp.h"
@@ -304,6 +305,8 @@ static double raw_value(const struct rpig *p, vec3 q)
 		static const struct fn_pig_hook hook = { pig_eval };
 		return fn_pattern_value(p, q, &hook);
 	}
+	case PAT_IMAGE_PATTERN:
+		return image_map_value(p->pp->image, q);
 	case PAT_PIGMENT: {
 		/* pigment_pattern: the grey of its pigment */
 		if (!p->sub)
@@ -349,6 +352,11 @@ static double value_at(const struct rpig *p, vec3 q)
 	if (v < 0)
 		v -= floor(v);
 	return wave(p, v);
+}
+
+int pig_material(const struct rpig *p, vec3 P)
+{
+	return image_map_index(p->pp->image, pattern_point(p, P));
 }
 
 double pig_value(const struct rpig *p, vec3 P)
@@ -421,6 +429,8 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 		return p->colour;
 	if (p->kind == PAT_AVERAGE)
 		return pig_average(p, P);
+	if (p->kind == PAT_IMAGE)
+		return image_map_colour(p->pp->image, pattern_point(p, P));
 	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
 	if ((p->nwarps || turb) && p->map_pigs) {

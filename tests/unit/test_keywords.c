@@ -23,6 +23,7 @@
 #include <cmocka.h>
 
 #include "app/objquery.h"
+#include "app/imgload.h"
 #include "front/feature_list.h"
 #include "front/keywords.h"
 #include "strahl/compile.h"
@@ -323,6 +324,7 @@ static bool compile_text(const char *text, char **diag)
 	compile_opts_default(&co);
 	co.path = "kw.scene";
 	co.text = text;
+	co.load_image = app_load_image; /* the scenes read tests/scenes/images */
 	co.limits.max_errors = 5;
 	co.allow_write = true; /* the #write scenes write build/kw_out.txt */
 	objquery_install(&oq, &co); /* trace, inside, min_extent ... as strahl has them */
