@@ -66,8 +66,8 @@ static void sdl_error(SDL_LTYPE *l, struct front *F, const char *msg);
 }
 
 %token START_SUM START_FULL START_COND START_STR
-%token <n> NUMBER STRING ID_NUM ID_STR ID_OTHER CONST UNSUPFN
-%token <kw> FN1 FN KWORD
+%token <n> NUMBER STRING ID_NUM ID_STR ID_OTHER CONST UNSUPFN ID_CALL
+%token <kw> FN1 FN KWORD SPLKIND
 %token UNDECL HASH EOI JUNK LE GE NE
 
 %type <n> full sum vlist args arg string
@@ -98,13 +98,13 @@ unit
 /* what may follow a complete value: everything that cannot continue it */
 stop_sum
 	: NUMBER | STRING | ID_NUM | ID_STR | ID_OTHER | UNDECL | CONST | FN1 | FN
-	| UNSUPFN | KWORD | HASH | EOI | JUNK
+	| UNSUPFN | KWORD | HASH | EOI | JUNK | ID_CALL | SPLKIND
 	| '!' | '(' | ')' | ':' | ',' | '{' | '}' | '[' | ']' | ';'
 	| '<' | '>' | '=' | '&' | '|' | '?' | LE | GE | NE
 	;
 stop_full
 	: NUMBER | STRING | ID_NUM | ID_STR | ID_OTHER | UNDECL | CONST | FN1 | FN
-	| UNSUPFN | KWORD | HASH | EOI | JUNK
+	| UNSUPFN | KWORD | HASH | EOI | JUNK | ID_CALL | SPLKIND
 	| '!' | '(' | ')' | ':' | ',' | '{' | '}' | '[' | ']' | ';'
 	;
 
@@ -147,6 +147,8 @@ sum
 	| '<' vlist ',' '>'  { $$ = ast_node(&F->ex.pool, AST_VEC, ',', @1, $2, NULL, NULL); $$->cloc = @3; }
 	| FN1 '(' full ')'   { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, ast_list1(&F->ex.pool, $3), NULL, NULL); }
 	| FN '(' args ')'    { $$ = ast_node(&F->ex.pool, AST_CALL, $1, @1, $3, NULL, NULL); }
+	| ID_CALL '(' full ')' { $$ = ast_node(&F->ex.pool, AST_APPLY, -1, @1, $1, $3, NULL); }
+	| ID_CALL '(' full ',' SPLKIND ')' { $$ = ast_node(&F->ex.pool, AST_APPLY, $5, @1, $1, $3, NULL); }
 	;
 
 /* vector components: restricted expressions, commas optional */
@@ -191,6 +193,7 @@ static int yyreport_syntax_error(const yypcontext_t *ctx, struct front *F)
 		n = 0;
 	for (i = 0; i < n; i++) {
 		switch (exp[i]) {
+		case YYSYMBOL_SPLKIND: kinds[i] = 'K'; break; /* S(t, kind) */
 		case YYSYMBOL_NUMBER: kinds[i] = 'N'; break;
 		case YYSYMBOL_STRING: kinds[i] = 'S'; break;
 		case YYSYMBOL_YYEOF: kinds[i] = 0; break;

@@ -80,6 +80,8 @@ enum ast_kind {
 	AST_DOT,    /* a . component (op = EV_ code of the component) */
 	AST_CALL,   /* op = EV_ code: list of arguments */
 	AST_UNSUP,  /* a built-in strahl does not model: op */
+	AST_APPLY,  /* a spline's value: a (its identifier leaf) ( b [, kind op] ),
+	             * op the vspline_kind asked for or -1 */
 	AST_LIST    /* parser only: list, tail, nlist */
 };
 

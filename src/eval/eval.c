@@ -13,6 +13,7 @@
 
 #include "eval/clock.h"
 #include "eval/eval.h"
+#include "eval/spline.h"
 #include "math/vec.h"
 #include "math/xform.h"
 #include "util/arena.h"
@@ -696,6 +697,22 @@ static struct num eval_chain(struct eval_env *E, const struct ast *n, int *terms
 	return a;
 }
 
+/* S(t) and S(t, kind) of a spline S */
+static struct num eval_apply(struct eval_env *E, const struct ast *n, int *terms)
+{
+	const struct value *s = n->a->val;
+	int one = 1;
+	struct num t, r;
+	if (!s || s->k != V_SPLINE)
+		eval_fail_found(E, n->a, "a spline");
+	t = eval_num(E, n->b, &one);
+	r.n = vspline_eval(s->p, want_float(E, t, n->b->loc), n->op, r.v);
+	check_finite(E, &r, n->loc);
+	if (*terms < r.n)
+		*terms = r.n;
+	return r;
+}
+
 struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 {
 	struct num r;
@@ -745,6 +762,8 @@ struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 		if (!all_finite(&r))
 			eval_fail(E, n->loc, "%s(...): the result is not a finite number", fn_name(n));
 		return r;
+	case AST_APPLY:
+		return eval_apply(E, n, terms);
 	case AST_UNSUP:
 		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
 	case AST_STR: case AST_SVAL: case AST_OTHER:

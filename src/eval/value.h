@@ -35,6 +35,7 @@ enum vkind {
 	V_FOG,    /* p: struct fog */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
+	V_SPLINE, /* p: struct vspline (eval/spline.h), sealed */
 	V_UNSUP   /* a declared feature strahl does not model (function, spline ...) */
 };
 

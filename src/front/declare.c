@@ -103,7 +103,7 @@ void dir_undef(struct front *F, struct src_loc at)
 static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
-	case KW_material: case KW_function: case KW_spline:
+	case KW_material: case KW_function:
 	case KW_rainbow: case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
@@ -312,6 +312,12 @@ static void *rv_material(struct front *F, const struct unsup **u, struct src_loc
 	return m;
 }
 
+static void *rv_spline(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_spline_body(F, l);
+}
+
 static const struct rv_body {
 	int kw;
 	enum vkind k;
@@ -329,6 +335,7 @@ static const struct rv_body {
 	{ KW_color_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_colour_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_material, V_MAT, "after 'material'", rv_material },
+	{ KW_spline, V_SPLINE, "after 'spline'", rv_spline },
 };
 
 /* KEYWORD { body } of rv_bodies; NULL when kw is none of them */
@@ -402,6 +409,8 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 		F->decl.rv_scratch_ok = false;
 	if (is_colour_kw(kw))
 		return rv_colour(F, t, l);
+	if (num && t.val && t.val->k == V_SPLINE && !tpunct(peek_nodir(F), '('))
+		return rv_ident(F, t, l); /* a copy of the spline */
 	if (num)
 		return rv_number(F, t, l);
 	if (is_string_start(t)) {

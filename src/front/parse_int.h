@@ -57,6 +57,7 @@
 
 #include "eval/eval.h"
 #include "eval/ast.h"
+#include "eval/spline.h"
 #include "front/features.h"
 #include "front/front.h"
 #include "front/items.h"
@@ -280,6 +281,8 @@ void parse_scene(struct front *F, struct objlist *out);
 
 /* camera.c */
 struct camera *parse_camera_body(struct front *F, struct src_loc l);
+/* spline.c: after "spline {" */
+struct vspline *parse_spline_body(struct front *F, struct src_loc l);
 
 /* ---- small helpers of the hot paths, inline in every file ------------- */
 
@@ -374,8 +377,8 @@ static inline bool is_num_start(struct tv t)
 	case TK_WORD: break;
 	default: return false;
 	}
-	if (t.val)
-		return t.val->k == V_NUM;
+	if (t.val) /* a spline: S(t) */
+		return t.val->k == V_NUM || t.val->k == V_SPLINE;
 	switch (tkw(t)) {
 	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
 	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:

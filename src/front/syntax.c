@@ -126,6 +126,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_FOG: return "fog";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
+	case V_SPLINE: return "spline";
 	case V_UNSUP: return "unsupported";
 	}
 	return "value";
@@ -284,7 +285,15 @@ void front_syntax_error(struct front *F, struct src_loc l, const char *msg, cons
 	if (F->ex.yy_last.t && tpunct(F->ex.yy_last, '(') && expr_unsup_fn(F->ex.yy_prev.t))
 		fail_at(F, tloc(F->ex.yy_prev.t), "'%s' is not supported by strahl",
 			F->ex.yy_prev.t->u.name->s);
+	if (F->ex.yy_prev.t && F->ex.yy_prev.val && F->ex.yy_prev.val->k == V_SPLINE && !tpunct(F->ex.yy_last, '(')) {
+		char after[128];
+		snprintf(after, sizeof after, "'(' after the spline '%.60s' (its value is S(t))", F->ex.yy_prev.t->u.name->s);
+		fail_expected(F, F->ex.yy_last, after);
+	}
 	what[0] = 0;
+	for (i = 0; i < n; i++)
+		if (kinds[i] == 'K') /* the kind of S(t, kind) */
+			fail_expected(F, F->ex.yy_last, "linear_spline, quadratic_spline, cubic_spline or natural_spline");
 	for (i = 0; i < n; i++)
 		if (kinds[i] == 'N')
 			expr = true;

@@ -174,7 +174,14 @@ int sdl_lex(SDL_STYPE *lval, SDL_LTYPE *lloc, struct front *F)
 			return ID_STR;
 		}
 		lval->n = leaf(F, AST_OTHER, t.t, t.val);
-		return ID_OTHER;
+		return t.val->k == V_SPLINE ? ID_CALL : ID_OTHER;
+	}
+	switch (kw) { /* the second argument of S(t, kind) */
+	case KW_linear_spline: lval->kw = VSPLINE_LINEAR; return SPLKIND;
+	case KW_quadratic_spline: lval->kw = VSPLINE_QUADRATIC; return SPLKIND;
+	case KW_cubic_spline: lval->kw = VSPLINE_CUBIC; return SPLKIND;
+	case KW_natural_spline: lval->kw = VSPLINE_NATURAL; return SPLKIND;
+	default: break;
 	}
 	if (kw == KW_defined) {
 		double d = lex_defined(F);
@@ -209,6 +216,8 @@ static int leaf_class(const struct value *v)
 {
 	if (!v || v->k == V_MACRO)
 		return -1;
+	/* a spline's leaf is AST_OTHER too (its token ID_CALL): a tree that
+	 * meets another kind there fails in evaluation, as its parse would */
 	return v->k == V_NUM ? AST_NUM : v->k == V_STR ? AST_SVAL : AST_OTHER;
 }
 
