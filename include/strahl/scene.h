@@ -255,6 +255,7 @@ struct camera {
 	double v_angle;     /* spherical: vertical angle, degrees */
 	bool has_angle, has_look_at, has_up, has_right;
 	struct xform trans; /* accumulated camera transform */
+	const struct normal *normal; /* camera { normal { } }: bends the rays; NULL: none */
 };
 
 /* ---- sky_sphere and fog ------------------------------------------------ */

@@ -118,8 +118,16 @@ void item_camera_late_type(struct front *F, struct tv kw)
 
 void item_camera_body(struct front *F, struct tv kw)
 {
-	if (tkw(kw) == KW_normal)
-		fail_at(F, tloc(kw.t), "'normal' in a camera is not supported by strahl");
+	if (tkw(kw) == KW_normal) {
+		/* normal { }: a second one changes the first, as in POV-Ray */
+		const struct unsup *u = NULL;
+		struct camera *c = F->it.cam;
+		expect(F, '{', "after 'normal'");
+		c->normal = parse_normal_body(F, c->normal, &u, tloc(kw.t));
+		if (u)
+			fail_at(F, u->loc, "'%s' is not supported by strahl (in a camera's normal)", u->what);
+		return;
+	}
 	fail_expected(F, kw, "a camera item or '}'");
 }
 

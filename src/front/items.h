@@ -114,7 +114,7 @@ void item_camera_angle(struct front *F, struct tv kw, double a);
 void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l);
 void item_camera_aperture(struct front *F, struct tv kw, double a);
 FRONT_NORETURN void item_camera_late_type(struct front *F, struct tv kw);
-FRONT_NORETURN void item_camera_body(struct front *F, struct tv kw);
+void item_camera_body(struct front *F, struct tv kw);
 
 /* light_source: the light is the current object's (cur->v->l) */
 void item_light_begin(struct front *F, struct tv kw);

@@ -272,6 +272,8 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	rf->cam_kind = sc->camera.kind;
 	rf->cam_angle = sc->camera.angle;
 	rf->cam_vangle = sc->camera.v_angle;
+	if (sc->camera.normal)
+		rf->cam_normal = lower_camera_normal(&L, sc->camera.normal);
 	size_t ntop = 0;
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);

@@ -47,6 +47,8 @@ bool lower_inverse(double out[4][3], double m[4][3]);
 struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque);
 /* the texture (NULL: black with the default finish), once per texture */
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t);
+/* a camera's normal: its pattern space is the camera's screen, not the world */
+const struct rnormal *lower_camera_normal(struct lctx *L, const struct normal *n);
 
 /* ---- objects (lower_obj.c) ---- */
 

@@ -241,6 +241,16 @@ static const struct rnormal *lower_normal(struct lctx *L, const struct normal *n
 	return r;
 }
 
+const struct rnormal *lower_camera_normal(struct lctx *L, const struct normal *n)
+{
+	vec3 org = L->rf->origin;
+	const struct rnormal *r;
+	L->rf->origin = v3(0, 0, 0);
+	r = lower_normal(L, n);
+	L->rf->origin = org;
+	return r;
+}
+
 /* a patterned texture: its pattern and its entries, each lowered once */
 static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex *r)
 {

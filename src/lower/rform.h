@@ -269,6 +269,7 @@ struct rform {
 	vec3 cam_dir, cam_up, cam_right;
 	enum camera_kind cam_kind;
 	double cam_angle, cam_vangle; /* degrees, as written (the other projections) */
+	const struct rnormal *cam_normal; /* camera { normal }: perturbs the rays; NULL: none */
 	struct interior default_interior;
 	void *arena;
 	/* sky_sphere: its pigments (nsky == 0 when none), evaluated at

@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "render/noise.h"
+#include "render/normal.h"
 #include "render/render_internal.h"
 #include "render/tables.h"
 #include "render/trace.h"
@@ -64,8 +65,11 @@ static vec3 comb3(double a, vec3 d, double b, vec3 u, double c, vec3 r)
 
 /* POV-Ray's other projections (tracepixel.cpp CreateCameraRay): right, up
  * and direction are unit vectors for the cylinder, ultra wide angle,
- * fisheye and omnimax cameras, as given for panoramic and spherical */
-static bool other_camera_ray(const struct rform *rf, double px, double py, int W, int H, vec3 *ro, vec3 *rd)
+ * fisheye and omnimax cameras, as given for panoramic and spherical.
+ * *sp: the point of the camera's screen a camera normal is evaluated at
+ * (the projection's own two coordinates, as POV-Ray takes them). */
+static bool other_camera_ray(const struct rform *rf, double px, double py, int W, int H, vec3 *ro, vec3 *rd,
+			     vec3 *sp)
 {
 	vec3 R = rf->cam_right, U = rf->cam_up, D = rf->cam_dir;
 	double lr = v3_len(R), lu = v3_len(U), deg = M_PI / 180.0, A = rf->cam_angle;
@@ -107,17 +111,20 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 		if (k == CAM_OMNIMAX && sin(phi) * sin(th) < tan(135.0 * deg) * cos(th))
 			return false;
 		*rd = comb3(cos(th), D, sin(phi) * sin(th), U, cos(phi) * sin(th), R);
+		*sp = v3(phi, th, 0);
 		return true;
 	}
 	case CAM_PANORAMIC: {
 		double a = (1.0 - px / W) * M_PI, b = M_PI_2 * 2 * y0, ty;
 		ty = fabs(M_PI_2 - fabs(b)) < 1e-10 ? (b > 0 ? 2e10 : -2e10) : tan(b);
 		*rd = comb3(sin(a), D, ty, U, cos(a), R);
+		*sp = v3(a, b, 0);
 		return true;
 	}
 	case CAM_ULTRA_WIDE_ANGLE: {
 		double a = x0 * A * deg, b = y0 * A * (lu / lr) * deg;
 		*rd = comb3(cos(a) * cos(b), D, sin(b), U, sin(a), R);
+		*sp = v3(a, b, 0);
 		return true;
 	}
 	case CAM_CYLINDER1: case CAM_CYLINDER3: {
@@ -128,6 +135,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 			*rd = comb3(cos(a), D, 0, U, sin(a), R);
 			*ro = v3_scale(U, h);
 		}
+		*sp = v3(a, h, 0);
 		return true;
 	}
 	case CAM_CYLINDER2: case CAM_CYLINDER4: {
@@ -138,6 +146,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 			*rd = comb3(cos(b), D, sin(b), U, 0, R);
 			*ro = v3_scale(R, w);
 		}
+		*sp = v3(w, b, 0);
 		return true;
 	}
 	case CAM_SPHERICAL: {
@@ -150,6 +159,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 		v = xform_dir(&t1, D);
 		xform_axis_rotate(&t2, U, x0 * rf->cam_angle);
 		*rd = v3_norm(xform_dir(&t2, v));
+		*sp = v3(x0 * rf->cam_angle * deg, y0 * rf->cam_vangle * deg, 0);
 		return true;
 	}
 	default:
@@ -161,6 +171,7 @@ bool render_camera_ray(const struct rform *rf, int W, int H, double px, double p
 		       vec3 *rd)
 {
 	double x0 = px / W - 0.5, y0 = 0.5 - py / H;
+	vec3 sp = v3(x0, y0, 0);
 	if (rf->cam_kind == CAM_ORTHOGRAPHIC) {
 		*ro = v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0));
 		*rd = v3_norm(rf->cam_dir);
@@ -168,9 +179,13 @@ bool render_camera_ray(const struct rform *rf, int W, int H, double px, double p
 		*ro = v3(0, 0, 0);
 		*rd = v3_norm(v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0),
 							  v3_scale(rf->cam_up, y0))));
-	} else {
-		return other_camera_ray(rf, px, py, W, H, ro, rd);
+	} else if (!other_camera_ray(rf, px, py, W, H, ro, rd, &sp)) {
+		return false;
 	}
+	/* camera { normal }: the unit direction bent by the normal at the
+	 * screen point, as POV-Ray perturbs a surface normal */
+	if (rf->cam_normal)
+		*rd = normal_perturb(rf->cam_normal, *rd, sp);
 	return true;
 }
 
