@@ -12,6 +12,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	const struct token *t = raw_peek_here(F);
 	struct value *v;
 	struct tv tv;
+	int top;
 	(void)at;
 	if (is_word(t, KW_deprecated)) {
 		raw_here(F);
@@ -51,6 +52,10 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	t = raw_here(F);
 	if (!is_punct(t, '='))
 		fail_at(F, tloc(t), "expected '=' after '%s %s'", local ? "#local" : "#declare", nm->s);
+	/* the scope is the one the declaration is in: a macro called on the
+	 * right (#local M = Matrix_Trans(...)) has not reached its #end when
+	 * its value is complete */
+	top = F->sc.nscopes - 1;
 	F->decl.rv_scratch_ok = true;
 	v = parse_rvalue(F, tloc(t));
 	F->decl.rv_scratch_ok = false;
@@ -74,7 +79,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 				declare_global(F, nm, v);
 		}
 	} else if (local) {
-		declare_local(F, nm, v);
+		declare_local_in(F, nm, v, top);
 	} else {
 		declare_global(F, nm, v);
 	}

@@ -134,6 +134,7 @@ void scope_pop(struct front *F);
 struct binding *bind_new(struct front *F, struct name *nm, int scope, struct value *v);
 void declare_global(struct front *F, struct name *nm, struct value *v);
 void declare_local(struct front *F, struct name *nm, struct value *v);
+void declare_local_in(struct front *F, struct name *nm, struct value *v, int top);
 struct value *val_new(struct front *F, enum vkind k, struct src_loc l);
 struct value *val_float(struct front *F, double x, struct src_loc l);
 

@@ -59,7 +59,14 @@ void declare_global(struct front *F, struct name *nm, struct value *v)
 /* #local: the newest scope. */
 void declare_local(struct front *F, struct name *nm, struct value *v)
 {
-	int top = F->sc.nscopes - 1;
+	declare_local_in(F, nm, v, F->sc.nscopes - 1);
+}
+
+/* #local into scope top (the newest when the declaration began) */
+void declare_local_in(struct front *F, struct name *nm, struct value *v, int top)
+{
+	if (top > F->sc.nscopes - 1)
+		top = F->sc.nscopes - 1;
 	if (nm->bind && nm->bind->scope == top)
 		bref(nm->bind)->val = v;
 	else
