@@ -351,9 +351,9 @@ cam_item
 	| ANGLE                          { item_camera_no_angle(F, $1); }
 	| ANGLE flt                      { item_camera_angle(F, $1, $2); }
 	| ANGLE flt opt_comma flt        { item_camera_angle(F, $1, $2); item_camera_v_angle(F, $1, $4, @4); }
-	| BLUR_SAMPLES flt
-	| BLUR_SAMPLES flt opt_comma flt
-	| CAM_FLT flt
+	| BLUR_SAMPLES flt               { item_camera_blur(F, $1, $2, 0, false); }
+	| BLUR_SAMPLES flt opt_comma flt { item_camera_blur(F, $1, $2, $4, true); }
+	| CAM_FLT flt                    { item_camera_flt(F, $1, $2); }
 	| APERTURE flt                   { item_camera_aperture(F, $1, $2); }
 	| CAM_TYPE                       { item_camera_late_type(F, $1); }
 	| BODY                           { item_camera_body(F, $1); }

@@ -256,6 +256,14 @@ struct camera {
 	bool has_angle, has_look_at, has_up, has_right;
 	struct xform trans; /* accumulated camera transform */
 	const struct normal *normal; /* camera { normal { } }: bends the rays; NULL: none */
+	/* focal blur (aperture > 0 and blur_samples > 0): POV-Ray's sampling */
+	double aperture;
+	int blur_samples, blur_min;  /* blur_samples [MIN,] MAX; MIN 0 when one is given */
+	double confidence, variance; /* 0.9, 1/10000 */
+	vec3 focal_point;
+	bool has_focal_point;
+	double focal_distance;       /* scene_camera_finish: from location (before the
+				      * transforms) to focal_point, else POV-Ray's default */
 };
 
 /* ---- sky_sphere and fog ------------------------------------------------ */

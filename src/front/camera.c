@@ -71,7 +71,7 @@ void item_camera_vec(struct front *F, struct tv kw, vec3 v)
 	case KW_up: c->up = v; c->has_up = true; break;
 	case KW_direction: c->direction = v; break;
 	case KW_sky: c->sky = v; break;
-	default: break; /* focal_point */
+	default: c->focal_point = v; c->has_focal_point = true; break; /* focal_point */
 	}
 }
 
@@ -107,8 +107,44 @@ void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc
 
 void item_camera_aperture(struct front *F, struct tv kw, double a)
 {
-	if (a > 0)
-		fail_at(F, tloc(kw.t), "focal blur ('aperture') is not supported by strahl");
+	F->it.cam->aperture = a;
+	F->it.camblur = tloc(kw.t);
+}
+
+/* blur_samples N or blur_samples MIN, MAX (MAX 0: as N), as POV-Ray reads them */
+void item_camera_blur(struct front *F, struct tv kw, double a, double b, bool two)
+{
+	struct camera *c = F->it.cam;
+	int mn = (int)fmax(fmin(a, 1e9), -1), mx = (int)fmax(fmin(b, 1e9), -1);
+	if (!(a > 0) || mn <= 0)
+		fail_at(F, tloc(kw.t), "blur_samples must be 1 or more, found %g", a);
+	if (!two || mx == 0) {
+		c->blur_samples = mn;
+		c->blur_min = 0;
+	} else if (mn > mx) {
+		fail_at(F, tloc(kw.t), "the blur_samples minimum (%d) is larger than the maximum (%d)", mn, mx);
+	} else {
+		c->blur_min = mn;
+		c->blur_samples = mx;
+	}
+}
+
+/* confidence C (0 < C < 1) and variance V (0 <= V <= 1): else the default,
+ * with a warning, as in POV-Ray */
+void item_camera_flt(struct front *F, struct tv kw, double v)
+{
+	struct camera *c = F->it.cam;
+	if (tkw(kw) == KW_confidence) {
+		if (v > 0 && v < 1)
+			c->confidence = v;
+		else
+			warn_at(F, tloc(kw.t), "confidence must be between 0 and 1, found %g: the default 0.9 is used", v);
+	} else {
+		if (v >= 0 && v <= 1)
+			c->variance = v;
+		else
+			warn_at(F, tloc(kw.t), "variance must be between 0 and 1, found %g: the default 1/10000 is used", v);
+	}
 }
 
 void item_camera_late_type(struct front *F, struct tv kw)
@@ -134,8 +170,11 @@ void item_camera_body(struct front *F, struct tv kw)
 static struct camera *camera_end(struct front *F)
 {
 	const char *why;
+	const struct camera *c = F->it.cam;
 	if (!F->it.cam_id && !scene_camera_finish(F->it.cam, &why))
 		fail_at(F, F->it.cam->loc, "%s", why);
+	if (c->aperture != 0 && c->blur_samples > 0 && c->kind != CAM_PERSPECTIVE)
+		fail_at(F, F->it.camblur, "focal blur is supported by strahl for the perspective camera only");
 	return F->it.cam;
 }
 

@@ -85,7 +85,8 @@ enum feature_kind {
 	X(omnimax, CAMERA, 1) \
 	X(panoramic, CAMERA, 1) \
 	X(mesh_camera, CAMERA, 0) \
-	X(aperture, CAMERA, 0) \
+	X(aperture, CAMERA, 1) \
+	X(bokeh, CAMERA, 0) \
 	/* atmosphere and other scene statements */ \
 	X(background, ATMOSPHERE, 1) \
 	X(fog, ATMOSPHERE, 1) \

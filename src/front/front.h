@@ -261,6 +261,7 @@ struct front {
 		struct camera *cam;      /* the camera being read */
 		bool cam_id;             /* it began from an identifier */
 		struct src_loc camloc;   /* its keyword */
+		struct src_loc camblur;  /* its aperture (for the focal blur message) */
 		struct camera *camres;   /* START_CAMERA's camera */
 		struct colour col;       /* the grammar's last colour */
 		struct objv *objv_free;  /* objv records to use again */

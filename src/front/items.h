@@ -113,6 +113,8 @@ void item_camera_no_angle(struct front *F, struct tv kw);
 void item_camera_angle(struct front *F, struct tv kw, double a);
 void item_camera_v_angle(struct front *F, struct tv kw, double a, struct src_loc l);
 void item_camera_aperture(struct front *F, struct tv kw, double a);
+void item_camera_blur(struct front *F, struct tv kw, double a, double b, bool two);
+void item_camera_flt(struct front *F, struct tv kw, double v);
 FRONT_NORETURN void item_camera_late_type(struct front *F, struct tv kw);
 void item_camera_body(struct front *F, struct tv kw);
 

@@ -361,6 +361,8 @@ void item_syntax_error(struct front *F, unsigned want)
 	char w[160];
 	const char *what = F->it.ncur ? cur(F)->what : NULL;
 	size_t i;
+	if (tkw(t) == KW_bokeh && (want & IW_CAMERA)) /* focal blur's aperture shape */
+		fail_at(F, tloc(t.t), "'bokeh' is not supported by strahl");
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	snprintf(w, sizeof w, "something else");

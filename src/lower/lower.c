@@ -274,6 +274,12 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	rf->cam_vangle = sc->camera.v_angle;
 	if (sc->camera.normal)
 		rf->cam_normal = lower_camera_normal(&L, sc->camera.normal);
+	rf->cam_aperture = sc->camera.aperture;
+	rf->cam_blur = sc->camera.blur_samples;
+	rf->cam_blur_min = sc->camera.blur_min;
+	rf->cam_confidence = sc->camera.confidence;
+	rf->cam_variance = sc->camera.variance;
+	rf->cam_focal_distance = sc->camera.focal_distance;
 	size_t ntop = 0;
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);

@@ -270,6 +270,9 @@ struct rform {
 	enum camera_kind cam_kind;
 	double cam_angle, cam_vangle; /* degrees, as written (the other projections) */
 	const struct rnormal *cam_normal; /* camera { normal }: perturbs the rays; NULL: none */
+	/* focal blur (scene.h struct camera): on when aperture != 0 and blur > 0 */
+	double cam_aperture, cam_focal_distance, cam_confidence, cam_variance;
+	int cam_blur, cam_blur_min;
 	struct interior default_interior;
 	void *arena;
 	/* sky_sphere: its pigments (nsky == 0 when none), evaluated at

@@ -10,6 +10,7 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "render/focal.h"
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/render_internal.h"
@@ -55,6 +56,8 @@ struct rctx {
 	int W, H;
 	struct containers cam_cont;
 	double aa_gamma; /* exponent applied before the threshold test */
+	bool blur;       /* focal blur: sample() goes through blur_sample() */
+	struct focal focal;
 };
 
 /* a d + b u + c r, normalised */
@@ -189,10 +192,83 @@ bool render_camera_ray(const struct rform *rf, int W, int H, double px, double p
 	return true;
 }
 
+static void cadd(struct col5 *a, const struct col5 *b, double s);
+
+/* One ray of a focal blur sample, number k, at pixel coordinates (px, py):
+ * the perspective ray from a point of the aperture to where the pinhole
+ * ray meets the focal plane (tracepixel.cpp's JitterCameraRay), the camera
+ * normal after that, as in POV-Ray. */
+static struct col5 blur_ray(struct rctx *R, struct tctx *c, double px, double py, int k)
+{
+	const struct rform *rf = R->rf;
+	const struct focal *f = &R->focal;
+	double x0 = px / R->W - 0.5, y0 = 0.5 - py / R->H, xj, yj;
+	vec3 d = v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0)));
+	struct containers ct;
+	/* POV-Ray's own coordinates: x + 0.5, y - 0.5 of its pixel grid */
+	render_jitter2d(px, py - 1, &xj, &yj);
+	double xl = f->r * (f->grid[k][0] + xj * f->max_jitter * 2.0);
+	double yl = f->r * (f->grid[k][1] + yj * f->max_jitter * 2.0);
+	vec3 defl = v3_sub(v3_scale(f->xp, xl), v3_scale(f->yp, yl));
+	vec3 rd = v3_norm(v3_sub(v3_scale(d, f->fdist), defl));
+	if (rf->cam_normal)
+		rd = normal_perturb(rf->cam_normal, rd, v3(x0, y0, 0));
+	c->rays_camera++;
+	trace_containers_at(rf, defl, &ct);
+	return trace_ray(c, defl, rd, 1, 1.0, RT_CAMERA, &ct, NULL);
+}
+
+/* A focal blur sample at (px, py) (tracepixel.cpp's TraceRayWithFocalBlur):
+ * rounds of rays at sub-pixel offsets from the noise hash, jittered, until
+ * the variance of the mean is under the threshold or all rays are in. */
+static struct col5 blur_sample(struct rctx *R, struct tctx *c, double px, double py)
+{
+	const struct focal *f = &R->focal;
+	double X = px - 0.5, Y = py - 0.5; /* POV-Ray's pixel coordinates */
+	int seed = (int)(X * 313.0 + 11.0) + (int)(Y * 311.0 + 17.0);
+	int nr = 0, level = 0;
+	struct col5 sum = { 0, 0, 0, 0, 0 };
+	double s1[4] = { 0, 0, 0, 0 }, s2[4] = { 0, 0, 0, 0 };
+	do {
+		int ns = 4;
+		if (f->rounds && f->rounds[level] > 0)
+			ns = f->rounds[level++];
+		for (int i = 0; i < ns && nr < f->n; i++, nr++) {
+			int dxi = (int)(render_hash(seed + nr) % 16), dyi = (int)(render_hash(seed + nr + 1) % 16);
+			double dx = (2 * dxi + 1) / 32.0 - 0.5, dy = (2 * dyi + 1) / 32.0 - 0.5, jx, jy;
+			render_jitter2d(dx, dy, &jx, &jy);
+			dx += (jx - 0.5) / 16.0;
+			dy += (jy - 0.5) / 16.0;
+			struct col5 s = blur_ray(R, c, px + dx, py + dy, nr);
+			double ch[4] = { s.r, s.g, s.b, s.t };
+			cadd(&sum, &s, 1.0);
+			for (int k = 0; k < 4; k++) {
+				s1[k] += ch[k];
+				s2[k] += ch[k] * ch[k];
+			}
+		}
+		double n = nr;
+		bool calm = nr >= f->nmin;
+		for (int k = 0; k < 4 && calm; k++)
+			calm = (s2[k] / n - (s1[k] / n) * (s1[k] / n)) / n < f->thr[nr - 1];
+		if (calm)
+			break;
+	} while (nr < f->n);
+	double k = 1.0 / nr;
+	sum.r *= k;
+	sum.g *= k;
+	sum.b *= k;
+	sum.f *= k;
+	sum.t *= k;
+	return sum;
+}
+
 /* one camera sample at continuous pixel coordinates (centre = col + 0.5) */
 static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
 {
 	vec3 ro, rd;
+	if (R->blur)
+		return blur_sample(R, c, px, py);
 	if (!render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd)) {
 		struct col5 none = { 0, 0, 0, 0, 1 };
 		return none;
@@ -653,6 +729,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	size_t reserve, stack = render_stack(rf, &reserve);
 	struct cam_job cj = { rf, &R.cam_cont };
 	team_run(1, stack, cam_containers, &cj);
+	R.blur = focal_init(&R.focal, rf);
 
 	/* a block larger than the image renders exactly like the whole image */
 	int maxdim = R.W > R.H ? R.W : R.H;
@@ -698,6 +775,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	else if (oo.progress)
 		oo.progress(oo.progress_ud, 1.0, st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted);
 	st.seconds_render = omp_get_wtime() - t1;
+	focal_free(&R.focal);
 	if (stats)
 		*stats = st;
 	if (stop) {

@@ -48,6 +48,8 @@ void scene_camera_default(struct camera *c)
 	c->look_at = v3(0, 0, 1);
 	c->angle = 90.0;
 	c->v_angle = 180.0;
+	c->confidence = 0.9;
+	c->variance = 1.0 / 10000.0;
 	xform_identity(&c->trans);
 }
 
@@ -140,6 +142,16 @@ bool scene_camera_finish(struct camera *c, const char **why)
 			c->up = v3_scale(c->up, k1 / k2);
 		}
 	}
+	/* (5) the focal distance, before the transform: to focal_point, else
+	 * POV-Ray's direction length (what angle or look_at left, else 1) */
+	if (c->has_focal_point)
+		c->focal_distance = v3_len(v3_sub(c->focal_point, c->location));
+	else if (c->has_look_at || (c->has_angle && c->kind == CAM_PERSPECTIVE))
+		c->focal_distance = v3_len(c->direction);
+	else
+		c->focal_distance = 1.0;
+	if (c->focal_distance == 0)
+		c->focal_distance = 1.0;
 	/* (6) the camera transform */
 	c->location = xform_point(&c->trans, c->location);
 	c->direction = xform_dir(&c->trans, c->direction);
