@@ -45,20 +45,24 @@ enum img_format img_format_of_path(const char *path);
 bool img_format_has_alpha(enum img_format f);
 
 /* How each format is written (as POV-Ray 3.7 writes it):
- *   PNG   8 or 16 bits, sRGB-encoded (enc), straight alpha with +UA;
+ *   PNG   5 to 16 bits (in 8- or 16-bit samples, the low bits a copy of
+ *         the high ones, the depth in sBIT), sRGB-encoded (enc), straight
+ *         alpha with +UA; grey (gray): 16 bits, 0.297 r + 0.589 g + 0.114 b;
  *   EXR   half or float, linear, premultiplied alpha, unclipped;
  *   TGA   8 bits BGR(A), top row first, straight alpha, sRGB-encoded,
  *         with a TGA 2.0 extension area and footer; TGA_RLE run-length coded;
  *   PPM   binary P6, bits 5..16 (maxval 2^bits-1, two bytes above 8),
- *         sRGB-encoded;
+ *         sRGB-encoded; grey (gray): a PGM (P5) of the same depth, not
+ *         gamma-encoded;
  *   HDR   Radiance RGBE, linear, run-length coded scanlines, unclipped;
  *   BMP   24-bit BGR bottom-up (32-bit BGRA with alpha), sRGB-encoded;
  *   JPEG  8 bits, sRGB-encoded, quality jpeg_quality (0 or 1: 85), no chroma
  *         subsampling.
- * bits matters for PNG (8, 16) and PPM (5..16); the other formats have one
- * depth and ignore it, as POV-Ray does. */
+ * bits matters for PNG and PPM (5..16); the other formats have one
+ * depth and ignore it, as POV-Ray does; gray is refused for them. */
 struct img_write_opts {
-	int bits;   /* PNG: 8 or 16; PPM: 5..16; 0 means 8 */
+	int bits;   /* PNG, PPM: 5..16; 0 means 8 */
+	bool gray;  /* PNG, PPM: a grey picture (POV-Ray's Grayscale_Output; PNG 16-bit) */
 	bool alpha; /* write an alpha channel (POV-Ray +UA) */
 	bool exr_float; /* EXR: 32-bit float instead of half */
 	struct img_encoding enc;

@@ -93,7 +93,8 @@ struct job {
 	bool output_stdout;       /* +O- */
 	bool format_set;          /* +F<type> */
 	enum out_format format;
-	int bits;                 /* 8 or 16 */
+	int bits;                 /* 5..16 (PNG, PPM) */
+	bool gray;                /* +FNg, +FPg, Grayscale_Output: a 16-bit grey PNG or PGM */
 	bool exr_float;
 	int jpeg_quality;
 	const char *depfile;

@@ -100,6 +100,12 @@ int job_settle(struct job *j)
 	int rc;
 	if ((rc = check_size(j)) || (rc = settle_format(j)) || (rc = region_resolve(j)))
 		return rc;
+	if (j->gray && !j->output_off && j->format != OUT_PNG && j->format != OUT_PPM) {
+		/* POV-Ray: "Unsupported combination of options" */
+		usage_error(j->cmd, "Grayscale_Output is for PNG and PPM pictures (+FN, +FP), not %s",
+			    out_format_ext(j->format));
+		return EXIT_USAGE;
+	}
 	return 0;
 }
 

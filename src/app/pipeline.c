@@ -196,7 +196,8 @@ int write_outputs(struct job *j, const char *out, const struct compile_result *c
 		return 0;
 	struct img_write_opts wo;
 	memset(&wo, 0, sizeof wo);
-	wo.bits = j->bits == 16 ? 16 : 8;
+	wo.bits = j->bits;
+	wo.gray = j->gray;
 	wo.alpha = j->ro.alpha;
 	wo.exr_float = j->exr_float;
 	wo.enc.linear = cr->scene->gamma_mode == GAMMA_NONE;

@@ -145,7 +145,13 @@ SETTER(s_output_to_file)
 	return 0;
 }
 
-/* +F[type[depth]], Output_File_Type=type[depth] */
+/* POV-Ray's bits per colour: 0 the default 8, then 5 to 16 */
+static int pov_bits(long n)
+{
+	return n == 0 ? 8 : n < 5 ? 5 : n > 16 ? 16 : (int)n;
+}
+
+/* +F[type[depth|g]], Output_File_Type=type[depth|g] */
 SETTER(s_file_type)
 {
 	UNUSED_ARGS;
@@ -173,16 +179,27 @@ SETTER(s_file_type)
 	}
 	j->format = f;
 	j->format_set = true;
-	if (val[1]) {
+	if (val[1] && tolower((unsigned char)val[1]) == 'g') {
+		/* +FNg, +FPg: grey, 16 bits (POV-Ray has it for PNG and PPM) */
+		if (f != OUT_PNG && f != OUT_PPM) {
+			say_where(w, "error");
+			fprintf(stderr, "'%s': grey output (g) is for the types N and P only, as in POV-Ray\n", w->text);
+			return 2;
+		}
+		app_allowed("%c or %cg, nothing after the g", toupper((unsigned char)val[0]), toupper((unsigned char)val[0]));
+		if (val[2]) return 1;
+		j->gray = true;
+	} else if (val[1]) {
 		long n;
 		if (f == OUT_JPEG) {
 			app_allowed("J with a quality from 0 to 100");
 			if (!parse_int(val + 1, 0, 100, &n)) return 1;
 			j->jpeg_quality = (int)n;
 		} else {
-			app_allowed("%c with a bit depth from 5 to 16", toupper((unsigned char)val[0]));
-			if (!parse_int(val + 1, 5, 16, &n)) return 1;
-			j->bits = n > 8 ? 16 : 8;
+			app_allowed("%c with a bit depth (5 to 16; 0 is 8, below 5 is 5, above 16 is 16)",
+				    toupper((unsigned char)val[0]));
+			if (!parse_int(val + 1, 0, 1000000, &n)) return 1;
+			j->bits = pov_bits(n);
 		}
 	}
 	return 0;
@@ -192,8 +209,17 @@ SETTER(s_bits)
 {
 	long n;
 	UNUSED_ARGS;
-	if (!want_int(val, 5, 16, &n)) return 1;
-	j->bits = n > 8 ? 16 : 8;
+	if (!want_int(val, 0, 1000000, &n)) return 1;
+	j->bits = pov_bits(n);
+	return 0;
+}
+
+SETTER(s_gray)
+{
+	bool b;
+	UNUSED_ARGS;
+	if (!want_bool(on, val, &b)) return 1;
+	j->gray = b;
 	return 0;
 }
 
@@ -486,7 +512,7 @@ static const struct pov_opt pov_opts[] = {
 	{ "Output_File_Name", "O", HONOURED, s_output, "picture name; extension added, a folder ending in '/', '-' = standard output" },
 	{ "Output_to_File", NULL, HONOURED, s_output_to_file, "off: no picture written" },
 	{ "Output_File_Type", "F", HONOURED, s_file_type, "N PNG, E OpenEXR, T TGA, C TGA RLE, P PPM, H HDR, B BMP, J JPEG, S = N; -F writes nothing" },
-	{ "Bits_Per_Color", NULL, HONOURED, s_bits, "5..8 -> 8-bit, 9..16 -> 16-bit PNG" },
+	{ "Bits_Per_Color", NULL, HONOURED, s_bits, "5..16 bits a channel (PNG, PPM); below 5 is 5, above 16 is 16" },
 	{ "Output_Alpha", "UA", HONOURED, s_alpha, "alpha channel" },
 	{ "Antialias", "A", HONOURED, s_aa, "anti-aliasing, +A0.3 with its threshold" },
 	{ "Antialias_Threshold", NULL, HONOURED, s_aa_threshold, "anti-aliasing threshold" },
@@ -562,7 +588,7 @@ static const struct pov_opt pov_opts[] = {
 	{ "File_Gamma", NULL, REFUSED, s_refuse, "the scene's assumed_gamma decides the file's encoding" },
 	{ "Version", "MV", REFUSED, s_refuse, "write '#version' in the scene" },
 	{ "Include_Header", "HI", REFUSED, s_refuse, "write '#include' in the scene" },
-	{ "Grayscale_Output", NULL, REFUSED, s_refuse, "strahl writes colour pictures" },
+	{ "Grayscale_Output", NULL, HONOURED, s_gray, "a 16-bit grey PNG or PGM (PPM), as +FNg, +FPg" },
 	{ "Dither", NULL, REFUSED, s_refuse, "strahl does not dither" },
 	{ "Dither_Method", NULL, REFUSED, s_refuse, "strahl does not dither" },
 	{ "Field_Render", NULL, REFUSED, s_refuse, "no interlaced fields" },

@@ -108,6 +108,23 @@ void img_png_pixel(const struct img_write_opts *o, const float *px, double out[4
 	out[3] = clip01(a);
 }
 
+void img_gray_pixel(const struct img_write_opts *o, const float *px, double out[2])
+{
+	double grey = px[0] * 0.297f + px[1] * 0.589f + px[2] * 0.114f; /* in float, as POV-Ray */
+	double a = 1.0;
+	if (o->alpha) {
+		/* premultiplied -> straight, as img_png_pixel */
+		a = px[3];
+		if (grey > a)
+			a = grey < 1.0 ? grey : 1.0;
+		grey = a > 0.0 ? grey / a : 0.0;
+		if (!(a > 0.0))
+			a = 0.0;
+	}
+	out[0] = img_encode_value(&o->enc, grey);
+	out[1] = a;
+}
+
 void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned max, unsigned q[4])
 {
 	double v[4];
@@ -221,8 +238,14 @@ static bool check_opts(const char *path, enum img_format f, const struct img_wri
 	use->format = f;
 	if (use->bits == 0)
 		use->bits = 8;
-	if (f == IMG_PNG && use->bits != 8 && use->bits != 16) {
-		snprintf(err, errlen, "cannot write '%s': PNG bit depth %d (8 or 16)", path, o->bits);
+	if (use->gray && f != IMG_PNG && f != IMG_PPM) {
+		snprintf(err, errlen, "cannot write '%s': grey output is for PNG and PPM only", path);
+		return false;
+	}
+	if (use->gray && f == IMG_PNG)
+		use->bits = 16; /* POV-Ray's grey PNG is 16-bit; its PGM keeps the depth */
+	if (f == IMG_PNG && (use->bits < 5 || use->bits > 16)) {
+		snprintf(err, errlen, "cannot write '%s': PNG bit depth %d (5 to 16)", path, o->bits);
 		return false;
 	}
 	if (f == IMG_PPM && (use->bits < 5 || use->bits > 16)) {

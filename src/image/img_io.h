@@ -21,6 +21,9 @@ void img_png_pixel(const struct img_write_opts *o, const float *px, double out[4
 unsigned img_quantise(double v, unsigned max);
 /* img_png_pixel quantised to 0..max: the codes every integer format
  * (PNG, TGA, PPM, BMP, JPEG) stores; q[3] is max without o->alpha. */
+/* The grey file value of one pixel and its straight alpha (1 without +UA):
+ * 0.297 r + 0.589 g + 0.114 b of the working values, encoded, as POV-Ray */
+void img_gray_pixel(const struct img_write_opts *o, const float *px, double out[2]);
 void img_pixel_codes(const struct img_write_opts *o, const float *px, unsigned max, unsigned q[4]);
 /* A working-space value as the linear formats (HDR) store it: the working
  * gamma decoded; in gamma mode None the display's sRGB decoded, as POV-Ray

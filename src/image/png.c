@@ -89,22 +89,45 @@ static void on_png_read(png_structp png, png_bytep data, size_t n)
 	}
 }
 
+/* samples per pixel and bytes per sample */
+static int png_channels(const struct img_write_opts *o)
+{
+	return (o->gray ? 1 : 3) + (o->alpha ? 1 : 0);
+}
+static int png_bytes(const struct img_write_opts *o)
+{
+	return o->bits > 8 ? 2 : 1;
+}
+
+/* A code of o->bits bits in its 8- or 16-bit sample: the high bits, the low
+ * ones a copy of the code's top bits (POV-Ray's left-bit replication) */
+static unsigned lbr(unsigned q, int bits)
+{
+	int box = bits > 8 ? 16 : 8;
+	if (bits == box)
+		return q;
+	return ((q << (box - bits)) | (q >> (2 * bits - box))) & ((1u << box) - 1u);
+}
+
 static void fill_rows(const struct image *im, const struct img_write_opts *o, unsigned char *buf,
 		      png_bytep *rows)
 {
-	int ch = o->alpha ? 4 : 3;
-	unsigned max = o->bits == 16 ? 65535u : 255u;
-	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
+	int ch = png_channels(o);
+	unsigned max = (1u << o->bits) - 1u;
+	size_t stride = (size_t)im->width * (size_t)ch * (size_t)png_bytes(o);
 	for (int y = 0; y < im->height; y++) {
 		unsigned char *row = buf + (size_t)y * stride;
 		rows[y] = row;
 		for (int x = 0; x < im->width; x++) {
 			const float *p = im->px + ((size_t)y * (size_t)im->width + (size_t)x) * 4;
 			double v[4];
-			img_png_pixel(o, p, v);
+			if (o->gray)
+				img_gray_pixel(o, p, v);
+			else
+				img_png_pixel(o, p, v);
 			for (int c = 0; c < ch; c++) {
-				unsigned q = img_quantise(v[c], max);
-				if (o->bits == 16) {
+				unsigned q = lbr(img_quantise(v[c], max), o->bits);
+				if (o->bits > 8) {
 					*row++ = (unsigned char)(q >> 8);
 					*row++ = (unsigned char)(q & 0xff);
 				} else {
@@ -133,15 +156,16 @@ static bool png_encode(struct png_io *io, png_bytep *rows, const struct image *i
 		return false;
 	}
 	png_set_write_fn(png, io, on_png_write, on_png_flush);
-	png_set_IHDR(png, info, (png_uint_32)im->width, (png_uint_32)im->height, o->bits,
-		     o->alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-		     PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+	int type = o->gray ? (o->alpha ? PNG_COLOR_TYPE_GRAY_ALPHA : PNG_COLOR_TYPE_GRAY)
+			   : (o->alpha ? PNG_COLOR_TYPE_RGB_ALPHA : PNG_COLOR_TYPE_RGB);
+	png_set_IHDR(png, info, (png_uint_32)im->width, (png_uint_32)im->height, 8 * png_bytes(o), type,
+		     PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
 	png_set_gAMA_fixed(png, info, 45455);
 	png_set_sRGB(png, info, PNG_sRGB_INTENT_PERCEPTUAL);
 	png_color_8 sbit;
-	sbit.red = sbit.green = sbit.blue = (png_byte)o->bits;
+	sbit.red = sbit.green = sbit.blue = o->gray ? 0 : (png_byte)o->bits;
 	sbit.alpha = o->alpha ? (png_byte)o->bits : 0;
-	sbit.gray = 0;
+	sbit.gray = o->gray ? (png_byte)o->bits : 0;
 	png_set_sBIT(png, info, &sbit);
 	png_set_oFFs(png, info, 0, 0, PNG_OFFSET_PIXEL);
 	png_text text;
@@ -159,8 +183,7 @@ static bool png_encode(struct png_io *io, png_bytep *rows, const struct image *i
 bool img_png_write(FILE *fp, const char *path, const struct image *im,
 		   const struct img_write_opts *o, char *err, size_t errlen)
 {
-	int ch = o->alpha ? 4 : 3;
-	size_t stride = (size_t)im->width * (size_t)ch * (o->bits == 16 ? 2 : 1);
+	size_t stride = (size_t)im->width * (size_t)png_channels(o) * (size_t)png_bytes(o);
 	unsigned char *buf = malloc(stride * (size_t)im->height);
 	png_bytep *rows = malloc(sizeof *rows * (size_t)im->height);
 	struct png_io io = {fp, 0, false, {0}};

@@ -2,7 +2,11 @@
  * sRGB-encoded like PNG, maxval 2^bits - 1 for 5 to 16 bits (two bytes a
  * sample, most significant first, above 8 bits), no alpha; a "# Software"
  * comment (POV-Ray's "# Render Date" is left out, so the same picture gives
- * the same file).  Input: P6, P3 (plain) and the grey P5, P2, any maxval. */
+ * the same file).  Grey output (Grayscale_Output) is a PGM (P5) of
+ * 0.297 r + 0.589 g + 0.114 b, not gamma-encoded, as POV-Ray writes it;
+ * at 8 bits or fewer one byte a sample (POV-Ray writes two there, against
+ * its maxval: an invalid file).
+ * Input: P6, P3 (plain) and the grey P5, P2, any maxval. */
 #include <stdlib.h>
 #include <string.h>
 
@@ -13,9 +17,10 @@ bool img_ppm_write(FILE *fp, const char *path, const struct image *im,
 {
 	int w = im->width, h = im->height;
 	unsigned max = (1u << o->bits) - 1u;
-	size_t bytes = o->bits > 8 ? 2 : 1, stride = (size_t)w * 3 * bytes;
+	int ch = o->gray ? 1 : 3;
+	size_t bytes = o->bits > 8 ? 2 : 1, stride = (size_t)w * (size_t)ch * bytes;
 	char head[96];
-	int hn = snprintf(head, sizeof head, "P6\n# Software: strahl\n%d %d\n%u\n", w, h, max);
+	int hn = snprintf(head, sizeof head, "P%c\n# Software: strahl\n%d %d\n%u\n", o->gray ? '5' : '6', w, h, max);
 	unsigned char *row = malloc(stride);
 	if (!row) {
 		snprintf(err, errlen, "cannot write '%s': out of memory", path);
@@ -26,8 +31,12 @@ bool img_ppm_write(FILE *fp, const char *path, const struct image *im,
 		unsigned char *b = row;
 		for (int x = 0; x < w; x++) {
 			unsigned q[4];
-			img_pixel_codes(o, im->px + ((size_t)y * (size_t)w + (size_t)x) * 4, max, q);
-			for (int c = 0; c < 3; c++) {
+			const float *p = im->px + ((size_t)y * (size_t)w + (size_t)x) * 4;
+			if (o->gray) /* the working value, unencoded */
+				q[0] = img_quantise(p[0] * 0.297f + p[1] * 0.589f + p[2] * 0.114f, max);
+			else
+				img_pixel_codes(o, p, max, q);
+			for (int c = 0; c < ch; c++) {
 				if (bytes == 2)
 					*b++ = (unsigned char)(q[c] >> 8);
 				*b++ = (unsigned char)(q[c] & 0xff);

@@ -2,7 +2,8 @@
 # formats_povray.sh - the picture formats against POV-Ray 3.7 itself: the
 # scene tests/formats/g.pov rendered by povray as +FN +FT +FC +FP +FP16 +FH
 # +FB +FJ (and +UA for TGA and BMP) and by strahl as .png .tga .ppm .hdr
-# .bmp .jpg; each pair read by strahl's readers must hold the same pixels
+# .bmp .jpg, and with POV-Ray's own switches +FN5 ... +FN15, +FNg (+UA),
+# Grayscale_Output, +FP12/16 grey; each pair read by strahl's readers must hold the same pixels
 # (`strahl compare`, across formats too), and the bytes must agree where
 # they are deterministic: the whole BMP file, the TGA header and pixels,
 # the PPM and HDR data after their header, the JPEG data from its first
@@ -91,6 +92,44 @@ oj_p=$(grep -obUaP '\xff\xdb' p.jpg | head -n 1 | cut -d: -f1)
 oj_s=$(grep -obUaP '\xff\xdb' s.jpg | head -n 1 | cut -d: -f1)
 bytes "JPEG data" p.jpg s.jpg "$oj_p" "$oj_s" $(($(size p.jpg) - oj_p))
 [ $(($(size p.jpg) - oj_p)) = $(($(size s.jpg) - oj_s)) ] || fail "JPEG data sizes differ"
+# ---- PNG depths 5 to 16 and grey pictures (+FNg, +FPg, Grayscale_Output) ----------
+# the same switches to both: the same IHDR and sBIT, the same sample codes
+# (the low bits a copy of the high ones); the PGM data byte for byte
+pst() { # out switches...: povray and strahl with the same POV-Ray switches
+	out=$1; shift
+	povray -D -GA +W24 +H12 "$@" "+Op$out" g.pov >/dev/null 2>&1 && [ -s "p$out" ] || fail "povray $* did not write p$out"
+	"$STRAHL" -GA +W24 +H12 "$@" "+Os$out" g.pov || fail "strahl $* +Os$out"
+}
+chunk() { # file type: the bytes of the first chunk of that type, in hex
+	od -An -v -tx1 "$1" | tr -d ' \n' | sed -n "s/.*\($(printf '%s' "$2" | od -An -tx1 | tr -d ' \n')\)/\1/p" | cut -c 9-40
+}
+for dep in 5 7 12 15; do
+	pst "d$dep.png" +FN$dep
+	same "PNG +FN$dep" "pd$dep.png" "sd$dep.png" $exact
+	for c in IHDR sBIT; do
+		cp=$(chunk "pd$dep.png" $c)
+		[ -n "$cp" ] && [ "$cp" = "$(chunk "sd$dep.png" $c)" ] && ok "PNG +FN$dep $c" || fail "PNG +FN$dep $c differs"
+	done
+done
+pst g.png +FNg; pst ga.png +FNg +UA; pst gi.png +FN Grayscale_Output=on
+for f in g ga gi; do
+	same "grey PNG ($f)" "p$f.png" "s$f.png" $exact
+	for c in IHDR sBIT; do
+		cp=$(chunk "p$f.png" $c)
+		[ -n "$cp" ] && [ "$cp" = "$(chunk "s$f.png" $c)" ] && ok "grey PNG ($f) $c" || fail "grey PNG ($f) $c differs"
+	done
+done
+for dep in 16 12; do
+	pst "g$dep.ppm" +FP$dep Grayscale_Output=on
+	[ "$(head -c 2 "sg$dep.ppm")" = P5 ] || fail "+FP$dep Grayscale_Output: not a PGM"
+	bytes "PGM $dep-bit data" "pg$dep.ppm" "sg$dep.ppm" $(($(size "pg$dep.ppm") - 576)) $(($(size "sg$dep.ppm") - 576)) 576
+	[ "$(tail -c 583 "pg$dep.ppm" | head -c 7)" = "$(tail -c 583 "sg$dep.ppm" | head -c 7)" ] && ok "PGM $dep-bit maxval" ||
+		fail "PGM $dep-bit maxval differs"
+done
+out=$("$STRAHL" -GA +W4 +H3 +FTg g.pov 2>&1) && fail "+FTg accepted" || ok "+FTg refused: $out"
+out=$("$STRAHL" -GA +W4 +H3 +FT Grayscale_Output=on g.pov 2>&1) && fail "Grayscale_Output with +FT accepted" ||
+	ok "Grayscale_Output with +FT refused"
+
 if command -v identify >/dev/null 2>&1; then
 	for f in s.tga sa.tga s.ppm s16.ppm s.bmp s.jpg s.hdr; do
 		identify "$f" >/dev/null 2>&1 && ok "ImageMagick reads $f" || fail "ImageMagick cannot read $f"
