@@ -100,6 +100,7 @@ struct job {
 	const char *depfile;
 	bool write_deps;
 	bool quiet, stats, verbose;
+	bool verbose_set;         /* +V or -V given: the progress line follows it, not the terminal */
 	long max_pixels;
 	bool max_errors_given;
 	bool dump, features;      /* check */

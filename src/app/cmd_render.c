@@ -109,6 +109,33 @@ int job_settle(struct job *j)
 	return 0;
 }
 
+/* The stream files (+GD file, Debug_File=...) go beside the picture, as
+ * POV-Ray puts them: a name with a folder is refused as there; with -F,
+ * or a picture in the current folder, they are written here. */
+static int place_streams(struct job *j, const struct frames *fr)
+{
+	char *out = frame_output(j, fr, fr->first);
+	const char *slash = out && strcmp(out, "-") != 0 ? strrchr(out, '/') : NULL;
+	for (int i = 0; i < NSTREAMS; i++) {
+		const char *f = j->streams.file[i];
+		if (!f)
+			continue;
+		if (strchr(f, '/')) {
+			usage_error(j->cmd, "stream file '%s': the stream files go beside the picture, as in POV-Ray: "
+				    "give a file name without a folder", f);
+			return EXIT_USAGE;
+		}
+		if (slash) {
+			size_t d = (size_t)(slash - out) + 1, n = strlen(f);
+			char *p = xmalloc(d + n + 1);
+			memcpy(p, out, d);
+			memcpy(p + d, f, n + 1);
+			j->streams.file[i] = own(NULL, p);
+		}
+	}
+	return 0;
+}
+
 int cmd_render(int argc, char **argv)
 {
 	struct job j;
@@ -120,7 +147,7 @@ int cmd_render(int argc, char **argv)
 	if ((rc = job_settle(&j)))
 		return rc;
 	struct frames fr;
-	if ((rc = anim_resolve(&j, &fr)))
+	if ((rc = anim_resolve(&j, &fr)) || (rc = place_streams(&j, &fr)))
 		return rc;
 	streams_start(&j.streams);
 	struct frame_times ft;

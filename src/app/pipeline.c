@@ -241,7 +241,10 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 	}
 	struct progress pr = { j, frame, now_seconds(), 0, 0, false };
 	struct render_opts ro = j->ro;
-	if (!j->quiet && isatty(2) && (j->streams.console[STREAM_RENDER] || j->streams.file[STREAM_RENDER])) {
+	/* +V: the progress, terminal or not, as POV-Ray's "Rendered N of M
+	 * pixels"; -V: none; neither: on a terminal */
+	bool show = j->verbose_set ? j->verbose : isatty(2);
+	if (!j->quiet && show && (j->streams.console[STREAM_RENDER] || j->streams.file[STREAM_RENDER])) {
 		ro.progress = progress_cb;
 		ro.progress_ud = &pr;
 	}

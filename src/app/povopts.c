@@ -394,6 +394,7 @@ SETTER(s_verbose)
 	UNUSED_ARGS;
 	if (!want_bool(on, val, &b)) return 1;
 	j->verbose = b;
+	j->verbose_set = true;
 	return 0;
 }
 
@@ -537,7 +538,7 @@ static const struct pov_opt pov_opts[] = {
 	{ "End_Column", "EC", HONOURED, s_ec, "region: last column (pixel, or fraction <= 1)" },
 	{ "Start_Row", "SR", HONOURED, s_sr, "region: first row" },
 	{ "End_Row", "ER", HONOURED, s_er, "region: last row" },
-	{ "Verbose", "V", HONOURED, s_verbose, "frame and phase messages on the render stream" },
+	{ "Verbose", "V", HONOURED, s_verbose, "the progress line (terminal or not) and a line a frame on the render stream; -V: neither" },
 	{ "All_Console", "GA", HONOURED, s_console, "every stream on/off the console, +GAfile to a file too" },
 	{ "Debug_Console", "GD", HONOURED, s_console, "#debug text" },
 	{ "Fatal_Console", "GF", HONOURED, s_console, "errors and #error" },
