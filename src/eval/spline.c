@@ -65,7 +65,7 @@ void vspline_insert(struct arena *a, struct vspline *s, double t, const double *
 	size_t i;
 	int k;
 	for (k = 0; k < 5; k++)
-		val[k] = terms == 1 ? v[0] : k < terms ? v[k] : 0.0;
+		val[k] = terms == 1 ? (k < 2 ? v[0] : 0.0) : k < terms ? v[k] : 0.0;
 	if (terms > s->terms)
 		s->terms = terms;
 	i = find(s, t);

@@ -38,8 +38,8 @@ struct vspline {
 struct vspline *vspline_new(struct arena *a, enum vspline_kind k);
 /* a copy of s, to be extended with vspline_insert */
 struct vspline *vspline_copy(struct arena *a, const struct vspline *s);
-/* The entry t -> v[0..terms-1] (terms 1: a float, given to every term as
- * POV-Ray promotes it; fewer than 5 otherwise: the rest 0).  A t that is
+/* The entry t -> v[0..terms-1] (terms 1: a float, given to the two terms
+ * a spline has at least, as POV-Ray promotes it; the terms not given 0).  A t that is
  * already there replaces that entry's value, except the spline's largest
  * t, whose first value stays: POV-Ray 3.7 drops the later one there. */
 void vspline_insert(struct arena *a, struct vspline *s, double t, const double *v, int terms);
