@@ -9,7 +9,8 @@
  * beside it, or +O's; the frame number, with as many digits as the final
  * frame has, goes before the extension, which is added when the name does
  * not end in it (case-sensitive: +Oa.PNG gives a.PNG.png), and +Odir/ puts
- * the scene's name in dir. */
+ * the scene's name in dir.  The clock values are POV-Ray's 32-bit floats
+ * (anim_clock). */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,6 +18,23 @@
 
 #include "app/app.h"
 #include "util/arena.h"
+
+/* POV-Ray carries the clock settings in 32-bit floats (POVMSFloat): the
+ * clock of a frame is rounded to float, and so are +KI, +KF and their
+ * difference; clock_delta and final_clock reach the scene as declares,
+ * printed with 6 significant digits.  floor(clock * 10) of frame 6 of 51
+ * frames is 1 there (0.1f is 0.100000001...), 0 in plain doubles. */
+static double fl(double x)
+{
+	return (double)(float)x;
+}
+
+static double declared(double x)
+{
+	char buf[32];
+	snprintf(buf, sizeof buf, "%g", (double)(float)x);
+	return strtod(buf, NULL);
+}
 
 int anim_resolve(const struct job *j, struct frames *fr)
 {
@@ -29,8 +47,8 @@ int anim_resolve(const struct job *j, struct frames *fr)
 	fr->animated = true;
 	fr->initial = kfi;
 	fr->final = j->cyclic ? kff + 1 : kff;
-	fr->clock0 = j->ki;
-	fr->delta = (j->kf - j->ki) / (double)(fr->final - kfi);
+	fr->clock0 = fl(j->ki);
+	fr->delta = (double)((float)j->kf - (float)j->ki) / (double)(fr->final - kfi);
 	fr->first = j->sf_set && j->sf > kfi ? j->sf : kfi;
 	fr->last = j->ef_set && j->ef < kff ? j->ef : kff;
 	if (fr->first > fr->last) {
@@ -45,13 +63,13 @@ int anim_resolve(const struct job *j, struct frames *fr)
 
 double anim_clock(const struct frames *fr, long frame)
 {
-	return fr->clock0 + (double)(frame - fr->initial) * fr->delta;
+	return fl(fr->delta * (double)(frame - fr->initial) + fl(fr->clock0));
 }
 
 void anim_set_clock(struct compile_opts *co, const struct frames *fr, long frame, const struct job *j)
 {
 	if (!fr->animated) {
-		co->clock = j->clock_set ? j->clock : 0;
+		co->clock = j->clock_set ? fl(j->clock) : 0;
 		co->clock_on = j->clock_set;
 		co->clock_delta = co->initial_clock = co->final_clock = 0;
 		co->frame_number = co->initial_frame = co->final_frame = 0;
@@ -59,9 +77,9 @@ void anim_set_clock(struct compile_opts *co, const struct frames *fr, long frame
 	}
 	co->clock = anim_clock(fr, frame);
 	co->clock_on = true;
-	co->clock_delta = fr->delta;
-	co->initial_clock = j->ki;
-	co->final_clock = j->kf;
+	co->clock_delta = declared(fr->delta);
+	co->initial_clock = declared(j->ki);
+	co->final_clock = declared(j->kf);
 	co->frame_number = (int)frame;
 	co->initial_frame = (int)fr->initial;
 	co->final_frame = (int)fr->final;

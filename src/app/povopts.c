@@ -323,9 +323,22 @@ SETTER(s_library)
 SETTER(s_declare)
 {
 	UNUSED_ARGS;
-	if (job_add_define(j, val)) return 0;
-	app_allowed("NAME=VALUE, VALUE a finite number or a string");
-	return 1;
+	if (!job_add_define(j, val)) {
+		app_allowed("NAME=VALUE, VALUE a finite number or a string");
+		return 1;
+	}
+	/* POV-Ray carries a declared number as a 32-bit float and hands it to
+	 * the scene printed with 6 significant digits (Declare=X=0.123456789
+	 * gives 0.123457): the same here */
+	struct compile_define *d = &j->defs[j->ndefs - 1];
+	char *end;
+	double x = strtod(d->value, &end);
+	if (end != d->value && !*end && isfinite((float)x)) {
+		char *t = own(NULL, xmalloc(32));
+		snprintf(t, 32, "%g", (double)(float)x);
+		d->value = t;
+	}
+	return 0;
 }
 
 SETTER(s_threads)

@@ -156,5 +156,21 @@ fi
 wait
 i=1
 while [ "$i" -le "$forms" ]; do check_form "$T/f$i"; i=$((i + 1)); done
+# the clock and declared numbers as POV-Ray hands them to the scene: 32-bit
+# floats (frame 6 of 1..51 has clock 0.1f, so ceil(clock*10-5) is -3), a
+# declare and clock_delta printed with 6 digits
+mkdir -p "$T/clk" && cd "$T/clk" || exit 1
+cat > clk.pov <<'SC'
+#version 3.7;
+#debug concat(str(clock, 0, 12), " ", str(ceil(clock * 10 - 5), 0, 0), " ", str(floor(clock * 10 - 5), 0, 0), " ",
+	str(clock_delta, 0, 12), " ", str(final_clock, 0, 12), " ", str(X, 0, 12), "\n")
+SC
+povray -D -F +W4 +H4 +KFI1 +KFF51 +SF6 +EF6 Declare=X=0.123456789 +GDp.txt +Iclk.pov >/dev/null 2>&1
+"$STRAHL" -F +W4 +H4 +KFI1 +KFF51 +SF6 +EF6 Declare=X=0.123456789 +GDs.txt clk.pov >/dev/null 2>&1
+if [ ! -s p.txt ] || ! cmp -s p.txt s.txt; then
+	echo "FAIL: clock and Declare values: povray '$(cat p.txt 2>/dev/null)', strahl '$(cat s.txt 2>/dev/null)'"
+	fails=$((fails + 1))
+fi
+cd "$T" || exit 1
 echo "pov_cmdline: $forms forms, $fails failed"
 [ "$fails" -eq 0 ]

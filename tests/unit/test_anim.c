@@ -30,7 +30,9 @@ static void clock__linear_from_ki_to_kf(void **state)
 	j.kfi = 3, j.kff = 120;
 	assert_int_equal(anim_resolve(&j, &fr), 0);
 	assert_true(fr.animated);
-	assert_true(fabs(anim_clock(&fr, 10) - 7.0 / 117.0) < 1e-12);
+	/* POV-Ray's clock is a 32-bit float */
+	assert_true(anim_clock(&fr, 10) == (double)(float)(7.0 / 117.0));
+	assert_true(anim_clock(&fr, 10) != 7.0 / 117.0);
 	assert_true(fabs(anim_clock(&fr, 120) - 1.0) < 1e-12);
 	assert_int_equal(fr.digits, 3);
 	j.cyclic = true;
@@ -44,6 +46,14 @@ static void clock__linear_from_ki_to_kf(void **state)
 	anim_set_clock(&co, &fr, 2, &j);
 	assert_true(co.clock_on && co.frame_number == 2 && co.final_frame == 5 && co.initial_frame == 1);
 	assert_true(co.initial_clock == 2 && co.final_clock == 3);
+	/* float2.ini of POV-Ray's samples: frames 1..51, frame 6 has clock
+	 * 0.1f, so ceil(clock * 10 - 5) is -3 (in doubles it would be -4) */
+	j.cyclic = false;
+	j.kfi = 1, j.kff = 51, j.ki = 0, j.kf = 1;
+	assert_int_equal(anim_resolve(&j, &fr), 0);
+	assert_true(ceil(anim_clock(&fr, 6) * 10 - 5) == -3);
+	anim_set_clock(&co, &fr, 6, &j);
+	assert_true(co.clock_delta == 0.02); /* declared as POV-Ray prints it: "0.02" */
 }
 
 static void one_frame__is_no_animation(void **state)
