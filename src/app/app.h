@@ -93,12 +93,14 @@ struct job {
 	bool output_stdout;       /* +O- */
 	bool format_set;          /* +F<type> */
 	enum out_format format;
-	int bits;                 /* 8 or 16 */
+	int bits;                 /* 5..16 (PNG, PPM) */
+	bool gray;                /* +FNg, +FPg, Grayscale_Output: a 16-bit grey PNG or PGM */
 	bool exr_float;
 	int jpeg_quality;
 	const char *depfile;
 	bool write_deps;
 	bool quiet, stats, verbose;
+	bool verbose_set;         /* +V or -V given: the progress line follows it, not the terminal */
 	long max_pixels;
 	bool max_errors_given;
 	bool dump, features;      /* check */

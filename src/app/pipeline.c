@@ -207,7 +207,8 @@ int write_outputs(struct job *j, const char *out, const struct compile_result *c
 		return 0;
 	struct img_write_opts wo;
 	memset(&wo, 0, sizeof wo);
-	wo.bits = j->bits == 16 ? 16 : 8;
+	wo.bits = j->bits;
+	wo.gray = j->gray;
 	wo.alpha = j->ro.alpha;
 	wo.exr_float = j->exr_float;
 	wo.enc.linear = cr->scene->gamma_mode == GAMMA_NONE;
@@ -251,7 +252,10 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 	}
 	struct progress pr = { j, frame, now_seconds(), 0, 0, false };
 	struct render_opts ro = j->ro;
-	if (!j->quiet && isatty(2) && (j->streams.console[STREAM_RENDER] || j->streams.file[STREAM_RENDER])) {
+	/* +V: the progress, terminal or not, as POV-Ray's "Rendered N of M
+	 * pixels"; -V: none; neither: on a terminal */
+	bool show = j->verbose_set ? j->verbose : isatty(2);
+	if (!j->quiet && show && (j->streams.console[STREAM_RENDER] || j->streams.file[STREAM_RENDER])) {
 		ro.progress = progress_cb;
 		ro.progress_ud = &pr;
 	}

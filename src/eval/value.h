@@ -36,6 +36,7 @@ enum vkind {
 	V_RAINBOW, /* p: struct rainbow */
 	V_MAT,    /* p: struct material */
 	V_NRM,    /* p: struct normal */
+	V_SPLINE, /* p: struct vspline (eval/spline.h), sealed */
 	V_FN,     /* p: struct fn_code (src/math/fnvm.h), a float function */
 	V_UNSUP,  /* a declared feature strahl does not model (function, spline ...) */
 	V_FILE    /* p: an open file of #fopen (the front end's, src/front/fileio.c) */

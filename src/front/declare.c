@@ -13,6 +13,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	const struct token *t = raw_peek_here(F);
 	struct value *v;
 	struct tv tv;
+	int top;
 	(void)at;
 	if (is_word(t, KW_deprecated)) {
 		raw_here(F);
@@ -52,6 +53,10 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 	t = raw_here(F);
 	if (!is_punct(t, '='))
 		fail_at(F, tloc(t), "expected '=' after '%s %s'", local ? "#local" : "#declare", nm->s);
+	/* the scope is the one the declaration is in: a macro called on the
+	 * right (#local M = Matrix_Trans(...)) has not reached its #end when
+	 * its value is complete */
+	top = F->sc.nscopes - 1;
 	F->decl.rv_scratch_ok = true;
 	v = parse_rvalue(F, tloc(t));
 	F->decl.rv_scratch_ok = false;
@@ -75,7 +80,7 @@ void dir_declare(struct front *F, struct src_loc at, bool local)
 				declare_global(F, nm, v);
 		}
 	} else if (local) {
-		declare_local(F, nm, v);
+		declare_local_in(F, nm, v, top);
 	} else {
 		declare_global(F, nm, v);
 	}
@@ -104,7 +109,7 @@ void dir_undef(struct front *F, struct src_loc at)
 static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
-	case KW_material: case KW_spline:
+	case KW_material:
 	case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
@@ -318,6 +323,12 @@ static void *rv_material(struct front *F, const struct unsup **u, struct src_loc
 	return m;
 }
 
+static void *rv_spline(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	(void)u;
+	return parse_spline_body(F, l);
+}
+
 static const struct rv_body {
 	int kw;
 	enum vkind k;
@@ -336,6 +347,7 @@ static const struct rv_body {
 	{ KW_color_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_colour_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_material, V_MAT, "after 'material'", rv_material },
+	{ KW_spline, V_SPLINE, "after 'spline'", rv_spline },
 };
 
 /* KEYWORD { body } of rv_bodies; NULL when kw is none of them */
@@ -409,6 +421,8 @@ struct value *parse_rvalue(struct front *F, struct src_loc at)
 		F->decl.rv_scratch_ok = false;
 	if (is_colour_kw(kw))
 		return rv_colour(F, t, l);
+	if (num && t.val && t.val->k == V_SPLINE && !tpunct(peek_nodir(F), '('))
+		return rv_ident(F, t, l); /* a copy of the spline */
 	if (t.val && t.val->k == V_FN && !tpunct(peek(F), '('))
 		return t.val; /* #declare G = F: the same function */
 	if (num)

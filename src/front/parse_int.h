@@ -57,6 +57,7 @@
 
 #include "eval/eval.h"
 #include "eval/ast.h"
+#include "eval/spline.h"
 #include "front/features.h"
 #include "front/front.h"
 #include "front/items.h"
@@ -133,6 +134,7 @@ void scope_pop(struct front *F);
 struct binding *bind_new(struct front *F, struct name *nm, int scope, struct value *v);
 void declare_global(struct front *F, struct name *nm, struct value *v);
 void declare_local(struct front *F, struct name *nm, struct value *v);
+void declare_local_in(struct front *F, struct name *nm, struct value *v, int top);
 struct value *val_new(struct front *F, enum vkind k, struct src_loc l);
 struct value *val_float(struct front *F, double x, struct src_loc l);
 
@@ -282,6 +284,8 @@ void parse_scene(struct front *F, struct objlist *out);
 
 /* camera.c */
 struct camera *parse_camera_body(struct front *F, struct src_loc l);
+/* spline.c: after "spline {" */
+struct vspline *parse_spline_body(struct front *F, struct src_loc l);
 
 /* ---- small helpers of the hot paths, inline in every file ------------- */
 
@@ -376,8 +380,8 @@ static inline bool is_num_start(struct tv t)
 	case TK_WORD: break;
 	default: return false;
 	}
-	if (t.val)
-		return t.val->k == V_NUM || t.val->k == V_FN; /* F(...) a call */
+	if (t.val) /* a spline: S(t); a function: F(...) */
+		return t.val->k == V_NUM || t.val->k == V_SPLINE || t.val->k == V_FN;
 	switch (tkw(t)) {
 	case KW_abs: case KW_acos: case KW_acosh: case KW_asc: case KW_asin: case KW_asinh: case KW_atan:
 	case KW_atan2: case KW_atanh: case KW_bitwise_and: case KW_bitwise_or: case KW_bitwise_xor:

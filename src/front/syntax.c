@@ -128,6 +128,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_RAINBOW: return "rainbow";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";
+	case V_SPLINE: return "spline";
 	case V_FN: return "function";
 	case V_UNSUP: return "unsupported";
 	case V_FILE: return "file";
@@ -289,7 +290,15 @@ void front_syntax_error(struct front *F, struct src_loc l, const char *msg, cons
 	if (F->ex.yy_last.t && tpunct(F->ex.yy_last, '(') && expr_unsup_fn(F->ex.yy_prev.t))
 		fail_at(F, tloc(F->ex.yy_prev.t), "'%s' is not supported by strahl",
 			F->ex.yy_prev.t->u.name->s);
+	if (F->ex.yy_prev.t && F->ex.yy_prev.val && F->ex.yy_prev.val->k == V_SPLINE && !tpunct(F->ex.yy_last, '(')) {
+		char after[128];
+		snprintf(after, sizeof after, "'(' after the spline '%.60s' (its value is S(t))", F->ex.yy_prev.t->u.name->s);
+		fail_expected(F, F->ex.yy_last, after);
+	}
 	what[0] = 0;
+	for (i = 0; i < n; i++)
+		if (kinds[i] == 'K') /* the kind of S(t, kind) */
+			fail_expected(F, F->ex.yy_last, "linear_spline, quadratic_spline, cubic_spline or natural_spline");
 	for (i = 0; i < n; i++)
 		if (kinds[i] == 'N')
 			expr = true;
@@ -357,6 +366,8 @@ void item_syntax_error(struct front *F, unsigned want)
 	char w[160];
 	const char *what = F->it.ncur ? cur(F)->what : NULL;
 	size_t i;
+	if (tkw(t) == KW_bokeh && (want & IW_CAMERA)) /* focal blur's aperture shape */
+		fail_at(F, tloc(t.t), "'bokeh' is not supported by strahl");
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
 	snprintf(w, sizeof w, "something else");

@@ -10,7 +10,9 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "render/focal.h"
 #include "render/noise.h"
+#include "render/normal.h"
 #include "render/render_internal.h"
 #include "render/tables.h"
 #include "render/trace.h"
@@ -54,6 +56,8 @@ struct rctx {
 	int W, H;
 	struct containers cam_cont;
 	double aa_gamma; /* exponent applied before the threshold test */
+	bool blur;       /* focal blur: sample() goes through blur_sample() */
+	struct focal focal;
 };
 
 /* a d + b u + c r, normalised */
@@ -64,8 +68,11 @@ static vec3 comb3(double a, vec3 d, double b, vec3 u, double c, vec3 r)
 
 /* POV-Ray's other projections (tracepixel.cpp CreateCameraRay): right, up
  * and direction are unit vectors for the cylinder, ultra wide angle,
- * fisheye and omnimax cameras, as given for panoramic and spherical */
-static bool other_camera_ray(const struct rform *rf, double px, double py, int W, int H, vec3 *ro, vec3 *rd)
+ * fisheye and omnimax cameras, as given for panoramic and spherical.
+ * *sp: the point of the camera's screen a camera normal is evaluated at
+ * (the projection's own two coordinates, as POV-Ray takes them). */
+static bool other_camera_ray(const struct rform *rf, double px, double py, int W, int H, vec3 *ro, vec3 *rd,
+			     vec3 *sp)
 {
 	vec3 R = rf->cam_right, U = rf->cam_up, D = rf->cam_dir;
 	double lr = v3_len(R), lu = v3_len(U), deg = M_PI / 180.0, A = rf->cam_angle;
@@ -107,17 +114,20 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 		if (k == CAM_OMNIMAX && sin(phi) * sin(th) < tan(135.0 * deg) * cos(th))
 			return false;
 		*rd = comb3(cos(th), D, sin(phi) * sin(th), U, cos(phi) * sin(th), R);
+		*sp = v3(phi, th, 0);
 		return true;
 	}
 	case CAM_PANORAMIC: {
 		double a = (1.0 - px / W) * M_PI, b = M_PI_2 * 2 * y0, ty;
 		ty = fabs(M_PI_2 - fabs(b)) < 1e-10 ? (b > 0 ? 2e10 : -2e10) : tan(b);
 		*rd = comb3(sin(a), D, ty, U, cos(a), R);
+		*sp = v3(a, b, 0);
 		return true;
 	}
 	case CAM_ULTRA_WIDE_ANGLE: {
 		double a = x0 * A * deg, b = y0 * A * (lu / lr) * deg;
 		*rd = comb3(cos(a) * cos(b), D, sin(b), U, sin(a), R);
+		*sp = v3(a, b, 0);
 		return true;
 	}
 	case CAM_CYLINDER1: case CAM_CYLINDER3: {
@@ -128,6 +138,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 			*rd = comb3(cos(a), D, 0, U, sin(a), R);
 			*ro = v3_scale(U, h);
 		}
+		*sp = v3(a, h, 0);
 		return true;
 	}
 	case CAM_CYLINDER2: case CAM_CYLINDER4: {
@@ -138,6 +149,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 			*rd = comb3(cos(b), D, sin(b), U, 0, R);
 			*ro = v3_scale(R, w);
 		}
+		*sp = v3(w, b, 0);
 		return true;
 	}
 	case CAM_SPHERICAL: {
@@ -150,6 +162,7 @@ static bool other_camera_ray(const struct rform *rf, double px, double py, int W
 		v = xform_dir(&t1, D);
 		xform_axis_rotate(&t2, U, x0 * rf->cam_angle);
 		*rd = v3_norm(xform_dir(&t2, v));
+		*sp = v3(x0 * rf->cam_angle * deg, y0 * rf->cam_vangle * deg, 0);
 		return true;
 	}
 	default:
@@ -161,6 +174,7 @@ bool render_camera_ray(const struct rform *rf, int W, int H, double px, double p
 		       vec3 *rd)
 {
 	double x0 = px / W - 0.5, y0 = 0.5 - py / H;
+	vec3 sp = v3(x0, y0, 0);
 	if (rf->cam_kind == CAM_ORTHOGRAPHIC) {
 		*ro = v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0));
 		*rd = v3_norm(rf->cam_dir);
@@ -168,16 +182,93 @@ bool render_camera_ray(const struct rform *rf, int W, int H, double px, double p
 		*ro = v3(0, 0, 0);
 		*rd = v3_norm(v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0),
 							  v3_scale(rf->cam_up, y0))));
-	} else {
-		return other_camera_ray(rf, px, py, W, H, ro, rd);
+	} else if (!other_camera_ray(rf, px, py, W, H, ro, rd, &sp)) {
+		return false;
 	}
+	/* camera { normal }: the unit direction bent by the normal at the
+	 * screen point, as POV-Ray perturbs a surface normal */
+	if (rf->cam_normal)
+		*rd = normal_perturb(rf->cam_normal, *rd, sp);
 	return true;
+}
+
+static void cadd(struct col5 *a, const struct col5 *b, double s);
+
+/* One ray of a focal blur sample, number k, at pixel coordinates (px, py):
+ * the perspective ray from a point of the aperture to where the pinhole
+ * ray meets the focal plane (tracepixel.cpp's JitterCameraRay), the camera
+ * normal after that, as in POV-Ray. */
+static struct col5 blur_ray(struct rctx *R, struct tctx *c, double px, double py, int k)
+{
+	const struct rform *rf = R->rf;
+	const struct focal *f = &R->focal;
+	double x0 = px / R->W - 0.5, y0 = 0.5 - py / R->H, xj, yj;
+	vec3 d = v3_add(rf->cam_dir, v3_add(v3_scale(rf->cam_right, x0), v3_scale(rf->cam_up, y0)));
+	struct containers ct;
+	/* POV-Ray's own coordinates: x + 0.5, y - 0.5 of its pixel grid */
+	render_jitter2d(px, py - 1, &xj, &yj);
+	double xl = f->r * (f->grid[k][0] + xj * f->max_jitter * 2.0);
+	double yl = f->r * (f->grid[k][1] + yj * f->max_jitter * 2.0);
+	vec3 defl = v3_sub(v3_scale(f->xp, xl), v3_scale(f->yp, yl));
+	vec3 rd = v3_norm(v3_sub(v3_scale(d, f->fdist), defl));
+	if (rf->cam_normal)
+		rd = normal_perturb(rf->cam_normal, rd, v3(x0, y0, 0));
+	c->rays_camera++;
+	trace_containers_at(rf, defl, &ct);
+	return trace_ray(c, defl, rd, 1, 1.0, RT_CAMERA, &ct, NULL);
+}
+
+/* A focal blur sample at (px, py) (tracepixel.cpp's TraceRayWithFocalBlur):
+ * rounds of rays at sub-pixel offsets from the noise hash, jittered, until
+ * the variance of the mean is under the threshold or all rays are in. */
+static struct col5 blur_sample(struct rctx *R, struct tctx *c, double px, double py)
+{
+	const struct focal *f = &R->focal;
+	double X = px - 0.5, Y = py - 0.5; /* POV-Ray's pixel coordinates */
+	int seed = (int)(X * 313.0 + 11.0) + (int)(Y * 311.0 + 17.0);
+	int nr = 0, level = 0;
+	struct col5 sum = { 0, 0, 0, 0, 0 };
+	double s1[4] = { 0, 0, 0, 0 }, s2[4] = { 0, 0, 0, 0 };
+	do {
+		int ns = 4;
+		if (f->rounds && f->rounds[level] > 0)
+			ns = f->rounds[level++];
+		for (int i = 0; i < ns && nr < f->n; i++, nr++) {
+			int dxi = (int)(render_hash(seed + nr) % 16), dyi = (int)(render_hash(seed + nr + 1) % 16);
+			double dx = (2 * dxi + 1) / 32.0 - 0.5, dy = (2 * dyi + 1) / 32.0 - 0.5, jx, jy;
+			render_jitter2d(dx, dy, &jx, &jy);
+			dx += (jx - 0.5) / 16.0;
+			dy += (jy - 0.5) / 16.0;
+			struct col5 s = blur_ray(R, c, px + dx, py + dy, nr);
+			double ch[4] = { s.r, s.g, s.b, s.t };
+			cadd(&sum, &s, 1.0);
+			for (int k = 0; k < 4; k++) {
+				s1[k] += ch[k];
+				s2[k] += ch[k] * ch[k];
+			}
+		}
+		double n = nr;
+		bool calm = nr >= f->nmin;
+		for (int k = 0; k < 4 && calm; k++)
+			calm = (s2[k] / n - (s1[k] / n) * (s1[k] / n)) / n < f->thr[nr - 1];
+		if (calm)
+			break;
+	} while (nr < f->n);
+	double k = 1.0 / nr;
+	sum.r *= k;
+	sum.g *= k;
+	sum.b *= k;
+	sum.f *= k;
+	sum.t *= k;
+	return sum;
 }
 
 /* one camera sample at continuous pixel coordinates (centre = col + 0.5) */
 static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
 {
 	vec3 ro, rd;
+	if (R->blur)
+		return blur_sample(R, c, px, py);
 	if (!render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd)) {
 		struct col5 none = { 0, 0, 0, 0, 1 };
 		return none;
@@ -643,6 +734,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	size_t reserve, stack = render_stack(rf, &reserve);
 	struct cam_job cj = { rf, &R.cam_cont };
 	team_run(1, stack, cam_containers, &cj);
+	R.blur = focal_init(&R.focal, rf);
 
 	/* a block larger than the image renders exactly like the whole image */
 	int maxdim = R.W > R.H ? R.W : R.H;
@@ -688,6 +780,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	else if (oo.progress)
 		oo.progress(oo.progress_ud, 1.0, st.rays_camera + st.rays_shadow + st.rays_reflected + st.rays_refracted);
 	st.seconds_render = omp_get_wtime() - t1;
+	focal_free(&R.focal);
 	if (stats)
 		*stats = st;
 	if (stop) {
