@@ -295,7 +295,7 @@ obj_mod
 	| BOUNDED_BY '{' children '}'    { item_bounded_by(F, $3); }
 	| CLIPPED_BY '{' BOUNDED_BY '}'  { item_clipped_by_bound(F, $1); }
 	| CLIPPED_BY '{' children '}'    { item_clipped_by(F, $1, $3); }
-	| PHOTONS_RAD '{'                { item_skip_block(F); }
+	| PHOTONS_RAD '{'                { item_photons_rad(F, $1); }
 	| CKW                            { item_stray_colour(F, $1); }
 	| VAL                            { item_stray_colour(F, $1); }
 	;
@@ -388,7 +388,7 @@ light_item
 	| AREA_LIGHT vec opt_comma vec opt_comma flt opt_comma flt
 	                                 { item_light_area(F, $2, $4, $6, @6, $8); }
 	| LT_BOOL opt_bool               { item_light_bool(F, $1, $2); }
-	| PHOTONS_RAD '{'                { item_skip_block(F); }
+	| PHOTONS_RAD '{'                { item_photons_rad(F, $1); }
 	| LOOKS_LIKE '{' member          { item_push(F, $3, "looks_like"); } obj_mods '}' { item_looks_like(F, item_pop(F)); }
 	| PROJECTED_THROUGH              { item_projected_through(F, $1); }
 	;

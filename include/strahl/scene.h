@@ -150,6 +150,7 @@ struct scene_object {
 	struct texture *texture;  /* NULL: inherited from the CSG parent, else default */
 	struct texture *interior_texture; /* NULL unless given */
 	struct interior *interior; /* NULL = default interior */
+	float rad_importance;     /* radiosity { importance }: 0 = the CSG parent's or the default */
 	/* bounded_by, as written: no effect on strahl's picture; export
 	 * writes it back */
 	struct scene_object **bound;
@@ -300,6 +301,7 @@ struct scene {
 	int max_trace_level;     /* 5 */
 	double adc_bailout;      /* 1/255 */
 	vec3 irid_wavelength;    /* <0.70,0.52,0.48> */
+	struct rad_settings radiosity; /* off (rad_settings_default) */
 
 	size_t nobjects;
 	struct scene_object **objects;  /* top-level objects in file order */
@@ -328,6 +330,7 @@ extern const struct colour scene_list_colours[3];
 /* Defaults used by the front end and by tests that build scenes by hand. */
 struct finish finish_default(void);
 struct interior interior_default(void);
+struct rad_settings rad_settings_default(void);
 
 /* An empty scene with POV-Ray's defaults and its own arena. */
 struct scene *scene_new(void);

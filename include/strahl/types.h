@@ -190,6 +190,29 @@ enum object_flag {
 	OBJ_SMOOTH = 1u << 7,        /* mesh: interpolate vertex normals */
 	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
 	                              * that only limits, never shows (clipped_by) */
+	OBJ_NO_RADIOSITY = 1u << 9,  /* invisible to radiosity's sample rays */
+};
+
+/* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */
+struct rad_settings {
+	bool on;
+	double brightness;       /* 1 */
+	int count;               /* 35 */
+	int pool;                /* count's second value: 1600 directions */
+	double error_bound;      /* 1.8 */
+	double gray_threshold;   /* 0 */
+	double low_error_factor; /* 0.5 */
+	double minimum_reuse;    /* 0.015 */
+	double maximum_reuse;    /* 0.2 */
+	int nearest_count;       /* 5 */
+	int recursion_limit;     /* 2 */
+	double max_sample;       /* -1: none */
+	double adc_bailout;      /* 0.01 */
+	bool normal;             /* off */
+	bool always_sample;      /* off */
+	double pretrace_start, pretrace_end; /* 0.08, 0.04 */
+	double importance;       /* #default { radiosity { importance } }: 1 */
+	bool any_importance;     /* some object's importance is below 1 */
 };
 
 struct texture; /* the scene graph's (strahl/scene.h) */

@@ -1,5 +1,6 @@
 /* global.c - scene-wide items: global_settings, background, sky_sphere, fog,
  * #default. */
+#include <math.h>
 #include <string.h>
 
 #include "front/parse_int.h"
@@ -255,11 +256,30 @@ void item_default_body(struct front *F, struct tv kw)
 	}
 }
 
+/* radiosity { importance V } after its '{' (#default and objects): V */
+double parse_rad_importance(struct front *F)
+{
+	double v = -1;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (tkw(t) != KW_importance)
+			fail_expected(F, t, "'importance' or '}'");
+		v = parse_float(F);
+		if (!(v > 0 && v <= 1))
+			fail_at(F, tloc(t.t), "radiosity importance must be greater than 0 and at most 1");
+	}
+	return v;
+}
+
 void item_default_radiosity(struct front *F, struct tv kw)
 {
 	if (tkw(kw) != KW_radiosity)
 		fail_expected(F, kw, "'texture', 'pigment' or 'finish' in '#default'");
-	skip_rest(F);
+	double v = parse_rad_importance(F);
+	if (v > 0)
+		F->scene->radiosity.importance = v;
 }
 
 /* #default { ... } (and 'default' without its '#') */
@@ -338,12 +358,122 @@ void item_charset(struct front *F)
 
 void item_gs_radiosity(struct front *F, struct tv kw)
 {
-	if (tkw(kw) == KW_radiosity)
-		fail_at(F, tloc(kw.t), "'radiosity' is not supported by strahl");
+	(void)F;
+	(void)kw;
+}
+
+/* a radiosity knob: its value, checked as POV-Ray checks it */
+static double rad_value(struct front *F, struct tv kw, double lo, double hi, bool lo_open, const char *what)
+{
+	double v = parse_float(F);
+	if (!(lo_open ? v > lo : v >= lo) || !(v <= hi))
+		fail_at(F, tloc(kw.t), "radiosity %s must be %s", tok_text(kw), what);
+	return v;
+}
+
+/* an optional ', N' after a knob: -1 when absent */
+static double rad_second(struct front *F)
+{
+	if (tpunct(peek(F), ','))
+		(void)next(F);
+	return is_num_start(peek(F)) ? parse_float(F) : -1;
+}
+
+/* POV-Ray's checks of minimum_reuse against maximum_reuse (after the block) */
+static void rad_check_reuse(struct front *F, struct src_loc l, bool min_set, bool max_set)
+{
+	struct rad_settings *r = &F->scene->radiosity;
+	if (r->pretrace_end > r->pretrace_start)
+		fail_at(F, l, "radiosity pretrace_end must be smaller than or equal to pretrace_start");
+	if (!(r->minimum_reuse > r->maximum_reuse * 0.5))
+		return;
+	if (!min_set) {
+		r->minimum_reuse = r->maximum_reuse * 0.5;
+		warn_at(F, l, "radiosity maximum_reuse should be well above minimum_reuse: minimum_reuse lowered to %g",
+			r->minimum_reuse);
+	} else if (!max_set) {
+		r->maximum_reuse = r->minimum_reuse * 2.0;
+		warn_at(F, l, "radiosity maximum_reuse should be well above minimum_reuse: maximum_reuse raised to %g",
+			r->maximum_reuse);
+	} else if (r->minimum_reuse >= r->maximum_reuse) {
+		fail_at(F, l, "radiosity maximum_reuse must be larger than minimum_reuse");
+	} else {
+		warn_at(F, l, "radiosity maximum_reuse should be well above minimum_reuse");
+	}
+}
+
+/* one knob of global_settings { radiosity { } } */
+static void rad_item(struct front *F, struct tv t, bool *min_set, bool *max_set)
+{
+	struct rad_settings *r = &F->scene->radiosity;
+	double v;
+	switch (tkw(t)) {
+	case KW_pretrace_start: r->pretrace_start = rad_value(F, t, 0, 1, true, "greater than 0 and at most 1"); break;
+	case KW_pretrace_end: r->pretrace_end = rad_value(F, t, 0, 1, true, "greater than 0 and at most 1"); break;
+	case KW_brightness: r->brightness = rad_value(F, t, 0, HUGE_VAL, true, "positive"); break;
+	case KW_count:
+		r->count = (int)rad_value(F, t, 1, HUGE_VAL, false, "a positive number");
+		v = rad_second(F);
+		r->pool = v < 0 ? (r->count > 1600 ? r->count : 1600) : (int)v;
+		if (r->pool < r->count)
+			fail_at(F, tloc(t.t), "radiosity count can not be more than its second value (the direction pool)");
+		break;
+	case KW_error_bound: r->error_bound = rad_value(F, t, 0, HUGE_VAL, true, "positive"); break;
+	case KW_gray_threshold: r->gray_threshold = rad_value(F, t, 0, 1, false, "from 0 to 1"); break;
+	case KW_low_error_factor: r->low_error_factor = rad_value(F, t, 0, HUGE_VAL, true, "positive"); break;
+	case KW_maximum_reuse:
+		r->maximum_reuse = rad_value(F, t, 0, HUGE_VAL, true, "positive");
+		*max_set = true;
+		break;
+	case KW_minimum_reuse:
+		r->minimum_reuse = rad_value(F, t, 0, HUGE_VAL, false, "0 or more");
+		*min_set = true;
+		break;
+	case KW_nearest_count:
+		r->nearest_count = (int)rad_value(F, t, 1, 20, false, "from 1 to 20");
+		if (rad_second(F) > 0)
+			fail_at(F, tloc(t.t), "'nearest_count' with a second value (adaptive pretrace) is not supported by strahl");
+		break;
+	case KW_recursion_limit: r->recursion_limit = (int)rad_value(F, t, 1, 20, false, "from 1 to 20"); break;
+	case KW_max_sample: r->max_sample = parse_float(F); break;
+	case KW_adc_bailout: r->adc_bailout = rad_value(F, t, 0, HUGE_VAL, true, "positive"); break;
+	case KW_normal: r->normal = fabs(parse_float(F)) >= 1; break;
+	case KW_always_sample: r->always_sample = fabs(parse_float(F)) >= 1; break;
+	case KW_media:
+	case KW_subsurface:
+		if (fabs(parse_float(F)) >= 1)
+			fail_at(F, tloc(t.t), "'%s on' in radiosity is not supported by strahl", tok_text(t));
+		break;
+	case KW_load_file:
+	case KW_save_file:
+		(void)parse_string(F);
+		warn_at(F, tloc(t.t), "radiosity '%s' is ignored, as in POV-Ray 3.7 (there it is a command-line option)",
+			tok_text(t));
+		break;
+	default: fail_expected(F, t, "a radiosity item or '}'");
+	}
+}
+
+/* radiosity { ... } of global_settings, after its '{' */
+static void parse_radiosity_body(struct front *F, struct src_loc l)
+{
+	bool min_set = false, max_set = false;
+	F->scene->radiosity.on = true;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		rad_item(F, t, &min_set, &max_set);
+	}
+	rad_check_reuse(F, l, min_set, max_set);
 }
 
 void item_gs_photons(struct front *F, struct tv kw)
 {
+	if (tkw(kw) == KW_radiosity) {
+		parse_radiosity_body(F, tloc(kw.t));
+		return;
+	}
 	warn_at(F, tloc(kw.t), "photons are not modelled by strahl; settings ignored");
 	skip_rest(F);
 }

@@ -84,6 +84,7 @@ void item_bounded_by(struct front *F, struct olist *l);
 void item_clipped_by_bound(struct front *F, struct tv kw);
 void item_clipped_by(struct front *F, struct tv kw, struct olist *l);
 void item_skip_block(struct front *F);
+void item_photons_rad(struct front *F, struct tv kw);
 void item_stray_colour(struct front *F, struct tv t);
 
 /* transformations: indices into F's transformation stack; each function

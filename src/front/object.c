@@ -732,7 +732,8 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	case KW_cutaway_textures:
 		warn_at(F, tloc(kw.t), "'cutaway_textures' is not modelled by strahl; ignored");
 		break;
-	default: break; /* no_radiosity sturm hierarchy */
+	case KW_no_radiosity: set_flag(c->v->o, OBJ_NO_RADIOSITY, on); break;
+	default: break; /* sturm hierarchy */
 	}
 }
 
@@ -783,6 +784,22 @@ void item_clipped_by(struct front *F, struct tv kw, struct olist *l)
 void item_skip_block(struct front *F)
 {
 	skip_rest(F);
+}
+
+/* photons { } (skipped) or radiosity { importance V } in an object */
+void item_photons_rad(struct front *F, struct tv kw)
+{
+	if (tkw(kw) != KW_radiosity) {
+		skip_rest(F);
+		return;
+	}
+	double v = parse_rad_importance(F);
+	struct item_cur *c = cur(F);
+	if (v > 0 && c->o) {
+		c->o->rad_importance = (float)v;
+		if (v < 1)
+			F->scene->radiosity.any_importance = true;
+	}
 }
 
 void item_stray_colour(struct front *F, struct tv t)

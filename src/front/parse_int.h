@@ -187,6 +187,8 @@ bool is_unsup_normal_pattern(int kw);
 void mark_unsup(struct front *F, const struct unsup **u, const char *what, struct src_loc l);
 void inherit_unsup(const struct unsup **u, const struct unsup *from);
 void skip_rest(struct front *F);
+/* global.c: radiosity { importance V } after its '{': V, or -1 */
+double parse_rad_importance(struct front *F);
 void skip_braces(struct front *F);
 void error_unsup(struct front *F, const struct unsup *u, struct src_loc use);
 

@@ -136,8 +136,10 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
 			continue;
 		}
 		/* what obj_head hands a CSG's members */
-		const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
+		const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW | OBJ_NO_RADIOSITY;
 		struct inherit ci = in;
+		if (so->rad_importance > 0)
+			ci.importance = so->rad_importance;
 		if (so->texture)
 			ci.tex = so->texture;
 		if (so->interior)
@@ -185,6 +187,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->max_trace_level = sc->max_trace_level;
 	rf->adc_bailout = sc->adc_bailout;
 	rf->irid_wavelength = sc->irid_wavelength;
+	rf->rad = sc->radiosity;
 	rf->nfogs = sc->nfogs;
 	if (sc->nfogs)
 		rf->features |= FEAT_NOISE;
@@ -277,7 +280,7 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 		ntop += count_top(sc->objects[i]);
 	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
 	for (size_t i = 0; i < sc->nobjects; i++) {
-		struct inherit in = { NULL, NULL, sc->objects[i], 0, false };
+		struct inherit in = { NULL, NULL, sc->objects[i], 0, 0, false };
 		lower_top(&L, sc->objects[i], in);
 	}
 	/* the order that wins a tie between coincident surfaces: POV-Ray's,

@@ -56,6 +56,7 @@ struct inherit {
 	const struct interior *interior;
 	const void *ikey;
 	unsigned flags;
+	float importance; /* radiosity { importance }: 0 = the default */
 	bool shared; /* a member: interior as its parent's (finish { ior }) */
 };
 

@@ -656,9 +656,11 @@ static void obj_head(struct lctx *L, const struct scene_object *so, struct inher
 		     struct robj *o)
 {
 	struct rform *rf = L->rf;
-	const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW;
+	const unsigned pass = OBJ_NO_IMAGE | OBJ_NO_REFLECTION | OBJ_NO_SHADOW | OBJ_NO_RADIOSITY;
 	o->kind = so->kind;
 	o->flags = so->flags | (in->flags & pass);
+	o->importance = so->rad_importance > 0 ? so->rad_importance : in->importance;
+	in->importance = o->importance;
 	if (so->texture)
 		in->tex = so->texture;
 	if (so->interior) {

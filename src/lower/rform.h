@@ -177,6 +177,7 @@ struct robj {
 	vec3 lo, hi;          /* centred-world bounds */
 	double mag;           /* magnitude of the coordinates, for error bounds */
 	uint32_t rank;        /* top-level objects: which wins a tie (lower first) */
+	float importance;     /* radiosity { importance }: 0 = rform.rad's default */
 	union {
 		struct { vec3 c; double r; } sphere;
 		struct { vec3 lo, hi; } box;
@@ -290,6 +291,8 @@ struct rform {
 	size_t nfogs;
 	struct rfog *fogs;           /* in written order */
 	double fog_miss_depth;       /* the depth fog sees on a ray that hits nothing */
+	/* radiosity (render/radiosity.h): rad.on when the scene has it */
+	struct rad_settings rad;
 };
 
 #endif

@@ -51,6 +51,27 @@ void scene_camera_default(struct camera *c)
 	xform_identity(&c->trans);
 }
 
+struct rad_settings rad_settings_default(void)
+{
+	struct rad_settings r;
+	memset(&r, 0, sizeof r);
+	r.brightness = 1.0;
+	r.count = 35;
+	r.pool = 1600;
+	r.error_bound = 1.8;
+	r.low_error_factor = 0.5;
+	r.minimum_reuse = 0.015;
+	r.maximum_reuse = 0.2;
+	r.nearest_count = 5;
+	r.recursion_limit = 2;
+	r.max_sample = -1.0;
+	r.adc_bailout = 0.01;
+	r.pretrace_start = 0.08;
+	r.pretrace_end = 0.04;
+	r.importance = 1.0;
+	return r;
+}
+
 struct scene *scene_new(void)
 {
 	struct arena *a = arena_new();
@@ -65,6 +86,7 @@ struct scene *scene_new(void)
 	s->max_trace_level = 5;
 	s->adc_bailout = 1.0 / 255.0;
 	s->irid_wavelength = v3(0.70, 0.52, 0.48);
+	s->radiosity = rad_settings_default();
 	return s;
 }
 
