@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "render/noise.h"
+#include "render/radiosity.h"
 #include "render/render_internal.h"
 #include "render/tables.h"
 #include "render/trace.h"
@@ -54,6 +55,7 @@ struct rctx {
 	int W, H;
 	struct containers cam_cont;
 	double aa_gamma; /* exponent applied before the threshold test */
+	struct rad_shared *rad; /* radiosity (NULL: none) */
 };
 
 /* a d + b u + c r, normalised */
@@ -190,6 +192,12 @@ static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
 		return trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &ct, NULL);
 	}
 	return trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &R->cam_cont, NULL);
+}
+
+/* a pretrace sample of radiosity (its colour is not kept) */
+static void pretrace_px(void *ud, struct tctx *c, double px, double py)
+{
+	(void)sample(ud, c, px, py);
 }
 
 /* AA threshold test on gamma-encoded colours (POVRAY_FACTS 9.2): x^0.4,
@@ -507,6 +515,10 @@ static size_t render_stack(const struct rform *rf, size_t *reserve)
 	size_t passed, csg;
 	scene_depths(rf, &passed, &csg);
 	size_t levels = (size_t)(rf->max_trace_level > 0 ? rf->max_trace_level : 1) + 2 + passed;
+	/* radiosity's sample rays nest: each bounce a trace level of its own
+	 * (and a raised limit) */
+	if (rf->rad.on)
+		levels += (size_t)rf->rad.recursion_limit * (levels + (size_t)(1.5 * rf->rad.recursion_limit) + 2);
 	*reserve = STACK_RESERVE + csg * STACK_PER_CSG;
 	size_t s = *reserve + levels * STACK_PER_LEVEL + ((size_t)1 << 20);
 	return s > STACK_MIN ? s : STACK_MIN;
@@ -543,6 +555,11 @@ static void render_worker(void *arg, int thread)
 	uintptr_t top = (uintptr_t)&tc;
 	if (top > T->stack)
 		tc.stack_floor = top - T->stack + T->reserve;
+	struct rad_thread rt;
+	if (Rp->rad) {
+		rad_thread_init(&rt, Rp->rad);
+		tc.rad = &rt;
+	}
 	struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
 	unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
 	for (;;) {
@@ -558,6 +575,8 @@ static void render_worker(void *arg, int thread)
 		if (oo->region_x1 > 0 && (x0 + w <= oo->region_x0 || x0 >= oo->region_x1 ||
 					  y0 + h <= oo->region_y0 || y0 >= oo->region_y1))
 			continue;
+		if (tc.rad)
+			rad_begin(tc.rad, b, true);
 		if (oo->spp > 0 || oo->aa_method == 0)
 			block_plain(Rp, &tc, T->out, x0, y0, w, h);
 		else if (oo->aa_method == 1)
@@ -578,6 +597,8 @@ static void render_worker(void *arg, int thread)
 	}
 	free(buf);
 	free(dn);
+	if (tc.rad)
+		rad_thread_release(&rt);
 	trace_ctx_release(&tc);
 	pthread_mutex_lock(&T->lock);
 	T->st->rays_camera += tc.rays_camera;
@@ -650,7 +671,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	 * than pay: starting a team costs about a millisecond, and up to a
 	 * scheduler tick when the cores are busy; a picture under 128 x 128
 	 * renders faster than that on one core */
-	if ((long)R.W * R.H < 128L * 128)
+	if ((long)R.W * R.H < 128L * 128 && !(rf->rad.on && oo.quality >= 9))
 		threads = 1;
 	if (threads > nblocks)
 		threads = (int)nblocks;
@@ -676,7 +697,16 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	T.stack = stack;
 	T.reserve = reserve;
 	pthread_mutex_init(&T.lock, NULL);
+	if (rf->rad.on && oo.quality >= 9) {
+		/* the whole picture's pretrace, whatever the region: a part
+		 * rendered alone is that part of the whole */
+		R.rad = rad_new(rf);
+		struct rad_pretrace rp = { R.rad, R.W, R.H, bs, threads, oo.quality, oo.alpha, T.stack,
+					   T.reserve, pretrace_px, &R, oo.cancel };
+		rad_pretrace(&rp);
+	}
 	team_run(threads, T.stack, render_worker, &T);
+	rad_free(R.rad);
 	pthread_mutex_destroy(&T.lock);
 	if (cancelled(&oo))
 		stop = true;

@@ -20,6 +20,10 @@ void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool al
 	c->rf = rf;
 	c->quality = quality;
 	c->alpha = alpha;
+	c->max_level = rf->max_trace_level;
+	c->adc = rf->adc_bailout;
+	c->rad = NULL;
+	c->rad_depth = 0;
 	size_t cap = 1;
 	for (size_t i = 0; i < rf->nlights; i++) {
 		const struct rlight *l = &rf->lights[i];
@@ -57,6 +61,7 @@ static bool skip_flags(unsigned flags, enum ray_type type)
 	case RT_CAMERA: return (flags & OBJ_NO_IMAGE) != 0;
 	case RT_REFLECT: return (flags & OBJ_NO_REFLECTION) != 0;
 	case RT_SHADOW: return (flags & OBJ_NO_SHADOW) != 0;
+	case RT_RADIOSITY: return (flags & OBJ_NO_RADIOSITY) != 0;
 	default: return false;
 	}
 }
@@ -522,7 +527,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 {
 	struct col5 black = { 0, 0, 0, 0, 0 };
 	*depth = INFINITY;
-	if (level > c->rf->max_trace_level || weight < c->rf->adc_bailout)
+	if (level > c->max_level || weight < c->adc)
 		return black;
 	if ((uintptr_t)trace_stack_here() < c->stack_floor)
 		return black;

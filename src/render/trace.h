@@ -14,7 +14,8 @@ struct col5 {
 	double r, g, b, f, t;
 };
 
-enum ray_type { RT_CAMERA, RT_REFLECT, RT_REFRACT, RT_SHADOW };
+enum ray_type { RT_CAMERA, RT_REFLECT, RT_REFRACT, RT_SHADOW,
+		RT_RADIOSITY /* a radiosity sample ray (render/radiosity.h) */ };
 
 #define TRACE_MAX_CONT 16
 
@@ -58,6 +59,12 @@ struct tctx {
 	 * is cut as at max_trace_level (render.c sizes the stacks so that no
 	 * depth the limits allow reaches it) */
 	uintptr_t stack_floor;
+	/* the limits of the ray being traced: the scene's max_trace_level and
+	 * adc_bailout, raised and replaced inside radiosity's sample rays */
+	int max_level;
+	double adc;
+	struct rad_thread *rad; /* radiosity's state (NULL: no radiosity) */
+	int rad_depth;          /* radiosity bounce of the ray (0: none) */
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
