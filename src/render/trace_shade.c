@@ -8,6 +8,7 @@
 
 #include "render/normal.h"
 #include "render/pigment.h"
+#include "render/radiosity.h"
 #include "render/texture.h"
 
 /* ---- lights ------------------------------------------------------------------ */
@@ -207,7 +208,7 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 		struct col5 S;
 		double cl[3] = { r, g, b };
 		c->occ_slot = &c->occ[l - c->rf->lights];
-		if (l->area && c->quality >= 5)
+		if (l->area && c->quality >= 5 && !c->rad_depth) /* radiosity's rays: point lights */
 			S = area_shadow(c, l, Pofs, L, cl);
 		else if (dist > 0)
 			S = trace_shadow(c, Pofs, L, dist);
@@ -317,6 +318,9 @@ struct shading {
 	double rwt[MAX_LAYERS];
 	bool has_refl[MAX_LAYERS];
 	vec3 Nref[MAX_LAYERS]; /* each layer's shading normal */
+	/* radiosity: wanted here, and the ambient light found (front, back) */
+	bool rad, rad_done, rad_back_done;
+	double amb[3], amb_back[3];
 };
 
 /* the lights as seen from the hit (shared by the layers) */
@@ -381,7 +385,8 @@ static void layer_light(const struct shading *S, const struct finish *fin, size_
 		for (int k = 0; k < 3; k++)
 			acc[k] += I * pcol[k] * Cl[k];
 	}
-	if (!la[i].shadowless && !backside && (fin->phong > 0 || fin->specular > 0)) {
+	if (!la[i].shadowless && !backside && (fin->phong > 0 || fin->specular > 0) &&
+	    S->si->type != RT_RADIOSITY) {
 		double mf = 1;
 		if (fin->metallic != 0)
 			mf = metal_f(nd);
@@ -463,6 +468,44 @@ static void layer_reflectivity(struct shading *S, size_t l, const struct finish 
 	}
 }
 
+/* radiosity's ambient light on a layer (once per hit, at the first layer
+ * it matters to; the back for diffuse_back), and the emission, into E */
+static void shade_radiosity(struct shading *S, const struct finish *fin, const double pc[3], double att,
+			    vec3 Nb, double E[3])
+{
+	struct tctx *c = S->c;
+	const struct rform *rf = c->rf;
+	double keep = rf->version >= 370 ? 0 : 1;
+	for (int k = 0; k < 3; k++) {
+		double a = k == 0 ? fin->ambient.r * rf->ambient_light.r
+			 : k == 1 ? fin->ambient.g * rf->ambient_light.g : fin->ambient.b * rf->ambient_light.b;
+		double e = k == 0 ? fin->emission.r : k == 1 ? fin->emission.g : fin->emission.b;
+		E[k] = pc[k] * (keep * a + e) * att;
+	}
+	if (!S->rad)
+		return;
+	double g = grey(S->fil[0] * pc[0], S->fil[1] * pc[1], S->fil[2] * pc[2]) * att;
+	struct rad_query q = { S->P, S->Ng, S->ofs, S->Nl, Nb, 0, S->si->cont };
+	if (!S->rad_done && g * fin->diffuse > c->adc) {
+		q.weight = S->si->weight * g * fin->diffuse;
+		rad_ambient(c, &q, S->amb);
+		S->rad_done = true;
+	}
+	for (int k = 0; k < 3; k++)
+		E[k] += pc[k] * S->amb[k] * att * fin->diffuse;
+	if (fin->diffuse_back == 0)
+		return;
+	if (!S->rad_back_done && g * fin->diffuse_back > c->adc) {
+		q.Nraw = v3_neg(S->Nl);
+		q.Nlayer = v3_neg(Nb);
+		q.weight = S->si->weight * g * fin->diffuse_back;
+		rad_ambient(c, &q, S->amb_back);
+		S->rad_back_done = true;
+	}
+	for (int k = 0; k < 3; k++)
+		E[k] += pc[k] * S->amb_back[k] * att * fin->diffuse_back;
+}
+
 /* layer l: its pigment lit by ambient, emission and the lights; its
  * reflectivity; what it lets through to the layers below */
 static void shade_layer(struct shading *S, size_t l)
@@ -478,10 +521,15 @@ static void shade_layer(struct shading *S, size_t l)
 	S->Nref[l] = Nb;
 	double att = rf->version >= 370 ? 1 - pc.f - pc.t : 1 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t);
 	double E[3];
-	E[0] = pc.r * (fin->ambient.r * rf->ambient_light.r + fin->emission.r) * att;
-	E[1] = pc.g * (fin->ambient.g * rf->ambient_light.g + fin->emission.g) * att;
-	E[2] = pc.b * (fin->ambient.b * rf->ambient_light.b + fin->emission.b) * att;
 	double pcol[3] = { pc.r, pc.g, pc.b };
+	if (S->c->rad) {
+		/* 3.7 ignores ambient under radiosity */
+		shade_radiosity(S, fin, pcol, att, Nb, E);
+	} else {
+		E[0] = pc.r * (fin->ambient.r * rf->ambient_light.r + fin->emission.r) * att;
+		E[1] = pc.g * (fin->ambient.g * rf->ambient_light.g + fin->emission.g) * att;
+		E[2] = pc.b * (fin->ambient.b * rf->ambient_light.b + fin->emission.b) * att;
+	}
 	for (size_t i = 0; i < rf->nlights; i++)
 		if (S->c->lights[i].on)
 			layer_light(S, fin, i, Nb, att, pcol, E);
@@ -561,7 +609,7 @@ static bool shade_transmit(struct shading *S)
 		 * continued ray), but stops at max_trace_level all the same:
 		 * with max_trace_level 1 nothing is seen through a surface */
 		vec3 org = offset_by(P, Ng, D, S->ofs);
-		if (si->level < c->rf->max_trace_level)
+		if (si->level < c->max_level)
 			T = trace_level(c, org, D, si->level, tw, si->type, &nc, &depth);
 	} else {
 		/* a perturbed top normal may face away from the ray (POV-Ray) */
@@ -644,7 +692,11 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.nrel = shade_nrel(si, S.o);
 	S.Ntop = S.bump && tx->layers[0].nrm ? normal_perturb(tx->layers[0].nrm, S.Nl, S.Q) : S.Nl;
 	size_t nlay = tx->n < MAX_LAYERS ? tx->n : MAX_LAYERS;
-	double adc = rf->adc_bailout;
+	double adc = c->adc;
+	S.rad = c->rad && c->rad->depth < c->rad->sh->set.recursion_limit;
+	S.rad_done = S.rad_back_done = false;
+	memset(S.amb, 0, sizeof S.amb);
+	memset(S.amb_back, 0, sizeof S.amb_back);
 	size_t l;
 	for (l = 0; l < nlay && S.trans > adc; l++)
 		shade_layer(&S, l);
