@@ -191,7 +191,7 @@ enum feature_kind {
 	X(ambient_light, GLOBAL, 1) \
 	X(irid_wavelength, GLOBAL, 1) \
 	X(photons, GLOBAL, 0) \
-	X(radiosity, GLOBAL, 0) \
+	X(radiosity, GLOBAL, 1) \
 	X(mm_per_unit, GLOBAL, 0) \
 	/* object modifiers */ \
 	X(no_shadow, OBJECT_MOD, 1) \

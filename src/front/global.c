@@ -447,7 +447,7 @@ static void rad_item(struct front *F, struct tv t, bool *min_set, bool *max_set)
 	case KW_load_file:
 	case KW_save_file:
 		(void)parse_string(F);
-		warn_at(F, tloc(t.t), "radiosity '%s' is ignored, as in POV-Ray 3.7 (there it is a command-line option)",
+		warn_at(F, tloc(t.t), "radiosity '%s' is not modelled: ignored, as POV-Ray 3.7 ignores it in a scene",
 			tok_text(t));
 		break;
 	default: fail_expected(F, t, "a radiosity item or '}'");
