@@ -470,7 +470,7 @@ static void layer_reflectivity(struct shading *S, size_t l, const struct finish 
 
 /* radiosity's ambient light on a layer (once per hit, at the first layer
  * it matters to; the back for diffuse_back), and the emission, into E */
-static void shade_radiosity(struct shading *S, const struct finish *fin, const double pc[3], double att,
+static TEX_COLD void shade_radiosity(struct shading *S, const struct finish *fin, const double pc[3], double att,
 			    vec3 Nb, double E[3])
 {
 	struct tctx *c = S->c;
@@ -521,15 +521,12 @@ static void shade_layer(struct shading *S, size_t l)
 	S->Nref[l] = Nb;
 	double att = rf->version >= 370 ? 1 - pc.f - pc.t : 1 - (pc.f * max3(pc.r, pc.g, pc.b) + pc.t);
 	double E[3];
+	E[0] = pc.r * (fin->ambient.r * rf->ambient_light.r + fin->emission.r) * att;
+	E[1] = pc.g * (fin->ambient.g * rf->ambient_light.g + fin->emission.g) * att;
+	E[2] = pc.b * (fin->ambient.b * rf->ambient_light.b + fin->emission.b) * att;
 	double pcol[3] = { pc.r, pc.g, pc.b };
-	if (S->c->rad) {
-		/* 3.7 ignores ambient under radiosity */
+	if (S->c->rad) /* E anew: 3.7 ignores ambient under radiosity */
 		shade_radiosity(S, fin, pcol, att, Nb, E);
-	} else {
-		E[0] = pc.r * (fin->ambient.r * rf->ambient_light.r + fin->emission.r) * att;
-		E[1] = pc.g * (fin->ambient.g * rf->ambient_light.g + fin->emission.g) * att;
-		E[2] = pc.b * (fin->ambient.b * rf->ambient_light.b + fin->emission.b) * att;
-	}
 	for (size_t i = 0; i < rf->nlights; i++)
 		if (S->c->lights[i].on)
 			layer_light(S, fin, i, Nb, att, pcol, E);
@@ -693,10 +690,13 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.Ntop = S.bump && tx->layers[0].nrm ? normal_perturb(tx->layers[0].nrm, S.Nl, S.Q) : S.Nl;
 	size_t nlay = tx->n < MAX_LAYERS ? tx->n : MAX_LAYERS;
 	double adc = c->adc;
-	S.rad = c->rad && c->rad->depth < c->rad->sh->set.recursion_limit;
-	S.rad_done = S.rad_back_done = false;
-	memset(S.amb, 0, sizeof S.amb);
-	memset(S.amb_back, 0, sizeof S.amb_back);
+	S.rad = false;
+	if (c->rad) {
+		S.rad = c->rad->depth < c->rad->sh->set.recursion_limit;
+		S.rad_done = S.rad_back_done = false;
+		memset(S.amb, 0, sizeof S.amb);
+		memset(S.amb_back, 0, sizeof S.amb_back);
+	}
 	size_t l;
 	for (l = 0; l < nlay && S.trans > adc; l++)
 		shade_layer(&S, l);
