@@ -76,6 +76,8 @@ static int level_of(double r)
 {
 	if (!(r > 0))
 		return LEVEL_MIN;
+	if (!(r < 0x1p30))
+		return LEVEL_MAX;
 	int e;
 	(void)frexp(2 * r, &e); /* 2r < 2^e */
 	return e < LEVEL_MIN ? LEVEL_MIN : e > LEVEL_MAX ? LEVEL_MAX : e;
