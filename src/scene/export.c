@@ -682,6 +682,8 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 	if (ob->flags & OBJ_NO_IMAGE) fputs(" no_image", o);
 	if (ob->flags & OBJ_NO_REFLECTION) fputs(" no_reflection", o);
 	if (ob->flags & OBJ_DOUBLE_ILLUMINATE) fputs(" double_illuminate", o);
+	if (ob->flags & OBJ_NO_RADIOSITY) fputs(" no_radiosity", o);
+	if (ob->rad_importance > 0) fprintf(o, " radiosity { importance " G " }", (double)ob->rad_importance);
 	fputs("\n", o);
 }
 
@@ -960,6 +962,21 @@ static void wlight(FILE *o, const struct light *l)
 	fputs("\n}\n", o);
 }
 
+/* global_settings { radiosity { } }: every setting, as read */
+static void wradiosity(FILE *o, const struct rad_settings *r)
+{
+	if (!r->on)
+		return;
+	fprintf(o, " radiosity { brightness " G " count %d, %d error_bound " G " gray_threshold " G, r->brightness,
+		r->count, r->pool, r->error_bound, r->gray_threshold);
+	fprintf(o, " low_error_factor " G " minimum_reuse " G " maximum_reuse " G " nearest_count %d",
+		r->low_error_factor, r->minimum_reuse, r->maximum_reuse, r->nearest_count);
+	fprintf(o, " recursion_limit %d max_sample " G " adc_bailout " G " normal %s always_sample %s",
+		r->recursion_limit, r->max_sample, r->adc_bailout, r->normal ? "on" : "off",
+		r->always_sample ? "on" : "off");
+	fprintf(o, " pretrace_start " G " pretrace_end " G " }", r->pretrace_start, r->pretrace_end);
+}
+
 bool scene_export_sdl(FILE *o, const struct scene *s)
 {
 	const struct camera *c = &s->camera;
@@ -978,7 +995,10 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 		fprintf(o, " number_of_waves %d", s->number_of_waves);
 	fputs(" irid_wavelength ", o);
 	wrgb(o, (struct colour){ s->irid_wavelength.x, s->irid_wavelength.y, s->irid_wavelength.z, 0, 0 });
+	wradiosity(o, &s->radiosity);
 	fputs(" }\n", o);
+	if (s->radiosity.importance != 1)
+		fprintf(o, "#default { radiosity { importance " G " } }\n", s->radiosity.importance);
 	if (s->has_background) {
 		fputs("background { ", o);
 		wc(o, s->background);
