@@ -362,6 +362,9 @@ void item_gs_radiosity(struct front *F, struct tv kw)
 	(void)kw;
 }
 
+/* strahl's bound on count and its pool (POV-Ray's is its memory) */
+#define RAD_COUNT_MAX 1000000
+
 /* a radiosity knob: its value, checked as POV-Ray checks it */
 static double rad_value(struct front *F, struct tv kw, double lo, double hi, bool lo_open, const char *what)
 {
@@ -412,8 +415,10 @@ static void rad_item(struct front *F, struct tv t, bool *min_set, bool *max_set)
 	case KW_pretrace_end: r->pretrace_end = rad_value(F, t, 0, 1, true, "greater than 0 and at most 1"); break;
 	case KW_brightness: r->brightness = rad_value(F, t, 0, HUGE_VAL, true, "positive"); break;
 	case KW_count:
-		r->count = (int)rad_value(F, t, 1, HUGE_VAL, false, "a positive number");
+		r->count = (int)rad_value(F, t, 1, RAD_COUNT_MAX, false, "a positive number up to 1000000 in strahl");
 		v = rad_second(F);
+		if (v > RAD_COUNT_MAX)
+			fail_at(F, tloc(t.t), "radiosity count's second value (the direction pool) must be at most 1000000 in strahl");
 		r->pool = v < 0 ? (r->count > 1600 ? r->count : 1600) : (int)v;
 		if (r->pool < r->count)
 			fail_at(F, tloc(t.t), "radiosity count can not be more than its second value (the direction pool)");
