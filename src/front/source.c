@@ -9,6 +9,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include "front/inccache.h"
 #include "front/parse_int.h"
 
 #define MAP_MIN ((size_t)1 << 20)
@@ -248,10 +249,10 @@ void src_free(struct srcfile *f)
 	free(f->tok);
 }
 
-unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file)
+/* the next file index, for path and its text */
+static unsigned file_slot(struct front *F, const char *path, char *text, size_t len, bool mapped)
 {
 	unsigned idx;
-	struct lex_out lo;
 	if (F->src.nfiles == F->src.capfiles) {
 		F->src.capfiles = F->src.capfiles ? F->src.capfiles * 2 : 16;
 		F->src.files = xrealloc(F->src.files, F->src.capfiles * sizeof *F->src.files);
@@ -267,6 +268,13 @@ unsigned add_file(struct front *F, const char *path, char *text, size_t len, boo
 	F->src.dfiles[idx].name = F->src.files[idx].path;
 	F->src.dfiles[idx].text = text;
 	F->src.dfiles[idx].len = len;
+	return idx;
+}
+
+unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file)
+{
+	unsigned idx = file_slot(F, path, text, len, mapped);
+	struct lex_out lo;
 	if (main_file) {
 		F->src.sfile = idx;
 		F->src.shi = SIZE_MAX;
@@ -496,6 +504,52 @@ void add_dep(struct front *F, const char *path)
 	pset_add(F->arena, &F->src.dset, (const char *const *)r->deps, sizeof *r->deps, r->ndeps - 1);
 }
 
+static bool same_stat(const struct stat *a, const struct stat *b)
+{
+	return a->st_dev == b->st_dev && a->st_ino == b->st_ino && a->st_size == b->st_size &&
+	       a->st_mtim.tv_sec == b->st_mtim.tv_sec && a->st_mtim.tv_nsec == b->st_mtim.tv_nsec &&
+	       a->st_ctim.tv_sec == b->st_ctim.tv_sec && a->st_ctim.tv_nsec == b->st_ctim.tv_nsec;
+}
+
+/* An include file not read yet in this compilation: its tokens from the
+ * process's cache (inccache.h) while a stat() of it says it is what the
+ * cache read, otherwise read and lexed (and kept when it lexed cleanly and
+ * did not change meanwhile).  Its index. */
+static unsigned include_file(struct front *F, char *path, const char *named, struct src_loc at)
+{
+	struct stat st, st2;
+	bool have = stat(path, &st) == 0 && S_ISREG(st.st_mode);
+	char *text;
+	size_t len;
+	int before = F->err.diag.nerrors;
+	bool mapped;
+	unsigned idx;
+	struct token *tok;
+	size_t ntok;
+	if (have && inc_cache_get(path, &st, (unsigned)F->src.nfiles, F->arena, F->names, &text, &len, &tok,
+				  &ntok)) {
+		add_dep(F, path);
+		idx = file_slot(F, path, text, len, false);
+		F->src.files[idx].tok = tok;
+		F->src.files[idx].ntok = ntok;
+		return idx;
+	}
+	if (!read_all(path, &text, &len, &mapped)) {
+		const char *why = read_error(path, errno);
+		free(path);
+		fail_at(F, at, "cannot open include file '%s': %s", named, why);
+	}
+	add_dep(F, path);
+	idx = add_file(F, path, text, len, mapped, false);
+	if (F->err.diag.nerrors > before) {
+		free(path);
+		fail_silent(F);
+	}
+	if (have && stat(path, &st2) == 0 && same_stat(&st, &st2))
+		inc_cache_put(path, &st, text, len, F->src.files[idx].tok, F->src.files[idx].ntok);
+	return idx;
+}
+
 void dir_include(struct front *F, struct src_loc at)
 {
 	struct lstr *s = parse_string(F);
@@ -530,23 +584,8 @@ void dir_include(struct front *F, struct src_loc at)
 		      path);
 	if (i != SIZE_MAX)
 		idx = (unsigned)i;
-	if (idx == F->src.nfiles) {
-		char *text;
-		size_t len;
-		int before = F->err.diag.nerrors;
-		bool mapped;
-		if (!read_all(path, &text, &len, &mapped)) {
-			const char *why = read_error(path, errno);
-			free(path);
-			fail_at(F, at, "cannot open include file '%s': %s", s->s, why);
-		}
-		add_dep(F, path);
-		idx = add_file(F, path, text, len, mapped, false);
-		if (F->err.diag.nerrors > before) {
-			free(path);
-			fail_silent(F);
-		}
-	}
+	if (idx == F->src.nfiles)
+		idx = include_file(F, path, s->s, at);
 	free(path);
 	F->lim.include_depth++;
 	rd_push(F, RD_FILE, idx, 0, F->src.files[idx].ntok, at);
