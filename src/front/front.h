@@ -69,6 +69,7 @@ struct srcfile {
 	struct token *tok;
 	size_t ntok;
 	bool mapped;     /* text is mapped (src_free) */
+	bool cached;     /* text and tok came from the include cache (inccache.h) */
 };
 
 enum reader_kind { RD_FILE, RD_MACRO };

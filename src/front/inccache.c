@@ -30,6 +30,64 @@ static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static struct entry **tab;
 static size_t cap, count, total, nhits, nmisses;
 
+/* The copies a hit hands out come back here when their compilation ends
+ * (inc_cache_recycle) and serve the next hit: fresh memory for them would
+ * cost a page fault each 4 KiB in every compilation (glibc gives the freed
+ * blocks of a finished compilation back to the system), more than the
+ * copy itself. */
+#define POOL_N 64
+#define POOL_BYTES ((size_t)64 << 20)
+static struct { void *p; size_t n; } pool[POOL_N];
+static size_t npool, pool_bytes;
+
+/* a block of at least n bytes (lock held) */
+static void *take(size_t n)
+{
+	size_t i, best = SIZE_MAX;
+	void *p;
+	for (i = 0; i < npool; i++)
+		if (pool[i].n >= n && pool[i].n / 2 <= n && (best == SIZE_MAX || pool[i].n < pool[best].n))
+			best = i;
+	if (best == SIZE_MAX)
+		return xmalloc(n ? n : 1);
+	p = pool[best].p;
+	pool_bytes -= pool[best].n;
+	pool[best] = pool[--npool];
+	return p;
+}
+
+/* under ASan a block goes back to the allocator: a stale pointer into a
+ * finished compilation's tokens is then found, not read */
+#if defined(__SANITIZE_ADDRESS__)
+#define POOL_OFF 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define POOL_OFF 1
+#endif
+#endif
+#ifndef POOL_OFF
+#define POOL_OFF 0
+#endif
+
+void inc_cache_recycle(void *p, size_t n)
+{
+	if (!p)
+		return;
+	if (POOL_OFF) {
+		free(p);
+		return;
+	}
+	pthread_mutex_lock(&lock);
+	if (npool < POOL_N && pool_bytes + n <= POOL_BYTES) {
+		pool[npool].p = p;
+		pool[npool++].n = n;
+		pool_bytes += n;
+		p = NULL;
+	}
+	pthread_mutex_unlock(&lock);
+	free(p);
+}
+
 static size_t str_hash(const char *s)
 {
 	size_t h = 2166136261u;
@@ -83,10 +141,10 @@ bool inc_cache_get(const char *path, const struct stat *st, unsigned file, struc
 		return false;
 	}
 	nhits++;
-	*text = xmalloc(e->len + 1);
+	*text = take(e->len + 1);
 	memcpy(*text, e->text, e->len + 1);
 	*len = e->len;
-	t = xmalloc(e->ntok * sizeof *t);
+	t = take(e->ntok * sizeof *t);
 	memcpy(t, e->tok, e->ntok * sizeof *t);
 	map = xmalloc((e->nnames ? e->nnames : 1) * sizeof *map);
 	for (i = 0; i < e->nnames; i++)
@@ -286,6 +344,9 @@ void inc_cache_clear(void)
 	}
 	free(tab);
 	tab = NULL;
+	for (i = 0; i < npool; i++)
+		free(pool[i].p);
+	npool = pool_bytes = 0;
 	cap = count = total = nhits = nmisses = 0;
 	pthread_mutex_unlock(&lock);
 }

@@ -32,6 +32,8 @@
  * file index file, names interned in names, strings in a) are a copy. */
 bool inc_cache_get(const char *path, const struct stat *st, unsigned file, struct arena *a,
 		   struct names *names, char **text, size_t *len, struct token **tok, size_t *ntok);
+/* a hit's text or tokens (n bytes), when its compilation is done with them */
+void inc_cache_recycle(void *p, size_t n);
 /* keep path's text and tokens (lexed without error from what st describes) */
 void inc_cache_put(const char *path, const struct stat *st, const char *text, size_t len,
 		   const struct token *tok, size_t ntok);

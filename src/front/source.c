@@ -242,6 +242,11 @@ bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 
 void src_free(struct srcfile *f)
 {
+	if (f->cached) {
+		inc_cache_recycle(f->text, f->len + 1);
+		inc_cache_recycle(f->tok, f->ntok * sizeof *f->tok);
+		return;
+	}
 	if (f->mapped)
 		lex_unmap_text(f->text, f->len);
 	else
@@ -265,6 +270,7 @@ static unsigned file_slot(struct front *F, const char *path, char *text, size_t 
 	F->src.files[idx].text = text;
 	F->src.files[idx].len = len;
 	F->src.files[idx].mapped = mapped;
+	F->src.files[idx].cached = false;
 	F->src.dfiles[idx].name = F->src.files[idx].path;
 	F->src.dfiles[idx].text = text;
 	F->src.dfiles[idx].len = len;
@@ -532,6 +538,7 @@ static unsigned include_file(struct front *F, char *path, const char *named, str
 		idx = file_slot(F, path, text, len, false);
 		F->src.files[idx].tok = tok;
 		F->src.files[idx].ntok = ntok;
+		F->src.files[idx].cached = true;
 		return idx;
 	}
 	if (!read_all(path, &text, &len, &mapped)) {
