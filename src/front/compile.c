@@ -96,6 +96,15 @@ static void apply_defines(struct front *F)
 	}
 }
 
+/* What a scene on standard input may hold at most: it has no size to check
+ * before it is read, and one that never ends (/dev/zero) must stop. */
+#define STDIN_MAX ((size_t)64 << 20)
+
+static size_t stdin_limit(const struct compile_opts *o)
+{
+	return o->limits.max_memory && o->limits.max_memory < STDIN_MAX ? o->limits.max_memory : STDIN_MAX;
+}
+
 static void compile_run(struct job *job)
 {
 	const struct compile_opts *o = job->o;
@@ -133,10 +142,16 @@ static void compile_run(struct job *job)
 		text = xmalloc(len + 1);
 		memcpy(text, o->text, len);
 		text[len] = 0;
-	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped)) {
+	} else if (!read_all(o->path ? o->path : "-", &text, &len, &mapped, stdin_limit(o))) {
 		struct src_loc none = { 0, 0, 0 };
-		diag_msg(&F->err.diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
-			 read_error(o->path ? o->path : "-", errno));
+		if (errno == EFBIG)
+			diag_msg(&F->err.diag, DIAG_ERROR, none,
+				 "standard input holds more than %zu MiB, the most a scene read from it may have "
+				 "(%s; name a file instead: a file may be of any size)", stdin_limit(o) >> 20,
+				 stdin_limit(o) < STDIN_MAX ? "the limit of --max-memory" : "at most 64 MiB, less with --max-memory");
+		else
+			diag_msg(&F->err.diag, DIAG_ERROR, none, "cannot open '%s': %s", o->path ? o->path : "-",
+				 read_error(o->path ? o->path : "-", errno));
 		r->io_error = true;
 		r->nerrors = 1;
 		scene_free(F->scene);

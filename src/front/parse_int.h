@@ -105,7 +105,9 @@ const char *tok_text(struct tv t);
 void front_eval_env(struct front *F);
 
 /* source.c */
-bool read_all(const char *path, char **text, size_t *len, bool *mapped);
+/* limit: the most bytes read from what has no size (standard input, a
+ * pipe); more fail with errno EFBIG */
+bool read_all(const char *path, char **text, size_t *len, bool *mapped, size_t limit);
 /* why read_all(path) failed (errno e): what the path is when it is there
  * but no regular file (a directory, FIFO, device), else strerror(e) */
 const char *read_error(const char *path, int e);

@@ -177,7 +177,7 @@ const char *read_error(const char *path, int e)
 	return strerror(e);
 }
 
-bool read_all(const char *path, char **text, size_t *len, bool *mapped)
+bool read_all(const char *path, char **text, size_t *len, bool *mapped, size_t limit)
 {
 	FILE *f;
 	char *buf = NULL;
@@ -225,6 +225,13 @@ bool read_all(const char *path, char **text, size_t *len, bool *mapped)
 		n += k;
 		if (k == 0)
 			break;
+		if (n > limit) { /* standard input that never ends (/dev/zero) */
+			if (f != stdin)
+				fclose(f);
+			free(buf);
+			errno = EFBIG;
+			return false;
+		}
 	}
 	if (ferror(f)) {
 		if (f != stdin)
@@ -541,7 +548,7 @@ static unsigned include_file(struct front *F, char *path, const char *named, str
 		F->src.files[idx].cached = true;
 		return idx;
 	}
-	if (!read_all(path, &text, &len, &mapped)) {
+	if (!read_all(path, &text, &len, &mapped, SIZE_MAX)) {
 		const char *why = read_error(path, errno);
 		free(path);
 		fail_at(F, at, "cannot open include file '%s': %s", named, why);

@@ -12,10 +12,15 @@
 
 #define G "%.17g"
 
+/* Indentation shows nesting up to IND_MAX levels and no deeper: a line's
+ * indentation is then bounded and the output linear in the scene (8,000
+ * nested unions wrote 451 MB with two blanks a level). */
+#define IND_MAX 16
+
 static void ind(FILE *o, int d)
 {
-	while (d-- > 0)
-		fputs("  ", o);
+	static const char blanks[] = "                                "; /* 2 * IND_MAX */
+	fputs(blanks + 2 * (IND_MAX - (d < IND_MAX ? (d > 0 ? d : 0) : IND_MAX)), o);
 }
 
 static void wv(FILE *o, vec3 v)
@@ -219,6 +224,41 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 	}
 }
 
+/* a map block, " KW { [v E] ... }": entry i's value is value(m, i), its
+ * body what entry(o, m, i) writes */
+static void wmap(FILE *o, const char *kw, const void *m, size_t n, double (*value)(const void *, size_t),
+		 void (*entry)(FILE *, const void *, size_t))
+{
+	fprintf(o, " %s {", kw);
+	for (size_t i = 0; i < n; i++) {
+		fprintf(o, " [" G " ", value(m, i));
+		entry(o, m, i);
+		fputs("]", o);
+	}
+	fputs(" }", o);
+}
+
+static double pmap_value(const void *m, size_t i)
+{
+	return ((const struct pigment *)m)->map->e[i].value;
+}
+
+static void pmap_colour(FILE *o, const void *m, size_t i)
+{
+	wc(o, ((const struct pigment *)m)->map->e[i].colour);
+}
+
+/* entries carry their complete transforms: written relative to the map's
+ * pigment's, which POV-Ray applies to them as well */
+static void pmap_pigment(FILE *o, const void *m, size_t i)
+{
+	const struct pigment *p = m;
+	if (p->map->e[i].pigment)
+		wpigment_entry(o, p->map->e[i].pigment, p->trans);
+	else
+		wc(o, p->map->e[i].colour);
+}
+
 static void wpattern_body(FILE *o, const struct pigment *p)
 {
 	static const char *const waves[] = { "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
@@ -234,24 +274,9 @@ static void wpattern_body(FILE *o, const struct pigment *p)
 	if (mapped && p->map && pigs) {
 		/* entries carry their complete transforms: written relative to
 		 * this pigment's, which POV-Ray applies to them as well */
-		fputs(" pigment_map {", o);
-		for (i = 0; i < p->map->n; i++) {
-			fprintf(o, " [" G " ", p->map->e[i].value);
-			if (p->map->e[i].pigment)
-				wpigment_entry(o, p->map->e[i].pigment, p->trans);
-			else
-				wc(o, p->map->e[i].colour);
-			fputs("]", o);
-		}
-		fputs(" }", o);
+		wmap(o, "pigment_map", p, p->map->n, pmap_value, pmap_pigment);
 	} else if (mapped && p->map) {
-		fputs(" color_map {", o);
-		for (i = 0; i < p->map->n; i++) {
-			fprintf(o, " [" G " ", p->map->e[i].value);
-			wc(o, p->map->e[i].colour);
-			fputs("]", o);
-		}
-		fputs(" }", o);
+		wmap(o, "color_map", p, p->map->n, pmap_value, pmap_colour);
 	}
 	if (mapped) {
 		fprintf(o, " frequency " G " phase " G, p->frequency, p->phase);
@@ -351,15 +376,19 @@ static void wnormal(FILE *o, const struct normal *n, const struct xform *obj);
 
 static void wnormal_body(FILE *o, const struct normal *n, const struct xform *obj);
 
+static double nmap_value(const void *m, size_t i)
+{
+	return ((const struct normal *)m)->map[i].value;
+}
+
+static void nmap_entry(FILE *o, const void *m, size_t i)
+{
+	wnormal_body(o, ((const struct normal *)m)->map[i].normal, NULL);
+}
+
 static void wnormal_map(FILE *o, const struct normal *n)
 {
-	fputs(" normal_map {", o);
-	for (size_t i = 0; i < n->nmap; i++) {
-		fprintf(o, " [" G " ", n->map[i].value);
-		wnormal_body(o, n->map[i].normal, NULL);
-		fputs("]", o);
-	}
-	fputs(" }", o);
+	wmap(o, "normal_map", n, n->nmap, nmap_value, nmap_entry);
 }
 
 /* the inside of normal { }, or of a normal_map entry (obj NULL: its
@@ -530,6 +559,18 @@ static void wlayer(FILE *o, const struct texture_layer *y, const struct xform *o
 /* a patterned texture's items: the pattern, its entries (with transforms
  * relative to the pattern's: POV-Ray evaluates them in its space), its
  * transform relative to outer */
+static double tmap_value(const void *m, size_t i)
+{
+	return ((const struct texture *)m)->map[i].value;
+}
+
+/* an entry's transform is relative to the pattern's */
+static void tmap_entry(FILE *o, const void *m, size_t i)
+{
+	const struct texture *t = m;
+	wtex_body(o, t->map[i].tex, t->pattern->trans);
+}
+
 static void wtex_patterned(FILE *o, const struct texture *t, const struct xform *outer)
 {
 	const struct pigment *p = t->pattern;
@@ -542,13 +583,7 @@ static void wtex_patterned(FILE *o, const struct texture *t, const struct xform 
 			fputs(" }", o);
 		}
 	} else {
-		fputs(" texture_map {", o);
-		for (size_t i = 0; i < t->nmap; i++) {
-			fprintf(o, " [" G " ", t->map[i].value);
-			wtex_body(o, t->map[i].tex, in);
-			fputs("]", o);
-		}
-		fputs(" }", o);
+		wmap(o, "texture_map", t, t->nmap, tmap_value, tmap_entry);
 	}
 	wpattern_body(o, p);
 	if (outer)

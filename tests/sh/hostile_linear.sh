@@ -73,5 +73,26 @@ if mkfifo "$T/fifo.inc" 2>/dev/null; then
 	refused "cannot read include file 'fifo.inc': it is a FIFO, not a regular file" incfifo.scene
 	refused "cannot open 'fifo.inc': it is a FIFO, not a regular file" fifo.inc
 fi
+# standard input that never ends: stops at its limit, with a message naming it
+out=$(timeout 60 "$STRAHL" check --max-memory 8 - < /dev/zero 2>&1); rc=$?
+[ "$rc" = 3 ] || fail "check - < /dev/zero: exit $rc"
+printf '%s' "$out" | grep -qF "standard input holds more than 8 MiB" || fail "check - < /dev/zero: '$out'"
+printf '%s' "$out" | grep -qF -- "--max-memory" || fail "check - < /dev/zero names no option: '$out'"
+out=$(echo 'sphere { 0, 1 }' | "$STRAHL" check --max-memory 8 - 2>&1) || fail "a scene on standard input: $out"
+
+# export: output linear in the nesting (indentation is bounded), and the
+# deep file reads back
+nest() { # N file
+	awk -v n="$1" 'BEGIN { for (i = 0; i < n; i++) printf "union { sphere { 0, 1 } "
+		for (i = 0; i < n; i++) printf "}"; print "" }' > "$2"
+}
+nest 1000 "$T/n1.scene"
+nest 8000 "$T/n8.scene"
+"$STRAHL" export --max-nesting 100000 -o "$T/n1.pov" "$T/n1.scene" 2>"$T/err" || fail "export of 1000 unions: $(cat "$T/err")"
+"$STRAHL" export --max-nesting 100000 -o "$T/n8.pov" "$T/n8.scene" 2>"$T/err" || fail "export of 8000 unions: $(cat "$T/err")"
+a=$(wc -c < "$T/n1.pov"); b=$(wc -c < "$T/n8.pov")
+[ "$b" -lt $((9 * a)) ] || fail "export: 1000 nested unions $a bytes, 8000: $b bytes (not linear)"
+"$STRAHL" check --max-nesting 100000 "$T/n8.pov" 2>"$T/err" || fail "the exported 8000 unions do not read back: $(head -n 3 "$T/err")"
+
 [ $fails -eq 0 ] && echo "hostile_linear: ok"
 [ $fails -eq 0 ]
