@@ -40,7 +40,7 @@ static const char mpi_help[] =
 	"  -h, --help     show this help\n"
 	"      --version  show the version\n\n"
 	"Exit status: 0 success, 1 errors in the scene, 2 usage errors,\n"
-	"3 I/O or system errors, 130 interrupted.\n";
+	"3 I/O or system errors, 128+N stopped by signal N (130 SIGINT, 143 SIGTERM).\n";
 
 int compile_everywhere(struct mpi_job *m, struct compile_result *cr, bool check_only)
 {
@@ -189,5 +189,5 @@ int main(int argc, char **argv)
 		rc = EXIT_USAGE;
 	}
 	MPI_Finalize();
-	return rc;
+	return app_exit_status(rc); /* 128 + the signal, as strahl */
 }

@@ -196,7 +196,7 @@ int round_run(struct mpi_job *m, struct round *r)
 				"without it; no unfinished picture was written\n", progname);
 			fflush(NULL);
 			atomic_cleanup_all();
-			_exit(EXIT_INTERRUPTED);
+			_exit(app_exit_status(EXIT_INTERRUPTED));
 		}
 	} else {
 		worker_main(r);

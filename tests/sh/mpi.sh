@@ -148,4 +148,16 @@ wait $mp; rc=$?
 grep -q "strahl-mpi: interrupted; '.*out.png' was not written" "$T/term.log" || fail "SIGTERM: $(cat "$T/term.log")"
 [ "$(cat "$T/out.png")" = old ] || fail "SIGTERM: the output file was replaced"
 ls -a "$T" | grep -q '\.tmp' && fail "SIGTERM left a temporary file: $(ls -a "$T")"
+# a signal to the one rank: 128 + its number, as strahl (it was 130 for every signal)
+for sw in "TERM 143" "INT 130"; do
+	sig=${sw% *} want=${sw#* }
+	mpirun --oversubscribe --allow-run-as-root -np 1 "$SM" render $SLOW -o "$T/out.png" "$T/grid.pov" > "$T/sig.log" 2>&1 &
+	mp=$!
+	r0=$(rank_pid $mp 0)
+	[ -n "$r0" ] || { kill $mp; fail "rank 0 never started"; }
+	sleep 2
+	kill -$sig "$r0"
+	wait $mp; rc=$?
+	[ $rc = $want ] || fail "SIG$sig to the rank: exit $rc, not $want ($(cat "$T/sig.log"))"
+done
 echo "mpi: ok"
