@@ -41,6 +41,9 @@ struct render_stats {
 	double seconds_render;
 	uint64_t rays_camera, rays_shadow, rays_reflected, rays_refracted;
 	uint64_t tests_bvh_node, tests_primitive;
+	/* rays cut short because a render thread's stack ran out (black, as
+	 * at max_trace_level); the stacks are sized so that this stays 0 */
+	uint64_t stack_cuts;
 	size_t bytes_render_form;
 	unsigned features; /* what the lowered scene uses (enum render_feature) */
 };

@@ -227,6 +227,7 @@ static void add_stats(struct frame_times *ft, const struct render_stats *st)
 	ft->st.rays_refracted += st->rays_refracted;
 	ft->st.tests_bvh_node += st->tests_bvh_node;
 	ft->st.tests_primitive += st->tests_primitive;
+	ft->st.stack_cuts += st->stack_cuts;
 	ft->st.bytes_render_form = st->bytes_render_form;
 }
 
@@ -255,6 +256,10 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 	lower_free(rf);
 	ft->render += now_seconds() - t1;
 	add_stats(ft, &st);
+	if (rendered && st.stack_cuts)
+		fprintf(stderr, "%s: warning: %llu rays were cut short where a render thread's stack ran out "
+			"(black there, as at max_trace_level); a larger OMP_STACKSIZE gives them room\n",
+			progname, (unsigned long long)st.stack_cuts);
 	if (pr.shown)
 		stream_write(&j->streams, STREAM_RENDER, "\n", 1);
 	int rc = 0;

@@ -586,6 +586,7 @@ static void render_worker(void *arg, int thread)
 	T->st->rays_refracted += tc.rays_refracted;
 	T->st->tests_bvh_node += tc.tests_node;
 	T->st->tests_primitive += tc.tests_prim;
+	T->st->stack_cuts += tc.stack_cuts;
 	pthread_mutex_unlock(&T->lock);
 }
 

@@ -524,8 +524,10 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	*depth = INFINITY;
 	if (level > c->rf->max_trace_level || weight < c->rf->adc_bailout)
 		return black;
-	if ((uintptr_t)trace_stack_here() < c->stack_floor)
+	if ((uintptr_t)trace_stack_here() < c->stack_floor) {
+		c->stack_cuts++; /* reported after the render (render_stats) */
 		return black;
+	}
 	struct hit h;
 	/* fog acts on rays travelling through the atmosphere: inside hollow
 	 * objects only (POV-Ray's hollow ray) */

@@ -58,6 +58,7 @@ struct tctx {
 	 * is cut as at max_trace_level (render.c sizes the stacks so that no
 	 * depth the limits allow reaches it) */
 	uintptr_t stack_floor;
+	uint64_t stack_cuts; /* rays cut there (render_stats.stack_cuts) */
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);

@@ -5,15 +5,10 @@
 # size and the limit (--max-pixels of compare and merge); a stream longer
 # than any picture within the limit (/dev/zero) is not read to the end; what
 # compare prints is checked (a full device, a closed pipe: exit 3).
-set -u
-STRAHL=${STRAHL:-build/strahl}
-case $STRAHL in /*) ;; *) STRAHL=$(pwd)/$STRAHL ;; esac
+. "$(dirname "$0")/lib/prelude.sh"
 [ -x "$STRAHL" ] || { echo "no strahl binary at $STRAHL" >&2; exit 1; }
-T=$(mktemp -d /tmp/strahl-cmplim-XXXXXX) || exit 1
-trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
-fail=0
-bad() { echo "FAIL $*"; fail=1; }
+bad() { fail "$@"; }
 convert -size 32x24 xc:gray50 a.png || exit 1
 # a sanitizer build reserves terabytes of shadow memory at start, so no
 # ulimit -v there: ASan's own limits cap each allocation and the resident
@@ -85,4 +80,4 @@ out=$("$STRAHL" compare --json a.png a.png 2>&1 >/dev/full); rc=$?
 	bad "compare --json > /dev/full: exit $rc: $out"
 { sleep 0.3; "$STRAHL" compare a.png a.png 2>err; echo $? > rc; } | true
 [ "$(cat rc)" = 3 ] && grep -qF "standard output: Broken pipe" err || bad "compare | closed pipe: exit $(cat rc): $(cat err)"
-exit $fail
+[ $fails -eq 0 ]

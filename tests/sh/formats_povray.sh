@@ -8,20 +8,14 @@
 # the PPM and HDR data after their header, the JPEG data from its first
 # quantisation table on.  Then every reader and writer under allocation
 # fault injection: out of memory is always the message and exit 3.
-set -u
-STRAHL=${STRAHL:-build/strahl}
 ROOT=${ROOT:-$(pwd)}
-case $STRAHL in /*) ;; *) STRAHL=$(pwd)/$STRAHL ;; esac
 if ! command -v povray >/dev/null 2>&1; then
 	echo "formats_povray: skipped (no povray)"
 	exit 0
 fi
-T=$(mktemp -d /tmp/strahl-formats-XXXXXX) || exit 1
-trap 'rm -rf "$T"' EXIT
+. "$(dirname "$0")/lib/prelude.sh"
 cd "$T" || exit 1
 cp "$ROOT/tests/formats/g.pov" "$ROOT/tests/formats/leg.pov" . || exit 1
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 ok() { echo "ok   $*"; }
 export LC_ALL=C
 

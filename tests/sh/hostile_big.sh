@@ -2,11 +2,7 @@
 # Huge and hostile inputs end in a located error within seconds, never a
 # crash: 200,000 nested braces, a 10 MB random file, nested includes past the
 # limit, an enormous picture size.
-set -u
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
 run() { # want-status message-substring file [options]
 	want=$1; msg=$2; f=$3; shift 3
 	out=$(cd "$T" && timeout 30 "$STRAHL" check "$@" "$f" 2>&1); rc=$?

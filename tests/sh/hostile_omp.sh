@@ -11,8 +11,7 @@
 # When neither limit produces the failure on this machine (a libgomp that
 # reserves stacks lazily, say), it says SKIP for that part and still checks
 # the normal path.
-set -u
-STRAHL=${STRAHL:-build/strahl}
+. "$(dirname "$0")/lib/prelude.sh"
 # a sanitizer build reserves terabytes of shadow memory at start (no ulimit -v)
 if grep -q __asan_init "$STRAHL" 2>/dev/null; then
 	echo "hostile_omp: SKIP the limits for a sanitizer build ($STRAHL)"
@@ -20,10 +19,6 @@ if grep -q __asan_init "$STRAHL" 2>/dev/null; then
 else
 	NOLIMIT=0
 fi
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 MSG="strahl: error: cannot start the render threads (out of memory); try --threads 1"
 
 printf 'camera { location -3*z look_at 0 }\nlight_source { <2, 4, -3> color rgb 1 }\nsphere { 0, 1 pigment { rgb <1, 0.5, 0.2> } }\n' > "$T/one.scene"

@@ -9,8 +9,7 @@
 #      check` and a `strahl compare` (PNG reading).  The only failure is
 #      memory, so every message must say so: "out of memory" (or the
 #      system's words for ENOMEM), never libpng's "too many text chunks".
-set -u
-STRAHL=${STRAHL:-build/strahl}
+. "$(dirname "$0")/lib/prelude.sh"
 ROOT=${ROOT:-$(pwd)}
 # a sanitizer build reserves terabytes of shadow memory at start (no ulimit -v)
 # and replaces malloc (no fault injection): the sanitizers check it instead
@@ -18,11 +17,7 @@ if grep -q __asan_init "$STRAHL" 2>/dev/null; then
 	echo "hostile_oom: skipped for a sanitizer build ($STRAHL)"
 	exit 0
 fi
-T=$(mktemp -d)
-trap 'rm -rf "$T"' EXIT
-fails=0
 known=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
 
 # ---- 1. address-space limits --------------------------------------------------
 cat > "$T/array.scene" <<'EOF'

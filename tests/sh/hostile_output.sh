@@ -2,11 +2,8 @@
 # Nothing lost (issue #8 part 5) through `strahl render`: an error, a full
 # disk, an unwritable folder and SIGINT/SIGTERM leave an existing picture
 # untouched and no temporary file; SIGINT stops a long render within a second.
-set -u
-T=$(mktemp -d)
-trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT
-fails=0
-fail() { echo "FAIL: $*"; fails=$((fails + 1)); }
+. "$(dirname "$0")/lib/prelude.sh"
+trap 'chmod -R u+w "$T" 2>/dev/null; rm -rf "$T"' EXIT # it makes read-only folders
 cat > "$T/ok.scene" <<'SC'
 camera { location <0,0,-3> look_at 0 }
 light_source { <1,2,-3> color rgb 1 }

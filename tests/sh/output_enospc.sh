@@ -5,22 +5,17 @@
 # mount namespace (needs root and unshare); elsewhere it only checks
 # /dev/full.  The picture is written by `strahl compare --diff`, which goes
 # through the same img_write as `strahl render -o`.
-set -u
-STRAHL=${STRAHL:-build/strahl}
-case $STRAHL in /*) ;; *) STRAHL=$(pwd)/$STRAHL ;; esac
+. "$(dirname "$0")/lib/prelude.sh"
 [ -x "$STRAHL" ] || { echo "no strahl binary at $STRAHL" >&2; exit 1; }
-T=$(mktemp -d /tmp/strahl-enospc-XXXXXX) || exit 1
-trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
 convert -size 256x192 xc:gray50 -seed 5 +noise Random a.png &&
 	convert -size 256x192 xc:gray50 -seed 6 +noise Random b.png || exit 1
-fail=0
 
 out=$("$STRAHL" compare --quiet --diff /dev/full a.png b.png 2>&1); rc=$?
 if [ "$rc" != 3 ] || ! printf '%s' "$out" | grep -qF "cannot write '/dev/full': No space left on device"; then
-	echo "FAIL /dev/full: exit $rc: $out"; fail=1
+	fail "/dev/full: exit $rc: $out"
 else echo "ok   /dev/full: $out"; fi
-[ -c /dev/full ] || { echo "FAIL /dev/full is no longer a device"; fail=1; }
+[ -c /dev/full ] || fail "/dev/full is no longer a device"
 
 if [ "$(id -u)" = 0 ] && command -v unshare >/dev/null 2>&1 &&
 	unshare -m sh -c "mount -t tmpfs -o size=16k tmpfs '$T' 2>/dev/null" 2>/dev/null; then
@@ -36,8 +31,8 @@ if [ "$(id -u)" = 0 ] && command -v unshare >/dev/null 2>&1 &&
 		[ -z "$(ls -A full | grep -v "^d.png$")" ] || { ls -la full; exit 5; }
 		exit 0' "$STRAHL"
 	rc=$?
-	if [ "$rc" = 0 ]; then echo "ok   full tmpfs"; else echo "FAIL full tmpfs (check $rc)"; fail=1; fi
+	if [ "$rc" = 0 ]; then echo "ok   full tmpfs"; else fail "full tmpfs (check $rc)"; fi
 else
 	echo "skip full tmpfs: needs root and mount namespaces"
 fi
-exit $fail
+[ $fails -eq 0 ]

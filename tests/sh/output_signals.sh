@@ -6,16 +6,10 @@
 # named one (STRAHL_TMPFILE=0); SIGKILL leaves nothing with O_TMPFILE; a
 # file size limit (ulimit -f, SIGXFSZ) is an I/O error with a message.
 # The signal is sent once the temporary file is open, seen in /proc.
-set -u
-STRAHL=${STRAHL:-build/strahl}
-case $STRAHL in /*) ;; *) STRAHL=$(pwd)/$STRAHL ;; esac
+. "$(dirname "$0")/lib/prelude.sh"
 [ -x "$STRAHL" ] || { echo "no strahl binary at $STRAHL" >&2; exit 1; }
-T=$(mktemp -d /tmp/strahl-sig-XXXXXX) || exit 1
-trap 'rm -rf "$T"' EXIT
 cd "$T" || exit 1
-fail=0
-nbad=0
-bad() { echo "FAIL $*"; fail=1; nbad=$((nbad + 1)); }
+bad() { fail "$@"; }
 # nothing but a background: the render is quick, the 16-bit RGBA encoding
 # of the picture takes a while
 printf 'background { rgb <0.2, 0.4, 0.6> }\n' > big.pov
@@ -41,7 +35,7 @@ try() {
 if [ "${SIGNAL_NAMED:-}" = 1 ]; then cases="0:HUP 0:QUIT 0:USR1 0:ALRM 0:INT"; else cases="1:INT 1:TERM 1:HUP 1:KILL"; fi
 for case in $cases; do
 	set -- "${case%%:*}" "${case#*:}"
-	before=$nbad
+	before=$fails
 	try "$1" "$2" 700
 	# written before the signal could land: once more, larger
 	[ "$sent" = 1 ] && [ "$rc" != 0 ] || try "$1" "$2" 1600
@@ -52,9 +46,9 @@ for case in $cases; do
 	[ "$(cat pic.png)" = keep ] || bad "$what: the old picture was replaced"
 	ls -a | grep -q '\.tmp' && { bad "$what: temporary file left: $(ls -a | grep '\.tmp')"; rm -f .pic.png.tmp*; }
 	[ "$2" = KILL ] || grep -qF "interrupted" err || bad "$what: no message ($(cat err))"
-	[ "$nbad" = "$before" ] && echo "ok   $what: exit $rc"
+	[ "$fails" = "$before" ] && echo "ok   $what: exit $rc"
 done
-[ "${SIGNAL_NAMED:-}" = 1 ] && exit $fail
+[ "${SIGNAL_NAMED:-}" = 1 ] && exit $((fails != 0))
 
 # a file size limit: "File too large", exit 3, the old picture kept
 for mode in 1 0; do
@@ -67,4 +61,4 @@ for mode in 1 0; do
 done
 out=$(sh -c "ulimit -f 8; '$STRAHL' export big.pov > /dev/null; ulimit -f 1; '$STRAHL' render --quiet -W 128 -H 128 +FP -o - big.pov > p.out" 2>&1); rc=$?
 [ "$rc" = 3 ] && printf '%s' "$out" | grep -qF "File too large" || bad "ulimit -f, standard output: exit $rc ($out)"
-exit $fail
+[ $fails -eq 0 ]

@@ -520,6 +520,29 @@ static void trace_intersect__crowd__same_hit_as_testing_every_object(void **st)
 	scene_free(s);
 }
 
+/* a ray that starts below the stack floor is cut (black) and counted */
+static void trace_ray__below_stack_floor__cut_and_counted(void **st)
+{
+	(void)st;
+	struct scene *s = crowd_scene();
+	struct rform *rf = lower_scene(s, 1);
+	struct tctx c;
+	double depth;
+	struct containers cont;
+	trace_ctx_init(&c, rf, 9, false);
+	trace_containers_at(rf, v3(0, 5, -20), &cont);
+	struct col5 a = trace_ray(&c, v3(0, 5, -20), v3_norm(v3(0, -0.2, 1)), 0, 1.0, RT_CAMERA, &cont, &depth);
+	assert_true(a.r + a.g + a.b > 0);
+	assert_int_equal(c.stack_cuts, 0);
+	c.stack_floor = UINTPTR_MAX; /* every stack address is below it */
+	struct col5 b = trace_ray(&c, v3(0, 5, -20), v3_norm(v3(0, -0.2, 1)), 0, 1.0, RT_CAMERA, &cont, &depth);
+	assert_true(b.r == 0 && b.g == 0 && b.b == 0);
+	assert_int_equal(c.stack_cuts, 1);
+	trace_ctx_release(&c);
+	lower_free(rf);
+	scene_free(s);
+}
+
 static void shadow_cache__any_cached_record__same_answer_as_no_cache(void **st)
 {
 	(void)st;
@@ -586,6 +609,7 @@ int main(void)
 		cmocka_unit_test(progress__is_reported_with_fractions),
 		cmocka_unit_test(trace_intersect__crowd__same_hit_as_testing_every_object),
 		cmocka_unit_test(shadow_cache__any_cached_record__same_answer_as_no_cache),
+		cmocka_unit_test(trace_ray__below_stack_floor__cut_and_counted),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }

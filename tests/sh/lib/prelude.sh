@@ -4,6 +4,7 @@
 # $fails (the test ends with `[ $fails -eq 0 ]`).
 set -u
 STRAHL=${STRAHL:-build/strahl}
+case $STRAHL in /*) ;; *) STRAHL=$(pwd)/$STRAHL ;; esac # tests may cd "$T"
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
 fails=0
