@@ -4,6 +4,7 @@
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "front/inccache.h"
 #include "util/arena.h"
@@ -29,6 +30,10 @@ struct entry {
 static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
 static struct entry **tab;
 static size_t cap, count, total, nhits, nmisses;
+/* A file changed less than this many seconds ago is not kept: file times
+ * tick coarsely (a few milliseconds), so a file written again within one
+ * tick with the same size would look unchanged (a scene's own #write, say) */
+static long min_age = 2;
 
 /* The copies a hit hands out come back here when their compilation ends
  * (inc_cache_recycle) and serve the next hit: fresh memory for them would
@@ -286,7 +291,11 @@ void inc_cache_put(const char *path, const struct stat *st, const char *text, si
 {
 	size_t h = str_hash(path), i, est;
 	struct entry **p, *e;
+	struct timespec now;
 	if (len > INC_CACHE_MAX_FILE)
+		return;
+	if (clock_gettime(CLOCK_REALTIME, &now) != 0 || now.tv_sec - st->st_mtim.tv_sec < min_age ||
+	    now.tv_sec - st->st_ctim.tv_sec < min_age)
 		return;
 	for (i = 0; i < ntok; i++)
 		if (tok[i].kind == TK_ERROR)
@@ -318,6 +327,13 @@ void inc_cache_put(const char *path, const struct stat *st, const char *text, si
 	*p = e;
 	count++;
 	total += e->bytes;
+	pthread_mutex_unlock(&lock);
+}
+
+void inc_cache_min_age(long seconds)
+{
+	pthread_mutex_lock(&lock);
+	min_age = seconds;
 	pthread_mutex_unlock(&lock);
 }
 

@@ -11,6 +11,8 @@
  * tokens (names interned in its table, strings in its arena), exactly what
  * lexing it would have made, so nothing downstream can tell: the tokens,
  * their locations, the diagnostics and the dependencies are the same.
+ * Files changed within the last 2 seconds are not kept either (file times
+ * tick too coarsely to tell two writes of one size in one tick apart).
  * Files with lexical errors are never kept (their errors are reported by
  * lexing them).  Thread-safe; bounded (INC_CACHE_MAX_BYTES in all, files
  * of up to INC_CACHE_MAX_FILE bytes).
@@ -45,5 +47,7 @@ struct inc_cache_stats {
 };
 void inc_cache_stats(struct inc_cache_stats *s);
 void inc_cache_clear(void);
+/* the tests: keep files changed less than this long ago too (default 2 s) */
+void inc_cache_min_age(long seconds);
 
 #endif

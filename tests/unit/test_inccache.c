@@ -176,6 +176,22 @@ static void test_limits_on_hit(void **state)
 	fx_release(&b);
 }
 
+/* a file written just now is not kept (its times cannot tell a second
+ * write within one tick of the clock apart) */
+static void test_fresh_not_kept(void **state)
+{
+	struct fx_run a;
+	(void)state;
+	inc_cache_clear();
+	inc_cache_min_age(2);
+	write_file(path_in("c8.inc"), "#declare V = 1;\n");
+	compile_in_tmp(&a, "#include \"c8.inc\"\nsphere { 0, 1 }\n");
+	assert_true(a.ok);
+	assert_int_equal(stats().entries, 0);
+	fx_release(&a);
+	inc_cache_min_age(-1);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -184,6 +200,8 @@ int main(void)
 		cmocka_unit_test(test_same_diagnostics),
 		cmocka_unit_test(test_lex_error_not_kept),
 		cmocka_unit_test(test_limits_on_hit),
+		cmocka_unit_test(test_fresh_not_kept),
 	};
+	inc_cache_min_age(-1); /* the files here are all just written */
 	return cmocka_run_group_tests(tests, make_dir, remove_dir);
 }
