@@ -65,6 +65,7 @@ struct tctx {
 	double adc;
 	struct rad_thread *rad; /* radiosity's state (NULL: no radiosity) */
 	int rad_depth;          /* radiosity bounce of the ray (0: none) */
+	uint64_t stack_cuts; /* rays cut there (render_stats.stack_cuts) */
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
