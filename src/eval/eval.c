@@ -310,7 +310,7 @@ static double arg_float(struct eval_env *E, const struct ast *e)
 	return want_float(E, eval_num(E, e, &terms), e->loc);
 }
 
-static vec3 arg_vector(struct eval_env *E, const struct ast *e)
+vec3 eval_arg_vector(struct eval_env *E, const struct ast *e)
 {
 	int terms = 3;
 	struct num r = eval_num(E, e, &terms);
@@ -463,7 +463,7 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 	case EV_vlength: case EV_vnormalize: {
 		vec3 v;
 		get_args(E, n, &A, 1, 1, -1);
-		v = arg_vector(E, A.e[0]);
+		v = eval_arg_vector(E, A.e[0]);
 		if (kw == EV_vlength)
 			return eval_fill(v3_len(v), *terms);
 		if (v3_len(v) == 0)
@@ -473,15 +473,15 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 	case EV_vdot: case EV_vcross: case EV_vrotate: {
 		vec3 v, w;
 		get_args(E, n, &A, 2, 2, -1);
-		v = arg_vector(E, A.e[0]);
-		w = arg_vector(E, A.e[1]);
+		v = eval_arg_vector(E, A.e[0]);
+		w = eval_arg_vector(E, A.e[1]);
 		if (kw == EV_vdot)
 			return eval_fill(v3_dot(v, w), *terms);
 		if (kw == EV_vcross)
 			return vec_result(v3_cross(v, w), terms);
 		{
 			struct xform x;
-			xform_rotate(&x, w);
+			xform_rotate_pov(&x, w);
 			return vec_result(xform_point(&x, v), terms);
 		}
 	}
@@ -489,8 +489,8 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		vec3 v, w;
 		struct xform x;
 		get_args(E, n, &A, 3, 3, -1);
-		v = arg_vector(E, A.e[0]);
-		w = arg_vector(E, A.e[1]);
+		v = eval_arg_vector(E, A.e[0]);
+		w = eval_arg_vector(E, A.e[1]);
 		a = arg_float(E, A.e[2]);
 		if (v3_len(w) == 0)
 			eval_fail(E, l, "vaxis_rotate: zero-length axis");

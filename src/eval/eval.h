@@ -18,6 +18,8 @@
 #include "eval/value.h"
 
 struct num eval_num(struct eval_env *E, const struct ast *n, int *terms);
+/* e as a 3-term vector (a float promoted); a colour of 4 or 5 terms is an error */
+vec3 eval_arg_vector(struct eval_env *E, const struct ast *e);
 struct lstr *eval_str(struct eval_env *E, const struct ast *n);
 /* whether the tree's value is a string */
 bool eval_is_str(const struct ast *n);

@@ -40,16 +40,6 @@ static int query_args(struct eval_env *E, const struct ast *n, const struct ast 
 	return k;
 }
 
-static vec3 q_vector(struct eval_env *E, const struct ast *e)
-{
-	int terms = 3;
-	struct num r = eval_num(E, e, &terms);
-	if (r.n > 3)
-		eval_fail(E, e->loc, "expected a vector, found a colour");
-	r = eval_promote(r, 3);
-	return v3(r.v[0], r.v[1], r.v[2]);
-}
-
 static double q_float(struct eval_env *E, const struct ast *e)
 {
 	int terms = 1;
@@ -83,7 +73,7 @@ static struct num q_trace(struct eval_env *E, const struct ast *n, int *terms)
 	const struct ast *e[4];
 	int k = query_args(E, n, e, 3, 4);
 	const struct value *obj = q_object(E, n, e[0]);
-	vec3 org = q_vector(E, e[1]), dir = q_vector(E, e[2]), hit = v3(0, 0, 0), nrm = v3(0, 0, 0);
+	vec3 org = eval_arg_vector(E, e[1]), dir = eval_arg_vector(E, e[2]), hit = v3(0, 0, 0), nrm = v3(0, 0, 0);
 	double len = v3_len(dir);
 	struct num r;
 	if (!(len > 0) || !isfinite(len))
@@ -142,7 +132,7 @@ struct num eval_query(struct eval_env *E, const struct ast *n, int *terms)
 		q_unsup(E, n, E->obj_inside != NULL);
 		query_args(E, n, e, 2, 2);
 		obj = q_object(E, n, e[0]);
-		p = q_vector(E, e[1]);
+		p = eval_arg_vector(E, e[1]);
 		return eval_fill(E->obj_inside(E->user, obj, n->loc, p) ? 1.0 : 0.0, *terms);
 	}
 	case EV_trace:
@@ -166,7 +156,7 @@ struct num eval_query(struct eval_env *E, const struct ast *n, int *terms)
 		lambda = q_float(E, e[0]);
 		omega = q_float(E, e[1]);
 		oct = q_float(E, e[2]);
-		p = q_vector(E, e[3]);
+		p = eval_arg_vector(E, e[3]);
 		o = eval_dtoi(oct); /* POV-Ray: (int), clamped to 1..10 */
 		o = o < 1 ? 1 : o > 10 ? 10 : o;
 		return vec_num(E->vturbulence(E->user, p, o, omega, lambda), terms);

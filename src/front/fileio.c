@@ -212,7 +212,7 @@ void dir_fopen(struct front *F, struct src_loc at)
 			fail_at(F, at, "cannot open '%s' for reading: it is %s, not a regular file", s->s, kind);
 		if (!p)
 			fail_at(F, at, "cannot find the file '%s' to read (looked for as an include file is)", s->s);
-		if (!read_all(p, &text, &len, &mapped)) {
+		if (!read_all(p, &text, &len, &mapped, SIZE_MAX)) {
 			const char *why = read_error(p, errno);
 			free(p);
 			fail_at(F, at, "cannot open '%s' for reading: %s", s->s, why);

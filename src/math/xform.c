@@ -70,29 +70,47 @@ static void sincos_deg(double deg, double *s, double *c)
 	*c = cos(r);
 }
 
-void xform_rotate(struct xform *t, vec3 deg)
+/* sin and cos of deg as POV-Ray computes them (no exact quarter turns) */
+static void sincos_pov(double deg, double *s, double *c)
+{
+	double r = deg * (M_PI / 180.0);
+	*s = sin(r);
+	*c = cos(r);
+}
+
+static void rotate_with(struct xform *t, vec3 deg, void (*sincos_of)(double, double *, double *))
 {
 	struct xform r;
 	double s, c;
 	xform_identity(t);
 	/* X */
-	sincos_deg(deg.x, &s, &c);
+	sincos_of(deg.x, &s, &c);
 	xform_identity(&r);
 	r.m[1][1] = c; r.m[1][2] = s; r.m[2][1] = -s; r.m[2][2] = c;
 	r.inv[1][1] = c; r.inv[1][2] = -s; r.inv[2][1] = s; r.inv[2][2] = c;
 	xform_compose(t, t, &r);
 	/* Y */
-	sincos_deg(deg.y, &s, &c);
+	sincos_of(deg.y, &s, &c);
 	xform_identity(&r);
 	r.m[0][0] = c; r.m[0][2] = -s; r.m[2][0] = s; r.m[2][2] = c;
 	r.inv[0][0] = c; r.inv[0][2] = s; r.inv[2][0] = -s; r.inv[2][2] = c;
 	xform_compose(t, t, &r);
 	/* Z */
-	sincos_deg(deg.z, &s, &c);
+	sincos_of(deg.z, &s, &c);
 	xform_identity(&r);
 	r.m[0][0] = c; r.m[0][1] = s; r.m[1][0] = -s; r.m[1][1] = c;
 	r.inv[0][0] = c; r.inv[0][1] = -s; r.inv[1][0] = s; r.inv[1][1] = c;
 	xform_compose(t, t, &r);
+}
+
+void xform_rotate(struct xform *t, vec3 deg)
+{
+	rotate_with(t, deg, sincos_deg);
+}
+
+void xform_rotate_pov(struct xform *t, vec3 deg)
+{
+	rotate_with(t, deg, sincos_pov);
 }
 
 void xform_axis_rotate(struct xform *t, vec3 axis, double deg)

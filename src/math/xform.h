@@ -21,6 +21,9 @@ void xform_translate(struct xform *t, vec3 v);
 void xform_scale(struct xform *t, vec3 v);
 /* Degrees; X first, then Y, then Z (POV-Ray's Compute_Rotation_Transform). */
 void xform_rotate(struct xform *t, vec3 deg);
+/* the same with sin and cos of every angle as POV-Ray computes them: a
+ * quarter turn leaves its rounding (1.8e-16), as vrotate() shows in text */
+void xform_rotate_pov(struct xform *t, vec3 deg);
 /* Rotation by deg degrees about the unit-free axis (POV-Ray's axis_rotate). */
 void xform_axis_rotate(struct xform *t, vec3 axis, double deg);
 /* m00 m01 m02 m10 ... m32, row by row.  Returns false if singular (the

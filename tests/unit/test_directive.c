@@ -233,6 +233,12 @@ static void expressions__builtins__give_povray_values(void **state)
 				"#debug concat(vstr(3,A,\",\",0,0), \" \", vstr(3,B,\",\",0,0), \" \", vstr(3,C,\",\",0,0), \" \", "
 				"vstr(3,D,\",\",0,1), \" \", str(vdot(<1,2,3>,<4,5,6>),0,0), \" \", str(vlength(2),0,4))" OBJ,
 				"0,1,0 0,1,0 0,0,1 0.6,0.0,0.8 32 3.4641"));
+	/* vrotate computes sin and cos as POV-Ray does: a quarter turn keeps
+	 * its rounding, which str() shows (POV-Ray 3.7 prints the same) */
+	assert_true(fx_debug_is("#declare V = vrotate(x, 270*z); #declare W = vrotate(<1,2,3>, <90,180,270>);\n"
+				"#debug concat(str(V.x,0,1), \" \", str(V.x,0,20), \" \", vstr(3,W,\",\",0,20))" OBJ,
+				"-0.0 -0.00000000000000018370 "
+				"-2.99999999999999955591,1.00000000000000022204,-2.00000000000000000000"));
 }
 
 static void expressions__math_errors__are_located(void **state)
