@@ -272,7 +272,9 @@ static double gather_light(struct tctx *c, const struct rad_query *q, vec3 Neff,
 	for (int k = 0; k < 3; k++)
 		out[k] = g.qsum == 0 ? g.col[k] : g.col[k] / g.qsum;
 	double quality = g.ok ? g.qsum / g.ok : 0;
-	double mean = g.ok / g.inv_dist;
+	/* the harmonic mean distance; every ray to infinity: unbounded (then
+	 * clamped to dmax below), never a division by zero */
+	double mean = g.inv_dist > 0 ? g.ok / g.inv_dist : HUGE_VAL;
 	if (g.ok && g.smallest > dmax * 0.0001) {
 		if (mean < dmin)
 			mean = dmin;
