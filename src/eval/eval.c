@@ -107,7 +107,7 @@ static double want_float(struct eval_env *E, struct num r, struct src_loc l)
 	return r.v[0];
 }
 
-static struct num vec_result(vec3 v, int *terms)
+struct num eval_vec_result(vec3 v, int *terms)
 {
 	struct num r;
 	memset(&r, 0, sizeof r);
@@ -468,7 +468,7 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 			return eval_fill(v3_len(v), *terms);
 		if (v3_len(v) == 0)
 			eval_warn(E, l, "normalizing a zero-length vector");
-		return vec_result(v3_norm(v), terms);
+		return eval_vec_result(v3_norm(v), terms);
 	}
 	case EV_vdot: case EV_vcross: case EV_vrotate: {
 		vec3 v, w;
@@ -478,11 +478,11 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		if (kw == EV_vdot)
 			return eval_fill(v3_dot(v, w), *terms);
 		if (kw == EV_vcross)
-			return vec_result(v3_cross(v, w), terms);
+			return eval_vec_result(v3_cross(v, w), terms);
 		{
 			struct xform x;
 			xform_rotate_pov(&x, w);
-			return vec_result(xform_point(&x, v), terms);
+			return eval_vec_result(xform_point(&x, v), terms);
 		}
 	}
 	case EV_vaxis_rotate: {
@@ -495,7 +495,7 @@ static struct num calln(struct eval_env *E, const struct ast *n, int *terms)
 		if (v3_len(w) == 0)
 			eval_fail(E, l, "vaxis_rotate: zero-length axis");
 		xform_axis_rotate(&x, w, a);
-		return vec_result(xform_point(&x, v), terms);
+		return eval_vec_result(xform_point(&x, v), terms);
 	}
 	case EV_strlen: case EV_asc: case EV_val: {
 		struct lstr *s;
@@ -560,9 +560,9 @@ static struct num eval_const(struct eval_env *E, const struct ast *n, int *terms
 	struct num r;
 	memset(&r, 0, sizeof r);
 	switch (n->op) {
-	case EV_x: return vec_result(v3(1, 0, 0), terms);
-	case EV_y: return vec_result(v3(0, 1, 0), terms);
-	case EV_z: return vec_result(v3(0, 0, 1), terms);
+	case EV_x: return eval_vec_result(v3(1, 0, 0), terms);
+	case EV_y: return eval_vec_result(v3(0, 1, 0), terms);
+	case EV_z: return eval_vec_result(v3(0, 0, 1), terms);
 	case EV_t:
 		r.n = 4;
 		r.v[3] = 1;

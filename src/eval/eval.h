@@ -20,6 +20,8 @@
 struct num eval_num(struct eval_env *E, const struct ast *n, int *terms);
 /* e as a 3-term vector (a float promoted); a colour of 4 or 5 terms is an error */
 vec3 eval_arg_vector(struct eval_env *E, const struct ast *e);
+/* v as a 3-term result (terms raised to 3) */
+struct num eval_vec_result(vec3 v, int *terms);
 struct lstr *eval_str(struct eval_env *E, const struct ast *n);
 /* whether the tree's value is a string */
 bool eval_is_str(const struct ast *n);

@@ -75,7 +75,6 @@ static struct num q_trace(struct eval_env *E, const struct ast *n, int *terms)
 	const struct value *obj = q_object(E, n, e[0]);
 	vec3 org = eval_arg_vector(E, e[1]), dir = eval_arg_vector(E, e[2]), hit = v3(0, 0, 0), nrm = v3(0, 0, 0);
 	double len = v3_len(dir);
-	struct num r;
 	if (!(len > 0) || !isfinite(len))
 		eval_fail(E, e[2]->loc, "the direction of 'trace' must be a non-zero vector");
 	if (k == 4 && !(e[3]->kind == AST_NUM && !e[3]->lit && e[3]->val && e[3]->val->k == V_NUM &&
@@ -92,27 +91,7 @@ static struct num q_trace(struct eval_env *E, const struct ast *n, int *terms)
 		nv->v[1] = nrm.y;
 		nv->v[2] = nrm.z;
 	}
-	r.n = 3;
-	memset(r.v, 0, sizeof r.v);
-	r.v[0] = hit.x;
-	r.v[1] = hit.y;
-	r.v[2] = hit.z;
-	if (*terms < 3)
-		*terms = 3;
-	return r;
-}
-
-static struct num vec_num(vec3 v, int *terms)
-{
-	struct num r;
-	r.n = 3;
-	memset(r.v, 0, sizeof r.v);
-	r.v[0] = v.x;
-	r.v[1] = v.y;
-	r.v[2] = v.z;
-	if (*terms < 3)
-		*terms = 3;
-	return r;
+	return eval_vec_result(hit, terms);
 }
 
 struct num eval_query(struct eval_env *E, const struct ast *n, int *terms)
@@ -145,7 +124,7 @@ struct num eval_query(struct eval_env *E, const struct ast *n, int *terms)
 		query_args(E, n, e, 1, 1);
 		obj = q_object(E, n, e[0]);
 		E->obj_bounds(E->user, obj, n->loc, &lo, &hi);
-		return vec_num(n->op == EV_min_extent ? lo : hi, terms);
+		return eval_vec_result(n->op == EV_min_extent ? lo : hi, terms);
 	}
 	case EV_vturbulence: {
 		double lambda, omega, oct;
@@ -159,7 +138,7 @@ struct num eval_query(struct eval_env *E, const struct ast *n, int *terms)
 		p = eval_arg_vector(E, e[3]);
 		o = eval_dtoi(oct); /* POV-Ray: (int), clamped to 1..10 */
 		o = o < 1 ? 1 : o > 10 ? 10 : o;
-		return vec_num(E->vturbulence(E->user, p, o, omega, lambda), terms);
+		return eval_vec_result(E->vturbulence(E->user, p, o, omega, lambda), terms);
 	}
 	default:
 		eval_fail(E, n->loc, "'%s' is not supported by strahl", eval_op_name(n->op));
