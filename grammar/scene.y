@@ -80,7 +80,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 /* objects: the shapes whose head this grammar reads, those whose head an
  * item function reads (HSHAPE: mesh mesh2 polygon quadric cubic quartic
  * poly blob text), CSG, object, light_source, unsupported shapes */
-%token <t> SPHERE BOX PLANE CYLINDER CONE DISC TORUS TRIANGLE SMOOTH_TRIANGLE SUPERELLIPSOID
+%token <t> SPHERE BOX PLANE CYLINDER CONE DISC TORUS TRIANGLE SMOOTH_TRIANGLE SUPERELLIPSOID OVUS
 %token <t> HSHAPE CSG OBJECT LIGHT_SOURCE UNSUP_SHAPE
 /* modifiers: BODY is texture pigment finish normal interior
  * interior_texture material; FLAG takes no value, FLAG_BOOL an optional
@@ -185,6 +185,7 @@ object
 	| CONE open cone obj_mods '}'                   { $$ = item_end(F); }
 	| DISC open disc obj_mods '}'                   { $$ = item_end(F); }
 	| TORUS open torus obj_mods '}'                 { $$ = item_end(F); }
+	| OVUS open ovus obj_mods '}'                   { $$ = item_end(F); }
 	| TRIANGLE open triangle obj_mods '}'           { $$ = item_end(F); }
 	| SMOOTH_TRIANGLE open smooth_triangle obj_mods '}' { $$ = item_end(F); }
 	| SUPERELLIPSOID open superellipsoid obj_mods '}'   { $$ = item_end(F); }
@@ -243,6 +244,10 @@ holes
 	;
 torus
 	: flt opt_comma flt              { item_torus(F, $1, $3, @1); }
+	| like
+	;
+ovus
+	: flt opt_comma flt              { item_ovus(F, $1, $3, @1); }
 	| like
 	;
 triangle

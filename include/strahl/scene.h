@@ -178,6 +178,7 @@ struct scene_object {
 		struct scene_patch *patch;                 /* bicubic_patch */
 		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
+		struct { double bottom, top; } ovus;
 		struct iso_params *iso;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
@@ -378,5 +379,13 @@ void scene_camera_default(struct camera *cam);
  * values the parser stored in cam.  Returns false (with *why set) when the
  * camera is degenerate relative to the scene's scale. */
 bool scene_camera_finish(struct camera *cam, const char **why);
+
+/* An ovus with radii B (bottom) and T (top), 0 <= T < 2 B: the circle its
+ * spindle turns around y (radius c, centre h across the axis at height v)
+ * and the heights where the spindle meets the bottom (bv) and the top (tv)
+ * sphere, as POV-Ray's parser derives them; *w is the half width of its
+ * box, which runs from y = -B to B + T. */
+struct ovus_spindle { double c, v, h, bv, tv, w; };
+struct ovus_spindle scene_ovus_spindle(double B, double T);
 
 #endif

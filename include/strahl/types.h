@@ -219,6 +219,7 @@ enum shape_kind {
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
 	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	SHAPE_HFIELD,   /* height_field from an image (struct hfield_data) */
+	SHAPE_OVUS,     /* ovus { bottom, top }: two spheres joined by a spindle (render/ovus.h) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,

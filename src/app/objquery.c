@@ -411,6 +411,16 @@ static bool leaf_box(struct objquery *q, const struct scene_object *o, vec3 *lo,
 		pts_box(NULL, o->u.mesh->vertices, o->u.mesh->nvertices, &l, &h);
 		corners(l, h, c);
 		break;
+	case SHAPE_OVUS: {
+		double B = o->u.ovus.bottom, T = o->u.ovus.top;
+		if (T < 2 * B) {
+			double w = scene_ovus_spindle(B, T).w;
+			corners(v3(-w, -B, -w), v3(w, B + T, w), c);
+		} else {
+			corners(v3(-T, B - T, -T), v3(T, B + T, T), c);
+		}
+		break;
+	}
 	case SHAPE_SUPERELLIPSOID:
 		corners(v3(-1.0001, -1.0001, -1.0001), v3(1.0001, 1.0001, 1.0001), c);
 		break;

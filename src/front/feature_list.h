@@ -58,7 +58,7 @@ enum feature_kind {
 	X(poly, SHAPE, 1) \
 	X(cubic, SHAPE, 1) \
 	X(quartic, SHAPE, 1) \
-	X(ovus, SHAPE, 0) \
+	X(ovus, SHAPE, 1) \
 	X(polynomial, SHAPE, 0) \
 	/* CSG and objects */ \
 	X(union, CSG, 1) \

@@ -78,6 +78,7 @@ void item_triangle(struct front *F, vec3 a, vec3 b, vec3 c);
 void item_smooth_triangle(struct front *F, vec3 a, struct src_loc la, vec3 na, vec3 b, struct src_loc lb, vec3 nb,
 			  vec3 c, struct src_loc lc, vec3 nc);
 void item_superellipsoid(struct front *F, vec3 en, struct src_loc l);
+void item_ovus(struct front *F, double bottom, double top, struct src_loc l);
 void item_hshape(struct front *F);
 void item_csg(struct front *F, struct olist *kids);
 struct olist *item_list(struct front *F);

@@ -54,6 +54,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_BICUBIC: return u + sizeof o->u.patch;
 	case SHAPE_HFIELD: return u + sizeof o->u.hfield;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
+	case SHAPE_OVUS: return u + sizeof o->u.ovus;
 	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
@@ -410,6 +411,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_bicubic_patch: return SHAPE_BICUBIC;
 	case KW_height_field: return SHAPE_HFIELD;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
+	case KW_ovus: return SHAPE_OVUS;
 	case KW_isosurface: return SHAPE_ISOSURFACE;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
@@ -636,6 +638,20 @@ void item_superellipsoid(struct front *F, vec3 en, struct src_loc l)
 		fail_at(F, l, "superellipsoid exponents must be positive, found <%g, %g>", en.x, en.y);
 	o->u.superell.e = en.x;
 	o->u.superell.n = en.y;
+}
+
+/* ovus { bottom, top }: POV-Ray takes a zero radius and turns an ovus whose
+ * top radius reaches twice the bottom one into a sphere (lowering does) */
+void item_ovus(struct front *F, double bottom, double top, struct src_loc l)
+{
+	struct scene_object *o = cur(F)->o;
+	if (!(bottom >= 0 && top >= 0))
+		fail_at(F, l, "ovus radii must not be negative, found %g and %g", bottom, top);
+	if (!(top < 2 * bottom))
+		warn_at(F, l, "the ovus's top radius %g is not less than twice its bottom radius %g: "
+			"it is the sphere of radius %g at <0, %g, 0>, as POV-Ray makes it", top, bottom, top, bottom);
+	o->u.ovus.bottom = bottom;
+	o->u.ovus.top = top;
 }
 
 /* the heads the item functions read: meshes, polygon, polynomials, blob,

@@ -20,6 +20,7 @@ static int scn_keyword(int kw)
 	case KW_triangle: return SC_TRIANGLE;
 	case KW_smooth_triangle: return SC_SMOOTH_TRIANGLE;
 	case KW_superellipsoid: return SC_SUPERELLIPSOID;
+	case KW_ovus: return SC_OVUS;
 	case KW_mesh: case KW_mesh2: case KW_polygon: case KW_quadric: case KW_cubic: case KW_quartic:
 	case KW_poly: case KW_blob: case KW_text: case KW_prism: case KW_lathe: case KW_sor:
 	case KW_bicubic_patch: case KW_isosurface: case KW_height_field:
@@ -200,7 +201,7 @@ static bool is_object_start(struct tv t)
 	switch (scn_class(t)) {
 	case SC_ID_OBJ: case SC_ID_UNSUP: case SC_UNSUP_SHAPE: case SC_OBJECT: case SC_LIGHT_SOURCE:
 	case SC_SPHERE: case SC_BOX: case SC_PLANE: case SC_CYLINDER: case SC_CONE: case SC_DISC:
-	case SC_TORUS: case SC_TRIANGLE: case SC_SMOOTH_TRIANGLE: case SC_SUPERELLIPSOID: case SC_HSHAPE:
+	case SC_TORUS: case SC_TRIANGLE: case SC_SMOOTH_TRIANGLE: case SC_SUPERELLIPSOID: case SC_OVUS: case SC_HSHAPE:
 	case SC_CSG: case SC_FOG: case SC_RAINBOW: case SC_SKY_SPHERE: case SC_UNSUP_ITEM:
 		return true;
 	default:

@@ -418,6 +418,29 @@ static bool lower_torus(const struct scene_object *so, struct robj *o, struct fr
 	return true;
 }
 
+/* ovus: the spindle as POV-Ray's parser derives it (scene_ovus_spindle);
+ * top >= 2 bottom is POV-Ray's sphere of the top radius at <0, B, 0> */
+static bool lower_ovus(const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	double B = so->u.ovus.bottom, T = so->u.ovus.top;
+	if (!(T < 2 * B)) {
+		struct scene_object sp; /* lower_sphere reads only u.sphere (so is
+		                         * allocated to the size of its own shape) */
+		memset(&sp, 0, sizeof sp);
+		sp.kind = SHAPE_SPHERE;
+		sp.u.sphere.centre = v3(0, B, 0);
+		sp.u.sphere.radius = T;
+		o->kind = SHAPE_SPHERE;
+		return lower_sphere(&sp, o, f);
+	}
+	own_frame(o, f);
+	struct ovus_spindle sp = scene_ovus_spindle(B, T);
+	o->g.ovus = (struct rovus){ B, T, sp.c, sp.v, sp.h, sp.bv, sp.tv };
+	double w = sp.w;
+	bounds_from_obj_box(o, v3(-w, -B, -w), v3(w, B + T, w));
+	return true;
+}
+
 static bool lower_superell(const struct scene_object *so, struct robj *o, struct frame *f)
 {
 	own_frame(o, f);
@@ -601,6 +624,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_DISC: return lower_disc(so, o, f);
 	case SHAPE_TORUS: return lower_torus(so, o, f);
 	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
+	case SHAPE_OVUS: return lower_ovus(so, o, f);
 	case SHAPE_ISOSURFACE: return lower_iso(L, so, o, f);
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);

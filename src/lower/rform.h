@@ -165,6 +165,13 @@ struct rtext {
 	const struct text_glyph *g;
 };
 
+/* An ovus (render/ovus.h): the bottom sphere (radius B at the origin) below
+ * y = bv, the top sphere (radius T at <0, B, 0>) above y = tv, and between
+ * them the spindle surface (sqrt(x^2 + z^2) + h)^2 + (y - v)^2 = c^2. */
+struct rovus {
+	double B, T, c, v, h, bv, tv;
+};
+
 struct robj {
 	enum shape_kind kind;
 	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
@@ -192,6 +199,7 @@ struct robj {
 		struct rtext text;                               /* SHAPE_TEXT (render/text.h) */
 		const struct rspline *spline;   /* SHAPE_PRISM, _LATHE, _SOR (lower/rform_spline.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
+		struct rovus ovus;                               /* SHAPE_OVUS (render/ovus.h) */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;

@@ -578,7 +578,7 @@ static void scene_depths(const struct rform *rf, size_t *passed, size_t *csg)
 					k = o->g.mesh.m->ntriangles;
 				else if (o->kind == SHAPE_BLOB)
 					k = 2 * o->g.blob->n;
-				else if (o->kind == SHAPE_TORUS)
+				else if (o->kind == SHAPE_TORUS || o->kind == SHAPE_OVUS)
 					k = 4;
 				else if (o->kind == SHAPE_POLY)
 					k = (size_t)o->g.psurf.order;

@@ -14,6 +14,7 @@
 #include "render/text.h"
 #include "render/isosurface.h"
 #include "render/superell.h"
+#include "render/ovus.h"
 #include "render/hfield.h"
 
 #include <string.h>
@@ -59,25 +60,6 @@ static int push(struct hit *buf, int n, int cap, const struct robj *o, double t,
 }
 
 /* ---- leaves ------------------------------------------------------------ */
-
-/* the products by error-free fma splits, the sums by TwoSum */
-double shape_sq_minus_exact(vec3 f, double r)
-{
-	double p1 = f.x * f.x, p2 = f.y * f.y, p3 = f.z * f.z, pr = r * r;
-	double e = (fma(f.x, f.x, -p1) + fma(f.y, f.y, -p2)) + (fma(f.z, f.z, -p3) - fma(r, r, -pr));
-	double s1 = p1 + p2, z = s1 - p1, e1 = (p1 - (s1 - z)) + (p2 - z);
-	double s2 = s1 + p3;
-	z = s2 - s1;
-	double e2 = (s1 - (s2 - z)) + (p3 - z);
-	double c = s2 - pr; /* exact (Sterbenz) when it cancels */
-	return c + ((e1 + e2) + e);
-}
-
-void shape_sphere_near(vec3 f, double r, double a, double b, double disc, double *t0, double *t1)
-{
-	double c = shape_sq_minus_exact(f, r), dt = b * b - a * c;
-	shape_qroots(a, b, c, dt >= 0 ? dt : disc, t0, t1);
-}
 
 static int hits_sphere(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
@@ -411,6 +393,17 @@ static int hits_superell(const struct robj *o, vec3 ro, vec3 rd, double tmin, do
 	return n;
 }
 
+static int hits_ovus(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		     struct hit *buf, int cap)
+{
+	double t[6];
+	int part[6];
+	int nt = ovus_hits(&o->g.ovus, ro, rd, tmin, tmax, t, part, 6), n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, t[i], tmin, tmax, part[i], 0, 0);
+	return n;
+}
+
 static int hits_blob(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		     struct hit *buf, int cap)
 {
@@ -547,6 +540,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_BLOB: return hits_blob(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_TEXT: return hits_text(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_SUPERELLIPSOID: return hits_superell(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_OVUS: return hits_ovus(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return hits_spline(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_HFIELD: return hits_hfield(o, p, d, tmin, tmax, buf, cap);
@@ -740,6 +734,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_SUPERELLIPSOID:
 		n = v3_norm(superell_gradient(o->g.superell.e, o->g.superell.n, p));
 		break;
+	case SHAPE_OVUS:
+		n = ovus_normal(&o->g.ovus, h->part, p);
+		break;
 	case SHAPE_ISOSURFACE:
 		n = iso_normal(o->g.iso, p, h->part);
 		break;
@@ -880,6 +877,9 @@ static bool leaf_inside(const struct robj *o, vec3 P)
 		break;
 	case SHAPE_HFIELD:
 		in = hfield_inside(o->g.hfield, p);
+		break;
+	case SHAPE_OVUS:
+		in = ovus_inside(&o->g.ovus, p);
 		break;
 	case SHAPE_SUPERELLIPSOID:
 		in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&

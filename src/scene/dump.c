@@ -122,9 +122,18 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
-	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "height_field", "union", "merge",
-		"intersection", "difference" };
+	static const char *const names[SHAPE_COUNT] = {
+		[SHAPE_SPHERE] = "sphere", [SHAPE_BOX] = "box", [SHAPE_PLANE] = "plane",
+		[SHAPE_CYLINDER] = "cylinder", [SHAPE_CONE] = "cone", [SHAPE_DISC] = "disc",
+		[SHAPE_TORUS] = "torus", [SHAPE_TRIANGLE] = "triangle",
+		[SHAPE_SMOOTH_TRIANGLE] = "smooth_triangle", [SHAPE_MESH] = "mesh",
+		[SHAPE_POLYGON] = "polygon", [SHAPE_SUPERELLIPSOID] = "superellipsoid",
+		[SHAPE_POLY] = "poly", [SHAPE_BLOB] = "blob", [SHAPE_TEXT] = "text",
+		[SHAPE_PRISM] = "prism", [SHAPE_LATHE] = "lathe", [SHAPE_SOR] = "sor",
+		[SHAPE_BICUBIC] = "bicubic_patch", [SHAPE_ISOSURFACE] = "isosurface",
+		[SHAPE_HFIELD] = "height_field", [SHAPE_OVUS] = "ovus",
+		[SHAPE_UNION] = "union", [SHAPE_MERGE] = "merge",
+		[SHAPE_INTERSECTION] = "intersection", [SHAPE_DIFFERENCE] = "difference" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "%s (%s:%u:%u)", ob->kind < SHAPE_COUNT ? names[ob->kind] : "?", file_of(s, ob->loc),
@@ -146,6 +155,7 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 	case SHAPE_POLYGON: fprintf(o, " %zu points", ob->u.polygon.npoints); break;
 	case SHAPE_POLY: fprintf(o, " order %d", ob->u.poly.order); break;
 	case SHAPE_SUPERELLIPSOID: fprintf(o, " <%.9g, %.9g>", ob->u.superell.e, ob->u.superell.n); break;
+	case SHAPE_OVUS: fprintf(o, " %.9g %.9g", ob->u.ovus.bottom, ob->u.ovus.top); break;
 	case SHAPE_BLOB: fprintf(o, " threshold %.9g, %zu components", ob->u.blob->threshold, ob->u.blob->n); break;
 	case SHAPE_TEXT:
 		if (ob->u.text)

@@ -856,6 +856,9 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_TORUS:
 		fprintf(o, "torus { " G ", " G "\n", ob->u.torus.major, ob->u.torus.minor);
 		break;
+	case SHAPE_OVUS:
+		fprintf(o, "ovus { " G ", " G "\n", ob->u.ovus.bottom, ob->u.ovus.top);
+		break;
 	case SHAPE_TRIANGLE:
 		fputs("triangle { ", o);
 		for (i = 0; i < 3; i++) {

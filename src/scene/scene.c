@@ -2,6 +2,7 @@
 #include "strahl/scene.h"
 
 #include <float.h>
+#include <math.h>
 #include <string.h>
 
 #include "util/arena.h"
@@ -212,4 +213,24 @@ bool scene_camera_finish(struct camera *c, const char **why)
 		}
 	}
 	return true;
+}
+
+struct ovus_spindle scene_ovus_spindle(double B, double T)
+{
+	struct ovus_spindle o;
+	if (B > T) {
+		o.c = 2 * B;
+		o.v = 2 * T - B - T * T / (2 * B);
+		o.h = sqrt(fmax(0, B * B - o.v * o.v));
+		o.bv = -o.v;
+		o.tv = (B - o.v) * T / (o.c - T) + B;
+	} else {
+		o.c = 2 * T;
+		o.v = -2 * T + B + 1.5 * T * T / B;
+		o.h = sqrt(fmax(0, T * T - (o.v - B) * (o.v - B)));
+		o.tv = 2 * B - o.v;
+		o.bv = -o.v * B / (o.c - B);
+	}
+	o.w = fmax(fmax(o.c - o.h, B), T);
+	return o;
 }
