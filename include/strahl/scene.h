@@ -179,6 +179,7 @@ struct scene_object {
 		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
 		struct { double bottom, top; } ovus;
+		struct scene_sweep *sweep;                 /* sphere_sweep */
 		struct iso_params *iso;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
@@ -221,6 +222,20 @@ struct scene_spline {
 	double (*p)[2];
 	size_t nseg;
 	size_t *seg;
+};
+
+/* sphere_sweep { KIND N, <centre>, radius ... [tolerance T] }: the union of
+ * the spheres whose centre and radius follow the spline through the
+ * modelling spheres: linear_spline (N >= 2, a segment between each two),
+ * cubic_spline (Catmull-Rom, N >= 4: the first and last sphere only steer)
+ * and b_spline (uniform cubic B-spline, N >= 4) */
+enum sweep_kind { SWEEP_LINEAR, SWEEP_CUBIC, SWEEP_BSPLINE };
+struct scene_sweep {
+	enum sweep_kind kind;
+	size_t n;
+	vec3 *c;
+	double *r;
+	double tolerance;        /* as written (strahl needs no depth tolerance) */
 };
 
 /* bicubic_patch: 16 control points, p[i][j] at u = i/3, v = j/3; POV-Ray

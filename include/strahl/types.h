@@ -220,6 +220,7 @@ enum shape_kind {
 	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	SHAPE_HFIELD,   /* height_field from an image (struct hfield_data) */
 	SHAPE_OVUS,     /* ovus { bottom, top }: two spheres joined by a spindle (render/ovus.h) */
+	SHAPE_SWEEP,    /* sphere_sweep: the union of a sphere moved along a spline (struct scene_sweep) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,

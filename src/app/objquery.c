@@ -411,6 +411,21 @@ static bool leaf_box(struct objquery *q, const struct scene_object *o, vec3 *lo,
 		pts_box(NULL, o->u.mesh->vertices, o->u.mesh->nvertices, &l, &h);
 		corners(l, h, c);
 		break;
+	case SHAPE_SWEEP: { /* POV-Ray's box: the modelling spheres (twice their
+	                     * radius for cubic_spline) */
+		const struct scene_sweep *w = o->u.sweep;
+		double k = w->kind == SWEEP_CUBIC ? 2 : 1;
+		vec3 bl = v3(INFINITY, INFINITY, INFINITY), bh = v3(-INFINITY, -INFINITY, -INFINITY);
+		for (size_t i = 0; i < w->n; i++) {
+			double r = k * w->r[i];
+			bl = v3_min(bl, v3_sub(w->c[i], v3(r, r, r)));
+			bh = v3_max(bh, v3_add(w->c[i], v3(r, r, r)));
+		}
+		if (!w->n)
+			return false;
+		corners(bl, bh, c);
+		break;
+	}
 	case SHAPE_OVUS: {
 		double B = o->u.ovus.bottom, T = o->u.ovus.top;
 		if (T < 2 * B) {

@@ -52,7 +52,7 @@ enum feature_kind {
 	X(julia_fractal, SHAPE, 0) \
 	X(parametric, SHAPE, 0) \
 	X(text, SHAPE, 1) \
-	X(sphere_sweep, SHAPE, 0) \
+	X(sphere_sweep, SHAPE, 1) \
 	X(bicubic_patch, SHAPE, 1) \
 	X(quadric, SHAPE, 1) \
 	X(poly, SHAPE, 1) \

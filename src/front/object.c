@@ -55,6 +55,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_HFIELD: return u + sizeof o->u.hfield;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
 	case SHAPE_OVUS: return u + sizeof o->u.ovus;
+	case SHAPE_SWEEP: return u + sizeof o->u.sweep;
 	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
@@ -412,6 +413,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_height_field: return SHAPE_HFIELD;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
 	case KW_ovus: return SHAPE_OVUS;
+	case KW_sphere_sweep: return SHAPE_SWEEP;
 	case KW_isosurface: return SHAPE_ISOSURFACE;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
@@ -674,6 +676,7 @@ void item_hshape(struct front *F)
 	case KW_polygon: parse_polygon(F, o, c->loc); break;
 	case KW_prism: parse_prism(F, o, c->loc); break;
 	case KW_lathe: parse_lathe(F, o, c->loc); break;
+	case KW_sphere_sweep: parse_sphere_sweep(F, o); break;
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
 	case KW_isosurface: parse_isosurface(F, o, c->loc); break;

@@ -12,6 +12,7 @@
 #include "lower/bounds.h"
 #include "lower/lower_patch.h"
 #include "lower/lower_spline.h"
+#include "lower/lower_sweep.h"
 
 /* ---- transforms -------------------------------------------------------- */
 
@@ -501,6 +502,17 @@ static bool lower_textobj(const struct scene_object *so, struct robj *o, struct 
 	return true;
 }
 
+static bool lower_sweepobj(struct lctx *L, const struct scene_object *so, struct robj *o,
+			   struct frame *f)
+{
+	vec3 lo, hi;
+	if (!(o->g.sweep = lower_sweep(L, so, &lo, &hi)))
+		return false;
+	own_frame(o, f);
+	bounds_from_obj_box(o, lo, hi);
+	return true;
+}
+
 static bool lower_splineobj(struct lctx *L, const struct scene_object *so, struct robj *o,
 			    struct frame *f)
 {
@@ -625,6 +637,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_TORUS: return lower_torus(so, o, f);
 	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
 	case SHAPE_OVUS: return lower_ovus(so, o, f);
+	case SHAPE_SWEEP: return lower_sweepobj(L, so, o, f);
 	case SHAPE_ISOSURFACE: return lower_iso(L, so, o, f);
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);

@@ -172,6 +172,20 @@ struct rovus {
 	double B, T, c, v, h, bv, tv;
 };
 
+/* A sphere_sweep (render/sweep.h): nseg segments, each a polynomial of
+ * degree deg (1 or 3) in u in [0, 1]: coef[k] = {x, y, z, r} of u^k (the
+ * centre and the radius), and the bounding sphere of the segment's
+ * spheres (centre, radius) for skipping it. */
+struct rsweep_seg {
+	double coef[4][4];
+	double bound[4];
+};
+struct rsweep {
+	size_t nseg;
+	int deg;
+	const struct rsweep_seg *seg;
+};
+
 struct robj {
 	enum shape_kind kind;
 	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
@@ -200,6 +214,7 @@ struct robj {
 		const struct rspline *spline;   /* SHAPE_PRISM, _LATHE, _SOR (lower/rform_spline.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		struct rovus ovus;                               /* SHAPE_OVUS (render/ovus.h) */
+		const struct rsweep *sweep;                      /* SHAPE_SWEEP (render/sweep.h) */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;

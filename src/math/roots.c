@@ -1,4 +1,4 @@
-/* roots.c - real roots of polynomials of degree 1 to 6 (roots.h). */
+/* roots.c - real roots of polynomials of degree 1 to 10 (roots.h). */
 #include "math/roots.h"
 
 #include <float.h>

@@ -12,9 +12,9 @@ static inline double fp_gamma(int n)
 	return (n * e) / (1.0 - n * e);
 }
 
-#define ROOTS_MAX_DEG 6
+#define ROOTS_MAX_DEG 10
 
-/* Real roots of sum c[i] x^i (deg 1..6) in [lo, hi], sorted; returns the
+/* Real roots of sum c[i] x^i (deg 1..10) in [lo, hi], sorted; returns the
  * count (at most deg; leading zero coefficients are dropped).  Isolates
  * monotonic intervals through the roots of the derivative, so no simple
  * root is missed. */

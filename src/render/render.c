@@ -580,6 +580,8 @@ static void scene_depths(const struct rform *rf, size_t *passed, size_t *csg)
 					k = 2 * o->g.blob->n;
 				else if (o->kind == SHAPE_TORUS || o->kind == SHAPE_OVUS)
 					k = 4;
+				else if (o->kind == SHAPE_SWEEP)
+					k = 2 * o->g.sweep->nseg;
 				else if (o->kind == SHAPE_POLY)
 					k = (size_t)o->g.psurf.order;
 				else if (o->kind == SHAPE_ISOSURFACE)

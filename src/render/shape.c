@@ -15,6 +15,7 @@
 #include "render/isosurface.h"
 #include "render/superell.h"
 #include "render/ovus.h"
+#include "render/sweep.h"
 #include "render/hfield.h"
 
 #include <string.h>
@@ -404,6 +405,16 @@ static int hits_ovus(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 	return n;
 }
 
+static int hits_sweep(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	struct sweep_hit sh[MAXH];
+	int nt = sweep_hits(o->g.sweep, ro, rd, tmin, tmax, sh, cap < MAXH ? cap : MAXH), n = 0;
+	for (int i = 0; i < nt; i++)
+		n = push(buf, n, cap, o, sh[i].t, tmin, tmax, sh[i].seg, sh[i].u, 0);
+	return n;
+}
+
 static int hits_blob(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		     struct hit *buf, int cap)
 {
@@ -541,6 +552,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_TEXT: return hits_text(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_SUPERELLIPSOID: return hits_superell(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_OVUS: return hits_ovus(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_SWEEP: return hits_sweep(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return hits_spline(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_HFIELD: return hits_hfield(o, p, d, tmin, tmax, buf, cap);
@@ -737,6 +749,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_OVUS:
 		n = ovus_normal(&o->g.ovus, h->part, p);
 		break;
+	case SHAPE_SWEEP:
+		n = sweep_normal(o->g.sweep, h->part, h->u, p);
+		break;
 	case SHAPE_ISOSURFACE:
 		n = iso_normal(o->g.iso, p, h->part);
 		break;
@@ -880,6 +895,9 @@ static bool leaf_inside(const struct robj *o, vec3 P)
 		break;
 	case SHAPE_OVUS:
 		in = ovus_inside(&o->g.ovus, p);
+		break;
+	case SHAPE_SWEEP:
+		in = sweep_inside(o->g.sweep, p);
 		break;
 	case SHAPE_SUPERELLIPSOID:
 		in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&

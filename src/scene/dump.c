@@ -131,7 +131,7 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		[SHAPE_POLY] = "poly", [SHAPE_BLOB] = "blob", [SHAPE_TEXT] = "text",
 		[SHAPE_PRISM] = "prism", [SHAPE_LATHE] = "lathe", [SHAPE_SOR] = "sor",
 		[SHAPE_BICUBIC] = "bicubic_patch", [SHAPE_ISOSURFACE] = "isosurface",
-		[SHAPE_HFIELD] = "height_field", [SHAPE_OVUS] = "ovus",
+		[SHAPE_HFIELD] = "height_field", [SHAPE_OVUS] = "ovus", [SHAPE_SWEEP] = "sphere_sweep",
 		[SHAPE_UNION] = "union", [SHAPE_MERGE] = "merge",
 		[SHAPE_INTERSECTION] = "intersection", [SHAPE_DIFFERENCE] = "difference" };
 	size_t i;
@@ -156,6 +156,8 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 	case SHAPE_POLY: fprintf(o, " order %d", ob->u.poly.order); break;
 	case SHAPE_SUPERELLIPSOID: fprintf(o, " <%.9g, %.9g>", ob->u.superell.e, ob->u.superell.n); break;
 	case SHAPE_OVUS: fprintf(o, " %.9g %.9g", ob->u.ovus.bottom, ob->u.ovus.top); break;
+	case SHAPE_SWEEP: fprintf(o, " %s %zu", ob->u.sweep->kind == SWEEP_LINEAR ? "linear_spline"
+				  : ob->u.sweep->kind == SWEEP_CUBIC ? "cubic_spline" : "b_spline", ob->u.sweep->n); break;
 	case SHAPE_BLOB: fprintf(o, " threshold %.9g, %zu components", ob->u.blob->threshold, ob->u.blob->n); break;
 	case SHAPE_TEXT:
 		if (ob->u.text)

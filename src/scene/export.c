@@ -859,6 +859,20 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_OVUS:
 		fprintf(o, "ovus { " G ", " G "\n", ob->u.ovus.bottom, ob->u.ovus.top);
 		break;
+	case SHAPE_SWEEP: {
+		const struct scene_sweep *w = ob->u.sweep;
+		fprintf(o, "sphere_sweep { %s %zu", w->kind == SWEEP_LINEAR ? "linear_spline"
+			: w->kind == SWEEP_CUBIC ? "cubic_spline" : "b_spline", w->n);
+		for (i = 0; i < w->n; i++) {
+			fputs(", ", o);
+			wv(o, w->c[i]);
+			fprintf(o, ", " G, w->r[i]);
+		}
+		if (w->tolerance != 0)
+			fprintf(o, " tolerance " G, w->tolerance);
+		fputs("\n", o);
+		break;
+	}
 	case SHAPE_TRIANGLE:
 		fputs("triangle { ", o);
 		for (i = 0; i < 3; i++) {
