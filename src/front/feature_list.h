@@ -59,7 +59,7 @@ enum feature_kind {
 	X(cubic, SHAPE, 1) \
 	X(quartic, SHAPE, 1) \
 	X(ovus, SHAPE, 1) \
-	X(polynomial, SHAPE, 0) \
+	X(polynomial, SHAPE, 1) \
 	/* CSG and objects */ \
 	X(union, CSG, 1) \
 	X(merge, CSG, 1) \

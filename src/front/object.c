@@ -403,7 +403,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_smooth_triangle: return SHAPE_SMOOTH_TRIANGLE;
 	case KW_mesh: case KW_mesh2: return SHAPE_MESH;
 	case KW_polygon: return SHAPE_POLYGON;
-	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: return SHAPE_POLY;
+	case KW_quadric: case KW_cubic: case KW_quartic: case KW_poly: case KW_polynomial: return SHAPE_POLY;
 	case KW_blob: return SHAPE_BLOB;
 	case KW_text: return SHAPE_TEXT;
 	case KW_prism: return SHAPE_PRISM;
@@ -677,6 +677,7 @@ void item_hshape(struct front *F)
 	case KW_prism: parse_prism(F, o, c->loc); break;
 	case KW_lathe: parse_lathe(F, o, c->loc); break;
 	case KW_sphere_sweep: parse_sphere_sweep(F, o); break;
+	case KW_polynomial: parse_polynomial(F, o, c->loc, &c->v->unsup); break;
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
 	case KW_isosurface: parse_isosurface(F, o, c->loc); break;

@@ -264,7 +264,7 @@ static const struct use uses[] = {
 	{ "cubic", "cubic { <1,0,0,0,0,0,0,0,0,0,1,0,0,0,0,0,1,0,0,-1> }", false },
 	{ "quartic", "quartic { <1,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,0,1,0,0,0,0,0,0,0,0,0,1,0,0,0,-1> }", false },
 	{ "ovus", "ovus { 1, 0.5 }", false },
-	{ "polynomial", "polynomial { }", false },
+	{ "polynomial", "polynomial { 2, xyz(2,0,0): 1, xyz(0,0,0): -1 }", false },
 	{ "union", "union { sphere { 0, 1 } sphere { x, 1 } }", false },
 	{ "merge", "merge { sphere { 0, 1 } sphere { x, 1 } }", false },
 	{ "intersection", "intersection { sphere { 0, 1 } sphere { x, 1 } }", false },
