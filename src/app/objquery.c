@@ -98,7 +98,12 @@ static struct rform *oq_lower(const struct scene_object *o, struct scene **scp)
 	sc->objects = scene_alloc(sc, sizeof *sc->objects);
 	sc->objects[0] = (struct scene_object *)o;
 	*scp = sc;
-	return lower_scene(sc, 1);
+	struct rform *rf = lower_scene(sc, 1);
+	/* the noise tables, as render_frame builds them: an isosurface of
+	 * f_noise3d traced here reads them */
+	if (rf)
+		render_tables_init((rf->features & FEAT_NOISE) != 0);
+	return rf;
 }
 
 static void oq_clear(struct objquery *q)
