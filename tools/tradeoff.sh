@@ -5,7 +5,18 @@
 # --spp 256; POV-Ray at 4x4 the size with AA off, box-filtered down in linear
 # light), then each renderer over its quality knobs: median wall time of
 # RUNS runs and the error (RMSE, PSNR) against its own ground truth.
+# A scene with a NAME.knobs file beside it is measured over the knobs that
+# file lists instead (radiosity, media, photons: the scene's own settings,
+# declared on both command lines), one line each:
+#   size W H              the picture size for this scene
+#   truth VAR=VALUE...    each renderer's ground truth: these declarations,
+#                         strahl at --spp S, POV-Ray with +A0.05 +AM2 +R3
+#   spp S                 strahl's samples for its truth (default 16; with 1,
+#                         both truths are unantialiased, as the settings are)
+#   both NAME VAR=VALUE...  one setting, the same declarations for both
+#   strahl NAME ARG...    a setting of strahl's alone (its own switches)
 # Writes BUILD/tradeoff/tradeoff.csv and BUILD/tradeoff/tradeoff.png.
+# TRADEOFF_ONLY="a b" measures only those scenes (the table is then theirs).
 set -u
 B=${1:-build}
 RUNS=${RUNS:-3}
@@ -29,9 +40,57 @@ timed() { # renderer-command... -> median seconds (output kept from the last run
 	median < "$D/times"
 }
 
+# declarations VAR=VALUE... as strahl's and POV-Ray's switches
+sdecl() { for a in "$@"; do printf ' -D %s' "$a"; done; }
+pdecl() { for a in "$@"; do printf ' Declare=%s' "$a"; done; }
+
+# the scene $sc measured over the knobs of its .knobs file
+knob_scene() {
+	n=$1 kf=$2 kw=$W kh=$H spp=16
+	while read -r kind rest; do
+		case $kind in
+		size) set -- $rest; kw=$1 kh=$2 ;;
+		spp) spp=$rest ;;
+		esac
+	done < "$kf"
+	truth=$(awk '$1 == "truth" { $1 = ""; print }' "$kf")
+	# shellcheck disable=SC2086
+	"$STRAHL" render --quiet -W $kw -H $kh --spp "$spp" $(sdecl $truth) -o "$D/$n-truth-strahl.png" "$sc"
+	# shellcheck disable=SC2086
+	aa="+A0.05 +AM2 +R3"
+	[ "$spp" = 1 ] && aa=-A
+	# shellcheck disable=SC2086
+	povray +I"$sc" +O"$D/$n-truth-pov.png" +W$kw +H$kh -D -GA +FN8 $aa $(pdecl $truth) >/dev/null 2>&1
+	while read -r kind name rest; do
+		case $kind in
+		both)
+			# shellcheck disable=SC2086
+			t=$(timed "$STRAHL" render --quiet -W $kw -H $kh $(sdecl $rest) -o "$D/$n-s.png" "$sc")
+			m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
+			echo "$n,strahl,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+			# shellcheck disable=SC2086
+			t=$(timed povray +I"$sc" +O"$D/$n-p.png" +W$kw +H$kh -D -GA +FN8 -A $(pdecl $rest))
+			m=$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")
+			echo "$n,povray,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV" ;;
+		strahl)
+			# shellcheck disable=SC2086
+			t=$(timed "$STRAHL" render --quiet -W $kw -H $kh $rest -o "$D/$n-s.png" "$sc")
+			m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
+			echo "$n,strahl,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV" ;;
+		esac
+	done < "$kf"
+}
+
 for sc in tools/tradeoff/*.scene; do
 	n=$(basename "$sc" .scene)
+	if [ -n "${TRADEOFF_ONLY:-}" ]; then
+		case " $TRADEOFF_ONLY " in *" $n "*) ;; *) continue ;; esac
+	fi
 	echo "== $n"
+	if [ -f "tools/tradeoff/$n.knobs" ]; then
+		knob_scene "$n" "tools/tradeoff/$n.knobs"
+		continue
+	fi
 	# ground truths
 	"$STRAHL" render --quiet -W $W -H $H --spp 256 -o "$D/$n-truth-strahl.png" "$sc"
 	povray +I"$sc" +O"$D/$n-big.png" +W$((W * 4)) +H$((H * 4)) -D -GA +FN16 File_Gamma=1.0 -A >/dev/null 2>&1
