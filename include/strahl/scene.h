@@ -289,6 +289,11 @@ struct camera {
 	bool has_focal_point;
 	double focal_distance;       /* scene_camera_finish: from location (before the
 				      * transforms) to focal_point, else POV-Ray's default */
+	/* mesh_camera { RAYS DISTRIBUTION mesh { } ... }: the meshes (their
+	 * transforms theirs), the rays per pixel and the distribution */
+	int mc_rays, mc_dist;
+	size_t mc_n;
+	const struct scene_object **mc_meshes;
 };
 
 /* ---- sky_sphere and fog ------------------------------------------------ */

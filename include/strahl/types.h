@@ -353,7 +353,8 @@ enum camera_kind {
 	 * CreateCameraRay); angle is theirs as written, never folded into
 	 * the direction */
 	CAM_FISHEYE, CAM_ULTRA_WIDE_ANGLE, CAM_OMNIMAX, CAM_PANORAMIC, CAM_SPHERICAL,
-	CAM_CYLINDER1, CAM_CYLINDER2, CAM_CYLINDER3, CAM_CYLINDER4
+	CAM_CYLINDER1, CAM_CYLINDER2, CAM_CYLINDER3, CAM_CYLINDER4,
+	CAM_MESH  /* mesh_camera: rays from the faces of meshes (struct camera mc_*) */
 };
 
 enum fog_type { FOG_CONSTANT = 1, FOG_GROUND = 2 };

@@ -44,7 +44,9 @@ void item_camera_type(struct front *F, struct tv kw)
 		c->v_angle = 180;
 		break;
 	default: /* mesh_camera */
-		fail_at(F, tloc(kw.t), "'%s' camera is not supported by strahl", tok_text(kw));
+		c->kind = CAM_MESH;
+		parse_mesh_camera(F, c, tloc(kw.t));
+		break;
 	}
 }
 

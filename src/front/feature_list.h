@@ -84,7 +84,7 @@ enum feature_kind {
 	X(ultra_wide_angle, CAMERA, 1) \
 	X(omnimax, CAMERA, 1) \
 	X(panoramic, CAMERA, 1) \
-	X(mesh_camera, CAMERA, 0) \
+	X(mesh_camera, CAMERA, 1) \
 	X(aperture, CAMERA, 1) \
 	X(bokeh, CAMERA, 0) \
 	/* atmosphere and other scene statements */ \

@@ -272,6 +272,8 @@ void parse_polygon(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_prism(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_lathe(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_sphere_sweep(struct front *F, struct scene_object *o);
+/* meshcam.c: mesh_camera { ... } after the keyword */
+void parse_mesh_camera(struct front *F, struct camera *c, struct src_loc l);
 void parse_polynomial(struct front *F, struct scene_object *o, struct src_loc l, const struct unsup **u);
 void parse_sor(struct front *F, struct scene_object *o, struct src_loc l);
 void parse_patch(struct front *F, struct scene_object *o, struct src_loc l);

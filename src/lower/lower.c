@@ -348,6 +348,8 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	rf->cam_vangle = sc->camera.v_angle;
 	if (sc->camera.normal)
 		rf->cam_normal = lower_camera_normal(&L, sc->camera.normal);
+	if (sc->camera.kind == CAM_MESH)
+		rf->meshcam = lower_meshcam(&L, &sc->camera, rf->origin);
 	rf->cam_aperture = sc->camera.aperture;
 	rf->cam_blur = sc->camera.blur_samples;
 	rf->cam_blur_min = sc->camera.blur_min;

@@ -51,6 +51,11 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t);
 /* a camera's normal: its pattern space is the camera's screen, not the world */
 const struct rnormal *lower_camera_normal(struct lctx *L, const struct normal *n);
 
+/* ---- mesh_camera (lower_meshcam.c) ---- */
+
+/* the camera's meshes as the render form's, in the world centred on origin */
+const struct rmeshcam *lower_meshcam(struct lctx *L, const struct camera *c, vec3 origin);
+
 /* ---- objects (lower_obj.c) ---- */
 
 /* what an object inherits from its CSG ancestors */

@@ -186,6 +186,25 @@ struct rsweep {
 	const struct rsweep_seg *seg;
 };
 
+/* mesh_camera (render/meshcam.h): each mesh's faces (POV-Ray's: degenerate
+ * ones dropped) as object-space centroids and unit normals, and the mesh's
+ * transform; the camera's rays per pixel, distribution, the offset along
+ * the normal (the location's z) and whether the rays turn back (the
+ * direction's z below 0). */
+struct rmeshcam_mesh {
+	size_t nfaces;
+	const vec3 *c, *n;
+	struct xform xf;       /* object -> centred world */
+};
+struct rmeshcam {
+	int rays, dist;
+	double offset;
+	bool flip;
+	size_t nmesh, total;   /* total: the faces of all meshes */
+	const struct rmeshcam_mesh *m;
+	const size_t *end;     /* end[i]: the faces of meshes 0..i */
+};
+
 struct robj {
 	enum shape_kind kind;
 	unsigned flags;       /* enum object_flag, CSG flags already pushed down */
@@ -306,6 +325,7 @@ struct rform {
 	enum camera_kind cam_kind;
 	double cam_angle, cam_vangle; /* degrees, as written (the other projections) */
 	const struct rnormal *cam_normal; /* camera { normal }: perturbs the rays; NULL: none */
+	const struct rmeshcam *meshcam;   /* CAM_MESH */
 	/* focal blur (scene.h struct camera): on when aperture != 0 and blur > 0 */
 	double cam_aperture, cam_focal_distance, cam_confidence, cam_variance;
 	int cam_blur, cam_blur_min;

@@ -14,6 +14,7 @@
 #include "render/noise.h"
 #include "render/normal.h"
 #include "render/radiosity.h"
+#include "render/meshcam.h"
 #include "render/render_internal.h"
 #include "render/tables.h"
 #include "render/trace.h"
@@ -265,12 +266,44 @@ static struct col5 blur_sample(struct rctx *R, struct tctx *c, double px, double
 	return sum;
 }
 
+/* a mesh camera's sample: the mean of the rays it shoots (meshcam.h);
+ * none shot: transparent black, as POV-Ray leaves such a pixel */
+static struct col5 meshcam_sample(struct rctx *R, struct tctx *c, double px, double py)
+{
+	struct col5 sum = { 0, 0, 0, 0, 0 };
+	int n = 0;
+	vec3 ro, rd;
+	for (int k = 0; k < R->rf->meshcam->rays; k++) {
+		if (!meshcam_ray(R->rf->meshcam, R->W, R->H, px, py, k, &ro, &rd))
+			continue;
+		struct containers ct;
+		c->rays_camera++;
+		trace_containers_at(R->rf, ro, &ct);
+		struct col5 s = trace_ray(c, ro, rd, 1, 1.0, RT_CAMERA, &ct, NULL);
+		cadd(&sum, &s, 1.0);
+		n++;
+	}
+	if (!n) {
+		struct col5 none = { 0, 0, 0, 0, 1 };
+		return none;
+	}
+	double k = 1.0 / n;
+	sum.r *= k;
+	sum.g *= k;
+	sum.b *= k;
+	sum.f *= k;
+	sum.t *= k;
+	return sum;
+}
+
 /* one camera sample at continuous pixel coordinates (centre = col + 0.5) */
 static struct col5 sample(struct rctx *R, struct tctx *c, double px, double py)
 {
 	vec3 ro, rd;
 	if (R->blur)
 		return blur_sample(R, c, px, py);
+	if (R->rf->meshcam)
+		return meshcam_sample(R, c, px, py);
 	if (!render_camera_ray(R->rf, R->W, R->H, px, py, &ro, &rd)) {
 		struct col5 none = { 0, 0, 0, 0, 1 };
 		return none;

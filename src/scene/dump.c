@@ -212,6 +212,7 @@ static const char *camera_kind_name(enum camera_kind k)
 	case CAM_CYLINDER2: return "cylinder 2";
 	case CAM_CYLINDER3: return "cylinder 3";
 	case CAM_CYLINDER4: return "cylinder 4";
+	case CAM_MESH: return "mesh_camera";
 	default: return "perspective";
 	}
 }

@@ -286,7 +286,7 @@ static const struct use uses[] = {
 	{ "omnimax", "camera { omnimax location -z look_at 0 }", false },
 	{ "panoramic", "camera { panoramic location -z look_at 0 }", false },
 	{ "light_group", "light_group { light_source { <1, 1, 1> rgb 1 } sphere { 0, 1 } }", false },
-	{ "mesh_camera", "camera { mesh_camera { 1, 0 } location -z }", false },
+	{ "mesh_camera", "camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } }", false },
 	{ "aperture", "camera { location -z look_at 0 aperture 0.5 }", false },
 	{ "bokeh", "camera { location -z look_at 0 aperture 0.5 bokeh { pigment { rgb 1 } } }", false },
 	{ "background", "background { color rgb 1 }", false },
