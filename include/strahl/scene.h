@@ -179,6 +179,9 @@ struct scene_object {
 		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
 		struct iso_params *iso;
+		/* julia_fractal: inv counts the inversions POV-Ray keeps (a
+		 * transform after an inversion undoes it there), all every one */
+		struct { const struct julia_params *p; unsigned char inv, all; } julia;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

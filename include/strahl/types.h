@@ -219,6 +219,7 @@ enum shape_kind {
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
 	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	SHAPE_HFIELD,   /* height_field from an image (struct hfield_data) */
+	SHAPE_JULIA,    /* julia_fractal: a 3-D slice of a 4-D julia set (struct julia_params) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -306,6 +307,29 @@ struct mesh_data {
 /* height_field: POV-Ray's grid of heights, 0..65535, row z = 0 the
  * image's bottom row, in the object space <0,0,0>..<1,1,1> scaled from
  * the grid space <0..w-1, 0..65536, 0..h-1> (render/hfield.c). */
+/* julia_fractal { }: POV-Ray 3.7's parameters, defaults in brackets; the
+ * scene graph and the render form share it (render/julia.h) */
+enum julia_algebra { JULIA_QUATERNION, JULIA_HYPERCOMPLEX };
+enum julia_func {
+	JF_SQR, JF_CUBE, JF_RECIPROCAL, /* [sqr] */
+	/* hypercomplex only: the complex function on each duplex part */
+	JF_EXP, JF_LN, JF_SIN, JF_ASIN, JF_COS, JF_ACOS, JF_TAN, JF_ATAN,
+	JF_SINH, JF_ASINH, JF_COSH, JF_ACOSH, JF_TANH, JF_ATANH, JF_PWR
+};
+#define JULIA_MAX_ITERATION 100000 /* strahl's limit of max_iteration */
+struct julia_params {
+	double c[4];            /* the julia parameter <x, y, z, t> */
+	enum julia_algebra algebra; /* [quaternion] */
+	enum julia_func func;   /* [sqr] */
+	double pwr[2];          /* pwr(x, y): the complex exponent */
+	int iter;               /* max_iteration [20], at least 1 */
+	double step;            /* 1 / precision [1/20], precision at least 1 */
+	double slice[4];        /* unit, slice[3] != 0 [<0, 0, 0, 1>] */
+	double slice_d;         /* the slice's distance [0] */
+	/* set by lowering: the bounding sphere's radius and the escape bound */
+	double radius, exit2;
+};
+
 struct hfield_data {
 	int w, h;              /* grid points: the image's width and height */
 	uint16_t *y;           /* h rows of w heights */

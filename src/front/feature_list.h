@@ -49,7 +49,7 @@ enum feature_kind {
 	X(prism, SHAPE, 1) \
 	X(superellipsoid, SHAPE, 1) \
 	X(height_field, SHAPE, 1) \
-	X(julia_fractal, SHAPE, 0) \
+	X(julia_fractal, SHAPE, 1) \
 	X(parametric, SHAPE, 0) \
 	X(text, SHAPE, 1) \
 	X(sphere_sweep, SHAPE, 0) \

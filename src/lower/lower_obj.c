@@ -448,6 +448,31 @@ static bool lower_iso(struct lctx *L, const struct scene_object *so, struct robj
 	return true;
 }
 
+/* julia_fractal: POV-Ray's bounding sphere (radius 1 + |c| up to 2 for
+ * the quaternions, 4 for the hypercomplex numbers; its tolerance keeps a
+ * zero parameter's sphere above 1) and escape bound, in the set's space;
+ * an inversion POV-Ray lost to a later transform undone here */
+static bool lower_julia(struct lctx *L, const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	struct julia_params *p = lalloc(L, sizeof *p);
+	*p = *so->u.julia.p;
+	if (p->algebra == JULIA_QUATERNION) {
+		double R = 1.0 + sqrt(p->c[0] * p->c[0] + p->c[1] * p->c[1] + p->c[2] * p->c[2] + p->c[3] * p->c[3]);
+		R += 1e-7;
+		p->radius = R > 2.0 ? 2.0 : R;
+		p->exit2 = p->radius * p->radius + 1e-7;
+	} else {
+		p->radius = 4.0;
+		p->exit2 = 16.0;
+	}
+	if ((so->u.julia.inv ^ so->u.julia.all) & 1)
+		o->flags ^= OBJ_INVERSE;
+	own_frame(o, f);
+	o->g.julia = p;
+	bounds_from_obj_box(o, v3(-p->radius, -p->radius, -p->radius), v3(p->radius, p->radius, p->radius));
+	return true;
+}
+
 static bool lower_blob(struct lctx *L, const struct scene_object *so, struct robj *o,
 		       struct frame *f)
 {
@@ -607,6 +632,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);
 	case SHAPE_BICUBIC: return lower_patchobj(L, so, o, f);
 	case SHAPE_HFIELD: return lower_hfield(so, o, f);
+	case SHAPE_JULIA: return lower_julia(L, so, o, f);
 	case SHAPE_POLY: return lower_psurf(so, o, f);
 	case SHAPE_TRIANGLE: case SHAPE_SMOOTH_TRIANGLE: return lower_triangle(L, so, o, f);
 	case SHAPE_POLYGON: return lower_polygon(L, so, o, f);

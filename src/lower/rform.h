@@ -193,6 +193,7 @@ struct robj {
 		const struct rspline *spline;   /* SHAPE_PRISM, _LATHE, _SOR (lower/rform_spline.h) */
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
+		const struct julia_params *julia;                /* SHAPE_JULIA (render/julia.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;

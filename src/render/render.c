@@ -584,6 +584,8 @@ static void scene_depths(const struct rform *rf, size_t *passed, size_t *csg)
 					k = (size_t)o->g.psurf.order;
 				else if (o->kind == SHAPE_ISOSURFACE)
 					k = (size_t)o->g.iso->max_trace + 2;
+				else if (o->kind == SHAPE_JULIA)
+					k = 16; /* a fractal's lobes */
 				if (cross < STACK_MAX_PASSED)
 					cross += k;
 				continue;

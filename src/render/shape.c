@@ -13,6 +13,7 @@
 #include "render/shape_spline.h"
 #include "render/text.h"
 #include "render/isosurface.h"
+#include "render/julia.h"
 #include "render/superell.h"
 #include "render/hfield.h"
 
@@ -527,6 +528,25 @@ static int hits_hfield(const struct robj *o, vec3 ro, vec3 rd, double tmin, doub
 	return n;
 }
 
+/* julia_fractal (render/julia.h): marched along the unit object-space
+ * direction; outside CSG (nearest) only its first hit, as in POV-Ray; the
+ * normal of the march's orbit rides in u, v */
+static int hits_julia(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
+		      struct hit *buf, int cap, bool nearest)
+{
+	struct julia_hit jh[MAXH];
+	double L = v3_len(rd), u, v;
+	if (!(L > 0))
+		return 0;
+	int nt = julia_hits(o->g.julia, ro, v3_scale(rd, 1.0 / L), tmax * L, !nearest, jh, cap < MAXH ? cap : MAXH);
+	int n = 0;
+	for (int i = 0; i < nt; i++) {
+		julia_pack_normal(jh[i].n, &u, &v);
+		n = push(buf, n, cap, o, jh[i].s / L, tmin, tmax, 0, u, v);
+	}
+	return n;
+}
+
 /* ---- dispatch ---------------------------------------------------------- */
 
 static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double tmax,
@@ -550,6 +570,7 @@ static int leaf_hits2(const struct robj *o, vec3 p, vec3 d, double tmin, double 
 	case SHAPE_MESH: return hits_mesh(o, p, d, tmin, tmax, buf, cap, nearest);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return hits_spline(o, p, d, tmin, tmax, buf, cap);
 	case SHAPE_HFIELD: return hits_hfield(o, p, d, tmin, tmax, buf, cap);
+	case SHAPE_JULIA: return hits_julia(o, p, d, tmin, tmax, buf, cap, nearest);
 	default: return 0;
 	}
 }
@@ -743,6 +764,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 	case SHAPE_ISOSURFACE:
 		n = iso_normal(o->g.iso, p, h->part);
 		break;
+	case SHAPE_JULIA:
+		n = julia_unpack_normal(h->u, h->v);
+		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;
 		break;
@@ -880,6 +904,9 @@ static bool leaf_inside(const struct robj *o, vec3 P)
 		break;
 	case SHAPE_HFIELD:
 		in = hfield_inside(o->g.hfield, p);
+		break;
+	case SHAPE_JULIA:
+		in = julia_inside(o->g.julia, p);
 		break;
 	case SHAPE_SUPERELLIPSOID:
 		in = fabs(p.x) <= 1 && fabs(p.y) <= 1 && fabs(p.z) <= 1 &&

@@ -123,7 +123,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "height_field", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "height_field", "julia_fractal", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -166,6 +166,12 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		fprintf(o, " %s threshold %.9g accuracy %.9g max_gradient %.9g max_trace %d%s",
 			ob->u.iso->sphere ? "sphere" : "box", ob->u.iso->threshold, ob->u.iso->accuracy,
 			ob->u.iso->max_gradient, ob->u.iso->max_trace, ob->u.iso->closed ? "" : " open");
+		break;
+	case SHAPE_JULIA:
+		fprintf(o, " <%.9g, %.9g, %.9g, %.9g> %s function %d max_iteration %d step %.9g",
+			ob->u.julia.p->c[0], ob->u.julia.p->c[1], ob->u.julia.p->c[2], ob->u.julia.p->c[3],
+			ob->u.julia.p->algebra == JULIA_QUATERNION ? "quaternion" : "hypercomplex",
+			(int)ob->u.julia.p->func, ob->u.julia.p->iter, ob->u.julia.p->step);
 		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}

@@ -4,6 +4,7 @@
  * object-to-world transform as one matrix, and every texture written after
  * that matrix with its own complete pattern-to-world matrix, so POV-Ray
  * applies nothing twice.  CSG nodes carry no transform of their own. */
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -805,12 +806,40 @@ static void wmesh(FILE *o, int d, const struct scene_object *ob)
 	fputs("}\n", o);
 }
 
+/* julia_fractal: POV-Ray drops an inverse written in the block (and one a
+ * later transform follows), so the inversion strahl keeps for the leaf is
+ * written on an object { } around it, the only place POV-Ray keeps it */
+static void wjulia(FILE *o, int d, const struct scene_object *ob)
+{
+	static const char *const fn[] = { "sqr", "cube", "reciprocal", "exp", "ln", "sin", "asin", "cos", "acos",
+		"tan", "atan", "sinh", "asinh", "cosh", "acosh", "tanh", "atanh", "pwr" };
+	const struct julia_params *p = ob->u.julia.p;
+	struct scene_object t;
+	bool inv = ((ob->flags & OBJ_INVERSE) != 0) ^ ((ob->u.julia.inv ^ ob->u.julia.all) & 1);
+	memcpy(&t, ob, offsetof(struct scene_object, u) + sizeof ob->u.julia);
+	t.flags = (ob->flags & ~(unsigned)OBJ_INVERSE) | (inv ? OBJ_INVERSE : 0);
+	ind(o, d);
+	fprintf(o, "%sjulia_fractal { <" G ", " G ", " G ", " G "> %s %s", inv ? "object { " : "", p->c[0], p->c[1],
+		p->c[2], p->c[3], p->algebra == JULIA_QUATERNION ? "quaternion" : "hypercomplex", fn[p->func]);
+	if (p->func == JF_PWR)
+		fprintf(o, "(" G ", " G ")", p->pwr[0], p->pwr[1]);
+	fprintf(o, " max_iteration %d precision " G " slice <" G ", " G ", " G ", " G ">, " G "%s\n", p->iter,
+		1.0 / p->step, p->slice[0], p->slice[1], p->slice[2], p->slice[3], p->slice_d, inv ? " }" : "");
+	wmods(o, d + 1, &t);
+	ind(o, d);
+	fputs("}\n", o);
+}
+
 static void wobject(FILE *o, int d, const struct scene_object *ob)
 {
 	static const char *const csg[] = { "union", "merge", "intersection", "difference" };
 	size_t i;
 	if (ob->kind == SHAPE_MESH) {
 		wmesh(o, d, ob);
+		return;
+	}
+	if (ob->kind == SHAPE_JULIA) {
+		wjulia(o, d, ob);
 		return;
 	}
 	ind(o, d);
