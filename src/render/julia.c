@@ -21,6 +21,8 @@
  * - for the function types the inside test (also used by the polish and for
  *   the normal) starts its orbit at (x, y, y) rather than (x, y, z), as
  *   POV-Ray 3.7's does;
+ * - hits nearer than POV-Ray's minimum depth to the ray's origin are
+ *   dropped, and outside CSG the march ends at its first crossing anyway;
  * - the orbit buffer keeps what an earlier orbit of the same ray left past
  *   a shorter one's escape, which the normal may read, as POV-Ray's
  *   per-thread stack does. */
@@ -35,6 +37,11 @@
 /* POV-Ray's tolerances, lengths of the set's own space (see above) */
 #define JTOL 1e-7      /* the march's start; the polish ends below it */
 #define JSLOPE 1e-8    /* the hypercomplex step estimate needs a slope above it */
+/* POV-Ray drops every hit nearer than its MIN_ISECT_DEPTH (1e-4) to the
+ * ray's origin, and an object outside CSG reports only its first: a ray
+ * leaving the surface then sees nothing of this fractal.  Taken here in the
+ * set's space, so that it scales with the object */
+#define JMIN 1e-4
 
 #define LOCAL_STEPS 65
 
@@ -475,15 +482,11 @@ struct march {
 	double smax;
 	double depth;  /* POV-Ray's depth: the tests against smax use it */
 	double si, sn; /* where the last point on this side and the next point are */
+	vec3 pi, pn;   /* those points, moved step by step as POV-Ray moves them */
 	double dist, dnext;
 	bool cur, next;
 	bool last;     /* the polish's last test, kept across crossings */
 };
-
-static vec3 at(const struct march *m, double s)
-{
-	return v3_madd(m->P, m->D, s);
-}
 
 /* step until the side changes; false: past smax */
 static bool march_cross(struct march *m)
@@ -496,8 +499,10 @@ static bool march_cross(struct march *m)
 		if (m->depth > m->smax)
 			return false;
 		m->si = m->sn;
+		m->pi = m->pn;
 		m->sn += m->dist;
-		m->next = d_iterate(&m->o, at(m, m->sn), m->D, &m->dnext);
+		m->pn = v3_madd(m->pn, m->D, m->dist);
+		m->next = d_iterate(&m->o, m->pn, m->D, &m->dnext);
 		if (m->next != m->cur) {
 			m->depth -= m->dist;
 			return true;
@@ -513,8 +518,10 @@ static bool march_polish(struct march *m)
 	double d = m->dist;
 	while (d > JTOL) {
 		d *= 0.5;
-		m->last = iterate(&m->o, at(m, m->si + d));
+		vec3 mid = v3_madd(m->pi, m->D, d);
+		m->last = iterate(&m->o, mid);
 		if (m->last == m->cur) {
+			m->pi = mid;
 			m->si += d;
 			m->depth += d;
 			if (m->depth > m->smax)
@@ -523,10 +530,11 @@ static bool march_polish(struct march *m)
 	}
 	if (!m->cur) {
 		m->si += d;
+		m->pi = v3_madd(m->pi, m->D, d);
 		m->depth += d;
-		iterate(&m->o, at(m, m->si));
+		iterate(&m->o, m->pi);
 	} else if (m->last != m->cur) {
-		iterate(&m->o, at(m, m->si));
+		iterate(&m->o, m->pi);
 	}
 	return true;
 }
@@ -544,28 +552,33 @@ int julia_hits(const struct julia_params *p, vec3 P, vec3 D, double smax, bool a
 	m.D = D;
 	m.depth = s0 < JTOL ? JTOL : s0;
 	m.si = m.sn = m.depth;
+	m.pi = m.pn = v3_add(v3_scale(D, m.depth), P);
 	m.last = false;
 	orbit_open(&m.o, p);
-	m.cur = d_iterate(&m.o, at(&m, m.sn), D, &m.dist);
+	m.cur = d_iterate(&m.o, m.pn, D, &m.dist);
 	if (m.cur) { /* starting inside: a step on, as POV-Ray's light rays */
 		m.depth += 2.0 * JTOL;
 		m.sn = m.si = m.depth;
+		m.pn = m.pi = v3_madd(m.pn, D, 2.0 * JTOL);
 		if (m.depth > m.smax) {
 			orbit_close(&m.o);
 			return 0;
 		}
-		m.cur = d_iterate(&m.o, at(&m, m.sn), D, &m.dist);
+		m.cur = d_iterate(&m.o, m.pn, D, &m.dist);
 	}
 	while (m.depth < m.smax) {
 		if (!march_cross(&m) || !march_polish(&m))
 			break;
-		h[n].s = m.si;
-		h[n].n = orbit_normal(&m.o, p->iter);
-		n++;
+		if (m.si >= JMIN) {
+			h[n].s = m.si;
+			h[n].n = orbit_normal(&m.o, p->iter);
+			n++;
+		}
 		if (!all || n >= cap)
 			break;
 		/* on from the point past the crossing */
 		m.si = m.sn;
+		m.pi = m.pn;
 		m.dist = m.dnext;
 		m.cur = m.next;
 	}
