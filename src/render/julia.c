@@ -455,24 +455,31 @@ static bool d_iterate(struct orbit *o, vec3 P, vec3 D, double *dist)
 
 /* ---- the ray ---- */
 
-/* the ray's span in the bounding sphere (centre 0, radius R) */
+/* the ray's span in the bounding sphere (centre 0, radius R): POV-Ray's
+ * formula, whose start the march's every point inherits (the fractal's dust
+ * depends on it); from far away (R below a thousandth of the distance),
+ * where its chord loses digits, the cancellation-free one (NUMERICS.md 1) */
 static bool bound(double R, vec3 P, vec3 D, double *s0, double *s1)
 {
-	double b = -v3_dot(P, D);
-	vec3 f = v3_madd(P, D, b);
-	double disc = (R - v3_len(f)) * (R + v3_len(f));
+	double oc2 = v3_dot(P, P), tca = -v3_dot(P, D), r2 = R * R;
+	if (oc2 >= r2 && !(tca > 0))
+		return false;
+	if (oc2 < 1e6 * r2) {
+		double h2 = r2 - oc2 + tca * tca;
+		if (!(h2 > 0))
+			return false;
+		double h = sqrt(h2);
+		*s0 = tca - h;
+		*s1 = tca + h;
+		return true;
+	}
+	vec3 f = v3_madd(P, D, tca);
+	double fl = v3_len(f), disc = (R - fl) * (R + fl);
 	if (!(disc > 0))
 		return false;
-	double h = sqrt(disc), c = v3_dot(P, P) - R * R;
-	double q = b >= 0 ? b + h : b - h;
-	double t0 = c / q, t1 = q;
-	if (t0 > t1) {
-		double t = t0;
-		t0 = t1;
-		t1 = t;
-	}
-	*s0 = t0;
-	*s1 = t1;
+	double h = sqrt(disc), q = tca + h;
+	*s0 = (oc2 - r2) / q;
+	*s1 = q;
 	return true;
 }
 

@@ -535,14 +535,16 @@ static int hits_julia(const struct robj *o, vec3 ro, vec3 rd, double tmin, doubl
 		      struct hit *buf, int cap, bool nearest)
 {
 	struct julia_hit jh[MAXH];
-	double L = v3_len(rd), u, v;
-	if (!(L > 0))
+	double L2 = v3_dot(rd, rd), k = 1, u, v;
+	if (!(L2 > 0))
 		return 0;
-	int nt = julia_hits(o->g.julia, ro, v3_scale(rd, 1.0 / L), tmax * L, !nearest, jh, cap < MAXH ? cap : MAXH);
+	if (L2 != 1.0) /* a unit direction as it is, as POV-Ray takes it */
+		k = 1.0 / sqrt(L2);
+	int nt = julia_hits(o->g.julia, ro, v3_scale(rd, k), tmax / k, !nearest, jh, cap < MAXH ? cap : MAXH);
 	int n = 0;
 	for (int i = 0; i < nt; i++) {
 		julia_pack_normal(jh[i].n, &u, &v);
-		n = push(buf, n, cap, o, jh[i].s / L, tmin, tmax, 0, u, v);
+		n = push(buf, n, cap, o, jh[i].s * k, tmin, tmax, 0, u, v);
 	}
 	return n;
 }
