@@ -129,6 +129,19 @@ struct objv *objv_copy(struct front *F, const struct objv *s)
 	return v;
 }
 
+/* an inversion of o as POV-Ray applies it to the julia_fractals in it:
+ * counted, with those a later transform undoes, for lowering (lower_julia) */
+static void julia_invert(struct scene_object *o)
+{
+	if (o->kind == SHAPE_JULIA) {
+		o->u.julia.inv ^= 1;
+		o->u.julia.all ^= 1;
+	} else if (is_csg(o->kind)) {
+		for (size_t i = 0; i < o->u.csg.n; i++)
+			julia_invert(o->u.csg.children[i]);
+	}
+}
+
 void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 {
 	size_t b;
@@ -140,6 +153,8 @@ void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 			obj_xform(F, o->u.csg.children[i], x);
 	} else {
 		o->trans = xf_then(F, o->trans, x);
+		if (o->kind == SHAPE_JULIA)
+			o->u.julia.inv = 0; /* POV-Ray's transform undoes its inversion */
 	}
 	o->texture = tex_xform(F, o->texture, x);
 	o->interior_texture = tex_xform(F, o->interior_texture, x);
@@ -523,6 +538,9 @@ void item_begin(struct front *F, struct tv kw)
 
 struct objv *item_end(struct front *F)
 {
+	struct item_cur *c = cur(F);
+	if (c->kw == KW_julia_fractal && c->o && c->o->kind == SHAPE_JULIA)
+		c->o->u.julia.inv = 0; /* POV-Ray's setup after the modifiers */
 	F->lim.depth--;
 	return item_pop(F);
 }
@@ -729,6 +747,9 @@ void item_csg(struct front *F, struct olist *kids)
 		warn_at(F, c->loc, "'%s' should have at least two objects", c->what);
 	o->u.csg.children = list_take(F, c->v, kids);
 	o->u.csg.n = kids->n;
+	if (o->kind == SHAPE_DIFFERENCE)
+		for (size_t i = 1; i < o->u.csg.n; i++)
+			julia_invert(o->u.csg.children[i]);
 }
 
 void item_xform(struct front *F, int xi)
@@ -838,8 +859,10 @@ void item_flag(struct front *F, struct tv kw, bool on)
 void item_inverse(struct front *F)
 {
 	struct item_cur *c = cur(F);
-	if (c->o)
+	if (c->o) {
 		c->o->flags ^= OBJ_INVERSE;
+		julia_invert(c->o);
+	}
 }
 
 bool item_bool(double v)
