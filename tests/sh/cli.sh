@@ -84,14 +84,14 @@ cat > "$T/feat.scene" <<'SC'
 camera { location -3*z look_at 0 }
 #if (0) lathe { } #end
 sphere { 0, 1 pigment { checker } finish { subsurface { translucency 0.5 } } }
-  julia_fractal { }
+  sphere_sweep { }
 SC
 expect 0 "check --features" "$STRAHL" check --features "$T/feat.scene"
 f=$T/feat.scene
-printf 'camera\tcamera\tmodelled\t%s:1:1\nsphere\tshape\tmodelled\t%s:3:1\npigment\ttexture\tmodelled\t%s:3:15\nchecker\tpattern\tmodelled\t%s:3:25\nfinish\ttexture\tmodelled\t%s:3:35\nsubsurface\tfinish\tnot modelled\t%s:3:44\njulia_fractal\tshape\tnot modelled\t%s:4:3\n' \
+printf 'camera\tcamera\tmodelled\t%s:1:1\nsphere\tshape\tmodelled\t%s:3:1\npigment\ttexture\tmodelled\t%s:3:15\nchecker\tpattern\tmodelled\t%s:3:25\nfinish\ttexture\tmodelled\t%s:3:35\nsubsurface\tfinish\tnot modelled\t%s:3:44\nsphere_sweep\tshape\tnot modelled\t%s:4:3\n' \
 	"$f" "$f" "$f" "$f" "$f" "$f" "$f" > "$T/feat.want"
 cmp -s "$T/out" "$T/feat.want" || { echo "FAIL: check --features output:"; diff "$T/feat.want" "$T/out" | sed 's/^/  | /'; fails=$((fails + 1)); }
-grep_err "check --features keeps the diagnostics" "error: 'julia_fractal' is not supported by strahl"
+grep_err "check --features keeps the diagnostics" "error: 'sphere_sweep' is not supported by strahl"
 expect 1 "check without --features, same scene" "$STRAHL" check "$T/feat.scene"
 # an error of another kind still fails, and the list is still written
 printf 'sphere { 0, 1 }\nbox { -1, 1 pigment { rgb Undefined } }\n' > "$T/feat_bad.scene"
@@ -99,7 +99,7 @@ expect 1 "check --features with a real error" "$STRAHL" check --features "$T/fea
 grep -q '^sphere	shape	modelled	' "$T/out" || { echo "FAIL: check --features with an error: no list"; fails=$((fails + 1)); }
 expect 3 "check --features, missing file" "$STRAHL" check --features "$T/none.scene"
 # more unmodelled features than --max-errors allows by default: all listed
-{ for i in $(seq 1 30); do echo "julia_fractal { } julia_fractal { }"; done; echo "sphere { 0, 1 }"; } > "$T/feat_many.scene"
+{ for i in $(seq 1 30); do echo "sphere_sweep { } sphere_sweep { }"; done; echo "sphere { 0, 1 }"; } > "$T/feat_many.scene"
 expect 0 "check --features, many unmodelled uses" "$STRAHL" check --features "$T/feat_many.scene"
 grep -q '^sphere	' "$T/out" || { echo "FAIL: check --features stopped before the end"; fails=$((fails + 1)); }
 # POV-Ray command lines: a bare scene file, switches first, +Iscene, -V

@@ -400,13 +400,13 @@ static void unsupported__feature_used__is_a_located_error_with_a_note(void **sta
 {
 	struct fx_run x;
 	(void)state;
-	fx_compile(&x, "#declare I = julia_fractal { <0.3, 0.2, 0, 0> }\n#declare F = function { pattern { bozo } }\n"
-		       "object { I }\njulia_fractal { }\n");
+	fx_compile(&x, "#declare I = sphere_sweep { linear_spline 2, <0, 0, 0>, 0.5, <1, 0, 0>, 0.5 }\n#declare F = function { pattern { bozo } }\n"
+		       "object { I }\nsphere_sweep { }\n");
 	assert_false(x.ok);
 	assert_int_equal(x.r.nerrors, 2);
-	assert_true(fx_contains(&x, "t.scene:3:1: error: 'julia_fractal' is not supported by strahl"));
-	assert_true(fx_contains(&x, "t.scene:1:14: note: 'julia_fractal' appears here"));
-	assert_true(fx_contains(&x, "t.scene:4:1: error: 'julia_fractal' is not supported by strahl"));
+	assert_true(fx_contains(&x, "t.scene:3:1: error: 'sphere_sweep' is not supported by strahl"));
+	assert_true(fx_contains(&x, "t.scene:1:14: note: 'sphere_sweep' appears here"));
+	assert_true(fx_contains(&x, "t.scene:4:1: error: 'sphere_sweep' is not supported by strahl"));
 	fx_release(&x);
 }
 

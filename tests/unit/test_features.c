@@ -151,14 +151,14 @@ static void feature_print__list__writes_the_documented_columns(void **state)
 	size_t len = 0;
 	FILE *m;
 	(void)state;
-	compile_features(&x, "sphere { 0, 1 }\n  julia_fractal { }\n");
-	assert_false(x.ok); /* julia_fractal is refused where it is placed */
+	compile_features(&x, "sphere { 0, 1 }\n  sphere_sweep { }\n");
+	assert_false(x.ok); /* sphere_sweep is refused where it is placed */
 	m = open_memstream(&out, &len);
 	assert_non_null(m);
 	feature_print(m, &x.r);
 	fclose(m);
 	assert_string_equal(out, "sphere\tshape\tmodelled\tt.scene:1:1\n"
-				 "julia_fractal\tshape\tnot modelled\tt.scene:2:3\n");
+				 "sphere_sweep\tshape\tnot modelled\tt.scene:2:3\n");
 	free(out);
 	release(&x);
 	compile_features_release(&x.r); /* idempotent */
@@ -253,7 +253,7 @@ static const struct use uses[] = {
 	{ "prism", "prism { 0, 1, 4, <0, 0>, <1, 0>, <0, 1>, <0, 0> }", false },
 	{ "superellipsoid", "superellipsoid { <0.5, 0.5> }", false },
 	{ "height_field", "height_field { png \"tests/scenes/images/hill8.png\" }", false },
-	{ "julia_fractal", "julia_fractal { }", false },
+	{ "julia_fractal", "julia_fractal { <0.3, 0.2, 0, 0> }", false },
 	{ "parametric", "parametric { }", false },
 	{ "text", "text { ttf \"timrom.ttf\" \"Hi\" 0.1, 0 }", false },
 	{ "sphere_sweep", "sphere_sweep { }", false },
