@@ -181,6 +181,9 @@ struct scene_object {
 		struct { double bottom, top; } ovus;
 		struct scene_sweep *sweep;                 /* sphere_sweep */
 		struct iso_params *iso;
+		/* julia_fractal: inv counts the inversions POV-Ray keeps (a
+		 * transform after an inversion undoes it there), all every one */
+		struct { const struct julia_params *p; unsigned char inv, all; } julia;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

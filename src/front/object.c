@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "front/function.h"
+#include "front/julia.h"
 #include "front/image.h"
 #include "front/parse_int.h"
 
@@ -57,6 +58,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_OVUS: return u + sizeof o->u.ovus;
 	case SHAPE_SWEEP: return u + sizeof o->u.sweep;
 	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
+	case SHAPE_JULIA: return u + sizeof o->u.julia;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
 		return u + sizeof o->u.csg;
@@ -129,6 +131,19 @@ struct objv *objv_copy(struct front *F, const struct objv *s)
 	return v;
 }
 
+/* an inversion of o as POV-Ray applies it to the julia_fractals in it:
+ * counted, with those a later transform undoes, for lowering (lower_julia) */
+static void julia_invert(struct scene_object *o)
+{
+	if (o->kind == SHAPE_JULIA) {
+		o->u.julia.inv ^= 1;
+		o->u.julia.all ^= 1;
+	} else if (is_csg(o->kind)) {
+		for (size_t i = 0; i < o->u.csg.n; i++)
+			julia_invert(o->u.csg.children[i]);
+	}
+}
+
 void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 {
 	size_t b;
@@ -140,6 +155,8 @@ void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 			obj_xform(F, o->u.csg.children[i], x);
 	} else {
 		o->trans = xf_then(F, o->trans, x);
+		if (o->kind == SHAPE_JULIA)
+			o->u.julia.inv = 0; /* POV-Ray's transform undoes its inversion */
 	}
 	o->texture = tex_xform(F, o->texture, x);
 	o->interior_texture = tex_xform(F, o->interior_texture, x);
@@ -415,6 +432,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_ovus: return SHAPE_OVUS;
 	case KW_sphere_sweep: return SHAPE_SWEEP;
 	case KW_isosurface: return SHAPE_ISOSURFACE;
+	case KW_julia_fractal: return SHAPE_JULIA;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
 	case KW_difference: return SHAPE_DIFFERENCE;
@@ -524,6 +542,9 @@ void item_begin(struct front *F, struct tv kw)
 
 struct objv *item_end(struct front *F)
 {
+	struct item_cur *c = cur(F);
+	if (c->kw == KW_julia_fractal && c->o && c->o->kind == SHAPE_JULIA)
+		c->o->u.julia.inv = 0; /* POV-Ray's setup after the modifiers */
 	F->lim.depth--;
 	return item_pop(F);
 }
@@ -682,6 +703,7 @@ void item_hshape(struct front *F)
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
 	case KW_isosurface: parse_isosurface(F, o, c->loc); break;
 	case KW_height_field: parse_height_field(F, o, &c->v->unsup); break;
+	case KW_julia_fractal: parse_julia(F, o, c->loc); break;
 	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
 	}
 }
@@ -745,6 +767,9 @@ void item_csg(struct front *F, struct olist *kids)
 		warn_at(F, c->loc, "'%s' should have at least two objects", c->what);
 	o->u.csg.children = list_take(F, c->v, kids);
 	o->u.csg.n = kids->n;
+	if (o->kind == SHAPE_DIFFERENCE)
+		for (size_t i = 1; i < o->u.csg.n; i++)
+			julia_invert(o->u.csg.children[i]);
 }
 
 void item_xform(struct front *F, int xi)
@@ -854,8 +879,10 @@ void item_flag(struct front *F, struct tv kw, bool on)
 void item_inverse(struct front *F)
 {
 	struct item_cur *c = cur(F);
-	if (c->o)
+	if (c->o) {
 		c->o->flags ^= OBJ_INVERSE;
+		julia_invert(c->o);
+	}
 }
 
 bool item_bool(double v)

@@ -235,6 +235,7 @@ struct robj {
 		struct rovus ovus;                               /* SHAPE_OVUS (render/ovus.h) */
 		const struct rsweep *sweep;                      /* SHAPE_SWEEP (render/sweep.h) */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
+		const struct julia_params *julia;                /* SHAPE_JULIA (render/julia.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;

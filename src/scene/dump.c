@@ -132,6 +132,7 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		[SHAPE_PRISM] = "prism", [SHAPE_LATHE] = "lathe", [SHAPE_SOR] = "sor",
 		[SHAPE_BICUBIC] = "bicubic_patch", [SHAPE_ISOSURFACE] = "isosurface",
 		[SHAPE_HFIELD] = "height_field", [SHAPE_OVUS] = "ovus", [SHAPE_SWEEP] = "sphere_sweep",
+		[SHAPE_JULIA] = "julia_fractal",
 		[SHAPE_UNION] = "union", [SHAPE_MERGE] = "merge",
 		[SHAPE_INTERSECTION] = "intersection", [SHAPE_DIFFERENCE] = "difference" };
 	size_t i;
@@ -178,6 +179,12 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		fprintf(o, " %s threshold %.9g accuracy %.9g max_gradient %.9g max_trace %d%s",
 			ob->u.iso->sphere ? "sphere" : "box", ob->u.iso->threshold, ob->u.iso->accuracy,
 			ob->u.iso->max_gradient, ob->u.iso->max_trace, ob->u.iso->closed ? "" : " open");
+		break;
+	case SHAPE_JULIA:
+		fprintf(o, " <%.9g, %.9g, %.9g, %.9g> %s function %d max_iteration %d step %.9g",
+			ob->u.julia.p->c[0], ob->u.julia.p->c[1], ob->u.julia.p->c[2], ob->u.julia.p->c[3],
+			ob->u.julia.p->algebra == JULIA_QUATERNION ? "quaternion" : "hypercomplex",
+			(int)ob->u.julia.p->func, ob->u.julia.p->iter, ob->u.julia.p->step);
 		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}
