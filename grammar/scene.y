@@ -166,7 +166,7 @@ stmt
 	| SKY_SPHERE '{'                 { item_sky_sphere(F, $1); }
 	| FOG '{'                        { item_fog(F, $1); }
 	| RAINBOW '{'                    { item_rainbow(F, $1); }
-	| UNSUP_ITEM                     { item_unsupported(F, $1); }
+	| UNSUP_ITEM                     { item_atmos_media(F, $1); }
 	| PHOTONS_RAD                    { item_unsupported(F, $1); }
 	;
 

@@ -314,6 +314,27 @@ struct fog {
 	double turb_depth;     /* 0.5 */
 };
 
+/* ---- participating media (front/media.c) --------------------------------- */
+
+/* media { } as POV-Ray 3.7 reads it: its defaults (3.5 and later: method 3,
+ * intervals 1, samples 10,10) already applied, scattering's type 1..5
+ * (isotropic, Mie hazy, Mie murky, Rayleigh, Henyey-Greenstein).  dens:
+ * the density { } patterns (pigments whose colours multiply), each with the
+ * media's and its object's transforms; none: density 1 everywhere. */
+struct scene_media {
+	struct src_loc loc;
+	int method, intervals, min_samples, max_samples, aa_level, type;
+	double ratio, confidence, variance, aa_threshold, jitter, eccentricity, sc_ext;
+	struct colour absorption, emission, scattering;
+	size_t ndens;
+	struct pigment **dens;
+};
+
+struct media_list {
+	size_t n;
+	struct scene_media *m;   /* in written order */
+};
+
 /* ---- the scene --------------------------------------------------------- */
 
 struct scene {
@@ -350,6 +371,7 @@ struct scene {
 	struct fog *fogs;              /* in written order */
 	size_t nrainbows;
 	struct rainbow *rainbows;      /* in written order */
+	struct media_list *media;      /* atmospheric media { }; NULL when none */
 
 	/* file table for src_loc.file */
 	size_t nfiles;

@@ -178,6 +178,10 @@ struct interior {
 	struct colour fade_colour; /* black */
 	double caustics;
 	double dispersion;    /* 1 */
+	/* media { } in it (strahl/scene.h struct media_list) and the tracer's
+	 * records of them (lower/rform.h, set by lowering): NULL when none */
+	const struct media_list *media;
+	const struct rmedia_list *rmedia;
 };
 
 /* normal { ... }: a perturbation of the shading normal (POV-Ray's

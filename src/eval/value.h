@@ -39,7 +39,8 @@ enum vkind {
 	V_SPLINE, /* p: struct vspline (eval/spline.h), sealed */
 	V_FN,     /* p: struct fn_code (src/math/fnvm.h), a float function */
 	V_UNSUP,  /* a declared feature strahl does not model (function, spline ...) */
-	V_FILE    /* p: an open file of #fopen (the front end's, src/front/fileio.c) */
+	V_FILE,   /* p: an open file of #fopen (the front end's, src/front/fileio.c) */
+	V_MEDIA   /* p: struct scene_media (front/media.c) */
 };
 
 /* A feature that is not modelled, carried by values that contain it, so that

@@ -110,7 +110,6 @@ static bool is_unsup_rvalue(int kw)
 {
 	switch (kw) {
 	case KW_material:
-	case KW_media: case KW_density:
 	case KW_pigment_map: case KW_normal_map: case KW_slope_map: case KW_texture_map:
 	case KW_density_map: case KW_material_map: case KW_interior_texture:
 		return true;
@@ -329,6 +328,15 @@ static void *rv_spline(struct front *F, const struct unsup **u, struct src_loc l
 	return parse_spline_body(F, l);
 }
 
+static void *rv_media(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	return parse_media_body(F, l, u);
+}
+static void *rv_density(struct front *F, const struct unsup **u, struct src_loc l)
+{
+	return parse_density_body(F, l, u);
+}
+
 static const struct rv_body {
 	int kw;
 	enum vkind k;
@@ -348,6 +356,8 @@ static const struct rv_body {
 	{ KW_colour_map, V_CMAP, "after 'color_map'", rv_colour_map },
 	{ KW_material, V_MAT, "after 'material'", rv_material },
 	{ KW_spline, V_SPLINE, "after 'spline'", rv_spline },
+	{ KW_media, V_MEDIA, "after 'media'", rv_media },
+	{ KW_density, V_PIG, "after 'density'", rv_density }, /* a density is a pigment */
 };
 
 /* KEYWORD { body } of rv_bodies; NULL when kw is none of them */

@@ -92,7 +92,7 @@ enum feature_kind {
 	X(fog, ATMOSPHERE, 1) \
 	X(sky_sphere, ATMOSPHERE, 1) \
 	X(rainbow, ATMOSPHERE, 1) \
-	X(media, ATMOSPHERE, 0) \
+	X(media, ATMOSPHERE, 1) \
 	X(global_settings, GLOBAL, 1) \
 	/* textures */ \
 	X(texture, TEXTURE, 1) \
@@ -184,7 +184,7 @@ enum feature_kind {
 	X(fade_colour, INTERIOR, 1) \
 	X(dispersion, INTERIOR, 0) \
 	X(caustics, INTERIOR, 1) \
-	X(density, INTERIOR, 0) \
+	X(density, INTERIOR, 1) \
 	/* global settings */ \
 	X(assumed_gamma, GLOBAL, 1) \
 	X(max_trace_level, GLOBAL, 1) \

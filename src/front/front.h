@@ -283,6 +283,7 @@ struct front {
 		struct item_sky *sky;    /* the sky_sphere being read (START_SKY) */
 		struct fog *fog;         /* the fog being read (START_FOG) */
 		bool parsing;            /* parse_scene is running */
+		bool density;            /* a density { } is being read (media.c) */
 	} it;
 };
 

@@ -46,6 +46,7 @@ void item_max_trace_level(struct front *F, struct tv kw, double v);
 void item_sky_sphere(struct front *F, struct tv kw);
 void item_fog(struct front *F, struct tv kw);
 FRONT_NORETURN void item_unsupported(struct front *F, struct tv kw);
+void item_atmos_media(struct front *F, struct tv kw); /* media.c */
 /* rainbow { ... } after its '{', through '}' (global.c) */
 void item_rainbow(struct front *F, struct tv kw);
 

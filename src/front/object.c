@@ -141,6 +141,7 @@ void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 	}
 	o->texture = tex_xform(F, o->texture, x);
 	o->interior_texture = tex_xform(F, o->interior_texture, x);
+	o->interior = interior_xform(F, o->interior, x); /* media.c */
 	if (o->kind == SHAPE_MESH && o->u.mesh->ntextures) {
 		struct mesh_data *m = sa(F, sizeof *m);
 		size_t i;

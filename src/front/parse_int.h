@@ -279,6 +279,12 @@ struct sky_sphere *parse_sky_sphere_body(struct front *F, struct src_loc l, cons
 struct fog *parse_fog_body(struct front *F, struct src_loc l);
 void parse_default(struct front *F);
 
+/* media.c */
+struct pigment *parse_density_body(struct front *F, struct src_loc l, const struct unsup **u);
+struct scene_media *parse_media_body(struct front *F, struct src_loc l, const struct unsup **u);
+void interior_add_media(struct front *F, struct interior *in, struct tv kw);
+struct interior *interior_xform(struct front *F, struct interior *in, const struct xform *x);
+
 /* stmt.c */
 void scene_parse(struct front *F, int start);
 struct objv *parse_object(struct front *F, struct tv first);

@@ -428,7 +428,7 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 				tmp = *pig_xform(F, p, &x); /* the entries move with it */
 			else
 				p->trans = xf_then(F, p->trans, &x);
-		} else if (kw == KW_pigment_map) {
+		} else if (kw == KW_pigment_map || (kw == KW_density_map && F->it.density)) {
 			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON ||
 			    p->kind == PAT_BRICK)
 				fail_at(F, tloc(t.t), "cannot use pigment_map with this pattern type");

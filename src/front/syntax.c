@@ -125,6 +125,7 @@ static const char *kind_name(enum vkind k, int n)
 	case V_ARRAY: return "array";
 	case V_SKY: return "sky_sphere";
 	case V_FOG: return "fog";
+	case V_MEDIA: return "media";
 	case V_RAINBOW: return "rainbow";
 	case V_MAT: return "material";
 	case V_NRM: return "normal";

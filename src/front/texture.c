@@ -695,6 +695,5 @@ void item_interior_media(struct front *F, struct tv kw)
 {
 	if (tkw(kw) != KW_media)
 		fail_expected(F, kw, "an interior item or '}'");
-	mark_unsup(F, F->it.u, "media", tloc(kw.t));
-	skip_braces(F);
+	interior_add_media(F, F->it.in, kw);
 }

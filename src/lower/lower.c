@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "lower/lower_internal.h"
+#include "lower/lower_media.h"
 #include "util/team.h"
 
 /* The scene's noise generator: global_settings noise_generator, else
@@ -402,6 +403,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 		lower_light(rf, sc->lights[i], &rf->lights[rf->nlights++]);
 	lower_sky(&L, sc);
 	lower_rainbows(&L, sc);
+	lower_media_atmos(&L, sc);
 	lower_settings(&L, sc);
 	free(L.slots);
 	rf->map_depth = L.max_depth;

@@ -4,6 +4,7 @@
  * bounds in the centred world; CSG pushed down. */
 #include "lower/lower_fn.h"
 #include "lower/lower_internal.h"
+#include "lower/lower_media.h"
 
 #include <float.h>
 #include <stdlib.h>
@@ -707,7 +708,7 @@ static void obj_head(struct lctx *L, const struct scene_object *so, struct inher
 	in->flags = o->flags;
 	in->interior = lower_legacy_ior(L, so, *in);
 	in->shared = true; /* for the members */
-	o->interior = in->interior ? in->interior : &rf->default_interior;
+	o->interior = in->interior ? lower_media_interior(L, in->interior) : &rf->default_interior;
 	o->ikey = in->ikey;
 	if (so->trans && !xform_is_identity(so->trans))
 		rf->features |= FEAT_TRANSFORMS;

@@ -264,6 +264,29 @@ struct rrainbow {
 	const struct rpig *pig;
 };
 
+/* ---- participating media (lower/lower_media.c, render/media.h) ---- */
+
+/* One media { } (strahl/scene.h struct scene_media) for the tracer:
+ * extinction = absorption + scattering's extinction x scattering; dens
+ * its densities in the centred world (none: density 1); threshold the
+ * variance limits of methods 1 and 2 (max_samples entries). */
+struct rmedia {
+	int type, method, intervals, min_samples, max_samples, aa_level;
+	double ratio, aa_threshold, jitter, ecc;
+	double absorb[3], emit[3], scatter[3], ext[3];
+	bool use_ext, use_emit, use_scatter;
+	bool constant;           /* no density, or only solid ones */
+	size_t ndens;
+	const struct rpig **dens;
+	const double *threshold;
+};
+
+/* the media of one interior (struct interior's rmedia), or the atmosphere's */
+struct rmedia_list {
+	size_t n;
+	const struct rmedia *m;
+};
+
 struct rform {
 	vec3 origin;                 /* world position of the centred origin (camera) */
 	size_t nobj;
@@ -311,6 +334,13 @@ struct rform {
 	struct rrainbow *rainbows;   /* those that show something, in written order */
 	/* radiosity (render/radiosity.h): rad.on when the scene has it */
 	struct rad_settings rad;
+	/* media (render/media.h): has_media when some interior or the
+	 * atmosphere has any; atmos NULL when the atmosphere has none;
+	 * media_done the interiors lowering has given their records */
+	bool has_media;
+	const struct rmedia_list *atmos;
+	size_t nmedia_done;
+	const struct interior **media_from, **media_to;
 };
 
 #endif

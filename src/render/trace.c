@@ -9,6 +9,7 @@
 #include <emmintrin.h>
 #endif
 
+#include "render/media.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/texture.h"
@@ -354,6 +355,7 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 			out->key[out->n] = l->ikey;
 			out->ior[out->n] = l->interior->ior;
 			out->hollow[out->n] = ((o->flags | l->flags) & OBJ_HOLLOW) != 0;
+			out->in[out->n] = l->interior;
 			out->n++;
 		}
 	}
@@ -524,10 +526,12 @@ static inline const void *trace_stack_here(void)
 
 /* what the atmosphere does to a ray's colour: rainbows, then fog (POV-Ray's
  * order) */
-static void atmosphere(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *r)
+static void atmosphere(struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *r)
 {
 	if (c->rf->nrainbows)
 		trace_apply_rainbows(c, rd, depth, r);
+	if (c->rf->atmos)
+		media_atmos(c, ro, rd, depth, r); /* render/media.h */
 	if (c->rf->nfogs)
 		trace_apply_fog(c, ro, rd, depth, r);
 }
@@ -546,7 +550,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	struct hit h;
 	/* fog acts on rays travelling through the atmosphere: inside hollow
 	 * objects only (POV-Ray's hollow ray) */
-	bool fog = c->rf->nfogs > 0 || c->rf->nrainbows > 0;
+	bool fog = c->rf->nfogs > 0 || c->rf->nrainbows > 0 || c->rf->atmos;
 	for (int i = 0; fog && cont && i < cont->n; i++)
 		fog = cont->hollow[i];
 	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {
@@ -567,6 +571,8 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	si.type = type;
 	si.cont = cont;
 	struct col5 r = trace_shade(c, &si);
+	if (c->rf->has_media && cont)
+		media_interior(c, ro, rd, h.t, cont, &r); /* render/media.h */
 	if (fog)
 		atmosphere(c, ro, rd, h.t, &r);
 	return r;

@@ -25,6 +25,7 @@ struct containers {
 	const void *key[TRACE_MAX_CONT];
 	double ior[TRACE_MAX_CONT];
 	bool hollow[TRACE_MAX_CONT]; /* the object is hollow: fog still acts */
+	const struct interior *in[TRACE_MAX_CONT]; /* its interior (media: render/media.h) */
 };
 
 /* One light as seen from a shading point. */
@@ -156,6 +157,9 @@ struct shade_in {
 };
 
 struct col5 trace_shade(struct tctx *c, const struct shade_in *si);
+/* the light l as a point P in space sees it (shadows and what lies on the
+ * way included; the media's lights) */
+void trace_light_at(struct tctx *c, const struct rlight *l, vec3 P, struct light_at *out);
 /* trace one ray at `level` (trace_ray's body); *depth: the hit's distance */
 struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 			enum ray_type type, const struct containers *cont, double *depth);

@@ -6,6 +6,7 @@
 
 #include <string.h>
 
+#include "render/media.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
@@ -247,12 +248,25 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 			g *= a[1];
 			b *= a[2];
 		}
+		if (c->rf->has_media && dist > 0) {
+			double a[3]; /* media on the way (render/media.h) */
+			media_light_path(c, Pofs, L, dist, sl->media_interaction && sl->media_attenuation, a);
+			r *= a[0];
+			g *= a[1];
+			b *= a[2];
+		}
 	}
 	out->on = true;
 	out->L = L;
 	out->r = r;
 	out->g = g;
 	out->b = b;
+}
+
+void trace_light_at(struct tctx *c, const struct rlight *l, vec3 P, struct light_at *out)
+{
+	vec3 N = v3(0, 1, 0);
+	light_at(c, l, P, N, N, 0, true, out);
 }
 
 /* the empirical metallic curve of POVRAY_FACTS 4.5 */
@@ -577,6 +591,7 @@ static bool shade_cross(const struct shading *S, struct containers *nc, double *
 			nc->key[nc->n] = o->ikey;
 			nc->ior[nc->n] = o->interior->ior;
 			nc->hollow[nc->n] = (o->flags & OBJ_HOLLOW) != 0;
+			nc->in[nc->n] = o->interior;
 			nc->n++;
 		}
 		return true;
@@ -591,6 +606,7 @@ static bool shade_cross(const struct shading *S, struct containers *nc, double *
 		nc->key[i] = nc->key[i + 1];
 		nc->ior[i] = nc->ior[i + 1];
 		nc->hollow[i] = nc->hollow[i + 1];
+		nc->in[i] = nc->in[i + 1];
 	}
 	nc->n--;
 	return false;
