@@ -243,6 +243,7 @@ enum object_flag {
 	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
 	                              * that only limits, never shows (clipped_by) */
 	OBJ_NO_RADIOSITY = 1u << 9,  /* invisible to radiosity's sample rays */
+	OBJ_HOLLOW_SET = 1u << 10,   /* hollow written on the object itself */
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */

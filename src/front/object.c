@@ -191,6 +191,21 @@ static void set_flag(struct scene_object *o, unsigned f, bool on)
 		o->flags &= ~f;
 }
 
+/* hollow on a CSG: its members' own, unless they say so themselves
+ * (POV-Ray's Set_CSG_Children_Flag: the leaves take it, CSG members pass it on) */
+static void csg_hollow(struct scene_object *o, bool on)
+{
+	for (size_t i = 0; i < o->u.csg.n; i++) {
+		struct scene_object *c = o->u.csg.children[i];
+		if (c->flags & OBJ_HOLLOW_SET)
+			continue;
+		if (is_csg(c->kind))
+			csg_hollow(c, on);
+		else
+			set_flag(c, OBJ_HOLLOW, on);
+	}
+}
+
 /* The plain texture of o for pigment/finish written straight in the object. */
 static struct texture *obj_plain_texture(struct front *F, struct scene_object *o, struct src_loc l)
 {
@@ -819,7 +834,12 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	struct item_cur *c = cur(F);
 	switch (tkw(kw)) {
 	case KW_no_shadow: set_flag(c->v->o, OBJ_NO_SHADOW, true); break;
-	case KW_hollow: set_flag(c->o, OBJ_HOLLOW, on); break;
+	case KW_hollow:
+		set_flag(c->o, OBJ_HOLLOW, on);
+		set_flag(c->o, OBJ_HOLLOW_SET, true);
+		if (c->o && is_csg(c->o->kind))
+			csg_hollow(c->o, on);
+		break;
 	case KW_no_image: set_flag(c->v->o, OBJ_NO_IMAGE, on); break;
 	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
