@@ -57,6 +57,7 @@ enum pattern_kind {
 	PAT_IMAGE_PATTERN, /* image_pattern: the value of pp->image */
 	PAT_MATERIAL, /* material_map: pp->image's palette index (or red * 255)
 	               * picks a texture_map entry */
+	PAT_DENSITY_FILE, /* density_file df3: pp->df3's voxels (render/df3.h) */
 	PAT_COUNT
 };
 
@@ -103,6 +104,15 @@ struct image_map {
 	double all_filter, all_transmit; /* filter all, transmit all [0] */
 };
 
+/* density_file df3 "name": the voxels as the file holds them (8, 16 or 32
+ * bits, big-endian, x fastest), each over its largest value */
+struct df3_data {
+	const char *name;      /* as written */
+	size_t sx, sy, sz;
+	int bytes;             /* 1, 2 or 4 */
+	const uint32_t *v;
+};
+
 /* The parameters of the patterns that have more than a keyword (POV-Ray
  * 3.7's defaults in brackets); shared, never changed once parsed. */
 struct pat_params {
@@ -119,6 +129,8 @@ struct pat_params {
 	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
 	const struct fn_code *fn;      /* function { } (src/math/fnvm.h) */
 	const struct image_map *image; /* image_map, image_pattern, bump_map */
+	const struct df3_data *df3;    /* density_file */
+	int df3_interp;                /* density_file interpolate: 0 none, 1 trilinear, 2 tricubic [0] */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */

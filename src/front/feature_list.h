@@ -148,7 +148,7 @@ enum feature_kind {
 	X(magnet, PATTERN, 1) \
 	X(square, PATTERN, 0) \
 	X(triangular, PATTERN, 0) \
-	X(density_file, PATTERN, 0) \
+	X(density_file, PATTERN, 1) \
 	X(function, PATTERN, 1) \
 	X(color_map, PATTERN_MOD, 1) \
 	X(colour_map, PATTERN_MOD, 1) \

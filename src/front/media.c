@@ -3,7 +3,10 @@
  * pigment grammar with density_map for pigment_map), and the transforms of
  * an object that move its media's densities. */
 
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
 
 #include "front/parse_int.h"
 
@@ -241,4 +244,101 @@ struct interior *interior_xform(struct front *F, struct interior *in, const stru
 		ml->m[i] = *media_xform(F, &in->media->m[i], x);
 	n->media = ml;
 	return n;
+}
+
+/* ---- density_file df3 --------------------------------------------------------- */
+
+/* the voxels of a df3 file: a header of three big-endian 16-bit sizes, then
+ * 8, 16 or 32 bits a voxel by the file's length (POV-Ray's Read_Density_File) */
+static const struct df3_data *df3_read(struct front *F, const char *name, struct src_loc l)
+{
+	const char *kind = NULL;
+	char *path = find_include_kind(F, name, rd_top(F)->file, &kind);
+	if (!path && kind)
+		fail_at(F, l, "cannot read density file '%s': it is %s, not a regular file", name, kind);
+	if (!path)
+		fail_at(F, l, "cannot find density file '%s'", name);
+	FILE *f = fopen(path, "rb");
+	if (!f) {
+		const char *why = strerror(errno);
+		free(path);
+		fail_at(F, l, "cannot open density file '%s': %s", name, why);
+	}
+	add_dep(F, path);
+	free(path);
+	unsigned char h[6];
+	long len = -1;
+	if (fread(h, 1, 6, f) == 6 && fseek(f, 0, SEEK_END) == 0)
+		len = ftell(f) - 6;
+	size_t sx = (size_t)h[0] << 8 | h[1], sy = (size_t)h[2] << 8 | h[3], sz = (size_t)h[4] << 8 | h[5];
+	size_t n = sx * sy * sz;
+	int bytes = len < 0 ? 0 : (size_t)len == n * 4 ? 4 : (size_t)len == n * 2 ? 2 : (size_t)len == n ? 1 : 0;
+	if (bytes == 0 || fseek(f, 6, SEEK_SET) != 0) {
+		fclose(f);
+		fail_at(F, l, "density file '%s': its size does not match its %zux%zux%zu voxels of 8, 16 or 32 bits",
+			name, sx, sy, sz);
+	}
+	struct df3_data *d = sa(F, sizeof *d);
+	uint32_t *v = sa(F, (n ? n : 1) * sizeof *v);
+	unsigned char buf[4096];
+	size_t got = 0, i = 0, per = (size_t)bytes;
+	while (i < n) {
+		size_t want = (n - i) * per < sizeof buf ? (n - i) * per : sizeof buf - sizeof buf % per;
+		got = fread(buf, 1, want, f);
+		if (got < want) {
+			fclose(f);
+			fail_at(F, l, "cannot read density file '%s'", name);
+		}
+		for (size_t k = 0; k < got; k += per, i++) {
+			uint32_t x = 0;
+			for (size_t b = 0; b < per; b++)
+				x = x << 8 | buf[k + b];
+			v[i] = x;
+		}
+	}
+	fclose(f);
+	char *nm = sa(F, strlen(name) + 1);
+	strcpy(nm, name);
+	d->name = nm;
+	d->sx = sx;
+	d->sy = sy;
+	d->sz = sz;
+	d->bytes = bytes;
+	d->v = v;
+	return d;
+}
+
+static struct pat_params *own_params(struct front *F, struct pigment *p)
+{
+	struct pat_params *pp = sa(F, sizeof *pp);
+	if (p->pp)
+		*pp = *p->pp;
+	p->pp = pp;
+	return pp;
+}
+
+/* density_file df3 "name" [interpolate N], after 'density_file' */
+void parse_density_file(struct front *F, struct pigment *p, struct tv kw)
+{
+	struct tv t = next(F);
+	if (tkw(t) != KW_df3)
+		fail_expected(F, t, "'df3' after 'density_file'");
+	struct src_loc l = tloc(peek(F).t);
+	struct lstr *s = parse_string(F);
+	struct pat_params *pp = own_params(F, p);
+	p->kind = PAT_DENSITY_FILE;
+	p->map = NULL;
+	pp->df3 = df3_read(F, s->s, l);
+	pp->df3_interp = 0;
+	(void)kw;
+	if (accept_kw(F, KW_interpolate))
+		parse_density_interpolate(F, p);
+}
+
+/* interpolate N of a density_file: 0 none, 1 trilinear, 2 tricubic (POV-Ray
+ * takes N modulo 10) */
+void parse_density_interpolate(struct front *F, struct pigment *p)
+{
+	double v = parse_float(F);
+	own_params(F, p)->df3_interp = (int)(fabs(v) < 1e9 ? fmod(floor(v), 10.0) : 0);
 }

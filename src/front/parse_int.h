@@ -281,6 +281,8 @@ void parse_default(struct front *F);
 
 /* media.c */
 struct pigment *parse_density_body(struct front *F, struct src_loc l, const struct unsup **u);
+void parse_density_file(struct front *F, struct pigment *p, struct tv kw);
+void parse_density_interpolate(struct front *F, struct pigment *p);
 struct scene_media *parse_media_body(struct front *F, struct src_loc l, const struct unsup **u);
 void interior_add_media(struct front *F, struct interior *in, struct tv kw);
 struct interior *interior_xform(struct front *F, struct interior *in, const struct xform *x);

@@ -373,9 +373,9 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 				struct tv c = peek(F);
 				if (is_colour_start(c)) {
 					m->e[i].colour = parse_colour(F, false);
-				} else if (tkw(c) == KW_pigment) {
+				} else if (tkw(c) == KW_pigment || (tkw(c) == KW_density && F->it.density)) {
 					next(F);
-					expect(F, '{', "after 'pigment'");
+					expect(F, '{', tkw(c) == KW_pigment ? "after 'pigment'" : "after 'density'");
 					m->e[i].pigment = parse_pigment_body(F, F->def.pig, u, tloc(c.t));
 				} else {
 					break;
@@ -396,6 +396,8 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 	} else if (kw == KW_average) {
 		p->kind = PAT_AVERAGE;
 		p->map = NULL;
+	} else if (kw == KW_density_file) {
+		parse_density_file(F, p, t); /* media.c */
 	} else if (kw == KW_image_map) {
 		(void)parse_image_map(F, p, u); /* image.c; a refused form is marked in u */
 	} else if (parse_later_pattern(F, p, t, u)) {
@@ -419,6 +421,8 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 				fail_at(F, tloc(t.t), "cannot use color_map with this pattern type");
 			expect(F, '{', "after 'color_map'");
 			p->map = parse_colour_map_body(F, tloc(t.t));
+		} else if (kw == KW_interpolate && p->kind == PAT_DENSITY_FILE) {
+			parse_density_interpolate(F, p); /* media.c */
 		} else if (parse_pattern_modifier(F, p, kw)) {
 			/* frequency, phase, a wave form, noise_generator */
 		} else if (kw == KW_quick_color || kw == KW_quick_colour) {
@@ -428,6 +432,8 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 				tmp = *pig_xform(F, p, &x); /* the entries move with it */
 			else
 				p->trans = xf_then(F, p->trans, &x);
+		} else if (kw == KW_pigment_map && F->it.density) {
+			fail_at(F, tloc(t.t), "a density has a density_map, not a pigment_map");
 		} else if (kw == KW_pigment_map || (kw == KW_density_map && F->it.density)) {
 			if (p->kind == PAT_SOLID || p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON ||
 			    p->kind == PAT_BRICK)

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/df3.h"
 #include "render/fnctx.h"
 #include "render/image_map.h"
 #include "render/noise.h"
@@ -307,6 +308,8 @@ static double raw_value(const struct rpig *p, vec3 q)
 	}
 	case PAT_IMAGE_PATTERN:
 		return image_map_value(p->pp->image, q);
+	case PAT_DENSITY_FILE:
+		return df3_value(p->pp, q); /* render/df3.h */
 	case PAT_PIGMENT: {
 		/* pigment_pattern: the grey of its pigment */
 		if (!p->sub)

@@ -218,6 +218,9 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		/* the compiled code has no source form: the exported file says so */
 		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
 		break;
+	case PAT_DENSITY_FILE:
+		fprintf(o, "density_file df3 \"%s\" interpolate %d", pp->df3->name, pp->df3_interp);
+		break;
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
