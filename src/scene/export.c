@@ -707,6 +707,8 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 			in->fade_distance, in->fade_power);
 		wrgb(o, in->fade_colour);
 		fprintf(o, " caustics " G " dispersion " G " }\n", in->caustics, in->dispersion);
+		if (in->media) /* its densities carry the world's transforms: no source form yet */
+			fputs("#error \"strahl export: media cannot be exported\"\n", o);
 	}
 	if (ob->nbound) {
 		size_t b;
@@ -1074,6 +1076,8 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 		wxf(o, sk->trans);
 		fputs("\n}\n", o);
 	}
+	if (s->media)
+		fputs("#error \"strahl export: media cannot be exported\"\n", o);
 	for (i = 0; i < s->nfogs; i++) {
 		const struct fog *f = &s->fogs[i];
 		fprintf(o, "fog { fog_type %d distance " G " ", f->type, f->distance);
