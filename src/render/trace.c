@@ -9,7 +9,6 @@
 #include <emmintrin.h>
 #endif
 
-#include "render/media.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/texture.h"
@@ -531,7 +530,7 @@ static void atmosphere(struct tctx *c, vec3 ro, vec3 rd, double depth, struct co
 	if (c->rf->nrainbows)
 		trace_apply_rainbows(c, rd, depth, r);
 	if (c->rf->atmos)
-		media_atmos(c, ro, rd, depth, r); /* render/media.h */
+		trace_apply_media(c, ro, rd, depth, NULL, r);
 	if (c->rf->nfogs)
 		trace_apply_fog(c, ro, rd, depth, r);
 }
@@ -572,7 +571,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	si.cont = cont;
 	struct col5 r = trace_shade(c, &si);
 	if (c->rf->has_media && cont)
-		media_interior(c, ro, rd, h.t, cont, &r); /* render/media.h */
+		trace_apply_media(c, ro, rd, h.t, cont, &r);
 	if (fog)
 		atmosphere(c, ro, rd, h.t, &r);
 	return r;

@@ -142,6 +142,10 @@ struct col5 trace_sky(const struct tctx *c, vec3 rd, enum ray_type type);
 void trace_apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col);
 /* the rainbows over col, brought back by a ray along rd from depth */
 void trace_apply_rainbows(const struct tctx *c, vec3 rd, double depth, struct col5 *col);
+/* participating media (render/media.h) between the ray's origin and depth:
+ * the interiors' of cont, or (cont NULL) the atmosphere's */
+void trace_apply_media(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct containers *cont,
+		       struct col5 *col);
 /* the fogs' transmittance from P to a light at distance dist along L */
 void trace_fog_light_path(struct tctx *c, vec3 P, vec3 L, double dist, double a[3]);
 

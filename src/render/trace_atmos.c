@@ -6,6 +6,7 @@
 
 #include "util/lcg.h"
 
+#include "render/media.h"
 #include "render/noise.h"
 #include "render/pigment.h"
 
@@ -238,6 +239,17 @@ void trace_apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struc
 	col->t *= grey(sa[0], sa[1], sa[2]);
 }
 
+
+/* ---- media --------------------------------------------------------------------- */
+
+void trace_apply_media(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct containers *cont,
+		       struct col5 *col)
+{
+	if (cont)
+		media_interior(c, ro, rd, depth, cont, col);
+	else
+		media_atmos(c, ro, rd, depth, col);
+}
 
 /* ---- rainbows ------------------------------------------------------------------ */
 

@@ -349,7 +349,7 @@ static const struct use uses[] = {
 	{ "magnet", S("pigment { magnet 1 mandel 20 }"), false },
 	{ "square", S("pigment { square }"), false },
 	{ "triangular", S("pigment { triangular }"), false },
-	{ "density_file", S("pigment { density_file df3 \"a.df3\" }"), false },
+	{ "density_file", S("pigment { density_file df3 \"tests/scenes/media_df3_8.df3\" }"), false },
 	{ "function", S("pigment { function { x } }"), false },
 	{ "color_map", S("pigment { gradient x color_map { [0 rgb 0] [1 rgb 1] } }"), false },
 	{ "colour_map", S("pigment { gradient x colour_map { [0 rgb 0] [1 rgb 1] } }"), false },
