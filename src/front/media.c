@@ -103,11 +103,19 @@ static void parse_scattering(struct front *F, struct scene_media *m, struct src_
 	}
 }
 
+/* strahl's limits: a ray keeps its intervals in memory, and method 3's
+ * refinement recurses aa_level deep */
+#define MEDIA_MAX_COUNT 100000
+#define MEDIA_MAX_AA_LEVEL 30
+
 static int media_int(struct front *F, struct tv t, int least, const char *what)
 {
 	double v = parse_float(F);
-	if (!(v >= least) || v > 1e9)
+	int most = tkw(t) == KW_aa_level ? MEDIA_MAX_AA_LEVEL : MEDIA_MAX_COUNT;
+	if (!(v >= least))
 		fail_at(F, tloc(t.t), "%s", what);
+	if (v > most)
+		fail_at(F, tloc(t.t), "'%s' %g is beyond strahl's limit of %d", tok_text(t), v, most);
 	return (int)v;
 }
 

@@ -13,7 +13,8 @@
  * Where POV-Ray draws random numbers (methods 1 and 2, jitter), strahl
  * draws them from a generator seeded by the ray, so that a picture does not
  * depend on threads; method 3 without jitter draws none and is POV-Ray's
- * result. */
+ * result.  Below +Q9, and in radiosity's sample rays (radiosity's media
+ * off, the only setting strahl has), there are no media, as in POV-Ray. */
 #include "render/media.h"
 
 #include <stdlib.h>
@@ -601,7 +602,7 @@ void media_interior(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct
 		    struct col5 *col)
 {
 	struct mray R;
-	if (c->quality < 9 || !cont || cont->n == 0)
+	if (c->quality < 9 || c->rad_depth || !cont || cont->n == 0)
 		return;
 	R.c = c;
 	R.ro = ro;
@@ -621,7 +622,7 @@ static void atmos_into(struct mray *R, const struct rmedia_list *ml)
 void media_atmos(struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col)
 {
 	struct mray R;
-	if (c->quality < 9 || !c->rf->atmos)
+	if (c->quality < 9 || c->rad_depth || !c->rf->atmos)
 		return;
 	R.c = c;
 	R.ro = ro;
@@ -685,7 +686,7 @@ void media_light_path(struct tctx *c, vec3 P, vec3 L, double dist, bool atmos, d
 	vec3 o = P, target = v3_madd(P, L, dist);
 	double left = dist;
 	a[0] = a[1] = a[2] = 1;
-	if (c->quality < 9)
+	if (c->quality < 9 || c->rad_depth)
 		return;
 	trace_containers_at(c->rf, P, &ct);
 	for (int k = 0; k < MAX_SHADOW_CROSSINGS && left > 0; k++) {
