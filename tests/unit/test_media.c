@@ -180,6 +180,22 @@ static void media__below_quality_9__is_not_computed(void **st)
 	fx_release(&x);
 }
 
+/* media need hollow objects: hollow on a CSG reaches its members unless
+ * they set their own (POV-Ray's Set_CSG_Children_Flag) */
+static void media__hollow_on_csg__reaches_members_that_set_none(void **st)
+{
+	struct fx_run x;
+	(void)st;
+	fx_compile(&x, "difference { sphere { 0, 2 } sphere { 0, 1 hollow off } union { box { -3, -2 } } hollow }");
+	assert_true(x.ok);
+	const struct scene_object *d = x.r.scene->objects[0];
+	assert_true(d->flags & OBJ_HOLLOW);
+	assert_true(d->u.csg.children[0]->flags & OBJ_HOLLOW);
+	assert_false(d->u.csg.children[1]->flags & OBJ_HOLLOW);
+	assert_true(d->u.csg.children[2]->u.csg.children[0]->flags & OBJ_HOLLOW);
+	fx_release(&x);
+}
+
 static void df3__nearest_trilinear_and_outside(void **st)
 {
 	(void)st;
@@ -211,6 +227,7 @@ int main(void)
 		cmocka_unit_test(media__solid_object__has_no_media),
 		cmocka_unit_test(media__atmosphere__absorbs_by_exp_of_depth),
 		cmocka_unit_test(media__below_quality_9__is_not_computed),
+		cmocka_unit_test(media__hollow_on_csg__reaches_members_that_set_none),
 		cmocka_unit_test(df3__nearest_trilinear_and_outside),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
