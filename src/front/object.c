@@ -160,6 +160,7 @@ void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 	}
 	o->texture = tex_xform(F, o->texture, x);
 	o->interior_texture = tex_xform(F, o->interior_texture, x);
+	o->interior = interior_xform(F, o->interior, x); /* media.c */
 	if (o->kind == SHAPE_MESH && o->u.mesh->ntextures) {
 		struct mesh_data *m = sa(F, sizeof *m);
 		size_t i;
@@ -207,6 +208,21 @@ static void set_flag(struct scene_object *o, unsigned f, bool on)
 		o->flags |= f;
 	else
 		o->flags &= ~f;
+}
+
+/* hollow on a CSG: its members' own, unless they say so themselves
+ * (POV-Ray's Set_CSG_Children_Flag: the leaves take it, CSG members pass it on) */
+static void csg_hollow(struct scene_object *o, bool on)
+{
+	for (size_t i = 0; i < o->u.csg.n; i++) {
+		struct scene_object *c = o->u.csg.children[i];
+		if (c->flags & OBJ_HOLLOW_SET)
+			continue;
+		if (is_csg(c->kind))
+			csg_hollow(c, on);
+		else
+			set_flag(c, OBJ_HOLLOW, on);
+	}
 }
 
 /* The plain texture of o for pigment/finish written straight in the object. */
@@ -863,7 +879,12 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	struct item_cur *c = cur(F);
 	switch (tkw(kw)) {
 	case KW_no_shadow: set_flag(c->v->o, OBJ_NO_SHADOW, true); break;
-	case KW_hollow: set_flag(c->o, OBJ_HOLLOW, on); break;
+	case KW_hollow:
+		set_flag(c->o, OBJ_HOLLOW, on);
+		set_flag(c->o, OBJ_HOLLOW_SET, true);
+		if (c->o && is_csg(c->o->kind))
+			csg_hollow(c->o, on);
+		break;
 	case KW_no_image: set_flag(c->v->o, OBJ_NO_IMAGE, on); break;
 	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;

@@ -25,6 +25,7 @@ struct containers {
 	const void *key[TRACE_MAX_CONT];
 	double ior[TRACE_MAX_CONT];
 	bool hollow[TRACE_MAX_CONT]; /* the object is hollow: fog still acts */
+	const struct interior *in[TRACE_MAX_CONT]; /* its interior (media: render/media.h) */
 };
 
 /* One light as seen from a shading point. */
@@ -141,6 +142,10 @@ struct col5 trace_sky(const struct tctx *c, vec3 rd, enum ray_type type);
 void trace_apply_fog(const struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *col);
 /* the rainbows over col, brought back by a ray along rd from depth */
 void trace_apply_rainbows(const struct tctx *c, vec3 rd, double depth, struct col5 *col);
+/* participating media (render/media.h) between the ray's origin and depth:
+ * the interiors' of cont, or (cont NULL) the atmosphere's */
+void trace_apply_media(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct containers *cont,
+		       struct col5 *col);
 /* the fogs' transmittance from P to a light at distance dist along L */
 void trace_fog_light_path(struct tctx *c, vec3 P, vec3 L, double dist, double a[3]);
 
@@ -156,6 +161,9 @@ struct shade_in {
 };
 
 struct col5 trace_shade(struct tctx *c, const struct shade_in *si);
+/* the light l as a point P in space sees it (shadows and what lies on the
+ * way included; the media's lights) */
+void trace_light_at(struct tctx *c, const struct rlight *l, vec3 P, struct light_at *out);
 /* trace one ray at `level` (trace_ray's body); *depth: the hit's distance */
 struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 			enum ray_type type, const struct containers *cont, double *depth);

@@ -219,6 +219,9 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		/* the compiled code has no source form: the exported file says so */
 		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
 		break;
+	case PAT_DENSITY_FILE:
+		fprintf(o, "density_file df3 \"%s\" interpolate %d", pp->df3->name, pp->df3_interp);
+		break;
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
@@ -705,6 +708,8 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 			in->fade_distance, in->fade_power);
 		wrgb(o, in->fade_colour);
 		fprintf(o, " caustics " G " dispersion " G " }\n", in->caustics, in->dispersion);
+		if (in->media) /* its densities carry the world's transforms: no source form yet */
+			fputs("#error \"strahl export: media cannot be exported\"\n", o);
 	}
 	if (ob->nbound) {
 		size_t b;
@@ -1117,6 +1122,8 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 		wxf(o, sk->trans);
 		fputs("\n}\n", o);
 	}
+	if (s->media)
+		fputs("#error \"strahl export: media cannot be exported\"\n", o);
 	for (i = 0; i < s->nfogs; i++) {
 		const struct fog *f = &s->fogs[i];
 		fprintf(o, "fog { fog_type %d distance " G " ", f->type, f->distance);
