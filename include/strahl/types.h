@@ -57,6 +57,8 @@ enum pattern_kind {
 	PAT_IMAGE_PATTERN, /* image_pattern: the value of pp->image */
 	PAT_MATERIAL, /* material_map: pp->image's palette index (or red * 255)
 	               * picks a texture_map entry */
+	/* the patterns of the hit (h-patterns): they read the surface normal */
+	PAT_SLOPE,    /* slope { }: pp->slope */
 	PAT_COUNT
 };
 
@@ -119,6 +121,17 @@ struct pat_params {
 	double facets_size, facets_coords, facets_metric; /* facets: 0.1, 0, 2 */
 	const struct fn_code *fn;      /* function { } (src/math/fnvm.h) */
 	const struct image_map *image; /* image_map, image_pattern, bump_map */
+	const struct slope_params *slope; /* slope (h-patterns) */
+};
+
+/* slope { [point_at] <dir> [, lo, hi] [altitude <dir> [, lo, hi]] }, as
+ * POV-Ray 3.7 keeps it: the directions unit (world space), lengths as
+ * weights summing to 1, each range as its low end and its width (0: none) */
+struct slope_params {
+	vec3 dir, alt;
+	double slope_len, alt_len;
+	double slope_lo, slope_w, alt_lo, alt_w;
+	bool point_at;         /* dir is a point (centred world once lowered) */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */

@@ -143,7 +143,7 @@ enum feature_kind {
 	X(tiling, PATTERN, 0) \
 	X(pavement, PATTERN, 0) \
 	X(average, PATTERN, 1) \
-	X(slope, PATTERN, 0) \
+	X(slope, PATTERN, 1) \
 	X(aoi, PATTERN, 0) \
 	X(magnet, PATTERN, 1) \
 	X(square, PATTERN, 0) \

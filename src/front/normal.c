@@ -158,6 +158,11 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 			n->kind = NRM_BUMPS;
 	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
 		nrm_list_pattern(F, n, kw, u);
+	} else if (kw == KW_slope) {
+		/* the hit's patterns are modelled in pigments and textures only */
+		mark_unsup(F, u, "slope in a normal", tloc(t.t));
+		skip_to(F, close);
+		return NT_STOP;
 	} else if (parse_later_pattern(F, p, t, u)) {
 		/* cells, the fractals, pigment_pattern: their value's gradient */
 		n->kind = NRM_PATTERN;

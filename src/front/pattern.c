@@ -94,6 +94,66 @@ static void parse_magnet(struct front *F, struct pat_params *pp)
 	pp->iterations = parse_iterations(F);
 }
 
+/* a range "[, lo [, hi]]" as POV-Ray keeps it: lo and the width hi - lo,
+ * both 0 when the range is empty */
+static void parse_slope_range(struct front *F, double *lo, double *w, const char *what, struct src_loc l)
+{
+	double a = 0, b = 0;
+	optional_comma(F);
+	if (is_num_start(peek(F)))
+		a = parse_float(F);
+	optional_comma(F);
+	if (is_num_start(peek(F)))
+		b = parse_float(F);
+	if (b != 0.0 && b == a) {
+		warn_at(F, l, "zero %s range, ignoring", what);
+		a = b = 0;
+	} else {
+		b -= a;
+	}
+	*lo = a;
+	*w = b;
+}
+
+/* slope <dir> (POV-Ray 3.5's form) or slope { [point_at] <dir> [, lo, hi]
+ * [altitude <dir> [, lo, hi]] } (3.7's rules: the directions' lengths
+ * weigh slope against altitude) */
+static void parse_slope(struct front *F, struct pat_params *pp, struct src_loc l)
+{
+	struct slope_params *s = sa(F, sizeof *s);
+	memset(s, 0, sizeof *s);
+	pp->slope = s;
+	if (!accept_punct(F, '{')) {
+		s->dir = parse_vector(F);
+	} else {
+		s->point_at = accept_kw(F, KW_point_at);
+		s->dir = parse_vector(F);
+		parse_slope_range(F, &s->slope_lo, &s->slope_w, "slope", l);
+		struct tv t = peek(F);
+		if (tkw(t) == KW_altitude) {
+			next(F);
+			if (s->point_at)
+				fail_at(F, tloc(t.t), "'altitude' cannot be used with 'point_at' in a slope pattern");
+			s->alt = parse_vector(F);
+			parse_slope_range(F, &s->alt_lo, &s->alt_w, "gradient", tloc(t.t));
+		}
+		expect(F, '}', "to close 'slope'");
+	}
+	if (s->point_at) {
+		s->slope_len = 1;
+		return;
+	}
+	double ls = v3_len(s->dir), la = v3_len(s->alt);
+	if (ls != 0)
+		s->dir = v3_scale(s->dir, 1 / ls);
+	if (la != 0)
+		s->alt = v3_scale(s->alt, 1 / la);
+	if (!(ls + la != 0))
+		fail_at(F, l, "zero length for both slope and altitude");
+	s->slope_len = ls / (ls + la);
+	s->alt_len = 1 - s->slope_len;
+}
+
 /* The later pattern keyword t, if it is one, read into p (the pigment of
  * a pigment or of a normal); false when t is none of them.  brick is a
  * list pattern: the caller reads its list. */
@@ -107,6 +167,7 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 	switch (kw) {
 	case KW_cells: case KW_waves: case KW_ripples: case KW_bumps: case KW_dents: case KW_quilted:
 	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern: case KW_function:
+	case KW_slope:
 		p->frequency = 1;
 		break;
 	default:
@@ -146,6 +207,10 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 	case KW_magnet:
 		p->kind = PAT_MANDEL;
 		parse_magnet(F, pp_new(F, p));
+		break;
+	case KW_slope:
+		p->kind = PAT_SLOPE;
+		parse_slope(F, pp_new(F, p), tloc(t.t));
 		break;
 	case KW_function: {
 		const char *refused = NULL;

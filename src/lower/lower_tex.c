@@ -193,6 +193,16 @@ static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool
 		np->fn = lower_fn(L, p->pp->fn);
 		r->pp = np;
 	}
+	if (p->kind == PAT_SLOPE && p->pp->slope->point_at) {
+		/* slope's point_at: a point of the centred world */
+		struct pat_params *np = lalloc(L, sizeof *np);
+		struct slope_params *ns = lalloc(L, sizeof *ns);
+		*np = *p->pp;
+		*ns = *p->pp->slope;
+		ns->dir = v3_sub(ns->dir, L->rf->origin);
+		np->slope = ns;
+		r->pp = np;
+	}
 	r->nwarps = p->nwarps;
 	r->warps = p->warps;
 	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;

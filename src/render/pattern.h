@@ -9,4 +9,15 @@
  * pattern-space point q, before frequency, phase and wave. */
 double pattern_value(const struct rpig *p, vec3 q);
 
+/* What the patterns of a hit (slope) read of it: the centred-world hit
+ * point and the surface normal there, unit, inverted for an inverse
+ * object and turned to face the ray (POV-Ray's raw normal, before any
+ * normal perturbation). */
+struct pat_isect {
+	vec3 P, N;
+};
+
+/* slope's raw value at the pattern-space point q (render/pattern_hit.c) */
+double pattern_slope(const struct slope_params *s, vec3 q, const struct pat_isect *x);
+
 #endif

@@ -243,7 +243,7 @@ static double crackle(const struct rpig *p, vec3 q)
 }
 
 /* the raw pattern value before frequency, phase and wave */
-static double raw_value(const struct rpig *p, vec3 q)
+static double raw_value(const struct rpig *p, vec3 q, const struct pat_isect *x)
 {
 	switch (p->kind) {
 	case PAT_CHECKER: {
@@ -311,9 +311,11 @@ static double raw_value(const struct rpig *p, vec3 q)
 		/* pigment_pattern: the grey of its pigment */
 		if (!p->sub)
 			return 0;
-		struct colour c = pig_eval(p->sub, q);
+		struct colour c = pig_eval_x(p->sub, q, x);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 	}
+	case PAT_SLOPE:
+		return x ? pattern_slope(p->pp->slope, q, x) : 0.0;
 	default:
 		return pattern_value(p, q);
 	}
@@ -343,9 +345,9 @@ static vec3 pattern_point(const struct rpig *p, vec3 P)
 }
 
 /* the pattern's value at the warped pattern-space point q */
-static double value_at(const struct rpig *p, vec3 q)
+static double value_at(const struct rpig *p, vec3 q, const struct pat_isect *x)
 {
-	double v = raw_value(p, q);
+	double v = raw_value(p, q, x);
 	if (p->frequency != 0) {
 		v = fmod(v * p->frequency + p->phase, 1.00001);
 	}
@@ -359,17 +361,22 @@ int pig_material(const struct rpig *p, vec3 P)
 	return image_map_index(p->pp->image, pattern_point(p, P));
 }
 
+double pig_value_x(const struct rpig *p, vec3 P, const struct pat_isect *x)
+{
+	return value_at(p, pattern_point(p, P), x);
+}
+
 double pig_value(const struct rpig *p, vec3 P)
 {
-	return value_at(p, pattern_point(p, P));
+	return value_at(p, pattern_point(p, P), NULL);
 }
 
-static struct colour entry_colour(const struct rmap_entry *e, vec3 P)
+static struct colour entry_colour(const struct rmap_entry *e, vec3 P, const struct pat_isect *x)
 {
-	return e->pig ? pig_eval(e->pig, P) : e->colour;
+	return e->pig ? pig_eval_x(e->pig, P, x) : e->colour;
 }
 
-struct colour pig_map(const struct rpig *p, double v, vec3 P)
+static struct colour map_at(const struct rpig *p, double v, vec3 P, const struct pat_isect *x)
 {
 	size_t n = p->nmap;
 	if (n == 0) {
@@ -377,18 +384,18 @@ struct colour pig_map(const struct rpig *p, double v, vec3 P)
 		return c;
 	}
 	if (v >= p->map[n - 1].value)
-		return entry_colour(&p->map[n - 1], P);
+		return entry_colour(&p->map[n - 1], P, x);
 	size_t i = 0;
 	while (i < n && p->map[i].value < v)
 		i++;
 	if (i == 0)
-		return entry_colour(&p->map[0], P);
+		return entry_colour(&p->map[0], P, x);
 	const struct rmap_entry *a = &p->map[i - 1], *b = &p->map[i];
 	double span = b->value - a->value;
 	if (!(span > 0))
-		return entry_colour(b, P);
+		return entry_colour(b, P, x);
 	double f = (v - a->value) / span;
-	struct colour ca = entry_colour(a, P), cb = entry_colour(b, P), c;
+	struct colour ca = entry_colour(a, P, x), cb = entry_colour(b, P, x), c;
 	c.r = ca.r + f * (cb.r - ca.r);
 	c.g = ca.g + f * (cb.g - ca.g);
 	c.b = ca.b + f * (cb.b - ca.b);
@@ -399,12 +406,17 @@ struct colour pig_map(const struct rpig *p, double v, vec3 P)
 
 /* average: the entries' weighted mean (POV-Ray sums the weights in single
  * precision) */
-static struct colour pig_average(const struct rpig *p, vec3 P)
+struct colour pig_map(const struct rpig *p, double v, vec3 P)
+{
+	return map_at(p, v, P, NULL);
+}
+
+static struct colour pig_average(const struct rpig *p, vec3 P, const struct pat_isect *x)
 {
 	struct colour c = { 0, 0, 0, 0, 0 };
 	float total = 0;
 	for (size_t i = 0; i < p->nmap; i++) {
-		struct colour e = entry_colour(&p->map[i], P);
+		struct colour e = entry_colour(&p->map[i], P, x);
 		double w = (float)p->map[i].value;
 		c.r += w * e.r;
 		c.g += w * e.g;
@@ -425,10 +437,15 @@ static struct colour pig_average(const struct rpig *p, vec3 P)
 
 struct colour pig_eval(const struct rpig *p, vec3 P)
 {
+	return pig_eval_x(p, P, NULL);
+}
+
+struct colour pig_eval_x(const struct rpig *p, vec3 P, const struct pat_isect *x)
+{
 	if (p->kind == PAT_SOLID)
 		return p->colour;
 	if (p->kind == PAT_AVERAGE)
-		return pig_average(p, P);
+		return pig_average(p, P, x);
 	if (p->kind == PAT_IMAGE)
 		return image_map_colour(p->pp->image, pattern_point(p, P));
 	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
@@ -446,7 +463,7 @@ struct colour pig_eval(const struct rpig *p, vec3 P)
 			if (affine_inverse(fwd, inv))
 				W = xf_point((const double (*)[3])fwd, q);
 		}
-		return pig_map(p, value_at(p, q), W);
+		return map_at(p, value_at(p, q, x), W, x);
 	}
-	return pig_map(p, pig_value(p, P), P);
+	return map_at(p, pig_value_x(p, P, x), P, x);
 }

@@ -22,7 +22,8 @@ static vec3 shifted(const struct rtex_pattern *tp, vec3 P)
 	return v3_add(P, xf_dir(tp->fwd, d));
 }
 
-static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *out, size_t n)
+static size_t leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, double w, struct tex_leaf *out,
+		     size_t n)
 {
 	if (!tx->pat) {
 		if (n < TEX_MAX_LEAVES && w != 0) {
@@ -45,7 +46,7 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		if (total == 0)
 			return n;
 		for (size_t i = 0; i < k; i++)
-			n = leaves(m[i].tex, E, w * (float)m[i].value / total, out, n);
+			n = leaves(m[i].tex, E, x, w * (float)m[i].value / total, out, n);
 		return n;
 	}
 	if (tp->pig->kind == PAT_MATERIAL) {
@@ -54,24 +55,24 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		int mi = pig_material(tp->pig, P);
 		if ((size_t)mi > k)
 			mi %= (int)k;
-		return leaves(m[(size_t)mi < k ? (size_t)mi : k - 1].tex, E, w, out, n);
+		return leaves(m[(size_t)mi < k ? (size_t)mi : k - 1].tex, E, x, w, out, n);
 	}
 	/* POV-Ray's blend map search: at or past an entry's value that entry
 	 * alone, between two entries both, weighted by the distance */
-	double v = pig_value(tp->pig, P);
+	double v = pig_value_x(tp->pig, P, x);
 	if (v >= m[k - 1].value)
-		return leaves(m[k - 1].tex, E, w, out, n);
+		return leaves(m[k - 1].tex, E, x, w, out, n);
 	size_t i = 0;
 	while (v > m[i].value)
 		i++;
 	if (i == 0 || v == m[i].value)
-		return leaves(m[i].tex, E, w, out, n);
+		return leaves(m[i].tex, E, x, w, out, n);
 	double pw = (m[i].value - v) / (m[i].value - m[i - 1].value);
-	n = leaves(m[i].tex, E, w * (1 - pw), out, n);
-	return leaves(m[i - 1].tex, E, w * pw, out, n);
+	n = leaves(m[i].tex, E, x, w * (1 - pw), out, n);
+	return leaves(m[i - 1].tex, E, x, w * pw, out, n);
 }
 
-size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES])
+size_t tex_leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, struct tex_leaf out[TEX_MAX_LEAVES])
 {
-	return leaves(tx, P, 1, out, 0);
+	return leaves(tx, P, x, 1, out, 0);
 }

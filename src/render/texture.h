@@ -8,6 +8,7 @@
 #define STRAHL_RENDER_TEXTURE_H
 
 #include "lower/rform.h"
+#include "render/pattern.h"
 
 /* The shading of one plain texture is inlined where a plain texture is
  * shaded, and the patterned path kept out of line: a scene without
@@ -32,7 +33,8 @@ struct tex_leaf {
 
 /* the plain textures tx blends at the centred-world point P, with non-zero
  * weights summing to 1 (a plain tx is its own only leaf), and the point
- * each sees: P, moved by the turbulence of the patterns above it */
-size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES]);
+ * each sees: P, moved by the turbulence of the patterns above it; x is the
+ * hit, for the patterns of the hit (render/pattern.h) */
+size_t tex_leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, struct tex_leaf out[TEX_MAX_LEAVES]);
 
 #endif

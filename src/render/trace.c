@@ -384,7 +384,8 @@ static TEX_PLAIN_INLINE void shadow_layers(const struct tctx *c, const struct rt
 					   vec3 Q, vec3 Nf, vec3 L, struct col5 *S)
 {
 	for (size_t i = 0; i < tx->n; i++) {
-		struct colour pc = pig_eval(tx->layers[i].pig, Q);
+		struct pat_isect hx = { Q, Nf };
+		struct colour pc = pig_eval_x(tx->layers[i].pig, Q, &hx);
 		S->r *= pc.r * pc.f + pc.t;
 		S->g *= pc.g * pc.f + pc.t;
 		S->b *= pc.b * pc.f + pc.t;
@@ -410,7 +411,8 @@ static TEX_COLD struct col5 shadow_patterned(const struct tctx *c, const struct 
 					     vec3 Q, vec3 Nf, vec3 L)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	size_t nl = tex_leaves(tx, Q, lv);
+	struct pat_isect hx = { Q, Nf };
+	size_t nl = tex_leaves(tx, Q, &hx, lv);
 	struct col5 W = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < nl; i++) {
 		struct col5 F = { 1, 1, 1, 0, 0 };

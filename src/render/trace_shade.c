@@ -296,12 +296,12 @@ static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
 
 /* quality < 2: flat pigment colours; layers are walked as usual and the
  * last one reached wins (checked against POV-Ray +Q1) */
-static struct col5 shade_flat(const struct rform *rf, const struct rtex *tx, vec3 P)
+static struct col5 shade_flat(const struct rform *rf, const struct rtex *tx, vec3 P, const struct pat_isect *x)
 {
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	double fl[3] = { 1, 1, 1 };
 	for (size_t l = 0; l < tx->n; l++) {
-		struct colour pc = pig_eval(tx->layers[l].pig, P);
+		struct colour pc = pig_eval_x(tx->layers[l].pig, P, x);
 		res.r = pc.r;
 		res.g = pc.g;
 		res.b = pc.b;
@@ -324,6 +324,7 @@ struct shading {
 	vec3 Q;         /* where the pigments and normals are evaluated (P, or
 	                 * moved by a patterned texture's turbulence) */
 	vec3 Ntop;      /* the top layer's normal, for refraction */
+	struct pat_isect hx; /* the hit as the patterns of the hit see it */
 	double ofs;     /* the size of every secondary ray's origin offset from P */
 	bool dbl;       /* double_illuminate */
 	bool bump;      /* the layers perturb their normals */
@@ -532,7 +533,7 @@ static void shade_layer(struct shading *S, size_t l)
 	const struct rform *rf = S->c->rf;
 	const struct rtex *tx = S->tx;
 	const struct finish *fin = tx->layers[l].fin;
-	struct colour pc = pig_eval(tx->layers[l].pig, S->Q);
+	struct colour pc = pig_eval_x(tx->layers[l].pig, S->Q, &S->hx);
 	vec3 Nb = l == 0 ? S->Ntop
 			 : S->bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, S->Nl, S->Q)
 							: S->Nl;
@@ -686,9 +687,11 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns };
 	if (c->quality < 2)
-		return shade_flat(rf, tx, Q);
+		return shade_flat(rf, tx, Q, &hx);
 	struct shading S;
+	S.hx = hx;
 	S.c = c;
 	S.si = si;
 	S.o = h->obj;
@@ -696,7 +699,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.P = si->P;
 	S.Q = Q;
 	S.D = si->rd;
-	S.Nl = back ? v3_neg(ns) : ns;
+	S.Nl = hx.N;
 	S.Ng = v3_dot(ng, si->rd) > 0 ? v3_neg(ng) : ng;
 	S.ofs = offset_size(S.P, S.o->mag, si->ro, si->t, si->rd);
 	S.dbl = (S.o->flags & OBJ_DOUBLE_ILLUMINATE) != 0;
@@ -734,7 +737,8 @@ static TEX_COLD struct col5 shade_patterned(struct tctx *c, const struct shade_i
 				   vec3 ng, bool back)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	size_t n = tex_leaves(tx, si->P, lv);
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns };
+	size_t n = tex_leaves(tx, si->P, &hx, lv);
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {
 		struct col5 r = shade_plain(c, si, lv[i].tx, lv[i].Q, ns, ng, back);

@@ -218,6 +218,17 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		/* the compiled code has no source form: the exported file says so */
 		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
 		break;
+	case PAT_SLOPE: {
+		const struct slope_params *s = pp->slope;
+		vec3 d = v3_scale(s->dir, s->slope_len), a = v3_scale(s->alt, s->alt_len);
+		fprintf(o, "slope { %s<" G ", " G ", " G ">, " G ", " G, s->point_at ? "point_at " : "", d.x, d.y, d.z,
+			s->slope_lo, s->slope_lo + s->slope_w);
+		if (s->alt_len != 0)
+			fprintf(o, " altitude <" G ", " G ", " G ">, " G ", " G, a.x, a.y, a.z, s->alt_lo,
+				s->alt_lo + s->alt_w);
+		fputs(" }", o);
+		break;
+	}
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
