@@ -59,6 +59,7 @@ enum pattern_kind {
 	               * picks a texture_map entry */
 	/* the patterns of the hit (h-patterns): they read the surface normal */
 	PAT_SLOPE,    /* slope { }: pp->slope */
+	PAT_OBJECT,   /* object { OBJECT A, B }: 1 inside pp->object, 0 outside */
 	PAT_COUNT
 };
 
@@ -66,6 +67,7 @@ enum pattern_kind {
 enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
 
 struct pigment; /* the scene graph's (strahl/scene.h) */
+struct scene_object; /* the scene graph's (strahl/scene.h) */
 struct fn_code; /* a compiled function (src/math/fnvm.h) */
 
 /* ---- images (image_map, bump_map, image_pattern, height_field) --------- */
@@ -122,6 +124,7 @@ struct pat_params {
 	const struct fn_code *fn;      /* function { } (src/math/fnvm.h) */
 	const struct image_map *image; /* image_map, image_pattern, bump_map */
 	const struct slope_params *slope; /* slope (h-patterns) */
+	const struct scene_object *object; /* the object pattern's object (h-patterns) */
 };
 
 /* slope { [point_at] <dir> [, lo, hi] [altitude <dir> [, lo, hi]] }, as

@@ -223,6 +223,7 @@ void set_noise_pattern(struct pigment *p, int kw);
 void skip_to(struct front *F, int close);
 
 /* pattern.c */
+void parse_object_pattern(struct front *F, struct pigment *p, struct src_loc l, const struct unsup **u);
 bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u);
 void set_brick(struct front *F, struct pigment *p, struct blend_map *m);
 void later_default_map(struct pigment *p);

@@ -154,6 +154,25 @@ static void parse_slope(struct front *F, struct pat_params *pp, struct src_loc l
 	s->alt_len = 1 - s->slope_len;
 }
 
+/* object { OBJECT ... after 'object' (the caller reads the list of two and
+ * the '}'): the object pattern, 1 inside the object, 0 outside; an object
+ * strahl refuses is marked in u */
+void parse_object_pattern(struct front *F, struct pigment *p, struct src_loc l, const struct unsup **u)
+{
+	expect(F, '{', "after 'object'");
+	struct tv t = next(F);
+	struct objv *ov = parse_object(F, t);
+	if (!ov || !ov->o)
+		fail_at(F, ov ? l : tloc(t.t), "an object or object identifier expected in the object pattern");
+	if (ov->unsup)
+		inherit_unsup(u, ov->unsup);
+	struct pat_params *pp = pp_new(F, p);
+	pp->object = ov->o;
+	p->kind = PAT_OBJECT;
+	p->frequency = 0;
+	p->wave = WAVE_RAMP;
+}
+
 /* The later pattern keyword t, if it is one, read into p (the pigment of
  * a pigment or of a normal); false when t is none of them.  brick is a
  * list pattern: the caller reads its list. */

@@ -348,9 +348,10 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 		p->kind = PAT_SOLID;
 		p->colour = parse_colour(F, false);
 		p->map = NULL;
-	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
+	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick || kw == KW_object) {
 		/* list patterns: checker (blue, green), hexagon (blue, green,
-		 * red), brick (grey mortar, red brick) */
+		 * red), brick (grey mortar, red brick), object (blue outside,
+		 * green inside) */
 		int nl = kw == KW_hexagon ? 3 : 2;
 		struct blend_map *m = sa(F, sizeof *m);
 		m->n = (size_t)nl;
@@ -367,6 +368,8 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 		p->frequency = 0;
 		if (kw == KW_brick)
 			set_brick(F, p, m);
+		if (kw == KW_object)
+			parse_object_pattern(F, p, tloc(t.t), u);
 		{
 			int i;
 			for (i = 0; i < nl; i++) {
@@ -383,6 +386,8 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 				optional_comma(F);
 			}
 		}
+		if (kw == KW_object)
+			expect(F, '}', "to close the object pattern");
 		p->map = m;
 	} else if (kw == KW_gradient) {
 		p->kind = PAT_GRADIENT;

@@ -302,6 +302,10 @@ static bool tex_pattern_kind(struct front *F, struct texture *t, struct tv kw)
 	} else if (k == KW_brick) {
 		set_brick(F, p, NULL);
 		parse_texture_list(F, t, 2, tloc(kw.t));
+	} else if (k == KW_object) {
+		parse_object_pattern(F, p, tloc(kw.t), F->it.u);
+		parse_texture_list(F, t, 2, tloc(kw.t));
+		expect(F, '}', "to close the object pattern");
 	} else if (parse_later_pattern(F, p, kw, F->it.u)) {
 		/* cells, the fractals, waves, ripples, bumps, ... */
 	} else if (k == KW_material_map) {
@@ -356,7 +360,7 @@ static struct texture *parse_patterned(struct front *F, struct tv kw, int close)
 	struct texture *t = tex_new(F, 0, l);
 	struct pigment *p = sa(F, sizeof *p);
 	int k = tkw(kw);
-	bool list = k == KW_checker || k == KW_hexagon || k == KW_tiles || k == KW_material_map;
+	bool list = k == KW_checker || k == KW_hexagon || k == KW_tiles || k == KW_material_map || k == KW_object;
 	memset(p, 0, sizeof *p);
 	p->kind = PAT_SOLID;
 	p->loc = l;
@@ -409,7 +413,7 @@ static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
 {
 	int k = tkw(kw);
 	struct texture *t;
-	if (k == KW_uv_mapping || k == KW_object || k == KW_cubic) {
+	if (k == KW_uv_mapping || k == KW_cubic) {
 		mark_unsup(F, F->it.u, k == KW_uv_mapping ? "uv_mapping" : "patterned texture", tloc(kw.t));
 		skip_to(F, close);
 		return;

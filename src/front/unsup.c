@@ -76,11 +76,11 @@ bool is_unsup_shape(int kw)
 }
 
 /* a pigment pattern strahl does not model: the table's, and the pattern
- * meanings of 'object' and 'cubic' (the table lists the statement and the
- * shape) */
+ * meaning of 'cubic' (the table lists the shape; the object pattern is
+ * modelled in pigments and textures) */
 bool is_unsup_pattern(int kw)
 {
-	if (kw == KW_object || kw == KW_cubic)
+	if (kw == KW_cubic)
 		return true;
 	switch (kw) {
 #define FEATURE_(k, kind, modelled) case KW_##k: return FK_##kind == FK_PATTERN && !(modelled);

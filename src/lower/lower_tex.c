@@ -208,6 +208,15 @@ static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool
 	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;
 	if (r->nwaves > NORMAL_MAX_WAVES)
 		r->nwaves = NORMAL_MAX_WAVES;
+	if (p->kind == PAT_OBJECT && p->pp->object) {
+		/* the object pattern's object lives in this pattern's space */
+		vec3 o = L->rf->origin;
+		struct inherit none;
+		memset(&none, 0, sizeof none);
+		L->rf->origin = v3(0, 0, 0);
+		r->obj = lower_obj(L, p->pp->object, none);
+		L->rf->origin = o;
+	}
 	if (p->pp && p->pp->sub) {
 		/* pigment_pattern's pigment lives in this pattern's space */
 		vec3 o = L->rf->origin;
@@ -351,7 +360,8 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 	rp->pig = lower_pig(L, p, &dummy);
 	rp->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
-	if (rp->shift)
+	rp->warp = p->nwarps > 0;
+	if (rp->shift || rp->warp)
 		lower_centred(p->trans, L->rf->origin, rp->fwd);
 	for (size_t i = 0; i < t->nmap; i++) {
 		m[i].value = t->map[i].value;

@@ -80,6 +80,8 @@ struct rpig {
 	const struct rpig *sub;
 	int nwaves;
 	bool map_pigs; /* some map entry is a pigment */
+	/* h-patterns: the object pattern's object, in this pattern's space */
+	const struct robj *obj;
 };
 
 #define RPIG_SIZE_SOLID offsetof(struct rpig, has_xf)
@@ -134,6 +136,9 @@ struct rtex_pattern {
 	 * pattern space -> centred world, which takes the shift back */
 	bool shift;
 	double fwd[4][3];
+	/* h-patterns: the pattern has warps: its entries see fwd of the warped
+	 * point (fwd then the whole pattern space -> centred world) */
+	bool warp;
 };
 
 /* A texture: its layers, or (pat != NULL, n == 0) a patterned texture;

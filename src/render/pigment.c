@@ -10,6 +10,7 @@
 #include "render/image_map.h"
 #include "render/noise.h"
 #include "render/pattern.h"
+#include "render/shape.h"
 #include "render/warp.h"
 
 /* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
@@ -314,6 +315,8 @@ static double raw_value(const struct rpig *p, vec3 q, const struct pat_isect *x)
 		struct colour c = pig_eval_x(p->sub, q, x);
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 	}
+	case PAT_OBJECT:
+		return p->obj && shape_inside(p->obj, q) ? 1.0 : 0.0;
 	case PAT_SLOPE:
 		return x ? pattern_slope(p->pp->slope, q, x) : 0.0;
 	default:
@@ -354,6 +357,11 @@ static double value_at(const struct rpig *p, vec3 q, const struct pat_isect *x)
 	if (v < 0)
 		v -= floor(v);
 	return wave(p, v);
+}
+
+vec3 pig_point(const struct rpig *p, vec3 P)
+{
+	return pattern_point(p, P);
 }
 
 int pig_material(const struct rpig *p, vec3 P)

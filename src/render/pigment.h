@@ -13,6 +13,9 @@ double pig_value(const struct rpig *p, vec3 P);
  * there; pig_eval and pig_value give them none (NULL). */
 struct colour pig_eval_x(const struct rpig *p, vec3 P, const struct pat_isect *x);
 double pig_value_x(const struct rpig *p, vec3 P, const struct pat_isect *x);
+/* The centred-world point P in p's pattern space, warped (the point its
+ * pattern is evaluated at). */
+vec3 pig_point(const struct rpig *p, vec3 P);
 /* material_map (PAT_MATERIAL): the image index at P (render/image_map.h) */
 int pig_material(const struct rpig *p, vec3 P);
 /* Colour-map lookup with POV-Ray's search rules (5-channel lerp). */

@@ -22,6 +22,13 @@ static vec3 shifted(const struct rtex_pattern *tp, vec3 P)
 	return v3_add(P, xf_dir(tp->fwd, d));
 }
 
+/* the point a warped pattern's entries see: P warped in the pattern's
+ * space, taken back to the centred world */
+static vec3 warped(const struct rtex_pattern *tp, vec3 P)
+{
+	return xf_point(tp->fwd, pig_point(tp->pig, P));
+}
+
 static size_t leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, double w, struct tex_leaf *out,
 		     size_t n)
 {
@@ -37,7 +44,7 @@ static size_t leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, d
 	const struct rtex_pattern *tp = tx->pat;
 	const struct rtmap *m = tp->map;
 	size_t k = tp->nmap;
-	vec3 E = tp->shift ? shifted(tp, P) : P;
+	vec3 E = tp->warp ? warped(tp, P) : tp->shift ? shifted(tp, P) : P;
 	if (tp->pig->kind == PAT_AVERAGE) {
 		/* the weighted mean; POV-Ray sums the weights in single precision */
 		float total = 0;
