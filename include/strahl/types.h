@@ -60,6 +60,7 @@ enum pattern_kind {
 	/* the patterns of the hit (h-patterns): they read the surface normal */
 	PAT_SLOPE,    /* slope { }: pp->slope */
 	PAT_OBJECT,   /* object { OBJECT A, B }: 1 inside pp->object, 0 outside */
+	PAT_UV,       /* uv_mapping BODY: pp->sub (BODY) at the hit's <u, v, 0> */
 	PAT_COUNT
 };
 
@@ -317,6 +318,12 @@ struct mesh_data {
 	struct texture **textures;
 	bool has_inside_vector;
 	vec3 inside_vector;
+	/* h-patterns: uv_vectors (u, v in x, y; nuv == 0: every uv is 0, 0)
+	 * and per triangle its three uv indices (uvi, 3 a triangle; NULL: the
+	 * vertex indices, or index 0 when nuv == 1) */
+	size_t nuv;
+	vec3 *uv;
+	int32_t *uvi;
 };
 
 /* height_field: POV-Ray's grid of heights, 0..65535, row z = 0 the

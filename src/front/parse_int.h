@@ -223,6 +223,8 @@ void set_noise_pattern(struct pigment *p, int kw);
 void skip_to(struct front *F, int close);
 
 /* pattern.c */
+void check_uv_shapes(struct front *F, const struct scene *s); /* uvcheck.c */
+void set_uv_pattern(struct front *F, struct pigment *p, struct pigment *sub);
 void parse_object_pattern(struct front *F, struct pigment *p, struct src_loc l, const struct unsup **u);
 bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u);
 void set_brick(struct front *F, struct pigment *p, struct blend_map *m);

@@ -173,6 +173,21 @@ void parse_object_pattern(struct front *F, struct pigment *p, struct src_loc l, 
 	p->wave = WAVE_RAMP;
 }
 
+/* uv_mapping BODY: p shows sub (BODY, read from the default pigment) at
+ * the hit's <u, v, 0>; its own transforms and warps are unused */
+void set_uv_pattern(struct front *F, struct pigment *p, struct pigment *sub)
+{
+	pp_new(F, p)->sub = sub;
+	p->kind = PAT_UV;
+	p->map = NULL;
+	p->trans = NULL;
+	p->nwarps = 0;
+	p->warps = NULL;
+	p->has_turb = false;
+	p->frequency = 0;
+	p->wave = WAVE_RAMP;
+}
+
 /* The later pattern keyword t, if it is one, read into p (the pigment of
  * a pigment or of a normal); false when t is none of them.  brick is a
  * list pattern: the caller reads its list. */

@@ -322,6 +322,9 @@ void parse_turb_item(struct front *F, struct pigment *p, int kw)
 	}
 }
 
+static struct pigment *parse_pigment_upto(struct front *F, const struct pigment *base,
+					  const struct unsup **u, struct src_loc l, int close);
+
 /* The body of a pigment up to and including `close` ('}' for pigment {},
  * ']' for a pigment_map entry). */
 static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
@@ -348,6 +351,12 @@ static struct pigment *pigment_upto(struct front *F, const struct pigment *base,
 		p->kind = PAT_SOLID;
 		p->colour = parse_colour(F, false);
 		p->map = NULL;
+	} else if (kw == KW_uv_mapping) {
+		/* the rest of the body is a pigment of its own, seen at the
+		 * hit's <u, v, 0> (POV-Ray's uv map pattern) */
+		struct pigment *sub = parse_pigment_upto(F, F->def.pig, u, tloc(t.t), close);
+		set_uv_pattern(F, p, sub);
+		return pig_keep(F, p);
 	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick || kw == KW_object) {
 		/* list patterns: checker (blue, green), hexagon (blue, green,
 		 * red), brick (grey mortar, red brick), object (blue outside,

@@ -19,8 +19,9 @@ void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
 	for (;;) {
 		struct tv t = next(F);
 		int kw = tkw(t);
-		vec3 p[3], n[3];
+		vec3 p[3], n[3], uv[3] = { { 0, 0, 0 }, { 0, 0, 0 }, { 0, 0, 0 } };
 		int i, tex = -1;
+		bool has_uv = false;
 		bool smooth = kw == KW_smooth_triangle;
 		if (kw == KW_inside_vector) {
 			m->has_inside_vector = true;
@@ -43,9 +44,10 @@ void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
 		for (;;) {
 			struct tv x = next(F);
 			if (tkw(x) == KW_uv_vectors) {
-				(void)parse_vector(F); optional_comma(F);
-				(void)parse_vector(F); optional_comma(F);
-				(void)parse_vector(F);
+				uv[0] = parse_vector(F); optional_comma(F);
+				uv[1] = parse_vector(F); optional_comma(F);
+				uv[2] = parse_vector(F);
+				has_uv = true;
 				continue;
 			}
 			if (tkw(x) == KW_texture) {
@@ -78,11 +80,27 @@ void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
 		if (degenerate_triangle(p[0], p[1], p[2]))
 			continue;
 		if (m->nvertices + 3 > capv) {
+			size_t oldv = capv;
 			capv = capv ? capv * 2 : 64;
 			m->vertices = sa_realloc_guard(F, m->vertices, m->nvertices, capv);
+			if (m->uv || has_uv) {
+				/* uv per vertex, from the first triangle with uv_vectors on */
+				vec3 *nu = sa(F, capv * sizeof *nu);
+				if (m->uv)
+					memcpy(nu, m->uv, oldv * sizeof *nu);
+				else
+					memset(nu, 0, capv * sizeof *nu);
+				m->uv = nu;
+			}
+		} else if (has_uv && !m->uv) {
+			m->uv = sa(F, capv * sizeof *m->uv);
+			memset(m->uv, 0, capv * sizeof *m->uv);
 		}
-		for (i = 0; i < 3; i++)
+		for (i = 0; i < 3; i++) {
 			m->vertices[m->nvertices + (size_t)i] = p[i];
+			if (m->uv)
+				m->uv[m->nvertices + (size_t)i] = uv[i];
+		}
 		if (m->ntriangles == capt) {
 			struct mesh_tri *nt;
 			capt = capt ? capt * 2 : 32;
@@ -114,6 +132,8 @@ void parse_mesh(struct front *F, struct scene_object *o, struct src_loc l)
 	}
 	if (m->ntriangles == 0)
 		fail_at(F, l, "no triangles in mesh");
+	if (m->uv)
+		m->nuv = m->nvertices;
 	if (ntex) {
 		m->ntextures = ntex;
 		m->textures = sa(F, ntex * sizeof *m->textures);
@@ -148,11 +168,35 @@ static vec3 *parse_vec_list(struct front *F, size_t *n, const char *what)
 	return v;
 }
 
+/* mesh2's uv indices, as POV-Ray 3.7 takes them: uv_indices (one a
+ * face, in range), else the vertex indices when there is one uv a vertex,
+ * else index 0 when there is at most one uv */
+static void mesh2_uv_indices(struct front *F, struct mesh_data *m, const vec3 *idx, size_t n, struct src_loc l)
+{
+	if (!idx) {
+		if (m->nuv > 1 && m->nuv != m->nvertices)
+			fail_at(F, l, "mesh2: uv_indices missing (and not one uv vector per vertex)");
+		return;
+	}
+	if (n != m->ntriangles)
+		fail_at(F, l, "mesh2: uv_indices has %zu entries for %zu faces", n, m->ntriangles);
+	m->uvi = sa(F, (3 * n + 1) * sizeof *m->uvi);
+	for (size_t i = 0; i < n; i++) {
+		int32_t ix[3] = { eval_dtoi(idx[i].x), eval_dtoi(idx[i].y), eval_dtoi(idx[i].z) };
+		for (int k = 0; k < 3; k++) {
+			if (ix[k] < 0 || (size_t)ix[k] >= (m->nuv ? m->nuv : 1))
+				fail_at(F, l, "mesh2 uv index %d out of range", ix[k]);
+			m->uvi[3 * i + (size_t)k] = ix[k];
+		}
+	}
+}
+
 void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 {
 	struct mesh_data *m = sa(F, sizeof *m);
-	vec3 *nidx = NULL;
-	size_t nn = 0, i;
+	vec3 *nidx = NULL, *uvidx = NULL;
+	size_t nn = 0, nuvi = 0, i;
+	struct src_loc uvl = l;
 	o->u.mesh = m;
 	for (;;) {
 		struct tv t = next(F);
@@ -163,9 +207,15 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 			m->normals = parse_vec_list(F, &m->nnormals, "normal_vectors");
 			for (i = 0; i < m->nnormals; i++)
 				m->normals[i] = v3_norm(m->normals[i]);
-		} else if (kw == KW_uv_vectors || kw == KW_uv_indices) {
-			size_t k;
-			(void)parse_vec_list(F, &k, "uv_vectors");
+		} else if (kw == KW_uv_vectors) {
+			if (m->uv)
+				warn_at(F, tloc(t.t), "a second uv_vectors block: the first is ignored");
+			m->uv = parse_vec_list(F, &m->nuv, "uv_vectors");
+		} else if (kw == KW_uv_indices) {
+			if (uvidx)
+				fail_at(F, tloc(t.t), "only one uv_indices section is allowed in mesh2");
+			uvl = tloc(t.t);
+			uvidx = parse_vec_list(F, &nuvi, "uv_indices");
 		} else if (kw == KW_texture_list) {
 			size_t cnt;
 			expect(F, '{', "after 'texture_list'");
@@ -231,6 +281,7 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 		fail_at(F, l, "mesh2 without vertex_vectors");
 	if (!m->ntriangles)
 		fail_at(F, l, "no triangles in mesh2");
+	mesh2_uv_indices(F, m, uvidx, nuvi, uvl);
 	if (m->nnormals) {
 		if (nidx) {
 			if (nn != m->ntriangles)

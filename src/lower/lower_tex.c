@@ -224,6 +224,8 @@ static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool
 		L->rf->origin = v3(0, 0, 0);
 		r->sub = lower_pig(L, p->pp->sub, &sub_opaque);
 		L->rf->origin = o;
+		if (p->kind == PAT_UV && !sub_opaque)
+			*opaque = false; /* uv_mapping shows its pigment's colours */
 	}
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {

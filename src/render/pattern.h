@@ -13,9 +13,17 @@ double pattern_value(const struct rpig *p, vec3 q);
  * point and the surface normal there, unit, inverted for an inverse
  * object and turned to face the ray (POV-Ray's raw normal, before any
  * normal perturbation). */
+struct hit;
+
 struct pat_isect {
 	vec3 P, N;
+	const struct hit *h; /* the hit, for uv_mapping (NULL: none) */
+	vec3 origin;         /* the world position of the centred origin */
 };
+
+/* The hit's uv coordinates <u, v, 0> (render/shape_uv.c): a mesh's
+ * uv_vectors, else the world hit point's x and y (POV-Ray's default). */
+vec3 shape_uv(const struct pat_isect *x);
 
 /* slope's raw value at the pattern-space point q (render/pattern_hit.c) */
 double pattern_slope(const struct slope_params *s, vec3 q, const struct pat_isect *x);

@@ -13,6 +13,8 @@
 #include "render/shape.h"
 #include "render/warp.h"
 
+static const struct colour C_BLACK_PIG = { 0, 0, 0, 0, 0 };
+
 /* sin(2 pi frac(v)), computed the way POV-Ray's cycloidal() does */
 static double cycloidal(double v)
 {
@@ -454,6 +456,11 @@ struct colour pig_eval_x(const struct rpig *p, vec3 P, const struct pat_isect *x
 		return p->colour;
 	if (p->kind == PAT_AVERAGE)
 		return pig_average(p, P, x);
+	if (p->kind == PAT_UV) {
+		/* uv_mapping: its pigment at the hit's <u, v, 0> */
+		vec3 uv = x && x->h ? shape_uv(x) : v3(0, 0, 0);
+		return p->sub ? pig_eval_x(p->sub, uv, x) : C_BLACK_PIG;
+	}
 	if (p->kind == PAT_IMAGE)
 		return image_map_colour(p->pp->image, pattern_point(p, P));
 	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&

@@ -381,11 +381,10 @@ void trace_fade_rgb(const struct interior *in, double depth, double out[3])
 
 /* what the layers of the plain texture tx let through at Q onto S */
 static TEX_PLAIN_INLINE void shadow_layers(const struct tctx *c, const struct rtex *tx, const struct interior *in,
-					   vec3 Q, vec3 Nf, vec3 L, struct col5 *S)
+					   vec3 Q, vec3 Nf, vec3 L, const struct pat_isect *hx, struct col5 *S)
 {
 	for (size_t i = 0; i < tx->n; i++) {
-		struct pat_isect hx = { Q, Nf };
-		struct colour pc = pig_eval_x(tx->layers[i].pig, Q, &hx);
+		struct colour pc = pig_eval_x(tx->layers[i].pig, Q, hx);
 		S->r *= pc.r * pc.f + pc.t;
 		S->g *= pc.g * pc.f + pc.t;
 		S->b *= pc.b * pc.f + pc.t;
@@ -408,15 +407,14 @@ static TEX_PLAIN_INLINE void shadow_layers(const struct tctx *c, const struct rt
 /* a patterned texture: its plain textures' filters, weighted
  * (render/texture.h) */
 static TEX_COLD struct col5 shadow_patterned(const struct tctx *c, const struct rtex *tx, const struct interior *in,
-					     vec3 Q, vec3 Nf, vec3 L)
+					     vec3 Q, vec3 Nf, vec3 L, const struct pat_isect *hx)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	struct pat_isect hx = { Q, Nf };
-	size_t nl = tex_leaves(tx, Q, &hx, lv);
+	size_t nl = tex_leaves(tx, Q, hx, lv);
 	struct col5 W = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < nl; i++) {
 		struct col5 F = { 1, 1, 1, 0, 0 };
-		shadow_layers(c, lv[i].tx, in, lv[i].Q, Nf, L, &F);
+		shadow_layers(c, lv[i].tx, in, lv[i].Q, Nf, L, hx, &F);
 		W.r += lv[i].w * F.r;
 		W.g += lv[i].w * F.g;
 		W.b += lv[i].w * F.b;
@@ -470,13 +468,14 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			return S;
 		}
 		const struct interior *in = h.obj->interior;
+		struct pat_isect hx = { Q, back ? v3_neg(ns) : ns, &h, c->rf->origin };
 		if (tx->pat) {
-			struct col5 W = shadow_patterned(c, tx, in, Q, back ? v3_neg(ns) : ns, L);
+			struct col5 W = shadow_patterned(c, tx, in, Q, hx.N, L, &hx);
 			S.r *= W.r;
 			S.g *= W.g;
 			S.b *= W.b;
 		} else {
-			shadow_layers(c, tx, in, Q, back ? v3_neg(ns) : ns, L, &S);
+			shadow_layers(c, tx, in, Q, hx.N, L, &hx, &S);
 		}
 		travelled += h.t;
 		if (in->fade_power > 0 && in->fade_distance != 0) {

@@ -687,7 +687,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
-	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns };
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, h, rf->origin };
 	if (c->quality < 2)
 		return shade_flat(rf, tx, Q, &hx);
 	struct shading S;
@@ -737,7 +737,7 @@ static TEX_COLD struct col5 shade_patterned(struct tctx *c, const struct shade_i
 				   vec3 ng, bool back)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns };
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->h, c->rf->origin };
 	size_t n = tex_leaves(tx, si->P, &hx, lv);
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {

@@ -218,6 +218,14 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		/* the compiled code has no source form: the exported file says so */
 		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
 		break;
+	case PAT_UV:
+		fputs("uv_mapping ", o);
+		wpigment_entry(o, pp->sub, NULL);
+		break;
+	case PAT_OBJECT:
+		/* the object is not written inside a pattern */
+		fputs("bozo\n#error \"strahl export: an object pattern cannot be exported\"\n", o);
+		break;
 	case PAT_SLOPE: {
 		const struct slope_params *s = pp->slope;
 		vec3 d = v3_scale(s->dir, s->slope_len), a = v3_scale(s->alt, s->alt_len);
@@ -280,7 +288,7 @@ static void wpattern_body(FILE *o, const struct pigment *p)
 		"cubic_wave", "poly_wave" };
 	size_t i;
 	bool mapped = p->kind != PAT_SOLID && p->kind != PAT_CHECKER && p->kind != PAT_HEXAGON &&
-		      p->kind != PAT_BRICK;
+		      p->kind != PAT_BRICK && p->kind != PAT_UV && p->kind != PAT_OBJECT;
 	if (p->kind == PAT_AGATE)
 		fprintf(o, " agate_turb " G, p->agate_turb);
 	bool pigs = false;
