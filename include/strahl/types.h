@@ -61,6 +61,7 @@ enum pattern_kind {
 	PAT_SLOPE,    /* slope { }: pp->slope */
 	PAT_OBJECT,   /* object { OBJECT A, B }: 1 inside pp->object, 0 outside */
 	PAT_UV,       /* uv_mapping BODY: pp->sub (BODY) at the hit's <u, v, 0> */
+	PAT_AOI,      /* aoi: the angle between the ray and the surface normal */
 	PAT_COUNT
 };
 

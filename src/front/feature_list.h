@@ -144,7 +144,7 @@ enum feature_kind {
 	X(pavement, PATTERN, 0) \
 	X(average, PATTERN, 1) \
 	X(slope, PATTERN, 1) \
-	X(aoi, PATTERN, 0) \
+	X(aoi, PATTERN, 1) \
 	X(magnet, PATTERN, 1) \
 	X(square, PATTERN, 0) \
 	X(triangular, PATTERN, 0) \

@@ -158,9 +158,10 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 			n->kind = NRM_BUMPS;
 	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
 		nrm_list_pattern(F, n, kw, u);
-	} else if (kw == KW_slope || kw == KW_object) {
+	} else if (kw == KW_slope || kw == KW_aoi || kw == KW_object) {
 		/* modelled in pigments and textures only */
-		mark_unsup(F, u, kw == KW_slope ? "slope in a normal" : "object pattern in a normal", tloc(t.t));
+		mark_unsup(F, u, kw == KW_slope ? "slope in a normal" : kw == KW_aoi ? "aoi in a normal"
+				 : "object pattern in a normal", tloc(t.t));
 		skip_to(F, close);
 		return NT_STOP;
 	} else if (parse_later_pattern(F, p, t, u)) {

@@ -201,7 +201,7 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 	switch (kw) {
 	case KW_cells: case KW_waves: case KW_ripples: case KW_bumps: case KW_dents: case KW_quilted:
 	case KW_mandel: case KW_julia: case KW_magnet: case KW_pigment_pattern: case KW_function:
-	case KW_slope:
+	case KW_slope: case KW_aoi:
 		p->frequency = 1;
 		break;
 	default:
@@ -241,6 +241,9 @@ bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const 
 	case KW_magnet:
 		p->kind = PAT_MANDEL;
 		parse_magnet(F, pp_new(F, p));
+		break;
+	case KW_aoi:
+		p->kind = PAT_AOI;
 		break;
 	case KW_slope:
 		p->kind = PAT_SLOPE;

@@ -51,6 +51,8 @@ struct texture *tex_xform(struct front *F, const struct texture *s, const struct
 	size_t i;
 	if (!s)
 		return NULL;
+	if (s->pattern && s->pattern->kind == PAT_UV)
+		return tex_copy(F, s); /* uv space does not move (POV-Ray moves only the unused pattern) */
 	if (s->pattern)
 		return tex_xform_patterned(F, s, x);
 	t = tex_copy(F, s);
@@ -409,13 +411,40 @@ static bool tex_unmodified(struct front *F)
 	       t->layers[0].normal == (F->def.nrm_typed ? F->def.nrm : NULL);
 }
 
+/* uv_mapping TEXTURE_BODY after the keyword, through close: the rest of
+ * the body is a texture of its own, seen at the hit's <u, v, 0> (POV-Ray's
+ * uv map pattern of one entry) */
+static struct texture *uv_texture(struct front *F, struct src_loc l, int close)
+{
+	struct texture *t = tex_new(F, 0, l);
+	struct pigment *p = sa(F, sizeof *p);
+	memset(p, 0, sizeof *p);
+	p->kind = PAT_UV;
+	p->loc = l;
+	p->wave = WAVE_RAMP;
+	t->pattern = p;
+	tex_map_new(F, t, 1);
+	/* a copy: the entry is lowered in uv space, apart from other uses */
+	struct texture *in = sa(F, sizeof *in);
+	*in = *tex_upto(F, l, close);
+	t->map[0].tex = in;
+	return t;
+}
+
 static void item_texture_pattern_upto(struct front *F, struct tv kw, int close)
 {
 	int k = tkw(kw);
 	struct texture *t;
-	if (k == KW_uv_mapping || k == KW_cubic) {
-		mark_unsup(F, F->it.u, k == KW_uv_mapping ? "uv_mapping" : "patterned texture", tloc(kw.t));
+	if (k == KW_cubic) {
+		mark_unsup(F, F->it.u, "patterned texture", tloc(kw.t));
 		skip_to(F, close);
+		return;
+	}
+	if (k == KW_uv_mapping) {
+		if (!tex_unmodified(F))
+			fail_at(F, tloc(kw.t), "a texture pattern cannot follow a texture identifier, pigment, "
+					       "normal or finish");
+		F->it.tex = uv_texture(F, tloc(kw.t), close);
 		return;
 	}
 	if (is_texture_pattern_kw(k) && !tex_unmodified(F))

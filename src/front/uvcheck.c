@@ -85,6 +85,8 @@ static const struct pigment *tex_uv(struct uvmemo *m, const struct texture *t)
 		return NULL;
 	if (memo_get(m, t, &r))
 		return r;
+	if (t->pattern && t->pattern->kind == PAT_UV)
+		r = t->pattern;
 	for (size_t i = 0; !r && i < t->nlayers; i++)
 		r = pig_uv(m, t->layers[i].pigment);
 	for (size_t i = 0; !r && i < t->nmap; i++)

@@ -335,6 +335,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	L.rf = rf;
 	L.sc = sc;
 	L.noise_gen = noise_scene_generator(sc);
+	rf->noise_gen = L.noise_gen;
 	L.threads = threads;
 	L.a = a;
 	rf->arena = a;

@@ -360,6 +360,10 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 	r->n = 0;
 	r->layers = &r->one;
 	rp->pig = lower_pig(L, p, &dummy);
+	/* uv_mapping: its texture lives in uv space, not the centred world */
+	vec3 org = L->rf->origin;
+	if (p->kind == PAT_UV)
+		L->rf->origin = v3(0, 0, 0);
 	rp->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
 	rp->warp = p->nwarps > 0;
@@ -371,14 +375,23 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 		r->opaque &= m[i].tex->opaque;
 		r->has_normal |= m[i].tex->has_normal;
 	}
+	L->rf->origin = org;
 	rp->nmap = t->nmap;
 	rp->map = m;
 	r->pat = rp;
 }
 
+/* a texture's memo key: its pointer, tagged when it is lowered without the
+ * camera shift (uv_mapping's texture lives in uv space) */
+static const void *tex_key(const struct texture *t, const struct lctx *L)
+{
+	vec3 o = L->rf->origin;
+	return o.x == 0 && o.y == 0 && o.z == 0 ? (const void *)((const char *)t + 5) : (const void *)t;
+}
+
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 {
-	struct rtex *r = t ? map_get(L, t) : L->black;
+	struct rtex *r = t ? map_get(L, tex_key(t, L)) : L->black;
 	if (r)
 		return r;
 	depth_in(L);
@@ -417,13 +430,15 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 			if (f->reflect_max.r != 0 || f->reflect_max.g != 0 || f->reflect_max.b != 0 ||
 			    f->reflect_min.r != 0 || f->reflect_min.g != 0 || f->reflect_min.b != 0)
 				L->rf->features |= FEAT_REFLECTION;
+			if (f->irid != 0 && f->irid_turbulence != 0)
+				L->rf->features |= FEAT_NOISE; /* the film's thickness */
 		}
 	}
 	if (!r->opaque)
 		L->rf->features |= FEAT_TRANSPARENCY;
 	L->depth--;
 	if (t)
-		map_put(L, t, r);
+		map_put(L, tex_key(t, L), r);
 	else
 		L->black = r;
 	return r;

@@ -316,6 +316,8 @@ struct rform {
 	struct rrainbow *rainbows;   /* those that show something, in written order */
 	/* radiosity (render/radiosity.h): rad.on when the scene has it */
 	struct rad_settings rad;
+	/* h-patterns: the scene's noise generator (1..3), for irid turbulence */
+	int noise_gen;
 };
 
 #endif

@@ -17,6 +17,7 @@ struct hit;
 
 struct pat_isect {
 	vec3 P, N;
+	vec3 D;              /* the ray's direction (aoi) */
 	const struct hit *h; /* the hit, for uv_mapping (NULL: none) */
 	vec3 origin;         /* the world position of the centred origin */
 };
@@ -24,6 +25,9 @@ struct pat_isect {
 /* The hit's uv coordinates <u, v, 0> (render/shape_uv.c): a mesh's
  * uv_vectors, else the world hit point's x and y (POV-Ray's default). */
 vec3 shape_uv(const struct pat_isect *x);
+
+/* aoi's raw value: the angle between the ray and the normal, over pi */
+double pattern_aoi(const struct pat_isect *x);
 
 /* slope's raw value at the pattern-space point q (render/pattern_hit.c) */
 double pattern_slope(const struct slope_params *s, vec3 q, const struct pat_isect *x);

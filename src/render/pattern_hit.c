@@ -13,6 +13,14 @@ static double slope_wrap(double v)
 	return v < 0.0 ? 1.0 + fmod(v, 1.0) : fmod(v, 1.0);
 }
 
+double pattern_aoi(const struct pat_isect *x)
+{
+	double ln = v3_len(x->N), ld = v3_len(x->D);
+	double c = ln > 0 && ld > 0 ? v3_dot(v3_scale(x->N, 1 / ln), v3_scale(x->D, 1 / ld)) : 0;
+	c = c < -1.0 ? -1.0 : c > 1.0 ? 1.0 : c;
+	return acos(c) / M_PI;
+}
+
 double pattern_slope(const struct slope_params *s, vec3 q, const struct pat_isect *x)
 {
 	double a;

@@ -321,6 +321,8 @@ static double raw_value(const struct rpig *p, vec3 q, const struct pat_isect *x)
 		return p->obj && shape_inside(p->obj, q) ? 1.0 : 0.0;
 	case PAT_SLOPE:
 		return x ? pattern_slope(p->pp->slope, q, x) : 0.0;
+	case PAT_AOI:
+		return x ? pattern_aoi(x) : 0.0;
 	default:
 		return pattern_value(p, q);
 	}
@@ -445,6 +447,21 @@ static struct colour pig_average(const struct rpig *p, vec3 P, const struct pat_
 	return c;
 }
 
+/* POV-Ray evaluates a pigment map's entries at the warped (and turbulent)
+ * point q: back in the centred world it is the pattern's transform of it
+ * (the entries carry the pattern's transform as well) */
+static vec3 warped_world(const struct rpig *p, vec3 q)
+{
+	vec3 W = q;
+	if (p->has_xf) {
+		double inv[4][3], fwd[4][3];
+		memcpy(inv, p->inv, sizeof inv);
+		if (affine_inverse(fwd, inv))
+			W = xf_point((const double (*)[3])fwd, q);
+	}
+	return W;
+}
+
 struct colour pig_eval(const struct rpig *p, vec3 P)
 {
 	return pig_eval_x(p, P, NULL);
@@ -454,8 +471,6 @@ struct colour pig_eval_x(const struct rpig *p, vec3 P, const struct pat_isect *x
 {
 	if (p->kind == PAT_SOLID)
 		return p->colour;
-	if (p->kind == PAT_AVERAGE)
-		return pig_average(p, P, x);
 	if (p->kind == PAT_UV) {
 		/* uv_mapping: its pigment at the hit's <u, v, 0> */
 		vec3 uv = x && x->h ? shape_uv(x) : v3(0, 0, 0);
@@ -465,20 +480,12 @@ struct colour pig_eval_x(const struct rpig *p, vec3 P, const struct pat_isect *x
 		return image_map_colour(p->pp->image, pattern_point(p, P));
 	bool turb = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
+	if (p->kind == PAT_AVERAGE)
+		/* the entries at the warped point, as a map's below */
+		return pig_average(p, p->nwarps || turb ? warped_world(p, pattern_point(p, P)) : P, x);
 	if ((p->nwarps || turb) && p->map_pigs) {
-		/* POV-Ray evaluates a pigment map's entries at the warped (and
-		 * turbulent) point:
-		 * back in the centred world it is the pattern's transform of it
-		 * (the entries carry the pattern's transform as well) */
 		vec3 q = pattern_point(p, P);
-		vec3 W = q;
-		if (p->has_xf) {
-			double inv[4][3], fwd[4][3];
-			memcpy(inv, p->inv, sizeof inv);
-			if (affine_inverse(fwd, inv))
-				W = xf_point((const double (*)[3])fwd, q);
-		}
-		return map_at(p, value_at(p, q, x), W, x);
+		return map_at(p, value_at(p, q, x), warped_world(p, q), x);
 	}
 	return map_at(p, pig_value_x(p, P, x), P, x);
 }

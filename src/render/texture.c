@@ -56,6 +56,11 @@ static size_t leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, d
 			n = leaves(m[i].tex, E, x, w * (float)m[i].value / total, out, n);
 		return n;
 	}
+	if (tp->pig->kind == PAT_UV) {
+		/* uv_mapping: its one texture at the hit's <u, v, 0> */
+		vec3 uv = x && x->h ? shape_uv(x) : v3(0, 0, 0);
+		return leaves(m[0].tex, uv, x, w, out, n);
+	}
 	if (tp->pig->kind == PAT_MATERIAL) {
 		/* material_map: the image's index picks one entry (POV-Ray's
 		 * wrap: only an index past the count wraps) */

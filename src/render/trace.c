@@ -468,7 +468,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			return S;
 		}
 		const struct interior *in = h.obj->interior;
-		struct pat_isect hx = { Q, back ? v3_neg(ns) : ns, &h, c->rf->origin };
+		struct pat_isect hx = { Q, back ? v3_neg(ns) : ns, L, &h, c->rf->origin };
 		if (tx->pat) {
 			struct col5 W = shadow_patterned(c, tx, in, Q, hx.N, L, &hx);
 			S.r *= W.r;

@@ -6,6 +6,7 @@
 
 #include <string.h>
 
+#include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
@@ -436,9 +437,16 @@ static void layer_light(const struct shading *S, const struct finish *fin, size_
 	}
 	if (fin->irid != 0) {
 		double lam[3] = { rf->irid_wavelength.x, rf->irid_wavelength.y, rf->irid_wavelength.z };
-		double path = fabs(nd) + fabs(v3_dot(Nb, D));
+		double path = fabs(nd) + fabs(v3_dot(Nb, D)), thick = fin->irid_thickness;
+		if (fin->irid_turbulence != 0) {
+			/* POV-Ray's film: its thickness varied by turbulence at the
+			 * world point (5 octaves, omega 0.5, lambda 2) */
+			struct noise_turb t = { 5, 0.5, 2.0 };
+			double n = noise_turbulence(v3_add(S->P, rf->origin), &t, rf->noise_gen);
+			thick *= 1.0 + (2.0 * n - 1.0) * fin->irid_turbulence;
+		}
 		for (int k = 0; k < 3; k++)
-			acc[k] *= 1 + fin->irid * cos(2 * M_PI * fin->irid_thickness * path / lam[k]);
+			acc[k] *= 1 + fin->irid * cos(2 * M_PI * thick * path / lam[k]);
 	}
 	E[0] += acc[0];
 	E[1] += acc[1];
@@ -687,7 +695,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
-	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, h, rf->origin };
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->rd, h, rf->origin };
 	if (c->quality < 2)
 		return shade_flat(rf, tx, Q, &hx);
 	struct shading S;
@@ -737,7 +745,7 @@ static TEX_COLD struct col5 shade_patterned(struct tctx *c, const struct shade_i
 				   vec3 ng, bool back)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->h, c->rf->origin };
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->rd, si->h, c->rf->origin };
 	size_t n = tex_leaves(tx, si->P, &hx, lv);
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {

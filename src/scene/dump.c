@@ -42,7 +42,7 @@ static void ppig(FILE *o, int d, const struct pigment *p)
 		"granite", "marble", "wood", "agate", "leopard", "onion", "wrinkles", "radial", "planar",
 		"spherical", "cylindrical", "boxed", "spiral1", "spiral2", "hexagon", "crackle", "brick",
 		"cells", "mandel", "waves", "ripples", "bumps", "dents", "quilted", "pigment_pattern", "average", "function", "image_map", "image_pattern", "material_map",
-		"slope", "object", "uv_mapping" };
+		"slope", "object", "uv_mapping", "aoi" };
 	size_t i;
 	ind(o, d);
 	fprintf(o, "pigment %s", p->kind < PAT_COUNT ? kinds[p->kind] : "?");

@@ -218,6 +218,7 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		/* the compiled code has no source form: the exported file says so */
 		fputs("function { 0 }\n#error \"strahl export: a function pattern cannot be exported\"\n", o);
 		break;
+	case PAT_AOI: fputs("aoi", o); break;
 	case PAT_UV:
 		fputs("uv_mapping ", o);
 		wpigment_entry(o, pp->sub, NULL);
@@ -598,6 +599,12 @@ static void wtex_patterned(FILE *o, const struct texture *t, const struct xform 
 {
 	const struct pigment *p = t->pattern;
 	const struct xform *in = p->trans;
+	if (p->kind == PAT_UV) {
+		/* uv_mapping TEXTURE_BODY */
+		fputs("uv_mapping ", o);
+		wtex_body(o, t->map[0].tex, NULL);
+		return;
+	}
 	wpattern_head(o, p);
 	if (p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON) {
 		for (size_t i = 0; i < t->nmap; i++) {
