@@ -257,6 +257,8 @@ enum object_flag {
 	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
 	                              * that only limits, never shows (clipped_by) */
 	OBJ_NO_RADIOSITY = 1u << 9,  /* invisible to radiosity's sample rays */
+	OBJ_UV = 1u << 10,           /* h-patterns: uv_mapping: its textures are seen
+	                              * at the hit's <u, v, 0> and do not move */
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */

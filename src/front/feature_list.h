@@ -204,7 +204,7 @@ enum feature_kind {
 	X(open, OBJECT_MOD, 1) \
 	X(bounded_by, OBJECT_MOD, 1) \
 	X(clipped_by, OBJECT_MOD, 1) \
-	X(uv_mapping, OBJECT_MOD, 0) \
+	X(uv_mapping, OBJECT_MOD, 1) \
 	X(cutaway_textures, OBJECT_MOD, 0)
 
 /* inside a normal { } block a pattern keyword is a normal pattern, which

@@ -139,6 +139,8 @@ void obj_xform(struct front *F, struct scene_object *o, const struct xform *x)
 	} else {
 		o->trans = xf_then(F, o->trans, x);
 	}
+	if (o->flags & OBJ_UV)
+		return; /* uv_mapping: the textures stay in uv space (POV-Ray) */
 	o->texture = tex_xform(F, o->texture, x);
 	o->interior_texture = tex_xform(F, o->interior_texture, x);
 	if (o->kind == SHAPE_MESH && o->u.mesh->ntextures) {
@@ -354,8 +356,21 @@ void item_push(struct front *F, struct objv *v, const char *what)
 	c->what = what;
 }
 
+/* uv_mapping on o: its textures wrapped once into uv map textures */
+static struct texture *uv_wrapped(struct front *F, struct texture *t, struct src_loc l)
+{
+	if (!t || (t->pattern && t->pattern->kind == PAT_UV))
+		return t;
+	return tex_uv_wrap(F, t, l);
+}
+
 struct objv *item_pop(struct front *F)
 {
+	struct scene_object *o = F->it.cur[F->it.ncur - 1].o;
+	if (o && (o->flags & OBJ_UV)) {
+		o->texture = uv_wrapped(F, o->texture, o->loc);
+		o->interior_texture = uv_wrapped(F, o->interior_texture, o->loc);
+	}
 	return F->it.cur[--F->it.ncur].v;
 }
 
@@ -822,7 +837,12 @@ void item_flag(struct front *F, struct tv kw, bool on)
 	case KW_no_image: set_flag(c->v->o, OBJ_NO_IMAGE, on); break;
 	case KW_no_reflection: set_flag(c->v->o, OBJ_NO_REFLECTION, on); break;
 	case KW_double_illuminate: set_flag(c->o, OBJ_DOUBLE_ILLUMINATE, on); break;
-	case KW_uv_mapping: mark_unsup(F, &c->v->unsup, "uv_mapping", tloc(kw.t)); break;
+	case KW_uv_mapping:
+		/* POV-Ray's rule; the textures are wrapped at the object's end */
+		if (c->o && (c->o->texture || c->o->interior_texture))
+			fail_at(F, tloc(kw.t), "uv_mapping must be specified before texture");
+		set_flag(c->o, OBJ_UV, true);
+		break;
 	case KW_cutaway_textures:
 		warn_at(F, tloc(kw.t), "'cutaway_textures' is not modelled by strahl; ignored");
 		break;

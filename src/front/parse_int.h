@@ -223,7 +223,7 @@ void set_noise_pattern(struct pigment *p, int kw);
 void skip_to(struct front *F, int close);
 
 /* pattern.c */
-void check_uv_shapes(struct front *F, const struct scene *s); /* uvcheck.c */
+void check_uv_shapes(struct front *F, struct scene *s); /* uvcheck.c */
 void set_uv_pattern(struct front *F, struct pigment *p, struct pigment *sub);
 void parse_object_pattern(struct front *F, struct pigment *p, struct src_loc l, const struct unsup **u);
 bool parse_later_pattern(struct front *F, struct pigment *p, struct tv t, const struct unsup **u);
@@ -236,6 +236,7 @@ bool parse_facets_modifier(struct front *F, struct pigment *p, struct tv t);
 
 /* texture.c */
 struct texture *tex_copy(struct front *F, const struct texture *s);
+struct texture *tex_uv_wrap(struct front *F, struct texture *t, struct src_loc l);
 struct texture *tex_xform(struct front *F, const struct texture *s, const struct xform *x);
 struct texture *tex_stack(struct front *F, const struct texture *top, const struct texture *bottom);
 struct texture *tex_default(struct front *F, struct src_loc l);

@@ -416,6 +416,13 @@ static bool tex_unmodified(struct front *F)
  * uv map pattern of one entry) */
 static struct texture *uv_texture(struct front *F, struct src_loc l, int close)
 {
+	return tex_uv_wrap(F, tex_upto(F, l, close), l);
+}
+
+/* a texture seen at the hit's <u, v, 0>: a uv map pattern of the one entry
+ * in (texture { uv_mapping ... } and the object modifier uv_mapping) */
+struct texture *tex_uv_wrap(struct front *F, struct texture *inner, struct src_loc l)
+{
 	struct texture *t = tex_new(F, 0, l);
 	struct pigment *p = sa(F, sizeof *p);
 	memset(p, 0, sizeof *p);
@@ -426,7 +433,7 @@ static struct texture *uv_texture(struct front *F, struct src_loc l, int close)
 	tex_map_new(F, t, 1);
 	/* a copy: the entry is lowered in uv space, apart from other uses */
 	struct texture *in = sa(F, sizeof *in);
-	*in = *tex_upto(F, l, close);
+	*in = *inner;
 	t->map[0].tex = in;
 	return t;
 }

@@ -4,7 +4,9 @@
  * theirs, every other shape takes the hit point's x and y, as in POV-Ray:
  * render/shape_uv.c).  After the scene is read, a uv_mapping pigment that
  * such a shape shows (through its texture or interior texture, its own or
- * its CSG parents', at any depth of maps) is refused by name. */
+ * its CSG parents', at any depth of maps) is refused by name.  The same
+ * pass carries the object modifier uv_mapping of a CSG down to the objects
+ * below it. */
 #include <stdlib.h>
 
 #include "front/parse_int.h"
@@ -110,9 +112,22 @@ static const char *uv_refused(enum shape_kind k)
 }
 
 struct uvitem {
-	const struct scene_object *o;
+	struct scene_object *o;
 	const struct texture *tex, *itex;
+	bool uv; /* below a CSG with uv_mapping */
 };
+
+/* uv_mapping on a CSG reaches every object below it, their own textures
+ * too (as POV-Ray sets the flag on them when the scene is read: their
+ * textures moved with every transform until then) */
+static void uv_below(struct front *F, struct scene_object *o)
+{
+	if (o->texture && !(o->texture->pattern && o->texture->pattern->kind == PAT_UV))
+		o->texture = tex_uv_wrap(F, o->texture, o->loc);
+	if (o->interior_texture && !(o->interior_texture->pattern && o->interior_texture->pattern->kind == PAT_UV))
+		o->interior_texture = tex_uv_wrap(F, o->interior_texture, o->loc);
+	o->flags |= OBJ_UV;
+}
 
 /* one leaf: an error when it shows a uv_mapping it has no coordinates for */
 static void check_leaf(struct front *F, struct uvmemo *m, const struct uvitem *it)
@@ -129,16 +144,19 @@ static void check_leaf(struct front *F, struct uvmemo *m, const struct uvitem *i
 	error_unsup(F, &u, it->o->loc);
 }
 
-void check_uv_shapes(struct front *F, const struct scene *s)
+void check_uv_shapes(struct front *F, struct scene *s)
 {
 	struct uvmemo m = { NULL, NULL, 0, 0 };
 	struct uvitem *st = NULL;
 	size_t n = 0, cap = 0;
 	for (size_t i = 0; i < s->nobjects && F->err.diag.nerrors == 0; i++) {
-		struct uvitem top = { s->objects[i], NULL, NULL };
+		struct uvitem top = { s->objects[i], NULL, NULL, false };
 		n = 0;
 		for (;;) {
 			struct uvitem it = top;
+			if (it.uv)
+				uv_below(F, it.o);
+			it.uv = it.uv || (it.o->flags & OBJ_UV);
 			if (it.o->texture)
 				it.tex = it.o->texture;
 			if (it.o->interior_texture)
@@ -154,6 +172,7 @@ void check_uv_shapes(struct front *F, const struct scene *s)
 					st[n].o = it.o->u.csg.children[c];
 					st[n].tex = it.tex;
 					st[n].itex = it.itex;
+					st[n].uv = it.uv;
 					n++;
 				}
 			}
