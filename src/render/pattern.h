@@ -26,6 +26,9 @@ struct pat_isect {
  * uv_vectors, else the world hit point's x and y (POV-Ray's default). */
 vec3 shape_uv(const struct pat_isect *x);
 
+/* the object pattern's raw value: 1 inside its object, else 0 */
+double pattern_object(const struct rpig *p, vec3 q);
+
 /* aoi's raw value: the angle between the ray and the normal, over pi */
 double pattern_aoi(const struct pat_isect *x);
 

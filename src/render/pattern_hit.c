@@ -1,9 +1,11 @@
-/* pattern_hit.c - the patterns that read the hit as well as the point:
- * slope, as POV-Ray 3.7 computes it (its pattern.cpp's slope_pattern; the
- * code is strahl's). */
+/* pattern_hit.c - the patterns that read the hit as well as the point
+ * (slope, aoi) or an object (the object pattern), as POV-Ray 3.7 computes
+ * them (its pattern.cpp; the code is strahl's). */
 #include "render/pattern.h"
 
 #include <math.h>
+
+#include "render/shape.h"
 
 #define SLOPE_EPSILON 1.0e-10
 
@@ -11,6 +13,11 @@
 static double slope_wrap(double v)
 {
 	return v < 0.0 ? 1.0 + fmod(v, 1.0) : fmod(v, 1.0);
+}
+
+double pattern_object(const struct rpig *p, vec3 q)
+{
+	return p->obj && shape_inside(p->obj, q) ? 1.0 : 0.0;
 }
 
 double pattern_aoi(const struct pat_isect *x)

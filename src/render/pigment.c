@@ -10,7 +10,6 @@
 #include "render/image_map.h"
 #include "render/noise.h"
 #include "render/pattern.h"
-#include "render/shape.h"
 #include "render/warp.h"
 
 static const struct colour C_BLACK_PIG = { 0, 0, 0, 0, 0 };
@@ -318,7 +317,7 @@ static double raw_value(const struct rpig *p, vec3 q, const struct pat_isect *x)
 		return 0.297 * c.r + 0.589 * c.g + 0.114 * c.b;
 	}
 	case PAT_OBJECT:
-		return p->obj && shape_inside(p->obj, q) ? 1.0 : 0.0;
+		return pattern_object(p, q);
 	case PAT_SLOPE:
 		return x ? pattern_slope(p->pp->slope, q, x) : 0.0;
 	case PAT_AOI:
