@@ -62,25 +62,25 @@ static void texture_map__between_and_beyond_entries__povray_weights(void **st)
 	struct rtex t = patterned(&g, m, 2);
 	struct tex_leaf lv[TEX_MAX_LEAVES];
 	/* before the first entry: the first alone */
-	size_t n = tex_leaves(&t, v3(0.1, 0, 0), lv);
+	size_t n = tex_leaves(&t, v3(0.1, 0, 0), NULL, lv);
 	assert_int_equal(n, 1);
 	assert_ptr_equal(lv[0].tx, &a);
 	assert_true(lv[0].w == 1);
 	/* between: both, by distance (0.5 to 0.25 of the way: 3/4 of a) */
-	n = tex_leaves(&t, v3(0.3, 0, 0), lv);
+	n = tex_leaves(&t, v3(0.3, 0, 0), NULL, lv);
 	assert_int_equal(n, 2);
 	assert_ptr_equal(lv[0].tx, &b);
 	assert_ptr_equal(lv[1].tx, &a);
 	assert_true(fabs(lv[0].w - 0.25) < 1e-12 && fabs(lv[1].w - 0.75) < 1e-12);
 	/* at an entry's value: that entry alone; past the last: the last */
-	n = tex_leaves(&t, v3(0.6, 0, 0), lv);
+	n = tex_leaves(&t, v3(0.6, 0, 0), NULL, lv);
 	assert_int_equal(n, 1);
 	assert_ptr_equal(lv[0].tx, &b);
-	n = tex_leaves(&t, v3(0.9, 0, 0), lv);
+	n = tex_leaves(&t, v3(0.9, 0, 0), NULL, lv);
 	assert_int_equal(n, 1);
 	assert_ptr_equal(lv[0].tx, &b);
 	/* a plain texture is its own leaf, at the point given */
-	n = tex_leaves(&a, v3(1, 2, 3), lv);
+	n = tex_leaves(&a, v3(1, 2, 3), NULL, lv);
 	assert_int_equal(n, 1);
 	assert_ptr_equal(lv[0].tx, &a);
 	assert_true(lv[0].w == 1 && lv[0].Q.y == 2);
@@ -99,7 +99,7 @@ static void average__weights__normalised_and_nested_maps_multiply(void **st)
 	struct rtmap m[] = { { 3, &a }, { 1, &in } };
 	struct rtex t = patterned(&avg, m, 2);
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	size_t n = tex_leaves(&t, v3(0.5, 0, 0), lv);
+	size_t n = tex_leaves(&t, v3(0.5, 0, 0), NULL, lv);
 	assert_int_equal(n, 3);
 	assert_ptr_equal(lv[0].tx, &a);
 	assert_true(fabs(lv[0].w - 0.75) < 1e-12);
@@ -110,7 +110,7 @@ static void average__weights__normalised_and_nested_maps_multiply(void **st)
 	/* weights summing to 0: nothing (no division by zero) */
 	struct rtmap z[] = { { 0, &a }, { 0, &b } };
 	struct rtex tz = patterned(&avg, z, 2);
-	assert_int_equal(tex_leaves(&tz, v3(0, 0, 0), lv), 0);
+	assert_int_equal(tex_leaves(&tz, v3(0, 0, 0), NULL, lv), 0);
 }
 
 int main(void)
