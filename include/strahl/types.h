@@ -58,6 +58,11 @@ enum pattern_kind {
 	PAT_MATERIAL, /* material_map: pp->image's palette index (or red * 255)
 	               * picks a texture_map entry */
 	PAT_DENSITY_FILE, /* density_file df3: pp->df3's voxels (render/df3.h) */
+	/* the patterns of the hit (h-patterns): they read the surface normal */
+	PAT_SLOPE,    /* slope { }: pp->slope */
+	PAT_OBJECT,   /* object { OBJECT A, B }: 1 inside pp->object, 0 outside */
+	PAT_UV,       /* uv_mapping BODY: pp->sub (BODY) at the hit's <u, v, 0> */
+	PAT_AOI,      /* aoi: the angle between the ray and the surface normal */
 	PAT_COUNT
 };
 
@@ -65,6 +70,7 @@ enum pattern_kind {
 enum fractal_kind { FRAC_MANDEL, FRAC_JULIA, FRAC_MAGNET1M, FRAC_MAGNET1J, FRAC_MAGNET2M, FRAC_MAGNET2J };
 
 struct pigment; /* the scene graph's (strahl/scene.h) */
+struct scene_object; /* the scene graph's (strahl/scene.h) */
 struct fn_code; /* a compiled function (src/math/fnvm.h) */
 
 /* ---- images (image_map, bump_map, image_pattern, height_field) --------- */
@@ -131,6 +137,18 @@ struct pat_params {
 	const struct image_map *image; /* image_map, image_pattern, bump_map */
 	const struct df3_data *df3;    /* density_file */
 	int df3_interp;                /* density_file interpolate: 0 none, 1 trilinear, 2 tricubic [0] */
+	const struct slope_params *slope; /* slope (h-patterns) */
+	const struct scene_object *object; /* the object pattern's object (h-patterns) */
+};
+
+/* slope { [point_at] <dir> [, lo, hi] [altitude <dir> [, lo, hi]] }, as
+ * POV-Ray 3.7 keeps it: the directions unit (world space), lengths as
+ * weights summing to 1, each range as its low end and its width (0: none) */
+struct slope_params {
+	vec3 dir, alt;
+	double slope_len, alt_len;
+	double slope_lo, slope_w, alt_lo, alt_w;
+	bool point_at;         /* dir is a point (centred world once lowered) */
 };
 
 /* warp { } (POV-Ray 3.7's warps, applied newest first) */
@@ -259,6 +277,8 @@ enum object_flag {
 	                              * that only limits, never shows (clipped_by) */
 	OBJ_NO_RADIOSITY = 1u << 9,  /* invisible to radiosity's sample rays */
 	OBJ_HOLLOW_SET = 1u << 10,   /* hollow written on the object itself */
+	OBJ_UV = 1u << 11,           /* h-patterns: uv_mapping: its textures are seen
+	                              * at the hit's <u, v, 0> and do not move */
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */
@@ -321,6 +341,12 @@ struct mesh_data {
 	struct texture **textures;
 	bool has_inside_vector;
 	vec3 inside_vector;
+	/* h-patterns: uv_vectors (u, v in x, y; nuv == 0: every uv is 0, 0)
+	 * and per triangle its three uv indices (uvi, 3 a triangle; NULL: the
+	 * vertex indices, or index 0 when nuv == 1) */
+	size_t nuv;
+	vec3 *uv;
+	int32_t *uvi;
 };
 
 /* height_field: POV-Ray's grid of heights, 0..65535, row z = 0 the

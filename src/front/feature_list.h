@@ -143,8 +143,8 @@ enum feature_kind {
 	X(tiling, PATTERN, 0) \
 	X(pavement, PATTERN, 0) \
 	X(average, PATTERN, 1) \
-	X(slope, PATTERN, 0) \
-	X(aoi, PATTERN, 0) \
+	X(slope, PATTERN, 1) \
+	X(aoi, PATTERN, 1) \
 	X(magnet, PATTERN, 1) \
 	X(square, PATTERN, 0) \
 	X(triangular, PATTERN, 0) \
@@ -204,7 +204,7 @@ enum feature_kind {
 	X(open, OBJECT_MOD, 1) \
 	X(bounded_by, OBJECT_MOD, 1) \
 	X(clipped_by, OBJECT_MOD, 1) \
-	X(uv_mapping, OBJECT_MOD, 0) \
+	X(uv_mapping, OBJECT_MOD, 1) \
 	X(cutaway_textures, OBJECT_MOD, 0)
 
 /* inside a normal { } block a pattern keyword is a normal pattern, which

@@ -193,11 +193,30 @@ static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool
 		np->fn = lower_fn(L, p->pp->fn);
 		r->pp = np;
 	}
+	if (p->kind == PAT_SLOPE && p->pp->slope->point_at) {
+		/* slope's point_at: a point of the centred world */
+		struct pat_params *np = lalloc(L, sizeof *np);
+		struct slope_params *ns = lalloc(L, sizeof *ns);
+		*np = *p->pp;
+		*ns = *p->pp->slope;
+		ns->dir = v3_sub(ns->dir, L->rf->origin);
+		np->slope = ns;
+		r->pp = np;
+	}
 	r->nwarps = p->nwarps;
 	r->warps = p->warps;
 	r->nwaves = L->sc->number_of_waves > 0 ? L->sc->number_of_waves : NORMAL_NWAVES;
 	if (r->nwaves > NORMAL_MAX_WAVES)
 		r->nwaves = NORMAL_MAX_WAVES;
+	if (p->kind == PAT_OBJECT && p->pp->object) {
+		/* the object pattern's object lives in this pattern's space */
+		vec3 o = L->rf->origin;
+		struct inherit none;
+		memset(&none, 0, sizeof none);
+		L->rf->origin = v3(0, 0, 0);
+		r->obj = lower_obj(L, p->pp->object, none);
+		L->rf->origin = o;
+	}
 	if (p->pp && p->pp->sub) {
 		/* pigment_pattern's pigment lives in this pattern's space */
 		vec3 o = L->rf->origin;
@@ -205,6 +224,8 @@ static struct rpig *lower_pig_once(struct lctx *L, const struct pigment *p, bool
 		L->rf->origin = v3(0, 0, 0);
 		r->sub = lower_pig(L, p->pp->sub, &sub_opaque);
 		L->rf->origin = o;
+		if (p->kind == PAT_UV && !sub_opaque)
+			*opaque = false; /* uv_mapping shows its pigment's colours */
 	}
 	vec3 org = L->rf->origin;
 	if (p->trans || org.x != 0 || org.y != 0 || org.z != 0) {
@@ -339,9 +360,14 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 	r->n = 0;
 	r->layers = &r->one;
 	rp->pig = lower_pig(L, p, &dummy);
+	/* uv_mapping: its texture lives in uv space, not the centred world */
+	vec3 org = L->rf->origin;
+	if (p->kind == PAT_UV)
+		L->rf->origin = v3(0, 0, 0);
 	rp->shift = p->has_turb && p->kind != PAT_MARBLE && p->kind != PAT_WOOD &&
 		    (p->turbulence.x != 0 || p->turbulence.y != 0 || p->turbulence.z != 0);
-	if (rp->shift)
+	rp->warp = p->nwarps > 0;
+	if (rp->shift || rp->warp)
 		lower_centred(p->trans, L->rf->origin, rp->fwd);
 	for (size_t i = 0; i < t->nmap; i++) {
 		m[i].value = t->map[i].value;
@@ -349,14 +375,23 @@ static void lower_patterned(struct lctx *L, const struct texture *t, struct rtex
 		r->opaque &= m[i].tex->opaque;
 		r->has_normal |= m[i].tex->has_normal;
 	}
+	L->rf->origin = org;
 	rp->nmap = t->nmap;
 	rp->map = m;
 	r->pat = rp;
 }
 
+/* a texture's memo key: its pointer, tagged when it is lowered without the
+ * camera shift (uv_mapping's texture lives in uv space) */
+static const void *tex_key(const struct texture *t, const struct lctx *L)
+{
+	vec3 o = L->rf->origin;
+	return o.x == 0 && o.y == 0 && o.z == 0 ? (const void *)((const char *)t + 5) : (const void *)t;
+}
+
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 {
-	struct rtex *r = t ? map_get(L, t) : L->black;
+	struct rtex *r = t ? map_get(L, tex_key(t, L)) : L->black;
 	if (r)
 		return r;
 	depth_in(L);
@@ -395,13 +430,15 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 			if (f->reflect_max.r != 0 || f->reflect_max.g != 0 || f->reflect_max.b != 0 ||
 			    f->reflect_min.r != 0 || f->reflect_min.g != 0 || f->reflect_min.b != 0)
 				L->rf->features |= FEAT_REFLECTION;
+			if (f->irid != 0 && f->irid_turbulence != 0)
+				L->rf->features |= FEAT_NOISE; /* the film's thickness */
 		}
 	}
 	if (!r->opaque)
 		L->rf->features |= FEAT_TRANSPARENCY;
 	L->depth--;
 	if (t)
-		map_put(L, t, r);
+		map_put(L, tex_key(t, L), r);
 	else
 		L->black = r;
 	return r;

@@ -22,7 +22,15 @@ static vec3 shifted(const struct rtex_pattern *tp, vec3 P)
 	return v3_add(P, xf_dir(tp->fwd, d));
 }
 
-static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *out, size_t n)
+/* the point a warped pattern's entries see: P warped in the pattern's
+ * space, taken back to the centred world */
+static vec3 warped(const struct rtex_pattern *tp, vec3 P)
+{
+	return xf_point(tp->fwd, pig_point(tp->pig, P));
+}
+
+static size_t leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, double w, struct tex_leaf *out,
+		     size_t n)
 {
 	if (!tx->pat) {
 		if (n < TEX_MAX_LEAVES && w != 0) {
@@ -36,7 +44,7 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 	const struct rtex_pattern *tp = tx->pat;
 	const struct rtmap *m = tp->map;
 	size_t k = tp->nmap;
-	vec3 E = tp->shift ? shifted(tp, P) : P;
+	vec3 E = tp->warp ? warped(tp, P) : tp->shift ? shifted(tp, P) : P;
 	if (tp->pig->kind == PAT_AVERAGE) {
 		/* the weighted mean; POV-Ray sums the weights in single precision */
 		float total = 0;
@@ -45,8 +53,13 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		if (total == 0)
 			return n;
 		for (size_t i = 0; i < k; i++)
-			n = leaves(m[i].tex, E, w * (float)m[i].value / total, out, n);
+			n = leaves(m[i].tex, E, x, w * (float)m[i].value / total, out, n);
 		return n;
+	}
+	if (tp->pig->kind == PAT_UV) {
+		/* uv_mapping: its one texture at the hit's <u, v, 0> */
+		vec3 uv = x && x->h ? shape_uv(x) : v3(0, 0, 0);
+		return leaves(m[0].tex, uv, x, w, out, n);
 	}
 	if (tp->pig->kind == PAT_MATERIAL) {
 		/* material_map: the image's index picks one entry (POV-Ray's
@@ -54,24 +67,24 @@ static size_t leaves(const struct rtex *tx, vec3 P, double w, struct tex_leaf *o
 		int mi = pig_material(tp->pig, P);
 		if ((size_t)mi > k)
 			mi %= (int)k;
-		return leaves(m[(size_t)mi < k ? (size_t)mi : k - 1].tex, E, w, out, n);
+		return leaves(m[(size_t)mi < k ? (size_t)mi : k - 1].tex, E, x, w, out, n);
 	}
 	/* POV-Ray's blend map search: at or past an entry's value that entry
 	 * alone, between two entries both, weighted by the distance */
-	double v = pig_value(tp->pig, P);
+	double v = pig_value_x(tp->pig, P, x);
 	if (v >= m[k - 1].value)
-		return leaves(m[k - 1].tex, E, w, out, n);
+		return leaves(m[k - 1].tex, E, x, w, out, n);
 	size_t i = 0;
 	while (v > m[i].value)
 		i++;
 	if (i == 0 || v == m[i].value)
-		return leaves(m[i].tex, E, w, out, n);
+		return leaves(m[i].tex, E, x, w, out, n);
 	double pw = (m[i].value - v) / (m[i].value - m[i - 1].value);
-	n = leaves(m[i].tex, E, w * (1 - pw), out, n);
-	return leaves(m[i - 1].tex, E, w * pw, out, n);
+	n = leaves(m[i].tex, E, x, w * (1 - pw), out, n);
+	return leaves(m[i - 1].tex, E, x, w * pw, out, n);
 }
 
-size_t tex_leaves(const struct rtex *tx, vec3 P, struct tex_leaf out[TEX_MAX_LEAVES])
+size_t tex_leaves(const struct rtex *tx, vec3 P, const struct pat_isect *x, struct tex_leaf out[TEX_MAX_LEAVES])
 {
-	return leaves(tx, P, 1, out, 0);
+	return leaves(tx, P, x, 1, out, 0);
 }

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "render/media.h"
+#include "render/noise.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
@@ -310,12 +311,12 @@ static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
 
 /* quality < 2: flat pigment colours; layers are walked as usual and the
  * last one reached wins (checked against POV-Ray +Q1) */
-static struct col5 shade_flat(const struct rform *rf, const struct rtex *tx, vec3 P)
+static struct col5 shade_flat(const struct rform *rf, const struct rtex *tx, vec3 P, const struct pat_isect *x)
 {
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	double fl[3] = { 1, 1, 1 };
 	for (size_t l = 0; l < tx->n; l++) {
-		struct colour pc = pig_eval(tx->layers[l].pig, P);
+		struct colour pc = pig_eval_x(tx->layers[l].pig, P, x);
 		res.r = pc.r;
 		res.g = pc.g;
 		res.b = pc.b;
@@ -338,6 +339,7 @@ struct shading {
 	vec3 Q;         /* where the pigments and normals are evaluated (P, or
 	                 * moved by a patterned texture's turbulence) */
 	vec3 Ntop;      /* the top layer's normal, for refraction */
+	struct pat_isect hx; /* the hit as the patterns of the hit see it */
 	double ofs;     /* the size of every secondary ray's origin offset from P */
 	bool dbl;       /* double_illuminate */
 	bool bump;      /* the layers perturb their normals */
@@ -449,9 +451,16 @@ static void layer_light(const struct shading *S, const struct finish *fin, size_
 	}
 	if (fin->irid != 0) {
 		double lam[3] = { rf->irid_wavelength.x, rf->irid_wavelength.y, rf->irid_wavelength.z };
-		double path = fabs(nd) + fabs(v3_dot(Nb, D));
+		double path = fabs(nd) + fabs(v3_dot(Nb, D)), thick = fin->irid_thickness;
+		if (fin->irid_turbulence != 0) {
+			/* POV-Ray's film: its thickness varied by turbulence at the
+			 * world point (5 octaves, omega 0.5, lambda 2) */
+			struct noise_turb t = { 5, 0.5, 2.0 };
+			double n = noise_turbulence(v3_add(S->P, rf->origin), &t, rf->noise_gen);
+			thick *= 1.0 + (2.0 * n - 1.0) * fin->irid_turbulence;
+		}
 		for (int k = 0; k < 3; k++)
-			acc[k] *= 1 + fin->irid * cos(2 * M_PI * fin->irid_thickness * path / lam[k]);
+			acc[k] *= 1 + fin->irid * cos(2 * M_PI * thick * path / lam[k]);
 	}
 	E[0] += acc[0];
 	E[1] += acc[1];
@@ -546,7 +555,7 @@ static void shade_layer(struct shading *S, size_t l)
 	const struct rform *rf = S->c->rf;
 	const struct rtex *tx = S->tx;
 	const struct finish *fin = tx->layers[l].fin;
-	struct colour pc = pig_eval(tx->layers[l].pig, S->Q);
+	struct colour pc = pig_eval_x(tx->layers[l].pig, S->Q, &S->hx);
 	vec3 Nb = l == 0 ? S->Ntop
 			 : S->bump && tx->layers[l].nrm ? normal_perturb(tx->layers[l].nrm, S->Nl, S->Q)
 							: S->Nl;
@@ -702,9 +711,11 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 {
 	const struct rform *rf = c->rf;
 	const struct hit *h = si->h;
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->rd, h, rf->origin };
 	if (c->quality < 2)
-		return shade_flat(rf, tx, Q);
+		return shade_flat(rf, tx, Q, &hx);
 	struct shading S;
+	S.hx = hx;
 	S.c = c;
 	S.si = si;
 	S.o = h->obj;
@@ -712,7 +723,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.P = si->P;
 	S.Q = Q;
 	S.D = si->rd;
-	S.Nl = back ? v3_neg(ns) : ns;
+	S.Nl = hx.N;
 	S.Ng = v3_dot(ng, si->rd) > 0 ? v3_neg(ng) : ng;
 	S.ofs = offset_size(S.P, S.o->mag, si->ro, si->t, si->rd);
 	S.dbl = (S.o->flags & OBJ_DOUBLE_ILLUMINATE) != 0;
@@ -750,7 +761,8 @@ static TEX_COLD struct col5 shade_patterned(struct tctx *c, const struct shade_i
 				   vec3 ng, bool back)
 {
 	struct tex_leaf lv[TEX_MAX_LEAVES];
-	size_t n = tex_leaves(tx, si->P, lv);
+	struct pat_isect hx = { si->P, back ? v3_neg(ns) : ns, si->rd, si->h, c->rf->origin };
+	size_t n = tex_leaves(tx, si->P, &hx, lv);
 	struct col5 res = { 0, 0, 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {
 		struct col5 r = shade_plain(c, si, lv[i].tx, lv[i].Q, ns, ng, back);

@@ -222,6 +222,26 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 	case PAT_DENSITY_FILE:
 		fprintf(o, "density_file df3 \"%s\" interpolate %d", pp->df3->name, pp->df3_interp);
 		break;
+	case PAT_AOI: fputs("aoi", o); break;
+	case PAT_UV:
+		fputs("uv_mapping ", o);
+		wpigment_entry(o, pp->sub, NULL);
+		break;
+	case PAT_OBJECT:
+		/* the object is not written inside a pattern */
+		fputs("bozo\n#error \"strahl export: an object pattern cannot be exported\"\n", o);
+		break;
+	case PAT_SLOPE: {
+		const struct slope_params *s = pp->slope;
+		vec3 d = v3_scale(s->dir, s->slope_len), a = v3_scale(s->alt, s->alt_len);
+		fprintf(o, "slope { %s<" G ", " G ", " G ">, " G ", " G, s->point_at ? "point_at " : "", d.x, d.y, d.z,
+			s->slope_lo, s->slope_lo + s->slope_w);
+		if (s->alt_len != 0)
+			fprintf(o, " altitude <" G ", " G ", " G ">, " G ", " G, a.x, a.y, a.z, s->alt_lo,
+				s->alt_lo + s->alt_w);
+		fputs(" }", o);
+		break;
+	}
 	case PAT_PIGMENT:
 		fputs("pigment_pattern { ", o);
 		wpigment_entry(o, pp->sub, NULL);
@@ -273,7 +293,7 @@ static void wpattern_body(FILE *o, const struct pigment *p)
 		"cubic_wave", "poly_wave" };
 	size_t i;
 	bool mapped = p->kind != PAT_SOLID && p->kind != PAT_CHECKER && p->kind != PAT_HEXAGON &&
-		      p->kind != PAT_BRICK;
+		      p->kind != PAT_BRICK && p->kind != PAT_UV && p->kind != PAT_OBJECT;
 	if (p->kind == PAT_AGATE)
 		fprintf(o, " agate_turb " G, p->agate_turb);
 	bool pigs = false;
@@ -583,6 +603,12 @@ static void wtex_patterned(FILE *o, const struct texture *t, const struct xform 
 {
 	const struct pigment *p = t->pattern;
 	const struct xform *in = p->trans;
+	if (p->kind == PAT_UV) {
+		/* uv_mapping TEXTURE_BODY */
+		fputs("uv_mapping ", o);
+		wtex_body(o, t->map[0].tex, NULL);
+		return;
+	}
 	wpattern_head(o, p);
 	if (p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON) {
 		for (size_t i = 0; i < t->nmap; i++) {
