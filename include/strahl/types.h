@@ -178,6 +178,10 @@ struct interior {
 	struct colour fade_colour; /* black */
 	double caustics;
 	double dispersion;    /* 1 */
+	/* optics: dispersion_samples (7); whether an ior was written: POV-Ray
+	 * drops the dispersion of an interior without one (lowering does) */
+	int dispersion_samples;
+	bool ior_given;
 };
 
 /* normal { ... }: a perturbation of the shading normal (POV-Ray's

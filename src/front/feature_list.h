@@ -182,7 +182,7 @@ enum feature_kind {
 	X(fade_power, INTERIOR, 1) \
 	X(fade_color, INTERIOR, 1) \
 	X(fade_colour, INTERIOR, 1) \
-	X(dispersion, INTERIOR, 0) \
+	X(dispersion, INTERIOR, 1) \
 	X(caustics, INTERIOR, 1) \
 	X(density, INTERIOR, 0) \
 	/* global settings */ \

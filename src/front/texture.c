@@ -670,16 +670,27 @@ void item_interior_float(struct front *F, struct tv kw, double v)
 {
 	struct interior *in = F->it.in;
 	switch (tkw(kw)) {
-	case KW_ior: positive(F, v, tloc(kw.t), "ior"); in->ior = v; break; /* the tracer divides by it */
+	case KW_ior:
+		positive(F, v, tloc(kw.t), "ior"); /* the tracer divides by it */
+		in->ior = v;
+		in->ior_given = true;
+		break;
 	case KW_dispersion:
+		positive(F, v, tloc(kw.t), "dispersion"); /* a ratio of them is a power's base */
 		in->dispersion = v;
-		if (v != 1)
-			warn_at(F, tloc(kw.t), "'dispersion' is not modelled by strahl; ignored");
 		break;
 	case KW_caustics: in->caustics = v; break;
 	case KW_fade_distance: in->fade_distance = v; break;
 	case KW_fade_power: in->fade_power = v; break;
-	case KW_dispersion_samples: case KW_refraction: break;
+	case KW_dispersion_samples:
+		/* POV-Ray truncates the count */
+		if (!(v >= 2))
+			fail_at(F, tloc(kw.t), "dispersion_samples must be at least 2, found %g", v);
+		if (v > 1000)
+			fail_at(F, tloc(kw.t), "dispersion_samples %g is more than strahl's limit of 1000", v);
+		in->dispersion_samples = (int)v;
+		break;
+	case KW_refraction: break;
 	default: fail_expected(F, kw, "an interior item or '}'");
 	}
 }

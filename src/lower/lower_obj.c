@@ -671,8 +671,8 @@ static double group_ior(const struct lctx *L, const struct scene_object *so,
 	return cur;
 }
 
-const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_object *so,
-					struct inherit in)
+static const struct interior *legacy_ior(struct lctx *L, const struct scene_object *so,
+					 struct inherit in)
 {
 	if (in.shared && !so->interior)
 		return in.interior; /* the group's, settled at its head */
@@ -683,6 +683,21 @@ const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_objec
 	struct interior *n = lalloc(L, sizeof *n);
 	*n = *b;
 	n->ior = ior;
+	n->ior_given = true;
+	n->dispersion = 1;
+	return n;
+}
+
+/* optics: an interior without an ior of its own takes the atmosphere's
+ * ior and dispersion (1, 1) in POV-Ray, whatever dispersion it wrote */
+const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_object *so,
+					struct inherit in)
+{
+	const struct interior *r = legacy_ior(L, so, in);
+	if (!r || r->ior_given || r->dispersion == 1)
+		return r;
+	struct interior *n = lalloc(L, sizeof *n);
+	*n = *r;
 	n->dispersion = 1;
 	return n;
 }

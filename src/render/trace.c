@@ -354,6 +354,8 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 			out->key[out->n] = l->ikey;
 			out->ior[out->n] = l->interior->ior;
 			out->hollow[out->n] = ((o->flags | l->flags) & OBJ_HOLLOW) != 0;
+			out->disp[out->n] = l->interior->dispersion;
+			out->dsamp[out->n] = l->interior->dispersion_samples;
 			out->n++;
 		}
 	}

@@ -25,6 +25,9 @@ struct containers {
 	const void *key[TRACE_MAX_CONT];
 	double ior[TRACE_MAX_CONT];
 	bool hollow[TRACE_MAX_CONT]; /* the object is hollow: fog still acts */
+	/* optics: each interior's dispersion and dispersion_samples */
+	double disp[TRACE_MAX_CONT];
+	int dsamp[TRACE_MAX_CONT];
 };
 
 /* One light as seen from a shading point. */
@@ -66,6 +69,10 @@ struct tctx {
 	struct rad_thread *rad; /* radiosity's state (NULL: no radiosity) */
 	int rad_depth;          /* radiosity bounce of the ray (0: none) */
 	uint64_t stack_cuts; /* rays cut there (render_stats.stack_cuts) */
+	/* optics: the ray being traced carries one spectral band of a
+	 * dispersion split (render/dispersion.h), and every ray it spawns */
+	bool mono;
+	float mono_wl, mono_bw;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
@@ -131,6 +138,31 @@ static inline const struct rtex *hit_texture(const struct hit *h, bool back)
 		return o->g.mesh.tex[h->part];
 	return o->tex;
 }
+
+/* optics: a refraction to trace (trace_shade.c, dispersion.c): at P
+ * (offset ofs along the facing geometric normal Ng), the ray D, the top
+ * layer's normal Ntop and the raw facing normal Nl; the trace level and
+ * weight of the ray arriving; the containers before (cont) and past
+ * (past) the surface */
+struct refr_in {
+	vec3 P, D, Ntop, Nl, Ng;
+	double ofs;
+	int level;
+	double weight;
+	const struct containers *cont, *past;
+};
+
+struct disp_band;
+
+/* one refracted ray at the ratio of IORs eta, carrying the spectral band
+ * band (NULL: the arriving ray's, if any) into *out; true on total
+ * internal reflection (*out: the mirror ray's colour) */
+bool trace_refract_one(struct tctx *c, const struct refr_in *r, double eta,
+		       const struct disp_band *band, struct col5 *out);
+
+/* dispersion.c: the refraction split into n spectral bands, where the
+ * dispersions' ratio is d (render/dispersion.h) */
+struct col5 disp_refract(struct tctx *c, const struct refr_in *r, double eta, double d, int n);
 
 /* per-channel fade over depth inside the interior in */
 void trace_fade_rgb(const struct interior *in, double depth, double out[3]);

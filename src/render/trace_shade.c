@@ -6,6 +6,7 @@
 
 #include <string.h>
 
+#include "render/dispersion.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
@@ -562,42 +563,94 @@ static void shade_layer(struct shading *S, size_t l)
 	S->trans = fmin(1.0, fabs(grey(S->fil[0], S->fil[1], S->fil[2])));
 }
 
-/* The containers past the surface and the ratio eta of the IORs; false
- * when the ray leaves. */
-static bool shade_cross(const struct shading *S, struct containers *nc, double *eta)
+/* The containers past the surface, the ratio eta of the IORs, and for
+ * dispersion (render/dispersion.h) the ratio of the dispersions and the
+ * spectral samples; false when the ray leaves. */
+static bool shade_cross(const struct shading *S, struct containers *nc, double *eta,
+			double *disp, int *nel)
 {
 	const struct shade_in *si = S->si;
 	const struct robj *o = S->o;
+	const struct interior *in = o->interior;
 	*nc = *si->cont;
+	*nel = in->dispersion_samples;
 	int idx = cont_find(si->cont, o->ikey);
 	if (idx < 0) {
-		double outside = si->cont->n > 0 ? si->cont->ior[si->cont->n - 1] : 1;
-		*eta = outside / o->interior->ior;
+		int top = si->cont->n - 1;
+		double outside = top >= 0 ? si->cont->ior[top] : 1;
+		*eta = outside / in->ior;
+		*disp = (top >= 0 ? si->cont->disp[top] : 1) / in->dispersion;
 		if (nc->n < TRACE_MAX_CONT) {
 			nc->key[nc->n] = o->ikey;
-			nc->ior[nc->n] = o->interior->ior;
+			nc->ior[nc->n] = in->ior;
 			nc->hollow[nc->n] = (o->flags & OBJ_HOLLOW) != 0;
+			nc->disp[nc->n] = in->dispersion;
+			nc->dsamp[nc->n] = in->dispersion_samples;
 			nc->n++;
 		}
 		return true;
 	}
 	if (idx == si->cont->n - 1) {
 		double inner = idx > 0 ? si->cont->ior[idx - 1] : 1;
-		*eta = o->interior->ior / inner;
+		*eta = in->ior / inner;
+		*disp = in->dispersion / (idx > 0 ? si->cont->disp[idx - 1] : 1);
+		if (idx > 0 && si->cont->dsamp[idx - 1] > *nel)
+			*nel = si->cont->dsamp[idx - 1];
 	} else {
 		*eta = 1;
+		*disp = 1;
 	}
 	for (int i = idx; i + 1 < nc->n; i++) {
 		nc->key[i] = nc->key[i + 1];
 		nc->ior[i] = nc->ior[i + 1];
 		nc->hollow[i] = nc->hollow[i + 1];
+		nc->disp[i] = nc->disp[i + 1];
+		nc->dsamp[i] = nc->dsamp[i + 1];
 	}
 	nc->n--;
 	return false;
 }
 
-/* The transmitted part: straight on, refracted or totally reflected.
- * True on total internal reflection. */
+bool trace_refract_one(struct tctx *c, const struct refr_in *r, double eta,
+		       const struct disp_band *band, struct col5 *out)
+{
+	double depth;
+	vec3 D = r->D;
+	/* a perturbed top normal may face away from the ray (POV-Ray) */
+	double n = -v3_dot(D, r->Ntop);
+	vec3 Nloc = n >= 0 ? r->Ntop : v3_neg(r->Ntop);
+	n = fabs(n);
+	double tau = 1 + eta * eta * (n * n - 1);
+	if (tau < 0) {
+		/* the mirror ray is the arriving ray's: its band, if any */
+		vec3 R = reflect_dir(D, r->Ntop, r->Nl);
+		vec3 org = offset_by(r->P, r->Ng, R, r->ofs);
+		c->rays_reflected++;
+		*out = trace_level(c, org, R, r->level + 1, r->weight, RT_REFLECT, r->cont, &depth);
+		return true;
+	}
+	vec3 Tdir = v3_norm(v3_add(v3_scale(D, eta), v3_scale(Nloc, eta * n - sqrt(tau))));
+	vec3 org = offset_by(r->P, r->Ng, Tdir, r->ofs);
+	c->rays_refracted++;
+	if (!band) {
+		*out = trace_level(c, org, Tdir, r->level + 1, r->weight, RT_REFRACT, r->past, &depth);
+		return false;
+	}
+	bool mono = c->mono;
+	float wl = c->mono_wl, bw = c->mono_bw;
+	c->mono = true;
+	c->mono_wl = band->wl;
+	c->mono_bw = band->bw;
+	*out = trace_level(c, org, Tdir, r->level + 1, r->weight, RT_REFRACT, r->past, &depth);
+	c->mono = mono;
+	c->mono_wl = wl;
+	c->mono_bw = bw;
+	return false;
+}
+
+/* The transmitted part: straight on, refracted (split into spectral bands
+ * by dispersion) or totally reflected.  True on total internal
+ * reflection. */
 static bool shade_transmit(struct shading *S)
 {
 	struct tctx *c = S->c;
@@ -606,8 +659,9 @@ static bool shade_transmit(struct shading *S)
 	vec3 P = S->P, D = S->D, Ng = S->Ng;
 	const struct finish *top = S->tx->layers[0].fin;
 	struct containers nc;
-	double eta;
-	bool entering = shade_cross(S, &nc, &eta);
+	double eta, disp;
+	int nel;
+	bool entering = shade_cross(S, &nc, &eta, &disp, &nel);
 	double tw = si->weight * max3(fabs(S->fil[0]), fabs(S->fil[1]), fabs(S->fil[2]));
 	/* attCol: legacy refraction x the fade over the segment that
 	 * arrived here from inside this object (POVRAY_FACTS 4.12, 5.3) */
@@ -620,7 +674,8 @@ static bool shade_transmit(struct shading *S)
 	}
 	struct col5 T = { 0, 0, 0, 0, 0 };
 	double depth = INFINITY;
-	if (fabs(eta - 1) < 1e-10) {
+	bool same_disp = fabs(disp - 1) < 1e-10;
+	if (fabs(eta - 1) < 1e-10 && same_disp) {
 		/* a ray that goes straight on keeps its level (POV-Ray's
 		 * continued ray), but stops at max_trace_level all the same:
 		 * with max_trace_level 1 nothing is seen through a surface */
@@ -628,25 +683,22 @@ static bool shade_transmit(struct shading *S)
 		if (si->level < c->max_level)
 			T = trace_level(c, org, D, si->level, tw, si->type, &nc, &depth);
 	} else {
-		/* a perturbed top normal may face away from the ray (POV-Ray) */
-		double n = -v3_dot(D, S->Ntop);
-		vec3 Nloc = n >= 0 ? S->Ntop : v3_neg(S->Ntop);
-		n = fabs(n);
-		double tau = 1 + eta * eta * (n * n - 1);
-		if (tau < 0) {
-			vec3 R = reflect_dir(D, S->Ntop, S->Nl);
-			vec3 org = offset_by(P, Ng, R, S->ofs);
-			c->rays_reflected++;
-			struct col5 Rc = trace_level(c, org, R, si->level + 1, tw, RT_REFLECT, si->cont, &depth);
-			S->res.r += ac[0] * Rc.r;
-			S->res.g += ac[1] * Rc.g;
-			S->res.b += ac[2] * Rc.b;
+		struct refr_in r = { P, D, S->Ntop, S->Nl, Ng, S->ofs, si->level, tw, si->cont, &nc };
+		bool tir = false;
+		if (same_disp) {
+			tir = trace_refract_one(c, &r, eta, NULL, &T);
+		} else if (c->mono) {
+			struct disp_band b = { c->mono_wl, c->mono_bw };
+			tir = trace_refract_one(c, &r, disp_band_ior(b, eta, disp), NULL, &T);
+		} else {
+			T = disp_refract(c, &r, eta, disp, nel);
+		}
+		if (tir) {
+			S->res.r += ac[0] * T.r;
+			S->res.g += ac[1] * T.g;
+			S->res.b += ac[2] * T.b;
 			return true;
 		}
-		vec3 Tdir = v3_norm(v3_add(v3_scale(D, eta), v3_scale(Nloc, eta * n - sqrt(tau))));
-		vec3 org = offset_by(P, Ng, Tdir, S->ofs);
-		c->rays_refracted++;
-		T = trace_level(c, org, Tdir, si->level + 1, tw, RT_REFRACT, &nc, &depth);
 	}
 	S->res.r += ac[0] * T.r * S->fil[0];
 	S->res.g += ac[1] * T.g * S->fil[1];

@@ -33,6 +33,7 @@ struct interior interior_default(void)
 	memset(&in, 0, sizeof in);
 	in.ior = 1.0;
 	in.dispersion = 1.0;
+	in.dispersion_samples = 7;
 	return in;
 }
 
