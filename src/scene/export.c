@@ -703,7 +703,11 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 		fprintf(o, "interior { ior " G " fade_distance " G " fade_power " G " fade_colour ", in->ior,
 			in->fade_distance, in->fade_power);
 		wrgb(o, in->fade_colour);
-		fprintf(o, " caustics " G " dispersion " G " }\n", in->caustics, in->dispersion);
+		/* without an ior of its own the dispersion is dropped (lower_obj.c) */
+		fprintf(o, " caustics " G " dispersion " G, in->caustics, in->ior_given ? in->dispersion : 1.0);
+		if (in->dispersion_samples != 7)
+			fprintf(o, " dispersion_samples %d", in->dispersion_samples);
+		fputs(" }\n", o);
 	}
 	if (ob->nbound) {
 		size_t b;
