@@ -374,8 +374,12 @@ static double shade_nrel(const struct shade_in *si, const struct robj *o)
 			outside = si->cont->ior[si->cont->n - 1];
 		return o->interior->ior / outside;
 	}
-	double inner = idx > 0 ? si->cont->ior[idx - 1] : 1;
-	return inner / o->interior->ior;
+	/* leaving: into the atmosphere, 1 / n_obj; else POV-Ray's quirk (its
+	 * ComputeRelativeIOR): the innermost interior's ior over n_obj, which
+	 * is 1 when this object is the innermost */
+	if (si->cont->n == 1)
+		return 1 / o->interior->ior;
+	return si->cont->ior[si->cont->n - 1] / o->interior->ior;
 }
 
 /* one light's diffuse, highlights and iridescence on layer fin at the
