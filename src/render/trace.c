@@ -424,6 +424,36 @@ static TEX_COLD struct col5 shadow_patterned(const struct tctx *c, const struct 
 	return W;
 }
 
+/* optics: the interiors a shadow ray is inside, by their keys */
+#define SHADOW_IN_MAX (TRACE_MAX_CONT + 16)
+struct shadow_in {
+	int n;
+	const void *key[SHADOW_IN_MAX];
+};
+
+static void shadow_in_init(struct shadow_in *l, const struct containers *from)
+{
+	l->n = 0;
+	for (int i = 0; from && i < from->n; i++)
+		l->key[l->n++] = from->key[i];
+}
+
+/* the ray crosses a surface of the object whose interior is key: true when
+ * it was inside (and leaves), else it enters */
+static bool shadow_in_cross(struct shadow_in *l, const void *key)
+{
+	for (int i = l->n - 1; i >= 0; i--)
+		if (l->key[i] == key) {
+			for (int j = i; j + 1 < l->n; j++)
+				l->key[j] = l->key[j + 1];
+			l->n--;
+			return true;
+		}
+	if (l->n < SHADOW_IN_MAX)
+		l->key[l->n++] = key;
+	return false;
+}
+
 struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 {
 	struct col5 S = { 1, 1, 1, 0, 0 };
@@ -432,11 +462,12 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 	vec3 target = v3_madd(P, L, dist);
 	double tmax = dist * (1 - 1e-9);
 	vec3 o = P;
-	/* entries into interiors with fade on this shadow ray */
-	const void *ekey[8];
-	double epos[8];
-	int ne = 0;
-	double travelled = 0;
+	/* the interiors this shadow ray is inside (POV-Ray's list: first the
+	 * arriving ray's, then each surface crossed adds its object or takes
+	 * it away), and where it crossed the last surface */
+	struct shadow_in in_list;
+	shadow_in_init(&in_list, c->shadow_cont);
+	double travelled = 0, last = 0;
 	for (int k = 0; k < MAX_SHADOW_CROSSINGS; k++) {
 		struct hit h;
 		if (any) {
@@ -479,27 +510,16 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			shadow_layers(c, tx, in, Q, back ? v3_neg(ns) : ns, L, &S);
 		}
 		travelled += h.t;
-		if (in->fade_power > 0 && in->fade_distance != 0) {
-			if (back) {
-				/* leaving: fade over the distance travelled inside */
-				double start = 0;
-				for (int i = ne - 1; i >= 0; i--)
-					if (ekey[i] == h.obj->ikey) {
-						start = epos[i];
-						ekey[i] = NULL;
-						break;
-					}
-				double f[3];
-				trace_fade_rgb(in, travelled - start, f);
-				S.r *= f[0];
-				S.g *= f[1];
-				S.b *= f[2];
-			} else if (ne < 8) {
-				ekey[ne] = h.obj->ikey;
-				epos[ne] = travelled;
-				ne++;
-			}
+		/* inside the object hit: its fade over the segment since the
+		 * last surface crossed (POV-Ray's ComputeShadowTexture) */
+		if (shadow_in_cross(&in_list, h.obj->ikey) && in->fade_power > 0 && in->fade_distance != 0) {
+			double f[3];
+			trace_fade_rgb(in, travelled - last, f);
+			S.r *= f[0];
+			S.g *= f[1];
+			S.b *= f[2];
 		}
+		last = travelled;
 		if (max3(fabs(S.r), fabs(S.g), fabs(S.b)) < 1e-10) {
 			S.r = S.g = S.b = 0;
 			return S;

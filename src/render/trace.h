@@ -73,6 +73,9 @@ struct tctx {
 	 * dispersion split (render/dispersion.h), and every ray it spawns */
 	bool mono;
 	float mono_wl, mono_bw;
+	/* the interiors the ray that hit the point being lit was inside:
+	 * where its shadow rays start (NULL: none) */
+	const struct containers *shadow_cont;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);

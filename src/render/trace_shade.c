@@ -360,8 +360,11 @@ static void shade_lights(struct shading *S)
 	 * from quality 8) */
 	if (S->bump)
 		allow_back = true;
+	const struct containers *sc = c->shadow_cont;
+	c->shadow_cont = S->si->cont;
 	for (size_t i = 0; i < rf->nlights; i++)
 		light_at(c, &rf->lights[i], S->P, S->Nl, S->Ng, S->ofs, allow_back, &la[i]);
+	c->shadow_cont = sc;
 }
 
 /* relative IOR for fresnel: entering n_obj / n_outside */
