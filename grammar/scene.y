@@ -81,7 +81,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
  * item function reads (HSHAPE: mesh mesh2 polygon quadric cubic quartic
  * poly blob text), CSG, object, light_source, unsupported shapes */
 %token <t> SPHERE BOX PLANE CYLINDER CONE DISC TORUS TRIANGLE SMOOTH_TRIANGLE SUPERELLIPSOID
-%token <t> HSHAPE CSG OBJECT LIGHT_SOURCE UNSUP_SHAPE
+%token <t> HSHAPE CSG OBJECT LIGHT_SOURCE UNSUP_SHAPE LIGHT_GROUP GLOBAL_LIGHTS
 /* modifiers: BODY is texture pigment finish normal interior
  * interior_texture material; FLAG takes no value, FLAG_BOOL an optional
  * one */
@@ -121,7 +121,7 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 %precedence VAL CAM_TYPE
 
 %type <v> object member
-%type <ol> children
+%type <ol> children lg_children
 %type <p> vec svec
 %type <d> flt
 %type <b> opt_bool opt_open
@@ -190,6 +190,24 @@ object
 	| SUPERELLIPSOID open superellipsoid obj_mods '}'   { $$ = item_end(F); }
 	| HSHAPE open hshape obj_mods '}'               { $$ = item_end(F); }
 	| CSG open children                { item_csg(F, $3); } obj_mods '}' { $$ = item_end(F); }
+	| LIGHT_GROUP open lg_children     { item_light_group(F, $3); } lg_mods '}' { $$ = item_light_group_end(F); }
+	;
+
+/* light_group { objects and lights, then transforms, global_lights,
+ * photons } (front/light_group.c) */
+lg_children
+	: %empty                         { $$ = item_list(F); }
+	| lg_children member             { $$ = $1; item_lg_member(F, $1, $2); }
+	;
+lg_mods
+	: %empty
+	| lg_mods lg_mod
+	;
+lg_mod
+	: xf_item                        { item_xform(F, $1); }
+	| GLOBAL_LIGHTS %prec LOW        { item_global_lights(F, 1.0); }
+	| GLOBAL_LIGHTS flt              { item_global_lights(F, $2); }
+	| PHOTONS_RAD '{'                { item_lg_photons(F, $1); }
 	;
 
 /* where an object is expected but no scene item can come: scene items
@@ -391,7 +409,8 @@ light_item
 	| LT_BOOL opt_bool               { item_light_bool(F, $1, $2); }
 	| PHOTONS_RAD '{'                { item_photons_rad(F, $1); }
 	| LOOKS_LIKE '{' member          { item_push(F, $3, "looks_like"); } obj_mods '}' { item_looks_like(F, item_pop(F)); }
-	| PROJECTED_THROUGH              { item_projected_through(F, $1); }
+	| PROJECTED_THROUGH '{' member   { item_push(F, $3, "projected_through"); } obj_mods '}'
+	                                 { item_projected_through(F, $1, item_pop(F)); }
 	;
 /* an rgb colour read by the item functions (rgb, red ..., an expression),
  * left in F for the rule that takes it */

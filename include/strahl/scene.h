@@ -161,6 +161,11 @@ struct scene_object {
 	 * writes it back */
 	struct scene_object **bound;
 	size_t nbound;
+	/* optics: light_group (front/light_group.c): the innermost group the
+	 * object is in (0: none), lit by that group's lights and, unless
+	 * no_global_lights, by the global ones */
+	unsigned lgroup;
+	bool no_global_lights;
 	union {
 		struct { vec3 centre; double radius; } sphere;
 		struct { vec3 lo, hi; } box;               /* lo <= hi per axis */
@@ -181,7 +186,7 @@ struct scene_object {
 		struct iso_params *iso;
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
-	} u;
+	} u; /* last: an object is allocated up to its own member of u */
 };
 
 /* blob: the components are plain data (struct blob_comp, strahl/types.h) */
@@ -252,6 +257,11 @@ struct light {
 	bool jitter, circular, orient, area_illumination;
 	bool media_interaction, media_attenuation;
 	struct scene_object *looks_like; /* may be NULL */
+	/* optics: the light_group the light belongs to (0: a global light) */
+	unsigned lgroup;
+	/* optics: projected_through { }: the light reaches only points whose
+	 * ray to it meets this object (NULL: none) */
+	struct scene_object *projected_through;
 };
 
 /* The camera after POV-Ray's fixed modifier order (scene_camera_finish()):

@@ -74,8 +74,8 @@ enum feature_kind {
 	X(shadowless, LIGHT, 1) \
 	X(area_light, LIGHT, 1) \
 	X(looks_like, LIGHT, 1) \
-	X(projected_through, LIGHT, 0) \
-	X(light_group, LIGHT, 0) \
+	X(projected_through, LIGHT, 1) \
+	X(light_group, LIGHT, 1) \
 	/* camera */ \
 	X(camera, CAMERA, 1) \
 	X(perspective, CAMERA, 1) \

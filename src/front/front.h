@@ -284,6 +284,7 @@ struct front {
 		struct fog *fog;         /* the fog being read (START_FOG) */
 		bool parsing;            /* parse_scene is running */
 	} it;
+	unsigned lgroup_last;    /* optics: the last light_group number given */
 };
 
 /* where token t is */

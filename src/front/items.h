@@ -82,6 +82,17 @@ void item_hshape(struct front *F);
 void item_csg(struct front *F, struct olist *kids);
 struct olist *item_list(struct front *F);
 void item_list_add(struct front *F, struct olist *l, struct objv *v);
+/* the objects of l, as the scene keeps them; the lights go to v */
+struct scene_object **item_list_take(struct front *F, struct objv *v, const struct olist *l);
+
+/* light_group (front/light_group.c) */
+void item_lg_member(struct front *F, struct olist *l, struct objv *v);
+void item_light_group(struct front *F, struct olist *kids);
+void item_global_lights(struct front *F, double v);
+void item_lg_photons(struct front *F, struct tv kw);
+struct objv *item_light_group_end(struct front *F);
+/* a copy of an object or light group: its light groups numbered anew */
+void lg_renumber(struct front *F, struct objv *v);
 
 /* modifiers of the current object */
 void item_xform(struct front *F, int xi);
@@ -142,7 +153,7 @@ void item_light_float(struct front *F, struct tv kw, double v);
 void item_light_area(struct front *F, vec3 a1, vec3 a2, double n1, struct src_loc l, double n2);
 void item_light_bool(struct front *F, struct tv kw, bool on);
 void item_looks_like(struct front *F, struct objv *c);
-void item_projected_through(struct front *F, struct tv kw);
+void item_projected_through(struct front *F, struct tv kw, struct objv *c);
 void item_colour(struct front *F, struct tv t);
 
 /* global_settings */

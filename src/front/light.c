@@ -157,10 +157,19 @@ void item_looks_like(struct front *F, struct objv *c)
 	}
 }
 
-void item_projected_through(struct front *F, struct tv kw)
+/* the object the light is projected through: not placed in the scene,
+ * moved by the light's transforms (not to its location), its texture and
+ * interior unused (POV-Ray) */
+void item_projected_through(struct front *F, struct tv kw, struct objv *c)
 {
-	mark_unsup(F, &cur(F)->v->unsup, "projected_through", tloc(kw.t));
-	skip_braces(F);
+	struct objv *v = cur(F)->v;
+	struct light *L = v->l;
+	inherit_unsup(&v->unsup, c->unsup);
+	if (!c->o)
+		fail_at(F, tloc(kw.t), "'projected_through' needs an object, not a light_source");
+	if (L->projected_through)
+		fail_at(F, tloc(kw.t), "only one 'projected_through' is allowed in a light_source");
+	L->projected_through = c->o;
 }
 
 struct objv *item_light_end(struct front *F)

@@ -107,6 +107,8 @@ static struct light *light_copy(struct front *F, const struct light *s)
 	*l = *s;
 	if (s->looks_like)
 		l->looks_like = obj_copy(F, s->looks_like);
+	if (s->projected_through)
+		l->projected_through = obj_copy(F, s->projected_through);
 	return l;
 }
 
@@ -124,6 +126,7 @@ struct objv *objv_copy(struct front *F, const struct objv *s)
 		for (i = 0; i < s->nlights; i++)
 			v->lights[i] = light_copy(F, s->lights[i]);
 	}
+	lg_renumber(F, v);
 	return v;
 }
 
@@ -160,6 +163,8 @@ static void light_xform(struct front *F, struct light *l, const struct xform *x)
 	l->axis2 = xform_dir(x, l->axis2);
 	if (l->looks_like)
 		obj_xform(F, l->looks_like, x);
+	if (l->projected_through)
+		obj_xform(F, l->projected_through, x);
 }
 
 static void objv_xform(struct front *F, struct objv *v, const struct xform *x)
@@ -699,8 +704,7 @@ void item_list_add(struct front *F, struct olist *l, struct objv *c)
 	objv_free(F, c);
 }
 
-/* the objects of l, as the scene keeps them; the lights go to v */
-static struct scene_object **list_take(struct front *F, struct objv *v, const struct olist *l)
+struct scene_object **item_list_take(struct front *F, struct objv *v, const struct olist *l)
 {
 	struct scene_object **out = sa(F, (l->n + 1) * sizeof *out);
 	if (l->n)
@@ -723,7 +727,7 @@ void item_csg(struct front *F, struct olist *kids)
 	struct scene_object *o = c->o;
 	if (kids->n < 2)
 		warn_at(F, c->loc, "'%s' should have at least two objects", c->what);
-	o->u.csg.children = list_take(F, c->v, kids);
+	o->u.csg.children = item_list_take(F, c->v, kids);
 	o->u.csg.n = kids->n;
 }
 
@@ -853,7 +857,7 @@ void item_bounded_by(struct front *F, struct olist *l)
 	struct item_cur *c = cur(F);
 	struct objv *v = c->v;
 	size_t b;
-	v->bound = list_take(F, v, l);
+	v->bound = item_list_take(F, v, l);
 	v->nbound = l->n;
 	if (c->o && v->nbound) {
 		c->o->nbound = v->nbound;
@@ -872,7 +876,7 @@ void item_clipped_by_bound(struct front *F, struct tv kw)
 void item_clipped_by(struct front *F, struct tv kw, struct olist *l)
 {
 	struct objv *v = cur(F)->v;
-	clip_object(F, v, list_take(F, v, l), l->n, tloc(kw.t));
+	clip_object(F, v, item_list_take(F, v, l), l->n, tloc(kw.t));
 }
 
 void item_skip_block(struct front *F)

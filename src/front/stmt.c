@@ -93,7 +93,8 @@ static int scn_keyword(int kw)
 	case KW_lambda:
 		return SC_FLT_KW;
 	case KW_checker: case KW_gradient: case KW_material_map: case KW_tiles: return SC_PATTERN_KW;
-	case KW_light_group: return SC_UNSUP_SHAPE;
+	case KW_light_group: return SC_LIGHT_GROUP;
+	case KW_global_lights: return SC_GLOBAL_LIGHTS;
 	case KW_area_light: return SC_AREA_LIGHT;
 	case KW_area_illumination: case KW_media_interaction: case KW_media_attenuation: return SC_LT_BOOL;
 	case KW_looks_like: return SC_LOOKS_LIKE;
@@ -202,6 +203,7 @@ static bool is_object_start(struct tv t)
 	case SC_SPHERE: case SC_BOX: case SC_PLANE: case SC_CYLINDER: case SC_CONE: case SC_DISC:
 	case SC_TORUS: case SC_TRIANGLE: case SC_SMOOTH_TRIANGLE: case SC_SUPERELLIPSOID: case SC_HSHAPE:
 	case SC_CSG: case SC_FOG: case SC_RAINBOW: case SC_SKY_SPHERE: case SC_UNSUP_ITEM:
+	case SC_LIGHT_GROUP:
 		return true;
 	default:
 		return false;

@@ -370,6 +370,9 @@ void item_syntax_error(struct front *F, unsigned want)
 		fail_at(F, tloc(t.t), "'bokeh' is not supported by strahl");
 	if (tkw(t) == KW_open && (want & IW_MODIFIER))
 		fail_at(F, tloc(t.t), "'open' must follow the last radius of a cylinder or cone");
+	if (what && strcmp(what, "light_group") == 0 && (want & (IW_XF | IW_OBJECT)))
+		fail_expected(F, t, "an object, a light_source, a transformation, 'global_lights', 'photons' "
+			      "or '}' in 'light_group'");
 	snprintf(w, sizeof w, "something else");
 	for (i = 0; i < sizeof iw_rows / sizeof iw_rows[0]; i++) {
 		const struct iw_row *r = &iw_rows[i];

@@ -282,6 +282,7 @@ static void lower_light(struct rform *rf, const struct light *l, struct rlight *
 	r->orient = l->orient;
 	r->media_interaction = l->media_interaction;
 	r->media_attenuation = l->media_attenuation;
+	r->lgroup = l->lgroup;
 }
 
 static struct rform *lower_scene_here(const struct scene *sc, int threads);
@@ -400,6 +401,19 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	rf->lights = arena_alloc(a, (sc->nlights ? sc->nlights : 1) * sizeof *rf->lights);
 	for (size_t i = 0; i < sc->nlights; i++)
 		lower_light(rf, sc->lights[i], &rf->lights[rf->nlights++]);
+	/* optics: projected_through's objects, outside the scene's lists */
+	for (size_t i = 0; i < sc->nlights; i++) {
+		const struct scene_object *po = sc->lights[i]->projected_through;
+		if (!po)
+			continue;
+		struct inherit none;
+		memset(&none, 0, sizeof none);
+		struct rlight *r = &rf->lights[i];
+		r->proj = lower_obj(&L, po, none);
+		if (!r->proj) /* nothing to be projected through: no light */
+			r->colour = (struct colour){ 0, 0, 0, 0, 0 };
+		rf->features |= FEAT_SHADOWS;
+	}
 	lower_sky(&L, sc);
 	lower_rainbows(&L, sc);
 	lower_settings(&L, sc);

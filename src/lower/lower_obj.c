@@ -713,6 +713,8 @@ static void obj_head(struct lctx *L, const struct scene_object *so, struct inher
 	o->flags = so->flags | (in->flags & pass);
 	o->importance = so->rad_importance > 0 ? so->rad_importance : in->importance;
 	in->importance = o->importance;
+	o->lgroup = so->lgroup;
+	o->lg_noglobal = so->no_global_lights;
 	if (so->texture)
 		in->tex = so->texture;
 	if (so->interior) {

@@ -178,6 +178,10 @@ struct robj {
 	double mag;           /* magnitude of the coordinates, for error bounds */
 	uint32_t rank;        /* top-level objects: which wins a tie (lower first) */
 	float importance;     /* radiosity { importance }: 0 = rform.rad's default */
+	/* optics: light_group: lit by the lights of group lgroup and, unless
+	 * lg_noglobal, by the global lights (struct rlight's lgroup 0) */
+	uint32_t lgroup;
+	bool lg_noglobal;
 	union {
 		struct { vec3 c; double r; } sphere;
 		struct { vec3 lo, hi; } box;
@@ -234,6 +238,8 @@ struct rlight {
 	int size1, size2, adaptive;
 	bool jitter, circular, orient;
 	bool media_interaction, media_attenuation;
+	uint32_t lgroup;     /* optics: its light_group (0: a global light) */
+	const struct robj *proj; /* optics: projected_through's object (NULL: none) */
 };
 
 /* A fog (strahl/scene.h struct fog) with its noise generator resolved. */

@@ -52,6 +52,32 @@ static uint64_t jitter_seed(vec3 P, const struct rlight *l)
 	return s;
 }
 
+/* optics: projected_through (POV-Ray's TracePointLightShadowRay): the ray
+ * from P along L must meet the light's object before the light (at dist);
+ * only what lies nearer than that hit, less POV-Ray's 0.001, then shadows
+ * it.  False: no light.  *sdist: how far the shadow ray runs (<= 0: no
+ * shadow ray) */
+static bool projected(const struct rlight *l, vec3 P, vec3 L, double dist, double *sdist)
+{
+	struct hit h;
+	if (!shape_nearest(l->proj, P, L, 0, dist, &h))
+		return false;
+	*sdist = h.t - 0.001;
+	return true;
+}
+
+/* the shadow of one ray towards l (its projected_through first) */
+static struct col5 shadow_ray(struct tctx *c, const struct rlight *l, vec3 P, vec3 L, double dist)
+{
+	struct col5 s = { 1, 1, 1, 0, 0 };
+	double sdist = dist;
+	if (l->proj && !projected(l, P, L, dist, &sdist))
+		return (struct col5){ 0, 0, 0, 0, 0 };
+	if (!l->shadowless && sdist > 0)
+		s = trace_shadow(c, P, L, sdist);
+	return s;
+}
+
 struct area_ctx {
 	struct tctx *c;
 	const struct rlight *l;
@@ -95,7 +121,7 @@ static void area_sample(struct area_ctx *A, int u, int v, double out[3])
 	double dist = v3_len(d);
 	struct col5 s = { 1, 1, 1, 0, 0 };
 	if (dist > 0)
-		s = trace_shadow(A->c, A->P, v3_scale(d, 1.0 / dist), dist);
+		s = shadow_ray(A->c, sl, A->P, v3_scale(d, 1.0 / dist), dist);
 	cc[0] = out[0] = s.r;
 	cc[1] = out[1] = s.g;
 	cc[2] = out[2] = s.b;
@@ -224,14 +250,15 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 	if (out->back && !allow_back)
 		return;
 	vec3 Pofs = offset_by(P, Ng, L, ofs);
-	if (!sl->shadowless && c->quality >= 4 && (c->rf->features & FEAT_SHADOWS)) {
+	/* shadows, and a projected_through light even without them */
+	if ((!sl->shadowless || l->proj) && c->quality >= 4 && (c->rf->features & FEAT_SHADOWS)) {
 		struct col5 S;
 		double cl[3] = { r, g, b };
 		c->occ_slot = &c->occ[l - c->rf->lights];
 		if (l->area && c->quality >= 5 && !c->rad_depth) /* radiosity's rays: point lights */
 			S = area_shadow(c, l, Pofs, L, cl);
 		else if (dist > 0)
-			S = trace_shadow(c, Pofs, L, dist);
+			S = shadow_ray(c, l, Pofs, L, dist);
 		else
 			S = (struct col5){ 1, 1, 1, 0, 0 };
 		c->occ_slot = NULL;
@@ -240,7 +267,7 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 		r *= S.r;
 		g *= S.g;
 		b *= S.b;
-		if (c->rf->nfogs && sl->media_interaction && sl->media_attenuation && dist > 0) {
+		if (c->rf->nfogs && !sl->shadowless && sl->media_interaction && sl->media_attenuation && dist > 0) {
 			/* fog on the way to the light (POV-Ray's ComputeShadowMedia) */
 			double a[3];
 			trace_fog_light_path(c, Pofs, L, dist, a);
@@ -362,8 +389,17 @@ static void shade_lights(struct shading *S)
 		allow_back = true;
 	const struct containers *sc = c->shadow_cont;
 	c->shadow_cont = S->si->cont;
-	for (size_t i = 0; i < rf->nlights; i++)
-		light_at(c, &rf->lights[i], S->P, S->Nl, S->Ng, S->ofs, allow_back, &la[i]);
+	const struct robj *o = S->o;
+	for (size_t i = 0; i < rf->nlights; i++) {
+		const struct rlight *l = &rf->lights[i];
+		/* light_group: a group's lights light its objects only; the
+		 * global lights all but groups' objects without global_lights */
+		if (l->lgroup ? l->lgroup != o->lgroup : o->lg_noglobal) {
+			la[i].on = false;
+			continue;
+		}
+		light_at(c, l, S->P, S->Nl, S->Ng, S->ofs, allow_back, &la[i]);
+	}
 	c->shadow_cont = sc;
 }
 
