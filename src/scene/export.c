@@ -1017,7 +1017,63 @@ static void wlight(FILE *o, const struct light *l)
 	fprintf(o, " media_interaction %s media_attenuation %s", l->media_interaction ? "on" : "off",
 		l->media_attenuation ? "on" : "off");
 	/* a looks_like object is in scene->objects too (no_shadow): written there */
+	if (l->projected_through) {
+		fputs("\n\tprojected_through {\n", o);
+		wobject(o, 2, l->projected_through);
+		fputs("\t}", o);
+	}
 	fputs("\n}\n", o);
+}
+
+/* ---- optics: light_group ------------------------------------------------------ */
+
+/* whether every leaf of ob is in the same light group with the same
+ * global_lights (*g, *ng; *none stays true when ob has no leaf) */
+static bool lg_uniform(const struct scene_object *ob, unsigned *g, bool *ng, bool *none)
+{
+	if (ob->kind >= SHAPE_UNION) {
+		for (size_t i = 0; i < ob->u.csg.n; i++)
+			if (!lg_uniform(ob->u.csg.children[i], g, ng, none))
+				return false;
+		return true;
+	}
+	if (*none) {
+		*none = false;
+		*g = ob->lgroup;
+		*ng = ob->no_global_lights;
+		return true;
+	}
+	return *g == ob->lgroup && *ng == ob->no_global_lights;
+}
+
+/* a top-level object: in a light_group of its own with its group's lights
+ * when it is in one, a union split into its members when they are in
+ * different ones (a union only groups: its members carry its textures,
+ * flags and transforms) */
+static void wobject_lg(FILE *o, const struct scene *s, const struct scene_object *ob)
+{
+	unsigned g = 0;
+	bool ng = false, none = true;
+	if (lg_uniform(ob, &g, &ng, &none)) {
+		if (none || (g == 0 && !ng)) {
+			wobject(o, 0, ob);
+			return;
+		}
+		fputs("light_group {\n", o);
+		for (size_t i = 0; g && i < s->nlights; i++)
+			if (s->lights[i]->lgroup == g)
+				wlight(o, s->lights[i]);
+		wobject(o, 1, ob);
+		fprintf(o, "\tglobal_lights %s\n}\n", ng ? "off" : "on");
+		return;
+	}
+	if (ob->kind == SHAPE_UNION) {
+		for (size_t i = 0; i < ob->u.csg.n; i++)
+			wobject_lg(o, s, ob->u.csg.children[i]);
+		return;
+	}
+	fputs("#error \"strahl export: light groups inside one merge, intersection or difference "
+	      "cannot be written\"\n", o);
 }
 
 /* global_settings { radiosity { } }: every setting, as read */
@@ -1100,14 +1156,19 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 		wv(o, c->right);
 		fputs(" }\n", o);
 	}
-	for (i = 0; i < s->nlights; i++)
-		wlight(o, s->lights[i]);
 	layered.n = 0;
 	for (i = 0; i < s->nobjects; i++)
 		layered_collect_obj(s->objects[i]);
+	for (i = 0; i < s->nlights; i++)
+		if (s->lights[i]->projected_through)
+			layered_collect_obj(s->lights[i]->projected_through);
 	wlayered_declarations(o);
+	/* a light_group's lights are written in it (wobject_lg) */
+	for (i = 0; i < s->nlights; i++)
+		if (!s->lights[i]->lgroup)
+			wlight(o, s->lights[i]);
 	for (i = 0; i < s->nobjects; i++)
-		wobject(o, 0, s->objects[i]);
+		wobject_lg(o, s, s->objects[i]);
 	free(layered.e);
 	layered.e = NULL;
 	layered.n = layered.cap = 0;
