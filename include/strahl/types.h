@@ -212,6 +212,10 @@ struct interior {
 	 * records of them (lower/rform.h, set by lowering): NULL when none */
 	const struct media_list *media;
 	const struct rmedia_list *rmedia;
+	/* optics: dispersion_samples (7); whether an ior was written: POV-Ray
+	 * drops the dispersion of an interior without one (lowering does) */
+	int dispersion_samples;
+	bool ior_given;
 };
 
 /* normal { ... }: a perturbation of the shading normal (POV-Ray's

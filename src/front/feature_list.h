@@ -74,8 +74,8 @@ enum feature_kind {
 	X(shadowless, LIGHT, 1) \
 	X(area_light, LIGHT, 1) \
 	X(looks_like, LIGHT, 1) \
-	X(projected_through, LIGHT, 0) \
-	X(light_group, LIGHT, 0) \
+	X(projected_through, LIGHT, 1) \
+	X(light_group, LIGHT, 1) \
 	/* camera */ \
 	X(camera, CAMERA, 1) \
 	X(perspective, CAMERA, 1) \
@@ -182,7 +182,7 @@ enum feature_kind {
 	X(fade_power, INTERIOR, 1) \
 	X(fade_color, INTERIOR, 1) \
 	X(fade_colour, INTERIOR, 1) \
-	X(dispersion, INTERIOR, 0) \
+	X(dispersion, INTERIOR, 1) \
 	X(caustics, INTERIOR, 1) \
 	X(density, INTERIOR, 1) \
 	/* global settings */ \

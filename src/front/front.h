@@ -285,6 +285,7 @@ struct front {
 		bool parsing;            /* parse_scene is running */
 		bool density;            /* a density { } is being read (media.c) */
 	} it;
+	unsigned lgroup_last;    /* optics: the last light_group number given */
 };
 
 /* where token t is */
