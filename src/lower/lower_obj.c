@@ -11,6 +11,7 @@
 
 #include "lower/bounds.h"
 #include "lower/lower_patch.h"
+#include "lower/mesh.h"
 #include "lower/lower_spline.h"
 
 /* ---- transforms -------------------------------------------------------- */
@@ -223,21 +224,9 @@ static void poly_build(struct lctx *L, struct robj *o, const vec3 *pts, size_t n
 
 static void mesh_bvh(struct lctx *L, struct robj *o)
 {
-	const struct mesh_data *m = o->g.mesh.m;
-	size_t n = m->ntriangles;
-	struct bvh_box *bx = xmalloc((n ? n : 1) * sizeof *bx); /* the build frees it */
-	vec3 mlo = v3(INFINITY, INFINITY, INFINITY), mhi = v3(-INFINITY, -INFINITY, -INFINITY);
-	for (size_t i = 0; i < n; i++) {
-		vec3 p[3];
-		for (int k = 0; k < 3; k++)
-			p[k] = m->vertices[m->tris[i].v[k]];
-		pts_bounds(p, 3, &bx[i].lo, &bx[i].hi);
-		bx[i].id = (uint32_t)i;
-		mlo = v3_min(mlo, bx[i].lo);
-		mhi = v3_max(mhi, bx[i].hi);
-	}
-	bvh_build_boxes(&o->g.mesh.bvh, L->a, n, bx, L->threads);
-	if (n)
+	vec3 mlo, mhi;
+	o->g.mesh.m4 = mesh4_build(L->a, o->g.mesh.m, L->threads, &mlo, &mhi);
+	if (o->g.mesh.m4)
 		bounds_from_obj_box(o, mlo, mhi);
 }
 
@@ -563,12 +552,15 @@ static bool lower_mesh(struct lctx *L, const struct scene_object *so, struct rob
 		return false;
 	own_frame(o, f);
 	o->g.mesh.m = md;
-	o->g.mesh.tex = lalloc(L, md->ntriangles * sizeof *o->g.mesh.tex);
-	for (size_t i = 0; i < md->ntriangles; i++) {
-		int32_t ti = md->tris[i].tex;
-		o->g.mesh.tex[i] = (ti >= 0 && (size_t)ti < md->ntextures && md->textures[ti])
-					   ? lower_tex(L, md->textures[ti])
-					   : o->tex;
+	o->g.mesh.tex = NULL; /* the triangles all have o->tex */
+	if (md->ntextures) {
+		o->g.mesh.tex = lalloc(L, md->ntriangles * sizeof *o->g.mesh.tex);
+		for (size_t i = 0; i < md->ntriangles; i++) {
+			int32_t ti = md->tris[i].tex;
+			o->g.mesh.tex[i] = (ti >= 0 && (size_t)ti < md->ntextures && md->textures[ti])
+						   ? lower_tex(L, md->textures[ti])
+						   : o->tex;
+		}
 	}
 	mesh_bvh(L, o);
 	return true;
@@ -583,9 +575,7 @@ static bool lower_patchobj(struct lctx *L, const struct scene_object *so, struct
 		return false;
 	o->kind = SHAPE_MESH;
 	o->g.mesh.m = md;
-	o->g.mesh.tex = lalloc(L, md->ntriangles * sizeof *o->g.mesh.tex);
-	for (size_t i = 0; i < md->ntriangles; i++)
-		o->g.mesh.tex[i] = o->tex;
+	o->g.mesh.tex = NULL; /* the triangles all have o->tex */
 	mesh_bvh(L, o);
 	return true;
 }

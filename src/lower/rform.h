@@ -22,6 +22,7 @@
 #include <stdint.h>
 
 #include "lower/bvh.h"
+#include "lower/rform_mesh.h"
 #include "strahl/types.h"
 
 /* What a lowered scene uses (struct rform's features, the render stats). */
@@ -194,7 +195,8 @@ struct robj {
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
-		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
+		/* m4: lower/rform_mesh.h; tex: per triangle, NULL when all are o->tex */
+		struct { const struct mesh_data *m; const struct mesh4 *m4; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;
 	/* XK_MATRIX: object -> centred world.  Last, and present only for

@@ -15,6 +15,7 @@
 #include "render/isosurface.h"
 #include "render/superell.h"
 #include "render/hfield.h"
+#include "render/bvh4.h"
 
 #include <string.h>
 
@@ -231,44 +232,7 @@ static int hits_disc(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 /* Watertight ray/triangle (Woop, Benthin, Wald 2013). Returns t or NAN. */
 static double tri_isect(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, double *b1, double *b2)
 {
-	double d[3] = { rd.x, rd.y, rd.z };
-	int kz = 0;
-	if (fabs(d[1]) > fabs(d[kz]))
-		kz = 1;
-	if (fabs(d[2]) > fabs(d[kz]))
-		kz = 2;
-	int kx = (kz + 1) % 3, ky = (kx + 1) % 3;
-	if (d[kz] < 0) {
-		int tmp = kx;
-		kx = ky;
-		ky = tmp;
-	}
-	double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
-	vec3 A = v3_sub(p0, ro), B = v3_sub(p1, ro), C = v3_sub(p2, ro);
-	double Akz = v3_comp(A, kz), Bkz = v3_comp(B, kz), Ckz = v3_comp(C, kz);
-	double Ax = v3_comp(A, kx) - sx * Akz, Ay = v3_comp(A, ky) - sy * Akz;
-	double Bx = v3_comp(B, kx) - sx * Bkz, By = v3_comp(B, ky) - sy * Bkz;
-	double Cx = v3_comp(C, kx) - sx * Ckz, Cy = v3_comp(C, ky) - sy * Ckz;
-	double U = Cx * By - Cy * Bx, V = Ax * Cy - Ay * Cx, W = Bx * Ay - By * Ax;
-	if (U == 0 || V == 0 || W == 0) {
-		long double lU = (long double)Cx * By - (long double)Cy * Bx;
-		long double lV = (long double)Ax * Cy - (long double)Ay * Cx;
-		long double lW = (long double)Bx * Ay - (long double)By * Ax;
-		U = (double)lU;
-		V = (double)lV;
-		W = (double)lW;
-	}
-	if ((U < 0 || V < 0 || W < 0) && (U > 0 || V > 0 || W > 0))
-		return NAN;
-	double det = U + V + W;
-	if (det == 0)
-		return NAN;
-	/* barycentrics first: U Akz would be length^3 and overflow (or
-	 * underflow) for scenes scaled beyond 1e+-100 */
-	double b0 = U / det;
-	*b1 = V / det;
-	*b2 = W / det;
-	return (b0 * Akz + *b1 * Bkz + *b2 * Ckz) * sz;
+	return bvh4_tri(p0, p1, p2, ro, rd, b1, b2);
 }
 
 static int hits_tri(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
@@ -434,58 +398,40 @@ static int hits_spline(const struct robj *o, vec3 ro, vec3 rd, double tmin, doub
 	return n;
 }
 
-/* ---- mesh: its own BVH over triangles --------------------------------- */
+/* ---- mesh: its own 4-wide BVH over triangles (render/bvh4.h) ----------- */
 
-static vec3 mesh_vertex(const struct mesh_data *m, int32_t i) { return m->vertices[i]; }
+struct mesh_push {
+	struct hit *buf;
+	int n, cap;
+	const struct robj *o;
+	double tmin, tmax;
+};
+
+static void mesh_push_hit(void *user, double t, int tri, double b1, double b2)
+{
+	struct mesh_push *p = user;
+	p->n = push(p->buf, p->n, p->cap, p->o, t, p->tmin, p->tmax, tri, b1, b2);
+}
 
 static int hits_mesh(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		     struct hit *buf, int cap, bool nearest_only)
 {
-	const struct bvh *b = &o->g.mesh.bvh;
 	const struct mesh_data *m = o->g.mesh.m;
-	if (b->nnodes == 0)
-		return 0;
-	vec3 id = shape_inv_dir(rd);
-	uint32_t stack[128];
-	int sp = 0, n = 0;
-	stack[sp++] = 0;
-	double best = tmax;
-	while (sp > 0) {
-		const struct bvh_node *nd = &b->nodes[stack[--sp]];
-		double te;
-		if (!shape_slab(nd->lo, nd->hi, ro, id, tmin, nearest_only ? best : tmax, &te))
-			continue;
-		if (nd->count > 0) {
-			for (int32_t k = 0; k < nd->count; k++) {
-				uint32_t ti = b->items[nd->off + k];
-				const struct mesh_tri *tr = &m->tris[ti];
-				double b1, b2;
-				double t = tri_isect(mesh_vertex(m, tr->v[0]), mesh_vertex(m, tr->v[1]),
-						     mesh_vertex(m, tr->v[2]), ro, rd, &b1, &b2);
-				if (!(t > tmin && t < (nearest_only ? best : tmax)))
-					continue;
-				if (nearest_only) {
-					n = push(buf, 0, 1, o, t, tmin, best, (int)ti, b1, b2);
-					best = t;
-				} else {
-					n = push(buf, n, cap, o, t, tmin, tmax, (int)ti, b1, b2);
-				}
-			}
-		} else if (sp + 2 <= 128) {
-			uint32_t self = (uint32_t)(nd - b->nodes);
-			int axis = -nd->count;
-			double da = v3_comp(rd, axis);
-			uint32_t l = self + 1, r = (uint32_t)nd->off;
-			if (da < 0) {
-				stack[sp++] = l;
-				stack[sp++] = r;
-			} else {
-				stack[sp++] = r;
-				stack[sp++] = l;
-			}
-		}
+	if (nearest_only) {
+		double t, b1, b2;
+		int tri;
+		if (!bvh4_nearest(o->g.mesh.m4, m, ro, rd, tmin, tmax, &t, &tri, &b1, &b2))
+			return 0;
+		return push(buf, 0, cap < 1 ? cap : 1, o, t, tmin, tmax, tri, b1, b2);
 	}
-	return n;
+	struct mesh_push p = { buf, 0, cap, o, tmin, tmax };
+	bvh4_all(o->g.mesh.m4, m, ro, rd, tmin, tmax, cap, mesh_push_hit, &p);
+	return p.n;
+}
+
+bool shape_mesh_any(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax)
+{
+	return bvh4_any(o->g.mesh.m4, o->g.mesh.m, obj_point(o, ro), obj_dir(o, rd), tmin, tmax);
 }
 
 /* text (render/text.h): part 0 a side wall with the object-space normal

@@ -22,6 +22,9 @@ struct hit {
  * written.  Returns how many were written. */
 int shape_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 	       struct hit *buf, int cap);
+/* A mesh (SHAPE_MESH): is there any hit with tmin < t < tmax (shadow rays
+ * through opaque scenes: the first one found ends the search)? */
+bool shape_mesh_any(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax);
 /* The nearest hit with tmin < t < tmax. */
 bool shape_nearest(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		   struct hit *h);

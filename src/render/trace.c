@@ -158,6 +158,20 @@ static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec
 	return true;
 }
 
+/* test_prim for a shadow ray through an opaque scene, where only whether
+ * there is a hit counts (*h is not written): a mesh stops at the first
+ * triangle it finds (render/bvh4.h), the rest as test_prim. */
+static inline bool test_prim_any(struct tctx *c, const struct rprim *p, vec3 ro, vec3 rd,
+				 double tmin, struct nearest *b, enum ray_type type, struct hit *h)
+{
+	if (p->kind != RPRIM_OBJ || p->o->kind != SHAPE_MESH)
+		return test_prim(c, p, ro, rd, tmin, b, type, h);
+	if (skip_flags(p->o->flags, type))
+		return false;
+	c->tests_prim++;
+	return shape_mesh_any(p->o, ro, rd, tmin, b->tlim);
+}
+
 /* The ray as the node loop reads it. */
 struct node_ray {
 #ifdef __SSE2__
@@ -220,7 +234,8 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 				return true;
 			}
 			nearest_take(&nb, t, p->o, ro, rd);
-		} else if (test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
+		} else if (any ? test_prim_any(c, p, ro, rd, tmin, &nb, type, h)
+			       : test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 			if (any) {
 				c->hit_prim = &rf->uprim[i];
 				return true;
@@ -276,7 +291,8 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 						nearest_take(&nb, t, p->o, ro, rd);
 						continue;
 					}
-				} else if (!test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
+				} else if (any ? !test_prim_any(c, p, ro, rd, tmin, &nb, type, h)
+					       : !test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 					continue;
 				}
 				if (any) {
@@ -444,7 +460,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			const struct rprim **slot = c->occ_slot;
 			struct nearest tm;
 			nearest_init(&tm, tmax);
-			if (slot && *slot && test_prim(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
+			if (slot && *slot && test_prim_any(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
 				S.r = S.g = S.b = 0;
 				return S;
 			}

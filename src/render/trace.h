@@ -127,7 +127,7 @@ static inline const struct rtex *hit_texture(const struct hit *h, bool back)
 	const struct robj *o = h->obj;
 	if (back && o->itex)
 		return o->itex;
-	if (o->kind == SHAPE_MESH)
+	if (o->kind == SHAPE_MESH && o->g.mesh.tex)
 		return o->g.mesh.tex[h->part];
 	return o->tex;
 }
