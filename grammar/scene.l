@@ -449,6 +449,11 @@ size_t lex_stream_more(struct lex_stream *s, size_t need, size_t keep)
 	return L->n;
 }
 
+void lex_stream_drop(struct lex_stream *s, size_t from, size_t to)
+{
+	tokwin_drop(s->L.win, from, to);
+}
+
 struct token *lex_stream_tokens(const struct lex_stream *s)
 {
 	return s->L.tok;

@@ -89,6 +89,8 @@ struct lex_stream *lex_stream_open(const char *text, size_t len, unsigned file, 
 /* Lex on until at least need tokens exist or the TK_EOF is made; tokens
  * below keep may be dropped.  Returns the number of tokens made. */
 size_t lex_stream_more(struct lex_stream *s, size_t need, size_t keep);
+/* Tokens [from, to) will not be read again: their memory may go. */
+void lex_stream_drop(struct lex_stream *s, size_t from, size_t to);
 struct token *lex_stream_tokens(const struct lex_stream *s);
 bool lex_stream_done(const struct lex_stream *s);
 int lex_stream_errors(const struct lex_stream *s);
@@ -99,6 +101,7 @@ struct tokwin;
 struct tokwin *tokwin_new(size_t maxtok);
 struct token *tokwin_base(const struct tokwin *w);
 size_t tokwin_grow(struct tokwin *w, size_t keep);
+void tokwin_drop(struct tokwin *w, size_t from, size_t to);
 void tokwin_free(struct tokwin *w);
 /* the text of the open file fd, len bytes, mapped instead of read, a NUL
  * after it (NULL: it cannot be); lex_unmap_text gives it back */

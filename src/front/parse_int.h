@@ -121,6 +121,12 @@ void mem_budget_stop(struct front *F);
 void src_free(struct srcfile *f);
 unsigned add_file(struct front *F, const char *path, char *text, size_t len, bool mapped, bool main_file);
 void stream_mark(struct front *F);
+/* A long data list inside a statement (a mesh's vectors and indices):
+ * stream_here at its start (SIZE_MAX: nothing to release), stream_release
+ * now and then as it is read, which lets the memory of the main file's
+ * tokens read since go (lex.h), while those before `from` stay. */
+size_t stream_here(const struct front *F);
+void stream_release(struct front *F, size_t from);
 void stream_settle(struct front *F);
 bool diag_before(void *user);
 void stream_fill(struct front *F, size_t need);

@@ -139,9 +139,12 @@ static vec3 *parse_vec_list(struct front *F, size_t *n, const char *what)
 	expect(F, '{', what);
 	cnt = parse_count(F, what);
 	v = sa(F, (cnt + 1) * sizeof *v);
+	size_t from = stream_here(F);
 	for (i = 0; i < cnt; i++) {
 		v[i] = parse_vector(F);
 		optional_comma(F);
+		if ((i & 4095) == 4095)
+			stream_release(F, from); /* the tokens read so far may go */
 	}
 	expect(F, '}', what);
 	*n = cnt;
@@ -189,7 +192,10 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 			cnt = parse_count(F, "face_indices");
 			m->ntriangles = cnt;
 			m->tris = sa(F, (cnt + 1) * sizeof *m->tris);
+			size_t from = stream_here(F);
 			for (i = 0; i < cnt; i++) {
+				if ((i & 4095) == 4095)
+					stream_release(F, from); /* the tokens read so far may go */
 				struct src_loc fl = tloc(peek(F).t);
 				vec3 v = parse_vector(F);
 				struct mesh_tri *tr = &m->tris[i];

@@ -357,6 +357,50 @@ void stream_mark(struct front *F)
 	F->src.smark = m > STREAM_SLACK ? m - STREAM_SLACK : 0;
 }
 
+/* The lowest main-file token index the parser may still read: every
+ * reader of the main file, the pushed-back tokens, the lookahead, and
+ * where each running #while and #for of it jumps back to; SIZE_MAX when
+ * the main file is not streamed. */
+static size_t stream_low(const struct front *F)
+{
+	uintptr_t base = (uintptr_t)F->src.files[F->src.sfile].tok, a;
+	size_t m = SIZE_MAX;
+	int i;
+	if (!F->src.lxs)
+		return SIZE_MAX;
+	for (i = 0; i < F->st.nrd; i++) {
+		const struct reader *r = &F->st.rd[i];
+		if (r->kind == RD_FILE && r->file == F->src.sfile && r->pos < m)
+			m = r->pos;
+	}
+	for (i = 0; i <= F->st.npush; i++) {
+		a = (uintptr_t)(i < F->st.npush ? F->st.push[i].t : F->st.tv_last);
+		if (a >= base && (a - base) / sizeof(struct token) < m)
+			m = (a - base) / sizeof(struct token);
+	}
+	for (i = 0; i < F->dir.ncond; i++) {
+		const struct cond *c = &F->dir.cond[i];
+		const struct reader *r = &F->st.rd[c->reader];
+		if ((c->k == C_WHILE || c->k == C_FOR) && r->kind == RD_FILE && r->file == F->src.sfile &&
+		    c->pos < m)
+			m = c->pos;
+	}
+	return m;
+}
+
+size_t stream_here(const struct front *F)
+{
+	return stream_low(F);
+}
+
+void stream_release(struct front *F, size_t from)
+{
+	size_t m = stream_low(F);
+	if (m == SIZE_MAX || m < from + 2 * STREAM_SLACK)
+		return;
+	lex_stream_drop(F->src.lxs, from + STREAM_SLACK, m - STREAM_SLACK);
+}
+
 void stream_settle(struct front *F)
 {
 	const struct srcfile *f;

@@ -27,6 +27,7 @@ struct tokwin {
 	char *base;        /* in it, aligned to TW_STEP */
 	size_t size;       /* bytes from base */
 	size_t lo, hi;     /* [lo, hi): the mapped, writable bytes */
+	unsigned char *gone; /* per TW_STEP: dropped by tokwin_drop, inaccessible */
 };
 
 struct tokwin *tokwin_new(size_t maxtok)
@@ -47,6 +48,7 @@ struct tokwin *tokwin_new(size_t maxtok)
 	w->base = (char *)p + (TW_STEP - (uintptr_t)p % TW_STEP) % TW_STEP;
 	w->size = bytes;
 	w->lo = w->hi = 0;
+	w->gone = xcalloc(bytes / TW_STEP + 1, 1);
 	return w;
 }
 
@@ -63,6 +65,9 @@ size_t tokwin_grow(struct tokwin *w, size_t keep)
 	size_t dead = keep * sizeof(struct token) / TW_STEP * TW_STEP;
 	if (w->hi + TW_STEP > w->size)
 		oom_fail(); /* more tokens than bytes of text: cannot happen */
+	/* dropped steps below keep are inaccessible already: past them */
+	while (w->lo < w->hi && dead >= w->lo + TW_STEP && w->gone[w->lo / TW_STEP])
+		w->lo += TW_STEP;
 	if (dead >= w->lo + TW_STEP &&
 	    mremap(w->base + w->lo, TW_STEP, TW_STEP, MREMAP_MAYMOVE | MREMAP_FIXED, w->base + w->hi) !=
 		    MAP_FAILED) {
@@ -76,6 +81,27 @@ size_t tokwin_grow(struct tokwin *w, size_t keep)
 	}
 	w->hi += TW_STEP;
 	return w->hi / sizeof(struct token);
+}
+
+/* The steps wholly inside tokens [from, to) go, with their memory, and
+ * become inaccessible: a long data list (a mesh's vectors) has read past
+ * them for good, while the tokens of its statement before it stay. */
+void tokwin_drop(struct tokwin *w, size_t from, size_t to)
+{
+	size_t a = (from * sizeof(struct token) + TW_STEP - 1) / TW_STEP * TW_STEP;
+	size_t b = to * sizeof(struct token) / TW_STEP * TW_STEP;
+	if (a < w->lo)
+		a = w->lo;
+	if (b > w->hi)
+		b = w->hi;
+	for (; a + TW_STEP <= b; a += TW_STEP) {
+		if (w->gone[a / TW_STEP])
+			continue;
+		if (mmap(w->base + a, TW_STEP, PROT_NONE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE | MAP_FIXED,
+			 -1, 0) == MAP_FAILED)
+			oom_fail();
+		w->gone[a / TW_STEP] = 1;
+	}
 }
 
 char *lex_map_text(int fd, size_t len)
@@ -107,5 +133,6 @@ void tokwin_free(struct tokwin *w)
 	if (!w)
 		return;
 	munmap(w->map, w->map_size);
+	free(w->gone);
 	free(w);
 }
