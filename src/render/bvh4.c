@@ -17,7 +17,14 @@
 
 #include "math/roots.h"
 
-static inline double tri_test(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, double *b1, double *b2)
+/* the ray's part of the triangle test: its axes, kz the dominant one
+ * (kx, ky swapped when it runs down kz), and the shear */
+struct wray {
+	int kx, ky, kz;
+	double sx, sy, sz;
+};
+
+static inline void wray_init(struct wray *w, vec3 rd)
 {
 	double d[3] = { rd.x, rd.y, rd.z };
 	int kz = 0;
@@ -31,7 +38,19 @@ static inline double tri_test(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, doubl
 		kx = ky;
 		ky = tmp;
 	}
-	double sx = d[kx] / d[kz], sy = d[ky] / d[kz], sz = 1.0 / d[kz];
+	w->kx = kx;
+	w->ky = ky;
+	w->kz = kz;
+	w->sx = d[kx] / d[kz];
+	w->sy = d[ky] / d[kz];
+	w->sz = 1.0 / d[kz];
+}
+
+static inline double tri_test(const struct wray *w, vec3 p0, vec3 p1, vec3 p2, vec3 ro, double *b1,
+			      double *b2)
+{
+	int kx = w->kx, ky = w->ky, kz = w->kz;
+	double sx = w->sx, sy = w->sy, sz = w->sz;
 	vec3 A = v3_sub(p0, ro), B = v3_sub(p1, ro), C = v3_sub(p2, ro);
 	double Akz = v3_comp(A, kz), Bkz = v3_comp(B, kz), Ckz = v3_comp(C, kz);
 	double Ax = v3_comp(A, kx) - sx * Akz, Ay = v3_comp(A, ky) - sy * Akz;
@@ -61,7 +80,9 @@ static inline double tri_test(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, doubl
 
 double bvh4_tri(vec3 p0, vec3 p1, vec3 p2, vec3 ro, vec3 rd, double *b1, double *b2)
 {
-	return tri_test(p0, p1, p2, ro, rd, b1, b2);
+	struct wray w;
+	wray_init(&w, rd);
+	return tri_test(&w, p0, p1, p2, ro, b1, b2);
 }
 
 /* the ray as the node test reads it: near[a] the side of axis a whose
@@ -72,6 +93,7 @@ struct r4 {
 #endif
 	vec3 ro, rd, inv;
 	int near[3];
+	struct wray w;
 };
 
 static void r4_init(struct r4 *r, vec3 ro, vec3 rd)
@@ -79,6 +101,7 @@ static void r4_init(struct r4 *r, vec3 ro, vec3 rd)
 	r->ro = ro;
 	r->rd = rd;
 	/* shape.h's shape_inv_dir */
+	wray_init(&r->w, rd);
 	r->inv = v3(1.0 / (rd.x != 0 ? rd.x : DBL_MIN), 1.0 / (rd.y != 0 ? rd.y : DBL_MIN),
 		    1.0 / (rd.z != 0 ? rd.z : DBL_MIN));
 	for (int a = 0; a < 3; a++) {
@@ -159,6 +182,32 @@ struct ent {
 static inline bool visit(const struct mesh4_node *nd, int mask, const double tn[4], struct ent *st,
 			 int *sp, struct ent *next)
 {
+	static const signed char low[16] = { -1, 0, 1, 0, 2, 0, 1, 0, 3, 0, 1, 0, 2, 0, 1, 0 };
+	if (mask == 0)
+		return false;
+	int k0 = low[mask], rest = mask & (mask - 1);
+	if (rest == 0) { /* one child: the common case deep in the tree */
+		next->ref = nd->ref[k0];
+		next->cnt = nd->cnt[k0];
+		next->tn = tn[k0];
+		return true;
+	}
+	if ((rest & (rest - 1)) == 0 && *sp < STACK) { /* two: the far one waits */
+		int k1 = low[rest];
+		if (tn[k1] < tn[k0]) {
+			int k = k0;
+			k0 = k1;
+			k1 = k;
+		}
+		st[*sp].ref = nd->ref[k1];
+		st[*sp].cnt = nd->cnt[k1];
+		st[*sp].tn = tn[k1];
+		(*sp)++;
+		next->ref = nd->ref[k0];
+		next->cnt = nd->cnt[k0];
+		next->tn = tn[k0];
+		return true;
+	}
 	struct ent e[4];
 	int n = 0;
 	for (int k = 0; k < 4; k++)
@@ -172,8 +221,6 @@ static inline bool visit(const struct mesh4_node *nd, int mask, const double tn[
 			}
 			e[j] = x;
 		}
-	if (n == 0)
-		return false;
 	for (int j = n - 1; j > 0 && *sp < STACK; j--)
 		st[(*sp)++] = e[j];
 	*next = e[0];
@@ -198,7 +245,7 @@ static inline bool leaf(const struct mesh4 *M, const vec3 *V, const struct r4 *r
 	for (uint32_t i = first; i < first + cnt; i++) {
 		const uint32_t *tv = M->tv[i];
 		double b1, b2;
-		double t = tri_test(V[tv[0]], V[tv[1]], V[tv[2]], r->ro, r->rd, &b1, &b2);
+		double t = tri_test(&r->w, V[tv[0]], V[tv[1]], V[tv[2]], r->ro, &b1, &b2);
 		if (!(t > tmin && t < q->best))
 			continue;
 		if (mode == 1) {
