@@ -460,7 +460,9 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			const struct rprim **slot = c->occ_slot;
 			struct nearest tm;
 			nearest_init(&tm, tmax);
-			if (slot && *slot && test_prim_any(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
+			/* not a mesh: a ray it misses would search it twice */
+			if (slot && *slot && !((*slot)->kind == RPRIM_OBJ && (*slot)->o->kind == SHAPE_MESH) &&
+			    test_prim_any(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
 				S.r = S.g = S.b = 0;
 				return S;
 			}
