@@ -194,8 +194,14 @@ static int best_split(const struct build *B, const struct bnode *nd, const float
 	uint32_t cnt[3][NBINS];
 	float sc[4] = { 0, 0, 0, 0 }, cm[4] = { clo[0], clo[1], clo[2], 0 };
 	bool act[3];
+	/* the axis along which the centres spread most (the first of equal
+	 * ones): the others seldom split better and would triple the work */
+	int wide = 0;
+	for (int a = 1; a < 3; a++)
+		if (chi[a] - clo[a] > chi[wide] - clo[wide])
+			wide = a;
 	for (int a = 0; a < 3; a++) {
-		act[a] = chi[a] > clo[a];
+		act[a] = a == wide && chi[a] > clo[a];
 		sc[a] = act[a] ? (float)nb / (chi[a] - clo[a]) : 0;
 		for (int b = 0; b < nb; b++) {
 			blo[a][b] = f4_set1(INFINITY);
@@ -209,11 +215,9 @@ static int best_split(const struct build *B, const struct bnode *nd, const float
 		f4 lo = f4_load(p->lo), hi = f4_load(p->hi);
 		int32_t bi[4];
 		f4_bins(f4_centre(lo, hi), cmin, s4, top, bi);
-		for (int a = 0; a < 3; a++) {
-			blo[a][bi[a]] = f4_min(blo[a][bi[a]], lo);
-			bhi[a][bi[a]] = f4_max(bhi[a][bi[a]], hi);
-			cnt[a][bi[a]]++;
-		}
+		blo[wide][bi[wide]] = f4_min(blo[wide][bi[wide]], lo);
+		bhi[wide][bi[wide]] = f4_max(bhi[wide][bi[wide]], hi);
+		cnt[wide][bi[wide]]++;
 	}
 	double best = (double)nd->count * half_area(nd->lo, nd->hi);
 	double base = COST_NODE * half_area(nd->lo, nd->hi);
@@ -276,48 +280,82 @@ static void range_bounds(const struct build *B, struct bnode *nd, float clo[3], 
 	}
 }
 
-/* prims of the node at or left of the split first; the left count (the
- * middle when the split does not divide them) */
-static uint32_t partition(struct build *B, const struct bnode *nd, const float clo[3],
-			  const float chi[3], int axis, int bin)
+/* the centres' bounds of a node (twice the centres: lo + hi) */
+struct cbox {
+	float lo[3], hi[3];
+};
+
+static void f4_out(f4 a, float out[3])
+{
+	float f[4];
+	f4_store(f, a);
+	for (int k = 0; k < 3; k++)
+		out[k] = f[k];
+}
+
+/* prims of the node at or left of the split first, L and R given their
+ * boxes and cl, cr their centres' bounds on the way (what range_bounds
+ * gives: min and max are exact in any order); the left count (the middle
+ * when the split does not divide them, and then no bounds) */
+static uint32_t partition(struct build *B, const struct bnode *nd, const struct cbox *cb, int axis,
+			  int bin, struct bnode *L, struct bnode *R, struct cbox *cl, struct cbox *cr)
 {
 	uint32_t n = nd->count;
 	if (axis < 0)
-		return n / 2;
+		return 0;
 	int nb = nbins_of(n);
-	float sc = (float)nb / (chi[axis] - clo[axis]);
+	float sc = (float)nb / (cb->hi[axis] - cb->lo[axis]), cmin = cb->lo[axis];
 	struct prim *p = B->p;
 	size_t i = nd->first, j = (size_t)nd->first + n;
+	f4 inf = f4_set1(INFINITY), ninf = f4_set1(-INFINITY);
+	f4 lbl = inf, lbh = ninf, lcl = inf, lch = ninf, rbl = inf, rbh = ninf, rcl = inf, rch = ninf;
 	while (i < j) {
-		if (bin_of(p[i].lo[axis] + p[i].hi[axis], clo[axis], sc, nb) <= bin) {
+		f4 lo = f4_load(p[i].lo), hi = f4_load(p[i].hi), c = f4_centre(lo, hi);
+		if (bin_of(p[i].lo[axis] + p[i].hi[axis], cmin, sc, nb) <= bin) {
+			lbl = f4_min(lbl, lo);
+			lbh = f4_max(lbh, hi);
+			lcl = f4_min(lcl, c);
+			lch = f4_max(lch, c);
 			i++;
 		} else {
+			rbl = f4_min(rbl, lo);
+			rbh = f4_max(rbh, hi);
+			rcl = f4_min(rcl, c);
+			rch = f4_max(rch, c);
 			struct prim t = p[--j];
 			p[j] = p[i];
 			p[i] = t;
 		}
 	}
 	uint32_t mid = (uint32_t)(i - nd->first);
-	return mid == 0 || mid == n ? n / 2 : mid;
+	if (mid == 0 || mid == n)
+		return 0;
+	f4_out(lbl, L->lo);
+	f4_out(lbh, L->hi);
+	f4_out(lcl, cl->lo);
+	f4_out(lch, cl->hi);
+	f4_out(rbl, R->lo);
+	f4_out(rbh, R->hi);
+	f4_out(rcl, cr->lo);
+	f4_out(rch, cr->hi);
+	return mid;
 }
 
-static void build_rec(struct build *B, size_t me, int depth)
+/* node me, whose box is set and whose centres' bounds are cb */
+static void build_rec(struct build *B, size_t me, int depth, struct cbox cb)
 {
 	struct bnode *nd = &B->nodes[me];
-	float clo[3], chi[3];
-	range_bounds(B, nd, clo, chi);
 	nd->left = nd->right = -1;
 	if (nd->count <= 1)
 		return;
 	int bin = 0, axis = -1;
 	if (depth < SAH_DEPTH) {
-		axis = best_split(B, nd, clo, chi, &bin);
+		axis = best_split(B, nd, cb.lo, cb.hi, &bin);
 		if (axis < 0 && nd->count <= MESH4_LEAF_MAX)
 			return;
 	} else if (nd->count <= 2) {
 		return;
 	}
-	uint32_t mid = partition(B, nd, clo, chi, axis, bin);
 	size_t l;
 #pragma omp atomic capture
 	{
@@ -325,21 +363,31 @@ static void build_rec(struct build *B, size_t me, int depth)
 		B->nnodes += 2;
 	}
 	struct bnode *L = &B->nodes[l], *R = &B->nodes[l + 1];
+	struct cbox cl, cr;
+	uint32_t mid = partition(B, nd, &cb, axis, bin, L, R, &cl, &cr);
 	L->first = nd->first;
-	L->count = mid;
 	R->first = nd->first + mid;
+	if (mid == 0) { /* halved by count: the halves' bounds afresh */
+		mid = nd->count / 2;
+		R->first = nd->first + mid;
+		L->count = mid;
+		R->count = nd->count - mid;
+		range_bounds(B, L, cl.lo, cl.hi);
+		range_bounds(B, R, cr.lo, cr.hi);
+	}
+	L->count = mid;
 	R->count = nd->count - mid;
 	nd->left = (int32_t)l;
 	nd->right = (int32_t)(l + 1);
 	if (depth < B->par_depth && nd->count >= PAR_MIN) {
-#pragma omp task firstprivate(B, l, depth)
-		build_rec(B, l, depth + 1);
-#pragma omp task firstprivate(B, l, depth)
-		build_rec(B, l + 1, depth + 1);
+#pragma omp task firstprivate(B, l, depth, cl)
+		build_rec(B, l, depth + 1, cl);
+#pragma omp task firstprivate(B, l, depth, cr)
+		build_rec(B, l + 1, depth + 1, cr);
 #pragma omp taskwait
 	} else {
-		build_rec(B, l, depth + 1);
-		build_rec(B, l + 1, depth + 1);
+		build_rec(B, l, depth + 1, cl);
+		build_rec(B, l + 1, depth + 1, cr);
 	}
 }
 
@@ -466,6 +514,8 @@ const struct mesh4 *mesh4_build(void *arena, const struct mesh_data *m, int thre
 	B.nodes[0].first = 0;
 	B.nodes[0].count = (uint32_t)n;
 	B.par_depth = 0;
+	struct cbox cb;
+	range_bounds(&B, &B.nodes[0], cb.lo, cb.hi);
 	if (threads > 1 && n >= 2 * PAR_MIN) {
 		B.par_depth = 1;
 		while ((1 << B.par_depth) < 4 * threads && B.par_depth < 8)
@@ -475,10 +525,10 @@ const struct mesh4 *mesh4_build(void *arena, const struct mesh_data *m, int thre
 		{
 			team_starting(false);
 #pragma omp single
-			build_rec(&B, 0, 0);
+			build_rec(&B, 0, 0, cb);
 		}
 	} else {
-		build_rec(&B, 0, 0);
+		build_rec(&B, 0, 0, cb);
 	}
 	struct mesh4 *M = arena_alloc(arena, sizeof *M);
 	/* at most one 4-wide node per inner binary node (and the root) */
