@@ -157,6 +157,7 @@ struct scene_object {
 	struct texture *interior_texture; /* NULL unless given */
 	struct interior *interior; /* NULL = default interior */
 	float rad_importance;     /* radiosity { importance }: 0 = the CSG parent's or the default */
+	float ph_density;         /* photons { target D }: D (flags OBJ_PH_TARGET) */
 	/* bounded_by, as written: no effect on strahl's picture; export
 	 * writes it back */
 	struct scene_object **bound;
@@ -252,6 +253,9 @@ struct light {
 	bool jitter, circular, orient, area_illumination;
 	bool media_interaction, media_attenuation;
 	struct scene_object *looks_like; /* may be NULL */
+	/* photons { } (front/photons.c): OBJ_PH_RFR_ON ... OBJ_PH_RFL_OFF */
+	unsigned ph_flags;
+	bool ph_area_light;
 };
 
 /* The camera after POV-Ray's fixed modifier order (scene_camera_finish()):
@@ -354,6 +358,8 @@ struct scene {
 	/* file table for src_loc.file */
 	size_t nfiles;
 	char **files;
+
+	struct photon_settings photons; /* off unless global_settings has photons { } */
 };
 
 /* POV-Ray's colours of checker (the first two) and hexagon (all three)

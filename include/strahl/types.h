@@ -239,6 +239,37 @@ enum object_flag {
 	OBJ_NO_SURFACE = 1u << 8,    /* a clipping object: an intersection's member
 	                              * that only limits, never shows (clipped_by) */
 	OBJ_NO_RADIOSITY = 1u << 9,  /* invisible to radiosity's sample rays */
+	/* photons { } of an object (front/photons.c), pushed down to a CSG's
+	 * members as POV-Ray does; the photon target's number (1 + its index
+	 * in struct rphotons, 0: none) in the bits from OBJ_PH_ID_SHIFT */
+	OBJ_PH_TARGET = 1u << 13,
+	OBJ_PH_RFR_ON = 1u << 14,
+	OBJ_PH_RFR_OFF = 1u << 15,
+	OBJ_PH_RFL_ON = 1u << 16,
+	OBJ_PH_RFL_OFF = 1u << 17,
+	OBJ_PH_PASS = 1u << 18,      /* pass_through */
+	OBJ_PH_NO_COLLECT = 1u << 19, /* collect off */
+};
+
+#define OBJ_PH_ID_SHIFT 20
+#define OBJ_PH_ID_MAX 4095u
+#define OBJ_PH_ALL (OBJ_PH_TARGET | OBJ_PH_RFR_ON | OBJ_PH_RFR_OFF | OBJ_PH_RFL_ON | OBJ_PH_RFL_OFF | \
+		    OBJ_PH_PASS | OBJ_PH_NO_COLLECT | (OBJ_PH_ID_MAX << OBJ_PH_ID_SHIFT))
+
+/* global_settings { photons { } }: POV-Ray 3.7's settings and defaults
+ * (front/photons.c), on when the block is there */
+struct photon_settings {
+	bool on;
+	double spacing;          /* 1: surface separation (count: estimated from it) */
+	int count;               /* 0: spacing given */
+	int gather_min, gather_max; /* 20, 100 */
+	double jitter;           /* 0.4 */
+	int max_trace_level;     /* -1: the scene's */
+	double adc_bailout;      /* -1: the scene's */
+	double autostop;         /* 0.5 */
+	double expand_tol;       /* expand_thresholds 0.2, 35 */
+	int expand_min;
+	double radius, radius_mult; /* radius: -1 (estimated), 1 */
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */

@@ -202,6 +202,7 @@ static void compile_run(struct job *job)
 		s->objects = sa(F, (out.n + 1) * sizeof *s->objects);
 		if (out.n)
 			memcpy(s->objects, out.v, out.n * sizeof *out.v);
+		photons_scene_finish(s);
 		s->default_texture = tex_default(F, F->lang.cam_default.loc);
 		if (!F->lang.gamma_given) {
 			if (s->version >= 370 && s->version_given) {

@@ -191,7 +191,7 @@ enum feature_kind {
 	X(adc_bailout, GLOBAL, 1) \
 	X(ambient_light, GLOBAL, 1) \
 	X(irid_wavelength, GLOBAL, 1) \
-	X(photons, GLOBAL, 0) \
+	X(photons, GLOBAL, 1) \
 	X(radiosity, GLOBAL, 1) \
 	X(mm_per_unit, GLOBAL, 0) \
 	/* object modifiers */ \

@@ -480,8 +480,7 @@ void item_gs_photons(struct front *F, struct tv kw)
 		parse_radiosity_body(F, tloc(kw.t));
 		return;
 	}
-	warn_at(F, tloc(kw.t), "photons are not modelled by strahl; settings ignored");
-	skip_rest(F);
+	photons_global_body(F, tloc(kw.t));
 }
 
 /* ---- rainbow ---------------------------------------------------------------- */

@@ -880,11 +880,16 @@ void item_skip_block(struct front *F)
 	skip_rest(F);
 }
 
-/* photons { } (skipped) or radiosity { importance V } in an object */
+/* photons { } (front/photons.c) or radiosity { importance V } in an
+ * object or a light */
 void item_photons_rad(struct front *F, struct tv kw)
 {
 	if (tkw(kw) != KW_radiosity) {
-		skip_rest(F);
+		struct item_cur *pc = cur(F);
+		if (pc->v->l && !pc->v->o)
+			photons_light_body(F, pc->v->l);
+		else
+			photons_object_body(F, pc->o);
 		return;
 	}
 	double v = parse_rad_importance(F);

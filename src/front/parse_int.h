@@ -196,6 +196,14 @@ double parse_rad_importance(struct front *F);
 void skip_braces(struct front *F);
 void error_unsup(struct front *F, const struct unsup *u, struct src_loc use);
 
+/* photons.c: photons { } after its '{', through '}' (global_settings, an
+ * object (NULL: checked, dropped), a light); the targets numbered and the
+ * flags pushed down once the scene is read */
+void photons_global_body(struct front *F, struct src_loc l);
+void photons_object_body(struct front *F, struct scene_object *o);
+void photons_light_body(struct front *F, struct light *L);
+void photons_scene_finish(struct scene *s);
+
 /* xform.c */
 struct xform *xf_then(struct front *F, const struct xform *a, const struct xform *x);
 vec3 scale_vector(struct front *F, struct src_loc l);

@@ -403,6 +403,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	lower_sky(&L, sc);
 	lower_rainbows(&L, sc);
 	lower_settings(&L, sc);
+	lower_photons(&L, sc);
 	free(L.slots);
 	rf->map_depth = L.max_depth;
 	rf->bytes = arena_bytes(a);

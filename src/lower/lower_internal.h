@@ -70,4 +70,7 @@ const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_objec
 /* so lowered into a new robj; NULL: the object is dropped */
 struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in);
 
+/* ---- photons (lower_photons.c): rf->photons, after the objects and lights ---- */
+void lower_photons(struct lctx *L, const struct scene *sc);
+
 #endif

@@ -234,6 +234,26 @@ struct rlight {
 	int size1, size2, adaptive;
 	bool jitter, circular, orient;
 	bool media_interaction, media_attenuation;
+	/* photons (struct light's photons { }) */
+	unsigned ph_flags;   /* OBJ_PH_RFR_ON ... OBJ_PH_RFL_OFF */
+	bool ph_area;        /* photons { area_light } */
+};
+
+/* ---- photons (lower/lower_photons.c, render/photons.h) ---- */
+/* A photon target: a top-level object (or a member of a CSG that is not
+ * one) with photons { target }, its members carrying its number in their
+ * flags (OBJ_PH_ID_SHIFT); POV-Ray shoots at the sphere around its box. */
+struct rph_target {
+	unsigned id;          /* 1 + its index */
+	unsigned flags;       /* its own OBJ_PH_* flags */
+	double density;       /* target's spacing multiplier */
+	vec3 lo, hi;          /* centred-world bounds (huge when unbounded) */
+};
+
+struct rphotons {
+	struct photon_settings set; /* trace level and bailout resolved */
+	size_t ntargets;
+	struct rph_target *targets; /* in POV-Ray's search order */
 };
 
 /* A fog (strahl/scene.h struct fog) with its noise generator resolved. */
@@ -311,6 +331,8 @@ struct rform {
 	struct rrainbow *rainbows;   /* those that show something, in written order */
 	/* radiosity (render/radiosity.h): rad.on when the scene has it */
 	struct rad_settings rad;
+	/* photons: NULL when the scene has none (or no target) */
+	const struct rphotons *photons;
 };
 
 #endif

@@ -13,6 +13,7 @@
 #include "render/focal.h"
 #include "render/noise.h"
 #include "render/normal.h"
+#include "render/photons.h"
 #include "render/radiosity.h"
 #include "render/render_internal.h"
 #include "render/tables.h"
@@ -60,6 +61,7 @@ struct rctx {
 	bool blur;       /* focal blur: sample() goes through blur_sample() */
 	struct focal focal;
 	struct rad_shared *rad; /* radiosity (NULL: none) */
+	struct photon_map *ph;  /* photons (NULL: none) */
 };
 
 /* a d + b u + c r, normalised */
@@ -656,6 +658,7 @@ static void render_worker(void *arg, int thread)
 		rad_thread_init(&rt, Rp->rad);
 		tc.rad = &rt;
 	}
+	photons_thread_init(&tc, Rp->ph);
 	struct col5 *buf = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1) * sizeof *buf);
 	unsigned char *dn = xmalloc((size_t)(bs + 1) * (size_t)(bs + 1));
 	for (;;) {
@@ -695,6 +698,7 @@ static void render_worker(void *arg, int thread)
 	free(dn);
 	if (tc.rad)
 		rad_thread_release(&rt);
+	photons_thread_release(&tc);
 	trace_ctx_release(&tc);
 	pthread_mutex_lock(&T->lock);
 	T->st->rays_camera += tc.rays_camera;
@@ -769,7 +773,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	 * than pay: starting a team costs about a millisecond, and up to a
 	 * scheduler tick when the cores are busy; a picture under 128 x 128
 	 * renders faster than that on one core */
-	if ((long)R.W * R.H < 128L * 128 && !(rf->rad.on && oo.quality >= 9))
+	if ((long)R.W * R.H < 128L * 128 && !(rf->rad.on && oo.quality >= 9) && !rf->photons)
 		threads = 1;
 	if (threads > nblocks)
 		threads = (int)nblocks;
@@ -795,6 +799,8 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	T.stack = stack;
 	T.reserve = reserve;
 	pthread_mutex_init(&T.lock, NULL);
+	if (rf->photons && oo.quality >= 9)
+		R.ph = photons_build(rf, threads, T.stack, oo.quality);
 	if (rf->rad.on && oo.quality >= 9) {
 		/* the whole picture's pretrace, whatever the region: a part
 		 * rendered alone is that part of the whole */
@@ -805,6 +811,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	}
 	team_run(threads, T.stack, render_worker, &T);
 	rad_free(R.rad);
+	photons_free(R.ph);
 	pthread_mutex_destroy(&T.lock);
 	if (cancelled(&oo))
 		stop = true;

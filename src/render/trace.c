@@ -10,6 +10,7 @@
 #endif
 
 #include "render/normal.h"
+#include "render/photons.h"
 #include "render/pigment.h"
 #include "render/texture.h"
 #include "util/arena.h"
@@ -463,7 +464,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 		shape_normals(&h, Q, &ns, &ng);
 		bool back = v3_dot(ns, L) > 0;
 		const struct rtex *tx = hit_texture(&h, back);
-		if (tx->opaque) {
+		if (tx->opaque || (c->ph_collect && photons_block_shadow(h.obj->flags, c->ph_light))) {
 			S.r = S.g = S.b = 0;
 			return S;
 		}

@@ -66,6 +66,13 @@ struct tctx {
 	struct rad_thread *rad; /* radiosity's state (NULL: no radiosity) */
 	int rad_depth;          /* radiosity bounce of the ray (0: none) */
 	uint64_t stack_cuts; /* rays cut there (render_stats.stack_cuts) */
+	/* photons (render/photons.h): the map (NULL: none) and the gather's
+	 * scratch; while a shadow ray is traced, whether the lit surface
+	 * collects photons and the light's photon flags */
+	const struct photon_map *ph;
+	struct ph_gather *phg;
+	bool ph_collect;
+	unsigned ph_light;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);

@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "render/normal.h"
+#include "render/photons.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
 #include "render/texture.h"
@@ -340,6 +341,9 @@ struct shading {
 	/* radiosity: wanted here, and the ambient light found (front, back) */
 	bool rad, rad_done, rad_back_done;
 	double amb[3], amb_back[3];
+	/* photons: gathered at this hit (once, by the first layer), radius */
+	bool ph_done;
+	double ph_r;
 };
 
 /* the lights as seen from the hit (shared by the layers) */
@@ -359,8 +363,12 @@ static void shade_lights(struct shading *S)
 	 * from quality 8) */
 	if (S->bump)
 		allow_back = true;
-	for (size_t i = 0; i < rf->nlights; i++)
+	c->ph_collect = c->ph && !(S->o->flags & OBJ_PH_NO_COLLECT);
+	for (size_t i = 0; i < rf->nlights; i++) {
+		c->ph_light = rf->lights[i].ph_flags;
 		light_at(c, &rf->lights[i], S->P, S->Nl, S->Ng, S->ofs, allow_back, &la[i]);
+	}
+	c->ph_collect = false;
 }
 
 /* relative IOR for fresnel: entering n_obj / n_outside */
@@ -379,18 +387,17 @@ static double shade_nrel(const struct shade_in *si, const struct robj *o)
 
 /* one light's diffuse, highlights and iridescence on layer fin at the
  * normal Nb, added to E */
-static void layer_light(const struct shading *S, const struct finish *fin, size_t i, vec3 Nb,
-			double att, const double pcol[3], double E[3])
+static void layer_light(const struct shading *S, const struct finish *fin, const struct light_at *li,
+			size_t i, vec3 Nb, double att, const double pcol[3], double E[3])
 {
 	const struct rform *rf = S->c->rf;
-	const struct light_at *la = S->c->lights;
 	vec3 P = S->P, D = S->D;
-	vec3 L = la[i].L;
-	double Cl[3] = { la[i].r, la[i].g, la[i].b };
+	vec3 L = li->L;
+	double Cl[3] = { li->r, li->g, li->b };
 	double nd = v3_dot(Nb, L);
 	double acc[3] = { 0, 0, 0 };
 	/* behind the surface: diffuse_back only, unless double_illuminate */
-	bool backside = (S->bump ? nd < 1e-10 : la[i].back) && !S->dbl;
+	bool backside = (S->bump ? nd < 1e-10 : li->back) && !S->dbl;
 	if (backside && fin->diffuse_back == 0)
 		return;
 	double dif = backside ? fin->diffuse_back : fin->diffuse;
@@ -404,7 +411,7 @@ static void layer_light(const struct shading *S, const struct finish *fin, size_
 		for (int k = 0; k < 3; k++)
 			acc[k] += I * pcol[k] * Cl[k];
 	}
-	if (!la[i].shadowless && !backside && (fin->phong > 0 || fin->specular > 0) &&
+	if (!li->shadowless && !backside && (fin->phong > 0 || fin->specular > 0) &&
 	    S->si->type != RT_RADIOSITY) {
 		double mf = 1;
 		if (fin->metallic != 0)
@@ -442,6 +449,39 @@ static void layer_light(const struct shading *S, const struct finish *fin, size_
 	E[0] += acc[0];
 	E[1] += acc[1];
 	E[2] += acc[2];
+}
+
+/* the photons around the hit lighting layer fin as so many small lights
+ * (POV-Ray's ComputePhotonDiffuseLight), added to E */
+static TEX_COLD void shade_photons(struct shading *S, const struct finish *fin, vec3 Nb, double att,
+				   const double pcol[3], double E[3])
+{
+	struct tctx *c = S->c;
+	if (fin->diffuse == 0 && fin->diffuse_back == 0 && fin->specular == 0 && fin->phong == 0)
+		return;
+	if (!S->ph_done) {
+		S->ph_r = photons_gather_adaptive(c->ph, c->phg, S->P, Nb);
+		S->ph_done = true;
+	}
+	const struct ph_gather *g = c->phg;
+	double acc[3] = { 0, 0, 0 };
+	for (int j = 0; j < g->n; j++) {
+		const struct photon *p = g->p[j];
+		struct light_at la;
+		la.on = true;
+		la.shadowless = false;
+		la.L = photon_dir(p);
+		/* POV-Ray's lambertian compensation, at most tenfold */
+		double a = 1 / dclamp(v3_dot(S->Nl, la.L), 0.1, 1);
+		la.r = p->col[0] * a;
+		la.g = p->col[1] * a;
+		la.b = p->col[2] * a;
+		la.back = v3_dot(Nb, la.L) < 1e-10;
+		layer_light(S, fin, &la, (size_t)j, Nb, att, pcol, acc);
+	}
+	double k = 1 / (M_PI * S->ph_r * S->ph_r);
+	for (int i = 0; i < 3; i++)
+		E[i] += acc[i] * k;
 }
 
 /* layer l's reflectivity (rgb) for the cosine cos_b, and its weight */
@@ -548,7 +588,9 @@ static void shade_layer(struct shading *S, size_t l)
 		shade_radiosity(S, fin, pcol, att, Nb, E);
 	for (size_t i = 0; i < rf->nlights; i++)
 		if (S->c->lights[i].on)
-			layer_light(S, fin, i, Nb, att, pcol, E);
+			layer_light(S, fin, &S->c->lights[i], i, Nb, att, pcol, E);
+	if (S->c->ph && !(S->o->flags & OBJ_PH_NO_COLLECT))
+		shade_photons(S, fin, Nb, att, pcol, E);
 	S->res.r += S->fil[0] * E[0];
 	S->res.g += S->fil[1] * E[1];
 	S->res.b += S->fil[2] * E[2];
@@ -702,6 +744,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.dbl = (S.o->flags & OBJ_DOUBLE_ILLUMINATE) != 0;
 	S.bump = tx->has_normal && c->quality >= 8;
 	S.res = (struct col5){ 0, 0, 0, 0, 0 };
+	S.ph_done = false;
 	shade_lights(&S);
 	S.fil[0] = S.fil[1] = S.fil[2] = 1;
 	S.trans = 1;

@@ -1,0 +1,98 @@
+/* photons.h - POV-Ray 3.7's surface photon map: photons shot from the
+ * point, spot, cylinder and parallel lights at the photon targets,
+ * traced through their reflection and refraction and stored where they
+ * land (photons_shoot.c), a kd-tree over them and the adaptive gather of
+ * the shading (photons_map.c).
+ *
+ * Deterministic for any thread count: every (light, target) pair is cut
+ * into its rows of shooting directions (POV-Ray's theta steps), each row
+ * draws its jitter from a generator seeded by the pair and the row, the
+ * rows are shot in parallel into buffers of their own and the buffers
+ * are joined in row order (autostop applied to the rows in order, as
+ * POV-Ray stops), so the map, its tree and the picture are the same with
+ * 1 or N threads. */
+#ifndef STRAHL_RENDER_PHOTONS_H
+#define STRAHL_RENDER_PHOTONS_H
+
+#include <stdbool.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include "lower/rform.h"
+
+/* One stored photon: where it landed, its colour after POV-Ray's 4-byte
+ * RGBE rounding, and the direction back to where it came from, rounded
+ * to POV-Ray's two signed bytes. */
+struct photon {
+	vec3 pos;
+	float col[3];
+	signed char theta, phi;
+	unsigned char axis; /* the kd-tree's split axis at this node */
+};
+
+struct photon_map {
+	size_t n;
+	struct photon *p;    /* a balanced kd-tree: the median of [a, b] at (a + b) / 2 */
+	const struct rphotons *set;
+	double min_rad;      /* the first gather's radius */
+	double rad_step;     /* what each further step adds */
+	int nsteps;          /* POV-Ray's gatherNumSteps: 2 */
+	uint64_t shot;       /* photons shot (stats) */
+};
+
+/* The photons found around a point, nearest last out of a max-heap. */
+struct ph_gather {
+	int cap, n;
+	const struct photon **p;
+	double *d;           /* squared (flattened) distances */
+	const struct photon **p2; /* the adaptive gather's second buffer */
+	double *d2;
+	/* the query */
+	vec3 pt, nrm;
+	bool flatten;
+	double dmax, rmax;
+};
+
+struct tctx;
+
+/* Shoot and store the scene's photons (rf->photons non-NULL) with up to
+ * `threads` threads of `stack` bytes; never NULL. */
+struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality);
+void photons_free(struct photon_map *m);
+
+/* the map's tree over m->p[0 .. n-1] (photons_build calls it) */
+void photons_tree(struct photon *p, size_t n);
+/* gather at most g->cap photons within radius r of pt (flatten: squash
+ * the sphere to a disc around nrm, POV-Ray's way); the count; *rused: the
+ * radius of the farthest kept (r when fewer than cap were found) */
+int photons_gather(const struct photon_map *m, struct ph_gather *g, vec3 pt, double r, vec3 nrm,
+		   bool flatten, double *rused);
+/* POV-Ray's adaptive gather (gather min, expand_thresholds): the radius */
+double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm);
+/* POV-Ray's estimate of the first gather radius (setGatherOptions) */
+void photons_gather_options(struct photon_map *m);
+
+void ph_gather_init(struct ph_gather *g, int cap);
+void ph_gather_release(struct ph_gather *g);
+
+/* the unit vector towards the photon's source */
+vec3 photon_dir(const struct photon *p);
+/* POV-Ray's RGBE rounding of a photon's colour, in place */
+void photon_rgbe(float col[3]);
+void photon_set_dir(struct photon *p, vec3 d);
+
+/* the shading's per-thread state (render.c) */
+void photons_thread_init(struct tctx *c, const struct photon_map *m);
+void photons_thread_release(struct tctx *c);
+
+/* a shadow ray from a surface that collects photons, towards a light with
+ * photon flags lf, is stopped by a photon target that refracts that
+ * light's photons (POV-Ray's ComputeShadowColour: the light that came
+ * through it is in the photons) */
+static inline bool photons_block_shadow(unsigned of, unsigned lf)
+{
+	return (of & OBJ_PH_TARGET) && !(of & OBJ_PH_RFR_OFF) && !(lf & OBJ_PH_RFR_OFF) &&
+	       ((of & OBJ_PH_RFR_ON) || (lf & OBJ_PH_RFR_ON));
+}
+
+#endif
