@@ -250,8 +250,9 @@ static double metal_f(double cosang)
 	return dclamp(F, 0, 1);
 }
 
-/* a layer's reflectivity (the shading's rule) */
-static void reflectivity(const struct finish *fin, double nrel, double cos_b, const double pc[3], double rv[3])
+/* a layer's reflectivity (the shading's rule); the factor POV-Ray's
+ * ComputeReflectivity puts on the layer's weight */
+static double reflectivity(const struct finish *fin, double nrel, double cos_b, const double pc[3], double rv[3])
 {
 	const struct colour *mn = &fin->reflect_min, *mx = &fin->reflect_max;
 	double fr;
@@ -266,11 +267,14 @@ static void reflectivity(const struct finish *fin, double nrel, double cos_b, co
 	rv[0] = fr * mx->r + (1 - fr) * mn->r;
 	rv[1] = fr * mx->g + (1 - fr) * mn->g;
 	rv[2] = fr * mx->b + (1 - fr) * mn->b;
+	double wt = fin->reflect_fresnel ? max3(rv[0], rv[1], rv[2])
+				       : fmax(max3(mx->r, mx->g, mx->b), max3(mn->r, mn->g, mn->b));
 	if (fin->reflect_metallic != 0) {
 		double F = metal_f(cos_b);
 		for (int k = 0; k < 3; k++)
 			rv[k] *= 1 + fin->reflect_metallic * (1 - F) * (pc[k] - 1);
 	}
+	return wt;
 }
 
 static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
@@ -373,8 +377,7 @@ static void ph_surface(struct ph_path *s, const struct ph_hit *H, const struct r
 		Nlay[used] = Nb;
 		struct colour pc = pig_eval(ly->pig, Q);
 		double pcol[3] = { pc.r, pc.g, pc.b };
-		lw[used] = w * trans;
-		reflectivity(ly->fin, nrel, -v3_dot(H->D, Nb), pcol, refl[used]);
+		lw[used] = w * trans * reflectivity(ly->fin, nrel, -v3_dot(H->D, Nb), pcol, refl[used]);
 		fil[0] *= pc.r * pc.f + pc.t;
 		fil[1] *= pc.g * pc.f + pc.t;
 		fil[2] *= pc.b * pc.f + pc.t;

@@ -4,8 +4,8 @@
 # Checks tools/conformance/options.awk on made-up headers, then that every
 # tests/scenes/*.scene has a "// strahl:" first line and a "// features:"
 # second line, stays cheap (at most 320x240), avoids what POV-Ray does not
-# reproduce (jittered area lights, crand, photons, media; radiosity only
-# with its reason and 35 dB), holds
+# reproduce (jittered area lights, crand, photons, media; radiosity and
+# photons only with their reason and 35 dB), holds
 # jittered anti-aliasing to a real pixel limit, and that there are at least
 # 40 of them.
 set -u
@@ -60,13 +60,13 @@ for s in tests/scenes/*.scene; do
 		awk -v m="${mb:-0.5}" 'BEGIN { exit !(m >= 100) }'; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: jittered anti-aliasing with no pixel limit"; continue
 	fi
-	# radiosity: POV-Ray's own picture follows its thread timing, so a
-	# radiosity scene says "stochastic" on its features line, and why, and
-	# is held to 35 dB or more (issue #20)
+	# radiosity and photons: POV-Ray's own picture follows its thread
+	# timing or its random numbers, so such a scene says "stochastic" on
+	# its features line, and why, and is held to 35 dB or more (issue #20)
 	unrep='jitter|crand|photons|radiosity|media'
 	mp=$(sed -n '1s/.*min-psnr=\([0-9.]*\).*/\1/p' "$s")
 	if sed -n 2p "$s" | grep -q 'stochastic: ' && awk -v m="${mp:-40}" 'BEGIN { exit !(m >= 35) }'; then
-		unrep='jitter|crand|photons|media'
+		unrep='jitter|crand|media'
 	fi
 	if sed '1,2d; s|//.*||' "$s" | grep -q -w -E "$unrep"; then
 		nbad=$((nbad + 1)); echo "NOT OK: $name: uses a feature POV-Ray does not reproduce"; continue
