@@ -114,9 +114,7 @@ void photons_global_body(struct front *F, struct src_loc l)
 	if (p->gather_min > p->gather_max)
 		fail_at(F, l, "photons gather: the minimum must be less than the maximum");
 	if (p->count <= 0 && !(p->spacing > 0))
-		fail_at(F, l, "photons spacing must be greater than zero");
-	if (p->count < 0)
-		fail_at(F, l, "photons count must not be negative");
+		warn_at(F, l, "photons spacing %g is not positive: no photons are shot (as in POV-Ray)", p->spacing);
 }
 
 /* POV-Ray's CheckPassThru: pass_through and refraction exclude each other

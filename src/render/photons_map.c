@@ -225,47 +225,42 @@ static void gather_node(const struct photon_map *m, struct ph_gather *g, const s
 }
 
 /* the photons of [lo, hi] near g->pt, as POV-Ray's gatherPhotonsRec visits
- * them (the near side first), on a stack of ranges */
+ * them (the near side first), on a stack of ranges; a far side waits with
+ * its distance to the splitting plane, checked again when it is taken (the
+ * radius shrinks meanwhile) */
+struct range {
+	size_t a, b;
+	double dd; /* squared distance to the plane: 0 for a near side */
+};
+
 static void gather_rec(const struct photon_map *m, struct ph_gather *g, size_t lo, size_t hi)
 {
-	size_t st[2 * 128];
+	struct range st[128];
 	int top = 0;
-	st[0] = lo;
-	st[1] = hi;
-	top = 1;
+	st[top++] = (struct range){ lo, hi, 0 };
 	while (top) {
-		top--;
-		size_t a = st[2 * top], b = st[2 * top + 1];
+		struct range e = st[--top];
+		if (e.dd >= g->dmax)
+			continue;
+		size_t a = e.a, b = e.b;
 		size_t mid = a + (b - a) / 2;
 		const struct photon *ph = &m->p[mid];
 		gather_node(m, g, ph);
 		int ax = ph->axis;
 		double c = coord(ph, ax), q = ax == 0 ? g->pt.x : ax == 1 ? g->pt.y : g->pt.z;
-		bool lo_ok = mid > a && q - g->rmax < c;
-		bool hi_ok = mid < b && q + g->rmax > c;
+		double dd = (q - c) * (q - c);
+		bool has_lo = mid > a, has_hi = mid < b;
 		/* pushed far side first: the near side is taken next */
 		if (q - c < 0) {
-			if (hi_ok && top < 128) {
-				st[2 * top] = mid + 1;
-				st[2 * top + 1] = b;
-				top++;
-			}
-			if (lo_ok && top < 128) {
-				st[2 * top] = a;
-				st[2 * top + 1] = mid - 1;
-				top++;
-			}
+			if (has_hi && top < 128)
+				st[top++] = (struct range){ mid + 1, b, dd };
+			if (has_lo && top < 128)
+				st[top++] = (struct range){ a, mid - 1, 0 };
 		} else {
-			if (lo_ok && top < 128) {
-				st[2 * top] = a;
-				st[2 * top + 1] = mid - 1;
-				top++;
-			}
-			if (hi_ok && top < 128) {
-				st[2 * top] = mid + 1;
-				st[2 * top + 1] = b;
-				top++;
-			}
+			if (has_lo && top < 128)
+				st[top++] = (struct range){ a, mid - 1, dd };
+			if (has_hi && top < 128)
+				st[top++] = (struct range){ mid + 1, b, 0 };
 		}
 	}
 }
