@@ -55,9 +55,15 @@ struct ph_gather {
 
 struct tctx;
 
+/* the most photon directions one render shoots (each a photon, stored
+ * on every surface it reaches): about 20 million */
+#define PHOTONS_MAX_SHOT 20000000
+
 /* Shoot and store the scene's photons (rf->photons non-NULL) with up to
- * `threads` threads of `stack` bytes; never NULL. */
-struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality);
+ * `threads` threads of `stack` bytes; NULL (and the reason in err) when
+ * the spacing asks for more than PHOTONS_MAX_SHOT. */
+struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality, char *err,
+				 size_t errlen);
 void photons_free(struct photon_map *m);
 
 /* the map's tree over m->p[0 .. n-1] (photons_build calls it) */

@@ -7,6 +7,7 @@
 #include "render/photons.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -30,6 +31,7 @@ struct combo {
 	double rad, dist;
 	double spread, dtheta, maxtheta;
 	int nrows;
+	double nshots;        /* the directions its rows shoot (times the area grid) */
 	uint64_t seed;
 };
 
@@ -140,6 +142,15 @@ static void combo_angles(struct combo *cb, double spacing)
 	/* theta = r dtheta < maxtheta, as POV-Ray's loop counts */
 	while (cb->nrows > 0 && (cb->nrows - 1) * cb->dtheta >= cb->maxtheta)
 		cb->nrows--;
+	const struct rlight *al = cb->l;
+	double grid = al->area && al->ph_area && !cb->parallel ? (double)(al->size1 > 1 ? al->size1 : 1) *
+								(al->size2 > 1 ? al->size2 : 1) : 1;
+	cb->nshots = 0;
+	for (int r = 0; r < cb->nrows; r++) {
+		double th = r * cb->dtheta;
+		double dphi = th < PH_EPS ? 2 * M_PI : cb->parallel ? cb->dtheta / th : cb->dtheta / sin(th);
+		cb->nshots += ceil(2 * M_PI / dphi) * grid;
+	}
 }
 
 /* POV-Ray's computeAttenuation: spot and cylinder light falloff */
@@ -592,7 +603,8 @@ static void shoot_combo(struct photon_map *m, size_t *cap, const struct rform *r
 	}
 }
 
-struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality)
+struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality, char *err,
+				 size_t errlen)
 {
 	const struct rphotons *P = rf->photons;
 	struct photon_map *m = xcalloc(1, sizeof *m);
@@ -621,11 +633,22 @@ struct photon_map *photons_build(const struct rform *rf, int threads, size_t sta
 		if (est > 0)
 			set.spacing *= sqrt(est / set.count);
 	}
-	size_t cap = 0;
+	double total = 0;
 	for (size_t i = 0; i < k; i++) {
 		combo_angles(&cb[i], set.spacing);
-		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality);
+		total += cb[i].nshots;
 	}
+	if (total > PHOTONS_MAX_SHOT) {
+		if (err && errlen)
+			snprintf(err, errlen, "photons: spacing %g asks for %.3g photons, at most %.0f are shot "
+				 "(a larger spacing, or a smaller count)", set.spacing, total, (double)PHOTONS_MAX_SHOT);
+		free(cb);
+		free(m);
+		return NULL;
+	}
+	size_t cap = 0;
+	for (size_t i = 0; i < k; i++)
+		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality);
 	free(cb);
 	photons_tree(m->p, m->n);
 	photons_gather_options(m);

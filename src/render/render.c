@@ -799,8 +799,12 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	T.stack = stack;
 	T.reserve = reserve;
 	pthread_mutex_init(&T.lock, NULL);
-	if (rf->photons && oo.quality >= 9)
-		R.ph = photons_build(rf, threads, T.stack, oo.quality);
+	if (rf->photons && oo.quality >= 9 &&
+	    !(R.ph = photons_build(rf, threads, T.stack, oo.quality, err, errlen))) {
+		pthread_mutex_destroy(&T.lock);
+		focal_free(&R.focal);
+		return false;
+	}
 	if (rf->rad.on && oo.quality >= 9) {
 		/* the whole picture's pretrace, whatever the region: a part
 		 * rendered alone is that part of the whole */

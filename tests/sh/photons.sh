@@ -4,7 +4,8 @@
 # is black without photons); quality 8 (+Q8) turns them off, as in POV-Ray;
 # a photons block with no target changes nothing; collect off leaves the
 # floor without the caustic; the refusals and warnings by name, at their
-# place: media, load_file, save_file, gather min > max.
+# place: media, load_file, save_file, gather min > max; a spacing that asks
+# for more photons than strahl shoots.
 set -u
 T=$(mktemp -d)
 trap 'rm -rf "$T"' EXIT
@@ -64,5 +65,10 @@ sed 's/photons { spacing 0.02 }/photons { spacing 0.02 save_file "x.ph" }/' p.po
 "$STRAHL" render --quiet -W 8 -H 8 -o w.png w.pov 2> w.err || fail "save_file refused"
 grep -q "w.pov:2:.*'save_file' is not modelled" w.err || fail "save_file: no warning"
 [ -e x.ph ] && fail "save_file wrote a file"
+# a spacing that asks for too many photons: an error naming it, no picture
+sed 's/photons { spacing 0.02 }/photons { spacing 0.00001 }/' p.pov > big.pov
+"$STRAHL" render --quiet -W 8 -H 8 -o big.png big.pov 2> big.err && fail "a billion photons accepted"
+grep -q "photons: spacing 1e-05 asks for" big.err || fail "too many photons: no message"
+[ -e big.png ] && fail "too many photons: a picture was written"
 [ "$fails" -eq 0 ] && echo "photons: ok"
 [ "$fails" -eq 0 ]
