@@ -14,6 +14,7 @@
 #ifndef STRAHL_RENDER_PHOTONS_H
 #define STRAHL_RENDER_PHOTONS_H
 
+#include <signal.h>
 #include <stdbool.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -60,10 +61,11 @@ struct tctx;
 #define PHOTONS_MAX_SHOT 20000000
 
 /* Shoot and store the scene's photons (rf->photons non-NULL) with up to
- * `threads` threads of `stack` bytes; NULL (and the reason in err) when
+ * `threads` threads of `stack` bytes, stopping early once *cancel is set
+ * (the render then reports the cancel); NULL (and the reason in err) when
  * the spacing asks for more than PHOTONS_MAX_SHOT. */
-struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality, char *err,
-				 size_t errlen);
+struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality,
+				 volatile sig_atomic_t *cancel, char *err, size_t errlen);
 void photons_free(struct photon_map *m);
 
 /* the map's tree over m->p[0 .. n-1] (photons_build calls it) */

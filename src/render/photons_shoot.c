@@ -540,6 +540,7 @@ struct shoot_team {
 	const struct combo *cb;
 	const struct photon_settings *set;
 	int quality;
+	volatile sig_atomic_t *cancel;
 	int r0, r1;
 	int next;            /* atomic */
 	struct row_buf *rows; /* indexed r - r0 */
@@ -557,6 +558,8 @@ static void shoot_worker(void *arg, int thread)
 		r = T->next++;
 		if (r >= T->r1 - T->r0)
 			break;
+		if (T->cancel && *T->cancel)
+			continue;
 		shoot_row(&tc, T->cb, T->set, T->r0 + r, &T->rows[r]);
 	}
 	trace_ctx_release(&tc);
@@ -575,13 +578,16 @@ static void map_add(struct photon_map *m, size_t *cap, const struct row_buf *b)
 
 /* every row of pair cb, in chunks: autostop looks at the rows in order */
 static void shoot_combo(struct photon_map *m, size_t *cap, const struct rform *rf, const struct combo *cb,
-			const struct photon_settings *set, int threads, size_t stack, int quality)
+			const struct photon_settings *set, int threads, size_t stack, int quality,
+			volatile sig_atomic_t *cancel)
 {
 	bool hit_once = false;
 	int chunk = 8 * (threads > 0 ? threads : 1);
 	for (int r0 = 0; r0 < cb->nrows; r0 += chunk) {
 		int r1 = r0 + chunk < cb->nrows ? r0 + chunk : cb->nrows;
-		struct shoot_team T = { rf, cb, set, quality, r0, r1, 0, NULL };
+		if (cancel && *cancel)
+			return;
+		struct shoot_team T = { rf, cb, set, quality, cancel, r0, r1, 0, NULL };
 		T.rows = xcalloc((size_t)(r1 - r0), sizeof *T.rows);
 		int n = threads < r1 - r0 ? threads : r1 - r0;
 		team_run(n < 1 ? 1 : n, stack, shoot_worker, &T);
@@ -603,8 +609,8 @@ static void shoot_combo(struct photon_map *m, size_t *cap, const struct rform *r
 	}
 }
 
-struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality, char *err,
-				 size_t errlen)
+struct photon_map *photons_build(const struct rform *rf, int threads, size_t stack, int quality,
+				 volatile sig_atomic_t *cancel, char *err, size_t errlen)
 {
 	const struct rphotons *P = rf->photons;
 	struct photon_map *m = xcalloc(1, sizeof *m);
@@ -648,7 +654,7 @@ struct photon_map *photons_build(const struct rform *rf, int threads, size_t sta
 	}
 	size_t cap = 0;
 	for (size_t i = 0; i < k; i++)
-		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality);
+		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality, cancel);
 	free(cb);
 	photons_tree(m->p, m->n);
 	photons_gather_options(m);

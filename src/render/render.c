@@ -800,7 +800,7 @@ bool render_frame(const struct rform *rf, const struct render_opts *o, struct im
 	T.reserve = reserve;
 	pthread_mutex_init(&T.lock, NULL);
 	if (rf->photons && oo.quality >= 9 &&
-	    !(R.ph = photons_build(rf, threads, T.stack, oo.quality, err, errlen))) {
+	    !(R.ph = photons_build(rf, threads, T.stack, oo.quality, oo.cancel, err, errlen))) {
 		pthread_mutex_destroy(&T.lock);
 		focal_free(&R.focal);
 		return false;

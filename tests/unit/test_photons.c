@@ -236,8 +236,8 @@ static void shoot__scene__same_map_for_any_thread_count(void **st)
 	struct rform *rf = compile_lower(&r);
 	assert_non_null(rf->photons);
 	assert_int_equal(rf->photons->ntargets, 1);
-	struct photon_map *a = photons_build(rf, 1, 8u << 20, 9, NULL, 0);
-	struct photon_map *b = photons_build(rf, 3, 8u << 20, 9, NULL, 0);
+	struct photon_map *a = photons_build(rf, 1, 8u << 20, 9, NULL, NULL, 0);
+	struct photon_map *b = photons_build(rf, 3, 8u << 20, 9, NULL, NULL, 0);
 	assert_true(a->n > 1000);
 	assert_int_equal(a->n, b->n);
 	assert_memory_equal(a->p, b->p, a->n * sizeof *a->p);
