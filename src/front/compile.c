@@ -202,6 +202,7 @@ static void compile_run(struct job *job)
 		s->objects = sa(F, (out.n + 1) * sizeof *s->objects);
 		if (out.n)
 			memcpy(s->objects, out.v, out.n * sizeof *out.v);
+		photons_scene_finish(s);
 		if (F->err.diag.nerrors == 0)
 			check_uv_shapes(F, s); /* uvcheck.c */
 		s->default_texture = tex_default(F, F->lang.cam_default.loc);

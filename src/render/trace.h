@@ -77,6 +77,13 @@ struct tctx {
 	/* the interiors the ray that hit the point being lit was inside:
 	 * where its shadow rays start (NULL: none) */
 	const struct containers *shadow_cont;
+	/* photons (render/photons.h): the map (NULL: none) and the gather's
+	 * scratch; while a shadow ray is traced, whether the lit surface
+	 * collects photons and the light's photon flags */
+	const struct photon_map *ph;
+	struct ph_gather *phg;
+	bool ph_collect;
+	unsigned ph_light;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
