@@ -30,9 +30,12 @@ struct compile_limits {
 
 /* Parse-time answers the front end cannot give itself, as it may not
  * include lowering or the renderer: trace(), inside(), min_extent() and
- * max_extent() of an object, vturbulence().  The app layer fills them
+ * max_extent() of an object, vturbulence(), calls of functions that use
+ * noise or pigments.  The app layer fills them
  * (src/app/objquery.c); a NULL one refuses its built-in by name.  o is
  * the object as the scene graph holds it (its transform to world). */
+struct fn_code;
+
 struct compile_query {
 	void *user;
 	/* the nearest hit of the ray org + t dir (dir unit, t > 0) on o:
@@ -44,6 +47,11 @@ struct compile_query {
 	void (*bounds)(void *user, const struct scene_object *o, vec3 *lo, vec3 *hi);
 	/* POV-Ray's DTurbulence at p (noise generator independent) */
 	vec3 (*vturbulence)(void *user, vec3 p, int octaves, double omega, double lambda);
+	/* user function f (math/fnvm.h) at args, f needing the tracer (noise,
+	 * pigment or pattern functions): sc as read so far, noise_gen the
+	 * scene's noise generator now */
+	double (*function)(void *user, const struct scene *sc, const struct fn_code *f, int noise_gen,
+			   const double *args);
 };
 
 /* An image file the scene reads (image_map, bump_map, image_pattern,

@@ -15,4 +15,12 @@ struct rform;
 struct rform *lower_scene(const struct scene *sc, int threads);
 void lower_free(struct rform *rf);
 
+/* User function f alone as the tracer runs it (*out; its pigment and
+ * pattern functions' pigments lowered, in their own space, with noise
+ * generator noise_gen where they name none), for a call made while sc is
+ * read; free the form returned (it holds *out) with lower_free. */
+struct fn_code;
+struct rform *lower_function(const struct scene *sc, const struct fn_code *f, int noise_gen,
+			     const struct fn_code **out);
+
 #endif

@@ -5,6 +5,9 @@
  * The front end may not include lowering or the renderer; the app layer,
  * which includes everything, answers for it.
  *
+ * A function that uses noise, pigment or pattern functions is lowered
+ * alone (lower_function) the first time it is called, and kept.
+ *
  * trace() and inside() lower the single object (a scene of its own, the
  * camera at the origin, so that the render form's centred world is the
  * world) once per object and keep the form until the compilation ends.
@@ -26,7 +29,10 @@
 #include "lower/bounds.h"
 #include "lower/rform.h"
 #include "math/xform.h"
+#include "math/fnvm.h"
+#include "render/fnctx.h"
 #include "render/noise.h"
+#include "render/pigment.h"
 #include "render/shape.h"
 #include "render/tables.h"
 #include "strahl/lower.h"
@@ -179,6 +185,49 @@ static vec3 oq_vturb(void *user, vec3 p, int octaves, double omega, double lambd
 	t.omega = omega;
 	t.lambda = lambda;
 	return noise_dturbulence(p, &t);
+}
+
+/* ---- functions called while the scene is read ---------------------------- */
+
+#define OQ_FNS 32
+
+struct oq_fn {
+	const struct fn_code *key, *f;
+	int gen;
+	struct rform *rf;
+};
+
+static void oq_fn_clear(struct objquery *q)
+{
+	size_t i;
+	for (i = 0; i < q->nfn; i++)
+		lower_free(q->fn[i].rf);
+	q->nfn = 0;
+}
+
+static double oq_function(void *user, const struct scene *sc, const struct fn_code *f, int gen, const double *args)
+{
+	static const struct fn_pig_hook hook = { pig_eval };
+	struct objquery *q = user;
+	struct oq_fn *e = NULL;
+	struct fn_ctx cx;
+	size_t i;
+	render_tables_init(true);
+	for (i = 0; i < q->nfn && !e; i++)
+		if (q->fn[i].key == f && q->fn[i].gen == gen)
+			e = &q->fn[i];
+	if (!e) {
+		if (!q->fn && !(q->fn = calloc(OQ_FNS, sizeof *q->fn)))
+			abort();
+		if (q->nfn == OQ_FNS)
+			oq_fn_clear(q);
+		e = &q->fn[q->nfn++];
+		e->key = f;
+		e->gen = gen;
+		e->rf = lower_function(sc, f, gen, &e->f);
+	}
+	cx = render_fn_ctx(gen, &hook);
+	return fn_eval(e->f, args, &cx);
 }
 
 /* ---- POV-Ray's bounding boxes ------------------------------------------ */
@@ -538,11 +587,14 @@ void objquery_install(struct objquery *q, struct compile_opts *co)
 	co->query.inside = oq_inside;
 	co->query.bounds = oq_bounds;
 	co->query.vturbulence = oq_vturb;
+	co->query.function = oq_function;
 }
 
 void objquery_release(struct objquery *q, struct compile_opts *co)
 {
 	oq_clear(q);
+	oq_fn_clear(q);
+	free(q->fn);
 	free(q->e);
 	memset(q, 0, sizeof *q);
 	memset(&co->query, 0, sizeof co->query);

@@ -323,7 +323,7 @@ static void primary(struct fnc *c)
 		}
 		if (kw < 0 && t.val && t.val->k == V_FN) {
 			const struct fn_code *f = t.val->p;
-			if (f->pig) {
+			if (f->pig && !f->pat) {
 				pigment_call(c, f, l, t.t->u.name->s);
 				return;
 			}
@@ -559,6 +559,43 @@ static struct fn_code *pigment_function(struct fnc *c, struct tv kw, struct src_
 	return f;
 }
 
+/* function { pattern { ... } }: a function of x, y, z whose value is the
+ * pattern's (POV-Ray's f_pattern: warps, turbulence, transforms, frequency,
+ * phase and wave applied); the pattern starts from a fresh pigment, not
+ * the #default one, and has no colour map */
+static struct fn_code *pattern_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name,
+					const char **refused)
+{
+	struct front *F = c->F;
+	const struct unsup *u = NULL;
+	struct fn_code *f;
+	struct pigment *pig, *base = sa(F, sizeof *base);
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a pattern function takes no parameter list");
+	next(F);
+	expect(F, '{', "after 'pattern'");
+	base->kind = PAT_SOLID;
+	base->frequency = 1;
+	pig = parse_pigment_body(F, base, &u, tloc(kw.t));
+	expect(F, '}', "after the pattern of the function");
+	if (u) {
+		*refused = u->what;
+		return NULL;
+	}
+	if (pig->kind == PAT_SOLID || pig->kind == PAT_IMAGE || pig->kind == PAT_AVERAGE)
+		fail_at(F, tloc(kw.t), "a pattern function needs a pattern (bozo, gradient, function ...)");
+	for (int i = 0; i < 3; i++)
+		emit(c, FN_VAR, i, 1);
+	emit(c, FN_PIG, FN_PIG_PATTERN, -2);
+	c->noise = 1;
+	c->has_pig = 1;
+	f = finish(c, l, name);
+	((struct fn_ins *)f->ins)[3].u.f = f;
+	f->pig = pig;
+	f->pat = 1;
+	return f;
+}
+
 struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, const char *name,
 			       const char **refused)
 {
@@ -599,11 +636,14 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 		if (!params)
 			break;
 		return pigment_function(&c, t, l, name, refused);
-	case KW_pattern: case KW_transform: case KW_spline:
+	case KW_pattern:
 		if (!params)
 			break;
-		*refused = tkw(t) == KW_pattern ? "function { pattern { } } (a pattern function)"
-			 : tkw(t) == KW_transform ? "function { transform { } } (a transform function)"
+		return pattern_function(&c, t, l, name, refused);
+	case KW_transform: case KW_spline:
+		if (!params)
+			break;
+		*refused = tkw(t) == KW_transform ? "function { transform { } } (a transform function)"
 						  : "function { spline { } } (a spline function)";
 		skip_rest(F);
 		return NULL;
@@ -626,14 +666,19 @@ double call_function(struct front *F, struct tv id)
 	double args[FN_MAX_PARAMS];
 	struct src_loc l = tloc(id.t);
 	int i;
-	if (f->pig)
-		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
-			id.t->u.name->s);
-	if (f->has_pig)
-		fail_at(F, l, "function '%s' uses a pigment function: calling it while the scene is read is not supported by strahl",
-			id.t->u.name->s);
-	if (f->noise)
+	bool tracer = f->pig || f->has_pig || f->noise;
+	if (tracer && !F->opts->query.function) {
+		if (f->pig)
+			fail_at(F, l, "'%s' is a %s function: calling it while the scene is read is not supported by strahl",
+				id.t->u.name->s, f->pat ? "pattern" : "pigment");
+		if (f->has_pig)
+			fail_at(F, l, "function '%s' uses a pigment function: calling it while the scene is read is not supported by strahl",
+				id.t->u.name->s);
 		fail_at(F, l, "function '%s' uses noise (f_noise3d and the like): calling it while the scene is read is not supported by strahl",
+			id.t->u.name->s);
+	}
+	if (f->pig && !f->pat)
+		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
 			id.t->u.name->s);
 	expect(F, '(', "after the function's name (a call)");
 	for (i = 0; i < f->nparams; i++) {
@@ -649,5 +694,12 @@ double call_function(struct front *F, struct tv id)
 		expect(F, ')', "after the parameters of the function call");
 	}
 	F->st.events++;
+	if (tracer) {
+		/* the scene's noise generator as read so far (POV-Ray's default:
+		 * 2, 1 before version 3.5) */
+		int gen = F->scene->noise_generator >= 1 && F->scene->noise_generator <= 3 ? F->scene->noise_generator
+			: F->ev.version < 350 ? 1 : 2;
+		return F->opts->query.function(F->opts->query.user, F->scene, f, gen, args);
+	}
 	return fn_eval(f, args, NULL);
 }

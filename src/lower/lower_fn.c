@@ -3,10 +3,15 @@
  * copied, with its callees, so that each FN_PIG names a copy of the
  * pigment function whose pig is the render form's pigment (lowered in its
  * own space: the point goes in as the function receives it).  The others
- * are shared as the front end made them. */
+ * are shared as the front end made them.  lower_function does it for one
+ * function alone, for the calls made while the scene is read. */
 #include "lower/lower_fn.h"
 
+#include <stdlib.h>
 #include <string.h>
+
+#include "strahl/lower.h"
+#include "util/arena.h"
 
 #define MEMO 64
 
@@ -54,4 +59,25 @@ const struct fn_code *lower_fn(struct lctx *L, const struct fn_code *f)
 	struct memo m;
 	m.n = 0;
 	return reloc(L, f, &m);
+}
+
+struct rform *lower_function(const struct scene *sc, const struct fn_code *f, int noise_gen,
+			     const struct fn_code **out)
+{
+	struct arena *a = arena_new();
+	struct rform *rf = arena_alloc(a, sizeof *rf);
+	struct lctx L;
+	memset(rf, 0, sizeof *rf);
+	memset(&L, 0, sizeof L);
+	rf->arena = a;
+	L.rf = rf;
+	L.sc = sc;
+	L.a = a;
+	L.threads = 1;
+	L.noise_gen = noise_gen;
+	*out = lower_fn(&L, f);
+	free(L.slots);
+	rf->map_depth = L.max_depth;
+	rf->bytes = arena_bytes(a);
+	return rf;
 }

@@ -95,6 +95,12 @@ double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx)
 		case FN_PIG: {
 			double col[5] = { 0, 0, 0, 0, 0 };
 			sp -= 3;
+			if (i->a == FN_PIG_PATTERN) {
+				st[sp] = cx && cx->pattern && i->u.f->pig ? cx->pattern(i->u.f->pig, st + sp, cx->user)
+									  : 0.0;
+				sp++;
+				break;
+			}
 			if (cx && cx->pigment && i->u.f->pig)
 				cx->pigment(i->u.f->pig, st + sp, col, cx->user);
 			/* POV-Ray's grey weights */

@@ -33,9 +33,13 @@ enum fn_opcode {
 	FN_CALL,  /* a arguments on the stack: replaced by u.f applied to them */
 	FN_INT,   /* a arguments: replaced by internal function u.j[0] */
 	FN_PIG,   /* 3 arguments: replaced by component a (0..4 red ... transmit,
-	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment) */
+	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment),
+	           * or (a == FN_PIG_PATTERN) by pattern function u.f's value there
+	           * (fn_ctx.pattern) */
 	FN_RET
 };
+
+#define FN_PIG_PATTERN 6
 
 enum fn_math1 {
 	FM_SIN, FM_COS, FM_TAN, FM_ASIN, FM_ACOS, FM_ATAN, FM_SINH, FM_COSH, FM_TANH,
@@ -72,6 +76,8 @@ struct fn_code {
 	                     * pigment, the scene's until lowering puts the render
 	                     * form's in (fn_ctx.pigment reads it); else NULL */
 	int has_pig;        /* it or a callee has FN_PIG */
+	int pat;            /* pig is a pattern function's (function { pattern { } }):
+	                     * the value is its pattern's, not a colour */
 };
 
 /* What a function may need of the stages above: the noise of the tracer
@@ -83,6 +89,9 @@ struct fn_ctx {
 	int generator;      /* global_settings noise_generator (1..3) */
 	/* the colour (r, g, b, f, t) of pigment pig at p; NULL: black */
 	void (*pigment)(const void *pig, const double p[3], double out[5], const void *user);
+	/* the pattern value of pigment pig at p (its warps, turbulence,
+	 * frequency and wave applied); NULL: 0 */
+	double (*pattern)(const void *pig, const double p[3], const void *user);
 };
 
 /* the function's value at args[0 .. nparams) */

@@ -1,12 +1,13 @@
 /* fnctx.c - the tracer's side of user functions (fnctx.h): noise_value for
  * f_noise3d and its relatives, the pigment hook for pigment functions
- * (their pigments are lowered in their own space, so the point goes in as
- * the function receives it). */
+ * and pattern functions (their pigments are lowered in their own space,
+ * so the point goes in as the function receives it). */
 #include "render/fnctx.h"
 
 #include <math.h>
 
 #include "render/noise.h"
+#include "render/pigment.h"
 
 static double fn_noise(const double p[3], int gen, const void *user)
 {
@@ -25,6 +26,14 @@ static void fn_pigment(const void *pig, const double p[3], double out[5], const 
 	out[4] = c.t;
 }
 
+/* function { pattern { } }: POV-Ray's f_pattern, the warped point's
+ * pattern value with frequency, phase and wave */
+static double fn_pattern(const void *pig, const double p[3], const void *user)
+{
+	(void)user;
+	return pig_value(pig, v3(p[0], p[1], p[2]));
+}
+
 struct fn_ctx render_fn_ctx(int gen, const struct fn_pig_hook *hook)
 {
 	struct fn_ctx cx;
@@ -32,6 +41,7 @@ struct fn_ctx render_fn_ctx(int gen, const struct fn_pig_hook *hook)
 	cx.user = hook;
 	cx.generator = gen;
 	cx.pigment = hook ? fn_pigment : NULL;
+	cx.pattern = hook ? fn_pattern : NULL;
 	return cx;
 }
 

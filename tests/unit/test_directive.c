@@ -400,7 +400,7 @@ static void unsupported__feature_used__is_a_located_error_with_a_note(void **sta
 {
 	struct fx_run x;
 	(void)state;
-	fx_compile(&x, "#declare I = julia_fractal { <0.3, 0.2, 0, 0> }\n#declare F = function { pattern { bozo } }\n"
+	fx_compile(&x, "#declare I = julia_fractal { <0.3, 0.2, 0, 0> }\n#declare F = function { transform { scale 2 } }\n"
 		       "object { I }\njulia_fractal { }\n");
 	assert_false(x.ok);
 	assert_int_equal(x.r.nerrors, 2);

@@ -131,9 +131,30 @@ static void unmodelled_functions__are_refused_where_they_are_used(void **state)
 	assert_false(x.ok);
 	assert_true(fx_contains(&x, "'internal(0) ('f_algbr_cyl1' of functions.inc)' is not supported by strahl"));
 	fx_release(&x);
-	fx_compile(&x, "#declare P = function { pattern { bozo } }\n#declare F = function { P(x, y, z) }\n");
+	fx_compile(&x, "#declare P = function { transform { scale 2 } }\n#declare F = function { P(x, y, z) }\n");
 	assert_false(x.ok);
-	assert_true(fx_contains(&x, "'function { pattern { } } (a pattern function)' is not supported by strahl"));
+	assert_true(fx_contains(&x, "'function { transform { } } (a transform function)' is not supported by strahl"));
+	fx_release(&x);
+	/* a pattern function is a float function of x, y, z for the tracer */
+	fx_compile(&x, "#declare P = function { pattern { bozo scale 2 } }\n#declare F = function { P(x, y, z) * 2 }\n"
+		       "sphere { 0, 1 pigment { function { F(x, y, z) } } }\n");
+	assert_true(x.ok);
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pattern { bozo } }\n#declare A = P(1, 2, 3);\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "'P' is a pattern function: calling it while the scene is read is not supported"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pattern { bozo } }\n#declare F = function { P(x, y, z).red }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "'.' after a call of the float function 'P'"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function(a) { pattern { bozo } }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "a pattern function takes no parameter list"));
+	fx_release(&x);
+	fx_compile(&x, "#declare P = function { pattern { rgb 1 } }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "a pattern function needs a pattern"));
 	fx_release(&x);
 	/* a pigment function is for functions the tracer runs */
 	fx_compile(&x, "#declare P = function { pigment { rgb 1 } }\n#declare F = function { P(x, y, z).red }\n"
@@ -167,12 +188,18 @@ static void unmodelled_functions__are_refused_where_they_are_used(void **state)
 	fx_release(&x);
 }
 
+static double pattern_hook(const void *pig, const double p[3], const void *user)
+{
+	/* the pigment is the code's own (pig) and user the context's */
+	return pig == user ? p[0] * 100 + p[1] * 10 + p[2] + 0.5 : -1;
+}
+
 /* the interpreter on hand-made code: jumps of select, a loop, a call */
 static void interpreter__runs_hand_made_code(void **state)
 {
 	/* f(a) = select(a, 10, 20, 30): each branch jumps to the end */
 	struct fn_ins sel[9];
-	struct fn_code c = { sel, 9, 1, 1, 8, 0, "", NULL, 0 };
+	struct fn_code c = { sel, 9, 1, 1, 8, 0, "", NULL, 0, 0 };
 	double a;
 	int i;
 	(void)state;
@@ -195,7 +222,7 @@ static void interpreter__runs_hand_made_code(void **state)
 	{
 		/* g(a) = f(a) + 1 through FN_CALL, f(a) = a * 2 */
 		struct fn_ins fi[4], gi[5];
-		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f", NULL, 0 }, g = { gi, 5, 1, 1, 12, 0, "g", NULL, 0 };
+		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f", NULL, 0, 0 }, g = { gi, 5, 1, 1, 12, 0, "g", NULL, 0, 0 };
 		memset(fi, 0, sizeof fi);
 		memset(gi, 0, sizeof gi);
 		fi[0].op = FN_VAR; fi[0].a = 0;
@@ -210,6 +237,26 @@ static void interpreter__runs_hand_made_code(void **state)
 		a = 4;
 		assert_true(fn_eval(&g, &a, NULL) == 9);
 	}
+	{
+		/* FN_PIG_PATTERN: the context's pattern hook at (x, y, z); 0 without one */
+		struct fn_ins pi[5];
+		struct fn_code p = { pi, 5, 3, 3, 8, 1, "p", &p, 1, 1 };
+		struct fn_ctx cx;
+		double q[3] = { 1, 2, 3 };
+		memset(pi, 0, sizeof pi);
+		memset(&cx, 0, sizeof cx);
+		for (i = 0; i < 3; i++) {
+			pi[i].op = FN_VAR;
+			pi[i].a = i;
+		}
+		pi[3].op = FN_PIG; pi[3].a = FN_PIG_PATTERN; pi[3].u.f = &p;
+		pi[4].op = FN_RET;
+		assert_true(fn_eval(&p, q, NULL) == 0);
+		assert_true(fn_eval(&p, q, &cx) == 0);
+		cx.pattern = pattern_hook;
+		cx.user = &p;
+		assert_true(fn_eval(&p, q, &cx) == 123.5);
+	}
 }
 
 static void internal_table__names_and_counts_match_functions_inc(void **state)
@@ -222,7 +269,7 @@ static void internal_table__names_and_counts_match_functions_inc(void **state)
 	assert_int_equal(fn_internal_params(79), 0);
 	assert_int_equal(fn_internal_params(-1), 0);
 	assert_true(fn_internal_modelled(76));
-	assert_false(fn_internal_modelled(77)); /* f_pattern: pattern functions are refused */
+	assert_false(fn_internal_modelled(77)); /* f_pattern: only through function { pattern { } } */
 	assert_true(fn_internal_noise(59));
 }
 
