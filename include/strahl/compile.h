@@ -49,9 +49,10 @@ struct compile_query {
 	vec3 (*vturbulence)(void *user, vec3 p, int octaves, double omega, double lambda);
 	/* user function f (math/fnvm.h) at args, f needing the tracer (noise,
 	 * pigment or pattern functions): sc as read so far, noise_gen the
-	 * scene's noise generator now */
-	double (*function)(void *user, const struct scene *sc, const struct fn_code *f, int noise_gen,
-			   const double *args);
+	 * scene's noise generator now; out[0] the value, or for a pigment
+	 * function its colour r g b f t */
+	void (*function)(void *user, const struct scene *sc, const struct fn_code *f, int noise_gen,
+			 const double *args, double out[5]);
 };
 
 /* An image file the scene reads (image_map, bump_map, image_pattern,

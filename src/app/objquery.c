@@ -205,7 +205,8 @@ static void oq_fn_clear(struct objquery *q)
 	q->nfn = 0;
 }
 
-static double oq_function(void *user, const struct scene *sc, const struct fn_code *f, int gen, const double *args)
+static void oq_function(void *user, const struct scene *sc, const struct fn_code *f, int gen, const double *args,
+			double out[5])
 {
 	static const struct fn_pig_hook hook = { pig_eval };
 	struct objquery *q = user;
@@ -227,7 +228,12 @@ static double oq_function(void *user, const struct scene *sc, const struct fn_co
 		e->rf = lower_function(sc, f, gen, &e->f);
 	}
 	cx = render_fn_ctx(gen, &hook);
-	return fn_eval(e->f, args, &cx);
+	if (e->f->pig && !e->f->pat) {
+		/* a pigment function: its colour */
+		cx.pigment(e->f->pig, args, out, cx.user);
+		return;
+	}
+	out[0] = fn_eval(e->f, args, &cx);
 }
 
 /* ---- POV-Ray's bounding boxes ------------------------------------------ */

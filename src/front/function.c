@@ -695,11 +695,15 @@ double call_function(struct front *F, struct tv id)
 	}
 	F->st.events++;
 	if (tracer) {
-		/* the scene's noise generator as read so far (POV-Ray's default:
-		 * 2, 1 before version 3.5) */
-		int gen = F->scene->noise_generator >= 1 && F->scene->noise_generator <= 3 ? F->scene->noise_generator
-			: F->ev.version < 350 ? 1 : 2;
-		return F->opts->query.function(F->opts->query.user, F->scene, f, gen, args);
+		double out[5] = { 0, 0, 0, 0, 0 };
+		F->opts->query.function(F->opts->query.user, F->scene, f, front_noise_gen(F), args, out);
+		return out[0];
 	}
 	return fn_eval(f, args, NULL);
+}
+
+int front_noise_gen(const struct front *F)
+{
+	int g = F->scene->noise_generator;
+	return g >= 1 && g <= 3 ? g : F->ev.version < 350 ? 1 : 2;
 }

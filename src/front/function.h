@@ -22,6 +22,15 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
  * function's value. */
 double call_function(struct front *F, struct tv id);
 
+/* the scene's noise generator as read so far (global_settings
+ * noise_generator, else POV-Ray's default: 2, 1 before version 3.5) */
+int front_noise_gen(const struct front *F);
+
+/* After 'function' in place of an image file (at l): W, H { body }, the
+ * function image (fnimage.c); NULL: a refused function, marked in *u */
+struct unsup;
+const struct image_data *parse_function_image(struct front *F, struct src_loc l, const struct unsup **u);
+
 /* isosurface { function { } contained_by ... }: the head, after '{'
  * (isosurface.c); the modifiers are the grammar's */
 void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l);

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "front/function.h"
 #include "front/image.h"
 #include "front/parse_int.h"
 
@@ -115,15 +116,18 @@ static const struct image_data *keep(struct front *F, struct image_data *d)
 	return r;
 }
 
-/* The file spec: [TYPE] "file" [gamma G] [premultiplied B].  NULL after
- * marking a refused form (function images, iff, pot, tiff). */
+/* The file spec: [TYPE] "file" [gamma G] [premultiplied B], or a function
+ * image (function W, H { ... }, fnimage.c).  NULL after marking a refused
+ * form (iff, tiff, a refused function). */
 const struct image_data *parse_image_file(struct front *F, bool gamma_correct, const struct unsup **u)
 {
 	struct tv t = next(F);
 	struct src_loc l = tloc(t.t);
 	int type = tkw(t);
-	if (type == KW_function || type == KW_iff || type == KW_tiff) {
-		mark_unsup(F, u, type == KW_function ? "function image" : t.t->u.name->s, l);
+	if (type == KW_function)
+		return parse_function_image(F, l, u);
+	if (type == KW_iff || type == KW_tiff) {
+		mark_unsup(F, u, t.t->u.name->s, l);
 		return NULL;
 	}
 	if (!image_type_kw(type)) {
