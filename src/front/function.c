@@ -133,22 +133,19 @@ static void call_code(struct fnc *c, const struct fn_code *f, struct src_loc l, 
 	c->has_pig |= f->has_pig;
 }
 
-/* P(x, y, z).member of a pigment function: POV-Ray's member names */
-static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+/* ".member" after a call of a vector function: POV-Ray's member names,
+ * as the component (0..4; 5 gray) */
+static int member(struct fnc *c, const char *name, const char *what)
 {
 	static const struct { const char *s; int i; } members[] = {
 		{ "x", 0 }, { "u", 0 }, { "y", 1 }, { "v", 1 }, { "z", 2 }, { "t", 3 }, { "red", 0 },
 		{ "green", 1 }, { "blue", 2 }, { "filter", 3 }, { "transmit", 4 }, { "gray", 5 }, { "grey", 5 },
 	};
 	struct tv m;
-	int got, i, k = -1;
-	got = arguments(c, "after the function's name", l);
-	if (got != 3)
-		fail_at(c->F, l, "function '%s' takes 3 parameters, not %d", name, got);
+	int i, k = -1;
 	if (!accept_punct(c->F, '.'))
-		fail_at(c->F, tloc(peek(c->F).t),
-			"'%s' is a pigment function: its value is a colour, so a member ('.red', '.gray' ...) must follow",
-			name);
+		fail_at(c->F, tloc(peek(c->F).t), "'%s' is a %s, so a member ('%s' ...) must follow", name, what,
+			strncmp(what, "pigment", 7) == 0 ? ".red', '.gray" : ".x', '.y");
 	m = next(c->F);
 	if (m.t->kind == TK_WORD)
 		for (i = 0; i < (int)(sizeof members / sizeof members[0]); i++)
@@ -157,6 +154,27 @@ static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc 
 	if (k < 0)
 		fail_at(c->F, tloc(m.t), "invalid member: the members are x, y, z, t, u, v, red, green, blue, "
 			"filter, transmit, gray and grey");
+	return k;
+}
+
+/* S(t).member of a spline function */
+static void spline_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+{
+	int got = arguments(c, "after the function's name", l), i;
+	if (got != 1)
+		fail_at(c->F, l, "spline function '%s' takes 1 parameter, not %d", name, got);
+	i = emit(c, FN_SPL, member(c, name, "spline function: its value is a vector"), 0);
+	c->ins[i].u.f = f;
+}
+
+/* P(x, y, z).member of a pigment function */
+static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+{
+	int got, i, k;
+	got = arguments(c, "after the function's name", l);
+	if (got != 3)
+		fail_at(c->F, l, "function '%s' takes 3 parameters, not %d", name, got);
+	k = member(c, name, "pigment function: its value is a colour");
 	i = emit(c, FN_PIG, k, -2);
 	c->ins[i].u.f = f;
 	c->noise = 1;
@@ -325,6 +343,10 @@ static void primary(struct fnc *c)
 			const struct fn_code *f = t.val->p;
 			if (f->pig && !f->pat) {
 				pigment_call(c, f, l, t.t->u.name->s);
+				return;
+			}
+			if (f->spl) {
+				spline_call(c, f, l, t.t->u.name->s);
 				return;
 			}
 			call_code(c, f, l, t.t->u.name->s);
@@ -596,6 +618,35 @@ static struct fn_code *pattern_function(struct fnc *c, struct tv kw, struct src_
 	return f;
 }
 
+static int spline_at(const void *s, double t, int kind, double out[5])
+{
+	return vspline_eval(s, t, kind, out);
+}
+
+/* function { spline { ... } }: a vector function of one parameter, the
+ * spline's value there (used as S(t).x ... in functions) */
+static struct fn_code *spline_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name)
+{
+	struct front *F = c->F;
+	struct fn_code *f;
+	struct vspline *s;
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a spline function takes no parameter list");
+	next(F);
+	expect(F, '{', "after 'spline'");
+	s = parse_spline_body(F, tloc(kw.t));
+	expect(F, '}', "after the spline of the function");
+	c->np = 1;
+	c->nvars = 1;
+	emit(c, FN_VAR, 0, 1);
+	emit(c, FN_SPL, 0, 0);
+	f = finish(c, l, name);
+	((struct fn_ins *)f->ins)[1].u.f = f;
+	f->spl = s;
+	f->spl_eval = spline_at;
+	return f;
+}
+
 struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, const char *name,
 			       const char **refused)
 {
@@ -640,11 +691,14 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 		if (!params)
 			break;
 		return pattern_function(&c, t, l, name, refused);
-	case KW_transform: case KW_spline:
+	case KW_spline:
 		if (!params)
 			break;
-		*refused = tkw(t) == KW_transform ? "function { transform { } } (a transform function)"
-						  : "function { spline { } } (a spline function)";
+		return spline_function(&c, t, l, name);
+	case KW_transform:
+		if (!params)
+			break;
+		*refused = "function { transform { } } (a transform function)";
 		skip_rest(F);
 		return NULL;
 	default:
@@ -660,7 +714,7 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 	return finish(&c, l, name);
 }
 
-double call_function(struct front *F, struct tv id)
+int call_function(struct front *F, struct tv id, double out[5])
 {
 	const struct fn_code *f = id.val->p;
 	double args[FN_MAX_PARAMS];
@@ -694,12 +748,14 @@ double call_function(struct front *F, struct tv id)
 		expect(F, ')', "after the parameters of the function call");
 	}
 	F->st.events++;
-	if (tracer) {
-		double out[5] = { 0, 0, 0, 0, 0 };
+	memset(out, 0, 5 * sizeof *out);
+	if (f->spl)
+		return f->spl_eval(f->spl, args[0], -1, out);
+	if (tracer)
 		F->opts->query.function(F->opts->query.user, F->scene, f, front_noise_gen(F), args, out);
-		return out[0];
-	}
-	return fn_eval(f, args, NULL);
+	else
+		out[0] = fn_eval(f, args, NULL);
+	return 1;
 }
 
 int front_noise_gen(const struct front *F)

@@ -19,8 +19,9 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 			       const char **refused);
 
 /* After the name of a function (id, bound to a V_FN): ( args ), the
- * function's value. */
-double call_function(struct front *F, struct tv id);
+ * function's value in out[0], or a spline function's in out[0 .. n);
+ * returns n (1 for a float function) */
+int call_function(struct front *F, struct tv id, double out[5]);
 
 /* the scene's noise generator as read so far (global_settings
  * noise_generator, else POV-Ray's default: 2, 1 before version 3.5) */

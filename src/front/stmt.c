@@ -128,7 +128,7 @@ static int scn_class_word(struct tv t)
 		if (!t.val)
 			return SC_UNDECL;
 		switch (t.val->k) {
-		case V_NUM: case V_SPLINE: return SC_VAL; /* a spline: S(t) */
+		case V_NUM: case V_SPLINE: case V_FN: return SC_VAL; /* a spline: S(t); a function: F(...) */
 		case V_STR: return SC_STR;
 		case V_OBJ: return SC_ID_OBJ;
 		case V_XF: return SC_ID_XF;

@@ -79,20 +79,22 @@ static struct ast *leaf(struct front *F, enum ast_kind k, const struct token *t,
 	return n;
 }
 
-/* F(a, b ...) of a user function: its value, as a number the grammar
+/* F(a, b ...) of a user function: its value (a vector for a spline
+ * function), as a number the grammar
  * takes (the arguments are parses of their own, inside this one) */
 static int lex_call(struct front *F, struct tv t, SDL_STYPE *lval)
 {
 	struct tv last = F->ex.yy_last, prev = F->ex.yy_prev;
 	int paren = F->ex.yy_paren;
-	double v = call_function(F, t);
+	double v[5];
+	int nv = call_function(F, t, v);
 	struct ast *n;
 	F->ex.yy_last = last;
 	F->ex.yy_prev = prev;
 	F->ex.yy_paren = paren;
 	n = lval->n = leaf(F, AST_NUM, t.t, NULL);
-	n->n = 1;
-	n->v[0] = v;
+	n->n = nv;
+	memcpy(n->v, v, sizeof n->v);
 	return NUMBER;
 }
 

@@ -108,6 +108,14 @@ double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx)
 			sp++;
 			break;
 		}
+		case FN_SPL: {
+			double v[5] = { 0, 0, 0, 0, 0 };
+			const struct fn_code *f = i->u.f;
+			if (f->spl && f->spl_eval)
+				f->spl_eval(f->spl, st[sp - 1], -1, v);
+			st[sp - 1] = i->a == 5 ? 0.297 * v[0] + 0.589 * v[1] + 0.114 * v[2] : v[i->a];
+			break;
+		}
 		default: /* FN_RET */
 			return st[sp - 1];
 		}

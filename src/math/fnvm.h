@@ -36,6 +36,8 @@ enum fn_opcode {
 	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment),
 	           * or (a == FN_PIG_PATTERN) by pattern function u.f's value there
 	           * (fn_ctx.pattern) */
+	FN_SPL,   /* 1 argument t: replaced by component a (0..4; 5 gray) of
+	           * spline function u.f's value at t (u.f->spl_eval) */
 	FN_RET
 };
 
@@ -78,6 +80,11 @@ struct fn_code {
 	int has_pig;        /* it or a callee has FN_PIG */
 	int pat;            /* pig is a pattern function's (function { pattern { } }):
 	                     * the value is its pattern's, not a colour */
+	/* a spline function (function { spline { } }): its spline and the
+	 * evaluator the front end gives it (out[0..4], the spline's terms
+	 * returned; kind < 0: the spline's own); else NULL */
+	const void *spl;
+	int (*spl_eval)(const void *spl, double t, int kind, double out[5]);
 };
 
 /* What a function may need of the stages above: the noise of the tracer

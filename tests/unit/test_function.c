@@ -2,6 +2,7 @@
  * src/math/fnintern.c): values against POV-Ray 3.7's for the same calls
  * (povray, #debug with str(v, 0, 6)), the function syntax's rules, and the
  * refusals of what strahl does not model. */
+#include <math.h>
 #include <setjmp.h>
 #include <stdarg.h>
 #include <stddef.h>
@@ -73,6 +74,35 @@ static void internal_functions__give_povrays_values(void **state)
 				"-10.000000\n0.090046\n-0.809470\n1.064000\n-0.085600\n-0.403800\n0.060000\n0.329400\n"));
 	assert_true(fx_debug_is(G37 "#include \"math.inc\"\n" DBG("sind(30)") DBG("even(4)") DBG("clamp(5,0,3)") OBJ,
 				"0.500000\n1.000000\n2.000000\n"));
+}
+
+static void spline_functions__give_povrays_values(void **state)
+{
+	struct fx_run x;
+	(void)state;
+	/* values printed by POV-Ray 3.7 */
+	assert_true(fx_debug_is("#declare S = function { spline { linear_spline 0, <0,0,0>, 1, <1,2,3> } }\n"
+				"#declare F = function { S(x).y + S(x).z*10 + S(x).x*100 }\n" DBG("F(0.5, 0, 0)")
+				"#declare V = S(0.25);\n" DBG("V.x + V.y * 10 + V.z * 100") OBJ, "66.000000\n80.250000\n"));
+	assert_true(fx_debug_is("#declare S2 = function { spline { natural_spline 0, <0,0>, 0.5, <1,5>, 1, <1,2>, 2, <3,1> } }\n"
+				"#declare G = function { S2(x).v + S2(x).u*10 }\n" DBG("G(0.7, 0, 0)") DBG("G(-1, 0, 0)")
+				DBG("G(3, 0, 0)") OBJ, "14.818435\n0.000000\n31.000000\n"));
+	assert_true(fx_debug_is("#declare S5 = function { spline { cubic_spline 0, <0,0,0,0,0>, 1, <1,2,3,4,5>, "
+				"2, <2,3,4,5,6>, 3, <0,0,0,0,0> } }\n"
+				"#declare H = function { S5(x).t + S5(x).transmit*10 + S5(x).filter * 100 + S5(x).red * 1000 "
+				"+ S5(x).gray*10000 }\n" DBG("H(1.5, 0, 0)") OBJ, "28326.937500\n"));
+	fx_compile(&x, "#declare S = function { spline { linear_spline 0, 1, 1, 2 } }\n#declare F = function { S(x) }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "'S' is a spline function: its value is a vector, so a member ('.x', '.y' ...) must follow"));
+	fx_release(&x);
+	fx_compile(&x, "#declare S = function { spline { linear_spline 0, 1, 1, 2 } }\n#declare F = function { S(x, y).x }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "spline function 'S' takes 1 parameter, not 2"));
+	fx_release(&x);
+	fx_compile(&x, "#declare S = function(a) { spline { linear_spline 0, 1, 1, 2 } }\n");
+	assert_false(x.ok);
+	assert_true(fx_contains(&x, "a spline function takes no parameter list"));
+	fx_release(&x);
 }
 
 static void wrong_parameter_count__is_an_error(void **state)
@@ -194,12 +224,20 @@ static double pattern_hook(const void *pig, const double p[3], const void *user)
 	return pig == user ? p[0] * 100 + p[1] * 10 + p[2] + 0.5 : -1;
 }
 
+static int spline_hook(const void *spl, double t, int kind, double out[5])
+{
+	int i;
+	for (i = 0; i < 5; i++)
+		out[i] = spl && kind < 0 ? t * (i + 1) : -1;
+	return 5;
+}
+
 /* the interpreter on hand-made code: jumps of select, a loop, a call */
 static void interpreter__runs_hand_made_code(void **state)
 {
 	/* f(a) = select(a, 10, 20, 30): each branch jumps to the end */
 	struct fn_ins sel[9];
-	struct fn_code c = { sel, 9, 1, 1, 8, 0, "", NULL, 0, 0 };
+	struct fn_code c = { sel, 9, 1, 1, 8, 0, "", NULL, 0, 0, NULL, NULL };
 	double a;
 	int i;
 	(void)state;
@@ -222,7 +260,7 @@ static void interpreter__runs_hand_made_code(void **state)
 	{
 		/* g(a) = f(a) + 1 through FN_CALL, f(a) = a * 2 */
 		struct fn_ins fi[4], gi[5];
-		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f", NULL, 0, 0 }, g = { gi, 5, 1, 1, 12, 0, "g", NULL, 0, 0 };
+		struct fn_code f = { fi, 4, 1, 1, 4, 0, "f", NULL, 0, 0, NULL, NULL }, g = { gi, 5, 1, 1, 12, 0, "g", NULL, 0, 0, NULL, NULL };
 		memset(fi, 0, sizeof fi);
 		memset(gi, 0, sizeof gi);
 		fi[0].op = FN_VAR; fi[0].a = 0;
@@ -240,7 +278,7 @@ static void interpreter__runs_hand_made_code(void **state)
 	{
 		/* FN_PIG_PATTERN: the context's pattern hook at (x, y, z); 0 without one */
 		struct fn_ins pi[5];
-		struct fn_code p = { pi, 5, 3, 3, 8, 1, "p", &p, 1, 1 };
+		struct fn_code p = { pi, 5, 3, 3, 8, 1, "p", &p, 1, 1, NULL, NULL };
 		struct fn_ctx cx;
 		double q[3] = { 1, 2, 3 };
 		memset(pi, 0, sizeof pi);
@@ -256,6 +294,21 @@ static void interpreter__runs_hand_made_code(void **state)
 		cx.pattern = pattern_hook;
 		cx.user = &p;
 		assert_true(fn_eval(&p, q, &cx) == 123.5);
+	}
+	{
+		/* FN_SPL: component a (5: grey) of the code's spline through its evaluator */
+		struct fn_ins si[3];
+		struct fn_code s = { si, 3, 1, 1, 4, 0, "s", NULL, 0, 0, &s, spline_hook };
+		memset(si, 0, sizeof si);
+		si[0].op = FN_VAR;
+		si[1].op = FN_SPL; si[1].a = 2; si[1].u.f = &s;
+		si[2].op = FN_RET;
+		a = 2;
+		assert_true(fn_eval(&s, &a, NULL) == 6);
+		si[1].a = 5;
+		assert_true(fabs(fn_eval(&s, &a, NULL) - (0.297 * 2 + 0.589 * 4 + 0.114 * 6)) < 1e-12);
+		s.spl_eval = NULL;
+		assert_true(fn_eval(&s, &a, NULL) == 0);
 	}
 }
 
@@ -280,6 +333,7 @@ int main(void)
 		cmocka_unit_test(parameters__x_u_and_y_v_are_aliases_and_missing_ones_are_0),
 		cmocka_unit_test(declared_floats__are_taken_when_the_function_is_read),
 		cmocka_unit_test(calls__of_other_functions_and_copies),
+		cmocka_unit_test(spline_functions__give_povrays_values),
 		cmocka_unit_test(internal_functions__give_povrays_values),
 		cmocka_unit_test(wrong_parameter_count__is_an_error),
 		cmocka_unit_test(function_syntax__refuses_what_povray_refuses),
