@@ -1,9 +1,11 @@
 /* fnintern.c - the internal functions of POV-Ray's functions.inc
  * (internal(N), the f_* names): their parameter counts for every N POV-Ray
- * 3.7 has, and the values of those strahl models (the others are refused
- * by name when a function uses them).  p[0..2] are x, y, z; P(i) is the
+ * 3.7 has, and their values (these here, the algebraic surfaces and the
+ * other shapes in fnintern2.c); f_pattern (77) exists only through
+ * function { pattern { } } and is refused by name as internal(77).  p[0..2] are x, y, z; P(i) is the
  * i-th extra parameter, as functions.inc documents them. */
 #include "math/fnvm.h"
+#include "math/fnintern_int.h"
 
 #include <math.h>
 #include <stddef.h>
@@ -300,82 +302,82 @@ static const struct {
 	int nparams;
 	fn_intern_fn f;
 } table[FN_NINTERNAL] = {
-	{ "f_algbr_cyl1", 8, NULL }, /* 0 */
-	{ "f_algbr_cyl2", 8, NULL }, /* 1 */
-	{ "f_algbr_cyl3", 8, NULL }, /* 2 */
-	{ "f_algbr_cyl4", 8, NULL }, /* 3 */
-	{ "f_bicorn", 5, NULL }, /* 4 */
-	{ "f_bifolia", 5, NULL }, /* 5 */
+	{ "f_algbr_cyl1", 8, fi_algbr_cyl1 }, /* 0 */
+	{ "f_algbr_cyl2", 8, fi_algbr_cyl2 }, /* 1 */
+	{ "f_algbr_cyl3", 8, fi_algbr_cyl3 }, /* 2 */
+	{ "f_algbr_cyl4", 8, fi_algbr_cyl4 }, /* 3 */
+	{ "f_bicorn", 5, fi_bicorn }, /* 4 */
+	{ "f_bifolia", 5, fi_bifolia }, /* 5 */
 	{ "f_blob", 8, f_blob }, /* 6 */
-	{ "f_blob2", 7, NULL }, /* 7 */
-	{ "f_boy_surface", 5, NULL }, /* 8 */
-	{ "f_comma", 4, NULL }, /* 9 */
-	{ "f_cross_ellipsoids", 7, NULL }, /* 10 */
-	{ "f_crossed_trough", 4, NULL }, /* 11 */
-	{ "f_cubic_saddle", 4, NULL }, /* 12 */
-	{ "f_cushion", 4, NULL }, /* 13 */
-	{ "f_devils_curve", 4, NULL }, /* 14 */
-	{ "f_devils_curve_2d", 9, NULL }, /* 15 */
-	{ "f_dupin_cyclid", 9, NULL }, /* 16 */
+	{ "f_blob2", 7, fi_blob2 }, /* 7 */
+	{ "f_boy_surface", 5, fi_boy_surface }, /* 8 */
+	{ "f_comma", 4, fi_comma }, /* 9 */
+	{ "f_cross_ellipsoids", 7, fi_cross_ellipsoids }, /* 10 */
+	{ "f_crossed_trough", 4, fi_crossed_trough }, /* 11 */
+	{ "f_cubic_saddle", 4, fi_cubic_saddle }, /* 12 */
+	{ "f_cushion", 4, fi_cushion }, /* 13 */
+	{ "f_devils_curve", 4, fi_devils_curve }, /* 14 */
+	{ "f_devils_curve_2d", 9, fi_devils_curve_2d }, /* 15 */
+	{ "f_dupin_cyclid", 9, fi_dupin_cyclid }, /* 16 */
 	{ "f_ellipsoid", 6, f_ellipsoid }, /* 17 */
-	{ "f_enneper", 4, NULL }, /* 18 */
-	{ "f_flange_cover", 7, NULL }, /* 19 */
-	{ "f_folium_surface", 6, NULL }, /* 20 */
-	{ "f_folium_surface_2d", 9, NULL }, /* 21 */
+	{ "f_enneper", 4, fi_enneper }, /* 18 */
+	{ "f_flange_cover", 7, fi_flange_cover }, /* 19 */
+	{ "f_folium_surface", 6, fi_folium_surface }, /* 20 */
+	{ "f_folium_surface_2d", 9, fi_folium_surface_2d }, /* 21 */
 	{ "f_glob", 4, f_glob }, /* 22 */
 	{ "f_heart", 4, f_heart }, /* 23 */
-	{ "f_helical_torus", 13, NULL }, /* 24 */
+	{ "f_helical_torus", 13, fi_helical_torus }, /* 24 */
 	{ "f_helix1", 10, f_helix1 }, /* 25 */
-	{ "f_helix2", 10, NULL }, /* 26 */
-	{ "f_hex_x", 4, NULL }, /* 27 */
-	{ "f_hex_y", 4, NULL }, /* 28 */
+	{ "f_helix2", 10, fi_helix2 }, /* 26 */
+	{ "f_hex_x", 4, fi_hex_x }, /* 27 */
+	{ "f_hex_y", 4, fi_hex_y }, /* 28 */
 	{ "f_hetero_mf", 9, f_hetero_mf }, /* 29 */
-	{ "f_hunt_surface", 4, NULL }, /* 30 */
-	{ "f_hyperbolic_torus", 6, NULL }, /* 31 */
-	{ "f_isect_ellipsoids", 7, NULL }, /* 32 */
-	{ "f_kampyle_of_eudoxus", 6, NULL }, /* 33 */
-	{ "f_kampyle_of_eudoxus_2d", 9, NULL }, /* 34 */
-	{ "f_klein_bottle", 4, NULL }, /* 35 */
-	{ "f_kummer_surface_v1", 4, NULL }, /* 36 */
-	{ "f_kummer_surface_v2", 7, NULL }, /* 37 */
-	{ "f_lemniscate_of_gerono", 4, NULL }, /* 38 */
-	{ "f_lemniscate_of_gerono_2d", 9, NULL }, /* 39 */
-	{ "f_mesh1", 8, NULL }, /* 40 */
+	{ "f_hunt_surface", 4, fi_hunt_surface }, /* 30 */
+	{ "f_hyperbolic_torus", 6, fi_hyperbolic_torus }, /* 31 */
+	{ "f_isect_ellipsoids", 7, fi_isect_ellipsoids }, /* 32 */
+	{ "f_kampyle_of_eudoxus", 6, fi_kampyle_of_eudoxus }, /* 33 */
+	{ "f_kampyle_of_eudoxus_2d", 9, fi_kampyle_of_eudoxus_2d }, /* 34 */
+	{ "f_klein_bottle", 4, fi_klein_bottle }, /* 35 */
+	{ "f_kummer_surface_v1", 4, fi_kummer_surface_v1 }, /* 36 */
+	{ "f_kummer_surface_v2", 7, fi_kummer_surface_v2 }, /* 37 */
+	{ "f_lemniscate_of_gerono", 4, fi_lemniscate_of_gerono }, /* 38 */
+	{ "f_lemniscate_of_gerono_2d", 9, fi_lemniscate_of_gerono_2d }, /* 39 */
+	{ "f_mesh1", 8, fi_mesh1 }, /* 40 */
 	{ "f_mitre", 4, f_mitre }, /* 41 */
-	{ "f_nodal_cubic", 4, NULL }, /* 42 */
-	{ "f_odd", 4, NULL }, /* 43 */
-	{ "f_ovals_of_cassini", 7, NULL }, /* 44 */
+	{ "f_nodal_cubic", 4, fi_nodal_cubic }, /* 42 */
+	{ "f_odd", 4, fi_odd }, /* 43 */
+	{ "f_ovals_of_cassini", 7, fi_ovals_of_cassini }, /* 44 */
 	{ "f_paraboloid", 4, f_paraboloid }, /* 45 */
-	{ "f_parabolic_torus", 6, NULL }, /* 46 */
+	{ "f_parabolic_torus", 6, fi_parabolic_torus }, /* 46 */
 	{ "f_ph", 3, f_ph }, /* 47 */
 	{ "f_pillow", 4, f_pillow }, /* 48 */
-	{ "f_piriform", 4, NULL }, /* 49 */
-	{ "f_piriform_2d", 10, NULL }, /* 50 */
-	{ "f_poly4", 8, NULL }, /* 51 */
-	{ "f_polytubes", 9, NULL }, /* 52 */
-	{ "f_quantum", 4, NULL }, /* 53 */
+	{ "f_piriform", 4, fi_piriform }, /* 49 */
+	{ "f_piriform_2d", 10, fi_piriform_2d }, /* 50 */
+	{ "f_poly4", 8, fi_poly4 }, /* 51 */
+	{ "f_polytubes", 9, fi_polytubes }, /* 52 */
+	{ "f_quantum", 4, fi_quantum }, /* 53 */
 	{ "f_quartic_paraboloid", 4, f_quartic_paraboloid }, /* 54 */
-	{ "f_quartic_saddle", 4, NULL }, /* 55 */
-	{ "f_quartic_cylinder", 6, NULL }, /* 56 */
+	{ "f_quartic_saddle", 4, fi_quartic_saddle }, /* 55 */
+	{ "f_quartic_cylinder", 6, fi_quartic_cylinder }, /* 56 */
 	{ "f_r", 3, f_r }, /* 57 */
 	{ "f_ridge", 9, f_ridge }, /* 58 */
 	{ "f_ridged_mf", 9, f_ridged_mf }, /* 59 */
 	{ "f_rounded_box", 7, f_rounded_box }, /* 60 */
 	{ "f_sphere", 4, f_sphere }, /* 61 */
-	{ "f_spikes", 8, NULL }, /* 62 */
-	{ "f_spikes_2d", 7, NULL }, /* 63 */
+	{ "f_spikes", 8, fi_spikes }, /* 62 */
+	{ "f_spikes_2d", 7, fi_spikes_2d }, /* 63 */
 	{ "f_spiral", 9, f_spiral }, /* 64 */
-	{ "f_steiners_roman", 4, NULL }, /* 65 */
-	{ "f_strophoid", 7, NULL }, /* 66 */
-	{ "f_strophoid_2d", 10, NULL }, /* 67 */
+	{ "f_steiners_roman", 4, fi_steiners_roman }, /* 65 */
+	{ "f_strophoid", 7, fi_strophoid }, /* 66 */
+	{ "f_strophoid_2d", 10, fi_strophoid_2d }, /* 67 */
 	{ "f_superellipsoid", 5, f_superellipsoid }, /* 68 */
 	{ "f_th", 3, f_th }, /* 69 */
 	{ "f_torus", 5, f_torus }, /* 70 */
 	{ "f_torus2", 6, f_torus2 }, /* 71 */
-	{ "f_torus_gumdrop", 4, NULL }, /* 72 */
-	{ "f_umbrella", 4, NULL }, /* 73 */
+	{ "f_torus_gumdrop", 4, fi_torus_gumdrop }, /* 72 */
+	{ "f_umbrella", 4, fi_umbrella }, /* 73 */
 	{ "f_witch_of_agnesi", 5, f_witch_of_agnesi }, /* 74 */
-	{ "f_witch_of_agnesi_2d", 9, NULL }, /* 75 */
+	{ "f_witch_of_agnesi_2d", 9, fi_witch_of_agnesi_2d }, /* 75 */
 	{ "f_noise3d", 3, f_noise3d }, /* 76 */
 	{ "f_pattern", 3, NULL }, /* 77 */
 	{ "f_noise_generator", 4, f_noise_generator }, /* 78 */

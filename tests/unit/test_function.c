@@ -72,6 +72,20 @@ static void internal_functions__give_povrays_values(void **state)
 				DBG("f_witch_of_agnesi(0.3,0.4,0.5,1,2)") DBG("f_mitre(0.3,0.4,0.5,1)") DBG("f_pillow(0.3,0.4,0.5,1)")
 				DBG("f_paraboloid(0.3,0.4,0.5,1)") DBG("f_quartic_paraboloid(0.3,0.4,0.5,1)") OBJ,
 				"-10.000000\n0.090046\n-0.809470\n1.064000\n-0.085600\n-0.403800\n0.060000\n0.329400\n"));
+	/* fnintern2.c's, values printed by POV-Ray 3.7 (f_helical_torus's
+	 * negative square root meets POV-Ray's min and max) */
+	assert_true(fx_debug_is(G37 "#include \"functions.inc\"\n"
+				DBG("f_helical_torus(-0.7,1.2,0.25,-0.052,2.258,1.212,1.601,-0.232,-0.327,1.565,0.776,-0.283,2.315)")
+				DBG("f_helical_torus(0.05,0.02,-0.3,0.304,-0.112,1.081,0.215,-0.172,-0.016,-0.349,0.105,0.436,0.415)")
+				DBG("f_mesh1(-0.7,1.2,0.25,1.659,-0.352,1.697,0.853,1.758)")
+				DBG("f_helix2(-0.7,1.2,0.25,2.004,0.679,1.02,1.563,2.447,0.528,1.997)")
+				DBG("f_hex_x(-0.7,1.2,0.25,2.418)") DBG("f_quantum(-0.7,1.2,0.25,0.057)")
+				DBG("f_dupin_cyclid(-0.7,1.2,0.25,0.256,0.379,0.222,1.259,0.278,0.757)")
+				DBG("f_enneper(-0.7,1.2,0.25,1.169)") DBG("f_comma(-0.7,1.2,0.25,-0.016)")
+				DBG("f_algbr_cyl1(-0.7,1.2,0.25,0.597,-0.326,1.022,-0.388,0.801)")
+				DBG("f_piriform_2d(-0.7,1.2,0.25,-0.173,-0.037,1.067,1.546,2.324,1.665,1.442)") OBJ,
+				"1.250303\n0.796138\n1.681186\n0.852112\n0.342820\n-0.119844\n-3.909260\n-1.865162\n"
+				"1.415609\n0.326000\n-0.135542\n"));
 	assert_true(fx_debug_is(G37 "#include \"math.inc\"\n" DBG("sind(30)") DBG("even(4)") DBG("clamp(5,0,3)") OBJ,
 				"0.500000\n1.000000\n2.000000\n"));
 }
@@ -157,9 +171,9 @@ static void unmodelled_functions__are_refused_where_they_are_used(void **state)
 	fx_compile(&x, "#include \"functions.inc\"\n#declare P = function { pigment { rgb 1 } }\nsphere { 0, 1 }\n");
 	assert_true(x.ok);
 	fx_release(&x);
-	fx_compile(&x, "#include \"functions.inc\"\n#declare A = f_algbr_cyl1(1, 2, 3, 1, 1, 1, 1, 1);\n");
+	fx_compile(&x, "#declare A = function { internal(77) }\n#declare B = A(1, 2, 3);\n");
 	assert_false(x.ok);
-	assert_true(fx_contains(&x, "'internal(0) ('f_algbr_cyl1' of functions.inc)' is not supported by strahl"));
+	assert_true(fx_contains(&x, "'internal(77) ('f_pattern' of functions.inc)' is not supported by strahl"));
 	fx_release(&x);
 	fx_compile(&x, "#declare P = function { transform { scale 2 } }\n#declare F = function { P(x, y, z) }\n");
 	assert_false(x.ok);
