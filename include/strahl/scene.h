@@ -179,6 +179,7 @@ struct scene_object {
 		struct hfield_data *hfield;                /* height_field (strahl/types.h) */
 		struct { double e, n; } superell;
 		struct iso_params *iso;
+		struct param_params *param;                /* parametric (strahl/types.h) */
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u;

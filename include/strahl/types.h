@@ -219,6 +219,7 @@ enum shape_kind {
 	SHAPE_BICUBIC,  /* bicubic_patch: lowered to a mesh of its subdivision */
 	SHAPE_ISOSURFACE, /* function { } < threshold inside its container (struct iso_params) */
 	SHAPE_HFIELD,   /* height_field from an image (struct hfield_data) */
+	SHAPE_PARAMETRIC, /* parametric { }: <x, y, z>(u, v) (struct param_params) */
 	/* CSG: children[] */
 	SHAPE_UNION,
 	SHAPE_MERGE,
@@ -285,6 +286,24 @@ struct iso_params {
 	double *found;             /* the steepest slope the root search met (renders raise it) */
 	const void *owner;         /* the scene object it was read for: copies (object { Name })
 	                            * share it, and as in POV-Ray only the original warns */
+};
+
+/* parametric { }: POV-Ray 3.7's parameters, defaults in brackets; the
+ * scene graph and the render form share it.  The precomputed bounds (of
+ * x, y, z as pre_flags 1, 2, 4 say) are POV-Ray's binary tree over the
+ * (u, v) rectangle: node k's halves are 2k and 2k+1, 1 .. 2^pre_depth - 1. */
+struct param_params {
+	const struct fn_code *fn[3]; /* x, y, z of (u, v) (src/math/fnvm.h) */
+	double umin, vmin, umax, vmax;
+	bool sphere;               /* contained_by sphere [box] */
+	vec3 lo, hi;               /* the box [<-1,-1,-1>, <1,1,1>] */
+	vec3 centre;               /* the sphere */
+	double radius;
+	double accuracy;           /* [0.001] */
+	double max_gradient;       /* [1] */
+	int pre_depth, pre_flags;  /* precompute [none] */
+	const double *pre_lo[3], *pre_hi[3];
+	int noise_gen;             /* global_settings noise_generator, for the functions' noise */
 };
 
 struct mesh_data {

@@ -208,7 +208,7 @@ static void oq_fn_clear(struct objquery *q)
 static void oq_function(void *user, const struct scene *sc, const struct fn_code *f, int gen, const double *args,
 			double out[5])
 {
-	static const struct fn_pig_hook hook = { pig_eval };
+	static const struct fn_pig_hook hook = { pig_eval, pig_value };
 	struct objquery *q = user;
 	struct oq_fn *e = NULL;
 	struct fn_ctx cx;

@@ -50,7 +50,7 @@ enum feature_kind {
 	X(superellipsoid, SHAPE, 1) \
 	X(height_field, SHAPE, 1) \
 	X(julia_fractal, SHAPE, 0) \
-	X(parametric, SHAPE, 0) \
+	X(parametric, SHAPE, 1) \
 	X(text, SHAPE, 1) \
 	X(sphere_sweep, SHAPE, 0) \
 	X(bicubic_patch, SHAPE, 1) \

@@ -36,4 +36,9 @@ const struct image_data *parse_function_image(struct front *F, struct src_loc l,
  * (isosurface.c); the modifiers are the grammar's */
 void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l);
 
+/* parametric { function { } function { } function { } <u1, v1>, <u2, v2>
+ * ... }: the head, after '{' (parametric.c); precompute's bounds are made
+ * when the object's modifiers have been read (parametric_finish) */
+void parse_parametric(struct front *F, struct scene_object *o, struct src_loc l);
+
 #endif

@@ -55,6 +55,7 @@ static size_t obj_size(enum shape_kind k)
 	case SHAPE_HFIELD: return u + sizeof o->u.hfield;
 	case SHAPE_SUPERELLIPSOID: return u + sizeof o->u.superell;
 	case SHAPE_ISOSURFACE: return u + sizeof o->u.iso;
+	case SHAPE_PARAMETRIC: return u + sizeof o->u.param;
 	case SHAPE_MESH: return u + sizeof o->u.mesh;
 	case SHAPE_UNION: case SHAPE_MERGE: case SHAPE_INTERSECTION: case SHAPE_DIFFERENCE:
 		return u + sizeof o->u.csg;
@@ -411,6 +412,7 @@ static enum shape_kind shape_of(int kw)
 	case KW_height_field: return SHAPE_HFIELD;
 	case KW_superellipsoid: return SHAPE_SUPERELLIPSOID;
 	case KW_isosurface: return SHAPE_ISOSURFACE;
+	case KW_parametric: return SHAPE_PARAMETRIC;
 	case KW_merge: return SHAPE_MERGE;
 	case KW_intersection: return SHAPE_INTERSECTION;
 	case KW_difference: return SHAPE_DIFFERENCE;
@@ -661,6 +663,7 @@ void item_hshape(struct front *F)
 	case KW_sor: parse_sor(F, o, c->loc); break;
 	case KW_bicubic_patch: parse_patch(F, o, c->loc); break;
 	case KW_isosurface: parse_isosurface(F, o, c->loc); break;
+	case KW_parametric: parse_parametric(F, o, c->loc); break;
 	case KW_height_field: parse_height_field(F, o, &c->v->unsup); break;
 	default: parse_poly(F, o, c->kw, c->loc, &c->v->unsup); break;
 	}

@@ -22,7 +22,7 @@ static int scn_keyword(int kw)
 	case KW_superellipsoid: return SC_SUPERELLIPSOID;
 	case KW_mesh: case KW_mesh2: case KW_polygon: case KW_quadric: case KW_cubic: case KW_quartic:
 	case KW_poly: case KW_blob: case KW_text: case KW_prism: case KW_lathe: case KW_sor:
-	case KW_bicubic_patch: case KW_isosurface: case KW_height_field:
+	case KW_bicubic_patch: case KW_isosurface: case KW_height_field: case KW_parametric:
 		return SC_HSHAPE;
 	case KW_union: case KW_composite: case KW_merge: case KW_intersection: case KW_difference:
 		return SC_CSG;

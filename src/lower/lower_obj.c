@@ -590,6 +590,26 @@ static bool lower_patchobj(struct lctx *L, const struct scene_object *so, struct
 	return true;
 }
 
+/* parametric: the parameters shared, the noise generator resolved */
+static bool lower_param(struct lctx *L, const struct scene_object *so, struct robj *o, struct frame *f)
+{
+	struct param_params *p = lalloc(L, sizeof *p);
+	*p = *so->u.param;
+	if (!p->noise_gen)
+		p->noise_gen = L->noise_gen;
+	for (int i = 0; i < 3; i++)
+		p->fn[i] = lower_fn(L, p->fn[i]);
+	own_frame(o, f);
+	o->g.param = p;
+	if (p->sphere) {
+		vec3 e = v3(p->radius, p->radius, p->radius);
+		bounds_from_obj_box(o, v3_sub(p->centre, e), v3_add(p->centre, e));
+	} else {
+		bounds_from_obj_box(o, p->lo, p->hi);
+	}
+	return true;
+}
+
 static bool lower_shape(struct lctx *L, const struct scene_object *so, struct robj *o,
 			struct frame *f)
 {
@@ -602,6 +622,7 @@ static bool lower_shape(struct lctx *L, const struct scene_object *so, struct ro
 	case SHAPE_TORUS: return lower_torus(so, o, f);
 	case SHAPE_SUPERELLIPSOID: return lower_superell(so, o, f);
 	case SHAPE_ISOSURFACE: return lower_iso(L, so, o, f);
+	case SHAPE_PARAMETRIC: return lower_param(L, so, o, f);
 	case SHAPE_BLOB: return lower_blob(L, so, o, f);
 	case SHAPE_TEXT: return lower_textobj(so, o, f);
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR: return lower_splineobj(L, so, o, f);

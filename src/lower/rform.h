@@ -194,6 +194,7 @@ struct robj {
 		struct { double e, n; } superell;                /* SHAPE_SUPERELLIPSOID */
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
+		const struct param_params *param;                /* SHAPE_PARAMETRIC (render/parametric.h) */
 		struct { const struct mesh_data *m; struct bvh bvh; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;
 	} g;

@@ -108,6 +108,15 @@ double fn_eval(const struct fn_code *c, const double *args, const struct fn_ctx 
  * filled) followed by room for the code's stack */
 double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx);
 
+/* POV-Ray's bounds [lo, hi] of f(u, v) - thr over [u0,u1] x [v0,v1] for a
+ * slope bound g, from f at the four corners (its parametric's
+ * Evaluate_Function_Interval_UV); f(u, v) is at(user, u, v) (fnuv.c) */
+void fn_uv_bounds(double (*at)(const void *user, double u, double v), const void *user, double thr, double u0,
+		  double v0, double u1, double v1, double g, double *lo, double *hi);
+/* the same from the corner values f (u0 v0, u0 v1, u1 v0, u1 v1) of a
+ * rectangle du by dv */
+void fn_uv_bounds4(const double f[4], double thr, double du, double dv, double g, double *lo, double *hi);
+
 /* ---- internal functions (fnintern.c) ---------------------------------- */
 
 #define FN_NINTERNAL 79

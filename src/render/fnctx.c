@@ -7,7 +7,6 @@
 #include <math.h>
 
 #include "render/noise.h"
-#include "render/pigment.h"
 
 static double fn_noise(const double p[3], int gen, const void *user)
 {
@@ -30,8 +29,8 @@ static void fn_pigment(const void *pig, const double p[3], double out[5], const 
  * pattern value with frequency, phase and wave */
 static double fn_pattern(const void *pig, const double p[3], const void *user)
 {
-	(void)user;
-	return pig_value(pig, v3(p[0], p[1], p[2]));
+	const struct fn_pig_hook *h = user;
+	return h->value(pig, v3(p[0], p[1], p[2]));
 }
 
 struct fn_ctx render_fn_ctx(int gen, const struct fn_pig_hook *hook)
@@ -41,7 +40,7 @@ struct fn_ctx render_fn_ctx(int gen, const struct fn_pig_hook *hook)
 	cx.user = hook;
 	cx.generator = gen;
 	cx.pigment = hook ? fn_pigment : NULL;
-	cx.pattern = hook ? fn_pattern : NULL;
+	cx.pattern = hook && hook->value ? fn_pattern : NULL;
 	return cx;
 }
 

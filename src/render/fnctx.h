@@ -10,6 +10,8 @@
 
 struct fn_pig_hook {
 	struct colour (*eval)(const struct rpig *p, vec3 P);
+	/* the pattern value (pigment.c's pig_value), for pattern functions */
+	double (*value)(const struct rpig *p, vec3 P);
 };
 
 /* the context for functions evaluated with noise generator gen (1..3);

@@ -16,7 +16,7 @@
 #include "render/fnctx.h"
 #include "render/pigment.h"
 
-static const struct fn_pig_hook hook = { pig_eval };
+static const struct fn_pig_hook hook = { pig_eval, pig_value };
 
 
 struct iso_ray {

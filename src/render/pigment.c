@@ -302,7 +302,7 @@ static double raw_value(const struct rpig *p, vec3 q)
 	case PAT_CRACKLE:
 		return crackle(p, q);
 	case PAT_FUNCTION: {
-		static const struct fn_pig_hook hook = { pig_eval };
+		static const struct fn_pig_hook hook = { pig_eval, pig_value };
 		return fn_pattern_value(p, q, &hook);
 	}
 	case PAT_IMAGE_PATTERN:

@@ -13,6 +13,7 @@
 #include "render/shape_spline.h"
 #include "render/text.h"
 #include "render/isosurface.h"
+#include "render/parametric.h"
 #include "render/superell.h"
 #include "render/hfield.h"
 
@@ -516,6 +517,17 @@ static int hits_iso(const struct robj *o, vec3 ro, vec3 rd, double L, double tmi
 	return n;
 }
 
+/* parametric (render/parametric.h): depths in world units as for the
+ * isosurface; (u, v) kept for the normal */
+static int hits_param(const struct robj *o, vec3 ro, vec3 rd, double L, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	double s, u, v;
+	if (!param_hit(o->g.param, ro, v3_scale(rd, 1.0 / L), &s, &u, &v))
+		return 0;
+	return push(buf, 0, cap, o, s / L, tmin, tmax, 0, u, v);
+}
+
 static int hits_hfield(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
 {
@@ -559,6 +571,8 @@ static int leaf_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 {
 	int n = o->kind == SHAPE_ISOSURFACE
 		? hits_iso(o, obj_point(o, ro), obj_dir(o, rd), v3_len(rd), tmin, tmax, buf, cap)
+		: o->kind == SHAPE_PARAMETRIC
+		? hits_param(o, obj_point(o, ro), obj_dir(o, rd), v3_len(rd), tmin, tmax, buf, cap)
 		: leaf_hits2(o, obj_point(o, ro), obj_dir(o, rd), tmin, tmax, buf, cap, nearest);
 	if (o->flags & OBJ_INVERSE)
 		for (int i = 0; i < n; i++)
@@ -742,6 +756,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 		break;
 	case SHAPE_ISOSURFACE:
 		n = iso_normal(o->g.iso, p, h->part);
+		break;
+	case SHAPE_PARAMETRIC:
+		n = v3_norm(param_normal(o->g.param, h->u, h->v));
 		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;

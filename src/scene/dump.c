@@ -123,7 +123,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[] = { "sphere", "box", "plane", "cylinder", "cone", "disc",
-		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "height_field", "union", "merge",
+		"torus", "triangle", "smooth_triangle", "mesh", "polygon", "superellipsoid", "poly", "blob", "text", "prism", "lathe", "sor", "bicubic_patch", "isosurface", "height_field", "parametric", "union", "merge",
 		"intersection", "difference" };
 	size_t i;
 	ind(o, d);
@@ -166,6 +166,12 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		fprintf(o, " %s threshold %.9g accuracy %.9g max_gradient %.9g max_trace %d%s",
 			ob->u.iso->sphere ? "sphere" : "box", ob->u.iso->threshold, ob->u.iso->accuracy,
 			ob->u.iso->max_gradient, ob->u.iso->max_trace, ob->u.iso->closed ? "" : " open");
+		break;
+	case SHAPE_PARAMETRIC:
+		fprintf(o, " %s <%.9g, %.9g> <%.9g, %.9g> accuracy %.9g max_gradient %.9g precompute %d/%d",
+			ob->u.param->sphere ? "sphere" : "box", ob->u.param->umin, ob->u.param->vmin, ob->u.param->umax,
+			ob->u.param->vmax, ob->u.param->accuracy, ob->u.param->max_gradient, ob->u.param->pre_depth,
+			ob->u.param->pre_flags);
 		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}

@@ -956,6 +956,21 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
 		break;
 	}
+	case SHAPE_PARAMETRIC: {
+		/* the compiled functions have no source form: the exported file says so */
+		const struct param_params *p = ob->u.param;
+		fputs("#error \"strahl export: a parametric's functions cannot be exported\"\n", o);
+		fprintf(o, "parametric { function { u } function { v } function { 0 } <" G ", " G ">, <" G ", " G ">",
+			p->umin, p->vmin, p->umax, p->vmax);
+		if (p->sphere)
+			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
+				p->centre.z, p->radius);
+		else
+			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
+				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		fprintf(o, " accuracy " G " max_gradient " G "\n", p->accuracy, p->max_gradient);
+		break;
+	}
 	default:
 		if (ob->kind == SHAPE_INTERSECTION && ob->u.csg.n >= 2 &&
 		    (ob->u.csg.children[1]->flags & OBJ_NO_SURFACE)) {

@@ -13,7 +13,7 @@ D=$ROOT/$B/numerics
 mkdir -p "$D"
 R="$STRAHL render --quiet -W 160 -H 120"
 CORE="algebraic fog stacked spline"
-MORE="patterns normals arealight arealight_jitter text csg textures shapes lights cameras rainbow isosurface hfield"
+MORE="patterns normals arealight arealight_jitter text csg textures shapes lights cameras rainbow isosurface hfield parametric"
 CAMERAS="camera_fisheye camera_panoramic camera_spherical camera_ultra_wide_angle camera_omnimax camera_cylinder"
 FAR_SCENES="algebraic text"
 if [ "${NUMERICS_FULL:-0}" = 1 ]; then

@@ -254,7 +254,7 @@ static const struct use uses[] = {
 	{ "superellipsoid", "superellipsoid { <0.5, 0.5> }", false },
 	{ "height_field", "height_field { png \"tests/scenes/images/hill8.png\" }", false },
 	{ "julia_fractal", "julia_fractal { }", false },
-	{ "parametric", "parametric { }", false },
+	{ "parametric", "parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }", false },
 	{ "text", "text { ttf \"timrom.ttf\" \"Hi\" 0.1, 0 }", false },
 	{ "sphere_sweep", "sphere_sweep { }", false },
 	{ "bicubic_patch", "bicubic_patch { type 1 u_steps 1 v_steps 1 0, x, 2*x, 3*x, z, x+z, 2*x+z, 3*x+z, "

@@ -326,6 +326,27 @@ static void interpreter__runs_hand_made_code(void **state)
 	}
 }
 
+static double uv_plane(const void *user, double u, double v)
+{
+	(void)user;
+	return u + 2 * v;
+}
+
+/* parametric's bounds over a rectangle (POV-Ray's Interval widened by
+ * the slope bound), worked by hand for u + 2v on the unit square */
+static void uv_bounds__widen_the_corners_by_the_slope_bound(void **state)
+{
+	double lo, hi, f[4] = { 0, 2, 1, 3 };
+	(void)state;
+	fn_uv_bounds(uv_plane, NULL, 0, 0, 0, 1, 1, 3, &lo, &hi);
+	assert_true(lo == -1.5 && hi == 4.5);
+	fn_uv_bounds4(f, 0.5, 1, 1, 3, &lo, &hi);
+	assert_true(lo == -2 && hi == 4);
+	/* a bound below the corners' own slope widens nothing */
+	fn_uv_bounds(uv_plane, NULL, 0, 0, 0, 1, 1, 0.5, &lo, &hi);
+	assert_true(lo == 0 && hi == 3);
+}
+
 static void internal_table__names_and_counts_match_functions_inc(void **state)
 {
 	(void)state;
@@ -348,6 +369,7 @@ int main(void)
 		cmocka_unit_test(declared_floats__are_taken_when_the_function_is_read),
 		cmocka_unit_test(calls__of_other_functions_and_copies),
 		cmocka_unit_test(spline_functions__give_povrays_values),
+		cmocka_unit_test(uv_bounds__widen_the_corners_by_the_slope_bound),
 		cmocka_unit_test(internal_functions__give_povrays_values),
 		cmocka_unit_test(wrong_parameter_count__is_an_error),
 		cmocka_unit_test(function_syntax__refuses_what_povray_refuses),
