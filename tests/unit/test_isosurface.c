@@ -17,7 +17,7 @@
 
 /* x*x + y*y + z*z - r2 as stack code */
 static struct fn_ins ins[12];
-static struct fn_code sq = { ins, 0, 3, 3, 16, 0, "", NULL, 0 };
+static struct fn_code sq = { ins, 0, 3, 3, 16, 0, "", NULL, 0, 0, NULL, NULL };
 
 static void make_sphere_fn(double r2)
 {
