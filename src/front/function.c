@@ -636,6 +636,15 @@ static struct fn_code *spline_function(struct fnc *c, struct tv kw, struct src_l
 	expect(F, '{', "after 'spline'");
 	s = parse_spline_body(F, tloc(kw.t));
 	expect(F, '}', "after the spline of the function");
+	{
+		/* the spline lives in the language's memory: the tracer's copy in the scene's */
+		struct vspline *k = sa(F, sizeof *k);
+		*k = *s;
+		k->cap = s->n;
+		k->e = sa(F, (s->n ? s->n : 1) * sizeof *k->e);
+		memcpy(k->e, s->e, s->n * sizeof *k->e);
+		s = k;
+	}
 	c->np = 1;
 	c->nvars = 1;
 	emit(c, FN_VAR, 0, 1);
