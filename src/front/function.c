@@ -17,6 +17,7 @@
 #include "front/function.h"
 #include "front/parse_int.h"
 #include "math/fnvm.h"
+#include "math/xform.h"
 
 #define FN_MAX_LOCALS 8
 
@@ -349,6 +350,9 @@ static void primary(struct fnc *c)
 				spline_call(c, f, l, t.t->u.name->s);
 				return;
 			}
+			if (f->xf)
+				fail_at(c->F, l, "'%s' is a transform function: 'a transform function in a function' is not supported by strahl",
+					t.t->u.name->s);
 			call_code(c, f, l, t.t->u.name->s);
 			if (tpunct(peek(c->F), '.'))
 				fail_at(c->F, tloc(peek(c->F).t), "'.' after a call of the float function '%s'",
@@ -656,6 +660,26 @@ static struct fn_code *spline_function(struct fnc *c, struct tv kw, struct src_l
 	return f;
 }
 
+/* function { transform { ... } }: a vector function of (x, y, z), the
+ * point through the transformation, for the scene's own expressions
+ * (transforms.inc's vtransform); inside another function it is refused */
+static struct fn_code *transform_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name)
+{
+	struct front *F = c->F;
+	struct fn_code *f;
+	struct xform *x = sa(F, sizeof *x);
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a transform function takes no parameter list");
+	parse_transform_item(F, next(F), x);
+	expect(F, '}', "after the transform of the function");
+	c->np = 3;
+	c->nvars = 3;
+	emit_k(c, 0);
+	f = finish(c, l, name);
+	f->xf = x;
+	return f;
+}
+
 struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, const char *name,
 			       const char **refused)
 {
@@ -707,9 +731,7 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 	case KW_transform:
 		if (!params)
 			break;
-		*refused = "function { transform { } } (a transform function)";
-		skip_rest(F);
-		return NULL;
+		return transform_function(&c, t, l, name);
 	default:
 		break;
 	}
@@ -760,6 +782,13 @@ int call_function(struct front *F, struct tv id, double out[5])
 	memset(out, 0, 5 * sizeof *out);
 	if (f->spl)
 		return f->spl_eval(f->spl, args[0], -1, out);
+	if (f->xf) {
+		vec3 p = xform_point(f->xf, v3(args[0], args[1], args[2]));
+		out[0] = p.x;
+		out[1] = p.y;
+		out[2] = p.z;
+		return 3;
+	}
 	if (tracer)
 		F->opts->query.function(F->opts->query.user, F->scene, f, front_noise_gen(F), args, out);
 	else

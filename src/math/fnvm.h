@@ -85,6 +85,9 @@ struct fn_code {
 	 * returned; kind < 0: the spline's own); else NULL */
 	const void *spl;
 	int (*spl_eval)(const void *spl, double t, int kind, double out[5]);
+	/* a transform function (function { transform { } }): the point
+	 * (x, y, z) through the transformation, a vector; else NULL */
+	const struct xform *xf;
 };
 
 /* What a function may need of the stages above: the noise of the tracer
