@@ -190,6 +190,7 @@ struct scene_object {
 		/* julia_fractal: inv counts the inversions POV-Ray keeps (a
 		 * transform after an inversion undoes it there), all every one */
 		struct { const struct julia_params *p; unsigned char inv, all; } julia;
+		struct param_params *param;                /* parametric (strahl/types.h) */
 		struct mesh_data *mesh;
 		struct { size_t n; struct scene_object **children; } csg;
 	} u; /* last: an object is allocated up to its own member of u */

@@ -17,6 +17,7 @@
 #include "front/function.h"
 #include "front/parse_int.h"
 #include "math/fnvm.h"
+#include "math/xform.h"
 
 #define FN_MAX_LOCALS 8
 
@@ -133,22 +134,19 @@ static void call_code(struct fnc *c, const struct fn_code *f, struct src_loc l, 
 	c->has_pig |= f->has_pig;
 }
 
-/* P(x, y, z).member of a pigment function: POV-Ray's member names */
-static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+/* ".member" after a call of a vector function: POV-Ray's member names,
+ * as the component (0..4; 5 gray) */
+static int member(struct fnc *c, const char *name, const char *what)
 {
 	static const struct { const char *s; int i; } members[] = {
 		{ "x", 0 }, { "u", 0 }, { "y", 1 }, { "v", 1 }, { "z", 2 }, { "t", 3 }, { "red", 0 },
 		{ "green", 1 }, { "blue", 2 }, { "filter", 3 }, { "transmit", 4 }, { "gray", 5 }, { "grey", 5 },
 	};
 	struct tv m;
-	int got, i, k = -1;
-	got = arguments(c, "after the function's name", l);
-	if (got != 3)
-		fail_at(c->F, l, "function '%s' takes 3 parameters, not %d", name, got);
+	int i, k = -1;
 	if (!accept_punct(c->F, '.'))
-		fail_at(c->F, tloc(peek(c->F).t),
-			"'%s' is a pigment function: its value is a colour, so a member ('.red', '.gray' ...) must follow",
-			name);
+		fail_at(c->F, tloc(peek(c->F).t), "'%s' is a %s, so a member ('%s' ...) must follow", name, what,
+			strncmp(what, "pigment", 7) == 0 ? ".red', '.gray" : ".x', '.y");
 	m = next(c->F);
 	if (m.t->kind == TK_WORD)
 		for (i = 0; i < (int)(sizeof members / sizeof members[0]); i++)
@@ -157,6 +155,27 @@ static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc 
 	if (k < 0)
 		fail_at(c->F, tloc(m.t), "invalid member: the members are x, y, z, t, u, v, red, green, blue, "
 			"filter, transmit, gray and grey");
+	return k;
+}
+
+/* S(t).member of a spline function */
+static void spline_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+{
+	int got = arguments(c, "after the function's name", l), i;
+	if (got != 1)
+		fail_at(c->F, l, "spline function '%s' takes 1 parameter, not %d", name, got);
+	i = emit(c, FN_SPL, member(c, name, "spline function: its value is a vector"), 0);
+	c->ins[i].u.f = f;
+}
+
+/* P(x, y, z).member of a pigment function */
+static void pigment_call(struct fnc *c, const struct fn_code *f, struct src_loc l, const char *name)
+{
+	int got, i, k;
+	got = arguments(c, "after the function's name", l);
+	if (got != 3)
+		fail_at(c->F, l, "function '%s' takes 3 parameters, not %d", name, got);
+	k = member(c, name, "pigment function: its value is a colour");
 	i = emit(c, FN_PIG, k, -2);
 	c->ins[i].u.f = f;
 	c->noise = 1;
@@ -323,10 +342,17 @@ static void primary(struct fnc *c)
 		}
 		if (kw < 0 && t.val && t.val->k == V_FN) {
 			const struct fn_code *f = t.val->p;
-			if (f->pig) {
+			if (f->pig && !f->pat) {
 				pigment_call(c, f, l, t.t->u.name->s);
 				return;
 			}
+			if (f->spl) {
+				spline_call(c, f, l, t.t->u.name->s);
+				return;
+			}
+			if (f->xf)
+				fail_at(c->F, l, "'%s' is a transform function: 'a transform function in a function' is not supported by strahl",
+					t.t->u.name->s);
 			call_code(c, f, l, t.t->u.name->s);
 			if (tpunct(peek(c->F), '.'))
 				fail_at(c->F, tloc(peek(c->F).t), "'.' after a call of the float function '%s'",
@@ -559,6 +585,101 @@ static struct fn_code *pigment_function(struct fnc *c, struct tv kw, struct src_
 	return f;
 }
 
+/* function { pattern { ... } }: a function of x, y, z whose value is the
+ * pattern's (POV-Ray's f_pattern: warps, turbulence, transforms, frequency,
+ * phase and wave applied); the pattern starts from a fresh pigment, not
+ * the #default one, and has no colour map */
+static struct fn_code *pattern_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name,
+					const char **refused)
+{
+	struct front *F = c->F;
+	const struct unsup *u = NULL;
+	struct fn_code *f;
+	struct pigment *pig, *base = sa(F, sizeof *base);
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a pattern function takes no parameter list");
+	next(F);
+	expect(F, '{', "after 'pattern'");
+	base->kind = PAT_SOLID;
+	base->frequency = 1;
+	pig = parse_pigment_body(F, base, &u, tloc(kw.t));
+	expect(F, '}', "after the pattern of the function");
+	if (u) {
+		*refused = u->what;
+		return NULL;
+	}
+	if (pig->kind == PAT_SOLID || pig->kind == PAT_IMAGE || pig->kind == PAT_AVERAGE)
+		fail_at(F, tloc(kw.t), "a pattern function needs a pattern (bozo, gradient, function ...)");
+	for (int i = 0; i < 3; i++)
+		emit(c, FN_VAR, i, 1);
+	emit(c, FN_PIG, FN_PIG_PATTERN, -2);
+	c->noise = 1;
+	c->has_pig = 1;
+	f = finish(c, l, name);
+	((struct fn_ins *)f->ins)[3].u.f = f;
+	f->pig = pig;
+	f->pat = 1;
+	return f;
+}
+
+static int spline_at(const void *s, double t, int kind, double out[5])
+{
+	return vspline_eval(s, t, kind, out);
+}
+
+/* function { spline { ... } }: a vector function of one parameter, the
+ * spline's value there (used as S(t).x ... in functions) */
+static struct fn_code *spline_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name)
+{
+	struct front *F = c->F;
+	struct fn_code *f;
+	struct vspline *s;
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a spline function takes no parameter list");
+	next(F);
+	expect(F, '{', "after 'spline'");
+	s = parse_spline_body(F, tloc(kw.t));
+	expect(F, '}', "after the spline of the function");
+	{
+		/* the spline lives in the language's memory: the tracer's copy in the scene's */
+		struct vspline *k = sa(F, sizeof *k);
+		*k = *s;
+		k->cap = s->n;
+		k->e = sa(F, (s->n ? s->n : 1) * sizeof *k->e);
+		memcpy(k->e, s->e, s->n * sizeof *k->e);
+		s = k;
+	}
+	c->np = 1;
+	c->nvars = 1;
+	emit(c, FN_VAR, 0, 1);
+	emit(c, FN_SPL, 0, 0);
+	f = finish(c, l, name);
+	((struct fn_ins *)f->ins)[1].u.f = f;
+	f->spl = s;
+	f->spl_eval = spline_at;
+	return f;
+}
+
+/* function { transform { ... } }: a vector function of (x, y, z), the
+ * point through the transformation, for the scene's own expressions
+ * (transforms.inc's vtransform); inside another function it is refused */
+static struct fn_code *transform_function(struct fnc *c, struct tv kw, struct src_loc l, const char *name)
+{
+	struct front *F = c->F;
+	struct fn_code *f;
+	struct xform *x = sa(F, sizeof *x);
+	if (c->had_params)
+		fail_at(F, tloc(kw.t), "a transform function takes no parameter list");
+	parse_transform_item(F, next(F), x);
+	expect(F, '}', "after the transform of the function");
+	c->np = 3;
+	c->nvars = 3;
+	emit_k(c, 0);
+	f = finish(c, l, name);
+	f->xf = x;
+	return f;
+}
+
 struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, const char *name,
 			       const char **refused)
 {
@@ -599,14 +720,18 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 		if (!params)
 			break;
 		return pigment_function(&c, t, l, name, refused);
-	case KW_pattern: case KW_transform: case KW_spline:
+	case KW_pattern:
 		if (!params)
 			break;
-		*refused = tkw(t) == KW_pattern ? "function { pattern { } } (a pattern function)"
-			 : tkw(t) == KW_transform ? "function { transform { } } (a transform function)"
-						  : "function { spline { } } (a spline function)";
-		skip_rest(F);
-		return NULL;
+		return pattern_function(&c, t, l, name, refused);
+	case KW_spline:
+		if (!params)
+			break;
+		return spline_function(&c, t, l, name);
+	case KW_transform:
+		if (!params)
+			break;
+		return transform_function(&c, t, l, name);
 	default:
 		break;
 	}
@@ -620,20 +745,25 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 	return finish(&c, l, name);
 }
 
-double call_function(struct front *F, struct tv id)
+int call_function(struct front *F, struct tv id, double out[5])
 {
 	const struct fn_code *f = id.val->p;
 	double args[FN_MAX_PARAMS];
 	struct src_loc l = tloc(id.t);
 	int i;
-	if (f->pig)
-		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
-			id.t->u.name->s);
-	if (f->has_pig)
-		fail_at(F, l, "function '%s' uses a pigment function: calling it while the scene is read is not supported by strahl",
-			id.t->u.name->s);
-	if (f->noise)
+	bool tracer = f->pig || f->has_pig || f->noise;
+	if (tracer && !F->opts->query.function) {
+		if (f->pig)
+			fail_at(F, l, "'%s' is a %s function: calling it while the scene is read is not supported by strahl",
+				id.t->u.name->s, f->pat ? "pattern" : "pigment");
+		if (f->has_pig)
+			fail_at(F, l, "function '%s' uses a pigment function: calling it while the scene is read is not supported by strahl",
+				id.t->u.name->s);
 		fail_at(F, l, "function '%s' uses noise (f_noise3d and the like): calling it while the scene is read is not supported by strahl",
+			id.t->u.name->s);
+	}
+	if (f->pig && !f->pat)
+		fail_at(F, l, "'%s' is a pigment function: calling it while the scene is read is not supported by strahl",
 			id.t->u.name->s);
 	expect(F, '(', "after the function's name (a call)");
 	for (i = 0; i < f->nparams; i++) {
@@ -649,5 +779,25 @@ double call_function(struct front *F, struct tv id)
 		expect(F, ')', "after the parameters of the function call");
 	}
 	F->st.events++;
-	return fn_eval(f, args, NULL);
+	memset(out, 0, 5 * sizeof *out);
+	if (f->spl)
+		return f->spl_eval(f->spl, args[0], -1, out);
+	if (f->xf) {
+		vec3 p = xform_point(f->xf, v3(args[0], args[1], args[2]));
+		out[0] = p.x;
+		out[1] = p.y;
+		out[2] = p.z;
+		return 3;
+	}
+	if (tracer)
+		F->opts->query.function(F->opts->query.user, F->scene, f, front_noise_gen(F), args, out);
+	else
+		out[0] = fn_eval(f, args, NULL);
+	return 1;
+}
+
+int front_noise_gen(const struct front *F)
+{
+	int g = F->scene->noise_generator;
+	return g >= 1 && g <= 3 ? g : F->ev.version < 350 ? 1 : 2;
 }

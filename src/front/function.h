@@ -19,11 +19,26 @@ struct fn_code *parse_function(struct front *F, struct src_loc l, bool params, c
 			       const char **refused);
 
 /* After the name of a function (id, bound to a V_FN): ( args ), the
- * function's value. */
-double call_function(struct front *F, struct tv id);
+ * function's value in out[0], or a spline function's in out[0 .. n);
+ * returns n (1 for a float function) */
+int call_function(struct front *F, struct tv id, double out[5]);
+
+/* the scene's noise generator as read so far (global_settings
+ * noise_generator, else POV-Ray's default: 2, 1 before version 3.5) */
+int front_noise_gen(const struct front *F);
+
+/* After 'function' in place of an image file (at l): W, H { body }, the
+ * function image (fnimage.c); NULL: a refused function, marked in *u */
+struct unsup;
+const struct image_data *parse_function_image(struct front *F, struct src_loc l, const struct unsup **u);
 
 /* isosurface { function { } contained_by ... }: the head, after '{'
  * (isosurface.c); the modifiers are the grammar's */
 void parse_isosurface(struct front *F, struct scene_object *o, struct src_loc l);
+
+/* parametric { function { } function { } function { } <u1, v1>, <u2, v2>
+ * ... }: the head, after '{' (parametric.c); precompute's bounds are made
+ * when the object's modifiers have been read (parametric_finish) */
+void parse_parametric(struct front *F, struct scene_object *o, struct src_loc l);
 
 #endif

@@ -24,7 +24,7 @@ static int scn_keyword(int kw)
 	case KW_mesh: case KW_mesh2: case KW_polygon: case KW_quadric: case KW_cubic: case KW_quartic:
 	case KW_poly: case KW_blob: case KW_text: case KW_prism: case KW_lathe: case KW_sor:
 	case KW_bicubic_patch: case KW_isosurface: case KW_height_field: case KW_sphere_sweep:
-	case KW_polynomial: case KW_julia_fractal:
+	case KW_polynomial: case KW_julia_fractal: case KW_parametric:
 		return SC_HSHAPE;
 	case KW_union: case KW_composite: case KW_merge: case KW_intersection: case KW_difference:
 		return SC_CSG;
@@ -131,7 +131,7 @@ static int scn_class_word(struct tv t)
 		if (!t.val)
 			return SC_UNDECL;
 		switch (t.val->k) {
-		case V_NUM: case V_SPLINE: return SC_VAL; /* a spline: S(t) */
+		case V_NUM: case V_SPLINE: case V_FN: return SC_VAL; /* a spline: S(t); a function: F(...) */
 		case V_STR: return SC_STR;
 		case V_OBJ: return SC_ID_OBJ;
 		case V_XF: return SC_ID_XF;

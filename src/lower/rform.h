@@ -247,6 +247,7 @@ struct robj {
 		const struct iso_params *iso;                    /* SHAPE_ISOSURFACE (render/isosurface.h) */
 		const struct julia_params *julia;                /* SHAPE_JULIA (render/julia.h) */
 		const struct hfield_data *hfield;                /* SHAPE_HFIELD (render/hfield.h) */
+		const struct param_params *param;                /* SHAPE_PARAMETRIC (render/parametric.h) */
 		/* m4: lower/rform_mesh.h; tex: per triangle, NULL when all are o->tex */
 		struct { const struct mesh_data *m; const struct mesh4 *m4; const struct rtex **tex; } mesh;
 		struct { size_t n; struct robj **child; } csg;

@@ -95,11 +95,25 @@ double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx)
 		case FN_PIG: {
 			double col[5] = { 0, 0, 0, 0, 0 };
 			sp -= 3;
+			if (i->a == FN_PIG_PATTERN) {
+				st[sp] = cx && cx->pattern && i->u.f->pig ? cx->pattern(i->u.f->pig, st + sp, cx->user)
+									  : 0.0;
+				sp++;
+				break;
+			}
 			if (cx && cx->pigment && i->u.f->pig)
 				cx->pigment(i->u.f->pig, st + sp, col, cx->user);
 			/* POV-Ray's grey weights */
 			st[sp] = i->a == 5 ? 0.297 * col[0] + 0.589 * col[1] + 0.114 * col[2] : col[i->a];
 			sp++;
+			break;
+		}
+		case FN_SPL: {
+			double v[5] = { 0, 0, 0, 0, 0 };
+			const struct fn_code *f = i->u.f;
+			if (f->spl && f->spl_eval)
+				f->spl_eval(f->spl, st[sp - 1], -1, v);
+			st[sp - 1] = i->a == 5 ? 0.297 * v[0] + 0.589 * v[1] + 0.114 * v[2] : v[i->a];
 			break;
 		}
 		default: /* FN_RET */

@@ -33,9 +33,15 @@ enum fn_opcode {
 	FN_CALL,  /* a arguments on the stack: replaced by u.f applied to them */
 	FN_INT,   /* a arguments: replaced by internal function u.j[0] */
 	FN_PIG,   /* 3 arguments: replaced by component a (0..4 red ... transmit,
-	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment) */
+	           * 5 gray) of pigment function u.f's colour there (fn_ctx.pigment),
+	           * or (a == FN_PIG_PATTERN) by pattern function u.f's value there
+	           * (fn_ctx.pattern) */
+	FN_SPL,   /* 1 argument t: replaced by component a (0..4; 5 gray) of
+	           * spline function u.f's value at t (u.f->spl_eval) */
 	FN_RET
 };
+
+#define FN_PIG_PATTERN 6
 
 enum fn_math1 {
 	FM_SIN, FM_COS, FM_TAN, FM_ASIN, FM_ACOS, FM_ATAN, FM_SINH, FM_COSH, FM_TANH,
@@ -72,6 +78,16 @@ struct fn_code {
 	                     * pigment, the scene's until lowering puts the render
 	                     * form's in (fn_ctx.pigment reads it); else NULL */
 	int has_pig;        /* it or a callee has FN_PIG */
+	int pat;            /* pig is a pattern function's (function { pattern { } }):
+	                     * the value is its pattern's, not a colour */
+	/* a spline function (function { spline { } }): its spline and the
+	 * evaluator the front end gives it (out[0..4], the spline's terms
+	 * returned; kind < 0: the spline's own); else NULL */
+	const void *spl;
+	int (*spl_eval)(const void *spl, double t, int kind, double out[5]);
+	/* a transform function (function { transform { } }): the point
+	 * (x, y, z) through the transformation, a vector; else NULL */
+	const struct xform *xf;
 };
 
 /* What a function may need of the stages above: the noise of the tracer
@@ -83,6 +99,9 @@ struct fn_ctx {
 	int generator;      /* global_settings noise_generator (1..3) */
 	/* the colour (r, g, b, f, t) of pigment pig at p; NULL: black */
 	void (*pigment)(const void *pig, const double p[3], double out[5], const void *user);
+	/* the pattern value of pigment pig at p (its warps, turbulence,
+	 * frequency and wave applied); NULL: 0 */
+	double (*pattern)(const void *pig, const double p[3], const void *user);
 };
 
 /* the function's value at args[0 .. nparams) */
@@ -91,6 +110,15 @@ double fn_eval(const struct fn_code *c, const double *args, const struct fn_ctx 
 /* the interpreter on a buffer: vars (nvars doubles, the parameters
  * filled) followed by room for the code's stack */
 double fn_run(const struct fn_code *c, double *vars, const struct fn_ctx *cx);
+
+/* POV-Ray's bounds [lo, hi] of f(u, v) - thr over [u0,u1] x [v0,v1] for a
+ * slope bound g, from f at the four corners (its parametric's
+ * Evaluate_Function_Interval_UV); f(u, v) is at(user, u, v) (fnuv.c) */
+void fn_uv_bounds(double (*at)(const void *user, double u, double v), const void *user, double thr, double u0,
+		  double v0, double u1, double v1, double g, double *lo, double *hi);
+/* the same from the corner values f (u0 v0, u0 v1, u1 v0, u1 v1) of a
+ * rectangle du by dv */
+void fn_uv_bounds4(const double f[4], double thr, double du, double dv, double g, double *lo, double *hi);
 
 /* ---- internal functions (fnintern.c) ---------------------------------- */
 

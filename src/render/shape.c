@@ -14,6 +14,7 @@
 #include "render/text.h"
 #include "render/isosurface.h"
 #include "render/julia.h"
+#include "render/parametric.h"
 #include "render/superell.h"
 #include "render/ovus.h"
 #include "render/sweep.h"
@@ -467,6 +468,17 @@ static int hits_iso(const struct robj *o, vec3 ro, vec3 rd, double L, double tmi
 	return n;
 }
 
+/* parametric (render/parametric.h): depths in world units as for the
+ * isosurface; (u, v) kept for the normal */
+static int hits_param(const struct robj *o, vec3 ro, vec3 rd, double L, double tmin, double tmax,
+		      struct hit *buf, int cap)
+{
+	double s, u, v;
+	if (!param_hit(o->g.param, ro, v3_scale(rd, 1.0 / L), &s, &u, &v))
+		return 0;
+	return push(buf, 0, cap, o, s / L, tmin, tmax, 0, u, v);
+}
+
 static int hits_hfield(const struct robj *o, vec3 ro, vec3 rd, double tmin, double tmax,
 		       struct hit *buf, int cap)
 {
@@ -534,6 +546,8 @@ static int leaf_hits(const struct robj *o, vec3 ro, vec3 rd, double tmin, double
 {
 	int n = o->kind == SHAPE_ISOSURFACE
 		? hits_iso(o, obj_point(o, ro), obj_dir(o, rd), v3_len(rd), tmin, tmax, buf, cap)
+		: o->kind == SHAPE_PARAMETRIC
+		? hits_param(o, obj_point(o, ro), obj_dir(o, rd), v3_len(rd), tmin, tmax, buf, cap)
 		: leaf_hits2(o, obj_point(o, ro), obj_dir(o, rd), tmin, tmax, buf, cap, nearest);
 	if (o->flags & OBJ_INVERSE)
 		for (int i = 0; i < n; i++)
@@ -726,6 +740,9 @@ void shape_normals(const struct hit *h, vec3 P, vec3 *ns, vec3 *ng)
 		break;
 	case SHAPE_JULIA:
 		n = julia_unpack_normal(h->u, h->v);
+		break;
+	case SHAPE_PARAMETRIC:
+		n = v3_norm(param_normal(o->g.param, h->u, h->v));
 		break;
 	case SHAPE_TRIANGLE:
 		n = o->g.tri.ng;

@@ -133,7 +133,7 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		[SHAPE_PRISM] = "prism", [SHAPE_LATHE] = "lathe", [SHAPE_SOR] = "sor",
 		[SHAPE_BICUBIC] = "bicubic_patch", [SHAPE_ISOSURFACE] = "isosurface",
 		[SHAPE_HFIELD] = "height_field", [SHAPE_OVUS] = "ovus", [SHAPE_SWEEP] = "sphere_sweep",
-		[SHAPE_JULIA] = "julia_fractal",
+		[SHAPE_JULIA] = "julia_fractal", [SHAPE_PARAMETRIC] = "parametric",
 		[SHAPE_UNION] = "union", [SHAPE_MERGE] = "merge",
 		[SHAPE_INTERSECTION] = "intersection", [SHAPE_DIFFERENCE] = "difference" };
 	size_t i;
@@ -186,6 +186,12 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 			ob->u.julia.p->c[0], ob->u.julia.p->c[1], ob->u.julia.p->c[2], ob->u.julia.p->c[3],
 			ob->u.julia.p->algebra == JULIA_QUATERNION ? "quaternion" : "hypercomplex",
 			(int)ob->u.julia.p->func, ob->u.julia.p->iter, ob->u.julia.p->step);
+		break;
+	case SHAPE_PARAMETRIC:
+		fprintf(o, " %s <%.9g, %.9g> <%.9g, %.9g> accuracy %.9g max_gradient %.9g precompute %d/%d",
+			ob->u.param->sphere ? "sphere" : "box", ob->u.param->umin, ob->u.param->vmin, ob->u.param->umax,
+			ob->u.param->vmax, ob->u.param->accuracy, ob->u.param->max_gradient, ob->u.param->pre_depth,
+			ob->u.param->pre_flags);
 		break;
 	default: fprintf(o, " %zu children", ob->u.csg.n); break;
 	}
