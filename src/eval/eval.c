@@ -742,7 +742,10 @@ struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 	case AST_CHAIN:
 		return eval_chain(E, n, terms);
 	case AST_COND: {
-		struct num c = eval_num(E, n->a, terms), a, b;
+		/* the condition is a float of its own: a vector context around
+		 * the '?:' (<1,2>*(B ? 1 : 2)) must not widen it */
+		int one = 1;
+		struct num c = eval_num(E, n->a, &one), a, b;
 		if (c.n != 1)
 			eval_fail(E, n->loc, "the condition of '?:' must be a float");
 		a = eval_num(E, n->b, terms);

@@ -57,6 +57,8 @@ struct binding {
 	struct name *name;
 	struct binding *snext;  /* next binding of the same scope */
 	struct binding *ref;    /* by-reference macro parameter: the caller's */
+	struct value **elem;    /* a caller's array element passed by reference:
+				   its slot, written back when the call ends */
 	int scope;
 };
 
@@ -160,6 +162,7 @@ struct front {
 		int npush, cappush;
 		const struct token *tv_last; /* the last token next() delivered */
 		int nodir;               /* >0: a '#' is delivered as a token */
+		struct value **elem;     /* the array slot the last word read named (A[i]), else NULL */
 		unsigned long ticks;     /* tokens read, for polling opts->cancel */
 		unsigned long events;    /* directives, macro calls, reader changes */
 	} st;

@@ -95,7 +95,8 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 		if (na == 256 || na >= m->nparams)
 			fail_at(F, tloc(t.t), "too many arguments to macro '%s' (it takes %zu)", m->name->s,
 				m->nparams);
-		/* exactly one identifier: by reference */
+		/* exactly one identifier, or one array element (A[i], its
+		 * subscripts already read): by reference */
 		a = t.t;
 		if (F->st.npush == 1 && a->kind == TK_WORD && a->u.name->kw < 0) {
 			const struct token *nx = raw_peek_here(F);
@@ -105,6 +106,14 @@ void invoke_macro(struct front *F, const struct token *call, struct macro *m)
 				if (!b)
 					fail_at(F, tloc(a), "cannot pass uninitialized identifier '%s' as a macro argument",
 						a->u.name->s);
+				if (F->st.elem && t.val == *F->st.elem) {
+					/* the element: a binding of its own, outside any
+					 * scope, whose value goes back to the slot at the end */
+					b = fa(F, sizeof *b);
+					b->name = a->u.name;
+					b->elem = F->st.elem;
+					b->val = *b->elem;
+				}
 				refs[na] = b;
 				vals[na++] = NULL;
 				continue;

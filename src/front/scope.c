@@ -18,6 +18,8 @@ void scope_pop(struct front *F)
 	for (b = s->list; b; b = b->snext) {
 		/* unlink b from its name's chain (it is normally the top) */
 		struct binding **pp = &b->name->bind;
+		if (b->ref && b->ref->elem)
+			*b->ref->elem = b->ref->val; /* M(A[i]) assigned its parameter */
 		while (*pp && *pp != b)
 			pp = &(*pp)->down;
 		if (*pp)

@@ -259,7 +259,7 @@ void parse_mesh2(struct front *F, struct scene_object *o, struct src_loc l)
 }
 
 /* quadric { <A,B,C>, <D,E,F>, <G,H,I>, J }, cubic { <20> }, quartic { <35> },
- * poly { N, <(N+1)(N+2)(N+3)/6> } with N up to 4, and sturm, which only
+ * poly { N[,] <(N+1)(N+2)(N+3)/6> } with N up to 4, and sturm, which only
  * chooses POV-Ray's root finder (strahl's is always the robust one) */
 void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc l, const struct unsup **u)
 {
@@ -274,7 +274,7 @@ void parse_poly(struct front *F, struct scene_object *o, int kw, struct src_loc 
 		if (order > 4) /* an error only where the object is used */
 			mark_unsup(F, u, order == 5 ? "poly of order 5" : order == 6 ? "poly of order 6"
 						    : "poly of order 7", ol);
-		expect(F, ',', "after the order of 'poly'");
+		optional_comma(F); /* POV-Ray takes poly { 4 <...> } too */
 	}
 	n = (order + 1) * (order + 2) * (order + 3) / 6;
 	c = sa(F, (size_t)n * sizeof *c);

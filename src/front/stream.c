@@ -259,6 +259,11 @@ struct tv next_tok(struct front *F)
 				directive(F, r.t);
 				continue;
 			}
+			if (r.val && r.val->k == V_MACRO && !F->st.nodir) {
+				/* a macro's name a look-ahead left for later */
+				invoke_macro(F, r.t, r.val->p);
+				continue;
+			}
 			return r;
 		}
 		t = raw_get(F);
@@ -284,6 +289,7 @@ struct tv next_tok(struct front *F)
 		}
 		r.t = t;
 		r.val = NULL;
+		F->st.elem = NULL;
 		if (t->kind == TK_HASH) {
 			if (F->st.nodir)
 				return r;
@@ -297,6 +303,10 @@ struct tv next_tok(struct front *F)
 		if (t->kind == TK_WORD && t->u.name->kw < 0) {
 			struct binding *b = bref(t->u.name->bind);
 			if (b && b->val && b->val->k == V_MACRO) {
+				if (F->st.nodir) { /* called when it is read for real */
+					r.val = b->val;
+					return r;
+				}
 				invoke_macro(F, t, b->val->p);
 				continue;
 			}
@@ -311,15 +321,17 @@ struct tv next_tok(struct front *F)
 					fail_at(F, tloc(t), "array element of '%s' used before it was assigned",
 						t->u.name->s);
 				r.val = *slot;
+				F->st.elem = slot;
 			}
 		}
 		return r;
 	}
 }
 
-/* A look at the next token that leaves a directive for later: the
- * lookahead after a complete declaration value must not run the next
- * #declare before this one is bound (POV-Ray's Ok_To_Declare). */
+/* A look at the next token that leaves a directive or a macro call for
+ * later: the lookahead after a complete declaration value must not run
+ * the next #declare, or a macro that uses the name, before this one is
+ * bound (POV-Ray's Ok_To_Declare). */
 struct tv peek_nodir(struct front *F)
 {
 	struct tv t;
