@@ -40,6 +40,7 @@ struct bbuild {
 	struct bvh_node *nodes;
 	size_t nnodes;
 	int par_depth; /* nodes above this depth build their halves as tasks */
+	volatile sig_atomic_t *cancel; /* set: large nodes become leaves (the tree is thrown away) */
 };
 
 /* the fewest items whose halves are worth two tasks */
@@ -241,6 +242,7 @@ static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, s
 		S[k].nodes = xmalloc(2 * c2[k] * sizeof *S[k].nodes);
 		S[k].nnodes = 0;
 		S[k].par_depth = B->par_depth;
+		S[k].cancel = B->cancel;
 	}
 	for (int k = 0; k < 2; k++) {
 		struct bbuild *Sk = &S[k];
@@ -282,7 +284,7 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 	nd->hi[0] = f_up(box.hi.x);
 	nd->hi[1] = f_up(box.hi.y);
 	nd->hi[2] = f_up(box.hi.z);
-	if (count <= 2) {
+	if (count <= 2 || (count >= 4096 && B->cancel && *B->cancel)) {
 		nd->off = (int32_t)first;
 		nd->count = (int32_t)count;
 		return me;
@@ -329,6 +331,12 @@ void bvh_build_mt(struct bvh *b, void *arena, size_t n, const vec3 *lo, const ve
 
 void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads)
 {
+	bvh_build_boxes_cancel(b, arena, n, boxes, threads, NULL);
+}
+
+void bvh_build_boxes_cancel(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads,
+			    volatile sig_atomic_t *cancel)
+{
 	memset(b, 0, sizeof *b);
 	if (n == 0) {
 		free(boxes);
@@ -340,6 +348,7 @@ void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes
 	B.nodes = xmalloc(2 * n * sizeof *B.nodes);
 	B.nnodes = 0;
 	B.par_depth = 0;
+	B.cancel = cancel;
 	if (threads > 1 && n >= 2 * BVH_PAR_MIN) {
 		/* a few levels of tasks: enough halves to keep the threads busy */
 		B.par_depth = 1;

@@ -2,6 +2,7 @@
 #ifndef STRAHL_LOWER_BVH_H
 #define STRAHL_LOWER_BVH_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 
@@ -33,6 +34,9 @@ struct bvh_box {
  * caller's boxes (xmalloc'd, n of them, id = i), which it reorders and
  * frees: no second copy of the boxes while the tree is built. */
 void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads);
+/* The same, cut short once *cancel is set (a tree only to be freed). */
+void bvh_build_boxes_cancel(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads,
+			    volatile sig_atomic_t *cancel);
 
 /* Build a BVH over n boxes (binned SAH) in arena memory; items are
  * indices 0..n-1 into the boxes, reordered for the leaves. */
