@@ -3,6 +3,8 @@
 #ifndef STRAHL_LOWER_H
 #define STRAHL_LOWER_H
 
+#include <signal.h>
+
 #include "strahl/scene.h"
 
 struct rform;
@@ -13,6 +15,10 @@ struct rform;
  * points into sc (finishes, interiors, meshes, blobs, outlines): sc must
  * outlive it. */
 struct rform *lower_scene(const struct scene *sc, int threads);
+/* The same, looking at *cancel (when not NULL) every few thousand objects
+ * and between its steps, as the render does: NULL once it is set non-zero
+ * (SIGINT, SIGTERM), with everything lowered so far freed. */
+struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel);
 void lower_free(struct rform *rf);
 
 #endif

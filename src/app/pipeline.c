@@ -265,9 +265,10 @@ static int render_compiled(struct job *j, const struct compile_result *cr, const
 	memset(&st, 0, sizeof st);
 	char err[512];
 	double t1 = now_seconds();
-	struct rform *rf = lower_scene(cr->scene, ro.threads);
+	/* lowering stops at SIGINT/SIGTERM as the render does (NULL) */
+	struct rform *rf = lower_scene_cancel(cr->scene, ro.threads, &app_interrupted);
 	st.seconds_lower = now_seconds() - t1;
-	bool rendered = render_frame(rf, &ro, im, &st, err, sizeof err);
+	bool rendered = rf && render_frame(rf, &ro, im, &st, err, sizeof err);
 	lower_free(rf);
 	ft->render += now_seconds() - t1;
 	add_stats(ft, &st);

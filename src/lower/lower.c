@@ -126,7 +126,7 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
 	}
 	struct top_stack s = { NULL, 0, 0 };
 	top_push(&s, top, top_in);
-	while (s.n) {
+	while (s.n && !lower_cancelled(L)) {
 		struct top_item e = s.v[--s.n];
 		const struct scene_object *so = e.so;
 		struct inherit in = e.in;
@@ -284,11 +284,12 @@ static void lower_light(struct rform *rf, const struct light *l, struct rlight *
 	r->media_attenuation = l->media_attenuation;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads);
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel);
 
 struct lower_job {
 	const struct scene *sc;
 	int threads;
+	volatile sig_atomic_t *cancel;
 	struct rform *rf;
 };
 
@@ -296,7 +297,7 @@ static void lower_job_run(void *arg, int i)
 {
 	struct lower_job *j = arg;
 	(void)i;
-	j->rf = lower_scene_here(j->sc, j->threads);
+	j->rf = lower_scene_here(j->sc, j->threads, j->cancel);
 }
 
 /* Pigments, normals and textures are lowered recursively (lower_tex.c):
@@ -317,14 +318,26 @@ static void lower_job_run(void *arg, int i)
 
 struct rform *lower_scene(const struct scene *sc, int threads)
 {
+	return lower_scene_cancel(sc, threads, NULL);
+}
+
+struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+{
 	if (sc->map_depth <= LOWER_HERE_DEPTH)
-		return lower_scene_here(sc, threads);
-	struct lower_job j = { sc, threads, NULL };
+		return lower_scene_here(sc, threads, cancel);
+	struct lower_job j = { sc, threads, cancel, NULL };
 	team_run(1, ((size_t)8 << 20) + (size_t)sc->map_depth * LOWER_PER_DEPTH, lower_job_run, &j);
 	return j.rf;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads)
+static struct rform *lower_cancel_free(struct lctx *L)
+{
+	free(L->slots);
+	arena_free(L->a);
+	return NULL;
+}
+
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
 {
 	if (threads <= 0)
 		threads = omp_get_max_threads();
@@ -337,6 +350,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	L.noise_gen = noise_scene_generator(sc);
 	L.threads = threads;
 	L.a = a;
+	L.cancel = cancel;
 	rf->arena = a;
 	rf->default_interior = interior_default();
 	rf->origin = sc->camera.location;
@@ -358,10 +372,12 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);
 	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
-	for (size_t i = 0; i < sc->nobjects; i++) {
+	for (size_t i = 0; i < sc->nobjects && !lower_cancelled(&L); i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0, 0, false };
 		lower_top(&L, sc->objects[i], in);
 	}
+	if (L.cancelled || (cancel && *cancel))
+		return lower_cancel_free(&L);
 	/* the order that wins a tie between coincident surfaces: POV-Ray's,
 	 * the unbounded objects first, each kind in scene order */
 	for (size_t i = 0; i < rf->nobj; i++)
@@ -386,10 +402,12 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads)
 			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
 		}
 	}
-	bvh_build_boxes(&rf->bvh, a, nb, boxes, threads);
+	bvh_build_boxes_cancel(&rf->bvh, a, nb, boxes, threads, cancel);
 	for (size_t i = 0; i < rf->bvh.nitems; i++)
 		rf->bvh.items[i] = map[rf->bvh.items[i]];
 	free(map);
+	if (cancel && *cancel)
+		return lower_cancel_free(&L);
 	rf->prim = arena_alloc(a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
 	for (size_t i = 0; i < rf->bvh.nitems; i++)
 		prim_of(&rf->prim[i], rf->obj[rf->bvh.items[i]]);

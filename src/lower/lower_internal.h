@@ -4,6 +4,7 @@
 #ifndef STRAHL_LOWER_LOWER_INTERNAL_H
 #define STRAHL_LOWER_LOWER_INTERNAL_H
 
+#include <signal.h>
 #include <stdbool.h>
 #include <stddef.h>
 
@@ -31,7 +32,18 @@ struct lctx {
 	int threads;        /* for the BVH builds */
 	int noise_gen;      /* the scene's noise generator */
 	int depth, max_depth; /* pigments, normals and textures being lowered inside each other */
+	volatile sig_atomic_t *cancel; /* polled (lower_scene_cancel); NULL: never */
+	unsigned polls;     /* objects lowered since the last look at *cancel */
+	bool cancelled;     /* *cancel was seen set: the rest is skipped */
 };
+
+/* every 1024 objects: has *L->cancel been set? */
+static inline bool lower_cancelled(struct lctx *L)
+{
+	if (!L->cancelled && L->cancel && (++L->polls & 1023) == 0 && *L->cancel)
+		L->cancelled = true;
+	return L->cancelled;
+}
 
 static inline void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, n); }
 
