@@ -8,22 +8,22 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "scene/export_int.h"
 #include "scene/output.h"
-
-#define G "%.17g"
+#include "util/arena.h"
 
 /* Indentation shows nesting up to IND_MAX levels and no deeper: a line's
  * indentation is then bounded and the output linear in the scene (8,000
  * nested unions wrote 451 MB with two blanks a level). */
 #define IND_MAX 16
 
-static void ind(FILE *o, int d)
+void ind(FILE *o, int d)
 {
 	static const char blanks[] = "                                "; /* 2 * IND_MAX */
 	fputs(blanks + 2 * (IND_MAX - (d < IND_MAX ? (d > 0 ? d : 0) : IND_MAX)), o);
 }
 
-static void wv(FILE *o, vec3 v)
+void wv(FILE *o, vec3 v)
 {
 	fprintf(o, "<" G ", " G ", " G ">", v.x, v.y, v.z);
 }
@@ -33,7 +33,7 @@ static void wc(FILE *o, struct colour c)
 	fprintf(o, "rgbft <" G ", " G ", " G ", " G ", " G ">", c.r, c.g, c.b, c.f, c.t);
 }
 
-static void wrgb(FILE *o, struct colour c)
+void wrgb(FILE *o, struct colour c)
 {
 	fprintf(o, "rgb <" G ", " G ", " G ">", c.r, c.g, c.b);
 }
@@ -68,14 +68,14 @@ static void wmatrix(FILE *o, const struct xform *x)
 	fputs(">", o);
 }
 
-static void wxf(FILE *o, const struct xform *x)
+void wxf(FILE *o, const struct xform *x)
 {
 	if (x && !xform_is_identity(x))
 		wmatrix(o, x);
 }
 
 /* pattern transform relative to an object transform written after it */
-static void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
+void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
 {
 	struct xform inv, rel;
 	if (!obj) {
@@ -91,7 +91,6 @@ static void wxf_rel(FILE *o, const struct xform *p, const struct xform *obj)
 	wxf(o, &rel);
 }
 
-static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj);
 static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform *outer);
 
 static void wwarp(FILE *o, const struct pat_warp *w)
@@ -151,7 +150,7 @@ static void wwarp(FILE *o, const struct pat_warp *w)
 
 /* a pattern's warps, each after the transforms written before it, then
  * the rest of its transform (relative to outer, when given) */
-static void wxf_pattern(FILE *o, const struct pigment *p, const struct xform *outer)
+void wxf_pattern(FILE *o, const struct pigment *p, const struct xform *outer)
 {
 	const struct xform *prev = NULL, *t = p->trans;
 	struct xform inv, rel;
@@ -230,8 +229,8 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 
 /* a map block, " KW { [v E] ... }": entry i's value is value(m, i), its
  * body what entry(o, m, i) writes */
-static void wmap(FILE *o, const char *kw, const void *m, size_t n, double (*value)(const void *, size_t),
-		 void (*entry)(FILE *, const void *, size_t))
+void wmap(FILE *o, const char *kw, const void *m, size_t n, double (*value)(const void *, size_t),
+	  void (*entry)(FILE *, const void *, size_t))
 {
 	fprintf(o, " %s {", kw);
 	for (size_t i = 0; i < n; i++) {
@@ -263,7 +262,7 @@ static void pmap_pigment(FILE *o, const void *m, size_t i)
 		wc(o, p->map->e[i].colour);
 }
 
-static void wpattern_body(FILE *o, const struct pigment *p)
+void wpattern_body(FILE *o, const struct pigment *p)
 {
 	static const char *const waves[] = { "ramp_wave", "sine_wave", "triangle_wave", "scallop_wave",
 		"cubic_wave", "poly_wave" };
@@ -299,7 +298,7 @@ static void wpattern_body(FILE *o, const struct pigment *p)
 }
 
 /* the pattern's name and its own arguments */
-static void wpattern_head(FILE *o, const struct pigment *p)
+void wpattern_head(FILE *o, const struct pigment *p)
 {
 	switch (p->kind) {
 	case PAT_SOLID:
@@ -367,291 +366,13 @@ static void wpigment_entry(FILE *o, const struct pigment *p, const struct xform 
 	wxf_pattern(o, p, outer);
 }
 
-static void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
+void wpigment(FILE *o, const struct pigment *p, const struct xform *obj)
 {
 	fputs("pigment { ", o);
 	wpattern_head(o, p);
 	wpattern_body(o, p);
 	wxf_pattern(o, p, obj);
 	fputs(" }", o);
-}
-
-static void wnormal(FILE *o, const struct normal *n, const struct xform *obj);
-
-static void wnormal_body(FILE *o, const struct normal *n, const struct xform *obj);
-
-static double nmap_value(const void *m, size_t i)
-{
-	return ((const struct normal *)m)->map[i].value;
-}
-
-static void nmap_entry(FILE *o, const void *m, size_t i)
-{
-	wnormal_body(o, ((const struct normal *)m)->map[i].normal, NULL);
-}
-
-static void wnormal_map(FILE *o, const struct normal *n)
-{
-	wmap(o, "normal_map", n, n->nmap, nmap_value, nmap_entry);
-}
-
-/* the inside of normal { }, or of a normal_map entry (obj NULL: its
- * transform is written as it is) */
-static void wnormal_body(FILE *o, const struct normal *n, const struct xform *obj)
-{
-	static const char *const kinds[] = { "bumps", "dents", "wrinkles", "ripples", "waves" };
-	const struct pigment *p = &n->pat;
-	if (n->kind == NRM_PATTERN) {
-		bool list = p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON || p->kind == PAT_BRICK;
-		wpattern_head(o, p);
-		if (list) {
-			for (size_t i = 0; i < n->nmap; i++) {
-				fputs(i ? ", " : " ", o);
-				wnormal(o, n->map[i].normal, NULL);
-			}
-		} else {
-			wpattern_body(o, p);
-		}
-		if (n->nmap && !list)
-			wnormal_map(o, n);
-		if (n->nslope) {
-			fputs(" slope_map {", o);
-			for (size_t i = 0; i < n->nslope; i++)
-				fprintf(o, " [" G " <" G ", " G ">]", n->slope[i].value, n->slope[i].height,
-					n->slope[i].slope);
-			fputs(" }", o);
-		}
-	} else if (n->kind == NRM_QUILTED) {
-		fprintf(o, "quilted control0 " G " control1 " G, n->control0, n->control1);
-		if (p->has_turb) {
-			fputs(" turbulence ", o);
-			wv(o, p->turbulence);
-			fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
-		}
-	} else if (n->kind == NRM_FACETS) {
-		fprintf(o, "facets size " G " coords " G " metric " G, p->pp->facets_size, p->pp->facets_coords,
-			p->pp->facets_metric);
-	} else if (n->kind == NRM_AVERAGE) {
-		fputs("average", o);
-		if (n->nmap)
-			wnormal_map(o, n);
-	} else {
-		fputs(kinds[n->kind], o);
-		if (n->kind == NRM_RIPPLES || n->kind == NRM_WAVES)
-			fprintf(o, " frequency " G " phase " G, p->frequency, p->phase);
-		if (p->has_turb) {
-			fputs(" turbulence ", o);
-			wv(o, p->turbulence);
-			fprintf(o, " octaves %d omega " G " lambda " G, p->octaves, p->omega, p->lambda);
-		}
-		if (p->noise_generator)
-			fprintf(o, " noise_generator %d", p->noise_generator);
-	}
-	fprintf(o, " bump_size " G " accuracy " G, n->amount, n->accuracy);
-	if (n->no_bump_scale)
-		fputs(" no_bump_scale", o);
-	wxf_pattern(o, p, obj);
-}
-
-static void wnormal(FILE *o, const struct normal *n, const struct xform *obj)
-{
-	fputs("normal { ", o);
-	wnormal_body(o, n, obj);
-	fputs(" }", o);
-}
-
-static void wfinish(FILE *o, const struct finish *f)
-{
-	fputs("finish { ambient ", o);
-	wrgb(o, f->ambient);
-	fputs(" emission ", o);
-	wrgb(o, f->emission);
-	fprintf(o, " diffuse " G ", " G " brilliance " G " phong " G " phong_size " G " specular " G,
-		f->diffuse, f->diffuse_back, f->brilliance, f->phong, f->phong_size, f->specular);
-	if (f->roughness_inv > 0)
-		fprintf(o, " roughness " G, 1.0 / f->roughness_inv);
-	fprintf(o, " metallic " G " crand " G, f->metallic, f->crand);
-	fputs(" reflection { ", o);
-	wrgb(o, f->reflect_min);
-	fputs(", ", o);
-	wrgb(o, f->reflect_max);
-	fprintf(o, " fresnel %d falloff " G, f->reflect_fresnel ? 1 : 0, f->reflect_falloff);
-	if (f->reflect_exponent_inv > 0)
-		fprintf(o, " exponent " G, 1.0 / f->reflect_exponent_inv);
-	fprintf(o, " metallic " G " }", f->reflect_metallic);
-	if (f->conserve_energy)
-		fputs(" conserve_energy", o);
-	if (f->irid != 0)
-		fprintf(o, " irid { " G " thickness " G " turbulence " G " }", f->irid, f->irid_thickness,
-			f->irid_turbulence);
-	if (f->legacy_refraction != 1)
-		fprintf(o, " refraction " G, f->legacy_refraction);
-	if (f->legacy_ior != 0)
-		fprintf(o, " ior " G, f->legacy_ior);
-	fputs(" }", o);
-}
-
-/* The layered textures inside patterned textures: POV-Ray reads one
- * texture in a map entry, so they are declared before the objects (a
- * #declare inside a texture is not found there), named by their place in
- * this list, with the transform of the pattern that holds them (POV-Ray
- * evaluates them in its space). */
-static struct layered_list {
-	struct layered_item { const struct texture *t; const struct xform *outer; } *e;
-	size_t n, cap;
-} layered;
-
-static void layered_collect(const struct texture *t)
-{
-	if (!t || !t->pattern)
-		return;
-	for (size_t i = 0; i < t->nmap; i++) {
-		const struct texture *e = t->map[i].tex;
-		layered_collect(e);
-		if (e->pattern || e->nlayers < 2)
-			continue;
-		if (layered.n == layered.cap) {
-			size_t nc = layered.cap ? 2 * layered.cap : 16;
-			struct layered_item *ne = realloc(layered.e, nc * sizeof *ne);
-			if (!ne)
-				continue; /* written as its top layer: see wtex_body */
-			layered.e = ne;
-			layered.cap = nc;
-		}
-		layered.e[layered.n].t = e;
-		layered.e[layered.n].outer = t->pattern->trans;
-		layered.n++;
-	}
-}
-
-static void layered_collect_obj(const struct scene_object *ob)
-{
-	layered_collect(ob->texture);
-	layered_collect(ob->interior_texture);
-	if (ob->kind == SHAPE_MESH)
-		for (size_t i = 0; i < ob->u.mesh->ntextures; i++)
-			layered_collect(ob->u.mesh->textures[i]);
-	if (ob->kind >= SHAPE_UNION)
-		for (size_t i = 0; i < ob->u.csg.n; i++)
-			layered_collect_obj(ob->u.csg.children[i]);
-}
-
-static size_t layered_index(const struct texture *t)
-{
-	for (size_t i = 0; i < layered.n; i++)
-		if (layered.e[i].t == t)
-			return i;
-	return layered.n;
-}
-
-static void wtex_body(FILE *o, const struct texture *t, const struct xform *outer);
-
-/* one plain layer's items, transforms relative to outer */
-static void wlayer(FILE *o, const struct texture_layer *y, const struct xform *outer)
-{
-	if (y->pigment)
-		wpigment(o, y->pigment, outer);
-	fputs(" ", o);
-	if (y->normal) {
-		wnormal(o, y->normal, outer);
-		fputs(" ", o);
-	}
-	if (y->finish)
-		wfinish(o, y->finish);
-}
-
-/* a patterned texture's items: the pattern, its entries (with transforms
- * relative to the pattern's: POV-Ray evaluates them in its space), its
- * transform relative to outer */
-static double tmap_value(const void *m, size_t i)
-{
-	return ((const struct texture *)m)->map[i].value;
-}
-
-/* an entry's transform is relative to the pattern's */
-static void tmap_entry(FILE *o, const void *m, size_t i)
-{
-	const struct texture *t = m;
-	wtex_body(o, t->map[i].tex, t->pattern->trans);
-}
-
-static void wtex_patterned(FILE *o, const struct texture *t, const struct xform *outer)
-{
-	const struct pigment *p = t->pattern;
-	const struct xform *in = p->trans;
-	wpattern_head(o, p);
-	if (p->kind == PAT_CHECKER || p->kind == PAT_HEXAGON) {
-		for (size_t i = 0; i < t->nmap; i++) {
-			fputs(" texture { ", o);
-			wtex_body(o, t->map[i].tex, in);
-			fputs(" }", o);
-		}
-	} else {
-		wmap(o, "texture_map", t, t->nmap, tmap_value, tmap_entry);
-	}
-	wpattern_body(o, p);
-	if (outer)
-		wxf_rel(o, p->trans, outer);
-	else
-		wxf(o, p->trans);
-}
-
-/* a texture's body (inside texture { } or a texture_map entry); a layered
- * one is declared on the spot (a map entry holds one texture) */
-static void wtex_body(FILE *o, const struct texture *t, const struct xform *outer)
-{
-	if (t->pattern) {
-		wtex_patterned(o, t, outer);
-	} else if (t->nlayers == 1) {
-		wlayer(o, &t->layers[0], outer);
-	} else {
-		size_t k = layered_index(t);
-		if (k < layered.n)
-			fprintf(o, "strahl_layered_%zu", k);
-		else
-			wlayer(o, &t->layers[0], outer); /* out of memory: the top layer */
-	}
-}
-
-static void wlayered_declarations(FILE *o)
-{
-	for (size_t k = 0; k < layered.n; k++) {
-		const struct texture *e = layered.e[k].t;
-		fprintf(o, "#declare strahl_layered_%zu =", k);
-		for (size_t j = e->nlayers; j-- > 0;) {
-			fputs(" texture { ", o);
-			wlayer(o, &e->layers[j], layered.e[k].outer);
-			fputs(" }", o);
-		}
-		fputs("\n", o);
-	}
-}
-
-static void wtexture(FILE *o, int d, const char *kw, const struct texture *t, const struct xform *obj)
-{
-	size_t i;
-	if (t->pattern) {
-		ind(o, d);
-		fprintf(o, "%s { ", kw);
-		wtex_patterned(o, t, obj);
-		fputs(" }\n", o);
-		return;
-	}
-	/* layers[0] is the top: POV-Ray wants the bottom first */
-	for (i = t->nlayers; i-- > 0;) {
-		ind(o, d);
-		fprintf(o, "%s { ", kw);
-		if (t->layers[i].pigment)
-			wpigment(o, t->layers[i].pigment, obj);
-		fputs(" ", o);
-		if (t->layers[i].normal) {
-			wnormal(o, t->layers[i].normal, obj);
-			fputs(" ", o);
-		}
-		if (t->layers[i].finish)
-			wfinish(o, t->layers[i].finish);
-		fputs(" }\n", o);
-	}
 }
 
 /* prism, lathe, sor: the head as written (a linear prism closed) */
@@ -675,7 +396,128 @@ static void wspline(FILE *o, const struct scene_object *ob)
 
 static void wobject(FILE *o, int d, const struct scene_object *ob);
 
+/* Objects are written from a stack of jobs, not by recursion: a scene's
+ * nesting (up to --max-nesting) never outgrows the C stack.  A job writes
+ * what it can at once; once it has left a piece of work for later (an
+ * object, the modifiers, a line), everything after that piece is left for
+ * later too, and the pieces run in the order they were left, before
+ * anything queued earlier (the output is that of the recursive writer). */
+enum wjob_kind { WJ_OBJECT, WJ_MODS, WJ_LINE, WJ_FLAGS };
+struct wjob {
+	enum wjob_kind kind;
+	int d;
+	const struct scene_object *ob; /* WJ_OBJECT, WJ_MODS */
+	const char *line;              /* WJ_LINE */
+	unsigned flags;                /* WJ_FLAGS: the object's, by value */
+	float importance;
+};
+static struct {
+	struct wjob *v;
+	size_t n, cap;
+	size_t mark; /* the running job's pieces start here */
+	bool active;
+} wq;
+
+static void wq_push(struct wjob j)
+{
+	if (wq.n == wq.cap) {
+		wq.cap = wq.cap ? 2 * wq.cap : 64;
+		wq.v = xrealloc(wq.v, wq.cap * sizeof *wq.v);
+	}
+	wq.v[wq.n++] = j;
+}
+
+/* has the running job left something for later? */
+static bool wq_deferring(void) { return wq.active && wq.n > wq.mark; }
+
+/* ind(o, d) and s, now or after what was left for later */
+static void wline(FILE *o, int d, const char *s)
+{
+	if (wq_deferring()) {
+		struct wjob j = { WJ_LINE, d, NULL, s, 0, 0 };
+		wq_push(j);
+		return;
+	}
+	ind(o, d);
+	fputs(s, o);
+}
+
+static void wflags_now(FILE *o, int d, unsigned flags, float importance)
+{
+	ind(o, d);
+	if (flags & OBJ_INVERSE) fputs(" inverse", o);
+	if (flags & OBJ_HOLLOW) fputs(" hollow", o);
+	if (flags & OBJ_NO_SHADOW) fputs(" no_shadow", o);
+	if (flags & OBJ_NO_IMAGE) fputs(" no_image", o);
+	if (flags & OBJ_NO_REFLECTION) fputs(" no_reflection", o);
+	if (flags & OBJ_DOUBLE_ILLUMINATE) fputs(" double_illuminate", o);
+	if (flags & OBJ_NO_RADIOSITY) fputs(" no_radiosity", o);
+	if (importance > 0) fprintf(o, " radiosity { importance " G " }", (double)importance);
+	fputs("\n", o);
+}
+
+static void wflags(FILE *o, int d, unsigned flags, float importance)
+{
+	if (wq_deferring()) {
+		struct wjob j = { WJ_FLAGS, d, NULL, NULL, flags, importance };
+		wq_push(j);
+		return;
+	}
+	wflags_now(o, d, flags, importance);
+}
+
+static void wmods_now(FILE *o, int d, const struct scene_object *ob);
+
 static void wmods(FILE *o, int d, const struct scene_object *ob)
+{
+	if (wq_deferring()) {
+		struct wjob j = { WJ_MODS, d, ob, NULL, 0, 0 };
+		wq_push(j);
+		return;
+	}
+	wmods_now(o, d, ob);
+}
+
+static void wobject_now(FILE *o, int d, const struct scene_object *ob);
+
+/* the whole object: inside a job, left for later; else the job loop */
+static void wobject(FILE *o, int d, const struct scene_object *ob)
+{
+	struct wjob j = { WJ_OBJECT, d, ob, NULL, 0, 0 };
+	if (wq.active) {
+		wq_push(j);
+		return;
+	}
+	wq.active = true;
+	wq.n = 0;
+	wq_push(j);
+	while (wq.n) {
+		j = wq.v[--wq.n];
+		wq.mark = wq.n;
+		if (j.kind == WJ_OBJECT) {
+			wobject_now(o, j.d, j.ob);
+		} else if (j.kind == WJ_MODS) {
+			wmods_now(o, j.d, j.ob);
+		} else if (j.kind == WJ_LINE) {
+			ind(o, j.d);
+			fputs(j.line, o);
+		} else {
+			wflags_now(o, j.d, j.flags, j.importance);
+		}
+		/* the pieces it left, first to last on top */
+		for (size_t a = wq.mark, b = wq.n; a + 1 < b; a++, b--) {
+			struct wjob t = wq.v[a];
+			wq.v[a] = wq.v[b - 1];
+			wq.v[b - 1] = t;
+		}
+	}
+	wq.active = false;
+	free(wq.v);
+	wq.v = NULL;
+	wq.cap = 0;
+}
+
+static void wmods_now(FILE *o, int d, const struct scene_object *ob)
 {
 	if (ob->trans && !xform_is_identity(ob->trans)) {
 		ind(o, d);
@@ -711,19 +553,9 @@ static void wmods(FILE *o, int d, const struct scene_object *ob)
 		fputs("bounded_by {\n", o);
 		for (b = 0; b < ob->nbound; b++)
 			wobject(o, d + 1, ob->bound[b]);
-		ind(o, d);
-		fputs("}\n", o);
+		wline(o, d, "}\n");
 	}
-	ind(o, d);
-	if (ob->flags & OBJ_INVERSE) fputs(" inverse", o);
-	if (ob->flags & OBJ_HOLLOW) fputs(" hollow", o);
-	if (ob->flags & OBJ_NO_SHADOW) fputs(" no_shadow", o);
-	if (ob->flags & OBJ_NO_IMAGE) fputs(" no_image", o);
-	if (ob->flags & OBJ_NO_REFLECTION) fputs(" no_reflection", o);
-	if (ob->flags & OBJ_DOUBLE_ILLUMINATE) fputs(" double_illuminate", o);
-	if (ob->flags & OBJ_NO_RADIOSITY) fputs(" no_radiosity", o);
-	if (ob->rad_importance > 0) fprintf(o, " radiosity { importance " G " }", (double)ob->rad_importance);
-	fputs("\n", o);
+	wflags(o, d, ob->flags, ob->rad_importance);
 }
 
 static void wmesh(FILE *o, int d, const struct scene_object *ob)
@@ -801,11 +633,45 @@ static void wmesh(FILE *o, int d, const struct scene_object *ob)
 		fputs("\n", o);
 	}
 	wmods(o, d + 1, ob);
-	ind(o, d);
-	fputs("}\n", o);
+	wline(o, d, "}\n");
 }
 
-static void wobject(FILE *o, int d, const struct scene_object *ob)
+/* a blob's head and its components, each on a line of its own */
+static void wblob(FILE *o, int d, const struct scene_blob *bl)
+{
+	fprintf(o, "blob { threshold " G "\n", bl->threshold);
+	for (size_t i = 0; i < bl->n; i++) {
+		const struct blob_comp *c = &bl->c[i];
+		ind(o, d + 1);
+		fputs(c->cylinder ? "cylinder { " : "sphere { ", o);
+		wv(o, c->a);
+		if (c->cylinder) {
+			fputs(", ", o);
+			wv(o, c->b);
+		}
+		fprintf(o, ", " G ", strength " G, c->radius, c->strength);
+		if (c->xf) {
+			fputs(" ", o);
+			wmatrix(o, c->xf);
+		}
+		fputs(" }\n", o);
+	}
+}
+
+/* the parser adds POV-Ray's rotate <0.001, 0.001, 0.001> again: undo it
+ * before the complete matrix */
+static void wtext(FILE *o, const struct scene_text *tx)
+{
+	fputs("text { ttf ", o);
+	wqstr(o, tx ? tx->font : "", tx ? strlen(tx->font) : 0);
+	fputs(" ", o);
+	wqstr(o, tx ? tx->string : "", tx ? tx->len : 0);
+	fprintf(o, " " G ", ", tx ? tx->thickness : 0.0);
+	wv(o, tx ? tx->offset : v3(0, 0, 0));
+	fputs(" rotate <0, 0, -0.001> rotate <0, -0.001, 0> rotate <-0.001, 0, 0>\n", o);
+}
+
+static void wobject_now(FILE *o, int d, const struct scene_object *ob)
 {
 	static const char *const csg[] = { "union", "merge", "intersection", "difference" };
 	size_t i;
@@ -887,40 +753,17 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_SUPERELLIPSOID:
 		fprintf(o, "superellipsoid { <" G ", " G ">\n", ob->u.superell.e, ob->u.superell.n);
 		break;
-	case SHAPE_BLOB: {
-		const struct scene_blob *bl = ob->u.blob;
-		fprintf(o, "blob { threshold " G "\n", bl->threshold);
-		for (i = 0; i < bl->n; i++) {
-			const struct blob_comp *c = &bl->c[i];
-			ind(o, d + 1);
-			fputs(c->cylinder ? "cylinder { " : "sphere { ", o);
-			wv(o, c->a);
-			if (c->cylinder) {
-				fputs(", ", o);
-				wv(o, c->b);
-			}
-			fprintf(o, ", " G ", strength " G, c->radius, c->strength);
-			if (c->xf) {
-				fputs(" ", o);
-				wmatrix(o, c->xf);
-			}
-			fputs(" }\n", o);
-		}
+	case SHAPE_BLOB:
+		wblob(o, d, ob->u.blob);
 		break;
-	}
-	case SHAPE_TEXT: {
-		/* the parser adds POV-Ray's rotate <0.001, 0.001, 0.001> again:
-		 * undo it before the complete matrix */
-		const struct scene_text *tx = ob->u.text;
-		fputs("text { ttf ", o);
-		wqstr(o, tx ? tx->font : "", tx ? strlen(tx->font) : 0);
-		fputs(" ", o);
-		wqstr(o, tx ? tx->string : "", tx ? tx->len : 0);
-		fprintf(o, " " G ", ", tx ? tx->thickness : 0.0);
-		wv(o, tx ? tx->offset : v3(0, 0, 0));
-		fputs(" rotate <0, 0, -0.001> rotate <0, -0.001, 0> rotate <-0.001, 0, 0>\n", o);
+	case SHAPE_TEXT:
+		wtext(o, ob->u.text);
 		break;
-	}
+	case SHAPE_HFIELD:
+		/* the heights have no source form but the image: the file says so */
+		fputs("#error \"strahl export: a height_field cannot be exported\"\n", o);
+		fputs("box { <0, 0, 0>, <1, 1, 1>\n", o);
+		break;
 	case SHAPE_PRISM: case SHAPE_LATHE: case SHAPE_SOR:
 		wspline(o, ob);
 		break;
@@ -962,12 +805,10 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 			/* A clipped_by { B ... }, as it was written */
 			fputs("object {\n", o);
 			wobject(o, d + 1, ob->u.csg.children[0]);
-			ind(o, d + 1);
-			fputs("clipped_by {\n", o);
+			wline(o, d + 1, "clipped_by {\n");
 			for (i = 1; i < ob->u.csg.n; i++)
 				wobject(o, d + 2, ob->u.csg.children[i]);
-			ind(o, d + 1);
-			fputs("}\n", o);
+			wline(o, d + 1, "}\n");
 			break;
 		}
 		fprintf(o, "%s {\n", csg[ob->kind - SHAPE_UNION]);
@@ -976,8 +817,7 @@ static void wobject(FILE *o, int d, const struct scene_object *ob)
 		break;
 	}
 	wmods(o, d + 1, ob);
-	ind(o, d);
-	fputs("}\n", o);
+	wline(o, d, "}\n");
 }
 
 static void wlight(FILE *o, const struct light *l)
@@ -1098,14 +938,12 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 	}
 	for (i = 0; i < s->nlights; i++)
 		wlight(o, s->lights[i]);
-	layered.n = 0;
+	layered_reset();
 	for (i = 0; i < s->nobjects; i++)
 		layered_collect_obj(s->objects[i]);
 	wlayered_declarations(o);
 	for (i = 0; i < s->nobjects; i++)
 		wobject(o, 0, s->objects[i]);
-	free(layered.e);
-	layered.e = NULL;
-	layered.n = layered.cap = 0;
+	layered_reset();
 	return !ferror(o);
 }

@@ -78,6 +78,22 @@ static void export__csg_and_shapes__compile_back_the_same(void **state)
 		   "sphere { 0, 1 interior { ior 1.5 } hollow no_shadow }\n");
 }
 
+/* the job stack (export.c) keeps the recursive writer's order: members,
+ * then the modifiers, a bounded_by's objects, clipped_by, flags */
+static void export__nested_bounds_and_clips__compile_back_the_same(void **state)
+{
+	(void)state;
+	round_trip("union {\n"
+		   "  sphere { 0, 1 clipped_by { box { -0.5, 0.5 } sphere { 0, 0.8 } } no_shadow }\n"
+		   "  merge { box { 0, 1 pigment { rgb x } } union { sphere { y, 1 } sphere { -y, 1 "
+		   "bounded_by { box { -2, 2 } } } hollow } bounded_by { sphere { 0, 3 } } }\n"
+		   "  blob { threshold 0.5 sphere { 0, 1, 1 } cylinder { 0, x, 0.5, 1 } "
+		   "clipped_by { plane { y, 0 } } }\n"
+		   "  bounded_by { union { sphere { 0, 9 } box { -9, 9 } } } no_image\n"
+		   "  translate z }\n"
+		   "intersection { sphere { 0, 1 } box { 0, 1 } inverse }\n");
+}
+
 static void dump__scene__lists_objects_with_locations(void **state)
 {
 	struct fx_run x;
@@ -100,6 +116,7 @@ int main(void)
 	const struct CMUnitTest tests[] = {
 		cmocka_unit_test(export__transformed_textured_objects__compile_back_the_same),
 		cmocka_unit_test(export__csg_and_shapes__compile_back_the_same),
+		cmocka_unit_test(export__nested_bounds_and_clips__compile_back_the_same),
 		cmocka_unit_test(dump__scene__lists_objects_with_locations),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
