@@ -222,6 +222,10 @@ static void wpattern_later(FILE *o, const struct pigment *p)
 		wpigment_entry(o, pp->sub, NULL);
 		fputs(" }", o);
 		break;
+	case PAT_IMAGE: case PAT_IMAGE_PATTERN: case PAT_MATERIAL:
+		/* the image is not written: the exported file says so */
+		fputs("bozo\n#error \"strahl export: an image_map or image_pattern cannot be exported\"\n", o);
+		break;
 	default:
 		break;
 	}

@@ -59,6 +59,9 @@ static void wnormal_body(FILE *o, const struct normal *n, const struct xform *ob
 	} else if (n->kind == NRM_FACETS) {
 		fprintf(o, "facets size " G " coords " G " metric " G, p->pp->facets_size, p->pp->facets_coords,
 			p->pp->facets_metric);
+	} else if (n->kind == NRM_BUMP_MAP) {
+		/* the image is not written: the exported file says so */
+		fputs("bumps\n#error \"strahl export: a bump_map cannot be exported\"\n", o);
 	} else if (n->kind == NRM_AVERAGE) {
 		fputs("average", o);
 		if (n->nmap)

@@ -6,7 +6,8 @@
 # nesting (10,000 vs 100,000 levels), and the file reads back to the same
 # export. A
 # height_field, whose heights have no source form, is written as a stub
-# with an #error, not a crash (before: a segfault).
+# with an #error, not a crash (before: a segfault); so are image maps and
+# bump maps.
 . "$(dirname "$0")/lib/prelude.sh"
 [ -x "$STRAHL" ] || { echo "no strahl binary at $STRAHL" >&2; exit 1; }
 cd "$T" || exit 1
@@ -30,5 +31,12 @@ printf 'P2 2 2 255 0 64 128 255\n' > hf.pgm
 printf 'height_field { pgm "hf.pgm" smooth scale 2 }\n' > hf.pov
 "$STRAHL" export -o ehf.pov hf.pov 2>err || fail "export of a height_field: exit $? ($(cat err))"
 grep -qF '#error "strahl export: a height_field cannot be exported"' ehf.pov || fail "height_field: no #error in $(cat ehf.pov)"
+# a bump_map and an image_map: an #error each (before: a name read past
+# its table, and nothing)
+printf 'sphere { 0, 1 pigment { image_map { pgm "hf.pgm" } } normal { bump_map { pgm "hf.pgm" bump_size 2 } } }\n' > im.pov
+"$STRAHL" export -o eim.pov im.pov 2>err || fail "export of a bump_map: exit $? ($(cat err))"
+grep -qF '#error "strahl export: a bump_map cannot be exported"' eim.pov || fail "bump_map: no #error in $(cat eim.pov)"
+grep -qF '#error "strahl export: an image_map or image_pattern cannot be exported"' eim.pov ||
+	fail "image_map: no #error in $(cat eim.pov)"
 [ $fails -eq 0 ] && echo "export_deep: ok"
 [ $fails -eq 0 ]
