@@ -158,6 +158,12 @@ static enum nrm_typed nrm_pattern(struct front *F, struct normal *n, struct tv t
 			n->kind = NRM_BUMPS;
 	} else if (kw == KW_checker || kw == KW_hexagon || kw == KW_brick) {
 		nrm_list_pattern(F, n, kw, u);
+	} else if (kw == KW_density_file) {
+		/* a df3 file's density as the pattern whose gradient bends the normal */
+		n->kind = NRM_PATTERN;
+		p->frequency = 1;
+		p->wave = WAVE_RAMP;
+		parse_density_file(F, p, t); /* media.c */
 	} else if (kw == KW_slope || kw == KW_aoi || kw == KW_object) {
 		/* modelled in pigments and textures only */
 		mark_unsup(F, u, kw == KW_slope ? "slope in a normal" : kw == KW_aoi ? "aoi in a normal"
@@ -186,6 +192,8 @@ static bool nrm_modifier(struct front *F, struct normal *n, struct tv t, const s
 	int kw = tkw(t);
 	if (kw == KW_bump_size) {
 		n->amount = parse_float(F);
+	} else if (kw == KW_interpolate && p->kind == PAT_DENSITY_FILE) {
+		parse_density_interpolate(F, p); /* media.c */
 	} else if (kw == KW_accuracy) {
 		n->accuracy = parse_float(F);
 		if (!(n->accuracy != 0))
