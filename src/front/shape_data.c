@@ -455,8 +455,8 @@ void parse_blob(struct front *F, struct scene_object *o, const struct unsup **u)
 	o->u.blob = b;
 }
 
-/* text { ttf FILE [,] STRING [,] THICKNESS [,] OFFSET }: the font is found
- * like an include file and read here (front/font.h); POV-Ray's tiny
+/* text { ttf FILE | internal N [,] STRING [,] THICKNESS [,] OFFSET }: the
+ * font is found like an include file and read here (front/font.h); POV-Ray's tiny
  * rotation <0.001, 0.001, 0.001> (against cracks along the axes) becomes
  * the object's first transform. */
 void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
@@ -466,9 +466,14 @@ void parse_text(struct front *F, struct scene_object *o, const struct unsup **u)
 	struct lstr *font = NULL, *str;
 	double thick;
 	vec3 off;
+	(void)u;
 	if (tkw(t) == KW_internal) {
-		parse_float(F);
-		mark_unsup(F, u, "internal", fl); /* built-in fonts */
+		/* POV-Ray's built-in fonts are the fonts-povray files: 1 timrom,
+		 * 2 cyrvetic, 3 crystal, any other number povlogo */
+		static const char *const builtin[] = { "povlogo.ttf", "timrom.ttf", "cyrvetic.ttf", "crystal.ttf" };
+		double n = parse_float(F);
+		int k = n >= 1 && n <= 3 ? (int)n : 0;
+		font = lstr_make(F, builtin[k], strlen(builtin[k]));
 	} else if (tkw(t) == KW_ttf) {
 		fl = tloc(peek(F).t);
 		font = parse_string(F);
