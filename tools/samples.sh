@@ -11,7 +11,8 @@
 #
 # Writes BUILD/samples/index.html and BUILD/samples/README.md (never the work
 # tree: after a full run, `make tables` copies the table to tests/samples/).  Prints the summary line and the ranking of
-# unmodelled features.  Environment: SAMPLES_DIR (the sample folder),
+# unmodelled features; a picture that differs gets its cause, when one was
+# found, from tests/samples/causes.tsv.  Environment: SAMPLES_DIR (the sample folder),
 # SAMPLES_JOBS (2), SAMPLES_W/SAMPLES_H (160x120), SAMPLES_POV_TIMEOUT and
 # SAMPLES_TIMEOUT (60 s for POV-Ray and for strahl),
 # SAMPLES_MATCH_DB (30), STRAHL (the binary; default BUILD/strahl),
@@ -113,6 +114,10 @@ while IFS= read -r rel; do
 			*) st=crashed ps=- ft=- nt="no result from the strahl run" ;; esac
 	else
 		st=crashed ps=- ft=- nt="no result from the strahl run"
+	fi
+	# a picture that differs: the cause found, from tests/samples/causes.tsv
+	if [ "$st" = differs ] && { [ -z "$nt" ] || [ "$nt" = - ]; } && [ -f "$top/tests/samples/causes.tsv" ]; then
+		nt=$(awk -F '\t' -v r="$rel" '$1 == r { print $2; exit }' "$top/tests/samples/causes.tsv")
 	fi
 	if [ "$st" != skipped-by-povray ]; then
 		[ -s "$out/strahl/$n.png" ] && hs=1

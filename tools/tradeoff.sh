@@ -55,7 +55,10 @@ knob_scene() {
 	done < "$kf"
 	truth=$(awk '$1 == "truth" { $1 = ""; print }' "$kf")
 	# shellcheck disable=SC2086
-	"$STRAHL" render --quiet -W $kw -H $kh --spp "$spp" $(sdecl $truth) -o "$D/$n-truth-strahl.png" "$sc"
+	sa="--spp $spp"
+	[ "$spp" = 1 ] && sa= # one sample at the pixel's centre, as the settings take it
+	# shellcheck disable=SC2086
+	"$STRAHL" render --quiet -W $kw -H $kh $sa $(sdecl $truth) -o "$D/$n-truth-strahl.png" "$sc"
 	# shellcheck disable=SC2086
 	aa="+A0.05 +AM2 +R3"
 	[ "$spp" = 1 ] && aa=-A
