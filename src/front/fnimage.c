@@ -53,6 +53,9 @@ const struct image_data *parse_function_image(struct front *F, struct src_loc l,
 		mark_unsup(F, u, refused, l);
 		return NULL;
 	}
+	if (f->xf || f->spl) /* POV-Ray's error: a vector function makes no image */
+		fail_at(F, l, "a function image takes a float or pigment function, not a %s function",
+			f->xf ? "transform" : "spline");
 	pig = f->pig && !f->pat;
 	tracer = f->pig || f->has_pig || f->noise;
 	if (tracer && !F->opts->query.function) {

@@ -32,7 +32,7 @@ err 'sphere { 0, 1 pigment { image_map { png "rgb4.png" filter 0, 0.5 } } }' "no
 err 'sphere { 0, 1 pigment { image_map { iff "x.iff" } } }' "'iff' is not supported by strahl"
 err 'height_field { function 1, 8 { x } }' "the width of a function image must be 2 to 65535 pixels, not 1"
 err 'height_field { function 8, 8 x }' "expected '{' after the size of the function image"
-err 'height_field { function 8, 8 { transform { scale 2 } } }' "'function { transform { } } (a transform function)' is not supported by strahl"
+err 'height_field { function 8, 8 { transform { scale 2 } } }' "a function image takes a float or pigment function, not a transform function"
 err 'sphere { 0, 1 pigment { image_map { tiff "x.tiff" } } }' "'tiff' is not supported by strahl"
 # -MD: the images are dependencies
 scene 'sphere { 0, 1 pigment { image_map { png "rgb4.png" } } normal { bump_map { png "hill8" } } }
