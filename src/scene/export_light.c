@@ -3,8 +3,10 @@
  * objects they light (export_int.h). */
 #include <stdbool.h>
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "scene/export_int.h"
+#include "util/arena.h"
 
 void wlight(FILE *o, const struct light *l)
 {
@@ -48,51 +50,75 @@ void wlight(FILE *o, const struct light *l)
 }
 /* ---- optics: light_group ------------------------------------------------------ */
 
-/* whether every leaf of ob is in the same light group with the same
- * global_lights (*g, *ng; *none stays true when ob has no leaf) */
-static bool lg_uniform(const struct scene_object *ob, unsigned *g, bool *ng, bool *none)
+/* a stack of objects to visit (the nesting is the input's: no recursion) */
+struct objstack {
+	const struct scene_object **v;
+	size_t n, cap;
+};
+
+static void os_push(struct objstack *st, const struct scene_object *ob)
 {
-	if (ob->kind >= SHAPE_UNION) {
-		for (size_t i = 0; i < ob->u.csg.n; i++)
-			if (!lg_uniform(ob->u.csg.children[i], g, ng, none))
-				return false;
-		return true;
+	if (st->n == st->cap) {
+		st->cap = st->cap ? 2 * st->cap : 64;
+		st->v = xrealloc(st->v, st->cap * sizeof *st->v);
 	}
-	if (*none) {
-		*none = false;
-		*g = ob->lgroup;
-		*ng = ob->no_global_lights;
-		return true;
+	st->v[st->n++] = ob;
+}
+
+/* whether every leaf of top is in the same light group with the same
+ * global_lights (*g, *ng; *none stays true when top has no leaf) */
+static bool lg_uniform(const struct scene_object *top, unsigned *g, bool *ng, bool *none)
+{
+	struct objstack st = { NULL, 0, 0 };
+	bool ok = true;
+	os_push(&st, top);
+	while (st.n && ok) {
+		const struct scene_object *ob = st.v[--st.n];
+		if (ob->kind >= SHAPE_UNION) {
+			for (size_t i = ob->u.csg.n; i-- > 0;)
+				os_push(&st, ob->u.csg.children[i]);
+		} else if (*none) {
+			*none = false;
+			*g = ob->lgroup;
+			*ng = ob->no_global_lights;
+		} else {
+			ok = *g == ob->lgroup && *ng == ob->no_global_lights;
+		}
 	}
-	return *g == ob->lgroup && *ng == ob->no_global_lights;
+	free(st.v);
+	return ok;
 }
 
 /* a top-level object: in a light_group of its own with its group's lights
  * when it is in one, a union split into its members when they are in
  * different ones (a union only groups: its members carry its textures,
  * flags and transforms) */
-void wobject_lg(FILE *o, const struct scene *s, const struct scene_object *ob)
+void wobject_lg(FILE *o, const struct scene *s, const struct scene_object *top)
 {
-	unsigned g = 0;
-	bool ng = false, none = true;
-	if (lg_uniform(ob, &g, &ng, &none)) {
-		if (none || (g == 0 && !ng)) {
-			wobject(o, 0, ob);
-			return;
+	struct objstack st = { NULL, 0, 0 };
+	os_push(&st, top);
+	while (st.n) {
+		const struct scene_object *ob = st.v[--st.n];
+		unsigned g = 0;
+		bool ng = false, none = true;
+		if (lg_uniform(ob, &g, &ng, &none)) {
+			if (none || (g == 0 && !ng)) {
+				wobject(o, 0, ob);
+				continue;
+			}
+			fputs("light_group {\n", o);
+			for (size_t i = 0; g && i < s->nlights; i++)
+				if (s->lights[i]->lgroup == g)
+					wlight(o, s->lights[i]);
+			wobject(o, 1, ob);
+			fprintf(o, "\tglobal_lights %s\n}\n", ng ? "off" : "on");
+		} else if (ob->kind == SHAPE_UNION) {
+			for (size_t i = ob->u.csg.n; i-- > 0;)
+				os_push(&st, ob->u.csg.children[i]);
+		} else {
+			fputs("#error \"strahl export: light groups inside one merge, intersection or difference "
+			      "cannot be written\"\n", o);
 		}
-		fputs("light_group {\n", o);
-		for (size_t i = 0; g && i < s->nlights; i++)
-			if (s->lights[i]->lgroup == g)
-				wlight(o, s->lights[i]);
-		wobject(o, 1, ob);
-		fprintf(o, "\tglobal_lights %s\n}\n", ng ? "off" : "on");
-		return;
 	}
-	if (ob->kind == SHAPE_UNION) {
-		for (size_t i = 0; i < ob->u.csg.n; i++)
-			wobject_lg(o, s, ob->u.csg.children[i]);
-		return;
-	}
-	fputs("#error \"strahl export: light groups inside one merge, intersection or difference "
-	      "cannot be written\"\n", o);
+	free(st.v);
 }
