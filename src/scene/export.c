@@ -731,6 +731,74 @@ static void wjulia(FILE *o, int d, const struct scene_object *ob)
 }
 
 
+/* the shapes of wobject_now's switch with a head of their own: ovus,
+ * sphere_sweep, the polynomials, isosurface and parametric (false: another
+ * kind) */
+static bool wshape_more(FILE *o, const struct scene_object *ob)
+{
+	size_t i;
+	switch (ob->kind) {
+	case SHAPE_OVUS:
+		fprintf(o, "ovus { " G ", " G "\n", ob->u.ovus.bottom, ob->u.ovus.top);
+		break;
+	case SHAPE_SWEEP: {
+		const struct scene_sweep *w = ob->u.sweep;
+		fprintf(o, "sphere_sweep { %s %zu", w->kind == SWEEP_LINEAR ? "linear_spline"
+			: w->kind == SWEEP_CUBIC ? "cubic_spline" : "b_spline", w->n);
+		for (i = 0; i < w->n; i++) {
+			fputs(", ", o);
+			wv(o, w->c[i]);
+			fprintf(o, ", " G, w->r[i]);
+		}
+		if (w->tolerance != 0)
+			fprintf(o, " tolerance " G, w->tolerance);
+		fputs("\n", o);
+		break;
+	}
+	case SHAPE_POLY: {
+		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
+		fprintf(o, "poly { %d, <", ob->u.poly.order);
+		for (i = 0; i < (size_t)n; i++)
+			fprintf(o, "%s%.17g", i ? ", " : "", ob->u.poly.coef[i]);
+		fputs(ob->u.poly.sturm ? "> sturm\n" : ">\n", o);
+		break;
+	}
+	case SHAPE_ISOSURFACE: {
+		/* the compiled function has no source form: the exported file says so */
+		const struct iso_params *p = ob->u.iso;
+		fputs("#error \"strahl export: an isosurface's function cannot be exported\"\n", o);
+		fputs("isosurface { function { 0 }", o);
+		if (p->sphere)
+			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
+				p->centre.z, p->radius);
+		else
+			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
+				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		fprintf(o, " threshold " G " accuracy " G " max_gradient " G " max_trace %d%s\n", p->threshold,
+			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
+		break;
+	}
+	case SHAPE_PARAMETRIC: {
+		/* the compiled functions have no source form: the exported file says so */
+		const struct param_params *p = ob->u.param;
+		fputs("#error \"strahl export: a parametric's functions cannot be exported\"\n", o);
+		fprintf(o, "parametric { function { u } function { v } function { 0 } <" G ", " G ">, <" G ", " G ">",
+			p->umin, p->vmin, p->umax, p->vmax);
+		if (p->sphere)
+			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
+				p->centre.z, p->radius);
+		else
+			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
+				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		fprintf(o, " accuracy " G " max_gradient " G "\n", p->accuracy, p->max_gradient);
+		break;
+	}
+	default:
+		return false;
+	}
+	return true;
+}
+
 static void wobject_now(FILE *o, int d, const struct scene_object *ob)
 {
 	static const char *const csg[] = { "union", "merge", "intersection", "difference" };
@@ -786,23 +854,6 @@ static void wobject_now(FILE *o, int d, const struct scene_object *ob)
 	case SHAPE_TORUS:
 		fprintf(o, "torus { " G ", " G "\n", ob->u.torus.major, ob->u.torus.minor);
 		break;
-	case SHAPE_OVUS:
-		fprintf(o, "ovus { " G ", " G "\n", ob->u.ovus.bottom, ob->u.ovus.top);
-		break;
-	case SHAPE_SWEEP: {
-		const struct scene_sweep *w = ob->u.sweep;
-		fprintf(o, "sphere_sweep { %s %zu", w->kind == SWEEP_LINEAR ? "linear_spline"
-			: w->kind == SWEEP_CUBIC ? "cubic_spline" : "b_spline", w->n);
-		for (i = 0; i < w->n; i++) {
-			fputs(", ", o);
-			wv(o, w->c[i]);
-			fprintf(o, ", " G, w->r[i]);
-		}
-		if (w->tolerance != 0)
-			fprintf(o, " tolerance " G, w->tolerance);
-		fputs("\n", o);
-		break;
-	}
 	case SHAPE_TRIANGLE:
 		fputs("triangle { ", o);
 		for (i = 0; i < 3; i++) {
@@ -857,45 +908,9 @@ static void wobject_now(FILE *o, int d, const struct scene_object *ob)
 		}
 		fputs("\n", o);
 		break;
-	case SHAPE_POLY: {
-		int n = (ob->u.poly.order + 1) * (ob->u.poly.order + 2) * (ob->u.poly.order + 3) / 6;
-		fprintf(o, "poly { %d, <", ob->u.poly.order);
-		for (i = 0; i < (size_t)n; i++)
-			fprintf(o, "%s%.17g", i ? ", " : "", ob->u.poly.coef[i]);
-		fputs(ob->u.poly.sturm ? "> sturm\n" : ">\n", o);
-		break;
-	}
-	case SHAPE_ISOSURFACE: {
-		/* the compiled function has no source form: the exported file says so */
-		const struct iso_params *p = ob->u.iso;
-		fputs("#error \"strahl export: an isosurface's function cannot be exported\"\n", o);
-		fputs("isosurface { function { 0 }", o);
-		if (p->sphere)
-			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
-				p->centre.z, p->radius);
-		else
-			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
-				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
-		fprintf(o, " threshold " G " accuracy " G " max_gradient " G " max_trace %d%s\n", p->threshold,
-			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
-		break;
-	}
-	case SHAPE_PARAMETRIC: {
-		/* the compiled functions have no source form: the exported file says so */
-		const struct param_params *p = ob->u.param;
-		fputs("#error \"strahl export: a parametric's functions cannot be exported\"\n", o);
-		fprintf(o, "parametric { function { u } function { v } function { 0 } <" G ", " G ">, <" G ", " G ">",
-			p->umin, p->vmin, p->umax, p->vmax);
-		if (p->sphere)
-			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
-				p->centre.z, p->radius);
-		else
-			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
-				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
-		fprintf(o, " accuracy " G " max_gradient " G "\n", p->accuracy, p->max_gradient);
-		break;
-	}
 	default:
+		if (wshape_more(o, ob))
+			break;
 		if (ob->kind == SHAPE_INTERSECTION && ob->u.csg.n >= 2 &&
 		    (ob->u.csg.children[1]->flags & OBJ_NO_SURFACE)) {
 			/* A clipped_by { B ... }, as it was written */
