@@ -114,7 +114,9 @@ static int run_tile(struct round *r, long u, const float **px, size_t *npx)
 	struct render_stats st;
 	memset(&st, 0, sizeof st);
 	char err[256];
-	if (!render_frame(t->rf, &ro, t->scratch, &st, err, sizeof err))
+	/* no render form: the lowering stopped at SIGINT/SIGTERM; the tile
+	 * still answers the round, so that every rank ends it together */
+	if (!t->rf || !render_frame(t->rf, &ro, t->scratch, &st, err, sizeof err))
 		return EXIT_INTERRUPTED;
 	add_stats(&t->st, &st);
 	size_t w = (size_t)(x1 - x0), W = (size_t)t->scratch->width;
@@ -168,7 +170,8 @@ static int render_tiles(struct mpi_job *m, struct compile_result *cr, const char
 		rc = EXIT_IO;
 	} else {
 		double t0 = now_seconds();
-		struct rform *rf = lower_scene(cr->scene, j->ro.threads);
+		/* the lowering stops at SIGINT/SIGTERM as in strahl render (NULL) */
+		struct rform *rf = lower_scene_cancel(cr->scene, j->ro.threads, &app_interrupted);
 		m->ft.st.seconds_lower += now_seconds() - t0;
 		t.rf = rf;
 		rc = round_run(m, &r);

@@ -160,4 +160,47 @@ for sw in "TERM 143" "INT 130"; do
 	wait $mp; rc=$?
 	[ $rc = $want ] || fail "SIG$sig to the rank: exit $rc, not $want ($(cat "$T/sig.log"))"
 done
+# ---- SIGTERM while the scene is lowered -------------------------------------------
+# The rank lowers with the interrupt flag as strahl render does (issue #21): a
+# SIGTERM aimed 30% into the lowering ends the rank within 20% of the lowering's
+# time (at least 0.3 s); before, it waited for the whole lowering.  The times
+# come from a calibration run of strahl render --stats (the same lowering); a
+# try whose signal landed in the parse or after the lowering is repeated.
+printf '#for (I, 0, 499999) sphere { <mod(I,100), div(I,100)/100, I/1000>, 0.3 } #end\n' > "$T/many.pov"
+"$ROOT/$B/strahl" render --stats -W 8 -H 8 -o "$T/cal.png" "$T/many.pov" 2>"$T/cal.txt" || fail "calibration: $(cat "$T/cal.txt")"
+parse=$(awk '$1 == "parse" { print $2 }' "$T/cal.txt")
+lower=$(awk '$1 == "lower" { print $2 }' "$T/cal.txt")
+[ -n "$parse" ] && [ -n "$lower" ] || fail "no parse/lower times in --stats: $(cat "$T/cal.txt")"
+at=$(awk -v p="$parse" -v l="$lower" 'BEGIN { printf "%.3f", p + 0.3 * l }')
+step=$(awk -v l="$lower" 'BEGIN { printf "%.3f", 0.15 * l }')
+limit=$(awk -v l="$lower" 'BEGIN { x = 0.2 * l; printf "%.3f", (x < 0.3 ? 0.3 : x) }')
+now() { date +%s.%N; }
+ok=0 tries=0 landed=0 last="no try landed in the lowering" t=$at
+while [ $ok = 0 ] && [ $tries -lt 8 ] && [ $landed -lt 3 ]; do
+	tries=$((tries + 1))
+	rm -f "$T/many.png"
+	mpirun --oversubscribe --allow-run-as-root -np 1 "$SM" render --threads 1 -W 8 -H 8 -o "$T/many.png" \
+		"$T/many.pov" > "$T/low.log" 2>&1 &
+	mp=$!
+	r0=$(rank_pid $mp 0)
+	[ -n "$r0" ] || { kill $mp; fail "rank 0 never started"; }
+	sleep "$t"
+	s0=$(now)
+	kill -TERM "$r0" 2>/dev/null
+	while [ -d "/proc/$r0" ] && [ "$(awk '{ print $3 }' "/proc/$r0/stat" 2>/dev/null)" != Z ]; do sleep 0.01; done
+	s1=$(now)
+	wait $mp; rc=$?
+	took=$(awk -v a="$s0" -v b="$s1" 'BEGIN { printf "%.3f", b - a }')
+	if [ "$rc" = 0 ]; then t=$(awk -v t="$t" -v d="$step" 'BEGIN { printf "%.3f", t - d }'); continue; fi
+	if grep -qF "error: interrupted" "$T/low.log"; then t=$(awk -v t="$t" -v d="$step" 'BEGIN { printf "%.3f", t + d }'); continue; fi
+	# killed before its handlers were in place (MPI's start): later
+	grep -qF "interrupted; '$T/many.png' was not written" "$T/low.log" ||
+		{ t=$(awk -v t="$t" -v d="$step" 'BEGIN { printf "%.3f", t + d }'); continue; }
+	landed=$((landed + 1))
+	last="try $tries (signal at $t s): exit $rc, the rank ended ${took} s after the signal"
+	[ ! -e "$T/many.png" ] || fail "SIGTERM during lowering: a picture was written"
+	awk -v t="$took" -v l="$limit" 'BEGIN { exit !(t <= l) }' && ok=1
+done
+[ $ok = 1 ] || fail "SIGTERM during the rank's lowering (parse $parse s, lower $lower s): $last (limit $limit s)"
+echo "ok   SIGTERM during the rank's lowering: $last"
 echo "mpi: ok"
