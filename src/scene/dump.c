@@ -1,5 +1,6 @@
 /* dump.c - the evaluated scene graph as indented text (strahl check --dump). */
 #include <stdio.h>
+#include <stdlib.h>
 
 #include "scene/output.h"
 
@@ -8,10 +9,18 @@ static const char *file_of(const struct scene *s, struct src_loc l)
 	return l.file < s->nfiles ? s->files[l.file] : "?";
 }
 
+/* Two spaces a level up to DUMP_INDENT levels; deeper lines carry their
+ * level as a number instead, so the text stays linear in the scene's size
+ * (100k nested unions were 10 GB of spaces). */
+#define DUMP_INDENT 32
+
 static void ind(FILE *o, int d)
 {
-	while (d-- > 0)
+	int k = d < DUMP_INDENT ? d : DUMP_INDENT;
+	while (k-- > 0)
 		fputs("  ", o);
+	if (d > DUMP_INDENT)
+		fprintf(o, "[level %d] ", d);
 }
 
 static void pv(FILE *o, vec3 v)
@@ -121,6 +130,7 @@ static void ptex(FILE *o, int d, const char *what, const struct texture *t)
 	}
 }
 
+/* One object's own lines, without its children (pobj_tree walks them). */
 static void pobj(FILE *o, const struct scene *s, int d, const struct scene_object *ob)
 {
 	static const char *const names[SHAPE_COUNT] = {
@@ -208,9 +218,44 @@ static void pobj(FILE *o, const struct scene *s, int d, const struct scene_objec
 		ind(o, d + 1);
 		fprintf(o, "interior ior %.9g\n", ob->interior->ior);
 	}
-	if (ob->kind >= SHAPE_UNION)
-		for (i = 0; i < ob->u.csg.n; i++)
-			pobj(o, s, d + 1, ob->u.csg.children[i]);
+}
+
+/* An object and everything under it, in order, from a stack of its own: the
+ * input controls the nesting (100k nested unions overran the C stack under
+ * ASan). */
+struct dump_job {
+	const struct scene_object *ob;
+	int d;
+};
+
+static void pobj_tree(FILE *o, const struct scene *s, const struct scene_object *top)
+{
+	size_t n = 0, cap = 64;
+	struct dump_job *st = malloc(cap * sizeof *st);
+	if (!st) {
+		fputs("(out of memory)\n", o);
+		return;
+	}
+	st[n++] = (struct dump_job){ top, 0 };
+	while (n) {
+		struct dump_job j = st[--n];
+		pobj(o, s, j.d, j.ob);
+		if (j.ob->kind < SHAPE_UNION)
+			continue;
+		size_t k = j.ob->u.csg.n;
+		if (k > cap - n) {
+			size_t nc = cap * 2 > n + k ? cap * 2 : n + k;
+			struct dump_job *ns = realloc(st, nc * sizeof *st);
+			if (!ns) {
+				fputs("(out of memory)\n", o);
+				break;
+			}
+			st = ns, cap = nc;
+		}
+		while (k--) /* the first child on top */
+			st[n++] = (struct dump_job){ j.ob->u.csg.children[k], j.d + 1 };
+	}
+	free(st);
 }
 
 static const char *camera_kind_name(enum camera_kind k)
@@ -284,5 +329,5 @@ void scene_dump(FILE *o, const struct scene *s)
 		fputc('\n', o);
 	}
 	for (i = 0; i < s->nobjects; i++)
-		pobj(o, s, 0, s->objects[i]);
+		pobj_tree(o, s, s->objects[i]);
 }

@@ -7,7 +7,8 @@
 # export. A
 # height_field, whose heights have no source form, is written as a stub
 # with an #error, not a crash (before: a segfault); so are image maps and
-# bump maps.
+# bump maps. strahl check --dump of the same nesting is linear and needs no
+# deep C stack either.
 . "$(dirname "$0")/lib/prelude.sh"
 [ -x "$STRAHL" ] || { echo "no strahl binary at $STRAHL" >&2; exit 1; }
 cd "$T" || exit 1
@@ -26,6 +27,17 @@ a=$(wc -c < e10k.pov); b=$(wc -c < e100k.pov)
 # the file reads back to the same scene graph: its export is the export
 "$STRAHL" export --max-nesting 300000 -o e2.pov e10k.pov 2>/dev/null || fail "export of the exported file"
 cmp -s e10k.pov e2.pov || fail "export of the exported 10k unions differs from the first export"
+# strahl check --dump of the same: from a stack of its own (the recursion
+# overran the stack under ASan), and linear: levels past 32 say their level
+# instead of indenting further (before: 10 GB of spaces for 100k levels)
+for n in 10k 100k; do
+	"$STRAHL" check --max-nesting 300000 --dump "n$n.pov" 2>err > "d$n.txt"; rc=$?
+	[ "$rc" = 0 ] || fail "check --dump of $n nested unions: exit $rc ($(grep -v warning err | head -n 3))"
+done
+a=$(wc -c < d10k.txt); b=$(wc -c < d100k.txt)
+[ "$b" -gt $((9 * a)) ] && [ "$b" -lt $((12 * a)) ] || fail "check --dump not linear: 10k levels $a bytes, 100k: $b bytes"
+grep -q '^                                                                \[level 99999\] sphere' d100k.txt ||
+	fail "check --dump: no '[level 99999] sphere' line at 32 levels of indentation"
 # a height field: no crash, the #error says why
 printf 'P2 2 2 255 0 64 128 255\n' > hf.pgm
 printf 'height_field { pgm "hf.pgm" smooth scale 2 }\n' > hf.pov
