@@ -186,7 +186,7 @@ references: $(BIN)
 	$(Q)sh tests/references.sh $(B)
 
 # (Embree, the mesh section's ceiling, for the bench only: strahl does not link it)
-bench: $(BIN) $(MPI_BIN)
+bench: $(BIN) $(MPI_BIN) $(B)/bench/strahl_mesh
 	$(Q)sh tools/bootstrap.sh libembree-dev || echo "bench: without libembree-dev the mesh section has no Embree figure"
 	$(Q)sh tools/bench.sh $(B)
 
@@ -212,6 +212,12 @@ samples: $(BIN)
 animations: $(BIN)
 	$(Q)sh tools/bootstrap.sh povray-examples
 	$(Q)sh tools/animations.sh $(B)
+
+# make bench's intersection-only mesh rate (tools/bench/strahl_mesh.c)
+$(B)/bench/strahl_mesh: tools/bench/strahl_mesh.c $(LIB) $(B)/config.mk
+	$(call say,CC,$@)
+	@mkdir -p $(@D)
+	$(Q)$(CC) $(ALL_CFLAGS) -o $@ tools/bench/strahl_mesh.c $(LIB) $(ALL_LDFLAGS) $(LIBS)
 
 # ---- fuzzing: libFuzzer (make fuzz, make fuzz-long) and AFL++ (make fuzz-afl) --
 # Two harnesses (tests/fuzz/README.md), built with clang and

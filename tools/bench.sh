@@ -130,17 +130,36 @@ if [ $HAVE_POV = 1 ]; then
 fi
 # the ceiling: Embree's single-ray rate on the same mesh and camera (one
 # thread, float, rtcIntersect1 per primary ray; tools/bench/embree_mesh.c),
-# strahl's rate from the same run above (its render phase: primary rays,
-# shading and the shadow rays of the hits)
+# against strahl's intersection alone (tools/bench/strahl_mesh.c) and
+# strahl's shaded rate from the same run above (its render phase: primary
+# rays, shading and the shadow rays of the hits)
 if [ -f /usr/include/embree3/rtcore.h ] &&
    ${CC:-cc} -std=c99 -O2 -o "$D/embree_mesh" tools/bench/embree_mesh.c -lembree3 -lm 2>"$D/err.out"; then
-	set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1 || echo failed)
-	erate=${5:-0}; ebuild=${3:-0} # "embree build_s S rays_per_s R ..."
+	# the intersection alone on both sides, alternating, medians of RUNS:
+	# Embree's rtcIntersect1 against strahl's closest-hit traversal of the
+	# same camera rays (tools/bench/strahl_mesh.c: no shading, no shadows)
+	: > "$D/er.times"; : > "$D/eb.times"; : > "$D/xr.times"; : > "$D/xb.times"
+	i=0
+	while [ $i -lt "$RUNS" ]; do
+		set -- $("$D/embree_mesh" "$D/mesh1m.scene" 640 480 1 || echo failed)
+		echo "${5:-0}" >> "$D/er.times"; echo "${3:-0}" >> "$D/eb.times" # "embree build_s S rays_per_s R ..."
+		if [ -x "$B/bench/strahl_mesh" ]; then
+			set -- $("$B/bench/strahl_mesh" "$D/mesh1m.scene" 640 480 1 || echo failed)
+			echo "${5:-0}" >> "$D/xr.times"; echo "${3:-0}" >> "$D/xb.times"
+		fi
+		i=$((i + 1))
+	done
+	erate=$(median < "$D/er.times"); ebuild=$(median < "$D/eb.times")
+	xrate=$(median < "$D/xr.times"); xbuild=$(median < "$D/xb.times")
 	srate=$(awk -v c="$mcam" -v r="$mrender" 'BEGIN { printf "%.0f", c / r }')
-	[ "$erate" != 0 ] && awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" 'BEGIN {
-		printf "  Embree 3 (single rays, float, 1 thread): %.2f M primary rays/s, build %.2f s; strahl %.2f M/s, build %.2f s: ratio strahl/Embree %.3f\n", e / 1e6, eb, s / 1e6, sb, s / e }'
+	[ "$erate" != 0 ] && awk -v e="$erate" -v s="$srate" -v eb="$ebuild" -v sb="$mlower" -v x="$xrate" -v xb="$xbuild" -v n="$RUNS" 'BEGIN {
+		printf "  Embree 3 (single rays, float, 1 thread): %.2f M primary rays/s, build %.2f s (medians of %d)\n", e / 1e6, eb, n
+		if (x != "nan" && x > 0) printf "  strahl intersection only (tools/bench/strahl_mesh.c, 1 thread): %.2f M primary rays/s, build %.2f s: ratio strahl/Embree %.3f\n", x / 1e6, xb, x / e
+		printf "  strahl shaded render (primary rays, shading, shadow rays): %.2f M/s, build %.2f s: ratio strahl/Embree %.3f\n", s / 1e6, sb, s / e }'
 	[ "$erate" = 0 ] && echo "  Embree: the harness failed (tools/bench/embree_mesh.c)"
 	csv mesh2 embree 1M primary_rays_per_s "$erate"; csv mesh2 embree 1M build_s "$ebuild"
+	csv mesh2 strahl 1M intersect_rays_per_s "$xrate"; csv mesh2 strahl 1M intersect_build_s "$xbuild"
+	csv mesh2 strahl 1M intersect_ratio_to_embree "$(awk -v e="$erate" -v s="$xrate" 'BEGIN { if (e > 0 && s != "nan") printf "%.3f", s / e; else print "n/a" }')"
 	csv mesh2 strahl 1M ratio_to_embree "$(awk -v e="$erate" -v s="$srate" 'BEGIN { if (e > 0) printf "%.3f", s / e; else print "n/a" }')"
 else
 	echo "  Embree: not installed (make bench installs libembree-dev as root; tools/bootstrap.sh)"
