@@ -166,7 +166,7 @@ ifeq ($(EXAMPLES),)
 endif
 
 # ---- tests -------------------------------------------------------------------
-check: $(BIN) $(MPI_BIN) $(TEST_BIN) $(B)/tests/fuzz_replay
+check: $(BIN) $(MPI_BIN) $(TEST_BIN) $(B)/tests/fuzz_replay $(B)/bench/strahl_mesh
 	$(Q)sh tests/check.sh $(B)
 
 # the fuzz entry point as a replay program for tests/fuzz/regressions
