@@ -2,7 +2,7 @@
 # sweep.sh - every shape, pattern, normal, texture, light, camera, fog and
 # CSG case of tests/numerics/*.scene at the scales and offsets of issue #17:
 # each picture within 50 dB (scale) or 46 dB (offset) of the scene's unit
-# picture.  make check runs the short list (the algebraic, fog, coincident
+# picture.  make check runs the short list (the algebraic, fog, media, coincident
 # and spline scenes at six scales, the others at S = 3 and T = 1e12);
 # NUMERICS_FULL=1 (make numerics) runs every scene at every decade of the
 # issue.  The scenes that hold to the ends of the range of doubles
@@ -12,7 +12,7 @@ set -u
 D=$ROOT/$B/numerics
 mkdir -p "$D"
 R="$STRAHL render --quiet -W 160 -H 120"
-CORE="algebraic fog stacked spline"
+CORE="algebraic fog stacked spline media"
 MORE="patterns normals arealight arealight_jitter text csg textures shapes lights cameras rainbow isosurface hfield ovus sphere_sweep julia parametric"
 CAMERAS="camera_fisheye camera_panoramic camera_spherical camera_ultra_wide_angle camera_omnimax camera_cylinder"
 FAR_SCENES="algebraic text"
