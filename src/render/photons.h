@@ -39,6 +39,12 @@ struct photon_map {
 	double rad_step;     /* what each further step adds */
 	int nsteps;          /* POV-Ray's gatherNumSteps: 2 */
 	uint64_t shot;       /* photons shot (stats) */
+	/* scale: a power of two near the photon spacing.  A photon's colour is
+	 * stored divided by unit^2 (its footprint is a length squared) and a
+	 * gather's radius is taken in units of it, so the same scene at any
+	 * scale stores the same bits (floats would underflow at 1e-100) */
+	double unit;
+	double extent;       /* the largest side of the photons' bounding box */
 };
 
 /* The photons found around a point, nearest last out of a max-heap. */
@@ -78,6 +84,8 @@ int photons_gather(const struct photon_map *m, struct ph_gather *g, vec3 pt, dou
 /* POV-Ray's adaptive gather (gather min, expand_thresholds): the radius */
 double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm);
 /* POV-Ray's estimate of the first gather radius (setGatherOptions) */
+/* m->extent from the photons' positions */
+void photons_extent(struct photon_map *m);
 void photons_gather_options(struct photon_map *m);
 
 void ph_gather_init(struct ph_gather *g, int cap);

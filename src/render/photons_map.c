@@ -324,6 +324,17 @@ static size_t sample_index(size_t i, size_t n)
 	return (size_t)(x % n);
 }
 
+void photons_extent(struct photon_map *m)
+{
+	vec3 lo = v3(INFINITY, INFINITY, INFINITY), hi = v3(-INFINITY, -INFINITY, -INFINITY);
+	for (size_t i = 0; i < m->n; i++) {
+		vec3 p = m->p[i].pos;
+		lo = v3(fmin(lo.x, p.x), fmin(lo.y, p.y), fmin(lo.z, p.z));
+		hi = v3(fmax(hi.x, p.x), fmax(hi.y, p.y), fmax(hi.z, p.z));
+	}
+	m->extent = m->n ? fmax(fmax(hi.x - lo.x, hi.y - lo.y), hi.z - lo.z) : 0;
+}
+
 void photons_gather_options(struct photon_map *m)
 {
 	const struct photon_settings *s = &m->set->set;
@@ -338,7 +349,8 @@ void photons_gather_options(struct photon_map *m)
 		double sum = 0, r;
 		for (size_t i = 0; i < ns; i++) {
 			const struct photon *p = &m->p[sample_index(i, m->n)];
-			int n = photons_gather(m, &g, p->pos, 1e7, v3(0, 0, 0), false, &r);
+			/* POV-Ray's 1e7, or beyond every photon of a larger scene */
+			int n = photons_gather(m, &g, p->pos, fmax(1e7, 4 * m->extent), v3(0, 0, 0), false, &r);
 			double dens = r > 0 ? n / (M_PI * r * r) : (i ? sum / (double)i : 0);
 			sum += dens;
 		}

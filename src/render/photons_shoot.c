@@ -33,6 +33,7 @@ struct combo {
 	int nrows;
 	double nshots;        /* the directions its rows shoot (times the area grid) */
 	uint64_t seed;
+	double unit;          /* photon_map.unit */
 };
 
 /* a row's photons */
@@ -88,7 +89,7 @@ static void aim(struct combo *cb, vec3 o)
 	cb->toctr = cb->dist > 0 ? v3_scale(d, 1 / cb->dist) : v3(0, 0, 1);
 	cb->up = fabs(fabs(cb->toctr.z) - 1) < 0.1 ? v3(0, 1, 0) : v3(0, 0, 1);
 	cb->left = v3_norm(v3_cross(cb->parallel ? cb->l->dir : cb->toctr, cb->up));
-	if (fabs(cb->dist) < PH_EPS) {
+	if (!(cb->dist > 0)) { /* exactly at the centre: no length is small */
 		cb->up = v3(1, 0, 0);
 		cb->left = v3(0, 1, 0);
 		cb->toctr = v3(0, 0, 1);
@@ -195,11 +196,18 @@ static void store(struct ph_path *s, vec3 P, vec3 from, const double col[3])
 {
 	const struct rlight *l = s->cb->l;
 	double a = 1;
-	if (l->fade_power > 0 && fabs(l->fade_distance) > PH_EPS)
+	if (l->fade_power > 0 && l->fade_distance != 0)
 		a = 2.0 / (1.0 + pow(s->depth / l->fade_distance, l->fade_power));
-	a *= s->cb->spread * s->cb->spread;
-	if (!s->cb->parallel)
-		a *= s->depth * s->depth;
+	/* the footprint, a length squared, in units of unit^2 (exact: a power
+	 * of two), so that it neither underflows nor overflows at any scale */
+	if (s->cb->parallel) {
+		double sp = s->cb->spread / s->cb->unit;
+		a *= sp * sp;
+	} else {
+		double d = s->depth / s->cb->unit;
+		a *= s->cb->spread * s->cb->spread;
+		a *= d * d;
+	}
 	struct row_buf *b = s->out;
 	if (b->n == b->cap) {
 		b->cap = b->cap ? 2 * b->cap : 256;
@@ -641,7 +649,9 @@ struct photon_map *photons_build(const struct rform *rf, int threads, size_t sta
 			set.spacing *= sqrt(est / set.count);
 	}
 	double total = 0;
+	m->unit = set.spacing > 0 && isfinite(set.spacing) ? ldexp(1.0, ilogb(set.spacing)) : 1;
 	for (size_t i = 0; i < k; i++) {
+		cb[i].unit = m->unit;
 		combo_angles(&cb[i], set.spacing);
 		total += cb[i].nshots;
 	}
@@ -658,6 +668,7 @@ struct photon_map *photons_build(const struct rform *rf, int threads, size_t sta
 		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality, cancel);
 	free(cb);
 	photons_tree(m->p, m->n);
+	photons_extent(m);
 	photons_gather_options(m);
 	return m;
 }

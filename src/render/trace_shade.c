@@ -545,7 +545,9 @@ static TEX_COLD void shade_photons(struct shading *S, const struct finish *fin, 
 		la.back = v3_dot(Nb, la.L) < 1e-10;
 		layer_light(S, fin, &la, (size_t)j, Nb, att, pcol, acc);
 	}
-	double k = 1 / (M_PI * S->ph_r * S->ph_r);
+	/* the radius in the map's unit, as the colours are (exact scaling) */
+	double ru = S->ph_r / c->ph->unit;
+	double k = 1 / (M_PI * ru * ru);
 	for (int i = 0; i < 3; i++)
 		E[i] += acc[i] * k;
 }

@@ -12,7 +12,14 @@ set -u
 D=$ROOT/$B/numerics
 mkdir -p "$D"
 R="$STRAHL render --quiet -W 160 -H 120"
-CORE="algebraic fog stacked spline media"
+CORE="algebraic fog stacked spline media photons"
+# photons gather with POV-Ray's disc flattening (a length added to a squared
+# length) and its radius estimate counts samples on either side of a
+# threshold: the caustics keep their place and energy at every scale but
+# blur differently, so their pictures are held to 26 dB at scales (before:
+# no photon at all at 1e-12, colours under- and overflowing floats at
+# 1e+-100: 15.8 dB), 46 dB at offsets as every scene
+LOOSE="photons"
 MORE="patterns normals arealight arealight_jitter text csg textures shapes lights cameras rainbow isosurface hfield ovus sphere_sweep julia parametric"
 CAMERAS="camera_fisheye camera_panoramic camera_spherical camera_ultra_wide_angle camera_omnimax camera_cylinder"
 FAR_SCENES="algebraic text"
@@ -47,7 +54,9 @@ for s in ${SWEEP_SCENES:-$ALL}; do
 	sc=$SHORT_SCALES; of=$SHORT_OFFSETS
 	case " $CORE " in *" $s "*) sc=$SCALES; of=$OFFSETS ;; esac
 	case " $FAR_SCENES " in *" $s "*) sc="$sc $FAR" ;; esac
-	for k in $sc; do check "$s" "S=$k" 50 -D "S=$k"; done
+	ps=50
+	case " $LOOSE " in *" $s "*) ps=26 ;; esac
+	for k in $sc; do check "$s" "S=$k" $ps -D "S=$k"; done
 	for k in $of; do check "$s" "T=$k" 46 -D "T=$k"; done
 done
 [ $fails -eq 0 ]
