@@ -54,7 +54,12 @@ struct rad_cache {
 	size_t n, cap;
 	struct rad_cell *cell;
 	size_t ncell, cellcap; /* cellcap a power of two */
-	uint64_t levels[RAD_DEPTH_MAX]; /* per depth: bit level+32 when used */
+	uint64_t levels[RAD_DEPTH_MAX]; /* per depth: bit level-base when used */
+	/* the lowest of the 64 levels the masks hold: 32 below the first
+	 * sample's, so that the grid follows the scene's scale (a radius past
+	 * the top level would be filed in a cell too small to find it) */
+	int base;
+	bool based;
 };
 
 /* the settings of one bounce depth (POV-Ray's RadiosityRecursionSettings) */

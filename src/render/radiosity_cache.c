@@ -12,10 +12,9 @@
 #include "util/arena.h"
 
 #define IN_FRONT_LIMIT (-0.05)
-#define AVG_NEAR_EPSILON 0.000001
+#define AVG_NEAR_EPSILON 0.000001 /* of the sample's mean distance (POV-Ray: absolute) */
 #define WEIGHT_EPSILON 0.001
-#define LEVEL_MIN (-32)
-#define LEVEL_MAX 31
+#define LEVEL_SPAN 64 /* levels in a mask: base .. base + 63 */
 
 void rad_cache_clear(struct rad_cache *k)
 {
@@ -24,6 +23,7 @@ void rad_cache_clear(struct rad_cache *k)
 	for (size_t i = 0; i < k->cellcap; i++)
 		k->cell[i].head = -1;
 	memset(k->levels, 0, sizeof k->levels);
+	k->based = false;
 }
 
 void rad_cache_free(struct rad_cache *k)
@@ -72,15 +72,24 @@ static void cells_grow(struct rad_cache *k)
 	free(old);
 }
 
-static int level_of(double r)
+/* the level of a sample of radius r: 2r < 2^level, within the masks'
+ * levels (a radius below them gets a larger cell: still found) */
+static int level_of(struct rad_cache *k, double r)
 {
+	int e = 0;
+	bool finite = r > 0 && isfinite(r);
+	if (finite)
+		(void)frexp(2 * r, &e);
+	if (!k->based) {
+		/* the first sample sets the masks' range around its own level */
+		k->base = finite ? e - LEVEL_SPAN / 2 : -LEVEL_SPAN / 2;
+		k->based = true;
+	}
 	if (!(r > 0))
-		return LEVEL_MIN;
-	if (!(r < 0x1p30))
-		return LEVEL_MAX;
-	int e;
-	(void)frexp(2 * r, &e); /* 2r < 2^e */
-	return e < LEVEL_MIN ? LEVEL_MIN : e > LEVEL_MAX ? LEVEL_MAX : e;
+		return k->base;
+	if (!finite)
+		return k->base + LEVEL_SPAN - 1;
+	return e < k->base ? k->base : e > k->base + LEVEL_SPAN - 1 ? k->base + LEVEL_SPAN - 1 : e;
 }
 
 static int64_t cell_coord(double v, double size)
@@ -102,7 +111,7 @@ void rad_cache_add(struct rad_cache *k, const struct rad_sample *s, double radiu
 	}
 	if (2 * (k->ncell + 1) > k->cellcap)
 		cells_grow(k);
-	int level = level_of(radius);
+	int level = level_of(k, radius);
 	double size = ldexp(1.0, level);
 	int64_t x = cell_coord(s->P.x, size), y = cell_coord(s->P.y, size), z = cell_coord(s->P.z, size);
 	size_t i = cell_slot(k, x, y, z, s->depth, level);
@@ -122,7 +131,7 @@ void rad_cache_add(struct rad_cache *k, const struct rad_sample *s, double radiu
 	}
 	c->head = idx;
 	k->n++;
-	k->levels[s->depth] |= 1ull << (level - LEVEL_MIN);
+	k->levels[s->depth] |= 1ull << (level - k->base);
 }
 
 /* one sample's weight at P, N (0: not reusable) */
@@ -133,7 +142,7 @@ static double sample_weight(const struct rad_sample *b, vec3 P, vec3 N, double e
 	if (!(d2 < quick * quick))
 		return 0;
 	double dist = sqrt(d2), ri = b->hm;
-	bool apart = dist > AVG_NEAR_EPSILON;
+	bool apart = dist > AVG_NEAR_EPSILON * b->hm;
 	vec3 du = v3(0, 0, 0);
 	if (apart) {
 		du = v3_scale(delta, 1.0 / dist);
@@ -176,7 +185,7 @@ double rad_cache_find(const struct rad_cache *k, vec3 P, vec3 N, int depth, doub
 	while (lv) {
 		int bit = __builtin_ctzll(lv);
 		lv &= lv - 1;
-		int level = bit + LEVEL_MIN;
+		int level = bit + k->base;
 		double size = ldexp(1.0, level), h = size / 2;
 		int64_t x0 = cell_coord(P.x - h, size), x1 = cell_coord(P.x + h, size);
 		int64_t y0 = cell_coord(P.y - h, size), y1 = cell_coord(P.y + h, size);

@@ -12,7 +12,7 @@ set -u
 D=$ROOT/$B/numerics
 mkdir -p "$D"
 R="$STRAHL render --quiet -W 160 -H 120"
-CORE="algebraic fog stacked spline media photons"
+CORE="algebraic fog stacked spline media photons radiosity"
 # photons gather with POV-Ray's disc flattening (a length added to a squared
 # length) and its radius estimate counts samples on either side of a
 # threshold: the caustics keep their place and energy at every scale but
