@@ -270,11 +270,11 @@ static void parse_attrs(struct front *F, struct image_map *m, const char *what, 
 		if (kw == KW_once) {
 			m->once = true;
 		} else if (kw == KW_interpolate) {
-			m->interpolate = (int)parse_float(F);
+			m->interpolate = (int)dclamp(parse_float(F), -1, 1000); /* no int overflow */
 			if (pigment && m->interpolate != 2 && m->interpolate != 3 && m->interpolate != 4)
 				fail_at(F, l, "invalid interpolate value (2, 3 or 4)");
 		} else if (kw == KW_map_type) {
-			m->map_type = (int)parse_float(F);
+			m->map_type = (int)dclamp(parse_float(F), -1, 1000);
 			if (m->map_type != 0 && m->map_type != 1 && m->map_type != 2 && m->map_type != 5) {
 				if (pigment)
 					fail_at(F, l, "invalid map_type value (0, 1, 2 or 5)");
@@ -384,9 +384,9 @@ bool parse_material_map(struct front *F, struct texture *t, const struct unsup *
 		if (kw == KW_once) {
 			m->once = true;
 		} else if (kw == KW_interpolate) {
-			m->interpolate = (int)parse_float(F);
+			m->interpolate = (int)dclamp(parse_float(F), -1, 1000); /* no int overflow */
 		} else if (kw == KW_map_type) {
-			m->map_type = (int)parse_float(F);
+			m->map_type = (int)dclamp(parse_float(F), -1, 1000);
 			if (m->map_type != 1 && m->map_type != 2 && m->map_type != 5)
 				m->map_type = 0;
 		} else if (kw == KW_repeat || kw == KW_offset) {

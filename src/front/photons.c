@@ -43,25 +43,42 @@ static void ph_file(struct front *F, struct tv t)
 	warn_at(F, tloc(t.t), "photons 'save_file' is not modelled: no file is written (the picture is the same)");
 }
 
+/* a count of the photons block as an int, clamped: a float past INT_MAX
+ * made the conversion undefined (fuzz finding) */
+static int ph_int(struct front *F)
+{
+	return (int)dclamp(parse_float(F), -1e9, 1e9);
+}
+
+/* an on/off value: what its integer part says (no conversion to int) */
+static bool ph_bool(struct front *F)
+{
+	return fabs(parse_float(F)) >= 1;
+}
+
 static void ph_item(struct front *F, struct photon_settings *p, struct tv t)
 {
 	double v;
 	switch (tkw(t)) {
 	case KW_spacing: p->spacing = parse_float(F); break;
-	case KW_count: p->count = (int)parse_float(F); break;
+	case KW_count: p->count = ph_int(F); break;
 	case KW_gather:
-		p->gather_min = (int)parse_float(F);
+		p->gather_min = ph_int(F);
 		optional_comma(F);
-		p->gather_max = (int)parse_float(F);
+		v = parse_float(F);
+		if (v > 1000000)
+			fail_at(F, tloc(t.t), "photons gather: the maximum %g is above strahl's limit of 1,000,000 photons "
+				"a gather", v);
+		p->gather_max = (int)dclamp(v, -1e9, 1e9);
 		break;
 	case KW_jitter: p->jitter = parse_float(F); break;
 	case KW_autostop: p->autostop = parse_float(F); break;
 	case KW_adc_bailout: p->adc_bailout = parse_float(F); break;
-	case KW_max_trace_level: p->max_trace_level = (int)parse_float(F); break;
+	case KW_max_trace_level: p->max_trace_level = ph_int(F); break;
 	case KW_expand_thresholds:
 		p->expand_tol = parse_float(F);
 		optional_comma(F);
-		p->expand_min = (int)parse_float(F);
+		p->expand_min = ph_int(F);
 		if (p->expand_tol < 0) {
 			warn_at(F, tloc(t.t), "expand_thresholds' first value must be at least 0: 0 is used");
 			p->expand_tol = 0;
@@ -113,6 +130,7 @@ void photons_global_body(struct front *F, struct src_loc l)
 		fail_at(F, l, "photons gather: the minimum must not be negative");
 	if (p->gather_min > p->gather_max)
 		fail_at(F, l, "photons gather: the minimum must be less than the maximum");
+
 	if (p->count <= 0 && !(p->spacing > 0))
 		warn_at(F, l, "photons spacing %g is not positive: no photons are shot (as in POV-Ray)", p->spacing);
 }
@@ -164,17 +182,17 @@ void photons_object_body(struct front *F, struct scene_object *o)
 			break;
 		}
 		case KW_refraction: {
-			bool v = (int)parse_float(F) != 0;
+			bool v = ph_bool(F);
 			o->flags = ph_onoff(o->flags, OBJ_PH_RFR_ON, OBJ_PH_RFR_OFF, v);
 			if (v)
 				ph_pass_check(F, o, OBJ_PH_RFR_ON, l);
 			break;
 		}
 		case KW_reflection:
-			o->flags = ph_onoff(o->flags, OBJ_PH_RFL_ON, OBJ_PH_RFL_OFF, (int)parse_float(F) != 0);
+			o->flags = ph_onoff(o->flags, OBJ_PH_RFL_ON, OBJ_PH_RFL_OFF, ph_bool(F));
 			break;
 		case KW_pass_through: {
-			bool v = is_num_start(peek(F)) ? (int)parse_float(F) != 0 : true;
+			bool v = is_num_start(peek(F)) ? ph_bool(F) : true;
 			if (v) {
 				o->flags |= OBJ_PH_PASS;
 				ph_pass_check(F, o, OBJ_PH_PASS, l);
@@ -203,10 +221,10 @@ void photons_light_body(struct front *F, struct light *L)
 			break;
 		switch (tkw(t)) {
 		case KW_refraction:
-			L->ph_flags = ph_onoff(L->ph_flags, OBJ_PH_RFR_ON, OBJ_PH_RFR_OFF, (int)parse_float(F) != 0);
+			L->ph_flags = ph_onoff(L->ph_flags, OBJ_PH_RFR_ON, OBJ_PH_RFR_OFF, ph_bool(F));
 			break;
 		case KW_reflection:
-			L->ph_flags = ph_onoff(L->ph_flags, OBJ_PH_RFL_ON, OBJ_PH_RFL_OFF, (int)parse_float(F) != 0);
+			L->ph_flags = ph_onoff(L->ph_flags, OBJ_PH_RFL_ON, OBJ_PH_RFL_OFF, ph_bool(F));
 			break;
 		case KW_area_light: L->ph_area_light = true; break;
 		default: fail_expected(F, t, "refraction, reflection, area_light or '}'");

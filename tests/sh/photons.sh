@@ -4,7 +4,8 @@
 # is black without photons); quality 8 (+Q8) turns them off, as in POV-Ray;
 # a photons block with no target changes nothing; collect off leaves the
 # floor without the caustic; the refusals and warnings by name, at their
-# place: media, load_file, save_file, gather min > max; a spacing that asks
+# place: media, load_file, save_file, gather min > max, a gather maximum
+# past 1,000,000; a spacing that asks
 # for more photons than strahl shoots.
 set -u
 T=$(mktemp -d)
@@ -61,6 +62,7 @@ bad() { # WHAT SETTINGS PATTERN
 bad "media photons" "media 100" "e.pov:2:.*'media' (photons in media) is not supported"
 bad "load_file" 'load_file "x.ph"' "e.pov:2:.*'load_file' is not supported"
 bad "gather min > max" "gather 50, 20" "e.pov:2:.*minimum must be less than the maximum"
+bad "gather max past the limit" "gather 20, 3e9" "e.pov:2:.*maximum 3e+09 is above strahl's limit of 1,000,000"
 sed 's/photons { spacing 0.02 }/photons { spacing 0.02 save_file "x.ph" }/' p.pov > w.pov
 "$STRAHL" render --quiet -W 8 -H 8 -o w.png w.pov 2> w.err || fail "save_file refused"
 grep -q "w.pov:2:.*'save_file' is not modelled" w.err || fail "save_file: no warning"
