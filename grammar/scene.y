@@ -99,7 +99,8 @@ static void scn_error(SCN_LTYPE *l, struct front *F, const char *msg);
 %token <t> SPOTLIGHT LT_FLAG POINT_AT LT_SPOT AREA_LIGHT LT_BOOL LOOKS_LIKE PROJECTED_THROUGH
 /* keywords followed by one float (FLT_KW) or one rgb colour (COLOUR_KW) in
  * the items of lights, finishes, interiors and global_settings, each
- * item's action taking its own; UNSUP_KW subsurface mm_per_unit */
+ * item's action taking its own; UNSUP_KW: subsurface and mm_per_unit, whose
+ * actions read their bodies themselves (item_gs_subsurface, item_finish_subsurface) */
 %token <t> FLT_KW COLOUR_KW UNSUP_KW
 %token <t> ASSUMED_GAMMA CHARSET HF_GRAY_16
 /* finish and interior items */
@@ -439,7 +440,7 @@ gs_item
 	| CHARSET                        { item_charset(F); }
 	| HF_GRAY_16 opt_bool
 	| PHOTONS_RAD                    { item_gs_radiosity(F, $1); } '{' { item_gs_photons(F, $1); }
-	| UNSUP_KW                       { item_unsupported(F, $1); }
+	| UNSUP_KW                       { item_gs_subsurface(F, $1); }
 	;
 
 /* ---- finish and interior (F->it.fin, F->it.in, begun by the caller) -------- */
@@ -467,7 +468,7 @@ fin_item
 	| REFLECTION colour              { item_reflection(F); }
 	| REFLECTION '{' colour          { item_reflection(F); } opt_comma refl_max refl_items '}'
 	| IRID '{' flt                   { F->it.fin->irid = $3; } irid_items '}'
-	| UNSUP_KW                       { item_finish_unsupported(F, $1); }
+	| UNSUP_KW                       { item_finish_subsurface(F, $1); }
 	;
 opt_albedo
 	: %empty

@@ -417,6 +417,8 @@ struct scene {
 	char **files;
 
 	struct photon_settings photons; /* off unless global_settings has photons { } */
+
+	struct sss_settings sss; /* subsurface light transport (strahl/types.h) */
 };
 
 /* POV-Ray's colours of checker (the first two) and hexagon (all three)

@@ -199,6 +199,13 @@ struct finish {
 	double irid, irid_thickness, irid_turbulence;
 	double legacy_refraction; /* finish { refraction } (old syntax), default 1 */
 	double legacy_ior;        /* finish { ior } moved to interior; 0 = unset */
+	/* subsurface { translucency C anisotropy C } (POV-Ray 3.7's subsurface
+	 * light transport, render/subsurface.h): sss when written; the
+	 * translucency (rgb, in mm: 1 / the reduced scattering coefficient)
+	 * and the anisotropy (read, unused, as in POV-Ray 3.7) */
+	bool sss;
+	double sss_translucency[3];
+	double sss_anisotropy[3];
 };
 
 struct interior {
@@ -318,6 +325,15 @@ struct photon_settings {
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */
+/* subsurface light transport (render/subsurface.h): global_settings
+ * mm_per_unit (10) and subsurface { samples D, S } (on when written;
+ * 50, 50) */
+struct sss_settings {
+	bool on;
+	double mm_per_unit;
+	int samples_diffuse, samples_single;
+};
+
 struct rad_settings {
 	bool on;
 	double brightness;       /* 1 */

@@ -174,7 +174,7 @@ enum feature_kind {
 	X(conserve_energy, FINISH, 1) \
 	X(irid, FINISH, 1) \
 	X(crand, FINISH, 1) \
-	X(subsurface, FINISH, 0) \
+	X(subsurface, FINISH, 1) \
 	/* interior */ \
 	X(interior, INTERIOR, 1) \
 	X(ior, INTERIOR, 1) \
@@ -193,7 +193,7 @@ enum feature_kind {
 	X(irid_wavelength, GLOBAL, 1) \
 	X(photons, GLOBAL, 1) \
 	X(radiosity, GLOBAL, 1) \
-	X(mm_per_unit, GLOBAL, 0) \
+	X(mm_per_unit, GLOBAL, 1) \
 	/* object modifiers */ \
 	X(no_shadow, OBJECT_MOD, 1) \
 	X(no_image, OBJECT_MOD, 1) \

@@ -341,6 +341,55 @@ void item_gs_float(struct front *F, struct tv kw, double v)
 	}
 }
 
+/* strahl's bound on subsurface's sample counts (POV-Ray has none) */
+#define SSS_SAMPLES_MAX 100000
+
+static int sss_count(struct front *F, const char *which)
+{
+	struct tv at = peek(F);
+	double v = parse_float(F);
+	if (!(v < SSS_SAMPLES_MAX + 1.0))
+		fail_at(F, tloc(at.t), "subsurface %s %g is more than strahl's limit of %d", which, v,
+			SSS_SAMPLES_MAX);
+	return v < 0 ? 0 : (int)v; /* POV-Ray truncates; none below 0 */
+}
+
+/* global_settings mm_per_unit F and subsurface { samples D, S radiosity B }
+ * (POV-Ray 3.7's subsurface light transport, render/subsurface.h), from
+ * the keyword on */
+void item_gs_subsurface(struct front *F, struct tv kw)
+{
+	struct sss_settings *g = &F->scene->sss;
+	if (tkw(kw) == KW_mm_per_unit) {
+		struct tv at = peek(F);
+		double v = parse_float(F);
+		if (!(v > 0) || !isfinite(v))
+			fail_at(F, tloc(at.t), "mm_per_unit must be more than 0, found %g", v);
+		g->mm_per_unit = v;
+		return;
+	}
+	if (tkw(kw) != KW_subsurface)
+		fail_expected(F, kw, "a global_settings item or '}'");
+	expect(F, '{', "after 'subsurface'");
+	g->on = true;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (tkw(t) == KW_samples) {
+			g->samples_diffuse = sss_count(F, "samples");
+			if (tpunct(peek(F), ','))
+				(void)next(F);
+			g->samples_single = sss_count(F, "samples");
+		} else if (tkw(t) == KW_radiosity) {
+			if (fabs(parse_float(F)) >= 1)
+				fail_at(F, tloc(t.t), "'radiosity on' in subsurface is not supported by strahl");
+		} else {
+			fail_expected(F, t, "'samples', 'radiosity' or '}'");
+		}
+	}
+}
+
 void item_gs_colour(struct front *F, struct tv kw)
 {
 	struct colour c = F->it.col;

@@ -693,12 +693,36 @@ void item_reflection_exponent(struct front *F, struct tv kw, double e)
 	F->it.fin->reflect_exponent_inv = 1.0 / e;
 }
 
-void item_finish_unsupported(struct front *F, struct tv kw)
+/* subsurface { translucency C anisotropy C } (POV-Ray 3.7's subsurface
+ * light transport, render/subsurface.h), from its keyword through '}':
+ * the items in any order, the last of each kind wins; the anisotropy is
+ * read and unused, as POV-Ray 3.7 reads it */
+void item_finish_subsurface(struct front *F, struct tv kw)
 {
+	struct finish *f = F->it.fin;
 	if (tkw(kw) != KW_subsurface)
 		fail_expected(F, kw, "a finish item or '}'");
-	mark_unsup(F, F->it.u, "subsurface", tloc(kw.t));
-	skip_braces(F);
+	expect(F, '{', "after 'subsurface'");
+	f->sss = true;
+	for (;;) {
+		struct tv t = next(F);
+		if (tpunct(t, '}'))
+			break;
+		if (tkw(t) != KW_translucency && tkw(t) != KW_anisotropy)
+			fail_expected(F, t, "'translucency', 'anisotropy' or '}'");
+		struct colour c = parse_colour(F, false);
+		double *d = tkw(t) == KW_translucency ? f->sss_translucency : f->sss_anisotropy;
+		d[0] = c.r;
+		d[1] = c.g;
+		d[2] = c.b;
+		/* the tracer divides by it (POV-Ray makes no number of a zero) */
+		if (tkw(t) == KW_translucency && !(c.r > 0 && c.g > 0 && c.b > 0))
+			fail_at(F, tloc(t.t), "subsurface translucency must be more than 0 in every channel, "
+				"found <%g, %g, %g>", c.r, c.g, c.b);
+	}
+	if (!(f->sss_translucency[0] > 0))
+		fail_at(F, tloc(kw.t), "subsurface without a translucency: strahl needs one more than 0 "
+			"in every channel (POV-Ray's 0 makes no number)");
 }
 
 void item_interior_id(struct front *F, struct tv id)

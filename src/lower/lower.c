@@ -219,6 +219,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->max_trace_level = sc->max_trace_level;
 	rf->adc_bailout = sc->adc_bailout;
 	rf->irid_wavelength = sc->irid_wavelength;
+	rf->sss = sc->sss;
 	rf->rad = sc->radiosity;
 	rf->nfogs = sc->nfogs;
 	if (sc->nfogs)

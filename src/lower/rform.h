@@ -423,6 +423,9 @@ struct rform {
 	int noise_gen;
 	/* photons: NULL when the scene has none (or no target) */
 	const struct rphotons *photons;
+	/* subsurface light transport (render/subsurface.h): the scene's
+	 * global_settings (sss.on when it has subsurface { }) */
+	struct sss_settings sss;
 };
 
 #endif

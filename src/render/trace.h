@@ -84,6 +84,11 @@ struct tctx {
 	struct ph_gather *phg;
 	bool ph_collect;
 	unsigned ph_light;
+	/* subsurface light transport (render/subsurface.h): how many of its
+	 * computations the ray being traced is inside; while sss_point, the
+	 * lights are seen as points (an area light by its centre) */
+	int sss_depth;
+	bool sss_point;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
@@ -206,6 +211,10 @@ struct col5 trace_shade(struct tctx *c, const struct shade_in *si);
 /* the light l as a point P in space sees it (shadows and what lies on the
  * way included; the media's lights) */
 void trace_light_at(struct tctx *c, const struct rlight *l, vec3 P, struct light_at *out);
+/* subsurface (render/subsurface.h): the light l as the surface point P of
+ * unit normal N (either side) sees it, as a point light, with the shadow
+ * ray's origin offset by ofs towards the light */
+void trace_light_sss(struct tctx *c, const struct rlight *l, vec3 P, vec3 N, double ofs, struct light_at *out);
 /* trace one ray at `level` (trace_ray's body); *depth: the hit's distance */
 struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 			enum ray_type type, const struct containers *cont, double *depth);

@@ -13,6 +13,7 @@
 #include "render/photons.h"
 #include "render/pigment.h"
 #include "render/radiosity.h"
+#include "render/subsurface.h"
 #include "render/texture.h"
 
 /* ---- lights ------------------------------------------------------------------ */
@@ -258,7 +259,7 @@ static void light_at(struct tctx *c, const struct rlight *l, vec3 P, vec3 Nl, ve
 		struct col5 S;
 		double cl[3] = { r, g, b };
 		c->occ_slot = &c->occ[l - c->rf->lights];
-		if (l->area && c->quality >= 5 && !c->rad_depth) /* radiosity's rays: point lights */
+		if (l->area && c->quality >= 5 && !c->rad_depth && !c->sss_point) /* radiosity's rays: point lights */
 			S = area_shadow(c, l, Pofs, L, cl);
 		else if (dist > 0)
 			S = shadow_ray(c, l, Pofs, L, dist);
@@ -297,6 +298,13 @@ void trace_light_at(struct tctx *c, const struct rlight *l, vec3 P, struct light
 {
 	vec3 N = v3(0, 1, 0);
 	light_at(c, l, P, N, N, 0, true, out);
+}
+
+void trace_light_sss(struct tctx *c, const struct rlight *l, vec3 P, vec3 N, double ofs, struct light_at *out)
+{
+	c->sss_point = true;
+	light_at(c, l, P, N, N, ofs, true, out);
+	c->sss_point = false;
 }
 
 /* the empirical metallic curve of POVRAY_FACTS 4.5 */
@@ -388,6 +396,9 @@ struct shading {
 	/* photons: gathered at this hit (once, by the first layer), radius */
 	bool ph_done;
 	double ph_r;
+	/* subsurface light transport is on (render/subsurface.h): a layer
+	 * whose finish has it has no diffuse term of its own */
+	bool sss;
 };
 
 /* the lights as seen from the hit (shared by the layers) */
@@ -460,6 +471,8 @@ static void layer_light(const struct shading *S, const struct finish *fin, const
 	if (backside && fin->diffuse_back == 0)
 		return;
 	double dif = backside ? fin->diffuse_back : fin->diffuse;
+	if (fin->sss && S->sss)
+		dif = 0;
 	if (dif != 0) {
 		double I = (fin->brilliance != 1 ? pow(fabs(nd), fin->brilliance) : fabs(nd)) * dif * att;
 		if (fin->crand > 0) {
@@ -631,6 +644,15 @@ static TEX_COLD void shade_radiosity(struct shading *S, const struct finish *fin
 		E[k] += pc[k] * S->amb_back[k] * att * fin->diffuse_back;
 }
 
+/* subsurface light transport on layer fin (render/subsurface.h), added
+ * to E (POV-Ray: not weighted by the layer's opacity) */
+static TEX_COLD void shade_sss(const struct shading *S, const struct finish *fin, const double pc[3], double E[3])
+{
+	const struct shade_in *si = S->si;
+	struct sss_hit h = { S->P, S->D, S->Nl, S->Ng, S->ofs, S->nrel, S->o, si->level, si->weight, si->cont };
+	sss_shade(S->c, &h, fin, pc, E);
+}
+
 /* layer l: its pigment lit by ambient, emission and the lights; its
  * reflectivity; what it lets through to the layers below */
 static void shade_layer(struct shading *S, size_t l)
@@ -657,6 +679,8 @@ static void shade_layer(struct shading *S, size_t l)
 			layer_light(S, fin, &S->c->lights[i], i, Nb, att, pcol, E);
 	if (S->c->ph && !(S->o->flags & OBJ_PH_NO_COLLECT))
 		shade_photons(S, fin, Nb, att, pcol, E);
+	if (fin->sss && S->sss && !S->c->rad_depth)
+		shade_sss(S, fin, pcol, E);
 	S->res.r += S->fil[0] * E[0];
 	S->res.g += S->fil[1] * E[1];
 	S->res.b += S->fil[2] * E[2];
@@ -866,6 +890,7 @@ static TEX_PLAIN_INLINE struct col5 shade_plain(struct tctx *c, const struct sha
 	S.bump = tx->has_normal && c->quality >= 8;
 	S.res = (struct col5){ 0, 0, 0, 0, 0 };
 	S.ph_done = false;
+	S.sss = rf->sss.on && c->quality >= 9;
 	shade_lights(&S);
 	S.fil[0] = S.fil[1] = S.fil[2] = 1;
 	S.trans = 1;

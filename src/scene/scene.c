@@ -91,6 +91,8 @@ struct scene *scene_new(void)
 	s->adc_bailout = 1.0 / 255.0;
 	s->irid_wavelength = v3(0.70, 0.52, 0.48);
 	s->radiosity = rad_settings_default();
+	s->sss.mm_per_unit = 10;
+	s->sss.samples_diffuse = s->sss.samples_single = 50;
 	return s;
 }
 

@@ -88,7 +88,7 @@ sphere { 0, 1 pigment { checker } finish { subsurface { translucency 0.5 } } }
 SC
 expect 0 "check --features" "$STRAHL" check --features "$T/feat.scene"
 f=$T/feat.scene
-printf 'camera\tcamera\tmodelled\t%s:1:1\nsphere\tshape\tmodelled\t%s:3:1\npigment\ttexture\tmodelled\t%s:3:15\nchecker\tpattern\tmodelled\t%s:3:25\nfinish\ttexture\tmodelled\t%s:3:35\nsubsurface\tfinish\tnot modelled\t%s:3:44\npavement\tpattern\tnot modelled\t%s:4:27\n' \
+printf 'camera\tcamera\tmodelled\t%s:1:1\nsphere\tshape\tmodelled\t%s:3:1\npigment\ttexture\tmodelled\t%s:3:15\nchecker\tpattern\tmodelled\t%s:3:25\nfinish\ttexture\tmodelled\t%s:3:35\nsubsurface\tfinish\tmodelled\t%s:3:44\npavement\tpattern\tnot modelled\t%s:4:27\n' \
 	"$f" "$f" "$f" "$f" "$f" "$f" "$f" > "$T/feat.want"
 cmp -s "$T/out" "$T/feat.want" || { echo "FAIL: check --features output:"; diff "$T/feat.want" "$T/out" | sed 's/^/  | /'; fails=$((fails + 1)); }
 grep_err "check --features keeps the diagnostics" "error: 'pavement' is not supported by strahl"
