@@ -483,8 +483,8 @@ refl_items
 	| refl_items refl_item
 	;
 refl_item
-	: FRESNEL                        { F->it.fin->reflect_fresnel = true; }
-	| FRESNEL flt                    { F->it.fin->reflect_fresnel = item_bool($2); }
+	: FRESNEL                        { item_reflection_fresnel(F, true); }
+	| FRESNEL flt                    { item_reflection_fresnel(F, item_bool($2)); }
 	| LT_SPOT flt                    { item_reflection_falloff(F, $1, $2); }
 	| EXPONENT flt                   { item_reflection_exponent(F, $1, $2); }
 	| METALLIC                       { F->it.fin->reflect_metallic = 1; }

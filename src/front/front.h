@@ -278,6 +278,7 @@ struct front {
 		struct colour col;       /* the grammar's last colour */
 		struct objv *objv_free;  /* objv records to use again */
 		struct finish *fin;      /* the finish being read (START_FINISH) */
+		bool refl_two;           /* its reflection { } has a second colour */
 		struct interior *in;     /* the interior being read (START_INTERIOR) */
 		struct texture *tex;     /* the texture being read (START_TEXTURE) */
 		struct material *mat;    /* the material being read (START_MATERIAL) */

@@ -177,6 +177,7 @@ void item_finish_diffuse_back(struct front *F, double d);
 void item_finish_float(struct front *F, struct tv kw, double v);
 void item_reflection(struct front *F);
 void item_reflection_max(struct front *F);
+void item_reflection_fresnel(struct front *F, bool on);
 void item_reflection_falloff(struct front *F, struct tv kw, double v);
 void item_reflection_exponent(struct front *F, struct tv kw, double e);
 void item_finish_subsurface(struct front *F, struct tv kw);

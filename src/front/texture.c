@@ -670,11 +670,22 @@ void item_finish_float(struct front *F, struct tv kw, double v)
 void item_reflection(struct front *F)
 {
 	F->it.fin->reflect_min = F->it.fin->reflect_max = F->it.col;
+	F->it.refl_two = false;
 }
 
 void item_reflection_max(struct front *F)
 {
 	F->it.fin->reflect_max = F->it.col;
+	F->it.refl_two = true;
+}
+
+/* fresnel in reflection { }: with one colour, POV-Ray takes it as the
+ * maximum and 0 as the minimum (else fresnel would change nothing) */
+void item_reflection_fresnel(struct front *F, bool on)
+{
+	F->it.fin->reflect_fresnel = on;
+	if (on && !F->it.refl_two)
+		F->it.fin->reflect_min = (struct colour){ 0, 0, 0, 0, 0 };
 }
 
 void item_reflection_falloff(struct front *F, struct tv kw, double v)
