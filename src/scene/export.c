@@ -965,6 +965,10 @@ bool scene_export_sdl(FILE *o, const struct scene *s)
 	fputs(" irid_wavelength ", o);
 	wrgb(o, (struct colour){ s->irid_wavelength.x, s->irid_wavelength.y, s->irid_wavelength.z, 0, 0 });
 	wradiosity(o, &s->radiosity);
+	if (s->sss.mm_per_unit != 10)
+		fprintf(o, " mm_per_unit " G, s->sss.mm_per_unit);
+	if (s->sss.on)
+		fprintf(o, " subsurface { samples %d, %d }", s->sss.samples_diffuse, s->sss.samples_single);
 	fputs(" }\n", o);
 	if (s->radiosity.importance != 1)
 		fprintf(o, "#default { radiosity { importance " G " } }\n", s->radiosity.importance);

@@ -119,6 +119,14 @@ void wfinish(FILE *o, const struct finish *f)
 		fprintf(o, " refraction " G, f->legacy_refraction);
 	if (f->legacy_ior != 0)
 		fprintf(o, " ior " G, f->legacy_ior);
+	if (f->sss) {
+		const double *t = f->sss_translucency, *a = f->sss_anisotropy;
+		fputs(" subsurface { translucency ", o);
+		wrgb(o, (struct colour){ t[0], t[1], t[2], 0, 0 });
+		fputs(" anisotropy ", o);
+		wrgb(o, (struct colour){ a[0], a[1], a[2], 0, 0 });
+		fputs(" }", o);
+	}
 	fputs(" }", o);
 }
 
