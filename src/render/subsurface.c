@@ -279,6 +279,8 @@ static void sss_single(struct tctx *c, const struct sss_hit *h, const struct sss
 		       double dist, uint64_t *rs, double E[3])
 {
 	const struct rform *rf = c->rf;
+	if (n <= 0)
+		return;
 	double cos_out = dclamp(v3_dot(v3_neg(h->D), h->N), -1, 1);
 	double ie = 1 / h->eta;
 	double cos_out_r = sqrt(fmax(0, 1 - ie * ie * (1 - cos_out * cos_out)));

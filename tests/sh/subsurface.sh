@@ -45,6 +45,10 @@ cmp -s q8.exr q8n.exr || fail "+Q8 still shows subsurface light"
 sed 's/subsurface { samples 12, 3 }//' s.pov > f.pov
 r --exr-float -o f.exr f.pov || fail "finish only"
 cmp -s f.exr none.exr || fail "subsurface without global_settings subsurface changed the picture"
+# no samples: only the light passing through (no 0 / 0)
+sed 's/samples 12, 3/samples 0, 0/' s.pov > z.pov
+r --exr-float -o z.exr z.pov || fail "samples 0, 0"
+"$STRAHL" compare --quiet --min-psnr 30 z.exr t1.exr && fail "samples 0, 0 changed nothing"
 # refusals, by name and place
 bad() { # WHAT SED PATTERN
 	sed "$2" s.pov > e.pov
