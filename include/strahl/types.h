@@ -315,6 +315,10 @@ struct photon_settings {
 	double expand_tol;       /* expand_thresholds 0.2, 35 */
 	int expand_min;
 	double radius, radius_mult; /* radius: -1 (estimated), 1 */
+	/* photons in media (media N, F; radius's third and fourth values) */
+	int media_steps;         /* 0: none in media */
+	double media_factor;     /* 1 */
+	double media_radius, media_radius_mult; /* -1 (estimated), 1 */
 };
 
 /* global_settings { radiosity { } }: POV-Ray 3.7's settings and defaults */

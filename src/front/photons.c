@@ -22,6 +22,9 @@ static void ph_defaults(struct photon_settings *p)
 	p->expand_min = 35;
 	p->radius = -1;
 	p->radius_mult = 1;
+	p->media_factor = 1;
+	p->media_radius = -1;
+	p->media_radius_mult = 1;
 }
 
 /* an optional ', V' (POV-Ray's Parse_Comma then Allow_Float) */
@@ -72,21 +75,27 @@ static void ph_item(struct front *F, struct photon_settings *p, struct tv t)
 		}
 		break;
 	case KW_radius:
-		/* surface radius and multiplier, then media's (no media photons) */
+		/* surface radius and multiplier, then media's */
 		p->radius = is_num_start(peek(F)) ? parse_float(F) : -1;
 		if (ph_more(F, &v))
 			p->radius_mult = v;
-		(void)ph_more(F, &v);
-		(void)ph_more(F, &v);
+		if (ph_more(F, &v))
+			p->media_radius = v;
+		if (ph_more(F, &v))
+			p->media_radius_mult = v;
 		break;
 	case KW_media:
+		/* the most steps of a photon's path through media, the spacing factor */
 		v = parse_float(F);
 		if (v < 0)
 			fail_at(F, tloc(t.t), "photons media: the number of steps must not be negative");
-		if (v >= 1)
-			fail_at(F, tloc(t.t), "photons 'media' (photons in media) is not supported by strahl");
-		if (ph_more(F, &v) && !(v > 0))
-			fail_at(F, tloc(t.t), "photons media: the spacing factor must be greater than zero");
+		p->media_steps = v > 1e6 ? 1000000 : (int)v;
+		p->media_factor = 1;
+		if (ph_more(F, &v)) {
+			if (!(v > 0))
+				fail_at(F, tloc(t.t), "photons media: the spacing factor must be greater than zero");
+			p->media_factor = v;
+		}
 		break;
 	case KW_load_file:
 	case KW_save_file: ph_file(F, t); break;

@@ -20,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/photons.h"
 #include "render/pigment.h"
 #include "util/arena.h"
 
@@ -53,6 +54,7 @@ struct mray {
 	struct tctx *c;
 	vec3 ro, rd;
 	bool shadow;
+	bool photon;             /* a photon's ray (media_photon_ray) */
 	size_t nm;
 	const struct rmedia *m[MEDIA_MAX];
 	const struct rmedia *im; /* the one with the most intervals */
@@ -341,7 +343,12 @@ static void scatter_lights(struct mray *R, const struct mint *iv, vec3 H, double
 		if (!(d1 >= ml->s0 && d1 <= ml->s1))
 			continue;
 		struct light_at la;
+		/* media take photons: a refracting photon target's shadow is
+		 * full (POV-Ray's ComputeShadowColour), its light is in the photons */
+		R->c->ph_collect = R->c->ph != NULL;
+		R->c->ph_light = ml->l->ph_flags;
 		trace_light_at(R->c, ml->l, H, &la);
+		R->c->ph_collect = false;
 		if (!la.on)
 			continue;
 		double k = phase(R, la.L);
@@ -349,6 +356,28 @@ static void scatter_lights(struct mray *R, const struct mint *iv, vec3 H, double
 		em[1] += k * sc[1] * la.g;
 		em[2] += k * sc[2] * la.b;
 	}
+}
+
+/* the light of the media photons around H scattered towards the ray,
+ * added to em (POV-Ray's ComputeMediaPhotons: the photons in a sphere,
+ * each through the phase function, over the sphere's volume) */
+static void media_photons_light(const struct mray *R, vec3 H, const double sc[3], double em[3])
+{
+	struct tctx *c = R->c;
+	double r = photons_gather_adaptive_vol(c->phm, c->phmg, H);
+	const struct ph_gather *g = c->phmg;
+	if (g->n == 0 || !(r > 0))
+		return;
+	double a[3] = { 0, 0, 0 };
+	for (int j = 0; j < g->n; j++) {
+		const struct photon *p = g->p[j];
+		double k = phase(R, photon_dir(p));
+		for (int i = 0; i < 3; i++)
+			a[i] += k * sc[i] * p->col[i];
+	}
+	double f = 3.0 / (M_PI * r * r * r * 4.0);
+	for (int i = 0; i < 3; i++)
+		em[i] += a[i] * f;
 }
 
 /* one sample at d0 (0..1) of interval iv: its emission (col) and optical
@@ -381,8 +410,12 @@ static void sample(struct mray *R, struct mint *iv, double d0, int method, doubl
 		if (method != 3)
 			iv->od[k] += od[k];
 	}
-	if (!R->shadow && R->use_scatter && iv->lit)
-		scatter_lights(R, iv, H, d1, sc, em);
+	if (!R->shadow && !R->photon && R->use_scatter) {
+		if (iv->lit)
+			scatter_lights(R, iv, H, d1, sc, em);
+		if (R->c->phm) /* lit or not */
+			media_photons_light(R, H, sc, em);
+	}
 	for (int k = 0; k < 3; k++) {
 		em[k] *= method == 3 ? iv->ds : iv->ds * exp(-ext[k] * d0);
 		col[k] = em[k];
@@ -608,6 +641,7 @@ void media_interior(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct
 	R.ro = ro;
 	R.rd = rd;
 	R.shadow = false;
+	R.photon = false;
 	if (cont_media(&R, cont))
 		media_compute(&R, depth, col);
 }
@@ -628,6 +662,7 @@ void media_atmos(struct tctx *c, vec3 ro, vec3 rd, double depth, struct col5 *co
 	R.ro = ro;
 	R.rd = rd;
 	R.shadow = false;
+	R.photon = false;
 	atmos_into(&R, c->rf->atmos);
 	media_compute(&R, depth, col);
 }
@@ -666,6 +701,7 @@ static void light_stretch(struct tctx *c, const struct containers *ct, vec3 o, v
 	R.ro = o;
 	R.rd = L;
 	R.shadow = true;
+	R.photon = false;
 	if (inner && ct->n > 0 && cont_media(&R, ct))
 		media_compute(&R, seg, &k);
 	bool hollow = true;
@@ -701,4 +737,114 @@ void media_light_path(struct tctx *c, vec3 P, vec3 L, double dist, bool atmos, d
 		o = trace_offset(Q, ng, L, h.obj->mag, o, h.t, L);
 		left = v3_dot(v3_sub(target, o), L);
 	}
+}
+
+/* ---- on a photon's way (photons_shoot.c) ---- */
+
+/* the photons of one sampling interval: POV-Ray's steps of the photon's
+ * spacing times the factor, fewer and longer when there would be more
+ * than dep->steps; each sample's point gets a photon of the light that
+ * entered the media (POV-Ray does not dim it along the way) */
+static void deposit_interval(struct mray *R, struct mint *iv, const struct media_deposit *dep, const double col[3])
+{
+	double spacing = dep->parallel ? dep->spread : dep->spread * dep->depth;
+	double fac = dep->factor, q = iv->ds / (spacing * fac);
+	int n;
+	if (q < dep->steps + 1.0) {
+		n = (int)q;
+	} else {
+		n = dep->steps;
+		fac = iv->ds / (spacing * n);
+	}
+	for (int j = 0; j < n; j++) {
+		double c[3], o[3];
+		double d0 = (j + 0.5 + rng_next(R) * dep->jitter - 0.5 * dep->jitter) / n;
+		sample(R, iv, d0, 2, c, o);
+		if (!R->use_scatter)
+			continue;
+		double d = d0 * iv->ds + iv->s0;
+		double k = fac * dep->spread * (dep->parallel ? 1 : dep->depth + d);
+		double pc[3] = { col[0] * k, col[1] * k, col[2] * k };
+		dep->store(dep->ctx, v3_madd(R->ro, R->rd, d), d, pc);
+	}
+}
+
+/* POV-Ray's ComputeMediaAndDepositPhotons: the photon's media sampled at
+ * its steps (method 2), a photon left at each, the light dimmed by the
+ * optical depth of the samples */
+static void media_deposit(struct mray *R, double depth, const struct media_deposit *dep, double col[3])
+{
+	bool use_ext = false;
+	R->im = R->m[0];
+	R->use_scatter = false;
+	for (size_t i = 0; i < R->nm; i++) {
+		const struct rmedia *m = R->m[i];
+		if (m->intervals > R->im->intervals)
+			R->im = m;
+		use_ext = use_ext || m->use_ext;
+		R->use_scatter = R->use_scatter || m->use_scatter;
+	}
+	if (!use_ext) /* POV-Ray: no extinction, no photons either */
+		return;
+	rng_seed(R);
+	size_t nl = R->c->rf->nlights;
+	R->lights = xmalloc((nl ? nl : 1) * sizeof *R->lights);
+	light_entries(R, depth);
+	struct mlit *lit = xmalloc((2 * R->nl + 1) * sizeof *lit);
+	double *s01 = xmalloc((2 * R->nl + 1) * sizeof *s01);
+	size_t nlit = lit_stretches(R, depth, lit, s01, s01 + R->nl);
+	size_t cap = ((size_t)R->im->intervals > nlit ? (size_t)R->im->intervals : nlit) + nlit + 2;
+	struct mint *iv = xmalloc(cap * sizeof *iv);
+	size_t n = sample_intervals(R, lit, nlit, iv);
+	if (iv[0].s0 > 0) {
+		memmove(iv + 1, iv, n * sizeof *iv);
+		n++;
+		int_push(iv, &(size_t){ 0 }, false, 0, iv[1].s0, iv[1].s0);
+	}
+	if (iv[n - 1].s1 < depth) {
+		double e = iv[n - 1].s1;
+		int_push(iv, &n, false, e, depth, depth - e);
+	}
+	double Od[3] = { 0, 0, 0 };
+	bool dark = false;
+	for (size_t i = 0; i < n; i++) {
+		deposit_interval(R, &iv[i], dep, col);
+		/* an interval shorter than a step has no sample: POV-Ray's
+		 * optical depth is then 0 / 0, and the photon carries no light on */
+		if (iv[i].samples == 0)
+			dark = true;
+		else
+			for (int k = 0; k < 3; k++)
+				Od[k] += iv[i].od[k] / iv[i].samples;
+	}
+	for (int k = 0; k < 3; k++)
+		col[k] = dark ? 0 : col[k] * exp(-Od[k]);
+	free(iv);
+	free(s01);
+	free(lit);
+	free(R->lights);
+}
+
+void media_photon_ray(struct tctx *c, vec3 ro, vec3 rd, double depth, const struct containers *cont,
+		      const struct media_deposit *dep, double col[3])
+{
+	struct mray R;
+	if (c->quality < 9 || !cont || cont->n == 0)
+		return;
+	R.c = c;
+	R.ro = ro;
+	R.rd = rd;
+	R.shadow = false;
+	R.photon = true;
+	if (!cont_media(&R, cont))
+		return;
+	if (dep) {
+		media_deposit(&R, depth, dep, col);
+		return;
+	}
+	struct col5 k = { col[0], col[1], col[2], 0, 0 };
+	media_compute(&R, depth, &k);
+	col[0] = k.r;
+	col[1] = k.g;
+	col[2] = k.b;
 }

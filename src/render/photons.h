@@ -39,6 +39,11 @@ struct photon_map {
 	double rad_step;     /* what each further step adds */
 	int nsteps;          /* POV-Ray's gatherNumSteps: 2 */
 	uint64_t shot;       /* photons shot (stats) */
+	/* photons in media (photons { media N }): the map of the photons left
+	 * along the photons' paths through media, gathered in a sphere by the
+	 * media's sampling (render/media.c); NULL: none */
+	bool volume;         /* this map is a media map */
+	struct photon_map *media;
 };
 
 /* The photons found around a point, nearest last out of a max-heap. */
@@ -59,6 +64,8 @@ struct tctx;
 /* the most photon directions one render shoots (each a photon, stored
  * on every surface it reaches): about 20 million */
 #define PHOTONS_MAX_SHOT 20000000
+/* the most photons one render leaves in media: about 20 million */
+#define PHOTONS_MAX_MEDIA 20000000
 
 /* Shoot and store the scene's photons (rf->photons non-NULL) with up to
  * `threads` threads of `stack` bytes, stopping early once *cancel is set
@@ -77,7 +84,10 @@ int photons_gather(const struct photon_map *m, struct ph_gather *g, vec3 pt, dou
 		   bool flatten, double *rused);
 /* POV-Ray's adaptive gather (gather min, expand_thresholds): the radius */
 double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm);
-/* POV-Ray's estimate of the first gather radius (setGatherOptions) */
+/* the same in a sphere, for a media map (no normal, no disc) */
+double photons_gather_adaptive_vol(const struct photon_map *m, struct ph_gather *g, vec3 pt);
+/* POV-Ray's estimate of the first gather radius (setGatherOptions; a
+ * media map's from the photons per volume, doubled) */
 void photons_gather_options(struct photon_map *m);
 
 void ph_gather_init(struct ph_gather *g, int cap);

@@ -282,11 +282,11 @@ int photons_gather(const struct photon_map *m, struct ph_gather *g, vec3 pt, dou
 	return g->n;
 }
 
-double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm)
+static double gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm, bool flatten)
 {
 	const struct photon_settings *s = &m->set->set;
 	double size = m->min_rad, r;
-	int num = photons_gather(m, g, pt, size, nrm, true, &r);
+	int num = photons_gather(m, g, pt, size, nrm, flatten, &r);
 	double prev = num / (r * r);
 	if (prev == 0)
 		prev = 1e-16;
@@ -298,7 +298,7 @@ double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, 
 		t.p = g->p2;
 		t.d = g->d2;
 		double tr;
-		int tn = photons_gather(m, &t, pt, size, nrm, true, &tr);
+		int tn = photons_gather(m, &t, pt, size, nrm, flatten, &tr);
 		double dens = tn / (tr * tr);
 		if (!((dens - prev) / prev < s->expand_tol || (tn < s->expand_min && tn > 0)))
 			break;
@@ -314,6 +314,17 @@ double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, 
 	return r;
 }
 
+double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm)
+{
+	return gather_adaptive(m, g, pt, nrm, true);
+}
+
+/* POV-Ray gathers media photons the same way, its density still per area */
+double photons_gather_adaptive_vol(const struct photon_map *m, struct ph_gather *g, vec3 pt)
+{
+	return gather_adaptive(m, g, pt, v3(0, 0, 0), false);
+}
+
 /* a fixed sequence of indices into the map in place of POV-Ray's rand() */
 static size_t sample_index(size_t i, size_t n)
 {
@@ -324,12 +335,19 @@ static size_t sample_index(size_t i, size_t n)
 	return (size_t)(x % n);
 }
 
+/* photons per area around a gather of n in radius r, or per volume */
+static double density(const struct photon_map *m, int n, double r)
+{
+	return m->volume ? 3.0 * n / (4.0 * M_PI * r * r * r) : n / (M_PI * r * r);
+}
+
 void photons_gather_options(struct photon_map *m)
 {
 	const struct photon_settings *s = &m->set->set;
+	double radius = m->volume ? s->media_radius : s->radius;
 	m->nsteps = 2;
-	if (s->radius > 0) {
-		m->min_rad = s->radius;
+	if (radius > 0) {
+		m->min_rad = radius;
 	} else if (m->n > 0) {
 		size_t ns = m->n / 20;
 		ns = ns > 1000 ? 1000 : ns < 100 ? 100 : ns;
@@ -339,17 +357,20 @@ void photons_gather_options(struct photon_map *m)
 		for (size_t i = 0; i < ns; i++) {
 			const struct photon *p = &m->p[sample_index(i, m->n)];
 			int n = photons_gather(m, &g, p->pos, 1e7, v3(0, 0, 0), false, &r);
-			double dens = r > 0 ? n / (M_PI * r * r) : (i ? sum / (double)i : 0);
+			double dens = r > 0 ? density(m, n, r) : (i ? sum / (double)i : 0);
 			sum += dens;
 		}
 		double avg = sum / (double)ns;
-		m->min_rad = avg > 0 ? sqrt(s->gather_max / (avg * M_PI)) : 1;
+		if (m->volume) /* POV-Ray's cube root is a power of 0.3333 */
+			m->min_rad = avg > 0 ? pow(3.0 * s->gather_max / (avg * M_PI * 4.0), 0.3333) : 1;
+		else
+			m->min_rad = avg > 0 ? sqrt(s->gather_max / (avg * M_PI)) : 1;
 		size_t less = 0;
 		for (size_t i = 0; i < ns; i++) {
 			const struct photon *p = &m->p[sample_index(ns + i, m->n)];
 			int n = photons_gather(m, &g, p->pos, m->min_rad, v3(0, 0, 0), false, &r);
 			if (r > 0) {
-				double dens = n / (M_PI * r * r);
+				double dens = density(m, n, r);
 				if (dens < avg * 0.7 && dens > avg * 0.05)
 					less++;
 			}
@@ -357,6 +378,8 @@ void photons_gather_options(struct photon_map *m)
 		m->min_rad *= 1.0 + 20.0 * ((double)less / (double)ns);
 		ph_gather_release(&g);
 	}
-	m->min_rad *= s->radius_mult;
+	m->min_rad *= m->volume ? s->media_radius_mult : s->radius_mult;
+	if (m->volume)
+		m->min_rad *= 2; /* POV-Ray doubles a media map's radius */
 	m->rad_step = m->min_rad * 2;
 }

@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "render/media.h"
 #include "render/normal.h"
 #include "render/pigment.h"
 #include "render/texture.h"
@@ -35,10 +36,12 @@ struct combo {
 	uint64_t seed;
 };
 
-/* a row's photons */
+/* a row's photons, and those it left in media */
 struct row_buf {
 	struct photon *p;
 	size_t n, cap;
+	struct photon *mp;
+	size_t mn, mcap;
 	bool hit;             /* some photon reached the target first */
 	uint64_t shot;
 };
@@ -191,27 +194,72 @@ static double attenuation(const struct rlight *l, vec3 dir, double from_centre)
 
 /* ---- storing ----------------------------------------------------------------------- */
 
-static void store(struct ph_path *s, vec3 P, vec3 from, const double col[3])
+/* a photon at P, from direction dir, of the light col that has come
+ * depth along its path, into p[*n] (POV-Ray's addSurfacePhoton and
+ * addMediaPhoton) */
+static void store_in(const struct ph_path *s, struct photon **p, size_t *n, size_t *cap, vec3 P, vec3 dir,
+		     double depth, const double col[3])
 {
 	const struct rlight *l = s->cb->l;
 	double a = 1;
 	if (l->fade_power > 0 && fabs(l->fade_distance) > PH_EPS)
-		a = 2.0 / (1.0 + pow(s->depth / l->fade_distance, l->fade_power));
+		a = 2.0 / (1.0 + pow(depth / l->fade_distance, l->fade_power));
 	a *= s->cb->spread * s->cb->spread;
 	if (!s->cb->parallel)
-		a *= s->depth * s->depth;
-	struct row_buf *b = s->out;
-	if (b->n == b->cap) {
-		b->cap = b->cap ? 2 * b->cap : 256;
-		b->p = xrealloc(b->p, b->cap * sizeof *b->p);
+		a *= depth * depth;
+	if (*n == *cap) {
+		*cap = *cap ? 2 * *cap : 256;
+		*p = xrealloc(*p, *cap * sizeof **p);
 	}
-	struct photon *ph = &b->p[b->n++];
+	struct photon *ph = &(*p)[(*n)++];
 	memset(ph, 0, sizeof *ph); /* the padding too: maps compare bytewise */
 	ph->pos = P;
 	for (int k = 0; k < 3; k++)
 		ph->col[k] = (float)(col[k] * a);
 	photon_rgbe(ph->col);
-	photon_set_dir(ph, v3_norm(v3_sub(from, P)));
+	photon_set_dir(ph, dir);
+}
+
+static void store(struct ph_path *s, vec3 P, vec3 from, const double col[3])
+{
+	struct row_buf *b = s->out;
+	store_in(s, &b->p, &b->n, &b->cap, P, v3_norm(v3_sub(from, P)), s->depth, col);
+}
+
+/* a hit as the photon sees it */
+struct ph_hit {
+	const struct robj *o;
+	vec3 P, D, Nl, Ng, Ntop;
+	double ofs, t;
+	const struct containers *cont;
+};
+
+/* a photon left in media, dist along the ray rd that has come s->depth */
+struct media_store {
+	struct ph_path *s;
+	vec3 rd;
+};
+
+static void store_media(void *ctx, vec3 P, double dist, const double col[3])
+{
+	struct media_store *m = ctx;
+	struct row_buf *b = m->s->out;
+	store_in(m->s, &b->mp, &b->mn, &b->mcap, P, v3_neg(m->rd), m->s->depth + dist, col);
+}
+
+/* the media inside the interiors the photon is in on its way to the hit
+ * (POV-Ray's photon tracing, before the hit's fade): photons left in them
+ * past the first surface (not after a pass_through one), col dimmed */
+static void ph_media(struct ph_path *s, const struct ph_hit *H, vec3 ro, double col[3])
+{
+	const struct photon_settings *set = s->set;
+	if (H->cont->n == 0)
+		return;
+	struct media_store ms = { s, H->D };
+	struct media_deposit dep = { set->media_steps, set->media_factor, s->cb->spread, s->depth,
+				     set->jitter, s->cb->parallel, store_media, &ms };
+	bool leave = s->level > 1 && !s->prev && set->media_steps > 0;
+	media_photon_ray(s->c, ro, H->D, H->t, H->cont, leave ? &dep : NULL, col);
 }
 
 /* ---- tracing ------------------------------------------------------------------------- */
@@ -230,6 +278,7 @@ static void ph_cross(const struct containers *cont, const struct robj *o, struct
 			nc->key[nc->n] = o->ikey;
 			nc->ior[nc->n] = o->interior->ior;
 			nc->hollow[nc->n] = (o->flags & OBJ_HOLLOW) != 0;
+			nc->in[nc->n] = o->interior; /* its media */
 			nc->n++;
 		}
 		return;
@@ -239,6 +288,7 @@ static void ph_cross(const struct containers *cont, const struct robj *o, struct
 		nc->key[i] = nc->key[i + 1];
 		nc->ior[i] = nc->ior[i + 1];
 		nc->hollow[i] = nc->hollow[i + 1];
+		nc->in[i] = nc->in[i + 1];
 	}
 	nc->n--;
 }
@@ -301,14 +351,6 @@ static vec3 reflect_dir(vec3 D, vec3 N, vec3 Nr)
 	return v3_norm(R);
 }
 
-/* a hit as the photon sees it */
-struct ph_hit {
-	const struct robj *o;
-	vec3 P, D, Nl, Ng, Ntop;
-	double ofs, t;
-	const struct containers *cont;
-};
-
 static void ph_reflect(struct ph_path *s, const struct ph_hit *H, vec3 N, const double col[3], double w)
 {
 	vec3 R = reflect_dir(H->D, N, H->Nl);
@@ -349,8 +391,9 @@ static void ph_surface(struct ph_path *s, const struct ph_hit *H, const struct r
 	struct tctx *c = s->c;
 	const struct robj *o = H->o;
 	const struct finish *top = tx->layers[0].fin;
-	double col[3];
+	double col[3] = { col_in[0], col_in[1], col_in[2] };
 	double ac[3] = { top->legacy_refraction, top->legacy_refraction, top->legacy_refraction };
+	ph_media(s, H, ro, col);
 	if (cont_find(H->cont, o->ikey) >= 0 && o->interior->fade_distance != 0 && o->interior->fade_power > 0) {
 		double fr[3];
 		trace_fade_rgb(o->interior, H->t, fr);
@@ -358,7 +401,7 @@ static void ph_surface(struct ph_path *s, const struct ph_hit *H, const struct r
 			ac[k] *= fr[k];
 	}
 	for (int k = 0; k < 3; k++)
-		col[k] = col_in[k] * ac[k];
+		col[k] *= ac[k];
 	s->depth += H->t;
 	if (s->level > 1 && !s->prev && !(o->flags & OBJ_PH_NO_COLLECT))
 		store(s, H->P, ro, col);
@@ -566,22 +609,36 @@ static void shoot_worker(void *arg, int thread)
 	trace_ctx_release(&tc);
 }
 
-static void map_add(struct photon_map *m, size_t *cap, const struct row_buf *b)
+static void map_put(struct photon_map *m, size_t *cap, const struct photon *p, size_t n)
 {
-	if (m->n + b->n > *cap) {
-		*cap = (m->n + b->n) * 2;
+	if (m->n + n > *cap) {
+		*cap = (m->n + n) * 2;
 		m->p = xrealloc(m->p, *cap * sizeof *m->p);
 	}
-	if (b->n)
-		memcpy(m->p + m->n, b->p, b->n * sizeof *b->p);
-	m->n += b->n;
+	if (n)
+		memcpy(m->p + m->n, p, n * sizeof *p);
+	m->n += n;
+}
+
+/* the maps being filled and their room */
+struct maps {
+	struct photon_map *m;
+	size_t cap, mcap;
+};
+
+static void map_add(struct maps *M, const struct row_buf *b)
+{
+	map_put(M->m, &M->cap, b->p, b->n);
+	if (M->m->media)
+		map_put(M->m->media, &M->mcap, b->mp, b->mn);
 }
 
 /* every row of pair cb, in chunks: autostop looks at the rows in order */
-static void shoot_combo(struct photon_map *m, size_t *cap, const struct rform *rf, const struct combo *cb,
+static void shoot_combo(struct maps *M, const struct rform *rf, const struct combo *cb,
 			const struct photon_settings *set, int threads, size_t stack, int quality,
 			volatile sig_atomic_t *cancel)
 {
+	struct photon_map *m = M->m;
 	bool hit_once = false;
 	int chunk = 8 * (threads > 0 ? threads : 1);
 	for (int r0 = 0; r0 < cb->nrows; r0 += chunk) {
@@ -596,16 +653,17 @@ static void shoot_combo(struct photon_map *m, size_t *cap, const struct rform *r
 		for (int r = r0; r < r1; r++) {
 			struct row_buf *b = &T.rows[r - r0];
 			if (!stop) {
-				map_add(m, cap, b);
+				map_add(M, b);
 				m->shot += b->shot;
 				hit_once = hit_once || b->hit;
 				if (hit_once && !b->hit && r * cb->dtheta > set->autostop * cb->maxtheta)
 					stop = true;
 			}
 			free(b->p);
+			free(b->mp);
 		}
 		free(T.rows);
-		if (stop)
+		if (stop || (m->media && m->media->n > PHOTONS_MAX_MEDIA))
 			return;
 	}
 }
@@ -653,12 +711,29 @@ struct photon_map *photons_build(const struct rform *rf, int threads, size_t sta
 		free(m);
 		return NULL;
 	}
-	size_t cap = 0;
-	for (size_t i = 0; i < k; i++)
-		shoot_combo(m, &cap, rf, &cb[i], &set, threads, stack, quality, cancel);
+	struct maps M = { m, 0, 0 };
+	if (set.media_steps > 0) {
+		m->media = xcalloc(1, sizeof *m->media);
+		m->media->set = P;
+		m->media->volume = true;
+	}
+	for (size_t i = 0; i < k && !(m->media && m->media->n > PHOTONS_MAX_MEDIA); i++)
+		shoot_combo(&M, rf, &cb[i], &set, threads, stack, quality, cancel);
 	free(cb);
+	if (m->media && m->media->n > PHOTONS_MAX_MEDIA) {
+		if (err && errlen)
+			snprintf(err, errlen, "photons: media %d, %g leaves more than %.0f photons in media "
+				 "(fewer steps, or a larger spacing factor or spacing)", set.media_steps,
+				 set.media_factor, (double)PHOTONS_MAX_MEDIA);
+		photons_free(m);
+		return NULL;
+	}
 	photons_tree(m->p, m->n);
 	photons_gather_options(m);
+	if (m->media) {
+		photons_tree(m->media->p, m->media->n);
+		photons_gather_options(m->media);
+	}
 	return m;
 }
 
@@ -666,26 +741,38 @@ void photons_free(struct photon_map *m)
 {
 	if (!m)
 		return;
+	photons_free(m->media);
 	free(m->p);
 	free(m);
+}
+
+static struct ph_gather *gather_new(const struct photon_map *m)
+{
+	struct ph_gather *g = xmalloc(sizeof *g);
+	ph_gather_init(g, m->set->set.gather_max);
+	return g;
+}
+
+static void gather_free(struct ph_gather *g)
+{
+	if (g) {
+		ph_gather_release(g);
+		free(g);
+	}
 }
 
 void photons_thread_init(struct tctx *c, const struct photon_map *m)
 {
 	c->ph = m && m->n > 0 ? m : NULL;
-	c->phg = NULL;
-	if (c->ph) {
-		c->phg = xmalloc(sizeof *c->phg);
-		ph_gather_init(c->phg, m->set->set.gather_max);
-	}
+	c->phg = c->ph ? gather_new(c->ph) : NULL;
+	c->phm = m && m->media && m->media->n > 0 ? m->media : NULL;
+	c->phmg = c->phm ? gather_new(c->phm) : NULL;
 }
 
 void photons_thread_release(struct tctx *c)
 {
-	if (c->phg) {
-		ph_gather_release(c->phg);
-		free(c->phg);
-	}
-	c->phg = NULL;
-	c->ph = NULL;
+	gather_free(c->phg);
+	gather_free(c->phmg);
+	c->phg = c->phmg = NULL;
+	c->ph = c->phm = NULL;
 }

@@ -84,6 +84,9 @@ struct tctx {
 	struct ph_gather *phg;
 	bool ph_collect;
 	unsigned ph_light;
+	/* photons in media: the media map (NULL: none) and its gather's scratch */
+	const struct photon_map *phm;
+	struct ph_gather *phmg;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
