@@ -765,7 +765,8 @@ static void deposit_interval(struct mray *R, struct mint *iv, const struct media
 		double d = d0 * iv->ds + iv->s0;
 		double k = fac * dep->spread * (dep->parallel ? 1 : dep->depth + d);
 		double pc[3] = { col[0] * k, col[1] * k, col[2] * k };
-		dep->store(dep->ctx, v3_madd(R->ro, R->rd, d), d, pc);
+		if (!dep->store(dep->ctx, v3_madd(R->ro, R->rd, d), d, pc))
+			return;
 	}
 }
 

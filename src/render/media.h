@@ -23,13 +23,14 @@ void media_light_path(struct tctx *c, vec3 P, vec3 L, double dist, bool atmos, d
 /* Photons in media (photons { media N, F }): what leaves a photon's light
  * along its way.  The spacing at the stretch's start is spread times depth
  * (spread alone from a parallel light); store gets each point, its
- * distance along the ray and the photon's colour before the spread. */
+ * distance along the ray and the photon's colour before the spread, and
+ * says whether to go on. */
 struct media_deposit {
 	int steps;           /* the most samples of one interval: N */
 	double factor;       /* F */
 	double spread, depth, jitter;
 	bool parallel;
-	void (*store)(void *ctx, vec3 P, double dist, const double col[3]);
+	bool (*store)(void *ctx, vec3 P, double dist, const double col[3]); /* false: stop */
 	void *ctx;
 };
 

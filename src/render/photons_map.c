@@ -4,6 +4,7 @@
 #include "render/photons.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,11 +56,26 @@ void photon_set_dir(struct photon *p, vec3 d)
 	p->phi = (signed char)(phi * 127.0 / M_PI);
 }
 
+/* the sines and cosines of the angles a signed byte holds (as POV-Ray
+ * keeps them), filled once */
+static double sin_tab[256], cos_tab[256];
+static pthread_once_t tab_once = PTHREAD_ONCE_INIT;
+
+static void tab_fill(void)
+{
+	for (int i = 0; i < 256; i++) {
+		double a = (i - 128) * M_PI / 127.0;
+		sin_tab[i] = sin(a);
+		cos_tab[i] = cos(a);
+	}
+}
+
 vec3 photon_dir(const struct photon *p)
 {
-	double th = p->theta * M_PI / 127.0, ph = p->phi * M_PI / 127.0;
-	double ct = cos(th);
-	return v3(ct * cos(ph), sin(th), ct * sin(ph));
+	(void)pthread_once(&tab_once, tab_fill);
+	int th = p->theta + 128, ph = p->phi + 128;
+	double ct = cos_tab[th];
+	return v3(ct * cos_tab[ph], sin_tab[th], ct * sin_tab[ph]);
 }
 
 /* ---- the tree ------------------------------------------------------------------- */

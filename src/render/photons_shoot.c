@@ -42,6 +42,7 @@ struct row_buf {
 	size_t n, cap;
 	struct photon *mp;
 	size_t mn, mcap;
+	size_t *mtotal;       /* the media photons of the map and the rows so far */
 	bool hit;             /* some photon reached the target first */
 	uint64_t shot;
 };
@@ -240,11 +241,18 @@ struct media_store {
 	vec3 rd;
 };
 
-static void store_media(void *ctx, vec3 P, double dist, const double col[3])
+/* false once the render has more than PHOTONS_MAX_MEDIA (it then fails) */
+static bool store_media(void *ctx, vec3 P, double dist, const double col[3])
 {
 	struct media_store *m = ctx;
 	struct row_buf *b = m->s->out;
+	size_t total;
+#pragma omp atomic capture
+	total = ++*b->mtotal;
+	if (total > PHOTONS_MAX_MEDIA)
+		return false;
 	store_in(m->s, &b->mp, &b->mn, &b->mcap, P, v3_neg(m->rd), m->s->depth + dist, col);
+	return true;
 }
 
 /* the media inside the interiors the photon is in on its way to the hit
@@ -647,6 +655,9 @@ static void shoot_combo(struct maps *M, const struct rform *rf, const struct com
 			return;
 		struct shoot_team T = { rf, cb, set, quality, cancel, r0, r1, 0, NULL };
 		T.rows = xcalloc((size_t)(r1 - r0), sizeof *T.rows);
+		size_t mtotal = m->media ? m->media->n : 0;
+		for (int r = r0; r < r1; r++)
+			T.rows[r - r0].mtotal = &mtotal;
 		int n = threads < r1 - r0 ? threads : r1 - r0;
 		team_run(n < 1 ? 1 : n, stack, shoot_worker, &T);
 		bool stop = false;
@@ -663,7 +674,11 @@ static void shoot_combo(struct maps *M, const struct rform *rf, const struct com
 			free(b->mp);
 		}
 		free(T.rows);
-		if (stop || (m->media && m->media->n > PHOTONS_MAX_MEDIA))
+		if (m->media && mtotal > PHOTONS_MAX_MEDIA) {
+			m->media->n = mtotal; /* photons_build reports it */
+			return;
+		}
+		if (stop)
 			return;
 	}
 }

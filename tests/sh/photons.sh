@@ -4,7 +4,8 @@
 # is black without photons); quality 8 (+Q8) turns them off, as in POV-Ray;
 # a photons block with no target changes nothing; collect off leaves the
 # floor without the caustic; the refusals and warnings by name, at their
-# place: media, load_file, save_file, gather min > max; a spacing that asks
+# place: load_file, save_file, gather min > max, media's steps and factor
+# out of range (photons in media: tests/sh/photons_media.sh); a spacing that asks
 # for more photons than strahl shoots.
 set -u
 T=$(mktemp -d)
@@ -58,7 +59,8 @@ bad() { # WHAT SETTINGS PATTERN
 	fi
 	grep -q "$3" e.err || { fail "$1: no '$3' in"; cat e.err; }
 }
-bad "media photons" "media 100" "e.pov:2:.*'media' (photons in media) is not supported"
+bad "media steps < 0" "media -1" "e.pov:2:.*media: the number of steps must not be negative"
+bad "media factor 0" "media 10, 0" "e.pov:2:.*media: the spacing factor must be greater than zero"
 bad "load_file" 'load_file "x.ph"' "e.pov:2:.*'load_file' is not supported"
 bad "gather min > max" "gather 50, 20" "e.pov:2:.*minimum must be less than the maximum"
 sed 's/photons { spacing 0.02 }/photons { spacing 0.02 save_file "x.ph" }/' p.pov > w.pov
