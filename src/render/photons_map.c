@@ -241,19 +241,23 @@ static void gather_node(const struct photon_map *m, struct ph_gather *g, const s
 }
 
 /* the photons of [lo, hi] near g->pt, as POV-Ray's gatherPhotonsRec visits
- * them (the near side first), on a stack of ranges; a far side waits with
- * its distance to the splitting plane, checked again when it is taken (the
- * radius shrinks meanwhile) */
+ * them (the near side first), on a stack of ranges.  A range carries the
+ * point's offsets from its cell along each axis and their squared sum
+ * (Arya and Mount's incremental distance): a cell at or beyond the radius,
+ * which shrinks meanwhile, is skipped when it is taken.  Such a cell holds
+ * no photon the gather would keep, so the photons kept and their order are
+ * those of the plain test against the splitting plane. */
 struct range {
 	size_t a, b;
-	double dd; /* squared distance to the plane: 0 for a near side */
+	double off[3];
+	double dd; /* the squared distance to the cell: 0 for the near side */
 };
 
 static void gather_rec(const struct photon_map *m, struct ph_gather *g, size_t lo, size_t hi)
 {
 	struct range st[128];
 	int top = 0;
-	st[top++] = (struct range){ lo, hi, 0 };
+	st[top++] = (struct range){ lo, hi, { 0, 0, 0 }, 0 };
 	while (top) {
 		struct range e = st[--top];
 		if (e.dd >= g->dmax)
@@ -264,20 +268,22 @@ static void gather_rec(const struct photon_map *m, struct ph_gather *g, size_t l
 		gather_node(m, g, ph);
 		int ax = ph->axis;
 		double c = coord(ph, ax), q = ax == 0 ? g->pt.x : ax == 1 ? g->pt.y : g->pt.z;
-		double dd = (q - c) * (q - c);
+		struct range far = e, near = e;
+		far.off[ax] = q - c;
+		far.dd = e.dd - e.off[ax] * e.off[ax] + far.off[ax] * far.off[ax];
 		bool has_lo = mid > a, has_hi = mid < b;
-		/* pushed far side first: the near side is taken next */
 		if (q - c < 0) {
-			if (has_hi && top < 128)
-				st[top++] = (struct range){ mid + 1, b, dd };
-			if (has_lo && top < 128)
-				st[top++] = (struct range){ a, mid - 1, 0 };
+			far.a = mid + 1;
+			near.b = mid - 1;
 		} else {
-			if (has_lo && top < 128)
-				st[top++] = (struct range){ a, mid - 1, dd };
-			if (has_hi && top < 128)
-				st[top++] = (struct range){ mid + 1, b, 0 };
+			far.b = mid - 1;
+			near.a = mid + 1;
 		}
+		/* pushed far side first: the near side is taken next */
+		if ((q - c < 0 ? has_hi : has_lo) && top < 128)
+			st[top++] = far;
+		if ((q - c < 0 ? has_lo : has_hi) && top < 128)
+			st[top++] = near;
 	}
 }
 
