@@ -4,6 +4,7 @@
 #include "render/photons.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -55,11 +56,26 @@ void photon_set_dir(struct photon *p, vec3 d)
 	p->phi = (signed char)(phi * 127.0 / M_PI);
 }
 
+/* the sines and cosines of the angles a signed byte holds (as POV-Ray
+ * keeps them), filled once */
+static double sin_tab[256], cos_tab[256];
+static pthread_once_t tab_once = PTHREAD_ONCE_INIT;
+
+static void tab_fill(void)
+{
+	for (int i = 0; i < 256; i++) {
+		double a = (i - 128) * M_PI / 127.0;
+		sin_tab[i] = sin(a);
+		cos_tab[i] = cos(a);
+	}
+}
+
 vec3 photon_dir(const struct photon *p)
 {
-	double th = p->theta * M_PI / 127.0, ph = p->phi * M_PI / 127.0;
-	double ct = cos(th);
-	return v3(ct * cos(ph), sin(th), ct * sin(ph));
+	(void)pthread_once(&tab_once, tab_fill);
+	int th = p->theta + 128, ph = p->phi + 128;
+	double ct = cos_tab[th];
+	return v3(ct * cos_tab[ph], sin_tab[th], ct * sin_tab[ph]);
 }
 
 /* ---- the tree ------------------------------------------------------------------- */
@@ -225,19 +241,23 @@ static void gather_node(const struct photon_map *m, struct ph_gather *g, const s
 }
 
 /* the photons of [lo, hi] near g->pt, as POV-Ray's gatherPhotonsRec visits
- * them (the near side first), on a stack of ranges; a far side waits with
- * its distance to the splitting plane, checked again when it is taken (the
- * radius shrinks meanwhile) */
+ * them (the near side first), on a stack of ranges.  A range carries the
+ * point's offsets from its cell along each axis and their squared sum
+ * (Arya and Mount's incremental distance): a cell at or beyond the radius,
+ * which shrinks meanwhile, is skipped when it is taken.  Such a cell holds
+ * no photon the gather would keep, so the photons kept and their order are
+ * those of the plain test against the splitting plane. */
 struct range {
 	size_t a, b;
-	double dd; /* squared distance to the plane: 0 for a near side */
+	double off[3];
+	double dd; /* the squared distance to the cell: 0 for the near side */
 };
 
 static void gather_rec(const struct photon_map *m, struct ph_gather *g, size_t lo, size_t hi)
 {
 	struct range st[128];
 	int top = 0;
-	st[top++] = (struct range){ lo, hi, 0 };
+	st[top++] = (struct range){ lo, hi, { 0, 0, 0 }, 0 };
 	while (top) {
 		struct range e = st[--top];
 		if (e.dd >= g->dmax)
@@ -248,20 +268,22 @@ static void gather_rec(const struct photon_map *m, struct ph_gather *g, size_t l
 		gather_node(m, g, ph);
 		int ax = ph->axis;
 		double c = coord(ph, ax), q = ax == 0 ? g->pt.x : ax == 1 ? g->pt.y : g->pt.z;
-		double dd = (q - c) * (q - c);
+		struct range far = e, near = e;
+		far.off[ax] = q - c;
+		far.dd = e.dd - e.off[ax] * e.off[ax] + far.off[ax] * far.off[ax];
 		bool has_lo = mid > a, has_hi = mid < b;
-		/* pushed far side first: the near side is taken next */
 		if (q - c < 0) {
-			if (has_hi && top < 128)
-				st[top++] = (struct range){ mid + 1, b, dd };
-			if (has_lo && top < 128)
-				st[top++] = (struct range){ a, mid - 1, 0 };
+			far.a = mid + 1;
+			near.b = mid - 1;
 		} else {
-			if (has_lo && top < 128)
-				st[top++] = (struct range){ a, mid - 1, dd };
-			if (has_hi && top < 128)
-				st[top++] = (struct range){ mid + 1, b, 0 };
+			far.b = mid - 1;
+			near.a = mid + 1;
 		}
+		/* pushed far side first: the near side is taken next */
+		if ((q - c < 0 ? has_hi : has_lo) && top < 128)
+			st[top++] = far;
+		if ((q - c < 0 ? has_lo : has_hi) && top < 128)
+			st[top++] = near;
 	}
 }
 
@@ -282,11 +304,11 @@ int photons_gather(const struct photon_map *m, struct ph_gather *g, vec3 pt, dou
 	return g->n;
 }
 
-double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm)
+static double gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm, bool flatten)
 {
 	const struct photon_settings *s = &m->set->set;
 	double size = m->min_rad, r;
-	int num = photons_gather(m, g, pt, size, nrm, true, &r);
+	int num = photons_gather(m, g, pt, size, nrm, flatten, &r);
 	double prev = num / (r * r);
 	if (prev == 0)
 		prev = 1e-16;
@@ -298,7 +320,7 @@ double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, 
 		t.p = g->p2;
 		t.d = g->d2;
 		double tr;
-		int tn = photons_gather(m, &t, pt, size, nrm, true, &tr);
+		int tn = photons_gather(m, &t, pt, size, nrm, flatten, &tr);
 		double dens = tn / (tr * tr);
 		if (!((dens - prev) / prev < s->expand_tol || (tn < s->expand_min && tn > 0)))
 			break;
@@ -312,6 +334,17 @@ double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, 
 		g->n = t.n;
 	}
 	return r;
+}
+
+double photons_gather_adaptive(const struct photon_map *m, struct ph_gather *g, vec3 pt, vec3 nrm)
+{
+	return gather_adaptive(m, g, pt, nrm, true);
+}
+
+/* POV-Ray gathers media photons the same way, its density still per area */
+double photons_gather_adaptive_vol(const struct photon_map *m, struct ph_gather *g, vec3 pt)
+{
+	return gather_adaptive(m, g, pt, v3(0, 0, 0), false);
 }
 
 /* a fixed sequence of indices into the map in place of POV-Ray's rand() */
@@ -335,12 +368,19 @@ void photons_extent(struct photon_map *m)
 	m->extent = m->n ? fmax(fmax(hi.x - lo.x, hi.y - lo.y), hi.z - lo.z) : 0;
 }
 
+/* photons per area around a gather of n in radius r, or per volume */
+static double density(const struct photon_map *m, int n, double r)
+{
+	return m->volume ? 3.0 * n / (4.0 * M_PI * r * r * r) : n / (M_PI * r * r);
+}
+
 void photons_gather_options(struct photon_map *m)
 {
 	const struct photon_settings *s = &m->set->set;
+	double radius = m->volume ? s->media_radius : s->radius;
 	m->nsteps = 2;
-	if (s->radius > 0) {
-		m->min_rad = s->radius;
+	if (radius > 0) {
+		m->min_rad = radius;
 	} else if (m->n > 0) {
 		size_t ns = m->n / 20;
 		ns = ns > 1000 ? 1000 : ns < 100 ? 100 : ns;
@@ -351,17 +391,20 @@ void photons_gather_options(struct photon_map *m)
 			const struct photon *p = &m->p[sample_index(i, m->n)];
 			/* POV-Ray's 1e7, or beyond every photon of a larger scene */
 			int n = photons_gather(m, &g, p->pos, fmax(1e7, 4 * m->extent), v3(0, 0, 0), false, &r);
-			double dens = r > 0 ? n / (M_PI * r * r) : (i ? sum / (double)i : 0);
+			double dens = r > 0 ? density(m, n, r) : (i ? sum / (double)i : 0);
 			sum += dens;
 		}
 		double avg = sum / (double)ns;
-		m->min_rad = avg > 0 ? sqrt(s->gather_max / (avg * M_PI)) : 1;
+		if (m->volume) /* POV-Ray's cube root is a power of 0.3333 */
+			m->min_rad = avg > 0 ? pow(3.0 * s->gather_max / (avg * M_PI * 4.0), 0.3333) : 1;
+		else
+			m->min_rad = avg > 0 ? sqrt(s->gather_max / (avg * M_PI)) : 1;
 		size_t less = 0;
 		for (size_t i = 0; i < ns; i++) {
 			const struct photon *p = &m->p[sample_index(ns + i, m->n)];
 			int n = photons_gather(m, &g, p->pos, m->min_rad, v3(0, 0, 0), false, &r);
 			if (r > 0) {
-				double dens = n / (M_PI * r * r);
+				double dens = density(m, n, r);
 				if (dens < avg * 0.7 && dens > avg * 0.05)
 					less++;
 			}
@@ -369,6 +412,8 @@ void photons_gather_options(struct photon_map *m)
 		m->min_rad *= 1.0 + 20.0 * ((double)less / (double)ns);
 		ph_gather_release(&g);
 	}
-	m->min_rad *= s->radius_mult;
+	m->min_rad *= m->volume ? s->media_radius_mult : s->radius_mult;
+	if (m->volume)
+		m->min_rad *= 2; /* POV-Ray doubles a media map's radius */
 	m->rad_step = m->min_rad * 2;
 }

@@ -89,6 +89,9 @@ struct tctx {
 	 * lights are seen as points (an area light by its centre) */
 	int sss_depth;
 	bool sss_point;
+	/* photons in media: the media map (NULL: none) and its gather's scratch */
+	const struct photon_map *phm;
+	struct ph_gather *phmg;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
