@@ -38,11 +38,20 @@ struct rad_sample {
 	int depth;       /* bounce depth (0: seen from the camera's hit) */
 };
 
-/* a cell of the cache's grid: the samples filed at one size and place */
+/* a cell of the cache's grid: the samples filed at one size and place,
+ * in 4 x 4 x 4 parts (each a list, the newest first) */
 struct rad_cell {
 	int64_t ix, iy, iz;
 	int16_t depth, level;
-	int head; /* -1: empty slot */
+	int head;     /* the parts' 64 list heads: sub + 64 head; -1: empty slot */
+	uint64_t occ; /* bit x + 4y + 16z: part x, y, z holds samples */
+};
+
+/* what a look-up reads of every sample it passes: its point and hm, and
+ * the next sample of its cell (-1: none) */
+struct rad_key {
+	double x, y, z, hm;
+	int next;
 };
 
 /* samples with a grid over them (a loose octree kept in a hash table: a
@@ -50,11 +59,13 @@ struct rad_cell {
  * that holds its point) */
 struct rad_cache {
 	struct rad_sample *s;
-	int *next;
+	struct rad_key *key; /* per sample */
 	size_t n, cap;
 	struct rad_cell *cell;
 	size_t ncell, cellcap; /* cellcap a power of two */
+	int *sub;              /* 64 list heads per cell */
 	uint64_t levels[RAD_DEPTH_MAX]; /* per depth: bit level+32 when used */
+	double hm_max[RAD_DEPTH_MAX][64]; /* per depth and level: the largest hm filed */
 };
 
 /* the settings of one bounce depth (POV-Ray's RadiosityRecursionSettings) */

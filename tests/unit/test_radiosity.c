@@ -211,6 +211,63 @@ static void cache__reuse_by_distance_normal_and_depth(void **state)
 	rad_cache_free(&k);
 }
 
+/* a fixed pseudo-random sequence in [0, 1) */
+static double next01(uint64_t *st)
+{
+	*st = *st * 6364136223846793005ull + 1442695040888963407ull;
+	return (double)(*st >> 11) * (1.0 / 9007199254740992.0);
+}
+
+/* the grid's look-up finds what a look at every sample finds: samples of
+ * many reaches on two walls and a floor, queried with bounds below the
+ * filing radius (the final pass), at it (the pretrace's extra), on both
+ * depths */
+static void cache__grid_finds_every_reusable_sample(void **state)
+{
+	(void)state;
+	enum { NS = 600 };
+	struct rad_cache all, one[NS];
+	memset(&all, 0, sizeof all);
+	rad_cache_clear(&all);
+	uint64_t st = 12345;
+	double radius_factor = 0.75;
+	for (int i = 0; i < NS; i++) {
+		int wall = i % 3;
+		double u = next01(&st) * 4 - 2, v = next01(&st) * 3;
+		vec3 P = wall == 0 ? v3(u, 0, v) : wall == 1 ? v3(-2, v, u) : v3(u, v, 2);
+		vec3 N = wall == 0 ? v3(0, 1, 0) : wall == 1 ? v3(1, 0, 0) : v3(0, 0, -1);
+		struct rad_sample s = sample_at(P, N, 0.01 + 0.5 * next01(&st) * next01(&st));
+		s.depth = i % 2;
+		s.near_dir = v3_norm(v3(next01(&st) - 0.5, next01(&st), next01(&st) - 0.5));
+		s.nearest = s.hm * (0.3 + next01(&st));
+		s.illum[0] = next01(&st);
+		rad_cache_add(&all, &s, s.hm * radius_factor * (1 + s.depth));
+		memset(&one[i], 0, sizeof one[i]);
+		rad_cache_clear(&one[i]);
+		rad_cache_add(&one[i], &s, s.hm * radius_factor * (1 + s.depth));
+	}
+	int found = 0;
+	for (int q = 0; q < 400; q++) {
+		int wall = q % 3, depth = (q / 3) % 2;
+		double u = next01(&st) * 4 - 2, v = next01(&st) * 3;
+		vec3 P = wall == 0 ? v3(u, 0, v) : wall == 1 ? v3(-2, v, u) : v3(u, v, 2);
+		vec3 N = wall == 0 ? v3(0, 1, 0) : wall == 1 ? v3(1, 0, 0) : v3(0, 0, -1);
+		double eb = (q % 4 == 0 ? 0.75 : q % 4 == 1 ? 0.5 : 0.25) * (1 + depth);
+		bool smooth = q % 2;
+		double sum[3] = { 0, 0, 0 }, want[3] = { 0, 0, 0 }, wsum = 0;
+		double w = rad_cache_find(&all, P, N, depth, eb, smooth, sum);
+		for (int i = 0; i < NS; i++)
+			wsum += rad_cache_find(&one[i], P, N, depth, eb, smooth, want);
+		assert_near(w, wsum, 1e-9);
+		assert_near(sum[0], want[0], 1e-9);
+		found += wsum > 0;
+	}
+	assert_true(found > 100); /* the test looks at reuse, not only at misses */
+	for (int i = 0; i < NS; i++)
+		rad_cache_free(&one[i]);
+	rad_cache_free(&all);
+}
+
 int main(void)
 {
 	const struct CMUnitTest tests[] = {
@@ -219,6 +276,7 @@ int main(void)
 		cmocka_unit_test(settings__rad_def_presets_parse),
 		cmocka_unit_test(importance__default_objects_and_csg_members),
 		cmocka_unit_test(cache__reuse_by_distance_normal_and_depth),
+		cmocka_unit_test(cache__grid_finds_every_reusable_sample),
 	};
 	return cmocka_run_group_tests(tests, NULL, NULL);
 }
