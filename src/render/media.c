@@ -351,6 +351,37 @@ static void scatter_lights(struct mray *R, const struct mint *iv, vec3 H, double
 	}
 }
 
+/* sample() on a shadow ray: only the extinction counts, the emission is 0 */
+static void shadow_sample(struct mray *R, struct mint *iv, vec3 H, int method, double col[3], double od[3])
+{
+	double ext[3] = { 0, 0, 0 };
+	for (size_t i = 0; i < R->nm; i++) {
+		const struct rmedia *m = R->m[i];
+		if (m->ndens == 0) {
+			ext[0] += m->ext[0];
+			ext[1] += m->ext[1];
+			ext[2] += m->ext[2];
+			continue;
+		}
+		double dn[3] = { 1, 1, 1 };
+		for (size_t j = 0; j < m->ndens; j++) {
+			struct colour k = pig_eval(m->dens[j], H);
+			dn[0] *= k.r;
+			dn[1] *= k.g;
+			dn[2] *= k.b;
+		}
+		for (int k = 0; k < 3; k++)
+			ext[k] += dn[k] * m->ext[k];
+	}
+	for (int k = 0; k < 3; k++) {
+		od[k] = ext[k] * iv->ds;
+		col[k] = 0;
+		if (method != 3)
+			iv->od[k] += od[k];
+	}
+	iv->samples++;
+}
+
 /* one sample at d0 (0..1) of interval iv: its emission (col) and optical
  * depth (od) (POV-Ray's ComputeOneMediaSample) */
 static void sample(struct mray *R, struct mint *iv, double d0, int method, double col[3], double od[3])
@@ -359,6 +390,10 @@ static void sample(struct mray *R, struct mint *iv, double d0, int method, doubl
 	d0 *= iv->ds;
 	double d1 = iv->s0 + d0;
 	vec3 H = v3_madd(R->ro, R->rd, d1);
+	if (R->shadow) {
+		shadow_sample(R, iv, H, method, col, od);
+		return;
+	}
 	for (size_t i = 0; i < R->nm; i++) {
 		const struct rmedia *m = R->m[i];
 		double dn[3] = { 1, 1, 1 };
@@ -466,7 +501,9 @@ static void method3(struct mray *R, struct mint *iv, size_t n)
 			sample_rec(R, &iv[i], d0 - dd, d0, c0, c1, o0, o1, im->aa_level - 1, res, ores);
 			double nn = 1.0 / (double)count;
 			for (int k = 0; k < 3; k++) {
-				iv[i].te[k] += res[k] * exp(-iv[i].od[k] * nn);
+				/* a shadow ray's samples emit nothing: te stays 0 */
+				if (!R->shadow)
+					iv[i].te[k] += res[k] * exp(-iv[i].od[k] * nn);
 				iv[i].od[k] += ores[k];
 			}
 			memcpy(c0, c1, sizeof c0);
@@ -562,7 +599,8 @@ static void media_compute(struct mray *R, double depth, struct col5 *col)
 	for (size_t i = 0; i < n; i++) {
 		double nn = 1.0 / (double)iv[i].samples;
 		for (int k = 0; k < 3; k++) {
-			Te[k] += iv[i].te[k] * nn * exp(-Od[k]);
+			if (!R->shadow)
+				Te[k] += iv[i].te[k] * nn * exp(-Od[k]);
 			Od[k] += iv[i].od[k] * nn;
 		}
 	}
