@@ -4,7 +4,10 @@
 # For each scene in tools/tradeoff/: a ground truth per renderer (strahl
 # --spp 256; POV-Ray at 4x4 the size with AA off, box-filtered down in linear
 # light), then each renderer over its quality knobs: median wall time of
-# RUNS runs and the error (RMSE, PSNR) against its own ground truth.
+# RUNS runs and the error (RMSE, PSNR) against its own ground truth; also
+# the median CPU time (user + system, all threads; POV-Ray's start-up is
+# mostly waiting, strahl's work all CPU, so the two say different things
+# and the CSV keeps both).
 # A scene with a NAME.knobs file beside it is measured over the knobs that
 # file lists instead (radiosity, media, photons: the scene's own settings,
 # declared on both command lines), one line each:
@@ -25,19 +28,26 @@ STRAHL=$B/strahl
 D=$B/tradeoff
 mkdir -p "$D"
 CSV=$D/tradeoff.csv
-echo "scene,renderer,setting,seconds,rmse,psnr" > "$CSV"
+echo "scene,renderer,setting,seconds,rmse,psnr,cpu" > "$CSV"
 
 median() { sort -n | awk '{a[NR]=$1} END {if (NR%2) print a[(NR+1)/2]; else print (a[NR/2]+a[NR/2+1])/2}'; }
-secs() { /usr/bin/time -f %e -o "$D/t" "$@" >/dev/null 2>"$D/err" || { echo "failed: $*" >&2; tail -n 3 "$D/err" >&2; echo nan; return; }; cat "$D/t"; }
+secs() { # command... -> "wall cpu" seconds
+	/usr/bin/time -f '%e %U %S' -o "$D/t" "$@" >/dev/null 2>"$D/err" ||
+		{ echo "failed: $*" >&2; tail -n 3 "$D/err" >&2; echo nan nan; return; }
+	awk '{ printf "%s %.2f\n", $1, $2 + $3 }' "$D/t"
+}
 metric() { # truth test -> "rmse psnr" (RMSE over R, G, B in 0-255 units)
 	"$STRAHL" compare --json "$1" "$2" 2>/dev/null | awk '{
 		p = $0; sub(/.*"psnr": */, "", p); sub(/[,}].*/, "", p); gsub(/"/, "", p);
 		if (p == "inf") print 0, "inf"; else printf "%.6g %s\n", 255 * exp(-p / 20 * log(10)), p }'
 }
-timed() { # renderer-command... -> median seconds (output kept from the last run)
+timed() { # renderer-command... -> "wall,cpu": the medians (output kept from the last run)
 	i=0; : > "$D/times"
 	while [ $i -lt "$RUNS" ]; do secs "$@" >> "$D/times"; i=$((i + 1)); done
-	median < "$D/times"
+	echo "$(awk '{ print $1 }' "$D/times" | median),$(awk '{ print $2 }' "$D/times" | median)"
+}
+row() { # scene renderer setting "wall,cpu" "rmse psnr" -> a CSV line
+	echo "$1,$2,$3,${4%,*},$(echo $5 | tr ' ' ,),${4#*,}" | tee -a "$CSV"
 }
 
 # declarations VAR=VALUE... as strahl's and POV-Ray's switches
@@ -69,17 +79,14 @@ knob_scene() {
 		both)
 			# shellcheck disable=SC2086
 			t=$(timed "$STRAHL" render --quiet -W $kw -H $kh $(sdecl $rest) -o "$D/$n-s.png" "$sc")
-			m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
-			echo "$n,strahl,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+			row "$n" strahl "$name" "$t" "$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")"
 			# shellcheck disable=SC2086
 			t=$(timed povray +I"$sc" +O"$D/$n-p.png" +W$kw +H$kh -D -GA +FN8 -A $(pdecl $rest))
-			m=$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")
-			echo "$n,povray,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV" ;;
+			row "$n" povray "$name" "$t" "$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")" ;;
 		strahl)
 			# shellcheck disable=SC2086
 			t=$(timed "$STRAHL" render --quiet -W $kw -H $kh $rest -o "$D/$n-s.png" "$sc")
-			m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
-			echo "$n,strahl,$name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV" ;;
+			row "$n" strahl "$name" "$t" "$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")" ;;
 		esac
 	done < "$kf"
 }
@@ -101,14 +108,12 @@ for sc in tools/tradeoff/*.scene; do
 	run_s() { # setting args...
 		set_name=$1; shift
 		t=$(timed "$STRAHL" render --quiet -W $W -H $H -o "$D/$n-s.png" "$@" "$sc")
-		m=$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")
-		echo "$n,strahl,$set_name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+		row "$n" strahl "$set_name" "$t" "$(metric "$D/$n-truth-strahl.png" "$D/$n-s.png")"
 	}
 	run_p() {
 		set_name=$1; shift
 		t=$(timed povray +I"$sc" +O"$D/$n-p.png" +W$W +H$H -D -GA +FN8 "$@")
-		m=$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")
-		echo "$n,povray,$set_name,$t,$(echo $m | tr ' ' ,)" | tee -a "$CSV"
+		row "$n" povray "$set_name" "$t" "$(metric "$D/$n-truth-pov.png" "$D/$n-p.png")"
 	}
 	run_s "aa-off"
 	for th in 0.3 0.1 0.03; do for r in 2 3 4; do run_s "m1-a$th-r$r" -A $th --aa-depth $r; done; done

@@ -1,14 +1,17 @@
 #!/bin/sh
 # tradeoff_plot.sh DIR - plot DIR/tradeoff.csv (error against time, one panel
 # per scene, both renderers) into DIR/tradeoff.png and print, for every
-# POV-Ray setting, the fastest strahl setting with no more error.
+# POV-Ray setting, the fastest strahl setting with no more error (by wall
+# time; with the CSV's cpu column, also both settings' CPU seconds and their
+# ratio).
 set -u
 D=${1:-build/tradeoff}
 CSV=$D/tradeoff.csv
 scenes=$(awk -F, 'NR > 1 { print $1 }' "$CSV" | sort -u)
 echo "For each POV-Ray setting: the fastest strahl setting with no more error (RMSE, 0-255)"
-printf '%-8s %-14s %8s %8s   %-16s %8s %8s %7s\n' scene povray s rmse strahl s rmse ratio
-awk -F, 'NR > 1 { n[$2 "," $1]++; k = $2 "," $1 "," n[$2 "," $1]; set[k] = $3; t[k] = $4; e[k] = $5 }
+printf '%-8s %-14s %8s %8s   %-16s %8s %8s %7s %7s %7s %7s\n' scene povray s rmse strahl s rmse ratio \
+	pov-cpu cpu cpu-rat
+awk -F, 'NR > 1 { n[$2 "," $1]++; k = $2 "," $1 "," n[$2 "," $1]; set[k] = $3; t[k] = $4; e[k] = $5; u[k] = $7 }
 END {
 	for (key in n) {
 		split(key, a, ","); if (a[1] != "povray") continue
@@ -20,7 +23,10 @@ END {
 				if (e[sk] + 0 <= e[pk] + 0 && (best == "" || t[sk] + 0 < t[best] + 0)) best = sk
 			}
 			if (best == "") printf "%-8s %-14s %8s %8.3f   %-16s\n", sc, set[pk], t[pk], e[pk], "(none)"
-			else printf "%-8s %-14s %8s %8.3f   %-16s %8s %8.3f %7.3f\n", sc, set[pk], t[pk], e[pk], set[best], t[best], e[best], t[best] / t[pk]
+			else if (u[pk] == "" || u[best] == "")
+				printf "%-8s %-14s %8s %8.3f   %-16s %8s %8.3f %7.3f\n", sc, set[pk], t[pk], e[pk], set[best], t[best], e[best], t[best] / t[pk]
+			else
+				printf "%-8s %-14s %8s %8.3f   %-16s %8s %8.3f %7.3f %7s %7s %7.3f\n", sc, set[pk], t[pk], e[pk], set[best], t[best], e[best], t[best] / t[pk], u[pk], u[best], (u[pk] + 0 > 0 ? u[best] / u[pk] : 0)
 		}
 	}
 }' "$CSV" | sort
