@@ -429,6 +429,18 @@ static void sample(struct mray *R, struct mint *iv, double d0, int method, doubl
 	iv->samples++;
 }
 
+/* out[k] = exp(-x[k] s), once for channels alike (a grey medium's) */
+static void exp3(const double x[3], double s, double out[3])
+{
+	double a = -x[0] * s, b = -x[1] * s, c = -x[2] * s;
+	double ea = exp(a);
+	double eb = b == a ? ea : exp(b);
+	double ec = c == a ? ea : c == b ? eb : exp(c);
+	out[0] = ea;
+	out[1] = eb;
+	out[2] = ec;
+}
+
 /* ---- the methods ---- */
 
 static double jit(struct mray *R, double jitter)
@@ -500,12 +512,15 @@ static void method3(struct mray *R, struct mint *iv, size_t n)
 			sample(R, &iv[i], d0 + dd * jit(R, im->jitter), 3, c1, o1);
 			sample_rec(R, &iv[i], d0 - dd, d0, c0, c1, o0, o1, im->aa_level - 1, res, ores);
 			double nn = 1.0 / (double)count;
-			for (int k = 0; k < 3; k++) {
-				/* a shadow ray's samples emit nothing: te stays 0 */
-				if (!R->shadow)
-					iv[i].te[k] += res[k] * exp(-iv[i].od[k] * nn);
-				iv[i].od[k] += ores[k];
+			/* a shadow ray's samples emit nothing: te stays 0 */
+			if (!R->shadow) {
+				double e[3];
+				exp3(iv[i].od, nn, e);
+				for (int k = 0; k < 3; k++)
+					iv[i].te[k] += res[k] * e[k];
 			}
+			for (int k = 0; k < 3; k++)
+				iv[i].od[k] += ores[k];
 			memcpy(c0, c1, sizeof c0);
 			memcpy(o0, o1, sizeof o0);
 		}
@@ -598,14 +613,16 @@ static void media_compute(struct mray *R, double depth, struct col5 *col)
 	double Od[3] = { 0, 0, 0 }, Te[3] = { 0, 0, 0 };
 	for (size_t i = 0; i < n; i++) {
 		double nn = 1.0 / (double)iv[i].samples;
-		for (int k = 0; k < 3; k++) {
-			if (!R->shadow)
-				Te[k] += iv[i].te[k] * nn * exp(-Od[k]);
-			Od[k] += iv[i].od[k] * nn;
+		if (!R->shadow) {
+			double e[3];
+			exp3(Od, 1.0, e);
+			for (int k = 0; k < 3; k++)
+				Te[k] += iv[i].te[k] * nn * e[k];
 		}
+		for (int k = 0; k < 3; k++)
+			Od[k] += iv[i].od[k] * nn;
 	}
-	for (int k = 0; k < 3; k++)
-		Od[k] = exp(-Od[k]);
+	exp3(Od, 1.0, Od);
 	col->r = col->r * Od[0] + Te[0];
 	col->g = col->g * Od[1] + Te[1];
 	col->b = col->b * Od[2] + Te[2];

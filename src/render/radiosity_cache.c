@@ -260,7 +260,7 @@ static void cell_sum(const struct rad_cache *k, const struct rad_cell *c, struct
 		}
 	}
 	if (L->nacc > 1) {
-		if (L->nacc > 8) {
+		if (L->nacc > 48) {
 			qsort(L->acc, L->nacc, sizeof *L->acc, acc_cmp);
 		} else {
 			for (size_t i = 1; i < L->nacc; i++)
