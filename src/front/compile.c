@@ -247,6 +247,7 @@ static void compile_run(struct job *job)
 	free(F->st.push);
 	ast_pool_free(&F->ex.pool);
 	xc_free(F);
+	bm_free(F);
 	free(F->ex.yy_ctx);
 	free(F->ev.rng);
 	free(F->err.brace);

@@ -19,6 +19,7 @@ struct arena;
 struct feature_state;
 struct ast;
 struct xcache;
+struct blkmemo;
 
 /* ---- values ------------------------------------------------------------- */
 
@@ -256,6 +257,12 @@ struct front {
 		struct xcache *xc;       /* trees of expressions in loops and macros */
 		size_t nxc, nxc_cap;
 	} ex;
+
+	/* the block memo (blkmemo.c): constant blocks of loop and macro bodies */
+	struct {
+		struct blkmemo *v;
+		size_t n, cap;
+	} bm;
 
 	/* the statement parser (grammar/scene.y, stmt.c) and the items it reads */
 	struct {

@@ -180,8 +180,27 @@ void dir_undef(struct front *F, struct src_loc at);
 struct value **array_slot(struct front *F, struct array *a, struct src_loc l);
 struct value *parse_rvalue(struct front *F, struct src_loc at);
 
+/* blkmemo.c: constant blocks of loop and macro bodies read once */
+enum { BM_FINISH = 1 };
+struct bm_mark {
+	int nrd;
+	enum reader_kind kind;
+	unsigned file;
+	const struct macro *macro;
+	size_t pos;
+	const struct token *tok;
+	int msgs;
+};
+bool bm_begin(struct front *F, struct bm_mark *mark);
+const void *bm_take(struct front *F, int kind, const struct bm_mark *mark, const void *base, size_t size);
+void bm_keep(struct front *F, int kind, const struct bm_mark *mark, const void *base, const void *res,
+	     size_t size);
+void bm_free(struct front *F);
+
 /* value.c */
 void xc_free(struct front *F);
+/* whether reader r is replaying tokens: a loop's or a macro body's */
+bool replaying(const struct front *F, const struct reader *r);
 struct num parse_full(struct front *F, int *terms);
 double parse_cond(struct front *F);
 double parse_float(struct front *F);

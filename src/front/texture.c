@@ -110,12 +110,22 @@ struct finish *parse_finish_body(struct front *F, const struct finish *base, con
 {
 	struct finish fb, *saved = F->it.fin;
 	const struct unsup **su = F->it.u;
+	struct bm_mark mk;
+	bool memo = bm_begin(F, &mk);
+	if (memo) {
+		const struct finish *m = bm_take(F, BM_FINISH, &mk, base, sizeof *base);
+		if (m)
+			return fin_keep(F, m);
+		memo = !*u;
+	}
 	memcpy(&fb, base, sizeof fb);
 	F->it.fin = &fb;
 	F->it.u = u;
 	scene_parse(F, SC_START_FINISH);
 	F->it.fin = saved;
 	F->it.u = su;
+	if (memo && !*u)
+		bm_keep(F, BM_FINISH, &mk, base, &fb, sizeof fb);
 	return fin_keep(F, &fb);
 }
 

@@ -344,7 +344,7 @@ void xc_free(struct front *F)
 }
 
 /* whether the stream is replaying: a loop or a macro body */
-static bool replaying(const struct front *F, const struct reader *r)
+bool replaying(const struct front *F, const struct reader *r)
 {
 	int i;
 	if (r->kind == RD_MACRO)
