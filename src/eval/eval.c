@@ -45,6 +45,9 @@ EVAL_NORETURN static void eval_fail_found(const struct eval_env *E, const struct
 	abort(); /* fail_found does not return */
 }
 
+static bool flt_tree(const struct ast *n);
+static double eval_flt(struct eval_env *E, const struct ast *n);
+
 struct num eval_fill(double x, int terms)
 {
 	struct num r;
@@ -307,6 +310,8 @@ static void get_args(struct eval_env *E, const struct ast *call, struct args *a,
 static double arg_float(struct eval_env *E, const struct ast *e)
 {
 	int terms = 1;
+	if (flt_tree(e))
+		return eval_flt(E, e);
 	return want_float(E, eval_num(E, e, &terms), e->loc);
 }
 
@@ -597,7 +602,12 @@ static struct num eval_vector(struct eval_env *E, const struct ast *n)
 		struct num c;
 		if (e->sep == ',' && r.n == 5)
 			eval_fail(E, e->cloc, "expected '>' after the fifth vector component, found ','");
-		c = eval_num(E, e, &one);
+		if (flt_tree(e)) {
+			c.n = 1;
+			c.v[0] = eval_flt(E, e);
+		} else {
+			c = eval_num(E, e, &one);
+		}
 		if (c.n != 1)
 			eval_fail(E, e->loc, "vector components must be floats");
 		if (r.n == 5)
@@ -715,10 +725,86 @@ static struct num eval_apply(struct eval_env *E, const struct ast *n, int *terms
 	return r;
 }
 
+/* ---- floats: a tree of float numbers, operators and one-argument calls,
+ * in a float context, evaluated to the double eval_num gives, without
+ * the five-term numbers (every loop counter, coordinate and colour
+ * component of a scene goes through here) */
+
+static bool flt_tree(const struct ast *n)
+{
+	const struct ast *e;
+	switch ((enum ast_kind)n->kind) {
+	case AST_NUM:
+		return n->n == 1;
+	case AST_UNARY:
+		return flt_tree(n->a);
+	case AST_CHAIN:
+		for (e = n->list; e; e = e->next)
+			if (!flt_tree(e))
+				return false;
+		return true;
+	case AST_CALL: /* call1 reads its argument as eval_num does */
+		return !is_str_kw(n->op) && eval_op_class(n->op) == KC_FN1;
+	default:
+		return false;
+	}
+}
+
+/* the value of a flt_tree tree: eval_num's operations in its order, its
+ * errors where it has them */
+static double eval_flt(struct eval_env *E, const struct ast *n)
+{
+	const struct ast *e;
+	double a, x, y;
+	int one = 1;
+	switch ((enum ast_kind)n->kind) {
+	case AST_NUM:
+		return n->v[0];
+	case AST_UNARY:
+		x = eval_flt(E, n->a);
+		if (n->op == '-')
+			return -x;
+		if (n->op == '!')
+			return fabs(x) > EPS ? 0.0 : 1.0;
+		return x;
+	case AST_CHAIN:
+		e = n->list;
+		a = eval_flt(E, e);
+		for (e = e->next; e; e = e->next) {
+			x = a;
+			y = eval_flt(E, e);
+			switch (e->sep) {
+			case '+': a = x + y; break;
+			case '-': a = x - y; break;
+			case '*': a = x * y; break;
+			case '/':
+				if (y == 0)
+					eval_fail(E, e->cloc, "division by zero");
+				a = x / y;
+				break;
+			case '&': a = fabs(x) > EPS && fabs(y) > EPS; break;
+			case '|': a = fabs(x) > EPS || fabs(y) > EPS; break;
+			default: a = cmp(e->sep, x, y); break;
+			}
+			if ((n->op == 's' || n->op == 't') && !isfinite(a))
+				eval_fail(E, e->cloc, "the result is not a finite number");
+		}
+		return a;
+	default: /* AST_CALL */
+		return call1(E, n, &one).v[0];
+	}
+}
+
 struct num eval_num(struct eval_env *E, const struct ast *n, int *terms)
 {
 	struct num r;
 	int i;
+	if (*terms == 1 && (n->kind == AST_CHAIN || n->kind == AST_UNARY) && flt_tree(n)) {
+		r.v[0] = eval_flt(E, n);
+		r.n = 1;
+		r.v[1] = r.v[2] = r.v[3] = r.v[4] = 0;
+		return r;
+	}
 	switch ((enum ast_kind)n->kind) {
 	case AST_NUM:
 		if (n->n == 1)

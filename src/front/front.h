@@ -222,6 +222,8 @@ struct front {
 		struct pigment *last_pig;  /* the last pigment made (shared when equal) */
 		struct finish *last_fin;   /* the last finish made (shared when equal) */
 		struct texture *last_plain; /* the last texture made for an object's pigment */
+		struct texture *plain_fresh; /* the last plain texture made for plain_obj alone */
+		const struct scene_object *plain_obj;
 	} def;
 
 	/* what the evaluator sees of the compilation: arena, limits, clock,

@@ -236,10 +236,16 @@ static void csg_hollow(struct scene_object *o, bool on)
 /* The plain texture of o for pigment/finish written straight in the object. */
 static struct texture *obj_plain_texture(struct front *F, struct scene_object *o, struct src_loc l)
 {
+	/* one this function made for o, which nothing else holds yet, is
+	 * changed in place (a pigment and a finish make one texture, not two) */
+	if (o->texture && o->texture == F->def.plain_fresh && o == F->def.plain_obj)
+		return o->texture;
 	if (!o->texture)
 		o->texture = tex_default(F, l);
 	else
 		o->texture = tex_copy(F, o->texture);
+	F->def.plain_fresh = o->texture;
+	F->def.plain_obj = o;
 	return o->texture;
 }
 
@@ -841,6 +847,7 @@ void item_body(struct front *F, struct tv kw)
 			if (!o->texture && F->def.last_plain && F->def.last_plain->layers[0].pigment == pg &&
 			    F->def.last_plain->layers[0].finish == F->def.fin) {
 				o->texture = F->def.last_plain; /* equal plain textures are shared */
+				F->def.plain_fresh = NULL;
 			} else {
 				struct texture *tx = obj_plain_texture(F, o, l);
 				tx->layers[0].pigment = pg;

@@ -80,10 +80,23 @@ static const struct pigment *pig_uv(struct uvmemo *m, const struct pigment *p)
 	return r;
 }
 
+/* a texture of layers of plain colours (or none): no uv_mapping below it,
+ * and no need to remember it (a million objects of their own colours would
+ * fill the memo with them) */
+static bool tex_plain(const struct texture *t)
+{
+	if (t->pattern || t->nmap)
+		return false;
+	for (size_t i = 0; i < t->nlayers; i++)
+		if (t->layers[i].pigment && t->layers[i].pigment->kind != PAT_SOLID)
+			return false;
+	return true;
+}
+
 static const struct pigment *tex_uv(struct uvmemo *m, const struct texture *t)
 {
 	const struct pigment *r = NULL;
-	if (!t)
+	if (!t || tex_plain(t))
 		return NULL;
 	if (memo_get(m, t, &r))
 		return r;
