@@ -34,6 +34,8 @@
  *   declare.c    #declare #local #undef, arrays, right-hand sides
  *   value.c      the expression grammar's feed, the expression cache, the
  *                float/vector/string drivers
+ *   blkmemo.c    the block memo: constant finishes of loop and macro bodies
+ *                read once
  *   unsup.c      features strahl does not model
  *   stmt.c       the statement grammar's lexer, the statement loop
  *   object.c     objects, CSG, placing objects in the scene
