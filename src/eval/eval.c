@@ -730,17 +730,23 @@ static struct num eval_apply(struct eval_env *E, const struct ast *n, int *terms
  * the five-term numbers (every loop counter, coordinate and colour
  * component of a scene goes through here) */
 
-static bool flt_tree(const struct ast *n)
+/* levels flt_tree looks down: a tree deeper than that is not one here
+ * (its subtrees may be), so no node is looked at more than this often */
+enum { FLT_LEVELS = 32 };
+
+static bool flt_below(const struct ast *n, int levels)
 {
 	const struct ast *e;
+	if (levels == 0)
+		return false;
 	switch ((enum ast_kind)n->kind) {
 	case AST_NUM:
 		return n->n == 1;
 	case AST_UNARY:
-		return flt_tree(n->a);
+		return flt_below(n->a, levels - 1);
 	case AST_CHAIN:
 		for (e = n->list; e; e = e->next)
-			if (!flt_tree(e))
+			if (!flt_below(e, levels - 1))
 				return false;
 		return true;
 	case AST_CALL: /* call1 reads its argument as eval_num does */
@@ -748,6 +754,11 @@ static bool flt_tree(const struct ast *n)
 	default:
 		return false;
 	}
+}
+
+static bool flt_tree(const struct ast *n)
+{
+	return flt_below(n, FLT_LEVELS);
 }
 
 /* the value of a flt_tree tree: eval_num's operations in its order, its
