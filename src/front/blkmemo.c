@@ -76,7 +76,7 @@ bool bm_begin(struct front *F, struct bm_mark *mark)
 	mark->nrd = F->st.nrd;
 	mark->kind = r->kind;
 	mark->file = r->file;
-	mark->macro = r->macro;
+	mark->macro = r->kind == RD_MACRO ? r->macro : NULL; /* (a file's reader has none set) */
 	mark->pos = r->pos;
 	mark->tok = &rd_tokens(F, r)[r->pos];
 	mark->msgs = F->err.diag.nerrors + F->err.diag.nwarnings;
@@ -127,7 +127,8 @@ void bm_keep(struct front *F, int kind, const struct bm_mark *mark, const void *
 	const struct token *tok;
 	struct blkmemo *m;
 	size_t i, len;
-	if (F->st.nrd != mark->nrd || r->kind != mark->kind || r->file != mark->file || r->macro != mark->macro ||
+	if (F->st.nrd != mark->nrd || r->kind != mark->kind || r->file != mark->file ||
+	    (r->kind == RD_MACRO && r->macro != mark->macro) ||
 	    F->st.npush || r->pos <= mark->pos || F->err.diag.nerrors + F->err.diag.nwarnings != mark->msgs)
 		return;
 	tok = rd_tokens(F, r);
