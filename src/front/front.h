@@ -19,6 +19,7 @@ struct arena;
 struct feature_state;
 struct ast;
 struct xcache;
+struct blkmemo;
 
 /* ---- values ------------------------------------------------------------- */
 
@@ -221,6 +222,8 @@ struct front {
 		struct pigment *last_pig;  /* the last pigment made (shared when equal) */
 		struct finish *last_fin;   /* the last finish made (shared when equal) */
 		struct texture *last_plain; /* the last texture made for an object's pigment */
+		struct texture *plain_fresh; /* the last plain texture made for plain_obj alone */
+		const struct scene_object *plain_obj;
 	} def;
 
 	/* what the evaluator sees of the compilation: arena, limits, clock,
@@ -256,6 +259,12 @@ struct front {
 		struct xcache *xc;       /* trees of expressions in loops and macros */
 		size_t nxc, nxc_cap;
 	} ex;
+
+	/* the block memo (blkmemo.c): constant blocks of loop and macro bodies */
+	struct {
+		struct blkmemo *v;
+		size_t n, cap;
+	} bm;
 
 	/* the statement parser (grammar/scene.y, stmt.c) and the items it reads */
 	struct {
