@@ -19,6 +19,10 @@ struct rform *lower_scene(const struct scene *sc, int threads);
  * and between its steps, as the render does: NULL once it is set non-zero
  * (SIGINT, SIGTERM), with everything lowered so far freed. */
 struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel);
+/* The same with every top-level object its own record in rform.obj (no
+ * compact spheres, lower/rform.h): for those who read the objects one by
+ * one (trace(), inside() at parse time). */
+struct rform *lower_scene_records(const struct scene *sc, int threads);
 void lower_free(struct rform *rf);
 
 /* User function f alone as the tracer runs it (*out; its pigment and

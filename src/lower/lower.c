@@ -25,8 +25,9 @@ static int noise_scene_generator(const struct scene *sc)
 static void prim_of(struct rprim *p, const struct robj *o)
 {
 	memset(p, 0, sizeof *p);
-	p->o = o;
-	p->flags = o->flags;
+	p->u.x.o = o;
+	p->u.x.flags = o->flags;
+	p->rank = o->rank;
 	p->kind = RPRIM_OBJ;
 	if (o->kind == SHAPE_SPHERE && o->xk == XK_NONE) {
 		p->kind = RPRIM_SPHERE;
@@ -116,13 +117,24 @@ static size_t count_top(const struct scene_object *so)
 	return n;
 }
 
-static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
+/* A top-level object that is not split: a compact sphere, else its robj
+ * (whose rank holds its place until all are lowered). */
+static void top_leaf(struct lctx *L, const struct scene_object *so, struct inherit in)
 {
 	struct rform *rf = L->rf;
+	if (lower_compact_sphere(L, so, in))
+		return;
+	struct robj *o = lower_obj(L, so, in);
+	if (o) {
+		o->rank = L->seq++;
+		rf->obj[rf->nobj++] = o;
+	}
+}
+
+static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
+{
 	if (!splits(top)) {
-		struct robj *o = lower_obj(L, top, top_in);
-		if (o)
-			rf->obj[rf->nobj++] = o;
+		top_leaf(L, top, top_in);
 		return;
 	}
 	struct top_stack s = { NULL, 0, 0 };
@@ -132,9 +144,7 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
 		const struct scene_object *so = e.so;
 		struct inherit in = e.in;
 		if (!splits(so)) {
-			struct robj *o = lower_obj(L, so, in);
-			if (o)
-				rf->obj[rf->nobj++] = o;
+			top_leaf(L, so, in);
 			continue;
 		}
 		/* what obj_head hands a CSG's members */
@@ -163,9 +173,9 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
  * scene of up to 20 units, growing with the scene beyond that (its bounded
  * objects, lights and look_at, from the camera), so that the sky behind a
  * fog is as fogged in the scene scaled up as at unit scale. */
-static double fog_miss_depth(const struct rform *rf, const struct scene *sc)
+static double fog_miss_depth(const struct rform *rf, const struct scene *sc, double cs_size)
 {
-	double size = 0;
+	double size = cs_size;
 	for (size_t i = 0; i < rf->nobj; i++)
 		if (rf->obj[i]->bounded)
 			size = fmax(size, fmax(v3_maxabs(rf->obj[i]->lo), v3_maxabs(rf->obj[i]->hi)));
@@ -223,7 +233,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->nfogs = sc->nfogs;
 	if (sc->nfogs)
 		rf->features |= FEAT_NOISE;
-	rf->fog_miss_depth = fog_miss_depth(rf, sc);
+	rf->fog_miss_depth = fog_miss_depth(rf, sc, L->cs_size);
 	rf->fogs = lalloc(L, (sc->nfogs ? sc->nfogs : 1) * sizeof *rf->fogs);
 	for (size_t i = 0; i < sc->nfogs; i++) {
 		const struct fog *f = &sc->fogs[i];
@@ -286,12 +296,14 @@ static void lower_light(struct rform *rf, const struct light *l, struct rlight *
 	r->lgroup = l->lgroup;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel);
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				      bool compact);
 
 struct lower_job {
 	const struct scene *sc;
 	int threads;
 	volatile sig_atomic_t *cancel;
+	bool compact;
 	struct rform *rf;
 };
 
@@ -299,7 +311,7 @@ static void lower_job_run(void *arg, int i)
 {
 	struct lower_job *j = arg;
 	(void)i;
-	j->rf = lower_scene_here(j->sc, j->threads, j->cancel);
+	j->rf = lower_scene_here(j->sc, j->threads, j->cancel, j->compact);
 }
 
 /* Pigments, normals and textures are lowered recursively (lower_tex.c):
@@ -323,23 +335,90 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	return lower_scene_cancel(sc, threads, NULL);
 }
 
-struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+static struct rform *lower_scene_how(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				     bool compact)
 {
 	if (sc->map_depth <= LOWER_HERE_DEPTH)
-		return lower_scene_here(sc, threads, cancel);
-	struct lower_job j = { sc, threads, cancel, NULL };
+		return lower_scene_here(sc, threads, cancel, compact);
+	struct lower_job j = { sc, threads, cancel, compact, NULL };
 	team_run(1, ((size_t)8 << 20) + (size_t)sc->map_depth * LOWER_PER_DEPTH, lower_job_run, &j);
 	return j.rf;
+}
+
+struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+{
+	return lower_scene_how(sc, threads, cancel, true);
+}
+
+struct rform *lower_scene_records(const struct scene *sc, int threads)
+{
+	return lower_scene_how(sc, threads, NULL, false);
 }
 
 static struct rform *lower_cancel_free(struct lctx *L)
 {
 	free(L->slots);
+	lower_compact_free(L);
 	arena_free(L->a);
 	return NULL;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+/* The BVH over the bounded objects, table objects and compact spheres in
+ * scene order, and its records in leaf order. */
+static void lower_bvh(struct lctx *L, size_t nb)
+{
+	struct rform *rf = L->rf;
+	size_t n = nb + L->ncs;
+	uint32_t *map = xmalloc((n + 1) * sizeof *map); /* >= nobj: compact sphere map - nobj */
+	struct bvh_box *boxes = xmalloc((n + 1) * sizeof *boxes); /* the build frees it */
+	size_t k = 0, j = 0;
+	double size = 0;
+	for (size_t i = 0; i <= rf->nobj; i++) {
+		/* the compact spheres before table object i */
+		const struct robj *o = i < rf->nobj ? rf->obj[i] : NULL;
+		uint32_t before = !o ? UINT32_MAX : o->bounded ? (uint32_t)(o->rank - rf->ntop) : o->rank;
+		for (; j < L->ncs && L->cs[j].seq < before; j++, k++) {
+			const struct lcs *c = &L->cs[j];
+			vec3 e = v3(c->r, c->r, c->r);
+			map[k] = (uint32_t)(rf->nobj + j);
+			boxes[k].lo = v3_sub(c->c, e);
+			boxes[k].hi = v3_add(c->c, e);
+			boxes[k].id = (uint32_t)k;
+			size = fmax(size, fmax(v3_maxabs(boxes[k].lo), v3_maxabs(boxes[k].hi)));
+		}
+		if (i == rf->nobj)
+			break;
+		if (rf->obj[i]->bounded) {
+			map[k] = (uint32_t)i;
+			boxes[k].lo = rf->obj[i]->lo;
+			boxes[k].hi = rf->obj[i]->hi;
+			boxes[k].id = (uint32_t)k;
+			k++;
+		} else {
+			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
+		}
+	}
+	L->cs_size = size;
+	bvh_build_boxes_cancel(&rf->bvh, L->a, n, boxes, L->threads, L->cancel);
+	if (L->cancel && *L->cancel) {
+		free(map);
+		return;
+	}
+	size_t ntop = rf->ntop;
+	rf->prim = arena_alloc(L->a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
+	for (size_t i = 0; i < rf->bvh.nitems; i++) {
+		/* items: an index into obj, or nobj + a compact sphere's */
+		uint32_t m = rf->bvh.items[i] = map[rf->bvh.items[i]];
+		if (m < rf->nobj)
+			prim_of(&rf->prim[i], rf->obj[m]);
+		else
+			lower_compact_prim(&rf->prim[i], &L->cs[m - rf->nobj], (uint32_t)(ntop + L->cs[m - rf->nobj].seq));
+	}
+	free(map);
+}
+
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				      bool compact)
 {
 	if (threads <= 0)
 		threads = omp_get_max_threads();
@@ -377,6 +456,7 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);
 	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
+	L.compact = compact && ntop >= LOWER_COMPACT_MIN;
 	for (size_t i = 0; i < sc->nobjects && !lower_cancelled(&L); i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0, 0, false };
 		lower_top(&L, sc->objects[i], in);
@@ -384,38 +464,25 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	if (L.cancelled || (cancel && *cancel))
 		return lower_cancel_free(&L);
 	/* the order that wins a tie between coincident surfaces: POV-Ray's,
-	 * the unbounded objects first, each kind in scene order */
+	 * the unbounded objects first, each kind in scene order (an robj's
+	 * rank holds its place so far) */
+	rf->ncs = L.ncs;
+	rf->ntop = rf->nobj + L.ncs;
 	for (size_t i = 0; i < rf->nobj; i++)
-		rf->obj[i]->rank = (uint32_t)(rf->obj[i]->bounded ? rf->nobj + i : i);
+		rf->obj[i]->rank = (uint32_t)(rf->obj[i]->bounded ? rf->ntop + rf->obj[i]->rank : rf->obj[i]->rank);
 	/* BVH over bounded objects */
 	size_t nb = 0;
 	for (size_t i = 0; i < rf->nobj; i++)
 		if (rf->obj[i]->bounded)
 			nb++;
 	rf->unbounded = arena_alloc(a, (rf->nobj - nb + 1) * sizeof *rf->unbounded);
-	uint32_t *map = xmalloc((nb + 1) * sizeof *map);
-	struct bvh_box *boxes = xmalloc((nb + 1) * sizeof *boxes); /* the build frees it */
-	size_t k = 0;
-	for (size_t i = 0; i < rf->nobj; i++) {
-		if (rf->obj[i]->bounded) {
-			map[k] = (uint32_t)i;
-			boxes[k].lo = rf->obj[i]->lo;
-			boxes[k].hi = rf->obj[i]->hi;
-			boxes[k].id = (uint32_t)k;
-			k++;
-		} else {
-			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
-		}
-	}
-	bvh_build_boxes_cancel(&rf->bvh, a, nb, boxes, threads, cancel);
-	for (size_t i = 0; i < rf->bvh.nitems; i++)
-		rf->bvh.items[i] = map[rf->bvh.items[i]];
-	free(map);
+	lower_bvh(&L, nb);
+	lower_compact_classes(&L);
+	free(L.cs);
+	L.cs = NULL;
+	L.ncs = 0;
 	if (cancel && *cancel)
 		return lower_cancel_free(&L);
-	rf->prim = arena_alloc(a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
-	for (size_t i = 0; i < rf->bvh.nitems; i++)
-		prim_of(&rf->prim[i], rf->obj[rf->bvh.items[i]]);
 	rf->uprim = arena_alloc(a, (rf->nunbounded + 1) * sizeof *rf->uprim);
 	for (size_t i = 0; i < rf->nunbounded; i++)
 		prim_of(&rf->uprim[i], rf->obj[rf->unbounded[i]]);

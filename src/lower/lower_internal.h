@@ -35,6 +35,26 @@ struct lctx {
 	volatile sig_atomic_t *cancel; /* polled (lower_scene_cancel); NULL: never */
 	unsigned polls;     /* objects lowered since the last look at *cancel */
 	bool cancelled;     /* *cancel was seen set: the rest is skipped */
+	/* compact spheres (lower_compact.c): on when the scene is big enough;
+	 * seq counts the top-level objects lowered so far (their places) */
+	bool compact;
+	uint32_t seq;
+	struct lcs *cs;     /* ncs spheres, in scene order (xmalloc'd) */
+	size_t ncs, cs_cap;
+	struct rcs_class *cls; /* ncls classes (xmalloc'd) */
+	size_t ncls, cls_cap;
+	uint32_t *cls_map;  /* class index + 1 by hash, cls_mcap slots; 0: empty */
+	size_t cls_mcap;
+	double cs_size;     /* the compact spheres' largest coordinate (fog_miss_depth) */
+};
+
+/* A compact sphere while the scene is lowered: its record's fields and its
+ * place among the top-level objects. */
+struct lcs {
+	vec3 c;
+	double r;
+	double rgb[3];
+	uint32_t seq, cls;
 };
 
 /* every 1024 objects: has *L->cancel been set? */
@@ -53,11 +73,15 @@ static inline void *lalloc(struct lctx *L, size_t n) { return arena_alloc(L->a, 
 void lower_centred(const struct xform *t, vec3 origin, double m[4][3]);
 /* the inverse of an affine m, exact in scale for huge and tiny scenes */
 bool lower_inverse(double out[4][3], double m[4][3]);
+/* the linear part of m is s times a rotation (to rounding)?  sets *s */
+bool lower_similarity(double m[4][3], double *s);
 
 /* ---- textures (lower_tex.c) ---- */
 
 /* the pigment (NULL: black); *opaque cleared where it lets light through */
 struct rpig *lower_pig(struct lctx *L, const struct pigment *p, bool *opaque);
+/* the render features a layer's finish asks for (rform.features) */
+void lower_finish_features(struct lctx *L, const struct finish *f);
 /* the texture (NULL: black with the default finish), once per texture */
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t);
 /* a camera's normal: its pattern space is the camera's screen, not the world */
@@ -86,6 +110,25 @@ const struct interior *lower_legacy_ior(struct lctx *L, const struct scene_objec
 
 /* so lowered into a new robj; NULL: the object is dropped */
 struct robj *lower_obj(struct lctx *L, const struct scene_object *so, struct inherit in);
+
+/* ---- compact spheres (lower_compact.c) ---- */
+
+/* Scenes with at least this many top-level objects lower their plain
+ * spheres compactly (rform.h RPRIM_CSPHERE); smaller ones keep a struct
+ * robj for every object. */
+#ifndef LOWER_COMPACT_MIN
+#define LOWER_COMPACT_MIN 1024
+#endif
+
+/* so (a top-level leaf inheriting in) as a compact sphere when it is one:
+ * true when it was taken (no robj is made for it) */
+bool lower_compact_sphere(struct lctx *L, const struct scene_object *so, struct inherit in);
+/* the classes into the arena (rf->cs_cls); the work memory freed */
+void lower_compact_classes(struct lctx *L);
+/* the record of compact sphere s (of rank rank) */
+void lower_compact_prim(struct rprim *p, const struct lcs *s, uint32_t rank);
+/* L's work memory of the compact spheres, freed (again: a no-op) */
+void lower_compact_free(struct lctx *L);
 
 /* ---- photons (lower_photons.c): rf->photons, after the objects and lights ---- */
 void lower_photons(struct lctx *L, const struct scene *sc);

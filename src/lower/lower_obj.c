@@ -51,7 +51,7 @@ static bool lin_diagonal(double m[4][3])
 }
 
 /* Linear part = s * orthonormal (to rounding)?  Sets *s. */
-static bool lin_similarity(double m[4][3], double *s)
+bool lower_similarity(double m[4][3], double *s)
 {
 	double n[3], tol = 64 * DBL_EPSILON;
 	for (int i = 0; i < 3; i++)
@@ -107,7 +107,7 @@ static void set_matrix(struct robj *o, double m[4][3])
 	double s;
 	o->xk = XK_MATRIX;
 	memcpy(o->xf.m, m, sizeof(double[4][3]));
-	if (lin_similarity(m, &s) && fabs(s - 1) <= 64 * DBL_EPSILON) {
+	if (lower_similarity(m, &s) && fabs(s - 1) <= 64 * DBL_EPSILON) {
 		for (int i = 0; i < 3; i++)
 			for (int j = 0; j < 3; j++)
 				o->xf.inv[i][j] = m[j][i];
@@ -815,7 +815,7 @@ static bool lower_leaf_into(struct lctx *L, const struct scene_object *so, struc
 	f.s = 0;
 	lower_centred(so->trans, rf->origin, f.m);
 	f.ident = lin_identity(f.m);
-	f.sim = lin_similarity(f.m, &f.s);
+	f.sim = lower_similarity(f.m, &f.s);
 	o->tex = lower_tex(L, in.tex ? in.tex : L->sc->default_texture);
 	o->itex = so->interior_texture ? lower_tex(L, so->interior_texture) : NULL;
 	if (o->interior->ior != 1.0 && !(o->tex->opaque && (!o->itex || o->itex->opaque)))

@@ -389,6 +389,17 @@ static const void *tex_key(const struct texture *t, const struct lctx *L)
 	return o.x == 0 && o.y == 0 && o.z == 0 ? (const void *)((const char *)t + 5) : (const void *)t;
 }
 
+void lower_finish_features(struct lctx *L, const struct finish *f)
+{
+	if (f->phong > 0 || f->specular > 0)
+		L->rf->features |= FEAT_HIGHLIGHTS;
+	if (f->reflect_max.r != 0 || f->reflect_max.g != 0 || f->reflect_max.b != 0 ||
+	    f->reflect_min.r != 0 || f->reflect_min.g != 0 || f->reflect_min.b != 0)
+		L->rf->features |= FEAT_REFLECTION;
+	if (f->irid != 0 && f->irid_turbulence != 0)
+		L->rf->features |= FEAT_NOISE; /* the film's thickness */
+}
+
 const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 {
 	struct rtex *r = t ? map_get(L, tex_key(t, L)) : L->black;
@@ -424,14 +435,7 @@ const struct rtex *lower_tex(struct lctx *L, const struct texture *t)
 				*f = finish_default();
 				r->layers[i].fin = f;
 			}
-			const struct finish *f = r->layers[i].fin;
-			if (f->phong > 0 || f->specular > 0)
-				L->rf->features |= FEAT_HIGHLIGHTS;
-			if (f->reflect_max.r != 0 || f->reflect_max.g != 0 || f->reflect_max.b != 0 ||
-			    f->reflect_min.r != 0 || f->reflect_min.g != 0 || f->reflect_min.b != 0)
-				L->rf->features |= FEAT_REFLECTION;
-			if (f->irid != 0 && f->irid_turbulence != 0)
-				L->rf->features |= FEAT_NOISE; /* the film's thickness */
+			lower_finish_features(L, r->layers[i].fin);
 		}
 	}
 	if (!r->opaque)

@@ -264,16 +264,42 @@ struct robj {
 /* One primitive as the traversal reads it: the BVH's items in leaf order
  * (and the unbounded objects in list order), each with its geometry inline
  * when it is a plain sphere or plane, so that a leaf test reads one
- * contiguous record and no struct robj. */
-enum rprim_kind { RPRIM_OBJ, RPRIM_SPHERE, RPRIM_PLANE };
+ * contiguous record and no struct robj.
+ *
+ * RPRIM_CSPHERE, a compact sphere (lower_compact.c): a plain top-level
+ * sphere of a big scene has no struct robj of its own.  Its record holds
+ * its centre, radius, the colour of its solid pigment (filter and transmit
+ * 0), its rank and its class (rform.cs_cls: the object record and texture
+ * all such spheres share, with no flag that skips a ray); the tracer
+ * builds the struct robj of a hit one (struct rcs_mat, trace.h) from the
+ * two, field for field what lowering would have made. */
+enum rprim_kind { RPRIM_OBJ, RPRIM_SPHERE, RPRIM_PLANE, RPRIM_CSPHERE };
 
 struct rprim {
 	vec3 c;               /* sphere centre; plane normal */
 	double r;             /* sphere radius; plane d (n.P = d) */
-	const struct robj *o; /* the object (its texture, interior ...) */
-	uint32_t flags;       /* o->flags */
-	uint32_t kind;        /* enum rprim_kind */
+	union {
+		struct {
+			const struct robj *o; /* the object (its texture, interior ...) */
+			uint32_t flags;       /* o->flags */
+		} x;                          /* RPRIM_OBJ, _SPHERE, _PLANE */
+		double rgb[3];                /* RPRIM_CSPHERE: its pigment's colour */
+	} u;
+	uint32_t rank;        /* RPRIM_CSPHERE: its rank (struct robj's) */
+	uint32_t kind : 8;    /* enum rprim_kind */
+	uint32_t cls : 24;    /* RPRIM_CSPHERE: its class, rform.cs_cls[cls] */
 };
+
+/* What the compact spheres of one class share: their object record
+ * (g, lo, hi, mag, rank, tex and ikey are each sphere's own) and texture
+ * (one layer, a solid pigment: the colour is each sphere's). */
+struct rcs_class {
+	struct robj o;
+	struct rtex tex;
+};
+
+/* The most classes (rprim.cls); past them spheres keep their robj. */
+#define RCS_MAX_CLASSES ((1u << 24) - 1)
 
 struct rlight {
 	vec3 pos;            /* centred */
@@ -423,6 +449,13 @@ struct rform {
 	int noise_gen;
 	/* photons: NULL when the scene has none (or no target) */
 	const struct rphotons *photons;
+	/* compact spheres (struct rprim's RPRIM_CSPHERE): ncs of them among
+	 * the BVH's records, not in obj; ntop top-level objects in all (obj's
+	 * and these), the ranks' base: a bounded object's rank is ntop plus
+	 * its place in the scene, an unbounded one's its place */
+	size_t ncs, ntop;
+	size_t ncs_cls;
+	const struct rcs_class *cs_cls;
 };
 
 #endif

@@ -420,14 +420,26 @@ static void ph_surface(struct ph_path *s, const struct ph_hit *H, const struct r
 	s->depth -= H->t;
 }
 
-/* POV-Ray's PhotonTrace::TraceRay */
+static void ph_trace_hit(struct ph_path *s, vec3 ro, vec3 rd, const double col[3], double w,
+			 const struct containers *cont);
+
+/* POV-Ray's PhotonTrace::TraceRay (a compact sphere's object kept while
+ * the path goes on from it) */
 static void ph_trace(struct ph_path *s, vec3 ro, vec3 rd, const double col[3], double w,
 		     const struct containers *cont)
+{
+	size_t mark = s->c->cs_sp;
+	ph_trace_hit(s, ro, rd, col, w, cont);
+	s->c->cs_sp = mark;
+}
+
+static void ph_trace_hit(struct ph_path *s, vec3 ro, vec3 rd, const double col[3], double w,
+			 const struct containers *cont)
 {
 	if (s->level >= s->set->max_trace_level || w < s->set->adc_bailout)
 		return;
 	struct hit h;
-	if (!trace_intersect(s->c, ro, rd, 0, INFINITY, RT_SHADOW, &h))
+	if (!trace_intersect_kept(s->c, ro, rd, 0, INFINITY, RT_SHADOW, &h))
 		return;
 	s->level++;
 	bool old = s->prev;

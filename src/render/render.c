@@ -639,6 +639,9 @@ static void scene_depths(const struct rform *rf, size_t *passed, size_t *csg)
 		}
 	}
 	free(st);
+	/* the compact spheres (lower/rform.h), 2 each */
+	if (cross < STACK_MAX_PASSED)
+		cross += 2 * (rf->ncs < STACK_MAX_PASSED ? rf->ncs : STACK_MAX_PASSED);
 	*passed = cross < STACK_MAX_PASSED ? cross : STACK_MAX_PASSED;
 	*csg = deep < STACK_MAX_CSG ? deep : STACK_MAX_CSG;
 }

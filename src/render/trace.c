@@ -49,6 +49,11 @@ void trace_ctx_release(struct tctx *c)
 	free(c->lights);
 	free(c->occ);
 	c->occ = NULL;
+	for (size_t i = 0; i < c->cs_nchunk; i++)
+		free(c->cs_chunk[i]);
+	free(c->cs_chunk);
+	c->cs_chunk = NULL;
+	c->cs_nchunk = c->cs_sp = 0;
 	c->lights = NULL;
 	c->area_col = NULL;
 	c->area_done = NULL;
@@ -78,6 +83,7 @@ struct nearest {
 	bool found;
 	double t, w, tlim;
 	double tmax;       /* the ray's own limit, which no hit passes */
+	uint32_t rank;     /* the nearest hit's object's */
 };
 
 static inline void nearest_init(struct nearest *b, double tmax)
@@ -85,26 +91,40 @@ static inline void nearest_init(struct nearest *b, double tmax)
 	b->found = false;
 	b->t = b->tlim = b->tmax = tmax;
 	b->w = 0;
+	b->rank = UINT32_MAX;
 }
 
-/* Does a hit at t (t < tlim) on o replace the nearest one (h)?  Before the
- * first hit w is 0 and t < t_max, so h is not read. */
-static inline bool nearest_better(const struct nearest *b, const struct hit *h, double t,
-				  const struct robj *o)
+/* Does a hit at t (t < tlim) on an object of rank rank replace the nearest
+ * one?  Before the first hit w is 0 and t < t_max. */
+static inline bool nearest_better(const struct nearest *b, double t, uint32_t rank)
 {
-	return t < b->t - b->w || o->rank < h->obj->rank;
+	return t < b->t - b->w || rank < b->rank;
 }
 
 /* w: 16 eps of |t| + |ro|/|rd| + the object's magnitude / |rd| (1-norms) */
-static inline void nearest_take(struct nearest *b, double t, const struct robj *o, vec3 ro,
+static inline void nearest_take(struct nearest *b, double t, double mag, uint32_t rank, vec3 ro,
 				vec3 rd)
 {
 	double l1d = fabs(rd.x) + fabs(rd.y) + fabs(rd.z);
 	double l1o = fabs(ro.x) + fabs(ro.y) + fabs(ro.z);
 	b->found = true;
 	b->t = t;
-	b->w = 16 * DBL_EPSILON * (fabs(t) + (l1o + o->mag) / l1d);
+	b->rank = rank;
+	b->w = 16 * DBL_EPSILON * (fabs(t) + (l1o + mag) / l1d);
 	b->tlim = t + b->w < b->tmax ? t + b->w : b->tmax;
+}
+
+/* a compact sphere's magnitude: its robj's (lower_obj.c bounds_mag) */
+static inline double cs_mag(const struct rprim *p)
+{
+	vec3 e = v3(p->r, p->r, p->r);
+	return fmax(0.0, fmax(v3_maxabs(v3_sub(p->c, e)), v3_maxabs(v3_add(p->c, e))));
+}
+
+/* the magnitude of an inline record's object */
+static inline double prim_mag(const struct rprim *p)
+{
+	return p->kind == RPRIM_CSPHERE ? cs_mag(p) : p->u.x.o->mag;
 }
 
 static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, double tmin,
@@ -114,24 +134,33 @@ static bool test_obj(struct tctx *c, const struct robj *o, vec3 ro, vec3 rd, dou
 		return false;
 	c->tests_prim++;
 	struct hit hh;
-	if (shape_nearest(o, ro, rd, tmin, b->tlim, &hh) && nearest_better(b, h, hh.t, o)) {
+	if (shape_nearest(o, ro, rd, tmin, b->tlim, &hh) && nearest_better(b, hh.t, o->rank)) {
 		if (o->kind >= SHAPE_UNION && (o->flags & OBJ_INVERSE))
 			hh.flip = !hh.flip;
 		*h = hh;
-		nearest_take(b, hh.t, o, ro, rd);
+		c->hit_cs = NULL;
+		nearest_take(b, hh.t, o->mag, o->rank, ro, rd);
 		return true;
 	}
 	return false;
 }
 
-/* The hit an inline record test found: what shape_nearest reports. */
-static inline void prim_hit(struct hit *h, const struct rprim *p, double t)
+/* The hit an inline record test found: what shape_nearest reports (a
+ * compact sphere's object is built once the nearest hit is known). */
+static inline void prim_hit(struct tctx *c, struct hit *h, const struct rprim *p, double t)
 {
 	h->t = t;
-	h->obj = p->o;
 	h->part = 0;
 	h->u = h->v = 0;
-	h->flip = (p->flags & OBJ_INVERSE) != 0;
+	if (p->kind == RPRIM_CSPHERE) {
+		h->obj = NULL;
+		h->flip = false;
+		c->hit_cs = p;
+	} else {
+		h->obj = p->u.x.o;
+		h->flip = (p->u.x.flags & OBJ_INVERSE) != 0;
+		c->hit_cs = NULL;
+	}
 }
 
 /* One primitive record: plain spheres and planes are tested inline from
@@ -142,20 +171,20 @@ static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec
 {
 	double t;
 	if (p->kind == RPRIM_OBJ)
-		return test_obj(c, p->o, ro, rd, tmin, b, type, h);
-	if (skip_flags(p->flags, type))
+		return test_obj(c, p->u.x.o, ro, rd, tmin, b, type, h);
+	if (p->kind != RPRIM_CSPHERE && skip_flags(p->u.x.flags, type))
 		return false;
 	c->tests_prim++;
-	if (p->kind == RPRIM_SPHERE) {
+	if (p->kind != RPRIM_PLANE) {
 		if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, b->tlim, &t))
 			return false;
 	} else if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, b->tlim, &t)) {
 		return false;
 	}
-	if (!nearest_better(b, h, t, p->o))
+	if (!nearest_better(b, t, p->rank))
 		return false;
-	prim_hit(h, p, t);
-	nearest_take(b, t, p->o, ro, rd);
+	prim_hit(c, h, p, t);
+	nearest_take(b, t, prim_mag(p), p->rank, ro, rd);
 	return true;
 }
 
@@ -165,12 +194,12 @@ static inline bool test_prim(struct tctx *c, const struct rprim *p, vec3 ro, vec
 static inline bool test_prim_any(struct tctx *c, const struct rprim *p, vec3 ro, vec3 rd,
 				 double tmin, struct nearest *b, enum ray_type type, struct hit *h)
 {
-	if (p->kind != RPRIM_OBJ || p->o->kind != SHAPE_MESH)
+	if (p->kind != RPRIM_OBJ || p->u.x.o->kind != SHAPE_MESH)
 		return test_prim(c, p, ro, rd, tmin, b, type, h);
-	if (skip_flags(p->o->flags, type))
+	if (skip_flags(p->u.x.o->flags, type))
 		return false;
 	c->tests_prim++;
-	return shape_mesh_any(p->o, ro, rd, tmin, b->tlim);
+	return shape_mesh_any(p->u.x.o, ro, rd, tmin, b->tlim);
 }
 
 /* The ray as the node loop reads it. */
@@ -218,23 +247,24 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	const struct rform *rf = c->rf;
 	struct nearest nb;
 	nearest_init(&nb, tmax);
+	c->hit_cs = NULL;
 	for (size_t i = 0; i < rf->nunbounded; i++) {
 		const struct rprim *p = &rf->uprim[i];
 		if (p->kind == RPRIM_PLANE) {
 			/* the common unbounded object, here rather than in a call */
 			double t;
-			if (skip_flags(p->flags, type))
+			if (skip_flags(p->u.x.flags, type))
 				continue;
 			c->tests_prim++;
 			if (!shape_plane_hit(p->c, p->r, ro, rd, tmin, nb.tlim, &t) ||
-			    !nearest_better(&nb, h, t, p->o))
+			    !nearest_better(&nb, t, p->rank))
 				continue;
-			prim_hit(h, p, t);
+			prim_hit(c, h, p, t);
 			if (any) {
 				c->hit_prim = p;
 				return true;
 			}
-			nearest_take(&nb, t, p->o, ro, rd);
+			nearest_take(&nb, t, p->u.x.o->mag, p->rank, ro, rd);
 		} else if (any ? test_prim_any(c, p, ro, rd, tmin, &nb, type, h)
 			       : test_prim(c, p, ro, rd, tmin, &nb, type, h)) {
 			if (any) {
@@ -278,18 +308,19 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 		if (nd->count > 0) {
 			const struct rprim *p = &prim[nd->off], *pe = p + nd->count;
 			for (; p < pe; p++) {
-				if (p->kind == RPRIM_SPHERE) {
-					/* the common leaf, here rather than in a call */
+				if (p->kind == RPRIM_CSPHERE || p->kind == RPRIM_SPHERE) {
+					/* the common leaf, here rather than in a call (a
+					 * compact sphere has no flag that skips a ray) */
 					double t;
-					if (skip_flags(p->flags, type))
+					if (p->kind == RPRIM_SPHERE && skip_flags(p->u.x.flags, type))
 						continue;
 					nprim++;
 					if (!shape_sphere_nearest(p->c, p->r, ro, rd, tmin, nb.tlim, &t) ||
-					    !nearest_better(&nb, h, t, p->o))
+					    !nearest_better(&nb, t, p->rank))
 						continue;
-					prim_hit(h, p, t);
+					prim_hit(c, h, p, t);
 					if (!any) {
-						nearest_take(&nb, t, p->o, ro, rd);
+						nearest_take(&nb, t, prim_mag(p), p->rank, ro, rd);
 						continue;
 					}
 				} else if (any ? !test_prim_any(c, p, ro, rd, tmin, &nb, type, h)
@@ -342,10 +373,56 @@ static bool intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax
 	return nb.found;
 }
 
+const struct robj *trace_cs_obj(const struct rform *rf, const struct rprim *p, struct rcs_mat *m)
+{
+	const struct rcs_class *k = &rf->cs_cls[p->cls];
+	struct robj *o = &m->o;
+	memcpy(o, &k->o, offsetof(struct robj, g));
+	o->g.sphere.c = p->c;
+	o->g.sphere.r = p->r;
+	vec3 e = v3(p->r, p->r, p->r);
+	o->lo = v3_sub(p->c, e);
+	o->hi = v3_add(p->c, e);
+	o->mag = cs_mag(p);
+	o->rank = p->rank;
+	o->ikey = p; /* its own object, as lowering's scene object */
+	m->t = k->tex;
+	m->t.layers = &m->t.one;
+	m->t.one.pig = &m->p;
+	m->p.kind = PAT_SOLID;
+	m->p.colour = (struct colour){ p->u.rgb[0], p->u.rgb[1], p->u.rgb[2], 0, 0 };
+	o->tex = &m->t;
+	return o;
+}
+
+/* a slot of c's stack of compact sphere objects */
+static struct rcs_mat *cs_push(struct tctx *c)
+{
+	size_t k = c->cs_sp / TRACE_CS_CHUNK;
+	if (k == c->cs_nchunk) {
+		c->cs_chunk = xrealloc(c->cs_chunk, (k + 1) * sizeof *c->cs_chunk);
+		c->cs_chunk[k] = xmalloc(TRACE_CS_CHUNK * sizeof **c->cs_chunk);
+		c->cs_nchunk++;
+	}
+	return &c->cs_chunk[k][c->cs_sp++ % TRACE_CS_CHUNK];
+}
+
 bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 		     enum ray_type type, struct hit *h)
 {
-	return intersect(c, ro, rd, tmin, tmax, type, h, false);
+	bool r = intersect(c, ro, rd, tmin, tmax, type, h, false);
+	if (r && c->hit_cs)
+		h->obj = trace_cs_obj(c->rf, c->hit_cs, &c->cs_one);
+	return r;
+}
+
+bool trace_intersect_kept(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
+			  enum ray_type type, struct hit *h)
+{
+	bool r = intersect(c, ro, rd, tmin, tmax, type, h, false);
+	if (r && c->hit_cs)
+		h->obj = trace_cs_obj(c->rf, c->hit_cs, cs_push(c));
+	return r;
 }
 
 vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3 rd)
@@ -355,11 +432,57 @@ vec3 trace_offset(vec3 P, vec3 ng, vec3 dir, double mag, vec3 ro, double t, vec3
 
 /* ---- containers ------------------------------------------------------------ */
 
+static void cont_add(struct containers *out, const struct robj *o, const struct robj *l, const void *key)
+{
+	out->key[out->n] = key;
+	out->ior[out->n] = l->interior->ior;
+	out->hollow[out->n] = ((o->flags | l->flags) & OBJ_HOLLOW) != 0;
+	out->in[out->n] = l->interior;
+	out->disp[out->n] = l->interior->dispersion;
+	out->dsamp[out->n] = l->interior->dispersion_samples;
+	out->n++;
+}
+
+/* The compact spheres containing P (shape_inside's test), the first
+ * TRACE_MAX_CONT in scene order: how many. */
+static int cs_containing(const struct rform *rf, vec3 P, const struct rprim **cs)
+{
+	int n = 0;
+	for (size_t i = 0; rf->ncs && i < rf->bvh.nitems; i++) {
+		const struct rprim *p = &rf->prim[i];
+		if (p->kind != RPRIM_CSPHERE)
+			continue;
+		vec3 f = v3_sub(P, p->c);
+		if (!(v3_dot(f, f) < p->r * p->r))
+			continue;
+		int k = n < TRACE_MAX_CONT ? n++ : TRACE_MAX_CONT;
+		if (k == TRACE_MAX_CONT && p->rank > cs[TRACE_MAX_CONT - 1]->rank)
+			continue;
+		if (k == TRACE_MAX_CONT)
+			k--;
+		for (; k > 0 && cs[k - 1]->rank > p->rank; k--)
+			cs[k] = cs[k - 1];
+		cs[k] = p;
+	}
+	return n;
+}
+
 void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 {
 	out->n = 0;
-	for (size_t i = 0; i < rf->nobj && out->n < TRACE_MAX_CONT; i++) {
-		const struct robj *o = rf->obj[i];
+	const struct rprim *cs[TRACE_MAX_CONT];
+	int ncs = cs_containing(rf, P, cs), j = 0;
+	for (size_t i = 0; i <= rf->nobj && out->n < TRACE_MAX_CONT; i++) {
+		const struct robj *o = i < rf->nobj ? rf->obj[i] : NULL;
+		/* the compact spheres before it in the scene (a bounded
+		 * object's rank is rf->ntop past its place) */
+		uint32_t seq = !o ? UINT32_MAX : o->bounded ? (uint32_t)(o->rank - rf->ntop) : o->rank;
+		for (; j < ncs && cs[j]->rank - rf->ntop < seq && out->n < TRACE_MAX_CONT; j++) {
+			const struct robj *k = &rf->cs_cls[cs[j]->cls].o;
+			cont_add(out, k, k, cs[j]);
+		}
+		if (!o || out->n == TRACE_MAX_CONT)
+			break;
 		if (o->kind == SHAPE_TRIANGLE ||
 		    o->kind == SHAPE_SMOOTH_TRIANGLE || o->kind == SHAPE_POLYGON || o->kind == SHAPE_DISC)
 			continue;
@@ -368,13 +491,7 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 			const struct robj *l = o;
 			while (l->kind >= SHAPE_UNION && l->g.csg.n > 0)
 				l = l->g.csg.child[0];
-			out->key[out->n] = l->ikey;
-			out->ior[out->n] = l->interior->ior;
-			out->hollow[out->n] = ((o->flags | l->flags) & OBJ_HOLLOW) != 0;
-			out->in[out->n] = l->interior;
-			out->disp[out->n] = l->interior->dispersion;
-			out->dsamp[out->n] = l->interior->dispersion_samples;
-			out->n++;
+			cont_add(out, o, l, l->ikey);
 		}
 	}
 }
@@ -472,7 +589,17 @@ static bool shadow_in_cross(struct shadow_in *l, const void *key)
 	return false;
 }
 
+static struct col5 shadow_ray(struct tctx *c, vec3 P, vec3 L, double dist);
+
 struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
+{
+	size_t mark = c->cs_sp;
+	struct col5 S = shadow_ray(c, P, L, dist);
+	c->cs_sp = mark;
+	return S;
+}
+
+static struct col5 shadow_ray(struct tctx *c, vec3 P, vec3 L, double dist)
 {
 	struct col5 S = { 1, 1, 1, 0, 0 };
 	c->rays_shadow++;
@@ -496,7 +623,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			struct nearest tm;
 			nearest_init(&tm, tmax);
 			/* not a mesh: a ray it misses would search it twice */
-			if (slot && *slot && !((*slot)->kind == RPRIM_OBJ && (*slot)->o->kind == SHAPE_MESH) &&
+			if (slot && *slot && !((*slot)->kind == RPRIM_OBJ && (*slot)->u.x.o->kind == SHAPE_MESH) &&
 			    test_prim_any(c, *slot, o, L, 0, &tm, RT_SHADOW, &h)) {
 				S.r = S.g = S.b = 0;
 				return S;
@@ -509,7 +636,7 @@ struct col5 trace_shadow(struct tctx *c, vec3 P, vec3 L, double dist)
 			S.r = S.g = S.b = 0;
 			return S;
 		}
-		if (!intersect(c, o, L, 0, tmax, RT_SHADOW, &h, false))
+		if (!trace_intersect_kept(c, o, L, 0, tmax, RT_SHADOW, &h))
 			return S;
 		vec3 Q = v3_madd(o, L, h.t);
 		vec3 ns, ng;
@@ -594,7 +721,8 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 	bool fog = c->rf->nfogs > 0 || c->rf->nrainbows > 0 || c->rf->atmos;
 	for (int i = 0; fog && cont && i < cont->n; i++)
 		fog = cont->hollow[i];
-	if (!intersect(c, ro, rd, 0, INFINITY, type, &h, false)) {
+	size_t mark = c->cs_sp;
+	if (!trace_intersect_kept(c, ro, rd, 0, INFINITY, type, &h)) {
 		struct col5 r = trace_sky(c, rd, type);
 		if (fog)
 			atmosphere(c, ro, rd, c->rf->fog_miss_depth, &r);
@@ -616,6 +744,7 @@ struct col5 trace_level(struct tctx *c, vec3 ro, vec3 rd, int level, double weig
 		trace_apply_media(c, ro, rd, h.t, cont, &r);
 	if (fog)
 		atmosphere(c, ro, rd, h.t, &r);
+	c->cs_sp = mark;
 	return r;
 }
 

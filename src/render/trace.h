@@ -40,6 +40,16 @@ struct light_at {
 	bool back; /* behind the surface */
 };
 
+/* The struct robj (and texture) of a compact sphere that was hit (rform.h
+ * RPRIM_CSPHERE), built from its record and class. */
+struct rcs_mat {
+	struct robj o;
+	struct rtex t;
+	struct rpig p;
+};
+
+#define TRACE_CS_CHUNK 32
+
 /* Per-thread tracing state: counters and scratch memory. */
 struct tctx {
 	const struct rform *rf;
@@ -84,6 +94,13 @@ struct tctx {
 	struct ph_gather *phg;
 	bool ph_collect;
 	unsigned ph_light;
+	/* compact spheres: the record of the nearest hit (NULL: the hit has
+	 * its robj), the object trace_intersect builds for it, and a stack of
+	 * the objects of hits kept longer (trace_intersect_kept) */
+	const struct rprim *hit_cs;
+	struct rcs_mat cs_one;
+	struct rcs_mat **cs_chunk;
+	size_t cs_nchunk, cs_sp;
 };
 
 void trace_ctx_init(struct tctx *c, const struct rform *rf, int quality, bool alpha);
@@ -96,9 +113,16 @@ void trace_containers_at(const struct rform *rf, vec3 P, struct containers *out)
 struct col5 trace_ray(struct tctx *c, vec3 ro, vec3 rd, int level, double weight,
 		      enum ray_type type, const struct containers *cont, double *depth);
 
-/* Nearest hit in (tmin, tmax) for a ray of the given type (flags honoured). */
+/* Nearest hit in (tmin, tmax) for a ray of the given type (flags honoured).
+ * h->obj stays valid until the next trace_intersect on c. */
 bool trace_intersect(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
 		     enum ray_type type, struct hit *h);
+/* The same, with h->obj valid until c->cs_sp is set back to what it was
+ * before the call (a caller that traces more rays while it uses h). */
+bool trace_intersect_kept(struct tctx *c, vec3 ro, vec3 rd, double tmin, double tmax,
+			  enum ray_type type, struct hit *h);
+/* The object of compact sphere record p (rform.h RPRIM_CSPHERE), built in m. */
+const struct robj *trace_cs_obj(const struct rform *rf, const struct rprim *p, struct rcs_mat *m);
 
 /* Origin for a secondary ray leaving the hit point P (from ray ro + t rd)
  * towards dir: offset along the geometric normal ng by a bound on P's

@@ -155,7 +155,7 @@ static void bvh_build_mt__two_and_three_threads_and_from_boxes__same_tree_node_f
 	free(hi);
 }
 
-static void lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each(void **st)
+static void lowering__ten_thousand_textured_spheres__compact_records_under_130_bytes_each(void **st)
 {
 	(void)st;
 	struct scene *s = fx_scene();
@@ -165,9 +165,14 @@ static void lowering__ten_thousand_textured_spheres__render_form_under_450_bytes
 		fx_add(s, fx_sphere(s, v3(i % 100, 0, i / 100 + 5), 0.4, t));
 	}
 	struct rform *rf = lower_scene(s, 1);
-	assert_int_equal(rf->nobj, N);
-	/* 900 bytes each before the compact form; arena chunks are 1 MB */
-	assert_true(rf->bytes < (size_t)N * 450);
+	/* plain spheres of a big scene: compact records, no robj each */
+	assert_int_equal(rf->nobj, 0);
+	assert_int_equal(rf->ncs, N);
+	assert_int_equal(rf->ntop, N);
+	assert_int_equal(rf->ncs_cls, 1);
+	/* 900 bytes each before the first compact form, 425 before the
+	 * compact spheres; arena chunks are 1 MB */
+	assert_true(rf->bytes < (size_t)N * 130);
 	lower_free(rf);
 	scene_free(s);
 }
@@ -246,7 +251,7 @@ int main(void)
 		cmocka_unit_test(bvh_traversal__many_spheres__matches_brute_force),
 		cmocka_unit_test(bvh_build__random_boxes__leaves_hold_a_permutation_inside_their_bounds),
 		cmocka_unit_test(bvh_build_mt__two_and_three_threads_and_from_boxes__same_tree_node_for_node),
-		cmocka_unit_test(lowering__ten_thousand_textured_spheres__render_form_under_450_bytes_each),
+		cmocka_unit_test(lowering__ten_thousand_textured_spheres__compact_records_under_130_bytes_each),
 		cmocka_unit_test(fmax_fmin__nan_infinite_and_tiny_operands__match_libm),
 		cmocka_unit_test(bvh_slab__axis_parallel_ray_on_box_face__is_not_lost),
 		cmocka_unit_test(bvh_build__exponentially_spaced_objects__no_subtree_is_lost),

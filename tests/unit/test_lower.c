@@ -119,7 +119,7 @@ static void prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_b
 	struct rform *rf = lower_scene(s, 1);
 	assert_int_equal(rf->nunbounded, 1);
 	assert_int_equal(rf->uprim[0].kind, RPRIM_PLANE);
-	assert_ptr_equal(rf->uprim[0].o, rf->obj[rf->unbounded[0]]);
+	assert_ptr_equal(rf->uprim[0].u.x.o, rf->obj[rf->unbounded[0]]);
 	assert_near(rf->uprim[0].c.y, rf->obj[rf->unbounded[0]]->g.plane.n.y, 0);
 	assert_near(rf->uprim[0].r, rf->obj[rf->unbounded[0]]->g.plane.d, 0);
 	assert_int_equal(rf->bvh.nitems, 11);
@@ -128,8 +128,8 @@ static void prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_b
 		const struct rprim *p = &rf->prim[i];
 		const struct robj *o = rf->obj[rf->bvh.items[i]];
 		/* the records follow the leaves' item order */
-		assert_ptr_equal(p->o, o);
-		assert_int_equal(p->flags, o->flags);
+		assert_ptr_equal(p->u.x.o, o);
+		assert_int_equal(p->u.x.flags, o->flags);
 		if (p->kind == RPRIM_SPHERE) {
 			nsph++;
 			assert_int_equal(o->kind, SHAPE_SPHERE);
