@@ -104,7 +104,7 @@ static struct rform *oq_lower(const struct scene_object *o, struct scene **scp)
 	sc->objects = scene_alloc(sc, sizeof *sc->objects);
 	sc->objects[0] = (struct scene_object *)o;
 	*scp = sc;
-	struct rform *rf = lower_scene(sc, 1);
+	struct rform *rf = lower_scene_records(sc, 1);
 	/* the noise tables, as render_frame builds them: an isosurface of
 	 * f_noise3d traced here reads them */
 	if (rf)
