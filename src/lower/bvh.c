@@ -194,12 +194,29 @@ static int best_split(const struct bbuild *B, size_t first, size_t count, int de
 	return best_axis;
 }
 
+/* The bounds of items [first, first + count): box and centres (cb). */
+static void span_of(const struct bbuild *B, size_t first, size_t count, struct bb *box, struct bb *cb)
+{
+	*box = bb_empty();
+	*cb = bb_empty();
+	for (size_t i = first; i < first + count; i++) {
+		const struct bitem *t = &B->it[i];
+		grow3(&box->lo, &box->hi, &t->lo, &t->hi);
+		vec3 c = cen_of(t);
+		grow3(&cb->lo, &cb->hi, &c, &c);
+	}
+}
+
 /* Partition the items by the split (axis, bin); returns the left count
- * (the middle when the split does not divide them). */
+ * (the middle when the split does not divide them).  kid: the two sides'
+ * boxes and centre bounds (left box, left centres, right box, right
+ * centres), gathered as each item is placed; *known false when the list
+ * was halved instead (then they are not set). */
 static size_t partition(struct bbuild *B, size_t first, size_t count, struct bb cb, int axis,
-			int bin)
+			int bin, struct bb kid[4], bool *known)
 {
 	size_t mid;
+	*known = false;
 	if (axis < 0) {
 		/* no useful split (or too deep): halve the list */
 		mid = count / 2;
@@ -207,32 +224,45 @@ static size_t partition(struct bbuild *B, size_t first, size_t count, struct bb 
 		double cmin = v3_comp(cb.lo, axis), cmax = v3_comp(cb.hi, axis);
 		double sc = NBINS / (cmax - cmin);
 		size_t i = first, j = first + count;
+		for (int k = 0; k < 4; k++)
+			kid[k] = bb_empty();
 		while (i < j) {
-			double c = v3_comp(cen_of(&B->it[i]), axis);
+			const struct bitem *t = &B->it[i];
+			vec3 cv = cen_of(t);
+			double c = v3_comp(cv, axis);
 			int b = bin_of(c, cmin, sc);
+			struct bb *side = kid;
 			if (b <= bin) {
 				i++;
 			} else {
 				j--;
-				struct bitem t = B->it[i];
+				struct bitem tt = B->it[i];
 				B->it[i] = B->it[j];
-				B->it[j] = t;
+				B->it[j] = tt;
+				t = &B->it[j];
+				side = kid + 2;
 			}
+			grow3(&side[0].lo, &side[0].hi, &t->lo, &t->hi);
+			grow3(&side[1].lo, &side[1].hi, &cv, &cv);
 		}
 		mid = i - first;
 		if (mid == 0 || mid == count)
 			mid = count / 2;
+		else
+			*known = true;
 	} else {
 		mid = count / 2;
 	}
 	return mid;
 }
 
-static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth);
+static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth, const struct bb *bounds);
 
 /* Both halves as tasks, each into its own nodes, then appended in the
- * serial order: the same tree, node for node.  Returns the right child. */
-static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, size_t mid, int depth)
+ * serial order: the same tree, node for node.  Returns the right child.
+ * kid: the halves' bounds (build_rec's), NULL: not known. */
+static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, size_t mid, int depth,
+				 const struct bb *kid)
 {
 	uint32_t right;
 	struct bbuild S[2];
@@ -247,8 +277,9 @@ static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, s
 	for (int k = 0; k < 2; k++) {
 		struct bbuild *Sk = &S[k];
 		size_t fk = f2[k], ck = c2[k];
-#pragma omp task firstprivate(Sk, fk, ck, depth)
-		build_rec(Sk, fk, ck, depth + 1);
+		const struct bb *bk = kid ? kid + 2 * k : NULL;
+#pragma omp task firstprivate(Sk, fk, ck, depth, bk)
+		build_rec(Sk, fk, ck, depth + 1, bk);
 	}
 #pragma omp taskwait
 	right = 0;
@@ -267,15 +298,16 @@ static uint32_t build_halves_par(struct bbuild *B, size_t first, size_t count, s
 	return right;
 }
 
-static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth)
+/* bounds: the items' box and centre bounds (span_of's), NULL: not known */
+static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int depth, const struct bb *bounds)
 {
 	uint32_t me = (uint32_t)B->nnodes++;
-	struct bb box = bb_empty(), cb = bb_empty();
-	for (size_t i = first; i < first + count; i++) {
-		const struct bitem *t = &B->it[i];
-		grow3(&box.lo, &box.hi, &t->lo, &t->hi);
-		vec3 c = cen_of(t);
-		grow3(&cb.lo, &cb.hi, &c, &c);
+	struct bb box, cb;
+	if (bounds) {
+		box = bounds[0];
+		cb = bounds[1];
+	} else {
+		span_of(B, first, count, &box, &cb);
 	}
 	struct bvh_node *nd = &B->nodes[me];
 	nd->lo[0] = f_down(box.lo.x);
@@ -296,15 +328,17 @@ static uint32_t build_rec(struct bbuild *B, size_t first, size_t count, int dept
 		nd->count = (int32_t)count;
 		return me;
 	}
-	size_t mid = partition(B, first, count, cb, best_axis, best_bin);
+	struct bb kid[4];
+	bool known;
+	size_t mid = partition(B, first, count, cb, best_axis, best_bin, kid, &known);
 	if (best_axis < 0)
 		best_axis = 0;
 	uint32_t right;
 	if (B->par_depth > depth && count >= BVH_PAR_MIN) {
-		right = build_halves_par(B, first, count, mid, depth);
+		right = build_halves_par(B, first, count, mid, depth, known ? kid : NULL);
 	} else {
-		build_rec(B, first, mid, depth + 1);
-		right = build_rec(B, first + mid, count - mid, depth + 1);
+		build_rec(B, first, mid, depth + 1, known ? kid : NULL);
+		right = build_rec(B, first + mid, count - mid, depth + 1, known ? kid + 2 : NULL);
 	}
 	nd = &B->nodes[me];
 	nd->off = (int32_t)right;
@@ -359,18 +393,23 @@ void bvh_build_boxes_cancel(struct bvh *b, void *arena, size_t n, struct bvh_box
 		{
 			team_starting(false);
 #pragma omp single
-			build_rec(&B, 0, n, 0);
+			build_rec(&B, 0, n, 0, NULL);
 		}
 	} else {
-		build_rec(&B, 0, n, 0);
+		build_rec(&B, 0, n, 0, NULL);
 	}
-	uint32_t *idx = arena_alloc(arena, n * sizeof *idx);
+	uint32_t *idx = arena ? arena_alloc(arena, n * sizeof *idx) : xmalloc(n * sizeof *idx);
 	for (size_t i = 0; i < n; i++)
 		idx[i] = B.it[i].id;
 	free(B.it);
-	b->nodes = arena_alloc(arena, B.nnodes * sizeof *b->nodes);
-	memcpy(b->nodes, B.nodes, B.nnodes * sizeof *b->nodes);
-	free(B.nodes);
+	if (arena) {
+		b->nodes = arena_alloc(arena, B.nnodes * sizeof *b->nodes);
+		memcpy(b->nodes, B.nodes, B.nnodes * sizeof *b->nodes);
+		free(B.nodes);
+	} else {
+		/* no second copy of the nodes: the build's, cut to size */
+		b->nodes = xrealloc(B.nodes, B.nnodes * sizeof *b->nodes);
+	}
 	b->nnodes = B.nnodes;
 	b->items = idx;
 	b->nitems = n;

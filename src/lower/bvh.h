@@ -34,7 +34,8 @@ struct bvh_box {
  * caller's boxes (xmalloc'd, n of them, id = i), which it reorders and
  * frees: no second copy of the boxes while the tree is built. */
 void bvh_build_boxes(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads);
-/* The same, cut short once *cancel is set (a tree only to be freed). */
+/* The same, cut short once *cancel is set (a tree only to be freed); arena
+ * NULL: nodes and items xmalloc'd, the caller's to free. */
 void bvh_build_boxes_cancel(struct bvh *b, void *arena, size_t n, struct bvh_box *boxes, int threads,
 			    volatile sig_atomic_t *cancel);
 

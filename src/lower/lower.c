@@ -125,10 +125,14 @@ static void top_leaf(struct lctx *L, const struct scene_object *so, struct inher
 	if (lower_compact_sphere(L, so, in))
 		return;
 	struct robj *o = lower_obj(L, so, in);
-	if (o) {
-		o->rank = L->seq++;
-		rf->obj[rf->nobj++] = o;
+	if (!o)
+		return;
+	if (rf->nobj == L->obj_cap) { /* only a compact scene's table grows */
+		L->obj_cap = L->obj_cap ? 2 * L->obj_cap : 64;
+		rf->obj = xrealloc(rf->obj, L->obj_cap * sizeof *rf->obj);
 	}
+	o->rank = L->seq++;
+	rf->obj[rf->nobj++] = o;
 }
 
 static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
@@ -358,6 +362,10 @@ struct rform *lower_scene_records(const struct scene *sc, int threads)
 static struct rform *lower_cancel_free(struct lctx *L)
 {
 	free(L->slots);
+	if (L->obj_heap)
+		free(L->rf->obj);
+	free(L->rf->bvh.nodes);
+	free(L->rf->bvh.items);
 	lower_compact_free(L);
 	arena_free(L->a);
 	return NULL;
@@ -399,7 +407,7 @@ static void lower_bvh(struct lctx *L, size_t nb)
 		}
 	}
 	L->cs_size = size;
-	bvh_build_boxes_cancel(&rf->bvh, L->a, n, boxes, L->threads, L->cancel);
+	bvh_build_boxes_cancel(&rf->bvh, NULL, n, boxes, L->threads, L->cancel);
 	if (L->cancel && *L->cancel) {
 		free(map);
 		return;
@@ -407,14 +415,16 @@ static void lower_bvh(struct lctx *L, size_t nb)
 	size_t ntop = rf->ntop;
 	rf->prim = arena_alloc(L->a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
 	for (size_t i = 0; i < rf->bvh.nitems; i++) {
-		/* items: an index into obj, or nobj + a compact sphere's */
-		uint32_t m = rf->bvh.items[i] = map[rf->bvh.items[i]];
+		/* items: box indices; the records take their place */
+		uint32_t m = map[rf->bvh.items[i]];
 		if (m < rf->nobj)
 			prim_of(&rf->prim[i], rf->obj[m]);
 		else
 			lower_compact_prim(&rf->prim[i], &L->cs[m - rf->nobj], (uint32_t)(ntop + L->cs[m - rf->nobj].seq));
 	}
 	free(map);
+	free(rf->bvh.items);
+	rf->bvh.items = NULL;
 }
 
 static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
@@ -455,11 +465,29 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	size_t ntop = 0;
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);
-	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
 	L.compact = compact && ntop >= LOWER_COMPACT_MIN;
+	/* a compact scene's table grows (xmalloc'd) and takes no room for the
+	 * compact spheres */
+	if (L.compact)
+		L.obj_heap = true;
+	else
+		rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
+	L.obj_cap = L.compact ? 0 : ntop;
+	if (L.compact) { /* room for all: no copies as it grows (untouched pages cost nothing) */
+		L.cs_cap = ntop;
+		L.cs = xmalloc(ntop * sizeof *L.cs);
+	}
 	for (size_t i = 0; i < sc->nobjects && !lower_cancelled(&L); i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0, 0, false };
 		lower_top(&L, sc->objects[i], in);
+	}
+	if (L.obj_heap) {
+		struct robj **t = arena_alloc(a, (rf->nobj ? rf->nobj : 1) * sizeof *t);
+		if (rf->nobj)
+			memcpy(t, rf->obj, rf->nobj * sizeof *t);
+		free(rf->obj);
+		rf->obj = t;
+		L.obj_heap = false;
 	}
 	if (L.cancelled || (cancel && *cancel))
 		return lower_cancel_free(&L);
@@ -510,13 +538,15 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	lower_photons(&L, sc);
 	free(L.slots);
 	rf->map_depth = L.max_depth;
-	rf->bytes = arena_bytes(a);
+	rf->bytes = arena_bytes(a) + rf->bvh.nnodes * sizeof *rf->bvh.nodes;
 	return rf;
 }
 
 void lower_free(struct rform *rf)
 {
-	if (rf)
-		arena_free(rf->arena);
+	if (!rf)
+		return;
+	free(rf->bvh.nodes); /* xmalloc'd (lower_bvh), NULL for a function's */
+	arena_free(rf->arena);
 }
 

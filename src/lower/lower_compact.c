@@ -16,36 +16,35 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lower/lower_media.h"
-
 /* the flags a compact sphere may carry (its class keeps them) */
 #define CS_FLAGS (OBJ_HOLLOW | OBJ_HOLLOW_SET | OBJ_DOUBLE_ILLUMINATE)
 
-struct cs_key {
-	const struct finish *fin; /* the scene's; NULL: the default finish */
-	unsigned flags;
-	float importance;
-	uint32_t lgroup;
-	bool lg_noglobal;
-};
-
-static size_t key_hash(const struct cs_key *k, size_t cap)
+/* FNV-1a over the finish's bytes (equal bytes: one class; a finish equal
+ * field for field with other padding only costs a class more) */
+static uint64_t fin_hash(const struct finish *f)
 {
-	uint64_t h = (uint64_t)(uintptr_t)k->fin * 0x9E3779B97F4A7C15ull;
+	const unsigned char *b = (const unsigned char *)f;
+	uint64_t h = 0xcbf29ce484222325ull;
+	for (size_t i = 0; i < sizeof *f; i++)
+		h = (h ^ b[i]) * 0x100000001b3ull;
+	return h;
+}
+
+static size_t key_hash(const struct cs_key *k, uint64_t fh, size_t cap)
+{
 	uint32_t imp;
 	memcpy(&imp, &k->importance, sizeof imp);
+	uint64_t h = fh;
 	h ^= ((uint64_t)k->flags << 1 | k->lg_noglobal) * 0xC2B2AE3D27D4EB4Full;
 	h ^= ((uint64_t)imp << 32 | k->lgroup) * 0x165667B19E3779F9ull;
 	h ^= h >> 29;
 	return (size_t)(h & (cap - 1));
 }
 
-/* While the scene is lowered a class's o.ikey holds its key's finish
- * (NULL: the default one; the tracer sets each sphere's own ikey). */
 static bool key_is(const struct rcs_class *c, const struct cs_key *k)
 {
-	return c->o.ikey == (const void *)k->fin && c->o.flags == k->flags && c->o.importance == k->importance &&
-	       c->o.lgroup == k->lgroup && c->o.lg_noglobal == k->lg_noglobal;
+	return c->o.flags == k->flags && c->o.importance == k->importance && c->o.lgroup == k->lgroup &&
+	       c->o.lg_noglobal == k->lg_noglobal && memcmp(c->tex.one.fin, k->fin, sizeof *k->fin) == 0;
 }
 
 static void map_grow(struct lctx *L)
@@ -54,8 +53,8 @@ static void map_grow(struct lctx *L)
 	uint32_t *m = xcalloc(cap, sizeof *m);
 	for (size_t i = 0; i < L->ncls; i++) {
 		const struct rcs_class *c = &L->cls[i];
-		struct cs_key k = { c->o.ikey, c->o.flags, c->o.importance, c->o.lgroup, c->o.lg_noglobal };
-		size_t j = key_hash(&k, cap);
+		struct cs_key k = { c->tex.one.fin, c->o.flags, c->o.importance, c->o.lgroup, c->o.lg_noglobal };
+		size_t j = key_hash(&k, fin_hash(k.fin), cap);
 		while (m[j])
 			j = (j + 1) & (cap - 1);
 		m[j] = (uint32_t)i + 1;
@@ -65,12 +64,13 @@ static void map_grow(struct lctx *L)
 	L->cls_mcap = cap;
 }
 
-/* The class of key k, made when new; UINT32_MAX: no room for more. */
-static uint32_t class_of(struct lctx *L, const struct cs_key *k)
+/* The class of key k (textures, hence finishes, shared by content), made
+ * when new; UINT32_MAX: no room for more. */
+static uint32_t class_find(struct lctx *L, const struct cs_key *k)
 {
 	if (2 * (L->ncls + 1) > L->cls_mcap)
 		map_grow(L);
-	size_t j = key_hash(k, L->cls_mcap);
+	size_t j = key_hash(k, fin_hash(k->fin), L->cls_mcap);
 	for (; L->cls_map[j]; j = (j + 1) & (L->cls_mcap - 1)) {
 		const struct rcs_class *c = &L->cls[L->cls_map[j] - 1];
 		if (key_is(c, k))
@@ -92,12 +92,11 @@ static uint32_t class_of(struct lctx *L, const struct cs_key *k)
 	c->o.importance = k->importance;
 	c->o.lgroup = k->lgroup;
 	c->o.lg_noglobal = k->lg_noglobal;
-	c->o.ikey = k->fin;
+	/* the scene's finish, or (none) a copy of the default one, as lower_tex */
 	const struct finish *f = k->fin;
-	if (!f) {
-		/* the same contents as the copy lower_tex gives such a texture */
+	if (f == &L->cs_deffin) {
 		struct finish *d = lalloc(L, sizeof *d);
-		*d = finish_default();
+		*d = L->cs_deffin;
 		f = d;
 	}
 	c->tex.n = 1;
@@ -106,6 +105,29 @@ static uint32_t class_of(struct lctx *L, const struct cs_key *k)
 	lower_finish_features(L, f);
 	L->cls_map[j] = (uint32_t)L->ncls + 1;
 	return (uint32_t)L->ncls++;
+}
+
+/* class_find, the last key's class first (a scene's spheres often share
+ * one finish) */
+static uint32_t class_of(struct lctx *L, const struct cs_key *k)
+{
+	if (!k->fin) {
+		if (!L->cs_def_set) {
+			L->cs_deffin = finish_default();
+			L->cs_def_set = true;
+		}
+		struct cs_key d = *k;
+		d.fin = &L->cs_deffin;
+		return class_of(L, &d);
+	}
+	const struct cs_key *q = &L->cs_last;
+	if (q->fin && q->fin == k->fin && q->flags == k->flags &&
+	    q->importance == k->importance && q->lgroup == k->lgroup && q->lg_noglobal == k->lg_noglobal)
+		return L->cs_last_cls;
+	uint32_t c = class_find(L, k);
+	L->cs_last = *k;
+	L->cs_last_cls = c;
+	return c;
 }
 
 bool lower_compact_sphere(struct lctx *L, const struct scene_object *so, struct inherit in)

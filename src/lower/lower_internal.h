@@ -20,6 +20,15 @@ struct lslot {
 	void *val;
 };
 
+/* what makes a compact sphere's class (lower_compact.c) */
+struct cs_key {
+	const struct finish *fin; /* its contents are the key */
+	unsigned flags;
+	float importance;
+	uint32_t lgroup;
+	bool lg_noglobal;
+};
+
 struct lctx {
 	struct rform *rf;
 	const struct scene *sc;
@@ -38,6 +47,8 @@ struct lctx {
 	/* compact spheres (lower_compact.c): on when the scene is big enough;
 	 * seq counts the top-level objects lowered so far (their places) */
 	bool compact;
+	bool obj_heap;      /* rf->obj is xmalloc'd (obj_cap entries) */
+	size_t obj_cap;
 	uint32_t seq;
 	struct lcs *cs;     /* ncs spheres, in scene order (xmalloc'd) */
 	size_t ncs, cs_cap;
@@ -46,7 +57,12 @@ struct lctx {
 	uint32_t *cls_map;  /* class index + 1 by hash, cls_mcap slots; 0: empty */
 	size_t cls_mcap;
 	double cs_size;     /* the compact spheres' largest coordinate (fog_miss_depth) */
+	struct finish cs_deffin; /* the default finish, the key of spheres with none */
+	bool cs_def_set;
+	struct cs_key cs_last;   /* the last sphere's class key and class */
+	uint32_t cs_last_cls;
 };
+
 
 /* A compact sphere while the scene is lowered: its record's fields and its
  * place among the top-level objects. */

@@ -396,7 +396,8 @@ struct rform {
 	struct robj **obj;           /* top-level objects */
 	size_t nunbounded;
 	uint32_t *unbounded;         /* indices into obj */
-	struct bvh bvh;              /* over the bounded top-level objects */
+	struct bvh bvh;              /* over the bounded top-level objects (nodes
+					xmalloc'd, lower_free frees them; items NULL) */
 	struct rprim *prim;          /* bvh.nitems records, in leaf order */
 	struct rprim *uprim;         /* nunbounded records */
 	size_t nlights;

@@ -126,10 +126,16 @@ static void prim_records__leaf_order__plain_spheres_and_planes_inline_the_rest_b
 	int nsph = 0, nobj = 0;
 	for (size_t i = 0; i < rf->bvh.nitems; i++) {
 		const struct rprim *p = &rf->prim[i];
-		const struct robj *o = rf->obj[rf->bvh.items[i]];
-		/* the records follow the leaves' item order */
-		assert_ptr_equal(p->u.x.o, o);
+		const struct robj *o = p->u.x.o;
+		/* each record is one of the objects, once */
+		size_t k = 0;
+		while (k < rf->nobj && rf->obj[k] != o)
+			k++;
+		assert_true(k < rf->nobj);
+		for (size_t j = 0; j < i; j++)
+			assert_ptr_not_equal(rf->prim[j].u.x.o, o);
 		assert_int_equal(p->u.x.flags, o->flags);
+		assert_int_equal(p->rank, o->rank);
 		if (p->kind == RPRIM_SPHERE) {
 			nsph++;
 			assert_int_equal(o->kind, SHAPE_SPHERE);
