@@ -114,11 +114,12 @@ static inline void nearest_take(struct nearest *b, double t, double mag, uint32_
 	b->tlim = t + b->w < b->tmax ? t + b->w : b->tmax;
 }
 
-/* a compact sphere's magnitude: its robj's (lower_obj.c bounds_mag) */
+/* a compact sphere's magnitude: its robj's (lower_obj.c bounds_mag; fmax
+ * inline, which differs from libm's only in the sign of a zero) */
 static inline double cs_mag(const struct rprim *p)
 {
 	vec3 e = v3(p->r, p->r, p->r);
-	return fmax(0.0, fmax(v3_maxabs(v3_sub(p->c, e)), v3_maxabs(v3_add(p->c, e))));
+	return v3_fmax(0.0, v3_fmax(v3_maxabs(v3_sub(p->c, e)), v3_maxabs(v3_add(p->c, e))));
 }
 
 /* the magnitude of an inline record's object */
