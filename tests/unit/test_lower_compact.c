@@ -1,4 +1,4 @@
-/* test_compact.c - compact spheres (lower/rform.h RPRIM_CSPHERE): a big
+/* test_lower_compact.c - compact spheres (lower/rform.h RPRIM_CSPHERE): a big
  * scene lowered with them traces as the same scene lowered with an robj
  * for every object (lower_scene_records): the same hits, bit for bit, on
  * objects whose records agree field by field, the same containers. */
