@@ -25,8 +25,9 @@ static int noise_scene_generator(const struct scene *sc)
 static void prim_of(struct rprim *p, const struct robj *o)
 {
 	memset(p, 0, sizeof *p);
-	p->o = o;
-	p->flags = o->flags;
+	p->u.x.o = o;
+	p->u.x.flags = o->flags;
+	p->rank = o->rank;
 	p->kind = RPRIM_OBJ;
 	if (o->kind == SHAPE_SPHERE && o->xk == XK_NONE) {
 		p->kind = RPRIM_SPHERE;
@@ -116,13 +117,28 @@ static size_t count_top(const struct scene_object *so)
 	return n;
 }
 
-static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
+/* A top-level object that is not split: a compact sphere, else its robj
+ * (whose rank holds its place until all are lowered). */
+static void top_leaf(struct lctx *L, const struct scene_object *so, struct inherit in)
 {
 	struct rform *rf = L->rf;
+	if (lower_compact_sphere(L, so, in))
+		return;
+	struct robj *o = lower_obj(L, so, in);
+	if (!o)
+		return;
+	if (rf->nobj == L->obj_cap) { /* only a compact scene's table grows */
+		L->obj_cap = L->obj_cap ? 2 * L->obj_cap : 64;
+		rf->obj = xrealloc(rf->obj, L->obj_cap * sizeof *rf->obj);
+	}
+	o->rank = L->seq++;
+	rf->obj[rf->nobj++] = o;
+}
+
+static void lower_top(struct lctx *L, const struct scene_object *top, struct inherit top_in)
+{
 	if (!splits(top)) {
-		struct robj *o = lower_obj(L, top, top_in);
-		if (o)
-			rf->obj[rf->nobj++] = o;
+		top_leaf(L, top, top_in);
 		return;
 	}
 	struct top_stack s = { NULL, 0, 0 };
@@ -132,9 +148,7 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
 		const struct scene_object *so = e.so;
 		struct inherit in = e.in;
 		if (!splits(so)) {
-			struct robj *o = lower_obj(L, so, in);
-			if (o)
-				rf->obj[rf->nobj++] = o;
+			top_leaf(L, so, in);
 			continue;
 		}
 		/* what obj_head hands a CSG's members */
@@ -163,9 +177,9 @@ static void lower_top(struct lctx *L, const struct scene_object *top, struct inh
  * scene of up to 20 units, growing with the scene beyond that (its bounded
  * objects, lights and look_at, from the camera), so that the sky behind a
  * fog is as fogged in the scene scaled up as at unit scale. */
-static double fog_miss_depth(const struct rform *rf, const struct scene *sc)
+static double fog_miss_depth(const struct rform *rf, const struct scene *sc, double cs_size)
 {
-	double size = 0;
+	double size = cs_size;
 	for (size_t i = 0; i < rf->nobj; i++)
 		if (rf->obj[i]->bounded)
 			size = fmax(size, fmax(v3_maxabs(rf->obj[i]->lo), v3_maxabs(rf->obj[i]->hi)));
@@ -224,7 +238,7 @@ static void lower_settings(struct lctx *L, const struct scene *sc)
 	rf->nfogs = sc->nfogs;
 	if (sc->nfogs)
 		rf->features |= FEAT_NOISE;
-	rf->fog_miss_depth = fog_miss_depth(rf, sc);
+	rf->fog_miss_depth = fog_miss_depth(rf, sc, L->cs_size);
 	rf->fogs = lalloc(L, (sc->nfogs ? sc->nfogs : 1) * sizeof *rf->fogs);
 	for (size_t i = 0; i < sc->nfogs; i++) {
 		const struct fog *f = &sc->fogs[i];
@@ -287,12 +301,14 @@ static void lower_light(struct rform *rf, const struct light *l, struct rlight *
 	r->lgroup = l->lgroup;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel);
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				      bool compact);
 
 struct lower_job {
 	const struct scene *sc;
 	int threads;
 	volatile sig_atomic_t *cancel;
+	bool compact;
 	struct rform *rf;
 };
 
@@ -300,7 +316,7 @@ static void lower_job_run(void *arg, int i)
 {
 	struct lower_job *j = arg;
 	(void)i;
-	j->rf = lower_scene_here(j->sc, j->threads, j->cancel);
+	j->rf = lower_scene_here(j->sc, j->threads, j->cancel, j->compact);
 }
 
 /* Pigments, normals and textures are lowered recursively (lower_tex.c):
@@ -324,23 +340,96 @@ struct rform *lower_scene(const struct scene *sc, int threads)
 	return lower_scene_cancel(sc, threads, NULL);
 }
 
-struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+static struct rform *lower_scene_how(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				     bool compact)
 {
 	if (sc->map_depth <= LOWER_HERE_DEPTH)
-		return lower_scene_here(sc, threads, cancel);
-	struct lower_job j = { sc, threads, cancel, NULL };
+		return lower_scene_here(sc, threads, cancel, compact);
+	struct lower_job j = { sc, threads, cancel, compact, NULL };
 	team_run(1, ((size_t)8 << 20) + (size_t)sc->map_depth * LOWER_PER_DEPTH, lower_job_run, &j);
 	return j.rf;
+}
+
+struct rform *lower_scene_cancel(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+{
+	return lower_scene_how(sc, threads, cancel, true);
+}
+
+struct rform *lower_scene_records(const struct scene *sc, int threads)
+{
+	return lower_scene_how(sc, threads, NULL, false);
 }
 
 static struct rform *lower_cancel_free(struct lctx *L)
 {
 	free(L->slots);
+	if (L->obj_heap)
+		free(L->rf->obj);
+	free(L->rf->bvh.nodes);
+	free(L->rf->bvh.items);
+	lower_compact_free(L);
 	arena_free(L->a);
 	return NULL;
 }
 
-static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel)
+/* The BVH over the bounded objects, table objects and compact spheres in
+ * scene order, and its records in leaf order. */
+static void lower_bvh(struct lctx *L, size_t nb)
+{
+	struct rform *rf = L->rf;
+	size_t n = nb + L->ncs;
+	uint32_t *map = xmalloc((n + 1) * sizeof *map); /* >= nobj: compact sphere map - nobj */
+	struct bvh_box *boxes = xmalloc((n + 1) * sizeof *boxes); /* the build frees it */
+	size_t k = 0, j = 0;
+	double size = 0;
+	for (size_t i = 0; i <= rf->nobj; i++) {
+		/* the compact spheres before table object i */
+		const struct robj *o = i < rf->nobj ? rf->obj[i] : NULL;
+		uint32_t before = !o ? UINT32_MAX : o->bounded ? (uint32_t)(o->rank - rf->ntop) : o->rank;
+		for (; j < L->ncs && L->cs[j].seq < before; j++, k++) {
+			const struct lcs *c = &L->cs[j];
+			vec3 e = v3(c->r, c->r, c->r);
+			map[k] = (uint32_t)(rf->nobj + j);
+			boxes[k].lo = v3_sub(c->c, e);
+			boxes[k].hi = v3_add(c->c, e);
+			boxes[k].id = (uint32_t)k;
+			size = fmax(size, fmax(v3_maxabs(boxes[k].lo), v3_maxabs(boxes[k].hi)));
+		}
+		if (i == rf->nobj)
+			break;
+		if (rf->obj[i]->bounded) {
+			map[k] = (uint32_t)i;
+			boxes[k].lo = rf->obj[i]->lo;
+			boxes[k].hi = rf->obj[i]->hi;
+			boxes[k].id = (uint32_t)k;
+			k++;
+		} else {
+			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
+		}
+	}
+	L->cs_size = size;
+	bvh_build_boxes_cancel(&rf->bvh, NULL, n, boxes, L->threads, L->cancel);
+	if (L->cancel && *L->cancel) {
+		free(map);
+		return;
+	}
+	size_t ntop = rf->ntop;
+	rf->prim = arena_alloc(L->a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
+	for (size_t i = 0; i < rf->bvh.nitems; i++) {
+		/* items: box indices; the records take their place */
+		uint32_t m = map[rf->bvh.items[i]];
+		if (m < rf->nobj)
+			prim_of(&rf->prim[i], rf->obj[m]);
+		else
+			lower_compact_prim(&rf->prim[i], &L->cs[m - rf->nobj], (uint32_t)(ntop + L->cs[m - rf->nobj].seq));
+	}
+	free(map);
+	free(rf->bvh.items);
+	rf->bvh.items = NULL;
+}
+
+static struct rform *lower_scene_here(const struct scene *sc, int threads, volatile sig_atomic_t *cancel,
+				      bool compact)
 {
 	if (threads <= 0)
 		threads = omp_get_max_threads();
@@ -377,46 +466,52 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	size_t ntop = 0;
 	for (size_t i = 0; i < sc->nobjects; i++)
 		ntop += count_top(sc->objects[i]);
-	rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
+	L.compact = compact && ntop >= LOWER_COMPACT_MIN;
+	/* a compact scene's table grows (xmalloc'd) and takes no room for the
+	 * compact spheres */
+	if (L.compact)
+		L.obj_heap = true;
+	else
+		rf->obj = arena_alloc(a, (ntop ? ntop : 1) * sizeof *rf->obj);
+	L.obj_cap = L.compact ? 0 : ntop;
+	if (L.compact) { /* room for all: no copies as it grows (untouched pages cost nothing) */
+		L.cs_cap = ntop;
+		L.cs = xmalloc(ntop * sizeof *L.cs);
+	}
 	for (size_t i = 0; i < sc->nobjects && !lower_cancelled(&L); i++) {
 		struct inherit in = { NULL, NULL, sc->objects[i], 0, 0, false };
 		lower_top(&L, sc->objects[i], in);
 	}
+	if (L.obj_heap) {
+		struct robj **t = arena_alloc(a, (rf->nobj ? rf->nobj : 1) * sizeof *t);
+		if (rf->nobj)
+			memcpy(t, rf->obj, rf->nobj * sizeof *t);
+		free(rf->obj);
+		rf->obj = t;
+		L.obj_heap = false;
+	}
 	if (L.cancelled || (cancel && *cancel))
 		return lower_cancel_free(&L);
 	/* the order that wins a tie between coincident surfaces: POV-Ray's,
-	 * the unbounded objects first, each kind in scene order */
+	 * the unbounded objects first, each kind in scene order (an robj's
+	 * rank holds its place so far) */
+	rf->ncs = L.ncs;
+	rf->ntop = rf->nobj + L.ncs;
 	for (size_t i = 0; i < rf->nobj; i++)
-		rf->obj[i]->rank = (uint32_t)(rf->obj[i]->bounded ? rf->nobj + i : i);
+		rf->obj[i]->rank = (uint32_t)(rf->obj[i]->bounded ? rf->ntop + rf->obj[i]->rank : rf->obj[i]->rank);
 	/* BVH over bounded objects */
 	size_t nb = 0;
 	for (size_t i = 0; i < rf->nobj; i++)
 		if (rf->obj[i]->bounded)
 			nb++;
 	rf->unbounded = arena_alloc(a, (rf->nobj - nb + 1) * sizeof *rf->unbounded);
-	uint32_t *map = xmalloc((nb + 1) * sizeof *map);
-	struct bvh_box *boxes = xmalloc((nb + 1) * sizeof *boxes); /* the build frees it */
-	size_t k = 0;
-	for (size_t i = 0; i < rf->nobj; i++) {
-		if (rf->obj[i]->bounded) {
-			map[k] = (uint32_t)i;
-			boxes[k].lo = rf->obj[i]->lo;
-			boxes[k].hi = rf->obj[i]->hi;
-			boxes[k].id = (uint32_t)k;
-			k++;
-		} else {
-			rf->unbounded[rf->nunbounded++] = (uint32_t)i;
-		}
-	}
-	bvh_build_boxes_cancel(&rf->bvh, a, nb, boxes, threads, cancel);
-	for (size_t i = 0; i < rf->bvh.nitems; i++)
-		rf->bvh.items[i] = map[rf->bvh.items[i]];
-	free(map);
+	lower_bvh(&L, nb);
+	lower_compact_classes(&L);
+	free(L.cs);
+	L.cs = NULL;
+	L.ncs = 0;
 	if (cancel && *cancel)
 		return lower_cancel_free(&L);
-	rf->prim = arena_alloc(a, (rf->bvh.nitems + 1) * sizeof *rf->prim);
-	for (size_t i = 0; i < rf->bvh.nitems; i++)
-		prim_of(&rf->prim[i], rf->obj[rf->bvh.items[i]]);
 	rf->uprim = arena_alloc(a, (rf->nunbounded + 1) * sizeof *rf->uprim);
 	for (size_t i = 0; i < rf->nunbounded; i++)
 		prim_of(&rf->uprim[i], rf->obj[rf->unbounded[i]]);
@@ -444,13 +539,15 @@ static struct rform *lower_scene_here(const struct scene *sc, int threads, volat
 	lower_photons(&L, sc);
 	free(L.slots);
 	rf->map_depth = L.max_depth;
-	rf->bytes = arena_bytes(a);
+	rf->bytes = arena_bytes(a) + rf->bvh.nnodes * sizeof *rf->bvh.nodes;
 	return rf;
 }
 
 void lower_free(struct rform *rf)
 {
-	if (rf)
-		arena_free(rf->arena);
+	if (!rf)
+		return;
+	free(rf->bvh.nodes); /* xmalloc'd (lower_bvh), NULL for a function's */
+	arena_free(rf->arena);
 }
 
