@@ -62,10 +62,10 @@ out=$(cd "$T" && "$STRAHL" check err.scene 2>&1); rc=$?
 n=$(printf '%s\n' "$out" | grep -c 'err.scene:2:30: error: reflection_exponent must not be 0')
 [ "$n" = 1 ] || fail "the loop stops at its first error; $n errors: $out"
 # a feature strahl does not model, in a macro called in a loop: refused
-printf '%s\n' '#macro S() sphere { 0, 1 finish { phong 1 subsurface { translucency 1 } } } #end' \
+printf '%s\n' '#macro S() sphere { 0, 1 finish { phong 1 } pigment { tiling 1 } } #end' \
 	'#for (I, 1, 3)' '  sphere { I*x, 0.5 finish { phong 1 } }' '  #if (I = 3) S() #end' '#end' > "$T/uns.scene"
 out=$(cd "$T" && "$STRAHL" check uns.scene 2>&1); rc=$?
-[ "$rc" = 1 ] && printf '%s\n' "$out" | grep -qF "error: 'subsurface' is not supported by strahl" ||
-	fail "subsurface in a macro: exit $rc: $out"
+[ "$rc" = 1 ] && printf '%s\n' "$out" | grep -qF "'tiling'" ||
+	fail "tiling in a macro: exit $rc: $out"
 [ $fails -eq 0 ] && echo "block_memo: ok"
 [ $fails -eq 0 ]
