@@ -10,6 +10,7 @@
  * its own as the strahl command does.
  */
 #include <pthread.h>
+#include <signal.h>
 #include <stdlib.h>
 
 #include "fuzz_common.h"
@@ -44,17 +45,41 @@ struct driver {
 	int rc;
 };
 
+/* libFuzzer's -timeout is a SIGALRM whose handler acts only on the thread
+ * that runs the inputs: a process-directed SIGALRM taken by main() (waiting
+ * in pthread_join) or by libFuzzer's RSS thread was ignored, so a slow
+ * input ran on for minutes instead of being reported.  SIGALRM is blocked
+ * in main() before the driver thread starts (every thread libFuzzer starts
+ * inherits that) and unblocked on the driver thread alone, at its first
+ * input, once libFuzzer's own threads are running. */
+static int test_one(const uint8_t *data, size_t size)
+{
+	static int unblocked;
+	if (!unblocked) {
+		sigset_t s;
+		sigemptyset(&s);
+		sigaddset(&s, SIGALRM);
+		pthread_sigmask(SIG_UNBLOCK, &s, NULL);
+		unblocked = 1;
+	}
+	return LLVMFuzzerTestOneInput(data, size);
+}
+
 static void *driver_thread(void *arg)
 {
 	struct driver *d = arg;
 	fuzz_same_thread = true;
-	d->rc = LLVMFuzzerRunDriver(&d->argc, &d->argv, LLVMFuzzerTestOneInput);
+	d->rc = LLVMFuzzerRunDriver(&d->argc, &d->argv, test_one);
 	return NULL;
 }
 
 int main(int argc, char **argv)
 {
 	struct driver d = { argc, argv, 1 };
+	sigset_t s;
+	sigemptyset(&s);
+	sigaddset(&s, SIGALRM);
+	pthread_sigmask(SIG_BLOCK, &s, NULL);
 	pthread_attr_t at;
 	pthread_t th;
 	if (pthread_attr_init(&at) != 0 || pthread_attr_setstacksize(&at, (size_t)1 << 30) != 0 ||
