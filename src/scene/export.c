@@ -731,6 +731,16 @@ static void wjulia(FILE *o, int d, const struct scene_object *ob)
 }
 
 
+/* an isosurface's or a parametric's contained_by */
+static void wcontained(FILE *o, bool sphere, vec3 c, double r, vec3 lo, vec3 hi)
+{
+	if (sphere)
+		fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", c.x, c.y, c.z, r);
+	else
+		fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", lo.x, lo.y, lo.z,
+			hi.x, hi.y, hi.z);
+}
+
 /* the shapes of wobject_now's switch with a head of their own: ovus,
  * sphere_sweep, the polynomials, isosurface and parametric (false: another
  * kind) */
@@ -768,12 +778,7 @@ static bool wshape_more(FILE *o, const struct scene_object *ob)
 		const struct iso_params *p = ob->u.iso;
 		fputs("#error \"strahl export: an isosurface's function cannot be exported\"\n", o);
 		fputs("isosurface { function { 0 }", o);
-		if (p->sphere)
-			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
-				p->centre.z, p->radius);
-		else
-			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
-				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		wcontained(o, p->sphere, p->centre, p->radius, p->lo, p->hi);
 		fprintf(o, " threshold " G " accuracy " G " max_gradient " G " max_trace %d%s\n", p->threshold,
 			p->accuracy, p->max_gradient, p->max_trace, p->closed ? "" : " open");
 		break;
@@ -784,12 +789,7 @@ static bool wshape_more(FILE *o, const struct scene_object *ob)
 		fputs("#error \"strahl export: a parametric's functions cannot be exported\"\n", o);
 		fprintf(o, "parametric { function { u } function { v } function { 0 } <" G ", " G ">, <" G ", " G ">",
 			p->umin, p->vmin, p->umax, p->vmax);
-		if (p->sphere)
-			fprintf(o, " contained_by { sphere { <" G ", " G ", " G ">, " G " } }", p->centre.x, p->centre.y,
-				p->centre.z, p->radius);
-		else
-			fprintf(o, " contained_by { box { <" G ", " G ", " G ">, <" G ", " G ", " G "> } }", p->lo.x,
-				p->lo.y, p->lo.z, p->hi.x, p->hi.y, p->hi.z);
+		wcontained(o, p->sphere, p->centre, p->radius, p->lo, p->hi);
 		fprintf(o, " accuracy " G " max_gradient " G "\n", p->accuracy, p->max_gradient);
 		break;
 	}
